@@ -1,0 +1,454 @@
+// DICOM series through DCMTK (dcmdata + its JPEG, JPEG-LS and RLE decoders). Ours: grouping
+// files into series, sorting slices along the slice normal, geometry, and checks.
+#include "io/IoCommon.h"
+
+#include <dcmtk/config/osconfig.h>
+#include <dcmtk/dcmdata/dctk.h>
+#include <dcmtk/dcmdata/dcrledrg.h>
+#include <dcmtk/dcmjpeg/djdecode.h>
+#include <dcmtk/dcmjpls/djdecode.h>
+#include <dcmtk/oflog/oflog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <mutex>
+
+namespace fs = std::filesystem;
+
+namespace halo::io {
+
+namespace {
+
+void initDcmtk() {
+    static std::once_flag once;
+    std::call_once(once, [] {
+        OFLog::configure(OFLogger::FATAL_LOG_LEVEL); // DCMTK's warnings would go to stderr
+        DJDecoderRegistration::registerCodecs();
+        DJLSDecoderRegistration::registerCodecs();
+        DcmRLEDecoderRegistration::registerCodecs();
+    });
+}
+
+struct Slice {
+    std::string path;
+    std::string uid, description, modality, photometric;
+    int rows = 0, cols = 0, bitsAllocated = 0, bitsStored = 0, highBit = -1, pixelRep = 0, spp = 1;
+    int frames = 1, instance = 0;
+    double slope = 1, inter = 0;
+    bool hasPos = false, hasOri = false;
+    glm::dvec3 pos{0};
+    double ori[6] = {1, 0, 0, 0, 1, 0};
+    bool hasSpacing = false;
+    glm::dvec2 pixelSpacing{1, 1}; // (row spacing, column spacing) as in DICOM
+    double thickness = 0, between = 0;
+    double key = 0; // position along the normal
+};
+
+constexpr std::uint64_t kMaxDicomFile = std::uint64_t(4) << 30;
+
+bool hasDicomMagic(const std::string& path) {
+    std::string h;
+    try {
+        h = readHead(path, 132);
+    } catch (const InputError&) {
+        return false;
+    }
+    if (h.size() >= 132 && h.compare(128, 4, "DICM") == 0) return true;
+    // No preamble: a plausible first element (group 0x0002 or 0x0008, little endian).
+    if (h.size() >= 8) {
+        const unsigned g = static_cast<unsigned char>(h[0]) | (static_cast<unsigned char>(h[1]) << 8);
+        const unsigned e = static_cast<unsigned char>(h[2]) | (static_cast<unsigned char>(h[3]) << 8);
+        if ((g == 0x0002 || g == 0x0008) && e < 0x0100) return true;
+    }
+    return false;
+}
+
+std::string getString(DcmItem* d, const DcmTagKey& tag) {
+    OFString s;
+    if (d->findAndGetOFStringArray(tag, s).good()) return trim(s.c_str());
+    return {};
+}
+
+/// Finite numbers of a multi-valued DS/IS/US element; empty when absent or damaged.
+std::vector<double> getNumbers(DcmItem* d, const DcmTagKey& tag) {
+    std::vector<double> out;
+    const std::string s = getString(d, tag);
+    if (s.empty()) return out;
+    std::string w;
+    for (std::size_t i = 0; i <= s.size(); ++i) {
+        if (i == s.size() || s[i] == '\\') {
+            const auto v = parseDouble(w);
+            if (!v || !std::isfinite(*v)) return {};
+            out.push_back(*v);
+            w.clear();
+        } else {
+            w += s[i];
+        }
+    }
+    return out;
+}
+
+int getInt(DcmItem* d, const DcmTagKey& tag, int def) {
+    Uint16 u;
+    if (d->findAndGetUint16(tag, u).good()) return u;
+    const auto v = getNumbers(d, tag);
+    if (!v.empty() && std::abs(v[0]) < 1e9) return static_cast<int>(v[0]);
+    return def;
+}
+
+/// Reads one file's header (large elements such as pixel data are not loaded).
+std::optional<Slice> readSliceHeader(const std::string& path, std::string* error) {
+    initDcmtk();
+    std::error_code ec;
+    const auto size = fs::file_size(path, ec);
+    if (ec || size > kMaxDicomFile) {
+        if (error) *error = "file too large for a DICOM slice";
+        return std::nullopt;
+    }
+    DcmFileFormat ff;
+    const OFCondition c = ff.loadFile(path.c_str(), EXS_Unknown, EGL_noChange, 4096, ERM_autoDetect);
+    if (c.bad()) {
+        if (error) *error = std::string("not readable as DICOM: ") + c.text();
+        return std::nullopt;
+    }
+    DcmDataset* d = ff.getDataset();
+    Slice s;
+    s.path = path;
+    s.uid = getString(d, DCM_SeriesInstanceUID);
+    s.description = getString(d, DCM_SeriesDescription);
+    s.modality = getString(d, DCM_Modality);
+    s.photometric = getString(d, DCM_PhotometricInterpretation);
+    s.rows = getInt(d, DCM_Rows, 0);
+    s.cols = getInt(d, DCM_Columns, 0);
+    if (s.rows <= 0 || s.cols <= 0 || !d->tagExists(DCM_PixelData)) {
+        if (error) *error = "DICOM file without an image (no Rows/Columns/PixelData)";
+        return std::nullopt;
+    }
+    s.bitsAllocated = getInt(d, DCM_BitsAllocated, 16);
+    s.bitsStored = getInt(d, DCM_BitsStored, s.bitsAllocated);
+    s.highBit = getInt(d, DCM_HighBit, s.bitsStored - 1);
+    s.pixelRep = getInt(d, DCM_PixelRepresentation, 0);
+    s.spp = getInt(d, DCM_SamplesPerPixel, 1);
+    s.frames = getInt(d, DCM_NumberOfFrames, 1);
+    s.instance = getInt(d, DCM_InstanceNumber, 0);
+    const auto sl = getNumbers(d, DCM_RescaleSlope), in = getNumbers(d, DCM_RescaleIntercept);
+    if (!sl.empty() && sl[0] != 0) s.slope = sl[0];
+    if (!in.empty()) s.inter = in[0];
+    const auto ipp = getNumbers(d, DCM_ImagePositionPatient);
+    if (ipp.size() >= 3) s.hasPos = true, s.pos = glm::dvec3(ipp[0], ipp[1], ipp[2]);
+    const auto iop = getNumbers(d, DCM_ImageOrientationPatient);
+    if (iop.size() >= 6) {
+        s.hasOri = true;
+        std::copy(iop.begin(), iop.begin() + 6, s.ori);
+    }
+    auto ps = getNumbers(d, DCM_PixelSpacing);
+    if (ps.size() < 2) ps = getNumbers(d, DCM_ImagerPixelSpacing);
+    if (ps.size() >= 2) s.hasSpacing = true, s.pixelSpacing = glm::dvec2(ps[0], ps[1]);
+    const auto th = getNumbers(d, DCM_SliceThickness), sb = getNumbers(d, DCM_SpacingBetweenSlices);
+    if (!th.empty()) s.thickness = th[0];
+    if (!sb.empty()) s.between = sb[0];
+    return s;
+}
+
+std::vector<std::string> candidateFiles(const std::string& dir) {
+    std::vector<std::string> files;
+    std::error_code ec;
+    auto add = [&](const fs::directory_entry& e) {
+        if (files.size() >= 100000) return;
+        const std::string name = e.path().filename().string();
+        if (name.empty() || name[0] == '.' || name == "DICOMDIR") return;
+        std::error_code ec2;
+        if (!e.is_regular_file(ec2)) return;
+        if (hasDicomMagic(e.path().string())) files.push_back(e.path().string());
+    };
+    for (const auto& e : fs::directory_iterator(dir, fs::directory_options::skip_permission_denied, ec)) add(e);
+    if (files.empty() && !ec) {
+        // Some exports nest the slices in sub-folders.
+        fs::recursive_directory_iterator it(dir, fs::directory_options::skip_permission_denied, ec), end;
+        for (; !ec && it != end; it.increment(ec)) {
+            if (it.depth() > 4) { it.disable_recursion_pending(); continue; }
+            add(*it);
+        }
+    }
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+struct Plan {
+    VolumeInfo info;
+    std::vector<Slice> slices; // sorted
+    SampleType stored = SampleType::UInt16;
+};
+
+glm::dvec3 rowDir(const Slice& s) { return {s.ori[0], s.ori[1], s.ori[2]}; }
+glm::dvec3 colDir(const Slice& s) { return {s.ori[3], s.ori[4], s.ori[5]}; }
+
+std::string fileName(const std::string& p) { return fs::path(p).filename().string(); }
+
+std::map<std::string, std::vector<Slice>> scanSeries(const std::string& path, std::string* seriesOfFile,
+                                                      std::string* folder) {
+    std::error_code ec;
+    const bool isDir = fs::is_directory(path, ec);
+    if (!isDir) {
+        regularFileSize(path, path);
+        std::string err;
+        auto s = readSliceHeader(path, &err);
+        if (!s) fail(path, err);
+        *seriesOfFile = s->uid;
+    }
+    *folder = isDir ? path : parentDir(path);
+    std::map<std::string, std::vector<Slice>> series;
+    bool sawGiven = isDir;
+    std::error_code ec2;
+    const fs::path given = isDir ? fs::path() : fs::weakly_canonical(path, ec2);
+    for (const auto& f : candidateFiles(*folder)) {
+        auto s = readSliceHeader(f, nullptr);
+        if (!s) continue;
+        if (!sawGiven && fs::weakly_canonical(f, ec2) == given) sawGiven = true;
+        series[s->uid].push_back(std::move(*s));
+    }
+    if (!sawGiven) series[*seriesOfFile].push_back(*readSliceHeader(path, nullptr));
+    if (series.empty()) fail(path, isDir ? "folder holds no DICOM images (nor TIFF files)" : "no DICOM image found");
+    return series;
+}
+
+Plan plan(const std::string& path, const LoadOptions& o) {
+    std::string own, folder;
+    auto series = scanSeries(path, &own, &folder);
+    std::error_code ec;
+    const bool fromFile = !fs::is_directory(path, ec);
+    Plan p;
+    p.info.path = path;
+    p.info.format = "DICOM";
+    std::string uid;
+    if (!o.dicomSeries.empty()) {
+        if (!series.count(o.dicomSeries)) fail(path, "no series with SeriesInstanceUID " + o.dicomSeries);
+        uid = o.dicomSeries;
+    } else if (fromFile) {
+        uid = own;
+    } else {
+        std::size_t best = 0;
+        for (const auto& [u, sl] : series)
+            if (sl.size() > best) best = sl.size(), uid = u;
+    }
+    if (!series.count(uid)) fail(path, "the file's series was not found in its folder");
+    std::vector<Slice> slices = std::move(series[uid]);
+    if (series.size() > 1) {
+        const std::string how = !o.dicomSeries.empty() ? "took the requested one"
+                                : fromFile            ? "took the series of the file given"
+                                                      : "took the largest";
+        p.info.notes.push_back("folder holds " + std::to_string(series.size()) + " series; " + how + " (" +
+                               std::to_string(slices.size()) + " slices" +
+                               (slices[0].description.empty() ? std::string() : ", '" + slices[0].description + "'") + ")");
+    }
+    const std::string& label = path; // messages name what the user opened
+    const Slice& a = slices.front();
+    for (const Slice& s : slices) {
+        if (s.rows != a.rows || s.cols != a.cols)
+            fail(label, "series mixes slice sizes " + std::to_string(a.cols) + "x" + std::to_string(a.rows) + " (" +
+                            fileName(a.path) + ") and " + std::to_string(s.cols) + "x" + std::to_string(s.rows) + " (" +
+                            fileName(s.path) + ")");
+        if (s.bitsAllocated != a.bitsAllocated || s.pixelRep != a.pixelRep || s.spp != a.spp)
+            fail(label, "series mixes pixel formats (" + fileName(a.path) + ", " + fileName(s.path) + ")");
+        if (s.hasOri != a.hasOri || (s.hasOri && (glm::length(rowDir(s) - rowDir(a)) > 1e-3 || glm::length(colDir(s) - colDir(a)) > 1e-3)))
+            fail(label, "series mixes slice orientations (" + fileName(a.path) + ", " + fileName(s.path) + ")");
+    }
+    if (a.spp != 1) fail(label, "colour DICOM images (SamplesPerPixel " + std::to_string(a.spp) + ") are not supported");
+    if (a.bitsAllocated != 8 && a.bitsAllocated != 16 && a.bitsAllocated != 32)
+        fail(label, "BitsAllocated " + std::to_string(a.bitsAllocated) + " is not supported");
+    if (a.bitsStored < 1 || a.bitsStored > a.bitsAllocated || a.highBit < a.bitsStored - 1 || a.highBit >= a.bitsAllocated)
+        fail(label, "BitsStored " + std::to_string(a.bitsStored) + " / HighBit " + std::to_string(a.highBit) +
+                        " do not fit BitsAllocated " + std::to_string(a.bitsAllocated));
+    if (slices.size() > 1)
+        for (const Slice& s : slices)
+            if (s.frames != 1) fail(label, "series of multi-frame files is not supported");
+    if (a.frames < 1 || a.frames > 100000) fail(label, "NumberOfFrames " + std::to_string(a.frames) + " is invalid");
+
+    // Geometry.
+    glm::dmat3 dir(1.0);
+    if (a.hasOri) {
+        glm::dmat3 m(rowDir(a), colDir(a), glm::cross(rowDir(a), colDir(a)));
+        dir = normalizedAxes(label, m, nullptr);
+        dir[2] = glm::normalize(glm::cross(dir[0], dir[1]));
+    }
+    const glm::dvec3 normal = dir[2];
+    glm::dvec3 spacing(a.pixelSpacing[1], a.pixelSpacing[0], 1.0);
+    if (!a.hasSpacing) p.info.notes.push_back("no PixelSpacing; 1 mm assumed");
+    const double fallbackZ = a.between > 0 ? a.between : a.thickness > 0 ? a.thickness : 1.0;
+    const bool positions = std::all_of(slices.begin(), slices.end(), [](const Slice& s) { return s.hasPos && s.hasOri; });
+    if (slices.size() == 1) {
+        spacing.z = fallbackZ;
+        if (a.frames > 1) p.info.notes.push_back("multi-frame file: frames taken in file order, " +
+                                                 std::to_string(fallbackZ) + " mm apart");
+    } else if (positions) {
+        for (Slice& s : slices) s.key = glm::dot(s.pos, normal);
+        std::stable_sort(slices.begin(), slices.end(), [](const Slice& x, const Slice& y) { return x.key < y.key; });
+        std::vector<double> gaps;
+        for (std::size_t i = 1; i < slices.size(); ++i) gaps.push_back(slices[i].key - slices[i - 1].key);
+        std::vector<double> sorted = gaps;
+        std::sort(sorted.begin(), sorted.end());
+        const double med = sorted[sorted.size() / 2];
+        for (std::size_t i = 0; i < gaps.size(); ++i)
+            if (gaps[i] < 1e-4 * std::max(1.0, med))
+                fail(label, "two slices lie at the same position (" + fileName(slices[i].path) + ", " +
+                                fileName(slices[i + 1].path) + ")");
+        spacing.z = med;
+        const double tol = std::max(0.01 * med, 1e-3);
+        int missing = 0;
+        std::string where;
+        bool uneven = false;
+        for (std::size_t i = 0; i < gaps.size(); ++i) {
+            if (std::abs(gaps[i] - med) <= tol) continue;
+            const double ratio = gaps[i] / med;
+            if (ratio > 1.5 && std::abs(ratio - std::round(ratio)) < 0.1) {
+                missing += static_cast<int>(std::round(ratio)) - 1;
+                if (where.empty()) where = " (first gap after " + fileName(slices[i].path) + ")";
+            } else {
+                uneven = true;
+            }
+        }
+        if (missing > 0)
+            p.info.notes.push_back("series has missing slices: about " + std::to_string(missing) + " missing" + where +
+                                   "; loaded with even spacing");
+        if (uneven)
+            p.info.notes.push_back("series has uneven slice spacing (" + std::to_string(sorted.front()) + " to " +
+                                   std::to_string(sorted.back()) + " mm); " + std::to_string(med) + " mm used");
+        p.info.origin = slices.front().pos;
+    } else {
+        std::stable_sort(slices.begin(), slices.end(), [](const Slice& x, const Slice& y) { return x.instance < y.instance; });
+        spacing.z = fallbackZ;
+        p.info.notes.push_back("slices lack ImagePositionPatient/ImageOrientationPatient: sorted by InstanceNumber, " +
+                               std::to_string(fallbackZ) + " mm apart");
+    }
+    if (a.hasPos && slices.size() == 1) p.info.origin = a.pos;
+    checkSpacing(label, spacing, "DICOM spacing");
+    const std::int64_t nz = slices.size() == 1 ? a.frames : static_cast<std::int64_t>(slices.size());
+    checkedVoxelCount(label, a.cols, a.rows, nz, a.bitsAllocated / 8);
+    p.info.dims = glm::ivec3(a.cols, a.rows, static_cast<int>(nz));
+    p.info.spacing = spacing;
+    p.info.direction = dir;
+    p.info.modality = a.modality;
+    p.info.seriesUid = uid;
+    if (a.photometric == "MONOCHROME1") p.info.notes.push_back("MONOCHROME1: low values are displayed bright in the scanner's viewer");
+
+    // Stored sample type and the loaded type from the stored range and each slice's rescale.
+    const bool sign = a.pixelRep == 1;
+    p.stored = a.bitsAllocated == 8 ? (sign ? SampleType::Int8 : SampleType::UInt8)
+             : a.bitsAllocated == 16 ? (sign ? SampleType::Int16 : SampleType::UInt16)
+                                     : (sign ? SampleType::Int32 : SampleType::UInt32);
+    const double smin = sign ? -std::ldexp(1.0, a.bitsStored - 1) : 0.0;
+    const double smax = sign ? std::ldexp(1.0, a.bitsStored - 1) - 1 : std::ldexp(1.0, a.bitsStored) - 1;
+    double lo = INFINITY, hi = -INFINITY;
+    bool integral = true, sameScale = true;
+    for (const Slice& s : slices) {
+        if (!std::isfinite(s.slope) || !std::isfinite(s.inter)) fail(label, "rescale slope/intercept of " + fileName(s.path) + " is not finite");
+        integral = integral && s.slope == std::floor(s.slope) && s.inter == std::floor(s.inter);
+        sameScale = sameScale && s.slope == a.slope && s.inter == a.inter;
+        const double x = smin * s.slope + s.inter, y = smax * s.slope + s.inter;
+        lo = std::min({lo, x, y});
+        hi = std::max({hi, x, y});
+    }
+    if (!integral) p.info.type = VoxelType::Float32;
+    else if (lo >= 0 && hi <= 255 && a.bitsAllocated == 8) p.info.type = VoxelType::UInt8;
+    else if (lo >= 0 && hi <= 65535) p.info.type = VoxelType::UInt16;
+    else if (lo >= -32768 && hi <= 32767) p.info.type = VoxelType::Int16;
+    else p.info.type = VoxelType::Float32;
+    p.info.sourceType = std::string(sampleTypeName(p.stored)) + " (" + std::to_string(a.bitsStored) + " bits stored)";
+    p.info.rescaleSlope = a.slope;
+    p.info.rescaleIntercept = a.inter;
+    if (!sameScale) p.info.notes.push_back("slices have different rescale slopes/intercepts; each is applied");
+    p.slices = std::move(slices);
+    return p;
+}
+
+/// Masks the stored bits (and sign-extends) in place.
+template <class T> void maskBits(std::uint8_t* data, std::size_t n, int stored, int high, bool sign) {
+    using U = std::make_unsigned_t<T>;
+    const int shift = high + 1 - stored;
+    const int bits = static_cast<int>(sizeof(T) * 8);
+    if (stored == bits && shift == 0) return;
+    const U mask = static_cast<U>(stored >= bits ? ~U(0) : static_cast<U>((U(1) << stored) - 1));
+    for (std::size_t i = 0; i < n; ++i) {
+        U u;
+        std::memcpy(&u, data + i * sizeof(T), sizeof(T));
+        u = static_cast<U>((u >> shift) & mask);
+        if (sign && stored < bits && (u >> (stored - 1)) & 1) u = static_cast<U>(u | ~mask);
+        std::memcpy(data + i * sizeof(T), &u, sizeof(T));
+    }
+}
+
+} // namespace
+
+bool looksLikeDicom(const std::string& path) { return hasDicomMagic(path); }
+
+VolumeInfo probeDicom(const std::string& path, const LoadOptions& o) { return plan(path, o).info; }
+
+std::vector<DicomSeriesInfo> listDicom(const std::string& path) {
+    std::string own, folder;
+    auto series = scanSeries(path, &own, &folder);
+    std::vector<DicomSeriesInfo> out;
+    for (const auto& [uid, sl] : series) {
+        DicomSeriesInfo s;
+        s.uid = uid;
+        s.description = sl[0].description;
+        s.modality = sl[0].modality;
+        s.slices = static_cast<int>(sl.size());
+        s.size = glm::ivec2(sl[0].cols, sl[0].rows);
+        out.push_back(s);
+    }
+    std::stable_sort(out.begin(), out.end(), [](const auto& x, const auto& y) { return x.slices > y.slices; });
+    return out;
+}
+
+Volume loadDicom(const std::string& path, const LoadOptions& o, VolumeInfo& info) {
+    Plan p = plan(path, o);
+    info = p.info;
+    info.downsample = o.downsample;
+    const Slice& a = p.slices.front();
+    const std::size_t perFrame = static_cast<std::size_t>(a.rows) * a.cols;
+    const std::size_t bps = static_cast<std::size_t>(a.bitsAllocated / 8);
+    VolumeBuilder b(path, info.dims, info.type, info.spacing, o);
+    std::vector<std::uint8_t> buf(perFrame * bps);
+    for (const Slice& s : p.slices) {
+        DcmFileFormat ff;
+        const OFCondition c = ff.loadFile(s.path.c_str(), EXS_Unknown, EGL_noChange, DCM_MaxReadLength, ERM_autoDetect);
+        if (c.bad()) fail(s.path, std::string("cannot read DICOM: ") + c.text());
+        DcmDataset* d = ff.getDataset();
+        if (DcmXfer(d->getOriginalXfer()).isEncapsulated()) {
+            const OFCondition r = d->chooseRepresentation(EXS_LittleEndianExplicit, nullptr);
+            if (r.bad() || !d->canWriteXfer(EXS_LittleEndianExplicit))
+                fail(s.path, std::string("cannot decompress pixel data (transfer syntax ") +
+                                 DcmXfer(d->getOriginalXfer()).getXferName() + "): " + r.text());
+        }
+        DcmElement* el = nullptr;
+        if (d->findAndGetElement(DCM_PixelData, el).bad() || !el) fail(s.path, "no pixel data");
+        Uint8* px = nullptr;
+        if (el->getUint8Array(px).bad() || !px) fail(s.path, "pixel data cannot be read");
+        const std::size_t have = el->getLength();
+        const std::size_t need = perFrame * bps * static_cast<std::size_t>(s.frames);
+        if (have < need)
+            fail(s.path, "pixel data hold " + std::to_string(have) + " bytes, " + std::to_string(s.cols) + "x" +
+                             std::to_string(s.rows) + "x" + std::to_string(s.frames) + " needs " + std::to_string(need));
+        for (int f = 0; f < s.frames; ++f) {
+            std::memcpy(buf.data(), px + perFrame * bps * static_cast<std::size_t>(f), buf.size());
+            const bool sign = a.pixelRep == 1;
+            switch (a.bitsAllocated) {
+            case 8: maskBits<std::int8_t>(buf.data(), perFrame, a.bitsStored, a.highBit, sign); break;
+            case 16: maskBits<std::int16_t>(buf.data(), perFrame, a.bitsStored, a.highBit, sign); break;
+            default: maskBits<std::int32_t>(buf.data(), perFrame, a.bitsStored, a.highBit, sign); break;
+            }
+            // DCMTK gives pixel words in the host's byte order.
+            b.addSlice(buf.data(), p.stored, false, s.slope, s.inter);
+        }
+    }
+    Volume v = b.finish();
+    v.setDirection(info.direction);
+    v.modality = info.modality;
+    v.source = path;
+    return v;
+}
+
+} // namespace halo::io

@@ -1,0 +1,25 @@
+# Volume readers (issue 5). Included from render/CMakeLists.txt after halo_core is defined.
+# Uses CMAKE_CURRENT_LIST_DIR so it also works when included from fuzz/CMakeLists.txt.
+find_package(ZLIB REQUIRED)
+find_package(DCMTK CONFIG REQUIRED)
+find_package(tinyxml2 CONFIG REQUIRED)
+
+set(HALO_IO_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/IoCommon.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/TextHeader.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/NrrdReader.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/NiftiReader.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/MetaImageReader.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/RawReaders.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/DicomReader.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/TiffReader.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/VolumeIO.cpp
+)
+set(HALO_IO_LIBRARIES ZLIB::ZLIB DCMTK::dcmdata DCMTK::dcmjpeg DCMTK::dcmjpls DCMTK::oflog DCMTK::ofstd
+    tinyxml2::tinyxml2)
+
+if(TARGET halo_core)
+  target_sources(halo_core PRIVATE ${HALO_IO_SOURCES})
+  target_include_directories(halo_core PRIVATE ${CMAKE_CURRENT_LIST_DIR}/..)
+  target_link_libraries(halo_core PRIVATE ${HALO_IO_LIBRARIES})
+endif()
