@@ -1,0 +1,21 @@
+#pragma once
+// Turning a scene file's volume source into a loaded volume, and filling what the scene left to
+// the volume (camera framing, default transfer function). Shared by halo-render and halo-studio.
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "halo/SceneIO.h"
+#include "halo/Volume.h"
+
+namespace halo {
+
+/// Loads the volume a scene names (the demo, or a file through VolumeIO). Throws InputError.
+std::shared_ptr<Volume> loadSceneVolume(const VolumeSource& src,
+                                        const std::function<bool(double)>& progress = {},
+                                        std::string* notes = nullptr);
+/// Fills the parts the scene file did not give from the volume: transfer function, camera
+/// orientation (standard view) and framing.
+void completeScene(Scene& s, const ReadReport& given, const Volume& v);
+
+} // namespace halo

@@ -1,0 +1,230 @@
+// halo-render: renders a scene (or the built-in demo) headless and writes the figure.
+// Exit codes: 0 success, 2 usage error, 3 input cannot be read, 4 rendering failure.
+#include "SceneSetup.h"
+
+#include "halo/Context.h"
+#include "halo/CpuReference.h"
+#include "halo/Error.h"
+#include "halo/Image.h"
+#include "halo/Renderer.h"
+#include "halo/SceneIO.h"
+#include "halo/VolumeIO.h"
+
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <optional>
+#include <string>
+
+namespace {
+
+constexpr int kUsage = 2, kInput = 3, kRender = 4;
+
+const char* kHelp = R"(halo-render: render a volume with flexible volumetric halos, headless.
+
+Usage:
+  halo-render [--scene FILE] [--volume FILE] [--preset FILE|NAME] [--size WxH] --out FILE
+  halo-render --list-presets
+  halo-render --info FILE
+
+Options:
+  --scene FILE      scene file (JSON, format "halo-studio-scene"); default: the built-in demo
+  --volume FILE     volume to render (replaces the scene's); a file or a DICOM/TIFF folder
+  --preset P        halo preset file, or the name of a built-in template (see --list-presets)
+  --size WxH        output size in pixels (default: the scene's, 512x512)
+  --out FILE        image to write: .png, .tif, .exr or .jpg (by extension)
+  --bits 8|16       bits per channel for PNG and TIFF (default 8)
+  --transparent     transparent background, alpha kept (not for JPEG)
+  --view NAME       anterior, posterior, left, right, superior or inferior
+  --perspective     perspective projection (default: the scene's, orthographic)
+  --no-halos        render without halos (the reference renderer)
+  --context KIND    osmesa (default, CPU) or egl (GPU through EGL, no display needed)
+  --cpu-reference   render with the double-precision CPU reference instead of OpenGL
+  --save-scene FILE also write the scene that was rendered
+  --list-presets    list the built-in halo templates
+  --info FILE       print a volume's dimensions, spacing, type, value range, orientation
+  --quiet           no progress on stderr
+  --help            this text
+
+Exit codes: 0 done, 2 usage error, 3 an input cannot be read, 4 rendering failed.
+)";
+
+struct UsageError { std::string msg; };
+
+struct Args {
+    std::string scene, volume, preset, out, info, saveScene, view;
+    std::optional<std::pair<int, int>> size;
+    int bits = 8;
+    bool transparent = false, perspective = false, noHalos = false, cpu = false, quiet = false,
+         listPresets = false, help = false;
+    halo::ContextKind context = halo::ContextKind::OSMesa;
+};
+
+Args parse(int argc, char** argv) {
+    Args a;
+    auto value = [&](int& i, const char* flag) -> std::string {
+        if (i + 1 >= argc) throw UsageError{std::string(flag) + " needs a value"};
+        return argv[++i];
+    };
+    for (int i = 1; i < argc; ++i) {
+        const std::string f = argv[i];
+        if (f == "--help" || f == "-h") a.help = true;
+        else if (f == "--scene") a.scene = value(i, "--scene");
+        else if (f == "--volume") a.volume = value(i, "--volume");
+        else if (f == "--preset") a.preset = value(i, "--preset");
+        else if (f == "--out" || f == "-o") a.out = value(i, "--out");
+        else if (f == "--info") a.info = value(i, "--info");
+        else if (f == "--save-scene") a.saveScene = value(i, "--save-scene");
+        else if (f == "--view") {
+            a.view = value(i, "--view");
+            halo::StandardView v;
+            if (!halo::parseStandardView(a.view, v)) throw UsageError{"--view: unknown view '" + a.view + "'"};
+        } else if (f == "--size") {
+            const std::string s = value(i, "--size");
+            int w = 0, h = 0;
+            char x = 0, extra = 0;
+            if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
+                throw UsageError{"--size: expected WxH, e.g. 512x512 (got '" + s + "')"};
+            if (w < 1 || h < 1 || w > 16384 || h > 16384)
+                throw UsageError{"--size: each side must be 1 to 16384 (got '" + s + "')"};
+            a.size = {w, h};
+        } else if (f == "--bits") {
+            const std::string b = value(i, "--bits");
+            if (b != "8" && b != "16") throw UsageError{"--bits: 8 or 16 (got '" + b + "')"};
+            a.bits = std::stoi(b);
+        } else if (f == "--context") {
+            const std::string k = value(i, "--context");
+            if (!halo::parseContextKind(k, a.context)) throw UsageError{"--context: osmesa or egl (got '" + k + "')"};
+        } else if (f == "--transparent") a.transparent = true;
+        else if (f == "--perspective") a.perspective = true;
+        else if (f == "--no-halos") a.noHalos = true;
+        else if (f == "--cpu-reference") a.cpu = true;
+        else if (f == "--quiet" || f == "-q") a.quiet = true;
+        else if (f == "--list-presets") a.listPresets = true;
+        else throw UsageError{"unknown option '" + f + "' (see --help)"};
+    }
+    if (!a.help && !a.listPresets && a.info.empty() && a.out.empty())
+        throw UsageError{"--out FILE is required (see --help)"};
+    if (!a.out.empty() && !halo::isSupportedImageExtension(a.out))
+        throw UsageError{"--out: '" + a.out + "' has no known image extension (.png, .tif, .exr, .jpg)"};
+    return a;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    Args a;
+    try {
+        a = parse(argc, argv);
+    } catch (const UsageError& e) {
+        std::cerr << "halo-render: " << e.msg << "\n";
+        return kUsage;
+    }
+    if (a.help) { std::cout << kHelp; return 0; }
+    auto log = [&](const std::string& s) { if (!a.quiet) std::cerr << s << "\n"; };
+    if (a.listPresets) {
+        for (const auto& n : halo::builtinPresetNames()) {
+            const auto p = halo::builtinPreset(n);
+            std::cout << n << "\t" << p.description << "\n";
+        }
+        return 0;
+    }
+    if (!a.info.empty()) {
+        try {
+            halo::VolumeInfo info;
+            const halo::Volume v = halo::loadVolume(a.info, {}, &info);
+            std::cout << halo::formatVolumeInfo(v, info);
+            return 0;
+        } catch (const halo::Error& e) {
+            std::cerr << "halo-render: " << e.what() << "\n";
+            return kInput;
+        }
+    }
+
+    // Inputs: everything is read and validated before any rendering starts.
+    halo::Scene scene;
+    halo::ReadReport report;
+    std::shared_ptr<halo::Volume> volume;
+    try {
+        if (!a.scene.empty()) scene = halo::readSceneFile(a.scene, &report);
+        for (const auto& w : report.warnings) std::cerr << "halo-render: warning: " << w << "\n";
+        if (!a.volume.empty()) {
+            scene.volume.builtin.clear();
+            scene.volume.path = a.volume;
+            report.hasTransferFunction = false;
+        }
+        if (!a.preset.empty()) {
+            const bool isFile = a.preset.find('/') != std::string::npos || a.preset.ends_with(".json");
+            halo::applyPreset(scene, isFile ? halo::readPresetFile(a.preset) : halo::builtinPreset(a.preset));
+        } else if (a.scene.empty()) {
+            // The demo figure shows what the program is for: halos.
+            halo::applyPreset(scene, halo::builtinPreset("depth-and-contour"));
+        }
+        if (a.noHalos) scene.halos.clear();
+        if (a.size) { scene.width = a.size->first; scene.height = a.size->second; }
+        if (a.transparent) scene.render.transparentBackground = true;
+        if (a.perspective) scene.camera.projection = halo::Projection::Perspective;
+        if (!a.view.empty()) { report.standardView = a.view; report.hasRotation = false; }
+        log(scene.volume.path.empty() ? "loading the built-in demo volume (" + std::to_string(scene.volume.demoSize) + "^3)"
+                                      : "loading " + scene.volume.path);
+        std::string notes;
+        int lastPct = -1;
+        volume = halo::loadSceneVolume(scene.volume, [&](double f) {
+            const int pct = int(f * 100);
+            if (!a.quiet && pct / 10 != lastPct / 10) { std::cerr << "  loading " << pct << "%\r" << std::flush; lastPct = pct; }
+            return true;
+        }, &notes);
+        if (!notes.empty()) log(notes);
+        halo::completeScene(scene, report, *volume);
+    } catch (const halo::Error& e) {
+        std::cerr << "halo-render: " << e.what() << "\n";
+        return kInput;
+    }
+
+    try {
+        halo::Image img;
+        int lastTenth = -1;
+        auto progress = [&](double f) {
+            const int tenth = int(f * 10);
+            if (!a.quiet && tenth != lastTenth) {
+                std::cerr << "  rendering " << tenth * 10 << "%\r" << std::flush;
+                lastTenth = tenth;
+            }
+            return true;
+        };
+        if (a.cpu) {
+            log("rendering with the CPU reference (double precision)");
+            halo::CpuRenderOptions o;
+            o.progress = progress;
+            img = halo::renderCpuReference(*volume, scene, scene.width, scene.height, o);
+        } else {
+            auto ctx = halo::createHeadlessContext(a.context);
+            log("context: " + ctx->description());
+            halo::Renderer r(ctx->loader());
+            r.setVolume(volume);
+            halo::RenderOptions o;
+            o.progress = progress;
+            const halo::FrameStats st = r.render(scene, scene.width, scene.height, o);
+            log("rendered " + std::to_string(scene.width) + "x" + std::to_string(scene.height) + ": " +
+                std::to_string(st.slices) + " slices, " + std::to_string(st.generations) + " halo generations, " +
+                std::to_string(int(st.milliseconds)) + " ms");
+            img = r.readImage();
+        }
+        halo::ImageWriteOptions wo;
+        wo.bits = a.bits;
+        wo.alpha = scene.render.transparentBackground;
+        wo.sceneJson = halo::sceneToJson(scene);
+        try {
+            halo::writeImage(a.out, img, wo);
+            if (!a.saveScene.empty()) halo::writeSceneFile(a.saveScene, scene);
+        } catch (const halo::InputError& e) {
+            std::cerr << "halo-render: " << e.what() << "\n";
+            return kRender;
+        }
+        log("wrote " + a.out);
+    } catch (const halo::Error& e) {
+        std::cerr << "halo-render: " << e.what() << "\n";
+        return kRender;
+    }
+    return 0;
+}

@@ -1,0 +1,36 @@
+# halo_core: models, files, CPU reference (no GL). halo_render: the GL renderer and contexts.
+add_library(halo_core STATIC
+  src/Volume.cpp
+  src/DemoVolume.cpp
+  src/Curves.cpp
+  src/Camera.cpp
+  src/Scene.cpp
+  src/SceneIO.cpp
+  src/FrameSetup.cpp
+  src/Image.cpp
+  src/CpuReference.cpp
+)
+# Volume readers (issue 5) keep their source list in their own file.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/sources.cmake)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/src/io/sources.cmake)
+endif()
+target_include_directories(halo_core PUBLIC include PRIVATE src)
+target_link_libraries(halo_core PUBLIC glm::glm nlohmann_json::nlohmann_json
+                      PkgConfig::OIIO Threads::Threads)
+
+add_library(halo_render STATIC
+  src/Renderer.cpp
+  src/gl/GLObjects.cpp
+  src/gl/ShaderLibrary.cpp
+  src/context/OSMesaContext.cpp
+  src/context/ContextFactory.cpp
+)
+if(HALO_WITH_EGL)
+  target_sources(halo_render PRIVATE src/context/EGLContext.cpp)
+  target_compile_definitions(halo_render PRIVATE HALO_WITH_EGL=1)
+  target_link_libraries(halo_render PRIVATE PkgConfig::EGL)
+endif()
+halo_embed_shaders(halo_render)
+target_include_directories(halo_render PUBLIC include PRIVATE src)
+target_link_libraries(halo_render PUBLIC halo_core PRIVATE halo_glad PkgConfig::OSMESA ${CMAKE_DL_LIBS})
+halo_embed_files(halo_core embeddedPresets ${PROJECT_SOURCE_DIR}/resources/presets/*.json)

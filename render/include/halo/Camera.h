@@ -1,0 +1,47 @@
+#pragma once
+// Orbit camera around a target in the volume's box (world units are millimetres, the volume box
+// centred at the origin).
+#include <string>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+namespace halo {
+
+enum class Projection { Orthographic, Perspective };
+
+/// The six standard views, named by where the viewer stands relative to the patient's axes of
+/// the volume (x: patient left, y: posterior, z: superior when the direction matrix is identity
+/// in LPS).
+enum class StandardView { Anterior, Posterior, Left, Right, Superior, Inferior };
+
+struct Camera {
+    Projection projection = Projection::Orthographic;
+    glm::dvec3 target{0, 0, 0};
+    /// Rotation from camera space (looking along -z, +y up) to world space.
+    glm::dquat rotation{1, 0, 0, 0};
+    /// Distance from eye to target (perspective); for orthographic it only places the eye.
+    double distance = 500;
+    /// Vertical field of view in degrees (perspective).
+    double fovYDeg = 30;
+    /// Visible height in mm (orthographic).
+    double orthoHeight = 300;
+
+    glm::dvec3 eye() const;
+    glm::dmat4 view() const;                 ///< world -> eye
+    glm::dmat4 projectionMatrix(double aspect, double zNear, double zFar) const;
+
+    void orbit(double dxDeg, double dyDeg);  ///< about the target, screen axes
+    void pan(double dxMm, double dyMm);      ///< in the image plane
+    void zoom(double factor);                ///< > 1 zooms in
+    /// Frames a box of the given extent (centred at the origin) for the given aspect.
+    void fit(glm::dvec3 extent, double aspect = 1.0);
+    void setStandardView(StandardView v, glm::dvec3 extent);
+    bool operator==(const Camera&) const = default;
+};
+
+const char* standardViewName(StandardView v);
+/// Parses "anterior", "posterior", "left", "right", "superior", "inferior"; false if unknown.
+bool parseStandardView(const std::string& name, StandardView& out);
+
+} // namespace halo

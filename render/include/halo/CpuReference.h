@@ -1,0 +1,46 @@
+#pragma once
+// The independent CPU implementation, in double precision, of the whole frame: slicing,
+// classification, shading, compositing and the halo pipeline. It is the oracle the tests hold
+// the GL renderer against; it follows the conventions in FrameSetup.h and the steps of
+// ALGORITHM.md, with the decisions documented in CpuReference.cpp and shaders/slab.frag.
+#include <array>
+#include <functional>
+#include <vector>
+
+#include "halo/Image.h"
+
+namespace halo {
+
+class Volume;
+struct Scene;
+
+/// Every buffer of the frame, for tests that must check them all (NaN, range).
+struct CpuFrameBuffers {
+    /// Halo channels as 4 doubles a pixel (the RGBA of the GL images), bottom-up rows.
+    std::vector<double> lastSeed;     ///< S of the last chunk
+    std::vector<double> lastField;    ///< H of the last generation
+    std::vector<double> accumulated;  ///< running max of H (emissive and occlusive channels)
+    int generations = 0;
+};
+
+struct CpuRenderOptions {
+    int threads = 0;                          ///< 0: hardware concurrency
+    std::function<bool(double)> progress;     ///< return false to cancel (throws Cancelled)
+};
+
+/// Renders the scene's volume, premultiplied RGBA; the background is composited unless the
+/// scene asks for a transparent one. Throws RenderError for a degenerate setup.
+Image renderCpuReference(const Volume& volume, const Scene& scene, int width, int height,
+                         const CpuRenderOptions& options = {}, CpuFrameBuffers* buffers = nullptr);
+
+/// Halo generation (Section 3.2) on one channel of a w x h seed image (bottom-up rows):
+/// H0 = |grad S| scaled so a hard edge gives 1, then N spreading passes with steps 2^(N-i).
+std::vector<double> generateHaloFieldCpu(const std::vector<double>& seed, int w, int h,
+                                         int passes, double spread);
+
+/// A plain low-pass of the seeds with the same N passes (Figure 3 (b)): what the paper shows
+/// loses small structures. For the tests.
+std::vector<double> lowPassSeedsCpu(const std::vector<double>& seed, int w, int h, int passes,
+                                    double spread);
+
+} // namespace halo

@@ -1,0 +1,57 @@
+#pragma once
+// The sampling a frame uses, shared by the GL renderer and the CPU reference so both sample the
+// same points: view-aligned planes at eye depths d_k = dmin + (k + 0.5) * step, k = 0..K-1,
+// covering the volume box's depth range, and one ray per pixel centre.
+//
+// Conventions (both implementations follow them; see also render/src/CpuReference.cpp):
+// - World units are mm; the volume box is centred at the origin, voxel i's centre at texture
+//   coordinate (i + 0.5) / dim (GL_CLAMP_TO_EDGE, GL_LINEAR).
+// - Pixel (x, y) has its centre at (x + 0.5, y + 0.5) with y = 0 the bottom row (GL order).
+// - Orthographic rays start on the plane z_eye = 0 and run along -z; perspective rays start at
+//   the eye. A sample on plane k lies where the ray's depth -z_eye equals d_k, so the ray length
+//   between two planes is step / c with c = -dir.z (the per-pixel opacity correction uses it).
+// - The opacity correction's reference length is one voxel of the smallest spacing.
+#include <glm/glm.hpp>
+
+namespace halo {
+
+class Volume;
+struct Scene;
+
+struct FrameSetup {
+    int width = 0, height = 0;
+    bool perspective = false;
+    glm::dmat4 view{1.0};      ///< world -> eye
+    glm::dmat4 eyeToTex{1.0};  ///< eye -> volume texture coordinates
+    double tanHalfFovY = 0, aspect = 1, orthoHalfHeight = 1;
+    double dmin = 0;           ///< depth of the front of slice 0's slab
+    double step = 1;           ///< distance between planes, mm
+    int sliceCount = 0;        ///< K
+    double unitLength = 1;     ///< the voxel unit in mm
+    glm::dvec3 extent{1};      ///< volume box, mm
+    glm::ivec3 dims{1};
+
+    /// Eye-space origin and unit direction of the ray through the centre of pixel (x, y).
+    void ray(int x, int y, glm::dvec3& origin, glm::dvec3& dir) const;
+    /// Slice index range [kFirst, kLast] of the planes the ray meets inside the box; false if none.
+    bool sliceRange(const glm::dvec3& origin, const glm::dvec3& dir, int& kFirst, int& kLast) const;
+};
+
+/// Throws RenderError if the viewport is empty or the camera is degenerate.
+FrameSetup makeFrameSetup(const Scene& scene, const Volume& volume, int width, int height);
+
+/// Seeding guards shared by both implementations: x^e for x >= 0 computed as
+/// exp2(clamp(e * log2(max(x, 1e-30)), -126, 100)), so 0^0 = 1, 0^e = 0, and no overflow.
+double guardedPow(double x, double e);
+
+/// Squared length of the projected eye-space normal below which the direction is undefined and
+/// h_d takes its mean value instead.
+constexpr double kDirectionEpsilon = 1e-6;
+/// Gradient magnitude (normalised value per voxel) below which a sample has no normal: no
+/// shading, and the contour term sees |n.v| = 1.
+constexpr double kGradientEpsilon = 1e-6;
+/// The profile's opacity fades in linearly over intensity [0, 1/kProfileFade] so that t = 0 is
+/// transparent without a jump.
+constexpr double kProfileFade = 256.0;
+
+} // namespace halo

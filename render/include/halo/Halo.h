@@ -1,0 +1,52 @@
+#pragma once
+// The parameters of one volumetric halo (Bruckner & Groeller 2007, Section 3) and those shared
+// by the four halos of a scene. See ALGORITHM.md for the notation.
+#include <array>
+#include <string>
+
+#include "halo/Curves.h"
+
+namespace halo {
+
+enum class HaloType { Emissive, Occlusive };
+
+/// Positional influence h_p: a sphere around a focus point (world mm) with a soft transition.
+struct FocusRegion {
+    bool enabled = false;
+    glm::dvec3 point{0, 0, 0};
+    double radius = 30;      ///< mm; h_p = 1 inside
+    double transition = 10;  ///< mm over which h_p falls to 0; 0 is a hard edge
+    bool operator==(const FocusRegion&) const = default;
+};
+
+struct HaloParams {
+    bool enabled = true;
+    std::string name = "Halo";
+    HaloType type = HaloType::Emissive;
+    /// h_v over the normalised data value; ignored when linkToTransferFunction is set, in which
+    /// case h_v = opacity of the transfer function / its largest opacity.
+    Curve valueInfluence;
+    bool linkToTransferFunction = false;
+    AngularFunction directionalInfluence;
+    FocusRegion focus;
+    double alpha = 32;         ///< exponent on the scaled gradient magnitude
+    double beta = 0.125;       ///< exponent on the contour term (1 - |n.v|)
+    /// |grad f| (normalised value per voxel) is multiplied by this before the exponent alpha;
+    /// 0 means "auto": 1 / Volume gradient reference (see Scene.h, autoGradientScale).
+    double gradientScale = 0;
+    double spread = 0.85;      ///< d in [0,1]
+    ColorRamp profile;         ///< colour and opacity over intensity (0,1]
+    double opacityScale = 1;
+    bool operator==(const HaloParams&) const = default;
+};
+
+/// Settings all four halos share.
+struct HaloSharedSettings {
+    int slicesPerGeneration = 4;  ///< M
+    int spreadingPasses = 4;      ///< N
+    bool operator==(const HaloSharedSettings&) const = default;
+};
+
+constexpr int kMaxHalos = 4;
+
+} // namespace halo

@@ -1,0 +1,51 @@
+#pragma once
+// Float RGBA images as the renderers produce them, and writing them through OpenImageIO.
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace halo {
+
+/// Premultiplied RGBA float image, rows bottom-up (GL order).
+struct Image {
+    int width = 0, height = 0;
+    std::vector<float> pixels;  ///< 4 floats per pixel
+    Image() = default;
+    Image(int w, int h) : width(w), height(h), pixels(std::size_t(w) * h * 4, 0.0f) {}
+    float* at(int x, int y) { return &pixels[(std::size_t(y) * width + x) * 4]; }
+    const float* at(int x, int y) const { return &pixels[(std::size_t(y) * width + x) * 4]; }
+};
+
+struct ImageWriteOptions {
+    /// 8 or 16 for PNG and TIFF; EXR is always half float; JPEG is always 8.
+    int bits = 8;
+    /// Keep the alpha channel (transparent background). JPEG cannot: it is composited over white.
+    bool alpha = false;
+    /// Stored in the file's metadata (key "HaloStudio:Scene") so the figure can be reopened.
+    std::string sceneJson;
+};
+
+/// Writes by the file's extension: .png, .tif/.tiff, .exr, .jpg/.jpeg. Throws InputError naming
+/// the file when the extension is unknown or the write fails. Written atomically.
+void writeImage(const std::string& path, const Image& img, const ImageWriteOptions& opt = {});
+/// Reads an image written by writeImage (or any OIIO-readable RGB/RGBA image) as premultiplied
+/// RGBA float, bottom-up. Throws InputError.
+Image readImage(const std::string& path, std::string* sceneJson = nullptr);
+/// True when the extension is one writeImage accepts.
+bool isSupportedImageExtension(const std::string& path);
+
+struct ImageDifference {
+    double rmse = 0;      ///< over all channels
+    double maxAbs = 0;    ///< largest channel difference
+    int maxX = 0, maxY = 0;
+    double ssim = 1;      ///< mean SSIM of the luminance (8x8 windows, stride 4)
+};
+/// Compares two images of the same size. Throws RenderError on a size mismatch.
+ImageDifference compareImages(const Image& a, const Image& b);
+/// |a - b| * gain as an image, for failure reports.
+Image differenceImage(const Image& a, const Image& b, float gain = 10.0f);
+/// Composites a premultiplied image over an opaque straight colour.
+Image overBackground(const Image& img, glm::dvec3 rgb);
+
+} // namespace halo

@@ -1,0 +1,79 @@
+#pragma once
+// The GL renderer: view-aligned slices front to back with the volumetric halo pipeline of
+// Bruckner & Groeller 2007. Needs a current OpenGL 4.5 core context (any source, see Context.h).
+// With no halo active a frame is one pass over all slices: the reference renderer.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "halo/Context.h"
+#include "halo/Image.h"
+
+namespace halo {
+
+class Volume;
+struct Scene;
+
+struct FrameStats {
+    double milliseconds = 0;  ///< wall time of render() including glFinish
+    int slices = 0;           ///< K
+    int chunks = 0;           ///< slab passes
+    int generations = 0;      ///< halo generations run
+    int skippedGenerations = 0;
+    int passes = 0;           ///< draw calls
+    int programs = 0;         ///< specialised programs compiled so far
+};
+
+struct RenderOptions {
+    /// Called between chunks with the fraction done; return false to cancel (throws Cancelled).
+    std::function<bool(double)> progress;
+};
+
+/// Halo buffers read back after a frame, 4 floats a pixel, bottom-up.
+struct HaloBuffers {
+    std::vector<float> seed, field, accumulated;
+};
+
+class Renderer {
+public:
+    /// Loads GL entry points through `loader` for the current context. Throws ContextError when
+    /// the context is not OpenGL 4.5 core or lacks a needed feature.
+    explicit Renderer(const ProcLoader& loader);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    /// Uploads the volume as a 3D texture. Throws RenderError when it exceeds the 3D texture
+    /// size limit or GPU memory (the message says which and by how much); the previous volume
+    /// stays in place then.
+    void setVolume(std::shared_ptr<const Volume> volume);
+    const Volume* volume() const;
+
+    /// Renders a frame into the renderer's own target. Throws RenderError, Cancelled.
+    FrameStats render(const Scene& scene, int width, int height, const RenderOptions& options = {});
+    /// The last frame, premultiplied RGBA float, bottom-up.
+    Image readImage() const;
+    /// The last frame's halo buffers (for tests that check every buffer).
+    HaloBuffers readHaloBuffers() const;
+    /// Draws the last frame into framebuffer `fbo` at (x, y) (for the Qt view).
+    void drawTo(unsigned fbo, int x, int y, int width, int height) const;
+
+    /// Runs the GL halo generation (gradient + N spreading passes) on a seed image of w x h RGBA
+    /// floats, with per-channel spreading d; returns H. Shares the passes of render().
+    std::vector<float> generateHaloField(const std::vector<float>& seedRGBA, int w, int h,
+                                         int passes, glm::vec4 spread);
+
+    /// GL_RENDERER and GL_VERSION of the context.
+    std::string glInfo() const;
+    /// GL_MAX_3D_TEXTURE_SIZE.
+    int max3DTextureSize() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> d_;
+};
+
+} // namespace halo

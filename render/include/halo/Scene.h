@@ -1,0 +1,72 @@
+#pragma once
+// Everything that defines a figure except the voxels: what volume, how it is classified, lit,
+// seen, and which halos it carries.
+#include <string>
+#include <vector>
+
+#include "halo/Camera.h"
+#include "halo/Curves.h"
+#include "halo/Halo.h"
+
+namespace halo {
+
+class Volume;
+
+/// Where the scene's volume comes from.
+struct VolumeSource {
+    /// "demo" for the built-in phantom; otherwise empty and `path` names a file or folder.
+    std::string builtin = "demo";
+    int demoSize = 192;
+    /// Absolute, or relative to the scene file's folder when read from a file.
+    std::string path;
+    bool operator==(const VolumeSource&) const = default;
+};
+
+struct Lighting {
+    double ambient = 0.25;
+    double diffuse = 0.7;
+    double specular = 0.3;
+    double shininess = 32;
+    bool operator==(const Lighting&) const = default;
+};
+
+struct RenderSettings {
+    /// Object sample distance between slices, in voxels of the smallest spacing.
+    double sampleDistance = 0.5;
+    bool shading = true;
+    Lighting lighting;
+    glm::dvec4 background{1, 1, 1, 1};  ///< straight RGBA
+    bool transparentBackground = false;
+    /// Stop a ray once its accumulated opacity reaches this (1 disables early termination).
+    double earlyTermination = 0.995;
+    bool operator==(const RenderSettings&) const = default;
+};
+
+struct Scene {
+    VolumeSource volume;
+    ColorRamp transferFunction;
+    Camera camera;
+    RenderSettings render;
+    int width = 512;
+    int height = 512;
+    std::vector<HaloParams> halos;  ///< at most kMaxHalos; channel j is halos[j]
+    HaloSharedSettings haloSettings;
+    bool operator==(const Scene&) const = default;
+
+    /// Number of halos that are enabled and can contribute.
+    int activeHaloCount() const;
+};
+
+/// A default transfer function for a volume: skin translucent, bone opaque, for CT-like ranges.
+ColorRamp defaultTransferFunction(const Volume& v);
+/// A scene framing the volume with the default transfer function and no halos.
+Scene defaultScene(const Volume& v);
+
+/// Data-derived gradient scale for halo seeding: 1 / (a high quantile of the voxel gradient
+/// magnitude in normalised value per voxel), so that alpha = 32 soft-thresholds the strong edges
+/// (skin, bone) and not the noise of soft tissue. Deterministic; subsamples large volumes.
+double autoGradientScale(const Volume& v);
+/// The scale a halo uses on this volume: its own, or the automatic one when it is 0.
+double effectiveGradientScale(const HaloParams& h, const Volume& v);
+
+} // namespace halo

@@ -1,0 +1,70 @@
+#pragma once
+// Versioned JSON scene and halo preset files. Reading validates everything before anything is
+// returned: a file that fails leaves the caller's scene untouched.
+#include <string>
+#include <vector>
+
+#include "halo/Scene.h"
+
+namespace halo {
+
+constexpr const char* kSceneFormat = "halo-studio-scene";
+constexpr const char* kPresetFormat = "halo-studio-halo-preset";
+/// Version 1: volume, transfer function, camera, render settings, output size.
+/// Version 2: adds "halos" and "haloSettings". Version 1 files load with no halos.
+constexpr int kSceneVersion = 2;
+constexpr int kPresetVersion = 1;
+
+struct ReadReport {
+    /// Unknown keys and other things that were accepted but worth telling ("$.camera.foo: unknown key").
+    std::vector<std::string> warnings;
+    /// What the file set, so a caller can fill the rest from the volume (fit the camera...).
+    bool hasTransferFunction = false;
+    bool hasCamera = false;
+    bool hasRotation = false;
+    bool hasCameraSize = false;
+    std::string standardView;  ///< "$.camera.view" if given
+};
+
+/// Parses a scene from JSON text. `origin` names the file in messages; `baseDir` resolves a
+/// relative volume path. Throws InputError naming origin and the JSON path of the bad field.
+Scene sceneFromJson(const std::string& text, const std::string& origin,
+                    const std::string& baseDir = "", ReadReport* report = nullptr);
+/// Reads a scene file. Throws InputError if it cannot be read or does not validate.
+Scene readSceneFile(const std::string& path, ReadReport* report = nullptr);
+/// Serialises a scene at the current version. A relative volume path is written relative to
+/// `baseDir` when given.
+std::string sceneToJson(const Scene& s, const std::string& baseDir = "");
+/// Writes atomically (temporary file in the same folder, then rename). Throws InputError.
+void writeSceneFile(const std::string& path, const Scene& s);
+
+/// A halo preset: one to four halos and the shared halo settings, without volume or camera.
+struct HaloPreset {
+    std::string name;
+    std::string description;
+    std::vector<HaloParams> halos;
+    HaloSharedSettings settings;
+    /// Optional render overrides some styles need (the cartoon style turns shading off).
+    bool hasShading = false;
+    bool shading = true;
+};
+
+HaloPreset presetFromJson(const std::string& text, const std::string& origin,
+                          ReadReport* report = nullptr);
+HaloPreset readPresetFile(const std::string& path, ReadReport* report = nullptr);
+std::string presetToJson(const HaloPreset& p);
+void writePresetFile(const std::string& path, const HaloPreset& p);
+/// Replaces the scene's halos and halo settings with the preset's.
+void applyPreset(Scene& s, const HaloPreset& p);
+
+/// Built-in templates (resources/presets), by name.
+std::vector<std::string> builtinPresetNames();
+/// Throws InputError listing the known names when `name` is not one.
+HaloPreset builtinPreset(const std::string& name);
+
+/// Writes `text` to `path` atomically. Throws InputError naming the path.
+void writeFileAtomic(const std::string& path, const std::string& text);
+/// Reads a whole file. Throws InputError naming the path.
+std::string readTextFile(const std::string& path, std::size_t maxBytes = 64u << 20);
+
+} // namespace halo

@@ -1,0 +1,363 @@
+// CPU reference renderer in double precision. Independent of the GL path except for the shared
+// definition of where samples lie (FrameSetup) and the parameters (Scene).
+//
+// Decisions (ALGORITHM.md "decide"), mirrored in shaders/slab.frag and shaders/halo_*.frag:
+// - Seed: s = clamp(h, 0, 1) * min(1, (g |grad f|)^alpha (1 - |n.v|)^beta). The edge term
+//   saturates at 1 and the influences h = h_v h_d h_p weight it, so a value influence of 0.3
+//   gives a weaker halo; with the literal clamp(h * edge) an alpha of 32 saturates every edge
+//   whatever h is, and h only switches halos on or off. Where edge <= 1 both agree.
+// - Seeds accumulate over the M slices of a chunk by max: a surface met by several slices seeds
+//   once, so the seed does not grow with 1/sample distance.
+// - H0 = |(S(x+1)-S(x-1), S(y+1)-S(y-1))| clamped to [0,1] (edge pixels replicate): a hard 0->1
+//   seed edge gives exactly 1. Spreading reads 0 outside the image.
+// - Every halo channel keeps a running max A of its generated fields. Occlusive halos map A
+//   (the paper's occlusion image O). Emissive halos composite, at each generation, only the
+//   increase from profile(A_old) to profile(A_new): the opacity a ray receives from a halo is
+//   then that of the largest field it crossed, whatever M and the sample distance, instead of
+//   growing with the number of generations. Emissive halos are composited right after the
+//   chunk whose seeds made them (behind their structure) and after the last chunk.
+// - Occlusive halos tint shaded sample colours: c = mix(c, c_h, a_h); opacity unchanged.
+// - h_d where the projected normal vanishes: the mean of h_d. No normal (|grad f| below
+//   kGradientEpsilon): no shading and |n.v| = 1 for the contour term.
+// - h_p transition 0 is a hard edge (inside when distance <= radius); otherwise smoothstep.
+// - Early ray termination only when no halo is active, since hidden structures still seed halos.
+#include "halo/CpuReference.h"
+
+#include "halo/Error.h"
+#include "halo/FrameSetup.h"
+#include "halo/Scene.h"
+#include "halo/Volume.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <numbers>
+#include <thread>
+
+namespace halo {
+
+namespace {
+
+struct HaloEval {
+    bool active = false;
+    bool emissive = true;
+    bool linked = false;
+    Curve hv;
+    AngularFunction hd;
+    double hdMean = 1;
+    FocusRegion focus;
+    double alpha = 0, beta = 0, gradScale = 1, spread = 0, opacityScale = 1;
+    ColorRamp profile;
+};
+
+glm::dvec4 mapProfile(const HaloEval& h, double t) {
+    if (!(t > 0)) return glm::dvec4(0);
+    glm::dvec4 c = h.profile.evaluate(std::min(t, 1.0));
+    c.a = std::clamp(c.a * h.opacityScale * std::min(1.0, t * kProfileFade), 0.0, 1.0);
+    return c;
+}
+
+double focusWeight(const FocusRegion& f, const glm::dvec3& pWorld) {
+    if (!f.enabled) return 1.0;
+    const double r = glm::length(pWorld - f.point);
+    if (!(f.transition > 0)) return r <= f.radius ? 1.0 : 0.0;
+    const double t = std::clamp((r - f.radius) / f.transition, 0.0, 1.0);
+    return 1.0 - t * t * (3.0 - 2.0 * t);
+}
+
+class Sampler {
+public:
+    explicit Sampler(const Volume& v) : d_(v.dims()), data_(v.voxelCount()) {
+        for (int k = 0; k < d_.z; ++k)
+            for (int j = 0; j < d_.y; ++j)
+                for (int i = 0; i < d_.x; ++i) data_[idx(i, j, k)] = v.normalizedAt(i, j, k);
+    }
+    // Trilinear with clamp-to-edge on texture coordinates, like GL_LINEAR + GL_CLAMP_TO_EDGE.
+    double operator()(glm::dvec3 t) const {
+        const glm::dvec3 u = t * glm::dvec3(d_) - 0.5;
+        const glm::dvec3 f = glm::floor(u);
+        const glm::dvec3 w = u - f;
+        const glm::ivec3 i0(f);
+        double r = 0;
+        for (int c = 0; c < 8; ++c) {
+            const int dx = c & 1, dy = (c >> 1) & 1, dz = (c >> 2) & 1;
+            const int x = std::clamp(i0.x + dx, 0, d_.x - 1), y = std::clamp(i0.y + dy, 0, d_.y - 1),
+                      z = std::clamp(i0.z + dz, 0, d_.z - 1);
+            const double wt = (dx ? w.x : 1 - w.x) * (dy ? w.y : 1 - w.y) * (dz ? w.z : 1 - w.z);
+            r += wt * data_[idx(x, y, z)];
+        }
+        return r;
+    }
+
+private:
+    std::size_t idx(int i, int j, int k) const {
+        return std::size_t(i) + std::size_t(d_.x) * (std::size_t(j) + std::size_t(d_.y) * k);
+    }
+    glm::ivec3 d_;
+    std::vector<double> data_;
+};
+
+template <class F> void parallelRows(int height, int threads, F&& fn) {
+    std::atomic<int> next{0};
+    auto worker = [&] {
+        for (int y; (y = next.fetch_add(1)) < height;) fn(y);
+    };
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+    worker();
+    for (auto& th : pool) th.join();
+}
+
+} // namespace
+
+std::vector<double> generateHaloFieldCpu(const std::vector<double>& seed, int w, int h, int passes,
+                                         double spread) {
+    auto s = [&](int x, int y) {
+        return seed[std::size_t(std::clamp(y, 0, h - 1)) * w + std::clamp(x, 0, w - 1)];
+    };
+    std::vector<double> h0(std::size_t(w) * h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const double gx = s(x + 1, y) - s(x - 1, y), gy = s(x, y + 1) - s(x, y - 1);
+            h0[std::size_t(y) * w + x] = std::clamp(std::sqrt(gx * gx + gy * gy), 0.0, 1.0);
+        }
+    std::vector<double> cur = h0, nxt(h0.size());
+    const double wts[3] = {1.0 / 4.0, 2.0 / 4.0, 1.0 / 4.0};  // 1 2 1 / 4, outer product = /16
+    for (int i = 1; i <= passes; ++i) {
+        const int k = 1 << std::max(0, passes - i);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                double f = 0;
+                for (int v = -1; v <= 1; ++v)
+                    for (int u = -1; u <= 1; ++u) {
+                        const int xx = x + k * u, yy = y + k * v;
+                        if (xx < 0 || yy < 0 || xx >= w || yy >= h) continue;
+                        f += wts[u + 1] * wts[v + 1] * cur[std::size_t(yy) * w + xx];
+                    }
+                const double df = spread * f;
+                const double h0v = h0[std::size_t(y) * w + x];
+                nxt[std::size_t(y) * w + x] = df + (1.0 - df) * h0v;
+            }
+        std::swap(cur, nxt);
+    }
+    return cur;
+}
+
+std::vector<double> lowPassSeedsCpu(const std::vector<double>& seed, int w, int h, int passes,
+                                    double spread) {
+    std::vector<double> cur = seed, nxt(seed.size());
+    const double wts[3] = {0.25, 0.5, 0.25};
+    for (int i = 1; i <= passes; ++i) {
+        const int k = 1 << std::max(0, passes - i);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                double f = 0;
+                for (int v = -1; v <= 1; ++v)
+                    for (int u = -1; u <= 1; ++u) {
+                        const int xx = x + k * u, yy = y + k * v;
+                        if (xx < 0 || yy < 0 || xx >= w || yy >= h) continue;
+                        f += wts[u + 1] * wts[v + 1] * cur[std::size_t(yy) * w + xx];
+                    }
+                const double df = spread * f;
+                nxt[std::size_t(y) * w + x] = df + (1.0 - df) * seed[std::size_t(y) * w + x];
+            }
+        std::swap(cur, nxt);
+    }
+    return cur;
+}
+
+Image renderCpuReference(const Volume& volume, const Scene& scene, int width, int height,
+                         const CpuRenderOptions& options, CpuFrameBuffers* buffers) {
+    const FrameSetup fs = makeFrameSetup(scene, volume, width, height);
+    const Sampler sample(volume);
+    const int threads = options.threads > 0
+                            ? options.threads
+                            : std::max(1, int(std::thread::hardware_concurrency()));
+    const RenderSettings& rs = scene.render;
+    const glm::dvec3 sp = volume.spacing();
+    const double unit = fs.unitLength;
+    const glm::dvec3 texStep = 1.0 / glm::dvec3(fs.dims);
+    const glm::dmat4 eyeToWorld = glm::inverse(fs.view);
+    const glm::dmat3 worldToEye3 = glm::dmat3(fs.view);
+    const double tfMaxAlpha = scene.transferFunction.maxAlpha();
+
+    // Halo channels.
+    std::array<HaloEval, kMaxHalos> halos;
+    bool anyHalo = false, anyEmissive = false, anyOcclusive = false;
+    double autoScale = -1;
+    for (std::size_t j = 0; j < scene.halos.size() && j < std::size_t(kMaxHalos); ++j) {
+        const HaloParams& p = scene.halos[j];
+        HaloEval& e = halos[j];
+        e.active = p.enabled && p.opacityScale > 0;
+        if (!e.active) continue;
+        anyHalo = true;
+        e.emissive = p.type == HaloType::Emissive;
+        (e.emissive ? anyEmissive : anyOcclusive) = true;
+        e.linked = p.linkToTransferFunction;
+        e.hv = p.valueInfluence;
+        e.hd = p.directionalInfluence;
+        e.hdMean = p.directionalInfluence.mean();
+        e.focus = p.focus;
+        e.alpha = p.alpha;
+        e.beta = p.beta;
+        if (p.gradientScale > 0) e.gradScale = p.gradientScale;
+        else {
+            if (autoScale < 0) autoScale = autoGradientScale(volume);
+            e.gradScale = autoScale;
+        }
+        e.spread = std::clamp(p.spread, 0.0, 1.0);
+        e.opacityScale = p.opacityScale;
+        e.profile = p.profile;
+    }
+    const int M = anyHalo ? std::max(1, scene.haloSettings.slicesPerGeneration) : fs.sliceCount;
+    const int N = std::clamp(scene.haloSettings.spreadingPasses, 0, 16);
+    const double termination = anyHalo ? 2.0 : rs.earlyTermination;
+
+    const std::size_t np = std::size_t(width) * height;
+    std::vector<glm::dvec4> color(np, glm::dvec4(0));
+    std::vector<glm::dvec4> seed(np, glm::dvec4(0)), acc(np, glm::dvec4(0)), field(np, glm::dvec4(0));
+    struct RayInfo { glm::dvec3 oTex, dTex, oWorld, dWorld, dEye; double c, d0; int k0, k1; };
+    std::vector<RayInfo> rays(np);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            glm::dvec3 o, d;
+            fs.ray(x, y, o, d);
+            RayInfo& r = rays[std::size_t(y) * width + x];
+            r.oTex = glm::dvec3(fs.eyeToTex * glm::dvec4(o, 1));
+            r.dTex = glm::dmat3(fs.eyeToTex) * d;
+            r.oWorld = glm::dvec3(eyeToWorld * glm::dvec4(o, 1));
+            r.dWorld = glm::dmat3(eyeToWorld) * d;
+            r.dEye = d;
+            r.c = -d.z;
+            r.d0 = -o.z;
+            if (!fs.sliceRange(o, d, r.k0, r.k1)) { r.k0 = 1; r.k1 = 0; }
+        }
+
+    auto generate = [&] {
+        for (int j = 0; j < kMaxHalos; ++j) {
+            if (!halos[j].active) continue;
+            std::vector<double> s(np);
+            for (std::size_t i = 0; i < np; ++i) s[i] = seed[i][j];
+            const std::vector<double> hf = generateHaloFieldCpu(s, width, height, N, halos[j].spread);
+            for (std::size_t i = 0; i < np; ++i) field[i][j] = hf[i];
+        }
+        // Update: running max; emissive increments composited in channel order.
+        for (std::size_t i = 0; i < np; ++i) {
+            for (int j = 0; j < kMaxHalos; ++j) {
+                if (!halos[j].active) continue;
+                const double aOld = acc[i][j], aNew = std::max(aOld, field[i][j]);
+                acc[i][j] = aNew;
+                if (!halos[j].emissive) continue;
+                const double pOld = mapProfile(halos[j], aOld).a;
+                const glm::dvec4 mNew = mapProfile(halos[j], aNew);
+                if (!(mNew.a > pOld)) continue;
+                const double inc = 1.0 - (1.0 - mNew.a) / (1.0 - pOld);
+                glm::dvec4& I = color[i];
+                const double t = (1.0 - I.a) * inc;
+                I += glm::dvec4(glm::dvec3(mNew) * t, t);
+            }
+            seed[i] = glm::dvec4(0);
+        }
+        if (buffers) ++buffers->generations;
+    };
+
+    const int chunks = (fs.sliceCount + M - 1) / M;
+    for (int g = 0; g < chunks; ++g) {
+        if (options.progress && !options.progress(double(g) / chunks)) throw Cancelled();
+        if (g > 0 && anyHalo) generate();
+        const int kBegin = g * M, kEnd = std::min(fs.sliceCount, kBegin + M) - 1;
+        parallelRows(height, threads, [&](int y) {
+            for (int x = 0; x < width; ++x) {
+                const std::size_t pi = std::size_t(y) * width + x;
+                const RayInfo& r = rays[pi];
+                const int ka = std::max(r.k0, kBegin), kb = std::min(r.k1, kEnd);
+                glm::dvec4 I = color[pi];
+                glm::dvec4 S = seed[pi];
+                if (ka > kb || I.a >= termination) continue;
+                // Occlusive halo colours from the accumulated field (constant over the chunk).
+                std::array<glm::dvec4, kMaxHalos> occ{};
+                for (int j = 0; j < kMaxHalos; ++j)
+                    if (halos[j].active && !halos[j].emissive) occ[j] = mapProfile(halos[j], acc[pi][j]);
+                const double seg = fs.step / r.c;
+                const double expo = seg / unit;
+                for (int k = ka; k <= kb; ++k) {
+                    const double dk = fs.dmin + (k + 0.5) * fs.step;
+                    const double t = (dk - r.d0) / r.c;
+                    const glm::dvec3 p = r.oTex + t * r.dTex;
+                    const double f = sample(p);
+                    glm::dvec4 c = scene.transferFunction.evaluate(f);
+                    const double a = 1.0 - std::pow(1.0 - std::clamp(c.a, 0.0, 1.0), expo);
+                    glm::dvec3 g3;
+                    for (int ax = 0; ax < 3; ++ax) {
+                        glm::dvec3 e(0);
+                        e[ax] = texStep[ax];
+                        g3[ax] = (sample(p + e) - sample(p - e)) / (2.0 * sp[ax]) * unit;
+                    }
+                    const double gm = glm::length(g3);
+                    const bool hasNormal = gm > kGradientEpsilon;
+                    const glm::dvec3 n = hasNormal ? -g3 / gm : glm::dvec3(0);
+                    glm::dvec3 rgb(c);
+                    if (rs.shading && hasNormal) {
+                        const double ndl = std::fabs(glm::dot(n, -r.dWorld));
+                        const Lighting& L = rs.lighting;
+                        rgb = rgb * (L.ambient + L.diffuse * ndl) +
+                              glm::dvec3(L.specular * guardedPow(ndl, L.shininess));
+                    }
+                    for (int j = 0; j < kMaxHalos; ++j)
+                        if (halos[j].active && !halos[j].emissive)
+                            rgb = glm::mix(rgb, glm::dvec3(occ[j]), occ[j].a);
+                    const double w = (1.0 - I.a) * a;
+                    I += glm::dvec4(rgb * w, w);
+                    if (anyHalo) {
+                        const double ndv = hasNormal ? std::fabs(glm::dot(n, r.dWorld)) : 1.0;
+                        const glm::dvec3 ne = worldToEye3 * n;
+                        const double pl2 = ne.x * ne.x + ne.y * ne.y;
+                        const double theta = std::atan2(ne.x, ne.y);
+                        const glm::dvec3 pw = r.oWorld + t * r.dWorld;
+                        for (int j = 0; j < kMaxHalos; ++j) {
+                            const HaloEval& h = halos[j];
+                            if (!h.active) continue;
+                            const double hv = h.linked ? (tfMaxAlpha > 0 ? c.a / tfMaxAlpha : 0.0)
+                                                       : h.hv.evaluate(f);
+                            const double hd = hasNormal && pl2 > kDirectionEpsilon ? h.hd.evaluate(theta) : h.hdMean;
+                            const double hp = focusWeight(h.focus, pw);
+                            const double edge = std::min(1.0, guardedPow(gm * h.gradScale, h.alpha) *
+                                                                  guardedPow(1.0 - ndv, h.beta));
+                            S[j] = std::max(S[j], std::clamp(hv * hd * hp, 0.0, 1.0) * edge);
+                        }
+                    }
+                    if (I.a >= termination) break;
+                }
+                color[pi] = I;
+                seed[pi] = S;
+            }
+        });
+    }
+    if (anyEmissive) generate();
+    (void)anyOcclusive;
+
+    Image out(width, height);
+    const glm::dvec4 bg = rs.background;
+    for (std::size_t i = 0; i < np; ++i) {
+        glm::dvec4 I = color[i];
+        if (!rs.transparentBackground) {
+            const double t = 1.0 - I.a;
+            I += glm::dvec4(glm::dvec3(bg) * bg.a * t, bg.a * t);
+        }
+        for (int k = 0; k < 4; ++k) out.pixels[i * 4 + k] = float(I[k]);
+    }
+    if (buffers) {
+        auto flat = [&](const std::vector<glm::dvec4>& v) {
+            std::vector<double> o(np * 4);
+            for (std::size_t i = 0; i < np; ++i)
+                for (int k = 0; k < 4; ++k) o[i * 4 + k] = v[i][k];
+            return o;
+        };
+        buffers->lastSeed = flat(seed);
+        buffers->lastField = flat(field);
+        buffers->accumulated = flat(acc);
+    }
+    return out;
+}
+
+} // namespace halo

@@ -1,0 +1,106 @@
+#include "halo/FrameSetup.h"
+
+#include "halo/Error.h"
+#include "halo/Scene.h"
+#include "halo/Volume.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace halo {
+
+FrameSetup makeFrameSetup(const Scene& scene, const Volume& volume, int width, int height) {
+    if (width < 1 || height < 1)
+        throw RenderError("viewport must be at least 1x1 (got " + std::to_string(width) + "x" +
+                          std::to_string(height) + ")");
+    FrameSetup f;
+    f.width = width;
+    f.height = height;
+    f.dims = volume.dims();
+    f.extent = volume.extent();
+    f.unitLength = volume.unitLength();
+    f.perspective = scene.camera.projection == Projection::Perspective;
+    f.aspect = double(width) / double(height);
+    f.tanHalfFovY = std::tan(glm::radians(std::clamp(scene.camera.fovYDeg, 1e-3, 179.0)) * 0.5);
+    f.orthoHalfHeight = scene.camera.orthoHeight * 0.5;
+    const double qn = glm::length(scene.camera.rotation);
+    if (!(qn > 1e-12) || !std::isfinite(qn) || !(scene.camera.orthoHeight > 0) ||
+        !std::isfinite(scene.camera.distance))
+        throw RenderError("camera is degenerate (rotation, distance or height)");
+    Camera cam = scene.camera;
+    cam.rotation = cam.rotation / qn;
+    f.view = cam.view();
+    const glm::dmat4 eyeToWorld = glm::inverse(f.view);
+    glm::dmat4 worldToTex(1.0);
+    for (int a = 0; a < 3; ++a) {
+        worldToTex[a][a] = 1.0 / f.extent[a];
+        worldToTex[3][a] = 0.5;
+    }
+    f.eyeToTex = worldToTex * eyeToWorld;
+
+    double dlo = std::numeric_limits<double>::infinity(), dhi = -dlo;
+    for (int c = 0; c < 8; ++c) {
+        const glm::dvec3 p((c & 1 ? 0.5 : -0.5) * f.extent.x, (c & 2 ? 0.5 : -0.5) * f.extent.y,
+                           (c & 4 ? 0.5 : -0.5) * f.extent.z);
+        const double d = -(f.view * glm::dvec4(p, 1.0)).z;
+        dlo = std::min(dlo, d);
+        dhi = std::max(dhi, d);
+    }
+    if (f.perspective) {
+        const double nearest = 1e-3 * glm::length(f.extent);
+        dlo = std::max(dlo, nearest);
+        dhi = std::max(dhi, dlo);
+    }
+    const double ds = scene.render.sampleDistance;
+    if (!(ds > 0) || !std::isfinite(ds)) throw RenderError("sample distance must be positive");
+    f.step = ds * f.unitLength;
+    f.dmin = dlo;
+    const double k = std::ceil((dhi - dlo) / f.step);
+    if (k > 1e6) throw RenderError("too many slices (" + std::to_string(k) + "); raise the sample distance");
+    f.sliceCount = std::max(1, static_cast<int>(k));
+    return f;
+}
+
+void FrameSetup::ray(int x, int y, glm::dvec3& origin, glm::dvec3& dir) const {
+    const double nx = (x + 0.5) / width * 2.0 - 1.0;
+    const double ny = (y + 0.5) / height * 2.0 - 1.0;
+    if (perspective) {
+        origin = glm::dvec3(0);
+        dir = glm::normalize(glm::dvec3(nx * tanHalfFovY * aspect, ny * tanHalfFovY, -1.0));
+    } else {
+        origin = glm::dvec3(nx * orthoHalfHeight * aspect, ny * orthoHalfHeight, 0.0);
+        dir = glm::dvec3(0, 0, -1);
+    }
+}
+
+bool FrameSetup::sliceRange(const glm::dvec3& origin, const glm::dvec3& dir, int& kFirst,
+                            int& kLast) const {
+    const glm::dvec3 o = glm::dvec3(eyeToTex * glm::dvec4(origin, 1.0));
+    const glm::dvec3 d = glm::dmat3(eyeToTex) * dir;
+    double t0 = -std::numeric_limits<double>::infinity(), t1 = -t0;
+    for (int a = 0; a < 3; ++a) {
+        if (std::fabs(d[a]) < 1e-300) {
+            if (o[a] < 0.0 || o[a] > 1.0) return false;
+            continue;
+        }
+        double ta = (0.0 - o[a]) / d[a], tb = (1.0 - o[a]) / d[a];
+        if (ta > tb) std::swap(ta, tb);
+        t0 = std::max(t0, ta);
+        t1 = std::min(t1, tb);
+    }
+    if (!(t0 <= t1)) return false;
+    const double c = -dir.z, d0 = -origin.z;
+    const double a = (d0 + t0 * c - dmin) / step - 0.5;
+    const double b = (d0 + t1 * c - dmin) / step - 0.5;
+    kFirst = std::max(0, static_cast<int>(std::ceil(a)));
+    kLast = std::min(sliceCount - 1, static_cast<int>(std::floor(b)));
+    return kFirst <= kLast;
+}
+
+double guardedPow(double x, double e) {
+    const double l = e * std::log2(std::max(x, 1e-30));
+    return std::exp2(std::clamp(l, -126.0, 100.0));
+}
+
+} // namespace halo

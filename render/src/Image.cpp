@@ -1,0 +1,168 @@
+#include "halo/Image.h"
+
+#include "halo/Error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include <OpenImageIO/imageio.h>
+
+namespace halo {
+
+namespace {
+std::string lowerExt(const std::string& path) {
+    std::string e = std::filesystem::path(path).extension().string();
+    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
+    return e;
+}
+} // namespace
+
+bool isSupportedImageExtension(const std::string& path) {
+    const std::string e = lowerExt(path);
+    return e == ".png" || e == ".tif" || e == ".tiff" || e == ".exr" || e == ".jpg" || e == ".jpeg";
+}
+
+void writeImage(const std::string& path, const Image& img, const ImageWriteOptions& opt) {
+    const std::string e = lowerExt(path);
+    if (!isSupportedImageExtension(path))
+        throw InputError(path + ": unknown image type '" + e + "' (use .png, .tif, .exr or .jpg)");
+    if (img.width < 1 || img.height < 1) throw InputError(path + ": empty image");
+    const bool jpeg = e == ".jpg" || e == ".jpeg", exr = e == ".exr";
+    const bool alpha = opt.alpha && !jpeg;
+    const int channels = alpha ? 4 : 3;
+    OIIO::TypeDesc format = OIIO::TypeDesc::UINT8;
+    if (exr) format = OIIO::TypeDesc::HALF;
+    else if (!jpeg && opt.bits == 16) format = OIIO::TypeDesc::UINT16;
+    else if (!jpeg && opt.bits != 8) throw InputError(path + ": bits must be 8 or 16");
+
+    // Top-down rows; straight alpha for PNG/TIFF/JPEG, premultiplied for EXR (its convention).
+    std::vector<float> buf(std::size_t(img.width) * img.height * channels);
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            const float* p = img.at(x, img.height - 1 - y);
+            float r = p[0], g = p[1], b = p[2], a = std::clamp(p[3], 0.0f, 1.0f);
+            if (!alpha) {  // over white where something is still transparent
+                r += 1.0f - a; g += 1.0f - a; b += 1.0f - a;
+            } else if (!exr && a > 0) {
+                r /= a; g /= a; b /= a;
+            }
+            float* o = &buf[(std::size_t(y) * img.width + x) * channels];
+            o[0] = std::clamp(r, 0.0f, 1.0f); o[1] = std::clamp(g, 0.0f, 1.0f); o[2] = std::clamp(b, 0.0f, 1.0f);
+            if (alpha) o[3] = a;
+        }
+    const std::filesystem::path target(path);
+    const std::filesystem::path tmp =
+        target.parent_path() / (".~" + target.filename().string() + ".tmp" + target.extension().string());
+    auto out = OIIO::ImageOutput::create(path);
+    if (!out) throw InputError(path + ": cannot create an image writer: " + OIIO::geterror());
+    OIIO::ImageSpec spec(img.width, img.height, channels, format);
+    if (alpha) spec.alpha_channel = 3;
+    if (!opt.sceneJson.empty()) spec.attribute("HaloStudio:Scene", opt.sceneJson);
+    spec.attribute("Software", "Halo Studio");
+    if (jpeg) spec.attribute("CompressionQuality", 95);
+    if (!out->open(tmp.string(), spec) ||
+        !out->write_image(OIIO::TypeDesc::FLOAT, buf.data()) || !out->close()) {
+        const std::string err = out->geterror();
+        std::error_code ec;
+        std::filesystem::remove(tmp, ec);
+        throw InputError(path + ": cannot write image: " + err);
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, target, ec);
+    if (ec) {
+        std::filesystem::remove(tmp, ec);
+        throw InputError(path + ": cannot move the written image into place: " + ec.message());
+    }
+}
+
+Image readImage(const std::string& path, std::string* sceneJson) {
+    auto in = OIIO::ImageInput::open(path);
+    if (!in) throw InputError(path + ": cannot open image: " + OIIO::geterror());
+    const OIIO::ImageSpec& spec = in->spec();
+    const int c = spec.nchannels;
+    if (c < 1 || spec.width < 1 || spec.height < 1 || spec.depth > 1)
+        throw InputError(path + ": not a 2D image");
+    std::vector<float> buf(std::size_t(spec.width) * spec.height * c);
+    if (!in->read_image(0, 0, 0, c, OIIO::TypeDesc::FLOAT, buf.data()))
+        throw InputError(path + ": cannot read image: " + in->geterror());
+    if (sceneJson) *sceneJson = spec.get_string_attribute("HaloStudio:Scene");
+    const bool exr = lowerExt(path) == ".exr";
+    Image img(spec.width, spec.height);
+    for (int y = 0; y < spec.height; ++y)
+        for (int x = 0; x < spec.width; ++x) {
+            const float* p = &buf[(std::size_t(y) * spec.width + x) * c];
+            float r = p[0], g = c >= 3 ? p[1] : p[0], b = c >= 3 ? p[2] : p[0];
+            float a = c == 4 ? p[3] : (c == 2 ? p[1] : 1.0f);
+            if (!exr) { r *= a; g *= a; b *= a; }
+            float* o = img.at(x, spec.height - 1 - y);
+            o[0] = r; o[1] = g; o[2] = b; o[3] = a;
+        }
+    return img;
+}
+
+ImageDifference compareImages(const Image& a, const Image& b) {
+    if (a.width != b.width || a.height != b.height)
+        throw RenderError("image sizes differ: " + std::to_string(a.width) + "x" + std::to_string(a.height) +
+                          " vs " + std::to_string(b.width) + "x" + std::to_string(b.height));
+    ImageDifference d;
+    double sum = 0;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x)
+            for (int k = 0; k < 4; ++k) {
+                const double e = double(a.at(x, y)[k]) - double(b.at(x, y)[k]);
+                sum += e * e;
+                if (!(std::fabs(e) <= d.maxAbs)) { d.maxAbs = std::fabs(e); d.maxX = x; d.maxY = y; }
+            }
+    d.rmse = std::sqrt(sum / (4.0 * a.width * a.height));
+    // SSIM (Wang et al. 2004) on luminance with the usual constants for a [0,1] range.
+    auto lum = [](const Image& im, int x, int y) {
+        const float* p = im.at(x, y);
+        return 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2] + (1.0 - p[3]);  // over white
+    };
+    const double c1 = 0.01 * 0.01, c2 = 0.03 * 0.03;
+    const int w = 8;
+    double ssimSum = 0;
+    int windows = 0;
+    for (int y0 = 0; y0 + w <= a.height; y0 += 4)
+        for (int x0 = 0; x0 + w <= a.width; x0 += 4) {
+            double ma = 0, mb = 0, va = 0, vb = 0, cov = 0;
+            for (int y = y0; y < y0 + w; ++y)
+                for (int x = x0; x < x0 + w; ++x) { ma += lum(a, x, y); mb += lum(b, x, y); }
+            ma /= w * w; mb /= w * w;
+            for (int y = y0; y < y0 + w; ++y)
+                for (int x = x0; x < x0 + w; ++x) {
+                    const double da = lum(a, x, y) - ma, db = lum(b, x, y) - mb;
+                    va += da * da; vb += db * db; cov += da * db;
+                }
+            va /= w * w - 1; vb /= w * w - 1; cov /= w * w - 1;
+            ssimSum += ((2 * ma * mb + c1) * (2 * cov + c2)) / ((ma * ma + mb * mb + c1) * (va + vb + c2));
+            ++windows;
+        }
+    d.ssim = windows ? ssimSum / windows : 1.0;
+    return d;
+}
+
+Image differenceImage(const Image& a, const Image& b, float gain) {
+    Image d(a.width, a.height);
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            for (int k = 0; k < 3; ++k)
+                d.at(x, y)[k] = std::min(1.0f, std::fabs(a.at(x, y)[k] - b.at(x, y)[k]) * gain);
+            d.at(x, y)[3] = 1.0f;
+        }
+    return d;
+}
+
+Image overBackground(const Image& img, glm::dvec3 rgb) {
+    Image o = img;
+    for (std::size_t i = 0; i < o.pixels.size(); i += 4) {
+        const float a = o.pixels[i + 3];
+        for (int k = 0; k < 3; ++k) o.pixels[i + k] += float((1.0 - a) * rgb[k]);
+        o.pixels[i + 3] = 1.0f;
+    }
+    return o;
+}
+
+} // namespace halo

@@ -1,0 +1,123 @@
+#include "halo/Scene.h"
+
+#include "halo/Volume.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace halo {
+
+int Scene::activeHaloCount() const {
+    int n = 0;
+    for (std::size_t j = 0; j < halos.size() && j < std::size_t(kMaxHalos); ++j)
+        if (halos[j].enabled && halos[j].opacityScale > 0) ++n;
+    return n;
+}
+
+namespace {
+// Normalised value below which `fraction` of the voxels lie, from the histogram.
+double histogramQuantile(const Volume& v, double fraction) {
+    const auto& h = v.histogram();
+    std::uint64_t total = 0;
+    for (auto c : h) total += c;
+    if (total == 0) return 0.5;
+    std::uint64_t acc = 0;
+    for (std::size_t b = 0; b < h.size(); ++b) {
+        acc += h[b];
+        if (double(acc) >= fraction * double(total)) return (b + 0.5) / double(h.size());
+    }
+    return 1.0;
+}
+} // namespace
+
+ColorRamp defaultTransferFunction(const Volume& v) {
+    if (v.source == "demo") {
+        // The phantom's values (DemoVolume.cpp, of 4000): air 0, CSF 0.31, soft tissue 0.325,
+        // brain 0.355-0.365, vessels 0.5, diploe 0.625, bone 0.75: a thin veil of skin, red
+        // vessels, white bone.
+        return ColorRamp({{0.00, {0.0, 0.0, 0.0, 0.0}},
+                          {0.28, {0.9, 0.6, 0.5, 0.0}},
+                          {0.32, {0.95, 0.72, 0.62, 0.018}},
+                          {0.34, {0.95, 0.72, 0.62, 0.0}},
+                          {0.47, {0.8, 0.15, 0.12, 0.0}},
+                          {0.495, {0.85, 0.18, 0.15, 0.3}},
+                          {0.505, {0.85, 0.18, 0.15, 0.3}},
+                          {0.53, {0.9, 0.85, 0.75, 0.0}},
+                          {0.66, {1.0, 0.97, 0.9, 0.6}},
+                          {0.75, {1.0, 0.98, 0.94, 0.95}},
+                          {1.00, {1.0, 1.0, 1.0, 1.0}}});
+    }
+    // Generic: transparent up to the value most voxels (air, background) have, then a soft
+    // tissue band and an opaque top.
+    const double bg = std::clamp(histogramQuantile(v, 0.5) + 0.02, 0.02, 0.8);
+    const double hi = std::clamp(histogramQuantile(v, 0.995), bg + 0.05, 1.0);
+    const double mid = 0.5 * (bg + hi);
+    return ColorRamp({{0.0, {0, 0, 0, 0}},
+                      {bg, {0.9, 0.65, 0.55, 0.0}},
+                      {bg + 0.3 * (hi - bg), {0.92, 0.7, 0.6, 0.03}},
+                      {mid, {0.95, 0.85, 0.75, 0.05}},
+                      {hi, {1.0, 1.0, 0.97, 0.9}},
+                      {1.0, {1.0, 1.0, 1.0, 1.0}}});
+}
+
+Scene defaultScene(const Volume& v) {
+    Scene s;
+    if (v.source == "demo") {
+        s.volume.builtin = "demo";
+        s.volume.demoSize = v.dims().x;
+    } else {
+        s.volume.builtin.clear();
+        s.volume.path = v.source;
+    }
+    s.transferFunction = defaultTransferFunction(v);
+    s.camera.setStandardView(StandardView::Anterior, v.extent());
+    return s;
+}
+
+double autoGradientScale(const Volume& v) {
+    const glm::ivec3 d = v.dims();
+    if (d.x < 3 && d.y < 3 && d.z < 3) return 1.0;
+    // Subsample to about 2M gradient evaluations.
+    const double n = double(d.x) * d.y * d.z;
+    const int stride = std::max(1, static_cast<int>(std::cbrt(n / 2.0e6)));
+    const glm::dvec3 sp = v.spacing();
+    const double unit = v.unitLength();
+    constexpr int kBins = 8192;
+    constexpr double kMaxG = 2.0;
+    std::vector<std::uint64_t> hist(kBins, 0);
+    std::uint64_t count = 0;
+    auto at = [&](int i, int j, int k) {
+        i = std::clamp(i, 0, d.x - 1);
+        j = std::clamp(j, 0, d.y - 1);
+        k = std::clamp(k, 0, d.z - 1);
+        return v.normalizedAt(i, j, k);
+    };
+    for (int k = 0; k < d.z; k += stride)
+        for (int j = 0; j < d.y; j += stride)
+            for (int i = 0; i < d.x; i += stride) {
+                const double gx = (at(i + 1, j, k) - at(i - 1, j, k)) / (2 * sp.x) * unit;
+                const double gy = (at(i, j + 1, k) - at(i, j - 1, k)) / (2 * sp.y) * unit;
+                const double gz = (at(i, j, k + 1) - at(i, j, k - 1)) / (2 * sp.z) * unit;
+                const double g = std::sqrt(gx * gx + gy * gy + gz * gz);
+                hist[std::min(kBins - 1, static_cast<int>(g / kMaxG * kBins))]++;
+                ++count;
+            }
+    // The strong edges of a scan (skin/air, bone) are the top percent or so of the voxels; put
+    // the soft threshold (scaled gradient = 1) at half of the 99th percentile so they seed and
+    // the noise of homogeneous tissue (far below) does not.
+    std::uint64_t acc = 0;
+    double q = 0;
+    for (int b = 0; b < kBins; ++b) {
+        acc += hist[b];
+        if (double(acc) >= 0.99 * double(count)) { q = (b + 0.5) / kBins * kMaxG; break; }
+    }
+    if (!(q > 1e-6)) return 1.0;
+    return 2.0 / q;
+}
+
+double effectiveGradientScale(const HaloParams& h, const Volume& v) {
+    return h.gradientScale > 0 ? h.gradientScale : autoGradientScale(v);
+}
+
+} // namespace halo

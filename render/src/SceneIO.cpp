@@ -1,0 +1,514 @@
+// Versioned JSON for scenes and halo presets. The reader walks the document with its JSON path,
+// checks type and range of every value, reports unknown keys, and builds a fresh Scene that is
+// only returned when all of it validated.
+#include "halo/SceneIO.h"
+
+#include "halo/Error.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace halo::detail {
+const std::map<std::string, std::string>& embeddedPresets();
+}
+
+namespace halo {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+struct Ctx {
+    std::string origin;
+    ReadReport* report;
+    [[noreturn]] void fail(const std::string& path, const std::string& msg) const {
+        throw InputError(origin + ": " + path + ": " + msg);
+    }
+    void warn(const std::string& path, const std::string& msg) const {
+        if (report) report->warnings.push_back(origin + ": " + path + ": " + msg);
+    }
+};
+
+std::string typeName(const json& j) { return j.type_name(); }
+
+// A JSON object being read: remembers which keys were used to report the others.
+class Obj {
+public:
+    Obj(const json& j, std::string path, const Ctx& c) : j_(j), path_(std::move(path)), c_(c) {
+        if (!j.is_object()) c_.fail(path_, "expected an object, found " + typeName(j));
+    }
+    ~Obj() noexcept(false) {
+        if (std::uncaught_exceptions()) return;
+        for (auto it = j_.begin(); it != j_.end(); ++it)
+            if (!used_.count(it.key())) c_.warn(path_ + "." + it.key(), "unknown key (ignored)");
+    }
+    bool has(const std::string& k) { used_.insert(k); return j_.contains(k); }
+    const json& at(const std::string& k) { used_.insert(k); return j_.at(k); }
+    std::string sub(const std::string& k) const { return path_ + "." + k; }
+    const Ctx& ctx() const { return c_; }
+
+    double number(const std::string& k, double def, double lo, double hi, bool openLo = false) {
+        if (!has(k)) return def;
+        return checkNumber(at(k), sub(k), lo, hi, openLo);
+    }
+    int integer(const std::string& k, int def, int lo, int hi) {
+        if (!has(k)) return def;
+        const json& v = at(k);
+        if (!v.is_number_integer()) c_.fail(sub(k), "expected an integer, found " + typeName(v));
+        const auto x = v.get<long long>();
+        if (x < lo || x > hi)
+            c_.fail(sub(k), std::to_string(x) + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+        return int(x);
+    }
+    bool boolean(const std::string& k, bool def) {
+        if (!has(k)) return def;
+        const json& v = at(k);
+        if (!v.is_boolean()) c_.fail(sub(k), "expected true or false, found " + typeName(v));
+        return v.get<bool>();
+    }
+    std::string string(const std::string& k, const std::string& def) {
+        if (!has(k)) return def;
+        const json& v = at(k);
+        if (!v.is_string()) c_.fail(sub(k), "expected a string, found " + typeName(v));
+        return v.get<std::string>();
+    }
+    template <int N> glm::vec<N, double> vec(const std::string& k, glm::vec<N, double> def, double lo, double hi) {
+        if (!has(k)) return def;
+        return checkVec<N>(at(k), sub(k), lo, hi);
+    }
+
+    double checkNumber(const json& v, const std::string& p, double lo, double hi, bool openLo = false) const {
+        if (!v.is_number()) c_.fail(p, "expected a number, found " + typeName(v));
+        const double x = v.get<double>();
+        if (!std::isfinite(x) || x < lo || x > hi || (openLo && x <= lo)) {
+            std::ostringstream s;
+            s << x << " is out of range " << (openLo ? "(" : "[") << lo << ", " << hi << "]";
+            c_.fail(p, s.str());
+        }
+        return x;
+    }
+    template <int N> glm::vec<N, double> checkVec(const json& v, const std::string& p, double lo, double hi) const {
+        if (!v.is_array() || v.size() != N)
+            c_.fail(p, "expected an array of " + std::to_string(N) + " numbers, found " +
+                           (v.is_array() ? "an array of " + std::to_string(v.size()) : typeName(v)));
+        glm::vec<N, double> r;
+        for (int i = 0; i < N; ++i) r[i] = checkNumber(v[i], p + "[" + std::to_string(i) + "]", lo, hi);
+        return r;
+    }
+
+private:
+    const json& j_;
+    std::string path_;
+    const Ctx& c_;
+    std::set<std::string> used_;
+};
+
+const json& arrayAt(Obj& o, const std::string& k) {
+    const json& v = o.at(k);
+    if (!v.is_array()) o.ctx().fail(o.sub(k), "expected an array, found " + typeName(v));
+    return v;
+}
+
+ColorRamp readRamp(Obj& o, const std::string& k, const ColorRamp& def) {
+    if (!o.has(k)) return def;
+    const json& arr = arrayAt(o, k);
+    std::vector<ColorPoint> pts;
+    for (std::size_t i = 0; i < arr.size(); ++i) {
+        Obj p(arr[i], o.sub(k) + "[" + std::to_string(i) + "]", o.ctx());
+        ColorPoint cp;
+        if (!p.has("pos")) o.ctx().fail(p.sub("pos"), "missing");
+        cp.pos = p.number("pos", 0, 0, 1);
+        if (!p.has("rgba")) o.ctx().fail(p.sub("rgba"), "missing");
+        cp.rgba = p.vec<4>("rgba", {}, 0, 1);
+        pts.push_back(cp);
+    }
+    return ColorRamp(std::move(pts));
+}
+
+json writeRamp(const ColorRamp& r) {
+    json a = json::array();
+    for (const auto& p : r.points()) a.push_back({{"pos", p.pos}, {"rgba", {p.rgba.r, p.rgba.g, p.rgba.b, p.rgba.a}}});
+    return a;
+}
+
+template <int N> json vecJson(const glm::vec<N, double>& v) {
+    json a = json::array();
+    for (int i = 0; i < N; ++i) a.push_back(v[i]);
+    return a;
+}
+
+HaloSharedSettings readHaloSettings(Obj& parent) {
+    HaloSharedSettings s;
+    if (!parent.has("haloSettings")) return s;
+    Obj o(parent.at("haloSettings"), parent.sub("haloSettings"), parent.ctx());
+    s.slicesPerGeneration = o.integer("M", s.slicesPerGeneration, 1, 100000);
+    s.spreadingPasses = o.integer("N", s.spreadingPasses, 0, 12);
+    return s;
+}
+
+HaloParams readHalo(const json& j, const std::string& path, const Ctx& c) {
+    Obj o(j, path, c);
+    HaloParams h;
+    h.enabled = o.boolean("enabled", h.enabled);
+    h.name = o.string("name", h.name);
+    const std::string type = o.string("type", "emissive");
+    if (type == "emissive") h.type = HaloType::Emissive;
+    else if (type == "occlusive") h.type = HaloType::Occlusive;
+    else c.fail(o.sub("type"), "'" + type + "' is not 'emissive' or 'occlusive'");
+    if (o.has("valueInfluence")) {
+        Obj v(o.at("valueInfluence"), o.sub("valueInfluence"), c);
+        h.linkToTransferFunction = v.boolean("linkToTransferFunction", false);
+        if (v.has("points")) {
+            const json& arr = arrayAt(v, "points");
+            std::vector<CurvePoint> pts;
+            for (std::size_t i = 0; i < arr.size(); ++i) {
+                Obj p(arr[i], v.sub("points") + "[" + std::to_string(i) + "]", c);
+                if (!p.has("pos") || !p.has("value")) c.fail(p.sub("pos"), "a point needs 'pos' and 'value'");
+                pts.push_back({p.number("pos", 0, 0, 1), p.number("value", 0, 0, 1)});
+            }
+            h.valueInfluence.setPoints(std::move(pts));
+        }
+    }
+    if (o.has("directionalInfluence")) {
+        const json& arr = arrayAt(o, "directionalInfluence");
+        for (std::size_t i = 0; i < arr.size(); ++i) {
+            Obj r(arr[i], o.sub("directionalInfluence") + "[" + std::to_string(i) + "]", c);
+            AngularRange a;
+            a.centerDeg = r.number("center", 0, -720, 720);
+            a.widthDeg = r.number("width", a.widthDeg, 0, 360);
+            a.softnessDeg = r.number("softness", a.softnessDeg, 0, 360);
+            h.directionalInfluence.ranges.push_back(a);
+        }
+    }
+    if (o.has("focus")) {
+        Obj f(o.at("focus"), o.sub("focus"), c);
+        h.focus.enabled = f.boolean("enabled", true);
+        h.focus.point = f.vec<3>("point", h.focus.point, -1e6, 1e6);
+        h.focus.radius = f.number("radius", h.focus.radius, 0, 1e6);
+        h.focus.transition = f.number("transition", h.focus.transition, 0, 1e6);
+    }
+    h.alpha = o.number("alpha", h.alpha, 0, 1e4);
+    h.beta = o.number("beta", h.beta, 0, 1e4);
+    if (o.has("gradientScale")) {
+        const json& g = o.at("gradientScale");
+        if (g.is_string()) {
+            if (g.get<std::string>() != "auto") c.fail(o.sub("gradientScale"), "expected a number or \"auto\"");
+            h.gradientScale = 0;
+        } else {
+            h.gradientScale = o.checkNumber(g, o.sub("gradientScale"), 0, 1e6, true);
+        }
+    }
+    h.spread = o.number("spread", h.spread, 0, 1);
+    h.profile = readRamp(o, "profile", ColorRamp({{0.0, {0, 0, 0, 0}}, {1.0, {0, 0, 0, 1}}}));
+    h.opacityScale = o.number("opacityScale", h.opacityScale, 0, 100);
+    return h;
+}
+
+json writeHalo(const HaloParams& h) {
+    json j;
+    j["name"] = h.name;
+    j["enabled"] = h.enabled;
+    j["type"] = h.type == HaloType::Emissive ? "emissive" : "occlusive";
+    json v;
+    v["linkToTransferFunction"] = h.linkToTransferFunction;
+    json pts = json::array();
+    for (const auto& p : h.valueInfluence.points()) pts.push_back({{"pos", p.pos}, {"value", p.value}});
+    v["points"] = pts;
+    j["valueInfluence"] = v;
+    json dir = json::array();
+    for (const auto& r : h.directionalInfluence.ranges)
+        dir.push_back({{"center", r.centerDeg}, {"width", r.widthDeg}, {"softness", r.softnessDeg}});
+    j["directionalInfluence"] = dir;
+    j["focus"] = {{"enabled", h.focus.enabled}, {"point", vecJson<3>(h.focus.point)},
+                  {"radius", h.focus.radius}, {"transition", h.focus.transition}};
+    j["alpha"] = h.alpha;
+    j["beta"] = h.beta;
+    if (h.gradientScale > 0) j["gradientScale"] = h.gradientScale;
+    else j["gradientScale"] = "auto";
+    j["spread"] = h.spread;
+    j["profile"] = writeRamp(h.profile);
+    j["opacityScale"] = h.opacityScale;
+    return j;
+}
+
+std::vector<HaloParams> readHalos(Obj& o) {
+    std::vector<HaloParams> out;
+    if (!o.has("halos")) return out;
+    const json& arr = arrayAt(o, "halos");
+    if (arr.size() > std::size_t(kMaxHalos))
+        o.ctx().fail(o.sub("halos"), std::to_string(arr.size()) + " halos; at most " + std::to_string(kMaxHalos));
+    for (std::size_t i = 0; i < arr.size(); ++i)
+        out.push_back(readHalo(arr[i], o.sub("halos") + "[" + std::to_string(i) + "]", o.ctx()));
+    return out;
+}
+
+json parse(const std::string& text, const std::string& origin) {
+    try {
+        return json::parse(text);
+    } catch (const json::parse_error& e) {
+        throw InputError(origin + ": not valid JSON (" + std::string(e.what()) + ")");
+    }
+}
+
+void checkFormat(Obj& root, const char* format, int maxVersion, int& version) {
+    const Ctx& c = root.ctx();
+    if (!root.has("format")) c.fail("$.format", "missing; expected \"" + std::string(format) + "\"");
+    const std::string f = root.string("format", "");
+    if (f != format) c.fail("$.format", "\"" + f + "\" is not \"" + std::string(format) + "\"");
+    if (!root.has("version")) c.fail("$.version", "missing");
+    version = root.integer("version", 0, 1, 1 << 30);
+    if (version > maxVersion)
+        c.fail("$.version", "version " + std::to_string(version) + " is newer than this program reads (" +
+                                std::to_string(maxVersion) + "); update Halo Studio");
+}
+
+} // namespace
+
+Scene sceneFromJson(const std::string& text, const std::string& origin, const std::string& baseDir,
+                    ReadReport* report) {
+    ReadReport local;
+    Ctx c{origin, &local};
+    const json doc = parse(text, origin);
+    Scene s;
+    {
+        Obj root(doc, "$", c);
+        int version = 0;
+        checkFormat(root, kSceneFormat, kSceneVersion, version);
+        if (root.has("volume")) {
+            Obj v(root.at("volume"), "$.volume", c);
+            const bool hasPath = v.has("path"), hasBuiltin = v.has("builtin");
+            if (hasPath && hasBuiltin) c.fail("$.volume", "give either \"path\" or \"builtin\", not both");
+            if (hasPath) {
+                s.volume.builtin.clear();
+                s.volume.path = v.string("path", "");
+                if (s.volume.path.empty()) c.fail("$.volume.path", "empty");
+                if (!baseDir.empty() && fs::path(s.volume.path).is_relative())
+                    s.volume.path = (fs::path(baseDir) / s.volume.path).lexically_normal().string();
+            } else {
+                s.volume.builtin = v.string("builtin", "demo");
+                if (s.volume.builtin != "demo") c.fail("$.volume.builtin", "\"" + s.volume.builtin + "\" is not a built-in volume (only \"demo\")");
+                s.volume.demoSize = v.integer("size", s.volume.demoSize, 8, 1024);
+            }
+        }
+        if (root.has("transferFunction")) {
+            Obj t(root.at("transferFunction"), "$.transferFunction", c);
+            s.transferFunction = readRamp(t, "points", {});
+            if (s.transferFunction.points().empty()) c.fail("$.transferFunction.points", "needs at least one point");
+            local.hasTransferFunction = true;
+        }
+        if (root.has("camera")) {
+            Obj o(root.at("camera"), "$.camera", c);
+            local.hasCamera = true;
+            const std::string proj = o.string("projection", "orthographic");
+            if (proj == "orthographic") s.camera.projection = Projection::Orthographic;
+            else if (proj == "perspective") s.camera.projection = Projection::Perspective;
+            else c.fail("$.camera.projection", "'" + proj + "' is not 'orthographic' or 'perspective'");
+            if (o.has("view")) {
+                const std::string vn = o.string("view", "");
+                StandardView sv;
+                if (!parseStandardView(vn, sv)) c.fail("$.camera.view", "'" + vn + "' is not a standard view (anterior, posterior, left, right, superior, inferior)");
+                local.standardView = vn;
+            }
+            s.camera.target = o.vec<3>("target", s.camera.target, -1e6, 1e6);
+            if (o.has("rotation")) {
+                const glm::dvec4 q = o.checkVec<4>(o.at("rotation"), o.sub("rotation"), -1e6, 1e6);
+                const double len = glm::length(q);
+                if (!(len > 1e-9)) c.fail("$.camera.rotation", "a zero quaternion is not a rotation");
+                s.camera.rotation = glm::dquat(q.x / len, q.y / len, q.z / len, q.w / len);
+                local.hasRotation = true;
+            }
+            s.camera.distance = o.number("distance", s.camera.distance, 0, 1e7, true);
+            s.camera.fovYDeg = o.number("fovY", s.camera.fovYDeg, 0.1, 170);
+            s.camera.orthoHeight = o.number("orthoHeight", s.camera.orthoHeight, 0, 1e7, true);
+            local.hasCameraSize = o.has("distance") || o.has("orthoHeight");
+        }
+        if (root.has("render")) {
+            Obj r(root.at("render"), "$.render", c);
+            s.render.sampleDistance = r.number("sampleDistance", s.render.sampleDistance, 0.01, 16);
+            s.render.shading = r.boolean("shading", s.render.shading);
+            if (r.has("lighting")) {
+                Obj l(r.at("lighting"), "$.render.lighting", c);
+                s.render.lighting.ambient = l.number("ambient", s.render.lighting.ambient, 0, 10);
+                s.render.lighting.diffuse = l.number("diffuse", s.render.lighting.diffuse, 0, 10);
+                s.render.lighting.specular = l.number("specular", s.render.lighting.specular, 0, 10);
+                s.render.lighting.shininess = l.number("shininess", s.render.lighting.shininess, 0, 1e4);
+            }
+            s.render.background = r.vec<4>("background", s.render.background, 0, 1);
+            s.render.transparentBackground = r.boolean("transparentBackground", s.render.transparentBackground);
+            s.render.earlyTermination = r.number("earlyTermination", s.render.earlyTermination, 0.5, 1);
+        }
+        if (root.has("output")) {
+            Obj o(root.at("output"), "$.output", c);
+            s.width = o.integer("width", s.width, 1, 16384);
+            s.height = o.integer("height", s.height, 1, 16384);
+        }
+        if (version >= 2) {
+            s.haloSettings = readHaloSettings(root);
+            s.halos = readHalos(root);
+        }
+        // Version 1 has no halos: any "halos" key is reported as unknown by Obj.
+    }
+    if (report) *report = local;
+    return s;
+}
+
+std::string readTextFile(const std::string& path, std::size_t maxBytes) {
+    std::error_code ec;
+    if (!fs::exists(path, ec)) throw InputError(path + ": no such file");
+    if (fs::is_directory(path, ec)) throw InputError(path + ": is a folder, not a file");
+    const auto size = fs::file_size(path, ec);
+    if (ec) throw InputError(path + ": cannot read: " + ec.message());
+    if (size > maxBytes) throw InputError(path + ": " + std::to_string(size) + " bytes is too large for this kind of file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path + ": cannot open for reading");
+    std::string text(size, '\0');
+    in.read(text.data(), std::streamsize(size));
+    if (!in) throw InputError(path + ": read failed");
+    return text;
+}
+
+Scene readSceneFile(const std::string& path, ReadReport* report) {
+    const std::string text = readTextFile(path);
+    const std::string base = fs::absolute(fs::path(path)).parent_path().string();
+    return sceneFromJson(text, path, base, report);
+}
+
+std::string sceneToJson(const Scene& s, const std::string& baseDir) {
+    json j;
+    j["format"] = kSceneFormat;
+    j["version"] = kSceneVersion;
+    if (!s.volume.path.empty()) {
+        std::string p = s.volume.path;
+        if (!baseDir.empty() && fs::path(p).is_absolute()) {
+            const fs::path rel = fs::path(p).lexically_relative(fs::absolute(baseDir));
+            if (!rel.empty()) p = rel.string();
+        }
+        j["volume"] = {{"path", p}};
+    } else {
+        j["volume"] = {{"builtin", s.volume.builtin.empty() ? "demo" : s.volume.builtin}, {"size", s.volume.demoSize}};
+    }
+    j["transferFunction"] = {{"points", writeRamp(s.transferFunction)}};
+    const Camera& c = s.camera;
+    j["camera"] = {{"projection", c.projection == Projection::Perspective ? "perspective" : "orthographic"},
+                   {"target", vecJson<3>(c.target)},
+                   {"rotation", {c.rotation.w, c.rotation.x, c.rotation.y, c.rotation.z}},
+                   {"distance", c.distance},
+                   {"fovY", c.fovYDeg},
+                   {"orthoHeight", c.orthoHeight}};
+    const RenderSettings& r = s.render;
+    j["render"] = {{"sampleDistance", r.sampleDistance},
+                   {"shading", r.shading},
+                   {"lighting", {{"ambient", r.lighting.ambient}, {"diffuse", r.lighting.diffuse},
+                                 {"specular", r.lighting.specular}, {"shininess", r.lighting.shininess}}},
+                   {"background", vecJson<4>(r.background)},
+                   {"transparentBackground", r.transparentBackground},
+                   {"earlyTermination", r.earlyTermination}};
+    j["output"] = {{"width", s.width}, {"height", s.height}};
+    j["haloSettings"] = {{"M", s.haloSettings.slicesPerGeneration}, {"N", s.haloSettings.spreadingPasses}};
+    json halos = json::array();
+    for (const auto& h : s.halos) halos.push_back(writeHalo(h));
+    j["halos"] = halos;
+    return j.dump(2) + "\n";
+}
+
+void writeFileAtomic(const std::string& path, const std::string& text) {
+    const fs::path target(path);
+    const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+    const fs::path tmp = dir / (".~" + target.filename().string() + ".tmp");
+    {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        if (!out) throw InputError(path + ": cannot write (folder missing or not writable)");
+        out.write(text.data(), std::streamsize(text.size()));
+        out.flush();
+        if (!out) {
+            std::error_code ec;
+            fs::remove(tmp, ec);
+            throw InputError(path + ": write failed (disk full?)");
+        }
+    }
+    std::error_code ec;
+    fs::rename(tmp, target, ec);
+    if (ec) {
+        fs::remove(tmp, ec);
+        throw InputError(path + ": cannot replace the file: " + ec.message());
+    }
+}
+
+void writeSceneFile(const std::string& path, const Scene& s) {
+    writeFileAtomic(path, sceneToJson(s, fs::absolute(fs::path(path)).parent_path().string()));
+}
+
+HaloPreset presetFromJson(const std::string& text, const std::string& origin, ReadReport* report) {
+    ReadReport local;
+    Ctx c{origin, &local};
+    const json doc = parse(text, origin);
+    HaloPreset p;
+    {
+        Obj root(doc, "$", c);
+        int version = 0;
+        checkFormat(root, kPresetFormat, kPresetVersion, version);
+        p.name = root.string("name", "");
+        p.description = root.string("description", "");
+        p.settings = readHaloSettings(root);
+        p.halos = readHalos(root);
+        if (p.halos.empty()) c.fail("$.halos", "a preset needs one to four halos");
+        if (root.has("render")) {
+            Obj r(root.at("render"), "$.render", c);
+            if (r.has("shading")) { p.hasShading = true; p.shading = r.boolean("shading", true); }
+        }
+    }
+    if (report) *report = local;
+    return p;
+}
+
+HaloPreset readPresetFile(const std::string& path, ReadReport* report) {
+    return presetFromJson(readTextFile(path), path, report);
+}
+
+std::string presetToJson(const HaloPreset& p) {
+    json j;
+    j["format"] = kPresetFormat;
+    j["version"] = kPresetVersion;
+    j["name"] = p.name;
+    j["description"] = p.description;
+    j["haloSettings"] = {{"M", p.settings.slicesPerGeneration}, {"N", p.settings.spreadingPasses}};
+    json halos = json::array();
+    for (const auto& h : p.halos) halos.push_back(writeHalo(h));
+    j["halos"] = halos;
+    if (p.hasShading) j["render"] = {{"shading", p.shading}};
+    return j.dump(2) + "\n";
+}
+
+void writePresetFile(const std::string& path, const HaloPreset& p) { writeFileAtomic(path, presetToJson(p)); }
+
+void applyPreset(Scene& s, const HaloPreset& p) {
+    s.halos = p.halos;
+    s.haloSettings = p.settings;
+    if (p.hasShading) s.render.shading = p.shading;
+}
+
+std::vector<std::string> builtinPresetNames() {
+    std::vector<std::string> names;
+    for (const auto& [file, text] : detail::embeddedPresets()) names.push_back(fs::path(file).stem().string());
+    return names;
+}
+
+HaloPreset builtinPreset(const std::string& name) {
+    const auto& all = detail::embeddedPresets();
+    const auto it = all.find(name + ".json");
+    if (it == all.end()) {
+        std::string list;
+        for (const auto& n : builtinPresetNames()) list += (list.empty() ? "" : ", ") + n;
+        throw InputError("no built-in preset named '" + name + "' (known: " + list + ")");
+    }
+    return presetFromJson(it->second, "built-in preset " + name);
+}
+
+} // namespace halo

@@ -1,0 +1,74 @@
+#pragma once
+// Move-only RAII wrappers for the GL objects the renderer owns, and scoped state guards.
+// Include only from .cpp files of render/ (it pulls in the glad loader).
+#include <glad/gl.h>
+
+#include <string>
+#include <utility>
+
+namespace halo::gl {
+
+/// Owns one GL name; Deleter is a function deleting `n` names.
+template <void (*Delete)(GLuint)> class Handle {
+public:
+    Handle() = default;
+    explicit Handle(GLuint id) : id_(id) {}
+    ~Handle() { reset(); }
+    Handle(const Handle&) = delete;
+    Handle& operator=(const Handle&) = delete;
+    Handle(Handle&& o) noexcept : id_(std::exchange(o.id_, 0)) {}
+    Handle& operator=(Handle&& o) noexcept {
+        if (this != &o) { reset(); id_ = std::exchange(o.id_, 0); }
+        return *this;
+    }
+    GLuint id() const { return id_; }
+    explicit operator bool() const { return id_ != 0; }
+    void reset() { if (id_) Delete(id_); id_ = 0; }
+
+private:
+    GLuint id_ = 0;
+};
+
+void deleteTexture(GLuint id);
+void deleteFramebuffer(GLuint id);
+void deleteVertexArray(GLuint id);
+void deleteProgram(GLuint id);
+void deleteBuffer(GLuint id);
+
+using Texture = Handle<deleteTexture>;
+using Framebuffer = Handle<deleteFramebuffer>;
+using VertexArray = Handle<deleteVertexArray>;
+using Program = Handle<deleteProgram>;
+using Buffer = Handle<deleteBuffer>;
+
+Texture createTexture(GLenum target);
+Framebuffer createFramebuffer();
+VertexArray createVertexArray();
+
+/// A 2D RGBA32F render target with its own framebuffer.
+struct RenderTarget {
+    Texture tex;
+    Framebuffer fbo;
+    int width = 0, height = 0;
+};
+/// Throws RenderError if the framebuffer is incomplete. `attachments` more targets share one FBO
+/// are not needed: each target has one colour attachment.
+RenderTarget createRenderTarget(int w, int h, GLenum internalFormat = GL_RGBA32F);
+
+/// Restores the bound draw framebuffer and viewport on scope exit.
+class FramebufferGuard {
+public:
+    FramebufferGuard();
+    ~FramebufferGuard();
+    FramebufferGuard(const FramebufferGuard&) = delete;
+    FramebufferGuard& operator=(const FramebufferGuard&) = delete;
+
+private:
+    GLint draw_ = 0, read_ = 0;
+    GLint viewport_[4] = {0, 0, 0, 0};
+};
+
+/// Throws RenderError with `what` if glGetError reports anything.
+void checkError(const char* what);
+
+} // namespace halo::gl

@@ -1,0 +1,31 @@
+// After a generation: the running max A of every channel's halo field (the occlusion image for
+// occlusive halos), and for emissive halos the composite of the opacity increase from
+// profile(A_old) to profile(A_new) onto the colour (see CpuReference.cpp for why).
+// Defines: EMI_MASK.
+#include "common.glsl"
+layout(binding = 0) uniform sampler2D uField;
+layout(binding = 1) uniform sampler2D uAccIn;
+layout(binding = 2) uniform sampler2D uColorIn;
+uniform vec4 uActive;
+layout(location = 0) out vec4 oAcc;
+layout(location = 1) out vec4 oColor;
+void main() {
+    ivec2 px = ivec2(gl_FragCoord.xy);
+    vec4 A = texelFetch(uAccIn, px, 0);
+    vec4 An = max(A, texelFetch(uField, px, 0) * uActive);
+    vec4 I = texelFetch(uColorIn, px, 0);
+#if EMI_MASK != 0
+    for (int j = 0; j < 4; ++j) {
+        if (((EMI_MASK >> j) & 1) == 0) continue;
+        float pOld = mapProfile(j, A[j]).a;
+        vec4 m = mapProfile(j, An[j]);
+        if (m.a > pOld) {
+            float inc = 1.0 - (1.0 - m.a) / (1.0 - pOld);
+            float t = (1.0 - I.a) * inc;
+            I += vec4(m.rgb * t, t);
+        }
+    }
+#endif
+    oAcc = An;
+    oColor = I;
+}

@@ -1,0 +1,30 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+set(HALO_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Real scans for tests")
+
+function(halo_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE halo_render GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE HALO_SHARED_DATA="${HALO_SHARED_DATA}"
+                             HALO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+# Tests of the volume readers (issue 5) live in tests/io.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/io/CMakeLists.txt)
+  add_subdirectory(io)
+endif()
+
+add_library(halo_testutil STATIC TestUtil.cpp)
+target_link_libraries(halo_testutil PUBLIC halo_render GTest::gtest)
+target_compile_definitions(halo_testutil PUBLIC HALO_SHARED_DATA="${HALO_SHARED_DATA}"
+                           HALO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output")
+target_include_directories(halo_testutil PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+function(halo_gl_test name)
+  halo_test(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE halo_testutil)
+endfunction()
+
+halo_gl_test(test_gl_vs_cpu test_gl_vs_cpu.cpp)

@@ -1,0 +1,44 @@
+#pragma once
+// Helpers shared by the tests: one headless GL context per process, small synthetic volumes,
+// and image comparison that writes the images and a diff on failure.
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "halo/Context.h"
+#include "halo/CpuReference.h"
+#include "halo/DemoVolume.h"
+#include "halo/Image.h"
+#include "halo/Renderer.h"
+#include "halo/Scene.h"
+#include "halo/Volume.h"
+
+namespace halo::test {
+
+/// The process's OSMesa context and a renderer on it (made on first use).
+Renderer& renderer();
+
+/// Noisy uint8 volume with two overlapping spheres of different values.
+Volume makeSpheres(glm::ivec3 dims, glm::dvec3 spacing = {1, 1, 1});
+/// Float32 volume with a smooth torus-like blob and a plane, optional NaN/inf voxels.
+Volume makeBlobFloat(glm::ivec3 dims, glm::dvec3 spacing = {1, 1, 1}, bool nonFinite = false);
+
+/// A scene on the volume with the default transfer function and a standard view.
+Scene sceneFor(const Volume& v, int w, int h);
+
+struct Comparison {
+    ImageDifference diff;
+    std::string where;  ///< folder where images were written (on failure)
+};
+/// Renders on GL and CPU and compares; writes gl.png, cpu.png and diff.png under
+/// HALO_TEST_OUTPUT/<name> when the thresholds fail.
+Comparison compareGlCpu(const std::shared_ptr<Volume>& v, const Scene& s, const std::string& name,
+                        double maxRmse, double maxAbs);
+
+std::string outputDir(const std::string& name);
+bool sharedDataAvailable();
+std::string sharedData(const std::string& rel);
+
+} // namespace halo::test
