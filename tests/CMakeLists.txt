@@ -28,3 +28,8 @@ function(halo_gl_test name)
 endfunction()
 
 halo_gl_test(test_gl_vs_cpu test_gl_vs_cpu.cpp)
+
+# Tests of the Qt application (issue 4) live in tests/studio.
+if(HALO_BUILD_APP AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studio/CMakeLists.txt)
+  add_subdirectory(studio)
+endif()
