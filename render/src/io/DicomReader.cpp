@@ -188,8 +188,9 @@ glm::dvec3 colDir(const Slice& s) { return {s.ori[3], s.ori[4], s.ori[5]}; }
 
 std::string fileName(const std::string& p) { return fs::path(p).filename().string(); }
 
+
 std::map<std::string, std::vector<Slice>> scanSeries(const std::string& path, std::string* seriesOfFile,
-                                                      std::string* folder) {
+                                                      std::string* folder, std::string* skipped = nullptr) {
     std::error_code ec;
     const bool isDir = fs::is_directory(path, ec);
     if (!isDir) {
@@ -204,25 +205,36 @@ std::map<std::string, std::vector<Slice>> scanSeries(const std::string& path, st
     bool sawGiven = isDir;
     std::error_code ec2;
     const fs::path given = isDir ? fs::path() : fs::weakly_canonical(path, ec2);
+    std::string firstError;
+    int unreadable = 0;
     for (const auto& f : candidateFiles(*folder)) {
-        auto s = readSliceHeader(f, nullptr);
-        if (!s) continue;
+        std::string err;
+        auto s = readSliceHeader(f, &err);
+        if (!s) {
+            if (firstError.empty()) firstError = fileName(f) + ": " + err;
+            ++unreadable;
+            continue;
+        }
         if (!sawGiven && fs::weakly_canonical(f, ec2) == given) sawGiven = true;
         series[s->uid].push_back(std::move(*s));
     }
     if (!sawGiven) series[*seriesOfFile].push_back(*readSliceHeader(path, nullptr));
-    if (series.empty()) fail(path, isDir ? "folder holds no DICOM images (nor TIFF files)" : "no DICOM image found");
+    if (series.empty())
+        fail(path, firstError.empty() ? std::string(isDir ? "folder holds no DICOM images (nor TIFF files)" : "no DICOM image found")
+                                      : "no readable DICOM image (" + std::to_string(unreadable) + " unreadable; " + firstError + ")");
+    if (unreadable && skipped) *skipped = std::to_string(unreadable) + " DICOM file(s) skipped as unreadable (" + firstError + ")";
     return series;
 }
 
 Plan plan(const std::string& path, const LoadOptions& o) {
-    std::string own, folder;
-    auto series = scanSeries(path, &own, &folder);
+    std::string own, folder, skipped;
+    auto series = scanSeries(path, &own, &folder, &skipped);
     std::error_code ec;
     const bool fromFile = !fs::is_directory(path, ec);
     Plan p;
     p.info.path = path;
     p.info.format = "DICOM";
+    if (!skipped.empty()) p.info.notes.push_back(skipped);
     std::string uid;
     if (!o.dicomSeries.empty()) {
         if (!series.count(o.dicomSeries)) fail(path, "no series with SeriesInstanceUID " + o.dicomSeries);

@@ -248,6 +248,20 @@ std::optional<VoxelType> chooseVoxelType(SampleType t, double slope, double inte
 }
 
 // ---- checks ---------------------------------------------------------------------------------
+namespace {
+std::string big(unsigned __int128 v) {
+    if (v == 0) return "0";
+    std::string s;
+    while (v) s.insert(s.begin(), static_cast<char>('0' + static_cast<int>(v % 10))), v /= 10;
+    return s;
+}
+std::string approx(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3g", v);
+    return b;
+}
+} // namespace
+
 std::uint64_t checkedVoxelCount(const std::string& file, std::int64_t nx, std::int64_t ny,
                                 std::int64_t nz, std::size_t bytesPerVoxel) {
     const std::string d = std::to_string(nx) + "x" + std::to_string(ny) + "x" + std::to_string(nz);
@@ -257,8 +271,7 @@ std::uint64_t checkedVoxelCount(const std::string& file, std::int64_t nx, std::i
     const unsigned __int128 n = static_cast<unsigned __int128>(nx) * static_cast<unsigned __int128>(ny) *
                                 static_cast<unsigned __int128>(nz);
     if (n * bytesPerVoxel > (static_cast<unsigned __int128>(1) << 60))
-        fail(file, "dimensions " + d + " claim " +
-                       std::to_string(static_cast<double>(n * bytesPerVoxel) / 1e12) +
+        fail(file, "dimensions " + d + " claim " + approx(static_cast<double>(n * bytesPerVoxel) / 1e12) +
                        " TB of voxels, more than any file can hold");
     return static_cast<std::uint64_t>(n);
 }
@@ -302,7 +315,7 @@ void validateSpec(RawSpec& spec) {
             const unsigned __int128 need = static_cast<unsigned __int128>(p.fileOffset) + p.skip + p.bytes;
             if (need > size)
                 fail(spec.file, which + " holds " + std::to_string(size) + " bytes but the header needs " +
-                                    std::to_string(static_cast<double>(need)) + " (" +
+                                    big(need) + " (" +
                                     std::to_string(p.fileOffset + p.skip) + " before the voxels + " +
                                     std::to_string(p.bytes) + " voxel bytes)");
         } else {
@@ -315,7 +328,7 @@ void validateSpec(RawSpec& spec) {
             const unsigned __int128 need = static_cast<unsigned __int128>(p.skip) + p.bytes;
             if (need > static_cast<unsigned __int128>(avail) * 1100 + 4096)
                 fail(spec.file, "compressed data of " + std::to_string(avail) + " bytes in " + which +
-                                    " cannot hold the " + std::to_string(static_cast<double>(need)) +
+                                    " cannot hold the " + big(need) +
                                     " bytes the header claims");
         }
         sum += p.bytes;

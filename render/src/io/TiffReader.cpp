@@ -170,10 +170,10 @@ Volume loadTiff(const std::string& path, const LoadOptions& o, VolumeInfo& info)
         if (spec.width != d.x || spec.height != d.y || spec.depth > 1)
             fail(path, "'" + file + "' page " + std::to_string(sub) + " is " + std::to_string(spec.width) + "x" +
                            std::to_string(spec.height) + ", the stack is " + std::to_string(d.x) + "x" + std::to_string(d.y));
-        if (!in->read_image(sub, 0, 0, 1, s.readType, buf.data())) {
-            std::string e = in->geterror();
-            fail(path, "cannot read '" + file + "': " + (e.empty() ? "unknown error" : e));
-        }
+        // OIIO may return true yet log errors (e.g. strips missing from a truncated file).
+        const bool ok = in->read_image(sub, 0, 0, 1, s.readType, buf.data());
+        const std::string e = in->geterror();
+        if (!ok || !e.empty()) fail(path, "cannot read '" + file + "': " + (e.empty() ? "unknown error" : e.substr(0, 300)));
         b.addSlice(buf.data(), s.sample, false);
     }
     Volume v = b.finish();

@@ -1,0 +1,30 @@
+# Tests of the volume readers (issue 5). Linked to halo_core only, so they build while the GL
+# renderer (halo_render) is in flux.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+find_package(ZLIB REQUIRED)
+find_package(DCMTK CONFIG REQUIRED)
+find_package(OpenImageIO REQUIRED)
+if(NOT DEFINED HALO_SHARED_DATA)
+  set(HALO_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data")
+endif()
+
+add_executable(halo_io_tests
+  TestFiles.cpp
+  test_shared_data.cpp
+  test_roundtrip.cpp
+  test_malformed.cpp
+)
+target_link_libraries(halo_io_tests PRIVATE halo_core GTest::gtest GTest::gtest_main
+                      DCMTK::dcmdata ZLIB::ZLIB OpenImageIO::OpenImageIO)
+target_compile_definitions(halo_io_tests PRIVATE HALO_SHARED_DATA="${HALO_SHARED_DATA}")
+gtest_discover_tests(halo_io_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# `halo-volume-info FILE [--mem] [--downsample N]`: prints what `halo-render --info` prints and,
+# with --mem, the peak memory of the load relative to the voxel bytes.
+add_executable(halo-volume-info volume_info_main.cpp)
+target_link_libraries(halo-volume-info PRIVATE halo_core)
+if(EXISTS "${HALO_SHARED_DATA}/cthead_unc/CThead.nhdr")
+  add_test(NAME halo_io_peak_memory_cthead
+           COMMAND halo-volume-info "${HALO_SHARED_DATA}/cthead_unc/CThead.nhdr" --mem --max-ratio 1.5)
+endif()
