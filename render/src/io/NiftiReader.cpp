@@ -134,7 +134,9 @@ Parsed parseNifti(const std::string& path, const LoadOptions&) {
     std::int64_t extra = 1;
     for (int i = 4; i <= nd; ++i) {
         if (dim[i] < 1) fail(path, "dim[" + std::to_string(i) + "] = " + std::to_string(dim[i]) + " must be >= 1");
-        extra = std::min<std::int64_t>(extra * dim[i], std::int64_t(1) << 40);
+        // (found by fuzz_nifti: the product overflowed before being clamped)
+        const std::int64_t cap = std::int64_t(1) << 40;
+        extra = dim[i] > cap / extra ? cap : std::min(cap, extra * dim[i]);
     }
     if (extra > 1) p.info.notes.push_back("file holds " + std::to_string(extra) + " volumes; the first is loaded");
 

@@ -18,7 +18,7 @@ set(HALO_IO_SOURCES
 set(HALO_IO_LIBRARIES ZLIB::ZLIB DCMTK::dcmdata DCMTK::dcmjpeg DCMTK::dcmjpls DCMTK::oflog DCMTK::ofstd
     tinyxml2::tinyxml2)
 
-if(TARGET halo_core)
+if(TARGET halo_core AND NOT HALO_IO_SOURCES_ONLY)
   target_sources(halo_core PRIVATE ${HALO_IO_SOURCES})
   target_include_directories(halo_core PRIVATE ${CMAKE_CURRENT_LIST_DIR}/..)
   target_link_libraries(halo_core PRIVATE ${HALO_IO_LIBRARIES})
