@@ -6,13 +6,14 @@
 layout(binding = 0) uniform sampler2D uField;
 layout(binding = 1) uniform sampler2D uAccIn;
 layout(binding = 2) uniform sampler2D uColorIn;
+layout(binding = 3) uniform sampler2D uSeed;  // cumulative seeds: halos lie outside their objects
 uniform vec4 uActive;
 layout(location = 0) out vec4 oAcc;
 layout(location = 1) out vec4 oColor;
 void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
     vec4 A = texelFetch(uAccIn, px, 0);
-    vec4 An = max(A, texelFetch(uField, px, 0) * uActive);
+    vec4 An = max(A, texelFetch(uField, px, 0) * (vec4(1.0) - texelFetch(uSeed, px, 0)) * uActive);
     vec4 I = texelFetch(uColorIn, px, 0);
 #if EMI_MASK != 0
     for (int j = 0; j < 4; ++j) {

@@ -1,6 +1,8 @@
 // One pass over a chunk of view-aligned slices [uKBegin, uKEnd] (M slices, or all of them when
 // no halo is active): sample, classify, shade, tint by occlusive halos, composite front to back
-// onto the colour so far, and seed the halos (max over the chunk's slices).
+// onto the colour so far, and seed the halos: the output seed is the max over the chunk's
+// slices, max-blended into the cumulative seed image S (see CpuReference.cpp for why S is
+// never cleared).
 // Feature defines: PERSPECTIVE, SHADING, HALOS, OCC_MASK, HV_TEXTURE, HD_TEXTURE, FOCUS.
 #include "common.glsl"
 
@@ -131,10 +133,9 @@ void main() {
         vec3 pw = oWorld + t * dWorld;
         hp = vec4(focusWeight(0, pw), focusWeight(1, pw), focusWeight(2, pw), focusWeight(3, pw));
 #endif
-        // Seed (see CpuReference.cpp): the influences weight a saturating edge term.
-        vec4 edge = min(vec4(1.0), guardedPow(vec4(gm) * uGradScale, uHaloAlpha) *
-                                   guardedPow(vec4(1.0 - ndv), uHaloBeta));
-        S = max(S, clamp(hv * hd * hp, 0.0, 1.0) * edge * uActive);
+        vec4 s = hv * hd * hp * guardedPow(vec4(gm) * uGradScale, uHaloAlpha) *
+                 guardedPow(vec4(1.0 - ndv), uHaloBeta);
+        S = max(S, clamp(s, 0.0, 1.0) * uActive);
 #endif
         if (I.a >= uTermination) break;
     }

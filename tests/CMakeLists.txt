@@ -12,7 +12,8 @@ function(halo_test name)
 endfunction()
 
 # Tests of the volume readers (issue 5) live in tests/io.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/io/CMakeLists.txt)
+option(HALO_IO_TESTS "Build the volume reader tests" ON)
+if(HALO_IO_TESTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/io/CMakeLists.txt)
   add_subdirectory(io)
 endif()
 
@@ -33,3 +34,8 @@ halo_gl_test(test_gl_vs_cpu test_gl_vs_cpu.cpp)
 if(HALO_BUILD_APP AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studio/CMakeLists.txt)
   add_subdirectory(studio)
 endif()
+
+halo_test(test_scene_io test_scene_io.cpp)
+halo_test(test_cli test_cli.cpp)
+target_compile_definitions(test_cli PRIVATE HALO_RENDER_EXE="$<TARGET_FILE:halo-render>")
+add_dependencies(test_cli halo-render)

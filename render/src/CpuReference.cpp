@@ -2,14 +2,30 @@
 // definition of where samples lie (FrameSetup) and the parameters (Scene).
 //
 // Decisions (ALGORITHM.md "decide"), mirrored in shaders/slab.frag and shaders/halo_*.frag:
-// - Seed: s = clamp(h, 0, 1) * min(1, (g |grad f|)^alpha (1 - |n.v|)^beta). The edge term
-//   saturates at 1 and the influences h = h_v h_d h_p weight it, so a value influence of 0.3
-//   gives a weaker halo; with the literal clamp(h * edge) an alpha of 32 saturates every edge
-//   whatever h is, and h only switches halos on or off. Where edge <= 1 both agree.
-// - Seeds accumulate over the M slices of a chunk by max: a surface met by several slices seeds
-//   once, so the seed does not grow with 1/sample distance.
+// - Seed: s = clamp(h_v h_d h_p (g |grad f|)^alpha (1 - |n.v|)^beta, 0, 1) as in Section 3.1.
+//   With alpha = 32 the product saturates on strong edges, so seeds are close to binary: an
+//   influence function mostly switches a halo on or off (weighting inside the clamp, not
+//   after it, keeps seeds binary; fractional seeds alias into rings with slice sampling).
+// - Seeds accumulate by max, and S is not cleared after a generation: it holds the seeds of
+//   everything in front of the current slice. The paper (Section 4) accumulates the seeds of M
+//   slices by blending "so no features will be missed; only if M is chosen too high, some depth
+//   accuracy is sacrificed" and never says to clear S. Clearing it per generation makes each
+//   slab's cross-section of a smooth surface (an annulus) seed its own halo, which darkens the
+//   surface itself in concentric rings and makes the halo's shape depend on M and on the sample
+//   distance. Cumulative seeds put halos at the silhouettes of what lies in front, and M only
+//   changes the depth at which a halo takes effect. Max (not add-and-clamp): a surface met by
+//   several slices seeds once, so the seed does not grow with 1/sample distance.
 // - H0 = |(S(x+1)-S(x-1), S(y+1)-S(y-1))| clamped to [0,1] (edge pixels replicate): a hard 0->1
 //   seed edge gives exactly 1. Spreading reads 0 outside the image.
+// - Depth window: a halo field generated from the seeds in front of slice k is applied only
+//   after a further window W (HaloSharedSettings::depthWindow, voxels) of slices, masked by
+//   (1 - S) with S the cumulative seeds at that time. Halos so lie outside their objects (the
+//   paper: "halos are located outside of objects, while halo seeds lie within other
+//   structures"), and a smooth surface that goes on growing in image space as the slices
+//   advance (a face, a skull seen from the front) masks the halo of its own growing outline
+//   instead of drawing it as rings of equal depth; where a structure really ends (a depth
+//   discontinuity deeper than W) its halo shows. The window is counted in depth, not in
+//   generations, so it is the same whatever M and the sample distance.
 // - Every halo channel keeps a running max A of its generated fields. Occlusive halos map A
 //   (the paper's occlusion image O). Emissive halos composite, at each generation, only the
 //   increase from profile(A_old) to profile(A_new): the opacity a ray receives from a halo is
@@ -30,6 +46,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <deque>
 #include <cmath>
 #include <numbers>
 #include <thread>
@@ -233,19 +250,16 @@ Image renderCpuReference(const Volume& volume, const Scene& scene, int width, in
             if (!fs.sliceRange(o, d, r.k0, r.k1)) { r.k0 = 1; r.k1 = 0; }
         }
 
-    auto generate = [&] {
-        for (int j = 0; j < kMaxHalos; ++j) {
-            if (!halos[j].active) continue;
-            std::vector<double> s(np);
-            for (std::size_t i = 0; i < np; ++i) s[i] = seed[i][j];
-            const std::vector<double> hf = generateHaloFieldCpu(s, width, height, N, halos[j].spread);
-            for (std::size_t i = 0; i < np; ++i) field[i][j] = hf[i];
-        }
-        // Update: running max; emissive increments composited in channel order.
+    // Halo fields wait `lag` generations (the depth window) before they are applied, masked by
+    // the seeds gathered meanwhile (see the decision at the top of this file).
+    const int lag = haloLagGenerations(scene.haloSettings, scene.render.sampleDistance, M);
+    std::deque<std::vector<glm::dvec4>> pending;
+    auto apply = [&](const std::vector<glm::dvec4>& fieldIn) {
+        // Update: running max of the masked field; emissive increments in channel order.
         for (std::size_t i = 0; i < np; ++i) {
             for (int j = 0; j < kMaxHalos; ++j) {
                 if (!halos[j].active) continue;
-                const double aOld = acc[i][j], aNew = std::max(aOld, field[i][j]);
+                const double aOld = acc[i][j], aNew = std::max(aOld, fieldIn[i][j] * (1.0 - seed[i][j]));
                 acc[i][j] = aNew;
                 if (!halos[j].emissive) continue;
                 const double pOld = mapProfile(halos[j], aOld).a;
@@ -256,7 +270,20 @@ Image renderCpuReference(const Volume& volume, const Scene& scene, int width, in
                 const double t = (1.0 - I.a) * inc;
                 I += glm::dvec4(glm::dvec3(mNew) * t, t);
             }
-            seed[i] = glm::dvec4(0);
+        }
+    };
+    auto generate = [&] {
+        for (int j = 0; j < kMaxHalos; ++j) {
+            if (!halos[j].active) continue;
+            std::vector<double> s(np);
+            for (std::size_t i = 0; i < np; ++i) s[i] = seed[i][j];
+            const std::vector<double> hf = generateHaloFieldCpu(s, width, height, N, halos[j].spread);
+            for (std::size_t i = 0; i < np; ++i) field[i][j] = hf[i];
+        }
+        pending.push_back(field);
+        if (int(pending.size()) > lag) {
+            apply(pending.front());
+            pending.pop_front();
         }
         if (buffers) ++buffers->generations;
     };
@@ -321,9 +348,9 @@ Image renderCpuReference(const Volume& volume, const Scene& scene, int width, in
                                                        : h.hv.evaluate(f);
                             const double hd = hasNormal && pl2 > kDirectionEpsilon ? h.hd.evaluate(theta) : h.hdMean;
                             const double hp = focusWeight(h.focus, pw);
-                            const double edge = std::min(1.0, guardedPow(gm * h.gradScale, h.alpha) *
-                                                                  guardedPow(1.0 - ndv, h.beta));
-                            S[j] = std::max(S[j], std::clamp(hv * hd * hp, 0.0, 1.0) * edge);
+                            const double s = hv * hd * hp * guardedPow(gm * h.gradScale, h.alpha) *
+                                             guardedPow(1.0 - ndv, h.beta);
+                            S[j] = std::max(S[j], std::clamp(s, 0.0, 1.0));
                         }
                     }
                     if (I.a >= termination) break;
@@ -333,7 +360,10 @@ Image renderCpuReference(const Volume& volume, const Scene& scene, int width, in
             }
         });
     }
-    if (anyEmissive) generate();
+    if (anyEmissive) {
+        generate();
+        for (; !pending.empty(); pending.pop_front()) apply(pending.front());
+    }
     (void)anyOcclusive;
 
     Image out(width, height);

@@ -101,6 +101,8 @@ struct Renderer::Impl {
     gl::Framebuffer slabFbo[2], updateFbo[2][2], gradFbo, spreadFbo[2], outFbo;
     int ci = 0, ai = 0;       // current colour / accumulation index
     GLuint lastField = 0;     // texture holding the last generated field
+    std::vector<gl::Texture> pending;  // fields waiting out the depth window (ring)
+    int pendingW = 0, pendingH = 0;
     int passes = 0;
 
     void ensureTargets(int width, int height) {
@@ -411,18 +413,40 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     glBindTextureUnit(5, d.hvLut.id());
     glBindTextureUnit(6, d.hdLut.id());
 
-    auto generation = [&] {
-        const GLuint field = d.generate(d.seed.id(), N, spreadD);
-        d.lastField = field;
+    // Fields wait `lag` generations in a ring of textures before they are applied (depth
+    // window, see CpuReference.cpp).
+    const int lag = anyHalo ? haloLagGenerations(scene.haloSettings, scene.render.sampleDistance, M) : 0;
+    if (int(d.pending.size()) < lag || d.pendingW != width || d.pendingH != height) {
+        if (d.pendingW != width || d.pendingH != height) d.pending.clear();
+        while (int(d.pending.size()) < lag) d.pending.push_back(makeTexture2D(width, height));
+        d.pendingW = width;
+        d.pendingH = height;
+    }
+    int generated = 0;
+    auto applyField = [&](GLuint field) {
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, d.updateFbo[1 - d.ai][1 - d.ci].id());
         glBindTextureUnit(0, field);
         glBindTextureUnit(1, d.acc[d.ai].id());
         glBindTextureUnit(2, d.color[d.ci].id());
+        glBindTextureUnit(3, d.seed.id());
         glBindTextureUnit(4, d.profileLut.id());
         d.draw(update);
         d.ai = 1 - d.ai;
         d.ci = 1 - d.ci;
+    };
+    auto generation = [&] {
+        const GLuint field = d.generate(d.seed.id(), N, spreadD);
+        d.lastField = field;
         ++stats.generations;
+        if (lag == 0) {
+            applyField(field);
+        } else {
+            const int slot = generated % lag;
+            if (generated >= lag) applyField(d.pending[slot].id());  // the field from `lag` ago
+            glCopyImageSubData(field, GL_TEXTURE_2D, 0, 0, 0, 0, d.pending[slot].id(), GL_TEXTURE_2D, 0, 0, 0, 0,
+                               width, height, 1);
+        }
+        ++generated;
         // Restore the slab pass's bindings.
         glBindTextureUnit(0, d.volumeTex.id());
         glBindTextureUnit(1, d.tfLut.id());
@@ -441,10 +465,19 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
         glBindTextureUnit(3, d.acc[d.ai].id());
         u.i("uKBegin", g * M);
         u.i("uKEnd", std::min(fs.sliceCount, (g + 1) * M) - 1);
+        if (anyHalo) {  // the seed attachment keeps the max over all chunks so far
+            glEnablei(GL_BLEND, 1);
+            glBlendEquationi(1, GL_MAX);
+        }
         d.draw(slab);
+        if (anyHalo) glDisablei(GL_BLEND, 1);
         d.ci = 1 - d.ci;
     }
-    if (emiMask) generation();
+    if (emiMask) {
+        generation();
+        // Flush the fields still waiting, oldest first.
+        for (int g = std::max(0, generated - lag); lag > 0 && g < generated; ++g) applyField(d.pending[g % lag].id());
+    }
 
     // Final: over the background, whole viewport.
     glDisable(GL_SCISSOR_TEST);

@@ -116,6 +116,11 @@ double autoGradientScale(const Volume& v) {
     return 2.0 / q;
 }
 
+int haloLagGenerations(const HaloSharedSettings& s, double sampleDistance, int m) {
+    if (!(s.depthWindow > 0) || !(sampleDistance > 0) || m < 1) return 0;
+    return std::min(256, static_cast<int>(std::ceil(s.depthWindow / (sampleDistance * m) - 1e-9)));
+}
+
 double effectiveGradientScale(const HaloParams& h, const Volume& v) {
     return h.gradientScale > 0 ? h.gradientScale : autoGradientScale(v);
 }

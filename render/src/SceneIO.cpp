@@ -150,6 +150,7 @@ HaloSharedSettings readHaloSettings(Obj& parent) {
     Obj o(parent.at("haloSettings"), parent.sub("haloSettings"), parent.ctx());
     s.slicesPerGeneration = o.integer("M", s.slicesPerGeneration, 1, 100000);
     s.spreadingPasses = o.integer("N", s.spreadingPasses, 0, 12);
+    s.depthWindow = o.number("depthWindow", s.depthWindow, 0, 1000);
     return s;
 }
 
@@ -394,7 +395,8 @@ std::string sceneToJson(const Scene& s, const std::string& baseDir) {
     } else {
         j["volume"] = {{"builtin", s.volume.builtin.empty() ? "demo" : s.volume.builtin}, {"size", s.volume.demoSize}};
     }
-    j["transferFunction"] = {{"points", writeRamp(s.transferFunction)}};
+    if (!s.transferFunction.points().empty())
+        j["transferFunction"] = {{"points", writeRamp(s.transferFunction)}};
     const Camera& c = s.camera;
     j["camera"] = {{"projection", c.projection == Projection::Perspective ? "perspective" : "orthographic"},
                    {"target", vecJson<3>(c.target)},
@@ -411,7 +413,8 @@ std::string sceneToJson(const Scene& s, const std::string& baseDir) {
                    {"transparentBackground", r.transparentBackground},
                    {"earlyTermination", r.earlyTermination}};
     j["output"] = {{"width", s.width}, {"height", s.height}};
-    j["haloSettings"] = {{"M", s.haloSettings.slicesPerGeneration}, {"N", s.haloSettings.spreadingPasses}};
+    j["haloSettings"] = {{"M", s.haloSettings.slicesPerGeneration}, {"N", s.haloSettings.spreadingPasses},
+                         {"depthWindow", s.haloSettings.depthWindow}};
     json halos = json::array();
     for (const auto& h : s.halos) halos.push_back(writeHalo(h));
     j["halos"] = halos;
@@ -478,7 +481,8 @@ std::string presetToJson(const HaloPreset& p) {
     j["version"] = kPresetVersion;
     j["name"] = p.name;
     j["description"] = p.description;
-    j["haloSettings"] = {{"M", p.settings.slicesPerGeneration}, {"N", p.settings.spreadingPasses}};
+    j["haloSettings"] = {{"M", p.settings.slicesPerGeneration}, {"N", p.settings.spreadingPasses},
+                         {"depthWindow", p.settings.depthWindow}};
     json halos = json::array();
     for (const auto& h : p.halos) halos.push_back(writeHalo(h));
     j["halos"] = halos;

@@ -17,7 +17,7 @@ struct Scene;
 /// Every buffer of the frame, for tests that must check them all (NaN, range).
 struct CpuFrameBuffers {
     /// Halo channels as 4 doubles a pixel (the RGBA of the GL images), bottom-up rows.
-    std::vector<double> lastSeed;     ///< S of the last chunk
+    std::vector<double> lastSeed;     ///< S (cumulative seeds) after the last chunk
     std::vector<double> lastField;    ///< H of the last generation
     std::vector<double> accumulated;  ///< running max of H (emissive and occlusive channels)
     int generations = 0;

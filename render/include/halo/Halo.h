@@ -44,9 +44,16 @@ struct HaloParams {
 struct HaloSharedSettings {
     int slicesPerGeneration = 4;  ///< M
     int spreadingPasses = 4;      ///< N
+    /// Depth (voxels) a seeding structure must end by before its halo shows; see
+    /// CpuReference.cpp. 0 applies each halo field at once.
+    double depthWindow = 4.0;
     bool operator==(const HaloSharedSettings&) const = default;
 };
 
 constexpr int kMaxHalos = 4;
+
+/// The number of generations a halo field waits: the depth window over the depth of one
+/// generation (M slices of the sample distance), rounded up.
+int haloLagGenerations(const HaloSharedSettings& s, double sampleDistance, int slicesPerGeneration);
 
 } // namespace halo

@@ -1,0 +1,115 @@
+// halo-render's command line: bad scene files and bad arguments give clear messages and the
+// documented exit codes (2 usage, 3 unreadable input, 4 rendering failure); good ones write.
+#include <gtest/gtest.h>
+
+#include "halo/Image.h"
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result { int code; std::string err; };
+
+Result run(const std::string& args) {
+    const std::string cmd = std::string(HALO_RENDER_EXE) + " " + args + " 2>&1";
+    FILE* p = popen(cmd.c_str(), "r");
+    std::string out;
+    std::array<char, 4096> buf;
+    while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+    const int st = pclose(p);
+    return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+}
+
+fs::path tmp() {
+    const fs::path d = fs::temp_directory_path() / "halo_cli_test";
+    fs::create_directories(d);
+    return d;
+}
+
+std::string write(const std::string& name, const std::string& text) {
+    const fs::path p = tmp() / name;
+    std::ofstream(p) << text;
+    return p.string();
+}
+
+struct Case { const char* name; std::string args; int code; const char* expect; };
+
+class Cli : public ::testing::TestWithParam<Case> {};
+
+TEST_P(Cli, ExitCodeAndMessage) {
+    const Case& c = GetParam();
+    const Result r = run(c.args);
+    EXPECT_EQ(r.code, c.code) << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << r.err;
+}
+
+const std::string out = " --out " + (tmp() / "o.png").string() + " --size 32x32 --quiet";
+
+INSTANTIATE_TEST_SUITE_P(BadInput, Cli, ::testing::Values(
+    Case{"noOut", "", 2, "--out FILE is required"},
+    Case{"unknownFlag", "--frobnicate" + out, 2, "unknown option '--frobnicate'"},
+    Case{"badSize", "--size 12by3 --out x.png", 2, "--size"},
+    Case{"hugeSize", "--size 99999x2 --out x.png", 2, "--size"},
+    Case{"badExtension", "--out figure.bmp", 2, "no known image extension"},
+    Case{"missingValue", "--scene", 2, "--scene needs a value"},
+    Case{"badContext", "--context vulkan" + out, 2, "--context"},
+    Case{"badView", "--view sideways" + out, 2, "--view"},
+    Case{"missingScene", "--scene /nonexistent/scene.json" + out, 3, "/nonexistent/scene.json: no such file"},
+    Case{"truncatedScene", "--scene " + write("trunc.json", R"({"format": "halo-studio-scene", "version": 2, "render": {"shad)") + out, 3, "not valid JSON"},
+    Case{"wrongType", "--scene " + write("type.json", R"({"format": "halo-studio-scene", "version": 2, "render": {"shading": "yes"}})") + out, 3, "$.render.shading"},
+    Case{"outOfRange", "--scene " + write("range.json", R"({"format": "halo-studio-scene", "version": 2, "haloSettings": {"M": 0}})") + out, 3, "$.haloSettings.M"},
+    Case{"unknownVersion", "--scene " + write("ver.json", R"({"format": "halo-studio-scene", "version": 7})") + out, 3, "newer than this program reads"},
+    Case{"sceneIsFolder", "--scene " + tmp().string() + out, 3, "is a folder"},
+    Case{"missingVolume", "--volume /nonexistent/head.nrrd" + out, 3, "/nonexistent/head.nrrd"},
+    Case{"missingVolumeInScene", "--scene " + write("vol.json", R"({"format": "halo-studio-scene", "version": 2, "volume": {"path": "gone.nrrd"}})") + out, 3, "gone.nrrd"},
+    Case{"unknownPreset", "--preset no-such-style" + out, 3, "no built-in preset named 'no-such-style'"},
+    Case{"badPresetFile", "--preset " + write("p.json", R"({"format": "halo-studio-halo-preset", "version": 1, "halos": [{"alpha": -3}]})") + out, 3, "$.halos[0].alpha"},
+    Case{"unwritableOutput", "--out /nonexistent-dir/x.png --size 16x16 --quiet", 4, "/nonexistent-dir/x.png"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(Cli, HelpAndPresetList) {
+    EXPECT_EQ(run("--help").code, 0);
+    const Result r = run("--list-presets");
+    EXPECT_EQ(r.code, 0);
+    EXPECT_NE(r.err.find("cartoon"), std::string::npos);
+}
+
+TEST(Cli, RendersDemoWithAlphaAndScene) {
+    const fs::path png = tmp() / "demo_alpha.png";
+    const fs::path scene = tmp() / "rendered.json";
+    const Result r = run("--out " + png.string() + " --size 48x40 --transparent --quiet --save-scene " + scene.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    std::string meta;
+    const halo::Image img = halo::readImage(png.string(), &meta);
+    EXPECT_EQ(img.width, 48);
+    EXPECT_EQ(img.height, 40);
+    EXPECT_NE(meta.find("halo-studio-scene"), std::string::npos);
+    // Transparent corners, opaque-ish middle.
+    EXPECT_LT(img.at(0, 0)[3], 0.01f);
+    EXPECT_GT(img.at(24, 20)[3], 0.5f);
+    // The saved scene renders the same image again.
+    const fs::path png2 = tmp() / "demo_again.png";
+    ASSERT_EQ(run("--scene " + scene.string() + " --out " + png2.string() + " --quiet").code, 0);
+    const halo::Image again = halo::readImage(png2.string());
+    const auto d = halo::compareImages(img, again);
+    EXPECT_LT(d.maxAbs, 1.0 / 255 + 1e-6);
+}
+
+TEST(Cli, WritesEveryFormat) {
+    for (const char* ext : {"png", "tif", "exr", "jpg"}) {
+        const fs::path f = tmp() / (std::string("fmt.") + ext);
+        fs::remove(f);
+        const Result r = run("--out " + f.string() + " --size 24x24 --no-halos --quiet --bits " +
+                             (std::string(ext) == "png" ? "16" : "8"));
+        EXPECT_EQ(r.code, 0) << ext << ": " << r.err;
+        EXPECT_TRUE(fs::exists(f)) << ext;
+    }
+}
+
+} // namespace

@@ -1,0 +1,166 @@
+// Scene and preset files: round trips, versions, and bad files rejected with the JSON path.
+#include <gtest/gtest.h>
+
+#include "halo/Error.h"
+#include "halo/SceneIO.h"
+
+#include <filesystem>
+#include <fstream>
+
+using namespace halo;
+
+namespace {
+
+std::string minimal(int version = 2) {
+    return R"({"format": "halo-studio-scene", "version": )" + std::to_string(version) + "}";
+}
+
+std::string errorOf(const std::string& text) {
+    try {
+        sceneFromJson(text, "test.json");
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(SceneIO, RoundTripKeepsEverything) {
+    Scene s;
+    s.transferFunction = ColorRamp({{0.1, {1, 0, 0, 0}}, {0.7, {0.5, 0.5, 1, 0.8}}});
+    s.camera.projection = Projection::Perspective;
+    s.camera.orbit(30, 20);
+    s.camera.distance = 321.5;
+    s.render.sampleDistance = 0.25;
+    s.render.shading = false;
+    s.render.transparentBackground = true;
+    s.width = 640;
+    s.height = 480;
+    HaloParams h;
+    h.name = "Bone";
+    h.type = HaloType::Occlusive;
+    h.valueInfluence.setPoints({{0.5, 0}, {0.6, 1}});
+    h.directionalInfluence.ranges.push_back({45, 60, 20});
+    h.focus = {true, {1, 2, 3}, 20, 0};
+    h.alpha = 16;
+    h.beta = 0.5;
+    h.gradientScale = 7.5;
+    h.spread = 0.95;
+    h.profile = ColorRamp({{0, {0, 0, 0, 0}}, {1, {0.1, 0.2, 0.3, 1}}});
+    h.opacityScale = 0.7;
+    s.halos = {h, HaloParams{}};
+    s.haloSettings = {8, 5};
+    const Scene back = sceneFromJson(sceneToJson(s), "mem");
+    EXPECT_EQ(back.transferFunction, s.transferFunction);
+    EXPECT_EQ(back.halos, s.halos);
+    EXPECT_EQ(back.haloSettings, s.haloSettings);
+    EXPECT_EQ(back.render, s.render);
+    EXPECT_EQ(back.width, 640);
+    EXPECT_NEAR(back.camera.rotation.x, s.camera.rotation.x, 1e-12);
+    EXPECT_EQ(back.camera.projection, Projection::Perspective);
+}
+
+TEST(SceneIO, VersionOneLoadsWithoutHalos) {
+    ReadReport r;
+    const Scene s = sceneFromJson(R"({"format": "halo-studio-scene", "version": 1,
+        "render": {"sampleDistance": 1.0}, "halos": []})", "v1.json", "", &r);
+    EXPECT_TRUE(s.halos.empty());
+    EXPECT_DOUBLE_EQ(s.render.sampleDistance, 1.0);
+    ASSERT_EQ(r.warnings.size(), 1u);  // "halos" is not part of version 1
+    EXPECT_NE(r.warnings[0].find("$.halos"), std::string::npos);
+}
+
+TEST(SceneIO, UnknownKeysAreReported) {
+    ReadReport r;
+    sceneFromJson(R"({"format": "halo-studio-scene", "version": 2, "camera": {"zoom": 2}, "extra": 1})", "u.json", "", &r);
+    ASSERT_EQ(r.warnings.size(), 2u);
+    EXPECT_NE(r.warnings[0].find("$.camera.zoom"), std::string::npos);
+    EXPECT_NE(r.warnings[1].find("$.extra"), std::string::npos);
+}
+
+struct Bad { const char* name; std::string text; const char* expect; };
+
+class BadScene : public ::testing::TestWithParam<Bad> {};
+
+TEST_P(BadScene, RejectedWithPath) {
+    const std::string e = errorOf(GetParam().text);
+    ASSERT_FALSE(e.empty()) << "accepted";
+    EXPECT_NE(e.find("test.json"), std::string::npos) << e;
+    EXPECT_NE(e.find(GetParam().expect), std::string::npos) << e;
+}
+
+INSTANTIATE_TEST_SUITE_P(Files, BadScene, ::testing::Values(
+    Bad{"truncated", R"({"format": "halo-studio-scene", "version": 2, "render": {)", "not valid JSON"},
+    Bad{"notObject", "[1, 2]", "expected an object"},
+    Bad{"noFormat", R"({"version": 2})", "$.format"},
+    Bad{"wrongFormat", R"({"format": "something-else", "version": 2})", "$.format"},
+    Bad{"noVersion", R"({"format": "halo-studio-scene"})", "$.version"},
+    Bad{"futureVersion", R"({"format": "halo-studio-scene", "version": 99})", "newer"},
+    Bad{"versionString", R"({"format": "halo-studio-scene", "version": "2"})", "$.version"},
+    Bad{"sampleDistanceType", R"({"format": "halo-studio-scene", "version": 2, "render": {"sampleDistance": "fine"}})", "$.render.sampleDistance"},
+    Bad{"sampleDistanceRange", R"({"format": "halo-studio-scene", "version": 2, "render": {"sampleDistance": -1}})", "$.render.sampleDistance"},
+    Bad{"widthZero", R"({"format": "halo-studio-scene", "version": 2, "output": {"width": 0}})", "$.output.width"},
+    Bad{"widthFloat", R"({"format": "halo-studio-scene", "version": 2, "output": {"width": 12.5}})", "$.output.width"},
+    Bad{"colourRange", R"({"format": "halo-studio-scene", "version": 2, "transferFunction": {"points": [{"pos": 0.5, "rgba": [1, 2, 0, 1]}]}})", "$.transferFunction.points[0].rgba[1]"},
+    Bad{"colourLength", R"({"format": "halo-studio-scene", "version": 2, "transferFunction": {"points": [{"pos": 0.5, "rgba": [1, 0, 1]}]}})", "rgba"},
+    Bad{"emptyTf", R"({"format": "halo-studio-scene", "version": 2, "transferFunction": {"points": []}})", "$.transferFunction.points"},
+    Bad{"projection", R"({"format": "halo-studio-scene", "version": 2, "camera": {"projection": "fisheye"}})", "$.camera.projection"},
+    Bad{"zeroQuaternion", R"({"format": "halo-studio-scene", "version": 2, "camera": {"rotation": [0, 0, 0, 0]}})", "$.camera.rotation"},
+    Bad{"view", R"({"format": "halo-studio-scene", "version": 2, "camera": {"view": "sideways"}})", "$.camera.view"},
+    Bad{"tooManyHalos", R"({"format": "halo-studio-scene", "version": 2, "halos": [{}, {}, {}, {}, {}]})", "$.halos"},
+    Bad{"haloType", R"({"format": "halo-studio-scene", "version": 2, "halos": [{"type": "glowing"}]})", "$.halos[0].type"},
+    Bad{"spreadRange", R"({"format": "halo-studio-scene", "version": 2, "halos": [{}, {"spread": 1.5}]})", "$.halos[1].spread"},
+    Bad{"gradientScale", R"({"format": "halo-studio-scene", "version": 2, "halos": [{"gradientScale": "big"}]})", "$.halos[0].gradientScale"},
+    Bad{"passes", R"({"format": "halo-studio-scene", "version": 2, "haloSettings": {"N": 40}})", "$.haloSettings.N"},
+    Bad{"volumeBoth", R"({"format": "halo-studio-scene", "version": 2, "volume": {"path": "a.nrrd", "builtin": "demo"}})", "$.volume"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(SceneIO, FailedReadLeavesSceneUntouched) {
+    Scene s;
+    s.width = 123;
+    const Scene before = s;
+    try {
+        s = sceneFromJson(R"({"format": "halo-studio-scene", "version": 2, "output": {"width": 640, "height": -1}})", "x.json");
+    } catch (const InputError&) {}
+    EXPECT_EQ(s, before);
+}
+
+TEST(SceneIO, AtomicWriteAndRelativeVolumePath) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / "halo_scene_io_test";
+    fs::create_directories(dir / "data");
+    Scene s;
+    s.volume.builtin.clear();
+    s.volume.path = (dir / "data" / "head.nrrd").string();
+    writeSceneFile((dir / "a.json").string(), s);
+    const std::string text = readTextFile((dir / "a.json").string());
+    EXPECT_NE(text.find("\"data/head.nrrd\""), std::string::npos) << text;
+    const Scene back = readSceneFile((dir / "a.json").string());
+    EXPECT_EQ(fs::path(back.volume.path), (dir / "data" / "head.nrrd"));
+    for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos);
+    fs::remove_all(dir);
+}
+
+TEST(Presets, BuiltinsLoadAndApply) {
+    const auto names = builtinPresetNames();
+    for (const char* n : {"dark-depth-halo", "white-contour", "cyan-glow", "directional-shadow", "focus-highlight", "cartoon"})
+        EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
+    for (const auto& n : names) {
+        const HaloPreset p = builtinPreset(n);
+        EXPECT_GE(p.halos.size(), 1u);
+        EXPECT_LE(p.halos.size(), 4u);
+        Scene s;
+        applyPreset(s, p);
+        EXPECT_EQ(s.halos, p.halos);
+        const HaloPreset back = presetFromJson(presetToJson(p), "mem");
+        EXPECT_EQ(back.halos, p.halos);
+    }
+    EXPECT_FALSE(builtinPreset("cartoon").shading);
+    EXPECT_THROW(builtinPreset("nope"), InputError);
+}
+
+TEST(Presets, BadPresetRejected) {
+    EXPECT_THROW(presetFromJson(R"({"format": "halo-studio-halo-preset", "version": 1, "halos": []})", "p.json"), InputError);
+    EXPECT_THROW(presetFromJson(R"({"format": "halo-studio-scene", "version": 1, "halos": [{}]})", "p.json"), InputError);
+}
+
+} // namespace
