@@ -1,0 +1,96 @@
+#!/usr/bin/env bash
+# Smoke test of halo-bench: every mode at tiny settings (64x64 viewport, 48^3 demo), checking the
+# CSV columns and that every row holds numbers. The VTK peer is skipped (and said so) where
+# VTK's Python module or xvfb-run is missing.
+# Usage: smoke_test.sh HALO_BENCH [OUT_DIR]
+set -euo pipefail
+bench=${1:?usage: smoke_test.sh HALO_BENCH [OUT_DIR]}
+out=${2:-$(mktemp -d)}
+rm -rf "$out"
+mkdir -p "$out"
+here=$(cd "$(dirname "$0")" && pwd)
+common=(--dataset demo --demo-size 48 --size 64 --quiet)
+passed=0
+failed=0
+
+ok() { echo "ok: $*"; passed=$((passed + 1)); }
+bad() { echo "FAILED: $*"; failed=$((failed + 1)); }
+
+# check_csv FILE HEADER ROWS NUMERIC_COLUMNS...: exact header, ROWS data rows, every row with as
+# many fields as the header, the named columns (1-based) numbers > 0.
+check_csv() {
+  local file=$1 header=$2 rows=$3
+  shift 3
+  if [ ! -s "$file" ]; then bad "$file missing or empty"; return; fi
+  if [ "$(head -n 1 "$file")" != "$header" ]; then
+    bad "$file header is '$(head -n 1 "$file")', want '$header'"
+    return
+  fi
+  local n
+  n=$(($(wc -l < "$file") - 1))
+  if [ "$n" -ne "$rows" ]; then bad "$file has $n rows, want $rows"; return; fi
+  local cols="$*"
+  if ! awk -F, -v nf="$(echo "$header" | awk -F, '{print NF}')" -v cols="$cols" '
+      NR == 1 { next }
+      NF != nf { print "row " NR ": " NF " fields"; bad = 1 }
+      { n = split(cols, c, " "); for (i = 1; i <= n; ++i)
+          if ($c[i] !~ /^[0-9.eE+-]+$/ || $c[i] + 0 <= 0) { print "row " NR " column " c[i] ": " $c[i]; bad = 1 } }
+      END { exit bad }' "$file"; then
+    bad "$file has malformed rows"
+    return
+  fi
+  ok "$file: header and $rows rows"
+}
+
+# Table 1: reference, reference without early termination, M = 1,2,4,8 x {1, 4} halos.
+if "$bench" table1 "${common[@]}" --steps 2 --csv "$out/table1.csv" > "$out/table1.txt" 2>&1; then
+  check_csv "$out/table1.csv" "dataset,config,M,halos,median_ms,fps,percent_of_reference" 10 5 6 7
+  grep -q "paper fps" "$out/table1.txt" && ok "table1 prints the paper's figures" || bad "table1 output lacks the paper's figures"
+else
+  bad "halo-bench table1 exited $?"; cat "$out/table1.txt"
+fi
+
+# Error against run time, reduced grid, with the plot; then the same on EGL.
+for ctx in osmesa egl; do
+  if "$bench" error "${common[@]}" --context $ctx --M 1,4 --ds 0.5,2 --N 2,4 --repeat 1 \
+      --csv "$out/error_$ctx.csv" --plot "$out/error_$ctx.png" > "$out/error_$ctx.txt" 2>&1; then
+    check_csv "$out/error_$ctx.csv" \
+      "dataset,M,sample_distance,N,median_ms,fps,rmse,max_abs,ssim,pareto,time_fraction_of_converged" 8 2 3 5 6 9 11
+    if awk -F, 'NR > 1 && $10 == 1 { f = 1 } END { exit !f }' "$out/error_$ctx.csv"; then
+      ok "error ($ctx): a Pareto front is marked"
+    else
+      bad "error ($ctx): no Pareto point"
+    fi
+    if [ "$(head -c 8 "$out/error_$ctx.png" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ]; then
+      ok "error ($ctx): plot is a PNG"
+    else
+      bad "error ($ctx): no PNG plot"
+    fi
+  else
+    bad "halo-bench error --context $ctx exited $?"; cat "$out/error_$ctx.txt"
+  fi
+done
+
+# Peer: needs VTK's Python module and Xvfb.
+py=/usr/bin/python3
+[ -x "$py" ] || py=python3
+if command -v xvfb-run > /dev/null && "$py" -c "import vtkmodules.vtkRenderingVolumeOpenGL2" 2> /dev/null; then
+  if "$bench" peer "${common[@]}" --steps 1 --rounds 1 --python "$py" --peer-script "$here/vtk_peer.py" \
+      --csv "$out/peer.csv" > "$out/peer.txt" 2>&1; then
+    check_csv "$out/peer.csv" "dataset,renderer,median_ms,fps,frames,vtk_over_ours" 2 3 4 5 6
+    grep -q "^ratio: " "$out/peer.txt" && ok "peer prints the ratio" || bad "peer output lacks the ratio"
+  else
+    bad "halo-bench peer exited $?"; cat "$out/peer.txt"
+  fi
+else
+  echo "peer: skipped (needs xvfb-run and python3-vtk9, see .ci/packages-bench.txt)"
+fi
+
+# Usage errors exit 2.
+set +e
+"$bench" nonsense > /dev/null 2>&1; rc=$?
+set -e
+[ "$rc" -eq 2 ] && ok "an unknown mode exits 2" || bad "an unknown mode exits $rc, want 2"
+
+echo "bench smoke: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]
