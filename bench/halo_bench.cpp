@@ -277,16 +277,16 @@ Scene baseScene(const Volume& v, int size, double sampleDistance) {
     return s;
 }
 
-/// `steps` poses about each world axis (x, y, z) through the target, at angles
-/// 360 (i + 0.5) / steps degrees: the half step keeps the three rotations from repeating the
-/// base view.
+/// `steps` poses about each world axis (x, y, z) through the target, at 360 k / (steps + 1)
+/// degrees, k = 1..steps: a full turn sampled evenly, leaving out the base view that all three
+/// rotations share (steps = 2: 120 and 240 degrees, oblique views; steps = 1: 180 degrees).
 std::vector<Camera> rotationPoses(const Camera& base, int steps) {
     std::vector<Camera> poses;
     const glm::dvec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     for (const auto& axis : axes)
         for (int i = 0; i < steps; ++i) {
             Camera c = base;
-            const double a = glm::radians(360.0 * (i + 0.5) / steps);
+            const double a = glm::radians(360.0 * (i + 1) / (steps + 1));
             c.rotation = glm::normalize(glm::angleAxis(a, axis) * base.rotation);
             poses.push_back(c);
         }
@@ -313,16 +313,24 @@ struct Timing {
     Image first;  // the first pose's image
 };
 
-/// Renders a warm-up frame at poses[0], then every pose once, timing each.
+/// Renders every pose once, timing each; keeps the first pose's image when asked. With `warmUp`,
+/// first an untimed frame of the same scene at 8x the sample distance and M >= 8: it compiles
+/// the same specialised programs (their defines do not depend on M or the sample distance) and
+/// allocates the same targets, at a fraction of a frame's cost.
 Timing timeFrames(Renderer& r, Scene s, const std::vector<Camera>& poses, bool keepImage, const Log& log,
-                  const std::string& label) {
+                  const std::string& label, bool warmUp = true) {
     Timing t;
-    s.camera = poses.at(0);
-    r.render(s, s.width, s.height);
-    if (keepImage) t.first = r.readImage();
+    if (warmUp) {
+        Scene w = s;
+        w.camera = poses.at(0);
+        w.render.sampleDistance *= 8;
+        w.haloSettings.slicesPerGeneration = std::max(8, w.haloSettings.slicesPerGeneration);
+        r.render(w, w.width, w.height);
+    }
     for (std::size_t i = 0; i < poses.size(); ++i) {
         s.camera = poses[i];
         const FrameStats st = r.render(s, s.width, s.height);
+        if (i == 0 && keepImage) t.first = r.readImage();
         t.ms.push_back(st.milliseconds);
         t.slices += st.slices;
         t.chunks += st.chunks;
@@ -822,6 +830,7 @@ int Bench::error() {
 
         std::vector<GridPoint> pts;
         std::map<int, double> refMs;
+        bool first = true;  // one warm-up: the programs do not depend on M, ds or N
         for (int n : o.gridN) {
             Scene r = base;
             r.haloSettings.slicesPerGeneration = 1;
@@ -829,7 +838,8 @@ int Bench::error() {
             r.render.sampleDistance = o.refDs;
             std::ostringstream label;
             label << "converged M1 ds" << o.refDs << " N" << n;
-            const Timing rt = timeFrames(*renderer, r, {base.camera}, true, log, label.str());
+            const Timing rt = timeFrames(*renderer, r, {base.camera}, true, log, label.str(), first);
+            first = false;
             refMs[n] = rt.medianMs;
             writeIfAsked(o, d.name + "_converged_N" + std::to_string(n), rt.first);
             for (double ds : o.gridDs)
@@ -842,7 +852,7 @@ int Bench::error() {
                     p.m = m;
                     p.n = n;
                     p.ds = ds;
-                    const Timing t = timeFrames(*renderer, s, poses, true, log, pointLabel(p));
+                    const Timing t = timeFrames(*renderer, s, poses, true, log, pointLabel(p), false);
                     p.ms = t.medianMs;
                     p.err = compareImages(t.first, rt.first);
                     pts.push_back(p);

@@ -12,6 +12,7 @@ layout(binding = 2) uniform sampler2D uColorIn;  // premultiplied colour so far
 layout(binding = 3) uniform sampler2D uAcc;      // running max of the halo fields
 layout(binding = 5) uniform sampler1D uHv;       // h_v of the four halos
 layout(binding = 6) uniform sampler1D uHd;       // h_d of the four halos over a full turn
+layout(binding = 7) uniform isampler2D uSliceRange;  // first and last plane index per pixel
 
 uniform mat4 uEyeToTex;
 uniform mat4 uEyeToWorld;
@@ -64,18 +65,15 @@ void main() {
     vec3 o = vec3(ndc.x * uOrthoHalfHeight * uAspect, ndc.y * uOrthoHalfHeight, 0.0);
     vec3 d = vec3(0.0, 0.0, -1.0);
 #endif
-    // Clip the ray to the box [0,1]^3 in texture space.
+    // The planes this pixel's ray meets inside the box, computed once per view on the CPU
+    // (FrameSetup::sliceRange) so GL and the CPU reference take exactly the same samples.
+    ivec2 range = texelFetch(uSliceRange, px, 0).xy;
+    int kFirst = range.x, kLast = range.y;
     vec3 ot = (uEyeToTex * vec4(o, 1.0)).xyz;
     vec3 dt = mat3(uEyeToTex) * d;
-    vec3 dts = mix(vec3(1e-12), dt, greaterThanEqual(abs(dt), vec3(1e-12)));
-    vec3 ta = (vec3(0.0) - ot) / dts, tb = (vec3(1.0) - ot) / dts;
-    vec3 tmin = min(ta, tb), tmax = max(ta, tb);
-    float t0 = max(max(tmin.x, tmin.y), tmin.z), t1 = min(min(tmax.x, tmax.y), tmax.z);
     float c = -d.z, d0 = -o.z;
-    int kFirst = max(0, int(ceil((d0 + t0 * c - uDmin) / uStep - 0.5)));
-    int kLast = min(uSliceCount - 1, int(floor((d0 + t1 * c - uDmin) / uStep - 0.5)));
     int ka = max(kFirst, uKBegin), kb = min(kLast, uKEnd);
-    if (!(t0 <= t1) || ka > kb || I.a >= uTermination) {
+    if (ka > kb || I.a >= uTermination) {
         oColor = I;
         oSeed = vec4(0.0);
         return;
@@ -133,8 +131,10 @@ void main() {
         vec3 pw = oWorld + t * dWorld;
         hp = vec4(focusWeight(0, pw), focusWeight(1, pw), focusWeight(2, pw), focusWeight(3, pw));
 #endif
-        vec4 s = hv * hd * hp * guardedPow(vec4(gm) * uGradScale, uHaloAlpha) *
-                 guardedPow(vec4(1.0 - ndv), uHaloBeta);
+        // Edge term capped at 16 (kSeedEdgeCap, see CpuReference.cpp).
+        vec4 edge = min(vec4(16.0), guardedPow(vec4(gm) * uGradScale, uHaloAlpha) *
+                                    guardedPow(vec4(1.0 - ndv), uHaloBeta));
+        vec4 s = hv * hd * hp * edge;
         S = max(S, clamp(s, 0.0, 1.0) * uActive);
 #endif
         if (I.a >= uTermination) break;

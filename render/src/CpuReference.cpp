@@ -2,10 +2,13 @@
 // definition of where samples lie (FrameSetup) and the parameters (Scene).
 //
 // Decisions (ALGORITHM.md "decide"), mirrored in shaders/slab.frag and shaders/halo_*.frag:
-// - Seed: s = clamp(h_v h_d h_p (g |grad f|)^alpha (1 - |n.v|)^beta, 0, 1) as in Section 3.1.
-//   With alpha = 32 the product saturates on strong edges, so seeds are close to binary: an
-//   influence function mostly switches a halo on or off (weighting inside the clamp, not
-//   after it, keeps seeds binary; fractional seeds alias into rings with slice sampling).
+// - Seed: s = clamp(h_v h_d h_p min(K, (g |grad f|)^alpha (1 - |n.v|)^beta), 0, 1), Section 3.1
+//   with the edge term capped at K = kSeedEdgeCap (16). With alpha = 32 the edge term is huge
+//   on strong edges, so seeds are close to binary and an influence of 1/K or more gives a full
+//   seed (fractional seeds would alias into rings with slice sampling). Without the cap the seed
+//   would jump from 0 to 1 as h_v leaves 0, so the smallest change of a data value at the edge of
+//   a value-influence ramp would switch a whole halo on or off; with it the seed fades in over
+//   h in [0, 1/K].
 // - Seeds accumulate by max, and S is not cleared after a generation: it holds the seeds of
 //   everything in front of the current slice. The paper (Section 4) accumulates the seeds of M
 //   slices by blending "so no features will be missed; only if M is chosen too high, some depth
@@ -348,8 +351,9 @@ Image renderCpuReference(const Volume& volume, const Scene& scene, int width, in
                                                        : h.hv.evaluate(f);
                             const double hd = hasNormal && pl2 > kDirectionEpsilon ? h.hd.evaluate(theta) : h.hdMean;
                             const double hp = focusWeight(h.focus, pw);
-                            const double s = hv * hd * hp * guardedPow(gm * h.gradScale, h.alpha) *
-                                             guardedPow(1.0 - ndv, h.beta);
+                            const double edge = std::min(kSeedEdgeCap, guardedPow(gm * h.gradScale, h.alpha) *
+                                                                           guardedPow(1.0 - ndv, h.beta));
+                            const double s = hv * hd * hp * edge;
                             S[j] = std::max(S[j], std::clamp(s, 0.0, 1.0));
                         }
                     }

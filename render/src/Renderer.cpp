@@ -101,6 +101,9 @@ struct Renderer::Impl {
     gl::Framebuffer slabFbo[2], updateFbo[2][2], gradFbo, spreadFbo[2], outFbo;
     int ci = 0, ai = 0;       // current colour / accumulation index
     GLuint lastField = 0;     // texture holding the last generated field
+    gl::Texture sliceRange;   // RG32I: first/last plane per pixel
+    std::vector<std::int32_t> rangeData;
+    std::vector<double> rangeKey;  // the FrameSetup the ranges were computed for
     std::vector<gl::Texture> pending;  // fields waiting out the depth window (ring)
     int pendingW = 0, pendingH = 0;
     int passes = 0;
@@ -122,6 +125,8 @@ struct Renderer::Impl {
             spreadFbo[k] = makeFbo({spread[k].id()});
             for (int c = 0; c < 2; ++c) updateFbo[k][c] = makeFbo({acc[k].id(), color[c].id()});
         }
+        sliceRange = makeTexture2D(w, h, GL_RG32I);
+        rangeKey.clear();
         gradFbo = makeFbo({h0.id()});
         outFbo = makeFbo({out.id()});
         gl::checkError("allocating frame targets");
@@ -367,6 +372,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     defs.push_back("OCC_MASK " + std::to_string(occMask));
     defs.push_back("EMI_MASK " + std::to_string(emiMask));
     const GLuint slab = d.shaders.program("fullscreen.vert", "slab.frag", defs);
+    stats.features = defs;
     const Uniforms u{slab};
     const glm::dmat4 eyeToWorld = glm::inverse(fs.view);
     const glm::dvec3 sp = vol.spacing();
@@ -407,6 +413,28 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
         uu.v4("uActive", active);
         uu.v4("uOpacityScale", opScale);
     }
+    // Per-pixel slice ranges (recomputed only when the view changes).
+    {
+        std::vector<double> key = {double(width), double(height), fs.dmin, fs.step, double(fs.sliceCount),
+                                   fs.tanHalfFovY, fs.orthoHalfHeight, fs.perspective ? 1.0 : 0.0};
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r) key.push_back(fs.eyeToTex[c][r]);
+        if (key != d.rangeKey) {
+            d.rangeData.assign(std::size_t(width) * height * 2, 0);
+            for (int y = 0; y < height; ++y)
+                for (int x = 0; x < width; ++x) {
+                    glm::dvec3 o, dir;
+                    fs.ray(x, y, o, dir);
+                    int k0 = 1, k1 = 0;
+                    if (!fs.sliceRange(o, dir, k0, k1)) { k0 = 1; k1 = 0; }
+                    d.rangeData[(std::size_t(y) * width + x) * 2] = k0;
+                    d.rangeData[(std::size_t(y) * width + x) * 2 + 1] = k1;
+                }
+            glTextureSubImage2D(d.sliceRange.id(), 0, 0, 0, width, height, GL_RG_INTEGER, GL_INT, d.rangeData.data());
+            d.rangeKey = std::move(key);
+        }
+    }
+    glBindTextureUnit(7, d.sliceRange.id());
     glBindTextureUnit(0, d.volumeTex.id());
     glBindTextureUnit(1, d.tfLut.id());
     glBindTextureUnit(4, d.profileLut.id());

@@ -1,10 +1,9 @@
-# Tests of the volume readers (issue 5). Linked to halo_core only, so they build while the GL
-# renderer (halo_render) is in flux.
+# Tests of the volume readers (issue 5). Linked to halo_core only (which brings OpenImageIO), so
+# they build while the GL renderer (halo_render) is in flux.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 find_package(ZLIB REQUIRED)
 find_package(DCMTK CONFIG REQUIRED)
-find_package(OpenImageIO REQUIRED)
 if(NOT DEFINED HALO_SHARED_DATA)
   set(HALO_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data")
 endif()
@@ -16,7 +15,7 @@ add_executable(halo_io_tests
   test_malformed.cpp
 )
 target_link_libraries(halo_io_tests PRIVATE halo_core GTest::gtest GTest::gtest_main
-                      DCMTK::dcmdata ZLIB::ZLIB OpenImageIO::OpenImageIO)
+                      DCMTK::dcmdata ZLIB::ZLIB)
 target_compile_definitions(halo_io_tests PRIVATE HALO_SHARED_DATA="${HALO_SHARED_DATA}")
 gtest_discover_tests(halo_io_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 

@@ -134,7 +134,10 @@ void writeDicomSlice(const std::string& path, const DicomSliceSpec& s, const std
     if (s.writePosition) {
         str(DCM_ImagePositionPatient, num(s.position.x) + "\\" + num(s.position.y) + "\\" + num(s.position.z));
         std::string o;
-        for (int i = 0; i < 6; ++i) o += (i ? "\\" : "") + num(s.orientation[i]);
+        for (int i = 0; i < 6; ++i) {
+            if (i) o += '\\';
+            o += num(s.orientation[i]);
+        }
         str(DCM_ImageOrientationPatient, o);
     }
     str(DCM_PixelSpacing, num(s.pixelSpacing.x) + "\\" + num(s.pixelSpacing.y));

@@ -427,7 +427,9 @@ TEST_P(Malformed, GivesInputErrorNamingTheFile) {
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_LT(secs, 10.0) << c.name << " took too long";
     EXPECT_NE(message.find(name), std::string::npos) << "message does not name '" << name << "': " << message;
-    if (!c.expect.empty()) EXPECT_NE(message.find(c.expect), std::string::npos) << "message lacks '" << c.expect << "': " << message;
+    if (!c.expect.empty()) {
+        EXPECT_NE(message.find(c.expect), std::string::npos) << "message lacks '" << c.expect << "': " << message;
+    }
     RecordProperty("message", message);
     std::cout << "  [" << c.name << "] " << message << "\n";
 }

@@ -376,7 +376,9 @@ TEST(RoundTrip, TiffFolderAndMultipage) {
         std::vector<OIIO::ImageSpec> specs(d.z, spec);
         ASSERT_TRUE(out->open(t.file("multi.tif"), d.z, specs.data()));
         for (int k = 0; k < d.z; ++k) {
-            if (k) ASSERT_TRUE(out->open(t.file("multi.tif"), spec, OIIO::ImageOutput::AppendSubimage));
+            if (k) {
+                ASSERT_TRUE(out->open(t.file("multi.tif"), spec, OIIO::ImageOutput::AppendSubimage));
+            }
             ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT16, v16.data() + k * slice));
         }
         out->close();

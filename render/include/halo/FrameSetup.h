@@ -50,6 +50,9 @@ constexpr double kDirectionEpsilon = 1e-6;
 /// Gradient magnitude (normalised value per voxel) below which a sample has no normal: no
 /// shading, and the contour term sees |n.v| = 1.
 constexpr double kGradientEpsilon = 1e-6;
+/// Cap of the seed's edge term (see CpuReference.cpp): influences of 1/kSeedEdgeCap or more
+/// give full seeds on strong edges.
+constexpr double kSeedEdgeCap = 16.0;
 /// The profile's opacity fades in linearly over intensity [0, 1/kProfileFade] so that t = 0 is
 /// transparent without a jump.
 constexpr double kProfileFade = 256.0;

@@ -25,6 +25,8 @@ struct FrameStats {
     int skippedGenerations = 0;
     int passes = 0;           ///< draw calls
     int programs = 0;         ///< specialised programs compiled so far
+    /// The feature defines the slab program was specialised with (what the scene needs).
+    std::vector<std::string> features;
 };
 
 struct RenderOptions {

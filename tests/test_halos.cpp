@@ -1,0 +1,263 @@
+// The halo pipeline: GL against the CPU reference, the paper's Figure 3 and Figure 4 on
+// synthetic seed images, invariance to M and the sample distance, and what a scene leaves out.
+#include "TestUtil.h"
+
+#include "halo/SceneIO.h"
+
+#include <cmath>
+
+using namespace halo;
+
+namespace {
+
+// GL vs CPU on halo scenes: RMSE over RGBA at most 1/255, largest channel difference below.
+constexpr double kHaloMaxRmse = 1.0 / 255.0;
+constexpr double kHaloMaxAbs = 0.03;
+
+HaloParams baseHalo(HaloType type, glm::dvec3 color, double maxAlpha) {
+    HaloParams h;
+    h.type = type;
+    h.valueInfluence.setPoints({{0.0, 0.0}, {0.25, 0.0}, {0.35, 1.0}});
+    h.profile = ColorRamp({{0, {color, 0}}, {1, {color, maxAlpha}}});
+    h.spread = 0.85;
+    return h;
+}
+
+std::shared_ptr<Volume> spheres() {
+    static auto v = std::make_shared<Volume>(test::makeSpheres({40, 36, 30}, {1, 1, 1.5}));
+    return v;
+}
+std::shared_ptr<Volume> demo() {
+    static auto v = std::make_shared<Volume>(makeDemoVolume(48));
+    return v;
+}
+
+struct HaloCase { std::string name; std::function<void(Scene&, const Volume&)> setup; bool perspective; };
+
+class HaloGlVsCpu : public ::testing::TestWithParam<HaloCase> {};
+
+TEST_P(HaloGlVsCpu, MatchesReference) {
+    const HaloCase& c = GetParam();
+    for (auto v : {spheres(), demo()}) {
+        Scene s = test::sceneFor(*v, 72, 60);
+        s.camera.orbit(20, 15);
+        s.camera.projection = c.perspective ? Projection::Perspective : Projection::Orthographic;
+        s.camera.fit(v->extent(), 72.0 / 60.0);
+        c.setup(s, *v);
+        const std::string name = "halo_" + c.name + (v == demo() ? "_demo" : "_spheres");
+        const auto r = test::compareGlCpu(v, s, name, kHaloMaxRmse, kHaloMaxAbs);
+        std::printf("[metric] %s rmse=%.6f max=%.5f\n", name.c_str(), r.diff.rmse, r.diff.maxAbs);
+        EXPECT_LE(r.diff.rmse, kHaloMaxRmse) << name << " images in " << r.where;
+        EXPECT_LE(r.diff.maxAbs, kHaloMaxAbs) << name << " images in " << r.where;
+        // The halo must show: the same scene without halos differs.
+        Scene plain = s;
+        plain.halos.clear();
+        test::renderer().render(plain, s.width, s.height);
+        const Image noHalo = test::renderer().readImage();
+        test::renderer().render(s, s.width, s.height);
+        EXPECT_GT(compareImages(noHalo, test::renderer().readImage()).maxAbs, 0.05) << name << ": halo has no effect";
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, HaloGlVsCpu, ::testing::Values(
+    HaloCase{"emissive", [](Scene& s, const Volume&) { s.halos = {baseHalo(HaloType::Emissive, {0, 0, 0}, 1)}; }, false},
+    HaloCase{"emissivePerspective", [](Scene& s, const Volume&) { s.halos = {baseHalo(HaloType::Emissive, {0, 0.8, 1}, 0.9)}; }, true},
+    HaloCase{"occlusive", [](Scene& s, const Volume&) {
+        s.halos = {baseHalo(HaloType::Occlusive, {0.1, 0, 0.3}, 0.9)};
+        s.haloSettings.depthWindow = 1.0;
+    }, false},
+    HaloCase{"directional", [](Scene& s, const Volume&) {
+        HaloParams h = baseHalo(HaloType::Emissive, {0, 0, 0}, 1);
+        h.directionalInfluence.ranges = {{135, 90, 40}};
+        s.halos = {h};
+    }, false},
+    HaloCase{"positional", [](Scene& s, const Volume& v) {
+        HaloParams h = baseHalo(HaloType::Emissive, {1, 0.6, 0}, 1);
+        h.focus = {true, {0.2 * v.extent().x, 0, 0}, 0.25 * v.extent().x, 0.1 * v.extent().x};
+        s.halos = {h};
+    }, false},
+    HaloCase{"linkedNoShading", [](Scene& s, const Volume&) {
+        HaloParams h = baseHalo(HaloType::Emissive, {1, 1, 1}, 1);
+        h.linkToTransferFunction = true;
+        s.halos = {h};
+        s.render.shading = false;
+    }, false},
+    HaloCase{"fourHalos", [](Scene& s, const Volume& v) {
+        HaloParams a = baseHalo(HaloType::Emissive, {0, 0, 0}, 1);
+        HaloParams b = baseHalo(HaloType::Occlusive, {0.2, 0, 0}, 0.8);
+        b.valueInfluence.setPoints({{0.5, 0}, {0.7, 1}});
+        HaloParams c = baseHalo(HaloType::Emissive, {0, 1, 1}, 0.7);
+        c.directionalInfluence.ranges = {{0, 120, 30}};
+        c.spread = 0.95;
+        HaloParams d = baseHalo(HaloType::Emissive, {1, 1, 0}, 1);
+        d.focus = {true, {0, 0, 0}, 0.3 * v.extent().y, 0};
+        d.profile = ColorRamp({{0, {1, 1, 0, 1}}, {1, {1, 1, 0, 1}}});  // sharp border
+        s.halos = {a, b, c, d};
+        s.haloSettings.slicesPerGeneration = 3;
+        s.haloSettings.spreadingPasses = 3;
+    }, false}),
+    [](const auto& info) { return info.param.name; });
+
+// ---- Figure 3 and 4: the generation step on synthetic seed images ----
+
+constexpr int kW = 200, kH = 80;
+const int kRadii[3] = {2, 8, 32};
+const int kCx[3] = {20, 55, 130};
+
+std::vector<double> disks() {
+    std::vector<double> s(kW * kH, 0.0);
+    for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < kW; ++x)
+            for (int d = 0; d < 3; ++d)
+                if (std::hypot(x + 0.5 - kCx[d], y + 0.5 - kH / 2.0) <= kRadii[d]) s[y * kW + x] = 1.0;
+    return s;
+}
+
+// Halo width: pixels beyond a disk's edge (along +y from its centre) where the field is above
+// `level`; 'at' is the field value just outside.
+double haloWidth(const std::vector<double>& f, int d, double level) {
+    const int x = kCx[d];
+    int n = 0;
+    for (int y = kH / 2 + kRadii[d] + 1; y < kH; ++y, ++n)
+        if (f[y * kW + x] < level) break;
+    return n;
+}
+
+std::vector<double> lowPass(const std::vector<double>& s, int passes) {
+    // Figure 3 (b): a plain low-pass of the seeds (the Gaussian taps of the spreading, d = 1,
+    // without re-injecting the seeds).
+    std::vector<double> cur = s, nxt(s.size());
+    const double w[3] = {0.25, 0.5, 0.25};
+    for (int i = 1; i <= passes; ++i) {
+        const int k = 1 << (passes - i);
+        for (int y = 0; y < kH; ++y)
+            for (int x = 0; x < kW; ++x) {
+                double acc = 0;
+                for (int v = -1; v <= 1; ++v)
+                    for (int u = -1; u <= 1; ++u) {
+                        const int xx = x + k * u, yy = y + k * v;
+                        if (xx >= 0 && yy >= 0 && xx < kW && yy < kH) acc += w[u + 1] * w[v + 1] * cur[yy * kW + xx];
+                    }
+                nxt[y * kW + x] = acc;
+            }
+        std::swap(cur, nxt);
+    }
+    return cur;
+}
+
+TEST(HaloGeneration, Figure3LowPassLosesSmallStructures) {
+    const auto lp = lowPass(disks(), 4);
+    // Field just outside the edge (3 px): the small disk's is a fraction of the large one's.
+    auto outside = [&](int d) { return lp[(kH / 2 + kRadii[d] + 3) * kW + kCx[d]]; };
+    std::printf("[metric] low-pass 3px outside: r2=%.3f r8=%.3f r32=%.3f\n", outside(0), outside(1), outside(2));
+    EXPECT_LT(outside(0), 0.35 * outside(2));
+}
+
+TEST(HaloGeneration, Figure3GradientSpreadingGivesEqualWidths) {
+    const auto h = generateHaloFieldCpu(disks(), kW, kH, 4, 0.9);
+    double w[3];
+    for (int d = 0; d < 3; ++d) w[d] = haloWidth(h, d, 0.1);
+    std::printf("[metric] spread-gradient halo widths (H > 0.1): r2=%.0f r8=%.0f r32=%.0f px\n", w[0], w[1], w[2]);
+    // Tolerance: 2 px between the smallest and the largest structure.
+    EXPECT_LE(std::fabs(w[0] - w[2]), 2.0);
+    EXPECT_LE(std::fabs(w[1] - w[2]), 2.0);
+    EXPECT_GE(w[2], 4.0);
+    // Spreading the seeds instead (Figure 3 (c)): the large disk gets a much wider halo.
+    const auto hs = lowPassSeedsCpu(disks(), kW, kH, 4, 0.9);
+    EXPECT_GT(haloWidth(hs, 2, 0.1) - haloWidth(hs, 0, 0.1), 3.0);
+}
+
+// Effective halo width: the field summed along the line from a disk's edge outwards (px).
+double effectiveWidth(const std::vector<double>& f, int d) {
+    double sum = 0;
+    for (int y = kH / 2 + kRadii[d] + 1; y < kH; ++y) sum += f[y * kW + kCx[d]];
+    return sum;
+}
+
+TEST(HaloGeneration, Figure4SpreadWidensMonotonically) {
+    double last = -1;
+    for (double d : {0.0, 0.7, 0.8, 0.9, 0.95, 1.0}) {
+        const auto h = generateHaloFieldCpu(disks(), kW, kH, 4, d);
+        const double w = effectiveWidth(h, 1);
+        std::printf("[metric] d=%.2f effective width=%.2f px (H > 0.05: %.0f px)\n", d, w, haloWidth(h, 1, 0.05));
+        EXPECT_GT(w, last) << "d=" << d;
+        last = w;
+    }
+}
+
+TEST(HaloGeneration, GlMatchesCpu) {
+    const auto seeds = disks();
+    std::vector<float> rgba(kW * kH * 4);
+    for (int i = 0; i < kW * kH; ++i) {
+        rgba[i * 4 + 0] = float(seeds[i]);
+        rgba[i * 4 + 1] = float(seeds[i] * 0.5);
+        rgba[i * 4 + 2] = float(seeds[(i * 7) % (kW * kH)]);
+        rgba[i * 4 + 3] = 0.0f;
+    }
+    const glm::vec4 d(0.9f, 0.7f, 0.95f, 0.5f);
+    const auto gl = test::renderer().generateHaloField(rgba, kW, kH, 4, d);
+    for (int c = 0; c < 4; ++c) {
+        std::vector<double> ch(kW * kH);
+        for (int i = 0; i < kW * kH; ++i) ch[i] = rgba[i * 4 + c];
+        const auto cpu = generateHaloFieldCpu(ch, kW, kH, 4, d[c]);
+        double maxErr = 0;
+        for (int i = 0; i < kW * kH; ++i) maxErr = std::max(maxErr, std::fabs(cpu[i] - gl[i * 4 + c]));
+        EXPECT_LT(maxErr, 1e-5) << "channel " << c;
+    }
+}
+
+// ---- Leave out what the scene does not need ----
+
+TEST(LeaveOut, NoHaloIsTheReferenceRenderer) {
+    auto v = demo();
+    test::renderer().setVolume(v);
+    Scene s = test::sceneFor(*v, 64, 64);
+    const FrameStats ref = test::renderer().render(s, 64, 64);
+    EXPECT_EQ(ref.chunks, 1);
+    EXPECT_EQ(ref.generations, 0);
+    EXPECT_EQ(ref.passes, 2);  // one slab pass over all slices, one final pass
+    // Halos present but all disabled, or with zero opacity: the same work.
+    s.halos = {baseHalo(HaloType::Emissive, {0, 0, 0}, 1), baseHalo(HaloType::Occlusive, {0, 0, 0}, 1)};
+    s.halos[0].enabled = false;
+    s.halos[1].opacityScale = 0;
+    const FrameStats off = test::renderer().render(s, 64, 64);
+    EXPECT_EQ(off.passes, ref.passes);
+    EXPECT_EQ(off.features, ref.features);
+    const Image a = test::renderer().readImage();
+    s.halos.clear();
+    test::renderer().render(s, 64, 64);
+    EXPECT_EQ(compareImages(a, test::renderer().readImage()).maxAbs, 0.0);
+}
+
+TEST(LeaveOut, ShaderSpecialisedToTheScene) {
+    auto v = demo();
+    test::renderer().setVolume(v);
+    Scene s = test::sceneFor(*v, 48, 48);
+    HaloParams h = baseHalo(HaloType::Emissive, {0, 0, 0}, 1);
+    h.valueInfluence = Curve();  // constant 1
+    s.halos = {h};
+    auto has = [](const FrameStats& st, const std::string& f) {
+        for (const auto& x : st.features) if (x == f) return true;
+        return false;
+    };
+    FrameStats st = test::renderer().render(s, 48, 48);
+    EXPECT_TRUE(has(st, "HALOS"));
+    EXPECT_FALSE(has(st, "HV_TEXTURE"));
+    EXPECT_FALSE(has(st, "HD_TEXTURE"));
+    EXPECT_FALSE(has(st, "FOCUS"));
+    EXPECT_TRUE(has(st, "OCC_MASK 0"));
+    s.halos[0].directionalInfluence.ranges = {{90, 40, 10}};
+    s.halos[0].focus.enabled = true;
+    s.halos[0].valueInfluence.setPoints({{0.2, 0}, {0.4, 1}});
+    s.halos[0].type = HaloType::Occlusive;
+    st = test::renderer().render(s, 48, 48);
+    EXPECT_TRUE(has(st, "HV_TEXTURE"));
+    EXPECT_TRUE(has(st, "HD_TEXTURE"));
+    EXPECT_TRUE(has(st, "FOCUS"));
+    EXPECT_TRUE(has(st, "OCC_MASK 1"));
+    EXPECT_TRUE(has(st, "EMI_MASK 0"));
+    // An occlusive-only scene needs no generation after the last slab.
+    EXPECT_EQ(st.generations, st.chunks - 1);
+}
+
+} // namespace
