@@ -10,9 +10,10 @@ BUILD=${HALO_FUZZ_BUILD:-$ROOT/build-fuzz}
 JOBS=${HALO_FUZZ_JOBS:-2}
 FUZZERS=(nrrd nifti metaimage voreen raw dicom)
 
+mkdir -p "$BUILD"
 cmake -S "$ROOT/fuzz" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-      -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ >"$BUILD.configure.log" 2>&1 \
-  || { cat "$BUILD.configure.log"; echo "fuzz: configure failed"; exit 2; }
+      -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ >"$BUILD/configure.log" 2>&1 \
+  || { cat "$BUILD/configure.log"; echo "fuzz: configure failed"; exit 2; }
 cmake --build "$BUILD" -j2 || { echo "fuzz: build failed"; exit 2; }
 rm -rf "$BUILD/seeds"
 "$BUILD/halo_fuzz_seeds" "$BUILD/seeds" || { echo "fuzz: seed generation failed"; exit 2; }
