@@ -1,0 +1,23 @@
+# halo-studio: the Qt desktop application (issue 4). The reusable editors live in widgets/.
+find_package(Qt6 REQUIRED COMPONENTS Widgets OpenGL OpenGLWidgets)
+
+if(NOT TARGET halo_widgets)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/widgets ${CMAKE_BINARY_DIR}/widgets)
+endif()
+
+# Everything but main(), so the tests can drive the main window.
+add_library(halo_studio_lib STATIC
+  MainWindow.cpp
+  HaloView.cpp
+  FocusOverlay.cpp
+  DocumentIO.cpp
+  ExportDialog.cpp
+  ${PROJECT_SOURCE_DIR}/app/cli/SceneSetup.cpp
+)
+set_target_properties(halo_studio_lib PROPERTIES AUTOMOC ON)
+target_include_directories(halo_studio_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/app/cli)
+target_link_libraries(halo_studio_lib PUBLIC halo_widgets halo_render Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)
+
+add_executable(halo-studio main.cpp)
+target_link_libraries(halo-studio PRIVATE halo_studio_lib)
+install(TARGETS halo-studio RUNTIME DESTINATION bin)

@@ -1,0 +1,91 @@
+#include "DocumentIO.h"
+
+#include <QFileInfo>
+
+#include "SceneSetup.h"
+#include "halo/Error.h"
+#include "halo/Image.h"
+
+namespace studio {
+
+FileKind classifyFile(const QString& path) {
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    if (suffix == "json") {
+        try {
+            const std::string text = halo::readTextFile(path.toStdString(), 1 << 20);
+            if (text.find(halo::kPresetFormat) != std::string::npos) return FileKind::Preset;
+        } catch (const halo::Error&) {
+            // Reported by whoever opens it.
+        }
+        return FileKind::Scene;
+    }
+    if (halo::isSupportedImageExtension(path.toStdString()) && QFileInfo(path).isFile()) {
+        if (suffix != "tif" && suffix != "tiff") return FileKind::Figure;
+        // A TIFF is a figure when it carries a scene, else a slice of a stack.
+        try {
+            std::string json;
+            halo::readImage(path.toStdString(), &json);
+            if (!json.empty()) return FileKind::Figure;
+        } catch (const halo::Error&) {
+        }
+    }
+    return FileKind::Volume;
+}
+
+Document demoDocument(int size) {
+    Document d;
+    d.scene.volume.demoSize = size;
+    d.volume = halo::loadSceneVolume(d.scene.volume);
+    halo::completeScene(d.scene, halo::ReadReport{}, *d.volume);
+    halo::applyPreset(d.scene, halo::builtinPreset("depth-and-contour"));
+    return d;
+}
+
+Document loadSceneDocument(const QString& path, const Progress& progress) {
+    const std::string p = path.toStdString();
+    Document d;
+    halo::ReadReport report;
+    if (classifyFile(path) == FileKind::Figure) {
+        std::string json;
+        halo::readImage(p, &json);
+        if (json.empty())
+            throw halo::InputError(p + ": this image carries no Halo Studio scene (only figures exported "
+                                       "by Halo Studio or halo-render can be reopened)");
+        d.scene = halo::sceneFromJson(json, p, QFileInfo(path).absolutePath().toStdString(), &report);
+    } else {
+        d.scene = halo::readSceneFile(p, &report);
+    }
+    for (const auto& w : report.warnings) d.warnings << QString::fromStdString(w);
+    std::string notes;
+    d.volume = halo::loadSceneVolume(d.scene.volume, progress, &notes);
+    if (!notes.empty()) d.warnings << QString::fromStdString(notes).trimmed();
+    halo::completeScene(d.scene, report, *d.volume);
+    return d;
+}
+
+Document loadVolumeDocument(const QString& path, const halo::Scene& style, const Progress& progress) {
+    Document d;
+    d.scene = style;
+    d.scene.volume = halo::VolumeSource{};
+    d.scene.volume.builtin.clear();
+    d.scene.volume.path = QFileInfo(path).absoluteFilePath().toStdString();
+    d.scene.camera = halo::Camera{};
+    d.scene.camera.projection = style.camera.projection;
+    std::string notes;
+    d.volume = halo::loadSceneVolume(d.scene.volume, progress, &notes);
+    if (!notes.empty()) d.warnings << QString::fromStdString(notes).trimmed();
+    halo::completeScene(d.scene, halo::ReadReport{}, *d.volume);
+    // Focus points placed on another volume mean nothing here.
+    for (auto& h : d.scene.halos) h.focus.point = glm::dvec3(0);
+    return d;
+}
+
+QString openFileFilter() {
+    return QObject::tr("Everything Halo Studio opens (*.json *.png *.tif *.tiff *.exr *.jpg *.jpeg *.nrrd *.nhdr *.nii "
+                       "*.nii.gz *.mha *.mhd *.raw *.dat *.vvd *.dcm);;"
+                       "Scenes (*.json);;Figures with a scene (*.png *.tif *.tiff *.exr *.jpg *.jpeg);;"
+                       "Volumes (*.nrrd *.nhdr *.nii *.nii.gz *.mha *.mhd *.raw *.dat *.vvd *.dcm *.tif *.tiff);;"
+                       "All files (*)");
+}
+
+} // namespace studio

@@ -1,0 +1,33 @@
+#pragma once
+// Export figure: file, size independent of the window, bits, transparent background.
+#include <QDialog>
+
+class QCheckBox;
+class QComboBox;
+class QLineEdit;
+class QSpinBox;
+
+namespace studio {
+
+struct ExportOptions {
+    QString path;
+    int width = 1024, height = 1024;
+    int bits = 8;
+    bool transparent = false;
+};
+
+class ExportDialog : public QDialog {
+    Q_OBJECT
+public:
+    ExportDialog(const ExportOptions& initial, double viewAspect, QWidget* parent = nullptr);
+    ExportOptions options() const;
+
+private:
+    QLineEdit* path_;
+    QSpinBox *width_, *height_;
+    QComboBox* bits_;
+    QCheckBox* transparent_;
+    double aspect_;
+};
+
+} // namespace studio

@@ -1,0 +1,102 @@
+#pragma once
+// The main window: the view in the centre, one dock per editor (stable object names, layout kept
+// with QSettings), menus for files, templates and views, autosave. It wires the docks to the
+// model; the docks know nothing of it.
+#include <QMainWindow>
+#include <QPointF>
+#include <QTimer>
+
+#include "DocumentIO.h"
+#include "ExportDialog.h"
+
+class QDockWidget;
+class QLabel;
+class QMenu;
+class QProgressBar;
+class QToolButton;
+
+namespace studio {
+
+class HaloView;
+class SceneModel;
+
+struct StartOptions {
+    QString file;              ///< volume, scene or figure to open
+    QString screenshot;        ///< save the window once the first full frame is drawn, then quit
+    QString dock;              ///< dock to raise (object name or short name)
+    QString templateName;      ///< built-in template name or preset file applied at start
+    int demoSize = 192;
+    QSize windowSize;          ///< empty: the saved geometry or a default
+    int halo = -1;             ///< halo to select
+    QPointF focusClick{-1, -1};///< place the focus at this fraction of the view at start
+    bool focusTool = false;
+    bool restoreLayout = true;
+    bool offerRestore = true;  ///< ask to restore an autosave
+    bool quietErrors = false;  ///< errors to stderr instead of dialogs (tests, screenshots)
+};
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(const StartOptions& options, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    SceneModel* model() const { return model_; }
+    HaloView* view() const { return view_; }
+    /// Finds a dock by object name ("HalosDock") or short name ("halos").
+    QDockWidget* dock(const QString& name) const;
+
+    /// Opens a volume, scene, figure or preset; false (and a message) when it cannot.
+    bool openPath(const QString& path);
+    bool saveSceneTo(const QString& path);
+    /// Applies a built-in template or a preset file as one undo step.
+    bool applyTemplate(const QString& nameOrFile);
+    /// Renders the figure and writes it with the scene in its metadata.
+    bool exportFigure(const ExportOptions& o, QString* error = nullptr);
+    QString documentPath() const { return documentPath_; }
+
+    /// Where the autosave lives, and writing it now (the timer does it every minute).
+    static QString autosavePath();
+    void writeAutosave();
+
+protected:
+    void closeEvent(QCloseEvent*) override;
+    void dragEnterEvent(QDragEnterEvent*) override;
+    void dropEvent(QDropEvent*) override;
+
+private:
+    void buildDocks();
+    void buildMenus();
+    QDockWidget* addDock(QWidget* panel, const QString& objectName, const QString& title, Qt::DockWidgetArea area);
+    void setDocument(Document d, const QString& path);
+    bool loadWithProgress(const QString& title, const std::function<Document(const Progress&)>& load, Document& out);
+    void showError(const QString& title, const QString& message);
+    void updateTitle();
+    void addRecent(const QString& path);
+    void rebuildRecentMenu();
+    bool maybeSave();
+    void saveScene(bool saveAs);
+    void exportFigureInteractive();
+    void importPreset();
+    void exportPreset();
+    void standardView(int view);
+    void resetView();
+    void startup();
+    void offerAutosaveRestore();
+    void takeScreenshot();
+
+    StartOptions opt_;
+    SceneModel* model_;
+    HaloView* view_;
+    QString documentPath_;
+    QList<QDockWidget*> docks_;
+    QMenu* recentMenu_ = nullptr;
+    QLabel* frameLabel_;
+    QProgressBar* progress_;
+    QToolButton* cancel_;
+    QTimer autosave_;
+    ExportOptions lastExport_;
+    bool screenshotTaken_ = false;
+};
+
+} // namespace studio

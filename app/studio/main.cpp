@@ -1,0 +1,90 @@
+// halo-studio: the desktop application. See docs/studio.md.
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QSurfaceFormat>
+
+#include <iostream>
+
+#include "MainWindow.h"
+
+namespace {
+
+bool parseSize(const QString& s, QSize& out) {
+    const QStringList p = s.toLower().split('x');
+    bool a = false, b = false;
+    if (p.size() == 2) out = QSize(p[0].toInt(&a), p[1].toInt(&b));
+    return a && b && out.width() > 0 && out.height() > 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    // The renderer needs OpenGL 4.5 core; the format must be set before the application exists.
+    QSurfaceFormat fmt;
+    fmt.setVersion(4, 5);
+    fmt.setProfile(QSurfaceFormat::CoreProfile);
+    fmt.setDepthBufferSize(0);
+    QSurfaceFormat::setDefaultFormat(fmt);
+
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName("HaloStudio");
+    QApplication::setApplicationName("halo-studio");
+    QApplication::setApplicationVersion("0.1.0");
+
+    QCommandLineParser cli;
+    cli.setApplicationDescription("Halo Studio: figures from CT/MRI volumes with flexible volumetric halos.");
+    cli.addHelpOption();
+    cli.addVersionOption();
+    cli.addPositionalArgument("FILE", "A volume, a scene (.json), a figure carrying a scene, or a halo preset.", "[FILE]");
+    const QCommandLineOption screenshot("screenshot", "Save an image of the main window once the first full frame is drawn, then quit.", "FILE");
+    const QCommandLineOption dock("dock", "Raise a dock: transfer-function, halos, value-influence, direction, profile, focus, render, history.", "NAME");
+    const QCommandLineOption templ("template", "Apply a built-in template (see the Templates menu) or a preset file at start.", "NAME");
+    const QCommandLineOption demoSize("demo-size", "Size of the built-in demo volume (8 to 1024; default 192).", "N", "192");
+    const QCommandLineOption windowSize("window-size", "Window size, e.g. 1400x900.", "WxH");
+    const QCommandLineOption halo("halo", "Select this halo (0 to 3) at start.", "INDEX");
+    const QCommandLineOption focus("focus-at", "Place the focus at this point of the view (fractions, e.g. 0.5,0.4).", "X,Y");
+    const QCommandLineOption focusTool("focus-tool", "Start with the focus tool.");
+    const QCommandLineOption resetLayout("reset-layout", "Ignore the saved window layout.");
+    const QCommandLineOption noRestore("no-restore", "Do not offer to restore an autosave.");
+    for (const auto& o : {screenshot, dock, templ, demoSize, windowSize, halo, focus, focusTool, resetLayout, noRestore})
+        cli.addOption(o);
+    cli.process(app);
+
+    studio::StartOptions opt;
+    const QStringList pos = cli.positionalArguments();
+    if (pos.size() > 1) {
+        std::cerr << "halo-studio: give at most one FILE\n";
+        return 2;
+    }
+    if (!pos.isEmpty()) opt.file = pos.first();
+    opt.screenshot = cli.value(screenshot);
+    opt.dock = cli.value(dock);
+    opt.templateName = cli.value(templ);
+    bool ok = false;
+    opt.demoSize = cli.value(demoSize).toInt(&ok);
+    if (!ok || opt.demoSize < 8 || opt.demoSize > 1024) {
+        std::cerr << "halo-studio: --demo-size must be 8 to 1024\n";
+        return 2;
+    }
+    if (cli.isSet(windowSize) && !parseSize(cli.value(windowSize), opt.windowSize)) {
+        std::cerr << "halo-studio: --window-size expects WxH, e.g. 1400x900\n";
+        return 2;
+    }
+    if (cli.isSet(halo)) opt.halo = cli.value(halo).toInt();
+    if (cli.isSet(focus)) {
+        const QStringList p = cli.value(focus).split(',');
+        bool a = false, b = false;
+        if (p.size() == 2) opt.focusClick = QPointF(p[0].toDouble(&a), p[1].toDouble(&b));
+        if (!a || !b) {
+            std::cerr << "halo-studio: --focus-at expects X,Y fractions, e.g. 0.5,0.4\n";
+            return 2;
+        }
+    }
+    opt.focusTool = cli.isSet(focusTool);
+    opt.restoreLayout = !cli.isSet(resetLayout) && opt.screenshot.isEmpty();
+    opt.offerRestore = !cli.isSet(noRestore);
+
+    studio::MainWindow w(opt);
+    w.show();
+    return app.exec();
+}

@@ -1,0 +1,31 @@
+# Tests of halo-studio (issue 4): widget tests on the offscreen platform, and an end-to-end test
+# of the main window under Xvfb (the view needs a real GL context).
+find_package(Qt6 REQUIRED COMPONENTS Test Widgets)
+
+add_executable(test_studio_widgets test_widgets.cpp)
+target_link_libraries(test_studio_widgets PRIVATE halo_widgets Qt6::Test)
+set_target_properties(test_studio_widgets PROPERTIES AUTOMOC ON)
+add_test(NAME studio_widgets COMMAND test_studio_widgets)
+set_tests_properties(studio_widgets PROPERTIES TIMEOUT 120
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/data")
+
+add_executable(test_studio_e2e test_e2e.cpp)
+target_link_libraries(test_studio_e2e PRIVATE halo_studio_lib Qt6::Test)
+set_target_properties(test_studio_e2e PROPERTIES AUTOMOC ON)
+target_compile_definitions(test_studio_e2e PRIVATE HALO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output")
+
+find_program(HALO_XVFB_RUN xvfb-run)
+if(HALO_XVFB_RUN)
+  set(_env "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/data;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/home/run")
+  add_test(NAME studio_e2e
+           COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_studio_e2e>)
+  set_tests_properties(studio_e2e PROPERTIES TIMEOUT 300 ENVIRONMENT "${_env}")
+  # The --screenshot flag: the program starts, draws a full frame, saves the window and quits.
+  add_test(NAME studio_screenshot_flag
+           COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:halo-studio>
+                   --demo-size 48 --window-size 1000x700 --no-restore
+                   --screenshot ${CMAKE_BINARY_DIR}/test-output/studio/screenshot-flag.png)
+  set_tests_properties(studio_screenshot_flag PROPERTIES TIMEOUT 240 ENVIRONMENT "${_env}")
+else()
+  message(STATUS "xvfb-run not found: the studio end-to-end tests are not registered")
+endif()

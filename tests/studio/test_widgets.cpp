@@ -1,0 +1,304 @@
+// Widget tests of the studio's editors on the offscreen platform: each gesture changes the model
+// as intended and is one undo step that undoes and redoes exactly.
+#include <QApplication>
+#include <QCheckBox>
+#include <QListWidget>
+#include <QMouseEvent>
+#include <QTest>
+#include <QUndoStack>
+
+#include <cmath>
+#include <numbers>
+
+#include "AngularBrush.h"
+#include "DirectionPanel.h"
+#include "DragField.h"
+#include "HalosPanel.h"
+#include "Presets.h"
+#include "ProfilePanel.h"
+#include "RampEditor.h"
+#include "SceneModel.h"
+#include "TransferFunctionPanel.h"
+#include "ValueInfluencePanel.h"
+
+using namespace studio;
+
+namespace {
+
+void send(QWidget* w, QEvent::Type type, QPointF pos, Qt::MouseButton button = Qt::LeftButton,
+          Qt::KeyboardModifiers mods = {}) {
+    const Qt::MouseButtons buttons = type == QEvent::MouseButtonRelease ? Qt::NoButton : Qt::MouseButtons(button);
+    QMouseEvent e(type, pos, w->mapToGlobal(pos), type == QEvent::MouseMove ? Qt::NoButton : button, buttons, mods);
+    QCoreApplication::sendEvent(w, &e);
+}
+
+/// Press at `from`, move in steps to `to`, release: one drag.
+void drag(QWidget* w, QPointF from, QPointF to, Qt::KeyboardModifiers mods = {}, int steps = 6) {
+    send(w, QEvent::MouseButtonPress, from, Qt::LeftButton, mods);
+    for (int i = 1; i <= steps; ++i) send(w, QEvent::MouseMove, from + (to - from) * (double(i) / steps), Qt::LeftButton, mods);
+    send(w, QEvent::MouseButtonRelease, to, Qt::LeftButton, mods);
+}
+
+void click(QWidget* w, QPointF at, Qt::MouseButton b = Qt::LeftButton) {
+    send(w, QEvent::MouseButtonPress, at, b);
+    send(w, QEvent::MouseButtonRelease, at, b);
+}
+
+/// A model with a small document: two-point transfer function, one halo.
+void setUp(SceneModel& m) {
+    halo::Scene s;
+    s.transferFunction = halo::ColorRamp({{0.2, {1, 0, 0, 0.0}}, {0.9, {1, 1, 1, 1.0}}});
+    s.halos.push_back(newHalo("Test halo"));
+    s.halos[0].linkToTransferFunction = false;
+    auto v = std::make_shared<halo::Volume>(glm::ivec3(8, 8, 8), halo::VoxelType::UInt8);
+    for (int k = 0; k < 8; ++k)
+        for (int j = 0; j < 8; ++j)
+            for (int i = 0; i < 8; ++i) v->setValue(i, j, k, (i * 32) % 256);
+    v->updateStatistics();
+    m.setDocument(s, v);
+}
+
+/// Undoes `steps` steps, expecting `before`, then redoes them, expecting `after`.
+void checkUndoRedo(SceneModel& m, int steps, const halo::Scene& before, const halo::Scene& after) {
+    QVERIFY(m.scene() == after);
+    for (int i = 0; i < steps; ++i) m.undoStack()->undo();
+    QVERIFY(m.scene() == before);
+    for (int i = 0; i < steps; ++i) m.undoStack()->redo();
+    QVERIFY(m.scene() == after);
+}
+
+} // namespace
+
+class TestWidgets : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { QCoreApplication::setOrganizationName("HaloStudioTest"); }
+
+    void modelMergesOneInteraction() {
+        SceneModel m;
+        setUp(m);
+        const halo::Scene s0 = m.scene();
+        m.beginInteraction();
+        for (int i = 1; i <= 5; ++i) m.edit("spread", [&](halo::Scene& s) { s.halos[0].spread = 0.1 * i; }, 7);
+        m.endInteraction();
+        QCOMPARE(m.undoStack()->count(), 1);
+        m.edit("a", [](halo::Scene& s) { s.halos[0].alpha = 3; }, 7);
+        m.edit("b", [](halo::Scene& s) { s.halos[0].alpha = 4; }, 7);
+        QCOMPARE(m.undoStack()->count(), 3);  // outside an interaction nothing merges
+        m.edit("none", [](halo::Scene&) {});
+        QCOMPARE(m.undoStack()->count(), 3);  // no change, no step
+        checkUndoRedo(m, 3, s0, m.scene());
+        // A drag that ends where it began leaves no step.
+        const double beta0 = m.scene().halos[0].beta;
+        m.beginInteraction();
+        m.edit("x", [](halo::Scene& s) { s.halos[0].beta = 9; }, 7);
+        m.edit("x", [&](halo::Scene& s) { s.halos[0].beta = beta0; }, 7);
+        m.endInteraction();
+        QCOMPARE(m.undoStack()->count(), 3);
+    }
+
+    void transferFunctionAddAndMovePoint() {
+        SceneModel m;
+        setUp(m);
+        TransferFunctionPanel panel(&m);
+        panel.resize(420, 260);
+        panel.show();
+        RampEditor* ed = panel.editor();
+        const halo::Scene s0 = m.scene();
+
+        click(ed, ed->toWidget(0.5, 0.4));
+        const auto& pts = m.scene().transferFunction.points();
+        QCOMPARE(int(pts.size()), 3);
+        QVERIFY(std::fabs(pts[1].pos - 0.5) < 0.01);
+        QVERIFY(std::fabs(pts[1].rgba.a - 0.4) < 0.01);
+        QCOMPARE(m.undoStack()->count(), 1);
+        const halo::Scene s1 = m.scene();
+
+        drag(ed, ed->toWidget(0.5, 0.4), ed->toWidget(0.6, 0.75));
+        QCOMPARE(int(m.scene().transferFunction.points().size()), 3);
+        QVERIFY(std::fabs(m.scene().transferFunction.points()[1].pos - 0.6) < 0.01);
+        QVERIFY(std::fabs(m.scene().transferFunction.points()[1].rgba.a - 0.75) < 0.01);
+        QCOMPARE(m.undoStack()->count(), 2);  // the whole drag is one step
+        const halo::Scene s2 = m.scene();
+        checkUndoRedo(m, 1, s1, s2);
+        checkUndoRedo(m, 2, s0, s2);
+        QVERIFY(ed->ramp() == m.scene().transferFunction);  // the editor follows undo
+
+        // A point cannot be dragged past its neighbours: the order holds.
+        drag(ed, ed->toWidget(0.6, 0.75), ed->toWidget(0.05, 0.75));
+        const auto& p = m.scene().transferFunction.points();
+        QVERIFY(p[0].pos <= p[1].pos && p[1].pos <= p[2].pos);
+
+        // Right-click deletes, and undoes.
+        const halo::Scene s3 = m.scene();
+        click(ed, ed->toWidget(p[1].pos, p[1].rgba.a), Qt::RightButton);
+        QCOMPARE(int(m.scene().transferFunction.points().size()), 2);
+        checkUndoRedo(m, 1, s3, m.scene());
+
+        // Recolouring the selected point.
+        ed->setSelected(0);
+        const halo::Scene s4 = m.scene();
+        ed->setSelectedColor({0, 0, 1});
+        QVERIFY(m.scene().transferFunction.points()[0].rgba == glm::dvec4(0, 0, 1, 0));
+        checkUndoRedo(m, 1, s4, m.scene());
+    }
+
+    void brushingChangesDirectionalInfluence() {
+        SceneModel m;
+        setUp(m);
+        DirectionPanel panel(&m);
+        panel.resize(300, 360);
+        panel.show();
+        AngularBrush* b = panel.brush();
+        const halo::Scene s0 = m.scene();
+        QVERIFY(m.scene().halos[0].directionalInfluence.isConstant());
+
+        drag(b, b->pointAt(70, 0.6), b->pointAt(130, 0.6));
+        const halo::AngularFunction& f = m.scene().halos[0].directionalInfluence;
+        QCOMPARE(int(f.ranges.size()), 1);
+        QVERIFY(std::fabs(f.ranges[0].centerDeg - 100) < 1.5);
+        QVERIFY(std::fabs(f.ranges[0].widthDeg - 60) < 3);
+        auto hd = [&](double deg) { return m.scene().halos[0].directionalInfluence.evaluate(deg * std::numbers::pi / 180); };
+        QVERIFY(std::fabs(hd(100) - 1.0) < 1e-9);
+        QVERIFY(hd(280) < 1e-9);
+        QCOMPARE(m.undoStack()->count(), 1);
+        const halo::Scene s1 = m.scene();
+        checkUndoRedo(m, 1, s0, s1);
+
+        // Dragging the centre dot turns the range.
+        drag(b, b->pointAt(100, 1.0), b->pointAt(200, 1.0));
+        QVERIFY(std::fabs(m.scene().halos[0].directionalInfluence.ranges[0].centerDeg - 200) < 1.5);
+        QVERIFY(hd(200) > 0.999 && hd(100) < 1e-9);
+        QCOMPARE(m.undoStack()->count(), 2);
+        checkUndoRedo(m, 1, s1, m.scene());
+
+        // Shift on an edge dot softens it.
+        const halo::Scene s2 = m.scene();
+        const auto r = m.scene().halos[0].directionalInfluence.ranges[0];
+        drag(b, b->pointAt(r.centerDeg + r.widthDeg / 2, 1.0), b->pointAt(r.centerDeg + r.widthDeg / 2 + 50, 1.0),
+             Qt::ShiftModifier);
+        QVERIFY(std::fabs(m.scene().halos[0].directionalInfluence.ranges[0].softnessDeg - 50) < 2);
+        checkUndoRedo(m, 1, s2, m.scene());
+
+        // Right-click removes the range: all directions again.
+        const halo::Scene s3 = m.scene();
+        click(b, b->pointAt(200, 0.6), Qt::RightButton);
+        QVERIFY(m.scene().halos[0].directionalInfluence.isConstant());
+        checkUndoRedo(m, 1, s3, m.scene());
+    }
+
+    void editingAProfileStop() {
+        SceneModel m;
+        setUp(m);
+        ProfilePanel panel(&m);
+        panel.resize(420, 320);
+        panel.show();
+        RampEditor* ed = panel.editor();
+        const halo::Scene s0 = m.scene();
+        const auto p0 = m.scene().halos[0].profile.points();
+        QCOMPARE(int(p0.size()), 2);
+
+        // Lower the opaque end stop's opacity: the profile changes there and only there.
+        drag(ed, ed->toWidget(1.0, 1.0), ed->toWidget(1.0, 0.5));
+        const auto& p = m.scene().halos[0].profile.points();
+        QCOMPARE(int(p.size()), 2);
+        QVERIFY(std::fabs(p[1].rgba.a - 0.5) < 0.01);
+        QVERIFY(p[0] == p0[0]);
+        QVERIFY(std::fabs(m.scene().halos[0].profile.evaluate(1.0).a - 0.5) < 0.01);
+        QCOMPARE(m.undoStack()->count(), 1);
+        checkUndoRedo(m, 1, s0, m.scene());
+
+        // A new stop in the middle.
+        const halo::Scene s1 = m.scene();
+        click(ed, ed->toWidget(0.3, 0.8));
+        QCOMPARE(int(m.scene().halos[0].profile.points().size()), 3);
+        QVERIFY(std::fabs(m.scene().halos[0].profile.evaluate(0.3).a - 0.8) < 0.01);
+        checkUndoRedo(m, 1, s1, m.scene());
+    }
+
+    void profilePresetShapes() {
+        const auto ramp = profilePreset(ProfileShape::ColorRamp, {1, 0, 0}, {0, 0, 1});
+        QVERIFY(std::fabs(ramp.evaluate(0.5).a - 0.5) < 1e-9);
+        const auto sharp = profilePreset(ProfileShape::SharpBorder, {1, 0, 0}, {0, 0, 1});
+        QVERIFY(sharp.evaluate(0.3).a == 1.0 && sharp.evaluate(0.9).a == 1.0);
+        const auto fade = profilePreset(ProfileShape::ColorFade, {1, 0, 0}, {0, 0, 1});
+        QVERIFY(fade.evaluate(1.0).r == 1.0 && fade.evaluate(0.2).b == 1.0);
+    }
+
+    void dragFieldEditsOneStep() {
+        SceneModel m;
+        setUp(m);
+        HalosPanel panel(&m);
+        panel.resize(320, 420);
+        panel.show();
+        auto* spread = panel.findChildren<DragField*>().at(0);
+        const halo::Scene s0 = m.scene();
+        const QPointF c(spread->width() / 2.0, spread->height() / 2.0);
+        drag(spread, c, c + QPointF(50, 0), {}, 10);
+        QVERIFY(std::fabs(m.scene().halos[0].spread - (s0.halos[0].spread + 50 * 0.002)) < 1e-6);
+        QCOMPARE(m.undoStack()->count(), 1);
+        checkUndoRedo(m, 1, s0, m.scene());
+    }
+
+    void haloListOperations() {
+        SceneModel m;
+        setUp(m);
+        HalosPanel panel(&m);
+        panel.show();
+        const halo::Scene s0 = m.scene();
+        panel.addHalo();
+        QCOMPARE(int(m.scene().halos.size()), 2);
+        QCOMPARE(m.currentHalo(), 1);
+        panel.duplicateHalo();
+        QCOMPARE(int(m.scene().halos.size()), 3);
+        QCOMPARE(m.scene().halos[2].name, m.scene().halos[1].name + " copy");
+        panel.moveHalo(-1);
+        QCOMPARE(m.currentHalo(), 1);
+        QCOMPARE(m.scene().halos[1].name, std::string("Halo 2 copy"));
+        panel.addHalo();
+        panel.addHalo();  // a fifth is refused
+        QCOMPARE(int(m.scene().halos.size()), halo::kMaxHalos);
+        // Rename and disable through the list.
+        panel.list()->item(0)->setText("Renamed");
+        panel.list()->item(0)->setCheckState(Qt::Unchecked);
+        QCOMPARE(m.scene().halos[0].name, std::string("Renamed"));
+        QVERIFY(!m.scene().halos[0].enabled);
+        panel.removeHalo();
+        QCOMPARE(int(m.scene().halos.size()), 3);
+        const int steps = m.undoStack()->count();
+        checkUndoRedo(m, steps, s0, m.scene());
+        QCOMPARE(panel.list()->count(), int(m.scene().halos.size()));
+    }
+
+    void valueInfluenceLinkAndCurve() {
+        SceneModel m;
+        setUp(m);
+        ValueInfluencePanel panel(&m);
+        panel.resize(400, 260);
+        panel.show();
+        const halo::Scene s0 = m.scene();
+        QVERIFY(panel.editor()->isEnabled());
+        click(panel.editor(), panel.editor()->toWidget(0.5, 0.3));
+        QVERIFY(std::fabs(m.scene().halos[0].valueInfluence.evaluate(0.5) - 0.3) < 0.01);
+        panel.linkBox()->click();
+        QVERIFY(m.scene().halos[0].linkToTransferFunction);
+        QVERIFY(!panel.editor()->isEnabled());
+        checkUndoRedo(m, 2, s0, m.scene());
+    }
+
+    void ctWindowsAreOrdered() {
+        halo::Volume v({4, 4, 4}, halo::VoxelType::Int16);
+        v.setValue(0, 0, 0, -1024);
+        v.setValue(1, 0, 0, 3000);
+        v.updateStatistics();
+        for (const QString& n : ctWindowNames()) {
+            const auto r = ctWindow(n, v);
+            QVERIFY(r.points().size() >= 3);
+            QVERIFY(r.evaluate(v.normalized(-1000)).a < 0.01);  // air is clear
+            QVERIFY(r.evaluate(v.normalized(1500)).a > 0.9);    // dense bone is opaque
+        }
+    }
+};
+
+QTEST_MAIN(TestWidgets)
+#include "test_widgets.moc"

@@ -1,0 +1,74 @@
+#pragma once
+// Editor of a piecewise-linear RGBA curve over [0,1] (transfer function, halo profile) or of a
+// scalar curve (value influence, kept in alpha): control points over an optional histogram.
+// Click empty space to add a point, drag a point to move it (position and opacity), right-click
+// or Delete to remove it, double-click to pick its colour.
+#include <cstdint>
+#include <vector>
+
+#include <QWidget>
+
+#include "halo/Curves.h"
+
+namespace studio {
+
+class RampEditor : public QWidget {
+    Q_OBJECT
+public:
+    enum class Mode { Color, Scalar };
+    explicit RampEditor(Mode mode, QWidget* parent = nullptr);
+
+    const halo::ColorRamp& ramp() const { return ramp_; }
+    /// Shows a ramp without emitting anything; keeps the selection when it still exists.
+    void setRamp(const halo::ColorRamp& r);
+    void setHistogram(std::vector<std::uint64_t> bins);
+    void setLogScale(bool on);
+    bool logScale() const { return log_; }
+    /// Axis caption under the curve ("data value", "halo intensity").
+    void setCaption(const QString& c) { caption_ = c; update(); }
+    /// When a scalar curve is empty it means 1 everywhere; drawn as such.
+    void setEmptyValue(double v) { emptyValue_ = v; update(); }
+
+    int selected() const { return selected_; }
+    void setSelected(int index);
+    /// Recolours the selected point (keeps its opacity). Emits edited().
+    void setSelectedColor(glm::dvec3 rgb);
+    void removeSelected();
+
+    /// The curve area in widget coordinates, and conversions (for tests and painting).
+    QRectF plotRect() const;
+    QPointF toWidget(double pos, double value) const;
+
+    QSize sizeHint() const override { return {320, 150}; }
+    QSize minimumSizeHint() const override { return {160, 90}; }
+
+signals:
+    void edited(const halo::ColorRamp& ramp);
+    void interactionStarted();
+    void interactionFinished();
+    void selectionChanged(int index);
+
+protected:
+    void paintEvent(QPaintEvent*) override;
+    void mousePressEvent(QMouseEvent*) override;
+    void mouseMoveEvent(QMouseEvent*) override;
+    void mouseReleaseEvent(QMouseEvent*) override;
+    void mouseDoubleClickEvent(QMouseEvent*) override;
+    void keyPressEvent(QKeyEvent*) override;
+
+private:
+    int pointAt(QPointF p) const;
+    glm::dvec2 fromWidget(QPointF p) const;
+    void emitEdit(halo::ColorRamp r);
+
+    Mode mode_;
+    halo::ColorRamp ramp_;
+    std::vector<std::uint64_t> hist_;
+    bool log_ = false;
+    QString caption_;
+    double emptyValue_ = 0;
+    int selected_ = -1;
+    int dragging_ = -1;
+};
+
+} // namespace studio

@@ -1,0 +1,83 @@
+#include "RenderSettingsPanel.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFormLayout>
+
+#include <cmath>
+
+#include "ColorButton.h"
+#include "DragField.h"
+#include "PanelUtil.h"
+
+namespace studio {
+
+RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
+    : QWidget(parent), model_(model), sample_(new DragField(tr("Δs (voxels)"), 0.05, 8, 3, this)),
+      m_(new DragField(tr("M (slices per generation)"), 1, 64, 0, this)),
+      n_(new DragField(tr("N (spreading passes)"), 0, 12, 0, this)),
+      ambient_(new DragField(tr("ambient"), 0, 1, 2, this)), diffuse_(new DragField(tr("diffuse"), 0, 1, 2, this)),
+      specular_(new DragField(tr("specular"), 0, 1, 2, this)), shading_(new QCheckBox(tr("Shading"), this)),
+      transparent_(new QCheckBox(tr("Transparent background (export)"), this)), projection_(new QComboBox(this)),
+      background_(new ColorButton(tr("Background"), this)) {
+    sample_->setLogarithmic(true);
+    m_->setStep(0.1);
+    n_->setStep(0.05);
+    projection_->addItem(tr("Orthographic"));
+    projection_->addItem(tr("Perspective"));
+    auto* form = new QFormLayout(this);
+    form->setContentsMargins(4, 4, 4, 4);
+    form->addRow(sample_);
+    form->addRow(m_);
+    form->addRow(n_);
+    form->addRow(shading_);
+    form->addRow(ambient_);
+    form->addRow(diffuse_);
+    form->addRow(specular_);
+    form->addRow(tr("Projection"), projection_);
+    form->addRow(background_);
+    form->addRow(transparent_);
+
+    auto bind = [this](DragField* f, const QString& text, const std::function<void(halo::Scene&, double)>& set) {
+        bindInteraction(f, model_);
+        connect(f, &DragField::valueEdited, this,
+                [this, text, set](double v) { model_->edit(text, [&](halo::Scene& s) { set(s, v); }, kKeyRender); });
+    };
+    bind(sample_, tr("Sample distance"), [](halo::Scene& s, double v) { s.render.sampleDistance = v; });
+    bind(m_, tr("Slices per generation"), [](halo::Scene& s, double v) { s.haloSettings.slicesPerGeneration = int(std::lround(v)); });
+    bind(n_, tr("Spreading passes"), [](halo::Scene& s, double v) { s.haloSettings.spreadingPasses = int(std::lround(v)); });
+    bind(ambient_, tr("Ambient light"), [](halo::Scene& s, double v) { s.render.lighting.ambient = v; });
+    bind(diffuse_, tr("Diffuse light"), [](halo::Scene& s, double v) { s.render.lighting.diffuse = v; });
+    bind(specular_, tr("Specular light"), [](halo::Scene& s, double v) { s.render.lighting.specular = v; });
+    connect(shading_, &QCheckBox::clicked, this,
+            [this](bool on) { model_->edit(tr("Shading"), [&](halo::Scene& s) { s.render.shading = on; }); });
+    connect(transparent_, &QCheckBox::clicked, this, [this](bool on) {
+        model_->edit(tr("Transparent background"), [&](halo::Scene& s) { s.render.transparentBackground = on; });
+    });
+    connect(projection_, &QComboBox::activated, this, [this](int i) {
+        model_->edit(tr("Projection"), [&](halo::Scene& s) {
+            s.camera.projection = i == 0 ? halo::Projection::Orthographic : halo::Projection::Perspective;
+        });
+    });
+    connect(background_, &ColorButton::colorPicked, this, [this](const QColor& c) {
+        model_->edit(tr("Background colour"), [&](halo::Scene& s) { s.render.background = {glm::dvec3(fromQColor(c)), 1.0}; });
+    });
+    connect(model_, &SceneModel::sceneChanged, this, &RenderSettingsPanel::refresh);
+    refresh();
+}
+
+void RenderSettingsPanel::refresh() {
+    const halo::Scene& s = model_->scene();
+    sample_->setValue(s.render.sampleDistance);
+    m_->setValue(s.haloSettings.slicesPerGeneration);
+    n_->setValue(s.haloSettings.spreadingPasses);
+    ambient_->setValue(s.render.lighting.ambient);
+    diffuse_->setValue(s.render.lighting.diffuse);
+    specular_->setValue(s.render.lighting.specular);
+    shading_->setChecked(s.render.shading);
+    transparent_->setChecked(s.render.transparentBackground);
+    projection_->setCurrentIndex(s.camera.projection == halo::Projection::Orthographic ? 0 : 1);
+    background_->setColor(toQColor(s.render.background));
+}
+
+} // namespace studio

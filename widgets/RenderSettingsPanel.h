@@ -1,0 +1,29 @@
+#pragma once
+// Dock content: sampling, the shared halo settings M and N, shading, projection, background.
+#include <QWidget>
+
+class QCheckBox;
+class QComboBox;
+
+namespace studio {
+
+class ColorButton;
+class DragField;
+class SceneModel;
+
+class RenderSettingsPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit RenderSettingsPanel(SceneModel* model, QWidget* parent = nullptr);
+
+private:
+    void refresh();
+
+    SceneModel* model_;
+    DragField *sample_, *m_, *n_, *ambient_, *diffuse_, *specular_;
+    QCheckBox *shading_, *transparent_;
+    QComboBox* projection_;
+    ColorButton* background_;
+};
+
+} // namespace studio
