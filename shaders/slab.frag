@@ -102,7 +102,7 @@ void main() {
 #ifdef SHADING
         if (hasNormal) {
             float ndl = abs(dot(n, -dWorld));
-            rgb = rgb * (uLight.x + uLight.y * ndl) + vec3(uLight.z * guardedPow(ndl, uLight.w));
+            rgb = clamp(rgb * (uLight.x + uLight.y * ndl) + vec3(uLight.z * guardedPow(ndl, uLight.w)), 0.0, 1.0);
         }
 #endif
 #if OCC_MASK != 0

@@ -330,8 +330,8 @@ Image renderCpuReference(const Volume& volume, const Scene& scene, int width, in
                     if (rs.shading && hasNormal) {
                         const double ndl = std::fabs(glm::dot(n, -r.dWorld));
                         const Lighting& L = rs.lighting;
-                        rgb = rgb * (L.ambient + L.diffuse * ndl) +
-                              glm::dvec3(L.specular * guardedPow(ndl, L.shininess));
+                        rgb = glm::clamp(rgb * (L.ambient + L.diffuse * ndl) +
+                                             glm::dvec3(L.specular * guardedPow(ndl, L.shininess)), 0.0, 1.0);
                     }
                     for (int j = 0; j < kMaxHalos; ++j)
                         if (halos[j].active && !halos[j].emissive)
