@@ -26,6 +26,28 @@ constexpr int kIdleMs = 250;          // quiet time before the full frame
 constexpr double kOrbitDegPerPx = 0.4;
 constexpr double kPreviewSampleDistance = 2.0;
 
+// The renderer checks glGetError after a frame; errors left by Qt's own drawing in this context
+// must not be blamed on it.
+void drainGlErrors(QOpenGLContext* c, const char* where) {
+    QOpenGLFunctions* f = c->functions();
+    for (int i = 0; i < 16; ++i) {
+        const GLenum e = f->glGetError();
+        if (e == GL_NO_ERROR) break;
+        qWarning("halo-studio: stale OpenGL error 0x%x before %s", unsigned(e), where);
+    }
+}
+
+} // namespace
+
+// The renderer restores the framebuffer bound when a frame starts. Qt may replace the widget's
+// framebuffer while events are processed mid-frame (progress), and restoring a deleted name is an
+// error; so frames start from framebuffer 0, and makeCurrent() binds the widget's again.
+void HaloView::unbindWidgetFramebuffer() {
+    context()->functions()->glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+namespace {
+
 QString formatMs(double ms) {
     return ms < 1000 ? QString("%1 ms").arg(ms, 0, 'f', 0) : QString("%1 s").arg(ms / 1000.0, 0, 'f', 2);
 }
@@ -178,6 +200,8 @@ void HaloView::renderPreview() {
     // Halos reach about 2^N pixels: fewer passes keep their width in the scaled-up preview.
     const int fewer = int(std::lround(std::log2(double(divisor_))));
     s.haloSettings.spreadingPasses = std::max(0, s.haloSettings.spreadingPasses - fewer);
+    drainGlErrors(context(), "a preview");
+    unbindWidgetFramebuffer();
     try {
         const halo::FrameStats st = renderer_->render(s, size.width(), size.height());
         lastSize_ = size;
@@ -209,6 +233,8 @@ void HaloView::refine() {
         return !(cancel_ || clobbered_ || frameDirty_ || model_->interacting());
     };
     bool ok = false;
+    drainGlErrors(context(), "a frame");
+    unbindWidgetFramebuffer();
     try {
         const halo::FrameStats st = renderer_->render(s, size.width(), size.height(), opt);
         lastSize_ = size;
@@ -249,6 +275,8 @@ halo::Image HaloView::renderImage(const halo::Scene& s, int w, int h, const std:
             makeCurrent();
             return go;
         };
+        drainGlErrors(context(), "a figure");
+        unbindWidgetFramebuffer();
         renderer_->render(s, w, h, opt);
         img = renderer_->readImage();
     } catch (...) {

@@ -86,6 +86,7 @@ private:
     void refine();
     void renderPreview();
     void drawLastFrame();
+    void unbindWidgetFramebuffer();
     void syncVolume();
     halo::Scene viewScene() const;
     QSize fullSize() const;

@@ -14,6 +14,7 @@
 #include "MainWindow.h"
 #include "SceneModel.h"
 #include "halo/Image.h"
+#include "halo/Picking.h"
 #include "halo/SceneIO.h"
 #include "halo/Volume.h"
 
@@ -106,27 +107,31 @@ private slots:
         const halo::Image without = halo::readImage(plain.path.toStdString());
         QVERIFY(!json.empty());
         QCOMPARE(withHalos.width, 160);
-        // Halo pixels: clearly more colour or coverage than without halos. The glow is emissive,
-        // so some of it lies where the plain figure is empty background.
-        int changed = 0, overBackground = 0;
+        // Halo pixels: clearly different from the plain figure, warmer (the template's glow is
+        // orange), and all near the focus: within radius + transition + the halo's reach.
+        const halo::Scene& sc = w.model()->scene();
+        halo::Scene exportScene = sc;
+        exportScene.width = exportScene.height = 160;
+        const glm::dvec3 fp = halo::projectToView(exportScene, *w.model()->volume(), focus, 160, 160);
+        const double mmPerPx = sc.camera.orthoHeight / 160.0;
+        const double reach = sc.halos[0].focus.radius + sc.halos[0].focus.transition +
+                             std::pow(2.0, sc.haloSettings.spreadingPasses) * mmPerPx + 5;
+        int changed = 0, warmer = 0, far = 0;
         for (int y = 0; y < 160; ++y)
             for (int x = 0; x < 160; ++x) {
                 const float* a = withHalos.at(x, y);
                 const float* b = without.at(x, y);
                 double d = 0;
                 for (int c = 0; c < 4; ++c) d = std::max(d, double(std::fabs(a[c] - b[c])));
-                if (d > 0.1) ++changed;
-                if (b[3] < 0.02 && a[3] > 0.2) ++overBackground;
+                if (d <= 0.1) continue;
+                ++changed;
+                if ((a[0] - a[2]) > (b[0] - b[2]) + 0.05) ++warmer;
+                if (std::hypot(x + 0.5 - fp.x, y + 0.5 - fp.y) * mmPerPx > reach) ++far;
             }
-        qInfo("halo pixels: %d changed, %d over the empty background", changed, overBackground);
+        qInfo("halo pixels: %d changed, %d warmer, %d beyond %.0f mm of the focus", changed, warmer, far, reach);
         QVERIFY2(changed > 100, "the figure shows no halo");
-        QVERIFY2(overBackground > 10, "no emissive halo over the background");
-        // Far from the focus (the bottom rows: neck) the two agree: the halo is local.
-        double farDiff = 0;
-        for (int y = 0; y < 25; ++y)
-            for (int x = 0; x < 160; ++x)
-                for (int c = 0; c < 4; ++c) farDiff = std::max(farDiff, double(std::fabs(withHalos.at(x, y)[c] - without.at(x, y)[c])));
-        QVERIFY2(farDiff < 0.05, qPrintable(QString("halo far from the focus: %1").arg(farDiff)));
+        QVERIFY2(warmer > changed * 0.8, "the changed pixels are not the template's warm glow");
+        QVERIFY2(far == 0, "halo far from the focus point");
 
         // Reopen the figure: its scene renders the same image.
         const halo::Scene exported = w.model()->scene();
