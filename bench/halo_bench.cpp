@@ -313,38 +313,50 @@ struct Timing {
     Image first;  // the first pose's image
 };
 
-/// Renders every pose once, timing each; keeps the first pose's image when asked. With `warmUp`,
-/// first an untimed frame of the same scene at 8x the sample distance and M >= 8: it compiles
-/// the same specialised programs (their defines do not depend on M or the sample distance) and
-/// allocates the same targets, at a fraction of a frame's cost.
-Timing timeFrames(Renderer& r, Scene s, const std::vector<Camera>& poses, bool keepImage, const Log& log,
-                  const std::string& label, bool warmUp = true) {
-    Timing t;
-    if (warmUp) {
-        Scene w = s;
-        w.camera = poses.at(0);
-        w.render.sampleDistance *= 8;
-        w.haloSettings.slicesPerGeneration = std::max(8, w.haloSettings.slicesPerGeneration);
-        r.render(w, w.width, w.height);
-    }
-    for (std::size_t i = 0; i < poses.size(); ++i) {
-        s.camera = poses[i];
-        const FrameStats st = r.render(s, s.width, s.height);
-        if (i == 0 && keepImage) t.first = r.readImage();
-        t.ms.push_back(st.milliseconds);
-        t.slices += st.slices;
-        t.chunks += st.chunks;
-        t.generations += st.generations;
-        t.passes += st.passes;
-        log("\r  %-34s frame %zu/%zu  %8.1f ms", label.c_str(), i + 1, poses.size(), st.milliseconds);
-    }
-    log("\n");
-    const double n = double(std::max<std::size_t>(1, poses.size()));
+/// An untimed frame of the scene at 8x the sample distance and M >= 8: it compiles the same
+/// specialised programs (their defines do not depend on M or the sample distance) and allocates
+/// the same targets, at a fraction of a frame's cost.
+void warmUp(Renderer& r, Scene s, const Camera& pose) {
+    s.camera = pose;
+    s.render.sampleDistance *= 8;
+    s.haloSettings.slicesPerGeneration = std::max(8, s.haloSettings.slicesPerGeneration);
+    r.render(s, s.width, s.height);
+}
+
+/// Times one frame of the scene at `pose` into t; keeps its image if t has none yet and asked.
+double timeOne(Renderer& r, Scene s, const Camera& pose, Timing& t, bool keepImage) {
+    s.camera = pose;
+    const FrameStats st = r.render(s, s.width, s.height);
+    if (keepImage && t.first.width == 0) t.first = r.readImage();
+    t.ms.push_back(st.milliseconds);
+    t.slices += st.slices;
+    t.chunks += st.chunks;
+    t.generations += st.generations;
+    t.passes += st.passes;
+    return st.milliseconds;
+}
+
+/// Turns the sums of timeOne into means and the median.
+void finish(Timing& t) {
+    const double n = double(std::max<std::size_t>(1, t.ms.size()));
     t.slices /= n;
     t.chunks /= n;
     t.generations /= n;
     t.passes /= n;
     t.medianMs = median(t.ms);
+}
+
+/// Every pose once in a row, after a warm-up when asked; keeps the first pose's image when asked.
+Timing timeFrames(Renderer& r, const Scene& s, const std::vector<Camera>& poses, bool keepImage, const Log& log,
+                  const std::string& label, bool warm = true) {
+    Timing t;
+    if (warm) warmUp(r, s, poses.at(0));
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+        const double ms = timeOne(r, s, poses[i], t, keepImage);
+        log("\r  %-34s frame %zu/%zu  %8.1f ms", label.c_str(), i + 1, poses.size(), ms);
+    }
+    log("\n");
+    finish(t);
     return t;
 }
 
@@ -421,36 +433,37 @@ int Bench::table1() {
         struct Row {
             std::string config;
             int m = 0, halos = 0;
+            Scene scene;
             Timing t;
         };
         std::vector<Row> rows;
-        auto run = [&](const std::string& config, int m, int halos, Scene s) {
-            const std::string label = config + (halos ? " M=" + std::to_string(m) + " h=" + std::to_string(halos) : "");
-            Row r{config, m, halos, timeFrames(*renderer, s, poses, !o.images.empty(), log, label)};
-            writeIfAsked(o, d.name + "_" + config + (halos ? "_M" + std::to_string(m) + "_h" + std::to_string(halos) : ""),
-                         r.t.first);
-            return r;
-        };
-        // The reference runs first and again last; its median is over both, so a drift of the
-        // shared machine during the run shows in neither direction alone.
-        Row ref1 = run("reference", 0, 0, base);
+        rows.push_back({"reference", 0, 0, base, {}});
         Scene noEt = base;
         noEt.render.earlyTermination = 1.0;
-        rows.push_back(run("reference_no_early_termination", 0, 0, noEt));
+        rows.push_back({"reference_no_early_termination", 0, 0, noEt, {}});
         for (int halos : {1, 4})
             for (const PaperRow& p : kPaper) {
                 Scene s = base;
                 s.halos = haloSet(halos);
                 s.haloSettings.slicesPerGeneration = p.m;
                 s.haloSettings.spreadingPasses = o.n;
-                rows.push_back(run("halo", p.m, halos, s));
+                rows.push_back({"halo", p.m, halos, s, {}});
             }
-        Row ref2 = run("reference", 0, 0, base);
-        Row ref{"reference", 0, 0, ref1.t};
-        ref.t.ms.insert(ref.t.ms.end(), ref2.t.ms.begin(), ref2.t.ms.end());
-        ref.t.medianMs = median(ref.t.ms);
-        rows.insert(rows.begin(), ref);
-
+        // Interleaved: at each pose every configuration renders once, so a change of the shared
+        // machine's load during the run falls on all rows alike.
+        for (Row& r : rows) warmUp(*renderer, r.scene, poses[0]);
+        for (std::size_t i = 0; i < poses.size(); ++i)
+            for (std::size_t k = 0; k < rows.size(); ++k) {
+                const double ms = timeOne(*renderer, rows[k].scene, poses[i], rows[k].t, !o.images.empty());
+                log("\r  pose %zu/%zu  configuration %zu/%zu  %8.1f ms   ", i + 1, poses.size(), k + 1, rows.size(), ms);
+            }
+        log("\n");
+        for (Row& r : rows) {
+            finish(r.t);
+            writeIfAsked(o, d.name + "_" + r.config + (r.halos ? "_M" + std::to_string(r.m) + "_h" + std::to_string(r.halos) : ""),
+                         r.t.first);
+        }
+        const Row& ref = rows[0];
         const double refMs = ref.t.medianMs;
         std::printf("\n%-8s %-31s %2s %5s %7s %6s %5s %6s %10s %8s %8s | %9s %8s\n", "dataset", "config", "M", "halos",
                     "slices", "chunks", "gens", "passes", "median ms", "fps", "% ref", "paper fps", "paper %");
@@ -826,11 +839,13 @@ int Bench::error() {
         Scene base = baseScene(*d.volume, o.size, 0.5);
         applyPreset(base, preset);
         if (preset.hasShading) base.render.shading = preset.shading;
-        const std::vector<Camera> poses(std::size_t(o.repeat), base.camera);
 
         std::vector<GridPoint> pts;
+        std::vector<Scene> scenes;
+        std::vector<Timing> timings;
         std::map<int, double> refMs;
-        bool first = true;  // one warm-up: the programs do not depend on M, ds or N
+        std::map<int, Image> refImg;
+        warmUp(*renderer, base, base.camera);  // the programs do not depend on M, ds or N
         for (int n : o.gridN) {
             Scene r = base;
             r.haloSettings.slicesPerGeneration = 1;
@@ -838,9 +853,9 @@ int Bench::error() {
             r.render.sampleDistance = o.refDs;
             std::ostringstream label;
             label << "converged M1 ds" << o.refDs << " N" << n;
-            const Timing rt = timeFrames(*renderer, r, {base.camera}, true, log, label.str(), first);
-            first = false;
+            const Timing rt = timeFrames(*renderer, r, {base.camera}, true, log, label.str(), false);
             refMs[n] = rt.medianMs;
+            refImg[n] = rt.first;
             writeIfAsked(o, d.name + "_converged_N" + std::to_string(n), rt.first);
             for (double ds : o.gridDs)
                 for (int m : o.gridM) {
@@ -852,11 +867,23 @@ int Bench::error() {
                     p.m = m;
                     p.n = n;
                     p.ds = ds;
-                    const Timing t = timeFrames(*renderer, s, poses, true, log, pointLabel(p), false);
-                    p.ms = t.medianMs;
-                    p.err = compareImages(t.first, rt.first);
                     pts.push_back(p);
+                    scenes.push_back(s);
                 }
+        }
+        // Interleaved rounds over the whole grid, as in table1.
+        timings.resize(pts.size());
+        for (int rep = 0; rep < o.repeat; ++rep)
+            for (std::size_t k = 0; k < pts.size(); ++k) {
+                const double ms = timeOne(*renderer, scenes[k], base.camera, timings[k], true);
+                log("\r  round %d/%d  %-18s %3zu/%zu  %8.1f ms   ", rep + 1, o.repeat, pointLabel(pts[k]).c_str(), k + 1,
+                    pts.size(), ms);
+            }
+        log("\n");
+        for (std::size_t k = 0; k < pts.size(); ++k) {
+            finish(timings[k]);
+            pts[k].ms = timings[k].medianMs;
+            pts[k].err = compareImages(timings[k].first, refImg[pts[k].n]);
         }
         markPareto(pts);
         std::vector<GridPoint> sorted = pts;
