@@ -29,6 +29,7 @@ Usage:
 
 Options:
   --scene FILE      scene file (JSON, format "halo-studio-scene"); default: the built-in demo
+                    scene (resources/scenes/demo.json: the phantom with three halos)
   --volume FILE     volume to render (replaces the scene's); a file or a DICOM/TIFF folder
   --preset P        halo preset file, or the name of a built-in template (see --list-presets)
   --size WxH        output size in pixels (default: the scene's, 512x512)
@@ -147,6 +148,7 @@ int main(int argc, char** argv) {
     std::shared_ptr<halo::Volume> volume;
     try {
         if (!a.scene.empty()) scene = halo::readSceneFile(a.scene, &report);
+        else scene = halo::builtinScene("demo", &report);  // the demo figure
         for (const auto& w : report.warnings) std::cerr << "halo-render: warning: " << w << "\n";
         if (!a.volume.empty()) {
             scene.volume.builtin.clear();
@@ -156,9 +158,6 @@ int main(int argc, char** argv) {
         if (!a.preset.empty()) {
             const bool isFile = a.preset.find('/') != std::string::npos || a.preset.ends_with(".json");
             halo::applyPreset(scene, isFile ? halo::readPresetFile(a.preset) : halo::builtinPreset(a.preset));
-        } else if (a.scene.empty()) {
-            // The demo figure shows what the program is for: halos.
-            halo::applyPreset(scene, halo::builtinPreset("depth-and-contour"));
         }
         if (a.noHalos) scene.halos.clear();
         if (a.size) { scene.width = a.size->first; scene.height = a.size->second; }

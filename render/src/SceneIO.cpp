@@ -16,6 +16,7 @@
 
 namespace halo::detail {
 const std::map<std::string, std::string>& embeddedPresets();
+const std::map<std::string, std::string>& embeddedScenes();
 }
 
 namespace halo {
@@ -513,6 +514,27 @@ HaloPreset builtinPreset(const std::string& name) {
         throw InputError("no built-in preset named '" + name + "' (known: " + list + ")");
     }
     return presetFromJson(it->second, "built-in preset " + name);
+}
+
+} // namespace halo
+
+namespace halo {
+
+std::vector<std::string> builtinSceneNames() {
+    std::vector<std::string> names;
+    for (const auto& [file, text] : detail::embeddedScenes()) names.push_back(fs::path(file).stem().string());
+    return names;
+}
+
+Scene builtinScene(const std::string& name, ReadReport* report) {
+    const auto& all = detail::embeddedScenes();
+    const auto it = all.find(name + ".json");
+    if (it == all.end()) {
+        std::string list;
+        for (const auto& n : builtinSceneNames()) list += (list.empty() ? "" : ", ") + n;
+        throw InputError("no built-in scene named '" + name + "' (known: " + list + ")");
+    }
+    return sceneFromJson(it->second, "built-in scene " + name, "", report);
 }
 
 } // namespace halo

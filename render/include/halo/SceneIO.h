@@ -62,6 +62,11 @@ std::vector<std::string> builtinPresetNames();
 /// Throws InputError listing the known names when `name` is not one.
 HaloPreset builtinPreset(const std::string& name);
 
+/// Built-in scenes (resources/scenes), by name ("demo" is the demo figure).
+std::vector<std::string> builtinSceneNames();
+/// Throws InputError listing the known names. `report` tells what the scene left to the volume.
+Scene builtinScene(const std::string& name, ReadReport* report = nullptr);
+
 /// Writes `text` to `path` atomically. Throws InputError naming the path.
 void writeFileAtomic(const std::string& path, const std::string& text);
 /// Reads a whole file. Throws InputError naming the path.
