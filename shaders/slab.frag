@@ -17,6 +17,7 @@ layout(binding = 7) uniform isampler2D uSliceRange;  // first and last plane ind
 uniform mat4 uEyeToTex;
 uniform mat4 uEyeToWorld;
 uniform mat3 uWorldToEye;
+uniform mat3 uAxes;        // world directions of the index axes
 uniform vec2 uViewport;
 uniform float uTanHalfFov;
 uniform float uAspect;
@@ -95,6 +96,7 @@ void main() {
         vec3 g = vec3(texture(uVolume, p + vec3(uTexStep.x, 0.0, 0.0)).r - texture(uVolume, p - vec3(uTexStep.x, 0.0, 0.0)).r,
                       texture(uVolume, p + vec3(0.0, uTexStep.y, 0.0)).r - texture(uVolume, p - vec3(0.0, uTexStep.y, 0.0)).r,
                       texture(uVolume, p + vec3(0.0, 0.0, uTexStep.z)).r - texture(uVolume, p - vec3(0.0, 0.0, uTexStep.z)).r) * uGradAxis;
+        g = uAxes * g;
         float gm = length(g);
         bool hasNormal = gm > 1e-6;
         vec3 n = hasNormal ? -g / gm : vec3(0.0);

@@ -25,18 +25,18 @@ void completeScene(Scene& s, const ReadReport& given, const Volume& v) {
         if (!given.standardView.empty()) parseStandardView(given.standardView, sv);
         const Projection p = s.camera.projection;
         const Camera keep = s.camera;
-        s.camera.setStandardView(sv, v.extent());
+        s.camera.setStandardView(sv, v.extent(), v.displayAxes());
         s.camera.projection = p;
         if (given.hasCameraSize) {
             s.camera.distance = keep.distance;
             s.camera.orthoHeight = keep.orthoHeight;
         } else {
-            s.camera.fit(v.extent(), aspect);
+            s.camera.fit(v.extent(), aspect, v.displayAxes());
         }
         s.camera.target = keep.target;
     } else if (!given.hasCameraSize) {
         const glm::dvec3 t = s.camera.target;
-        s.camera.fit(v.extent(), aspect);
+        s.camera.fit(v.extent(), aspect, v.displayAxes());
         s.camera.target = t;
     }
 }

@@ -148,7 +148,7 @@ int main(int argc, char** argv) {
     std::shared_ptr<halo::Volume> volume;
     try {
         if (!a.scene.empty()) scene = halo::readSceneFile(a.scene, &report);
-        else scene = halo::builtinScene("demo", &report);  // the demo figure
+        else if (a.volume.empty()) scene = halo::builtinScene("demo", &report);  // the demo figure
         for (const auto& w : report.warnings) std::cerr << "halo-render: warning: " << w << "\n";
         if (!a.volume.empty()) {
             scene.volume.builtin.clear();

@@ -43,7 +43,7 @@ void Camera::zoom(double factor) {
     else orthoHeight = std::max(1e-3, orthoHeight / factor);
 }
 
-void Camera::fit(glm::dvec3 extent, double aspect) {
+void Camera::fit(glm::dvec3 extent, double aspect, const glm::dmat3& boxAxes) {
     // Frame the box as seen from the current direction: its projected half-width and
     // half-height, with a small margin, so figures are filled whatever the orientation.
     const double a = std::max(aspect, 1e-6);
@@ -52,7 +52,7 @@ void Camera::fit(glm::dvec3 extent, double aspect) {
     for (int c = 0; c < 8; ++c) {
         const glm::dvec3 p((c & 1 ? 0.5 : -0.5) * extent.x, (c & 2 ? 0.5 : -0.5) * extent.y,
                            (c & 4 ? 0.5 : -0.5) * extent.z);
-        const glm::dvec3 q = toCam * p;
+        const glm::dvec3 q = toCam * (boxAxes * p);
         hx = std::max(hx, std::fabs(q.x));
         hy = std::max(hy, std::fabs(q.y));
         hz = std::max(hz, std::fabs(q.z));
@@ -67,7 +67,7 @@ void Camera::fit(glm::dvec3 extent, double aspect) {
     target = glm::dvec3(0);
 }
 
-void Camera::setStandardView(StandardView v, glm::dvec3 extent) {
+void Camera::setStandardView(StandardView v, glm::dvec3 extent, const glm::dmat3& boxAxes) {
     // World axes follow the volume's index axes: x (left), y (posterior), z (superior) for LPS
     // data. Camera looks along -z_cam; we choose where the eye sits and which way is up.
     glm::dvec3 back, up;  // back: from target towards the eye
@@ -82,7 +82,7 @@ void Camera::setStandardView(StandardView v, glm::dvec3 extent) {
     const glm::dvec3 right = glm::cross(up, back);
     glm::dmat3 m(right, up, back);  // columns: camera x, y, z in world
     rotation = glm::normalize(glm::quat_cast(m));
-    fit(extent);
+    fit(extent, 1.0, boxAxes);
 }
 
 const char* standardViewName(StandardView v) {

@@ -323,6 +323,7 @@ Image renderCpuReference(const Volume& volume, const Scene& scene, int width, in
                         e[ax] = texStep[ax];
                         g3[ax] = (sample(p + e) - sample(p - e)) / (2.0 * sp[ax]) * unit;
                     }
+                    g3 = fs.axes * g3;  // index axes -> world
                     const double gm = glm::length(g3);
                     const bool hasNormal = gm > kGradientEpsilon;
                     const glm::dvec3 n = hasNormal ? -g3 / gm : glm::dvec3(0);

@@ -20,6 +20,7 @@ FrameSetup makeFrameSetup(const Scene& scene, const Volume& volume, int width, i
     f.dims = volume.dims();
     f.extent = volume.extent();
     f.unitLength = volume.unitLength();
+    f.axes = volume.displayAxes();
     f.perspective = scene.camera.projection == Projection::Perspective;
     f.aspect = double(width) / double(height);
     f.tanHalfFovY = std::tan(glm::radians(std::clamp(scene.camera.fovYDeg, 1e-3, 179.0)) * 0.5);
@@ -32,18 +33,20 @@ FrameSetup makeFrameSetup(const Scene& scene, const Volume& volume, int width, i
     cam.rotation = cam.rotation / qn;
     f.view = cam.view();
     const glm::dmat4 eyeToWorld = glm::inverse(f.view);
-    glm::dmat4 worldToTex(1.0);
+    // world -> index-aligned box coordinates (axes^T), then scale and shift to [0,1]^3.
+    glm::dmat4 scaleShift(1.0);
     for (int a = 0; a < 3; ++a) {
-        worldToTex[a][a] = 1.0 / f.extent[a];
-        worldToTex[3][a] = 0.5;
+        scaleShift[a][a] = 1.0 / f.extent[a];
+        scaleShift[3][a] = 0.5;
     }
+    const glm::dmat4 worldToTex = scaleShift * glm::dmat4(glm::transpose(f.axes));
     f.eyeToTex = worldToTex * eyeToWorld;
 
     double dlo = std::numeric_limits<double>::infinity(), dhi = -dlo;
     for (int c = 0; c < 8; ++c) {
         const glm::dvec3 p((c & 1 ? 0.5 : -0.5) * f.extent.x, (c & 2 ? 0.5 : -0.5) * f.extent.y,
                            (c & 4 ? 0.5 : -0.5) * f.extent.z);
-        const double d = -(f.view * glm::dvec4(p, 1.0)).z;
+        const double d = -(f.view * glm::dvec4(f.axes * p, 1.0)).z;
         dlo = std::min(dlo, d);
         dhi = std::max(dhi, d);
     }

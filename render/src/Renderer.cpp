@@ -327,7 +327,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
         for (int c = 0; c < 8; ++c) {
             const glm::dvec3 p((c & 1 ? 0.5 : -0.5) * fs.extent.x, (c & 2 ? 0.5 : -0.5) * fs.extent.y,
                                (c & 4 ? 0.5 : -0.5) * fs.extent.z);
-            const glm::dvec4 e = fs.view * glm::dvec4(p, 1.0);
+            const glm::dvec4 e = fs.view * glm::dvec4(fs.axes * p, 1.0);
             if (fs.perspective && -e.z < 1e-3) { behind = true; break; }
             const glm::dvec4 q = proj * e;
             const double sx = (q.x / q.w * 0.5 + 0.5) * width, sy = (q.y / q.w * 0.5 + 0.5) * height;
@@ -379,6 +379,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     u.m4("uEyeToTex", fs.eyeToTex);
     u.m4("uEyeToWorld", eyeToWorld);
     u.m3("uWorldToEye", glm::dmat3(fs.view));
+    u.m3("uAxes", fs.axes);
     u.v2("uViewport", {width, height});
     u.f("uTanHalfFov", fs.tanHalfFovY);
     u.f("uAspect", fs.aspect);

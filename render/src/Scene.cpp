@@ -71,7 +71,7 @@ Scene defaultScene(const Volume& v) {
         s.volume.path = v.source;
     }
     s.transferFunction = defaultTransferFunction(v);
-    s.camera.setStandardView(StandardView::Anterior, v.extent());
+    s.camera.setStandardView(StandardView::Anterior, v.extent(), v.displayAxes());
     return s;
 }
 

@@ -58,6 +58,20 @@ std::size_t Volume::voxelCount() const {
     return static_cast<std::size_t>(dims_.x) * dims_.y * dims_.z;
 }
 
+glm::dmat3 Volume::displayAxes() const {
+    glm::dvec3 a = direction_[0], b = direction_[1], c = direction_[2];
+    const double la = glm::length(a);
+    if (!(la > 1e-9) || !std::isfinite(la)) return glm::dmat3(1.0);
+    a /= la;
+    b -= glm::dot(b, a) * a;
+    const double lb = glm::length(b);
+    if (!(lb > 1e-9)) return glm::dmat3(1.0);
+    b /= lb;
+    const glm::dvec3 n = glm::cross(a, b);
+    c = glm::dot(c, n) < 0 ? -n : n;  // keep the file's handedness
+    return glm::dmat3(a, b, c);
+}
+
 double Volume::unitLength() const { return std::min({spacing_.x, spacing_.y, spacing_.z}); }
 
 namespace {

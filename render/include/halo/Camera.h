@@ -34,9 +34,10 @@ struct Camera {
     void orbit(double dxDeg, double dyDeg);  ///< about the target, screen axes
     void pan(double dxMm, double dyMm);      ///< in the image plane
     void zoom(double factor);                ///< > 1 zooms in
-    /// Frames a box of the given extent (centred at the origin) for the given aspect.
-    void fit(glm::dvec3 extent, double aspect = 1.0);
-    void setStandardView(StandardView v, glm::dvec3 extent);
+    /// Frames a box of the given extent (centred at the origin, its axes turned by
+    /// `boxAxes`, e.g. a volume's direction matrix) for the given aspect.
+    void fit(glm::dvec3 extent, double aspect = 1.0, const glm::dmat3& boxAxes = glm::dmat3(1.0));
+    void setStandardView(StandardView v, glm::dvec3 extent, const glm::dmat3& boxAxes = glm::dmat3(1.0));
     bool operator==(const Camera&) const = default;
 };
 

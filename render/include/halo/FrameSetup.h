@@ -4,8 +4,10 @@
 // covering the volume box's depth range, and one ray per pixel centre.
 //
 // Conventions (both implementations follow them; see also render/src/CpuReference.cpp):
-// - World units are mm; the volume box is centred at the origin, voxel i's centre at texture
-//   coordinate (i + 0.5) / dim (GL_CLAMP_TO_EDGE, GL_LINEAR).
+// - World units are mm (patient LPS axes); the volume box is centred at the origin and turned by
+//   the volume's display axes; voxel i's centre at texture coordinate (i + 0.5) / dim
+//   (GL_CLAMP_TO_EDGE, GL_LINEAR). Gradients are taken along the index axes and turned into world
+//   space by the same axes.
 // - Pixel (x, y) has its centre at (x + 0.5, y + 0.5) with y = 0 the bottom row (GL order).
 // - Orthographic rays start on the plane z_eye = 0 and run along -z; perspective rays start at
 //   the eye. A sample on plane k lies where the ray's depth -z_eye equals d_k, so the ray length
@@ -30,6 +32,8 @@ struct FrameSetup {
     double unitLength = 1;     ///< the voxel unit in mm
     glm::dvec3 extent{1};      ///< volume box, mm
     glm::ivec3 dims{1};
+    /// Columns: world directions of the volume's index axes (Volume::displayAxes()).
+    glm::dmat3 axes{1.0};
 
     /// Eye-space origin and unit direction of the ray through the centre of pixel (x, y).
     void ray(int x, int y, glm::dvec3& origin, glm::dvec3& dir) const;

@@ -35,6 +35,9 @@ public:
     /// Columns are the patient-space (LPS) directions of the index axes i, j, k.
     glm::dmat3 direction() const { return direction_; }
     void setDirection(const glm::dmat3& d) { direction_ = d; }
+    /// The direction matrix made orthonormal (Gram-Schmidt, keeping the first axis; identity if
+    /// degenerate): how the volume's box is turned in world (patient LPS) space for display.
+    glm::dmat3 displayAxes() const;
 
     std::size_t voxelCount() const;
     std::size_t byteSize() const { return data_.size(); }
