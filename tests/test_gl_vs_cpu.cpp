@@ -25,7 +25,12 @@ std::shared_ptr<Volume> volumeNamed(const std::string& n) {
     if (!v) {
         if (n == "demo") v = std::make_shared<Volume>(makeDemoVolume(48));
         else if (n == "spheres") v = std::make_shared<Volume>(test::makeSpheres({40, 36, 20}, {1, 1, 2}));
-        else v = std::make_shared<Volume>(test::makeBlobFloat({34, 30, 26}, {1.2, 1, 1.5}));
+        else {
+            // Float data, anisotropic, stored sagittally (the index axes turned as in the MR
+            // DICOM series: i -> P, j -> I, k -> R), so the direction matrix is exercised.
+            v = std::make_shared<Volume>(test::makeBlobFloat({34, 30, 26}, {1.2, 1, 1.5}));
+            v->setDirection(glm::dmat3(glm::dvec3(0, 1, 0), glm::dvec3(0, 0, -1), glm::dvec3(-1, 0, 0)));
+        }
     }
     return v;
 }
