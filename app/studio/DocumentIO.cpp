@@ -33,11 +33,14 @@ FileKind classifyFile(const QString& path) {
 }
 
 Document demoDocument(int size) {
+    // The same demo figure halo-render draws by default.
     Document d;
+    halo::ReadReport report;
+    d.scene = halo::builtinScene("demo", &report);
+    d.scene.volume = halo::VolumeSource{};
     d.scene.volume.demoSize = size;
     d.volume = halo::loadSceneVolume(d.scene.volume);
-    halo::completeScene(d.scene, halo::ReadReport{}, *d.volume);
-    halo::applyPreset(d.scene, halo::builtinPreset("depth-and-contour"));
+    halo::completeScene(d.scene, report, *d.volume);
     return d;
 }
 

@@ -26,7 +26,8 @@ struct Document {
 
 using Progress = std::function<bool(double)>;
 
-/// The built-in demo of `size`^3 with the "depth-and-contour" template. Throws halo::Error.
+/// The built-in demo scene ("demo", as halo-render draws it) on the phantom of `size`^3.
+/// Throws halo::Error.
 Document demoDocument(int size);
 /// A scene file, or the scene stored in a figure's metadata, and its volume. Throws
 /// halo::InputError (the figure has no scene, the file does not validate) or halo::Cancelled.

@@ -117,6 +117,7 @@ private slots:
         const double reach = sc.halos[0].focus.radius + sc.halos[0].focus.transition +
                              std::pow(2.0, sc.haloSettings.spreadingPasses) * mmPerPx + 5;
         int changed = 0, warmer = 0, far = 0;
+        double warmShift = 0;
         for (int y = 0; y < 160; ++y)
             for (int x = 0; x < 160; ++x) {
                 const float* a = withHalos.at(x, y);
@@ -125,12 +126,16 @@ private slots:
                 for (int c = 0; c < 4; ++c) d = std::max(d, double(std::fabs(a[c] - b[c])));
                 if (d <= 0.1) continue;
                 ++changed;
-                if ((a[0] - a[2]) > (b[0] - b[2]) + 0.05) ++warmer;
+                const double shift = (a[0] - a[2]) - (b[0] - b[2]);
+                warmShift += shift;
+                if (shift > 0.05) ++warmer;
                 if (std::hypot(x + 0.5 - fp.x, y + 0.5 - fp.y) * mmPerPx > reach) ++far;
             }
-        qInfo("halo pixels: %d changed, %d warmer, %d beyond %.0f mm of the focus", changed, warmer, far, reach);
+        warmShift /= std::max(1, changed);
+        qInfo("halo pixels: %d changed, %d warmer (mean red-blue shift %.3f), %d beyond %.0f mm of the focus",
+              changed, warmer, warmShift, far, reach);
         QVERIFY2(changed > 100, "the figure shows no halo");
-        QVERIFY2(warmer > changed * 0.8, "the changed pixels are not the template's warm glow");
+        QVERIFY2(warmer > changed / 2 && warmShift > 0.1, "the changed pixels are not the template's warm glow");
         QVERIFY2(far == 0, "halo far from the focus point");
 
         // Reopen the figure: its scene renders the same image.
