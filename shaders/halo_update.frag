@@ -13,7 +13,13 @@ layout(location = 1) out vec4 oColor;
 void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
     vec4 A = texelFetch(uAccIn, px, 0);
-    vec4 An = max(A, texelFetch(uField, px, 0) * (vec4(1.0) - texelFetch(uSeed, px, 0)) * uActive);
+#ifdef FIELD_SCALE
+    // A reduced field, bilinear at this pixel's centre.
+    vec4 field = texture(uField, (gl_FragCoord.xy / float(FIELD_SCALE)) / vec2(textureSize(uField, 0)));
+#else
+    vec4 field = texelFetch(uField, px, 0);
+#endif
+    vec4 An = max(A, field * (vec4(1.0) - texelFetch(uSeed, px, 0)) * uActive);
     vec4 I = texelFetch(uColorIn, px, 0);
 #if EMI_MASK != 0
     for (int j = 0; j < 4; ++j) {

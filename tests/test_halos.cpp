@@ -62,6 +62,10 @@ TEST_P(HaloGlVsCpu, MatchesReference) {
 INSTANTIATE_TEST_SUITE_P(Scenes, HaloGlVsCpu, ::testing::Values(
     HaloCase{"emissive", [](Scene& s, const Volume&) { s.halos = {baseHalo(HaloType::Emissive, {0, 0, 0}, 1)}; }, false},
     HaloCase{"emissivePerspective", [](Scene& s, const Volume&) { s.halos = {baseHalo(HaloType::Emissive, {0, 0.8, 1}, 0.9)}; }, true},
+    HaloCase{"halfResolution", [](Scene& s, const Volume&) {
+        s.halos = {baseHalo(HaloType::Emissive, {0, 0, 0}, 1), baseHalo(HaloType::Occlusive, {0.3, 0, 0}, 0.8)};
+        s.haloSettings.halfResolution = true;
+    }, false},
     HaloCase{"occlusive", [](Scene& s, const Volume&) {
         s.halos = {baseHalo(HaloType::Occlusive, {0.1, 0, 0.3}, 0.9)};
         s.haloSettings.depthWindow = 1.0;

@@ -97,6 +97,7 @@ INSTANTIATE_TEST_SUITE_P(Cases, StiffCases, ::testing::Values(
         twoHalos(s, v); s.camera.projection = Projection::Perspective; s.camera.distance = 1.0; }},
     Stiff{"tinySampleDistance", spheres, [](Scene& s, const Volume& v) { twoHalos(s, v); s.render.sampleDistance = 0.01; }, 24, 20},
     Stiff{"viewport1x1", spheres, twoHalos, 1, 1},
+    Stiff{"halfResolutionOddSize", spheres, [](Scene& s, const Volume& v) { twoHalos(s, v); s.haloSettings.halfResolution = true; }, 37, 1},
     Stiff{"viewportLarge", [] { return test::makeSpheres({8, 8, 8}); }, twoHalos, 2048, 2048, false}),
     [](const auto& info) { return info.param.name; });
 

@@ -275,13 +275,34 @@ Image renderCpuReference(const Volume& volume, const Scene& scene, int width, in
             }
         }
     };
+    // Half resolution: seeds reduced by the max of each 2x2, one spreading pass fewer, the field
+    // read back bilinearly at each frame pixel's centre (clamped at the edges).
+    const int fscale = scene.haloSettings.halfResolution ? 2 : 1;
+    const int fw = (width + fscale - 1) / fscale, fh = (height + fscale - 1) / fscale;
+    const int fieldPasses = std::max(0, N - (fscale - 1));
     auto generate = [&] {
         for (int j = 0; j < kMaxHalos; ++j) {
             if (!halos[j].active) continue;
-            std::vector<double> s(np);
-            for (std::size_t i = 0; i < np; ++i) s[i] = seed[i][j];
-            const std::vector<double> hf = generateHaloFieldCpu(s, width, height, N, halos[j].spread);
-            for (std::size_t i = 0; i < np; ++i) field[i][j] = hf[i];
+            std::vector<double> s(std::size_t(fw) * fh, 0.0);
+            for (int y = 0; y < height; ++y)
+                for (int x = 0; x < width; ++x) {
+                    double& t = s[std::size_t(y / fscale) * fw + x / fscale];
+                    t = std::max(t, seed[std::size_t(y) * width + x][j]);
+                }
+            const std::vector<double> hf = generateHaloFieldCpu(s, fw, fh, fieldPasses, halos[j].spread);
+            if (fscale == 1) {
+                for (std::size_t i = 0; i < np; ++i) field[i][j] = hf[i];
+                continue;
+            }
+            auto at = [&](int x, int y) { return hf[std::size_t(std::clamp(y, 0, fh - 1)) * fw + std::clamp(x, 0, fw - 1)]; };
+            for (int y = 0; y < height; ++y)
+                for (int x = 0; x < width; ++x) {
+                    const double u = (x + 0.5) / fscale - 0.5, v = (y + 0.5) / fscale - 0.5;
+                    const int x0 = int(std::floor(u)), y0 = int(std::floor(v));
+                    const double a = u - x0, b = v - y0;
+                    field[std::size_t(y) * width + x][j] = (1 - a) * (1 - b) * at(x0, y0) + a * (1 - b) * at(x0 + 1, y0) +
+                                                           (1 - a) * b * at(x0, y0 + 1) + a * b * at(x0 + 1, y0 + 1);
+                }
         }
         pending.push_back(field);
         if (int(pending.size()) > lag) {

@@ -97,6 +97,7 @@ struct Renderer::Impl {
 
     // Frame targets.
     int w = 0, h = 0;
+    int fieldScale = 1, fw = 0, fh = 0;  // halo field resolution: full or half
     gl::Texture color[2], acc[2], seed, h0, spread[2], out;
     gl::Framebuffer slabFbo[2], updateFbo[2][2], gradFbo, spreadFbo[2], outFbo;
     int ci = 0, ai = 0;       // current colour / accumulation index
@@ -115,21 +116,42 @@ struct Renderer::Impl {
         for (int k = 0; k < 2; ++k) {
             color[k] = makeTexture2D(w, h);
             acc[k] = makeTexture2D(w, h);
-            spread[k] = makeTexture2D(w, h);
         }
         seed = makeTexture2D(w, h);
-        h0 = makeTexture2D(w, h);
         out = makeTexture2D(w, h);
         for (int k = 0; k < 2; ++k) {
             slabFbo[k] = makeFbo({color[k].id(), seed.id()});
-            spreadFbo[k] = makeFbo({spread[k].id()});
             for (int c = 0; c < 2; ++c) updateFbo[k][c] = makeFbo({acc[k].id(), color[c].id()});
         }
         sliceRange = makeTexture2D(w, h, GL_RG32I);
         rangeKey.clear();
-        gradFbo = makeFbo({h0.id()});
         outFbo = makeFbo({out.id()});
+        fw = fh = 0;
         gl::checkError("allocating frame targets");
+    }
+
+    // Halo field targets at 1/scale of the frame (bilinear when read at the frame's size).
+    void ensureFieldTargets(int scale) {
+        const int nw = (w + scale - 1) / scale, nh = (h + scale - 1) / scale;
+        if (nw == fw && nh == fh && scale == fieldScale) return;
+        fieldScale = scale;
+        fw = nw;
+        fh = nh;
+        auto field = [&] {
+            gl::Texture t = makeTexture2D(fw, fh);
+            glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+            glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+            return t;
+        };
+        h0 = field();
+        for (int k = 0; k < 2; ++k) {
+            spread[k] = field();
+            spreadFbo[k] = makeFbo({spread[k].id()});
+        }
+        gradFbo = makeFbo({h0.id()});
+        pending.clear();
+        pendingW = pendingH = 0;
+        gl::checkError("allocating halo field targets");
     }
 
     void clear(const gl::Texture& t) { glClearTexImage(t.id(), 0, GL_RGBA, GL_FLOAT, nullptr); }
@@ -143,6 +165,7 @@ struct Renderer::Impl {
     // Gradient + N spreading passes from `seedTex`; returns the texture holding H.
     GLuint generate(GLuint seedTex, int n, glm::dvec4 d) {
         const GLuint gp = shaders.program("fullscreen.vert", "halo_gradient.frag");
+        Uniforms{gp}.i("uSeedScale", fieldScale);
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gradFbo.id());
         glBindTextureUnit(0, seedTex);
         draw(gp);
@@ -260,6 +283,8 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
                           " exceeds the GL limit " + std::to_string(maxView[0]) + "x" + std::to_string(maxView[1]));
     gl::FramebufferGuard guard;
     d.ensureTargets(width, height);
+    const int fieldScale = scene.haloSettings.halfResolution ? 2 : 1;
+    d.ensureFieldTargets(fieldScale);
     d.passes = 0;
     FrameStats stats;
     stats.slices = fs.sliceCount;
@@ -311,7 +336,8 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
         glTextureSubImage2D(d.profileLut.id(), 0, 0, 0, kProfileSize, kMaxHalos, GL_RGBA, GL_FLOAT, prof.data());
     }
 
-    const int N = std::clamp(scene.haloSettings.spreadingPasses, 0, 16);
+    // At half resolution one pass fewer reaches (about) as far in frame pixels.
+    const int N = std::max(0, std::clamp(scene.haloSettings.spreadingPasses, 0, 16) - (fieldScale - 1));
     const int M = anyHalo ? std::max(1, scene.haloSettings.slicesPerGeneration) : fs.sliceCount;
 
     // The pixel rectangle the volume covers, grown by the halo reach (sum of spreading steps,
@@ -408,8 +434,9 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
 
     GLuint update = 0;
     if (anyHalo) {
-        update = d.shaders.program("fullscreen.vert", "halo_update.frag",
-                                   {"EMI_MASK " + std::to_string(emiMask)});
+        std::vector<std::string> ud = {"EMI_MASK " + std::to_string(emiMask)};
+        if (fieldScale != 1) ud.push_back("FIELD_SCALE " + std::to_string(fieldScale));
+        update = d.shaders.program("fullscreen.vert", "halo_update.frag", ud);
         const Uniforms uu{update};
         uu.v4("uActive", active);
         uu.v4("uOpacityScale", opScale);
@@ -447,7 +474,11 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     const int lag = anyHalo ? haloLagGenerations(scene.haloSettings, scene.render.sampleDistance, M) : 0;
     if (int(d.pending.size()) < lag || d.pendingW != width || d.pendingH != height) {
         if (d.pendingW != width || d.pendingH != height) d.pending.clear();
-        while (int(d.pending.size()) < lag) d.pending.push_back(makeTexture2D(width, height));
+        while (int(d.pending.size()) < lag) d.pending.push_back(makeTexture2D(d.fw, d.fh));
+        for (auto& t : d.pending) {
+            glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+            glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        }
         d.pendingW = width;
         d.pendingH = height;
     }
@@ -464,7 +495,15 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
         d.ci = 1 - d.ci;
     };
     auto generation = [&] {
+        if (fieldScale != 1) {
+            glViewport(0, 0, d.fw, d.fh);
+            glScissor(rx0 / fieldScale, ry0 / fieldScale, (rx1 - rx0) / fieldScale + 2, (ry1 - ry0) / fieldScale + 2);
+        }
         const GLuint field = d.generate(d.seed.id(), N, spreadD);
+        if (fieldScale != 1) {
+            glViewport(0, 0, width, height);
+            glScissor(rx0, ry0, std::max(0, rx1 - rx0), std::max(0, ry1 - ry0));
+        }
         d.lastField = field;
         ++stats.generations;
         if (lag == 0) {
@@ -473,7 +512,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
             const int slot = generated % lag;
             if (generated >= lag) applyField(d.pending[slot].id());  // the field from `lag` ago
             glCopyImageSubData(field, GL_TEXTURE_2D, 0, 0, 0, 0, d.pending[slot].id(), GL_TEXTURE_2D, 0, 0, 0, 0,
-                               width, height, 1);
+                               d.fw, d.fh, 1);
         }
         ++generated;
         // Restore the slab pass's bindings.
@@ -541,7 +580,11 @@ HaloBuffers Renderer::readHaloBuffers() const {
         if (n) glGetTextureImage(t, 0, GL_RGBA, GL_FLOAT, GLsizei(n * sizeof(float)), v.data());
     };
     read(d_->seed.id(), b.seed);
-    read(d_->lastField, b.field);
+    b.fieldWidth = d_->fw;
+    b.fieldHeight = d_->fh;
+    b.field.resize(std::size_t(d_->fw) * d_->fh * 4);
+    if (!b.field.empty())
+        glGetTextureImage(d_->lastField, 0, GL_RGBA, GL_FLOAT, GLsizei(b.field.size() * sizeof(float)), b.field.data());
     read(d_->acc[d_->ai].id(), b.accumulated);
     return b;
 }
@@ -570,6 +613,7 @@ std::vector<float> Renderer::generateHaloField(const std::vector<float>& seedRGB
     if (seedRGBA.size() != std::size_t(w) * h * 4) throw RenderError("seed image size mismatch");
     gl::FramebufferGuard guard;
     d.ensureTargets(w, h);
+    d.ensureFieldTargets(1);
     glTextureSubImage2D(d.seed.id(), 0, 0, 0, w, h, GL_RGBA, GL_FLOAT, seedRGBA.data());
     glBindVertexArray(d.vao.id());
     glViewport(0, 0, w, h);

@@ -152,6 +152,9 @@ HaloSharedSettings readHaloSettings(Obj& parent) {
     s.slicesPerGeneration = o.integer("M", s.slicesPerGeneration, 1, 100000);
     s.spreadingPasses = o.integer("N", s.spreadingPasses, 0, 12);
     s.depthWindow = o.number("depthWindow", s.depthWindow, 0, 1000);
+    const std::string res = o.string("resolution", "full");
+    if (res != "full" && res != "half") o.ctx().fail(o.sub("resolution"), "'" + res + "' is not 'full' or 'half'");
+    s.halfResolution = res == "half";
     return s;
 }
 
@@ -415,7 +418,8 @@ std::string sceneToJson(const Scene& s, const std::string& baseDir) {
                    {"earlyTermination", r.earlyTermination}};
     j["output"] = {{"width", s.width}, {"height", s.height}};
     j["haloSettings"] = {{"M", s.haloSettings.slicesPerGeneration}, {"N", s.haloSettings.spreadingPasses},
-                         {"depthWindow", s.haloSettings.depthWindow}};
+                         {"depthWindow", s.haloSettings.depthWindow},
+                         {"resolution", s.haloSettings.halfResolution ? "half" : "full"}};
     json halos = json::array();
     for (const auto& h : s.halos) halos.push_back(writeHalo(h));
     j["halos"] = halos;
@@ -483,7 +487,8 @@ std::string presetToJson(const HaloPreset& p) {
     j["name"] = p.name;
     j["description"] = p.description;
     j["haloSettings"] = {{"M", p.settings.slicesPerGeneration}, {"N", p.settings.spreadingPasses},
-                         {"depthWindow", p.settings.depthWindow}};
+                         {"depthWindow", p.settings.depthWindow},
+                         {"resolution", p.settings.halfResolution ? "half" : "full"}};
     json halos = json::array();
     for (const auto& h : p.halos) halos.push_back(writeHalo(h));
     j["halos"] = halos;

@@ -47,6 +47,9 @@ struct HaloSharedSettings {
     /// Depth (voxels) a seeding structure must end by before its halo shows; see
     /// CpuReference.cpp. 0 applies each halo field at once.
     double depthWindow = 4.0;
+    /// Generate the halo field at half the frame's resolution (max-reduced seeds, one spreading
+    /// pass fewer, read back bilinearly): about a quarter of the generation cost.
+    bool halfResolution = false;
     bool operator==(const HaloSharedSettings&) const = default;
 };
 

@@ -37,6 +37,7 @@ struct RenderOptions {
 /// Halo buffers read back after a frame, 4 floats a pixel, bottom-up.
 struct HaloBuffers {
     std::vector<float> seed, field, accumulated;
+    int fieldWidth = 0, fieldHeight = 0;  ///< the field's size (half the frame's at half resolution)
 };
 
 class Renderer {
