@@ -13,6 +13,7 @@ layout(binding = 3) uniform sampler2D uAcc;      // running max of the halo fiel
 layout(binding = 5) uniform sampler1D uHv;       // h_v of the four halos
 layout(binding = 6) uniform sampler1D uHd;       // h_d of the four halos over a full turn
 layout(binding = 7) uniform isampler2D uSliceRange;  // first and last plane index per pixel
+layout(binding = 8) uniform sampler3D uGradient;     // per-voxel central differences (GRADIENT_TEXTURE)
 
 uniform mat4 uEyeToTex;
 uniform mat4 uEyeToWorld;
@@ -93,9 +94,13 @@ void main() {
         float f = texture(uVolume, p).r;
         vec4 tf = texture(uTF, (f * 4095.0 + 0.5) / 4096.0);
         float a = 1.0 - pow(1.0 - clamp(tf.a, 0.0, 1.0), expo);
+#ifdef GRADIENT_TEXTURE
+        vec3 g = texture(uGradient, p).xyz * (2.0 * uGradAxis);
+#else
         vec3 g = vec3(texture(uVolume, p + vec3(uTexStep.x, 0.0, 0.0)).r - texture(uVolume, p - vec3(uTexStep.x, 0.0, 0.0)).r,
                       texture(uVolume, p + vec3(0.0, uTexStep.y, 0.0)).r - texture(uVolume, p - vec3(0.0, uTexStep.y, 0.0)).r,
                       texture(uVolume, p + vec3(0.0, 0.0, uTexStep.z)).r - texture(uVolume, p - vec3(0.0, 0.0, uTexStep.z)).r) * uGradAxis;
+#endif
         g = uAxes * g;
         float gm = length(g);
         bool hasNormal = gm > 1e-6;

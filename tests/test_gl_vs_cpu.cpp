@@ -1,6 +1,7 @@
 // The GL reference renderer against the double-precision CPU reference: three volumes, three
-// views, both projections, shading on and off. Metric: RMSE over all RGBA channels (at most
-// 1/255) and the largest single channel difference (threshold below).
+// views, both projections, shading on and off, gradients computed in the shader and read from the
+// precomputed gradient texture. Metric: RMSE over all RGBA channels (at most 1/255) and the
+// largest single channel difference (thresholds below).
 #include "TestUtil.h"
 
 #include <glm/gtc/quaternion.hpp>
@@ -11,12 +12,16 @@ namespace {
 
 constexpr double kMaxRmse = 1.0 / 255.0;
 constexpr double kMaxAbs = 0.08;
+// The precomputed gradients are half floats, and within half a voxel of the box faces clamping
+// the per-voxel differences is not the same as differencing clamped samples.
+constexpr double kMaxAbsPrecomputed = 0.12;
 
 struct Case {
     std::string volume;
     int view;  // 0 anterior, 1 left, 2 oblique
     bool perspective;
     bool shading;
+    bool precomputed;
 };
 
 std::shared_ptr<Volume> volumeNamed(const std::string& n) {
@@ -49,15 +54,17 @@ TEST_P(GlVsCpu, MatchesReference) {
     s.camera.projection = c.perspective ? Projection::Perspective : Projection::Orthographic;
     s.camera.fit(v->extent(), 72.0 / 64.0);
     s.render.shading = c.shading;
+    s.render.precomputedGradients = c.precomputed;
+    const double maxAbs = c.precomputed ? kMaxAbsPrecomputed : kMaxAbs;
     s.render.background = {0.2, 0.3, 0.4, 1};
     const std::string name = "gl_vs_cpu_" + c.volume + "_" + std::to_string(c.view) + (c.perspective ? "_persp" : "_ortho") +
-                             (c.shading ? "_shaded" : "_flat");
-    const auto r = test::compareGlCpu(v, s, name, kMaxRmse, kMaxAbs);
+                             (c.shading ? "_shaded" : "_flat") + (c.precomputed ? "_gradtex" : "");
+    const auto r = test::compareGlCpu(v, s, name, kMaxRmse, maxAbs);
     RecordProperty("rmse", std::to_string(r.diff.rmse));
     RecordProperty("max", std::to_string(r.diff.maxAbs));
     std::printf("[metric] %s rmse=%.6f max=%.5f ssim=%.5f\n", name.c_str(), r.diff.rmse, r.diff.maxAbs, r.diff.ssim);
     EXPECT_LE(r.diff.rmse, kMaxRmse) << "images in " << r.where;
-    EXPECT_LE(r.diff.maxAbs, kMaxAbs) << "at " << r.diff.maxX << "," << r.diff.maxY << "; images in " << r.where;
+    EXPECT_LE(r.diff.maxAbs, maxAbs) << "at " << r.diff.maxX << "," << r.diff.maxY << "; images in " << r.where;
 }
 
 std::vector<Case> allCases() {
@@ -65,7 +72,8 @@ std::vector<Case> allCases() {
     for (const char* v : {"demo", "spheres", "blob"})
         for (int view = 0; view < 3; ++view)
             for (bool p : {false, true})
-                for (bool sh : {false, true}) cs.push_back({v, view, p, sh});
+                for (bool sh : {false, true})
+                    for (bool pre : {false, true}) cs.push_back({v, view, p, sh, pre});
     return cs;
 }
 
@@ -73,7 +81,7 @@ INSTANTIATE_TEST_SUITE_P(Volumes, GlVsCpu, ::testing::ValuesIn(allCases()),
                          [](const auto& info) {
                              const Case& c = info.param;
                              return c.volume + "_v" + std::to_string(c.view) + (c.perspective ? "_persp" : "_ortho") +
-                                    (c.shading ? "_shaded" : "_flat");
+                                    (c.shading ? "_shaded" : "_flat") + (c.precomputed ? "_gradtex" : "");
                          });
 
 TEST(GlVsCpu, SomethingIsVisible) {

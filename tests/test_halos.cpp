@@ -10,9 +10,10 @@ using namespace halo;
 
 namespace {
 
-// GL vs CPU on halo scenes: RMSE over RGBA at most 1/255, largest channel difference below.
+// GL vs CPU on halo scenes: RMSE over RGBA at most 1/255, largest channel difference below
+// (with the default precomputed gradients; see test_gl_vs_cpu.cpp).
 constexpr double kHaloMaxRmse = 1.0 / 255.0;
-constexpr double kHaloMaxAbs = 0.03;
+constexpr double kHaloMaxAbs = 0.05;
 
 HaloParams baseHalo(HaloType type, glm::dvec3 color, double maxAlpha) {
     HaloParams h;

@@ -86,12 +86,64 @@ gl::Texture makeLut1D(int n, bool repeat) {
 
 } // namespace
 
+// Per-voxel central differences of the uploaded values, in normalised value per voxel step
+// along each index axis (the texture holds (f(i+1) - f(i-1)) / 2 with edge voxels repeated).
+// Trilinear interpolation of these equals the central difference of trilinearly interpolated
+// values one voxel apart, which is what the shader computes without this texture.
+gl::Texture makeGradientTexture(const std::vector<std::uint16_t>& v, glm::ivec3 d) {
+    const std::size_t n = std::size_t(d.x) * d.y * d.z;
+    std::vector<std::uint16_t> half(n * 4);
+    auto idx = [&](int i, int j, int k) { return std::size_t(i) + std::size_t(d.x) * (std::size_t(j) + std::size_t(d.y) * k); };
+    auto toHalf = [](float f) {
+        // IEEE binary16 with round-to-nearest; gradients are small, no infinities arise.
+        std::uint32_t x;
+        std::memcpy(&x, &f, 4);
+        const std::uint32_t sign = (x >> 16) & 0x8000u;
+        int e = int((x >> 23) & 0xff) - 127 + 15;
+        std::uint32_t m = x & 0x7fffffu;
+        if (e <= 0) {
+            if (e < -10) return std::uint16_t(sign);
+            m |= 0x800000u;
+            const int shift = 14 - e;
+            std::uint32_t r = m >> shift;
+            if ((m >> (shift - 1)) & 1u) ++r;
+            return std::uint16_t(sign | r);
+        }
+        if (e >= 31) return std::uint16_t(sign | 0x7bffu);
+        std::uint32_t r = (std::uint32_t(e) << 10) | (m >> 13);
+        if (m & 0x1000u) ++r;
+        return std::uint16_t(sign | r);
+    };
+    const float s = 1.0f / (2.0f * 65535.0f);
+    for (int k = 0; k < d.z; ++k)
+        for (int j = 0; j < d.y; ++j)
+            for (int i = 0; i < d.x; ++i) {
+                const float gx = float(int(v[idx(std::min(i + 1, d.x - 1), j, k)]) - int(v[idx(std::max(i - 1, 0), j, k)])) * s;
+                const float gy = float(int(v[idx(i, std::min(j + 1, d.y - 1), k)]) - int(v[idx(i, std::max(j - 1, 0), k)])) * s;
+                const float gz = float(int(v[idx(i, j, std::min(k + 1, d.z - 1))]) - int(v[idx(i, j, std::max(k - 1, 0))])) * s;
+                std::uint16_t* o = &half[idx(i, j, k) * 4];
+                o[0] = toHalf(gx); o[1] = toHalf(gy); o[2] = toHalf(gz); o[3] = 0;
+            }
+    gl::Texture t = gl::createTexture(GL_TEXTURE_3D);
+    glTextureStorage3D(t.id(), 1, GL_RGBA16F, d.x, d.y, d.z);
+    if (glGetError() == GL_OUT_OF_MEMORY) throw RenderError("not enough GPU memory for the gradient texture");
+    glTextureSubImage3D(t.id(), 0, 0, 0, 0, d.x, d.y, d.z, GL_RGBA, GL_HALF_FLOAT, half.data());
+    glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    for (GLenum w : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+        glTextureParameteri(t.id(), w, GL_CLAMP_TO_EDGE);
+    gl::checkError("uploading the gradient texture");
+    return t;
+}
+
 struct Renderer::Impl {
     ProcLoader loader;
     gl::ShaderLibrary shaders;
     gl::VertexArray vao;
     std::shared_ptr<const Volume> volume;
     gl::Texture volumeTex;
+    gl::Texture gradientTex;   // per-voxel central differences (RGB16F), made on first use
+    std::vector<std::uint16_t> texels;  // the uploaded values, kept to build the gradients
     double autoGradScale = 1;
     gl::Texture tfLut, hvLut, hdLut, profileLut;
 
@@ -266,6 +318,8 @@ void Renderer::setVolume(std::shared_ptr<const Volume> vol) {
         glTextureParameteri(t.id(), w, GL_CLAMP_TO_EDGE);
     gl::checkError("uploading the volume");
     d_->volumeTex = std::move(t);
+    d_->gradientTex.reset();
+    d_->texels = std::move(texels);
     d_->volume = std::move(vol);
     d_->autoGradScale = autoGradientScale(*d_->volume);
 }
@@ -390,6 +444,10 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
 
     std::vector<std::string> defs;
     if (fs.perspective) defs.push_back("PERSPECTIVE");
+    if (scene.render.precomputedGradients) {
+        defs.push_back("GRADIENT_TEXTURE");
+        if (!d.gradientTex) d.gradientTex = makeGradientTexture(d.texels, vol.dims());
+    }
     if (scene.render.shading) defs.push_back("SHADING");
     if (anyHalo) defs.push_back("HALOS");
     if (hvTexture) defs.push_back("HV_TEXTURE");
@@ -463,6 +521,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
         }
     }
     glBindTextureUnit(7, d.sliceRange.id());
+    if (d.gradientTex) glBindTextureUnit(8, d.gradientTex.id());
     glBindTextureUnit(0, d.volumeTex.id());
     glBindTextureUnit(1, d.tfLut.id());
     glBindTextureUnit(4, d.profileLut.id());

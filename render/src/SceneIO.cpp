@@ -348,6 +348,7 @@ Scene sceneFromJson(const std::string& text, const std::string& origin, const st
             s.render.background = r.vec<4>("background", s.render.background, 0, 1);
             s.render.transparentBackground = r.boolean("transparentBackground", s.render.transparentBackground);
             s.render.earlyTermination = r.number("earlyTermination", s.render.earlyTermination, 0.5, 1);
+            s.render.precomputedGradients = r.boolean("precomputedGradients", s.render.precomputedGradients);
         }
         if (root.has("output")) {
             Obj o(root.at("output"), "$.output", c);
@@ -415,7 +416,8 @@ std::string sceneToJson(const Scene& s, const std::string& baseDir) {
                                  {"specular", r.lighting.specular}, {"shininess", r.lighting.shininess}}},
                    {"background", vecJson<4>(r.background)},
                    {"transparentBackground", r.transparentBackground},
-                   {"earlyTermination", r.earlyTermination}};
+                   {"earlyTermination", r.earlyTermination},
+                   {"precomputedGradients", r.precomputedGradients}};
     j["output"] = {{"width", s.width}, {"height", s.height}};
     j["haloSettings"] = {{"M", s.haloSettings.slicesPerGeneration}, {"N", s.haloSettings.spreadingPasses},
                          {"depthWindow", s.haloSettings.depthWindow},

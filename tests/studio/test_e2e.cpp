@@ -3,6 +3,12 @@
 // without halos has none, and reopening the figure's scene renders the same image.
 #include <QApplication>
 #include <QDir>
+#include <QDockWidget>
+#include <QDropEvent>
+#include <QFileInfo>
+#include <QMimeData>
+#include <QSettings>
+#include <QUrl>
 #include <QSurfaceFormat>
 #include <QTest>
 #include <QUndoStack>
@@ -159,8 +165,52 @@ private slots:
         QVERIFY(saved.halos == w.model()->scene().halos);
         QVERIFY(saved.transferFunction == w.model()->scene().transferFunction);
 
+        // Dropping a figure onto the window opens it, and it joins the recent files.
+        w.model()->edit("x", [](halo::Scene& s) { s.render.sampleDistance = 1.5; });
+        w.model()->undoStack()->setClean();
+        auto* mime = new QMimeData;
+        mime->setUrls({QUrl::fromLocalFile(again.path)});
+        const QPoint centre(w.width() / 2, w.height() / 2);
+        QDragEnterEvent enter(centre, Qt::CopyAction, mime, Qt::LeftButton, Qt::NoModifier);
+        QCoreApplication::sendEvent(&w, &enter);
+        QVERIFY(enter.isAccepted());
+        QDropEvent drop(QPointF(centre), Qt::CopyAction, mime, Qt::LeftButton, Qt::NoModifier);
+        QCoreApplication::sendEvent(&w, &drop);
+        QTRY_VERIFY_WITH_TIMEOUT(w.model()->scene().render.sampleDistance == exported.render.sampleDistance, 20000);
+        QVERIFY(QSettings().value("recentFiles").toStringList().contains(QFileInfo(again.path).absoluteFilePath()));
+        delete mime;
+
         // The view itself draws a refined frame once idle.
         QTRY_VERIFY_WITH_TIMEOUT(w.view()->refined(), 120000);
+    }
+
+    void layoutIsKeptBetweenRuns() {
+        StartOptions o;
+        o.demoSize = 16;
+        o.windowSize = QSize(900, 640);
+        o.offerRestore = false;
+        o.quietErrors = true;
+        {
+            MainWindow w(o);
+            w.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&w));
+            QVERIFY(w.dock("history") && w.dock("direction"));
+            QCOMPARE(w.dock("history")->objectName(), QString("HistoryDock"));
+            w.dock("history")->hide();
+            w.dock("direction")->setFloating(true);
+            QVERIFY(w.close());
+        }
+        MainWindow again(o);
+        again.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&again));
+        QVERIFY(!again.dock("HistoryDock")->isVisible());
+        QVERIFY(again.dock("DirectionDock")->isFloating());
+        StartOptions fresh = o;
+        fresh.restoreLayout = false;
+        MainWindow reset(fresh);
+        reset.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&reset));
+        QVERIFY(!reset.dock("DirectionDock")->isFloating());
     }
 
     void badFilesLeaveTheDocument() {

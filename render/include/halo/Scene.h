@@ -39,6 +39,9 @@ struct RenderSettings {
     bool transparentBackground = false;
     /// Stop a ray once its accumulated opacity reaches this (1 disables early termination).
     double earlyTermination = 0.995;
+    /// GL only: read gradients from a per-voxel central-difference texture (one fetch instead
+    /// of six; the same values up to half-float precision).
+    bool precomputedGradients = true;
     bool operator==(const RenderSettings&) const = default;
 };
 
