@@ -70,6 +70,7 @@ void DirectionPanel::refresh() {
     brush_->setEnabled(h);
     clear_->setEnabled(h);
     brush_->setFunction(h ? h->directionalInfluence : halo::AngularFunction{});
+    if (brush_->selected() < 0 && !brush_->function().ranges.empty()) brush_->setSelected(0);
     updateFields();
 }
 

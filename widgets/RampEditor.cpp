@@ -91,6 +91,14 @@ void RampEditor::paintEvent(QPaintEvent*) {
     const QPalette& pal = palette();
     p.fillRect(rect(), pal.color(QPalette::Window));
     p.fillRect(r, pal.color(QPalette::Base));
+    if (mode_ == Mode::Color && hist_.empty()) {
+        // A faint checkerboard, so white and translucent colours (halo profiles) stay visible.
+        for (int x = 0; x < int(r.width()); x += 12)
+            for (int y = 0; y < int(r.height()); y += 12)
+                if (((x + y) / 12) % 2)
+                    p.fillRect(QRectF(r.left() + x, r.top() + y, std::min(12.0, r.width() - x), std::min(12.0, r.height() - y)),
+                               QColor(0, 0, 0, 22));
+    }
 
     // Histogram, linear or log.
     if (!hist_.empty()) {

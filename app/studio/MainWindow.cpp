@@ -288,23 +288,26 @@ void MainWindow::startup() {
     }
     if (!opt_.screenshot.isEmpty()) {
         connect(view_, &HaloView::refinedFrameShown, this, [this] {
-            if (!model_->interacting()) QTimer::singleShot(300, this, &MainWindow::takeScreenshot);
+            if (!model_->interacting()) QTimer::singleShot(300, this, [this] { takeScreenshot(true); });
         });
-        QTimer::singleShot(240 * 1000, this, &MainWindow::takeScreenshot);  // whatever is there by then
+        // A frame that fails, or never comes: save what there is and report it in the exit code.
+        connect(view_, &HaloView::errorOccurred, this, [this] { QTimer::singleShot(300, this, [this] { takeScreenshot(false); }); });
+        QTimer::singleShot(240 * 1000, this, [this] { takeScreenshot(false); });
     } else if (opt_.offerRestore) {
         offerAutosaveRestore();
     }
 }
 
-void MainWindow::takeScreenshot() {
+void MainWindow::takeScreenshot(bool refined) {
     if (screenshotTaken_) return;
-    if (!view_->refined() && view_->ready() && sender() == view_) return;
+    if (refined && (!view_->refined() || view_->busy())) return;  // a newer edit came in between
     screenshotTaken_ = true;
     const QPixmap shot = grab();
     const bool ok = shot.save(opt_.screenshot);
     if (!ok) std::cerr << "halo-studio: cannot write the screenshot " << opt_.screenshot.toStdString() << "\n";
+    if (!refined) std::cerr << "halo-studio: the screenshot shows no full frame\n";
     model_->undoStack()->setClean();  // quit without asking
-    QApplication::exit(ok && view_->ready() ? 0 : 1);
+    QApplication::exit(ok && refined ? 0 : 1);
 }
 
 void MainWindow::showError(const QString& title, const QString& message) {

@@ -83,7 +83,8 @@ private:
     void resetView();
     void startup();
     void offerAutosaveRestore();
-    void takeScreenshot();
+    /// `refined`: called for a full frame on screen (exit 0), else for a failure (exit 1).
+    void takeScreenshot(bool refined);
 
     StartOptions opt_;
     SceneModel* model_;
