@@ -294,12 +294,12 @@ std::vector<Camera> rotationPoses(const Camera& base, int steps) {
 }
 
 /// One halo: the paper's dark smooth halo (emissive). Four halos: that one, an occlusive depth
-/// halo, a white contour (emissive) and a directional occlusive shadow, all on their own
-/// channels, so "four" exercises both types and the directional influence.
+/// halo, a cyan glow (emissive) and a directional occlusive shadow, all on their own channels,
+/// so "four" exercises both types and the directional influence.
 std::vector<HaloParams> haloSet(int count) {
     std::vector<HaloParams> h{builtinPreset("dark-depth-halo").halos.at(0),
                               builtinPreset("depth-and-contour").halos.at(0),
-                              builtinPreset("white-contour").halos.at(0),
+                              builtinPreset("cyan-glow").halos.at(0),
                               builtinPreset("directional-shadow").halos.at(0)};
     h.resize(std::size_t(std::clamp(count, 0, kMaxHalos)));
     return h;
@@ -307,7 +307,7 @@ std::vector<HaloParams> haloSet(int count) {
 
 struct Timing {
     std::vector<double> ms;
-    double medianMs = 0;
+    double medianMs = 0, minMs = 0, maxMs = 0;
     // Means over the timed frames.
     double slices = 0, chunks = 0, generations = 0, passes = 0;
     Image first;  // the first pose's image
@@ -344,6 +344,10 @@ void finish(Timing& t) {
     t.generations /= n;
     t.passes /= n;
     t.medianMs = median(t.ms);
+    if (!t.ms.empty()) {
+        t.minMs = *std::min_element(t.ms.begin(), t.ms.end());
+        t.maxMs = *std::max_element(t.ms.begin(), t.ms.end());
+    }
 }
 
 /// Every pose once in a row, after a warm-up when asked; keeps the first pose's image when asked.
@@ -465,17 +469,20 @@ int Bench::table1() {
         }
         const Row& ref = rows[0];
         const double refMs = ref.t.medianMs;
-        std::printf("\n%-8s %-31s %2s %5s %7s %6s %5s %6s %10s %8s %8s | %9s %8s\n", "dataset", "config", "M", "halos",
-                    "slices", "chunks", "gens", "passes", "median ms", "fps", "% ref", "paper fps", "paper %");
+        std::printf("\n%-8s %-31s %2s %5s %7s %6s %5s %6s %10s %17s %8s %8s | %9s %8s\n", "dataset", "config", "M",
+                    "halos", "slices", "chunks", "gens", "passes", "median ms", "(min - max)", "fps", "% ref", "paper fps",
+                    "paper %");
         for (const Row& r : rows) {
             const double fps = 1000.0 / r.t.medianMs, pct = 100.0 * refMs / r.t.medianMs;
             std::string paperFps = "", paperPct = "";
             if (r.config == "reference") paperFps = fmt("%.2f", kPaperReferenceFps), paperPct = "100.00";
             for (const PaperRow& p : kPaper)
                 if (r.config == "halo" && r.m == p.m) paperFps = fmt("%.2f", p.fps), paperPct = fmt("%.2f", p.percent);
-            std::printf("%-8s %-31s %2s %5d %7.0f %6.0f %5.0f %6.0f %10.1f %8.3f %8.2f | %9s %8s\n", d.name.c_str(),
+            const std::string range = "(" + fmt("%.0f", r.t.minMs) + " - " + fmt("%.0f", r.t.maxMs) + ")";
+            std::printf("%-8s %-31s %2s %5d %7.0f %6.0f %5.0f %6.0f %10.1f %17s %8.3f %8.2f | %9s %8s\n", d.name.c_str(),
                         r.config.c_str(), r.m ? std::to_string(r.m).c_str() : "-", r.halos, r.t.slices, r.t.chunks,
-                        r.t.generations, r.t.passes, r.t.medianMs, fps, pct, paperFps.c_str(), paperPct.c_str());
+                        r.t.generations, r.t.passes, r.t.medianMs, range.c_str(), fps, pct, paperFps.c_str(),
+                        paperPct.c_str());
             if (csv)
                 csv << d.name << ',' << r.config << ',' << (r.m ? std::to_string(r.m) : "") << ',' << r.halos << ','
                     << fmt("%.3f", r.t.medianMs) << ',' << fmt("%.4f", fps) << ',' << fmt("%.2f", pct) << '\n';
