@@ -12,9 +12,8 @@ namespace {
 
 constexpr double kMaxRmse = 1.0 / 255.0;
 constexpr double kMaxAbs = 0.08;
-// The precomputed gradients are half floats, and within half a voxel of the box faces clamping
-// the per-voxel differences is not the same as differencing clamped samples.
-constexpr double kMaxAbsPrecomputed = 0.12;
+// The precomputed gradients are half floats.
+constexpr double kMaxAbsPrecomputed = 0.08;
 
 struct Case {
     std::string volume;

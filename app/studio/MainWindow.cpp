@@ -504,22 +504,24 @@ void MainWindow::exportPreset() {
 void MainWindow::standardView(int v) {
     if (!model_->volume()) return;
     const glm::dvec3 extent = model_->volume()->extent();
+    const glm::dmat3 axes = model_->volume()->displayAxes();
     const double aspect = view_->aspect();
     model_->edit(tr("Standard view"), [&](halo::Scene& s) {
         const halo::Projection p = s.camera.projection;
-        s.camera.setStandardView(static_cast<halo::StandardView>(v), extent);
+        s.camera.setStandardView(static_cast<halo::StandardView>(v), extent, axes);
         s.camera.projection = p;
-        s.camera.fit(extent, aspect);
+        s.camera.fit(extent, aspect, axes);
     });
 }
 
 void MainWindow::resetView() {
     if (!model_->volume()) return;
     const glm::dvec3 extent = model_->volume()->extent();
+    const glm::dmat3 axes = model_->volume()->displayAxes();
     const double aspect = view_->aspect();
     model_->edit(tr("Reset view"), [&](halo::Scene& s) {
         s.camera.target = glm::dvec3(0);
-        s.camera.fit(extent, aspect);
+        s.camera.fit(extent, aspect, axes);
     });
 }
 

@@ -84,10 +84,10 @@ bool FrameSetup::sliceRange(const glm::dvec3& origin, const glm::dvec3& dir, int
     double t0 = -std::numeric_limits<double>::infinity(), t1 = -t0;
     for (int a = 0; a < 3; ++a) {
         if (std::fabs(d[a]) < 1e-300) {
-            if (o[a] < 0.0 || o[a] > 1.0) return false;
+            if (o[a] < clipLo[a] || o[a] > clipHi[a]) return false;
             continue;
         }
-        double ta = (0.0 - o[a]) / d[a], tb = (1.0 - o[a]) / d[a];
+        double ta = (clipLo[a] - o[a]) / d[a], tb = (clipHi[a] - o[a]) / d[a];
         if (ta > tb) std::swap(ta, tb);
         t0 = std::max(t0, ta);
         t1 = std::min(t1, tb);

@@ -144,6 +144,32 @@ struct Renderer::Impl {
     gl::Texture volumeTex;
     gl::Texture gradientTex;   // per-voxel central differences (RGB16F), made on first use
     std::vector<std::uint16_t> texels;  // the uploaded values, kept to build the gradients
+    // Min and max uploaded value of each 8^3 brick, over the brick and a one-voxel apron (what
+    // trilinear samples inside the brick can read): empty-space skipping.
+    static constexpr int kBrick = 8;
+    glm::ivec3 bricks{0};
+    std::vector<std::uint16_t> brickMin, brickMax;
+
+    void buildBricks(glm::ivec3 dm) {
+        bricks = (dm + kBrick - 1) / kBrick;
+        const std::size_t nb = std::size_t(bricks.x) * bricks.y * bricks.z;
+        brickMin.assign(nb, 65535);
+        brickMax.assign(nb, 0);
+        for (int k = 0; k < dm.z; ++k)
+            for (int j = 0; j < dm.y; ++j)
+                for (int i = 0; i < dm.x; ++i) {
+                    const std::uint16_t v = texels[std::size_t(i) + std::size_t(dm.x) * (std::size_t(j) + std::size_t(dm.y) * k)];
+                    // A voxel is read by samples in its own brick and, through the apron, by
+                    // those of the neighbouring bricks it borders.
+                    for (int bk = std::max(0, (k - 1) / kBrick); bk <= std::min(bricks.z - 1, (k + 1) / kBrick); ++bk)
+                        for (int bj = std::max(0, (j - 1) / kBrick); bj <= std::min(bricks.y - 1, (j + 1) / kBrick); ++bj)
+                            for (int bi = std::max(0, (i - 1) / kBrick); bi <= std::min(bricks.x - 1, (i + 1) / kBrick); ++bi) {
+                                const std::size_t b = std::size_t(bi) + std::size_t(bricks.x) * (std::size_t(bj) + std::size_t(bricks.y) * bk);
+                                brickMin[b] = std::min(brickMin[b], v);
+                                brickMax[b] = std::max(brickMax[b], v);
+                            }
+                }
+    }
     double autoGradScale = 1;
     gl::Texture tfLut, hvLut, hdLut, profileLut;
 
@@ -320,6 +346,7 @@ void Renderer::setVolume(std::shared_ptr<const Volume> vol) {
     d_->volumeTex = std::move(t);
     d_->gradientTex.reset();
     d_->texels = std::move(texels);
+    d_->buildBricks(dm);
     d_->volume = std::move(vol);
     d_->autoGradScale = autoGradientScale(*d_->volume);
 }
@@ -328,6 +355,8 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     Impl& d = *d_;
     if (!d.volume) throw RenderError("no volume loaded");
     const auto t0 = std::chrono::steady_clock::now();
+    // Errors left by the caller's own GL work are not this frame's.
+    while (glGetError() != GL_NO_ERROR) {}
     const Volume& vol = *d.volume;
     const FrameSetup fs = makeFrameSetup(scene, vol, width, height);
     GLint maxView[2] = {0, 0};
@@ -391,6 +420,45 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     }
 
     // At half resolution one pass fewer reaches (about) as far in frame pixels.
+    // Empty-space skipping: the bounding box of the bricks whose values can be visible (the
+    // transfer function's opacity) or seed an active halo; rays are clipped to it. Exact: the
+    // samples left out would add neither colour nor seeds. Lookup tables are checked one entry
+    // beyond each range, as GL_LINEAR reads the neighbouring entry.
+    FrameSetup fsClip = fs;
+    {
+        auto occupied = [&](int lutSize, const std::vector<float>& lut, int stride, int channel,
+                            std::uint16_t lo, std::uint16_t hi) {
+            const int a = std::max(0, int(std::floor(lo / 65535.0 * (lutSize - 1))) - 1);
+            const int b = std::min(lutSize - 1, int(std::ceil(hi / 65535.0 * (lutSize - 1))) + 1);
+            for (int i = a; i <= b; ++i)
+                if (lut[std::size_t(i) * stride + channel] > 0.0f) return true;
+            return false;
+        };
+        glm::ivec3 bLo(INT32_MAX), bHi(-1);
+        for (int bk = 0; bk < d.bricks.z; ++bk)
+            for (int bj = 0; bj < d.bricks.y; ++bj)
+                for (int bi = 0; bi < d.bricks.x; ++bi) {
+                    const std::size_t b = std::size_t(bi) + std::size_t(d.bricks.x) * (std::size_t(bj) + std::size_t(d.bricks.y) * bk);
+                    const std::uint16_t lo = d.brickMin[b], hi = d.brickMax[b];
+                    bool used = occupied(kTfSize, tf, 4, 3, lo, hi);
+                    for (int j = 0; j < kMaxHalos && !used; ++j)
+                        if (active[j] > 0 && !linked[j]) used = occupied(kHvSize, hv, 4, j, lo, hi);
+                    if (!used) continue;
+                    bLo = glm::min(bLo, glm::ivec3(bi, bj, bk));
+                    bHi = glm::max(bHi, glm::ivec3(bi, bj, bk));
+                }
+        const glm::dvec3 dm(fs.dims);
+        if (bHi.x < 0) {
+            fsClip.clipLo = fsClip.clipHi = glm::dvec3(0.5);  // nothing to see: an empty range
+            fsClip.clipHi -= 1.0;
+        } else {
+            // Voxels bLo*8 .. bHi*8+7 (the apron is inside the brick ranges): samples beyond half
+            // a voxel outside them read nothing else.
+            fsClip.clipLo = glm::clamp((glm::dvec3(bLo * Impl::kBrick) - 0.5) / dm, 0.0, 1.0);
+            fsClip.clipHi = glm::clamp((glm::dvec3(bHi * Impl::kBrick + Impl::kBrick) + 0.5) / dm, 0.0, 1.0);
+        }
+    }
+
     const int N = std::max(0, std::clamp(scene.haloSettings.spreadingPasses, 0, 16) - (fieldScale - 1));
     const int M = anyHalo ? std::max(1, scene.haloSettings.slicesPerGeneration) : fs.sliceCount;
 
@@ -405,8 +473,9 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
         double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
         bool behind = false;
         for (int c = 0; c < 8; ++c) {
-            const glm::dvec3 p((c & 1 ? 0.5 : -0.5) * fs.extent.x, (c & 2 ? 0.5 : -0.5) * fs.extent.y,
-                               (c & 4 ? 0.5 : -0.5) * fs.extent.z);
+            const glm::dvec3 t((c & 1 ? fsClip.clipHi.x : fsClip.clipLo.x), (c & 2 ? fsClip.clipHi.y : fsClip.clipLo.y),
+                               (c & 4 ? fsClip.clipHi.z : fsClip.clipLo.z));
+            const glm::dvec3 p = (t - 0.5) * fs.extent;
             const glm::dvec4 e = fs.view * glm::dvec4(fs.axes * p, 1.0);
             if (fs.perspective && -e.z < 1e-3) { behind = true; break; }
             const glm::dvec4 q = proj * e;
@@ -502,7 +571,9 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     // Per-pixel slice ranges (recomputed only when the view changes).
     {
         std::vector<double> key = {double(width), double(height), fs.dmin, fs.step, double(fs.sliceCount),
-                                   fs.tanHalfFovY, fs.orthoHalfHeight, fs.perspective ? 1.0 : 0.0};
+                                   fs.tanHalfFovY, fs.orthoHalfHeight, fs.perspective ? 1.0 : 0.0,
+                                   fsClip.clipLo.x, fsClip.clipLo.y, fsClip.clipLo.z,
+                                   fsClip.clipHi.x, fsClip.clipHi.y, fsClip.clipHi.z};
         for (int c = 0; c < 4; ++c)
             for (int r = 0; r < 4; ++r) key.push_back(fs.eyeToTex[c][r]);
         if (key != d.rangeKey) {
@@ -512,7 +583,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
                     glm::dvec3 o, dir;
                     fs.ray(x, y, o, dir);
                     int k0 = 1, k1 = 0;
-                    if (!fs.sliceRange(o, dir, k0, k1)) { k0 = 1; k1 = 0; }
+                    if (!fsClip.sliceRange(o, dir, k0, k1)) { k0 = 1; k1 = 0; }
                     d.rangeData[(std::size_t(y) * width + x) * 2] = k0;
                     d.rangeData[(std::size_t(y) * width + x) * 2 + 1] = k1;
                 }

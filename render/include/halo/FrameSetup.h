@@ -32,6 +32,9 @@ struct FrameSetup {
     double unitLength = 1;     ///< the voxel unit in mm
     glm::dvec3 extent{1};      ///< volume box, mm
     glm::ivec3 dims{1};
+    /// The part of the box (texture coordinates) rays are clipped to: all of it by default; the
+    /// GL renderer narrows it to the bricks a frame can see or seed (empty-space skipping).
+    glm::dvec3 clipLo{0.0}, clipHi{1.0};
     /// Columns: world directions of the volume's index axes (Volume::displayAxes()).
     glm::dmat3 axes{1.0};
 

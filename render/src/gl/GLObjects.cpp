@@ -58,8 +58,10 @@ FramebufferGuard::FramebufferGuard() {
 }
 
 FramebufferGuard::~FramebufferGuard() {
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(draw_));
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(read_));
+    // The caller's framebuffer may have been deleted meanwhile (Qt replaces a widget's
+    // framebuffer when it is resized while events run): fall back to the default one.
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, draw_ == 0 || glIsFramebuffer(GLuint(draw_)) ? GLuint(draw_) : 0);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, read_ == 0 || glIsFramebuffer(GLuint(read_)) ? GLuint(read_) : 0);
     glViewport(viewport_[0], viewport_[1], viewport_[2], viewport_[3]);
 }
 
