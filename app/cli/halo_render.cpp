@@ -205,7 +205,8 @@ int main(int argc, char** argv) {
             o.progress = progress;
             const halo::FrameStats st = r.render(scene, scene.width, scene.height, o);
             log("rendered " + std::to_string(scene.width) + "x" + std::to_string(scene.height) + ": " +
-                std::to_string(st.slices) + " slices, " + std::to_string(st.generations) + " halo generations, " +
+                std::to_string(st.slices) + " slices, " + std::to_string(st.generations - st.skippedGenerations) +
+                " halo generations (" + std::to_string(st.skippedGenerations) + " skipped: seeds unchanged), " +
                 std::to_string(int(st.milliseconds)) + " ms");
             img = r.readImage();
         }

@@ -177,7 +177,9 @@ struct Renderer::Impl {
     int w = 0, h = 0;
     int fieldScale = 1, fw = 0, fh = 0;  // halo field resolution: full or half
     gl::Texture color[2], acc[2], seed, h0, spread[2], out;
-    gl::Framebuffer slabFbo[2], updateFbo[2][2], gradFbo, spreadFbo[2], outFbo;
+    gl::Framebuffer slabFbo[2], updateFbo[2][2], gradFbo, spreadFbo[2], outFbo, mergeFbo;
+    gl::Texture seedChunk;             // the seeds of the current chunk alone
+    std::vector<gl::Query> seedQueries;  // per chunk: did the merge grow S?
     int ci = 0, ai = 0;       // current colour / accumulation index
     GLuint lastField = 0;     // texture holding the last generated field
     gl::Texture sliceRange;   // RG32I: first/last plane per pixel
@@ -196,9 +198,11 @@ struct Renderer::Impl {
             acc[k] = makeTexture2D(w, h);
         }
         seed = makeTexture2D(w, h);
+        seedChunk = makeTexture2D(w, h);
+        mergeFbo = makeFbo({seed.id()});
         out = makeTexture2D(w, h);
         for (int k = 0; k < 2; ++k) {
-            slabFbo[k] = makeFbo({color[k].id(), seed.id()});
+            slabFbo[k] = makeFbo({color[k].id(), seedChunk.id()});
             for (int c = 0; c < 2; ++c) updateFbo[k][c] = makeFbo({acc[k].id(), color[c].id()});
         }
         sliceRange = makeTexture2D(w, h, GL_RG32I);
@@ -502,6 +506,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     d.clear(d.color[0]);
     d.clear(d.color[1]);
     d.clear(d.seed);
+    d.clear(d.seedChunk);
     if (anyHalo) {
         d.clear(d.acc[0]);
         d.clear(d.acc[1]);
@@ -624,12 +629,17 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
         d.ai = 1 - d.ai;
         d.ci = 1 - d.ci;
     };
+    // The halo field depends on S alone: generation runs only when the last merge grew S
+    // (conditional rendering on that merge's occlusion query; no wait on the CPU).
+    GLuint lastQuery = 0;
     auto generation = [&] {
+        if (lastQuery) glBeginConditionalRender(lastQuery, GL_QUERY_WAIT);
         if (fieldScale != 1) {
             glViewport(0, 0, d.fw, d.fh);
             glScissor(rx0 / fieldScale, ry0 / fieldScale, (rx1 - rx0) / fieldScale + 2, (ry1 - ry0) / fieldScale + 2);
         }
         const GLuint field = d.generate(d.seed.id(), N, spreadD);
+        if (lastQuery) glEndConditionalRender();
         if (fieldScale != 1) {
             glViewport(0, 0, width, height);
             glScissor(rx0, ry0, std::max(0, rx1 - rx0), std::max(0, ry1 - ry0));
@@ -652,6 +662,15 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
 
     const int chunks = (fs.sliceCount + M - 1) / M;
     stats.chunks = chunks;
+    GLuint merge = 0;
+    if (anyHalo) {
+        merge = d.shaders.program("fullscreen.vert", "halo_merge.frag");
+        while (int(d.seedQueries.size()) < chunks) {
+            GLuint q = 0;
+            glCreateQueries(GL_SAMPLES_PASSED, 1, &q);
+            d.seedQueries.emplace_back(q);
+        }
+    }
     for (int g = 0; g < chunks; ++g) {
         if (options.progress && !options.progress(double(g) / chunks)) {
             glDisable(GL_SCISSOR_TEST);
@@ -663,13 +682,21 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
         glBindTextureUnit(3, d.acc[d.ai].id());
         u.i("uKBegin", g * M);
         u.i("uKEnd", std::min(fs.sliceCount, (g + 1) * M) - 1);
-        if (anyHalo) {  // the seed attachment keeps the max over all chunks so far
-            glEnablei(GL_BLEND, 1);
-            glBlendEquationi(1, GL_MAX);
-        }
         d.draw(slab);
-        if (anyHalo) glDisablei(GL_BLEND, 1);
         d.ci = 1 - d.ci;
+        if (anyHalo) {  // fold the chunk's seeds into S, noting whether S grew
+            glTextureBarrier();
+            glBindFramebuffer(GL_DRAW_FRAMEBUFFER, d.mergeFbo.id());
+            glBindTextureUnit(0, d.seedChunk.id());
+            glBindTextureUnit(1, d.seed.id());
+            lastQuery = d.seedQueries[g].id();
+            glBeginQuery(GL_SAMPLES_PASSED, lastQuery);
+            d.draw(merge);
+            glEndQuery(GL_SAMPLES_PASSED);
+            glTextureBarrier();
+            glBindTextureUnit(0, d.volumeTex.id());
+            glBindTextureUnit(1, d.tfLut.id());
+        }
     }
     if (emiMask) {
         generation();
@@ -689,6 +716,14 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     d.draw(fin);
     glFinish();
     gl::checkError("rendering a frame");
+    if (anyHalo) {  // how many generations the queries let through (for the statistics)
+        for (int g = 0; g < chunks; ++g) {
+            if (g == chunks - 1 && !emiMask) break;
+            GLuint any = 1;
+            glGetQueryObjectuiv(d.seedQueries[g].id(), GL_QUERY_RESULT, &any);
+            if (!any) ++stats.skippedGenerations;
+        }
+    }
     stats.passes = d.passes;
     stats.programs = int(d.shaders.cachedPrograms());
     stats.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -9,6 +9,7 @@ void deleteFramebuffer(GLuint id) { glDeleteFramebuffers(1, &id); }
 void deleteVertexArray(GLuint id) { glDeleteVertexArrays(1, &id); }
 void deleteProgram(GLuint id) { glDeleteProgram(id); }
 void deleteBuffer(GLuint id) { glDeleteBuffers(1, &id); }
+void deleteQuery(GLuint id) { glDeleteQueries(1, &id); }
 
 Texture createTexture(GLenum target) {
     GLuint id = 0;

@@ -34,12 +34,14 @@ void deleteFramebuffer(GLuint id);
 void deleteVertexArray(GLuint id);
 void deleteProgram(GLuint id);
 void deleteBuffer(GLuint id);
+void deleteQuery(GLuint id);
 
 using Texture = Handle<deleteTexture>;
 using Framebuffer = Handle<deleteFramebuffer>;
 using VertexArray = Handle<deleteVertexArray>;
 using Program = Handle<deleteProgram>;
 using Buffer = Handle<deleteBuffer>;
+using Query = Handle<deleteQuery>;
 
 Texture createTexture(GLenum target);
 Framebuffer createFramebuffer();

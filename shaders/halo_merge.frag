@@ -1,0 +1,15 @@
+// Folds the chunk's seeds into the cumulative seed image S (max). Pixels where S does not grow
+// are discarded, so an occlusion query around this pass tells whether S changed at all; when it
+// did not, the next generation (which depends on S alone) is skipped by conditional rendering.
+// S is read and written at the same texel by the same invocation (allowed after a
+// glTextureBarrier).
+layout(binding = 0) uniform sampler2D uChunkSeed;
+layout(binding = 1) uniform sampler2D uSeed;
+layout(location = 0) out vec4 oSeed;
+void main() {
+    ivec2 px = ivec2(gl_FragCoord.xy);
+    vec4 c = texelFetch(uChunkSeed, px, 0);
+    vec4 s = texelFetch(uSeed, px, 0);
+    if (all(lessThanEqual(c, s))) discard;
+    oSeed = max(c, s);
+}
