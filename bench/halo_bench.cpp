@@ -25,6 +25,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -90,10 +91,12 @@ error:
   --M LIST          default 1,2,4,8
   --ds LIST         default 0.25,0.5,1,2
   --N LIST          default 2,3,4,5
+  --half-res LIST   halo field at full (0) and/or half (1) resolution; default 0,1
   --ref-ds DS       sample distance of the converged reference (default 0.125; M = 1)
   --repeat R        timed frames per configuration (default 3)
   --preset NAME     halo preset (default depth-and-contour)
   --plot FILE.png   the error-vs-time plot with the Pareto front
+  --from-csv FILE   no rendering: redraw --plot from a CSV this mode wrote
 )";
 
 struct UsageError {
@@ -120,9 +123,11 @@ struct Options {
     std::vector<int> gridM{1, 2, 4, 8};
     std::vector<double> gridDs{0.25, 0.5, 1, 2};
     std::vector<int> gridN{2, 3, 4, 5};
+    std::vector<int> gridHalf{0, 1};
     double refDs = 0.125;
     int repeat = 3;
     std::string preset = "depth-and-contour";
+    std::string fromCsv;
 };
 
 std::vector<std::string> splitList(const std::string& s) {
@@ -187,6 +192,7 @@ Options parse(int argc, char** argv) {
         } else if (f == "--csv") o.csv = value(i, "--csv");
         else if (f == "--images") o.images = value(i, "--images");
         else if (f == "--plot") o.plot = value(i, "--plot");
+        else if (f == "--from-csv") o.fromCsv = value(i, "--from-csv");
         else if (f == "--work-dir") o.workDir = value(i, "--work-dir");
         else if (f == "--quiet") o.quiet = true;
         else if (f == "--N" && o.mode != "error") o.n = toInt(value(i, "--N"), "--N", 0, 16);
@@ -203,6 +209,9 @@ Options parse(int argc, char** argv) {
         } else if (f == "--N") {
             o.gridN.clear();
             for (const auto& s : splitList(value(i, "--N"))) o.gridN.push_back(toInt(s, "--N", 0, 16));
+        } else if (f == "--half-res") {
+            o.gridHalf.clear();
+            for (const auto& s : splitList(value(i, "--half-res"))) o.gridHalf.push_back(toInt(s, "--half-res", 0, 1));
         } else if (f == "--ref-ds") o.refDs = toDouble(value(i, "--ref-ds"), "--ref-ds");
         else if (f == "--repeat") o.repeat = toInt(value(i, "--repeat"), "--repeat", 1, 1000);
         else if (f == "--preset") o.preset = value(i, "--preset");
@@ -210,8 +219,8 @@ Options parse(int argc, char** argv) {
     }
     if (o.datasets.empty()) o.datasets = o.mode == "error" ? std::vector<std::string>{"demo"}
                                                            : std::vector<std::string>{"cthead", "demo"};
-    if (o.mode == "error" && (o.gridM.empty() || o.gridDs.empty() || o.gridN.empty()))
-        throw UsageError{"--M, --ds and --N need at least one value each"};
+    if (o.mode == "error" && (o.gridM.empty() || o.gridDs.empty() || o.gridN.empty() || o.gridHalf.empty()))
+        throw UsageError{"--M, --ds, --N and --half-res need at least one value each"};
     return o;
 }
 
@@ -670,6 +679,7 @@ int Bench::peer() {
 
 struct GridPoint {
     int m = 0, n = 0;
+    bool half = false;
     double ds = 0;
     double ms = 0;
     ImageDifference err;
@@ -690,7 +700,7 @@ void markPareto(std::vector<GridPoint>& pts) {
 
 std::string pointLabel(const GridPoint& p) {
     std::ostringstream s;
-    s << "M" << p.m << " ds" << p.ds << " N" << p.n;
+    s << "M" << p.m << " ds" << p.ds << " N" << p.n << (p.half ? " half" : "");
     return s.str();
 }
 
@@ -750,8 +760,9 @@ void drawPlot(const std::string& path, const std::vector<GridPoint>& pts, const 
             if (std::log10(v) < lx0 || std::log10(v) > lx1) continue;
             const int x = px(v);
             for (int y = T; y < H - B; y += 10) ImageBufAlgo::render_line(img, x, y, x, std::min(y + 5, H - B), dark);
-            ImageBufAlgo::render_text(img, x + 4, T + 16 + (f < 1 ? 18 : 0),
-                                      f < 1 ? "1/4 of converged time" : "converged reference", 13, font, dark);
+            ImageBufAlgo::render_text(img, x - 4, T + 16 + (f < 1 ? 18 : 0),
+                                      f < 1 ? "1/4 of the converged time" : "converged reference (N4)", 13, font, dark,
+                                      ImageBufAlgo::TextAlignX::Right);
         }
     const float colours[4][3] = {{0.12f, 0.47f, 0.71f}, {1.0f, 0.5f, 0.05f}, {0.17f, 0.63f, 0.17f}, {0.84f, 0.15f, 0.16f}};
     auto colourOf = [&](int m) -> const float* {
@@ -776,23 +787,38 @@ void drawPlot(const std::string& path, const std::vector<GridPoint>& pts, const 
         const int x = px(p.ms), y = py(p.err.rmse);
         const int r = p.ds <= 0.25 ? 6 : p.ds <= 0.5 ? 5 : p.ds <= 1 ? 4 : 3;
         ImageBufAlgo::render_box(img, x - r, y - r, x + r, y + r, cspan<float>(colourOf(p.m), 3), true);
+        if (p.half) ImageBufAlgo::render_box(img, x - r + 2, y - r + 2, x + r - 2, y + r - 2, white, true);
         if (p.pareto) {
             ImageBufAlgo::render_box(img, x - r - 3, y - r - 3, x + r + 3, y + r + 3, black);
             ImageBufAlgo::render_box(img, x - r - 2, y - r - 2, x + r + 2, y + r + 2, black);
         }
     }
-    int lastLabelY = -100;
+    // Labels of the front where they fit: right of the point, else left; skipped when both
+    // would overlap a label already placed or leave the plot (the CSV and the table list all).
+    std::vector<std::array<int, 4>> placed;
+    auto overlaps = [&](int x0, int y0, int x1, int y1) {
+        if (x0 < L + 2 || x1 > W - R - 2 || y0 < T + 2 || y1 > H - B - 2) return true;
+        for (const auto& b : placed)
+            if (x0 < b[2] && b[0] < x1 && y0 < b[3] && b[1] < y1) return true;
+        return false;
+    };
     for (const GridPoint* p : front) {
         const int x = px(p->ms), y = py(p->err.rmse);
-        int ly = y - 10;
-        if (std::abs(ly - lastLabelY) < 14) ly = lastLabelY - 14;
-        ImageBufAlgo::render_text(img, x + 10, ly, pointLabel(*p), 12, font, black);
-        lastLabelY = ly;
+        const std::string text = pointLabel(*p);
+        const int tw = int(text.size()) * 7 + 4;
+        const int candidates[3][2] = {{x + 10, y - 8}, {x - 10 - tw, y - 8}, {x + 10, y + 18}};
+        for (const auto& c : candidates) {
+            if (overlaps(c[0], c[1] - 12, c[0] + tw, c[1] + 3)) continue;
+            ImageBufAlgo::render_text(img, c[0], c[1], text, 12, font, black);
+            placed.push_back({c[0], c[1] - 12, c[0] + tw, c[1] + 3});
+            break;
+        }
     }
     if (deflt) {
+        const float magenta[3] = {0.8f, 0.0f, 0.8f};
         const int x = px(deflt->ms), y = py(deflt->err.rmse);
-        ImageBufAlgo::render_line(img, x - 14, y + 14, x - 4, y + 4, black);
-        ImageBufAlgo::render_text(img, x - 16, y + 28, "default", 13, font, black, ImageBufAlgo::TextAlignX::Right);
+        for (int k = 9; k <= 11; ++k) ImageBufAlgo::render_box(img, x - k, y - k, x + k, y + k, magenta);
+        ImageBufAlgo::render_text(img, x + 6, y + 28, "default (M4 ds0.5 N4)", 13, font, magenta);
     }
     // Legend.
     int ly = T + 10;
@@ -819,10 +845,56 @@ void drawPlot(const std::string& path, const std::vector<GridPoint>& pts, const 
     ImageBufAlgo::render_box(img, lx - 1, ly - 12, lx + 11, ly, black);
     ImageBufAlgo::render_text(img, lx + 18, ly, "Pareto front", 14, font, black);
     ly += 20;
+    ImageBufAlgo::render_box(img, lx, ly - 10, lx + 10, ly, dark, true);
+    ImageBufAlgo::render_box(img, lx + 3, ly - 7, lx + 7, ly - 3, white, true);
+    ImageBufAlgo::render_text(img, lx + 18, ly, "half-res field", 14, font, black);
+    ly += 20;
     ImageBufAlgo::render_text(img, lx, ly, "labels: M, ds, N", 13, font, black);
+    ly += 20;
+    ImageBufAlgo::render_text(img, lx, ly, "time: median", 13, font, black);
     fs::path p(path);
     if (p.has_parent_path()) fs::create_directories(p.parent_path());
     if (!img.write(path)) throw InputError(path + ": cannot write the plot: " + img.geterror());
+}
+
+/// Redraws the plot from a CSV that error mode wrote (one dataset), without rendering.
+int replot(const Options& o) {
+    std::ifstream f(o.fromCsv);
+    if (!f) throw InputError(o.fromCsv + ": cannot read");
+    std::string line, name;
+    std::getline(f, line);
+    std::vector<GridPoint> pts;
+    double refMs = 0;
+    while (std::getline(f, line)) {
+        std::vector<std::string> c;
+        std::stringstream ss(line);
+        std::string item;
+        while (std::getline(ss, item, ',')) c.push_back(item);
+        if (c.size() < 12) throw InputError(o.fromCsv + ": malformed row '" + line + "'");
+        GridPoint p;
+        name = c[0];
+        p.m = std::stoi(c[1]);
+        p.ds = std::stod(c[2]);
+        p.n = std::stoi(c[3]);
+        p.half = c[4] == "1";
+        p.ms = std::stod(c[5]);
+        p.err.rmse = std::stod(c[7]);
+        p.err.maxAbs = std::stod(c[8]);
+        p.err.ssim = std::stod(c[9]);
+        if (p.n == 4 && std::stod(c[11]) > 0) refMs = p.ms / std::stod(c[11]);
+        pts.push_back(p);
+    }
+    if (pts.empty()) throw InputError(o.fromCsv + ": no rows");
+    markPareto(pts);
+    const GridPoint* deflt = nullptr;
+    for (const auto& p : pts)
+        if (p.m == 4 && p.n == 4 && p.ds == 0.5 && !p.half) deflt = &p;
+    std::ostringstream title;
+    title << name << ", " << o.preset << ", " << o.size << "x" << o.size << ": error vs frame time (" << o.contextName
+          << ")";
+    drawPlot(o.plot, pts, title.str(), refMs, deflt);
+    std::printf("plot: %s (from %s)\n", o.plot.c_str(), o.fromCsv.c_str());
+    return 0;
 }
 
 int Bench::error() {
@@ -835,7 +907,8 @@ int Bench::error() {
     std::ofstream csv;
     if (!o.csv.empty()) {
         csv = openCsv(o.csv);
-        csv << "dataset,M,sample_distance,N,median_ms,fps,rmse,max_abs,ssim,pareto,time_fraction_of_converged\n";
+        csv << "dataset,M,sample_distance,N,half_resolution,median_ms,fps,rmse,max_abs,ssim,pareto,"
+               "time_fraction_of_converged\n";
     }
     std::printf("Error against run time: preset %s (%zu halos), anterior view, %d timed frames a point; "
                 "converged reference M = 1, ds = %g at the same N\n",
@@ -858,25 +931,29 @@ int Bench::error() {
             r.haloSettings.slicesPerGeneration = 1;
             r.haloSettings.spreadingPasses = n;
             r.render.sampleDistance = o.refDs;
+            r.haloSettings.halfResolution = false;
             std::ostringstream label;
             label << "converged M1 ds" << o.refDs << " N" << n;
             const Timing rt = timeFrames(*renderer, r, {base.camera}, true, log, label.str(), false);
             refMs[n] = rt.medianMs;
             refImg[n] = rt.first;
             writeIfAsked(o, d.name + "_converged_N" + std::to_string(n), rt.first);
-            for (double ds : o.gridDs)
-                for (int m : o.gridM) {
-                    Scene s = base;
-                    s.haloSettings.slicesPerGeneration = m;
-                    s.haloSettings.spreadingPasses = n;
-                    s.render.sampleDistance = ds;
-                    GridPoint p;
-                    p.m = m;
-                    p.n = n;
-                    p.ds = ds;
-                    pts.push_back(p);
-                    scenes.push_back(s);
-                }
+            for (int half : o.gridHalf)
+                for (double ds : o.gridDs)
+                    for (int m : o.gridM) {
+                        Scene s = base;
+                        s.haloSettings.slicesPerGeneration = m;
+                        s.haloSettings.spreadingPasses = n;
+                        s.haloSettings.halfResolution = half != 0;
+                        s.render.sampleDistance = ds;
+                        GridPoint p;
+                        p.m = m;
+                        p.n = n;
+                        p.ds = ds;
+                        p.half = half != 0;
+                        pts.push_back(p);
+                        scenes.push_back(s);
+                    }
         }
         // Interleaved rounds over the whole grid, as in table1.
         timings.resize(pts.size());
@@ -897,17 +974,17 @@ int Bench::error() {
         std::sort(sorted.begin(), sorted.end(), [](auto& a, auto& b) { return a.ms < b.ms; });
         std::printf("\nconverged references (M = 1, ds = %g):", o.refDs);
         for (auto [n, ms] : refMs) std::printf("  N = %d: %.0f ms", n, ms);
-        std::printf("\n%-8s %3s %6s %3s %10s %8s %9s %8s %7s %9s %s\n", "dataset", "M", "ds", "N", "median ms", "fps",
-                    "RMSE", "max", "SSIM", "t/t_conv", "Pareto");
+        std::printf("\n%-8s %3s %6s %3s %4s %10s %8s %9s %8s %7s %9s %s\n", "dataset", "M", "ds", "N", "half",
+                    "median ms", "fps", "RMSE", "max", "SSIM", "t/t_conv", "Pareto");
         const GridPoint* deflt = nullptr;
         for (const auto& p : pts)
-            if (p.m == 4 && p.n == 4 && p.ds == 0.5) deflt = &p;
+            if (p.m == 4 && p.n == 4 && p.ds == 0.5 && !p.half) deflt = &p;
         for (const auto& p : sorted) {
             const double frac = p.ms / refMs[p.n];
-            std::printf("%-8s %3d %6g %3d %10.1f %8.3f %9.5f %8.4f %7.4f %9.3f %s\n", d.name.c_str(), p.m, p.ds, p.n,
-                        p.ms, 1000.0 / p.ms, p.err.rmse, p.err.maxAbs, p.err.ssim, frac, p.pareto ? "*" : "");
+            std::printf("%-8s %3d %6g %3d %4d %10.1f %8.3f %9.5f %8.4f %7.4f %9.3f %s\n", d.name.c_str(), p.m, p.ds, p.n,
+                        int(p.half), p.ms, 1000.0 / p.ms, p.err.rmse, p.err.maxAbs, p.err.ssim, frac, p.pareto ? "*" : "");
             if (csv)
-                csv << d.name << ',' << p.m << ',' << p.ds << ',' << p.n << ',' << fmt("%.3f", p.ms) << ','
+                csv << d.name << ',' << p.m << ',' << p.ds << ',' << p.n << ',' << int(p.half) << ',' << fmt("%.3f", p.ms) << ','
                     << fmt("%.4f", 1000.0 / p.ms) << ',' << fmt("%.6f", p.err.rmse) << ',' << fmt("%.6f", p.err.maxAbs)
                     << ',' << fmt("%.6f", p.err.ssim) << ',' << (p.pareto ? 1 : 0) << ',' << fmt("%.4f", frac) << '\n';
         }
@@ -951,6 +1028,10 @@ int main(int argc, char** argv) {
     b.o = o;
     b.log.quiet = o.quiet;
     try {
+        if (o.mode == "error" && !o.fromCsv.empty()) {
+            if (o.plot.empty()) throw UsageError{"--from-csv needs --plot"};
+            return replot(o);
+        }
         b.start();
         int rc = 0;
         if (o.mode == "table1") rc = b.table1();
@@ -958,6 +1039,9 @@ int main(int argc, char** argv) {
         else rc = b.error();
         std::fflush(stdout);
         return rc;
+    } catch (const UsageError& e) {
+        std::fprintf(stderr, "halo-bench: %s\n", e.msg.c_str());
+        return kUsage;
     } catch (const InputError& e) {
         std::fprintf(stderr, "halo-bench: %s\n", e.what());
         return kInput;

@@ -55,8 +55,8 @@ for ctx in osmesa egl; do
   if "$bench" error "${common[@]}" --context $ctx --M 1,4 --ds 0.5,2 --N 2,4 --repeat 1 \
       --csv "$out/error_$ctx.csv" --plot "$out/error_$ctx.png" > "$out/error_$ctx.txt" 2>&1; then
     check_csv "$out/error_$ctx.csv" \
-      "dataset,M,sample_distance,N,median_ms,fps,rmse,max_abs,ssim,pareto,time_fraction_of_converged" 8 2 3 5 6 9 11
-    if awk -F, 'NR > 1 && $10 == 1 { f = 1 } END { exit !f }' "$out/error_$ctx.csv"; then
+      "dataset,M,sample_distance,N,half_resolution,median_ms,fps,rmse,max_abs,ssim,pareto,time_fraction_of_converged" 16 2 3 6 7 10 12
+    if awk -F, 'NR > 1 && $11 == 1 { f = 1 } END { exit !f }' "$out/error_$ctx.csv"; then
       ok "error ($ctx): a Pareto front is marked"
     else
       bad "error ($ctx): no Pareto point"
