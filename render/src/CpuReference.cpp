@@ -130,6 +130,36 @@ template <class F> void parallelRows(int height, int threads, F&& fn) {
 
 } // namespace
 
+namespace {
+// One spreading pass (Section 3.2): F = 3x3 Gaussian of `cur` with taps k pixels apart (0
+// outside the image), then out = d F + (1 - d F) base.
+void spreadPass(const std::vector<double>& cur, const std::vector<double>& base, std::vector<double>& out,
+                int w, int h, int k, double spread) {
+    const double wts[3] = {0.25, 0.5, 0.25};  // 1 2 1 / 4; the outer product is the /16 kernel
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            double f = 0;
+            for (int v = -1; v <= 1; ++v)
+                for (int u = -1; u <= 1; ++u) {
+                    const int xx = x + k * u, yy = y + k * v;
+                    if (xx < 0 || yy < 0 || xx >= w || yy >= h) continue;
+                    f += wts[u + 1] * wts[v + 1] * cur[std::size_t(yy) * w + xx];
+                }
+            const double df = spread * f;
+            out[std::size_t(y) * w + x] = df + (1.0 - df) * base[std::size_t(y) * w + x];
+        }
+}
+
+std::vector<double> spreadAll(std::vector<double> base, int w, int h, int passes, double spread) {
+    std::vector<double> cur = base, nxt(base.size());
+    for (int i = 1; i <= passes; ++i) {
+        spreadPass(cur, base, nxt, w, h, 1 << std::max(0, passes - i), spread);
+        std::swap(cur, nxt);
+    }
+    return cur;
+}
+} // namespace
+
 std::vector<double> generateHaloFieldCpu(const std::vector<double>& seed, int w, int h, int passes,
                                          double spread) {
     auto s = [&](int x, int y) {
@@ -141,49 +171,12 @@ std::vector<double> generateHaloFieldCpu(const std::vector<double>& seed, int w,
             const double gx = s(x + 1, y) - s(x - 1, y), gy = s(x, y + 1) - s(x, y - 1);
             h0[std::size_t(y) * w + x] = std::clamp(std::sqrt(gx * gx + gy * gy), 0.0, 1.0);
         }
-    std::vector<double> cur = h0, nxt(h0.size());
-    const double wts[3] = {1.0 / 4.0, 2.0 / 4.0, 1.0 / 4.0};  // 1 2 1 / 4, outer product = /16
-    for (int i = 1; i <= passes; ++i) {
-        const int k = 1 << std::max(0, passes - i);
-        for (int y = 0; y < h; ++y)
-            for (int x = 0; x < w; ++x) {
-                double f = 0;
-                for (int v = -1; v <= 1; ++v)
-                    for (int u = -1; u <= 1; ++u) {
-                        const int xx = x + k * u, yy = y + k * v;
-                        if (xx < 0 || yy < 0 || xx >= w || yy >= h) continue;
-                        f += wts[u + 1] * wts[v + 1] * cur[std::size_t(yy) * w + xx];
-                    }
-                const double df = spread * f;
-                const double h0v = h0[std::size_t(y) * w + x];
-                nxt[std::size_t(y) * w + x] = df + (1.0 - df) * h0v;
-            }
-        std::swap(cur, nxt);
-    }
-    return cur;
+    return spreadAll(std::move(h0), w, h, passes, spread);
 }
 
 std::vector<double> lowPassSeedsCpu(const std::vector<double>& seed, int w, int h, int passes,
                                     double spread) {
-    std::vector<double> cur = seed, nxt(seed.size());
-    const double wts[3] = {0.25, 0.5, 0.25};
-    for (int i = 1; i <= passes; ++i) {
-        const int k = 1 << std::max(0, passes - i);
-        for (int y = 0; y < h; ++y)
-            for (int x = 0; x < w; ++x) {
-                double f = 0;
-                for (int v = -1; v <= 1; ++v)
-                    for (int u = -1; u <= 1; ++u) {
-                        const int xx = x + k * u, yy = y + k * v;
-                        if (xx < 0 || yy < 0 || xx >= w || yy >= h) continue;
-                        f += wts[u + 1] * wts[v + 1] * cur[std::size_t(yy) * w + xx];
-                    }
-                const double df = spread * f;
-                nxt[std::size_t(y) * w + x] = df + (1.0 - df) * seed[std::size_t(y) * w + x];
-            }
-        std::swap(cur, nxt);
-    }
-    return cur;
+    return spreadAll(seed, w, h, passes, spread);
 }
 
 Image renderCpuReference(const Volume& volume, const Scene& scene, int width, int height,

@@ -86,6 +86,14 @@ gl::Texture makeLut1D(int n, bool repeat) {
 
 } // namespace
 
+// Trilinear filtering, clamped at the faces: how volume textures are sampled.
+void setLinearClamp3D(const gl::Texture& t) {
+    glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    for (GLenum w : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+        glTextureParameteri(t.id(), w, GL_CLAMP_TO_EDGE);
+}
+
 // Per-voxel central differences of the uploaded values, in normalised value per voxel step
 // along each index axis (the texture holds (f(i+1) - f(i-1)) / 2 with edge voxels repeated).
 // Trilinear interpolation of these equals the central difference of trilinearly interpolated
@@ -128,10 +136,7 @@ gl::Texture makeGradientTexture(const std::vector<std::uint16_t>& v, glm::ivec3 
     glTextureStorage3D(t.id(), 1, GL_RGBA16F, d.x, d.y, d.z);
     if (glGetError() == GL_OUT_OF_MEMORY) throw RenderError("not enough GPU memory for the gradient texture");
     glTextureSubImage3D(t.id(), 0, 0, 0, 0, d.x, d.y, d.z, GL_RGBA, GL_HALF_FLOAT, half.data());
-    glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    for (GLenum w : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-        glTextureParameteri(t.id(), w, GL_CLAMP_TO_EDGE);
+    setLinearClamp3D(t);
     gl::checkError("uploading the gradient texture");
     return t;
 }
@@ -342,10 +347,7 @@ void Renderer::setVolume(std::shared_ptr<const Volume> vol) {
                           " MiB volume texture; load it downsampled");
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTextureSubImage3D(t.id(), 0, 0, 0, 0, dm.x, dm.y, dm.z, GL_RED, GL_UNSIGNED_SHORT, texels.data());
-    glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    for (GLenum w : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-        glTextureParameteri(t.id(), w, GL_CLAMP_TO_EDGE);
+    setLinearClamp3D(t);
     gl::checkError("uploading the volume");
     d_->volumeTex = std::move(t);
     d_->gradientTex.reset();
