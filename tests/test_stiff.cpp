@@ -122,3 +122,30 @@ TEST(Stiff, OversizedViewportIsAClearError) {
 }
 
 } // namespace
+
+namespace {
+
+TEST(Stiff, VolumeBeyondTextureLimitIsRefusedClearly) {
+    Renderer& r = test::renderer();
+    auto small = std::make_shared<Volume>(test::makeSpheres({8, 8, 8}));
+    r.setVolume(small);
+    const int limit = r.max3DTextureSize();
+    auto big = std::make_shared<Volume>(glm::ivec3(limit + 1, 2, 2), VoxelType::UInt8);
+    big->updateStatistics();
+    try {
+        r.setVolume(big);
+        FAIL() << "accepted a volume wider than GL_MAX_3D_TEXTURE_SIZE";
+    } catch (const RenderError& e) {
+        EXPECT_NE(std::string(e.what()).find("3D texture limit"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("downsampled"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(r.volume(), small.get());  // the previous volume stays in place
+}
+
+TEST(Stiff, VolumeSizeOverflowIsAnInputError) {
+    EXPECT_THROW(Volume(glm::ivec3(1 << 30, 1 << 30, 1 << 30), VoxelType::Float32), InputError);
+    EXPECT_THROW(Volume(glm::ivec3(0, 4, 4), VoxelType::UInt8), InputError);
+    EXPECT_THROW(Volume(glm::ivec3(4, 4, 4), VoxelType::UInt8, {1, -1, 1}), InputError);
+}
+
+} // namespace
