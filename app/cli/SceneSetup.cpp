@@ -6,9 +6,9 @@
 namespace halo {
 
 std::shared_ptr<Volume> loadSceneVolume(const VolumeSource& src, const std::function<bool(double)>& progress,
-                                        std::string* notes) {
+                                        std::string* notes, const LoadOptions& options) {
     if (src.path.empty()) return std::make_shared<Volume>(makeDemoVolume(src.demoSize));
-    LoadOptions opt;
+    LoadOptions opt = options;
     opt.progress = progress;
     VolumeInfo info;
     auto v = std::make_shared<Volume>(loadVolume(src.path, opt, &info));

@@ -7,13 +7,15 @@
 
 #include "halo/SceneIO.h"
 #include "halo/Volume.h"
+#include "halo/VolumeIO.h"
 
 namespace halo {
 
 /// Loads the volume a scene names (the demo, or a file through VolumeIO). Throws InputError.
+/// `options` chooses a DICOM series or a downsampled load; its progress is replaced by `progress`.
 std::shared_ptr<Volume> loadSceneVolume(const VolumeSource& src,
                                         const std::function<bool(double)>& progress = {},
-                                        std::string* notes = nullptr);
+                                        std::string* notes = nullptr, const LoadOptions& options = {});
 /// Fills the parts the scene file did not give from the volume: transfer function, camera
 /// orientation (standard view) and framing.
 void completeScene(Scene& s, const ReadReport& given, const Volume& v);

@@ -66,7 +66,8 @@ Document loadSceneDocument(const QString& path, const Progress& progress) {
     return d;
 }
 
-Document loadVolumeDocument(const QString& path, const halo::Scene& style, const Progress& progress) {
+Document loadVolumeDocument(const QString& path, const halo::Scene& style, const Progress& progress,
+                            const halo::LoadOptions& options) {
     Document d;
     d.scene = style;
     d.scene.volume = halo::VolumeSource{};
@@ -75,7 +76,7 @@ Document loadVolumeDocument(const QString& path, const halo::Scene& style, const
     d.scene.camera = halo::Camera{};
     d.scene.camera.projection = style.camera.projection;
     std::string notes;
-    d.volume = halo::loadSceneVolume(d.scene.volume, progress, &notes);
+    d.volume = halo::loadSceneVolume(d.scene.volume, progress, &notes, options);
     if (!notes.empty()) d.warnings << QString::fromStdString(notes).trimmed();
     halo::completeScene(d.scene, halo::ReadReport{}, *d.volume);
     // Focus points placed on another volume mean nothing here.

@@ -10,6 +10,7 @@
 #include "halo/Scene.h"
 #include "halo/SceneIO.h"
 #include "halo/Volume.h"
+#include "halo/VolumeIO.h"
 
 namespace studio {
 
@@ -34,7 +35,9 @@ Document demoDocument(int size);
 Document loadSceneDocument(const QString& path, const Progress& progress);
 /// A volume file in a new scene that keeps `style`'s halos and render settings; the transfer
 /// function and camera come from the volume. Throws halo::InputError or halo::Cancelled.
-Document loadVolumeDocument(const QString& path, const halo::Scene& style, const Progress& progress);
+/// `options` picks a DICOM series or a downsampled load.
+Document loadVolumeDocument(const QString& path, const halo::Scene& style, const Progress& progress,
+                            const halo::LoadOptions& options = {});
 
 /// The extensions the open dialog offers, as a Qt filter list.
 QString openFileFilter();

@@ -143,6 +143,7 @@ void HaloView::initializeGL() {
         });
         return;
     }
+    maxTexture_ = renderer_->max3DTextureSize();
     syncVolume();
     idle_.start();
 }
@@ -151,6 +152,12 @@ void HaloView::syncVolume() {
     if (!renderer_ || !model_->volume() || renderer_->volume() == model_->volume().get()) return;
     QString err;
     if (!uploadVolume(model_->volume(), &err)) emit errorOccurred(tr("Volume"), err);
+}
+
+bool HaloView::canUpload(const std::shared_ptr<const halo::Volume>& v) const {
+    if (!v) return true;
+    const glm::ivec3 d = v->dims();
+    return d.x <= maxTexture_ && d.y <= maxTexture_ && d.z <= maxTexture_;
 }
 
 bool HaloView::uploadVolume(std::shared_ptr<const halo::Volume> v, QString* error) {

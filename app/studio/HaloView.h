@@ -44,6 +44,10 @@ public:
     /// Uploads a volume the model is about to take; false with the renderer's message when the
     /// GPU cannot hold it (the old volume stays). Without a context yet, it is uploaded later.
     bool uploadVolume(std::shared_ptr<const halo::Volume> v, QString* error);
+    /// GL_MAX_3D_TEXTURE_SIZE of the view's context (2048 before it exists).
+    int maxTextureSize() const { return maxTexture_; }
+    /// Whether a volume fits this context's 3D texture limit per axis.
+    bool canUpload(const std::shared_ptr<const halo::Volume>& v) const;
     /// Renders a scene at w x h in this view's context, for export. Throws halo::Error and
     /// halo::Cancelled (from progress). Must not be called while busy() (see runWhenIdle).
     halo::Image renderImage(const halo::Scene& s, int w, int h, const std::function<bool(double)>& progress);
@@ -94,6 +98,7 @@ private:
 
     SceneModel* model_;
     std::unique_ptr<halo::Renderer> renderer_;
+    int maxTexture_ = 2048;
     std::unique_ptr<QOpenGLFramebufferObject> previewFbo_;
     FocusOverlay* overlay_;
     QString contextError_;

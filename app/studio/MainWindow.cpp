@@ -10,6 +10,7 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QInputDialog>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -366,10 +367,54 @@ bool MainWindow::openPath(const QString& path) {
     if (!maybeSave()) return false;
     Document d;
     const halo::Scene style = model_->scene();
+    halo::LoadOptions options;
+    // A folder of DICOM files holding several series: let the user pick one.
+    if (kind == FileKind::Volume && !opt_.quietErrors && opt_.screenshot.isEmpty() && (QFileInfo(path).isDir() || path.endsWith(".dcm", Qt::CaseInsensitive))) {
+        std::vector<halo::DicomSeriesInfo> series;
+        try {
+            series = halo::listDicomSeries(path.toStdString());
+        } catch (const halo::Error&) {
+            // Not DICOM after all: the reader says why when it loads.
+        }
+        if (series.size() > 1) {
+            QStringList items;
+            for (const auto& s : series)
+                items << tr("%1 %2 — %3 slices of %4×%5")
+                             .arg(QString::fromStdString(s.modality), QString::fromStdString(s.description))
+                             .arg(s.slices).arg(s.size.x).arg(s.size.y);
+            bool picked = false;
+            const QString item = QInputDialog::getItem(this, tr("Open DICOM"), tr("This folder holds %1 series:").arg(series.size()),
+                                                       items, 0, false, &picked);
+            if (!picked) return false;
+            options.dicomSeries = series[std::size_t(items.indexOf(item))].uid;
+        }
+    }
     const bool ok = loadWithProgress(tr("Opening %1").arg(QFileInfo(path).fileName()), [&](const Progress& p) {
-        return kind == FileKind::Volume ? loadVolumeDocument(path, style, p) : loadSceneDocument(path, p);
+        return kind == FileKind::Volume ? loadVolumeDocument(path, style, p, options) : loadSceneDocument(path, p);
     }, d);
     if (!ok) return false;
+    // Too large for this GPU's 3D textures or memory: offer a downsampled load instead of failing.
+    if (kind == FileKind::Volume && !view_->canUpload(d.volume)) {
+        int factor = 2;
+        try {
+            factor = std::max(2, halo::suggestDownsample(halo::probeVolume(path.toStdString(), options),
+                                                         view_->maxTextureSize(), std::size_t(4) << 30));
+        } catch (const halo::Error&) {}
+        const auto dm = d.volume->dims();
+        const QString question = tr("The volume (%1×%2×%3) is too large for this GPU. Load it downsampled by %4 "
+                                    "(%5×%6×%7)?").arg(dm.x).arg(dm.y).arg(dm.z).arg(factor)
+                                     .arg((dm.x + factor - 1) / factor).arg((dm.y + factor - 1) / factor).arg((dm.z + factor - 1) / factor);
+        if (opt_.quietErrors || !opt_.screenshot.isEmpty() || QMessageBox::question(this, tr("Open volume"), question) != QMessageBox::Yes) {
+            showError(tr("Volume"), tr("%1 is too large for this GPU's 3D textures.").arg(path));
+            return false;
+        }
+        options.downsample = factor;
+        d = Document{};
+        if (!loadWithProgress(tr("Opening %1 downsampled").arg(QFileInfo(path).fileName()), [&](const Progress& p) {
+                return loadVolumeDocument(path, style, p, options);
+            }, d))
+            return false;
+    }
     setDocument(std::move(d), kind == FileKind::Scene ? QFileInfo(path).absoluteFilePath() : QString());
     addRecent(QFileInfo(path).absoluteFilePath());
     QSettings().setValue("lastDir", QFileInfo(path).absolutePath());
