@@ -30,6 +30,7 @@ uniform int uSliceCount;
 uniform int uKBegin;
 uniform int uKEnd;
 uniform vec3 uTexStep;     // one voxel in texture coordinates
+uniform vec3 uVolumeDims;
 uniform vec3 uGradAxis;    // unit / (2 * spacing): central differences per voxel unit
 uniform vec4 uLight;       // ambient, diffuse, specular, shininess
 uniform float uTermination;
@@ -94,17 +95,14 @@ void main() {
         float f = texture(uVolume, p).r;
         vec4 tf = texture(uTF, (f * 4095.0 + 0.5) / 4096.0);
         float a = 1.0 - pow(1.0 - clamp(tf.a, 0.0, 1.0), expo);
-        vec3 g;
 #ifdef GRADIENT_TEXTURE
-        // Within half a voxel of a face the clamped per-voxel differences are not the difference
-        // of clamped samples; take the samples there so both paths agree.
-        if (all(greaterThanEqual(p, 0.5 * uTexStep)) && all(lessThanEqual(p, vec3(1.0) - 0.5 * uTexStep)))
-            g = texture(uGradient, p).xyz * (2.0 * uGradAxis);
-        else
-#endif
-        g = vec3(texture(uVolume, p + vec3(uTexStep.x, 0.0, 0.0)).r - texture(uVolume, p - vec3(uTexStep.x, 0.0, 0.0)).r,
+        // Per-voxel differences with a ghost voxel on each side (see makeGradientTexture).
+        vec3 g = texture(uGradient, (p * uVolumeDims + 1.0) / (uVolumeDims + 2.0)).xyz * (2.0 * uGradAxis);
+#else
+        vec3 g = vec3(texture(uVolume, p + vec3(uTexStep.x, 0.0, 0.0)).r - texture(uVolume, p - vec3(uTexStep.x, 0.0, 0.0)).r,
                       texture(uVolume, p + vec3(0.0, uTexStep.y, 0.0)).r - texture(uVolume, p - vec3(0.0, uTexStep.y, 0.0)).r,
                       texture(uVolume, p + vec3(0.0, 0.0, uTexStep.z)).r - texture(uVolume, p - vec3(0.0, 0.0, uTexStep.z)).r) * uGradAxis;
+#endif
         g = uAxes * g;
         float gm = length(g);
         bool hasNormal = gm > 1e-6;

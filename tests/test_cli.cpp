@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -27,7 +28,9 @@ Result run(const std::string& args) {
 }
 
 fs::path tmp() {
-    const fs::path d = fs::temp_directory_path() / "halo_cli_test";
+    // One folder a process: ctest runs the cases of this file in parallel processes, each of
+    // which writes the input files when it starts.
+    const fs::path d = fs::temp_directory_path() / ("halo_cli_test_" + std::to_string(getpid()));
     fs::create_directories(d);
     return d;
 }

@@ -95,12 +95,16 @@ void setLinearClamp3D(const gl::Texture& t) {
 }
 
 // Per-voxel central differences of the uploaded values, in normalised value per voxel step
-// along each index axis (the texture holds (f(i+1) - f(i-1)) / 2 with edge voxels repeated).
-// Trilinear interpolation of these equals the central difference of trilinearly interpolated
-// values one voxel apart, which is what the shader computes without this texture.
+// along each index axis: (f(i+1) - f(i-1)) / 2 with edge voxels repeated. Trilinear
+// interpolation of these equals the central difference of trilinearly interpolated values one
+// voxel apart (what the shader computes without this texture). The texture has one ghost voxel
+// on every side so that this also holds within half a voxel of the faces, where the shader's
+// difference falls linearly to 0 at the ghost: a ghost's component along the axis it lies
+// outside is 0, the others repeat the nearest voxel's.
 gl::Texture makeGradientTexture(const std::vector<std::uint16_t>& v, glm::ivec3 d) {
-    const std::size_t n = std::size_t(d.x) * d.y * d.z;
-    std::vector<std::uint16_t> half(n * 4);
+    const glm::ivec3 p = d + 2;  // padded
+    const std::size_t n = std::size_t(p.x) * p.y * p.z;
+    std::vector<std::uint16_t> half(n * 4, 0);
     auto idx = [&](int i, int j, int k) { return std::size_t(i) + std::size_t(d.x) * (std::size_t(j) + std::size_t(d.y) * k); };
     auto toHalf = [](float f) {
         // IEEE binary16 with round-to-nearest; gradients are small, no infinities arise.
@@ -123,19 +127,21 @@ gl::Texture makeGradientTexture(const std::vector<std::uint16_t>& v, glm::ivec3 
         return std::uint16_t(sign | r);
     };
     const float s = 1.0f / (2.0f * 65535.0f);
-    for (int k = 0; k < d.z; ++k)
-        for (int j = 0; j < d.y; ++j)
-            for (int i = 0; i < d.x; ++i) {
-                const float gx = float(int(v[idx(std::min(i + 1, d.x - 1), j, k)]) - int(v[idx(std::max(i - 1, 0), j, k)])) * s;
-                const float gy = float(int(v[idx(i, std::min(j + 1, d.y - 1), k)]) - int(v[idx(i, std::max(j - 1, 0), k)])) * s;
-                const float gz = float(int(v[idx(i, j, std::min(k + 1, d.z - 1))]) - int(v[idx(i, j, std::max(k - 1, 0))])) * s;
-                std::uint16_t* o = &half[idx(i, j, k) * 4];
+    for (int pk = 0; pk < p.z; ++pk)
+        for (int pj = 0; pj < p.y; ++pj)
+            for (int pi = 0; pi < p.x; ++pi) {
+                const int i = std::clamp(pi - 1, 0, d.x - 1), j = std::clamp(pj - 1, 0, d.y - 1), k = std::clamp(pk - 1, 0, d.z - 1);
+                const bool outX = pi == 0 || pi == p.x - 1, outY = pj == 0 || pj == p.y - 1, outZ = pk == 0 || pk == p.z - 1;
+                const float gx = outX ? 0.0f : float(int(v[idx(std::min(i + 1, d.x - 1), j, k)]) - int(v[idx(std::max(i - 1, 0), j, k)])) * s;
+                const float gy = outY ? 0.0f : float(int(v[idx(i, std::min(j + 1, d.y - 1), k)]) - int(v[idx(i, std::max(j - 1, 0), k)])) * s;
+                const float gz = outZ ? 0.0f : float(int(v[idx(i, j, std::min(k + 1, d.z - 1))]) - int(v[idx(i, j, std::max(k - 1, 0))])) * s;
+                std::uint16_t* o = &half[(std::size_t(pi) + std::size_t(p.x) * (std::size_t(pj) + std::size_t(p.y) * pk)) * 4];
                 o[0] = toHalf(gx); o[1] = toHalf(gy); o[2] = toHalf(gz); o[3] = 0;
             }
     gl::Texture t = gl::createTexture(GL_TEXTURE_3D);
-    glTextureStorage3D(t.id(), 1, GL_RGBA16F, d.x, d.y, d.z);
+    glTextureStorage3D(t.id(), 1, GL_RGBA16F, p.x, p.y, p.z);
     if (glGetError() == GL_OUT_OF_MEMORY) throw RenderError("not enough GPU memory for the gradient texture");
-    glTextureSubImage3D(t.id(), 0, 0, 0, 0, d.x, d.y, d.z, GL_RGBA, GL_HALF_FLOAT, half.data());
+    glTextureSubImage3D(t.id(), 0, 0, 0, 0, p.x, p.y, p.z, GL_RGBA, GL_HALF_FLOAT, half.data());
     setLinearClamp3D(t);
     gl::checkError("uploading the gradient texture");
     return t;
@@ -549,6 +555,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     u.f("uUnit", fs.unitLength);
     u.i("uSliceCount", fs.sliceCount);
     u.v3("uTexStep", 1.0 / glm::dvec3(fs.dims));
+    u.v3("uVolumeDims", glm::dvec3(fs.dims));
     u.v3("uGradAxis", fs.unitLength / (2.0 * sp));
     const Lighting& L = scene.render.lighting;
     u.v4("uLight", {L.ambient, L.diffuse, L.specular, L.shininess});
