@@ -49,7 +49,8 @@ ColorRamp defaultTransferFunction(const Volume& v) {
     }
     // Generic: transparent up to the value most voxels (air, background) have, then a soft
     // tissue band and an opaque top.
-    const double bg = std::clamp(histogramQuantile(v, 0.5) + 0.02, 0.02, 0.8);
+    // Most voxels of a scan are air or background: start above their values and noise.
+    const double bg = std::clamp(histogramQuantile(v, 0.6) + 0.08, 0.05, 0.8);
     const double hi = std::clamp(histogramQuantile(v, 0.995), bg + 0.05, 1.0);
     const double mid = 0.5 * (bg + hi);
     return ColorRamp({{0.0, {0, 0, 0, 0}},
