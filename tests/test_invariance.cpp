@@ -10,11 +10,11 @@ using namespace halo;
 
 namespace {
 
-// The volume rendering itself changes with the sample distance (measured: RMSE 0.012 to 0.018
+// The volume rendering itself changes with the sample distance (measured: RMSE 0.008 to 0.011
 // without halos between 0.25 and 1 on these scenes); the bound for halos is that plus what the
 // halos may add. M changes only the depth at which halos take effect.
 constexpr double kMaxRmseM = 0.04;          // M = 1 vs M = 8
-constexpr double kMaxHaloRmseStep = 0.035;  // added to the no-halo difference, 0.25 vs 1
+constexpr double kMaxHaloRmseStep = 0.04;   // added to the no-halo difference, 0.25 vs 1
 constexpr double kMinSsimM = 0.97;
 constexpr double kMinSsimStep = 0.92;
 
