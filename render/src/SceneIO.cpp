@@ -506,42 +506,38 @@ void applyPreset(Scene& s, const HaloPreset& p) {
     if (p.hasShading) s.render.shading = p.shading;
 }
 
-std::vector<std::string> builtinPresetNames() {
+namespace {
+std::vector<std::string> embeddedNames(const std::map<std::string, std::string>& all) {
     std::vector<std::string> names;
-    for (const auto& [file, text] : detail::embeddedPresets()) names.push_back(fs::path(file).stem().string());
+    for (const auto& [file, text] : all) names.push_back(fs::path(file).stem().string());
     return names;
 }
 
-HaloPreset builtinPreset(const std::string& name) {
-    const auto& all = detail::embeddedPresets();
+// The embedded file `name`.json; InputError listing the known names when there is none.
+const std::string& embeddedText(const std::map<std::string, std::string>& all, const std::string& name,
+                                const char* kind) {
     const auto it = all.find(name + ".json");
-    if (it == all.end()) {
-        std::string list;
-        for (const auto& n : builtinPresetNames()) list += (list.empty() ? "" : ", ") + n;
-        throw InputError("no built-in preset named '" + name + "' (known: " + list + ")");
-    }
-    return presetFromJson(it->second, "built-in preset " + name);
+    if (it != all.end()) return it->second;
+    std::string list;
+    for (const auto& n : embeddedNames(all)) list += (list.empty() ? "" : ", ") + n;
+    throw InputError("no built-in " + std::string(kind) + " named '" + name + "' (known: " + list + ")");
+}
+} // namespace
+
+std::vector<std::string> builtinPresetNames() { return embeddedNames(detail::embeddedPresets()); }
+
+HaloPreset builtinPreset(const std::string& name) {
+    return presetFromJson(embeddedText(detail::embeddedPresets(), name, "preset"), "built-in preset " + name);
 }
 
 } // namespace halo
 
 namespace halo {
 
-std::vector<std::string> builtinSceneNames() {
-    std::vector<std::string> names;
-    for (const auto& [file, text] : detail::embeddedScenes()) names.push_back(fs::path(file).stem().string());
-    return names;
-}
+std::vector<std::string> builtinSceneNames() { return embeddedNames(detail::embeddedScenes()); }
 
 Scene builtinScene(const std::string& name, ReadReport* report) {
-    const auto& all = detail::embeddedScenes();
-    const auto it = all.find(name + ".json");
-    if (it == all.end()) {
-        std::string list;
-        for (const auto& n : builtinSceneNames()) list += (list.empty() ? "" : ", ") + n;
-        throw InputError("no built-in scene named '" + name + "' (known: " + list + ")");
-    }
-    return sceneFromJson(it->second, "built-in scene " + name, "", report);
+    return sceneFromJson(embeddedText(detail::embeddedScenes(), name, "scene"), "built-in scene " + name, "", report);
 }
 
 } // namespace halo
