@@ -438,13 +438,20 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     // beyond each range, as GL_LINEAR reads the neighbouring entry.
     FrameSetup fsClip = fs;
     {
-        auto occupied = [&](int lutSize, const std::vector<float>& lut, int stride, int channel,
-                            std::uint16_t lo, std::uint16_t hi) {
+        // Prefix counts of the non-zero entries of each table: a brick's test is O(1).
+        auto prefix = [](int lutSize, const std::vector<float>& lut, int channel) {
+            std::vector<int> c(std::size_t(lutSize) + 1, 0);
+            for (int i = 0; i < lutSize; ++i) c[i + 1] = c[i] + (lut[std::size_t(i) * 4 + channel] > 0.0f ? 1 : 0);
+            return c;
+        };
+        const std::vector<int> tfCount = prefix(kTfSize, tf, 3);
+        std::vector<int> hvCount[kMaxHalos];
+        for (int j = 0; j < kMaxHalos; ++j)
+            if (active[j] > 0 && !linked[j]) hvCount[j] = prefix(kHvSize, hv, j);
+        auto occupied = [](int lutSize, const std::vector<int>& count, std::uint16_t lo, std::uint16_t hi) {
             const int a = std::max(0, int(std::floor(lo / 65535.0 * (lutSize - 1))) - 1);
             const int b = std::min(lutSize - 1, int(std::ceil(hi / 65535.0 * (lutSize - 1))) + 1);
-            for (int i = a; i <= b; ++i)
-                if (lut[std::size_t(i) * stride + channel] > 0.0f) return true;
-            return false;
+            return count[b + 1] - count[a] > 0;
         };
         glm::ivec3 bLo(INT32_MAX), bHi(-1);
         for (int bk = 0; bk < d.bricks.z; ++bk)
@@ -452,9 +459,9 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
                 for (int bi = 0; bi < d.bricks.x; ++bi) {
                     const std::size_t b = std::size_t(bi) + std::size_t(d.bricks.x) * (std::size_t(bj) + std::size_t(d.bricks.y) * bk);
                     const std::uint16_t lo = d.brickMin[b], hi = d.brickMax[b];
-                    bool used = occupied(kTfSize, tf, 4, 3, lo, hi);
+                    bool used = occupied(kTfSize, tfCount, lo, hi);
                     for (int j = 0; j < kMaxHalos && !used; ++j)
-                        if (active[j] > 0 && !linked[j]) used = occupied(kHvSize, hv, 4, j, lo, hi);
+                        if (!hvCount[j].empty()) used = occupied(kHvSize, hvCount[j], lo, hi);
                     if (!used) continue;
                     bLo = glm::min(bLo, glm::ivec3(bi, bj, bk));
                     bHi = glm::max(bHi, glm::ivec3(bi, bj, bk));
