@@ -9,6 +9,7 @@ endif()
 add_library(halo_studio_lib STATIC
   MainWindow.cpp
   HaloView.cpp
+  RenderService.cpp
   FocusOverlay.cpp
   DocumentIO.cpp
   ExportDialog.cpp

@@ -1,11 +1,8 @@
 #include "HaloView.h"
 
-#include <QCoreApplication>
 #include <QKeyEvent>
 #include <QMouseEvent>
-#include <QOpenGLContext>
-#include <QOpenGLExtraFunctions>
-#include <QOpenGLFramebufferObject>
+#include <QPainter>
 #include <QWheelEvent>
 
 #include <algorithm>
@@ -13,10 +10,10 @@
 
 #include "FocusOverlay.h"
 #include "PanelUtil.h"
+#include "RenderService.h"
 #include "SceneModel.h"
 #include "halo/Error.h"
 #include "halo/Picking.h"
-#include "halo/Renderer.h"
 #include "halo/Scene.h"
 
 namespace studio {
@@ -26,35 +23,13 @@ constexpr int kIdleMs = 250;          // quiet time before the full frame
 constexpr double kOrbitDegPerPx = 0.4;
 constexpr double kPreviewSampleDistance = 2.0;
 
-// The renderer checks glGetError after a frame; errors left by Qt's own drawing in this context
-// must not be blamed on it.
-void drainGlErrors(QOpenGLContext* c, const char* where) {
-    QOpenGLFunctions* f = c->functions();
-    for (int i = 0; i < 16; ++i) {
-        const GLenum e = f->glGetError();
-        if (e == GL_NO_ERROR) break;
-        qWarning("halo-studio: stale OpenGL error 0x%x before %s", unsigned(e), where);
-    }
-}
-
-} // namespace
-
-// The renderer restores the framebuffer bound when a frame starts. Qt may replace the widget's
-// framebuffer while events are processed mid-frame (progress), and restoring a deleted name is an
-// error; so frames start from framebuffer 0, and makeCurrent() binds the widget's again.
-void HaloView::unbindWidgetFramebuffer() {
-    context()->functions()->glBindFramebuffer(GL_FRAMEBUFFER, 0);
-}
-
-namespace {
-
 QString formatMs(double ms) {
     return ms < 1000 ? QString("%1 ms").arg(ms, 0, 'f', 0) : QString("%1 s").arg(ms / 1000.0, 0, 'f', 2);
 }
 } // namespace
 
 HaloView::HaloView(SceneModel* model, QWidget* parent)
-    : QOpenGLWidget(parent), model_(model), overlay_(new FocusOverlay(model, this)) {
+    : QOpenGLWidget(parent), model_(model), service_(new RenderService(this)), overlay_(new FocusOverlay(model, this)) {
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(64, 64);
     idle_.setSingleShot(true);
@@ -72,24 +47,31 @@ HaloView::HaloView(SceneModel* model, QWidget* parent)
         sceneChanged();
     });
     connect(model_, &SceneModel::interactionChanged, this, [this](bool on) {
-        if (on) abandonFrame();
+        if (on) service_->cancelViewFrames();
         else idle_.start();
     });
+    connect(service_, &RenderService::frameReady, this, &HaloView::frameReady);
+    connect(service_, &RenderService::progress, this, [this](quint64 id, FrameKind kind, double f) {
+        if (kind == FrameKind::Full && id == fullId_) emit refineProgress(f);
+    });
+    if (!service_->ok())
+        QTimer::singleShot(0, this, [this] {
+            emit errorOccurred(tr("OpenGL"), tr("The view cannot render: %1").arg(service_->error()));
+        });
 }
 
-HaloView::~HaloView() {
-    if (renderer_) {
-        makeCurrent();
-        previewFbo_.reset();
-        renderer_.reset();
-        doneCurrent();
-    }
-}
+HaloView::~HaloView() = default;
+
+bool HaloView::ready() const { return service_->ok(); }
+QString HaloView::contextError() const { return service_->error(); }
+bool HaloView::busy() const { return service_->refining(); }
+int HaloView::maxTextureSize() const { return service_->maxTextureSize(); }
 
 void HaloView::setTool(Tool t) {
     if (t == tool_) return;
     tool_ = t;
     setCursor(t == Tool::Focus ? Qt::CrossCursor : Qt::ArrowCursor);
+    if (t == Tool::Focus) emit statusMessage(tr("Click a structure to place the focus; drag for its radius. Esc returns to navigation."));
     emit toolChanged(t);
 }
 
@@ -98,23 +80,12 @@ void HaloView::setPreviewDivisor(int d) {
     sceneChanged();
 }
 
-void HaloView::runWhenIdle(std::function<void()> f) {
-    if (!rendering_) {
-        f();
-        return;
-    }
-    whenIdle_.push_back(std::move(f));
-    abandonFrame();
-}
-
-void HaloView::abandonFrame() {
-    if (rendering_) cancel_ = true;
-}
-
 void HaloView::cancelRefine() {
     // Stays a preview until the next edit.
     needRefine_ = false;
-    abandonFrame();
+    idle_.stop();
+    service_->cancelViewFrames();
+    emit refineProgress(-1);
 }
 
 double HaloView::aspect() const { return double(std::max(1, width())) / double(std::max(1, height())); }
@@ -130,26 +101,8 @@ halo::Scene HaloView::viewScene() const {
     return s;
 }
 
-void HaloView::initializeGL() {
-    try {
-        renderer_ = std::make_unique<halo::Renderer>([](const char* name) {
-            return reinterpret_cast<halo::GLProc>(QOpenGLContext::currentContext()->getProcAddress(name));
-        });
-    } catch (const halo::Error& e) {
-        contextError_ = QString::fromStdString(e.what());
-        renderer_.reset();
-        QTimer::singleShot(0, this, [this] {
-            emit errorOccurred(tr("OpenGL"), tr("The view cannot render: %1").arg(contextError_));
-        });
-        return;
-    }
-    maxTexture_ = renderer_->max3DTextureSize();
-    syncVolume();
-    idle_.start();
-}
-
 void HaloView::syncVolume() {
-    if (!renderer_ || !model_->volume() || renderer_->volume() == model_->volume().get()) return;
+    if (!ready() || !model_->volume() || service_->volume() == model_->volume().get()) return;
     QString err;
     if (!uploadVolume(model_->volume(), &err)) emit errorOccurred(tr("Volume"), err);
 }
@@ -157,49 +110,37 @@ void HaloView::syncVolume() {
 bool HaloView::canUpload(const std::shared_ptr<const halo::Volume>& v) const {
     if (!v) return true;
     const glm::ivec3 d = v->dims();
-    return d.x <= maxTexture_ && d.y <= maxTexture_ && d.z <= maxTexture_;
+    const int m = maxTextureSize();
+    return d.x <= m && d.y <= m && d.z <= m;
 }
 
 bool HaloView::uploadVolume(std::shared_ptr<const halo::Volume> v, QString* error) {
-    if (!renderer_ || !v) return true;  // uploaded by initializeGL / syncVolume later
-    if (renderer_->volume() == v.get()) return true;
-    makeCurrent();
-    try {
-        renderer_->setVolume(std::move(v));
-    } catch (const halo::Error& e) {
-        if (error) *error = QString::fromStdString(e.what());
-        doneCurrent();
-        return false;
-    }
-    doneCurrent();
-    frameDirty_ = needRefine_ = true;
+    if (!v) return true;
+    if (!service_->setVolume(std::move(v), error)) return false;
+    needRefine_ = true;
+    ++revision_;
     return true;
 }
 
 void HaloView::sceneChanged() {
-    frameDirty_ = true;
+    ++revision_;
     needRefine_ = true;
-    announced_ = false;
-    if (rendering_) {
-        abandonFrame();  // the frame in progress is out of date
-        return;
-    }
-    update();
+    requestPreview();
     if (!model_->interacting()) idle_.start();
-}
-
-void HaloView::resizeGL(int, int) {
-    frameDirty_ = needRefine_ = true;
-    announced_ = false;
-    idle_.start();
 }
 
 void HaloView::resizeEvent(QResizeEvent* e) {
     QOpenGLWidget::resizeEvent(e);
     overlay_->setGeometry(rect());
+    sceneChanged();
 }
 
-void HaloView::renderPreview() {
+void HaloView::requestPreview() {
+    if (!ready() || !model_->volume() || !service_->volume()) return;
+    if (previewInFlight_) {  // one at a time: the next one shows the newest scene
+        previewWanted_ = true;
+        return;
+    }
     const QSize full = fullSize();
     const QSize size(std::max(16, full.width() / divisor_), std::max(16, full.height() / divisor_));
     halo::Scene s = viewScene();
@@ -207,138 +148,57 @@ void HaloView::renderPreview() {
     // Halos reach about 2^N pixels: fewer passes keep their width in the scaled-up preview.
     const int fewer = int(std::lround(std::log2(double(divisor_))));
     s.haloSettings.spreadingPasses = std::max(0, s.haloSettings.spreadingPasses - fewer);
-    drainGlErrors(context(), "a preview");
-    unbindWidgetFramebuffer();
-    try {
-        const halo::FrameStats st = renderer_->render(s, size.width(), size.height());
-        lastSize_ = size;
-        lastRefined_ = false;
-        frameDirty_ = false;
-        emit frameInfo(tr("preview %1×%2 · %3").arg(size.width()).arg(size.height()).arg(formatMs(st.milliseconds)));
-    } catch (const halo::Error& e) {
-        lastSize_ = QSize();
-        frameDirty_ = false;
-        needRefine_ = false;
-        emit errorOccurred(tr("Rendering"), QString::fromStdString(e.what()));
-    }
+    previewInFlight_ = true;
+    previewWanted_ = false;
+    service_->requestFrame(s, size.width(), size.height(), FrameKind::Preview, revision_);
 }
 
 void HaloView::refine() {
-    if (!renderer_ || rendering_ || !needRefine_ || !model_->volume() || !isVisible()) return;
+    if (!ready() || !needRefine_ || !model_->volume() || !service_->volume() || !isVisible()) return;
     if (model_->interacting()) return;  // interactionChanged(false) restarts the timer
-    makeCurrent();
-    rendering_ = true;
-    cancel_ = clobbered_ = false;
-    frameDirty_ = false;
-    const QSize size = fullSize();
-    const halo::Scene s = viewScene();
-    halo::RenderOptions opt;
-    opt.progress = [this](double f) {
-        emit refineProgress(f);
-        QCoreApplication::processEvents();
-        makeCurrent();  // compositing the window may have made another context current
-        return !(cancel_ || clobbered_ || frameDirty_ || model_->interacting());
-    };
-    bool ok = false;
-    drainGlErrors(context(), "a frame");
-    unbindWidgetFramebuffer();
-    try {
-        const halo::FrameStats st = renderer_->render(s, size.width(), size.height(), opt);
-        lastSize_ = size;
-        lastRefined_ = true;
-        needRefine_ = false;
-        ok = true;
-        emit frameInfo(tr("%1×%2 · %3 · %4 halo(s)")
-                           .arg(size.width()).arg(size.height()).arg(formatMs(st.milliseconds))
-                           .arg(s.activeHaloCount()));
-    } catch (const halo::Cancelled&) {
-        // The renderer's targets hold a partial frame now; a preview replaces it.
-        frameDirty_ = true;
-    } catch (const halo::Error& e) {
-        frameDirty_ = true;
-        needRefine_ = false;
-        emit errorOccurred(tr("Rendering"), QString::fromStdString(e.what()));
+    if (previewInFlight_) {  // after the preview: a full frame would abandon nothing, but wait
+        idle_.start();
+        return;
     }
-    rendering_ = false;
-    doneCurrent();
-    emit refineProgress(-1);
-    if (!ok && needRefine_ && !model_->interacting()) idle_.start();
-    auto pending = std::move(whenIdle_);
-    whenIdle_.clear();
-    for (auto& f : pending) f();
-    update();
+    const QSize size = fullSize();
+    fullId_ = service_->requestFrame(viewScene(), size.width(), size.height(), FrameKind::Full, revision_);
+    emit refineProgress(0);
 }
 
-halo::Image HaloView::renderImage(const halo::Scene& s, int w, int h, const std::function<bool(double)>& progress) {
-    if (!renderer_) throw halo::ContextError(contextError_.isEmpty() ? "no OpenGL context yet" : contextError_.toStdString());
-    if (rendering_) throw halo::RenderError("the view is busy rendering");
-    makeCurrent();
-    rendering_ = true;
-    halo::Image img;
-    try {
-        halo::RenderOptions opt;
-        opt.progress = [&](double f) {
-            const bool go = !progress || progress(f);
-            makeCurrent();
-            return go;
-        };
-        drainGlErrors(context(), "a figure");
-        unbindWidgetFramebuffer();
-        renderer_->render(s, w, h, opt);
-        img = renderer_->readImage();
-    } catch (...) {
-        rendering_ = false;
-        frameDirty_ = needRefine_ = true;
-        doneCurrent();
-        update();
-        throw;
+void HaloView::frameReady(const std::shared_ptr<const FrameResult>& r) {
+    if (r->kind == FrameKind::Export) return;
+    if (r->kind == FrameKind::Preview) previewInFlight_ = false;
+    if (r->kind == FrameKind::Full && r->id == fullId_) emit refineProgress(-1);
+    if (!r->error.isEmpty()) {
+        needRefine_ = false;
+        emit errorOccurred(tr("Rendering"), r->error);
+    } else if (!r->cancelled && !r->display.isNull() && r->revision >= shownRevision_) {
+        // A full frame of the current scene is never replaced by an older preview.
+        if (!(r->kind == FrameKind::Preview && lastRefined_ && r->revision == shownRevision_)) {
+            last_ = r->display;
+            shownRevision_ = r->revision;
+            lastRefined_ = r->kind == FrameKind::Full;
+            if (lastRefined_ && r->revision == revision_) needRefine_ = false;
+            emit frameInfo(lastRefined_ ? tr("%1×%2 · %3 · %4 halo(s)")
+                                              .arg(r->width).arg(r->height).arg(formatMs(r->stats.milliseconds))
+                                              .arg(model_->scene().activeHaloCount())
+                                        : tr("preview %1×%2 · %3").arg(r->width).arg(r->height).arg(formatMs(r->stats.milliseconds)));
+            update();
+            if (refined()) QTimer::singleShot(0, this, &HaloView::refinedFrameShown);
+        }
     }
-    rendering_ = false;
-    // The renderer's last frame is the figure now; the view renders its own again.
-    frameDirty_ = needRefine_ = true;
-    announced_ = false;
-    doneCurrent();
-    update();
-    idle_.start();
-    return img;
+    if (previewWanted_) requestPreview();
+    if (r->kind == FrameKind::Full && r->cancelled && needRefine_ && !model_->interacting()) idle_.start();
 }
 
 void HaloView::paintGL() {
-    if (rendering_) {
-        clobbered_ = true;  // Qt reset our viewport and framebuffer: the frame restarts later
-        return;
-    }
-    QOpenGLExtraFunctions* f = context()->extraFunctions();
+    QPainter p(this);
     const glm::dvec4 bg = model_->scene().render.background;
-    f->glClearColor(float(bg.r), float(bg.g), float(bg.b), 1.0f);
-    f->glClear(GL_COLOR_BUFFER_BIT);
-    if (!renderer_ || !model_->volume() || !renderer_->volume()) return;
-    if (frameDirty_) renderPreview();
-    drawLastFrame();
-    if (lastRefined_ && !frameDirty_ && !announced_) {
-        announced_ = true;
-        QTimer::singleShot(0, this, &HaloView::refinedFrameShown);
-    }
-}
-
-void HaloView::drawLastFrame() {
-    if (!lastSize_.isValid()) return;
-    const QSize full = fullSize();
-    const GLuint target = defaultFramebufferObject();
-    if (lastSize_ == full) {
-        renderer_->drawTo(target, 0, 0, full.width(), full.height());
-        return;
-    }
-    // The renderer draws 1:1; scale a preview up with a linear blit.
-    if (!previewFbo_ || previewFbo_->size() != lastSize_)
-        previewFbo_ = std::make_unique<QOpenGLFramebufferObject>(lastSize_);
-    renderer_->drawTo(previewFbo_->handle(), 0, 0, lastSize_.width(), lastSize_.height());
-    QOpenGLExtraFunctions* f = context()->extraFunctions();
-    f->glBindFramebuffer(GL_READ_FRAMEBUFFER, previewFbo_->handle());
-    f->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
-    f->glBlitFramebuffer(0, 0, lastSize_.width(), lastSize_.height(), 0, 0, full.width(), full.height(),
-                         GL_COLOR_BUFFER_BIT, GL_LINEAR);
-    f->glBindFramebuffer(GL_FRAMEBUFFER, target);
+    p.fillRect(rect(), QColor::fromRgbF(float(bg.r), float(bg.g), float(bg.b)));
+    if (last_.isNull()) return;
+    // The last finished frame, scaled to the view (a preview is smaller): never a blank view.
+    p.setRenderHint(QPainter::SmoothPixmapTransform, last_.size() != fullSize());
+    p.drawImage(QRectF(rect()), last_);
 }
 
 double HaloView::mmPerPixel(double depth) const {
@@ -416,8 +276,14 @@ void HaloView::mouseMoveEvent(QMouseEvent* e) {
 
 void HaloView::mouseReleaseEvent(QMouseEvent*) {
     if (drag_ == Drag::None) return;
+    const bool placedFocus = drag_ == Drag::FocusRadius || drag_ == Drag::FocusTransition;
     drag_ = Drag::None;
     model_->endInteraction();
+    // The focus is placed: the next drag orbits again (F or the Focus dock picks again).
+    if (placedFocus && tool_ == Tool::Focus) {
+        setTool(Tool::Navigate);
+        emit statusMessage(tr("Focus placed. Press F to place it again."));
+    }
 }
 
 void HaloView::wheelEvent(QWheelEvent* e) {

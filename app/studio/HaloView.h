@@ -1,24 +1,28 @@
 #pragma once
-// The render library in a QOpenGLWidget. While the user drags or edits it renders a preview at
-// reduced resolution and larger sample distance; once idle it renders the full frame, which can
-// be interrupted (an edit, Esc) because the renderer's progress callback keeps the event loop
-// running. Navigation: left-drag orbits, right/middle-drag (or Shift-left) pans, the wheel zooms.
-// The focus tool (or Ctrl-click) places the current halo's focus point by picking.
+// The view: a QOpenGLWidget that shows the last finished frame of the render worker
+// (RenderService) and never a blank one. While the user drags or edits, the worker renders
+// previews at reduced resolution and larger sample distance; once idle it renders the full frame,
+// which a newer edit (or Esc) abandons. The GUI thread never waits for a frame. Navigation:
+// left-drag orbits, right/middle-drag (or Shift-left) pans, the wheel zooms. The focus tool (or
+// Ctrl-click) places the current halo's focus point by picking, then hands back to navigation.
 #include <functional>
 #include <memory>
 
 #include <QOpenGLWidget>
 #include <QTimer>
 
+#include <QImage>
+
 #include "halo/Image.h"
 
 namespace halo { class Renderer; class Volume; struct Scene; }
-class QOpenGLFramebufferObject;
 
 namespace studio {
 
 class FocusOverlay;
+class RenderService;
 class SceneModel;
+struct FrameResult;
 
 class HaloView : public QOpenGLWidget {
     Q_OBJECT
@@ -33,31 +37,30 @@ public:
     void setPreviewDivisor(int d);
     int previewDivisor() const { return divisor_; }
 
-    /// True once the GL context and the renderer exist.
-    bool ready() const { return renderer_ != nullptr; }
-    QString contextError() const { return contextError_; }
-    /// True while a refined frame is being rendered (events are processed meanwhile).
-    bool busy() const { return rendering_; }
-    /// Runs `f` now, or right after the frame being rendered is abandoned.
-    void runWhenIdle(std::function<void()> f);
+    /// True once the render worker has its GL context and renderer.
+    bool ready() const;
+    QString contextError() const;
+    /// True while a full frame is being rendered or waits to be.
+    bool busy() const;
+    /// The render worker (exports go through it too).
+    RenderService* service() const { return service_; }
 
     /// Uploads a volume the model is about to take; false with the renderer's message when the
     /// GPU cannot hold it (the old volume stays). Without a context yet, it is uploaded later.
     bool uploadVolume(std::shared_ptr<const halo::Volume> v, QString* error);
     /// GL_MAX_3D_TEXTURE_SIZE of the view's context (2048 before it exists).
-    int maxTextureSize() const { return maxTexture_; }
+    int maxTextureSize() const;
     /// Whether a volume fits this context's 3D texture limit per axis.
     bool canUpload(const std::shared_ptr<const halo::Volume>& v) const;
-    /// Renders a scene at w x h in this view's context, for export. Throws halo::Error and
-    /// halo::Cancelled (from progress). Must not be called while busy() (see runWhenIdle).
-    halo::Image renderImage(const halo::Scene& s, int w, int h, const std::function<bool(double)>& progress);
+    /// The frame on screen (8-bit, top-down); null before the first one.
+    QImage lastFrame() const { return last_; }
 
     /// Places the current halo's focus where the ray through a widget position first meets a
     /// visible structure; false when it misses (or there is no halo).
     bool placeFocusAt(QPointF widgetPos);
     double aspect() const;
     /// Whether the last frame on screen is the refined one.
-    bool refined() const { return lastRefined_ && !frameDirty_; }
+    bool refined() const { return lastRefined_ && shownRevision_ == revision_; }
 
 public slots:
     /// Abandons the full frame in progress and stays with the preview until the next edit.
@@ -73,8 +76,6 @@ signals:
     void toolChanged(Tool t);
 
 protected:
-    void initializeGL() override;
-    void resizeGL(int w, int h) override;
     void paintGL() override;
     void mousePressEvent(QMouseEvent*) override;
     void mouseMoveEvent(QMouseEvent*) override;
@@ -86,29 +87,25 @@ protected:
 private:
     enum class Drag { None, Orbit, Pan, FocusRadius, FocusTransition };
     void sceneChanged();
-    void abandonFrame();
     void refine();
-    void renderPreview();
-    void drawLastFrame();
-    void unbindWidgetFramebuffer();
+    void requestPreview();
+    void frameReady(const std::shared_ptr<const FrameResult>& r);
     void syncVolume();
     halo::Scene viewScene() const;
     QSize fullSize() const;
     double mmPerPixel(double depth) const;
 
     SceneModel* model_;
-    std::unique_ptr<halo::Renderer> renderer_;
-    int maxTexture_ = 2048;
-    std::unique_ptr<QOpenGLFramebufferObject> previewFbo_;
+    RenderService* service_;
     FocusOverlay* overlay_;
-    QString contextError_;
     Tool tool_ = Tool::Navigate;
     int divisor_ = 4;
     QTimer idle_, wheelEnd_;
-    bool rendering_ = false, cancel_ = false, clobbered_ = false;
-    bool frameDirty_ = true, needRefine_ = true, lastRefined_ = false, announced_ = false;
-    QSize lastSize_;
-    std::vector<std::function<void()>> whenIdle_;
+    quint64 revision_ = 1;        // bumped by every change of what the view should show
+    quint64 shownRevision_ = 0;   // the revision of the frame on screen
+    quint64 fullId_ = 0;          // the full frame asked for last
+    bool needRefine_ = true, lastRefined_ = false, previewInFlight_ = false, previewWanted_ = false;
+    QImage last_;
     Drag drag_ = Drag::None;
     QPointF pressPos_, lastPos_;
     double focusDepth_ = 0;

@@ -7,6 +7,7 @@
 #include <QDateTime>
 #include <QDir>
 #include <QDockWidget>
+#include <QEventLoop>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -30,6 +31,7 @@
 #include "DirectionPanel.h"
 #include "FocusPanel.h"
 #include "HaloView.h"
+#include "RenderService.h"
 #include "HalosPanel.h"
 #include "ProfilePanel.h"
 #include "RenderSettingsPanel.h"
@@ -287,7 +289,22 @@ void MainWindow::startup() {
             model_->undoStack()->setClean();
         });
     }
-    if (!opt_.screenshot.isEmpty()) {
+    if (!opt_.exportPath.isEmpty()) {
+        QTimer::singleShot(0, this, [this] {
+            ExportOptions ex;
+            ex.path = opt_.exportPath;
+            ex.width = opt_.exportSize.isValid() ? opt_.exportSize.width() : model_->scene().width;
+            ex.height = opt_.exportSize.isValid() ? opt_.exportSize.height() : model_->scene().height;
+            ex.bits = 8;
+            ex.transparent = model_->scene().render.transparentBackground;
+            QString err;
+            const bool ok = exportFigure(ex, &err);
+            if (!ok) std::cerr << "halo-studio: export: " << err.toStdString() << "\n";
+            else std::cerr << "halo-studio: exported " << ex.path.toStdString() << " (" << ex.width << "x" << ex.height << ")\n";
+            model_->undoStack()->setClean();  // quit without asking
+            QApplication::exit(ok ? 0 : 1);
+        });
+    } else if (!opt_.screenshot.isEmpty()) {
         connect(view_, &HaloView::refinedFrameShown, this, [this] {
             if (!model_->interacting()) QTimer::singleShot(300, this, [this] { takeScreenshot(true); });
         });
@@ -329,16 +346,20 @@ bool MainWindow::loadWithProgress(const QString& title, const std::function<Docu
         QCoreApplication::processEvents();
         return !dlg.wasCanceled();
     };
+    QString failure;
     try {
         out = load(progress);
     } catch (const halo::Cancelled&) {
         statusBar()->showMessage(tr("Cancelled"), 4000);
         return false;
-    } catch (const halo::Error& e) {
-        showError(title, QString::fromStdString(e.what()));
-        return false;
     } catch (const std::exception& e) {
-        showError(title, QString::fromStdString(e.what()));
+        failure = QString::fromStdString(e.what());
+    }
+    // The progress dialog goes before any message box: no modal dialog sits under another.
+    dlg.reset();
+    dlg.close();
+    if (!failure.isEmpty()) {
+        showError(title, failure);
         return false;
     }
     return true;
@@ -359,11 +380,6 @@ void MainWindow::setDocument(Document d, const QString& path) {
 bool MainWindow::openPath(const QString& path) {
     const FileKind kind = classifyFile(path);
     if (kind == FileKind::Preset) return applyTemplate(path);
-    if (view_->busy()) {
-        // Called from an event handled while a frame renders: open once it has been abandoned.
-        view_->runWhenIdle([this, path] { openPath(path); });
-        return false;
-    }
     if (!maybeSave()) return false;
     Document d;
     const halo::Scene style = model_->scene();
@@ -471,33 +487,50 @@ bool MainWindow::exportFigure(const ExportOptions& o, QString* error) {
     s.width = o.width;
     s.height = o.height;
     s.render.transparentBackground = o.transparent;
-    QProgressDialog dlg(tr("Rendering the figure (%1×%2)").arg(o.width).arg(o.height), tr("Cancel"), 0, 1000, this);
-    dlg.setWindowModality(Qt::WindowModal);
-    dlg.setMinimumDuration(500);
     auto fail = [&](const QString& m) {
         if (error) *error = m;
         else showError(tr("Export figure"), m);
         return false;
     };
+    if (!view_->ready()) return fail(view_->contextError());
+    if (!model_->volume()) return fail(tr("there is no volume to render"));
+    // The figure renders on the render worker at its own size, whatever the window's; the view
+    // keeps showing its last frame meanwhile.
+    RenderService* rs = view_->service();
+    QProgressDialog dlg(tr("Rendering the figure (%1×%2)").arg(o.width).arg(o.height), tr("Cancel"), 0, 1000, this);
+    dlg.setWindowModality(Qt::WindowModal);
+    dlg.setMinimumDuration(500);
+    dlg.setAutoReset(false);
+    dlg.setAutoClose(false);
+    QEventLoop loop;
+    FrameResultPtr result;
+    const quint64 id = rs->requestExport(s, o.width, o.height);
+    const auto c1 = connect(rs, &RenderService::frameReady, &loop, [&](const FrameResultPtr& r) {
+        if (r->id != id) return;
+        result = r;
+        loop.quit();
+    });
+    const auto c2 = connect(rs, &RenderService::progress, &dlg, [&](quint64 pid, FrameKind, double f) {
+        if (pid == id) dlg.setValue(int(f * 1000));
+    });
+    connect(&dlg, &QProgressDialog::canceled, rs, &RenderService::cancelExport);
+    loop.exec();
+    disconnect(c1);
+    disconnect(c2);
+    dlg.close();
+    if (result->cancelled) return fail(tr("Cancelled"));
+    if (!result->error.isEmpty()) return fail(result->error);
     try {
-        const halo::Image img = view_->renderImage(s, o.width, o.height, [&](double f) {
-            dlg.setValue(int(f * 1000));
-            QCoreApplication::processEvents();
-            return !dlg.wasCanceled();
-        });
         halo::ImageWriteOptions w;
         w.bits = o.bits;
         w.alpha = o.transparent;
         w.sceneJson = halo::sceneToJson(s, QFileInfo(o.path).absolutePath().toStdString());
-        halo::writeImage(o.path.toStdString(), img, w);
-    } catch (const halo::Cancelled&) {
-        return fail(tr("Cancelled"));
-    } catch (const halo::Error& e) {
-        return fail(QString::fromStdString(e.what()));
+        halo::writeImage(o.path.toStdString(), result->image, w);
     } catch (const std::exception& e) {
         return fail(QString::fromStdString(e.what()));
     }
-    statusBar()->showMessage(tr("Exported %1").arg(o.path), 5000);
+    statusBar()->showMessage(tr("Exported %1 (%2×%3, %4 s)").arg(o.path).arg(o.width).arg(o.height)
+                                 .arg(result->stats.milliseconds / 1000.0, 0, 'f', 1), 8000);
     return true;
 }
 
@@ -521,7 +554,7 @@ void MainWindow::exportFigureInteractive() {
             sc.height = o.height;
         });
     }
-    view_->runWhenIdle([this, o] { exportFigure(o); });
+    exportFigure(o);
 }
 
 void MainWindow::importPreset() {

@@ -33,6 +33,8 @@ struct StartOptions {
     bool restoreLayout = true;
     bool offerRestore = true;  ///< ask to restore an autosave
     bool quietErrors = false;  ///< errors to stderr instead of dialogs (tests, screenshots)
+    QString exportPath;        ///< export the figure through Export figure's path, then quit
+    QSize exportSize;          ///< its size; empty: the scene's output size
 };
 
 class MainWindow : public QMainWindow {

@@ -1,7 +1,6 @@
 // halo-studio: the desktop application. See docs/studio.md.
 #include <QApplication>
 #include <QCommandLineParser>
-#include <QSurfaceFormat>
 
 #include <iostream>
 
@@ -19,13 +18,8 @@ bool parseSize(const QString& s, QSize& out) {
 } // namespace
 
 int main(int argc, char** argv) {
-    // The renderer needs OpenGL 4.5 core; the format must be set before the application exists.
-    QSurfaceFormat fmt;
-    fmt.setVersion(4, 5);
-    fmt.setProfile(QSurfaceFormat::CoreProfile);
-    fmt.setDepthBufferSize(0);
-    QSurfaceFormat::setDefaultFormat(fmt);
-
+    // The renderer runs in a headless context of its own (RenderService); the view only paints
+    // its frames, so the widget needs no particular OpenGL version.
     QApplication app(argc, argv);
     QApplication::setOrganizationName("HaloStudio");
     QApplication::setApplicationName("halo-studio");
@@ -46,7 +40,10 @@ int main(int argc, char** argv) {
     const QCommandLineOption focusTool("focus-tool", "Start with the focus tool.");
     const QCommandLineOption resetLayout("reset-layout", "Ignore the saved window layout.");
     const QCommandLineOption noRestore("no-restore", "Do not offer to restore an autosave.");
-    for (const auto& o : {screenshot, dock, templ, demoSize, windowSize, halo, focus, focusTool, resetLayout, noRestore})
+    const QCommandLineOption exportOut("export", "Export the figure through Export figure's path (PNG, TIFF, EXR, JPEG by extension), then quit.", "OUT");
+    const QCommandLineOption exportSize("export-size", "Size of the exported figure (default: the scene's output size).", "WxH");
+    for (const auto& o : {screenshot, dock, templ, demoSize, windowSize, halo, focus, focusTool, resetLayout, noRestore,
+                          exportOut, exportSize})
         cli.addOption(o);
     cli.process(app);
 
@@ -81,7 +78,21 @@ int main(int argc, char** argv) {
         }
     }
     opt.focusTool = cli.isSet(focusTool);
-    opt.restoreLayout = !cli.isSet(resetLayout) && opt.screenshot.isEmpty();
+    opt.exportPath = cli.value(exportOut);
+    if (cli.isSet(exportSize) && !parseSize(cli.value(exportSize), opt.exportSize)) {
+        std::cerr << "halo-studio: --export-size expects WxH, e.g. 2048x1536\n";
+        return 2;
+    }
+    if (cli.isSet(exportSize) && opt.exportPath.isEmpty()) {
+        std::cerr << "halo-studio: --export-size needs --export OUT\n";
+        return 2;
+    }
+    if (!opt.exportPath.isEmpty() && !opt.screenshot.isEmpty()) {
+        std::cerr << "halo-studio: give --export or --screenshot, not both\n";
+        return 2;
+    }
+    opt.restoreLayout = !cli.isSet(resetLayout) && opt.screenshot.isEmpty() && opt.exportPath.isEmpty();
+    if (!opt.exportPath.isEmpty()) opt.quietErrors = true;
     opt.offerRestore = !cli.isSet(noRestore);
 
     studio::MainWindow w(opt);

@@ -612,13 +612,25 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
             d.rangeKey = std::move(key);
         }
     }
-    glBindTextureUnit(7, d.sliceRange.id());
-    if (d.gradientTex) glBindTextureUnit(8, d.gradientTex.id());
-    glBindTextureUnit(0, d.volumeTex.id());
-    glBindTextureUnit(1, d.tfLut.id());
-    glBindTextureUnit(4, d.profileLut.id());
-    glBindTextureUnit(5, d.hvLut.id());
-    glBindTextureUnit(6, d.hdLut.id());
+    // The state every slab pass relies on. Set again after each progress callback: a caller
+    // that processes events there (or shares the context) may have changed the viewport, the
+    // scissor or the bindings.
+    auto frameState = [&] {
+        glBindVertexArray(d.vao.id());
+        glViewport(0, 0, width, height);
+        glDisable(GL_BLEND);
+        glDisable(GL_DEPTH_TEST);
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(rx0, ry0, std::max(0, rx1 - rx0), std::max(0, ry1 - ry0));
+        glBindTextureUnit(7, d.sliceRange.id());
+        if (d.gradientTex) glBindTextureUnit(8, d.gradientTex.id());
+        glBindTextureUnit(0, d.volumeTex.id());
+        glBindTextureUnit(1, d.tfLut.id());
+        glBindTextureUnit(4, d.profileLut.id());
+        glBindTextureUnit(5, d.hvLut.id());
+        glBindTextureUnit(6, d.hdLut.id());
+    };
+    frameState();
 
     // Fields wait `lag` generations in a ring of textures before they are applied (depth
     // window, see CpuReference.cpp).
@@ -692,6 +704,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
             glDisable(GL_SCISSOR_TEST);
             throw Cancelled();
         }
+        if (options.progress) frameState();
         if (g > 0 && anyHalo) generation();
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, d.slabFbo[1 - d.ci].id());
         glBindTextureUnit(2, d.color[d.ci].id());

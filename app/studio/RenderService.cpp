@@ -1,0 +1,240 @@
+#include "RenderService.h"
+
+#include <QMetaObject>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+
+#include "halo/Context.h"
+#include "halo/Error.h"
+#include "halo/Volume.h"
+
+namespace studio {
+
+namespace {
+
+// Premultiplied float, bottom-up -> 8-bit premultiplied, top-down.
+QImage toDisplay(const halo::Image& img) {
+    QImage q(img.width, img.height, QImage::Format_RGBA8888_Premultiplied);
+    for (int y = 0; y < img.height; ++y) {
+        uchar* row = q.scanLine(img.height - 1 - y);
+        const float* p = img.at(0, y);
+        for (int i = 0; i < img.width * 4; ++i)
+            row[i] = uchar(std::clamp(std::lround(double(p[i]) * 255.0), 0L, 255L));
+    }
+    return q;
+}
+
+// EGL first (the GPU where there is one), OSMesa otherwise; HALO_STUDIO_GL=egl|osmesa forces one.
+std::unique_ptr<halo::GLContext> makeContext() {
+    const char* forced = std::getenv("HALO_STUDIO_GL");
+    halo::ContextKind kind;
+    if (forced && *forced) {
+        if (!halo::parseContextKind(forced, kind))
+            throw halo::ContextError(std::string("HALO_STUDIO_GL: osmesa or egl (got '") + forced + "')");
+        return halo::createHeadlessContext(kind);
+    }
+    std::string eglError;
+    if (halo::eglAvailable()) {
+        try {
+            return halo::createHeadlessContext(halo::ContextKind::EGL);
+        } catch (const halo::Error& e) {
+            eglError = e.what();
+        }
+    }
+    try {
+        return halo::createHeadlessContext(halo::ContextKind::OSMesa);
+    } catch (const halo::Error& e) {
+        throw halo::ContextError(std::string(e.what()) + (eglError.empty() ? "" : "; EGL: " + eglError));
+    }
+}
+
+} // namespace
+
+RenderService::RenderService(QObject* parent) : QObject(parent) {
+    std::promise<void> started;
+    auto f = started.get_future();
+    thread_ = std::thread([this, &started] { run(&started); });
+    f.wait();
+}
+
+RenderService::~RenderService() {
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        stop_ = true;
+        cancelView_ = true;
+        cancelExport_ = true;
+    }
+    wake_.notify_all();
+    if (thread_.joinable()) thread_.join();
+}
+
+void RenderService::run(std::promise<void>* started) {
+    std::unique_ptr<halo::GLContext> ctx;
+    std::unique_ptr<halo::Renderer> renderer;
+    try {
+        ctx = makeContext();
+        renderer = std::make_unique<halo::Renderer>(ctx->loader());
+        maxTexture_ = renderer->max3DTextureSize();
+        description_ = QString::fromStdString(ctx->description());
+    } catch (const std::exception& e) {
+        error_ = QString::fromStdString(e.what());
+        renderer.reset();
+        ctx.reset();
+    }
+    started->set_value();
+    if (!renderer) return;
+    renderer_ = renderer.get();
+    for (;;) {
+        std::function<void()> task;
+        std::optional<Job> job;
+        {
+            std::unique_lock<std::mutex> lock(mutex_);
+            wake_.wait(lock, [&] { return stop_ || !tasks_.empty() || export_ || view_; });
+            if (stop_) break;
+            if (!tasks_.empty()) {
+                task = std::move(tasks_.front());
+                tasks_.pop_front();
+            } else if (export_) {
+                job = std::move(export_);
+                export_.reset();
+                cancelExport_ = false;
+            } else {
+                job = std::move(view_);
+                view_.reset();
+                cancelView_ = false;
+            }
+            if (job) {
+                runningKind_ = job->kind;
+                running_ = true;
+            }
+        }
+        if (task) task();
+        else render(*job);
+    }
+    renderer_ = nullptr;
+    renderer.reset();
+    ctx.reset();
+}
+
+void RenderService::render(const Job& job) {
+    auto r = std::make_shared<FrameResult>();
+    r->id = job.id;
+    r->kind = job.kind;
+    r->revision = job.revision;
+    r->width = job.w;
+    r->height = job.h;
+    halo::RenderOptions opt;
+    int lastPercent = -1;
+    opt.progress = [&](double f) {
+        if (job.kind == FrameKind::Export) {
+            if (cancelExport_ || stop_) return false;
+        } else if (cancelView_ || stop_) {
+            return false;
+        } else if (job.kind == FrameKind::Full) {
+            std::lock_guard<std::mutex> lock(mutex_);
+            if (view_ || export_ || !tasks_.empty()) return false;  // out of date, or something comes first
+        }
+        const int percent = int(f * 100);
+        if (job.kind != FrameKind::Preview && percent != lastPercent) {
+            lastPercent = percent;
+            const quint64 id = job.id;
+            const FrameKind kind = job.kind;
+            QMetaObject::invokeMethod(this, [this, id, kind, f] { emit progress(id, kind, f); }, Qt::QueuedConnection);
+        }
+        return true;
+    };
+    try {
+        if (!renderer_->volume()) throw halo::RenderError("no volume loaded");
+        r->stats = renderer_->render(job.scene, job.w, job.h, opt);
+        halo::Image img = renderer_->readImage();
+        if (job.kind == FrameKind::Export) r->image = std::move(img);
+        else r->display = toDisplay(img);
+    } catch (const halo::Cancelled&) {
+        r->cancelled = true;
+    } catch (const std::exception& e) {
+        r->error = QString::fromStdString(e.what());
+    }
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        running_ = false;
+    }
+    post(std::move(r));
+}
+
+void RenderService::post(FrameResultPtr r) {
+    QMetaObject::invokeMethod(this, [this, r] { emit frameReady(r); }, Qt::QueuedConnection);
+}
+
+bool RenderService::setVolume(std::shared_ptr<const halo::Volume> v, QString* error) {
+    if (!ok()) {
+        if (error) *error = error_;
+        return false;
+    }
+    if (!v || v == volume_) return true;
+    std::promise<QString> done;
+    auto f = done.get_future();
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        cancelView_ = true;  // frames of the old volume are of no use
+        view_.reset();
+        tasks_.push_back([this, v, &done] {
+            try {
+                renderer_->setVolume(v);
+                done.set_value({});
+            } catch (const std::exception& e) {
+                done.set_value(QString::fromStdString(e.what()));
+            }
+        });
+    }
+    wake_.notify_all();
+    const QString msg = f.get();
+    if (!msg.isEmpty()) {
+        if (error) *error = msg;
+        return false;
+    }
+    volume_ = std::move(v);
+    return true;
+}
+
+quint64 RenderService::requestFrame(const halo::Scene& s, int w, int h, FrameKind kind, quint64 revision) {
+    const quint64 id = nextId_++;
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        view_ = Job{id, kind, revision, s, w, h};
+    }
+    wake_.notify_all();
+    return id;
+}
+
+void RenderService::cancelViewFrames() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    view_.reset();
+    cancelView_ = true;
+}
+
+quint64 RenderService::requestExport(const halo::Scene& s, int w, int h) {
+    const quint64 id = nextId_++;
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        export_ = Job{id, FrameKind::Export, 0, s, w, h};
+    }
+    wake_.notify_all();
+    return id;
+}
+
+void RenderService::cancelExport() { cancelExport_ = true; }
+
+bool RenderService::refining() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return (view_ && view_->kind == FrameKind::Full) || (running_ && runningKind_ == FrameKind::Full);
+}
+
+bool RenderService::exporting() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return export_.has_value() || (running_ && runningKind_ == FrameKind::Export);
+}
+
+} // namespace studio
