@@ -10,6 +10,7 @@ add_library(halo_core STATIC
   src/Image.cpp
   src/CpuReference.cpp
   src/Picking.cpp
+  src/SceneSetup.cpp
 )
 # Volume readers (issue 5) keep their source list in their own file.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/sources.cmake)

@@ -61,7 +61,7 @@ Scene sceneFor(const Volume& v, int w, int h) {
     Scene s = defaultScene(v);
     s.width = w;
     s.height = h;
-    s.camera.fit(v.extent(), double(w) / h, v.displayAxes());
+    s.camera.fitTight(v.extent(), double(w) / h, v.displayAxes());
     return s;
 }
 

@@ -51,7 +51,7 @@ TEST_P(GlVsCpu, MatchesReference) {
         s.camera.orbit(0, -50);
     }
     s.camera.projection = c.perspective ? Projection::Perspective : Projection::Orthographic;
-    s.camera.fit(v->extent(), 72.0 / 64.0);
+    s.camera.fitTight(v->extent(), 72.0 / 64.0);
     s.render.shading = c.shading;
     s.render.precomputedGradients = c.precomputed;
     const double maxAbs = c.precomputed ? kMaxAbsPrecomputed : kMaxAbs;

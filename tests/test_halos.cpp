@@ -43,7 +43,7 @@ TEST_P(HaloGlVsCpu, MatchesReference) {
         Scene s = test::sceneFor(*v, 72, 60);
         s.camera.orbit(20, 15);
         s.camera.projection = c.perspective ? Projection::Perspective : Projection::Orthographic;
-        s.camera.fit(v->extent(), 72.0 / 60.0);
+        s.camera.fitTight(v->extent(), 72.0 / 60.0);
         c.setup(s, *v);
         const std::string name = "halo_" + c.name + (v == demo() ? "_demo" : "_spheres");
         const auto r = test::compareGlCpu(v, s, name, kHaloMaxRmse, kHaloMaxAbs);

@@ -30,7 +30,7 @@ Image renderWith(const std::shared_ptr<Volume>& v, Scene s, int m, double ds) {
 void checkInvariance(const std::shared_ptr<Volume>& v, const std::string& name, const std::string& preset) {
     Scene s = test::sceneFor(*v, 112, 112);
     s.camera.orbit(25, 10);
-    s.camera.fit(v->extent(), 1.0);
+    s.camera.fitTight(v->extent(), 1.0);
     applyPreset(s, builtinPreset(preset));
     const Image m1 = renderWith(v, s, 1, 0.5), m8 = renderWith(v, s, 8, 0.5);
     const Image fine = renderWith(v, s, 4, 0.25), coarse = renderWith(v, s, 4, 1.0);

@@ -49,7 +49,7 @@ TEST_P(StiffCases, FiniteEverywhere) {
     auto v = std::make_shared<Volume>(c.volume());
     Scene s = test::sceneFor(*v, c.w, c.h);
     s.camera.orbit(20, 20);
-    s.camera.fit(v->extent(), double(c.w) / c.h);
+    s.camera.fitTight(v->extent(), double(c.w) / c.h);
     c.setup(s, *v);
     Renderer& r = test::renderer();
     r.setVolume(v);

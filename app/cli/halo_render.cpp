@@ -1,6 +1,6 @@
 // halo-render: renders a scene (or the built-in demo) headless and writes the figure.
 // Exit codes: 0 success, 2 usage error, 3 input cannot be read, 4 rendering failure.
-#include "SceneSetup.h"
+#include "halo/SceneSetup.h"
 
 #include "halo/Context.h"
 #include "halo/CpuReference.h"

@@ -13,10 +13,9 @@ add_library(halo_studio_lib STATIC
   FocusOverlay.cpp
   DocumentIO.cpp
   ExportDialog.cpp
-  ${PROJECT_SOURCE_DIR}/app/cli/SceneSetup.cpp
 )
 set_target_properties(halo_studio_lib PROPERTIES AUTOMOC ON)
-target_include_directories(halo_studio_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/app/cli)
+target_include_directories(halo_studio_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(halo_studio_lib PUBLIC halo_widgets halo_render Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)
 
 add_executable(halo-studio main.cpp)

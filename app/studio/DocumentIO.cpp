@@ -2,7 +2,7 @@
 
 #include <QFileInfo>
 
-#include "SceneSetup.h"
+#include "halo/SceneSetup.h"
 #include "halo/Error.h"
 #include "halo/Image.h"
 

@@ -203,7 +203,7 @@ void HaloView::paintGL() {
 
 double HaloView::mmPerPixel(double depth) const {
     const halo::Camera& c = model_->scene().camera;
-    const double h = std::max(1, height());
+    const double h = std::max(1, std::min(width(), height()));  // the camera spans the shorter side
     if (c.projection == halo::Projection::Orthographic) return c.orthoHeight / h;
     return 2.0 * std::max(depth, 1e-3) * std::tan(c.fovYDeg * 0.5 * 3.14159265358979 / 180.0) / h;
 }

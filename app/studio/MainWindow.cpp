@@ -41,6 +41,7 @@
 #include "halo/Error.h"
 #include "halo/Image.h"
 #include "halo/SceneIO.h"
+#include "halo/SceneSetup.h"
 
 namespace studio {
 
@@ -581,26 +582,19 @@ void MainWindow::exportPreset() {
 
 void MainWindow::standardView(int v) {
     if (!model_->volume()) return;
-    const glm::dvec3 extent = model_->volume()->extent();
-    const glm::dmat3 axes = model_->volume()->displayAxes();
-    const double aspect = view_->aspect();
+    const halo::Volume& vol = *model_->volume();
     model_->edit(tr("Standard view"), [&](halo::Scene& s) {
         const halo::Projection p = s.camera.projection;
-        s.camera.setStandardView(static_cast<halo::StandardView>(v), extent, axes);
+        s.camera.setStandardView(static_cast<halo::StandardView>(v), vol.extent(), vol.displayAxes());
         s.camera.projection = p;
-        s.camera.fit(extent, aspect, axes);
+        halo::frameVisibleContent(s.camera, vol, s.transferFunction);
     });
 }
 
 void MainWindow::resetView() {
     if (!model_->volume()) return;
-    const glm::dvec3 extent = model_->volume()->extent();
-    const glm::dmat3 axes = model_->volume()->displayAxes();
-    const double aspect = view_->aspect();
-    model_->edit(tr("Reset view"), [&](halo::Scene& s) {
-        s.camera.target = glm::dvec3(0);
-        s.camera.fit(extent, aspect, axes);
-    });
+    const halo::Volume& vol = *model_->volume();
+    model_->edit(tr("Reset view"), [&](halo::Scene& s) { halo::frameVisibleContent(s.camera, vol, s.transferFunction); });
 }
 
 void MainWindow::updateTitle() {

@@ -18,9 +18,11 @@ glm::dmat4 Camera::view() const {
 }
 
 glm::dmat4 Camera::projectionMatrix(double aspect, double zNear, double zFar) const {
+    // fovYDeg and orthoHeight span the shorter side: a portrait image widens its vertical span.
+    const double a = std::max(aspect, 1e-9), tall = a < 1.0 ? 1.0 / a : 1.0;
     if (projection == Projection::Perspective)
-        return glm::perspective(glm::radians(fovYDeg), aspect, zNear, zFar);
-    const double h = orthoHeight * 0.5, w = h * aspect;
+        return glm::perspective(2.0 * std::atan(std::tan(glm::radians(fovYDeg) * 0.5) * tall), a, zNear, zFar);
+    const double h = orthoHeight * 0.5 * tall, w = h * a;
     return glm::ortho(-w, w, -h, h, zNear, zFar);
 }
 
@@ -43,7 +45,22 @@ void Camera::zoom(double factor) {
     else orthoHeight = std::max(1e-3, orthoHeight / factor);
 }
 
-void Camera::fit(glm::dvec3 extent, double aspect, const glm::dmat3& boxAxes) {
+void Camera::fit(glm::dvec3 extent, const glm::dmat3& boxAxes) { fitBox(-0.5 * extent, 0.5 * extent, boxAxes); }
+
+void Camera::fitBox(glm::dvec3 lo, glm::dvec3 hi, const glm::dmat3& boxAxes) {
+    // The bounding sphere: the framing does not depend on the view direction, so orbiting never
+    // cuts the framed content off; the shorter image side spans its diameter plus a margin.
+    const double margin = 1.02;
+    const double r = std::max(0.5 * glm::length(hi - lo), 1e-3) * margin;
+    target = boxAxes * (0.5 * (lo + hi));
+    orthoHeight = 2.0 * r;
+    const double t = std::tan(glm::radians(fovYDeg) * 0.5);
+    // Perspective: the sphere seen from the eye fills the field of view (sin, not tan).
+    distance = r / std::sin(std::atan(t));
+    if (projection == Projection::Orthographic) distance = std::max(distance, 2.0 * r + 1.0);
+}
+
+void Camera::fitTight(glm::dvec3 extent, double aspect, const glm::dmat3& boxAxes) {
     // Frame the box as seen from the current direction: its projected half-width and
     // half-height, with a small margin, so figures are filled whatever the orientation.
     const double a = std::max(aspect, 1e-6);
@@ -58,7 +75,8 @@ void Camera::fit(glm::dvec3 extent, double aspect, const glm::dmat3& boxAxes) {
         hz = std::max(hz, std::fabs(q.z));
     }
     const double margin = 1.04;
-    const double halfH = std::max(hy, hx / a) * margin;
+    // orthoHeight spans the shorter side: the height of a landscape image, the width of a portrait one.
+    const double halfH = (a >= 1.0 ? std::max(hy, hx / a) : std::max(hx, hy * a)) * margin;
     orthoHeight = 2.0 * halfH;
     const double t = std::tan(glm::radians(fovYDeg) * 0.5);
     // The nearest face of the box must fit too: distance to it plus the half-depth.
@@ -82,7 +100,7 @@ void Camera::setStandardView(StandardView v, glm::dvec3 extent, const glm::dmat3
     const glm::dvec3 right = glm::cross(up, back);
     glm::dmat3 m(right, up, back);  // columns: camera x, y, z in world
     rotation = glm::normalize(glm::quat_cast(m));
-    fit(extent, 1.0, boxAxes);
+    fit(extent, boxAxes);
 }
 
 const char* standardViewName(StandardView v) {

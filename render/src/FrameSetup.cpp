@@ -23,8 +23,10 @@ FrameSetup makeFrameSetup(const Scene& scene, const Volume& volume, int width, i
     f.axes = volume.displayAxes();
     f.perspective = scene.camera.projection == Projection::Perspective;
     f.aspect = double(width) / double(height);
-    f.tanHalfFovY = std::tan(glm::radians(std::clamp(scene.camera.fovYDeg, 1e-3, 179.0)) * 0.5);
-    f.orthoHalfHeight = scene.camera.orthoHeight * 0.5;
+    // The camera's field of view and orthographic size span the shorter image side.
+    const double tall = f.aspect < 1.0 ? 1.0 / f.aspect : 1.0;
+    f.tanHalfFovY = std::tan(glm::radians(std::clamp(scene.camera.fovYDeg, 1e-3, 179.0)) * 0.5) * tall;
+    f.orthoHalfHeight = scene.camera.orthoHeight * 0.5 * tall;
     const double qn = glm::length(scene.camera.rotation);
     if (!(qn > 1e-12) || !std::isfinite(qn) || !(scene.camera.orthoHeight > 0) ||
         !std::isfinite(scene.camera.distance))

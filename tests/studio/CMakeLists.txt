@@ -1,4 +1,4 @@
-# Tests of halo-studio (issue 4): widget tests on the offscreen platform, and an end-to-end test
+# Tests of halo-studio: widget tests on the offscreen platform, and an end-to-end test
 # of the main window under Xvfb (the view needs a real GL context).
 find_package(Qt6 REQUIRED COMPONENTS Test Widgets)
 
@@ -12,7 +12,9 @@ set_tests_properties(studio_widgets PROPERTIES TIMEOUT 120
 add_executable(test_studio_e2e test_e2e.cpp)
 target_link_libraries(test_studio_e2e PRIVATE halo_studio_lib Qt6::Test)
 set_target_properties(test_studio_e2e PROPERTIES AUTOMOC ON)
-target_compile_definitions(test_studio_e2e PRIVATE HALO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output")
+target_compile_definitions(test_studio_e2e PRIVATE HALO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output"
+                           HALO_RENDER_EXE="$<TARGET_FILE:halo-render>")
+add_dependencies(test_studio_e2e halo-render)
 
 find_program(HALO_XVFB_RUN xvfb-run)
 if(HALO_XVFB_RUN)

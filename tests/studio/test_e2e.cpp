@@ -3,6 +3,10 @@
 // without halos has none, and reopening the figure's scene renders the same image.
 #include <QApplication>
 #include <QDir>
+#include <QElapsedTimer>
+#include <QMessageBox>
+#include <QProcess>
+#include <QProgressDialog>
 #include <QDockWidget>
 #include <QDropEvent>
 #include <QFileInfo>
@@ -18,6 +22,7 @@
 
 #include "HaloView.h"
 #include "MainWindow.h"
+#include "RenderService.h"
 #include "SceneModel.h"
 #include "halo/Image.h"
 #include "halo/Picking.h"
@@ -80,7 +85,14 @@ private slots:
         // The focus tool and a click on the forehead: the ray passes the faint skin and stops
         // in the skull.
         w.view()->setTool(HaloView::Tool::Focus);
-        const QPoint at(w.view()->width() / 2, int(w.view()->height() * 0.3));
+        // The first point down the view's centre line whose ray meets bone (the skull's top).
+        QPoint at(-1, -1);
+        for (int y = 0; y < w.view()->height() && at.y() < 0; y += 2) {
+            const auto hit = halo::pickFirstHit(*w.model()->volume(), w.model()->scene(), w.view()->width() / 2.0,
+                                                w.view()->height() - y - 0.5, w.view()->width(), w.view()->height());
+            if (hit && valueNear(*w.model()->volume(), *hit) > 0.55) at = QPoint(w.view()->width() / 2, y + 4);
+        }
+        QVERIFY2(at.y() >= 0, "no ray down the view's centre meets the skull");
         const int steps = w.model()->undoStack()->count();
         QTest::mouseClick(w.view(), Qt::LeftButton, {}, at);
         const glm::dvec3 focus = w.model()->scene().halos[0].focus.point;
@@ -237,6 +249,137 @@ private slots:
         w.model()->undoStack()->setClean();
         w.close();
         QVERIFY(!QFileInfo::exists(MainWindow::autosavePath()));  // a clean exit removes it
+    }
+    // Export figure renders the whole figure at its own size, whatever the window's: a figure
+    // larger than the view and of another aspect equals halo-render's on the saved scene.
+    void exportLargerThanTheView() {
+        StartOptions o;
+        o.demoSize = 64;
+        o.windowSize = QSize(600, 800);
+        o.restoreLayout = false;
+        o.offerRestore = false;
+        o.quietErrors = true;
+        o.templateName = "dark-depth-halo";
+        MainWindow w(o);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QTRY_VERIFY_WITH_TIMEOUT(w.model()->volume() != nullptr && !w.model()->scene().halos.empty(), 30000);
+        QVERIFY2(w.view()->ready(), qPrintable(w.view()->contextError()));
+        QVERIFY(w.view()->width() < 2048 && w.view()->height() < 1536);
+        ExportOptions ex;
+        ex.width = 2048;
+        ex.height = 1536;
+        ex.path = outDir() + "/export-2048x1536.png";
+        QString err;
+        QVERIFY2(w.exportFigure(ex, &err), qPrintable(err));
+        const QString scenePath = outDir() + "/export-2048x1536.json";
+        QVERIFY(w.saveSceneTo(scenePath));
+        const QString ref = outDir() + "/export-2048x1536-halo-render.png";
+        QProcess p;
+        p.start(QStringLiteral(HALO_RENDER_EXE), {"--scene", scenePath, "--size", "2048x1536", "--out", ref});
+        QVERIFY(p.waitForFinished(600000));
+        QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+        const halo::Image a = halo::readImage(ex.path.toStdString());
+        const halo::Image b = halo::readImage(ref.toStdString());
+        QCOMPARE(a.width, 2048);
+        QCOMPARE(a.height, 1536);
+        const halo::ImageDifference d = halo::compareImages(a, b);
+        qInfo("studio export vs halo-render at 2048x1536: RMSE %.6f, max %.4f", d.rmse, d.maxAbs);
+        QVERIFY2(d.rmse <= 1.0 / 255.0, "the exported figure differs from halo-render's");
+        // The whole figure is drawn: the head reaches every quarter of it, not only the
+        // window-sized corner.
+        const glm::dvec4 bg = w.model()->scene().render.background;
+        int quarters[4] = {0, 0, 0, 0};
+        for (int y = 0; y < a.height; y += 4)
+            for (int x = 0; x < a.width; x += 4) {
+                const float* px = a.at(x, y);
+                if (std::fabs(px[0] - bg.r) + std::fabs(px[1] - bg.g) + std::fabs(px[2] - bg.b) > 0.1)
+                    ++quarters[(x >= a.width / 2 ? 1 : 0) + (y >= a.height / 2 ? 2 : 0)];
+            }
+        qInfo("figure pixels per quarter: %d %d %d %d", quarters[0], quarters[1], quarters[2], quarters[3]);
+        for (int q : quarters) QVERIFY2(q > 1000, "a quarter of the figure is empty");
+    }
+
+    // A bad file opened while a full frame renders: the error comes at once, with no progress
+    // dialog beneath it, and the window takes input afterwards.
+    void badFileWhileRendering() {
+        StartOptions o;
+        o.demoSize = 128;
+        o.windowSize = QSize(900, 700);
+        o.restoreLayout = false;
+        o.offerRestore = false;
+        o.quietErrors = false;  // real message boxes
+        MainWindow w(o);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QTRY_VERIFY_WITH_TIMEOUT(w.model()->volume() != nullptr, 30000);
+        QTRY_VERIFY_WITH_TIMEOUT(w.view()->busy(), 30000);
+        const QString bad = outDir() + "/bad.nii";
+        halo::writeFileAtomic(bad.toStdString(), "0123456789");
+        const halo::Scene before = w.model()->scene();
+        QString boxText;
+        bool progressBeneath = false;
+        QElapsedTimer clock;
+        qint64 errorAfterMs = -1;
+        // Answer the message box when it shows; note what else is open then.
+        QTimer poll;
+        poll.setInterval(20);
+        connect(&poll, &QTimer::timeout, [&] {
+            auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+            if (!box) return;
+            boxText = box->text();
+            errorAfterMs = clock.elapsed();
+            for (QWidget* tl : QApplication::topLevelWidgets())
+                if (qobject_cast<QProgressDialog*>(tl) && tl->isVisible()) progressBeneath = true;
+            box->accept();
+        });
+        poll.start();
+        clock.start();
+        QVERIFY(!w.openPath(bad));
+        poll.stop();
+        qInfo("error after %lld ms: %s", errorAfterMs, qPrintable(boxText));
+        QVERIFY2(boxText.contains("bad.nii"), qPrintable(boxText));
+        QVERIFY(!progressBeneath);
+        QVERIFY(errorAfterMs >= 0 && errorAfterMs < 5000);
+        QVERIFY(QApplication::activeModalWidget() == nullptr);
+        QVERIFY(w.model()->scene() == before);
+        // Input works: a template applies and undoes.
+        QVERIFY(w.applyTemplate("cyan-glow"));
+        QVERIFY(!(w.model()->scene() == before));
+        w.model()->undoStack()->undo();
+        QVERIFY(w.model()->scene() == before);
+        w.model()->undoStack()->setClean();
+    }
+
+    // A modal dialog opened while a frame renders: the view still shows the last frame.
+    void viewNeverBlank() {
+        StartOptions o;
+        o.demoSize = 128;
+        o.windowSize = QSize(900, 700);
+        o.restoreLayout = false;
+        o.offerRestore = false;
+        o.quietErrors = true;
+        MainWindow w(o);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QTRY_VERIFY_WITH_TIMEOUT(!w.view()->lastFrame().isNull(), 30000);
+        QTRY_VERIFY_WITH_TIMEOUT(w.view()->busy(), 30000);
+        QImage grabbed;
+        QTimer::singleShot(200, [&] {
+            grabbed = w.view()->grabFramebuffer();
+            if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) box->accept();
+        });
+        QMessageBox::information(&w, "mid-frame", "a dialog opened while the view renders");
+        QVERIFY(!grabbed.isNull());
+        const QRgb bg = grabbed.pixel(2, 2);
+        int differ = 0;
+        for (int y = 0; y < grabbed.height(); y += 3)
+            for (int x = 0; x < grabbed.width(); x += 3)
+                if (grabbed.pixel(x, y) != bg) ++differ;
+        qInfo("view grabbed mid-frame under a dialog: %d of %d sampled pixels are not background", differ,
+              (grabbed.width() / 3) * (grabbed.height() / 3));
+        QVERIFY2(differ > 500, "the view went blank under a dialog");
+        w.model()->undoStack()->setClean();
     }
 };
 

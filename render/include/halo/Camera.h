@@ -22,9 +22,10 @@ struct Camera {
     glm::dquat rotation{1, 0, 0, 0};
     /// Distance from eye to target (perspective); for orthographic it only places the eye.
     double distance = 500;
-    /// Vertical field of view in degrees (perspective).
+    /// Field of view in degrees across the image's shorter side (perspective): the height of a
+    /// landscape image, the width of a portrait one, so what is framed stays framed at any aspect.
     double fovYDeg = 30;
-    /// Visible height in mm (orthographic).
+    /// Visible extent in mm across the image's shorter side (orthographic).
     double orthoHeight = 300;
 
     glm::dvec3 eye() const;
@@ -34,9 +35,16 @@ struct Camera {
     void orbit(double dxDeg, double dyDeg);  ///< about the target, screen axes
     void pan(double dxMm, double dyMm);      ///< in the image plane
     void zoom(double factor);                ///< > 1 zooms in
-    /// Frames a box of the given extent (centred at the origin, its axes turned by
-    /// `boxAxes`, e.g. a volume's direction matrix) for the given aspect.
-    void fit(glm::dvec3 extent, double aspect = 1.0, const glm::dmat3& boxAxes = glm::dmat3(1.0));
+    /// Frames the bounding sphere of a box of the given extent (centred at the origin, its axes
+    /// turned by `boxAxes`, e.g. a volume's direction matrix), with a small margin, about its
+    /// centre: the box fits at every aspect and stays in the picture however the camera orbits.
+    void fit(glm::dvec3 extent, const glm::dmat3& boxAxes = glm::dmat3(1.0));
+    /// The same for the part lo..hi of such a box (index-aligned mm, box centred at the origin):
+    /// the target moves to its centre.
+    void fitBox(glm::dvec3 lo, glm::dvec3 hi, const glm::dmat3& boxAxes = glm::dmat3(1.0));
+    /// Frames the box as seen from the current direction, tightly (its projected size, a 4%
+    /// margin), for the given aspect; an orbit may cut it off. Tests use it to fill small images.
+    void fitTight(glm::dvec3 extent, double aspect = 1.0, const glm::dmat3& boxAxes = glm::dmat3(1.0));
     void setStandardView(StandardView v, glm::dvec3 extent, const glm::dmat3& boxAxes = glm::dmat3(1.0));
     bool operator==(const Camera&) const = default;
 };

@@ -20,4 +20,15 @@ std::shared_ptr<Volume> loadSceneVolume(const VolumeSource& src,
 /// orientation (standard view) and framing.
 void completeScene(Scene& s, const ReadReport& given, const Volume& v);
 
+/// The part of the volume's box (index-aligned mm, box centred at the origin) that holds the
+/// voxels the transfer function makes visible, grown by one voxel; the whole box when no voxel
+/// is visible.
+struct ContentBox {
+    glm::dvec3 lo{0}, hi{0};
+};
+ContentBox visibleContent(const Volume& v, const ColorRamp& transferFunction);
+/// Frames the visible content (its bounding sphere, see Camera::fitBox) from the camera's
+/// current direction.
+void frameVisibleContent(Camera& c, const Volume& v, const ColorRamp& transferFunction);
+
 } // namespace halo

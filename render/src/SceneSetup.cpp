@@ -1,0 +1,86 @@
+#include "halo/SceneSetup.h"
+
+#include "halo/DemoVolume.h"
+#include "halo/VolumeIO.h"
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+
+namespace halo {
+
+std::shared_ptr<Volume> loadSceneVolume(const VolumeSource& src, const std::function<bool(double)>& progress,
+                                        std::string* notes, const LoadOptions& options) {
+    if (src.path.empty()) return std::make_shared<Volume>(makeDemoVolume(src.demoSize));
+    LoadOptions opt = options;
+    opt.progress = progress;
+    VolumeInfo info;
+    auto v = std::make_shared<Volume>(loadVolume(src.path, opt, &info));
+    if (notes)
+        for (const auto& n : info.notes) *notes += n + "\n";
+    return v;
+}
+
+ContentBox visibleContent(const Volume& v, const ColorRamp& tf) {
+    const glm::ivec3 d = v.dims();
+    // A voxel counts when the baked table (as the renderers read it) is non-zero at its value
+    // or at a neighbouring entry.
+    constexpr int kSize = 1024;
+    const std::vector<float> lut = tf.bake(kSize);
+    std::vector<char> visible(kSize, 0);
+    for (int i = 0; i < kSize; ++i)
+        for (int j = std::max(0, i - 1); j <= std::min(kSize - 1, i + 1); ++j)
+            if (lut[std::size_t(j) * 4 + 3] > 0.0f) visible[i] = 1;
+    glm::ivec3 lo(INT32_MAX), hi(-1);
+    for (int k = 0; k < d.z; ++k)
+        for (int j = 0; j < d.y; ++j) {
+            int first = -1, last = -1;
+            for (int i = 0; i < d.x; ++i) {
+                const int b = int(std::lround(v.normalizedAt(i, j, k) * (kSize - 1)));
+                if (!visible[std::clamp(b, 0, kSize - 1)]) continue;
+                if (first < 0) first = i;
+                last = i;
+            }
+            if (first < 0) continue;
+            lo = glm::min(lo, glm::ivec3(first, j, k));
+            hi = glm::max(hi, glm::ivec3(last, j, k));
+        }
+    const glm::dvec3 ext = v.extent(), sp = v.spacing();
+    ContentBox box;
+    if (hi.x < 0) {
+        box.lo = -0.5 * ext;
+        box.hi = 0.5 * ext;
+        return box;
+    }
+    box.lo = glm::max(-0.5 * ext, glm::dvec3(lo - 1) * sp - 0.5 * ext);
+    box.hi = glm::min(0.5 * ext, glm::dvec3(hi + 2) * sp - 0.5 * ext);
+    return box;
+}
+
+void frameVisibleContent(Camera& c, const Volume& v, const ColorRamp& tf) {
+    const ContentBox b = visibleContent(v, tf);
+    c.fitBox(b.lo, b.hi, v.displayAxes());
+}
+
+void completeScene(Scene& s, const ReadReport& given, const Volume& v) {
+    if (!given.hasTransferFunction) s.transferFunction = defaultTransferFunction(v);
+    if (!given.hasRotation) {
+        StandardView sv = StandardView::Anterior;
+        if (!given.standardView.empty()) parseStandardView(given.standardView, sv);
+        const Projection p = s.camera.projection;
+        const Camera keep = s.camera;
+        s.camera.setStandardView(sv, v.extent(), v.displayAxes());
+        s.camera.projection = p;
+        if (given.hasCameraSize) {
+            s.camera.distance = keep.distance;
+            s.camera.orthoHeight = keep.orthoHeight;
+            s.camera.target = keep.target;
+        } else {
+            frameVisibleContent(s.camera, v, s.transferFunction);
+        }
+    } else if (!given.hasCameraSize) {
+        frameVisibleContent(s.camera, v, s.transferFunction);
+    }
+}
+
+} // namespace halo
