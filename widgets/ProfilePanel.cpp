@@ -47,6 +47,9 @@ ProfilePanel::ProfilePanel(SceneModel* model, QWidget* parent)
     colours->addWidget(outer_);
     auto* lay = new QVBoxLayout(this);
     lay->setContentsMargins(4, 4, 4, 4);
+    // Wrapped, so a long halo name never widens the dock (and narrows the view).
+    title_->setWordWrap(true);
+    title_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
     lay->addWidget(title_);
     lay->addWidget(editor_, 1);
     lay->addLayout(colours);

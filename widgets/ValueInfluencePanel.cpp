@@ -18,6 +18,9 @@ ValueInfluencePanel::ValueInfluencePanel(SceneModel* model, QWidget* parent)
     editor_->setCaption(tr("data value → seed weight h_v"));
     auto* lay = new QVBoxLayout(this);
     lay->setContentsMargins(4, 4, 4, 4);
+    // Wrapped, so a long halo name never widens the dock (and narrows the view).
+    title_->setWordWrap(true);
+    title_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
     lay->addWidget(title_);
     lay->addWidget(link_);
     lay->addWidget(editor_, 1);

@@ -1,4 +1,4 @@
-# halo-studio: the Qt desktop application (issue 4). The reusable editors live in widgets/.
+# halo-studio: the Qt desktop application. The reusable editors live in widgets/.
 find_package(Qt6 REQUIRED COMPONENTS Widgets OpenGL OpenGLWidgets)
 
 if(NOT TARGET halo_widgets)
@@ -15,6 +15,9 @@ add_library(halo_studio_lib STATIC
   ExportDialog.cpp
 )
 set_target_properties(halo_studio_lib PROPERTIES AUTOMOC ON)
+# The user guide, for Help > User guide.
+qt_add_resources(halo_studio_lib studio_docs PREFIX "/docs" BASE ${PROJECT_SOURCE_DIR}/docs
+                 FILES ${PROJECT_SOURCE_DIR}/docs/studio.md)
 target_include_directories(halo_studio_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(halo_studio_lib PUBLIC halo_widgets halo_render Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets)
 

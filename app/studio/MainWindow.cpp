@@ -7,6 +7,9 @@
 #include <QDateTime>
 #include <QDir>
 #include <QDockWidget>
+#include <QVBoxLayout>
+#include <QTextBrowser>
+#include <QDialogButtonBox>
 #include <QEventLoop>
 #include <QFile>
 #include <QFileDialog>
@@ -47,6 +50,17 @@ namespace studio {
 
 namespace {
 constexpr int kLayoutVersion = 1;
+
+// The folder a file dialog of one kind ("open", "scene", "figure", "preset") opened last; the
+// home folder before the first use.
+QString lastFolder(const char* kind) {
+    const QString d = QSettings().value(QString("lastDir/") + kind).toString();
+    return !d.isEmpty() && QFileInfo(d).isDir() ? d : QDir::homePath();
+}
+void rememberFolder(const char* kind, const QString& fileOrDir) {
+    const QFileInfo fi(fileOrDir);
+    QSettings().setValue(QString("lastDir/") + kind, fi.isDir() ? fi.absoluteFilePath() : fi.absolutePath());
+}
 constexpr int kMaxRecent = 8;
 constexpr int kAutosaveMs = 60 * 1000;
 
@@ -89,6 +103,12 @@ MainWindow::MainWindow(const StartOptions& options, QWidget* parent)
         if (f >= 0) progress_->setValue(int(f * 1000));
     });
     connect(model_->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+    // A hint in the empty status bar until the user has opened a file or picked a template.
+    connect(statusBar(), &QStatusBar::messageChanged, this, [this](const QString& m) {
+        if (m.isEmpty() && showHint_) QTimer::singleShot(0, this, [this] {
+            if (showHint_ && statusBar()->currentMessage().isEmpty()) statusBar()->showMessage(startHint());
+        });
+    });
 
     autosave_.setInterval(kAutosaveMs);
     connect(&autosave_, &QTimer::timeout, this, &MainWindow::writeAutosave);
@@ -159,14 +179,17 @@ void MainWindow::buildMenus() {
             setDocument(std::move(d), {});
     });
     file->addAction(tr("&Open…"), QKeySequence::Open, this, [this] {
-        const QString p = QFileDialog::getOpenFileName(this, tr("Open a volume, scene or figure"),
-                                                       QSettings().value("lastDir").toString(), openFileFilter());
-        if (!p.isEmpty()) openPath(p);
+        const QString p = QFileDialog::getOpenFileName(this, tr("Open a volume, scene or figure"), lastFolder("open"),
+                                                       openFileFilter());
+        if (p.isEmpty()) return;
+        rememberFolder("open", p);
+        openPath(p);
     });
     file->addAction(tr("Open &DICOM folder…"), this, [this] {
-        const QString p = QFileDialog::getExistingDirectory(this, tr("Open a DICOM or TIFF folder"),
-                                                            QSettings().value("lastDir").toString());
-        if (!p.isEmpty()) openPath(p);
+        const QString p = QFileDialog::getExistingDirectory(this, tr("Open a DICOM or TIFF folder"), lastFolder("open"));
+        if (p.isEmpty()) return;
+        rememberFolder("open", QFileInfo(p).absolutePath());
+        openPath(p);
     });
     recentMenu_ = file->addMenu(tr("Open &recent"));
     file->addSeparator();
@@ -184,7 +207,8 @@ void MainWindow::buildMenus() {
     QAction* undo = model_->undoStack()->createUndoAction(this, tr("&Undo"));
     undo->setShortcut(QKeySequence::Undo);
     QAction* redo = model_->undoStack()->createRedoAction(this, tr("&Redo"));
-    redo->setShortcut(QKeySequence::Redo);
+    // Ctrl+Shift+Z and Ctrl+Y on every platform.
+    redo->setShortcuts({QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::Key_Y), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)});
     edit->addAction(undo);
     edit->addAction(redo);
 
@@ -237,11 +261,17 @@ void MainWindow::buildMenus() {
     });
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&User guide"), QKeySequence::HelpContents, this, &MainWindow::showUserGuide);
     help->addAction(tr("&About Halo Studio"), this, [this] {
         QMessageBox::about(this, tr("About Halo Studio"),
                            tr("<b>Halo Studio</b> %1<br>Figures from CT and MRI volumes with flexible volumetric "
                               "halos (Bruckner &amp; Gröller 2007).").arg(QApplication::applicationVersion()));
     });
+}
+
+QString MainWindow::startHint() const {
+    return tr("Open a scan (Ctrl+O or drop a file), pick a template from the Templates menu, then press F "
+              "and click the image to place a focus.");
 }
 
 void MainWindow::startup() {
@@ -290,6 +320,8 @@ void MainWindow::startup() {
             model_->undoStack()->setClean();
         });
     }
+    if (ok) showHint_ = false;  // a file opened from the command line: the user knows how to start
+    if (showHint_) statusBar()->showMessage(startHint());
     if (!opt_.exportPath.isEmpty()) {
         QTimer::singleShot(0, this, [this] {
             ExportOptions ex;
@@ -325,6 +357,7 @@ void MainWindow::takeScreenshot(bool refined) {
     const bool ok = shot.save(opt_.screenshot);
     if (!ok) std::cerr << "halo-studio: cannot write the screenshot " << opt_.screenshot.toStdString() << "\n";
     if (!refined) std::cerr << "halo-studio: the screenshot shows no full frame\n";
+    else std::cerr << "halo-studio: screenshot of the frame " << frameLabel_->text().toStdString() << "\n";
     model_->undoStack()->setClean();  // quit without asking
     QApplication::exit(ok && refined ? 0 : 1);
 }
@@ -434,11 +467,12 @@ bool MainWindow::openPath(const QString& path) {
     }
     setDocument(std::move(d), kind == FileKind::Scene ? QFileInfo(path).absoluteFilePath() : QString());
     addRecent(QFileInfo(path).absoluteFilePath());
-    QSettings().setValue("lastDir", QFileInfo(path).absolutePath());
+    showHint_ = false;
     return true;
 }
 
 bool MainWindow::applyTemplate(const QString& nameOrFile) {
+    showHint_ = false;
     halo::HaloPreset p;
     try {
         const bool isFile = nameOrFile.contains('/') || nameOrFile.endsWith(".json");
@@ -475,9 +509,10 @@ void MainWindow::saveScene(bool saveAs) {
     QString path = documentPath_;
     if (saveAs || path.isEmpty()) {
         path = QFileDialog::getSaveFileName(this, tr("Save scene"),
-                                            path.isEmpty() ? QSettings().value("lastDir").toString() + "/figure.json" : path,
+                                            path.isEmpty() ? lastFolder("scene") + "/figure.json" : path,
                                             tr("Scenes (*.json)"));
         if (path.isEmpty()) return;
+        rememberFolder("scene", path);
         if (!path.endsWith(".json")) path += ".json";
     }
     saveSceneTo(path);
@@ -538,17 +573,23 @@ bool MainWindow::exportFigure(const ExportOptions& o, QString* error) {
 void MainWindow::exportFigureInteractive() {
     ExportOptions o = lastExport_;
     const halo::Scene& s = model_->scene();
-    o.width = s.width;
-    o.height = s.height;
+    // The view's aspect at the last used scale (the longer side of the last export, or of the
+    // scene's output size).
+    const int longSide = std::max(lastExport_.path.isEmpty() ? std::max(s.width, s.height)
+                                                             : std::max(lastExport_.width, lastExport_.height), 16);
+    const double a = view_->aspect();
+    o.width = a >= 1 ? longSide : std::max(1, int(std::lround(longSide * a)));
+    o.height = a >= 1 ? std::max(1, int(std::lround(longSide / a))) : longSide;
     o.transparent = s.render.transparentBackground;
     if (o.path.isEmpty()) {
-        const QString base = documentPath_.isEmpty() ? QDir::homePath() + "/figure" : documentPath_.chopped(5);
+        const QString base = documentPath_.isEmpty() ? lastFolder("figure") + "/figure" : documentPath_.chopped(5);
         o.path = base + ".png";
     }
     ExportDialog dlg(o, view_->aspect(), this);
     if (dlg.exec() != QDialog::Accepted) return;
     o = dlg.options();
     lastExport_ = o;
+    rememberFolder("figure", o.path);
     if (o.width != s.width || o.height != s.height) {
         model_->edit(tr("Figure size"), [&](halo::Scene& sc) {
             sc.width = o.width;
@@ -559,15 +600,18 @@ void MainWindow::exportFigureInteractive() {
 }
 
 void MainWindow::importPreset() {
-    const QString p = QFileDialog::getOpenFileName(this, tr("Import halo preset"), QSettings().value("lastDir").toString(),
+    const QString p = QFileDialog::getOpenFileName(this, tr("Import halo preset"), lastFolder("preset"),
                                                    tr("Halo presets (*.json)"));
-    if (!p.isEmpty()) applyTemplate(p);
+    if (p.isEmpty()) return;
+    rememberFolder("preset", p);
+    applyTemplate(p);
 }
 
 void MainWindow::exportPreset() {
-    QString p = QFileDialog::getSaveFileName(this, tr("Export halo preset"), QSettings().value("lastDir").toString() + "/halos.json",
+    QString p = QFileDialog::getSaveFileName(this, tr("Export halo preset"), lastFolder("preset") + "/halos.json",
                                              tr("Halo presets (*.json)"));
     if (p.isEmpty()) return;
+    rememberFolder("preset", p);
     halo::HaloPreset preset;
     preset.name = QFileInfo(p).completeBaseName().toStdString();
     preset.description = "Exported from Halo Studio";
@@ -679,6 +723,7 @@ void MainWindow::writeAutosave() {
     if (model_->undoStack()->isClean() || !model_->volume()) return;
     try {
         halo::writeSceneFile(autosavePath().toStdString(), model_->scene());
+        QSettings().setValue("autosave/document", documentPath_);  // restored with the scene
     } catch (const halo::Error& e) {
         statusBar()->showMessage(tr("Autosave failed: %1").arg(QString::fromStdString(e.what())), 8000);
     }
@@ -695,12 +740,39 @@ void MainWindow::offerAutosaveRestore() {
         QFile::remove(p);
         return;
     }
+    restoreAutosave();
+}
+
+bool MainWindow::restoreAutosave() {
+    const QString p = autosavePath();
     Document d;
-    if (!loadWithProgress(tr("Restoring"), [&](const Progress& pr) { return loadSceneDocument(p, pr); }, d)) return;
-    setDocument(std::move(d), {});
+    if (!loadWithProgress(tr("Restoring"), [&](const Progress& pr) { return loadSceneDocument(p, pr); }, d)) return false;
+    // The scene keeps its file name (Save writes back to it) and is marked modified.
+    const QString doc = QSettings().value("autosave/document").toString();
+    setDocument(std::move(d), doc);
     // Restored work is unsaved work: it stays marked as modified until saved.
     model_->undoStack()->resetClean();
     updateTitle();
+    return true;
+}
+
+void MainWindow::showUserGuide() {
+    QFile f(":/docs/studio.md");
+    QString text = f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : tr("The user guide is missing from this build.");
+    auto* dlg = new QDialog(this);
+    dlg->setAttribute(Qt::WA_DeleteOnClose);
+    dlg->setObjectName("UserGuide");
+    dlg->setWindowTitle(tr("Halo Studio user guide"));
+    auto* browser = new QTextBrowser(dlg);
+    browser->setOpenExternalLinks(true);
+    browser->setMarkdown(text);
+    auto* layout = new QVBoxLayout(dlg);
+    layout->addWidget(browser);
+    auto* close = new QDialogButtonBox(QDialogButtonBox::Close, dlg);
+    connect(close, &QDialogButtonBox::rejected, dlg, &QDialog::close);
+    layout->addWidget(close);
+    dlg->resize(760, 680);
+    dlg->show();  // not modal: the guide stays open beside the work
 }
 
 } // namespace studio

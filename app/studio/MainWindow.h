@@ -60,6 +60,12 @@ public:
     /// Where the autosave lives, and writing it now (the timer does it every minute).
     static QString autosavePath();
     void writeAutosave();
+    /// Loads the autosave: the scene keeps the file name it had and is marked modified.
+    bool restoreAutosave();
+    /// Help > User guide: docs/studio.md, bundled, in a window beside the work.
+    void showUserGuide();
+    /// What the status bar says while nothing else is said, until a file is opened.
+    QString startHint() const;
 
 protected:
     void closeEvent(QCloseEvent*) override;
@@ -100,6 +106,7 @@ private:
     QTimer autosave_;
     ExportOptions lastExport_;
     bool screenshotTaken_ = false;
+    bool showHint_ = true;
 };
 
 } // namespace studio

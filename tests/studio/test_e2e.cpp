@@ -7,6 +7,8 @@
 #include <QMessageBox>
 #include <QProcess>
 #include <QProgressDialog>
+#include <QStatusBar>
+#include <QTextBrowser>
 #include <QDockWidget>
 #include <QDropEvent>
 #include <QFileInfo>
@@ -379,6 +381,65 @@ private slots:
         qInfo("view grabbed mid-frame under a dialog: %d of %d sampled pixels are not background", differ,
               (grabbed.width() / 3) * (grabbed.height() / 3));
         QVERIFY2(differ > 500, "the view went blank under a dialog");
+        w.model()->undoStack()->setClean();
+    }
+    // The smaller things a new user met: Ctrl+Y redoes, the focus tool hands back to navigation,
+    // a restored autosave keeps its file name, the user guide opens, a template keeps the view's
+    // size, and the empty status bar says how to start.
+    void smallThings() {
+        QSettings().remove("autosave/document");
+        StartOptions o;
+        o.demoSize = 48;
+        o.windowSize = QSize(1400, 900);
+        o.restoreLayout = false;
+        o.offerRestore = false;
+        o.quietErrors = true;
+        MainWindow w(o);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QTRY_VERIFY_WITH_TIMEOUT(w.model()->volume() != nullptr, 30000);
+        QVERIFY(w.statusBar()->currentMessage().contains("template"));
+
+        const QSize viewBefore = w.view()->size();
+        for (const std::string& name : halo::builtinPresetNames()) {
+            QVERIFY(w.applyTemplate(QString::fromStdString(name)));
+            QTest::qWait(100);
+            QVERIFY2(w.view()->size() == viewBefore,
+                     qPrintable(QString("%1 changed the view from %2x%3 to %4x%5").arg(QString::fromStdString(name))
+                                    .arg(viewBefore.width()).arg(viewBefore.height()).arg(w.view()->width()).arg(w.view()->height())));
+        }
+
+        const double ds = w.model()->scene().render.sampleDistance;
+        w.model()->edit("ds", [](halo::Scene& s) { s.render.sampleDistance = 0.9; });
+        w.model()->undoStack()->undo();
+        QCOMPARE(w.model()->scene().render.sampleDistance, ds);
+        w.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        QTest::keyClick(w.view(), Qt::Key_Y, Qt::ControlModifier);
+        QCOMPARE(w.model()->scene().render.sampleDistance, 0.9);
+
+        w.view()->setTool(HaloView::Tool::Focus);
+        QTest::mouseClick(w.view(), Qt::LeftButton, {}, QPoint(w.view()->width() / 2, w.view()->height() / 2));
+        QCOMPARE(w.view()->tool(), HaloView::Tool::Navigate);
+
+        const QString scenePath = outDir() + "/restored.json";
+        QVERIFY(w.saveSceneTo(scenePath));
+        w.model()->edit("ds", [](halo::Scene& s) { s.render.sampleDistance = 0.6; });
+        w.writeAutosave();
+        MainWindow again(o);
+        QVERIFY(again.restoreAutosave());
+        QCOMPARE(again.documentPath(), QFileInfo(scenePath).absoluteFilePath());
+        QVERIFY(again.isWindowModified());
+        QVERIFY(again.windowTitle().contains("restored.json"));
+        QCOMPARE(again.model()->scene().render.sampleDistance, 0.6);
+        again.model()->undoStack()->setClean();
+
+        w.showUserGuide();
+        auto* guide = w.findChild<QDialog*>("UserGuide");
+        QVERIFY(guide && guide->isVisible());
+        auto* browser = guide->findChild<QTextBrowser*>();
+        QVERIFY(browser && browser->toPlainText().contains("focus", Qt::CaseInsensitive));
+        guide->close();
         w.model()->undoStack()->setClean();
     }
 };
