@@ -38,7 +38,7 @@ TEST(Framing, ContentStaysInThePictureAtEveryViewAspectAndOrbit) {
             for (int sv = 0; sv < 6; ++sv) {
                 s.camera.projection = proj;
                 s.camera.setStandardView(StandardView(sv), v->extent(), v->displayAxes());
-                frameVisibleContent(s.camera, *v, s.transferFunction);
+                frameVisibleContent(s, *v);
                 const Camera framed = s.camera;
                 for (auto [w, h] : {std::pair{512, 512}, std::pair{600, 800}, std::pair{2048, 1536}, std::pair{300, 1200}}) {
                     for (int orbit = 0; orbit < 12; ++orbit) {
@@ -80,7 +80,7 @@ TEST(Framing, PortraitShowsWhatTheSquareShows) {
     // of a portrait frame of the same width see the same points.
     auto v = std::make_shared<Volume>(makeDemoVolume(32));
     Scene s = defaultScene(*v);
-    frameVisibleContent(s.camera, *v, s.transferFunction);
+    frameVisibleContent(s, *v);
     for (Projection proj : {Projection::Orthographic, Projection::Perspective}) {
         s.camera.projection = proj;
         const glm::dvec3 p(30, -20, 10);

@@ -37,6 +37,8 @@ Options:
   --bits 8|16       bits per channel for PNG and TIFF (default 8)
   --transparent     transparent background, alpha kept (not for JPEG)
   --view NAME       anterior, posterior, left, right, superior or inferior
+  --orient CODE     where the volume's index axes i, j, k point, when the file says nothing or
+                    the wrong thing: three letters of L/R, P/A, S/I (e.g. LPI: slices head to toe)
   --perspective     perspective projection (default: the scene's, orthographic)
   --no-halos        render without halos (the reference renderer)
   --context KIND    osmesa (default, CPU) or egl (GPU through EGL, no display needed)
@@ -53,7 +55,7 @@ Exit codes: 0 done, 2 usage error, 3 an input cannot be read, 4 rendering failed
 struct UsageError { std::string msg; };
 
 struct Args {
-    std::string scene, volume, preset, out, info, saveScene, view;
+    std::string scene, volume, preset, out, info, saveScene, view, orient;
     std::optional<std::pair<int, int>> size;
     int bits = 8;
     bool transparent = false, perspective = false, noHalos = false, cpu = false, quiet = false,
@@ -76,6 +78,12 @@ Args parse(int argc, char** argv) {
         else if (f == "--out" || f == "-o") a.out = value(i, "--out");
         else if (f == "--info") a.info = value(i, "--info");
         else if (f == "--save-scene") a.saveScene = value(i, "--save-scene");
+        else if (f == "--orient") {
+            a.orient = value(i, "--orient");
+            glm::dmat3 m;
+            if (!halo::parseOrientation(a.orient, m))
+                throw UsageError{"--orient: '" + a.orient + "' is not an orientation code (three letters, one of L/R, P/A, S/I each, e.g. LPI)"};
+        }
         else if (f == "--view") {
             a.view = value(i, "--view");
             halo::StandardView v;
@@ -164,6 +172,7 @@ int main(int argc, char** argv) {
         if (a.transparent) scene.render.transparentBackground = true;
         if (a.perspective) scene.camera.projection = halo::Projection::Perspective;
         if (!a.view.empty()) { report.standardView = a.view; report.hasRotation = false; }
+        if (!a.orient.empty()) scene.volume.orientation = a.orient;
         log(scene.volume.path.empty() ? "loading the built-in demo volume (" + std::to_string(scene.volume.demoSize) + "^3)"
                                       : "loading " + scene.volume.path);
         std::string notes;

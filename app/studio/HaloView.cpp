@@ -3,6 +3,8 @@
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
+
+#include <glm/gtc/quaternion.hpp>
 #include <QWheelEvent>
 
 #include <algorithm>
@@ -199,6 +201,43 @@ void HaloView::paintGL() {
     // The last finished frame, scaled to the view (a preview is smaller): never a blank view.
     p.setRenderHint(QPainter::SmoothPixmapTransform, last_.size() != fullSize());
     p.drawImage(QRectF(rect()), last_);
+    if (marker_) drawOrientationMarker(p);
+}
+
+void HaloView::setOrientationMarker(bool on) {
+    marker_ = on;
+    update();
+}
+
+// The patient axes as the camera sees them: a line towards L, P and S each, labelled, in the
+// lower left corner; an axis pointing away from the viewer is drawn thinner.
+void HaloView::drawOrientationMarker(QPainter& p) const {
+    const glm::dquat toCam = glm::inverse(model_->scene().camera.rotation);
+    const QPointF c(34, height() - 34);
+    const double len = 22;
+    const glm::dvec4 bg = model_->scene().render.background;
+    const bool dark = 0.299 * bg.r + 0.587 * bg.g + 0.114 * bg.b < 0.5;
+    const QColor ink = dark ? QColor(230, 230, 230) : QColor(40, 40, 40);
+    const char* pos[3] = {"L", "P", "S"};
+    const char* neg[3] = {"R", "A", "I"};
+    p.setRenderHint(QPainter::Antialiasing, true);
+    QFont f = p.font();
+    f.setPixelSize(11);
+    f.setBold(true);
+    p.setFont(f);
+    for (int a = 0; a < 3; ++a) {
+        glm::dvec3 w(0);
+        w[a] = 1;
+        const glm::dvec3 d = toCam * w;
+        // The end that points towards the viewer (or the positive one when in the image plane).
+        const bool flipEnd = d.z < -1e-6;
+        const glm::dvec3 e = flipEnd ? -d : d;
+        const QPointF tip = c + QPointF(e.x, -e.y) * len;
+        p.setPen(QPen(ink, 1.6));
+        p.drawLine(c, tip);
+        const QPointF label = c + QPointF(e.x, -e.y) * (len + 8) - QPointF(4, -4);
+        p.drawText(label, QString::fromLatin1(flipEnd ? neg[a] : pos[a]));
+    }
 }
 
 double HaloView::mmPerPixel(double depth) const {

@@ -16,6 +16,7 @@
 #include "halo/Image.h"
 
 namespace halo { class Renderer; class Volume; struct Scene; }
+class QPainter;
 
 namespace studio {
 
@@ -52,6 +53,8 @@ public:
     int maxTextureSize() const;
     /// Whether a volume fits this context's 3D texture limit per axis.
     bool canUpload(const std::shared_ptr<const halo::Volume>& v) const;
+    /// A small L/P/S axis marker in the view's corner (not in exported figures).
+    void setOrientationMarker(bool on);
     /// The frame on screen (8-bit, top-down); null before the first one.
     QImage lastFrame() const { return last_; }
 
@@ -91,6 +94,7 @@ private:
     void requestPreview();
     void frameReady(const std::shared_ptr<const FrameResult>& r);
     void syncVolume();
+    void drawOrientationMarker(QPainter& p) const;
     halo::Scene viewScene() const;
     QSize fullSize() const;
     double mmPerPixel(double depth) const;
@@ -106,6 +110,7 @@ private:
     quint64 fullId_ = 0;          // the full frame asked for last
     bool needRefine_ = true, lastRefined_ = false, previewInFlight_ = false, previewWanted_ = false;
     QImage last_;
+    bool marker_ = true;
     Drag drag_ = Drag::None;
     QPointF pressPos_, lastPos_;
     double focusDepth_ = 0;

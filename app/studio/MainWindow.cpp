@@ -15,6 +15,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QInputDialog>
+#include <QLineEdit>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -45,6 +46,7 @@
 #include "halo/Image.h"
 #include "halo/SceneIO.h"
 #include "halo/SceneSetup.h"
+#include "halo/VolumeIO.h"
 
 namespace studio {
 
@@ -230,6 +232,49 @@ void MainWindow::buildMenus() {
     const char* names[] = {"&Anterior", "&Posterior", "&Left", "Ri&ght", "&Superior", "&Inferior"};
     for (int i = 0; i < 6; ++i)
         view->addAction(tr(names[i]), QKeySequence(QString("Ctrl+%1").arg(i + 1)), this, [this, i] { standardView(i); });
+    // Orientation: for files that carry none (or a wrong one), flip or set where i, j, k point.
+    QMenu* orient = view->addMenu(tr("&Orientation"));
+    auto flip = [this](int patientAxis, const QString& what) {
+        const auto& v = model_->volume();
+        if (!v) return;
+        model_->edit(what, [&](halo::Scene& s) {
+            glm::dmat3 m = halo::sceneAxes(s, *v);
+            for (int c = 0; c < 3; ++c) m[c][patientAxis] = -m[c][patientAxis];
+            s.volume.orientation = halo::orientationCode(m);
+        });
+    };
+    orient->addAction(tr("Flip &left–right"), this, [flip, this] { flip(0, tr("Flip left–right")); });
+    orient->addAction(tr("Flip &front–back"), this, [flip, this] { flip(1, tr("Flip front–back")); });
+    orient->addAction(tr("Flip &head–foot"), this, [flip, this] { flip(2, tr("Flip head–foot")); });
+    orient->addAction(tr("&Set…"), this, [this] {
+        const auto& v = model_->volume();
+        if (!v) return;
+        bool ok = false;
+        const QString code = QInputDialog::getText(
+            this, tr("Orientation"),
+            tr("Where the volume's index axes i, j, k point, as three letters of L/R, P/A, S/I\n"
+               "(for example LPI when the slices run from head to toe):"),
+            QLineEdit::Normal, QString::fromStdString(halo::orientationCode(halo::sceneAxes(model_->scene(), *v))), &ok);
+        if (!ok) return;
+        glm::dmat3 m;
+        if (!halo::parseOrientation(code.trimmed().toStdString(), m)) {
+            showError(tr("Orientation"), tr("'%1' is not an orientation code: give three letters, one of L/R, P/A and S/I each.").arg(code));
+            return;
+        }
+        model_->edit(tr("Orientation %1").arg(code.trimmed().toUpper()),
+                     [&](halo::Scene& s) { s.volume.orientation = code.trimmed().toUpper().toStdString(); });
+    });
+    orient->addAction(tr("&From the file"), this, [this] {
+        model_->edit(tr("Orientation from the file"), [](halo::Scene& s) { s.volume.orientation.clear(); });
+    });
+    QAction* marker = view->addAction(tr("Orientation &marker"));
+    marker->setCheckable(true);
+    marker->setChecked(QSettings().value("view/orientationMarker", true).toBool());
+    view_->setOrientationMarker(marker->isChecked());
+    connect(marker, &QAction::toggled, this, [this](bool on) {
+        QSettings().setValue("view/orientationMarker", on);
+        view_->setOrientationMarker(on);
+    });
     view->addSeparator();
     auto* tools = new QActionGroup(this);
     QAction* nav = view->addAction(tr("&Navigate tool"));
@@ -629,16 +674,16 @@ void MainWindow::standardView(int v) {
     const halo::Volume& vol = *model_->volume();
     model_->edit(tr("Standard view"), [&](halo::Scene& s) {
         const halo::Projection p = s.camera.projection;
-        s.camera.setStandardView(static_cast<halo::StandardView>(v), vol.extent(), vol.displayAxes());
+        s.camera.setStandardView(static_cast<halo::StandardView>(v), vol.extent(), halo::sceneAxes(s, vol));
         s.camera.projection = p;
-        halo::frameVisibleContent(s.camera, vol, s.transferFunction);
+        halo::frameVisibleContent(s, vol);
     });
 }
 
 void MainWindow::resetView() {
     if (!model_->volume()) return;
     const halo::Volume& vol = *model_->volume();
-    model_->edit(tr("Reset view"), [&](halo::Scene& s) { halo::frameVisibleContent(s.camera, vol, s.transferFunction); });
+    model_->edit(tr("Reset view"), [&](halo::Scene& s) { halo::frameVisibleContent(s, vol); });
 }
 
 void MainWindow::updateTitle() {

@@ -20,7 +20,7 @@ FrameSetup makeFrameSetup(const Scene& scene, const Volume& volume, int width, i
     f.dims = volume.dims();
     f.extent = volume.extent();
     f.unitLength = volume.unitLength();
-    f.axes = volume.displayAxes();
+    f.axes = sceneAxes(scene, volume);
     f.perspective = scene.camera.projection == Projection::Perspective;
     f.aspect = double(width) / double(height);
     // The camera's field of view and orthographic size span the shorter image side.

@@ -71,7 +71,7 @@ Scene defaultScene(const Volume& v) {
         s.volume.path = v.source;
     }
     s.transferFunction = defaultTransferFunction(v);
-    s.camera.setStandardView(StandardView::Anterior, v.extent(), v.displayAxes());
+    s.camera.setStandardView(StandardView::Anterior, v.extent(), sceneAxes(s, v));
     return s;
 }
 
@@ -123,6 +123,34 @@ int haloLagGenerations(const HaloSharedSettings& s, double sampleDistance, int m
 
 double effectiveGradientScale(const HaloParams& h, const Volume& v) {
     return h.gradientScale > 0 ? h.gradientScale : autoGradientScale(v);
+}
+
+bool parseOrientation(const std::string& code, glm::dmat3& out) {
+    if (code.size() != 3) return false;
+    bool used[3] = {false, false, false};
+    for (int a = 0; a < 3; ++a) {
+        glm::dvec3 d(0);
+        switch (code[a]) {
+        case 'L': case 'l': d = {1, 0, 0}; break;
+        case 'R': case 'r': d = {-1, 0, 0}; break;
+        case 'P': case 'p': d = {0, 1, 0}; break;
+        case 'A': case 'a': d = {0, -1, 0}; break;
+        case 'S': case 's': d = {0, 0, 1}; break;
+        case 'I': case 'i': d = {0, 0, -1}; break;
+        default: return false;
+        }
+        const int axis = d.x != 0 ? 0 : d.y != 0 ? 1 : 2;
+        if (used[axis]) return false;
+        used[axis] = true;
+        out[a] = d;
+    }
+    return true;
+}
+
+glm::dmat3 sceneAxes(const Scene& s, const Volume& v) {
+    glm::dmat3 m;
+    if (!s.volume.orientation.empty() && parseOrientation(s.volume.orientation, m)) return m;
+    return v.displayAxes();
 }
 
 } // namespace halo

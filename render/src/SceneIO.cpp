@@ -301,6 +301,13 @@ Scene sceneFromJson(const std::string& text, const std::string& origin, const st
                 if (s.volume.builtin != "demo") c.fail("$.volume.builtin", "\"" + s.volume.builtin + "\" is not a built-in volume (only \"demo\")");
                 s.volume.demoSize = v.integer("size", s.volume.demoSize, 8, 1024);
             }
+            if (v.has("orientation")) {
+                s.volume.orientation = v.string("orientation", "");
+                glm::dmat3 m;
+                if (!s.volume.orientation.empty() && !parseOrientation(s.volume.orientation, m))
+                    c.fail("$.volume.orientation", "\"" + s.volume.orientation +
+                                                       "\" is not an orientation code (three letters naming where i, j, k point, one of L/R, P/A, S/I each, e.g. \"LPI\")");
+            }
         }
         if (root.has("transferFunction")) {
             Obj t(root.at("transferFunction"), "$.transferFunction", c);
@@ -400,6 +407,7 @@ std::string sceneToJson(const Scene& s, const std::string& baseDir) {
     } else {
         j["volume"] = {{"builtin", s.volume.builtin.empty() ? "demo" : s.volume.builtin}, {"size", s.volume.demoSize}};
     }
+    if (!s.volume.orientation.empty()) j["volume"]["orientation"] = s.volume.orientation;
     if (!s.transferFunction.points().empty())
         j["transferFunction"] = {{"points", writeRamp(s.transferFunction)}};
     const Camera& c = s.camera;

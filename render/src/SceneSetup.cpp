@@ -57,9 +57,9 @@ ContentBox visibleContent(const Volume& v, const ColorRamp& tf) {
     return box;
 }
 
-void frameVisibleContent(Camera& c, const Volume& v, const ColorRamp& tf) {
-    const ContentBox b = visibleContent(v, tf);
-    c.fitBox(b.lo, b.hi, v.displayAxes());
+void frameVisibleContent(Scene& s, const Volume& v) {
+    const ContentBox b = visibleContent(v, s.transferFunction);
+    s.camera.fitBox(b.lo, b.hi, sceneAxes(s, v));
 }
 
 void completeScene(Scene& s, const ReadReport& given, const Volume& v) {
@@ -69,17 +69,17 @@ void completeScene(Scene& s, const ReadReport& given, const Volume& v) {
         if (!given.standardView.empty()) parseStandardView(given.standardView, sv);
         const Projection p = s.camera.projection;
         const Camera keep = s.camera;
-        s.camera.setStandardView(sv, v.extent(), v.displayAxes());
+        s.camera.setStandardView(sv, v.extent(), sceneAxes(s, v));
         s.camera.projection = p;
         if (given.hasCameraSize) {
             s.camera.distance = keep.distance;
             s.camera.orthoHeight = keep.orthoHeight;
             s.camera.target = keep.target;
         } else {
-            frameVisibleContent(s.camera, v, s.transferFunction);
+            frameVisibleContent(s, v);
         }
     } else if (!given.hasCameraSize) {
-        frameVisibleContent(s.camera, v, s.transferFunction);
+        frameVisibleContent(s, v);
     }
 }
 

@@ -1,6 +1,7 @@
 // End to end, under Xvfb: the main window on a small demo, a template, a focus point placed by a
 // synthetic click on the skull, a figure exported; the figure has halos where the same figure
 // without halos has none, and reopening the figure's scene renders the same image.
+#include <QAction>
 #include <QApplication>
 #include <QDir>
 #include <QElapsedTimer>
@@ -433,6 +434,17 @@ private slots:
         QVERIFY(again.windowTitle().contains("restored.json"));
         QCOMPARE(again.model()->scene().render.sampleDistance, 0.6);
         again.model()->undoStack()->setClean();
+
+        // View > Orientation > Flip head-foot: one undo step, and the view follows.
+        QAction* flip = nullptr;
+        for (QAction* a : w.findChildren<QAction*>())
+            if (a->text() == QString::fromUtf8("Flip &head–foot")) flip = a;
+        QVERIFY(flip);
+        QVERIFY(w.model()->scene().volume.orientation.empty());
+        flip->trigger();
+        QCOMPARE(QString::fromStdString(w.model()->scene().volume.orientation), QString("LPI"));
+        w.model()->undoStack()->undo();
+        QVERIFY(w.model()->scene().volume.orientation.empty());
 
         w.showUserGuide();
         auto* guide = w.findChild<QDialog*>("UserGuide");

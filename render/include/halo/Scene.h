@@ -19,6 +19,9 @@ struct VolumeSource {
     int demoSize = 192;
     /// Absolute, or relative to the scene file's folder when read from a file.
     std::string path;
+    /// Where the index axes i, j, k point, as three letters of L/R, P/A, S/I (e.g. "LPI" for
+    /// slices that run head to toe); replaces the file's direction matrix. Empty: the file's.
+    std::string orientation;
     bool operator==(const VolumeSource&) const = default;
 };
 
@@ -59,6 +62,13 @@ struct Scene {
     /// Number of halos that are enabled and can contribute.
     int activeHaloCount() const;
 };
+
+/// Parses an orientation code ("LPS", "RAI", ...: each of the three patient axes once) into the
+/// direction matrix whose columns are the index axes in LPS; false when it is not one.
+bool parseOrientation(const std::string& code, glm::dmat3& out);
+/// The axes the scene displays its volume with: the scene's orientation when it sets one, else
+/// the volume's own (Volume::displayAxes). Every renderer, the picking and the framing use it.
+glm::dmat3 sceneAxes(const Scene& s, const Volume& v);
 
 /// A default transfer function for a volume: skin translucent, bone opaque, for CT-like ranges.
 ColorRamp defaultTransferFunction(const Volume& v);

@@ -27,8 +27,8 @@ struct ContentBox {
     glm::dvec3 lo{0}, hi{0};
 };
 ContentBox visibleContent(const Volume& v, const ColorRamp& transferFunction);
-/// Frames the visible content (its bounding sphere, see Camera::fitBox) from the camera's
-/// current direction.
-void frameVisibleContent(Camera& c, const Volume& v, const ColorRamp& transferFunction);
+/// Frames the scene's visible content (its bounding sphere, see Camera::fitBox, in the scene's
+/// orientation) from the camera's current direction.
+void frameVisibleContent(Scene& s, const Volume& v);
 
 } // namespace halo
