@@ -1,6 +1,9 @@
 add_executable(halo-render cli/halo_render.cpp)
 target_link_libraries(halo-render PRIVATE halo_render)
 target_include_directories(halo-render PRIVATE cli)
+add_executable(halo-compare cli/halo_compare.cpp)
+target_link_libraries(halo-compare PRIVATE halo_core)
+install(TARGETS halo-render halo-compare RUNTIME DESTINATION bin)
 
 if(HALO_BUILD_APP AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studio/CMakeLists.txt)
   add_subdirectory(studio)

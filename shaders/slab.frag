@@ -3,7 +3,8 @@
 // onto the colour so far, and seed the halos: the output seed is the max over the chunk's
 // slices, max-blended into the cumulative seed image S (see CpuReference.cpp for why S is
 // never cleared).
-// Feature defines: PERSPECTIVE, SHADING, HALOS, OCC_MASK, HV_TEXTURE, HD_TEXTURE, FOCUS.
+// Feature defines: PERSPECTIVE, SHADING, HALOS, OCC_MASK, HV_TEXTURE, HD_TEXTURE, FOCUS,
+// SEED_SUBSTEPS (seed samples per slice).
 #include "common.glsl"
 
 layout(binding = 0) uniform sampler3D uVolume;   // normalised value, R16
@@ -56,6 +57,51 @@ float focusWeight(int j, vec3 pw) {
     return 1.0 - t * t * (3.0 - 2.0 * t);
 }
 
+// Central differences of the normalised value at p, in index-axis units (world axes applied by
+// the caller).
+vec3 gradientAt(vec3 p) {
+#ifdef GRADIENT_TEXTURE
+    // Per-voxel differences with a ghost voxel on each side (see makeGradientTexture).
+    return texture(uGradient, (p * uVolumeDims + 1.0) / (uVolumeDims + 2.0)).xyz * (2.0 * uGradAxis);
+#else
+    return vec3(texture(uVolume, p + vec3(uTexStep.x, 0.0, 0.0)).r - texture(uVolume, p - vec3(uTexStep.x, 0.0, 0.0)).r,
+                texture(uVolume, p + vec3(0.0, uTexStep.y, 0.0)).r - texture(uVolume, p - vec3(0.0, uTexStep.y, 0.0)).r,
+                texture(uVolume, p + vec3(0.0, 0.0, uTexStep.z)).r - texture(uVolume, p - vec3(0.0, 0.0, uTexStep.z)).r) * uGradAxis;
+#endif
+}
+
+#ifdef HALOS
+// The seeds of the four halos at one point: value f, transfer-function opacity tfa, world
+// gradient g, world position pw, world ray direction dWorld.
+vec4 seedAt(float f, float tfa, vec3 g, vec3 pw, vec3 dWorld) {
+    float gm = length(g);
+    bool hasNormal = gm > 1e-6;
+    vec3 n = hasNormal ? -g / gm : vec3(0.0);
+    float ndv = hasNormal ? abs(dot(n, dWorld)) : 1.0;
+    vec4 hv = vec4(1.0);
+#ifdef HV_TEXTURE
+    hv = texture(uHv, (f * 1023.0 + 0.5) / 1024.0);
+#endif
+    hv = mix(hv, vec4(tfa * uTfMaxAlphaInv), uLinked);
+    vec4 hd = uHdMean;
+#ifdef HD_TEXTURE
+    vec3 ne = uWorldToEye * n;
+    if (hasNormal && dot(ne.xy, ne.xy) > 1e-6) {
+        float theta = atan(ne.x, ne.y);  // from +y towards +x
+        hd = texture(uHd, theta * 0.15915494309189535);
+    }
+#endif
+    vec4 hp = vec4(1.0);
+#ifdef FOCUS
+    hp = vec4(focusWeight(0, pw), focusWeight(1, pw), focusWeight(2, pw), focusWeight(3, pw));
+#endif
+    // Edge term capped at 16 (kSeedEdgeCap, see CpuReference.cpp).
+    vec4 edge = min(vec4(16.0), guardedPow(vec4(gm) * uGradScale, uHaloAlpha) *
+                                guardedPow(vec4(1.0 - ndv), uHaloBeta));
+    return clamp(hv * hd * hp * edge, 0.0, 1.0) * uActive;
+}
+#endif
+
 void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
     vec4 I = texelFetch(uColorIn, px, 0);
@@ -95,15 +141,7 @@ void main() {
         float f = texture(uVolume, p).r;
         vec4 tf = texture(uTF, (f * 4095.0 + 0.5) / 4096.0);
         float a = 1.0 - pow(1.0 - clamp(tf.a, 0.0, 1.0), expo);
-#ifdef GRADIENT_TEXTURE
-        // Per-voxel differences with a ghost voxel on each side (see makeGradientTexture).
-        vec3 g = texture(uGradient, (p * uVolumeDims + 1.0) / (uVolumeDims + 2.0)).xyz * (2.0 * uGradAxis);
-#else
-        vec3 g = vec3(texture(uVolume, p + vec3(uTexStep.x, 0.0, 0.0)).r - texture(uVolume, p - vec3(uTexStep.x, 0.0, 0.0)).r,
-                      texture(uVolume, p + vec3(0.0, uTexStep.y, 0.0)).r - texture(uVolume, p - vec3(0.0, uTexStep.y, 0.0)).r,
-                      texture(uVolume, p + vec3(0.0, 0.0, uTexStep.z)).r - texture(uVolume, p - vec3(0.0, 0.0, uTexStep.z)).r) * uGradAxis;
-#endif
-        g = uAxes * g;
+        vec3 g = uAxes * gradientAt(p);
         float gm = length(g);
         bool hasNormal = gm > 1e-6;
         vec3 n = hasNormal ? -g / gm : vec3(0.0);
@@ -121,30 +159,22 @@ void main() {
         float w = (1.0 - I.a) * a;
         I += vec4(rgb * w, w);
 #ifdef HALOS
-        float ndv = hasNormal ? abs(dot(n, dWorld)) : 1.0;
-        vec4 hv = vec4(1.0);
-#ifdef HV_TEXTURE
-        hv = texture(uHv, (f * 1023.0 + 0.5) / 1024.0);
-#endif
-        hv = mix(hv, vec4(tf.a * uTfMaxAlphaInv), uLinked);
-        vec4 hd = uHdMean;
-#ifdef HD_TEXTURE
-        vec3 ne = uWorldToEye * n;
-        if (hasNormal && dot(ne.xy, ne.xy) > 1e-6) {
-            float theta = atan(ne.x, ne.y);  // from +y towards +x
-            hd = texture(uHd, theta * 0.15915494309189535);
+        S = max(S, seedAt(f, tf.a, g, oWorld + t * dWorld, dWorld));
+#if SEED_SUBSTEPS > 1
+        // More seed samples within the slice's segment (offsets (i + 0.5) / n - 0.5 of a slice
+        // step; the centre is the sample above when n is odd), so thin contours are not missed
+        // between slices. The first and last slice of the ray keep to their inner half, inside
+        // the clipped segment.
+        for (int i = 0; i < SEED_SUBSTEPS; ++i) {
+            float off = (float(i) + 0.5) / float(SEED_SUBSTEPS) - 0.5;
+            if (abs(off) < 1e-6 || (k == kFirst && off < 0.0) || (k == kLast && off > 0.0)) continue;
+            float ts = t + off * uStep / c;
+            vec3 ps = ot + ts * dt;
+            float fs = texture(uVolume, ps).r;
+            float tfs = texture(uTF, (fs * 4095.0 + 0.5) / 4096.0).a;
+            S = max(S, seedAt(fs, tfs, uAxes * gradientAt(ps), oWorld + ts * dWorld, dWorld));
         }
 #endif
-        vec4 hp = vec4(1.0);
-#ifdef FOCUS
-        vec3 pw = oWorld + t * dWorld;
-        hp = vec4(focusWeight(0, pw), focusWeight(1, pw), focusWeight(2, pw), focusWeight(3, pw));
-#endif
-        // Edge term capped at 16 (kSeedEdgeCap, see CpuReference.cpp).
-        vec4 edge = min(vec4(16.0), guardedPow(vec4(gm) * uGradScale, uHaloAlpha) *
-                                    guardedPow(vec4(1.0 - ndv), uHaloBeta));
-        vec4 s = hv * hd * hp * edge;
-        S = max(S, clamp(s, 0.0, 1.0) * uActive);
 #endif
         if (I.a >= uTermination) break;
     }

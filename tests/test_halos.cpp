@@ -21,6 +21,11 @@ HaloParams baseHalo(HaloType type, glm::dvec3 color, double maxAlpha) {
     h.valueInfluence.setPoints({{0.0, 0.0}, {0.25, 0.0}, {0.35, 1.0}});
     h.profile = ColorRamp({{0, {color, 0}}, {1, {color, maxAlpha}}});
     h.spread = 0.85;
+    // The literal reading of the scan's exponents (32 on the gradient, 0.125 on the contour):
+    // seeds on every edge, not only at contours, so the comparison covers more of each buffer.
+    // The templates' contour reading is compared in test_clipping, test_invariance and the studio.
+    h.alpha = 32;
+    h.beta = 0.125;
     return h;
 }
 

@@ -10,7 +10,9 @@
 #include "halo/SceneIO.h"
 #include "halo/VolumeIO.h"
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <optional>
@@ -40,6 +42,11 @@ Options:
   --orient CODE     where the volume's index axes i, j, k point, when the file says nothing or
                     the wrong thing: three letters of L/R, P/A, S/I (e.g. LPI: slices head to toe)
   --perspective     perspective projection (default: the scene's, orthographic)
+  --sample-distance DS  sample distance in voxels (default: the scene's, 0.5)
+  --M M             slices per halo generation (default: the scene's or the preset's)
+  --crop X0,Y0,Z0,X1,Y1,Z1  keep only this part of the volume's box (fractions along i, j, k)
+  --clip-plane PX,PY,PZ,NX,NY,NZ  cut away the half-space the normal points into (world mm,
+                    box centred at the origin; x patient left, y posterior, z superior); up to 6
   --no-halos        render without halos (the reference renderer)
   --context KIND    osmesa (default, CPU) or egl (GPU through EGL, no display needed)
   --cpu-reference   render with the double-precision CPU reference instead of OpenGL
@@ -57,6 +64,10 @@ struct UsageError { std::string msg; };
 struct Args {
     std::string scene, volume, preset, out, info, saveScene, view, orient;
     std::optional<std::pair<int, int>> size;
+    std::optional<double> sampleDistance;
+    std::optional<int> slicesPerGeneration;
+    std::optional<std::pair<glm::dvec3, glm::dvec3>> crop;
+    std::vector<halo::ClipPlane> planes;
     int bits = 8;
     bool transparent = false, perspective = false, noHalos = false, cpu = false, quiet = false,
          listPresets = false, help = false;
@@ -106,6 +117,53 @@ Args parse(int argc, char** argv) {
             if (!halo::parseContextKind(k, a.context)) throw UsageError{"--context: osmesa or egl (got '" + k + "')"};
         } else if (f == "--transparent") a.transparent = true;
         else if (f == "--perspective") a.perspective = true;
+        else if (f == "--sample-distance") {
+            const std::string v = value(i, "--sample-distance");
+            char* end = nullptr;
+            const double ds = std::strtod(v.c_str(), &end);
+            if (end == v.c_str() || *end || !(ds >= 0.01 && ds <= 16))
+                throw UsageError{"--sample-distance: a number from 0.01 to 16 voxels (got '" + v + "')"};
+            a.sampleDistance = ds;
+        }
+        else if (f == "--crop" || f == "--clip-plane") {
+            const std::string v = value(i, f.c_str());
+            std::vector<double> n;
+            std::size_t pos = 0;
+            while (pos <= v.size()) {
+                const std::size_t comma = std::min(v.find(',', pos), v.size());
+                const std::string part = v.substr(pos, comma - pos);
+                char* end = nullptr;
+                const double x = std::strtod(part.c_str(), &end);
+                if (part.empty() || *end || !std::isfinite(x)) throw UsageError{f + ": '" + v + "' is not six numbers separated by commas"};
+                n.push_back(x);
+                pos = comma + 1;
+            }
+            if (n.size() != 6) throw UsageError{f + ": '" + v + "' is not six numbers separated by commas"};
+            if (f == "--crop") {
+                const glm::dvec3 lo(n[0], n[1], n[2]), hi(n[3], n[4], n[5]);
+                for (int k = 0; k < 3; ++k)
+                    if (!(lo[k] >= 0 && hi[k] <= 1 && lo[k] < hi[k]))
+                        throw UsageError{"--crop: fractions of the box, 0 <= lo < hi <= 1 on each axis (got '" + v + "')"};
+                a.crop = std::pair{lo, hi};
+            } else {
+                halo::ClipPlane p;
+                p.point = {n[0], n[1], n[2]};
+                p.normal = {n[3], n[4], n[5]};
+                if (!(glm::length(p.normal) > 1e-9)) throw UsageError{"--clip-plane: the normal must not be zero"};
+                p.normal = glm::normalize(p.normal);
+                if (int(a.planes.size()) >= halo::kMaxClipPlanes)
+                    throw UsageError{"--clip-plane: at most " + std::to_string(halo::kMaxClipPlanes) + " planes"};
+                a.planes.push_back(p);
+            }
+        }
+        else if (f == "--M") {
+            const std::string v = value(i, "--M");
+            char* end = nullptr;
+            const long m = std::strtol(v.c_str(), &end, 10);
+            if (end == v.c_str() || *end || m < 1 || m > 100000)
+                throw UsageError{"--M: slices per halo generation, 1 to 100000 (got '" + v + "')"};
+            a.slicesPerGeneration = int(m);
+        }
         else if (f == "--no-halos") a.noHalos = true;
         else if (f == "--cpu-reference") a.cpu = true;
         else if (f == "--quiet" || f == "-q") a.quiet = true;
@@ -171,6 +229,17 @@ int main(int argc, char** argv) {
         if (a.size) { scene.width = a.size->first; scene.height = a.size->second; }
         if (a.transparent) scene.render.transparentBackground = true;
         if (a.perspective) scene.camera.projection = halo::Projection::Perspective;
+        if (a.sampleDistance) scene.render.sampleDistance = *a.sampleDistance;
+        if (a.crop) {
+            scene.clipping.cropLo = a.crop->first;
+            scene.clipping.cropHi = a.crop->second;
+        }
+        for (const auto& p : a.planes) {
+            if (int(scene.clipping.planes.size()) >= halo::kMaxClipPlanes)
+                throw halo::InputError("--clip-plane: the scene already has " + std::to_string(scene.clipping.planes.size()) + " planes; at most " + std::to_string(halo::kMaxClipPlanes));
+            scene.clipping.planes.push_back(p);
+        }
+        if (a.slicesPerGeneration) scene.haloSettings.slicesPerGeneration = *a.slicesPerGeneration;
         if (!a.view.empty()) { report.standardView = a.view; report.hasRotation = false; }
         if (!a.orient.empty()) scene.volume.orientation = a.orient;
         log(scene.volume.path.empty() ? "loading the built-in demo volume (" + std::to_string(scene.volume.demoSize) + "^3)"

@@ -225,6 +225,7 @@ Image renderCpuReference(const Volume& volume, const Scene& scene, int width, in
     const int M = anyHalo ? std::max(1, scene.haloSettings.slicesPerGeneration) : fs.sliceCount;
     const int N = std::clamp(scene.haloSettings.spreadingPasses, 0, 16);
     const double termination = anyHalo ? 2.0 : rs.earlyTermination;
+    const int substeps = std::clamp(rs.seedSubsteps, 1, kMaxSeedSubsteps);
 
     const std::size_t np = std::size_t(width) * height;
     std::vector<glm::dvec4> color(np, glm::dvec4(0));
@@ -354,22 +355,41 @@ Image renderCpuReference(const Volume& volume, const Scene& scene, int width, in
                     const double w = (1.0 - I.a) * a;
                     I += glm::dvec4(rgb * w, w);
                     if (anyHalo) {
-                        const double ndv = hasNormal ? std::fabs(glm::dot(n, r.dWorld)) : 1.0;
-                        const glm::dvec3 ne = worldToEye3 * n;
-                        const double pl2 = ne.x * ne.x + ne.y * ne.y;
-                        const double theta = std::atan2(ne.x, ne.y);
-                        const glm::dvec3 pw = r.oWorld + t * r.dWorld;
-                        for (int j = 0; j < kMaxHalos; ++j) {
-                            const HaloEval& h = halos[j];
-                            if (!h.active) continue;
-                            const double hv = h.linked ? (tfMaxAlpha > 0 ? c.a / tfMaxAlpha : 0.0)
-                                                       : h.hv.evaluate(f);
-                            const double hd = hasNormal && pl2 > kDirectionEpsilon ? h.hd.evaluate(theta) : h.hdMean;
-                            const double hp = focusWeight(h.focus, pw);
-                            const double edge = std::min(kSeedEdgeCap, guardedPow(gm * h.gradScale, h.alpha) *
-                                                                           guardedPow(1.0 - ndv, h.beta));
-                            const double s = hv * hd * hp * edge;
-                            S[j] = std::max(S[j], std::clamp(s, 0.0, 1.0));
+                        // The seeds at one point (value, opacity, world gradient, position).
+                        auto seedAt = [&](double fv, double ca, const glm::dvec3& gw, const glm::dvec3& pw) {
+                            const double gmv = glm::length(gw);
+                            const bool hn = gmv > kGradientEpsilon;
+                            const glm::dvec3 nv = hn ? -gw / gmv : glm::dvec3(0);
+                            const double ndv = hn ? std::fabs(glm::dot(nv, r.dWorld)) : 1.0;
+                            const glm::dvec3 ne = worldToEye3 * nv;
+                            const double pl2 = ne.x * ne.x + ne.y * ne.y;
+                            const double theta = std::atan2(ne.x, ne.y);
+                            for (int j = 0; j < kMaxHalos; ++j) {
+                                const HaloEval& h = halos[j];
+                                if (!h.active) continue;
+                                const double hv = h.linked ? (tfMaxAlpha > 0 ? ca / tfMaxAlpha : 0.0) : h.hv.evaluate(fv);
+                                const double hd = hn && pl2 > kDirectionEpsilon ? h.hd.evaluate(theta) : h.hdMean;
+                                const double hp = focusWeight(h.focus, pw);
+                                const double edge = std::min(kSeedEdgeCap, guardedPow(gmv * h.gradScale, h.alpha) *
+                                                                               guardedPow(1.0 - ndv, h.beta));
+                                S[j] = std::max(S[j], std::clamp(hv * hd * hp * edge, 0.0, 1.0));
+                            }
+                        };
+                        seedAt(f, c.a, g3, r.oWorld + t * r.dWorld);
+                        // Seed sub-samples within the slice's segment (see the decision at the top).
+                        for (int i = 0; i < substeps && substeps > 1; ++i) {
+                            const double off = (i + 0.5) / substeps - 0.5;
+                            if (std::fabs(off) < 1e-6 || (k == r.k0 && off < 0) || (k == r.k1 && off > 0)) continue;
+                            const double ts = t + off * fs.step / r.c;
+                            const glm::dvec3 ps = r.oTex + ts * r.dTex;
+                            const double fsv = sample(ps);
+                            glm::dvec3 gs;
+                            for (int ax = 0; ax < 3; ++ax) {
+                                glm::dvec3 e(0);
+                                e[ax] = texStep[ax];
+                                gs[ax] = (sample(ps + e) - sample(ps - e)) / (2.0 * sp[ax]) * unit;
+                            }
+                            seedAt(fsv, scene.transferFunction.evaluate(fsv).a, fs.axes * gs, r.oWorld + ts * r.dWorld);
                         }
                     }
                     if (I.a >= termination) break;
@@ -383,7 +403,6 @@ Image renderCpuReference(const Volume& volume, const Scene& scene, int width, in
         generate();
         for (; !pending.empty(); pending.pop_front()) apply(pending.front());
     }
-    (void)anyOcclusive;
 
     Image out(width, height);
     const glm::dvec4 bg = rs.background;

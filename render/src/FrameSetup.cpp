@@ -43,6 +43,15 @@ FrameSetup makeFrameSetup(const Scene& scene, const Volume& volume, int width, i
     }
     const glm::dmat4 worldToTex = scaleShift * glm::dmat4(glm::transpose(f.axes));
     f.eyeToTex = worldToTex * eyeToWorld;
+    // Cutaways: the crop box narrows the clip box; planes go to eye space.
+    f.clipLo = glm::clamp(scene.clipping.cropLo, 0.0, 1.0);
+    f.clipHi = glm::clamp(scene.clipping.cropHi, 0.0, 1.0);
+    for (const ClipPlane& p : scene.clipping.planes) {
+        if (!p.enabled || !(glm::length(p.normal) > 1e-12)) continue;
+        const glm::dvec3 n = glm::normalize(glm::dmat3(f.view) * p.normal);
+        const glm::dvec3 q = glm::dvec3(f.view * glm::dvec4(p.point, 1.0));
+        f.planesEye.emplace_back(n, glm::dot(n, q));
+    }
 
     double dlo = std::numeric_limits<double>::infinity(), dhi = -dlo;
     for (int c = 0; c < 8; ++c) {
@@ -93,6 +102,17 @@ bool FrameSetup::sliceRange(const glm::dvec3& origin, const glm::dvec3& dir, int
         if (ta > tb) std::swap(ta, tb);
         t0 = std::max(t0, ta);
         t1 = std::min(t1, tb);
+    }
+    for (const glm::dvec4& pl : planesEye) {
+        const glm::dvec3 n(pl);
+        const double den = glm::dot(n, dir), num = pl.w - glm::dot(n, origin);
+        if (std::fabs(den) < 1e-300) {
+            if (num < 0) return false;
+            continue;
+        }
+        const double th = num / den;
+        if (den > 0) t1 = std::min(t1, th);
+        else t0 = std::max(t0, th);
     }
     if (!(t0 <= t1)) return false;
     const double c = -dir.z, d0 = -origin.z;

@@ -141,7 +141,52 @@ ImageDifference compareImages(const Image& a, const Image& b) {
             ++windows;
         }
     d.ssim = windows ? ssimSum / windows : 1.0;
+    d.stripe = stripeMeasure(a, b);
     return d;
+}
+
+double stripeMeasure(const Image& a, const Image& b) {
+    if (a.width != b.width || a.height != b.height) throw RenderError("image sizes differ");
+    const int w = a.width, h = a.height;
+    if (w == 0 || h == 0) return 0;
+    // Luminance over white, its 5x5 box blur (edges clamped), and the high-pass image - blur.
+    auto highPass = [&](const Image& im) {
+        std::vector<double> l(std::size_t(w) * h), out(l.size());
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const float* p = im.at(x, y);
+                l[std::size_t(y) * w + x] = 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2] + (1.0 - p[3]);
+            }
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                double sum = 0;
+                for (int dy = -2; dy <= 2; ++dy)
+                    for (int dx = -2; dx <= 2; ++dx)
+                        sum += l[std::size_t(std::clamp(y + dy, 0, h - 1)) * w + std::clamp(x + dx, 0, w - 1)];
+                out[std::size_t(y) * w + x] = l[std::size_t(y) * w + x] - sum / 25.0;
+            }
+        return out;
+    };
+    const std::vector<double> ha = highPass(a), hb = highPass(b);
+    std::vector<double> diff(ha.size());
+    for (std::size_t i = 0; i < ha.size(); ++i) diff[i] = std::fabs(ha[i] - hb[i]);
+    const std::size_t k = std::min(diff.size() - 1, std::size_t(std::floor(0.995 * double(diff.size()))));
+    std::nth_element(diff.begin(), diff.begin() + std::ptrdiff_t(k), diff.end());
+    return diff[k] * 255.0;
+}
+
+Image boxDownsample(const Image& img, int factor) {
+    if (factor < 1 || img.width % factor || img.height % factor)
+        throw RenderError("cannot box-downsample " + std::to_string(img.width) + "x" + std::to_string(img.height) +
+                          " by " + std::to_string(factor));
+    Image o(img.width / factor, img.height / factor);
+    const float inv = 1.0f / float(factor * factor);
+    for (int y = 0; y < o.height; ++y)
+        for (int x = 0; x < o.width; ++x)
+            for (int dy = 0; dy < factor; ++dy)
+                for (int dx = 0; dx < factor; ++dx)
+                    for (int c = 0; c < 4; ++c) o.at(x, y)[c] += img.at(x * factor + dx, y * factor + dy)[c] * inv;
+    return o;
 }
 
 Image differenceImage(const Image& a, const Image& b, float gain) {

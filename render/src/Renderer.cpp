@@ -473,8 +473,9 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
         } else {
             // Voxels bLo*8 .. bHi*8+7 (the apron is inside the brick ranges): samples beyond half
             // a voxel outside them read nothing else.
-            fsClip.clipLo = glm::clamp((glm::dvec3(bLo * Impl::kBrick) - 0.5) / dm, 0.0, 1.0);
-            fsClip.clipHi = glm::clamp((glm::dvec3(bHi * Impl::kBrick + Impl::kBrick) + 0.5) / dm, 0.0, 1.0);
+            // Intersected with the scene's crop box (already in fs).
+            fsClip.clipLo = glm::max(fs.clipLo, glm::clamp((glm::dvec3(bLo * Impl::kBrick) - 0.5) / dm, 0.0, 1.0));
+            fsClip.clipHi = glm::min(fs.clipHi, glm::clamp((glm::dvec3(bHi * Impl::kBrick + Impl::kBrick) + 0.5) / dm, 0.0, 1.0));
         }
     }
 
@@ -542,6 +543,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     if (hvTexture) defs.push_back("HV_TEXTURE");
     if (hdTexture) defs.push_back("HD_TEXTURE");
     if (anyFocus) defs.push_back("FOCUS");
+    defs.push_back("SEED_SUBSTEPS " + std::to_string(anyHalo ? std::clamp(scene.render.seedSubsteps, 1, kMaxSeedSubsteps) : 1));
     defs.push_back("OCC_MASK " + std::to_string(occMask));
     defs.push_back("EMI_MASK " + std::to_string(emiMask));
     const GLuint slab = d.shaders.program("fullscreen.vert", "slab.frag", defs);
@@ -597,6 +599,8 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
                                    fsClip.clipHi.x, fsClip.clipHi.y, fsClip.clipHi.z};
         for (int c = 0; c < 4; ++c)
             for (int r = 0; r < 4; ++r) key.push_back(fs.eyeToTex[c][r]);
+        for (const glm::dvec4& pl : fs.planesEye)
+            for (int c = 0; c < 4; ++c) key.push_back(pl[c]);
         if (key != d.rangeKey) {
             d.rangeData.assign(std::size_t(width) * height * 2, 0);
             for (int y = 0; y < height; ++y)

@@ -356,6 +356,36 @@ Scene sceneFromJson(const std::string& text, const std::string& origin, const st
             s.render.transparentBackground = r.boolean("transparentBackground", s.render.transparentBackground);
             s.render.earlyTermination = r.number("earlyTermination", s.render.earlyTermination, 0.5, 1);
             s.render.precomputedGradients = r.boolean("precomputedGradients", s.render.precomputedGradients);
+            s.render.seedSubsteps = r.integer("seedSubsteps", s.render.seedSubsteps, 1, kMaxSeedSubsteps);
+        }
+        if (root.has("clipping")) {
+            Obj cl(root.at("clipping"), "$.clipping", c);
+            if (cl.has("crop")) {
+                Obj cr(cl.at("crop"), "$.clipping.crop", c);
+                s.clipping.cropLo = cr.vec<3>("lo", s.clipping.cropLo, 0, 1);
+                s.clipping.cropHi = cr.vec<3>("hi", s.clipping.cropHi, 0, 1);
+                for (int a = 0; a < 3; ++a)
+                    if (!(s.clipping.cropLo[a] < s.clipping.cropHi[a]))
+                        c.fail("$.clipping.crop", "lo must be below hi on every axis (axis " + std::to_string(a) + ": " +
+                                                      std::to_string(s.clipping.cropLo[a]) + " >= " + std::to_string(s.clipping.cropHi[a]) + ")");
+            }
+            if (cl.has("planes")) {
+                const json& arr = arrayAt(cl, "planes");
+                if (arr.size() > std::size_t(kMaxClipPlanes))
+                    c.fail("$.clipping.planes", std::to_string(arr.size()) + " planes; at most " + std::to_string(kMaxClipPlanes));
+                for (std::size_t i = 0; i < arr.size(); ++i) {
+                    const std::string path = "$.clipping.planes[" + std::to_string(i) + "]";
+                    Obj po(arr[i], path, c);
+                    ClipPlane pl;
+                    pl.point = po.vec<3>("point", pl.point, -1e6, 1e6);
+                    if (!po.has("normal")) c.fail(path + ".normal", "missing");
+                    pl.normal = po.vec<3>("normal", pl.normal, -1e6, 1e6);
+                    if (!(glm::length(pl.normal) > 1e-9)) c.fail(path + ".normal", "must not be zero");
+                    pl.normal = glm::normalize(pl.normal);
+                    pl.enabled = po.boolean("enabled", true);
+                    s.clipping.planes.push_back(pl);
+                }
+            }
         }
         if (root.has("output")) {
             Obj o(root.at("output"), "$.output", c);
@@ -425,7 +455,19 @@ std::string sceneToJson(const Scene& s, const std::string& baseDir) {
                    {"background", vecJson<4>(r.background)},
                    {"transparentBackground", r.transparentBackground},
                    {"earlyTermination", r.earlyTermination},
-                   {"precomputedGradients", r.precomputedGradients}};
+                   {"precomputedGradients", r.precomputedGradients},
+                   {"seedSubsteps", r.seedSubsteps}};
+    if (s.clipping.cropped() || !s.clipping.planes.empty()) {
+        json cl = json::object();
+        if (s.clipping.cropped()) cl["crop"] = {{"lo", vecJson<3>(s.clipping.cropLo)}, {"hi", vecJson<3>(s.clipping.cropHi)}};
+        if (!s.clipping.planes.empty()) {
+            json arr = json::array();
+            for (const auto& p : s.clipping.planes)
+                arr.push_back({{"point", vecJson<3>(p.point)}, {"normal", vecJson<3>(p.normal)}, {"enabled", p.enabled}});
+            cl["planes"] = arr;
+        }
+        j["clipping"] = cl;
+    }
     j["output"] = {{"width", s.width}, {"height", s.height}};
     j["haloSettings"] = {{"M", s.haloSettings.slicesPerGeneration}, {"N", s.haloSettings.spreadingPasses},
                          {"depthWindow", s.haloSettings.depthWindow},

@@ -58,7 +58,18 @@ ContentBox visibleContent(const Volume& v, const ColorRamp& tf) {
 }
 
 void frameVisibleContent(Scene& s, const Volume& v) {
-    const ContentBox b = visibleContent(v, s.transferFunction);
+    ContentBox b = visibleContent(v, s.transferFunction);
+    // Only what the crop box keeps.
+    const glm::dvec3 ext = v.extent();
+    const glm::dvec3 lo = (s.clipping.cropLo - 0.5) * ext, hi = (s.clipping.cropHi - 0.5) * ext;
+    const glm::dvec3 nlo = glm::max(b.lo, lo), nhi = glm::min(b.hi, hi);
+    if (nlo.x < nhi.x && nlo.y < nhi.y && nlo.z < nhi.z) {
+        b.lo = nlo;
+        b.hi = nhi;
+    } else {
+        b.lo = lo;
+        b.hi = hi;
+    }
     s.camera.fitBox(b.lo, b.hi, sceneAxes(s, v));
 }
 

@@ -13,6 +13,8 @@
 //   the eye. A sample on plane k lies where the ray's depth -z_eye equals d_k, so the ray length
 //   between two planes is step / c with c = -dir.z (the per-pixel opacity correction uses it).
 // - The opacity correction's reference length is one voxel of the smallest spacing.
+#include <vector>
+
 #include <glm/glm.hpp>
 
 namespace halo {
@@ -35,6 +37,8 @@ struct FrameSetup {
     /// The part of the box (texture coordinates) rays are clipped to: all of it by default; the
     /// GL renderer narrows it to the bricks a frame can see or seed (empty-space skipping).
     glm::dvec3 clipLo{0.0}, clipHi{1.0};
+    /// The scene's enabled clip planes in eye space: a point p is kept where dot(xyz, p) <= w.
+    std::vector<glm::dvec4> planesEye;
     /// Columns: world directions of the volume's index axes (Volume::displayAxes()).
     glm::dmat3 axes{1.0};
 

@@ -29,8 +29,10 @@ struct HaloParams {
     bool linkToTransferFunction = false;
     AngularFunction directionalInfluence;
     FocusRegion focus;
-    double alpha = 32;         ///< exponent on the scaled gradient magnitude
-    double beta = 0.125;       ///< exponent on the contour term (1 - |n.v|)
+    // The scan lost which exponent is which; we read alpha = 0.125 on the gradient and beta = 32
+    // on the contour term: seeds at contours only, no stripes (docs/halo-pipeline.md).
+    double alpha = 0.125;      ///< exponent on the scaled gradient magnitude
+    double beta = 32;          ///< exponent on the contour term (1 - |n.v|)
     /// |grad f| (normalised value per voxel) is multiplied by this before the exponent alpha;
     /// 0 means "auto": 1 / Volume gradient reference (see Scene.h, autoGradientScale).
     double gradientScale = 0;

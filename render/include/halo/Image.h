@@ -40,7 +40,15 @@ struct ImageDifference {
     double maxAbs = 0;    ///< largest channel difference
     int maxX = 0, maxY = 0;
     double ssim = 1;      ///< mean SSIM of the luminance (8x8 windows, stride 4)
+    double stripe = 0;    ///< stripeMeasure(a, b), in 1/255
 };
+/// What thin structured differences (lines, stripes) cannot hide from: the 99.5th percentile of
+/// |high-pass(a) - high-pass(b)| of the luminance over white, where high-pass is the image minus
+/// its 5x5 box blur, in units of 1/255. A global RMSE averages a 1-pixel line away; this does not,
+/// and a smooth change of brightness leaves it near 0.
+double stripeMeasure(const Image& a, const Image& b);
+/// Averages factor x factor blocks (the size must divide). Throws RenderError.
+Image boxDownsample(const Image& img, int factor);
 /// Compares two images of the same size. Throws RenderError on a size mismatch.
 ImageDifference compareImages(const Image& a, const Image& b);
 /// |a - b| * gain as an image, for failure reports.

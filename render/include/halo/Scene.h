@@ -45,11 +45,37 @@ struct RenderSettings {
     /// GL only: read gradients from a per-voxel central-difference texture (one fetch instead
     /// of six; the same values up to half-float precision).
     bool precomputedGradients = true;
+    /// Seed samples per slice (1: the slice's own sample only). More find the thin contours that
+    /// fall between slices, without the colour's cost of a smaller sample distance.
+    int seedSubsteps = 3;
     bool operator==(const RenderSettings&) const = default;
+};
+
+/// A cut: removes the half-space its normal points into (world mm, the volume's box centred at
+/// the origin).
+struct ClipPlane {
+    glm::dvec3 point{0, 0, 0};
+    glm::dvec3 normal{0, -1, 0};
+    bool enabled = true;
+    bool operator==(const ClipPlane&) const = default;
+};
+
+constexpr int kMaxClipPlanes = 6;
+constexpr int kMaxSeedSubsteps = 8;
+
+/// Cutaways: a crop box and clip planes. Rays, seeds and picking see only what is kept, in the
+/// GL renderer and the CPU reference alike (both take their ray segments from FrameSetup).
+struct Clipping {
+    /// Crop box as fractions of the volume's box along its index axes i, j, k.
+    glm::dvec3 cropLo{0, 0, 0}, cropHi{1, 1, 1};
+    std::vector<ClipPlane> planes;  ///< at most kMaxClipPlanes
+    bool operator==(const Clipping&) const = default;
+    bool cropped() const { return cropLo != glm::dvec3(0) || cropHi != glm::dvec3(1); }
 };
 
 struct Scene {
     VolumeSource volume;
+    Clipping clipping;
     ColorRamp transferFunction;
     Camera camera;
     RenderSettings render;
