@@ -17,6 +17,7 @@ add_library(halo_widgets STATIC
   ProfilePanel.cpp
   FocusPanel.cpp
   RenderSettingsPanel.cpp
+  ClippingPanel.cpp
 )
 set_target_properties(halo_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(halo_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -16,6 +16,7 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
     : QWidget(parent), model_(model), sample_(new DragField(tr("Δs (voxels)"), 0.05, 8, 3, this)),
       m_(new DragField(tr("M (slices per generation)"), 1, 64, 0, this)),
       n_(new DragField(tr("N (spreading passes)"), 0, 12, 0, this)),
+      substeps_(new DragField(tr("seed samples per slice"), 1, halo::kMaxSeedSubsteps, 0, this)),
       ambient_(new DragField(tr("ambient"), 0, 1, 2, this)), diffuse_(new DragField(tr("diffuse"), 0, 1, 2, this)),
       specular_(new DragField(tr("specular"), 0, 1, 2, this)), shading_(new QCheckBox(tr("Shading"), this)),
       transparent_(new QCheckBox(tr("Transparent background (export)"), this)), projection_(new QComboBox(this)),
@@ -23,6 +24,8 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
     sample_->setLogarithmic(true);
     m_->setStep(0.1);
     n_->setStep(0.05);
+    substeps_->setStep(0.05);
+    substeps_->setToolTip(tr("More seed samples between slices find thin contours without a smaller sample distance"));
     projection_->addItem(tr("Orthographic"));
     projection_->addItem(tr("Perspective"));
     auto* form = new QFormLayout(this);
@@ -30,6 +33,7 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
     form->addRow(sample_);
     form->addRow(m_);
     form->addRow(n_);
+    form->addRow(substeps_);
     form->addRow(shading_);
     form->addRow(ambient_);
     form->addRow(diffuse_);
@@ -46,6 +50,7 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
     bind(sample_, tr("Sample distance"), [](halo::Scene& s, double v) { s.render.sampleDistance = v; });
     bind(m_, tr("Slices per generation"), [](halo::Scene& s, double v) { s.haloSettings.slicesPerGeneration = int(std::lround(v)); });
     bind(n_, tr("Spreading passes"), [](halo::Scene& s, double v) { s.haloSettings.spreadingPasses = int(std::lround(v)); });
+    bind(substeps_, tr("Seed samples per slice"), [](halo::Scene& s, double v) { s.render.seedSubsteps = int(std::lround(v)); });
     bind(ambient_, tr("Ambient light"), [](halo::Scene& s, double v) { s.render.lighting.ambient = v; });
     bind(diffuse_, tr("Diffuse light"), [](halo::Scene& s, double v) { s.render.lighting.diffuse = v; });
     bind(specular_, tr("Specular light"), [](halo::Scene& s, double v) { s.render.lighting.specular = v; });
@@ -71,6 +76,7 @@ void RenderSettingsPanel::refresh() {
     sample_->setValue(s.render.sampleDistance);
     m_->setValue(s.haloSettings.slicesPerGeneration);
     n_->setValue(s.haloSettings.spreadingPasses);
+    substeps_->setValue(s.render.seedSubsteps);
     ambient_->setValue(s.render.lighting.ambient);
     diffuse_->setValue(s.render.lighting.diffuse);
     specular_->setValue(s.render.lighting.specular);

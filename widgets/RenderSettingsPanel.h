@@ -1,5 +1,6 @@
 #pragma once
-// Dock content: sampling, the shared halo settings M and N, shading, projection, background.
+// Dock content: sampling (and seed samples per slice), the shared halo settings M and N,
+// shading, projection, background.
 #include <QWidget>
 
 class QCheckBox;
@@ -20,7 +21,7 @@ private:
     void refresh();
 
     SceneModel* model_;
-    DragField *sample_, *m_, *n_, *ambient_, *diffuse_, *specular_;
+    DragField *sample_, *m_, *n_, *substeps_, *ambient_, *diffuse_, *specular_;
     QCheckBox *shading_, *transparent_;
     QComboBox* projection_;
     ColorButton* background_;

@@ -32,6 +32,7 @@
 
 #include <iostream>
 
+#include "ClippingPanel.h"
 #include "DirectionPanel.h"
 #include "FocusPanel.h"
 #include "HaloView.h"
@@ -72,6 +73,7 @@ constexpr DockName kDockNames[] = {
     {"ValueInfluenceDock", "value-influence"},     {"DirectionDock", "direction"},
     {"ProfileDock", "profile"},                    {"FocusDock", "focus"},
     {"RenderSettingsDock", "render"},              {"HistoryDock", "history"},
+    {"ClippingDock", "clipping"},
 };
 } // namespace
 
@@ -142,12 +144,14 @@ void MainWindow::buildDocks() {
     auto* focus = addDock(focusPanel, "FocusDock", tr("Focus"), Qt::LeftDockWidgetArea);
     auto* render = addDock(new RenderSettingsPanel(model_), "RenderSettingsDock", tr("Render settings"), Qt::LeftDockWidgetArea);
     auto* history = addDock(new QUndoView(model_->undoStack()), "HistoryDock", tr("History"), Qt::LeftDockWidgetArea);
+    auto* clipping = addDock(new ClippingPanel(model_), "ClippingDock", tr("Clipping"), Qt::LeftDockWidgetArea);
     auto* tf = addDock(new TransferFunctionPanel(model_), "TransferFunctionDock", tr("Transfer function"), Qt::RightDockWidgetArea);
     auto* profile = addDock(new ProfilePanel(model_), "ProfileDock", tr("Profile"), Qt::RightDockWidgetArea);
     auto* value = addDock(new ValueInfluencePanel(model_), "ValueInfluenceDock", tr("Value influence"), Qt::RightDockWidgetArea);
     auto* direction = addDock(new DirectionPanel(model_), "DirectionDock", tr("Direction"), Qt::RightDockWidgetArea);
     tabifyDockWidget(focus, render);
     tabifyDockWidget(render, history);
+    tabifyDockWidget(history, clipping);
     focus->raise();
     tabifyDockWidget(profile, value);
     tabifyDockWidget(value, direction);

@@ -4,6 +4,7 @@
 #include <QCheckBox>
 #include <QListWidget>
 #include <QMouseEvent>
+#include <QPushButton>
 #include <QTest>
 #include <QUndoStack>
 
@@ -11,6 +12,7 @@
 #include <numbers>
 
 #include "AngularBrush.h"
+#include "ClippingPanel.h"
 #include "DirectionPanel.h"
 #include "DragField.h"
 #include "HalosPanel.h"
@@ -223,6 +225,39 @@ private slots:
         QVERIFY(sharp.evaluate(0.3).a == 1.0 && sharp.evaluate(0.9).a == 1.0);
         const auto fade = profilePreset(ProfileShape::ColorFade, {1, 0, 0}, {0, 0, 1});
         QVERIFY(fade.evaluate(1.0).r == 1.0 && fade.evaluate(0.2).b == 1.0);
+    }
+
+    void clippingPanelCutsAndCrops() {
+        SceneModel m;
+        setUp(m);
+        ClippingPanel panel(&m);
+        panel.resize(340, 520);
+        panel.show();
+        const halo::Scene s0 = m.scene();
+        QPushButton* add = nullptr;
+        for (QPushButton* b : panel.findChildren<QPushButton*>())
+            if (b->text() == "Add cut") add = b;
+        QVERIFY(add);
+        add->click();
+        QCOMPARE(int(m.scene().clipping.planes.size()), 1);
+        // Faces the viewer: the normal points from the target towards the eye.
+        const glm::dvec3 towards = glm::normalize(m.scene().camera.rotation * glm::dvec3(0, 0, 1));
+        QVERIFY(glm::length(m.scene().clipping.planes[0].normal - towards) < 1e-9);
+        QCOMPARE(panel.currentPlane(), 0);
+        const halo::Scene cut = m.scene();
+        // The crop's first field ("i from") by a drag: one merged step, within [0, hi - 0.01].
+        auto* iFrom = panel.findChildren<DragField*>().at(1);  // after the plane offset field
+        const QPointF c(iFrom->width() / 2.0, iFrom->height() / 2.0);
+        drag(iFrom, c, c + QPointF(100, 0), {}, 10);
+        QVERIFY(m.scene().clipping.cropLo.x > 0.1 && m.scene().clipping.cropLo.x < 0.99);
+        QCOMPARE(m.undoStack()->count(), 2);
+        checkUndoRedo(m, 2, s0, m.scene());
+        m.undoStack()->undo();
+        QVERIFY(m.scene() == cut);
+        // Switching the cut off through its tick.
+        auto* list = panel.findChild<QListWidget*>();
+        list->item(0)->setCheckState(Qt::Unchecked);
+        QVERIFY(!m.scene().clipping.planes[0].enabled);
     }
 
     void dragFieldEditsOneStep() {
