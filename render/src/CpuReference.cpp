@@ -9,6 +9,18 @@
 //   would jump from 0 to 1 as h_v leaves 0, so the smallest change of a data value at the edge of
 //   a value-influence ramp would switch a whole halo on or off; with it the seed fades in over
 //   h in [0, 1/K].
+// - Which exponent is which (the scan lost the symbols): the templates use alpha = 0.125 on the
+//   gradient and beta = 32 on the contour term. Seeds then lie at contours only (where the ray
+//   grazes a surface), as the paper says they must; the literal reading (32 on the gradient)
+//   seeds every face the viewer sees in a thin shell that slices sample unevenly, which drew
+//   stripes (stripe measure against the converged render on the CT head at 384^2: 21.4/255
+//   with it, 5.6 with the contour reading, 4.3 without halos) and outlined the head rest and the
+//   volume's box. Both stay per-halo parameters (docs/halo-pipeline.md).
+// - Seed samples per slice (RenderSettings::seedSubsteps, 3 by default): the seed is also
+//   evaluated at offsets (i + 0.5)/n - 0.5 of a slice step around each sample (the centre is the
+//   sample itself for odd n); the first and last slice of a ray keep to their inner half so no
+//   seed sample lies outside the clipped segment. Thin contours between slices are found
+//   without the colour's cost of a smaller sample distance (frame 1.27x, CT head 512^2).
 // - Seeds accumulate by max, and S is not cleared after a generation: it holds the seeds of
 //   everything in front of the current slice. The paper (Section 4) accumulates the seeds of M
 //   slices by blending "so no features will be missed; only if M is chosen too high, some depth
