@@ -1,23 +1,34 @@
 // H0 = |grad S| per channel (Section 3.2), scaled so a hard 0 -> 1 seed edge gives 1; edge
 // pixels replicate. See generateHaloFieldCpu in render/src/CpuReference.cpp.
-// At half resolution (uSeedScale 2) the seed image is first reduced by the max of each 2x2.
+// A reduced field (uScaleQ64 > 64: one field pixel spans uScaleQ64/64 frame pixels) first takes
+// the max of the seeds whose pixel centres fall in the field pixel (HaloFieldLayout).
 layout(binding = 0) uniform sampler2D uSeed;
-uniform int uSeedScale;
+uniform int uScaleQ64;
+uniform ivec2 uFieldMax;  // the last field pixel
 layout(location = 0) out vec4 oField;
+layout(location = 1) out vec4 oSeed;  // S at the field's resolution, the update's mask
 
-vec4 seedAt(ivec2 q, ivec2 hi) {
-    q = clamp(q, ivec2(0), hi);
-    if (uSeedScale == 1) return texelFetch(uSeed, q, 0);
-    ivec2 full = textureSize(uSeed, 0) - 1;
-    ivec2 b = q * 2;
-    return max(max(texelFetch(uSeed, min(b, full), 0), texelFetch(uSeed, min(b + ivec2(1, 0), full), 0)),
-               max(texelFetch(uSeed, min(b + ivec2(0, 1), full), 0), texelFetch(uSeed, min(b + ivec2(1, 1), full), 0)));
+int fieldPixelOf(int x) { return ((2 * x + 1) * 32) / uScaleQ64; }
+
+vec4 seedAt(ivec2 q) {
+    q = clamp(q, ivec2(0), uFieldMax);
+    if (uScaleQ64 == 64) return texelFetch(uSeed, q, 0);
+    ivec2 last = textureSize(uSeed, 0) - 1;
+    ivec2 a = max(ivec2(0), (q * uScaleQ64) / 64 - 1);
+    ivec2 b = min(last, ((q + 1) * uScaleQ64) / 64 + 1);
+    vec4 m = vec4(0.0);
+    for (int y = a.y; y <= b.y; ++y) {
+        if (fieldPixelOf(y) != q.y) continue;
+        for (int x = a.x; x <= b.x; ++x)
+            if (fieldPixelOf(x) == q.x) m = max(m, texelFetch(uSeed, ivec2(x, y), 0));
+    }
+    return m;
 }
 
 void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
-    ivec2 hi = (textureSize(uSeed, 0) + uSeedScale - 1) / uSeedScale - 1;
-    vec4 gx = seedAt(px + ivec2(1, 0), hi) - seedAt(px - ivec2(1, 0), hi);
-    vec4 gy = seedAt(px + ivec2(0, 1), hi) - seedAt(px - ivec2(0, 1), hi);
+    vec4 gx = seedAt(px + ivec2(1, 0)) - seedAt(px - ivec2(1, 0));
+    vec4 gy = seedAt(px + ivec2(0, 1)) - seedAt(px - ivec2(0, 1));
     oField = clamp(sqrt(gx * gx + gy * gy), 0.0, 1.0);
+    oSeed = seedAt(px);
 }

@@ -1,25 +1,35 @@
 // After a generation: the running max A of every channel's halo field (the occlusion image for
 // occlusive halos), and for emissive halos the composite of the opacity increase from
 // profile(A_old) to profile(A_new) onto the colour (see CpuReference.cpp for why).
-// Defines: EMI_MASK.
+// Defines: EMI_MASK, FIELD_SCALED.
 #include "common.glsl"
 layout(binding = 0) uniform sampler2D uField;
 layout(binding = 1) uniform sampler2D uAccIn;
 layout(binding = 2) uniform sampler2D uColorIn;
 layout(binding = 3) uniform sampler2D uSeed;  // cumulative seeds: halos lie outside their objects
 uniform vec4 uActive;
+uniform float uFieldScale;  // FIELD_SCALED: frame pixels per field pixel
+uniform int uScaleQ64;      // the same in 1/64 (HaloFieldLayout)
+layout(binding = 9) uniform sampler2D uSeedReduced;  // FIELD_SCALED: S at the field's resolution
 layout(location = 0) out vec4 oAcc;
 layout(location = 1) out vec4 oColor;
 void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
     vec4 A = texelFetch(uAccIn, px, 0);
-#ifdef FIELD_SCALE
-    // A reduced field, bilinear at this pixel's centre.
-    vec4 field = texture(uField, (gl_FragCoord.xy / float(FIELD_SCALE)) / vec2(textureSize(uField, 0)));
+#ifdef FIELD_SCALED
+    // A reduced field, bilinear at this pixel's centre (uFieldScale frame pixels a field pixel).
+    vec4 field = texture(uField, (gl_FragCoord.xy / uFieldScale) / vec2(textureSize(uField, 0)));
 #else
     vec4 field = texelFetch(uField, px, 0);
 #endif
-    vec4 An = max(A, field * (vec4(1.0) - texelFetch(uSeed, px, 0)) * uActive);
+#ifdef FIELD_SCALED
+    // Masked by the seeds of the field pixel this pixel belongs to: the same mask as at the
+    // reference size, so halos keep their shape (a thin seed line does not unmask its object).
+    vec4 mask = texelFetch(uSeedReduced, ((2 * px + 1) * 32) / uScaleQ64, 0);
+#else
+    vec4 mask = texelFetch(uSeed, px, 0);
+#endif
+    vec4 An = max(A, field * (vec4(1.0) - mask) * uActive);
     vec4 I = texelFetch(uColorIn, px, 0);
 #if EMI_MASK != 0
     for (int j = 0; j < 4; ++j) {

@@ -147,9 +147,12 @@ void HaloView::requestPreview() {
     const QSize size(std::max(16, full.width() / divisor_), std::max(16, full.height() / divisor_));
     halo::Scene s = viewScene();
     s.render.sampleDistance = std::max(s.render.sampleDistance, kPreviewSampleDistance);
-    // Halos reach about 2^N pixels: fewer passes keep their width in the scaled-up preview.
-    const int fewer = int(std::lround(std::log2(double(divisor_))));
-    s.haloSettings.spreadingPasses = std::max(0, s.haloSettings.spreadingPasses - fewer);
+    // Halos reach about 2^N pixels: fewer passes keep their width in the scaled-up preview (with a
+    // reference size the renderer does that itself).
+    if (s.haloSettings.referenceSize == 0) {
+        const int fewer = int(std::lround(std::log2(double(divisor_))));
+        s.haloSettings.spreadingPasses = std::max(0, s.haloSettings.spreadingPasses - fewer);
+    }
     previewInFlight_ = true;
     previewWanted_ = false;
     service_->requestFrame(s, size.width(), size.height(), FrameKind::Preview, revision_);

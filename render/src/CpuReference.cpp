@@ -235,7 +235,6 @@ Image renderCpuReference(const Volume& volume, const Scene& scene, int width, in
         e.profile = p.profile;
     }
     const int M = anyHalo ? std::max(1, scene.haloSettings.slicesPerGeneration) : fs.sliceCount;
-    const int N = std::clamp(scene.haloSettings.spreadingPasses, 0, 16);
     const double termination = anyHalo ? 2.0 : rs.earlyTermination;
     const int substeps = std::clamp(rs.seedSubsteps, 1, kMaxSeedSubsteps);
 
@@ -263,12 +262,28 @@ Image renderCpuReference(const Volume& volume, const Scene& scene, int width, in
     // the seeds gathered meanwhile (see the decision at the top of this file).
     const int lag = haloLagGenerations(scene.haloSettings, scene.render.sampleDistance, M);
     std::deque<std::vector<glm::dvec4>> pending;
+    // A reduced field is masked by the max of the seeds in each field pixel (the same mask as at
+    // the reference size); a full one by the seeds themselves.
+    const HaloFieldLayout maskLayout = haloFieldLayout(scene.haloSettings, width, height);
+    std::vector<glm::dvec4> reducedSeed;
     auto apply = [&](const std::vector<glm::dvec4>& fieldIn) {
+        const int q = maskLayout.scaleQ64;
+        if (q != 64) {
+            reducedSeed.assign(std::size_t(maskLayout.width) * maskLayout.height, glm::dvec4(0));
+            for (int y = 0; y < height; ++y)
+                for (int x = 0; x < width; ++x) {
+                    glm::dvec4& r = reducedSeed[std::size_t(fieldPixelOf(y, q)) * maskLayout.width + fieldPixelOf(x, q)];
+                    r = glm::max(r, seed[std::size_t(y) * width + x]);
+                }
+        }
         // Update: running max of the masked field; emissive increments in channel order.
         for (std::size_t i = 0; i < np; ++i) {
+            const int px = int(i % std::size_t(width)), py = int(i / std::size_t(width));
+            const glm::dvec4& mask = q == 64 ? seed[i]
+                                             : reducedSeed[std::size_t(fieldPixelOf(py, q)) * maskLayout.width + fieldPixelOf(px, q)];
             for (int j = 0; j < kMaxHalos; ++j) {
                 if (!halos[j].active) continue;
-                const double aOld = acc[i][j], aNew = std::max(aOld, fieldIn[i][j] * (1.0 - seed[i][j]));
+                const double aOld = acc[i][j], aNew = std::max(aOld, fieldIn[i][j] * (1.0 - mask[j]));
                 acc[i][j] = aNew;
                 if (!halos[j].emissive) continue;
                 const double pOld = mapProfile(halos[j], aOld).a;
@@ -281,22 +296,25 @@ Image renderCpuReference(const Volume& volume, const Scene& scene, int width, in
             }
         }
     };
-    // Half resolution: seeds reduced by the max of each 2x2, one spreading pass fewer, the field
-    // read back bilinearly at each frame pixel's centre (clamped at the edges).
-    const int fscale = scene.haloSettings.halfResolution ? 2 : 1;
-    const int fw = (width + fscale - 1) / fscale, fh = (height + fscale - 1) / fscale;
-    const int fieldPasses = std::max(0, N - (fscale - 1));
+    // A reduced field (a reference size, half resolution; HaloFieldLayout): seeds reduced by the
+    // max over the frame pixels whose centres fall in a field pixel, the field read back
+    // bilinearly at each frame pixel's centre (clamped at the edges).
+    const HaloFieldLayout layout = haloFieldLayout(scene.haloSettings, width, height);
+    const int fq = layout.scaleQ64;
+    const double fscale = layout.scale();
+    const int fw = layout.width, fh = layout.height;
+    const int fieldPasses = layout.passes;
     auto generate = [&] {
         for (int j = 0; j < kMaxHalos; ++j) {
             if (!halos[j].active) continue;
             std::vector<double> s(std::size_t(fw) * fh, 0.0);
             for (int y = 0; y < height; ++y)
                 for (int x = 0; x < width; ++x) {
-                    double& t = s[std::size_t(y / fscale) * fw + x / fscale];
+                    double& t = s[std::size_t(fieldPixelOf(y, fq)) * fw + fieldPixelOf(x, fq)];
                     t = std::max(t, seed[std::size_t(y) * width + x][j]);
                 }
             const std::vector<double> hf = generateHaloFieldCpu(s, fw, fh, fieldPasses, halos[j].spread);
-            if (fscale == 1) {
+            if (fq == 64) {
                 for (std::size_t i = 0; i < np; ++i) field[i][j] = hf[i];
                 continue;
             }

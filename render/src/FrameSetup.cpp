@@ -123,6 +123,26 @@ bool FrameSetup::sliceRange(const glm::dvec3& origin, const glm::dvec3& dir, int
     return kFirst <= kLast;
 }
 
+HaloFieldLayout haloFieldLayout(const HaloSharedSettings& s, int width, int height) {
+    HaloFieldLayout L;
+    int n = std::clamp(s.spreadingPasses, 0, 16);
+    int k = 64;
+    if (s.referenceSize > 0) {
+        const double ratio = double(std::min(width, height)) / double(s.referenceSize);
+        if (ratio >= 1.0) k = std::clamp(int(std::lround(ratio * 64.0)), 64, 64 * 64);
+        else n = std::max(0, n - int(std::lround(std::log2(1.0 / ratio))));  // a smaller image: less reach
+    }
+    if (s.halfResolution) {  // half the field's resolution, one pass fewer: about the same reach
+        k *= 2;
+        n = std::max(0, n - 1);
+    }
+    L.scaleQ64 = k;
+    L.width = fieldPixelOf(std::max(1, width) - 1, k) + 1;
+    L.height = fieldPixelOf(std::max(1, height) - 1, k) + 1;
+    L.passes = n;
+    return L;
+}
+
 double guardedPow(double x, double e) {
     const double l = e * std::log2(std::max(x, 1e-30));
     return std::exp2(std::clamp(l, -126.0, 100.0));

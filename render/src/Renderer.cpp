@@ -186,8 +186,10 @@ struct Renderer::Impl {
 
     // Frame targets.
     int w = 0, h = 0;
-    int fieldScale = 1, fw = 0, fh = 0;  // halo field resolution: full or half
+    HaloFieldLayout field;  // the halo field's resolution (HaloFieldLayout)
+    int fw = 0, fh = 0;
     gl::Texture color[2], acc[2], seed, h0, spread[2], out;
+    gl::Texture seedReduced;  // S at the field's resolution (the mask of a reduced field)
     gl::Framebuffer slabFbo[2], updateFbo[2][2], gradFbo, spreadFbo[2], outFbo, mergeFbo;
     gl::Texture seedChunk;             // the seeds of the current chunk alone
     std::vector<gl::Query> seedQueries;  // per chunk: did the merge grow S?
@@ -224,12 +226,12 @@ struct Renderer::Impl {
     }
 
     // Halo field targets at 1/scale of the frame (bilinear when read at the frame's size).
-    void ensureFieldTargets(int scale) {
-        const int nw = (w + scale - 1) / scale, nh = (h + scale - 1) / scale;
-        if (nw == fw && nh == fh && scale == fieldScale) return;
-        fieldScale = scale;
-        fw = nw;
-        fh = nh;
+    void ensureFieldTargets(const HaloFieldLayout& layout) {
+        const bool same = layout.width == fw && layout.height == fh && layout.scaleQ64 == field.scaleQ64;
+        field = layout;
+        if (same) return;
+        fw = layout.width;
+        fh = layout.height;
         auto field = [&] {
             gl::Texture t = makeTexture2D(fw, fh);
             glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
@@ -241,7 +243,8 @@ struct Renderer::Impl {
             spread[k] = field();
             spreadFbo[k] = makeFbo({spread[k].id()});
         }
-        gradFbo = makeFbo({h0.id()});
+        seedReduced = makeTexture2D(fw, fh);
+        gradFbo = makeFbo({h0.id(), seedReduced.id()});
         pending.clear();
         pendingW = pendingH = 0;
         gl::checkError("allocating halo field targets");
@@ -258,7 +261,8 @@ struct Renderer::Impl {
     // Gradient + N spreading passes from `seedTex`; returns the texture holding H.
     GLuint generate(GLuint seedTex, int n, glm::dvec4 d) {
         const GLuint gp = shaders.program("fullscreen.vert", "halo_gradient.frag");
-        Uniforms{gp}.i("uSeedScale", fieldScale);
+        Uniforms{gp}.i("uScaleQ64", field.scaleQ64);
+        Uniforms{gp}.i2("uFieldMax", {fw - 1, fh - 1});
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, gradFbo.id());
         glBindTextureUnit(0, seedTex);
         draw(gp);
@@ -378,8 +382,9 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
                           " exceeds the GL limit " + std::to_string(maxView[0]) + "x" + std::to_string(maxView[1]));
     gl::FramebufferGuard guard;
     d.ensureTargets(width, height);
-    const int fieldScale = scene.haloSettings.halfResolution ? 2 : 1;
-    d.ensureFieldTargets(fieldScale);
+    const HaloFieldLayout layout = haloFieldLayout(scene.haloSettings, width, height);
+    const bool fieldScaled = layout.scaleQ64 != 64;
+    d.ensureFieldTargets(layout);
     d.passes = 0;
     FrameStats stats;
     stats.slices = fs.sliceCount;
@@ -479,7 +484,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
         }
     }
 
-    const int N = std::max(0, std::clamp(scene.haloSettings.spreadingPasses, 0, 16) - (fieldScale - 1));
+    const int N = layout.passes;
     const int M = anyHalo ? std::max(1, scene.haloSettings.slicesPerGeneration) : fs.sliceCount;
 
     // The pixel rectangle the volume covers, grown by the halo reach (sum of spreading steps,
@@ -503,7 +508,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
             x0 = std::min(x0, sx); x1 = std::max(x1, sx); y0 = std::min(y0, sy); y1 = std::max(y1, sy);
         }
         if (!behind) {
-            const double grow = 2.0 + (anyHalo ? double((1 << N)) : 0.0);
+            const double grow = 2.0 + (anyHalo ? double(1 << N) * layout.scale() + layout.scale() : 0.0);
             rx0 = std::clamp(int(std::floor(x0 - grow)), 0, width);
             ry0 = std::clamp(int(std::floor(y0 - grow)), 0, height);
             rx1 = std::clamp(int(std::ceil(x1 + grow)), 0, width);
@@ -585,11 +590,13 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     GLuint update = 0;
     if (anyHalo) {
         std::vector<std::string> ud = {"EMI_MASK " + std::to_string(emiMask)};
-        if (fieldScale != 1) ud.push_back("FIELD_SCALE " + std::to_string(fieldScale));
+        if (fieldScaled) ud.push_back("FIELD_SCALED");
         update = d.shaders.program("fullscreen.vert", "halo_update.frag", ud);
         const Uniforms uu{update};
         uu.v4("uActive", active);
         uu.v4("uOpacityScale", opScale);
+        uu.f("uFieldScale", layout.scale());
+        uu.i("uScaleQ64", layout.scaleQ64);
     }
     // Per-pixel slice ranges (recomputed only when the view changes).
     {
@@ -657,6 +664,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
         glBindTextureUnit(2, d.color[d.ci].id());
         glBindTextureUnit(3, d.seed.id());
         glBindTextureUnit(4, d.profileLut.id());
+        glBindTextureUnit(9, d.seedReduced.id());
         d.draw(update);
         d.ai = 1 - d.ai;
         d.ci = 1 - d.ci;
@@ -666,13 +674,15 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     GLuint lastQuery = 0;
     auto generation = [&] {
         if (lastQuery) glBeginConditionalRender(lastQuery, GL_QUERY_WAIT);
-        if (fieldScale != 1) {
+        if (fieldScaled) {
             glViewport(0, 0, d.fw, d.fh);
-            glScissor(rx0 / fieldScale, ry0 / fieldScale, (rx1 - rx0) / fieldScale + 2, (ry1 - ry0) / fieldScale + 2);
+            const int fx0 = fieldPixelOf(rx0, layout.scaleQ64), fy0 = fieldPixelOf(ry0, layout.scaleQ64);
+            glScissor(fx0, fy0, fieldPixelOf(std::max(rx0, rx1 - 1), layout.scaleQ64) - fx0 + 2,
+                      fieldPixelOf(std::max(ry0, ry1 - 1), layout.scaleQ64) - fy0 + 2);
         }
         const GLuint field = d.generate(d.seed.id(), N, spreadD);
         if (lastQuery) glEndConditionalRender();
-        if (fieldScale != 1) {
+        if (fieldScaled) {
             glViewport(0, 0, width, height);
             glScissor(rx0, ry0, std::max(0, rx1 - rx0), std::max(0, ry1 - ry0));
         }
@@ -811,7 +821,7 @@ std::vector<float> Renderer::generateHaloField(const std::vector<float>& seedRGB
     if (seedRGBA.size() != std::size_t(w) * h * 4) throw RenderError("seed image size mismatch");
     gl::FramebufferGuard guard;
     d.ensureTargets(w, h);
-    d.ensureFieldTargets(1);
+    d.ensureFieldTargets(haloFieldLayout(HaloSharedSettings{}, w, h));
     glTextureSubImage2D(d.seed.id(), 0, 0, 0, w, h, GL_RGBA, GL_FLOAT, seedRGBA.data());
     glBindVertexArray(d.vao.id());
     glViewport(0, 0, w, h);

@@ -155,6 +155,7 @@ HaloSharedSettings readHaloSettings(Obj& parent) {
     const std::string res = o.string("resolution", "full");
     if (res != "full" && res != "half") o.ctx().fail(o.sub("resolution"), "'" + res + "' is not 'full' or 'half'");
     s.halfResolution = res == "half";
+    s.referenceSize = o.integer("referenceSize", s.referenceSize, 0, 65536);
     return s;
 }
 
@@ -471,7 +472,8 @@ std::string sceneToJson(const Scene& s, const std::string& baseDir) {
     j["output"] = {{"width", s.width}, {"height", s.height}};
     j["haloSettings"] = {{"M", s.haloSettings.slicesPerGeneration}, {"N", s.haloSettings.spreadingPasses},
                          {"depthWindow", s.haloSettings.depthWindow},
-                         {"resolution", s.haloSettings.halfResolution ? "half" : "full"}};
+                         {"resolution", s.haloSettings.halfResolution ? "half" : "full"},
+                         {"referenceSize", s.haloSettings.referenceSize}};
     json halos = json::array();
     for (const auto& h : s.halos) halos.push_back(writeHalo(h));
     j["halos"] = halos;
@@ -540,7 +542,8 @@ std::string presetToJson(const HaloPreset& p) {
     j["description"] = p.description;
     j["haloSettings"] = {{"M", p.settings.slicesPerGeneration}, {"N", p.settings.spreadingPasses},
                          {"depthWindow", p.settings.depthWindow},
-                         {"resolution", p.settings.halfResolution ? "half" : "full"}};
+                         {"resolution", p.settings.halfResolution ? "half" : "full"},
+                         {"referenceSize", p.settings.referenceSize}};
     json halos = json::array();
     for (const auto& h : p.halos) halos.push_back(writeHalo(h));
     j["halos"] = halos;

@@ -17,6 +17,8 @@
 
 #include <glm/glm.hpp>
 
+#include "halo/Halo.h"
+
 namespace halo {
 
 class Volume;
@@ -47,6 +49,19 @@ struct FrameSetup {
     /// Slice index range [kFirst, kLast] of the planes the ray meets inside the box; false if none.
     bool sliceRange(const glm::dvec3& origin, const glm::dvec3& dir, int& kFirst, int& kLast) const;
 };
+
+/// Where the halo field lives: one field pixel spans f = scaleQ64 / 64 frame pixels (f >= 1,
+/// in steps of 1/64 so that GL and the CPU map pixels with the same integer arithmetic).
+struct HaloFieldLayout {
+    int scaleQ64 = 64;
+    int width = 0, height = 0;  ///< field size
+    int passes = 0;             ///< spreading passes at the field's resolution
+    double scale() const { return scaleQ64 / 64.0; }
+};
+/// The field layout for a w x h frame: the reference size and half resolution of `s`.
+HaloFieldLayout haloFieldLayout(const HaloSharedSettings& s, int width, int height);
+/// The field pixel holding frame pixel x (the one whose span contains the pixel's centre).
+inline int fieldPixelOf(int x, int scaleQ64) { return ((2 * x + 1) * 32) / scaleQ64; }
 
 /// Throws RenderError if the viewport is empty or the camera is degenerate.
 FrameSetup makeFrameSetup(const Scene& scene, const Volume& volume, int width, int height);

@@ -52,6 +52,12 @@ struct HaloSharedSettings {
     /// Generate the halo field at half the frame's resolution (max-reduced seeds, one spreading
     /// pass fewer, read back bilinearly): about a quarter of the generation cost.
     bool halfResolution = false;
+    /// The image size (pixels on its shorter side) at which halo widths are defined; rendering
+    /// larger puts the halo field at this resolution (max-reduced seeds, read back bilinearly),
+    /// rendering smaller drops spreading passes, so a figure looks the same at every export
+    /// size, only sharper. 0: widths are in frame pixels whatever the size (scenes saved before
+    /// this setting existed keep that look).
+    int referenceSize = 0;
     bool operator==(const HaloSharedSettings&) const = default;
 };
 

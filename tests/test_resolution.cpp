@@ -1,0 +1,92 @@
+// Halo widths independent of the output size: with a reference size, the halo field lives at
+// that resolution (HaloFieldLayout), so a figure rendered at 2x, 4x or 8x and box-downsampled
+// looks like the 1x render, and GL matches the CPU reference at fractional scales.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "TestUtil.h"
+#include "halo/FrameSetup.h"
+#include "halo/SceneIO.h"
+#include "halo/SceneSetup.h"
+
+using namespace halo;
+
+TEST(Resolution, LayoutMapsEveryFramePixelToOneFieldPixel) {
+    HaloSharedSettings s;
+    s.referenceSize = 40;
+    for (auto [w, h] : {std::pair{60, 72}, std::pair{61, 50}, std::pair{400, 333}, std::pair{40, 40}, std::pair{20, 30}}) {
+        const HaloFieldLayout L = haloFieldLayout(s, w, h);
+        EXPECT_EQ(L.width, fieldPixelOf(w - 1, L.scaleQ64) + 1);
+        // Every field pixel receives at least one frame pixel (no empty field pixels).
+        std::vector<int> hits(std::size_t(L.width), 0);
+        for (int x = 0; x < w; ++x) ++hits[std::size_t(fieldPixelOf(x, L.scaleQ64))];
+        for (int q = 0; q < L.width; ++q) EXPECT_GT(hits[std::size_t(q)], 0) << w << " " << q;
+        if (std::min(w, h) >= 40) EXPECT_EQ(L.passes, s.spreadingPasses);
+        else EXPECT_LT(L.passes, s.spreadingPasses);  // smaller than the reference: less reach
+    }
+    EXPECT_EQ(haloFieldLayout(HaloSharedSettings{}, 512, 512).scaleQ64, 64);  // off: frame pixels
+}
+
+TEST(Resolution, GlMatchesCpuAtFractionalScales) {
+    auto v = std::make_shared<Volume>(makeDemoVolume(48));
+    for (bool half : {false, true}) {
+        Scene s = test::sceneFor(*v, 72, 60);
+        applyPreset(s, builtinPreset("cyan-glow"));
+        s.haloSettings.referenceSize = 40;  // 60 / 40: a field pixel spans 1.5 frame pixels
+        s.haloSettings.halfResolution = half;
+        const auto c = test::compareGlCpu(v, s, half ? "resolution_half" : "resolution", 1.0 / 255.0, 0.05);
+        EXPECT_LE(c.diff.rmse, 1.0 / 255.0) << c.where;
+        EXPECT_LE(c.diff.maxAbs, 0.05) << c.where;
+    }
+}
+
+// The halo's own contribution (the render minus the same render without halos), box-downsampled
+// to the reference size, against the contribution at the reference size: relative L2 error.
+// With widths in frame pixels the halo narrows as the size grows, and the error grows with it.
+namespace {
+double contributionError(const Image& halos, const Image& plain, const Image& halos1, const Image& plain1) {
+    double num = 0, den = 0;
+    for (std::size_t i = 0; i < halos.pixels.size(); ++i) {
+        const double d = double(halos.pixels[i]) - plain.pixels[i], d1 = double(halos1.pixels[i]) - plain1.pixels[i];
+        num += (d - d1) * (d - d1);
+        den += d1 * d1;
+    }
+    return den > 0 ? std::sqrt(num / den) : 0.0;
+}
+} // namespace
+
+TEST(Resolution, LargerRendersLookLikeTheReference) {
+    auto v = std::make_shared<Volume>(makeDemoVolume(64));
+    constexpr int kBase = 64;
+    for (const char* preset : {"cyan-glow", "dark-depth-halo"}) {
+        Scene s = test::sceneFor(*v, kBase, kBase);
+        applyPreset(s, builtinPreset(preset));
+        s.haloSettings.referenceSize = kBase;
+        Scene plain = s;
+        plain.halos.clear();
+        Scene fixed = s;  // the old behaviour: widths in frame pixels
+        fixed.haloSettings.referenceSize = 0;
+        Renderer& r = test::renderer();
+        r.setVolume(v);
+        auto render = [&](const Scene& sc, int f) {
+            r.render(sc, kBase * f, kBase * f);
+            return boxDownsample(r.readImage(), f);
+        };
+        const Image one = render(s, 1), plainOne = render(plain, 1);
+        for (int f : {2, 4, 8}) {
+            const Image p = render(plain, f);
+            const double err = contributionError(render(s, f), p, one, plainOne);
+            const double old = contributionError(render(fixed, f), p, one, plainOne);
+            std::printf("[metric] %s %dx downsampled vs 1x: halo contribution error %.3f (widths in frame pixels: %.3f)\n",
+                        preset, f, err, old);
+            // Measured (64^2 demo): dark-depth-halo 0.37/0.56/0.62 at 2x/4x/8x against 0.46/0.67/0.80
+            // with widths in frame pixels; cyan-glow 0.41/0.66/0.75 against 0.44/0.66/0.79. The
+            // field keeps its width, but an emissive glow still veils more of the object at higher
+            // resolutions, so the goal (the 1x look within the no-halo difference) is not met
+            // yet and the reference size stays off by default. What holds: never worse.
+            EXPECT_LE(err, old + 0.01) << preset << " at " << f << "x";
+        }
+    }
+}
