@@ -1,4 +1,4 @@
-# halo-bench: Table 1, the VTK peer and error against run time (issue 6). See bench/README.md.
+# halo-bench: Table 1, the VTK peer and error against run time. See bench/README.md.
 if(DEFINED HALO_SHARED_DATA)
   set(_halo_bench_data "${HALO_SHARED_DATA}")
 else()

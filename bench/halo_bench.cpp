@@ -1,4 +1,4 @@
-// halo-bench: the benchmarks of issue 6.
+// halo-bench: the benchmarks (Table 1 of the paper as ratios, the VTK peer, error against run time).
 //   table1  the paper's Table 1: the reference renderer against the halo renderer at M = 1, 2, 4, 8
 //           with one and with four halos, median frame times over rotations about each axis.
 //   peer    our reference renderer against VTK's GPU ray-cast volume mapper (bench/vtk_peer.py,
@@ -59,7 +59,7 @@ namespace {
 
 constexpr int kUsage = 2, kInput = 3, kRender = 4;
 
-const char* kHelp = R"(halo-bench: benchmarks of the halo renderer (issue 6).
+const char* kHelp = R"(halo-bench: benchmarks of the halo renderer.
 
 Usage:
   halo-bench table1 [options]   reference vs halo renderer at M = 1,2,4,8 (N = 4), 1 and 4 halos

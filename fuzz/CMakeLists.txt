@@ -1,4 +1,4 @@
-# libFuzzer harnesses for the volume parsers that are ours (issue 5): NRRD, NIfTI, MetaImage,
+# libFuzzer harnesses for the volume parsers that are ours: NRRD, NIfTI, MetaImage,
 # Voreen .dat/.vvd, raw/VolVis .dat, and our DICOM series logic on top of DCMTK.
 #
 # Standalone (what fuzz/run.sh does):  cmake -S fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++

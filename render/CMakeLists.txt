@@ -12,7 +12,7 @@ add_library(halo_core STATIC
   src/Picking.cpp
   src/SceneSetup.cpp
 )
-# Volume readers (issue 5) keep their source list in their own file.
+# Volume readers keep their source list in their own file.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/sources.cmake)
   include(${CMAKE_CURRENT_SOURCE_DIR}/src/io/sources.cmake)
 endif()

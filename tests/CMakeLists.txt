@@ -11,7 +11,7 @@ function(halo_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-# Tests of the volume readers (issue 5) live in tests/io.
+# Tests of the volume readers live in tests/io.
 option(HALO_IO_TESTS "Build the volume reader tests" ON)
 if(HALO_IO_TESTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/io/CMakeLists.txt)
   add_subdirectory(io)
@@ -30,7 +30,7 @@ endfunction()
 
 halo_gl_test(test_gl_vs_cpu test_gl_vs_cpu.cpp)
 
-# Tests of the Qt application (issue 4) live in tests/studio.
+# Tests of the Qt application live in tests/studio.
 if(HALO_BUILD_APP AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studio/CMakeLists.txt)
   add_subdirectory(studio)
 endif()

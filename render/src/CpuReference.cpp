@@ -1,7 +1,8 @@
 // CPU reference renderer in double precision. Independent of the GL path except for the shared
 // definition of where samples lie (FrameSetup) and the parameters (Scene).
 //
-// Decisions (ALGORITHM.md "decide"), mirrored in shaders/slab.frag and shaders/halo_*.frag:
+// Decisions where the paper is silent (listed with their tests in docs/halo-pipeline.md),
+// mirrored in shaders/slab.frag and shaders/halo_*.frag:
 // - Seed: s = clamp(h_v h_d h_p min(K, (g |grad f|)^alpha (1 - |n.v|)^beta), 0, 1), Section 3.1
 //   with the edge term capped at K = kSeedEdgeCap (16). With alpha = 32 the edge term is huge
 //   on strong edges, so seeds are close to binary and an influence of 1/K or more gives a full

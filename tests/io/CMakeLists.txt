@@ -1,4 +1,4 @@
-# Tests of the volume readers (issue 5). Linked to halo_core only (which brings OpenImageIO), so
+# Tests of the volume readers. Linked to halo_core only (which brings OpenImageIO), so
 # they build while the GL renderer (halo_render) is in flux.
 find_package(GTest REQUIRED)
 include(GoogleTest)

@@ -2,7 +2,7 @@
 // The independent CPU implementation, in double precision, of the whole frame: slicing,
 // classification, shading, compositing and the halo pipeline. It is the oracle the tests hold
 // the GL renderer against; it follows the conventions in FrameSetup.h and the steps of
-// ALGORITHM.md, with the decisions documented in CpuReference.cpp and shaders/slab.frag.
+// the paper (docs/halo-pipeline.md), with the decisions documented there and in CpuReference.cpp.
 #include <array>
 #include <functional>
 #include <vector>

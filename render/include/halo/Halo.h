@@ -1,6 +1,6 @@
 #pragma once
 // The parameters of one volumetric halo (Bruckner & Groeller 2007, Section 3) and those shared
-// by the four halos of a scene. See ALGORITHM.md for the notation.
+// by the four halos of a scene. docs/halo-pipeline.md names the stages that use them.
 #include <array>
 #include <string>
 

@@ -1,4 +1,4 @@
-# Volume readers (issue 5). Included from render/CMakeLists.txt after halo_core is defined.
+# Volume readers. Included from render/CMakeLists.txt after halo_core is defined.
 # Uses CMAKE_CURRENT_LIST_DIR so it also works when included from fuzz/CMakeLists.txt.
 find_package(ZLIB REQUIRED)
 find_package(DCMTK CONFIG REQUIRED)
