@@ -30,8 +30,8 @@ HalosPanel::HalosPanel(SceneModel* model, QWidget* parent)
       up_(toolButton(tr("▲"), tr("Move up (earlier channel)"), this)),
       down_(toolButton(tr("▼"), tr("Move down"), this)), type_(new QComboBox(this)),
       spread_(new DragField(tr("spread d"), 0, 1, 3, this)),
-      alpha_(new DragField(tr("α (gradient)"), 0, 256, 2, this)),
-      beta_(new DragField(tr("β (contour)"), 0, 16, 3, this)),
+      alpha_(new DragField(tr("α (gradient)"), 0, 256, 3, this)),
+      beta_(new DragField(tr("β (contour)"), 0, 256, 3, this)),
       gradScale_(new DragField(tr("gradient scale"), 0, 1000, 2, this)),
       opacity_(new DragField(tr("opacity scale"), 0, 4, 3, this)) {
     list_->setObjectName("haloList");
@@ -41,7 +41,7 @@ HalosPanel::HalosPanel(SceneModel* model, QWidget* parent)
     type_->addItem(tr("Occlusive (darkens behind)"));
     spread_->setStep(0.002);
     alpha_->setLogarithmic(true);
-    beta_->setStep(0.005);
+    beta_->setLogarithmic(true);  // the contour reading uses 32, the literal one 0.125
     gradScale_->setLogarithmic(true);
     gradScale_->setSpecialValueText(tr("auto"));
     gradScale_->setToolTip(tr("Multiplies |∇f| before the exponent α; 0 (auto) derives it from the data"));

@@ -267,6 +267,10 @@ private slots:
         panel.resize(320, 420);
         panel.show();
         auto* spread = panel.findChildren<DragField*>().at(0);
+        // The exponents' fields hold the templates' values (alpha 0.125, beta 32) unclamped.
+        QCOMPARE(m.scene().halos[0].beta, 32.0);
+        QCOMPARE(panel.findChildren<DragField*>().at(1)->value(), m.scene().halos[0].alpha);
+        QCOMPARE(panel.findChildren<DragField*>().at(2)->value(), 32.0);
         const halo::Scene s0 = m.scene();
         const QPointF c(spread->width() / 2.0, spread->height() / 2.0);
         drag(spread, c, c + QPointF(50, 0), {}, 10);
