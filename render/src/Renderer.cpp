@@ -516,12 +516,17 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
         }
     }
 
-    glBindVertexArray(d.vao.id());
-    glViewport(0, 0, width, height);
-    glDisable(GL_BLEND);
-    glDisable(GL_DEPTH_TEST);
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(rx0, ry0, std::max(0, rx1 - rx0), std::max(0, ry1 - ry0));
+    // The fixed-function state of every pass over the frame: the frame's viewport, scissored to
+    // the rectangle the volume and its halos cover.
+    auto passState = [&] {
+        glBindVertexArray(d.vao.id());
+        glViewport(0, 0, width, height);
+        glDisable(GL_BLEND);
+        glDisable(GL_DEPTH_TEST);
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(rx0, ry0, std::max(0, rx1 - rx0), std::max(0, ry1 - ry0));
+    };
+    passState();
     d.ci = 0;
     d.ai = 0;
     d.clear(d.color[0]);
@@ -627,12 +632,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     // that processes events there (or shares the context) may have changed the viewport, the
     // scissor or the bindings.
     auto frameState = [&] {
-        glBindVertexArray(d.vao.id());
-        glViewport(0, 0, width, height);
-        glDisable(GL_BLEND);
-        glDisable(GL_DEPTH_TEST);
-        glEnable(GL_SCISSOR_TEST);
-        glScissor(rx0, ry0, std::max(0, rx1 - rx0), std::max(0, ry1 - ry0));
+        passState();
         glBindTextureUnit(7, d.sliceRange.id());
         if (d.gradientTex) glBindTextureUnit(8, d.gradientTex.id());
         glBindTextureUnit(0, d.volumeTex.id());
@@ -683,8 +683,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
         const GLuint field = d.generate(d.seed.id(), N, spreadD);
         if (lastQuery) glEndConditionalRender();
         if (fieldScaled) {
-            glViewport(0, 0, width, height);
-            glScissor(rx0, ry0, std::max(0, rx1 - rx0), std::max(0, ry1 - ry0));
+            passState();
         }
         d.lastField = field;
         ++stats.generations;

@@ -55,6 +55,18 @@ double valueNear(const halo::Volume& v, glm::dvec3 p) {
     return best;
 }
 
+/// A main window on the demo of `demoSize`^3 at `window`, with the default layout and no offer to
+/// restore an autosave.
+StartOptions startOptions(int demoSize, QSize window, bool quietErrors = true) {
+    StartOptions o;
+    o.demoSize = demoSize;
+    o.windowSize = window;
+    o.restoreLayout = false;
+    o.offerRestore = false;
+    o.quietErrors = quietErrors;
+    return o;
+}
+
 } // namespace
 
 class TestEndToEnd : public QObject {
@@ -66,12 +78,7 @@ private slots:
     }
 
     void demoTemplateFocusExportReopen() {
-        StartOptions o;
-        o.demoSize = 64;
-        o.windowSize = QSize(900, 640);
-        o.restoreLayout = false;
-        o.offerRestore = false;
-        o.quietErrors = true;
+        StartOptions o = startOptions(64, QSize(900, 640));
         MainWindow w(o);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
@@ -229,12 +236,7 @@ private slots:
     }
 
     void badFilesLeaveTheDocument() {
-        StartOptions o;
-        o.demoSize = 32;
-        o.windowSize = QSize(700, 500);
-        o.restoreLayout = false;
-        o.offerRestore = false;
-        o.quietErrors = true;
+        StartOptions o = startOptions(32, QSize(700, 500));
         MainWindow w(o);
         w.show();
         QTRY_VERIFY_WITH_TIMEOUT(w.model()->volume() != nullptr, 30000);
@@ -256,12 +258,7 @@ private slots:
     // Export figure renders the whole figure at its own size, whatever the window's: a figure
     // larger than the view and of another aspect equals halo-render's on the saved scene.
     void exportLargerThanTheView() {
-        StartOptions o;
-        o.demoSize = 64;
-        o.windowSize = QSize(600, 800);
-        o.restoreLayout = false;
-        o.offerRestore = false;
-        o.quietErrors = true;
+        StartOptions o = startOptions(64, QSize(600, 800));
         o.templateName = "dark-depth-halo";
         MainWindow w(o);
         w.show();
@@ -306,12 +303,7 @@ private slots:
     // A bad file opened while a full frame renders: the error comes at once, with no progress
     // dialog beneath it, and the window takes input afterwards.
     void badFileWhileRendering() {
-        StartOptions o;
-        o.demoSize = 128;
-        o.windowSize = QSize(900, 700);
-        o.restoreLayout = false;
-        o.offerRestore = false;
-        o.quietErrors = false;  // real message boxes
+        StartOptions o = startOptions(128, QSize(900, 700), /*quietErrors=*/false);
         MainWindow w(o);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
@@ -356,12 +348,7 @@ private slots:
 
     // A modal dialog opened while a frame renders: the view still shows the last frame.
     void viewNeverBlank() {
-        StartOptions o;
-        o.demoSize = 128;
-        o.windowSize = QSize(900, 700);
-        o.restoreLayout = false;
-        o.offerRestore = false;
-        o.quietErrors = true;
+        StartOptions o = startOptions(128, QSize(900, 700));
         MainWindow w(o);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
@@ -389,12 +376,7 @@ private slots:
     // size, and the empty status bar says how to start.
     void smallThings() {
         QSettings().remove("autosave/document");
-        StartOptions o;
-        o.demoSize = 48;
-        o.windowSize = QSize(1400, 900);
-        o.restoreLayout = false;
-        o.offerRestore = false;
-        o.quietErrors = true;
+        StartOptions o = startOptions(48, QSize(1400, 900));
         MainWindow w(o);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
