@@ -42,10 +42,13 @@ check_csv() {
   ok "$file: header and $rows rows"
 }
 
-# Table 1: reference, reference without early termination, M = 1,2,4,8 x {1, 4} halos.
+# Table 1: reference, reference without early termination, M = 1,2,4,8 x {1, 4} halos, M = 4
+# with whole-field generation x {1, 4} halos, and the studio's preview frame with 0 and 4 halos.
 if "$bench" table1 "${common[@]}" --steps 2 --csv "$out/table1.csv" > "$out/table1.txt" 2>&1; then
-  check_csv "$out/table1.csv" "dataset,config,M,halos,median_ms,fps,percent_of_reference" 10 5 6 7
+  check_csv "$out/table1.csv" "dataset,config,M,halos,median_ms,fps,percent_of_reference" 14 5 6 7
   grep -q "paper fps" "$out/table1.txt" && ok "table1 prints the paper's figures" || bad "table1 output lacks the paper's figures"
+  grep -q "preview_halo" "$out/table1.csv" && grep -q "whole-field generation" "$out/table1.txt" \
+    && ok "table1 measures the preview and whole-field generation" || bad "table1 lacks the preview or whole-field rows"
 else
   bad "halo-bench table1 exited $?"; cat "$out/table1.txt"
 fi

@@ -6,11 +6,14 @@ add_library(halo_core STATIC
   src/Camera.cpp
   src/Scene.cpp
   src/SceneIO.cpp
+  src/TextFile.cpp
   src/FrameSetup.cpp
   src/Image.cpp
   src/CpuReference.cpp
   src/Picking.cpp
   src/SceneSetup.cpp
+  src/PipelineConstants.cpp
+  src/FramePlan.cpp
 )
 # Volume readers keep their source list in their own file.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/sources.cmake)
@@ -22,6 +25,11 @@ target_link_libraries(halo_core PUBLIC glm::glm nlohmann_json::nlohmann_json
 
 add_library(halo_render STATIC
   src/Renderer.cpp
+  src/pipeline/LookupTables.cpp
+  src/pipeline/VolumeTextures.cpp
+  src/pipeline/FrameTargets.cpp
+  src/pipeline/SlabPass.cpp
+  src/pipeline/HaloPasses.cpp
   src/gl/GLObjects.cpp
   src/gl/ShaderLibrary.cpp
   src/context/OSMesaContext.cpp

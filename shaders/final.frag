@@ -1,5 +1,5 @@
-// The frame's colour over the background (or kept transparent), premultiplied.
-layout(binding = 0) uniform sampler2D uColor;
+// Final pass: the frame's colour over the background (or kept transparent), premultiplied.
+layout(binding = UNIT_COLOR) uniform sampler2D uColor;
 uniform vec4 uBackground;  // premultiplied; zero for a transparent background
 uniform ivec2 uOffset;     // where the frame's pixel (0,0) lies in the target
 layout(location = 0) out vec4 oColor;

@@ -1,8 +1,8 @@
 // H0 = |grad S| per channel (Section 3.2), scaled so a hard 0 -> 1 seed edge gives 1; edge
-// pixels replicate. See generateHaloFieldCpu in render/src/CpuReference.cpp.
+// pixels replicate (docs/halo-pipeline.md, "Generation"; CPU: generateHaloFieldCpu).
 // A reduced field (uScaleQ64 > 64: one field pixel spans uScaleQ64/64 frame pixels) first takes
 // the max of the seeds whose pixel centres fall in the field pixel (HaloFieldLayout).
-layout(binding = 0) uniform sampler2D uSeed;
+layout(binding = UNIT_SEED) uniform sampler2D uSeed;
 uniform int uScaleQ64;
 uniform ivec2 uFieldMax;  // the last field pixel
 layout(location = 0) out vec4 oField;

@@ -1,16 +1,16 @@
 // After a generation: the running max A of every channel's halo field (the occlusion image for
 // occlusive halos), and for emissive halos the composite of the opacity increase from
-// profile(A_old) to profile(A_new) onto the colour (see CpuReference.cpp for why).
+// profile(A_old) to profile(A_new) onto the colour (docs/halo-pipeline.md, "Update").
 // Defines: EMI_MASK, FIELD_SCALED.
 #include "common.glsl"
-layout(binding = 0) uniform sampler2D uField;
-layout(binding = 1) uniform sampler2D uAccIn;
-layout(binding = 2) uniform sampler2D uColorIn;
-layout(binding = 3) uniform sampler2D uSeed;  // cumulative seeds: halos lie outside their objects
+layout(binding = UNIT_FIELD) uniform sampler2D uField;
+layout(binding = UNIT_ACCUMULATED) uniform sampler2D uAccIn;
+layout(binding = UNIT_COLOR) uniform sampler2D uColorIn;
+layout(binding = UNIT_SEED) uniform sampler2D uSeed;  // cumulative seeds: halos lie outside their objects
 uniform vec4 uActive;
 uniform float uFieldScale;  // FIELD_SCALED: frame pixels per field pixel
 uniform int uScaleQ64;      // the same in 1/64 (HaloFieldLayout)
-layout(binding = 9) uniform sampler2D uSeedReduced;  // FIELD_SCALED: S at the field's resolution
+layout(binding = UNIT_SEED_REDUCED) uniform sampler2D uSeedReduced;  // FIELD_SCALED: S at the field's resolution
 layout(location = 0) out vec4 oAcc;
 layout(location = 1) out vec4 oColor;
 void main() {
@@ -32,7 +32,7 @@ void main() {
     vec4 An = max(A, field * (vec4(1.0) - mask) * uActive);
     vec4 I = texelFetch(uColorIn, px, 0);
 #if EMI_MASK != 0
-    for (int j = 0; j < 4; ++j) {
+    for (int j = 0; j < MAX_HALOS; ++j) {
         if (((EMI_MASK >> j) & 1) == 0) continue;
         float pOld = mapProfile(j, A[j]).a;
         vec4 m = mapProfile(j, An[j]);

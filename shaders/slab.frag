@@ -1,20 +1,20 @@
 // One pass over a chunk of view-aligned slices [uKBegin, uKEnd] (M slices, or all of them when
 // no halo is active): sample, classify, shade, tint by occlusive halos, composite front to back
 // onto the colour so far, and seed the halos: the output seed is the max over the chunk's
-// slices, max-blended into the cumulative seed image S (see CpuReference.cpp for why S is
-// never cleared).
+// slices, max-blended into the cumulative seed image S (docs/halo-pipeline.md, "Seed
+// accumulation", says why S is never cleared).
 // Feature defines: PERSPECTIVE, SHADING, HALOS, OCC_MASK, HV_TEXTURE, HD_TEXTURE, FOCUS,
-// SEED_SUBSTEPS (seed samples per slice).
+// SEED_SUBSTEPS (seed samples per slice), CUT_FADE (seeds fade out towards the cut surfaces).
 #include "common.glsl"
 
-layout(binding = 0) uniform sampler3D uVolume;   // normalised value, R16
-layout(binding = 1) uniform sampler1D uTF;       // straight RGBA, 4096 entries
-layout(binding = 2) uniform sampler2D uColorIn;  // premultiplied colour so far
-layout(binding = 3) uniform sampler2D uAcc;      // running max of the halo fields
-layout(binding = 5) uniform sampler1D uHv;       // h_v of the four halos
-layout(binding = 6) uniform sampler1D uHd;       // h_d of the four halos over a full turn
-layout(binding = 7) uniform isampler2D uSliceRange;  // first and last plane index per pixel
-layout(binding = 8) uniform sampler3D uGradient;     // per-voxel central differences (GRADIENT_TEXTURE)
+layout(binding = UNIT_VOLUME) uniform sampler3D uVolume;   // normalised value, R16
+layout(binding = UNIT_TF) uniform sampler1D uTF;           // straight RGBA, TF_SIZE entries
+layout(binding = UNIT_COLOR) uniform sampler2D uColorIn;   // premultiplied colour so far
+layout(binding = UNIT_ACCUMULATED) uniform sampler2D uAcc; // running max of the halo fields
+layout(binding = UNIT_HV) uniform sampler1D uHv;           // h_v of the four halos
+layout(binding = UNIT_HD) uniform sampler1D uHd;           // h_d of the four halos over a full turn
+layout(binding = UNIT_SLICE_RANGE) uniform isampler2D uSliceRange;  // first and last plane index per pixel
+layout(binding = UNIT_GRADIENT) uniform sampler3D uGradient;        // per-voxel central differences (GRADIENT_TEXTURE)
 
 uniform mat4 uEyeToTex;
 uniform mat4 uEyeToWorld;
@@ -42,9 +42,15 @@ uniform vec4 uHaloAlpha;
 uniform vec4 uHaloBeta;
 uniform vec4 uGradScale;
 uniform vec4 uHdMean;
-uniform vec4 uFocus[4];    // xyz focus point (world mm), w radius
+uniform vec4 uFocus[MAX_HALOS];    // xyz focus point (world mm), w radius
 uniform vec4 uFocusTransition;
 uniform vec4 uFocusEnabled;
+uniform vec3 uCutLo;       // CUT_FADE: the crop box (texture coordinates; the whole box unless cropped)
+uniform vec3 uCutHi;
+uniform vec3 uExtent;      // the volume's box, mm
+uniform vec4 uPlanes[MAX_CLIP_PLANES];  // eye space: kept where dot(xyz, p) <= w
+uniform int uPlaneCount;
+uniform float uCutFadeInv; // 1 / the fade distance, mm
 
 layout(location = 0) out vec4 oColor;
 layout(location = 1) out vec4 oSeed;
@@ -70,33 +76,58 @@ vec3 gradientAt(vec3 p) {
 #endif
 }
 
+#ifdef CUT_FADE
+// Seeds fade in with the distance from the nearest cut surface (docs/halo-pipeline.md).
+float cutWeight(vec3 pTex, vec3 pEye) {
+    vec3 lo = (pTex - uCutLo) * uExtent, hi = (uCutHi - pTex) * uExtent;
+    float d = min(min(min(lo.x, lo.y), lo.z), min(min(hi.x, hi.y), hi.z));
+    for (int i = 0; i < uPlaneCount; ++i) d = min(d, uPlanes[i].w - dot(uPlanes[i].xyz, pEye));
+    float t = clamp(d * uCutFadeInv, 0.0, 1.0);
+    return t * t * (3.0 - 2.0 * t);
+}
+#else
+float cutWeight(vec3 pTex, vec3 pEye) { return 1.0; }
+#endif
+
 #ifdef HALOS
-// The seeds of the four halos at one point: value f, transfer-function opacity tfa, world
-// gradient g, world position pw, world ray direction dWorld.
-vec4 seedAt(float f, float tfa, vec3 g, vec3 pw, vec3 dWorld) {
-    float gm = length(g);
-    bool hasNormal = gm > 1e-6;
-    vec3 n = hasNormal ? -g / gm : vec3(0.0);
-    float ndv = hasNormal ? abs(dot(n, dWorld)) : 1.0;
+// h_v of the four halos at value f (the transfer function's opacity tfa for linked ones).
+vec4 valueInfluence(float f, float tfa) {
     vec4 hv = vec4(1.0);
 #ifdef HV_TEXTURE
-    hv = texture(uHv, (f * 1023.0 + 0.5) / 1024.0);
+    hv = texture(uHv, (f * float(HV_SIZE - 1) + 0.5) / float(HV_SIZE));
 #endif
-    hv = mix(hv, vec4(tfa * uTfMaxAlphaInv), uLinked);
-    vec4 hd = uHdMean;
-#ifdef HD_TEXTURE
-    vec3 ne = uWorldToEye * n;
-    if (hasNormal && dot(ne.xy, ne.xy) > 1e-6) {
-        float theta = atan(ne.x, ne.y);  // from +y towards +x
-        hd = texture(uHd, theta * 0.15915494309189535);
-    }
-#endif
+    return mix(hv, vec4(tfa * uTfMaxAlphaInv), uLinked);
+}
+// h_p of the four halos at world position pw.
+vec4 positionInfluence(vec3 pw) {
     vec4 hp = vec4(1.0);
 #ifdef FOCUS
     hp = vec4(focusWeight(0, pw), focusWeight(1, pw), focusWeight(2, pw), focusWeight(3, pw));
 #endif
-    // Edge term capped at 16 (kSeedEdgeCap, see CpuReference.cpp).
-    vec4 edge = min(vec4(16.0), guardedPow(vec4(gm) * uGradScale, uHaloAlpha) *
+    return hp;
+}
+// Whether a point can seed at all: an active channel with h_v > 0 and h_p > 0, off the cuts.
+// Where it cannot, the seed is 0 whatever the gradient, which is then not computed.
+bool canSeed(vec4 hv, vec4 hp, float cut) {
+    return cut > 0.0 && any(greaterThan(min(hv, hp) * uActive, vec4(0.0)));
+}
+// The seeds of the four halos at one point from h_v, h_p, the world gradient g and the world
+// ray direction dWorld.
+vec4 seedAt(vec4 hv, vec4 hp, vec3 g, vec3 dWorld) {
+    float gm = length(g);
+    bool hasNormal = gm > GRADIENT_EPSILON;
+    vec3 n = hasNormal ? -g / gm : vec3(0.0);
+    float ndv = hasNormal ? abs(dot(n, dWorld)) : 1.0;
+    vec4 hd = uHdMean;
+#ifdef HD_TEXTURE
+    vec3 ne = uWorldToEye * n;
+    if (hasNormal && dot(ne.xy, ne.xy) > DIRECTION_EPSILON) {
+        float theta = atan(ne.x, ne.y);  // from +y towards +x
+        hd = texture(uHd, theta * 0.15915494309189535);
+    }
+#endif
+    // Edge term capped (docs/halo-pipeline.md, "Seed").
+    vec4 edge = min(vec4(SEED_EDGE_CAP), guardedPow(vec4(gm) * uGradScale, uHaloAlpha) *
                                 guardedPow(vec4(1.0 - ndv), uHaloBeta));
     return clamp(hv * hd * hp * edge, 0.0, 1.0) * uActive;
 }
@@ -131,19 +162,19 @@ void main() {
     vec3 oWorld = (uEyeToWorld * vec4(o, 1.0)).xyz;
     float expo = (uStep / c) / uUnit;
 #if OCC_MASK != 0
-    vec4 occ[4];
+    vec4 occ[MAX_HALOS];
     vec4 acc = texelFetch(uAcc, px, 0);
-    for (int j = 0; j < 4; ++j) occ[j] = ((OCC_MASK >> j) & 1) != 0 ? mapProfile(j, acc[j]) : vec4(0.0);
+    for (int j = 0; j < MAX_HALOS; ++j) occ[j] = ((OCC_MASK >> j) & 1) != 0 ? mapProfile(j, acc[j]) : vec4(0.0);
 #endif
     for (int k = ka; k <= kb; ++k) {
         float t = (uDmin + (float(k) + 0.5) * uStep - d0) / c;
         vec3 p = ot + t * dt;
         float f = texture(uVolume, p).r;
-        vec4 tf = texture(uTF, (f * 4095.0 + 0.5) / 4096.0);
+        vec4 tf = texture(uTF, (f * float(TF_SIZE - 1) + 0.5) / float(TF_SIZE));
         float a = 1.0 - pow(1.0 - clamp(tf.a, 0.0, 1.0), expo);
         vec3 g = uAxes * gradientAt(p);
         float gm = length(g);
-        bool hasNormal = gm > 1e-6;
+        bool hasNormal = gm > GRADIENT_EPSILON;
         vec3 n = hasNormal ? -g / gm : vec3(0.0);
         vec3 rgb = tf.rgb;
 #ifdef SHADING
@@ -153,13 +184,15 @@ void main() {
         }
 #endif
 #if OCC_MASK != 0
-        for (int j = 0; j < 4; ++j)
+        for (int j = 0; j < MAX_HALOS; ++j)
             if (((OCC_MASK >> j) & 1) != 0) rgb = mix(rgb, occ[j].rgb, occ[j].a);
 #endif
         float w = (1.0 - I.a) * a;
         I += vec4(rgb * w, w);
 #ifdef HALOS
-        S = max(S, seedAt(f, tf.a, g, oWorld + t * dWorld, dWorld));
+        vec4 hv = valueInfluence(f, tf.a), hp = positionInfluence(oWorld + t * dWorld);
+        float cut = cutWeight(p, o + t * d);
+        if (canSeed(hv, hp, cut)) S = max(S, seedAt(hv, hp, g, dWorld) * cut);
 #if SEED_SUBSTEPS > 1
         // More seed samples within the slice's segment (offsets (i + 0.5) / n - 0.5 of a slice
         // step; the centre is the sample above when n is odd), so thin contours are not missed
@@ -167,12 +200,14 @@ void main() {
         // the clipped segment.
         for (int i = 0; i < SEED_SUBSTEPS; ++i) {
             float off = (float(i) + 0.5) / float(SEED_SUBSTEPS) - 0.5;
-            if (abs(off) < 1e-6 || (k == kFirst && off < 0.0) || (k == kLast && off > 0.0)) continue;
+            if (abs(off) < SUBSTEP_CENTRE || (k == kFirst && off < 0.0) || (k == kLast && off > 0.0)) continue;
             float ts = t + off * uStep / c;
             vec3 ps = ot + ts * dt;
             float fs = texture(uVolume, ps).r;
-            float tfs = texture(uTF, (fs * 4095.0 + 0.5) / 4096.0).a;
-            S = max(S, seedAt(fs, tfs, uAxes * gradientAt(ps), oWorld + ts * dWorld, dWorld));
+            float tfs = texture(uTF, (fs * float(TF_SIZE - 1) + 0.5) / float(TF_SIZE)).a;
+            vec4 hvs = valueInfluence(fs, tfs), hps = positionInfluence(oWorld + ts * dWorld);
+            float cuts = cutWeight(ps, o + ts * d);
+            if (canSeed(hvs, hps, cuts)) S = max(S, seedAt(hvs, hps, uAxes * gradientAt(ps), dWorld) * cuts);
         }
 #endif
 #endif

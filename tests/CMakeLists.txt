@@ -47,3 +47,11 @@ halo_gl_test(test_orientation test_orientation.cpp)
 halo_test(test_image_metrics test_image_metrics.cpp)
 halo_gl_test(test_clipping test_clipping.cpp)
 halo_gl_test(test_resolution test_resolution.cpp)
+halo_test(test_pipeline test_pipeline.cpp)
+
+# The code's layout limits: functions of at most about 120 lines, files of at most about 600,
+# unless the file says why at its top (scripts/check-lengths.py).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME code_layout_limits COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-lengths.py ${PROJECT_SOURCE_DIR})
+endif()

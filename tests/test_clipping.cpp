@@ -2,6 +2,8 @@
 // GL, the CPU reference and picking agree; scene files keep and validate them.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "TestUtil.h"
 #include "halo/Error.h"
 #include "halo/Picking.h"
@@ -57,6 +59,77 @@ TEST(Clipping, GlMatchesCpuWithHalosAndACut) {
     EXPECT_LE(c.diff.maxAbs, 0.05) << c.where;
 }
 
+TEST(Clipping, GlMatchesCpuWithCutFacesEmittingHalos) {
+    auto v = std::make_shared<Volume>(makeDemoVolume(48));
+    Scene s = clippedScene(*v, 64, 64);
+    applyPreset(s, builtinPreset("cyan-glow"));
+    s.clipping.cutFaceHalos = true;
+    const auto c = test::compareGlCpu(v, s, "clipping_cut_face_halos", 1.0 / 255.0, 0.05);
+    EXPECT_LE(c.diff.rmse, 1.0 / 255.0) << c.where;
+    EXPECT_LE(c.diff.maxAbs, 0.05) << c.where;
+}
+
+namespace {
+// A rod along k through the whole box, seen from the front with room above and below the box:
+// the box's top and bottom faces cut it.
+Volume rod() {
+    Volume v({40, 40, 40}, VoxelType::UInt8, {1, 1, 1});
+    for (int k = 0; k < 40; ++k)
+        for (int j = 0; j < 40; ++j)
+            for (int i = 0; i < 40; ++i) {
+                const double r = std::hypot(i + 0.5 - 20, j + 0.5 - 20);
+                v.setValue(i, j, k, std::clamp((7.0 - r) * 80.0, 0.0, 200.0));
+            }
+    v.updateStatistics();
+    return v;
+}
+
+// The halo's mean opacity contribution (halo image minus the image without halos, luminance
+// difference) over rows [y0, y1) and columns [x0, x1).
+double haloIn(const Image& with, const Image& without, int x0, int x1, int y0, int y1) {
+    double sum = 0;
+    for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x)
+            for (int c = 0; c < 3; ++c) sum += std::fabs(with.at(x, y)[c] - without.at(x, y)[c]);
+    return sum / (3.0 * (x1 - x0) * (y1 - y0));
+}
+} // namespace
+
+// What the volume's box cuts seeds no halo along the cut unless the scene asks for it; the
+// rod's own silhouette keeps its halo. Metric: the mean colour difference the halo makes in a
+// band of rows just below the box (where the rod's cut end is) and beside the rod's middle.
+TEST(Clipping, BoxFacesSeedNoHaloUnlessAsked) {
+    auto v = std::make_shared<Volume>(rod());
+    Scene s = defaultScene(*v);
+    s.width = s.height = 96;
+    s.camera.setStandardView(StandardView::Anterior, v->extent());
+    s.camera.target = glm::dvec3(0);
+    s.camera.orthoHeight = 1.8 * v->extent().z;
+    HaloPreset glow = builtinPreset("cyan-glow");
+    applyPreset(s, glow);
+    Renderer& r = test::renderer();
+    r.setVolume(v);
+    Scene plain = s;
+    plain.halos.clear();
+    r.render(plain, 96, 96);
+    const Image none = r.readImage();
+    r.render(s, 96, 96);
+    const Image faded = r.readImage();
+    s.clipping.cutFaceHalos = true;
+    r.render(s, 96, 96);
+    const Image cut = r.readImage();
+    // The box spans rows 48 +- 96/1.8/2 = [21, 75); its bottom face is at row 21 (bottom-up).
+    const double belowFaded = haloIn(faded, none, 36, 60, 12, 20), belowCut = haloIn(cut, none, 36, 60, 12, 20);
+    const double sideFaded = haloIn(faded, none, 20, 38, 40, 56), sideCut = haloIn(cut, none, 20, 38, 40, 56);
+    std::printf("[metric] halo below the box: %.4f faded, %.4f with cut-face halos; beside the rod: %.4f, %.4f\n",
+                belowFaded, belowCut, sideFaded, sideCut);
+    writeImage(test::outputDir("clipping") + "/rod_faded.png", faded);
+    writeImage(test::outputDir("clipping") + "/rod_cut_face_halos.png", cut);
+    EXPECT_GT(belowCut, 0.02) << "a cut face that is asked to emit shows a halo";
+    EXPECT_LT(belowFaded, 0.2 * belowCut) << "the box's face drew a halo";
+    EXPECT_GT(sideFaded, 0.5 * sideCut) << "the rod's silhouette lost its halo";
+}
+
 TEST(Clipping, CutsRemoveWhatTheyCut) {
     auto v = std::make_shared<Volume>(makeDemoVolume(48));
     Scene full = test::sceneFor(*v, 64, 64);
@@ -94,8 +167,12 @@ TEST(Clipping, PickingSeesOnlyWhatIsKept) {
         cut.normal = {0, -1, 0};
         t.clipping.planes.push_back(cut);
         const auto after = pickFirstHit(*v, t, 32, 32, 64, 64);
-        if (after) EXPECT_GE(after->y, cut.point.y - 1e-6) << offset;
-        if (offset > 0) EXPECT_FALSE(after && after->y < hit->y) << offset;
+        if (after) {
+            EXPECT_GE(after->y, cut.point.y - 1e-6) << offset;
+        }
+        if (offset > 0) {
+            EXPECT_FALSE(after && after->y < hit->y) << offset;
+        }
     }
 }
 

@@ -108,6 +108,63 @@ INSTANTIATE_TEST_SUITE_P(Scenes, HaloGlVsCpu, ::testing::Values(
     }, false}),
     [](const auto& info) { return info.param.name; });
 
+// Halo generation limited to where the seeds changed (the default) must give exactly the image
+// and the buffers of whole-field generation. Metric: the largest difference over every channel
+// of the image, the seeds, the last field and the running max; bound 0 (the same shaders compute
+// the same values from the same inputs; a pixel left out keeps a value of the same S).
+void expectLimitedEqualsFull(const std::shared_ptr<Volume>& v, const Scene& s, const std::string& name,
+                             double* fraction = nullptr) {
+    Renderer& r = test::renderer();
+    r.setVolume(v);
+    RenderOptions full;
+    full.fullGeneration = true;
+    r.render(s, s.width, s.height, full);
+    const Image a = r.readImage();
+    const HaloBuffers ba = r.readHaloBuffers();
+    const FrameStats st = r.render(s, s.width, s.height);
+    const Image b = r.readImage();
+    const HaloBuffers bb = r.readHaloBuffers();
+    EXPECT_EQ(compareImages(a, b).maxAbs, 0.0) << name << ": image";
+    auto same = [&](const std::vector<float>& x, const std::vector<float>& y, const char* what) {
+        ASSERT_EQ(x.size(), y.size()) << name << ": " << what;
+        double m = 0;
+        for (std::size_t i = 0; i < x.size(); ++i) m = std::max(m, double(std::fabs(x[i] - y[i])));
+        EXPECT_EQ(m, 0.0) << name << ": " << what;
+    };
+    same(ba.seed, bb.seed, "seeds");
+    same(ba.field, bb.field, "last field");
+    same(ba.accumulated, bb.accumulated, "running max");
+    std::printf("[metric] %s limited generation redrew %.1f%% of the frame a generation (%d of %d skipped)\n",
+                name.c_str(), 100 * st.generatedFraction, st.skippedGenerations, st.generations);
+    if (fraction) *fraction = st.generatedFraction;
+}
+
+TEST_P(HaloGlVsCpu, LimitedGenerationEqualsFull) {
+    const HaloCase& c = GetParam();
+    for (auto v : {spheres(), demo()}) {
+        Scene s = test::sceneFor(*v, 200, 150);
+        s.camera.orbit(20, 15);
+        s.camera.projection = c.perspective ? Projection::Perspective : Projection::Orthographic;
+        s.camera.fitTight(v->extent(), 200.0 / 150.0);
+        c.setup(s, *v);
+        expectLimitedEqualsFull(v, s, c.name + (v == demo() ? "_demo" : "_spheres"));
+    }
+}
+
+// The templates on the demo at 256^2: the same image, and a generation redraws less than the
+// whole frame (the seeds of a chunk change along the contours it meets, not everywhere).
+TEST(LimitedGeneration, TemplatesRedrawLessThanTheFrame) {
+    const auto v = std::make_shared<Volume>(makeDemoVolume(96));
+    for (const std::string& p : builtinPresetNames()) {
+        Scene s = defaultScene(*v);
+        s.width = s.height = 256;
+        applyPreset(s, builtinPreset(p));
+        double fraction = 1;
+        expectLimitedEqualsFull(v, s, "template_" + p, &fraction);
+        EXPECT_LT(fraction, 0.9) << p;
+    }
+}
+
 // ---- Figure 3 and 4: the generation step on synthetic seed images ----
 
 constexpr int kW = 200, kH = 80;

@@ -1,5 +1,5 @@
 // The halo's appearance must not depend on M or the sample distance beyond the depth accuracy M
-// trades (ALGORITHM.md, "Invariance"). Metric: RMSE over RGBA between the two settings, and
+// trades (docs/halo-pipeline.md, "Decisions"). Metric: RMSE over RGBA between the two settings, and
 // SSIM of the luminance; bounds below. Checked on the demo and on the UNC CT head.
 #include "TestUtil.h"
 

@@ -64,6 +64,9 @@ TEST(Resolution, LargerRendersLookLikeTheReference) {
         Scene s = test::sceneFor(*v, kBase, kBase);
         applyPreset(s, builtinPreset(preset));
         s.haloSettings.referenceSize = kBase;
+        // Widths alone: cut faces seed as before (the fade towards the box, 2^N + 1 pixels, is a
+        // quarter of this 64^2 image and would hide what is measured here).
+        s.clipping.cutFaceHalos = true;
         Scene plain = s;
         plain.halos.clear();
         Scene fixed = s;  // the old behaviour: widths in frame pixels

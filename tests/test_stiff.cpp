@@ -1,4 +1,4 @@
-// Stiff and extreme cases (ALGORITHM.md): none may produce NaN, infinity or a crash. Every
+// Stiff and extreme cases (docs/halo-pipeline.md, "Guards"): none may produce NaN, infinity or a crash. Every
 // buffer is read back (colour, seeds, halo field, accumulated field) and checked, on GL and on
 // the CPU reference.
 #include "TestUtil.h"

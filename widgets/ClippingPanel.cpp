@@ -1,5 +1,6 @@
 #include "ClippingPanel.h"
 
+#include <QCheckBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -23,7 +24,8 @@ ClippingPanel::ClippingPanel(SceneModel* model, QWidget* parent)
     : QWidget(parent), model_(model), planes_(new QListWidget(this)),
       offset_(new DragField(tr("offset along the normal (mm)"), -2000, 2000, 1, this)),
       add_(new QPushButton(tr("Add cut"), this)), face_(new QPushButton(tr("Face the viewer"), this)),
-      remove_(new QPushButton(tr("Remove"), this)), resetCrop_(new QPushButton(tr("Whole volume"), this)) {
+      remove_(new QPushButton(tr("Remove"), this)), resetCrop_(new QPushButton(tr("Whole volume"), this)),
+      cutFaceHalos_(new QCheckBox(tr("Cut faces emit halos"), this)) {
     auto* lay = new QVBoxLayout(this);
     lay->setContentsMargins(4, 4, 4, 4);
     lay->addWidget(new QLabel(tr("Crop box (fractions of the volume along its axes)"), this));
@@ -60,6 +62,14 @@ ClippingPanel::ClippingPanel(SceneModel* model, QWidget* parent)
     buttons->addWidget(remove_);
     lay->addLayout(buttons);
     lay->addWidget(offset_);
+    cutFaceHalos_->setToolTip(tr("Off: what a cut (the volume's box, the crop box, a plane) slices through draws no "
+                                 "halo along the cut. On: cut edges seed halos like any other contour."));
+    lay->addWidget(cutFaceHalos_);
+    connect(cutFaceHalos_, &QCheckBox::toggled, this, [this](bool on) {
+        if (model_->scene().clipping.cutFaceHalos == on) return;
+        model_->edit(on ? tr("Cut faces emit halos") : tr("Cut faces emit no halos"),
+                     [&](halo::Scene& s) { s.clipping.cutFaceHalos = on; });
+    });
     offset_->setStep(0.5);
     bindInteraction(offset_, model_);
 
@@ -134,6 +144,10 @@ void ClippingPanel::refresh() {
             item->setCheckState(p.enabled ? Qt::Checked : Qt::Unchecked);
         }
         planes_->setCurrentRow(std::min(keep < 0 ? int(c.planes.size()) - 1 : keep, int(c.planes.size()) - 1));
+    }
+    {
+        const QSignalBlocker block(cutFaceHalos_);
+        cutFaceHalos_->setChecked(c.cutFaceHalos);
     }
     const int i = currentPlane();
     offset_->setEnabled(i >= 0);

@@ -29,6 +29,7 @@ private:
     QListWidget* planes_;
     DragField* offset_;
     QPushButton *add_, *face_, *remove_, *resetCrop_;
+    QCheckBox* cutFaceHalos_;
 };
 
 } // namespace studio

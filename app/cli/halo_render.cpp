@@ -45,6 +45,8 @@ Options:
   --sample-distance DS  sample distance in voxels (default: the scene's, 0.5)
   --M M             slices per halo generation (default: the scene's or the preset's)
   --crop X0,Y0,Z0,X1,Y1,Z1  keep only this part of the volume's box (fractions along i, j, k)
+  --cut-face-halos  let what the box, the crop box and the planes cut seed halos along the cut
+                    (by default seeds fade out towards every cut)
   --clip-plane PX,PY,PZ,NX,NY,NZ  cut away the half-space the normal points into (world mm,
                     box centred at the origin; x patient left, y posterior, z superior); up to 6
   --no-halos        render without halos (the reference renderer)
@@ -67,6 +69,7 @@ struct Args {
     std::optional<double> sampleDistance;
     std::optional<int> slicesPerGeneration;
     std::optional<std::pair<glm::dvec3, glm::dvec3>> crop;
+    bool cutFaceHalos = false;
     std::vector<halo::ClipPlane> planes;
     int bits = 8;
     bool transparent = false, perspective = false, noHalos = false, cpu = false, quiet = false,
@@ -125,6 +128,7 @@ Args parse(int argc, char** argv) {
                 throw UsageError{"--sample-distance: a number from 0.01 to 16 voxels (got '" + v + "')"};
             a.sampleDistance = ds;
         }
+        else if (f == "--cut-face-halos") a.cutFaceHalos = true;
         else if (f == "--crop" || f == "--clip-plane") {
             const std::string v = value(i, f.c_str());
             std::vector<double> n;
@@ -177,6 +181,28 @@ Args parse(int argc, char** argv) {
     return a;
 }
 
+// The command line's settings over the scene's. Throws InputError (too many clip planes).
+void applyOverrides(const Args& a, halo::Scene& scene, halo::ReadReport& report) {
+    if (a.noHalos) scene.halos.clear();
+    if (a.size) { scene.width = a.size->first; scene.height = a.size->second; }
+    if (a.transparent) scene.render.transparentBackground = true;
+    if (a.perspective) scene.camera.projection = halo::Projection::Perspective;
+    if (a.sampleDistance) scene.render.sampleDistance = *a.sampleDistance;
+    if (a.cutFaceHalos) scene.clipping.cutFaceHalos = true;
+    if (a.crop) {
+        scene.clipping.cropLo = a.crop->first;
+        scene.clipping.cropHi = a.crop->second;
+    }
+    for (const auto& p : a.planes) {
+        if (int(scene.clipping.planes.size()) >= halo::kMaxClipPlanes)
+            throw halo::InputError("--clip-plane: the scene already has " + std::to_string(scene.clipping.planes.size()) + " planes; at most " + std::to_string(halo::kMaxClipPlanes));
+        scene.clipping.planes.push_back(p);
+    }
+    if (a.slicesPerGeneration) scene.haloSettings.slicesPerGeneration = *a.slicesPerGeneration;
+    if (!a.view.empty()) { report.standardView = a.view; report.hasRotation = false; }
+    if (!a.orient.empty()) scene.volume.orientation = a.orient;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -222,26 +248,9 @@ int main(int argc, char** argv) {
             report.hasTransferFunction = false;
         }
         if (!a.preset.empty()) {
-            const bool isFile = a.preset.find('/') != std::string::npos || a.preset.ends_with(".json");
-            halo::applyPreset(scene, isFile ? halo::readPresetFile(a.preset) : halo::builtinPreset(a.preset));
+            halo::applyPreset(scene, halo::loadPreset(a.preset));
         }
-        if (a.noHalos) scene.halos.clear();
-        if (a.size) { scene.width = a.size->first; scene.height = a.size->second; }
-        if (a.transparent) scene.render.transparentBackground = true;
-        if (a.perspective) scene.camera.projection = halo::Projection::Perspective;
-        if (a.sampleDistance) scene.render.sampleDistance = *a.sampleDistance;
-        if (a.crop) {
-            scene.clipping.cropLo = a.crop->first;
-            scene.clipping.cropHi = a.crop->second;
-        }
-        for (const auto& p : a.planes) {
-            if (int(scene.clipping.planes.size()) >= halo::kMaxClipPlanes)
-                throw halo::InputError("--clip-plane: the scene already has " + std::to_string(scene.clipping.planes.size()) + " planes; at most " + std::to_string(halo::kMaxClipPlanes));
-            scene.clipping.planes.push_back(p);
-        }
-        if (a.slicesPerGeneration) scene.haloSettings.slicesPerGeneration = *a.slicesPerGeneration;
-        if (!a.view.empty()) { report.standardView = a.view; report.hasRotation = false; }
-        if (!a.orient.empty()) scene.volume.orientation = a.orient;
+        applyOverrides(a, scene, report);
         log(scene.volume.path.empty() ? "loading the built-in demo volume (" + std::to_string(scene.volume.demoSize) + "^3)"
                                       : "loading " + scene.volume.path);
         std::string notes;

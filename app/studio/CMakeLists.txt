@@ -8,6 +8,8 @@ endif()
 # Everything but main(), so the tests can drive the main window.
 add_library(halo_studio_lib STATIC
   MainWindow.cpp
+  MainWindowMenus.cpp
+  MainWindowStartup.cpp
   HaloView.cpp
   RenderService.cpp
   FocusOverlay.cpp

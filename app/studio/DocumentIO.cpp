@@ -1,6 +1,9 @@
 #include "DocumentIO.h"
 
 #include <QFileInfo>
+#include <QObject>
+
+#include <algorithm>
 
 #include "halo/SceneSetup.h"
 #include "halo/Error.h"
@@ -10,15 +13,7 @@ namespace studio {
 
 FileKind classifyFile(const QString& path) {
     const QString suffix = QFileInfo(path).suffix().toLower();
-    if (suffix == "json") {
-        try {
-            const std::string text = halo::readTextFile(path.toStdString(), 1 << 20);
-            if (text.find(halo::kPresetFormat) != std::string::npos) return FileKind::Preset;
-        } catch (const halo::Error&) {
-            // Reported by whoever opens it.
-        }
-        return FileKind::Scene;
-    }
+    if (suffix == "json") return halo::isPresetFile(path.toStdString()) ? FileKind::Preset : FileKind::Scene;
     if (halo::isSupportedImageExtension(path.toStdString()) && QFileInfo(path).isFile()) {
         if (suffix != "tif" && suffix != "tiff") return FileKind::Figure;
         // A TIFF is a figure when it carries a scene, else a slice of a stack.
@@ -82,6 +77,52 @@ Document loadVolumeDocument(const QString& path, const halo::Scene& style, const
     // Focus points placed on another volume mean nothing here.
     for (auto& h : d.scene.halos) h.focus.point = glm::dvec3(0);
     return d;
+}
+
+bool openDocument(const QString& path, FileKind kind, const halo::Scene& style, const OpenQuestions& ask,
+                  const GpuLimits& gpu, const LoadRunner& run, Document& out, QString* refusal) {
+    halo::LoadOptions options;
+    const std::string p = path.toStdString();
+    const QString name = QFileInfo(path).fileName();
+    // A folder of DICOM files holding several series: let the user pick one.
+    if (kind == FileKind::Volume && ask.pickSeries && (QFileInfo(path).isDir() || path.endsWith(".dcm", Qt::CaseInsensitive))) {
+        std::vector<halo::DicomSeriesInfo> series;
+        try {
+            series = halo::listDicomSeries(p);
+        } catch (const halo::Error&) {
+            // Not DICOM after all: the reader says why when it loads.
+        }
+        if (series.size() > 1) {
+            const int i = ask.pickSeries(series);
+            if (i < 0 || i >= int(series.size())) return false;
+            options.dicomSeries = series[std::size_t(i)].uid;
+        }
+    }
+    Document d;
+    if (!run(QObject::tr("Opening %1").arg(name), [&](const Progress& pr) {
+            return kind == FileKind::Volume ? loadVolumeDocument(path, style, pr, options) : loadSceneDocument(path, pr);
+        }, d))
+        return false;
+    // Too large for this GPU's 3D textures or memory: offer a downsampled load instead of failing.
+    if (kind == FileKind::Volume && gpu.fits && !gpu.fits(d.volume)) {
+        int factor = 2;
+        try {
+            factor = std::max(2, halo::suggestDownsample(halo::probeVolume(p, options), gpu.maxTextureSize,
+                                                         std::size_t(4) << 30));
+        } catch (const halo::Error&) {
+        }
+        if (!ask.acceptDownsample || !ask.acceptDownsample(d.volume->dims(), factor)) {
+            if (refusal) *refusal = QObject::tr("%1 is too large for this GPU's 3D textures.").arg(path);
+            return false;
+        }
+        options.downsample = factor;
+        d = Document{};
+        if (!run(QObject::tr("Opening %1 downsampled").arg(name),
+                 [&](const Progress& pr) { return loadVolumeDocument(path, style, pr, options); }, d))
+            return false;
+    }
+    out = std::move(d);
+    return true;
 }
 
 QString openFileFilter() {

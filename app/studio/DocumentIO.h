@@ -39,6 +39,35 @@ Document loadSceneDocument(const QString& path, const Progress& progress);
 Document loadVolumeDocument(const QString& path, const halo::Scene& style, const Progress& progress,
                             const halo::LoadOptions& options = {});
 
+/// What opening a file may have to ask the user. An empty function is a question nobody is
+/// there to answer: the first series is opened, a volume too large is an error.
+struct OpenQuestions {
+    /// A folder (or file) holding several DICOM series: the index of the one to open, or -1 to
+    /// cancel.
+    std::function<int(const std::vector<halo::DicomSeriesInfo>&)> pickSeries;
+    /// The volume of `dims` does not fit this GPU: load it downsampled by `factor`?
+    std::function<bool(glm::ivec3 dims, int factor)> acceptDownsample;
+};
+
+/// What the GPU takes: whether a volume fits its 3D textures and memory, and the 3D size limit.
+struct GpuLimits {
+    std::function<bool(const std::shared_ptr<const halo::Volume>&)> fits;
+    int maxTextureSize = 2048;
+};
+
+/// Runs `load` where the user sees progress and can cancel; false when it failed or was
+/// cancelled (the runner has told the user why).
+using LoadRunner = std::function<bool(const QString& title, const std::function<Document(const Progress&)>& load,
+                                      Document& out)>;
+
+/// Opens a scene, a figure with a scene, or a volume (FileKind of `path`, not a preset), with
+/// `style`'s halos for a volume. Asks which series when the DICOM data holds several, and offers
+/// a downsampled load when the volume does not fit the GPU. Returns false when the user
+/// cancelled or the load failed (reported by `run`), or with `refusal` set when the volume was
+/// too large and not downsampled. The caller's document is untouched until it takes `out`.
+bool openDocument(const QString& path, FileKind kind, const halo::Scene& style, const OpenQuestions& ask,
+                  const GpuLimits& gpu, const LoadRunner& run, Document& out, QString* refusal);
+
 /// The extensions the open dialog offers, as a Qt filter list.
 QString openFileFilter();
 

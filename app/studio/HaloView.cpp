@@ -14,6 +14,7 @@
 #include "PanelUtil.h"
 #include "RenderService.h"
 #include "SceneModel.h"
+#include "halo/SceneSetup.h"
 #include "halo/Error.h"
 #include "halo/Picking.h"
 #include "halo/Scene.h"
@@ -23,7 +24,6 @@ namespace studio {
 namespace {
 constexpr int kIdleMs = 250;          // quiet time before the full frame
 constexpr double kOrbitDegPerPx = 0.4;
-constexpr double kPreviewSampleDistance = 2.0;
 
 QString formatMs(double ms) {
     return ms < 1000 ? QString("%1 ms").arg(ms, 0, 'f', 0) : QString("%1 s").arg(ms / 1000.0, 0, 'f', 2);
@@ -144,18 +144,10 @@ void HaloView::requestPreview() {
         return;
     }
     const QSize full = fullSize();
-    const QSize size(std::max(16, full.width() / divisor_), std::max(16, full.height() / divisor_));
-    halo::Scene s = viewScene();
-    s.render.sampleDistance = std::max(s.render.sampleDistance, kPreviewSampleDistance);
-    // Halos reach about 2^N pixels: fewer passes keep their width in the scaled-up preview (with a
-    // reference size the renderer does that itself).
-    if (s.haloSettings.referenceSize == 0) {
-        const int fewer = int(std::lround(std::log2(double(divisor_))));
-        s.haloSettings.spreadingPasses = std::max(0, s.haloSettings.spreadingPasses - fewer);
-    }
+    const halo::PreviewFrame p = halo::previewFrame(viewScene(), full.width(), full.height(), divisor_);
     previewInFlight_ = true;
     previewWanted_ = false;
-    service_->requestFrame(s, size.width(), size.height(), FrameKind::Preview, revision_);
+    service_->requestFrame(p.scene, p.width, p.height, FrameKind::Preview, revision_);
 }
 
 void HaloView::refine() {

@@ -48,22 +48,13 @@
 #include "halo/SceneIO.h"
 #include "halo/SceneSetup.h"
 #include "halo/VolumeIO.h"
+#include "StudioSettings.h"
 
 namespace studio {
 
 namespace {
 constexpr int kLayoutVersion = 1;
 
-// The folder a file dialog of one kind ("open", "scene", "figure", "preset") opened last; the
-// home folder before the first use.
-QString lastFolder(const char* kind) {
-    const QString d = QSettings().value(QString("lastDir/") + kind).toString();
-    return !d.isEmpty() && QFileInfo(d).isDir() ? d : QDir::homePath();
-}
-void rememberFolder(const char* kind, const QString& fileOrDir) {
-    const QFileInfo fi(fileOrDir);
-    QSettings().setValue(QString("lastDir/") + kind, fi.isDir() ? fi.absoluteFilePath() : fi.absolutePath());
-}
 constexpr int kMaxRecent = 8;
 constexpr int kAutosaveMs = 60 * 1000;
 
@@ -176,241 +167,6 @@ QDockWidget* MainWindow::dock(const QString& name) const {
     return nullptr;
 }
 
-void MainWindow::buildMenus() {
-    QMenu* file = menuBar()->addMenu(tr("&File"));
-    file->addAction(tr("&New (demo volume)"), QKeySequence::New, this, [this] {
-        if (!maybeSave()) return;
-        Document d;
-        if (loadWithProgress(tr("Making the demo"), [this](const Progress&) { return demoDocument(opt_.demoSize); }, d))
-            setDocument(std::move(d), {});
-    });
-    file->addAction(tr("&Open…"), QKeySequence::Open, this, [this] {
-        const QString p = QFileDialog::getOpenFileName(this, tr("Open a volume, scene or figure"), lastFolder("open"),
-                                                       openFileFilter());
-        if (p.isEmpty()) return;
-        rememberFolder("open", p);
-        openPath(p);
-    });
-    file->addAction(tr("Open &DICOM folder…"), this, [this] {
-        const QString p = QFileDialog::getExistingDirectory(this, tr("Open a DICOM or TIFF folder"), lastFolder("open"));
-        if (p.isEmpty()) return;
-        rememberFolder("open", QFileInfo(p).absolutePath());
-        openPath(p);
-    });
-    recentMenu_ = file->addMenu(tr("Open &recent"));
-    file->addSeparator();
-    file->addAction(tr("&Save scene"), QKeySequence::Save, this, [this] { saveScene(false); });
-    file->addAction(tr("Save scene &as…"), QKeySequence::SaveAs, this, [this] { saveScene(true); });
-    file->addSeparator();
-    file->addAction(tr("&Import halo preset…"), this, &MainWindow::importPreset);
-    file->addAction(tr("Export halo &preset…"), this, &MainWindow::exportPreset);
-    file->addSeparator();
-    file->addAction(tr("&Export figure…"), QKeySequence(tr("Ctrl+E")), this, &MainWindow::exportFigureInteractive);
-    file->addSeparator();
-    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
-
-    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-    QAction* undo = model_->undoStack()->createUndoAction(this, tr("&Undo"));
-    undo->setShortcut(QKeySequence::Undo);
-    QAction* redo = model_->undoStack()->createRedoAction(this, tr("&Redo"));
-    // Ctrl+Shift+Z and Ctrl+Y on every platform.
-    redo->setShortcuts({QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::Key_Y), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)});
-    edit->addAction(undo);
-    edit->addAction(redo);
-
-    QMenu* templates = menuBar()->addMenu(tr("&Templates"));
-    for (const std::string& n : halo::builtinPresetNames()) {
-        const QString name = QString::fromStdString(n);
-        QString label = name;
-        try {
-            label = QString::fromStdString(halo::builtinPreset(n).name);
-            QAction* a = templates->addAction(label, this, [this, name] { applyTemplate(name); });
-            a->setToolTip(QString::fromStdString(halo::builtinPreset(n).description));
-        } catch (const halo::Error&) {
-        }
-    }
-    templates->setToolTipsVisible(true);
-
-    QMenu* view = menuBar()->addMenu(tr("&View"));
-    view->addAction(tr("&Reset view"), QKeySequence(tr("R")), this, &MainWindow::resetView);
-    const char* names[] = {"&Anterior", "&Posterior", "&Left", "Ri&ght", "&Superior", "&Inferior"};
-    for (int i = 0; i < 6; ++i)
-        view->addAction(tr(names[i]), QKeySequence(QString("Ctrl+%1").arg(i + 1)), this, [this, i] { standardView(i); });
-    // Orientation: for files that carry none (or a wrong one), flip or set where i, j, k point.
-    QMenu* orient = view->addMenu(tr("&Orientation"));
-    auto flip = [this](int patientAxis, const QString& what) {
-        const auto& v = model_->volume();
-        if (!v) return;
-        model_->edit(what, [&](halo::Scene& s) {
-            glm::dmat3 m = halo::sceneAxes(s, *v);
-            for (int c = 0; c < 3; ++c) m[c][patientAxis] = -m[c][patientAxis];
-            s.volume.orientation = halo::orientationCode(m);
-        });
-    };
-    orient->addAction(tr("Flip &left–right"), this, [flip, this] { flip(0, tr("Flip left–right")); });
-    orient->addAction(tr("Flip &front–back"), this, [flip, this] { flip(1, tr("Flip front–back")); });
-    orient->addAction(tr("Flip &head–foot"), this, [flip, this] { flip(2, tr("Flip head–foot")); });
-    orient->addAction(tr("&Set…"), this, [this] {
-        const auto& v = model_->volume();
-        if (!v) return;
-        bool ok = false;
-        const QString code = QInputDialog::getText(
-            this, tr("Orientation"),
-            tr("Where the volume's index axes i, j, k point, as three letters of L/R, P/A, S/I\n"
-               "(for example LPI when the slices run from head to toe):"),
-            QLineEdit::Normal, QString::fromStdString(halo::orientationCode(halo::sceneAxes(model_->scene(), *v))), &ok);
-        if (!ok) return;
-        glm::dmat3 m;
-        if (!halo::parseOrientation(code.trimmed().toStdString(), m)) {
-            showError(tr("Orientation"), tr("'%1' is not an orientation code: give three letters, one of L/R, P/A and S/I each.").arg(code));
-            return;
-        }
-        model_->edit(tr("Orientation %1").arg(code.trimmed().toUpper()),
-                     [&](halo::Scene& s) { s.volume.orientation = code.trimmed().toUpper().toStdString(); });
-    });
-    orient->addAction(tr("&From the file"), this, [this] {
-        model_->edit(tr("Orientation from the file"), [](halo::Scene& s) { s.volume.orientation.clear(); });
-    });
-    QAction* marker = view->addAction(tr("Orientation &marker"));
-    marker->setCheckable(true);
-    marker->setChecked(QSettings().value("view/orientationMarker", true).toBool());
-    view_->setOrientationMarker(marker->isChecked());
-    connect(marker, &QAction::toggled, this, [this](bool on) {
-        QSettings().setValue("view/orientationMarker", on);
-        view_->setOrientationMarker(on);
-    });
-    view->addSeparator();
-    auto* tools = new QActionGroup(this);
-    QAction* nav = view->addAction(tr("&Navigate tool"));
-    QAction* pick = view->addAction(tr("&Focus tool (click to place the focus)"));
-    for (QAction* a : {nav, pick}) {
-        a->setCheckable(true);
-        tools->addAction(a);
-    }
-    nav->setChecked(true);
-    pick->setShortcut(QKeySequence(tr("F")));
-    connect(nav, &QAction::triggered, this, [this] { view_->setTool(HaloView::Tool::Navigate); });
-    connect(pick, &QAction::triggered, this, [this] { view_->setTool(HaloView::Tool::Focus); });
-    connect(view_, &HaloView::toolChanged, this,
-            [nav, pick](HaloView::Tool t) { (t == HaloView::Tool::Focus ? pick : nav)->setChecked(true); });
-    QMenu* quality = view->addMenu(tr("Preview &resolution"));
-    auto* qg = new QActionGroup(this);
-    for (int d : {2, 4, 8}) {
-        QAction* a = quality->addAction(tr("1/%1 while editing").arg(d), this, [this, d] { view_->setPreviewDivisor(d); });
-        a->setCheckable(true);
-        a->setChecked(d == view_->previewDivisor());
-        qg->addAction(a);
-    }
-    view->addSeparator();
-    QMenu* docks = view->addMenu(tr("&Docks"));
-    for (QDockWidget* d : docks_) docks->addAction(d->toggleViewAction());
-    view->addAction(tr("Reset &layout"), this, [this] {
-        QSettings().remove("windowState");
-        QMessageBox::information(this, tr("Layout"), tr("The default layout is used from the next start."));
-    });
-
-    QMenu* help = menuBar()->addMenu(tr("&Help"));
-    help->addAction(tr("&User guide"), QKeySequence::HelpContents, this, &MainWindow::showUserGuide);
-    help->addAction(tr("&About Halo Studio"), this, [this] {
-        QMessageBox::about(this, tr("About Halo Studio"),
-                           tr("<b>Halo Studio</b> %1<br>Figures from CT and MRI volumes with flexible volumetric "
-                              "halos (Bruckner &amp; Gröller 2007).").arg(QApplication::applicationVersion()));
-    });
-}
-
-QString MainWindow::startHint() const {
-    return tr("Open a scan (Ctrl+O or drop a file), pick a template from the Templates menu, then press F "
-              "and click the image to place a focus.");
-}
-
-void MainWindow::startup() {
-    Document d;
-    bool ok = false;
-    if (!opt_.file.isEmpty()) {
-        const QString path = opt_.file;
-        const FileKind kind = classifyFile(path);
-        if (kind == FileKind::Preset) opt_.templateName = path;
-        else {
-            ok = loadWithProgress(tr("Opening %1").arg(QFileInfo(path).fileName()), [&](const Progress& p) {
-                return kind == FileKind::Volume ? loadVolumeDocument(path, demoDocument(8).scene, p)
-                                                : loadSceneDocument(path, p);
-            }, d);
-            if (ok) {
-                setDocument(std::move(d), kind == FileKind::Scene ? QFileInfo(path).absoluteFilePath() : QString());
-                addRecent(QFileInfo(path).absoluteFilePath());
-            }
-        }
-    }
-    if (!ok) {
-        try {
-            setDocument(demoDocument(opt_.demoSize), {});
-        } catch (const halo::Error& e) {
-            showError(tr("Demo"), QString::fromStdString(e.what()));
-        }
-    }
-    if (!opt_.templateName.isEmpty()) {
-        applyTemplate(opt_.templateName);
-        model_->undoStack()->setClean();
-    }
-    if (opt_.halo >= 0) model_->setCurrentHalo(opt_.halo);
-    if (opt_.focusTool) view_->setTool(HaloView::Tool::Focus);
-    if (!opt_.dock.isEmpty()) {
-        if (QDockWidget* d = dock(opt_.dock)) {
-            d->show();
-            d->raise();
-        } else {
-            showError(tr("Dock"), tr("There is no dock named '%1'.").arg(opt_.dock));
-        }
-    }
-    if (opt_.focusClick.x() >= 0) {
-        // Needs the view's final size: after the layout has settled.
-        QTimer::singleShot(50, this, [this] {
-            view_->placeFocusAt({opt_.focusClick.x() * view_->width(), opt_.focusClick.y() * view_->height()});
-            model_->undoStack()->setClean();
-        });
-    }
-    if (ok) showHint_ = false;  // a file opened from the command line: the user knows how to start
-    if (showHint_) statusBar()->showMessage(startHint());
-    if (!opt_.exportPath.isEmpty()) {
-        QTimer::singleShot(0, this, [this] {
-            ExportOptions ex;
-            ex.path = opt_.exportPath;
-            ex.width = opt_.exportSize.isValid() ? opt_.exportSize.width() : model_->scene().width;
-            ex.height = opt_.exportSize.isValid() ? opt_.exportSize.height() : model_->scene().height;
-            ex.bits = 8;
-            ex.transparent = model_->scene().render.transparentBackground;
-            QString err;
-            const bool ok = exportFigure(ex, &err);
-            if (!ok) std::cerr << "halo-studio: export: " << err.toStdString() << "\n";
-            else std::cerr << "halo-studio: exported " << ex.path.toStdString() << " (" << ex.width << "x" << ex.height << ")\n";
-            model_->undoStack()->setClean();  // quit without asking
-            QApplication::exit(ok ? 0 : 1);
-        });
-    } else if (!opt_.screenshot.isEmpty()) {
-        connect(view_, &HaloView::refinedFrameShown, this, [this] {
-            if (!model_->interacting()) QTimer::singleShot(300, this, [this] { takeScreenshot(true); });
-        });
-        // A frame that fails, or never comes: save what there is and report it in the exit code.
-        connect(view_, &HaloView::errorOccurred, this, [this] { QTimer::singleShot(300, this, [this] { takeScreenshot(false); }); });
-        QTimer::singleShot(240 * 1000, this, [this] { takeScreenshot(false); });
-    } else if (opt_.offerRestore) {
-        offerAutosaveRestore();
-    }
-}
-
-void MainWindow::takeScreenshot(bool refined) {
-    if (screenshotTaken_) return;
-    if (refined && (!view_->refined() || view_->busy())) return;  // a newer edit came in between
-    screenshotTaken_ = true;
-    const QPixmap shot = grab();
-    const bool ok = shot.save(opt_.screenshot);
-    if (!ok) std::cerr << "halo-studio: cannot write the screenshot " << opt_.screenshot.toStdString() << "\n";
-    if (!refined) std::cerr << "halo-studio: the screenshot shows no full frame\n";
-    else std::cerr << "halo-studio: screenshot of the frame " << frameLabel_->text().toStdString() << "\n";
-    model_->undoStack()->setClean();  // quit without asking
-    QApplication::exit(ok && refined ? 0 : 1);
-}
-
 void MainWindow::showError(const QString& title, const QString& message) {
     if (opt_.quietErrors || !opt_.screenshot.isEmpty()) {
         std::cerr << "halo-studio: " << title.toStdString() << ": " << message.toStdString() << "\n";
@@ -460,62 +216,50 @@ void MainWindow::setDocument(Document d, const QString& path) {
     if (!d.warnings.isEmpty()) statusBar()->showMessage(d.warnings.join("; "), 10000);
 }
 
+OpenQuestions MainWindow::openQuestions() {
+    OpenQuestions ask;
+    if (opt_.quietErrors || !opt_.screenshot.isEmpty()) return ask;  // nobody to ask
+    ask.pickSeries = [this](const std::vector<halo::DicomSeriesInfo>& series) {
+        QStringList items;
+        for (const auto& s : series)
+            items << tr("%1 %2 — %3 slices of %4×%5")
+                         .arg(QString::fromStdString(s.modality), QString::fromStdString(s.description))
+                         .arg(s.slices).arg(s.size.x).arg(s.size.y);
+        bool picked = false;
+        const QString item = QInputDialog::getItem(this, tr("Open DICOM"), tr("This folder holds %1 series:").arg(series.size()),
+                                                   items, 0, false, &picked);
+        return picked ? int(items.indexOf(item)) : -1;
+    };
+    ask.acceptDownsample = [this](glm::ivec3 dm, int f) {
+        const QString question = tr("The volume (%1×%2×%3) is too large for this GPU. Load it downsampled by %4 "
+                                    "(%5×%6×%7)?").arg(dm.x).arg(dm.y).arg(dm.z).arg(f)
+                                     .arg((dm.x + f - 1) / f).arg((dm.y + f - 1) / f).arg((dm.z + f - 1) / f);
+        return QMessageBox::question(this, tr("Open volume"), question) == QMessageBox::Yes;
+    };
+    return ask;
+}
+
+bool MainWindow::openAs(const QString& path, FileKind kind, const halo::Scene& style) {
+    const GpuLimits gpu{[this](const std::shared_ptr<const halo::Volume>& v) { return view_->canUpload(v); },
+                        view_->maxTextureSize()};
+    const LoadRunner run = [this](const QString& title, const std::function<Document(const Progress&)>& load,
+                                  Document& out) { return loadWithProgress(title, load, out); };
+    Document d;
+    QString refusal;
+    if (!openDocument(path, kind, style, openQuestions(), gpu, run, d, &refusal)) {
+        if (!refusal.isEmpty()) showError(tr("Volume"), refusal);
+        return false;
+    }
+    setDocument(std::move(d), kind == FileKind::Scene ? QFileInfo(path).absoluteFilePath() : QString());
+    addRecent(QFileInfo(path).absoluteFilePath());
+    return true;
+}
+
 bool MainWindow::openPath(const QString& path) {
     const FileKind kind = classifyFile(path);
     if (kind == FileKind::Preset) return applyTemplate(path);
     if (!maybeSave()) return false;
-    Document d;
-    const halo::Scene style = model_->scene();
-    halo::LoadOptions options;
-    // A folder of DICOM files holding several series: let the user pick one.
-    if (kind == FileKind::Volume && !opt_.quietErrors && opt_.screenshot.isEmpty() && (QFileInfo(path).isDir() || path.endsWith(".dcm", Qt::CaseInsensitive))) {
-        std::vector<halo::DicomSeriesInfo> series;
-        try {
-            series = halo::listDicomSeries(path.toStdString());
-        } catch (const halo::Error&) {
-            // Not DICOM after all: the reader says why when it loads.
-        }
-        if (series.size() > 1) {
-            QStringList items;
-            for (const auto& s : series)
-                items << tr("%1 %2 — %3 slices of %4×%5")
-                             .arg(QString::fromStdString(s.modality), QString::fromStdString(s.description))
-                             .arg(s.slices).arg(s.size.x).arg(s.size.y);
-            bool picked = false;
-            const QString item = QInputDialog::getItem(this, tr("Open DICOM"), tr("This folder holds %1 series:").arg(series.size()),
-                                                       items, 0, false, &picked);
-            if (!picked) return false;
-            options.dicomSeries = series[std::size_t(items.indexOf(item))].uid;
-        }
-    }
-    const bool ok = loadWithProgress(tr("Opening %1").arg(QFileInfo(path).fileName()), [&](const Progress& p) {
-        return kind == FileKind::Volume ? loadVolumeDocument(path, style, p, options) : loadSceneDocument(path, p);
-    }, d);
-    if (!ok) return false;
-    // Too large for this GPU's 3D textures or memory: offer a downsampled load instead of failing.
-    if (kind == FileKind::Volume && !view_->canUpload(d.volume)) {
-        int factor = 2;
-        try {
-            factor = std::max(2, halo::suggestDownsample(halo::probeVolume(path.toStdString(), options),
-                                                         view_->maxTextureSize(), std::size_t(4) << 30));
-        } catch (const halo::Error&) {}
-        const auto dm = d.volume->dims();
-        const QString question = tr("The volume (%1×%2×%3) is too large for this GPU. Load it downsampled by %4 "
-                                    "(%5×%6×%7)?").arg(dm.x).arg(dm.y).arg(dm.z).arg(factor)
-                                     .arg((dm.x + factor - 1) / factor).arg((dm.y + factor - 1) / factor).arg((dm.z + factor - 1) / factor);
-        if (opt_.quietErrors || !opt_.screenshot.isEmpty() || QMessageBox::question(this, tr("Open volume"), question) != QMessageBox::Yes) {
-            showError(tr("Volume"), tr("%1 is too large for this GPU's 3D textures.").arg(path));
-            return false;
-        }
-        options.downsample = factor;
-        d = Document{};
-        if (!loadWithProgress(tr("Opening %1 downsampled").arg(QFileInfo(path).fileName()), [&](const Progress& p) {
-                return loadVolumeDocument(path, style, p, options);
-            }, d))
-            return false;
-    }
-    setDocument(std::move(d), kind == FileKind::Scene ? QFileInfo(path).absoluteFilePath() : QString());
-    addRecent(QFileInfo(path).absoluteFilePath());
+    if (!openAs(path, kind, model_->scene())) return false;
     showHint_ = false;
     return true;
 }
@@ -524,8 +268,7 @@ bool MainWindow::applyTemplate(const QString& nameOrFile) {
     showHint_ = false;
     halo::HaloPreset p;
     try {
-        const bool isFile = nameOrFile.contains('/') || nameOrFile.endsWith(".json");
-        p = isFile ? halo::readPresetFile(nameOrFile.toStdString()) : halo::builtinPreset(nameOrFile.toStdString());
+        p = halo::loadPreset(nameOrFile.toStdString());
     } catch (const halo::Error& e) {
         showError(tr("Halo preset"), QString::fromStdString(e.what()));
         return false;

@@ -74,7 +74,18 @@ protected:
 
 private:
     void buildDocks();
-    void buildMenus();
+    void buildMenus();  // MainWindowMenus.cpp
+    void buildFileMenu();
+    void buildEditMenu();
+    void buildTemplatesMenu();
+    void buildViewMenu();
+    void buildOrientationMenu(QMenu* menu);
+    void buildHelpMenu();
+    /// The questions opening a file may put to the user (none in the export and screenshot modes).
+    OpenQuestions openQuestions();
+    /// Opens `path` of `kind` (not a preset) with `style`'s halos for a volume; the document
+    /// changes only when it succeeds.
+    bool openAs(const QString& path, FileKind kind, const halo::Scene& style);
     QDockWidget* addDock(QWidget* panel, const QString& objectName, const QString& title, Qt::DockWidgetArea area);
     void setDocument(Document d, const QString& path);
     bool loadWithProgress(const QString& title, const std::function<Document(const Progress&)>& load, Document& out);
@@ -89,7 +100,7 @@ private:
     void exportPreset();
     void standardView(int view);
     void resetView();
-    void startup();
+    void startup();  // MainWindowStartup.cpp, with takeScreenshot
     void offerAutosaveRestore();
     /// `refined`: called for a full frame on screen (exit 0), else for a failure (exit 1).
     void takeScreenshot(bool refined);

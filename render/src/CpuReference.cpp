@@ -1,95 +1,37 @@
-// CPU reference renderer in double precision. Independent of the GL path except for the shared
-// definition of where samples lie (FrameSetup) and the parameters (Scene).
-//
-// Decisions where the paper is silent (listed with their tests in docs/halo-pipeline.md),
-// mirrored in shaders/slab.frag and shaders/halo_*.frag:
-// - Seed: s = clamp(h_v h_d h_p min(K, (g |grad f|)^alpha (1 - |n.v|)^beta), 0, 1), Section 3.1
-//   with the edge term capped at K = kSeedEdgeCap (16). With alpha = 32 the edge term is huge
-//   on strong edges, so seeds are close to binary and an influence of 1/K or more gives a full
-//   seed (fractional seeds would alias into rings with slice sampling). Without the cap the seed
-//   would jump from 0 to 1 as h_v leaves 0, so the smallest change of a data value at the edge of
-//   a value-influence ramp would switch a whole halo on or off; with it the seed fades in over
-//   h in [0, 1/K].
-// - Which exponent is which (the scan lost the symbols): the templates use alpha = 0.125 on the
-//   gradient and beta = 32 on the contour term. Seeds then lie at contours only (where the ray
-//   grazes a surface), as the paper says they must; the literal reading (32 on the gradient)
-//   seeds every face the viewer sees in a thin shell that slices sample unevenly, which drew
-//   stripes (stripe measure against the converged render on the CT head at 384^2: 21.4/255
-//   with it, 5.6 with the contour reading, 4.3 without halos) and outlined the head rest and the
-//   volume's box. Both stay per-halo parameters (docs/halo-pipeline.md).
-// - Seed samples per slice (RenderSettings::seedSubsteps, 3 by default): the seed is also
-//   evaluated at offsets (i + 0.5)/n - 0.5 of a slice step around each sample (the centre is the
-//   sample itself for odd n); the first and last slice of a ray keep to their inner half so no
-//   seed sample lies outside the clipped segment. Thin contours between slices are found
-//   without the colour's cost of a smaller sample distance (frame 1.27x, CT head 512^2).
-// - Seeds accumulate by max, and S is not cleared after a generation: it holds the seeds of
-//   everything in front of the current slice. The paper (Section 4) accumulates the seeds of M
-//   slices by blending "so no features will be missed; only if M is chosen too high, some depth
-//   accuracy is sacrificed" and never says to clear S. Clearing it per generation makes each
-//   slab's cross-section of a smooth surface (an annulus) seed its own halo, which darkens the
-//   surface itself in concentric rings and makes the halo's shape depend on M and on the sample
-//   distance. Cumulative seeds put halos at the silhouettes of what lies in front, and M only
-//   changes the depth at which a halo takes effect. Max (not add-and-clamp): a surface met by
-//   several slices seeds once, so the seed does not grow with 1/sample distance.
-// - H0 = |(S(x+1)-S(x-1), S(y+1)-S(y-1))| clamped to [0,1] (edge pixels replicate): a hard 0->1
-//   seed edge gives exactly 1. Spreading reads 0 outside the image.
-// - Depth window: a halo field generated from the seeds in front of slice k is applied only
-//   after a further window W (HaloSharedSettings::depthWindow, voxels) of slices, masked by
-//   (1 - S) with S the cumulative seeds at that time. Halos so lie outside their objects (the
-//   paper: "halos are located outside of objects, while halo seeds lie within other
-//   structures"), and a smooth surface that goes on growing in image space as the slices
-//   advance (a face, a skull seen from the front) masks the halo of its own growing outline
-//   instead of drawing it as rings of equal depth; where a structure really ends (a depth
-//   discontinuity deeper than W) its halo shows. The window is counted in depth, not in
-//   generations, so it is the same whatever M and the sample distance.
-// - Every halo channel keeps a running max A of its generated fields. Occlusive halos map A
-//   (the paper's occlusion image O). Emissive halos composite, at each generation, only the
-//   increase from profile(A_old) to profile(A_new): the opacity a ray receives from a halo is
-//   then that of the largest field it crossed, whatever M and the sample distance, instead of
-//   growing with the number of generations. Emissive halos are composited right after the
-//   chunk whose seeds made them (behind their structure) and after the last chunk.
-// - Occlusive halos tint shaded sample colours: c = mix(c, c_h, a_h); opacity unchanged.
-// - h_d where the projected normal vanishes: the mean of h_d. No normal (|grad f| below
-//   kGradientEpsilon): no shading and |n.v| = 1 for the contour term.
-// - h_p transition 0 is a hard edge (inside when distance <= radius); otherwise smoothstep.
-// - Early ray termination only when no halo is active, since hidden structures still seed halos.
+// CPU reference renderer in double precision: the stages of the GL renderer
+// (render/src/pipeline/, docs/halo-pipeline.md) by the same names, computed independently. It
+// shares with the GL path only the definition of where samples lie (FrameSetup), the frame's
+// plan (FramePlan: which channels are active, M, the depth window) and the constants
+// (PipelineConstants.h). Every decision we made where the paper is silent is written, with the
+// test that holds it, in docs/halo-pipeline.md ("Decisions"); the shaders cite the same page.
 #include "halo/CpuReference.h"
 
 #include "halo/Error.h"
-#include "halo/FrameSetup.h"
+#include "halo/FramePlan.h"
+#include "halo/PipelineConstants.h"
 #include "halo/Scene.h"
 #include "halo/Volume.h"
 
 #include <algorithm>
 #include <atomic>
-#include <deque>
 #include <cmath>
-#include <numbers>
+#include <deque>
+#include <limits>
 #include <thread>
 
 namespace halo {
 
 namespace {
 
-struct HaloEval {
-    bool active = false;
-    bool emissive = true;
-    bool linked = false;
-    Curve hv;
-    AngularFunction hd;
-    double hdMean = 1;
-    FocusRegion focus;
-    double alpha = 0, beta = 0, gradScale = 1, spread = 0, opacityScale = 1;
-    ColorRamp profile;
-};
-
-glm::dvec4 mapProfile(const HaloEval& h, double t) {
+// The profile of channel c at intensity t (mapProfile in shaders/common.glsl).
+glm::dvec4 mapProfile(const HaloChannel& c, double t) {
     if (!(t > 0)) return glm::dvec4(0);
-    glm::dvec4 c = h.profile.evaluate(std::min(t, 1.0));
-    c.a = std::clamp(c.a * h.opacityScale * std::min(1.0, t * kProfileFade), 0.0, 1.0);
-    return c;
+    glm::dvec4 col = c.params.profile.evaluate(std::min(t, 1.0));
+    col.a = std::clamp(col.a * c.opacityScale * std::min(1.0, t * kProfileFade), 0.0, 1.0);
+    return col;
 }
 
+// h_p: 1 inside the focus sphere, a smoothstep over the transition, a hard edge without one.
 double focusWeight(const FocusRegion& f, const glm::dvec3& pWorld) {
     if (!f.enabled) return 1.0;
     const double r = glm::length(pWorld - f.point);
@@ -144,11 +86,11 @@ template <class F> void parallelRows(int height, int threads, F&& fn) {
 } // namespace
 
 namespace {
-// One spreading pass (Section 3.2): F = 3x3 Gaussian of `cur` with taps k pixels apart (0
-// outside the image), then out = d F + (1 - d F) base.
+// Generation (Section 3.2), one channel. A spreading pass: F = 3x3 Gaussian of `cur` with taps
+// k pixels apart (0 outside the image), then out = d F + (1 - d F) base.
 void spreadPass(const std::vector<double>& cur, const std::vector<double>& base, std::vector<double>& out,
                 int w, int h, int k, double spread) {
-    const double wts[3] = {0.25, 0.5, 0.25};  // 1 2 1 / 4; the outer product is the /16 kernel
+    const double wts[3] = {kSpreadTapOuter, kSpreadTapCentre, kSpreadTapOuter};
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             double f = 0;
@@ -192,271 +134,319 @@ std::vector<double> lowPassSeedsCpu(const std::vector<double>& seed, int w, int 
     return spreadAll(seed, w, h, passes, spread);
 }
 
-Image renderCpuReference(const Volume& volume, const Scene& scene, int width, int height,
-                         const CpuRenderOptions& options, CpuFrameBuffers* buffers) {
-    const FrameSetup fs = makeFrameSetup(scene, volume, width, height);
-    const Sampler sample(volume);
-    const int threads = options.threads > 0
-                            ? options.threads
-                            : std::max(1, int(std::thread::hardware_concurrency()));
-    const RenderSettings& rs = scene.render;
-    const glm::dvec3 sp = volume.spacing();
-    const double unit = fs.unitLength;
-    const glm::dvec3 texStep = 1.0 / glm::dvec3(fs.dims);
-    const glm::dmat4 eyeToWorld = glm::inverse(fs.view);
-    const glm::dmat3 worldToEye3 = glm::dmat3(fs.view);
-    const double tfMaxAlpha = scene.transferFunction.maxAlpha();
+namespace {
 
-    // Halo channels.
-    std::array<HaloEval, kMaxHalos> halos;
-    bool anyHalo = false, anyEmissive = false, anyOcclusive = false;
-    double autoScale = -1;
-    for (std::size_t j = 0; j < scene.halos.size() && j < std::size_t(kMaxHalos); ++j) {
-        const HaloParams& p = scene.halos[j];
-        HaloEval& e = halos[j];
-        e.active = p.enabled && p.opacityScale > 0;
-        if (!e.active) continue;
-        anyHalo = true;
-        e.emissive = p.type == HaloType::Emissive;
-        (e.emissive ? anyEmissive : anyOcclusive) = true;
-        e.linked = p.linkToTransferFunction;
-        e.hv = p.valueInfluence;
-        e.hd = p.directionalInfluence;
-        e.hdMean = p.directionalInfluence.mean();
-        e.focus = p.focus;
-        e.alpha = p.alpha;
-        e.beta = p.beta;
-        if (p.gradientScale > 0) e.gradScale = p.gradientScale;
-        else {
-            if (autoScale < 0) autoScale = autoGradientScale(volume);
-            e.gradScale = autoScale;
-        }
-        e.spread = std::clamp(p.spread, 0.0, 1.0);
-        e.opacityScale = p.opacityScale;
-        e.profile = p.profile;
+// One frame on the CPU, stage by stage.
+class CpuFrame {
+public:
+    CpuFrame(const Volume& volume, const Scene& scene, int width, int height, const CpuRenderOptions& options)
+        : scene_(scene), rs_(scene.render), plan_(makeFramePlan(scene, volume, width, height)), fs_(plan_.setup),
+          sample_(volume), w_(width), h_(height), np_(std::size_t(width) * height),
+          threads_(options.threads > 0 ? options.threads : std::max(1, int(std::thread::hardware_concurrency()))),
+          spacing_(volume.spacing()), texStep_(1.0 / glm::dvec3(fs_.dims)), eyeToWorld_(glm::inverse(fs_.view)),
+          worldToEye3_(glm::dmat3(fs_.view)), color_(np_, glm::dvec4(0)), seed_(np_, glm::dvec4(0)),
+          acc_(np_, glm::dvec4(0)), field_(np_, glm::dvec4(0)) {
+        setupRays();
     }
-    const int M = anyHalo ? std::max(1, scene.haloSettings.slicesPerGeneration) : fs.sliceCount;
-    const double termination = anyHalo ? 2.0 : rs.earlyTermination;
-    const int substeps = std::clamp(rs.seedSubsteps, 1, kMaxSeedSubsteps);
 
-    const std::size_t np = std::size_t(width) * height;
-    std::vector<glm::dvec4> color(np, glm::dvec4(0));
-    std::vector<glm::dvec4> seed(np, glm::dvec4(0)), acc(np, glm::dvec4(0)), field(np, glm::dvec4(0));
-    struct RayInfo { glm::dvec3 oTex, dTex, oWorld, dWorld, dEye; double c, d0; int k0, k1; };
-    std::vector<RayInfo> rays(np);
-    for (int y = 0; y < height; ++y)
-        for (int x = 0; x < width; ++x) {
+    Image run(const CpuRenderOptions& options, CpuFrameBuffers* buffers);
+
+private:
+    struct Ray { glm::dvec3 oTex, dTex, oWorld, dWorld, oEye, dEye; double c, d0; int k0, k1; };
+
+    void setupRays();
+    // Slab pass: chunk [kBegin, kEnd] of every ray; the seeds go straight into S (the merge).
+    void slabPass(int kBegin, int kEnd);
+    void rayChunk(std::size_t pi, int kBegin, int kEnd);
+    glm::dvec3 gradientAt(const glm::dvec3& p) const;
+    double cutWeight(const glm::dvec3& pTex, const glm::dvec3& pEye) const;
+    // h_v and h_p of the four channels at a point, and whether it can seed at all.
+    struct SeedGate {
+        glm::dvec4 hv{0}, hp{0};
+        double weight = 1;  // the cut weight
+        bool live = false;
+    };
+    SeedGate seedGate(double f, double tfAlpha, const glm::dvec3& pWorld, double weight) const;
+    void seedAt(const Ray& r, const SeedGate& gate, const glm::dvec3& g, glm::dvec4& S) const;
+    // Generation: the field of S for every active channel, queued for the depth window.
+    void generation();
+    // Update: running max of the masked field; emissive increments in channel order.
+    void update(const std::vector<glm::dvec4>& field);
+    Image finalPass() const;
+
+    const Scene& scene_;
+    const RenderSettings& rs_;
+    const FramePlan plan_;
+    const FrameSetup& fs_;
+    const Sampler sample_;
+    const int w_, h_;
+    const std::size_t np_;
+    const int threads_;
+    const glm::dvec3 spacing_, texStep_;
+    const glm::dmat4 eyeToWorld_;
+    const glm::dmat3 worldToEye3_;
+    std::vector<Ray> rays_;
+    std::vector<glm::dvec4> color_, seed_, acc_, field_;
+    std::deque<std::vector<glm::dvec4>> pending_;  // fields waiting out the depth window
+    std::vector<glm::dvec4> reducedSeed_;
+    int generations_ = 0;
+};
+
+void CpuFrame::setupRays() {
+    rays_.resize(np_);
+    for (int y = 0; y < h_; ++y)
+        for (int x = 0; x < w_; ++x) {
             glm::dvec3 o, d;
-            fs.ray(x, y, o, d);
-            RayInfo& r = rays[std::size_t(y) * width + x];
-            r.oTex = glm::dvec3(fs.eyeToTex * glm::dvec4(o, 1));
-            r.dTex = glm::dmat3(fs.eyeToTex) * d;
-            r.oWorld = glm::dvec3(eyeToWorld * glm::dvec4(o, 1));
-            r.dWorld = glm::dmat3(eyeToWorld) * d;
+            fs_.ray(x, y, o, d);
+            Ray& r = rays_[std::size_t(y) * w_ + x];
+            r.oTex = glm::dvec3(fs_.eyeToTex * glm::dvec4(o, 1));
+            r.dTex = glm::dmat3(fs_.eyeToTex) * d;
+            r.oWorld = glm::dvec3(eyeToWorld_ * glm::dvec4(o, 1));
+            r.dWorld = glm::dmat3(eyeToWorld_) * d;
+            r.oEye = o;
             r.dEye = d;
             r.c = -d.z;
             r.d0 = -o.z;
-            if (!fs.sliceRange(o, d, r.k0, r.k1)) { r.k0 = 1; r.k1 = 0; }
+            if (!fs_.sliceRange(o, d, r.k0, r.k1)) { r.k0 = 1; r.k1 = 0; }
         }
+}
 
-    // Halo fields wait `lag` generations (the depth window) before they are applied, masked by
-    // the seeds gathered meanwhile (see the decision at the top of this file).
-    const int lag = haloLagGenerations(scene.haloSettings, scene.render.sampleDistance, M);
-    std::deque<std::vector<glm::dvec4>> pending;
-    // A reduced field is masked by the max of the seeds in each field pixel (the same mask as at
-    // the reference size); a full one by the seeds themselves.
-    const HaloFieldLayout maskLayout = haloFieldLayout(scene.haloSettings, width, height);
-    std::vector<glm::dvec4> reducedSeed;
-    auto apply = [&](const std::vector<glm::dvec4>& fieldIn) {
-        const int q = maskLayout.scaleQ64;
-        if (q != 64) {
-            reducedSeed.assign(std::size_t(maskLayout.width) * maskLayout.height, glm::dvec4(0));
-            for (int y = 0; y < height; ++y)
-                for (int x = 0; x < width; ++x) {
-                    glm::dvec4& r = reducedSeed[std::size_t(fieldPixelOf(y, q)) * maskLayout.width + fieldPixelOf(x, q)];
-                    r = glm::max(r, seed[std::size_t(y) * width + x]);
-                }
+glm::dvec3 CpuFrame::gradientAt(const glm::dvec3& p) const {
+    glm::dvec3 g;
+    for (int ax = 0; ax < 3; ++ax) {
+        glm::dvec3 e(0);
+        e[ax] = texStep_[ax];
+        g[ax] = (sample_(p + e) - sample_(p - e)) / (2.0 * spacing_[ax]) * fs_.unitLength;
+    }
+    return fs_.axes * g;  // index axes -> world
+}
+
+// Seeds fade in with the distance from the nearest cut surface: the crop box (the volume's box
+// unless cropped) and the clip planes (docs/halo-pipeline.md).
+double CpuFrame::cutWeight(const glm::dvec3& pTex, const glm::dvec3& pEye) const {
+    if (!(plan_.cutFade > 0)) return 1.0;
+    double d = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 3; ++a)
+        d = std::min({d, (pTex[a] - fs_.clipLo[a]) * fs_.extent[a], (fs_.clipHi[a] - pTex[a]) * fs_.extent[a]});
+    for (const glm::dvec4& pl : fs_.planesEye) d = std::min(d, pl.w - glm::dot(glm::dvec3(pl), pEye));
+    const double t = std::clamp(d / plan_.cutFade, 0.0, 1.0);
+    return t * t * (3.0 - 2.0 * t);
+}
+
+// h_v and h_p at a point (value, opacity, position). A point where no active channel has both
+// above 0, or on a cut, seeds 0 whatever its gradient, which is then not computed.
+CpuFrame::SeedGate CpuFrame::seedGate(double f, double tfAlpha, const glm::dvec3& pWorld, double weight) const {
+    SeedGate s;
+    s.weight = weight;
+    for (int j = 0; j < kMaxHalos; ++j) {
+        const HaloChannel& h = plan_.halos[j];
+        if (!h.active) continue;
+        s.hv[j] = h.linked ? (plan_.tfMaxAlpha > 0 ? tfAlpha / plan_.tfMaxAlpha : 0.0) : h.params.valueInfluence.evaluate(f);
+        s.hp[j] = focusWeight(h.params.focus, pWorld);
+        s.live = s.live || (s.hv[j] > 0 && s.hp[j] > 0);
+    }
+    s.live = s.live && weight > 0;
+    return s;
+}
+
+// The seeds of the four halos at one point (its gate, world gradient), max-ed into S (Section
+// 3.1; the edge term capped, docs/halo-pipeline.md).
+void CpuFrame::seedAt(const Ray& r, const SeedGate& gate, const glm::dvec3& g, glm::dvec4& S) const {
+    if (!gate.live) return;
+    const double gm = glm::length(g);
+    const bool hasNormal = gm > kGradientEpsilon;
+    const glm::dvec3 n = hasNormal ? -g / gm : glm::dvec3(0);
+    const double ndv = hasNormal ? std::fabs(glm::dot(n, r.dWorld)) : 1.0;
+    const glm::dvec3 ne = worldToEye3_ * n;
+    const double pl2 = ne.x * ne.x + ne.y * ne.y;
+    const double theta = std::atan2(ne.x, ne.y);
+    for (int j = 0; j < kMaxHalos; ++j) {
+        const HaloChannel& h = plan_.halos[j];
+        if (!h.active) continue;
+        const double hd = hasNormal && pl2 > kDirectionEpsilon ? h.params.directionalInfluence.evaluate(theta) : h.hdMean;
+        const double edge = std::min(kSeedEdgeCap, guardedPow(gm * h.gradientScale, h.alpha) * guardedPow(1.0 - ndv, h.beta));
+        S[j] = std::max(S[j], std::clamp(gate.hv[j] * hd * gate.hp[j] * edge, 0.0, 1.0) * gate.weight);
+    }
+}
+
+void CpuFrame::rayChunk(std::size_t pi, int kBegin, int kEnd) {
+    const Ray& r = rays_[pi];
+    const int ka = std::max(r.k0, kBegin), kb = std::min(r.k1, kEnd);
+    glm::dvec4 I = color_[pi];
+    glm::dvec4 S = seed_[pi];
+    if (ka > kb || I.a >= plan_.termination) return;
+    // Occlusive halo colours from the accumulated field (constant over the chunk).
+    std::array<glm::dvec4, kMaxHalos> occ{};
+    for (int j = 0; j < kMaxHalos; ++j)
+        if (plan_.halos[j].active && !plan_.halos[j].emissive) occ[j] = mapProfile(plan_.halos[j], acc_[pi][j]);
+    const double expo = (fs_.step / r.c) / fs_.unitLength;
+    const int substeps = plan_.seedSubsteps;
+    for (int k = ka; k <= kb; ++k) {
+        const double t = (fs_.dmin + (k + 0.5) * fs_.step - r.d0) / r.c;
+        const glm::dvec3 p = r.oTex + t * r.dTex;
+        const double f = sample_(p);
+        const glm::dvec4 c = scene_.transferFunction.evaluate(f);
+        const double a = 1.0 - std::pow(1.0 - std::clamp(c.a, 0.0, 1.0), expo);
+        const glm::dvec3 g = gradientAt(p);
+        const double gm = glm::length(g);
+        const bool hasNormal = gm > kGradientEpsilon;
+        glm::dvec3 rgb(c);
+        if (rs_.shading && hasNormal) {
+            const double ndl = std::fabs(glm::dot(-g / gm, -r.dWorld));
+            const Lighting& L = rs_.lighting;
+            rgb = glm::clamp(rgb * (L.ambient + L.diffuse * ndl) + glm::dvec3(L.specular * guardedPow(ndl, L.shininess)),
+                             0.0, 1.0);
         }
-        // Update: running max of the masked field; emissive increments in channel order.
-        for (std::size_t i = 0; i < np; ++i) {
-            const int px = int(i % std::size_t(width)), py = int(i / std::size_t(width));
-            const glm::dvec4& mask = q == 64 ? seed[i]
-                                             : reducedSeed[std::size_t(fieldPixelOf(py, q)) * maskLayout.width + fieldPixelOf(px, q)];
-            for (int j = 0; j < kMaxHalos; ++j) {
-                if (!halos[j].active) continue;
-                const double aOld = acc[i][j], aNew = std::max(aOld, fieldIn[i][j] * (1.0 - mask[j]));
-                acc[i][j] = aNew;
-                if (!halos[j].emissive) continue;
-                const double pOld = mapProfile(halos[j], aOld).a;
-                const glm::dvec4 mNew = mapProfile(halos[j], aNew);
-                if (!(mNew.a > pOld)) continue;
-                const double inc = 1.0 - (1.0 - mNew.a) / (1.0 - pOld);
-                glm::dvec4& I = color[i];
-                const double t = (1.0 - I.a) * inc;
-                I += glm::dvec4(glm::dvec3(mNew) * t, t);
+        for (int j = 0; j < kMaxHalos; ++j)
+            if (plan_.halos[j].active && !plan_.halos[j].emissive) rgb = glm::mix(rgb, glm::dvec3(occ[j]), occ[j].a);
+        const double w = (1.0 - I.a) * a;
+        I += glm::dvec4(rgb * w, w);
+        if (plan_.anyHalo()) {
+            seedAt(r, seedGate(f, c.a, r.oWorld + t * r.dWorld, cutWeight(p, r.oEye + t * r.dEye)), g, S);
+            // Seed sub-samples within the slice's segment; the first and last slice of the ray
+            // keep to their inner half (docs/halo-pipeline.md).
+            for (int i = 0; i < substeps && substeps > 1; ++i) {
+                const double off = (i + 0.5) / substeps - 0.5;
+                if (std::fabs(off) < kSubstepCentre || (k == r.k0 && off < 0) || (k == r.k1 && off > 0)) continue;
+                const double ts = t + off * fs_.step / r.c;
+                const glm::dvec3 ps = r.oTex + ts * r.dTex;
+                const double fsv = sample_(ps);
+                const SeedGate gate = seedGate(fsv, scene_.transferFunction.evaluate(fsv).a, r.oWorld + ts * r.dWorld,
+                                               cutWeight(ps, r.oEye + ts * r.dEye));
+                if (gate.live) seedAt(r, gate, gradientAt(ps), S);
             }
         }
-    };
-    // A reduced field (a reference size, half resolution; HaloFieldLayout): seeds reduced by the
-    // max over the frame pixels whose centres fall in a field pixel, the field read back
-    // bilinearly at each frame pixel's centre (clamped at the edges).
-    const HaloFieldLayout layout = haloFieldLayout(scene.haloSettings, width, height);
-    const int fq = layout.scaleQ64;
+        if (I.a >= plan_.termination) break;
+    }
+    color_[pi] = I;
+    seed_[pi] = S;
+}
+
+void CpuFrame::slabPass(int kBegin, int kEnd) {
+    parallelRows(h_, threads_, [&](int y) {
+        for (int x = 0; x < w_; ++x) rayChunk(std::size_t(y) * w_ + x, kBegin, kEnd);
+    });
+}
+
+// A reduced field (a reference size, half resolution; HaloFieldLayout): seeds reduced by the
+// max over the frame pixels whose centres fall in a field pixel, the field read back
+// bilinearly at each frame pixel's centre (clamped at the edges).
+void CpuFrame::generation() {
+    const HaloFieldLayout& layout = plan_.field;
+    const int fq = layout.scaleQ64, fw = layout.width, fh = layout.height;
     const double fscale = layout.scale();
-    const int fw = layout.width, fh = layout.height;
-    const int fieldPasses = layout.passes;
-    auto generate = [&] {
+    for (int j = 0; j < kMaxHalos; ++j) {
+        if (!plan_.halos[j].active) continue;
+        std::vector<double> s(std::size_t(fw) * fh, 0.0);
+        for (int y = 0; y < h_; ++y)
+            for (int x = 0; x < w_; ++x) {
+                double& t = s[std::size_t(fieldPixelOf(y, fq)) * fw + fieldPixelOf(x, fq)];
+                t = std::max(t, seed_[std::size_t(y) * w_ + x][j]);
+            }
+        const std::vector<double> hf = generateHaloFieldCpu(s, fw, fh, layout.passes, plan_.halos[j].spread);
+        if (fq == 64) {
+            for (std::size_t i = 0; i < np_; ++i) field_[i][j] = hf[i];
+            continue;
+        }
+        auto at = [&](int x, int y) { return hf[std::size_t(std::clamp(y, 0, fh - 1)) * fw + std::clamp(x, 0, fw - 1)]; };
+        for (int y = 0; y < h_; ++y)
+            for (int x = 0; x < w_; ++x) {
+                const double u = (x + 0.5) / fscale - 0.5, v = (y + 0.5) / fscale - 0.5;
+                const int x0 = int(std::floor(u)), y0 = int(std::floor(v));
+                const double a = u - x0, b = v - y0;
+                field_[std::size_t(y) * w_ + x][j] = (1 - a) * (1 - b) * at(x0, y0) + a * (1 - b) * at(x0 + 1, y0) +
+                                                     (1 - a) * b * at(x0, y0 + 1) + a * b * at(x0 + 1, y0 + 1);
+            }
+    }
+    // The depth window: a field waits `lag` generations, then is masked by the seeds of then.
+    pending_.push_back(field_);
+    if (int(pending_.size()) > plan_.lag) {
+        update(pending_.front());
+        pending_.pop_front();
+    }
+    ++generations_;
+}
+
+// A reduced field is masked by the max of the seeds in each field pixel (the same mask as at
+// the reference size); a full one by the seeds themselves.
+void CpuFrame::update(const std::vector<glm::dvec4>& fieldIn) {
+    const HaloFieldLayout& layout = plan_.field;
+    const int q = layout.scaleQ64;
+    if (q != 64) {
+        reducedSeed_.assign(std::size_t(layout.width) * layout.height, glm::dvec4(0));
+        for (int y = 0; y < h_; ++y)
+            for (int x = 0; x < w_; ++x) {
+                glm::dvec4& r = reducedSeed_[std::size_t(fieldPixelOf(y, q)) * layout.width + fieldPixelOf(x, q)];
+                r = glm::max(r, seed_[std::size_t(y) * w_ + x]);
+            }
+    }
+    for (std::size_t i = 0; i < np_; ++i) {
+        const int px = int(i % std::size_t(w_)), py = int(i / std::size_t(w_));
+        const glm::dvec4& mask =
+            q == 64 ? seed_[i] : reducedSeed_[std::size_t(fieldPixelOf(py, q)) * layout.width + fieldPixelOf(px, q)];
         for (int j = 0; j < kMaxHalos; ++j) {
-            if (!halos[j].active) continue;
-            std::vector<double> s(std::size_t(fw) * fh, 0.0);
-            for (int y = 0; y < height; ++y)
-                for (int x = 0; x < width; ++x) {
-                    double& t = s[std::size_t(fieldPixelOf(y, fq)) * fw + fieldPixelOf(x, fq)];
-                    t = std::max(t, seed[std::size_t(y) * width + x][j]);
-                }
-            const std::vector<double> hf = generateHaloFieldCpu(s, fw, fh, fieldPasses, halos[j].spread);
-            if (fq == 64) {
-                for (std::size_t i = 0; i < np; ++i) field[i][j] = hf[i];
-                continue;
-            }
-            auto at = [&](int x, int y) { return hf[std::size_t(std::clamp(y, 0, fh - 1)) * fw + std::clamp(x, 0, fw - 1)]; };
-            for (int y = 0; y < height; ++y)
-                for (int x = 0; x < width; ++x) {
-                    const double u = (x + 0.5) / fscale - 0.5, v = (y + 0.5) / fscale - 0.5;
-                    const int x0 = int(std::floor(u)), y0 = int(std::floor(v));
-                    const double a = u - x0, b = v - y0;
-                    field[std::size_t(y) * width + x][j] = (1 - a) * (1 - b) * at(x0, y0) + a * (1 - b) * at(x0 + 1, y0) +
-                                                           (1 - a) * b * at(x0, y0 + 1) + a * b * at(x0 + 1, y0 + 1);
-                }
+            const HaloChannel& h = plan_.halos[j];
+            if (!h.active) continue;
+            const double aOld = acc_[i][j], aNew = std::max(aOld, fieldIn[i][j] * (1.0 - mask[j]));
+            acc_[i][j] = aNew;
+            if (!h.emissive) continue;
+            const double pOld = mapProfile(h, aOld).a;
+            const glm::dvec4 mNew = mapProfile(h, aNew);
+            if (!(mNew.a > pOld)) continue;
+            const double inc = 1.0 - (1.0 - mNew.a) / (1.0 - pOld);
+            glm::dvec4& I = color_[i];
+            const double t = (1.0 - I.a) * inc;
+            I += glm::dvec4(glm::dvec3(mNew) * t, t);
         }
-        pending.push_back(field);
-        if (int(pending.size()) > lag) {
-            apply(pending.front());
-            pending.pop_front();
-        }
-        if (buffers) ++buffers->generations;
-    };
-
-    const int chunks = (fs.sliceCount + M - 1) / M;
-    for (int g = 0; g < chunks; ++g) {
-        if (options.progress && !options.progress(double(g) / chunks)) throw Cancelled();
-        if (g > 0 && anyHalo) generate();
-        const int kBegin = g * M, kEnd = std::min(fs.sliceCount, kBegin + M) - 1;
-        parallelRows(height, threads, [&](int y) {
-            for (int x = 0; x < width; ++x) {
-                const std::size_t pi = std::size_t(y) * width + x;
-                const RayInfo& r = rays[pi];
-                const int ka = std::max(r.k0, kBegin), kb = std::min(r.k1, kEnd);
-                glm::dvec4 I = color[pi];
-                glm::dvec4 S = seed[pi];
-                if (ka > kb || I.a >= termination) continue;
-                // Occlusive halo colours from the accumulated field (constant over the chunk).
-                std::array<glm::dvec4, kMaxHalos> occ{};
-                for (int j = 0; j < kMaxHalos; ++j)
-                    if (halos[j].active && !halos[j].emissive) occ[j] = mapProfile(halos[j], acc[pi][j]);
-                const double seg = fs.step / r.c;
-                const double expo = seg / unit;
-                for (int k = ka; k <= kb; ++k) {
-                    const double dk = fs.dmin + (k + 0.5) * fs.step;
-                    const double t = (dk - r.d0) / r.c;
-                    const glm::dvec3 p = r.oTex + t * r.dTex;
-                    const double f = sample(p);
-                    glm::dvec4 c = scene.transferFunction.evaluate(f);
-                    const double a = 1.0 - std::pow(1.0 - std::clamp(c.a, 0.0, 1.0), expo);
-                    glm::dvec3 g3;
-                    for (int ax = 0; ax < 3; ++ax) {
-                        glm::dvec3 e(0);
-                        e[ax] = texStep[ax];
-                        g3[ax] = (sample(p + e) - sample(p - e)) / (2.0 * sp[ax]) * unit;
-                    }
-                    g3 = fs.axes * g3;  // index axes -> world
-                    const double gm = glm::length(g3);
-                    const bool hasNormal = gm > kGradientEpsilon;
-                    const glm::dvec3 n = hasNormal ? -g3 / gm : glm::dvec3(0);
-                    glm::dvec3 rgb(c);
-                    if (rs.shading && hasNormal) {
-                        const double ndl = std::fabs(glm::dot(n, -r.dWorld));
-                        const Lighting& L = rs.lighting;
-                        rgb = glm::clamp(rgb * (L.ambient + L.diffuse * ndl) +
-                                             glm::dvec3(L.specular * guardedPow(ndl, L.shininess)), 0.0, 1.0);
-                    }
-                    for (int j = 0; j < kMaxHalos; ++j)
-                        if (halos[j].active && !halos[j].emissive)
-                            rgb = glm::mix(rgb, glm::dvec3(occ[j]), occ[j].a);
-                    const double w = (1.0 - I.a) * a;
-                    I += glm::dvec4(rgb * w, w);
-                    if (anyHalo) {
-                        // The seeds at one point (value, opacity, world gradient, position).
-                        auto seedAt = [&](double fv, double ca, const glm::dvec3& gw, const glm::dvec3& pw) {
-                            const double gmv = glm::length(gw);
-                            const bool hn = gmv > kGradientEpsilon;
-                            const glm::dvec3 nv = hn ? -gw / gmv : glm::dvec3(0);
-                            const double ndv = hn ? std::fabs(glm::dot(nv, r.dWorld)) : 1.0;
-                            const glm::dvec3 ne = worldToEye3 * nv;
-                            const double pl2 = ne.x * ne.x + ne.y * ne.y;
-                            const double theta = std::atan2(ne.x, ne.y);
-                            for (int j = 0; j < kMaxHalos; ++j) {
-                                const HaloEval& h = halos[j];
-                                if (!h.active) continue;
-                                const double hv = h.linked ? (tfMaxAlpha > 0 ? ca / tfMaxAlpha : 0.0) : h.hv.evaluate(fv);
-                                const double hd = hn && pl2 > kDirectionEpsilon ? h.hd.evaluate(theta) : h.hdMean;
-                                const double hp = focusWeight(h.focus, pw);
-                                const double edge = std::min(kSeedEdgeCap, guardedPow(gmv * h.gradScale, h.alpha) *
-                                                                               guardedPow(1.0 - ndv, h.beta));
-                                S[j] = std::max(S[j], std::clamp(hv * hd * hp * edge, 0.0, 1.0));
-                            }
-                        };
-                        seedAt(f, c.a, g3, r.oWorld + t * r.dWorld);
-                        // Seed sub-samples within the slice's segment (see the decision at the top).
-                        for (int i = 0; i < substeps && substeps > 1; ++i) {
-                            const double off = (i + 0.5) / substeps - 0.5;
-                            if (std::fabs(off) < 1e-6 || (k == r.k0 && off < 0) || (k == r.k1 && off > 0)) continue;
-                            const double ts = t + off * fs.step / r.c;
-                            const glm::dvec3 ps = r.oTex + ts * r.dTex;
-                            const double fsv = sample(ps);
-                            glm::dvec3 gs;
-                            for (int ax = 0; ax < 3; ++ax) {
-                                glm::dvec3 e(0);
-                                e[ax] = texStep[ax];
-                                gs[ax] = (sample(ps + e) - sample(ps - e)) / (2.0 * sp[ax]) * unit;
-                            }
-                            seedAt(fsv, scene.transferFunction.evaluate(fsv).a, fs.axes * gs, r.oWorld + ts * r.dWorld);
-                        }
-                    }
-                    if (I.a >= termination) break;
-                }
-                color[pi] = I;
-                seed[pi] = S;
-            }
-        });
     }
-    if (anyEmissive) {
-        generate();
-        for (; !pending.empty(); pending.pop_front()) apply(pending.front());
-    }
+}
 
-    Image out(width, height);
-    const glm::dvec4 bg = rs.background;
-    for (std::size_t i = 0; i < np; ++i) {
-        glm::dvec4 I = color[i];
-        if (!rs.transparentBackground) {
+Image CpuFrame::finalPass() const {
+    Image out(w_, h_);
+    const glm::dvec4 bg = rs_.background;
+    for (std::size_t i = 0; i < np_; ++i) {
+        glm::dvec4 I = color_[i];
+        if (!rs_.transparentBackground) {
             const double t = 1.0 - I.a;
             I += glm::dvec4(glm::dvec3(bg) * bg.a * t, bg.a * t);
         }
         for (int k = 0; k < 4; ++k) out.pixels[i * 4 + k] = float(I[k]);
     }
+    return out;
+}
+
+Image CpuFrame::run(const CpuRenderOptions& options, CpuFrameBuffers* buffers) {
+    for (int g = 0; g < plan_.chunks; ++g) {
+        if (options.progress && !options.progress(double(g) / plan_.chunks)) throw Cancelled();
+        if (g > 0 && plan_.anyHalo()) generation();
+        slabPass(plan_.chunkFirst(g), plan_.chunkLast(g));
+    }
+    if (plan_.emissiveMask) {
+        generation();
+        for (; !pending_.empty(); pending_.pop_front()) update(pending_.front());
+    }
+    Image out = finalPass();
     if (buffers) {
         auto flat = [&](const std::vector<glm::dvec4>& v) {
-            std::vector<double> o(np * 4);
-            for (std::size_t i = 0; i < np; ++i)
+            std::vector<double> o(np_ * 4);
+            for (std::size_t i = 0; i < np_; ++i)
                 for (int k = 0; k < 4; ++k) o[i * 4 + k] = v[i][k];
             return o;
         };
-        buffers->lastSeed = flat(seed);
-        buffers->lastField = flat(field);
-        buffers->accumulated = flat(acc);
+        buffers->lastSeed = flat(seed_);
+        buffers->lastField = flat(field_);
+        buffers->accumulated = flat(acc_);
+        buffers->generations += generations_;
     }
     return out;
+}
+
+} // namespace
+
+Image renderCpuReference(const Volume& volume, const Scene& scene, int width, int height,
+                         const CpuRenderOptions& options, CpuFrameBuffers* buffers) {
+    CpuFrame frame(volume, scene, width, height, options);
+    return frame.run(options, buffers);
 }
 
 } // namespace halo

@@ -144,8 +144,8 @@ HaloFieldLayout haloFieldLayout(const HaloSharedSettings& s, int width, int heig
 }
 
 double guardedPow(double x, double e) {
-    const double l = e * std::log2(std::max(x, 1e-30));
-    return std::exp2(std::clamp(l, -126.0, 100.0));
+    const double l = e * std::log2(std::max(x, kPowMinBase));
+    return std::exp2(std::clamp(l, kPowMinExponent, kPowMaxExponent));
 }
 
 } // namespace halo

@@ -387,6 +387,7 @@ Scene sceneFromJson(const std::string& text, const std::string& origin, const st
                     s.clipping.planes.push_back(pl);
                 }
             }
+            s.clipping.cutFaceHalos = cl.boolean("cutFaceHalos", s.clipping.cutFaceHalos);
         }
         if (root.has("output")) {
             Obj o(root.at("output"), "$.output", c);
@@ -401,21 +402,6 @@ Scene sceneFromJson(const std::string& text, const std::string& origin, const st
     }
     if (report) *report = local;
     return s;
-}
-
-std::string readTextFile(const std::string& path, std::size_t maxBytes) {
-    std::error_code ec;
-    if (!fs::exists(path, ec)) throw InputError(path + ": no such file");
-    if (fs::is_directory(path, ec)) throw InputError(path + ": is a folder, not a file");
-    const auto size = fs::file_size(path, ec);
-    if (ec) throw InputError(path + ": cannot read: " + ec.message());
-    if (size > maxBytes) throw InputError(path + ": " + std::to_string(size) + " bytes is too large for this kind of file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path + ": cannot open for reading");
-    std::string text(size, '\0');
-    in.read(text.data(), std::streamsize(size));
-    if (!in) throw InputError(path + ": read failed");
-    return text;
 }
 
 Scene readSceneFile(const std::string& path, ReadReport* report) {
@@ -458,8 +444,9 @@ std::string sceneToJson(const Scene& s, const std::string& baseDir) {
                    {"earlyTermination", r.earlyTermination},
                    {"precomputedGradients", r.precomputedGradients},
                    {"seedSubsteps", r.seedSubsteps}};
-    if (s.clipping.cropped() || !s.clipping.planes.empty()) {
+    if (s.clipping.cropped() || !s.clipping.planes.empty() || s.clipping.cutFaceHalos) {
         json cl = json::object();
+        if (s.clipping.cutFaceHalos) cl["cutFaceHalos"] = true;
         if (s.clipping.cropped()) cl["crop"] = {{"lo", vecJson<3>(s.clipping.cropLo)}, {"hi", vecJson<3>(s.clipping.cropHi)}};
         if (!s.clipping.planes.empty()) {
             json arr = json::array();
@@ -478,29 +465,6 @@ std::string sceneToJson(const Scene& s, const std::string& baseDir) {
     for (const auto& h : s.halos) halos.push_back(writeHalo(h));
     j["halos"] = halos;
     return j.dump(2) + "\n";
-}
-
-void writeFileAtomic(const std::string& path, const std::string& text) {
-    const fs::path target(path);
-    const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
-    const fs::path tmp = dir / (".~" + target.filename().string() + ".tmp");
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) throw InputError(path + ": cannot write (folder missing or not writable)");
-        out.write(text.data(), std::streamsize(text.size()));
-        out.flush();
-        if (!out) {
-            std::error_code ec;
-            fs::remove(tmp, ec);
-            throw InputError(path + ": write failed (disk full?)");
-        }
-    }
-    std::error_code ec;
-    fs::rename(tmp, target, ec);
-    if (ec) {
-        fs::remove(tmp, ec);
-        throw InputError(path + ": cannot replace the file: " + ec.message());
-    }
 }
 
 void writeSceneFile(const std::string& path, const Scene& s) {
@@ -532,6 +496,19 @@ HaloPreset presetFromJson(const std::string& text, const std::string& origin, Re
 
 HaloPreset readPresetFile(const std::string& path, ReadReport* report) {
     return presetFromJson(readTextFile(path), path, report);
+}
+
+HaloPreset loadPreset(const std::string& nameOrFile) {
+    const bool isFile = nameOrFile.find('/') != std::string::npos || nameOrFile.ends_with(".json");
+    return isFile ? readPresetFile(nameOrFile) : builtinPreset(nameOrFile);
+}
+
+bool isPresetFile(const std::string& path) {
+    try {
+        return readTextFile(path, 1 << 20).find(kPresetFormat) != std::string::npos;
+    } catch (const Error&) {
+        return false;
+    }
 }
 
 std::string presetToJson(const HaloPreset& p) {

@@ -94,4 +94,18 @@ void completeScene(Scene& s, const ReadReport& given, const Volume& v) {
     }
 }
 
+PreviewFrame previewFrame(const Scene& scene, int viewWidth, int viewHeight, int divisor) {
+    divisor = std::max(1, divisor);
+    PreviewFrame p;
+    p.scene = scene;
+    p.width = std::max(16, viewWidth / divisor);
+    p.height = std::max(16, viewHeight / divisor);
+    p.scene.render.sampleDistance = std::max(scene.render.sampleDistance, kPreviewSampleDistance);
+    if (scene.haloSettings.referenceSize == 0) {
+        const int fewer = int(std::lround(std::log2(double(divisor))));
+        p.scene.haloSettings.spreadingPasses = std::max(0, scene.haloSettings.spreadingPasses - fewer);
+    }
+    return p;
+}
+
 } // namespace halo

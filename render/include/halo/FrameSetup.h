@@ -18,6 +18,7 @@
 #include <glm/glm.hpp>
 
 #include "halo/Halo.h"
+#include "halo/PipelineConstants.h"
 
 namespace halo {
 
@@ -67,20 +68,9 @@ inline int fieldPixelOf(int x, int scaleQ64) { return ((2 * x + 1) * 32) / scale
 FrameSetup makeFrameSetup(const Scene& scene, const Volume& volume, int width, int height);
 
 /// Seeding guards shared by both implementations: x^e for x >= 0 computed as
-/// exp2(clamp(e * log2(max(x, 1e-30)), -126, 100)), so 0^0 = 1, 0^e = 0, and no overflow.
+/// exp2(clamp(e * log2(max(x, kPowMinBase)), kPowMinExponent, kPowMaxExponent)), so 0^0 = 1,
+/// 0^e = 0, and no overflow.
 double guardedPow(double x, double e);
 
-/// Squared length of the projected eye-space normal below which the direction is undefined and
-/// h_d takes its mean value instead.
-constexpr double kDirectionEpsilon = 1e-6;
-/// Gradient magnitude (normalised value per voxel) below which a sample has no normal: no
-/// shading, and the contour term sees |n.v| = 1.
-constexpr double kGradientEpsilon = 1e-6;
-/// Cap of the seed's edge term (see CpuReference.cpp): influences of 1/kSeedEdgeCap or more
-/// give full seeds on strong edges.
-constexpr double kSeedEdgeCap = 16.0;
-/// The profile's opacity fades in linearly over intensity [0, 1/kProfileFade] so that t = 0 is
-/// transparent without a jump.
-constexpr double kProfileFade = 256.0;
 
 } // namespace halo

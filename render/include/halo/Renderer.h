@@ -22,7 +22,9 @@ struct FrameStats {
     int slices = 0;           ///< K
     int chunks = 0;           ///< slab passes
     int generations = 0;      ///< halo generations run
-    int skippedGenerations = 0;
+    int skippedGenerations = 0;  ///< generations with nothing to do: the seeds had not changed
+    /// Mean fraction of the frame a generation redrew (limited to where the seeds changed).
+    double generatedFraction = 0;
     int passes = 0;           ///< draw calls
     int programs = 0;         ///< specialised programs compiled so far
     /// The feature defines the slab program was specialised with (what the scene needs).
@@ -32,6 +34,9 @@ struct FrameStats {
 struct RenderOptions {
     /// Called between chunks with the fraction done; return false to cancel (throws Cancelled).
     std::function<bool(double)> progress;
+    /// Generate the whole halo field every time instead of only where the seeds changed (the
+    /// same image, slower; for tests and benchmarks that compare the two).
+    bool fullGeneration = false;
 };
 
 /// Halo buffers read back after a frame, 4 floats a pixel, bottom-up.

@@ -7,6 +7,7 @@
 #include "halo/Camera.h"
 #include "halo/Curves.h"
 #include "halo/Halo.h"
+#include "halo/PipelineConstants.h"
 
 namespace halo {
 
@@ -60,7 +61,6 @@ struct ClipPlane {
     bool operator==(const ClipPlane&) const = default;
 };
 
-constexpr int kMaxClipPlanes = 6;
 constexpr int kMaxSeedSubsteps = 8;
 
 /// Cutaways: a crop box and clip planes. Rays, seeds and picking see only what is kept, in the
@@ -69,6 +69,11 @@ struct Clipping {
     /// Crop box as fractions of the volume's box along its index axes i, j, k.
     glm::dvec3 cropLo{0, 0, 0}, cropHi{1, 1, 1};
     std::vector<ClipPlane> planes;  ///< at most kMaxClipPlanes
+    /// Whether what a cut (the volume's own box, the crop box, a clip plane) slices through
+    /// seeds halos along the cut. Off: seeds fade out towards every cut surface over the halos'
+    /// reach, so the edges of things the scan or a cutaway cuts (a head rest, the neck at the
+    /// bottom of the box) draw no halo.
+    bool cutFaceHalos = false;
     bool operator==(const Clipping&) const = default;
     bool cropped() const { return cropLo != glm::dvec3(0) || cropHi != glm::dvec3(1); }
 };

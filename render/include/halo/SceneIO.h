@@ -61,6 +61,11 @@ void applyPreset(Scene& s, const HaloPreset& p);
 std::vector<std::string> builtinPresetNames();
 /// Throws InputError listing the known names when `name` is not one.
 HaloPreset builtinPreset(const std::string& name);
+/// A preset given as a file (a path with a '/' or a .json name) or as a built-in template's name.
+HaloPreset loadPreset(const std::string& nameOrFile);
+/// Whether the JSON file at `path` is a halo preset (its "format" says so), not a scene. False
+/// when it cannot be read: whoever opens it reports why.
+bool isPresetFile(const std::string& path);
 
 /// Built-in scenes (resources/scenes), by name ("demo" is the demo figure).
 std::vector<std::string> builtinSceneNames();

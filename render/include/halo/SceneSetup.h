@@ -31,4 +31,16 @@ ContentBox visibleContent(const Volume& v, const ColorRamp& transferFunction);
 /// orientation) from the camera's current direction.
 void frameVisibleContent(Scene& s, const Volume& v);
 
+/// The frame the studio renders while the user drags: 1/`divisor` of the view's size (at least
+/// 16 pixels a side), a sample distance of at least kPreviewSampleDistance voxels, and, unless the
+/// scene has a reference size (the renderer then scales the halos itself), log2(divisor) fewer
+/// spreading passes so halos keep their width when the preview is scaled up. `halo-bench
+/// table1` times exactly this frame.
+constexpr double kPreviewSampleDistance = 2.0;
+struct PreviewFrame {
+    Scene scene;
+    int width = 0, height = 0;
+};
+PreviewFrame previewFrame(const Scene& scene, int viewWidth, int viewHeight, int divisor);
+
 } // namespace halo

@@ -2,7 +2,16 @@
 
 #include "halo/Error.h"
 
+#include <cstdio>
+#include <vector>
+
 namespace halo::gl {
+
+std::string hex(GLenum value) {
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "0x%04X", unsigned(value));
+    return buf;
+}
 
 void deleteTexture(GLuint id) { glDeleteTextures(1, &id); }
 void deleteFramebuffer(GLuint id) { glDeleteFramebuffers(1, &id); }
@@ -32,24 +41,45 @@ VertexArray createVertexArray() {
     return VertexArray(id);
 }
 
-RenderTarget createRenderTarget(int w, int h, GLenum internalFormat) {
-    RenderTarget t;
-    t.width = w;
-    t.height = h;
-    t.tex = createTexture(GL_TEXTURE_2D);
-    glTextureStorage2D(t.tex.id(), 1, internalFormat, w, h);
-    glTextureParameteri(t.tex.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTextureParameteri(t.tex.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glTextureParameteri(t.tex.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTextureParameteri(t.tex.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    t.fbo = createFramebuffer();
-    glNamedFramebufferTexture(t.fbo.id(), GL_COLOR_ATTACHMENT0, t.tex.id(), 0);
-    const GLenum st = glCheckNamedFramebufferStatus(t.fbo.id(), GL_DRAW_FRAMEBUFFER);
-    if (st != GL_FRAMEBUFFER_COMPLETE)
-        throw RenderError("render target " + std::to_string(w) + "x" + std::to_string(h) +
-                          " is incomplete (status 0x" + std::to_string(st) + ")");
-    checkError("creating a render target");
+Texture createTexture2D(int w, int h, GLenum internalFormat, bool linear) {
+    Texture t = createTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(t.id(), 1, internalFormat, w, h);
+    const GLint filter = linear ? GL_LINEAR : GL_NEAREST;
+    glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, filter);
+    glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, filter);
+    glTextureParameteri(t.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(t.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     return t;
+}
+
+Texture createLut1D(int n, bool repeat) {
+    Texture t = createTexture(GL_TEXTURE_1D);
+    glTextureStorage1D(t.id(), 1, GL_RGBA32F, n);
+    glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(t.id(), GL_TEXTURE_WRAP_S, repeat ? GL_REPEAT : GL_CLAMP_TO_EDGE);
+    return t;
+}
+
+void setLinearClamp3D(const Texture& t) {
+    glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    for (GLenum w : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+        glTextureParameteri(t.id(), w, GL_CLAMP_TO_EDGE);
+}
+
+Framebuffer createFramebuffer(std::initializer_list<GLuint> textures) {
+    Framebuffer f = createFramebuffer();
+    std::vector<GLenum> bufs;
+    for (GLuint t : textures) {
+        const GLenum attachment = GLenum(GL_COLOR_ATTACHMENT0 + bufs.size());
+        glNamedFramebufferTexture(f.id(), attachment, t, 0);
+        bufs.push_back(attachment);
+    }
+    glNamedFramebufferDrawBuffers(f.id(), GLsizei(bufs.size()), bufs.data());
+    const GLenum st = glCheckNamedFramebufferStatus(f.id(), GL_DRAW_FRAMEBUFFER);
+    if (st != GL_FRAMEBUFFER_COMPLETE) throw RenderError("framebuffer incomplete (status " + hex(st) + ")");
+    return f;
 }
 
 FramebufferGuard::FramebufferGuard() {
@@ -71,7 +101,7 @@ void checkError(const char* what) {
     if (e == GL_NO_ERROR) return;
     while (glGetError() != GL_NO_ERROR) {}
     if (e == GL_OUT_OF_MEMORY) throw RenderError(std::string("out of GPU memory while ") + what);
-    throw RenderError(std::string("OpenGL error 0x") + std::to_string(e) + " while " + what);
+    throw RenderError("OpenGL error " + hex(e) + " while " + what);
 }
 
 } // namespace halo::gl

@@ -3,6 +3,7 @@
 // Include only from .cpp files of render/ (it pulls in the glad loader).
 #include <glad/gl.h>
 
+#include <initializer_list>
 #include <string>
 #include <utility>
 
@@ -47,15 +48,16 @@ Texture createTexture(GLenum target);
 Framebuffer createFramebuffer();
 VertexArray createVertexArray();
 
-/// A 2D RGBA32F render target with its own framebuffer.
-struct RenderTarget {
-    Texture tex;
-    Framebuffer fbo;
-    int width = 0, height = 0;
-};
-/// Throws RenderError if the framebuffer is incomplete. `attachments` more targets share one FBO
-/// are not needed: each target has one colour attachment.
-RenderTarget createRenderTarget(int w, int h, GLenum internalFormat = GL_RGBA32F);
+/// A 2D texture of `w` x `h` in `internalFormat`, clamped at the edges, nearest (or linear)
+/// filtering: the frame's render targets and halo fields.
+Texture createTexture2D(int w, int h, GLenum internalFormat = GL_RGBA32F, bool linear = false);
+/// A 1D RGBA32F lookup table of `n` entries, linear, repeating (angles) or clamped.
+Texture createLut1D(int n, bool repeat);
+/// Trilinear filtering, clamped at the faces: how volume textures are sampled.
+void setLinearClamp3D(const Texture& t);
+/// A framebuffer with `textures` as colour attachments 0, 1, ... all drawn to. Throws
+/// RenderError if it is incomplete.
+Framebuffer createFramebuffer(std::initializer_list<GLuint> textures);
 
 /// Restores the bound draw framebuffer and viewport on scope exit.
 class FramebufferGuard {
@@ -70,6 +72,8 @@ private:
     GLint viewport_[4] = {0, 0, 0, 0};
 };
 
+/// A GL enum as the headers write it: 0x0505.
+std::string hex(GLenum value);
 /// Throws RenderError with `what` if glGetError reports anything.
 void checkError(const char* what);
 

@@ -1,5 +1,7 @@
 // DICOM series through DCMTK (dcmdata + its JPEG, JPEG-LS and RLE decoders). Ours: grouping
 // files into series, sorting slices along the slice normal, geometry, and checks.
+// Length: plan() orders and checks a series' slices (orientation, spacing, gaps, rescale) in one
+// pass over the slices' attributes, each check next to the attribute it reads.
 #include "io/IoCommon.h"
 
 #include <dcmtk/config/osconfig.h>

@@ -1,6 +1,8 @@
 #pragma once
-// Internal helpers shared by the volume readers: error messages, size checks, byte streams
-// (raw and zlib/gzip), sample conversion and the streaming, downsampling volume builder.
+// Internal helpers shared by the volume readers, one job a file: text parsing and the error every
+// reader throws (TextParsing.cpp), files and gzip heads (Files.cpp), sample types (Samples.cpp),
+// checking and loading a header's data description (RawSpec.cpp), the raw/zlib/gzip piece reader
+// (PieceReader.cpp), and the streaming, downsampling volume builder (VolumeBuilder.cpp).
 #include "halo/Error.h"
 #include "halo/VolumeIO.h"
 

@@ -1,4 +1,6 @@
 // MetaImage (ITK/VTK): .mha with LOCAL data, .mhd + data file(s); raw or zlib-compressed.
+// Length: parseMetaImage reads the header's keys in one pass, one branch a key in the order of
+// ITK's MetaImage documentation.
 #include "io/IoCommon.h"
 #include "io/TextHeader.h"
 

@@ -1,5 +1,7 @@
 // NIfTI-1 and NIfTI-2: .nii, .nii.gz, and the two-file .hdr/.img form. The fixed-size header
 // is decoded here (both byte orders); orientation from sform, else qform (RAS -> LPS).
+// Length: parseNifti checks the NIfTI-1/2 header field by field in the order of nifti1.h; split up,
+// the checks would be scattered over functions that share all of the header's state.
 #include "io/IoCommon.h"
 
 #include <cmath>

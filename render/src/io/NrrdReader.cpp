@@ -1,5 +1,8 @@
 // NRRD (teem's format): attached .nrrd and detached .nhdr headers; raw and gzip encodings;
 // data file as one name, a LIST, or a printf-style pattern with a range.
+// Length: parseNrrd reads the header's fields in one pass, one branch a field in the order of the
+// NRRD specification (teem.sourceforge.net/nrrd/format.html); split up, the fields would be
+// scattered over functions that share all of the parser's state.
 #include "io/IoCommon.h"
 #include "io/TextHeader.h"
 

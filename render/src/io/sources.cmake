@@ -5,7 +5,12 @@ find_package(DCMTK CONFIG REQUIRED)
 find_package(tinyxml2 CONFIG REQUIRED)
 
 set(HALO_IO_SOURCES
-  ${CMAKE_CURRENT_LIST_DIR}/IoCommon.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/TextParsing.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/Files.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/Samples.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/RawSpec.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/PieceReader.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/VolumeBuilder.cpp
   ${CMAKE_CURRENT_LIST_DIR}/TextHeader.cpp
   ${CMAKE_CURRENT_LIST_DIR}/NrrdReader.cpp
   ${CMAKE_CURRENT_LIST_DIR}/NiftiReader.cpp

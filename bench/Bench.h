@@ -1,0 +1,191 @@
+#pragma once
+// The pieces every mode of halo-bench shares: options, datasets, the bench's poses and halo
+// sets, frame timing and output helpers. One mode a file: Table1.cpp, Peer.cpp, ErrorGrid.cpp
+// (with Plot.cpp); main.cpp dispatches. See bench/README.md.
+#include "halo/Camera.h"
+#include "halo/Context.h"
+#include "halo/DemoVolume.h"
+#include "halo/Error.h"
+#include "halo/Image.h"
+#include "halo/Renderer.h"
+#include "halo/Scene.h"
+#include "halo/SceneIO.h"
+#include "halo/SceneSetup.h"
+#include "halo/Volume.h"
+#include "halo/VolumeIO.h"
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <numeric>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include <unistd.h>
+
+#ifndef HALO_BENCH_DIR
+#define HALO_BENCH_DIR "."
+#endif
+#ifndef HALO_BENCH_SHARED_DATA
+#define HALO_BENCH_SHARED_DATA "../shared/data"
+#endif
+
+namespace halo::bench {
+
+namespace fs = std::filesystem;
+
+/// Exit codes.
+constexpr int kUsage = 2, kInput = 3, kRender = 4;
+
+struct UsageError {
+    std::string msg;
+};
+
+struct Options {
+    std::string mode;
+    std::vector<std::string> datasets;
+    std::string cthead = std::string(HALO_BENCH_SHARED_DATA) + "/cthead_unc/CThead.nhdr";
+    int demoSize = 192;
+    int size = 512;
+    double sampleDistance = 0.5;
+    int steps = 2;
+    ContextKind context = ContextKind::OSMesa;
+    std::string contextName = "osmesa";
+    std::string csv, images, plot, workDir;
+    bool quiet = false;
+    int n = 4;
+    int rounds = 2;
+    std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+    std::string xvfb = "xvfb-run -a";
+    std::string peerScript = std::string(HALO_BENCH_DIR) + "/vtk_peer.py";
+    std::vector<int> gridM{1, 2, 4, 8};
+    std::vector<double> gridDs{0.25, 0.5, 1, 2};
+    std::vector<int> gridN{2, 3, 4, 5};
+    std::vector<int> gridHalf{0, 1};
+    double refDs = 0.125;
+    int repeat = 3;
+    std::string preset = "depth-and-contour";
+    std::string fromCsv;
+};
+
+/// The help text.
+extern const char* const kHelp;
+std::vector<std::string> splitList(const std::string& s);
+int toInt(const std::string& s, const char* flag, int lo, int hi);
+double toDouble(const std::string& s, const char* flag);
+Options parse(int argc, char** argv);
+
+struct Log {
+    bool quiet = false;
+    template <class... A>
+    void operator()(const char* fmt, A... a) const {
+        if (quiet) return;
+        std::fprintf(stderr, fmt, a...);
+        std::fflush(stderr);
+    }
+};
+
+std::string today();
+
+struct Dataset {
+    std::string name;
+    std::shared_ptr<Volume> volume;
+};
+
+Dataset loadDataset(const std::string& name, const Options& o);
+
+double median(std::vector<double> v);
+
+/// The bench's base view: anterior, orthographic, framed by the bounding sphere so every pose
+/// of a rotation shows the whole volume at the same scale.
+Scene baseScene(const Volume& v, int size, double sampleDistance);
+
+/// `steps` poses about each world axis (x, y, z) through the target, at 360 k / (steps + 1)
+/// degrees, k = 1..steps: a full turn sampled evenly, leaving out the base view that all three
+/// rotations share (steps = 2: 120 and 240 degrees, oblique views; steps = 1: 180 degrees).
+std::vector<Camera> rotationPoses(const Camera& base, int steps);
+
+/// One halo: the paper's dark smooth halo (emissive). Four halos: that one, an occlusive depth
+/// halo, a cyan glow (emissive) and a directional occlusive shadow, all on their own channels,
+/// so "four" exercises both types and the directional influence.
+std::vector<HaloParams> haloSet(int count);
+
+struct Timing {
+    std::vector<double> ms;
+    double medianMs = 0, minMs = 0, maxMs = 0;
+    // Means over the timed frames.
+    double slices = 0, chunks = 0, generations = 0, passes = 0;
+    double generatedFraction = 0;  // of the frame, a generation
+    Image first;  // the first pose's image
+};
+
+/// An untimed frame of the scene at 8x the sample distance and M >= 8: it compiles the same
+/// specialised programs (their defines do not depend on M or the sample distance) and allocates
+/// the same targets, at a fraction of a frame's cost.
+void warmUp(Renderer& r, Scene s, const Camera& pose, const RenderOptions& options = {});
+
+/// Times one frame of the scene at `pose` into t; keeps its image if t has none yet and asked.
+double timeOne(Renderer& r, Scene s, const Camera& pose, Timing& t, bool keepImage,
+               const RenderOptions& options = {});
+
+/// Turns the sums of timeOne into means and the median.
+void finish(Timing& t);
+
+/// Every pose once in a row, after a warm-up when asked; keeps the first pose's image when asked.
+Timing timeFrames(Renderer& r, const Scene& s, const std::vector<Camera>& poses, bool keepImage, const Log& log,
+                  const std::string& label, bool warm = true);
+
+void writeIfAsked(const Options& o, const std::string& name, const Image& img);
+
+std::ofstream openCsv(const std::string& path);
+
+std::string fmt(const char* f, double v);
+
+struct Bench {
+    Options o;
+    Log log;
+    std::unique_ptr<GLContext> ctx;
+    std::unique_ptr<Renderer> renderer;
+
+    void start() {
+        ctx = createHeadlessContext(o.context);
+        renderer = std::make_unique<Renderer>(ctx->loader());
+        std::printf("halo-bench %s, %s\n", o.mode.c_str(), today().c_str());
+        std::printf("context: %s\nrenderer: %s\n", ctx->description().c_str(), renderer->glInfo().c_str());
+        std::printf("viewport %dx%d\n", o.size, o.size);
+    }
+
+    void use(const Dataset& d) {
+        renderer->setVolume(d.volume);
+        const glm::ivec3 dm = d.volume->dims();
+        const glm::dvec3 sp = d.volume->spacing();
+        std::printf("\n%s: %dx%dx%d voxels, spacing %g x %g x %g mm\n", d.name.c_str(), dm.x, dm.y, dm.z, sp.x,
+                    sp.y, sp.z);
+    }
+
+    int table1();
+    int peer();
+    int error();
+};
+
+/// error mode with --from-csv: redraws the plot from a CSV, without rendering.
+int replot(const Options& o);
+
+} // namespace halo::bench

@@ -1,0 +1,60 @@
+#pragma once
+// What a frame does, decided once from the scene and the volume before any sample is taken, and
+// read by both implementations (the GL renderer and the CPU reference): which halo channels are
+// active and of which kind, their packed parameters, which influences need evaluating, how the
+// slices fall into chunks of M, where the halo field lives, and how long fields wait (the depth
+// window). docs/halo-pipeline.md follows one halo through the stages that read it.
+#include <array>
+
+#include "halo/FrameSetup.h"
+#include "halo/Halo.h"
+
+namespace halo {
+
+class Volume;
+struct Scene;
+
+/// One halo channel of the frame (the RGBA channel j of the halo images).
+struct HaloChannel {
+    bool active = false;         ///< enabled with an opacity scale above 0
+    bool emissive = true;
+    bool linked = false;         ///< h_v follows the transfer function's opacity
+    double alpha = 0, beta = 0;  ///< exponents on the scaled gradient and the contour term
+    double gradientScale = 1;    ///< resolved: "auto" replaced by the volume's scale
+    double hdMean = 1;           ///< h_d where the projected normal vanishes
+    double opacityScale = 0;     ///< 0 for an inactive channel
+    double spread = 0;           ///< d, clamped to [0, 1]
+    bool needsValueTable = false;      ///< h_v is neither linked nor the constant 1
+    bool needsDirectionTable = false;  ///< h_d is not constant
+    HaloParams params;           ///< the curves, focus and profile as the scene has them
+};
+
+struct FramePlan {
+    FrameSetup setup;
+    std::array<HaloChannel, kMaxHalos> halos;
+    int occlusiveMask = 0, emissiveMask = 0;  ///< bit j: channel j is active and of that kind
+    bool valueTables = false, directionTables = false, anyFocus = false;
+    int M = 1;             ///< slices per chunk (all of them when no halo is active)
+    int chunks = 0;        ///< slab passes
+    int lag = 0;           ///< generations a field waits (the depth window)
+    int seedSubsteps = 1;  ///< seed samples per slice
+    double termination = 1;  ///< opacity at which rays stop (never while a halo is active)
+    double tfMaxAlpha = 0;   ///< the transfer function's largest opacity (linked h_v)
+    HaloFieldLayout field;   ///< where the halo field lives and its spreading passes
+    /// Seeds fade in over this distance (mm) from every cut surface (the crop box, which is the
+    /// volume's box unless cropped, and the clip planes): the halos' reach, 2^N + 1 frame pixels,
+    /// at the depth of the volume's centre. 0 when the scene lets cut faces seed halos.
+    double cutFade = 0;
+
+    bool anyHalo() const { return (occlusiveMask | emissiveMask) != 0; }
+    /// Slices [chunkFirst(g), chunkLast(g)] make chunk g.
+    int chunkFirst(int g) const { return g * M; }
+    int chunkLast(int g) const { return std::min(setup.sliceCount, (g + 1) * M) - 1; }
+};
+
+/// The plan of a width x height frame. `autoGradientScale` is the volume's automatic gradient
+/// scale when the caller has it cached; below 0 it is computed when a halo needs it.
+FramePlan makeFramePlan(const Scene& scene, const Volume& volume, int width, int height,
+                        double autoGradientScale = -1);
+
+} // namespace halo

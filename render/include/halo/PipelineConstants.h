@@ -1,0 +1,75 @@
+#pragma once
+// Every number the shaders and the C++ side (GL renderer, CPU reference) must agree on, written
+// once. The shader library defines each of them in every shader (shaderConstantDefines(): the
+// name in capitals without the k, e.g. kTfSize -> TF_SIZE, kUnitVolume -> UNIT_VOLUME), so a
+// shader never spells a number of its own. docs/halo-pipeline.md says where each one is used.
+#include <string>
+#include <vector>
+
+namespace halo {
+
+// Lookup-table sizes (entries; the shaders read entry i at (i + 0.5) / size).
+constexpr int kTfSize = 4096;       ///< transfer function over the normalised value
+constexpr int kHvSize = 1024;       ///< value influences h_v of the four halos
+constexpr int kHdSize = 3600;       ///< directional influences h_d over a full turn
+constexpr int kProfileSize = 256;   ///< halo profiles over intensity (0, 1], one row a halo
+
+/// Squared length of the projected eye-space normal below which the direction is undefined and
+/// h_d takes its mean value instead.
+constexpr double kDirectionEpsilon = 1e-6;
+/// Gradient magnitude (normalised value per voxel) below which a sample has no normal: no
+/// shading, and the contour term sees |n.v| = 1.
+constexpr double kGradientEpsilon = 1e-6;
+/// Cap of the seed's edge term (docs/halo-pipeline.md, "Seed"): influences of 1/kSeedEdgeCap or
+/// more give full seeds on strong edges.
+constexpr double kSeedEdgeCap = 16.0;
+/// The profile's opacity fades in linearly over intensity [0, 1/kProfileFade] so that t = 0 is
+/// transparent without a jump.
+constexpr double kProfileFade = 256.0;
+/// guardedPow(x, e) = exp2(clamp(e * log2(max(x, kPowMinBase)), kPowMinExponent, kPowMaxExponent)).
+constexpr double kPowMinBase = 1e-30;
+constexpr double kPowMinExponent = -126.0;
+constexpr double kPowMaxExponent = 100.0;
+/// The spreading pass's 3x3 Gaussian is the outer product of (outer, centre, outer) = (1 2 1)/4
+/// (Section 3.2 of the paper).
+constexpr double kSpreadTapOuter = 0.25;
+constexpr double kSpreadTapCentre = 0.5;
+/// A seed sub-sample offset (in slice steps) below this is the slice's own sample.
+constexpr double kSubstepCentre = 1e-6;
+
+/// Texture units. Each texture of a frame has one unit in every program that reads it, so a
+/// pass binds only what changes between passes (the ping-pong targets) and never restores.
+enum TextureUnit : int {
+    kUnitVolume = 0,        ///< normalised values, R16, trilinear
+    kUnitTf = 1,            ///< transfer function
+    kUnitColor = 2,         ///< premultiplied colour so far (slab, update and final passes read it)
+    kUnitAccumulated = 3,   ///< running max A of the halo fields
+    kUnitProfile = 4,       ///< halo profiles
+    kUnitHv = 5,
+    kUnitHd = 6,
+    kUnitSliceRange = 7,    ///< first and last plane per pixel
+    kUnitGradient = 8,      ///< per-voxel central differences (precomputed gradients)
+    kUnitSeedReduced = 9,   ///< S at the field's resolution (a reduced field's mask)
+    kUnitField = 10,        ///< the halo field an update applies
+    kUnitSeed = 11,         ///< the cumulative seed image S
+    kUnitChunkSeed = 12,    ///< the seeds of the current chunk alone
+    kUnitSpreadIn = 13,     ///< the previous spreading pass's output
+    kUnitH0 = 14,           ///< the seed gradient H0
+};
+
+/// Clip planes a scene may have (Clipping::planes).
+constexpr int kMaxClipPlanes = 6;
+
+/// Halo generation limited to where the seeds changed works on square tiles of this many frame
+/// pixels: the merge marks the tiles where S grew, the generation redraws those tiles and their
+/// neighbours within the halos' reach.
+constexpr int kGenerationTile = 16;
+/// Shader storage buffer bindings.
+enum BufferBinding : int {
+    kBufferDirtyTiles = 0,  ///< one uint a tile: did S grow there since the last generation?
+};
+
+/// "NAME VALUE" for every constant above, for the shader library's header.
+std::vector<std::string> shaderConstantDefines();
+
+} // namespace halo

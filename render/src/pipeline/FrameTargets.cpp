@@ -1,0 +1,109 @@
+#include "pipeline/FrameTargets.h"
+
+#include "halo/PipelineConstants.h"
+
+#include <algorithm>
+
+namespace halo::pipeline {
+
+void FrameTargets::ensure(int width, int height) {
+    if (width == w_ && height == h_) return;
+    w_ = width;
+    h_ = height;
+    for (int k = 0; k < 2; ++k) {
+        color[k] = gl::createTexture2D(w_, h_);
+        acc[k] = gl::createTexture2D(w_, h_);
+    }
+    seed = gl::createTexture2D(w_, h_);
+    seedChunk = gl::createTexture2D(w_, h_);
+    mergeFbo = gl::createFramebuffer({seed.id()});
+    out = gl::createTexture2D(w_, h_);
+    for (int k = 0; k < 2; ++k) {
+        slabFbo[k] = gl::createFramebuffer({color[k].id(), seedChunk.id()});
+        for (int c = 0; c < 2; ++c) updateFbo[k][c] = gl::createFramebuffer({acc[k].id(), color[c].id()});
+    }
+    sliceRange = gl::createTexture2D(w_, h_, GL_RG32I);
+    tilesX = (w_ + kGenerationTile - 1) / kGenerationTile;
+    tilesY = (h_ + kGenerationTile - 1) / kGenerationTile;
+    GLuint buf = 0;
+    glCreateBuffers(1, &buf);
+    dirtyTiles = gl::Buffer(buf);
+    glNamedBufferData(buf, GLsizeiptr(sizeof(std::uint32_t)) * tilesX * tilesY, nullptr, GL_DYNAMIC_READ);
+    rangeKey_.clear();
+    outFbo = gl::createFramebuffer({out.id()});
+    fw_ = fh_ = 0;
+    gl::checkError("allocating frame targets");
+}
+
+// Halo field targets at 1/scale of the frame (bilinear when read at the frame's size).
+void FrameTargets::ensureField(const HaloFieldLayout& layout) {
+    const bool same = layout.width == fw_ && layout.height == fh_ && layout.scaleQ64 == field_.scaleQ64 &&
+                      int(spread.size()) == std::max(1, layout.passes);
+    field_ = layout;
+    if (same) return;
+    fw_ = layout.width;
+    fh_ = layout.height;
+    h0 = gl::createTexture2D(fw_, fh_, GL_RGBA32F, true);
+    spread.clear();
+    spreadFbo.clear();
+    for (int k = 0; k < std::max(1, layout.passes); ++k) {
+        spread.push_back(gl::createTexture2D(fw_, fh_, GL_RGBA32F, true));
+        spreadFbo.push_back(gl::createFramebuffer({spread.back().id()}));
+    }
+    seedReduced = gl::createTexture2D(fw_, fh_);
+    gradFbo = gl::createFramebuffer({h0.id(), seedReduced.id()});
+    pending.clear();
+    pendingW_ = pendingH_ = 0;
+    gl::checkError("allocating halo field targets");
+}
+
+void FrameTargets::ensureDepthWindow(int lag) {
+    if (int(pending.size()) >= lag && pendingW_ == w_ && pendingH_ == h_) return;
+    if (pendingW_ != w_ || pendingH_ != h_) pending.clear();
+    while (int(pending.size()) < lag) pending.push_back(gl::createTexture2D(fw_, fh_, GL_RGBA32F, true));
+    pendingW_ = w_;
+    pendingH_ = h_;
+}
+
+void FrameTargets::clearForFrame(bool halos) {
+    auto clear = [](const gl::Texture& t) { glClearTexImage(t.id(), 0, GL_RGBA, GL_FLOAT, nullptr); };
+    ci = 0;
+    ai = 0;
+    clear(color[0]);
+    clear(color[1]);
+    clear(seed);
+    clear(seedChunk);
+    if (halos) {
+        clear(acc[0]);
+        clear(acc[1]);
+        clear(h0);
+        for (const gl::Texture& t : spread) clear(t);
+        glClearNamedBufferData(dirtyTiles.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
+    }
+    lastField = h0 ? h0.id() : 0;
+}
+
+void FrameTargets::updateSliceRanges(const FrameSetup& fs) {
+    std::vector<double> key = {double(w_), double(h_), fs.dmin, fs.step, double(fs.sliceCount),
+                               fs.tanHalfFovY, fs.orthoHalfHeight, fs.perspective ? 1.0 : 0.0,
+                               fs.clipLo.x, fs.clipLo.y, fs.clipLo.z, fs.clipHi.x, fs.clipHi.y, fs.clipHi.z};
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) key.push_back(fs.eyeToTex[c][r]);
+    for (const glm::dvec4& pl : fs.planesEye)
+        for (int c = 0; c < 4; ++c) key.push_back(pl[c]);
+    if (key == rangeKey_) return;
+    rangeData_.assign(std::size_t(w_) * h_ * 2, 0);
+    for (int y = 0; y < h_; ++y)
+        for (int x = 0; x < w_; ++x) {
+            glm::dvec3 o, dir;
+            fs.ray(x, y, o, dir);
+            int k0 = 1, k1 = 0;
+            if (!fs.sliceRange(o, dir, k0, k1)) { k0 = 1; k1 = 0; }
+            rangeData_[(std::size_t(y) * w_ + x) * 2] = k0;
+            rangeData_[(std::size_t(y) * w_ + x) * 2 + 1] = k1;
+        }
+    glTextureSubImage2D(sliceRange.id(), 0, 0, 0, w_, h_, GL_RG_INTEGER, GL_INT, rangeData_.data());
+    rangeKey_ = std::move(key);
+}
+
+} // namespace halo::pipeline

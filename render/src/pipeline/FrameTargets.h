@@ -1,0 +1,67 @@
+#pragma once
+// The images a frame works on, made when the frame size (or the field's) changes:
+// - colour I and accumulated halo field A, each a ping-pong pair (a pass reads one, writes the other);
+// - the cumulative seed image S and the seeds of the current chunk;
+// - the halo field targets (H0, one target for each spreading pass's H_i, S at the field's
+//   resolution): every H_i stays valid for the current S, so a generation limited to where S
+//   changed can keep the rest of each;
+// - the dirty-tile buffer (where S grew since the last generation);
+// - the depth window: a ring of fields waiting to be applied;
+// - the per-pixel slice ranges (recomputed only when the view changes);
+// - the output (colour over the background).
+#include <cstdint>
+#include <vector>
+
+#include "gl/GLObjects.h"
+#include "halo/FrameSetup.h"
+
+namespace halo::pipeline {
+
+class FrameTargets {
+public:
+    /// (Re)makes the frame targets for width x height.
+    void ensure(int width, int height);
+    /// (Re)makes the halo field targets for `layout`.
+    void ensureField(const HaloFieldLayout& layout);
+    /// Makes sure the depth window's ring holds `lag` fields of the field's size.
+    void ensureDepthWindow(int lag);
+    /// Clears colour and seeds (and, with halos, the fields) for a new frame.
+    void clearForFrame(bool halos);
+    /// Uploads the first and last plane of every pixel's ray under `clipped` (the frame's setup
+    /// narrowed to the occupied box), unless the last upload was for the same rays.
+    void updateSliceRanges(const FrameSetup& clipped);
+
+    int width() const { return w_; }
+    int height() const { return h_; }
+    const HaloFieldLayout& fieldLayout() const { return field_; }
+
+    // Ping-pong: colour[ci] and acc[ai] hold the current images; a pass writes the others and
+    // then flips its index.
+    gl::Texture color[2], acc[2];
+    int ci = 0, ai = 0;
+    gl::Framebuffer slabFbo[2];       ///< writes color[k] and seedChunk
+    gl::Framebuffer updateFbo[2][2];  ///< [a][c]: writes acc[a] and color[c]
+    gl::Texture seed, seedChunk;
+    gl::Framebuffer mergeFbo;         ///< writes seed
+    gl::Texture h0, seedReduced;
+    gl::Framebuffer gradFbo;          ///< writes h0 and seedReduced
+    std::vector<gl::Texture> spread;  ///< H_i of spreading pass i in spread[i - 1]
+    std::vector<gl::Framebuffer> spreadFbo;
+    gl::Buffer dirtyTiles;            ///< one uint a tile of kGenerationTile pixels
+    int tilesX = 0, tilesY = 0;
+    std::vector<gl::Texture> pending; ///< the depth window's ring
+    gl::Texture sliceRange;           ///< RG32I: first and last plane per pixel
+    gl::Texture out;
+    gl::Framebuffer outFbo;
+    GLuint lastField = 0;             ///< the texture holding the last generated field
+
+private:
+    int w_ = 0, h_ = 0;
+    HaloFieldLayout field_;
+    int fw_ = 0, fh_ = 0;
+    int pendingW_ = 0, pendingH_ = 0;
+    std::vector<std::int32_t> rangeData_;
+    std::vector<double> rangeKey_;  // the rays the ranges were computed for
+};
+
+} // namespace halo::pipeline

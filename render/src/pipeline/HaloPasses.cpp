@@ -1,0 +1,225 @@
+#include "pipeline/HaloPasses.h"
+
+#include "halo/Error.h"
+#include "halo/PipelineConstants.h"
+#include "pipeline/Uniforms.h"
+
+#include <algorithm>
+
+namespace halo::pipeline {
+
+void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan& plan, bool fullGeneration) {
+    ctx_ = &ctx;
+    targets_ = &targets;
+    plan_ = &plan;
+    lastQuery_ = 0;
+    generated_ = generations_ = skipped_ = 0;
+    tileSum_ = 0;
+    limited_ = !fullGeneration && plan.field.scaleQ64 == 64;
+    if (!tileVao_) {
+        tileVao_ = gl::createVertexArray();
+        GLuint b = 0;
+        glCreateBuffers(1, &b);
+        tileVbo_ = gl::Buffer(b);
+        glVertexArrayVertexBuffer(tileVao_.id(), 0, tileVbo_.id(), 0, 2 * sizeof(float));
+        glEnableVertexArrayAttrib(tileVao_.id(), 0);
+        glVertexArrayAttribFormat(tileVao_.id(), 0, 2, GL_FLOAT, GL_FALSE, 0);
+        glVertexArrayAttribBinding(tileVao_.id(), 0, 0);
+    }
+    glm::dvec4 active(0), opacity(0);
+    for (int j = 0; j < kMaxHalos; ++j) {
+        active[j] = plan.halos[j].active ? 1 : 0;
+        opacity[j] = plan.halos[j].opacityScale;
+        spread_[j] = plan.halos[j].spread;
+    }
+    std::vector<std::string> defs = {"EMI_MASK " + std::to_string(plan.emissiveMask)};
+    if (plan.field.scaleQ64 != 64) defs.push_back("FIELD_SCALED");
+    update_ = ctx.shaders.program("fullscreen.vert", "halo_update.frag", defs);
+    const Uniforms u{update_};
+    u.v4("uActive", active);
+    u.v4("uOpacityScale", opacity);
+    u.f("uFieldScale", plan.field.scale());
+    u.i("uScaleQ64", plan.field.scaleQ64);
+    merge_ = ctx.shaders.program("fullscreen.vert", "halo_merge.frag");
+    Uniforms{merge_}.i("uTilesX", targets.tilesX);
+    while (int(queries_.size()) < plan.chunks) {
+        GLuint q = 0;
+        glCreateQueries(GL_SAMPLES_PASSED, 1, &q);
+        queries_.emplace_back(q);
+    }
+}
+
+void HaloPasses::merge(int g) {
+    FrameTargets& t = *targets_;
+    glTextureBarrier();
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.mergeFbo.id());
+    glBindTextureUnit(kUnitChunkSeed, t.seedChunk.id());
+    glBindTextureUnit(kUnitSeed, t.seed.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBufferDirtyTiles, t.dirtyTiles.id());
+    lastQuery_ = queries_[g].id();
+    glBeginQuery(GL_SAMPLES_PASSED, lastQuery_);
+    ctx_->draw(merge_);
+    glEndQuery(GL_SAMPLES_PASSED);
+    glTextureBarrier();
+}
+
+GLuint HaloPasses::generate(PassContext& ctx, FrameTargets& t, GLuint seed, int n, glm::dvec4 spread, GLuint tiles,
+                            int tileVertices) {
+    const HaloFieldLayout& field = t.fieldLayout();
+    if (n > int(t.spread.size())) throw RenderError("halo generation: " + std::to_string(n) + " passes, targets for " +
+                                                    std::to_string(t.spread.size()));
+    const char* vert = tiles ? "tiles.vert" : "fullscreen.vert";
+    auto draw = [&](GLuint prog) {
+        if (!tiles) return ctx.draw(prog);
+        glUseProgram(prog);
+        glBindVertexArray(tiles);
+        glDrawArrays(GL_TRIANGLES, 0, tileVertices);
+        ++ctx.passes;
+    };
+    const GLuint gp = ctx.shaders.program(vert, "halo_gradient.frag");
+    Uniforms{gp}.i("uScaleQ64", field.scaleQ64);
+    Uniforms{gp}.i2("uFieldMax", {field.width - 1, field.height - 1});
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.gradFbo.id());
+    glBindTextureUnit(kUnitSeed, seed);
+    draw(gp);
+    GLuint prev = t.h0.id();
+    const GLuint sp = ctx.shaders.program(vert, "halo_spread.frag");
+    const Uniforms u{sp};
+    u.v4("uSpread", spread);
+    glBindTextureUnit(kUnitH0, t.h0.id());
+    // Pass i writes its own target: every H_i stays that of the current S outside what a
+    // limited generation redraws.
+    for (int i = 1; i <= n; ++i) {
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.spreadFbo[std::size_t(i - 1)].id());
+        glBindTextureUnit(kUnitSpreadIn, prev);
+        u.i("uStepPx", 1 << (n - i));
+        draw(sp);
+        prev = t.spread[std::size_t(i - 1)].id();
+    }
+    if (tiles) glBindVertexArray(ctx.vao.id());
+    return prev;
+}
+
+void HaloPasses::apply(GLuint field) {
+    FrameTargets& t = *targets_;
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.updateFbo[1 - t.ai][1 - t.ci].id());
+    glBindTextureUnit(kUnitField, field);
+    glBindTextureUnit(kUnitAccumulated, t.acc[t.ai].id());
+    glBindTextureUnit(kUnitColor, t.color[t.ci].id());
+    glBindTextureUnit(kUnitSeed, t.seed.id());
+    glBindTextureUnit(kUnitSeedReduced, t.seedReduced.id());
+    ctx_->draw(update_);
+    t.ai = 1 - t.ai;
+    t.ci = 1 - t.ci;
+}
+
+int HaloPasses::buildTiles() {
+    FrameTargets& t = *targets_;
+    const int tx = t.tilesX, ty = t.tilesY, n = tx * ty;
+    dirty_.resize(std::size_t(n));
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    glGetNamedBufferSubData(t.dirtyTiles.id(), 0, GLsizeiptr(sizeof(std::uint32_t)) * n, dirty_.data());
+    glClearNamedBufferData(t.dirtyTiles.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
+    // A seed that changed at a pixel changes H0 within 1 pixel and H_i within 1 + the steps of
+    // passes 1..i, so H_N within 2^N pixels: the tiles within that reach are redrawn.
+    const int reach = (1 << plan_->field.passes) + 1;
+    const int grow = (reach + kGenerationTile - 1) / kGenerationTile;
+    grown_.assign(std::size_t(n), 0);
+    int marked = 0;
+    for (int y = 0; y < ty; ++y)
+        for (int x = 0; x < tx; ++x) {
+            if (!dirty_[std::size_t(y) * tx + x]) continue;
+            ++marked;
+            for (int v = std::max(0, y - grow); v <= std::min(ty - 1, y + grow); ++v)
+                for (int u = std::max(0, x - grow); u <= std::min(tx - 1, x + grow); ++u) grown_[std::size_t(v) * tx + u] = 1;
+        }
+    if (!marked) return 0;
+    // Runs of tiles along each row, two triangles a run.
+    vertices_.clear();
+    int tilesDrawn = 0;
+    const double sx = 2.0 / t.width(), sy = 2.0 / t.height();
+    for (int y = 0; y < ty; ++y)
+        for (int x = 0; x < tx;) {
+            if (!grown_[std::size_t(y) * tx + x]) { ++x; continue; }
+            int e = x;
+            while (e < tx && grown_[std::size_t(y) * tx + e]) ++e;
+            tilesDrawn += e - x;
+            const float x0 = float(x * kGenerationTile * sx - 1.0), x1 = float(std::min(t.width(), e * kGenerationTile) * sx - 1.0);
+            const float y0 = float(y * kGenerationTile * sy - 1.0), y1 = float(std::min(t.height(), (y + 1) * kGenerationTile) * sy - 1.0);
+            vertices_.insert(vertices_.end(), {x0, y0, x1, y0, x1, y1, x0, y0, x1, y1, x0, y1});
+            x = e;
+        }
+    tileSum_ += double(tilesDrawn) / n;
+    glNamedBufferData(tileVbo_.id(), GLsizeiptr(vertices_.size() * sizeof(float)), vertices_.data(), GL_STREAM_DRAW);
+    return int(vertices_.size() / 2);
+}
+
+void HaloPasses::generation() {
+    FrameTargets& t = *targets_;
+    const HaloFieldLayout& layout = plan_->field;
+    const bool scaled = layout.scaleQ64 != 64;
+    GLuint field = t.lastField;
+    if (limited_) {
+        const int vertices = buildTiles();
+        if (vertices) field = generate(*ctx_, t, t.seed.id(), layout.passes, spread_, tileVao_.id(), vertices);
+        else ++skipped_;  // S did not grow: every H_i is still that of S
+    } else {
+        field = fullGeneration(scaled);
+    }
+    t.lastField = field;
+    ++generations_;
+    const int lag = plan_->lag;
+    if (lag == 0) {
+        apply(field);
+    } else {
+        // The ring: slot g % lag holds the field of generation g until generation g + lag.
+        const int slot = generated_ % lag;
+        if (generated_ >= lag) apply(t.pending[slot].id());
+        glCopyImageSubData(field, GL_TEXTURE_2D, 0, 0, 0, 0, t.pending[slot].id(), GL_TEXTURE_2D, 0, 0, 0, 0,
+                           layout.width, layout.height, 1);
+    }
+    ++generated_;
+}
+
+GLuint HaloPasses::fullGeneration(bool scaled) {
+    FrameTargets& t = *targets_;
+    const HaloFieldLayout& layout = plan_->field;
+    // The field depends on S alone: skipped (conditional rendering on the last merge's query,
+    // no wait on the CPU) when that merge did not grow S.
+    if (lastQuery_) glBeginConditionalRender(lastQuery_, GL_QUERY_WAIT);
+    if (scaled) {
+        const ScreenRect& r = ctx_->rect;
+        glViewport(0, 0, layout.width, layout.height);
+        const int fx0 = fieldPixelOf(r.x0, layout.scaleQ64), fy0 = fieldPixelOf(r.y0, layout.scaleQ64);
+        glScissor(fx0, fy0, fieldPixelOf(std::max(r.x0, r.x1 - 1), layout.scaleQ64) - fx0 + 2,
+                  fieldPixelOf(std::max(r.y0, r.y1 - 1), layout.scaleQ64) - fy0 + 2);
+    }
+    const GLuint field = generate(*ctx_, t, t.seed.id(), layout.passes, spread_);
+    if (lastQuery_) glEndConditionalRender();
+    if (scaled) ctx_->frameState();
+    tileSum_ += 1.0;
+    return field;
+}
+
+void HaloPasses::finish() {
+    if (!plan_->emissiveMask) return;
+    generation();
+    const int lag = plan_->lag;
+    for (int g = std::max(0, generated_ - lag); lag > 0 && g < generated_; ++g) apply(targets_->pending[g % lag].id());
+}
+
+int HaloPasses::skippedGenerations() const {
+    if (limited_) return skipped_;
+    int skipped = 0;
+    // The generation after chunk g is the one its query gates; the last chunk's gates only the
+    // emissive halos' final generation.
+    for (int g = 0; g < plan_->chunks; ++g) {
+        if (g == plan_->chunks - 1 && !plan_->emissiveMask) break;
+        GLuint any = 1;
+        glGetQueryObjectuiv(queries_[g].id(), GL_QUERY_RESULT, &any);
+        if (!any) ++skipped;
+    }
+    return skipped;
+}
+
+} // namespace halo::pipeline

@@ -1,0 +1,69 @@
+#pragma once
+// The halo stages between slab passes (Section 4 of the paper; docs/halo-pipeline.md):
+// - merge: fold a chunk's seeds into the cumulative seed image S (max), with an occlusion query
+//   that tells whether S grew;
+// - generation: H0 = |grad S| and N spreading passes into the halo field H. Limited (the
+//   default) to the tiles where the merges since the last generation grew S, grown by the halos'
+//   reach: elsewhere every H_i is already that of the current S. Skipped when S did not grow at
+//   all. A reduced field (HaloFieldLayout) and RenderOptions::fullGeneration generate the whole
+//   field instead, skipped on the GPU (conditional rendering on the merge's query).
+// - update: the running max A of the fields (masked by S: halos lie outside their objects) and
+//   the emissive composite, after the field has waited out the depth window.
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "gl/GLObjects.h"
+#include "halo/FramePlan.h"
+#include "pipeline/FrameTargets.h"
+#include "pipeline/PassContext.h"
+
+namespace halo::pipeline {
+
+class HaloPasses {
+public:
+    /// Prepares the frame's programs and queries (a frame with halos only).
+    void begin(PassContext& ctx, FrameTargets& targets, const FramePlan& plan, bool fullGeneration);
+    /// Folds chunk g's seeds into S.
+    void merge(int g);
+    /// One generation: the field of S, applied now or after the depth window.
+    void generation();
+    /// After the last chunk: emissive halos get the last generation and the waiting fields.
+    void finish();
+    int generations() const { return generations_; }
+    /// Mean fraction of the frame's tiles a limited generation redrew (1 for whole-field ones).
+    double generatedFraction() const { return generations_ ? tileSum_ / generations_ : 0.0; }
+    /// Generations the queries let pass without work (read after the frame's glFinish).
+    int skippedGenerations() const;
+
+    /// Gradient + N spreading passes from the texture `seed` (bound to its unit) into the
+    /// field targets; returns the texture holding H. The viewport must be the field's. With
+    /// `tiles` (a vertex array of `tileVertices` vertices) only those pixels are drawn.
+    static GLuint generate(PassContext& ctx, FrameTargets& targets, GLuint seed, int passes, glm::dvec4 spread,
+                           GLuint tiles = 0, int tileVertices = 0);
+
+private:
+    void apply(GLuint field);
+    GLuint fullGeneration(bool scaled);
+    /// The dirty tiles since the last generation, grown by the reach, as triangles in the tile
+    /// vertex array; 0 when S did not grow. Clears the marks.
+    int buildTiles();
+
+    PassContext* ctx_ = nullptr;
+    FrameTargets* targets_ = nullptr;
+    const FramePlan* plan_ = nullptr;
+    GLuint update_ = 0, merge_ = 0;
+    glm::dvec4 spread_{0};
+    std::vector<gl::Query> queries_;  // per chunk: did the merge grow S?
+    GLuint lastQuery_ = 0;
+    int generated_ = 0, generations_ = 0, skipped_ = 0;
+    bool limited_ = false;
+    double tileSum_ = 0;
+    gl::VertexArray tileVao_;
+    gl::Buffer tileVbo_;
+    std::vector<std::uint32_t> dirty_;
+    std::vector<std::uint8_t> grown_;
+    std::vector<float> vertices_;
+};
+
+} // namespace halo::pipeline

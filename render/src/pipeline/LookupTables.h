@@ -1,0 +1,33 @@
+#pragma once
+// Stage 1 of a frame: the scene's functions baked into lookup tables (the transfer function, and
+// per halo channel h_v, h_d and the profile), kept on the CPU too for empty-space skipping.
+#include <vector>
+
+#include "gl/GLObjects.h"
+#include "halo/FramePlan.h"
+
+namespace halo {
+struct Scene;
+}
+
+namespace halo::pipeline {
+
+class LookupTables {
+public:
+    LookupTables();
+    /// Bakes and uploads the tables the frame needs (halo tables only when a halo is active).
+    void bake(const Scene& scene, const FramePlan& plan);
+    /// Binds the tables to their units (PipelineConstants.h).
+    void bind() const;
+
+    /// RGBA entries, 4 floats each: the transfer function (kTfSize) and the value influences of
+    /// the four channels (kHvSize; channel j in component j).
+    const std::vector<float>& transferFunction() const { return tf_; }
+    const std::vector<float>& valueInfluence() const { return hv_; }
+
+private:
+    gl::Texture tfTex_, hvTex_, hdTex_, profileTex_;
+    std::vector<float> tf_, hv_, hd_, profile_;
+};
+
+} // namespace halo::pipeline

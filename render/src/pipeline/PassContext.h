@@ -1,0 +1,43 @@
+#pragma once
+// What every pass of a frame shares: the shader library, the vertex array of the full-screen
+// triangle, the frame's viewport and the scissor rectangle the volume and its halos cover, and
+// the count of draw calls.
+#include "gl/GLObjects.h"
+#include "gl/ShaderLibrary.h"
+
+namespace halo::pipeline {
+
+/// A pixel rectangle [x0, x1) x [y0, y1).
+struct ScreenRect {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    int width() const { return x1 > x0 ? x1 - x0 : 0; }
+    int height() const { return y1 > y0 ? y1 - y0 : 0; }
+};
+
+class PassContext {
+public:
+    gl::ShaderLibrary shaders;
+    gl::VertexArray vao;
+    int passes = 0;   ///< draw calls since the frame began
+    int width = 0, height = 0;
+    ScreenRect rect;  ///< where the frame's passes draw (the scissor)
+
+    /// The fixed-function state of a pass over the frame: its viewport, no blending or depth
+    /// test, scissored to `rect`.
+    void frameState() const {
+        glBindVertexArray(vao.id());
+        glViewport(0, 0, width, height);
+        glDisable(GL_BLEND);
+        glDisable(GL_DEPTH_TEST);
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(rect.x0, rect.y0, rect.width(), rect.height());
+    }
+    /// One full-screen triangle with `prog`.
+    void draw(GLuint prog) {
+        glUseProgram(prog);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        ++passes;
+    }
+};
+
+} // namespace halo::pipeline

@@ -1,0 +1,105 @@
+#include "pipeline/SlabPass.h"
+
+#include "halo/PipelineConstants.h"
+#include "halo/Scene.h"
+#include "pipeline/Uniforms.h"
+
+namespace halo::pipeline {
+
+namespace {
+// The defines that leave out of the program what the frame does not need.
+std::vector<std::string> slabFeatures(const Scene& scene, const FramePlan& plan) {
+    std::vector<std::string> defs;
+    if (plan.setup.perspective) defs.push_back("PERSPECTIVE");
+    if (scene.render.precomputedGradients) defs.push_back("GRADIENT_TEXTURE");
+    if (scene.render.shading) defs.push_back("SHADING");
+    if (plan.anyHalo()) defs.push_back("HALOS");
+    if (plan.valueTables) defs.push_back("HV_TEXTURE");
+    if (plan.directionTables) defs.push_back("HD_TEXTURE");
+    if (plan.anyFocus) defs.push_back("FOCUS");
+    if (plan.cutFade > 0) defs.push_back("CUT_FADE");
+    defs.push_back("SEED_SUBSTEPS " + std::to_string(plan.seedSubsteps));
+    defs.push_back("OCC_MASK " + std::to_string(plan.occlusiveMask));
+    defs.push_back("EMI_MASK " + std::to_string(plan.emissiveMask));
+    return defs;
+}
+} // namespace
+
+void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan, const glm::dvec3& spacing) {
+    ctx_ = &ctx;
+    plan_ = &plan;
+    features_ = slabFeatures(scene, plan);
+    program_ = ctx.shaders.program("fullscreen.vert", "slab.frag", features_);
+    const FrameSetup& fs = plan.setup;
+    const Uniforms u{program_};
+    u.m4("uEyeToTex", fs.eyeToTex);
+    u.m4("uEyeToWorld", glm::inverse(fs.view));
+    u.m3("uWorldToEye", glm::dmat3(fs.view));
+    u.m3("uAxes", fs.axes);
+    u.v2("uViewport", {fs.width, fs.height});
+    u.f("uTanHalfFov", fs.tanHalfFovY);
+    u.f("uAspect", fs.aspect);
+    u.f("uOrthoHalfHeight", fs.orthoHalfHeight);
+    u.f("uDmin", fs.dmin);
+    u.f("uStep", fs.step);
+    u.f("uUnit", fs.unitLength);
+    u.i("uSliceCount", fs.sliceCount);
+    u.v3("uTexStep", 1.0 / glm::dvec3(fs.dims));
+    u.v3("uVolumeDims", glm::dvec3(fs.dims));
+    u.v3("uGradAxis", fs.unitLength / (2.0 * spacing));
+    const Lighting& L = scene.render.lighting;
+    u.v4("uLight", {L.ambient, L.diffuse, L.specular, L.shininess});
+    u.f("uTermination", plan.termination);
+    u.f("uTfMaxAlphaInv", plan.tfMaxAlpha > 0 ? 1.0 / plan.tfMaxAlpha : 0.0);
+    glm::dvec4 active(0), linked(0), alpha(0), beta(0), gscale(1), hdMean(1), opacity(0), focusT(0), focusOn(0);
+    glm::vec4 focus[kMaxHalos] = {};
+    for (int j = 0; j < kMaxHalos; ++j) {
+        const HaloChannel& c = plan.halos[j];
+        if (!c.active) continue;
+        active[j] = 1;
+        linked[j] = c.linked ? 1 : 0;
+        alpha[j] = c.alpha;
+        beta[j] = c.beta;
+        gscale[j] = c.gradientScale;
+        hdMean[j] = c.hdMean;
+        opacity[j] = c.opacityScale;
+        if (c.params.focus.enabled) {
+            focusOn[j] = 1;
+            focus[j] = glm::vec4(glm::vec3(c.params.focus.point), float(c.params.focus.radius));
+            focusT[j] = c.params.focus.transition;
+        }
+    }
+    u.v4("uActive", active);
+    u.v4("uLinked", linked);
+    u.v4("uHaloAlpha", alpha);
+    u.v4("uHaloBeta", beta);
+    u.v4("uGradScale", gscale);
+    u.v4("uHdMean", hdMean);
+    u.v4("uOpacityScale", opacity);
+    glProgramUniform4fv(program_, u.loc("uFocus"), kMaxHalos, &focus[0][0]);
+    u.v4("uFocusTransition", focusT);
+    u.v4("uFocusEnabled", focusOn);
+    // The cut surfaces seeds fade towards (the scene's crop box, not the occupied one).
+    u.v3("uCutLo", fs.clipLo);
+    u.v3("uCutHi", fs.clipHi);
+    u.v3("uExtent", fs.extent);
+    glm::vec4 planes[kMaxClipPlanes] = {};
+    const int np = std::min(kMaxClipPlanes, int(fs.planesEye.size()));
+    for (int i = 0; i < np; ++i) planes[i] = glm::vec4(fs.planesEye[std::size_t(i)]);
+    glProgramUniform4fv(program_, u.loc("uPlanes"), kMaxClipPlanes, &planes[0][0]);
+    u.i("uPlaneCount", np);
+    u.f("uCutFadeInv", plan.cutFade > 0 ? 1.0 / plan.cutFade : 0.0);
+}
+
+void SlabPass::draw(int g, FrameTargets& t) {
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.slabFbo[1 - t.ci].id());
+    glBindTextureUnit(kUnitColor, t.color[t.ci].id());
+    glBindTextureUnit(kUnitAccumulated, t.acc[t.ai].id());
+    const Uniforms u{program_};
+    u.i("uKBegin", plan_->chunkFirst(g));
+    u.i("uKEnd", plan_->chunkLast(g));
+    ctx_->draw(program_);
+    t.ci = 1 - t.ci;
+}
+
+} // namespace halo::pipeline

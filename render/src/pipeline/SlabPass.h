@@ -1,0 +1,35 @@
+#pragma once
+// The slab pass (Sections 3.1 and 4): for one chunk of M view-aligned slices, sample, classify,
+// shade, tint by the occlusive halos so far, composite front to back onto the colour, and seed
+// the halos (the chunk's seeds go to their own target; HaloPasses merges them into S).
+// The program is specialised with feature defines to what the frame needs.
+#include <string>
+#include <vector>
+
+#include "halo/FramePlan.h"
+#include "pipeline/FrameTargets.h"
+#include "pipeline/PassContext.h"
+
+namespace halo {
+struct Scene;
+}
+
+namespace halo::pipeline {
+
+class SlabPass {
+public:
+    /// Selects the program for the frame and sets its uniforms.
+    void begin(PassContext& ctx, const Scene& scene, const FramePlan& plan, const glm::dvec3& spacing);
+    /// Draws chunk g over targets' current colour, flipping the colour index.
+    void draw(int g, FrameTargets& targets);
+    /// The feature defines of the frame's program.
+    const std::vector<std::string>& features() const { return features_; }
+
+private:
+    PassContext* ctx_ = nullptr;
+    const FramePlan* plan_ = nullptr;
+    GLuint program_ = 0;
+    std::vector<std::string> features_;
+};
+
+} // namespace halo::pipeline

@@ -1,0 +1,32 @@
+#pragma once
+// Typed glProgramUniform* setters for one program, by uniform name, converting doubles to floats.
+#include "gl/GLObjects.h"
+
+#include <glm/glm.hpp>
+
+namespace halo::pipeline {
+
+struct Uniforms {
+    GLuint prog;
+    GLint loc(const char* n) const { return glGetUniformLocation(prog, n); }
+    void i(const char* n, int v) const { glProgramUniform1i(prog, loc(n), v); }
+    void i2(const char* n, glm::ivec2 v) const { glProgramUniform2i(prog, loc(n), v.x, v.y); }
+    void f(const char* n, double v) const { glProgramUniform1f(prog, loc(n), float(v)); }
+    void v2(const char* n, glm::dvec2 v) const { glProgramUniform2f(prog, loc(n), float(v.x), float(v.y)); }
+    void v3(const char* n, glm::dvec3 v) const {
+        glProgramUniform3f(prog, loc(n), float(v.x), float(v.y), float(v.z));
+    }
+    void v4(const char* n, glm::dvec4 v) const {
+        glProgramUniform4f(prog, loc(n), float(v.x), float(v.y), float(v.z), float(v.w));
+    }
+    void m3(const char* n, const glm::dmat3& m) const {
+        const glm::mat3 fm(m);
+        glProgramUniformMatrix3fv(prog, loc(n), 1, GL_FALSE, &fm[0][0]);
+    }
+    void m4(const char* n, const glm::dmat4& m) const {
+        const glm::mat4 fm(m);
+        glProgramUniformMatrix4fv(prog, loc(n), 1, GL_FALSE, &fm[0][0]);
+    }
+};
+
+} // namespace halo::pipeline

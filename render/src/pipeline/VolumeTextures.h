@@ -1,0 +1,52 @@
+#pragma once
+// The volume on the GPU: normalised 16-bit values, the per-voxel gradients (made on first use),
+// and the value range of every 8^3 brick for empty-space skipping.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "gl/GLObjects.h"
+
+namespace halo {
+class Volume;
+struct FramePlan;
+}
+
+namespace halo::pipeline {
+
+class LookupTables;
+
+class VolumeTextures {
+public:
+    /// Uploads `volume`. Throws RenderError when it exceeds `max3DTextureSize` on an axis or GPU
+    /// memory; the previous volume stays in place then.
+    void upload(std::shared_ptr<const Volume> volume, int max3DTextureSize);
+    const Volume* volume() const { return volume_.get(); }
+    /// The automatic gradient scale of the volume (Scene.h, autoGradientScale), computed once.
+    double autoGradientScale() const { return autoGradientScale_; }
+
+    /// Binds the values (and, when `gradients` is set, the gradients, made on first use).
+    void bind(bool gradients);
+
+    /// Empty-space skipping: the part of the box (texture coordinates) holding the bricks whose
+    /// values can be visible (the transfer function's opacity) or seed an active halo. Rays
+    /// clipped to it lose no colour and no seed. Returns false when no brick is used.
+    bool occupiedBox(const LookupTables& luts, const FramePlan& plan, glm::dvec3& lo, glm::dvec3& hi) const;
+
+private:
+    void buildBricks();
+
+    static constexpr int kBrick = 8;
+    std::shared_ptr<const Volume> volume_;
+    gl::Texture values_, gradients_;
+    std::vector<std::uint16_t> texels_;  // the uploaded values, kept to build the gradients
+    double autoGradientScale_ = 1;
+    // Min and max uploaded value of each brick, over the brick and a one-voxel apron (what
+    // trilinear samples inside the brick can read).
+    glm::ivec3 bricks_{0};
+    std::vector<std::uint16_t> brickMin_, brickMax_;
+};
+
+} // namespace halo::pipeline

@@ -1,0 +1,87 @@
+// The frame plan both implementations read, and the constants the shaders are given: a plan
+// says which channels are active and of which kind, how slices fall into chunks and how long a
+// field waits; every constant reaches the shaders as a #define that reads back as the same value.
+#include "TestUtil.h"
+
+#include "halo/FramePlan.h"
+#include "halo/PipelineConstants.h"
+
+#include <cstdlib>
+#include <map>
+
+using namespace halo;
+
+TEST(PipelineConstants, EveryDefineReadsBackAsItsValue) {
+    std::map<std::string, double> defs;
+    for (const std::string& d : shaderConstantDefines()) {
+        const auto space = d.find(' ');
+        ASSERT_NE(space, std::string::npos) << d;
+        char* end = nullptr;
+        const double v = std::strtod(d.c_str() + space + 1, &end);
+        EXPECT_EQ(*end, '\0') << "not a number: " << d;
+        EXPECT_TRUE(defs.emplace(d.substr(0, space), v).second) << "defined twice: " << d;
+    }
+    EXPECT_EQ(defs.at("TF_SIZE"), kTfSize);
+    EXPECT_EQ(defs.at("HV_SIZE"), kHvSize);
+    EXPECT_EQ(defs.at("HD_SIZE"), kHdSize);
+    EXPECT_EQ(defs.at("PROFILE_SIZE"), kProfileSize);
+    EXPECT_EQ(defs.at("MAX_HALOS"), kMaxHalos);
+    EXPECT_EQ(defs.at("SEED_EDGE_CAP"), kSeedEdgeCap);
+    EXPECT_EQ(defs.at("PROFILE_FADE"), kProfileFade);
+    EXPECT_EQ(defs.at("GRADIENT_EPSILON"), kGradientEpsilon);
+    EXPECT_EQ(defs.at("DIRECTION_EPSILON"), kDirectionEpsilon);
+    EXPECT_EQ(defs.at("POW_MIN_BASE"), kPowMinBase);
+    EXPECT_EQ(defs.at("UNIT_VOLUME"), kUnitVolume);
+    EXPECT_EQ(defs.at("UNIT_H0"), kUnitH0);
+    // Units are distinct: a pass never has to restore another's binding.
+    std::map<double, std::string> units;
+    for (const auto& [name, v] : defs)
+        if (name.rfind("UNIT_", 0) == 0) {
+            EXPECT_TRUE(units.emplace(v, name).second) << name << " shares a unit";
+        }
+    EXPECT_GE(units.size(), 15u);
+}
+
+namespace {
+HaloParams makeHalo(HaloType type) {
+    HaloParams h;
+    h.type = type;
+    return h;
+}
+} // namespace
+
+TEST(FramePlan, ChannelsChunksAndTheDepthWindow) {
+    const Volume v = makeDemoVolume(32);
+    Scene s = defaultScene(v);
+    s.halos = {makeHalo(HaloType::Emissive), makeHalo(HaloType::Occlusive), makeHalo(HaloType::Emissive), makeHalo(HaloType::Emissive)};
+    s.halos[2].enabled = false;
+    s.halos[3].opacityScale = 0;  // inactive as well
+    s.halos[1].gradientScale = 3;
+    s.haloSettings.slicesPerGeneration = 4;
+    s.haloSettings.depthWindow = 4;
+    s.render.sampleDistance = 0.5;
+    const FramePlan p = makeFramePlan(s, v, 64, 48);
+    EXPECT_EQ(p.emissiveMask, 1);
+    EXPECT_EQ(p.occlusiveMask, 2);
+    EXPECT_TRUE(p.halos[0].active && p.halos[0].emissive);
+    EXPECT_TRUE(p.halos[1].active && !p.halos[1].emissive);
+    EXPECT_FALSE(p.halos[2].active);
+    EXPECT_FALSE(p.halos[3].active);
+    EXPECT_EQ(p.halos[1].gradientScale, 3);
+    EXPECT_DOUBLE_EQ(p.halos[0].gradientScale, autoGradientScale(v));  // "auto" resolved
+    EXPECT_EQ(p.M, 4);
+    EXPECT_EQ(p.chunks, (p.setup.sliceCount + 3) / 4);
+    EXPECT_EQ(p.chunkFirst(1), 4);
+    EXPECT_EQ(p.chunkLast(p.chunks - 1), p.setup.sliceCount - 1);
+    EXPECT_EQ(p.lag, 2);  // 4 voxels of depth over 4 slices of 0.5 voxel
+    EXPECT_EQ(p.seedSubsteps, s.render.seedSubsteps);
+    EXPECT_GT(p.termination, 1.0);  // hidden structures still seed: rays never stop
+
+    s.halos.clear();
+    const FramePlan none = makeFramePlan(s, v, 64, 48);
+    EXPECT_FALSE(none.anyHalo());
+    EXPECT_EQ(none.chunks, 1);  // the reference renderer: one pass over every slice
+    EXPECT_EQ(none.lag, 0);
+    EXPECT_EQ(none.seedSubsteps, 1);
+    EXPECT_EQ(none.termination, s.render.earlyTermination);
+}
