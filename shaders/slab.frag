@@ -4,7 +4,8 @@
 // slices, max-blended into the cumulative seed image S (docs/halo-pipeline.md, "Seed
 // accumulation", says why S is never cleared).
 // Feature defines: PERSPECTIVE, SHADING, HALOS, OCC_MASK, HV_TEXTURE, HD_TEXTURE, FOCUS,
-// SEED_SUBSTEPS (seed samples per slice), CUT_FADE (seeds fade out towards the cut surfaces).
+// SEED_SUBSTEPS (seed samples per slice), CUT_FADE (seeds fade out towards the cut surfaces) with
+// CUT_PLANES (how many clip planes; a constant, so the loop over them unrolls).
 #include "common.glsl"
 
 layout(binding = UNIT_VOLUME) uniform sampler3D uVolume;   // normalised value, R16
@@ -48,8 +49,7 @@ uniform vec4 uFocusEnabled;
 uniform vec3 uCutLo;       // CUT_FADE: the crop box (texture coordinates; the whole box unless cropped)
 uniform vec3 uCutHi;
 uniform vec3 uExtent;      // the volume's box, mm
-uniform vec4 uPlanes[MAX_CLIP_PLANES];  // eye space: kept where dot(xyz, p) <= w
-uniform int uPlaneCount;
+uniform vec4 uPlanes[MAX_CLIP_PLANES];  // eye space: kept where dot(xyz, p) <= w; CUT_PLANES of them
 uniform float uCutFadeInv; // 1 / the fade distance, mm
 
 layout(location = 0) out vec4 oColor;
@@ -81,7 +81,9 @@ vec3 gradientAt(vec3 p) {
 float cutWeight(vec3 pTex, vec3 pEye) {
     vec3 lo = (pTex - uCutLo) * uExtent, hi = (uCutHi - pTex) * uExtent;
     float d = min(min(min(lo.x, lo.y), lo.z), min(min(hi.x, hi.y), hi.z));
-    for (int i = 0; i < uPlaneCount; ++i) d = min(d, uPlanes[i].w - dot(uPlanes[i].xyz, pEye));
+#if CUT_PLANES > 0
+    for (int i = 0; i < CUT_PLANES; ++i) d = min(d, uPlanes[i].w - dot(uPlanes[i].xyz, pEye));
+#endif
     float t = clamp(d * uCutFadeInv, 0.0, 1.0);
     return t * t * (3.0 - 2.0 * t);
 }
@@ -106,10 +108,10 @@ vec4 positionInfluence(vec3 pw) {
 #endif
     return hp;
 }
-// Whether a point can seed at all: an active channel with h_v > 0 and h_p > 0, off the cuts.
-// Where it cannot, the seed is 0 whatever the gradient, which is then not computed.
-bool canSeed(vec4 hv, vec4 hp, float cut) {
-    return cut > 0.0 && any(greaterThan(min(hv, hp) * uActive, vec4(0.0)));
+// Whether a point can seed at all: an active channel with h_v > 0 and h_p > 0. Where it cannot,
+// the seed is 0 whatever the gradient and the cut weight, which are then not computed.
+bool canSeed(vec4 hv, vec4 hp) {
+    return any(greaterThan(min(hv, hp) * uActive, vec4(0.0)));
 }
 // The seeds of the four halos at one point from h_v, h_p, the world gradient g and the world
 // ray direction dWorld.
@@ -191,8 +193,10 @@ void main() {
         I += vec4(rgb * w, w);
 #ifdef HALOS
         vec4 hv = valueInfluence(f, tf.a), hp = positionInfluence(oWorld + t * dWorld);
-        float cut = cutWeight(p, o + t * d);
-        if (canSeed(hv, hp, cut)) S = max(S, seedAt(hv, hp, g, dWorld) * cut);
+        if (canSeed(hv, hp)) {
+            float cut = cutWeight(p, o + t * d);
+            if (cut > 0.0) S = max(S, seedAt(hv, hp, g, dWorld) * cut);
+        }
 #if SEED_SUBSTEPS > 1
         // More seed samples within the slice's segment (offsets (i + 0.5) / n - 0.5 of a slice
         // step; the centre is the sample above when n is odd), so thin contours are not missed
@@ -206,8 +210,9 @@ void main() {
             float fs = texture(uVolume, ps).r;
             float tfs = texture(uTF, (fs * float(TF_SIZE - 1) + 0.5) / float(TF_SIZE)).a;
             vec4 hvs = valueInfluence(fs, tfs), hps = positionInfluence(oWorld + ts * dWorld);
+            if (!canSeed(hvs, hps)) continue;
             float cuts = cutWeight(ps, o + ts * d);
-            if (canSeed(hvs, hps, cuts)) S = max(S, seedAt(hvs, hps, uAxes * gradientAt(ps), dWorld) * cuts);
+            if (cuts > 0.0) S = max(S, seedAt(hvs, hps, uAxes * gradientAt(ps), dWorld) * cuts);
         }
 #endif
 #endif

@@ -121,10 +121,6 @@ int haloLagGenerations(const HaloSharedSettings& s, double sampleDistance, int m
     return std::min(256, static_cast<int>(std::ceil(s.depthWindow / (sampleDistance * m) - 1e-9)));
 }
 
-double effectiveGradientScale(const HaloParams& h, const Volume& v) {
-    return h.gradientScale > 0 ? h.gradientScale : autoGradientScale(v);
-}
-
 bool parseOrientation(const std::string& code, glm::dmat3& out) {
     if (code.size() != 3) return false;
     bool used[3] = {false, false, false};

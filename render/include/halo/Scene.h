@@ -110,7 +110,5 @@ Scene defaultScene(const Volume& v);
 /// magnitude in normalised value per voxel), so that alpha = 32 soft-thresholds the strong edges
 /// (skin, bone) and not the noise of soft tissue. Deterministic; subsamples large volumes.
 double autoGradientScale(const Volume& v);
-/// The scale a halo uses on this volume: its own, or the automatic one when it is 0.
-double effectiveGradientScale(const HaloParams& h, const Volume& v);
 
 } // namespace halo

@@ -87,14 +87,16 @@ GLuint HaloPasses::generate(PassContext& ctx, FrameTargets& t, GLuint seed, int 
     const Uniforms u{sp};
     u.v4("uSpread", spread);
     glBindTextureUnit(kUnitH0, t.h0.id());
-    // Pass i writes its own target: every H_i stays that of the current S outside what a
-    // limited generation redraws.
+    // A limited generation: pass i writes its own target, so every H_i stays that of the
+    // current S outside what it redraws. A whole-field one ping-pongs between two (fewer
+    // images to stream through the caches).
     for (int i = 1; i <= n; ++i) {
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.spreadFbo[std::size_t(i - 1)].id());
+        const std::size_t k = tiles || t.spread.size() < 2 ? std::size_t(i - 1) : std::size_t((i - 1) & 1);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.spreadFbo[k].id());
         glBindTextureUnit(kUnitSpreadIn, prev);
         u.i("uStepPx", 1 << (n - i));
         draw(sp);
-        prev = t.spread[std::size_t(i - 1)].id();
+        prev = t.spread[k].id();
     }
     if (tiles) glBindVertexArray(ctx.vao.id());
     return prev;

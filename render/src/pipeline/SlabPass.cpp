@@ -17,7 +17,10 @@ std::vector<std::string> slabFeatures(const Scene& scene, const FramePlan& plan)
     if (plan.valueTables) defs.push_back("HV_TEXTURE");
     if (plan.directionTables) defs.push_back("HD_TEXTURE");
     if (plan.anyFocus) defs.push_back("FOCUS");
-    if (plan.cutFade > 0) defs.push_back("CUT_FADE");
+    if (plan.cutFade > 0) {
+        defs.push_back("CUT_FADE");
+        defs.push_back("CUT_PLANES " + std::to_string(std::min(kMaxClipPlanes, int(plan.setup.planesEye.size()))));
+    }
     defs.push_back("SEED_SUBSTEPS " + std::to_string(plan.seedSubsteps));
     defs.push_back("OCC_MASK " + std::to_string(plan.occlusiveMask));
     defs.push_back("EMI_MASK " + std::to_string(plan.emissiveMask));
@@ -87,7 +90,6 @@ void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan
     const int np = std::min(kMaxClipPlanes, int(fs.planesEye.size()));
     for (int i = 0; i < np; ++i) planes[i] = glm::vec4(fs.planesEye[std::size_t(i)]);
     glProgramUniform4fv(program_, u.loc("uPlanes"), kMaxClipPlanes, &planes[0][0]);
-    u.i("uPlaneCount", np);
     u.f("uCutFadeInv", plan.cutFade > 0 ? 1.0 / plan.cutFade : 0.0);
 }
 
