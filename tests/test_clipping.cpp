@@ -50,23 +50,23 @@ TEST(Clipping, GlMatchesCpuWithCropAndPlanes) {
     }
 }
 
-TEST(Clipping, GlMatchesCpuWithHalosAndACut) {
+namespace {
+// GL against the CPU reference on the clipped scene with a template's halos.
+void expectHalosMatchWithCuts(const char* preset, bool cutFaceHalos, const char* name) {
     auto v = std::make_shared<Volume>(makeDemoVolume(48));
     Scene s = clippedScene(*v, 64, 64);
-    applyPreset(s, builtinPreset("dark-depth-halo"));
-    const auto c = test::compareGlCpu(v, s, "clipping_halos", 1.0 / 255.0, 0.05);
+    applyPreset(s, builtinPreset(preset));
+    s.clipping.cutFaceHalos = cutFaceHalos;
+    const auto c = test::compareGlCpu(v, s, name, 1.0 / 255.0, 0.05);
     EXPECT_LE(c.diff.rmse, 1.0 / 255.0) << c.where;
     EXPECT_LE(c.diff.maxAbs, 0.05) << c.where;
 }
+} // namespace
+
+TEST(Clipping, GlMatchesCpuWithHalosAndACut) { expectHalosMatchWithCuts("dark-depth-halo", false, "clipping_halos"); }
 
 TEST(Clipping, GlMatchesCpuWithCutFacesEmittingHalos) {
-    auto v = std::make_shared<Volume>(makeDemoVolume(48));
-    Scene s = clippedScene(*v, 64, 64);
-    applyPreset(s, builtinPreset("cyan-glow"));
-    s.clipping.cutFaceHalos = true;
-    const auto c = test::compareGlCpu(v, s, "clipping_cut_face_halos", 1.0 / 255.0, 0.05);
-    EXPECT_LE(c.diff.rmse, 1.0 / 255.0) << c.where;
-    EXPECT_LE(c.diff.maxAbs, 0.05) << c.where;
+    expectHalosMatchWithCuts("cyan-glow", true, "clipping_cut_face_halos");
 }
 
 namespace {

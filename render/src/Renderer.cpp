@@ -164,7 +164,6 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
         d.targets.ensureField(plan.field);
         d.targets.ensureDepthWindow(plan.lag);
     }
-    d.ctx.frameState();
     d.targets.clearForFrame(plan.anyHalo());
     d.targets.updateSliceRanges(clipped);
     d.slab.begin(d.ctx, scene, plan, vol.spacing());

@@ -42,7 +42,7 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
     u.i("uScaleQ64", plan.field.scaleQ64);
     merge_ = ctx.shaders.program("fullscreen.vert", "halo_merge.frag");
     Uniforms{merge_}.i("uTilesX", targets.tilesX);
-    while (int(queries_.size()) < plan.chunks) {
+    while (!limited_ && int(queries_.size()) < plan.chunks) {
         GLuint q = 0;
         glCreateQueries(GL_SAMPLES_PASSED, 1, &q);
         queries_.emplace_back(q);
@@ -56,10 +56,14 @@ void HaloPasses::merge(int g) {
     glBindTextureUnit(kUnitChunkSeed, t.seedChunk.id());
     glBindTextureUnit(kUnitSeed, t.seed.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBufferDirtyTiles, t.dirtyTiles.id());
-    lastQuery_ = queries_[g].id();
-    glBeginQuery(GL_SAMPLES_PASSED, lastQuery_);
-    ctx_->draw(merge_);
-    glEndQuery(GL_SAMPLES_PASSED);
+    if (limited_) {
+        ctx_->draw(merge_);  // the tile marks say whether (and where) S grew
+    } else {
+        lastQuery_ = queries_[g].id();
+        glBeginQuery(GL_SAMPLES_PASSED, lastQuery_);
+        ctx_->draw(merge_);
+        glEndQuery(GL_SAMPLES_PASSED);
+    }
     glTextureBarrier();
 }
 
