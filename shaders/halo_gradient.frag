@@ -1,7 +1,7 @@
 // H0 = |grad S| per channel (Section 3.2), scaled so a hard 0 -> 1 seed edge gives 1; edge
 // pixels replicate (docs/halo-pipeline.md, "Generation"; CPU: generateHaloFieldCpu).
 // A reduced field (uScaleQ64 > 64: one field pixel spans uScaleQ64/64 frame pixels) first takes
-// the max of the seeds whose pixel centres fall in the field pixel (HaloFieldLayout).
+// the mean of the seeds whose pixel centres fall in the field pixel (HaloFieldLayout).
 layout(binding = UNIT_SEED) uniform sampler2D uSeed;
 uniform int uScaleQ64;
 uniform ivec2 uFieldMax;  // the last field pixel
@@ -17,12 +17,13 @@ vec4 seedAt(ivec2 q) {
     ivec2 a = max(ivec2(0), (q * uScaleQ64) / 64 - 1);
     ivec2 b = min(last, ((q + 1) * uScaleQ64) / 64 + 1);
     vec4 m = vec4(0.0);
+    float n = 0.0;
     for (int y = a.y; y <= b.y; ++y) {
         if (fieldPixelOf(y) != q.y) continue;
         for (int x = a.x; x <= b.x; ++x)
-            if (fieldPixelOf(x) == q.x) m = max(m, texelFetch(uSeed, ivec2(x, y), 0));
+            if (fieldPixelOf(x) == q.x) { m += texelFetch(uSeed, ivec2(x, y), 0); n += 1.0; }
     }
-    return m;
+    return m / max(n, 1.0);
 }
 
 void main() {

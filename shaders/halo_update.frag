@@ -23,8 +23,8 @@ void main() {
     vec4 field = texelFetch(uField, px, 0);
 #endif
 #ifdef FIELD_SCALED
-    // Masked by the seeds of the field pixel this pixel belongs to: the same mask as at the
-    // reference size, so halos keep their shape (a thin seed line does not unmask its object).
+    // Masked by the mean seed of the field pixel this pixel belongs to: the same mask as at the
+    // reference size, so halos keep their shape whatever the output size.
     vec4 mask = texelFetch(uSeedReduced, ((2 * px + 1) * 32) / uScaleQ64, 0);
 #else
     vec4 mask = texelFetch(uSeed, px, 0);

@@ -1,4 +1,5 @@
 #include "TestUtil.h"
+#include "halo/SceneIO.h"
 
 #include "halo/FrameSetup.h"
 
@@ -61,8 +62,14 @@ Scene sceneFor(const Volume& v, int w, int h) {
     Scene s = defaultScene(v);
     s.width = w;
     s.height = h;
+    s.haloSettings.referenceSize = std::min(w, h);  // halo widths as designed at this size
     s.camera.fitTight(v.extent(), double(w) / h, v.displayAxes());
     return s;
+}
+
+void applyTemplate(Scene& s, const std::string& name) {
+    applyPreset(s, builtinPreset(name));
+    s.haloSettings.referenceSize = std::min(s.width, s.height);
 }
 
 std::string outputDir(const std::string& name) {

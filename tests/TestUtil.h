@@ -25,8 +25,13 @@ Volume makeSpheres(glm::ivec3 dims, glm::dvec3 spacing = {1, 1, 1});
 /// Float32 volume with a smooth torus-like blob and a plane, optional NaN/inf voxels.
 Volume makeBlobFloat(glm::ivec3 dims, glm::dvec3 spacing = {1, 1, 1}, bool nonFinite = false);
 
-/// A scene on the volume with the default transfer function and a standard view.
+/// A scene on the volume with the default transfer function and a standard view; its halo
+/// widths are defined at its own size (haloSettings.referenceSize = min(w, h)).
 Scene sceneFor(const Volume& v, int w, int h);
+
+/// A built-in template applied as if designed at the scene's size (the template's N passes at
+/// min(width, height), not at the template's 512): small test renders keep all their passes.
+void applyTemplate(Scene& s, const std::string& name);
 
 struct Comparison {
     ImageDifference diff;

@@ -55,7 +55,7 @@ namespace {
 void expectHalosMatchWithCuts(const char* preset, bool cutFaceHalos, const char* name) {
     auto v = std::make_shared<Volume>(makeDemoVolume(48));
     Scene s = clippedScene(*v, 64, 64);
-    applyPreset(s, builtinPreset(preset));
+    test::applyTemplate(s, preset);
     s.clipping.cutFaceHalos = cutFaceHalos;
     const auto c = test::compareGlCpu(v, s, name, 1.0 / 255.0, 0.05);
     EXPECT_LE(c.diff.rmse, 1.0 / 255.0) << c.where;
@@ -105,8 +105,7 @@ TEST(Clipping, BoxFacesSeedNoHaloUnlessAsked) {
     s.camera.setStandardView(StandardView::Anterior, v->extent());
     s.camera.target = glm::dvec3(0);
     s.camera.orthoHeight = 1.8 * v->extent().z;
-    HaloPreset glow = builtinPreset("cyan-glow");
-    applyPreset(s, glow);
+    test::applyTemplate(s, "cyan-glow");
     Renderer& r = test::renderer();
     r.setVolume(v);
     Scene plain = s;

@@ -158,7 +158,7 @@ TEST(LimitedGeneration, TemplatesRedrawLessThanTheFrame) {
     for (const std::string& p : builtinPresetNames()) {
         Scene s = defaultScene(*v);
         s.width = s.height = 256;
-        applyPreset(s, builtinPreset(p));
+        test::applyTemplate(s, p);
         double fraction = 1;
         expectLimitedEqualsFull(v, s, "template_" + p, &fraction);
         EXPECT_LT(fraction, 0.9) << p;

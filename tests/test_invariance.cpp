@@ -31,7 +31,7 @@ void checkInvariance(const std::shared_ptr<Volume>& v, const std::string& name, 
     Scene s = test::sceneFor(*v, 112, 112);
     s.camera.orbit(25, 10);
     s.camera.fitTight(v->extent(), 1.0);
-    applyPreset(s, builtinPreset(preset));
+    test::applyTemplate(s, preset);
     const Image m1 = renderWith(v, s, 1, 0.5), m8 = renderWith(v, s, 8, 0.5);
     const Image fine = renderWith(v, s, 4, 0.25), coarse = renderWith(v, s, 4, 1.0);
     const auto dm = compareImages(m1, m8), ds = compareImages(fine, coarse);
@@ -108,7 +108,7 @@ void checkStripes(const std::shared_ptr<Volume>& v, const std::string& name, con
     std::printf("[metric] %s without halos: stripe %.2f/255 (default vs converged)\n", name.c_str(), base);
     for (const auto& p : presets) {
         Scene h = s;
-        applyPreset(h, builtinPreset(p));
+        test::applyTemplate(h, p);
         const int m = h.haloSettings.slicesPerGeneration;
         const Image def = renderWith(v, h, m, 0.5), conv = renderWith(v, h, 1, 0.125);
         const double st = stripeMeasure(def, conv);

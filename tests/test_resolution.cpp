@@ -1,5 +1,5 @@
 // Halo widths independent of the output size: with a reference size, the halo field lives at
-// that resolution (HaloFieldLayout), so a figure rendered at 2x, 4x or 8x and box-downsampled
+// that resolution (HaloFieldLayout; seeds box-averaged into it), so a figure rendered at 2x, 4x or 8x and box-downsampled
 // looks like the 1x render, and GL matches the CPU reference at fractional scales.
 #include <gtest/gtest.h>
 
@@ -26,7 +26,11 @@ TEST(Resolution, LayoutMapsEveryFramePixelToOneFieldPixel) {
         if (std::min(w, h) >= 40) EXPECT_EQ(L.passes, s.spreadingPasses);
         else EXPECT_LT(L.passes, s.spreadingPasses);  // smaller than the reference: less reach
     }
-    EXPECT_EQ(haloFieldLayout(HaloSharedSettings{}, 512, 512).scaleQ64, 64);  // off: frame pixels
+    EXPECT_EQ(haloFieldLayout(HaloSharedSettings{}, 512, 512).scaleQ64, 64);  // at the default size
+    EXPECT_EQ(haloFieldLayout(HaloSharedSettings{}, 2048, 4096).scaleQ64, 256);
+    HaloSharedSettings off;
+    off.referenceSize = 0;
+    EXPECT_EQ(haloFieldLayout(off, 2048, 2048).scaleQ64, 64);  // off: frame pixels
 }
 
 TEST(Resolution, GlMatchesCpuAtFractionalScales) {
@@ -69,7 +73,7 @@ TEST(Resolution, LargerRendersLookLikeTheReference) {
         s.clipping.cutFaceHalos = true;
         Scene plain = s;
         plain.halos.clear();
-        Scene fixed = s;  // the old behaviour: widths in frame pixels
+        Scene fixed = s;  // widths in frame pixels
         fixed.haloSettings.referenceSize = 0;
         Renderer& r = test::renderer();
         r.setVolume(v);
@@ -79,17 +83,20 @@ TEST(Resolution, LargerRendersLookLikeTheReference) {
         };
         const Image one = render(s, 1), plainOne = render(plain, 1);
         for (int f : {2, 4, 8}) {
-            const Image p = render(plain, f);
-            const double err = contributionError(render(s, f), p, one, plainOne);
+            const Image p = render(plain, f), h = render(s, f);
+            const double err = contributionError(h, p, one, plainOne);
             const double old = contributionError(render(fixed, f), p, one, plainOne);
-            std::printf("[metric] %s %dx downsampled vs 1x: halo contribution error %.3f (widths in frame pixels: %.3f)\n",
-                        preset, f, err, old);
-            // Measured (64^2 demo): dark-depth-halo 0.37/0.56/0.62 at 2x/4x/8x against 0.46/0.67/0.80
-            // with widths in frame pixels; cyan-glow 0.41/0.66/0.75 against 0.44/0.66/0.79. The
-            // field keeps its width, but an emissive glow still veils more of the object at higher
-            // resolutions, so the goal (the 1x look within the no-halo difference) is not met
-            // yet and the reference size stays off by default. What holds: never worse.
-            EXPECT_LE(err, old + 0.01) << preset << " at " << f << "x";
+            const double stripe = stripeMeasure(h, one), stripePlain = stripeMeasure(p, plainOne);
+            std::printf("[metric] %s %dx downsampled vs 1x: stripe %.2f (no halos %.2f, ratio %.2f); halo contribution "
+                        "error %.3f (widths in frame pixels: %.3f)\n",
+                        preset, f, stripe, stripePlain, stripe / stripePlain, err, old);
+            // The goal (issue 10): within 1.5x of the same comparison without halos. Measured
+            // (64^2 demo): stripe ratio 0.57-0.75; contribution error 0.18-0.21 against 0.44-0.80
+            // with widths in frame pixels (seeds box-averaged into the field; a max let thin
+            // noise seeds grow an emissive veil over the object at 4x and 8x).
+            EXPECT_LE(stripe, 1.5 * stripePlain) << preset << " at " << f << "x";
+            EXPECT_LE(err, 0.3) << preset << " at " << f << "x";
+            EXPECT_LT(err, old) << preset << " at " << f << "x";
         }
     }
 }

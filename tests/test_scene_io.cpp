@@ -69,6 +69,25 @@ TEST(SceneIO, VersionOneLoadsWithoutHalos) {
     EXPECT_NE(r.warnings[0].find("$.halos"), std::string::npos);
 }
 
+// Version 2 had halo widths in frame pixels: converted, such a scene is defined at its saved
+// output size (the same look there, scaled at other sizes); an explicit value stays.
+TEST(SceneIO, VersionTwoHaloWidthsAreAtItsSavedSize) {
+    const std::string v2 = R"({"format": "halo-studio-scene", "version": 2, "output": {"width": 800, "height": 300},
+        "haloSettings": {"N": 5}})";
+    EXPECT_EQ(sceneFromJson(v2, "v2.json").haloSettings.referenceSize, 300);
+    EXPECT_EQ(sceneFromJson(R"({"format": "halo-studio-scene", "version": 2})", "v2.json").haloSettings.referenceSize, 512);
+    EXPECT_EQ(sceneFromJson(R"({"format": "halo-studio-scene", "version": 2, "haloSettings": {"referenceSize": 0}})", "v2.json")
+                  .haloSettings.referenceSize, 0);
+    const std::string v3 = R"({"format": "halo-studio-scene", "version": 3, "output": {"width": 800, "height": 300}})";
+    EXPECT_EQ(sceneFromJson(v3, "v3.json").haloSettings.referenceSize, kDefaultReferenceSize);
+    // Written back, the converted scene is version 3 and keeps the converted size.
+    const std::string again = sceneToJson(sceneFromJson(v2, "v2.json"));
+    EXPECT_NE(again.find("\"version\": 3"), std::string::npos);
+    EXPECT_EQ(sceneFromJson(again, "again.json").haloSettings.referenceSize, 300);
+    EXPECT_EQ(presetFromJson(R"({"format": "halo-studio-halo-preset", "version": 1, "halos": [{}]})", "p.json")
+                  .settings.referenceSize, kDefaultReferenceSize);
+}
+
 TEST(SceneIO, UnknownKeysAreReported) {
     ReadReport r;
     sceneFromJson(R"({"format": "halo-studio-scene", "version": 2, "camera": {"zoom": 2}, "extra": 1})", "u.json", "", &r);

@@ -16,6 +16,7 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
     : QWidget(parent), model_(model), sample_(new DragField(tr("Δs (voxels)"), 0.05, 8, 3, this)),
       m_(new DragField(tr("M (slices per generation)"), 1, 64, 0, this)),
       n_(new DragField(tr("N (spreading passes)"), 0, 12, 0, this)),
+      reference_(new DragField(tr("halo widths set at (px)"), 0, 16384, 0, this)),
       substeps_(new DragField(tr("seed samples per slice"), 1, halo::kMaxSeedSubsteps, 0, this)),
       ambient_(new DragField(tr("ambient"), 0, 1, 2, this)), diffuse_(new DragField(tr("diffuse"), 0, 1, 2, this)),
       specular_(new DragField(tr("specular"), 0, 1, 2, this)), shading_(new QCheckBox(tr("Shading"), this)),
@@ -25,6 +26,10 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
     m_->setStep(0.1);
     n_->setStep(0.05);
     substeps_->setStep(0.05);
+    reference_->setStep(4);
+    reference_->setToolTip(tr("The image size (shorter side, pixels) at which N passes give the halo widths. Larger and "
+                              "smaller images scale them, so the view, the preview while dragging and a figure "
+                              "exported at any size look alike. 0: widths in pixels of each image."));
     substeps_->setToolTip(tr("More seed samples between slices find thin contours without a smaller sample distance"));
     projection_->addItem(tr("Orthographic"));
     projection_->addItem(tr("Perspective"));
@@ -33,6 +38,7 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
     form->addRow(sample_);
     form->addRow(m_);
     form->addRow(n_);
+    form->addRow(reference_);
     form->addRow(substeps_);
     form->addRow(shading_);
     form->addRow(ambient_);
@@ -50,6 +56,7 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
     bind(sample_, tr("Sample distance"), [](halo::Scene& s, double v) { s.render.sampleDistance = v; });
     bind(m_, tr("Slices per generation"), [](halo::Scene& s, double v) { s.haloSettings.slicesPerGeneration = int(std::lround(v)); });
     bind(n_, tr("Spreading passes"), [](halo::Scene& s, double v) { s.haloSettings.spreadingPasses = int(std::lround(v)); });
+    bind(reference_, tr("Halo widths set at"), [](halo::Scene& s, double v) { s.haloSettings.referenceSize = int(std::lround(v)); });
     bind(substeps_, tr("Seed samples per slice"), [](halo::Scene& s, double v) { s.render.seedSubsteps = int(std::lround(v)); });
     bind(ambient_, tr("Ambient light"), [](halo::Scene& s, double v) { s.render.lighting.ambient = v; });
     bind(diffuse_, tr("Diffuse light"), [](halo::Scene& s, double v) { s.render.lighting.diffuse = v; });
@@ -76,6 +83,7 @@ void RenderSettingsPanel::refresh() {
     sample_->setValue(s.render.sampleDistance);
     m_->setValue(s.haloSettings.slicesPerGeneration);
     n_->setValue(s.haloSettings.spreadingPasses);
+    reference_->setValue(s.haloSettings.referenceSize);
     substeps_->setValue(s.render.seedSubsteps);
     ambient_->setValue(s.render.lighting.ambient);
     diffuse_->setValue(s.render.lighting.diffuse);

@@ -21,7 +21,7 @@ private:
     void refresh();
 
     SceneModel* model_;
-    DragField *sample_, *m_, *n_, *substeps_, *ambient_, *diffuse_, *specular_;
+    DragField *sample_, *m_, *n_, *reference_, *substeps_, *ambient_, *diffuse_, *specular_;
     QCheckBox *shading_, *transparent_;
     QComboBox* projection_;
     ColorButton* background_;

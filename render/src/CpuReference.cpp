@@ -329,7 +329,8 @@ void CpuFrame::slabPass(int kBegin, int kEnd) {
 }
 
 // A reduced field (a reference size, half resolution; HaloFieldLayout): seeds reduced by the
-// max over the frame pixels whose centres fall in a field pixel, the field read back
+// mean over the frame pixels whose centres fall in a field pixel (a max grows with the number
+// of noisy sub-pixel seeds; docs/halo-pipeline.md), the field read back
 // bilinearly at each frame pixel's centre (clamped at the edges).
 void CpuFrame::generation() {
     const HaloFieldLayout& layout = plan_.field;
@@ -337,12 +338,14 @@ void CpuFrame::generation() {
     const double fscale = layout.scale();
     for (int j = 0; j < kMaxHalos; ++j) {
         if (!plan_.halos[j].active) continue;
-        std::vector<double> s(std::size_t(fw) * fh, 0.0);
+        std::vector<double> s(std::size_t(fw) * fh, 0.0), n(s.size(), 0.0);
         for (int y = 0; y < h_; ++y)
             for (int x = 0; x < w_; ++x) {
-                double& t = s[std::size_t(fieldPixelOf(y, fq)) * fw + fieldPixelOf(x, fq)];
-                t = std::max(t, seed_[std::size_t(y) * w_ + x][j]);
+                const std::size_t q = std::size_t(fieldPixelOf(y, fq)) * fw + fieldPixelOf(x, fq);
+                s[q] += seed_[std::size_t(y) * w_ + x][j];
+                n[q] += 1.0;
             }
+        for (std::size_t q = 0; q < s.size(); ++q) s[q] /= std::max(n[q], 1.0);
         const std::vector<double> hf = generateHaloFieldCpu(s, fw, fh, layout.passes, plan_.halos[j].spread);
         if (fq == 64) {
             for (std::size_t i = 0; i < np_; ++i) field_[i][j] = hf[i];
@@ -367,18 +370,21 @@ void CpuFrame::generation() {
     ++generations_;
 }
 
-// A reduced field is masked by the max of the seeds in each field pixel (the same mask as at
+// A reduced field is masked by the mean of the seeds in each field pixel (the same mask as at
 // the reference size); a full one by the seeds themselves.
 void CpuFrame::update(const std::vector<glm::dvec4>& fieldIn) {
     const HaloFieldLayout& layout = plan_.field;
     const int q = layout.scaleQ64;
     if (q != 64) {
         reducedSeed_.assign(std::size_t(layout.width) * layout.height, glm::dvec4(0));
+        std::vector<double> n(reducedSeed_.size(), 0.0);
         for (int y = 0; y < h_; ++y)
             for (int x = 0; x < w_; ++x) {
-                glm::dvec4& r = reducedSeed_[std::size_t(fieldPixelOf(y, q)) * layout.width + fieldPixelOf(x, q)];
-                r = glm::max(r, seed_[std::size_t(y) * w_ + x]);
+                const std::size_t r = std::size_t(fieldPixelOf(y, q)) * layout.width + fieldPixelOf(x, q);
+                reducedSeed_[r] += seed_[std::size_t(y) * w_ + x];
+                n[r] += 1.0;
             }
+        for (std::size_t r = 0; r < n.size(); ++r) reducedSeed_[r] /= std::max(n[r], 1.0);
     }
     for (std::size_t i = 0; i < np_; ++i) {
         const int px = int(i % std::size_t(w_)), py = int(i / std::size_t(w_));

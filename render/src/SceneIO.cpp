@@ -145,8 +145,11 @@ template <int N> json vecJson(const glm::vec<N, double>& v) {
     return a;
 }
 
-HaloSharedSettings readHaloSettings(Obj& parent) {
+// legacyReferenceSize: what an older file without "referenceSize" meant (its widths were in
+// frame pixels, so at its saved output size; a preset of version 1: the default size).
+HaloSharedSettings readHaloSettings(Obj& parent, int legacyReferenceSize) {
     HaloSharedSettings s;
+    s.referenceSize = legacyReferenceSize;
     if (!parent.has("haloSettings")) return s;
     Obj o(parent.at("haloSettings"), parent.sub("haloSettings"), parent.ctx());
     s.slicesPerGeneration = o.integer("M", s.slicesPerGeneration, 1, 100000);
@@ -395,7 +398,9 @@ Scene sceneFromJson(const std::string& text, const std::string& origin, const st
             s.height = o.integer("height", s.height, 1, 16384);
         }
         if (version >= 2) {
-            s.haloSettings = readHaloSettings(root);
+            // Version 2 put halo widths in frame pixels unless it said otherwise: at the saved
+            // output size the look is the same, and other sizes now scale it (version 3).
+            s.haloSettings = readHaloSettings(root, version >= 3 ? kDefaultReferenceSize : std::min(s.width, s.height));
             s.halos = readHalos(root);
         }
         // Version 1 has no halos: any "halos" key is reported as unknown by Obj.
@@ -482,7 +487,7 @@ HaloPreset presetFromJson(const std::string& text, const std::string& origin, Re
         checkFormat(root, kPresetFormat, kPresetVersion, version);
         p.name = root.string("name", "");
         p.description = root.string("description", "");
-        p.settings = readHaloSettings(root);
+        p.settings = readHaloSettings(root, kDefaultReferenceSize);  // version 1: made at the default size
         p.halos = readHalos(root);
         if (p.halos.empty()) c.fail("$.halos", "a preset needs one to four halos");
         if (root.has("render")) {

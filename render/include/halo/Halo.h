@@ -42,6 +42,9 @@ struct HaloParams {
     bool operator==(const HaloParams&) const = default;
 };
 
+/// The image size halo widths are defined at unless a scene says otherwise (the default output).
+constexpr int kDefaultReferenceSize = 512;
+
 /// Settings all four halos share.
 struct HaloSharedSettings {
     int slicesPerGeneration = 4;  ///< M
@@ -49,15 +52,15 @@ struct HaloSharedSettings {
     /// Depth (voxels) a seeding structure must end by before its halo shows; see
     /// CpuReference.cpp. 0 applies each halo field at once.
     double depthWindow = 4.0;
-    /// Generate the halo field at half the frame's resolution (max-reduced seeds, one spreading
+    /// Generate the halo field at half the frame's resolution (box-averaged seeds, one spreading
     /// pass fewer, read back bilinearly): about a quarter of the generation cost.
     bool halfResolution = false;
     /// The image size (pixels on its shorter side) at which halo widths are defined; rendering
-    /// larger puts the halo field at this resolution (max-reduced seeds, read back bilinearly),
-    /// rendering smaller drops spreading passes, so a figure looks the same at every export
-    /// size, only sharper. 0: widths are in frame pixels whatever the size (scenes saved before
-    /// this setting existed keep that look).
-    int referenceSize = 0;
+    /// larger puts the halo field at this resolution (box-averaged seeds, read back bilinearly),
+    /// rendering smaller drops spreading passes, so the view, a preview and a figure exported at
+    /// any size look the same, only sharper. 0: widths in frame pixels whatever the size.
+    /// Scenes of version 2 and older without the key get their saved output size (SceneIO).
+    int referenceSize = kDefaultReferenceSize;
     bool operator==(const HaloSharedSettings&) const = default;
 };
 

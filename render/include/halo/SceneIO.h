@@ -12,8 +12,11 @@ constexpr const char* kSceneFormat = "halo-studio-scene";
 constexpr const char* kPresetFormat = "halo-studio-halo-preset";
 /// Version 1: volume, transfer function, camera, render settings, output size.
 /// Version 2: adds "halos" and "haloSettings". Version 1 files load with no halos.
-constexpr int kSceneVersion = 2;
-constexpr int kPresetVersion = 1;
+/// Version 3: halo widths are relative to the image (haloSettings.referenceSize, default 512);
+/// a version 2 file without "referenceSize" gets its saved output size, so it keeps its look.
+constexpr int kSceneVersion = 3;
+/// Preset version 2: the same for presets; a version 1 preset was made at the default size.
+constexpr int kPresetVersion = 2;
 
 struct ReadReport {
     /// Unknown keys and other things that were accepted but worth telling ("$.camera.foo: unknown key").
