@@ -14,6 +14,8 @@ add_library(halo_core STATIC
   src/SceneSetup.cpp
   src/PipelineConstants.cpp
   src/FramePlan.cpp
+  src/TiledRender.cpp
+  src/CutHandles.cpp
 )
 # Volume readers keep their source list in their own file.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/sources.cmake)

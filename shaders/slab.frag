@@ -21,7 +21,8 @@ uniform mat4 uEyeToTex;
 uniform mat4 uEyeToWorld;
 uniform mat3 uWorldToEye;
 uniform mat3 uAxes;        // world directions of the index axes
-uniform vec2 uViewport;
+uniform vec2 uViewport;      // the full image (a tile is a window of it)
+uniform vec2 uWindowOffset;  // this frame's pixel (0, 0) in the full image
 uniform float uTanHalfFov;
 uniform float uAspect;
 uniform float uOrthoHalfHeight;
@@ -139,7 +140,7 @@ void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
     vec4 I = texelFetch(uColorIn, px, 0);
     vec4 S = vec4(0.0);
-    vec2 ndc = gl_FragCoord.xy / uViewport * 2.0 - 1.0;
+    vec2 ndc = (gl_FragCoord.xy + uWindowOffset) / uViewport * 2.0 - 1.0;
 #ifdef PERSPECTIVE
     vec3 o = vec3(0.0);
     vec3 d = normalize(vec3(ndc.x * uTanHalfFov * uAspect, ndc.y * uTanHalfFov, -1.0));

@@ -73,6 +73,10 @@ INSTANTIATE_TEST_SUITE_P(BadInput, Cli, ::testing::Values(
     Case{"missingVolumeInScene", "--scene " + write("vol.json", R"({"format": "halo-studio-scene", "version": 2, "volume": {"path": "gone.nrrd"}})") + out, 3, "gone.nrrd"},
     Case{"unknownPreset", "--preset no-such-style" + out, 3, "no built-in preset named 'no-such-style'"},
     Case{"badPresetFile", "--preset " + write("p.json", R"({"format": "halo-studio-halo-preset", "version": 1, "halos": [{"alpha": -3}]})") + out, 3, "$.halos[0].alpha"},
+    Case{"badTile", "--tile 8" + out, 2, "--tile"},
+    Case{"badReferenceSize", "--reference-size -3" + out, 2, "--reference-size"},
+    Case{"tileTooSmallForReach", "--size 600x600 --tile 64 --quiet --out " + (tmp() / "o.png").string(), 4, "halos' reach"},
+    Case{"unwritableTiledOutput", "--out /nonexistent-dir/x.png --size 160x160 --tile 128 --no-halos --quiet", 4, "/nonexistent-dir/x.png"},
     Case{"unwritableOutput", "--out /nonexistent-dir/x.png --size 16x16 --quiet", 4, "/nonexistent-dir/x.png"}),
     [](const auto& info) { return std::string(info.param.name); });
 
@@ -113,6 +117,20 @@ TEST(Cli, WritesEveryFormat) {
         EXPECT_EQ(r.code, 0) << ext << ": " << r.err;
         EXPECT_TRUE(fs::exists(f)) << ext;
     }
+}
+
+// A figure beyond one tile streams to the file band by band and equals the untiled render.
+TEST(Cli, TiledFigureEqualsUntiled) {
+    const fs::path whole = tmp() / "whole.png", tiled = tmp() / "tiled.png";
+    const std::string common = " --size 300x240 --reference-size 120 --quiet --out ";
+    ASSERT_EQ(run(common + whole.string()).code, 0);
+    const Result r = run("--tile 200" + common + tiled.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    const halo::Image a = halo::readImage(whole.string()), b = halo::readImage(tiled.string());
+    ASSERT_EQ(b.width, 300);
+    ASSERT_EQ(b.height, 240);
+    const auto d = halo::compareImages(a, b);
+    EXPECT_LE(d.rmse, 1.0 / 255) << "max " << d.maxAbs;  // 8-bit files: rounding of equal floats
 }
 
 } // namespace

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "TestUtil.h"
+#include "halo/CutHandles.h"
 #include "halo/Error.h"
 #include "halo/Picking.h"
 #include "halo/SceneIO.h"
@@ -208,4 +209,50 @@ TEST(Clipping, SceneFilesKeepAndValidateIt) {
             EXPECT_NE(m.find(b[1]), std::string::npos) << m;
         }
     }
+}
+
+// The Cut tool's handles (CutHandles.h): a drag along a face's screen direction moves that face
+// by the dragged millimetres, a drag across it does nothing, and a plane moves along its normal.
+TEST(Clipping, CutHandlesMoveFacesAndPlanesByTheDraggedDistance) {
+    auto v = std::make_shared<Volume>(makeDemoVolume(32));
+    Scene s = test::sceneFor(*v, 200, 160);
+    s.camera.orbit(25, 15);
+    s.clipping.cropLo = glm::dvec3(0.2);
+    s.clipping.cropHi = glm::dvec3(0.8);
+    s.clipping.planes.push_back({{0, 0, 0}, {0, 0, 1}, true});
+    s.clipping.planes.push_back({{0, 0, 0}, {1, 0, 0}, false});  // disabled: no handle
+    const auto handles = cutHandles(s, *v, 200, 160);
+    ASSERT_EQ(handles.size(), 7u);
+    EXPECT_EQ(cropBoxEdges(s, *v, 200, 160).size(), 12u);
+    for (const CutHandle& h : handles) {
+        EXPECT_GT(glm::length(h.pxPerMm), 0.0);
+        EXPECT_EQ(nearestCutHandle(handles, h.screen + glm::dvec2(2, 1), 12.0) >= 0, true);
+    }
+    const glm::dvec3 ext = v->extent();
+    for (int face = 0; face < 6; ++face) {
+        const CutHandle& h = handles[std::size_t(face)];
+        Scene t = s;
+        dragCutHandle(t, *v, h, h.pxPerMm * 3.0);  // 3 mm outwards
+        const int a = face / 2;
+        const double moved = face % 2 ? t.clipping.cropHi[a] - 0.8 : 0.2 - t.clipping.cropLo[a];
+        EXPECT_NEAR(moved * ext[a], 3.0, 1e-9) << "face " << face;
+        Scene u = s;
+        dragCutHandle(u, *v, h, glm::dvec2(-h.pxPerMm.y, h.pxPerMm.x) * 3.0);  // across: no move
+        EXPECT_NEAR(glm::length(u.clipping.cropHi - s.clipping.cropHi) + glm::length(u.clipping.cropLo - s.clipping.cropLo),
+                    0.0, 1e-9);
+        // The handle follows: after the drag it lies further along its screen direction.
+        const CutHandle after = cutHandles(t, *v, 200, 160)[std::size_t(face)];
+        if (glm::length(h.pxPerMm) > 0.3) EXPECT_GT(glm::dot(after.screen - h.screen, h.pxPerMm), 0.0) << face;
+    }
+    // A face never passes its opposite nor leaves the box.
+    Scene t = s;
+    dragCutHandle(t, *v, handles[1], -handles[1].pxPerMm * 1e4);
+    EXPECT_NEAR(t.clipping.cropHi.x, t.clipping.cropLo.x + 0.01, 1e-12);
+    dragCutHandle(t, *v, handles[0], handles[0].pxPerMm * 1e4);
+    EXPECT_EQ(t.clipping.cropLo.x, 0.0);
+    // The plane: 4 mm along its normal.
+    const CutHandle& ph = handles[6];
+    EXPECT_EQ(ph.kind, CutHandle::Kind::Plane);
+    dragCutHandle(t, *v, ph, ph.pxPerMm * 4.0);
+    EXPECT_NEAR(t.clipping.planes[0].point.z, 4.0, 1e-9);
 }

@@ -25,6 +25,7 @@ ClippingPanel::ClippingPanel(SceneModel* model, QWidget* parent)
       offset_(new DragField(tr("offset along the normal (mm)"), -2000, 2000, 1, this)),
       add_(new QPushButton(tr("Add cut"), this)), face_(new QPushButton(tr("Face the viewer"), this)),
       remove_(new QPushButton(tr("Remove"), this)), resetCrop_(new QPushButton(tr("Whole volume"), this)),
+      dragInView_(new QPushButton(tr("Drag in the view (C)"), this)),
       cutFaceHalos_(new QCheckBox(tr("Cut faces emit halos"), this)) {
     auto* lay = new QVBoxLayout(this);
     lay->setContentsMargins(4, 4, 4, 4);
@@ -53,7 +54,12 @@ ClippingPanel::ClippingPanel(SceneModel* model, QWidget* parent)
         form->addRow(row);
     }
     lay->addLayout(form);
-    lay->addWidget(resetCrop_);
+    auto* cropButtons = new QHBoxLayout;
+    cropButtons->addWidget(resetCrop_);
+    cropButtons->addWidget(dragInView_);
+    lay->addLayout(cropButtons);
+    dragInView_->setToolTip(tr("Handles in the view: drag a face of the crop box or a cut along its normal"));
+    connect(dragInView_, &QPushButton::clicked, this, &ClippingPanel::dragInViewRequested);
     lay->addWidget(new QLabel(tr("Clip planes (each cuts away the side its normal points to)"), this));
     lay->addWidget(planes_, 1);
     auto* buttons = new QHBoxLayout;

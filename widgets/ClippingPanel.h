@@ -21,6 +21,10 @@ public:
     /// The plane selected in the list, or -1.
     int currentPlane() const;
 
+signals:
+    /// "Drag in the view": the view's Cut tool, whose handles move the box's faces and the cuts.
+    void dragInViewRequested();
+
 private:
     void refresh();
 
@@ -28,7 +32,7 @@ private:
     DragField* crop_[6];  // lo i, j, k, hi i, j, k
     QListWidget* planes_;
     DragField* offset_;
-    QPushButton *add_, *face_, *remove_, *resetCrop_;
+    QPushButton *add_, *face_, *remove_, *resetCrop_, *dragInView_;
     QCheckBox* cutFaceHalos_;
 };
 

@@ -8,12 +8,14 @@
 #include "halo/Image.h"
 #include "halo/Renderer.h"
 #include "halo/SceneIO.h"
+#include "halo/TiledRender.h"
 #include "halo/VolumeIO.h"
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -52,6 +54,10 @@ Options:
   --no-halos        render without halos (the reference renderer)
   --context KIND    osmesa (default, CPU) or egl (GPU through EGL, no display needed)
   --cpu-reference   render with the double-precision CPU reference instead of OpenGL
+  --tile PX         longest side of a render tile (default 4096): larger figures render in
+                    tiles with a margin for the halos' reach and stream to the file
+  --reference-size PX  image size (shorter side) at which halo widths are defined (default:
+                    the scene's, 512); 0: widths in pixels of each image
   --save-scene FILE also write the scene that was rendered
   --list-presets    list the built-in halo templates
   --info FILE       print a volume's dimensions, spacing, type, value range, orientation
@@ -67,7 +73,8 @@ struct Args {
     std::string scene, volume, preset, out, info, saveScene, view, orient;
     std::optional<std::pair<int, int>> size;
     std::optional<double> sampleDistance;
-    std::optional<int> slicesPerGeneration;
+    std::optional<int> slicesPerGeneration, referenceSize;
+    int tile = halo::kDefaultMaxTile;
     std::optional<std::pair<glm::dvec3, glm::dvec3>> crop;
     bool cutFaceHalos = false;
     std::vector<halo::ClipPlane> planes;
@@ -76,6 +83,37 @@ struct Args {
          listPresets = false, help = false;
     halo::ContextKind context = halo::ContextKind::OSMesa;
 };
+
+halo::ImageWriteOptions writeOptions(const Args& a, const halo::Scene& scene) {
+    halo::ImageWriteOptions wo;
+    wo.bits = a.bits;
+    wo.alpha = scene.render.transparentBackground;
+    wo.sceneJson = halo::sceneToJson(scene);
+    return wo;
+}
+
+// A figure beyond one tile: rendered tile by tile and written band by band, so neither the GL
+// targets nor the image ever hold the whole figure. Nothing is left behind if it fails.
+int renderTiledToFile(const Args& a, const halo::Scene& scene, halo::Renderer& r, const halo::TileLayout& tl,
+                      const std::function<bool(double)>& progress) {
+    if (!a.quiet)
+        std::cerr << "rendering " << scene.width << "x" << scene.height << " in " << tl.columns << "x" << tl.rows
+                  << " tiles of " << tl.core << " pixels (+" << tl.margin << " for the halos' reach)\n";
+    try {
+        halo::ImageWriter w(a.out, scene.width, scene.height, writeOptions(a, scene));
+        halo::TileOptions to;
+        to.maxTile = a.tile;
+        to.progress = progress;
+        halo::renderTiled(r, scene, scene.width, scene.height, to, [&](const halo::Image& band) { w.writeBand(band); });
+        w.finish();
+        if (!a.saveScene.empty()) halo::writeSceneFile(a.saveScene, scene);
+    } catch (const halo::Error& e) {
+        std::cerr << "halo-render: " << e.what() << "\n";
+        return kRender;
+    }
+    if (!a.quiet) std::cerr << "wrote " << a.out << "\n";
+    return 0;
+}
 
 Args parse(int argc, char** argv) {
     Args a;
@@ -168,6 +206,16 @@ Args parse(int argc, char** argv) {
                 throw UsageError{"--M: slices per halo generation, 1 to 100000 (got '" + v + "')"};
             a.slicesPerGeneration = int(m);
         }
+        else if (f == "--tile" || f == "--reference-size") {
+            const std::string v = value(i, f.c_str());
+            char* end = nullptr;
+            const long n = std::strtol(v.c_str(), &end, 10);
+            const long lo = f == "--tile" ? 64 : 0;
+            if (end == v.c_str() || *end || n < lo || n > 16384)
+                throw UsageError{f + ": pixels, " + std::to_string(lo) + " to 16384 (got '" + v + "')"};
+            if (f == "--tile") a.tile = int(n);
+            else a.referenceSize = int(n);
+        }
         else if (f == "--no-halos") a.noHalos = true;
         else if (f == "--cpu-reference") a.cpu = true;
         else if (f == "--quiet" || f == "-q") a.quiet = true;
@@ -199,6 +247,7 @@ void applyOverrides(const Args& a, halo::Scene& scene, halo::ReadReport& report)
         scene.clipping.planes.push_back(p);
     }
     if (a.slicesPerGeneration) scene.haloSettings.slicesPerGeneration = *a.slicesPerGeneration;
+    if (a.referenceSize) scene.haloSettings.referenceSize = *a.referenceSize;
     if (!a.view.empty()) { report.standardView = a.view; report.hasRotation = false; }
     if (!a.orient.empty()) scene.volume.orientation = a.orient;
 }
@@ -288,6 +337,8 @@ int main(int argc, char** argv) {
             log("context: " + ctx->description());
             halo::Renderer r(ctx->loader());
             r.setVolume(volume);
+            const halo::TileLayout tl = halo::tileLayout(scene, scene.width, scene.height, a.tile);
+            if (tl.tiled()) return renderTiledToFile(a, scene, r, tl, progress);
             halo::RenderOptions o;
             o.progress = progress;
             const halo::FrameStats st = r.render(scene, scene.width, scene.height, o);
@@ -297,12 +348,8 @@ int main(int argc, char** argv) {
                 std::to_string(int(st.milliseconds)) + " ms");
             img = r.readImage();
         }
-        halo::ImageWriteOptions wo;
-        wo.bits = a.bits;
-        wo.alpha = scene.render.transparentBackground;
-        wo.sceneJson = halo::sceneToJson(scene);
         try {
-            halo::writeImage(a.out, img, wo);
+            halo::writeImage(a.out, img, writeOptions(a, scene));
             if (!a.saveScene.empty()) halo::writeSceneFile(a.saveScene, scene);
         } catch (const halo::InputError& e) {
             std::cerr << "halo-render: " << e.what() << "\n";

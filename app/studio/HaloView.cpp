@@ -16,6 +16,7 @@
 #include "SceneModel.h"
 #include "halo/SceneSetup.h"
 #include "halo/Error.h"
+#include "halo/CutHandles.h"
 #include "halo/Picking.h"
 #include "halo/Scene.h"
 
@@ -72,8 +73,12 @@ int HaloView::maxTextureSize() const { return service_->maxTextureSize(); }
 void HaloView::setTool(Tool t) {
     if (t == tool_) return;
     tool_ = t;
-    setCursor(t == Tool::Focus ? Qt::CrossCursor : Qt::ArrowCursor);
+    setCursor(t == Tool::Focus ? Qt::CrossCursor : t == Tool::Cut ? Qt::SizeAllCursor : Qt::ArrowCursor);
     if (t == Tool::Focus) emit statusMessage(tr("Click a structure to place the focus; drag for its radius. Esc returns to navigation."));
+    if (t == Tool::Cut)
+        emit statusMessage(tr("Drag a square to move a crop box face, a round handle to move a cut; elsewhere a drag "
+                              "orbits. Esc returns to navigation."));
+    update();
     emit toolChanged(t);
 }
 
@@ -197,6 +202,35 @@ void HaloView::paintGL() {
     p.setRenderHint(QPainter::SmoothPixmapTransform, last_.size() != fullSize());
     p.drawImage(QRectF(rect()), last_);
     if (marker_) drawOrientationMarker(p);
+    if (tool_ == Tool::Cut) drawCutHandles(p);
+}
+
+// The crop box's edges, a square on each face's centre and a disc on each cut, in the view's
+// pixels (halo::cutHandles works bottom-up).
+void HaloView::drawCutHandles(QPainter& p) const {
+    const auto& v = model_->volume();
+    if (!v) return;
+    const halo::Scene& s = model_->scene();
+    auto toWidget = [this](glm::dvec2 q) { return QPointF(q.x, height() - q.y); };
+    p.setRenderHint(QPainter::Antialiasing, true);
+    p.setPen(QPen(QColor(255, 200, 40, 200), 1.2, Qt::DashLine));
+    for (const auto& [a, b] : halo::cropBoxEdges(s, *v, width(), height())) p.drawLine(toWidget(a), toWidget(b));
+    const auto handles = halo::cutHandles(s, *v, width(), height());
+    for (std::size_t i = 0; i < handles.size(); ++i) {
+        const QPointF c = toWidget(handles[i].screen);
+        const bool active = int(i) == cutHandle_;
+        p.setPen(QPen(QColor(40, 30, 0), 1.2));
+        p.setBrush(active ? QColor(255, 255, 255) : QColor(255, 200, 40));
+        if (handles[i].kind == halo::CutHandle::Kind::CropFace) p.drawRect(QRectF(c - QPointF(5, 5), QSizeF(10, 10)));
+        else p.drawEllipse(c, 6.5, 6.5);
+    }
+}
+
+int HaloView::cutHandleAt(QPointF pos) const {
+    const auto& v = model_->volume();
+    if (!v) return -1;
+    const auto handles = halo::cutHandles(model_->scene(), *v, width(), height());
+    return halo::nearestCutHandle(handles, {pos.x(), height() - pos.y()}, 12.0);
 }
 
 void HaloView::setOrientationMarker(bool on) {
@@ -268,8 +302,12 @@ void HaloView::mousePressEvent(QMouseEvent* e) {
     const bool focus = e->button() == Qt::LeftButton &&
                        (tool_ == Tool::Focus || (e->modifiers() & Qt::ControlModifier));
     model_->beginInteraction();
+    cutHandle_ = tool_ == Tool::Cut && e->button() == Qt::LeftButton ? cutHandleAt(e->position()) : -1;
     if (focus) {
         drag_ = placeFocusAt(e->position()) ? Drag::FocusRadius : Drag::None;
+    } else if (cutHandle_ >= 0) {
+        drag_ = Drag::Cut;
+        update();
     } else if (e->button() == Qt::LeftButton && !(e->modifiers() & Qt::ShiftModifier)) {
         drag_ = Drag::Orbit;
     } else {
@@ -303,6 +341,17 @@ void HaloView::mouseMoveEvent(QMouseEvent* e) {
         }, kKeyFocus);
         break;
     }
+    case Drag::Cut: {
+        const auto& v = model_->volume();
+        if (!v) break;
+        // The handle again from the scene as it is now: the face or cut has moved.
+        const auto handles = halo::cutHandles(model_->scene(), *v, width(), height());
+        if (cutHandle_ < 0 || cutHandle_ >= int(handles.size())) break;
+        const halo::CutHandle h = handles[std::size_t(cutHandle_)];
+        model_->edit(h.kind == halo::CutHandle::Kind::CropFace ? tr("Move crop face") : tr("Move cut"),
+                     [&](halo::Scene& s) { halo::dragCutHandle(s, *v, h, {d.x(), -d.y()}); }, kKeyClipping);
+        break;
+    }
     case Drag::None:
         break;
     }
@@ -311,6 +360,10 @@ void HaloView::mouseMoveEvent(QMouseEvent* e) {
 void HaloView::mouseReleaseEvent(QMouseEvent*) {
     if (drag_ == Drag::None) return;
     const bool placedFocus = drag_ == Drag::FocusRadius || drag_ == Drag::FocusTransition;
+    if (drag_ == Drag::Cut) {
+        cutHandle_ = -1;
+        update();
+    }
     drag_ = Drag::None;
     model_->endInteraction();
     // The focus is placed: the next drag orbits again (F or the Focus dock picks again).

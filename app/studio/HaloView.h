@@ -28,7 +28,7 @@ struct FrameResult;
 class HaloView : public QOpenGLWidget {
     Q_OBJECT
 public:
-    enum class Tool { Navigate, Focus };
+    enum class Tool { Navigate, Focus, Cut };
     explicit HaloView(SceneModel* model, QWidget* parent = nullptr);
     ~HaloView() override;
 
@@ -88,13 +88,16 @@ protected:
     void resizeEvent(QResizeEvent*) override;
 
 private:
-    enum class Drag { None, Orbit, Pan, FocusRadius, FocusTransition };
+    enum class Drag { None, Orbit, Pan, FocusRadius, FocusTransition, Cut };
     void sceneChanged();
     void refine();
     void requestPreview();
     void frameReady(const std::shared_ptr<const FrameResult>& r);
     void syncVolume();
     void drawOrientationMarker(QPainter& p) const;
+    void drawCutHandles(QPainter& p) const;
+    /// The Cut tool: the handle under a widget position, or -1.
+    int cutHandleAt(QPointF pos) const;
     halo::Scene viewScene() const;
     QSize fullSize() const;
     double mmPerPixel(double depth) const;
@@ -103,6 +106,7 @@ private:
     RenderService* service_;
     FocusOverlay* overlay_;
     Tool tool_ = Tool::Navigate;
+    int cutHandle_ = -1;  // the handle a Cut drag moves (an index of halo::cutHandles)
     int divisor_ = 4;
     QTimer idle_, wheelEnd_;
     quint64 revision_ = 1;        // bumped by every change of what the view should show

@@ -135,7 +135,9 @@ void MainWindow::buildDocks() {
     auto* focus = addDock(focusPanel, "FocusDock", tr("Focus"), Qt::LeftDockWidgetArea);
     auto* render = addDock(new RenderSettingsPanel(model_), "RenderSettingsDock", tr("Render settings"), Qt::LeftDockWidgetArea);
     auto* history = addDock(new QUndoView(model_->undoStack()), "HistoryDock", tr("History"), Qt::LeftDockWidgetArea);
-    auto* clipping = addDock(new ClippingPanel(model_), "ClippingDock", tr("Clipping"), Qt::LeftDockWidgetArea);
+    auto* clippingPanel = new ClippingPanel(model_);
+    connect(clippingPanel, &ClippingPanel::dragInViewRequested, this, [this] { view_->setTool(HaloView::Tool::Cut); });
+    auto* clipping = addDock(clippingPanel, "ClippingDock", tr("Clipping"), Qt::LeftDockWidgetArea);
     auto* tf = addDock(new TransferFunctionPanel(model_), "TransferFunctionDock", tr("Transfer function"), Qt::RightDockWidgetArea);
     auto* profile = addDock(new ProfilePanel(model_), "ProfileDock", tr("Profile"), Qt::RightDockWidgetArea);
     auto* value = addDock(new ValueInfluencePanel(model_), "ValueInfluenceDock", tr("Value influence"), Qt::RightDockWidgetArea);

@@ -109,16 +109,21 @@ void MainWindow::buildViewMenu() {
     auto* tools = new QActionGroup(this);
     QAction* nav = view->addAction(tr("&Navigate tool"));
     QAction* pick = view->addAction(tr("&Focus tool (click to place the focus)"));
-    for (QAction* a : {nav, pick}) {
+    QAction* cut = view->addAction(tr("&Cut tool (drag the crop box's faces and the cuts)"));
+    for (QAction* a : {nav, pick, cut}) {
         a->setCheckable(true);
         tools->addAction(a);
     }
     nav->setChecked(true);
     pick->setShortcut(QKeySequence(tr("F")));
+    cut->setShortcut(QKeySequence(tr("C")));
+    connect(cut, &QAction::triggered, this, [this] { view_->setTool(HaloView::Tool::Cut); });
     connect(nav, &QAction::triggered, this, [this] { view_->setTool(HaloView::Tool::Navigate); });
     connect(pick, &QAction::triggered, this, [this] { view_->setTool(HaloView::Tool::Focus); });
     connect(view_, &HaloView::toolChanged, this,
-            [nav, pick](HaloView::Tool t) { (t == HaloView::Tool::Focus ? pick : nav)->setChecked(true); });
+            [nav, pick, cut](HaloView::Tool t) {
+                (t == HaloView::Tool::Focus ? pick : t == HaloView::Tool::Cut ? cut : nav)->setChecked(true);
+            });
     QMenu* quality = view->addMenu(tr("Preview &resolution"));
     auto* qg = new QActionGroup(this);
     for (int d : {2, 4, 8}) {

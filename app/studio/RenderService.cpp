@@ -3,12 +3,14 @@
 #include <QMetaObject>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 
 #include "halo/Context.h"
 #include "halo/Error.h"
+#include "halo/TiledRender.h"
 #include "halo/Volume.h"
 
 namespace studio {
@@ -148,10 +150,18 @@ void RenderService::render(const Job& job) {
     };
     try {
         if (!renderer_->volume()) throw halo::RenderError("no volume loaded");
-        r->stats = renderer_->render(job.scene, job.w, job.h, opt);
-        halo::Image img = renderer_->readImage();
-        if (job.kind == FrameKind::Export) r->image = std::move(img);
-        else r->display = toDisplay(img);
+        if (job.kind == FrameKind::Export) {
+            // Figures beyond one tile render in tiles with a margin for the halos' reach
+            // (TiledRender.h): the GL targets stay at tile size whatever the figure's.
+            halo::TileOptions to;
+            to.progress = opt.progress;
+            const auto t0 = std::chrono::steady_clock::now();
+            r->image = halo::renderTiledImage(*renderer_, job.scene, job.w, job.h, to);
+            r->stats.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        } else {
+            r->stats = renderer_->render(job.scene, job.w, job.h, opt);
+            r->display = toDisplay(renderer_->readImage());
+        }
     } catch (const halo::Cancelled&) {
         r->cancelled = true;
     } catch (const std::exception& e) {

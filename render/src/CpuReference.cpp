@@ -140,7 +140,7 @@ namespace {
 class CpuFrame {
 public:
     CpuFrame(const Volume& volume, const Scene& scene, int width, int height, const CpuRenderOptions& options)
-        : scene_(scene), rs_(scene.render), plan_(makeFramePlan(scene, volume, width, height)), fs_(plan_.setup),
+        : scene_(scene), rs_(scene.render), plan_(makeFramePlan(scene, volume, width, height, -1, options.window)), fs_(plan_.setup),
           sample_(volume), w_(width), h_(height), np_(std::size_t(width) * height),
           threads_(options.threads > 0 ? options.threads : std::max(1, int(std::thread::hardware_concurrency()))),
           spacing_(volume.spacing()), texStep_(1.0 / glm::dvec3(fs_.dims)), eyeToWorld_(glm::inverse(fs_.view)),

@@ -7,9 +7,10 @@
 
 namespace halo {
 
-FramePlan makeFramePlan(const Scene& scene, const Volume& volume, int width, int height, double autoScale) {
+FramePlan makeFramePlan(const Scene& scene, const Volume& volume, int width, int height, double autoScale,
+                        const FrameWindow& window) {
     FramePlan plan;
-    plan.setup = makeFrameSetup(scene, volume, width, height);
+    plan.setup = makeFrameSetup(scene, volume, width, height, window);
     for (int j = 0; j < kMaxHalos && j < int(scene.halos.size()); ++j) {
         const HaloParams& p = scene.halos[j];
         if (!p.enabled || !(p.opacityScale > 0)) continue;
@@ -45,12 +46,12 @@ FramePlan makeFramePlan(const Scene& scene, const Volume& volume, int width, int
     // Hidden structures still seed halos, so rays go on through opaque material while one is active.
     plan.termination = halos ? 2.0 : scene.render.earlyTermination;
     plan.tfMaxAlpha = scene.transferFunction.maxAlpha();
-    plan.field = haloFieldLayout(scene.haloSettings, width, height);
+    plan.field = haloFieldLayout(scene.haloSettings, width, height, window);
     if (halos && !scene.clipping.cutFaceHalos) {
         const FrameSetup& fs = plan.setup;
         const double centreDepth = fs.dmin + 0.5 * fs.sliceCount * fs.step;
-        const double mmPerPixel = fs.perspective ? 2.0 * centreDepth * fs.tanHalfFovY / height
-                                                 : 2.0 * fs.orthoHalfHeight / height;
+        const double mmPerPixel = fs.perspective ? 2.0 * centreDepth * fs.tanHalfFovY / fs.fullHeight
+                                                 : 2.0 * fs.orthoHalfHeight / fs.fullHeight;
         plan.cutFade = (double(1 << plan.field.passes) * plan.field.scale() + 1.0) * mmPerPixel;
     }
     return plan;

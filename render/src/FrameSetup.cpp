@@ -7,22 +7,32 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 namespace halo {
 
-FrameSetup makeFrameSetup(const Scene& scene, const Volume& volume, int width, int height) {
+FrameSetup makeFrameSetup(const Scene& scene, const Volume& volume, int width, int height,
+                          const FrameWindow& window) {
     if (width < 1 || height < 1)
         throw RenderError("viewport must be at least 1x1 (got " + std::to_string(width) + "x" +
                           std::to_string(height) + ")");
     FrameSetup f;
     f.width = width;
     f.height = height;
+    f.fullWidth = window.whole() ? width : window.fullWidth;
+    f.fullHeight = window.whole() ? height : window.fullHeight;
+    f.offsetX = window.whole() ? 0 : window.x;
+    f.offsetY = window.whole() ? 0 : window.y;
+    if (f.offsetX < 0 || f.offsetY < 0 || f.offsetX + width > f.fullWidth || f.offsetY + height > f.fullHeight)
+        throw RenderError("tile " + std::to_string(width) + "x" + std::to_string(height) + " at (" +
+                          std::to_string(f.offsetX) + ", " + std::to_string(f.offsetY) + ") lies outside the " +
+                          std::to_string(f.fullWidth) + "x" + std::to_string(f.fullHeight) + " image");
     f.dims = volume.dims();
     f.extent = volume.extent();
     f.unitLength = volume.unitLength();
     f.axes = sceneAxes(scene, volume);
     f.perspective = scene.camera.projection == Projection::Perspective;
-    f.aspect = double(width) / double(height);
+    f.aspect = double(f.fullWidth) / double(f.fullHeight);
     // The camera's field of view and orthographic size span the shorter image side.
     const double tall = f.aspect < 1.0 ? 1.0 / f.aspect : 1.0;
     f.tanHalfFovY = std::tan(glm::radians(std::clamp(scene.camera.fovYDeg, 1e-3, 179.0)) * 0.5) * tall;
@@ -77,8 +87,8 @@ FrameSetup makeFrameSetup(const Scene& scene, const Volume& volume, int width, i
 }
 
 void FrameSetup::ray(int x, int y, glm::dvec3& origin, glm::dvec3& dir) const {
-    const double nx = (x + 0.5) / width * 2.0 - 1.0;
-    const double ny = (y + 0.5) / height * 2.0 - 1.0;
+    const double nx = (x + offsetX + 0.5) / fullWidth * 2.0 - 1.0;
+    const double ny = (y + offsetY + 0.5) / fullHeight * 2.0 - 1.0;
     if (perspective) {
         origin = glm::dvec3(0);
         dir = glm::normalize(glm::dvec3(nx * tanHalfFovY * aspect, ny * tanHalfFovY, -1.0));
@@ -123,12 +133,15 @@ bool FrameSetup::sliceRange(const glm::dvec3& origin, const glm::dvec3& dir, int
     return kFirst <= kLast;
 }
 
-HaloFieldLayout haloFieldLayout(const HaloSharedSettings& s, int width, int height) {
+int fieldAlignment(int scaleQ64) { return scaleQ64 / std::gcd(scaleQ64, 64); }
+
+HaloFieldLayout haloFieldLayout(const HaloSharedSettings& s, int width, int height, const FrameWindow& window) {
     HaloFieldLayout L;
     int n = std::clamp(s.spreadingPasses, 0, 16);
     int k = 64;
+    const int fullW = window.whole() ? width : window.fullWidth, fullH = window.whole() ? height : window.fullHeight;
     if (s.referenceSize > 0) {
-        const double ratio = double(std::min(width, height)) / double(s.referenceSize);
+        const double ratio = double(std::min(fullW, fullH)) / double(s.referenceSize);
         if (ratio >= 1.0) k = std::clamp(int(std::lround(ratio * 64.0)), 64, 64 * 64);
         else n = std::max(0, n - int(std::lround(std::log2(1.0 / ratio))));  // a smaller image: less reach
     }
@@ -137,6 +150,9 @@ HaloFieldLayout haloFieldLayout(const HaloSharedSettings& s, int width, int heig
         n = std::max(0, n - 1);
     }
     L.scaleQ64 = k;
+    if (!window.whole() && (window.x % fieldAlignment(k) != 0 || window.y % fieldAlignment(k) != 0))
+        throw RenderError("a tile's offset (" + std::to_string(window.x) + ", " + std::to_string(window.y) +
+                          ") must be a multiple of " + std::to_string(fieldAlignment(k)) + " pixels for this halo field");
     L.width = fieldPixelOf(std::max(1, width) - 1, k) + 1;
     L.height = fieldPixelOf(std::max(1, height) - 1, k) + 1;
     L.passes = n;

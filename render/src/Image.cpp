@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
 #include <OpenImageIO/imageio.h>
 
@@ -24,57 +25,109 @@ bool isSupportedImageExtension(const std::string& path) {
     return e == ".png" || e == ".tif" || e == ".tiff" || e == ".exr" || e == ".jpg" || e == ".jpeg";
 }
 
-void writeImage(const std::string& path, const Image& img, const ImageWriteOptions& opt) {
+struct ImageWriter::Impl {
+    std::string path;
+    std::filesystem::path target, tmp;
+    std::unique_ptr<OIIO::ImageOutput> out;
+    int width = 0, height = 0, channels = 3, next = 0;  // next: the next file row (top-down)
+    bool alpha = false, exr = false, done = false;
+
+    [[noreturn]] void fail(const std::string& what) {
+        const std::string err = out ? out->geterror() : std::string();
+        out.reset();
+        std::error_code ec;
+        std::filesystem::remove(tmp, ec);
+        done = true;
+        throw InputError(path + ": " + what + (err.empty() ? "" : ": " + err));
+    }
+};
+
+ImageWriter::ImageWriter(const std::string& path, int width, int height, const ImageWriteOptions& opt)
+    : d_(std::make_unique<Impl>()) {
+    Impl& d = *d_;
+    d.path = path;
     const std::string e = lowerExt(path);
     if (!isSupportedImageExtension(path))
         throw InputError(path + ": unknown image type '" + e + "' (use .png, .tif, .exr or .jpg)");
-    if (img.width < 1 || img.height < 1) throw InputError(path + ": empty image");
-    const bool jpeg = e == ".jpg" || e == ".jpeg", exr = e == ".exr";
-    const bool alpha = opt.alpha && !jpeg;
-    const int channels = alpha ? 4 : 3;
+    if (width < 1 || height < 1) throw InputError(path + ": empty image");
+    const bool jpeg = e == ".jpg" || e == ".jpeg";
+    d.exr = e == ".exr";
+    d.alpha = opt.alpha && !jpeg;
+    d.channels = d.alpha ? 4 : 3;
+    d.width = width;
+    d.height = height;
     OIIO::TypeDesc format = OIIO::TypeDesc::UINT8;
-    if (exr) format = OIIO::TypeDesc::HALF;
+    if (d.exr) format = OIIO::TypeDesc::HALF;
     else if (!jpeg && opt.bits == 16) format = OIIO::TypeDesc::UINT16;
     else if (!jpeg && opt.bits != 8) throw InputError(path + ": bits must be 8 or 16");
-
-    // Top-down rows; straight alpha for PNG/TIFF/JPEG, premultiplied for EXR (its convention).
-    std::vector<float> buf(std::size_t(img.width) * img.height * channels);
-    for (int y = 0; y < img.height; ++y)
-        for (int x = 0; x < img.width; ++x) {
-            const float* p = img.at(x, img.height - 1 - y);
-            float r = p[0], g = p[1], b = p[2], a = std::clamp(p[3], 0.0f, 1.0f);
-            if (!alpha) {  // over white where something is still transparent
-                r += 1.0f - a; g += 1.0f - a; b += 1.0f - a;
-            } else if (!exr && a > 0) {
-                r /= a; g /= a; b /= a;
-            }
-            float* o = &buf[(std::size_t(y) * img.width + x) * channels];
-            o[0] = std::clamp(r, 0.0f, 1.0f); o[1] = std::clamp(g, 0.0f, 1.0f); o[2] = std::clamp(b, 0.0f, 1.0f);
-            if (alpha) o[3] = a;
-        }
-    const std::filesystem::path target(path);
-    const std::filesystem::path tmp =
-        target.parent_path() / (".~" + target.filename().string() + ".tmp" + target.extension().string());
-    auto out = OIIO::ImageOutput::create(path);
-    if (!out) throw InputError(path + ": cannot create an image writer: " + OIIO::geterror());
-    OIIO::ImageSpec spec(img.width, img.height, channels, format);
-    if (alpha) spec.alpha_channel = 3;
+    d.target = std::filesystem::path(path);
+    d.tmp = d.target.parent_path() / (".~" + d.target.filename().string() + ".tmp" + d.target.extension().string());
+    d.out = OIIO::ImageOutput::create(path);
+    if (!d.out) throw InputError(path + ": cannot create an image writer: " + OIIO::geterror());
+    OIIO::ImageSpec spec(width, height, d.channels, format);
+    if (d.alpha) spec.alpha_channel = 3;
     if (!opt.sceneJson.empty()) spec.attribute("HaloStudio:Scene", opt.sceneJson);
     spec.attribute("Software", "Halo Studio");
     if (jpeg) spec.attribute("CompressionQuality", 95);
-    if (!out->open(tmp.string(), spec) ||
-        !out->write_image(OIIO::TypeDesc::FLOAT, buf.data()) || !out->close()) {
-        const std::string err = out->geterror();
+    if (!d.out->open(d.tmp.string(), spec)) d.fail("cannot write image");
+}
+
+ImageWriter::~ImageWriter() {
+    if (d_ && !d_->done) {  // not finished: nothing half-written stays behind
+        d_->out.reset();
         std::error_code ec;
-        std::filesystem::remove(tmp, ec);
-        throw InputError(path + ": cannot write image: " + err);
+        std::filesystem::remove(d_->tmp, ec);
     }
+}
+
+int ImageWriter::rowsLeft() const { return d_->height - d_->next; }
+
+void ImageWriter::writeBand(const Image& band) {
+    Impl& d = *d_;
+    if (d.done) throw InputError(d.path + ": the image is already finished");
+    if (band.width != d.width || band.height < 1 || band.height > rowsLeft())
+        throw InputError(d.path + ": a band of " + std::to_string(band.width) + "x" + std::to_string(band.height) +
+                         " does not fit the " + std::to_string(rowsLeft()) + " rows left of width " + std::to_string(d.width));
+    // Top-down rows; straight alpha for PNG/TIFF/JPEG, premultiplied for EXR (its convention).
+    const int channels = d.channels;
+    std::vector<float> buf(std::size_t(band.width) * band.height * channels);
+    for (int y = 0; y < band.height; ++y)
+        for (int x = 0; x < band.width; ++x) {
+            const float* p = band.at(x, band.height - 1 - y);
+            float r = p[0], g = p[1], b = p[2], a = std::clamp(p[3], 0.0f, 1.0f);
+            if (!d.alpha) {  // over white where something is still transparent
+                r += 1.0f - a; g += 1.0f - a; b += 1.0f - a;
+            } else if (!d.exr && a > 0) {
+                r /= a; g /= a; b /= a;
+            }
+            float* o = &buf[(std::size_t(y) * band.width + x) * channels];
+            o[0] = std::clamp(r, 0.0f, 1.0f); o[1] = std::clamp(g, 0.0f, 1.0f); o[2] = std::clamp(b, 0.0f, 1.0f);
+            if (d.alpha) o[3] = a;
+        }
+    if (!d.out->write_scanlines(d.next, d.next + band.height, 0, OIIO::TypeDesc::FLOAT, buf.data()))
+        d.fail("cannot write image");
+    d.next += band.height;
+}
+
+void ImageWriter::finish() {
+    Impl& d = *d_;
+    if (d.done) return;
+    if (rowsLeft() != 0) d.fail(std::to_string(rowsLeft()) + " rows were never written");
+    if (!d.out->close()) d.fail("cannot write image");
+    d.out.reset();
+    d.done = true;
     std::error_code ec;
-    std::filesystem::rename(tmp, target, ec);
+    std::filesystem::rename(d.tmp, d.target, ec);
     if (ec) {
-        std::filesystem::remove(tmp, ec);
-        throw InputError(path + ": cannot move the written image into place: " + ec.message());
+        std::filesystem::remove(d.tmp, ec);
+        throw InputError(d.path + ": cannot move the written image into place: " + ec.message());
     }
+}
+
+void writeImage(const std::string& path, const Image& img, const ImageWriteOptions& opt) {
+    ImageWriter w(path, img.width, img.height, opt);
+    w.writeBand(img);
+    w.finish();
 }
 
 Image readImage(const std::string& path, std::string* sceneJson) {

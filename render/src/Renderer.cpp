@@ -39,7 +39,7 @@ namespace {
 // The pixel rectangle the box [clipLo, clipHi] of `fs` covers, grown by `grow` pixels (the halo
 // reach); the whole frame when a corner lies behind a perspective eye.
 ScreenRect coveredRect(const FrameSetup& fs, double grow) {
-    const int width = fs.width, height = fs.height;
+    const int width = fs.width, height = fs.height, fullW = fs.fullWidth, fullH = fs.fullHeight;
     const glm::dmat4 proj = fs.perspective
                                 ? glm::dmat4(glm::perspective(2.0 * std::atan(fs.tanHalfFovY), fs.aspect, 1e-3, 1e9))
                                 : glm::dmat4(glm::ortho(-fs.orthoHalfHeight * fs.aspect, fs.orthoHalfHeight * fs.aspect,
@@ -52,7 +52,7 @@ ScreenRect coveredRect(const FrameSetup& fs, double grow) {
         const glm::dvec4 e = fs.view * glm::dvec4(fs.axes * p, 1.0);
         if (fs.perspective && -e.z < 1e-3) return {0, 0, width, height};
         const glm::dvec4 q = proj * e;
-        const double sx = (q.x / q.w * 0.5 + 0.5) * width, sy = (q.y / q.w * 0.5 + 0.5) * height;
+        const double sx = (q.x / q.w * 0.5 + 0.5) * fullW - fs.offsetX, sy = (q.y / q.w * 0.5 + 0.5) * fullH - fs.offsetY;
         x0 = std::min(x0, sx); x1 = std::max(x1, sx); y0 = std::min(y0, sy); y1 = std::max(y1, sy);
     }
     return {std::clamp(int(std::floor(x0 - grow)), 0, width), std::clamp(int(std::floor(y0 - grow)), 0, height),
@@ -140,7 +140,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
 
     // 1. The plan and the scene's functions as tables.
     const Volume& vol = *d.volume.volume();
-    const FramePlan plan = makeFramePlan(scene, vol, width, height, d.volume.autoGradientScale());
+    const FramePlan plan = makeFramePlan(scene, vol, width, height, d.volume.autoGradientScale(), options.window);
     d.luts->bake(scene, plan);
     // 2. Rays clipped to the occupied bricks (and the crop box); passes scissored to the
     //    rectangle they and the halos' reach cover.

@@ -17,6 +17,8 @@
 #include <QSettings>
 #include <QUrl>
 #include <QSurfaceFormat>
+#include <QMouseEvent>
+#include <QPushButton>
 #include <QTest>
 #include <QUndoStack>
 
@@ -27,6 +29,7 @@
 #include "MainWindow.h"
 #include "RenderService.h"
 #include "SceneModel.h"
+#include "halo/CutHandles.h"
 #include "halo/Image.h"
 #include "halo/Picking.h"
 #include "halo/SceneIO.h"
@@ -369,6 +372,57 @@ private slots:
         qInfo("view grabbed mid-frame under a dialog: %d of %d sampled pixels are not background", differ,
               (grabbed.width() / 3) * (grabbed.height() / 3));
         QVERIFY2(differ > 500, "the view went blank under a dialog");
+        w.model()->undoStack()->setClean();
+    }
+    // The Cut tool: the crop box's faces are handles in the view; a drag moves one along its
+    // normal, as one undo step; the Clipping dock's button picks the tool.
+    void cutToolDragsTheCropBox() {
+        StartOptions o = startOptions(48, QSize(1400, 900));
+        MainWindow w(o);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QTRY_VERIFY_WITH_TIMEOUT(w.model()->volume() != nullptr, 30000);
+        QTRY_VERIFY_WITH_TIMEOUT(!w.view()->lastFrame().isNull(), 30000);
+        w.model()->edit("crop", [](halo::Scene& s) {
+            s.camera.orbit(30, 20);
+            s.clipping.cropLo = glm::dvec3(0.3);
+            s.clipping.cropHi = glm::dvec3(0.7);
+        });
+        auto* button = w.findChild<QPushButton*>();
+        for (auto* b : w.findChildren<QPushButton*>())
+            if (b->text().startsWith("Drag in the view")) button = b;
+        QVERIFY(button && button->text().startsWith("Drag in the view"));
+        button->click();
+        QCOMPARE(w.view()->tool(), HaloView::Tool::Cut);
+        HaloView* v = w.view();
+        const auto handles = halo::cutHandles(w.model()->scene(), *w.model()->volume(), v->width(), v->height());
+        int face = -1;  // the upper face whose screen direction is the longest
+        for (int i = 1; i < 6; i += 2)
+            if (face < 0 || glm::length(handles[std::size_t(i)].pxPerMm) > glm::length(handles[std::size_t(face)].pxPerMm)) face = i;
+        const halo::CutHandle h = handles[std::size_t(face)];
+        const glm::dvec2 dir = glm::normalize(h.pxPerMm);
+        const QPoint from(int(std::lround(h.screen.x)), v->height() - int(std::lround(h.screen.y)));
+        const QPoint to = from + QPoint(int(std::lround(20 * dir.x)), -int(std::lround(20 * dir.y)));
+        const double before = w.model()->scene().clipping.cropHi[face / 2];
+        const int steps = w.model()->undoStack()->count();
+        QTest::mousePress(v, Qt::LeftButton, {}, from);
+        QMouseEvent move(QEvent::MouseMove, QPointF(to), v->mapToGlobal(QPointF(to)), Qt::NoButton, Qt::LeftButton, {});
+        QApplication::sendEvent(v, &move);
+        v->grabFramebuffer().save(outDir() + "/cut-tool.png");
+        QTest::mouseRelease(v, Qt::LeftButton, {}, to);
+        const double after = w.model()->scene().clipping.cropHi[face / 2];
+        const double mm = (after - before) * w.model()->volume()->extent()[face / 2];
+        const QPoint moved = to - from;
+        const double along = (moved.x() * dir.x - moved.y() * dir.y);  // the drag along the face's direction, px
+        qInfo("view %dx%d: dragged crop face %d by %.1f px along it: %.2f mm (%.2f px/mm)", v->width(), v->height(), face,
+              along, mm, glm::length(h.pxPerMm));
+        QVERIFY2(after > before, "the face did not move outwards");
+        QVERIFY(std::abs(mm * glm::length(h.pxPerMm) - along) < 0.5);
+        QCOMPARE(w.model()->undoStack()->count(), steps + 1);
+        w.model()->undoStack()->undo();
+        QCOMPARE(w.model()->scene().clipping.cropHi[face / 2], before);
+        QTest::keyClick(v, Qt::Key_Escape);
+        QCOMPARE(v->tool(), HaloView::Tool::Navigate);
         w.model()->undoStack()->setClean();
     }
     // The smaller things a new user met: Ctrl+Y redoes, the focus tool hands back to navigation,

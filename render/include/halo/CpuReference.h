@@ -7,6 +7,7 @@
 #include <functional>
 #include <vector>
 
+#include "halo/FrameSetup.h"
 #include "halo/Image.h"
 
 namespace halo {
@@ -26,6 +27,7 @@ struct CpuFrameBuffers {
 struct CpuRenderOptions {
     int threads = 0;                          ///< 0: hardware concurrency
     std::function<bool(double)> progress;     ///< return false to cancel (throws Cancelled)
+    FrameWindow window;                       ///< render one tile of a larger image (FrameSetup.h)
 };
 
 /// Renders the scene's volume, premultiplied RGBA; the background is composited unless the

@@ -52,9 +52,10 @@ struct FramePlan {
     int chunkLast(int g) const { return std::min(setup.sliceCount, (g + 1) * M) - 1; }
 };
 
-/// The plan of a width x height frame. `autoGradientScale` is the volume's automatic gradient
-/// scale when the caller has it cached; below 0 it is computed when a halo needs it.
+/// The plan of a width x height frame (a window of a larger image if `window` says so).
+/// `autoGradientScale` is the volume's automatic gradient scale when the caller has it cached;
+/// below 0 it is computed when a halo needs it.
 FramePlan makeFramePlan(const Scene& scene, const Volume& volume, int width, int height,
-                        double autoGradientScale = -1);
+                        double autoGradientScale = -1, const FrameWindow& window = {});
 
 } // namespace halo

@@ -25,8 +25,20 @@ namespace halo {
 class Volume;
 struct Scene;
 
+/// A frame may be one tile of a larger image: the pixels [x, x + width) x [y, y + height) of a
+/// fullWidth x fullHeight image (bottom-up). Rays, the halo field's grid and reach and the cut
+/// fade are those of the full image, so tiles put together equal the untiled frame (TiledRender.h).
+/// fullWidth 0: the frame is the whole image.
+struct FrameWindow {
+    int fullWidth = 0, fullHeight = 0;
+    int x = 0, y = 0;
+    bool whole() const { return fullWidth <= 0; }
+};
+
 struct FrameSetup {
     int width = 0, height = 0;
+    int fullWidth = 0, fullHeight = 0;  ///< the image this frame is a window of (= width, height untiled)
+    int offsetX = 0, offsetY = 0;       ///< the frame's pixel (0, 0) in that image
     bool perspective = false;
     glm::dmat4 view{1.0};      ///< world -> eye
     glm::dmat4 eyeToTex{1.0};  ///< eye -> volume texture coordinates
@@ -59,13 +71,18 @@ struct HaloFieldLayout {
     int passes = 0;             ///< spreading passes at the field's resolution
     double scale() const { return scaleQ64 / 64.0; }
 };
-/// The field layout for a w x h frame: the reference size and half resolution of `s`.
-HaloFieldLayout haloFieldLayout(const HaloSharedSettings& s, int width, int height);
+/// The field layout for a w x h frame: the reference size and half resolution of `s`. For a
+/// window of a larger image the scale and passes are the full image's; the window's offset must
+/// be a multiple of fieldAlignment() so its field pixels are the full field's.
+HaloFieldLayout haloFieldLayout(const HaloSharedSettings& s, int width, int height, const FrameWindow& window = {});
+/// Frame pixels a window's offset must be a multiple of for a field of scale scaleQ64 / 64.
+int fieldAlignment(int scaleQ64);
 /// The field pixel holding frame pixel x (the one whose span contains the pixel's centre).
 inline int fieldPixelOf(int x, int scaleQ64) { return ((2 * x + 1) * 32) / scaleQ64; }
 
 /// Throws RenderError if the viewport is empty or the camera is degenerate.
-FrameSetup makeFrameSetup(const Scene& scene, const Volume& volume, int width, int height);
+FrameSetup makeFrameSetup(const Scene& scene, const Volume& volume, int width, int height,
+                          const FrameWindow& window = {});
 
 /// Seeding guards shared by both implementations: x^e for x >= 0 computed as
 /// exp2(clamp(e * log2(max(x, kPowMinBase)), kPowMinExponent, kPowMaxExponent)), so 0^0 = 1,

@@ -1,5 +1,6 @@
 #pragma once
 // Float RGBA images as the renderers produce them, and writing them through OpenImageIO.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,26 @@ struct ImageWriteOptions {
 /// Writes by the file's extension: .png, .tif/.tiff, .exr, .jpg/.jpeg. Throws InputError naming
 /// the file when the extension is unknown or the write fails. Written atomically.
 void writeImage(const std::string& path, const Image& img, const ImageWriteOptions& opt = {});
+/// Writes an image band by band, top to bottom, so a figure larger than memory allows never
+/// exists whole (TiledRender.h). Written to a temporary file and moved into place by finish();
+/// destroyed unfinished (an error, a cancel), it leaves nothing behind. Throws InputError.
+class ImageWriter {
+public:
+    ImageWriter(const std::string& path, int width, int height, const ImageWriteOptions& opt = {});
+    ~ImageWriter();
+    ImageWriter(const ImageWriter&) = delete;
+    ImageWriter& operator=(const ImageWriter&) = delete;
+    /// The next rows of the file: a band of the image's width, bottom-up like every Image, its
+    /// top row being the next row from the top.
+    void writeBand(const Image& band);
+    int rowsLeft() const;
+    void finish();
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> d_;
+};
+
 /// Reads an image written by writeImage (or any OIIO-readable RGB/RGBA image) as premultiplied
 /// RGBA float, bottom-up. Throws InputError.
 Image readImage(const std::string& path, std::string* sceneJson = nullptr);

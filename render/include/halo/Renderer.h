@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "halo/Context.h"
+#include "halo/FrameSetup.h"
 #include "halo/Image.h"
 
 namespace halo {
@@ -37,6 +38,8 @@ struct RenderOptions {
     /// Generate the whole halo field every time instead of only where the seeds changed (the
     /// same image, slower; for tests and benchmarks that compare the two).
     bool fullGeneration = false;
+    /// Render one tile of a larger image (FrameSetup.h; TiledRender.h puts tiles together).
+    FrameWindow window;
 };
 
 /// Halo buffers read back after a frame, 4 floats a pixel, bottom-up.

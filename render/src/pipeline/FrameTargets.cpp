@@ -84,7 +84,8 @@ void FrameTargets::clearForFrame(bool halos) {
 }
 
 void FrameTargets::updateSliceRanges(const FrameSetup& fs) {
-    std::vector<double> key = {double(w_), double(h_), fs.dmin, fs.step, double(fs.sliceCount),
+    std::vector<double> key = {double(w_), double(h_), double(fs.fullWidth), double(fs.fullHeight),
+                               double(fs.offsetX), double(fs.offsetY), fs.dmin, fs.step, double(fs.sliceCount),
                                fs.tanHalfFovY, fs.orthoHalfHeight, fs.perspective ? 1.0 : 0.0,
                                fs.clipLo.x, fs.clipLo.y, fs.clipLo.z, fs.clipHi.x, fs.clipHi.y, fs.clipHi.z};
     for (int c = 0; c < 4; ++c)

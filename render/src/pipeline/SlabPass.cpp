@@ -39,7 +39,8 @@ void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan
     u.m4("uEyeToWorld", glm::inverse(fs.view));
     u.m3("uWorldToEye", glm::dmat3(fs.view));
     u.m3("uAxes", fs.axes);
-    u.v2("uViewport", {fs.width, fs.height});
+    u.v2("uViewport", {fs.fullWidth, fs.fullHeight});
+    u.v2("uWindowOffset", {fs.offsetX, fs.offsetY});
     u.f("uTanHalfFov", fs.tanHalfFovY);
     u.f("uAspect", fs.aspect);
     u.f("uOrthoHalfHeight", fs.orthoHalfHeight);
