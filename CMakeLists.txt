@@ -20,6 +20,8 @@ find_package(glm REQUIRED)
 # OpenImageIO through pkg-config: Debian's CMake config names /usr/include/opencv4, which
 # need not exist.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# libtiff for layered TIFFs with named pages (OpenImageIO 2.4 writes no PageName).
+pkg_check_modules(TIFF REQUIRED IMPORTED_TARGET libtiff-4)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 

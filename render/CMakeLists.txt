@@ -14,7 +14,6 @@ add_library(halo_core STATIC
   src/SceneSetup.cpp
   src/PipelineConstants.cpp
   src/FramePlan.cpp
-  src/TiledRender.cpp
   src/CutHandles.cpp
 )
 # Volume readers keep their source list in their own file.
@@ -27,6 +26,8 @@ target_link_libraries(halo_core PUBLIC glm::glm nlohmann_json::nlohmann_json
 
 add_library(halo_render STATIC
   src/Renderer.cpp
+  src/TiledRender.cpp
+  src/Layers.cpp
   src/pipeline/LookupTables.cpp
   src/pipeline/VolumeTextures.cpp
   src/pipeline/FrameTargets.cpp
@@ -44,6 +45,6 @@ if(HALO_WITH_EGL)
 endif()
 halo_embed_shaders(halo_render)
 target_include_directories(halo_render PUBLIC include PRIVATE src)
-target_link_libraries(halo_render PUBLIC halo_core PRIVATE halo_glad PkgConfig::OSMESA ${CMAKE_DL_LIBS})
+target_link_libraries(halo_render PUBLIC halo_core PRIVATE halo_glad PkgConfig::OSMESA PkgConfig::TIFF ${CMAKE_DL_LIBS})
 halo_embed_files(halo_core embeddedPresets ${PROJECT_SOURCE_DIR}/resources/presets/*.json)
 halo_embed_files(halo_core embeddedScenes ${PROJECT_SOURCE_DIR}/resources/scenes/*.json)

@@ -73,6 +73,8 @@ INSTANTIATE_TEST_SUITE_P(BadInput, Cli, ::testing::Values(
     Case{"missingVolumeInScene", "--scene " + write("vol.json", R"({"format": "halo-studio-scene", "version": 2, "volume": {"path": "gone.nrrd"}})") + out, 3, "gone.nrrd"},
     Case{"unknownPreset", "--preset no-such-style" + out, 3, "no built-in preset named 'no-such-style'"},
     Case{"badPresetFile", "--preset " + write("p.json", R"({"format": "halo-studio-halo-preset", "version": 1, "halos": [{"alpha": -3}]})") + out, 3, "$.halos[0].alpha"},
+    Case{"layersInPng", "--layers" + out, 2, "cannot hold layers"},
+    Case{"layersOnCpu", "--layers --cpu-reference --out x.tif", 2, "--layers renders with OpenGL"},
     Case{"badTile", "--tile 8" + out, 2, "--tile"},
     Case{"badReferenceSize", "--reference-size -3" + out, 2, "--reference-size"},
     Case{"tileTooSmallForReach", "--size 600x600 --tile 64 --quiet --out " + (tmp() / "o.png").string(), 4, "halos' reach"},
@@ -117,6 +119,15 @@ TEST(Cli, WritesEveryFormat) {
         EXPECT_EQ(r.code, 0) << ext << ": " << r.err;
         EXPECT_TRUE(fs::exists(f)) << ext;
     }
+}
+
+// --layers writes one page a layer with its name.
+TEST(Cli, LayeredTiff) {
+    const fs::path tif = tmp() / "layers.tif";
+    const Result r = run("--layers --size 64x48 --out " + tif.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("[Background] [Volume] [Halo:"), std::string::npos) << r.err;
+    EXPECT_TRUE(fs::exists(tif));
 }
 
 // A figure beyond one tile streams to the file band by band and equals the untiled render.

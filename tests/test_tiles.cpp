@@ -1,6 +1,6 @@
 // Tiled rendering of large figures (TiledRender.h): tiles are windows of the full image with a
 // margin for the halos' reach, so a tiled figure equals the untiled one. Also the window itself
-// (GL and CPU) and the band-by-band image writer.
+// (GL and CPU), the band-by-band image writer, and layered figures.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -10,6 +10,7 @@
 #include "TestUtil.h"
 #include "halo/Error.h"
 #include "halo/SceneIO.h"
+#include "halo/Layers.h"
 #include "halo/TiledRender.h"
 
 using namespace halo;
@@ -154,4 +155,43 @@ TEST(Tiles, WriterWritesBandsTopDown) {
     EXPECT_FALSE(std::filesystem::exists(dir + "/unfinished.png"));
     for (const auto& e : std::filesystem::directory_iterator(dir))
         EXPECT_EQ(e.path().filename().string().find(".~"), std::string::npos) << e.path();
+}
+
+// Layered figures (Layers.h): background, volume, one layer a halo; composited with "over" in
+// order, the layers read back from the TIFF and the EXR give the flat figure within 1/255.
+TEST(Layers, RecombineToTheFlatFigure) {
+    auto v = std::make_shared<Volume>(makeDemoVolume(48));
+    Renderer& r = test::renderer();
+    r.setVolume(v);
+    Scene s = test::sceneFor(*v, 96, 80);
+    applyPreset(s, builtinPreset("depth-and-contour"));
+    s.halos.push_back(builtinPreset("cyan-glow").halos.front());
+    s.haloSettings.referenceSize = 80;
+    r.render(s, 96, 80);
+    const Image flat = r.readImage();
+    const std::vector<Layer> layers = renderLayers(r, s, 96, 80);
+    ASSERT_EQ(layers.size(), 2 + s.halos.size());
+    EXPECT_EQ(layers[0].name, "Background");
+    EXPECT_EQ(layers[1].name, "Volume");
+    const ImageDifference mem = compareImages(flattenLayers(layers), flat);
+    std::printf("[metric] layers in memory vs flat: RMSE %.2e, max %.2e\n", mem.rmse, mem.maxAbs);
+    EXPECT_LE(mem.maxAbs, 1e-5);
+    // Each halo changes something, and a darkening halo's layer is dark.
+    for (std::size_t k = 2; k < layers.size(); ++k) {
+        double alpha = 0;
+        for (std::size_t i = 3; i < layers[k].image.pixels.size(); i += 4) alpha += layers[k].image.pixels[i];
+        EXPECT_GT(alpha, 1.0) << layers[k].name;
+    }
+    for (const char* ext : {".tif", ".exr"}) {
+        const std::string path = test::outputDir("tiles") + "/layers" + ext;
+        writeLayeredImage(path, layers, "{}");
+        const std::vector<Layer> back = readLayeredImage(path);
+        ASSERT_EQ(back.size(), layers.size()) << ext;
+        for (std::size_t k = 0; k < back.size(); ++k) EXPECT_EQ(back[k].name, layers[k].name) << ext;
+        const ImageDifference d = compareImages(flattenLayers(back), flat);
+        std::printf("[metric] %s layers recombined vs flat: RMSE %.2e, max %.2e\n", ext, d.rmse, d.maxAbs);
+        EXPECT_LE(d.rmse, 1.0 / 255.0) << ext;
+        EXPECT_LE(d.maxAbs, 4.0 / 255.0) << ext;
+    }
+    EXPECT_THROW(writeLayeredImage(test::outputDir("tiles") + "/layers.png", layers), InputError);
 }

@@ -6,6 +6,7 @@
 #include "halo/CpuReference.h"
 #include "halo/Error.h"
 #include "halo/Image.h"
+#include "halo/Layers.h"
 #include "halo/Renderer.h"
 #include "halo/SceneIO.h"
 #include "halo/TiledRender.h"
@@ -54,6 +55,8 @@ Options:
   --no-halos        render without halos (the reference renderer)
   --context KIND    osmesa (default, CPU) or egl (GPU through EGL, no display needed)
   --cpu-reference   render with the double-precision CPU reference instead of OpenGL
+  --layers          write the figure as layers for a paint program: background, volume, one
+                    layer a halo (normal blend, together the flat figure); .tif pages or .exr parts
   --tile PX         longest side of a render tile (default 4096): larger figures render in
                     tiles with a margin for the halos' reach and stream to the file
   --reference-size PX  image size (shorter side) at which halo widths are defined (default:
@@ -79,7 +82,7 @@ struct Args {
     bool cutFaceHalos = false;
     std::vector<halo::ClipPlane> planes;
     int bits = 8;
-    bool transparent = false, perspective = false, noHalos = false, cpu = false, quiet = false,
+    bool transparent = false, perspective = false, noHalos = false, cpu = false, quiet = false, layers = false,
          listPresets = false, help = false;
     halo::ContextKind context = halo::ContextKind::OSMesa;
 };
@@ -112,6 +115,28 @@ int renderTiledToFile(const Args& a, const halo::Scene& scene, halo::Renderer& r
         return kRender;
     }
     if (!a.quiet) std::cerr << "wrote " << a.out << "\n";
+    return 0;
+}
+
+// --layers: the figure's layers (Layers.h) in one file.
+int renderLayersToFile(const Args& a, const halo::Scene& scene, halo::Renderer& r,
+                       const std::function<bool(double)>& progress) {
+    try {
+        halo::TileOptions to;
+        to.maxTile = a.tile;
+        to.progress = progress;
+        const std::vector<halo::Layer> layers = halo::renderLayers(r, scene, scene.width, scene.height, to);
+        halo::writeLayeredImage(a.out, layers, halo::sceneToJson(scene));
+        if (!a.saveScene.empty()) halo::writeSceneFile(a.saveScene, scene);
+        if (!a.quiet) {
+            std::cerr << "wrote " << a.out << ":";
+            for (const auto& l : layers) std::cerr << " [" << l.name << "]";
+            std::cerr << "\n";
+        }
+    } catch (const halo::Error& e) {
+        std::cerr << "halo-render: " << e.what() << "\n";
+        return kRender;
+    }
     return 0;
 }
 
@@ -216,6 +241,7 @@ Args parse(int argc, char** argv) {
             if (f == "--tile") a.tile = int(n);
             else a.referenceSize = int(n);
         }
+        else if (f == "--layers") a.layers = true;
         else if (f == "--no-halos") a.noHalos = true;
         else if (f == "--cpu-reference") a.cpu = true;
         else if (f == "--quiet" || f == "-q") a.quiet = true;
@@ -226,6 +252,9 @@ Args parse(int argc, char** argv) {
         throw UsageError{"--out FILE is required (see --help)"};
     if (!a.out.empty() && !halo::isSupportedImageExtension(a.out))
         throw UsageError{"--out: '" + a.out + "' has no known image extension (.png, .tif, .exr, .jpg)"};
+    if (a.layers && !a.out.empty() && !halo::isLayeredImageExtension(a.out))
+        throw UsageError{"--layers: '" + a.out + "' cannot hold layers; write a .tif (pages) or an .exr (parts)"};
+    if (a.layers && a.cpu) throw UsageError{"--layers renders with OpenGL; leave out --cpu-reference"};
     return a;
 }
 
@@ -337,6 +366,7 @@ int main(int argc, char** argv) {
             log("context: " + ctx->description());
             halo::Renderer r(ctx->loader());
             r.setVolume(volume);
+            if (a.layers) return renderLayersToFile(a, scene, r, progress);
             const halo::TileLayout tl = halo::tileLayout(scene, scene.width, scene.height, a.tile);
             if (tl.tiled()) return renderTiledToFile(a, scene, r, tl, progress);
             halo::RenderOptions o;

@@ -14,6 +14,7 @@
 #include <cmath>
 
 #include "halo/Image.h"
+#include "halo/Layers.h"
 
 namespace studio {
 
@@ -21,6 +22,10 @@ ExportDialog::ExportDialog(const ExportOptions& o, double viewAspect, QWidget* p
     : QDialog(parent), path_(new QLineEdit(o.path, this)), width_(new QSpinBox(this)), height_(new QSpinBox(this)),
       bits_(new QComboBox(this)), transparent_(new QCheckBox(tr("Transparent background (alpha kept; not JPEG)"), this)),
       aspect_(viewAspect) {
+    layers_ = new QCheckBox(tr("Layers for a paint program (background, volume, one a halo; .tif or .exr)"), this);
+    layers_->setChecked(o.layers);
+    layers_->setToolTip(tr("One file with a named layer each, blend mode normal: composited in order they give the "
+                           "figure. GIMP: File > Open, 'Open pages as layers' (TIFF). Krita opens the EXR's parts as layers."));
     setWindowTitle(tr("Export figure"));
     for (QSpinBox* s : {width_, height_}) {
         s->setRange(1, 16384);
@@ -46,6 +51,7 @@ ExportDialog::ExportDialog(const ExportOptions& o, double viewAspect, QWidget* p
     form->addRow(tr("Size"), size);
     form->addRow(tr("Depth"), bits_);
     form->addRow(transparent_);
+    form->addRow(layers_);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     buttons->button(QDialogButtonBox::Ok)->setText(tr("Export"));
     form->addRow(buttons);
@@ -53,6 +59,10 @@ ExportDialog::ExportDialog(const ExportOptions& o, double viewAspect, QWidget* p
     connect(buttons, &QDialogButtonBox::accepted, this, [this] {
         if (!halo::isSupportedImageExtension(path_->text().toStdString())) {
             QMessageBox::warning(this, windowTitle(), tr("Name the file with .png, .tif, .exr or .jpg."));
+            return;
+        }
+        if (layers_->isChecked() && !halo::isLayeredImageExtension(path_->text().toStdString())) {
+            QMessageBox::warning(this, windowTitle(), tr("Layers go into a .tif or an .exr file."));
             return;
         }
         accept();
@@ -73,6 +83,7 @@ ExportOptions ExportDialog::options() const {
     o.height = height_->value();
     o.bits = bits_->currentData().toInt();
     o.transparent = transparent_->isChecked();
+    o.layers = layers_->isChecked();
     return o;
 }
 

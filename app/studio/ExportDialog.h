@@ -14,6 +14,8 @@ struct ExportOptions {
     int width = 1024, height = 1024;
     int bits = 8;
     bool transparent = false;
+    /// One file with named layers (background, volume, a layer a halo): TIFF pages or EXR parts.
+    bool layers = false;
 };
 
 class ExportDialog : public QDialog {
@@ -24,6 +26,7 @@ public:
 
 private:
     QLineEdit* path_;
+    QCheckBox* layers_;
     QSpinBox *width_, *height_;
     QComboBox* bits_;
     QCheckBox* transparent_;

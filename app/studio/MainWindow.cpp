@@ -334,7 +334,7 @@ bool MainWindow::exportFigure(const ExportOptions& o, QString* error) {
     dlg.setAutoClose(false);
     QEventLoop loop;
     FrameResultPtr result;
-    const quint64 id = rs->requestExport(s, o.width, o.height);
+    const quint64 id = rs->requestExport(s, o.width, o.height, o.layers);
     const auto c1 = connect(rs, &RenderService::frameReady, &loop, [&](const FrameResultPtr& r) {
         if (r->id != id) return;
         result = r;
@@ -355,7 +355,8 @@ bool MainWindow::exportFigure(const ExportOptions& o, QString* error) {
         w.bits = o.bits;
         w.alpha = o.transparent;
         w.sceneJson = halo::sceneToJson(s, QFileInfo(o.path).absolutePath().toStdString());
-        halo::writeImage(o.path.toStdString(), result->image, w);
+        if (o.layers) halo::writeLayeredImage(o.path.toStdString(), result->layers, w.sceneJson);
+        else halo::writeImage(o.path.toStdString(), result->image, w);
     } catch (const std::exception& e) {
         return fail(QString::fromStdString(e.what()));
     }

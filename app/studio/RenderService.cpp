@@ -156,7 +156,8 @@ void RenderService::render(const Job& job) {
             halo::TileOptions to;
             to.progress = opt.progress;
             const auto t0 = std::chrono::steady_clock::now();
-            r->image = halo::renderTiledImage(*renderer_, job.scene, job.w, job.h, to);
+            if (job.layers) r->layers = halo::renderLayers(*renderer_, job.scene, job.w, job.h, to);
+            else r->image = halo::renderTiledImage(*renderer_, job.scene, job.w, job.h, to);
             r->stats.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         } else {
             r->stats = renderer_->render(job.scene, job.w, job.h, opt);
@@ -225,11 +226,11 @@ void RenderService::cancelViewFrames() {
     cancelView_ = true;
 }
 
-quint64 RenderService::requestExport(const halo::Scene& s, int w, int h) {
+quint64 RenderService::requestExport(const halo::Scene& s, int w, int h, bool layers) {
     const quint64 id = nextId_++;
     {
         std::lock_guard<std::mutex> lock(mutex_);
-        export_ = Job{id, FrameKind::Export, 0, s, w, h};
+        export_ = Job{id, FrameKind::Export, 0, s, w, h, layers};
     }
     wake_.notify_all();
     return id;

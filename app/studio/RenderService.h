@@ -22,6 +22,7 @@
 #include <QString>
 
 #include "halo/Image.h"
+#include "halo/Layers.h"
 #include "halo/Renderer.h"
 #include "halo/Scene.h"
 
@@ -37,6 +38,7 @@ struct FrameResult {
     quint64 revision = 0;     ///< the caller's tag (the view's scene revision)
     int width = 0, height = 0;
     halo::Image image;        ///< exports: premultiplied float, bottom-up
+    std::vector<halo::Layer> layers;  ///< layered exports: the figure's layers instead
     QImage display;           ///< view frames: 8-bit, top-down, premultiplied
     halo::FrameStats stats;
     QString error;            ///< empty when the frame finished
@@ -66,7 +68,7 @@ public:
     /// Drops the waiting view request and abandons a full frame in progress.
     void cancelViewFrames();
     /// An exported figure at w x h (any size the GL limits allow).
-    quint64 requestExport(const halo::Scene& s, int w, int h);
+    quint64 requestExport(const halo::Scene& s, int w, int h, bool layers = false);
     void cancelExport();
     /// Whether a full view frame is being rendered or waits.
     bool refining() const;
@@ -84,6 +86,7 @@ private:
         quint64 revision = 0;
         halo::Scene scene;
         int w = 0, h = 0;
+        bool layers = false;  ///< an export as layers (Layers.h)
     };
     void run(std::promise<void>* started);
     void render(const Job& job);

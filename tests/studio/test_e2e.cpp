@@ -31,6 +31,7 @@
 #include "SceneModel.h"
 #include "halo/CutHandles.h"
 #include "halo/Image.h"
+#include "halo/Layers.h"
 #include "halo/Picking.h"
 #include "halo/SceneIO.h"
 #include "halo/Volume.h"
@@ -301,6 +302,25 @@ private slots:
             }
         qInfo("figure pixels per quarter: %d %d %d %d", quarters[0], quarters[1], quarters[2], quarters[3]);
         for (int q : quarters) QVERIFY2(q > 1000, "a quarter of the figure is empty");
+
+        // Export figure > Layers: one TIFF page a layer; composited they give the flat figure.
+        ExportOptions lx;
+        lx.width = 400;
+        lx.height = 300;
+        lx.layers = true;
+        lx.path = outDir() + "/export-layers.tif";
+        QVERIFY2(w.exportFigure(lx, &err), qPrintable(err));
+        ExportOptions fx = lx;
+        fx.layers = false;
+        fx.bits = 16;
+        fx.path = outDir() + "/export-layers-flat.png";
+        QVERIFY2(w.exportFigure(fx, &err), qPrintable(err));
+        const std::vector<halo::Layer> layers = halo::readLayeredImage(lx.path.toStdString());
+        QCOMPARE(int(layers.size()), 2 + int(w.model()->scene().halos.size()));
+        QCOMPARE(QString::fromStdString(layers[1].name), QString("Volume"));
+        const halo::ImageDifference ld = halo::compareImages(halo::flattenLayers(layers), halo::readImage(fx.path.toStdString()));
+        qInfo("studio layers recombined vs the flat export: RMSE %.6f, max %.4f", ld.rmse, ld.maxAbs);
+        QVERIFY(ld.rmse <= 1.0 / 255.0);
     }
 
     // A bad file opened while a full frame renders: the error comes at once, with no progress
