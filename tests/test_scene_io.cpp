@@ -3,6 +3,7 @@
 
 #include "halo/Error.h"
 #include "halo/SceneIO.h"
+#include "halo/Volume.h"
 
 #include <filesystem>
 #include <fstream>
@@ -183,3 +184,33 @@ TEST(Presets, BadPresetRejected) {
 }
 
 } // namespace
+
+namespace {
+Volume hounsfieldPhantom(const char* modality, double offset) {
+    Volume v({16, 16, 16}, VoxelType::Int16, {1, 1, 1});
+    for (int k = 0; k < 16; ++k)
+        for (int j = 0; j < 16; ++j)
+            for (int i = 0; i < 16; ++i)
+                v.setValue(i, j, k, offset + (k < 8 ? -1000.0 : k < 12 ? 40.0 : k < 15 ? 800.0 : 1500.0));
+    v.setValue(0, 0, 0, offset - 1024);
+    v.modality = modality;
+    v.updateStatistics();
+    return v;
+}
+} // namespace
+
+// A CT in Hounsfield units gets a transfer function set in HU: air clear, soft tissue a faint
+// veil, bone opaque. Without HU values (or not a CT) the histogram's function applies.
+TEST(Scenes, HounsfieldTransferFunctionForCt) {
+    const Volume ct = hounsfieldPhantom("CT", 0);
+    ASSERT_TRUE(holdsHounsfieldUnits(ct));
+    const ColorRamp tf = defaultTransferFunction(ct);
+    EXPECT_EQ(tf.evaluate(ct.normalized(-1000)).a, 0.0);
+    EXPECT_GT(tf.evaluate(ct.normalized(-40)).a, 0.0);
+    EXPECT_LT(tf.evaluate(ct.normalized(40)).a, 0.05);
+    EXPECT_GT(tf.evaluate(ct.normalized(800)).a, 0.5);
+    EXPECT_GT(tf.evaluate(ct.normalized(1500)).a, 0.9);
+    EXPECT_FALSE(holdsHounsfieldUnits(hounsfieldPhantom("MR", 0)));
+    EXPECT_FALSE(holdsHounsfieldUnits(hounsfieldPhantom("CT", 1024)));  // stored values, not HU
+    EXPECT_NE(defaultTransferFunction(hounsfieldPhantom("MR", 0)), tf);
+}

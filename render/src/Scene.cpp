@@ -31,7 +31,40 @@ double histogramQuantile(const Volume& v, double fraction) {
 }
 } // namespace
 
+bool holdsHounsfieldUnits(const Volume& v) {
+    std::string m = v.modality;
+    std::transform(m.begin(), m.end(), m.begin(), [](unsigned char c) { return std::toupper(c); });
+    return m == "CT" && v.minValue() <= -500.0 && v.maxValue() > 200.0;
+}
+
+namespace {
+// A CT in Hounsfield units (the scale's fixed points: air -1000, fat about -100, water 0, soft
+// tissue +20 to +80, bone from about +300, cortical bone above +1000): air and the lungs
+// transparent, skin a faint veil, soft tissue fainter, bone white and opaque.
+ColorRamp hounsfieldTransferFunction(const Volume& v) {
+    const double lo = v.minValue(), span = std::max(v.maxValue() - lo, 1e-9);
+    struct P { double hu; glm::dvec4 rgba; };
+    const P points[] = {{-1000, {0, 0, 0, 0}},         {-400, {0.9, 0.65, 0.55, 0.0}},
+                        {-120, {0.95, 0.72, 0.62, 0.0}}, {-40, {0.95, 0.72, 0.62, 0.025}},
+                        {60, {0.85, 0.45, 0.4, 0.01}},   {180, {0.9, 0.8, 0.7, 0.0}},
+                        {350, {1.0, 0.96, 0.88, 0.55}},  {1000, {1.0, 0.99, 0.96, 0.95}},
+                        {3000, {1.0, 1.0, 1.0, 1.0}}};
+    std::vector<std::pair<double, glm::dvec4>> pts;
+    for (const P& p : points) {
+        const double t = (p.hu - lo) / span;
+        if (t <= 0.0 && !pts.empty()) pts.clear();  // only the last point at or below the minimum
+        pts.emplace_back(std::clamp(t, 0.0, 1.0), p.rgba);
+        if (t >= 1.0) break;
+    }
+    std::vector<ColorPoint> out;
+    for (const auto& [t, c] : pts)
+        if (out.empty() || t > out.back().pos) out.push_back({t, c});
+    return ColorRamp(out);
+}
+} // namespace
+
 ColorRamp defaultTransferFunction(const Volume& v) {
+    if (holdsHounsfieldUnits(v)) return hounsfieldTransferFunction(v);
     if (v.source == "demo") {
         // The phantom's values (DemoVolume.cpp, of 4000): air 0, CSF 0.31, soft tissue 0.325,
         // brain 0.355-0.365, vessels 0.5, diploe 0.625, bone 0.75: a thin veil of skin, red

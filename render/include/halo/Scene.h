@@ -101,8 +101,12 @@ bool parseOrientation(const std::string& code, glm::dmat3& out);
 /// the volume's own (Volume::displayAxes). Every renderer, the picking and the framing use it.
 glm::dmat3 sceneAxes(const Scene& s, const Volume& v);
 
-/// A default transfer function for a volume: skin translucent, bone opaque, for CT-like ranges.
+/// A default transfer function for a volume: skin translucent, bone opaque. A CT whose values
+/// are Hounsfield units (modality CT, air near -1000 HU) gets one set in HU (holdsHounsfieldUnits);
+/// other scans one from their histogram (air and background transparent).
 ColorRamp defaultTransferFunction(const Volume& v);
+/// Whether a volume's values are Hounsfield units: modality CT and a minimum at or below -500.
+bool holdsHounsfieldUnits(const Volume& v);
 /// A scene framing the volume with the default transfer function and no halos.
 Scene defaultScene(const Volume& v);
 
