@@ -9,7 +9,6 @@ layout(binding = UNIT_COLOR) uniform sampler2D uColorIn;
 layout(binding = UNIT_SEED) uniform sampler2D uSeed;  // cumulative seeds: halos lie outside their objects
 uniform vec4 uActive;
 uniform float uFieldScale;  // FIELD_SCALED: frame pixels per field pixel
-uniform int uScaleQ64;      // the same in 1/64 (HaloFieldLayout)
 layout(binding = UNIT_SEED_REDUCED) uniform sampler2D uSeedReduced;  // FIELD_SCALED: S at the field's resolution
 layout(location = 0) out vec4 oAcc;
 layout(location = 1) out vec4 oColor;
@@ -23,9 +22,9 @@ void main() {
     vec4 field = texelFetch(uField, px, 0);
 #endif
 #ifdef FIELD_SCALED
-    // Masked by the mean seed of the field pixel this pixel belongs to: the same mask as at the
-    // reference size, so halos keep their shape whatever the output size.
-    vec4 mask = texelFetch(uSeedReduced, ((2 * px + 1) * 32) / uScaleQ64, 0);
+    // Masked by the field pixels' mean seeds, read bilinearly like the field: the same mask as
+    // at the reference size, and no blocks where a large export magnifies the field.
+    vec4 mask = texture(uSeedReduced, (gl_FragCoord.xy / uFieldScale) / vec2(textureSize(uSeedReduced, 0)));
 #else
     vec4 mask = texelFetch(uSeed, px, 0);
 #endif

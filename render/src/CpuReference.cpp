@@ -173,6 +173,20 @@ private:
     // Update: running max of the masked field; emissive increments in channel order.
     void update(const std::vector<glm::dvec4>& field);
     Image finalPass() const;
+    // A reduced field's value at frame pixel (x, y): bilinear at the pixel's centre in field
+    // pixels, clamped at the edges (GL: texture() with GL_LINEAR and CLAMP_TO_EDGE).
+    template <class T> T bilinearField(const std::vector<T>& f, int x, int y) const {
+        const HaloFieldLayout& L = plan_.field;
+        const double fscale = L.scale();
+        auto at = [&](int u, int v) {
+            return f[std::size_t(std::clamp(v, 0, L.height - 1)) * L.width + std::clamp(u, 0, L.width - 1)];
+        };
+        const double u = (x + 0.5) / fscale - 0.5, v = (y + 0.5) / fscale - 0.5;
+        const int x0 = int(std::floor(u)), y0 = int(std::floor(v));
+        const double a = u - x0, b = v - y0;
+        return (1 - a) * (1 - b) * at(x0, y0) + a * (1 - b) * at(x0 + 1, y0) + (1 - a) * b * at(x0, y0 + 1) +
+               a * b * at(x0 + 1, y0 + 1);
+    }
 
     const Scene& scene_;
     const RenderSettings& rs_;
@@ -335,7 +349,6 @@ void CpuFrame::slabPass(int kBegin, int kEnd) {
 void CpuFrame::generation() {
     const HaloFieldLayout& layout = plan_.field;
     const int fq = layout.scaleQ64, fw = layout.width, fh = layout.height;
-    const double fscale = layout.scale();
     for (int j = 0; j < kMaxHalos; ++j) {
         if (!plan_.halos[j].active) continue;
         std::vector<double> s(std::size_t(fw) * fh, 0.0), n(s.size(), 0.0);
@@ -351,15 +364,8 @@ void CpuFrame::generation() {
             for (std::size_t i = 0; i < np_; ++i) field_[i][j] = hf[i];
             continue;
         }
-        auto at = [&](int x, int y) { return hf[std::size_t(std::clamp(y, 0, fh - 1)) * fw + std::clamp(x, 0, fw - 1)]; };
         for (int y = 0; y < h_; ++y)
-            for (int x = 0; x < w_; ++x) {
-                const double u = (x + 0.5) / fscale - 0.5, v = (y + 0.5) / fscale - 0.5;
-                const int x0 = int(std::floor(u)), y0 = int(std::floor(v));
-                const double a = u - x0, b = v - y0;
-                field_[std::size_t(y) * w_ + x][j] = (1 - a) * (1 - b) * at(x0, y0) + a * (1 - b) * at(x0 + 1, y0) +
-                                                     (1 - a) * b * at(x0, y0 + 1) + a * b * at(x0 + 1, y0 + 1);
-            }
+            for (int x = 0; x < w_; ++x) field_[std::size_t(y) * w_ + x][j] = bilinearField(hf, x, y);
     }
     // The depth window: a field waits `lag` generations, then is masked by the seeds of then.
     pending_.push_back(field_);
@@ -388,8 +394,7 @@ void CpuFrame::update(const std::vector<glm::dvec4>& fieldIn) {
     }
     for (std::size_t i = 0; i < np_; ++i) {
         const int px = int(i % std::size_t(w_)), py = int(i / std::size_t(w_));
-        const glm::dvec4& mask =
-            q == 64 ? seed_[i] : reducedSeed_[std::size_t(fieldPixelOf(py, q)) * layout.width + fieldPixelOf(px, q)];
+        const glm::dvec4 mask = q == 64 ? seed_[i] : bilinearField(reducedSeed_, px, py);
         for (int j = 0; j < kMaxHalos; ++j) {
             const HaloChannel& h = plan_.halos[j];
             if (!h.active) continue;

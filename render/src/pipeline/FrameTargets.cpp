@@ -50,7 +50,7 @@ void FrameTargets::ensureField(const HaloFieldLayout& layout) {
         spread.push_back(gl::createTexture2D(fw_, fh_, GL_RGBA32F, true));
         spreadFbo.push_back(gl::createFramebuffer({spread.back().id()}));
     }
-    seedReduced = gl::createTexture2D(fw_, fh_);
+    seedReduced = gl::createTexture2D(fw_, fh_, GL_RGBA32F, true);  // read bilinearly like the field
     gradFbo = gl::createFramebuffer({h0.id(), seedReduced.id()});
     pending.clear();
     pendingW_ = pendingH_ = 0;

@@ -39,7 +39,6 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
     u.v4("uActive", active);
     u.v4("uOpacityScale", opacity);
     u.f("uFieldScale", plan.field.scale());
-    u.i("uScaleQ64", plan.field.scaleQ64);
     merge_ = ctx.shaders.program("fullscreen.vert", "halo_merge.frag");
     Uniforms{merge_}.i("uTilesX", targets.tilesX);
     while (!limited_ && int(queries_.size()) < plan.chunks) {
