@@ -89,23 +89,28 @@ void ImageWriter::writeBand(const Image& band) {
         throw InputError(d.path + ": a band of " + std::to_string(band.width) + "x" + std::to_string(band.height) +
                          " does not fit the " + std::to_string(rowsLeft()) + " rows left of width " + std::to_string(d.width));
     // Top-down rows; straight alpha for PNG/TIFF/JPEG, premultiplied for EXR (its convention).
+    // Converted and written 256 rows at a time, so a band costs no second copy of itself.
     const int channels = d.channels;
-    std::vector<float> buf(std::size_t(band.width) * band.height * channels);
-    for (int y = 0; y < band.height; ++y)
-        for (int x = 0; x < band.width; ++x) {
-            const float* p = band.at(x, band.height - 1 - y);
-            float r = p[0], g = p[1], b = p[2], a = std::clamp(p[3], 0.0f, 1.0f);
-            if (!d.alpha) {  // over white where something is still transparent
-                r += 1.0f - a; g += 1.0f - a; b += 1.0f - a;
-            } else if (!d.exr && a > 0) {
-                r /= a; g /= a; b /= a;
+    constexpr int kRows = 256;
+    std::vector<float> buf(std::size_t(band.width) * std::min(kRows, band.height) * channels);
+    for (int y0 = 0; y0 < band.height; y0 += kRows) {
+        const int rows = std::min(kRows, band.height - y0);
+        for (int y = 0; y < rows; ++y)
+            for (int x = 0; x < band.width; ++x) {
+                const float* p = band.at(x, band.height - 1 - (y0 + y));
+                float r = p[0], g = p[1], b = p[2], a = std::clamp(p[3], 0.0f, 1.0f);
+                if (!d.alpha) {  // over white where something is still transparent
+                    r += 1.0f - a; g += 1.0f - a; b += 1.0f - a;
+                } else if (!d.exr && a > 0) {
+                    r /= a; g /= a; b /= a;
+                }
+                float* o = &buf[(std::size_t(y) * band.width + x) * channels];
+                o[0] = std::clamp(r, 0.0f, 1.0f); o[1] = std::clamp(g, 0.0f, 1.0f); o[2] = std::clamp(b, 0.0f, 1.0f);
+                if (d.alpha) o[3] = a;
             }
-            float* o = &buf[(std::size_t(y) * band.width + x) * channels];
-            o[0] = std::clamp(r, 0.0f, 1.0f); o[1] = std::clamp(g, 0.0f, 1.0f); o[2] = std::clamp(b, 0.0f, 1.0f);
-            if (d.alpha) o[3] = a;
-        }
-    if (!d.out->write_scanlines(d.next, d.next + band.height, 0, OIIO::TypeDesc::FLOAT, buf.data()))
-        d.fail("cannot write image");
+        if (!d.out->write_scanlines(d.next + y0, d.next + y0 + rows, 0, OIIO::TypeDesc::FLOAT, buf.data()))
+            d.fail("cannot write image");
+    }
     d.next += band.height;
 }
 
