@@ -242,7 +242,9 @@ TEST(Clipping, CutHandlesMoveFacesAndPlanesByTheDraggedDistance) {
                     0.0, 1e-9);
         // The handle follows: after the drag it lies further along its screen direction.
         const CutHandle after = cutHandles(t, *v, 200, 160)[std::size_t(face)];
-        if (glm::length(h.pxPerMm) > 0.3) EXPECT_GT(glm::dot(after.screen - h.screen, h.pxPerMm), 0.0) << face;
+        if (glm::length(h.pxPerMm) > 0.3) {
+            EXPECT_GT(glm::dot(after.screen - h.screen, h.pxPerMm), 0.0) << face;
+        }
     }
     // A face never passes its opposite nor leaves the box.
     Scene t = s;

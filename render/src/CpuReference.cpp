@@ -170,6 +170,8 @@ private:
     void seedAt(const Ray& r, const SeedGate& gate, const glm::dvec3& g, glm::dvec4& S) const;
     // Generation: the field of S for every active channel, queued for the depth window.
     void generation();
+    // The seeds averaged over each field pixel of a reduced field (into reducedSeed_).
+    void reduceSeeds();
     // Update: running max of the masked field; emissive increments in channel order.
     void update(const std::vector<glm::dvec4>& field);
     Image finalPass() const;
@@ -349,16 +351,11 @@ void CpuFrame::slabPass(int kBegin, int kEnd) {
 void CpuFrame::generation() {
     const HaloFieldLayout& layout = plan_.field;
     const int fq = layout.scaleQ64, fw = layout.width, fh = layout.height;
+    if (fq != 64) reduceSeeds();
     for (int j = 0; j < kMaxHalos; ++j) {
         if (!plan_.halos[j].active) continue;
-        std::vector<double> s(std::size_t(fw) * fh, 0.0), n(s.size(), 0.0);
-        for (int y = 0; y < h_; ++y)
-            for (int x = 0; x < w_; ++x) {
-                const std::size_t q = std::size_t(fieldPixelOf(y, fq)) * fw + fieldPixelOf(x, fq);
-                s[q] += seed_[std::size_t(y) * w_ + x][j];
-                n[q] += 1.0;
-            }
-        for (std::size_t q = 0; q < s.size(); ++q) s[q] /= std::max(n[q], 1.0);
+        std::vector<double> s(std::size_t(fw) * fh);
+        for (std::size_t q = 0; q < s.size(); ++q) s[q] = fq == 64 ? seed_[q][j] : reducedSeed_[q][j];
         const std::vector<double> hf = generateHaloFieldCpu(s, fw, fh, layout.passes, plan_.halos[j].spread);
         if (fq == 64) {
             for (std::size_t i = 0; i < np_; ++i) field_[i][j] = hf[i];
@@ -376,22 +373,26 @@ void CpuFrame::generation() {
     ++generations_;
 }
 
-// A reduced field is masked by the mean of the seeds in each field pixel (the same mask as at
-// the reference size); a full one by the seeds themselves.
-void CpuFrame::update(const std::vector<glm::dvec4>& fieldIn) {
+// The seeds of a reduced field: the mean over the frame pixels whose centres fall in each field
+// pixel, once a generation; the field and the update's mask both use them.
+void CpuFrame::reduceSeeds() {
     const HaloFieldLayout& layout = plan_.field;
     const int q = layout.scaleQ64;
-    if (q != 64) {
-        reducedSeed_.assign(std::size_t(layout.width) * layout.height, glm::dvec4(0));
-        std::vector<double> n(reducedSeed_.size(), 0.0);
-        for (int y = 0; y < h_; ++y)
-            for (int x = 0; x < w_; ++x) {
-                const std::size_t r = std::size_t(fieldPixelOf(y, q)) * layout.width + fieldPixelOf(x, q);
-                reducedSeed_[r] += seed_[std::size_t(y) * w_ + x];
-                n[r] += 1.0;
-            }
-        for (std::size_t r = 0; r < n.size(); ++r) reducedSeed_[r] /= std::max(n[r], 1.0);
-    }
+    reducedSeed_.assign(std::size_t(layout.width) * layout.height, glm::dvec4(0));
+    std::vector<double> n(reducedSeed_.size(), 0.0);
+    for (int y = 0; y < h_; ++y)
+        for (int x = 0; x < w_; ++x) {
+            const std::size_t r = std::size_t(fieldPixelOf(y, q)) * layout.width + fieldPixelOf(x, q);
+            reducedSeed_[r] += seed_[std::size_t(y) * w_ + x];
+            n[r] += 1.0;
+        }
+    for (std::size_t r = 0; r < n.size(); ++r) reducedSeed_[r] /= std::max(n[r], 1.0);
+}
+
+// A reduced field is masked by the mean seeds of the generation just run (reduceSeeds), read
+// bilinearly; a full one by the seeds themselves.
+void CpuFrame::update(const std::vector<glm::dvec4>& fieldIn) {
+    const int q = plan_.field.scaleQ64;
     for (std::size_t i = 0; i < np_; ++i) {
         const int px = int(i % std::size_t(w_)), py = int(i / std::size_t(w_));
         const glm::dvec4 mask = q == 64 ? seed_[i] : bilinearField(reducedSeed_, px, py);

@@ -13,7 +13,7 @@ FramePlan makeFramePlan(const Scene& scene, const Volume& volume, int width, int
     plan.setup = makeFrameSetup(scene, volume, width, height, window);
     for (int j = 0; j < kMaxHalos && j < int(scene.halos.size()); ++j) {
         const HaloParams& p = scene.halos[j];
-        if (!p.enabled || !(p.opacityScale > 0)) continue;
+        if (!p.draws()) continue;
         HaloChannel& c = plan.halos[j];
         c.active = true;
         c.emissive = p.type == HaloType::Emissive;

@@ -2,6 +2,8 @@
 
 #include "halo/Error.h"
 
+#include "ImageFiles.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,22 +14,43 @@
 
 namespace halo {
 
-namespace {
-std::string lowerExt(const std::string& path) {
+namespace detail {
+std::string lowerExtension(const std::string& path) {
     std::string e = std::filesystem::path(path).extension().string();
     std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
     return e;
 }
-} // namespace
+
+std::filesystem::path temporaryImagePath(const std::string& path) {
+    const std::filesystem::path target(path);
+    return target.parent_path() / (".~" + target.filename().string() + ".tmp" + target.extension().string());
+}
+
+void removeQuietly(const std::filesystem::path& p) {
+    std::error_code ec;
+    std::filesystem::remove(p, ec);
+}
+
+void moveIntoPlace(const std::filesystem::path& tmp, const std::string& path) {
+    std::error_code ec;
+    std::filesystem::rename(tmp, std::filesystem::path(path), ec);
+    if (ec) {
+        removeQuietly(tmp);
+        throw InputError(path + ": cannot move the written image into place: " + ec.message());
+    }
+}
+} // namespace detail
+
+using detail::lowerExtension;
 
 bool isSupportedImageExtension(const std::string& path) {
-    const std::string e = lowerExt(path);
+    const std::string e = lowerExtension(path);
     return e == ".png" || e == ".tif" || e == ".tiff" || e == ".exr" || e == ".jpg" || e == ".jpeg";
 }
 
 struct ImageWriter::Impl {
     std::string path;
-    std::filesystem::path target, tmp;
+    std::filesystem::path tmp;
     std::unique_ptr<OIIO::ImageOutput> out;
     int width = 0, height = 0, channels = 3, next = 0;  // next: the next file row (top-down)
     bool alpha = false, exr = false, done = false;
@@ -35,8 +58,7 @@ struct ImageWriter::Impl {
     [[noreturn]] void fail(const std::string& what) {
         const std::string err = out ? out->geterror() : std::string();
         out.reset();
-        std::error_code ec;
-        std::filesystem::remove(tmp, ec);
+        detail::removeQuietly(tmp);
         done = true;
         throw InputError(path + ": " + what + (err.empty() ? "" : ": " + err));
     }
@@ -46,7 +68,7 @@ ImageWriter::ImageWriter(const std::string& path, int width, int height, const I
     : d_(std::make_unique<Impl>()) {
     Impl& d = *d_;
     d.path = path;
-    const std::string e = lowerExt(path);
+    const std::string e = lowerExtension(path);
     if (!isSupportedImageExtension(path))
         throw InputError(path + ": unknown image type '" + e + "' (use .png, .tif, .exr or .jpg)");
     if (width < 1 || height < 1) throw InputError(path + ": empty image");
@@ -60,8 +82,7 @@ ImageWriter::ImageWriter(const std::string& path, int width, int height, const I
     if (d.exr) format = OIIO::TypeDesc::HALF;
     else if (!jpeg && opt.bits == 16) format = OIIO::TypeDesc::UINT16;
     else if (!jpeg && opt.bits != 8) throw InputError(path + ": bits must be 8 or 16");
-    d.target = std::filesystem::path(path);
-    d.tmp = d.target.parent_path() / (".~" + d.target.filename().string() + ".tmp" + d.target.extension().string());
+    d.tmp = detail::temporaryImagePath(path);
     d.out = OIIO::ImageOutput::create(path);
     if (!d.out) throw InputError(path + ": cannot create an image writer: " + OIIO::geterror());
     OIIO::ImageSpec spec(width, height, d.channels, format);
@@ -75,8 +96,7 @@ ImageWriter::ImageWriter(const std::string& path, int width, int height, const I
 ImageWriter::~ImageWriter() {
     if (d_ && !d_->done) {  // not finished: nothing half-written stays behind
         d_->out.reset();
-        std::error_code ec;
-        std::filesystem::remove(d_->tmp, ec);
+        detail::removeQuietly(d_->tmp);
     }
 }
 
@@ -121,12 +141,7 @@ void ImageWriter::finish() {
     if (!d.out->close()) d.fail("cannot write image");
     d.out.reset();
     d.done = true;
-    std::error_code ec;
-    std::filesystem::rename(d.tmp, d.target, ec);
-    if (ec) {
-        std::filesystem::remove(d.tmp, ec);
-        throw InputError(d.path + ": cannot move the written image into place: " + ec.message());
-    }
+    detail::moveIntoPlace(d.tmp, d.path);
 }
 
 void writeImage(const std::string& path, const Image& img, const ImageWriteOptions& opt) {
@@ -146,7 +161,7 @@ Image readImage(const std::string& path, std::string* sceneJson) {
     if (!in->read_image(0, 0, 0, c, OIIO::TypeDesc::FLOAT, buf.data()))
         throw InputError(path + ": cannot read image: " + in->geterror());
     if (sceneJson) *sceneJson = spec.get_string_attribute("HaloStudio:Scene");
-    const bool exr = lowerExt(path) == ".exr";
+    const bool exr = lowerExtension(path) == ".exr";
     Image img(spec.width, spec.height);
     for (int y = 0; y < spec.height; ++y)
         for (int x = 0; x < spec.width; ++x) {

@@ -4,6 +4,8 @@
 #include "halo/Renderer.h"
 #include "halo/Scene.h"
 
+#include "ImageFiles.h"
+
 #include <algorithm>
 #include <filesystem>
 #include <memory>
@@ -13,13 +15,12 @@
 
 namespace halo {
 
-namespace {
+using detail::lowerExtension;
+using detail::moveIntoPlace;
+using detail::removeQuietly;
+using detail::temporaryImagePath;
 
-std::string lowerExtension(const std::string& path) {
-    std::string e = std::filesystem::path(path).extension().string();
-    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
-    return e;
-}
+namespace {
 
 // Top-down rows for a file, from a bottom-up image.
 std::vector<float> topDown(const Image& img) {
@@ -28,11 +29,6 @@ std::vector<float> topDown(const Image& img) {
     for (int y = 0; y < img.height; ++y)
         std::copy_n(img.at(0, img.height - 1 - y), row, &buf[std::size_t(y) * row]);
     return buf;
-}
-
-void removeQuietly(const std::filesystem::path& p) {
-    std::error_code ec;
-    std::filesystem::remove(p, ec);
 }
 
 // One page a layer, 16-bit RGBA with associated (premultiplied) alpha, the layer's name in the
@@ -95,8 +91,7 @@ void writeLayeredExr(const std::string& path, const std::filesystem::path& tmp, 
     auto fail = [&](const std::string& what) {
         const std::string err = out->geterror();
         out.reset();
-        std::error_code ec;
-        std::filesystem::remove(tmp, ec);
+        removeQuietly(tmp);
         throw InputError(path + ": " + what + (err.empty() ? "" : ": " + err));
     };
     if (!out->open(tmp.string(), int(specs.size()), specs.data())) fail("cannot write image");
@@ -143,7 +138,7 @@ std::vector<Layer> renderLayers(Renderer& renderer, const Scene& scene, int widt
     base.render.background.a = 1.0;
     std::vector<int> halos;  // the halos that draw, in channel order
     for (int j = 0; j < int(base.halos.size()) && j < kMaxHalos; ++j)
-        if (base.halos[j].enabled && base.halos[j].opacityScale > 0) halos.push_back(j);
+        if (base.halos[j].draws()) halos.push_back(j);
     const int renders = int(halos.size()) + 1;
     int done = 0;
     auto render = [&](const Scene& s) {
@@ -202,20 +197,10 @@ void writeLayeredImage(const std::string& path, const std::vector<Layer>& layers
         throw InputError(path + ": layers go into a .tif or .exr file (got '" + lowerExtension(path) + "')");
     if (layers.empty()) throw InputError(path + ": no layers to write");
     const bool exr = lowerExtension(path) == ".exr";
-    const std::filesystem::path target(path);
-    const std::filesystem::path tmp =
-        target.parent_path() / (".~" + target.filename().string() + ".tmp" + target.extension().string());
-    if (!exr) {
-        writeLayeredTiff(path, tmp, layers, sceneJson);
-    } else {
-        writeLayeredExr(path, tmp, layers, sceneJson);
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, target, ec);
-    if (ec) {
-        removeQuietly(tmp);
-        throw InputError(path + ": cannot move the written image into place: " + ec.message());
-    }
+    const std::filesystem::path tmp = temporaryImagePath(path);
+    if (exr) writeLayeredExr(path, tmp, layers, sceneJson);
+    else writeLayeredTiff(path, tmp, layers, sceneJson);
+    moveIntoPlace(tmp, path);
 }
 
 

@@ -11,7 +11,7 @@ namespace halo {
 int Scene::activeHaloCount() const {
     int n = 0;
     for (std::size_t j = 0; j < halos.size() && j < std::size_t(kMaxHalos); ++j)
-        if (halos[j].enabled && halos[j].opacityScale > 0) ++n;
+        if (halos[j].draws()) ++n;
     return n;
 }
 

@@ -13,11 +13,6 @@ namespace halo {
 namespace {
 int roundUp(int v, int m) { return (v + m - 1) / m * m; }
 
-bool anyHaloActive(const Scene& s) {
-    for (int j = 0; j < kMaxHalos && j < int(s.halos.size()); ++j)
-        if (s.halos[j].enabled && s.halos[j].opacityScale > 0) return true;
-    return false;
-}
 } // namespace
 
 TileLayout tileLayout(const Scene& scene, int width, int height, int maxTile) {
@@ -30,7 +25,7 @@ TileLayout tileLayout(const Scene& scene, int width, int height, int maxTile) {
     }
     const HaloFieldLayout field = haloFieldLayout(scene.haloSettings, width, height);
     t.align = fieldAlignment(field.scaleQ64);
-    if (anyHaloActive(scene)) {
+    if (scene.activeHaloCount() > 0) {
         // What a kept pixel's halo depends on, in field pixels: the seed gradient (1), the N
         // spreading passes (2^N - 1), the bilinear read (1), and one to spare.
         const int reach = (1 << field.passes) + 2;

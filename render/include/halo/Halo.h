@@ -39,6 +39,8 @@ struct HaloParams {
     double spread = 0.85;      ///< d in [0,1]
     ColorRamp profile;         ///< colour and opacity over intensity (0,1]
     double opacityScale = 1;
+    /// Whether the halo shows at all (enabled, with some opacity): what the pipeline runs.
+    bool draws() const { return enabled && opacityScale > 0; }
     bool operator==(const HaloParams&) const = default;
 };
 
