@@ -15,6 +15,7 @@ add_library(halo_core STATIC
   src/PipelineConstants.cpp
   src/FramePlan.cpp
   src/CutHandles.cpp
+  src/LabelMap.cpp
 )
 # Volume readers keep their source list in their own file.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/sources.cmake)

@@ -4,7 +4,8 @@
 // slices, max-blended into the cumulative seed image S (docs/halo-pipeline.md, "Seed
 // accumulation", says why S is never cleared).
 // Feature defines: PERSPECTIVE, SHADING, HALOS, OCC_MASK, HV_TEXTURE, HD_TEXTURE, FOCUS,
-// SEED_SUBSTEPS (seed samples per slice), CUT_FADE (seeds fade out towards the cut surfaces) with
+// SEED_SUBSTEPS (seed samples per slice), LABEL_DISPLAY (labels hidden, tinted or recoloured),
+// LABEL_MASK (bit j: halo j's seeds weighted by its label influence), CUT_FADE (seeds fade out towards the cut surfaces) with
 // CUT_PLANES (how many clip planes; a constant, so the loop over them unrolls).
 #include "common.glsl"
 
@@ -53,6 +54,12 @@ uniform vec3 uExtent;      // the volume's box, mm
 uniform vec4 uPlanes[MAX_CLIP_PLANES];  // eye space: kept where dot(xyz, p) <= w; CUT_PLANES of them
 uniform float uCutFadeInv; // 1 / the fade distance, mm
 
+#if defined(LABEL_DISPLAY) || defined(LABEL_MASK)
+#define LABELS
+layout(binding = UNIT_LABELS) uniform usampler3D uLabels;       // dense label index per voxel
+layout(binding = UNIT_LABEL_TABLE) uniform sampler2D uLabelTable; // FramePlan::labelTable, one row each
+#endif
+
 layout(location = 0) out vec4 oColor;
 layout(location = 1) out vec4 oSeed;
 
@@ -76,6 +83,61 @@ vec3 gradientAt(vec3 p) {
                 texture(uVolume, p + vec3(0.0, 0.0, uTexStep.z)).r - texture(uVolume, p - vec3(0.0, 0.0, uTexStep.z)).r) * uGradAxis;
 #endif
 }
+
+#ifdef LABELS
+// The label tables at p: the entries of the labels of the 8 voxels around it (nearest lookups,
+// clamped at the edges) blended with the trilinear weights, so a label's boundary is a smooth
+// ramp (CpuReference.cpp, LabelSampler). Inside a label one lookup does. hGrad receives the
+// gradient of the blended h_l of the four channels along the index axes (per voxel), sGrad that of
+// the blended least opacity (a solid label's surface normal).
+void labelsAt(vec3 p, out vec4 halo, out vec4 color, out vec2 show, out mat3x4 hGrad, out vec3 sGrad) {
+    vec3 u = p * uVolumeDims - 0.5;
+    vec3 fl = floor(u);
+    vec3 w = u - fl;
+    ivec3 i0 = ivec3(fl), hi = ivec3(uVolumeDims) - 1;
+    int l[8];
+    bool same = true;
+    for (int c = 0; c < 8; ++c) {
+        l[c] = int(texelFetch(uLabels, clamp(i0 + ivec3(c & 1, (c >> 1) & 1, (c >> 2) & 1), ivec3(0), hi), 0).r);
+        same = same && l[c] == l[0];
+    }
+    hGrad = mat3x4(0.0);
+    sGrad = vec3(0.0);
+    if (same) {
+        halo = texelFetch(uLabelTable, ivec2(l[0], LABEL_ROW_HALO), 0);
+        color = texelFetch(uLabelTable, ivec2(l[0], LABEL_ROW_COLOR), 0);
+        show = texelFetch(uLabelTable, ivec2(l[0], LABEL_ROW_SHOW), 0).rg;
+        return;
+    }
+    halo = vec4(0.0);
+    color = vec4(0.0);
+    show = vec2(0.0);
+    for (int c = 0; c < 8; ++c) {
+        vec3 s = vec3(c & 1, (c >> 1) & 1, (c >> 2) & 1);
+        vec3 t = mix(1.0 - w, w, s);
+        float wt = t.x * t.y * t.z;
+        vec4 h = texelFetch(uLabelTable, ivec2(l[c], LABEL_ROW_HALO), 0);
+        vec3 sg = 2.0 * s - 1.0;  // d t / d w along each axis
+        hGrad[0] += (sg.x * t.y * t.z) * h;
+        hGrad[1] += (t.x * sg.y * t.z) * h;
+        hGrad[2] += (t.x * t.y * sg.z) * h;
+        halo += wt * h;
+        color += wt * texelFetch(uLabelTable, ivec2(l[c], LABEL_ROW_COLOR), 0);
+        vec2 sh = texelFetch(uLabelTable, ivec2(l[c], LABEL_ROW_SHOW), 0).rg;
+        show += wt * sh;
+        sGrad += vec3(sg.x * t.y * t.z, t.x * sg.y * t.z, t.x * t.y * sg.z) * sh.y;
+    }
+}
+// The transfer function's colour with the labels applied: recoloured, hidden, faded or made solid
+// (show: the opacity factor and the least opacity).
+vec4 labelled(vec4 tf, vec4 color, vec2 show) {
+#ifdef LABEL_DISPLAY
+    return vec4(tf.rgb * (1.0 - color.a) + color.rgb, max(tf.a * show.x, show.y));
+#else
+    return tf;
+#endif
+}
+#endif
 
 #ifdef CUT_FADE
 // Seeds fade in with the distance from the nearest cut surface (docs/halo-pipeline.md).
@@ -134,6 +196,36 @@ vec4 seedAt(vec4 hv, vec4 hp, vec3 g, vec3 dWorld) {
                                 guardedPow(vec4(1.0 - ndv), uHaloBeta));
     return clamp(hv * hd * hp * edge, 0.0, 1.0) * uActive;
 }
+#ifdef LABEL_MASK
+// The seed of a channel limited to labels: the edges of its label influence h_l seed it, not the
+// data's (docs/halo-pipeline.md, "Label influence"): edge term min(1, |grad h_l|) times the
+// contour term of h_l's own normal. gl is the world gradient of channel j's h_l.
+float labelSeedAt(int j, float hv, float hp, vec3 gl, vec3 dWorld) {
+    float gm = length(gl);
+    if (!(gm > GRADIENT_EPSILON)) return 0.0;
+    vec3 n = -gl / gm;
+    float hd = uHdMean[j];
+#ifdef HD_TEXTURE
+    vec3 ne = uWorldToEye * n;
+    if (dot(ne.xy, ne.xy) > DIRECTION_EPSILON) hd = texture(uHd, atan(ne.x, ne.y) * 0.15915494309189535)[j];
+#endif
+    float edge = min(1.0, gm) * guardedPow(1.0 - abs(dot(n, dWorld)), uHaloBeta[j]);
+    return clamp(hv * hd * hp * edge, 0.0, 1.0);
+}
+// seedAt with the label channels' seeds from their h_l (hGrad: index-axis gradients).
+vec4 seedsWithLabels(vec4 hv, vec4 hp, vec3 g, vec3 dWorld, mat3x4 hGrad) {
+    vec4 s = seedAt(hv, hp, g, dWorld);
+    for (int j = 0; j < MAX_HALOS; ++j)
+        if (((LABEL_MASK >> j) & 1) != 0) {
+            vec3 gl = uAxes * (vec3(hGrad[0][j], hGrad[1][j], hGrad[2][j]) * (2.0 * uGradAxis));
+            s[j] = labelSeedAt(j, hv[j], hp[j], gl, dWorld);
+        }
+    return s;
+}
+#define SEEDS(hv, hp, g, dWorld, hGrad) seedsWithLabels(hv, hp, g, dWorld, hGrad)
+#else
+#define SEEDS(hv, hp, g, dWorld, hGrad) seedAt(hv, hp, g, dWorld)
+#endif
 #endif
 
 void main() {
@@ -174,11 +266,27 @@ void main() {
         vec3 p = ot + t * dt;
         float f = texture(uVolume, p).r;
         vec4 tf = texture(uTF, (f * float(TF_SIZE - 1) + 0.5) / float(TF_SIZE));
+#ifdef LABELS
+        vec4 lHalo, lColor;
+        vec2 lShow;
+        mat3x4 lGrad;
+        vec3 lSolid;
+        labelsAt(p, lHalo, lColor, lShow, lGrad, lSolid);
+        tf = labelled(tf, lColor, lShow);
+#endif
         float a = 1.0 - pow(1.0 - clamp(tf.a, 0.0, 1.0), expo);
         vec3 g = uAxes * gradientAt(p);
         float gm = length(g);
         bool hasNormal = gm > GRADIENT_EPSILON;
         vec3 n = hasNormal ? -g / gm : vec3(0.0);
+#ifdef LABEL_DISPLAY
+        // At a solid label's surface its own normal shades it (the tissue inside is noise).
+        vec3 gs = uAxes * (lSolid * (2.0 * uGradAxis));
+        if (length(gs) > GRADIENT_EPSILON) {
+            n = -normalize(gs);
+            hasNormal = true;
+        }
+#endif
         vec3 rgb = tf.rgb;
 #ifdef SHADING
         if (hasNormal) {
@@ -196,7 +304,7 @@ void main() {
         vec4 hv = valueInfluence(f, tf.a), hp = positionInfluence(oWorld + t * dWorld);
         if (canSeed(hv, hp)) {
             float cut = cutWeight(p, o + t * d);
-            if (cut > 0.0) S = max(S, seedAt(hv, hp, g, dWorld) * cut);
+            if (cut > 0.0) S = max(S, SEEDS(hv, hp, g, dWorld, lGrad) * cut);
         }
 #if SEED_SUBSTEPS > 1
         // More seed samples within the slice's segment (offsets (i + 0.5) / n - 0.5 of a slice
@@ -210,10 +318,19 @@ void main() {
             vec3 ps = ot + ts * dt;
             float fs = texture(uVolume, ps).r;
             float tfs = texture(uTF, (fs * float(TF_SIZE - 1) + 0.5) / float(TF_SIZE)).a;
+#ifdef LABELS
+            vec4 lHs, lCs;
+            vec2 lSs;
+            mat3x4 lGs;
+            vec3 lSs3;
+            labelsAt(ps, lHs, lCs, lSs, lGs, lSs3);
+            tfs = labelled(vec4(0.0, 0.0, 0.0, tfs), lCs, lSs).a;
+#endif
             vec4 hvs = valueInfluence(fs, tfs), hps = positionInfluence(oWorld + ts * dWorld);
+
             if (!canSeed(hvs, hps)) continue;
             float cuts = cutWeight(ps, o + ts * d);
-            if (cuts > 0.0) S = max(S, seedAt(hvs, hps, uAxes * gradientAt(ps), dWorld) * cuts);
+            if (cuts > 0.0) S = max(S, SEEDS(hvs, hps, uAxes * gradientAt(ps), dWorld, lGs) * cuts);
         }
 #endif
 #endif

@@ -61,6 +61,12 @@ Options:
                     tiles with a margin for the halos' reach and stream to the file
   --reference-size PX  image size (shorter side) at which halo widths are defined (default:
                     the scene's, 512); 0: widths in pixels of each image
+  --labels FILE     a label map on the volume's grid (NIfTI, NRRD, Slicer .seg.nrrd, MetaImage):
+                    halos can be limited to labels, labels hidden or recoloured (docs/labels.md)
+  --label-table FILE  label names/colours (MRIcron .lut, ITK-SNAP .txt, FreeSurfer LUT, or
+                    'value name' lines); repeatable; default: the ones beside the label file
+  --label-tint T    0..1: how much every label shows its table colour
+  --label-info FILE print a label map's labels (value, name, colour, voxels)
   --save-scene FILE also write the scene that was rendered
   --list-presets    list the built-in halo templates
   --info FILE       print a volume's dimensions, spacing, type, value range, orientation
@@ -73,7 +79,9 @@ Exit codes: 0 done, 2 usage error, 3 an input cannot be read, 4 rendering failed
 struct UsageError { std::string msg; };
 
 struct Args {
-    std::string scene, volume, preset, out, info, saveScene, view, orient;
+    std::string scene, volume, preset, out, info, saveScene, view, orient, labels, labelInfo;
+    std::vector<std::string> labelTables;
+    std::optional<double> labelTint;
     std::optional<std::pair<int, int>> size;
     std::optional<double> sampleDistance;
     std::optional<int> slicesPerGeneration, referenceSize;
@@ -241,6 +249,16 @@ Args parse(int argc, char** argv) {
             if (f == "--tile") a.tile = int(n);
             else a.referenceSize = int(n);
         }
+        else if (f == "--labels") a.labels = value(i, "--labels");
+        else if (f == "--label-table") a.labelTables.push_back(value(i, "--label-table"));
+        else if (f == "--label-info") a.labelInfo = value(i, "--label-info");
+        else if (f == "--label-tint") {
+            const std::string v = value(i, "--label-tint");
+            char* end = nullptr;
+            const double t = std::strtod(v.c_str(), &end);
+            if (end == v.c_str() || *end || !(t >= 0 && t <= 1)) throw UsageError{"--label-tint: a number from 0 to 1 (got '" + v + "')"};
+            a.labelTint = t;
+        }
         else if (f == "--layers") a.layers = true;
         else if (f == "--no-halos") a.noHalos = true;
         else if (f == "--cpu-reference") a.cpu = true;
@@ -248,7 +266,8 @@ Args parse(int argc, char** argv) {
         else if (f == "--list-presets") a.listPresets = true;
         else throw UsageError{"unknown option '" + f + "' (see --help)"};
     }
-    if (!a.help && !a.listPresets && a.info.empty() && a.out.empty())
+    if (!a.labelTables.empty() && a.labels.empty()) throw UsageError{"--label-table needs --labels FILE"};
+    if (!a.help && !a.listPresets && a.info.empty() && a.labelInfo.empty() && a.out.empty())
         throw UsageError{"--out FILE is required (see --help)"};
     if (!a.out.empty() && !halo::isSupportedImageExtension(a.out))
         throw UsageError{"--out: '" + a.out + "' has no known image extension (.png, .tif, .exr, .jpg)"};
@@ -279,6 +298,11 @@ void applyOverrides(const Args& a, halo::Scene& scene, halo::ReadReport& report)
     if (a.referenceSize) scene.haloSettings.referenceSize = *a.referenceSize;
     if (!a.view.empty()) { report.standardView = a.view; report.hasRotation = false; }
     if (!a.orient.empty()) scene.volume.orientation = a.orient;
+    if (!a.labels.empty()) {
+        scene.labels.path = a.labels;
+        scene.labels.tables = a.labelTables;
+    }
+    if (a.labelTint) scene.labels.tint = *a.labelTint;
 }
 
 } // namespace
@@ -312,10 +336,24 @@ int main(int argc, char** argv) {
         }
     }
 
+    if (!a.labelInfo.empty()) {
+        try {
+            halo::LabelLoadOptions lo;
+            lo.tables = a.labelTables;
+            const halo::LabelMap m = halo::loadLabelMap(a.labelInfo, lo);
+            std::cout << halo::formatLabelInfo(m);
+            return 0;
+        } catch (const halo::Error& e) {
+            std::cerr << "halo-render: " << e.what() << "\n";
+            return kInput;
+        }
+    }
+
     // Inputs: everything is read and validated before any rendering starts.
     halo::Scene scene;
     halo::ReadReport report;
     std::shared_ptr<halo::Volume> volume;
+    std::shared_ptr<halo::LabelMap> labels;
     try {
         if (!a.scene.empty()) scene = halo::readSceneFile(a.scene, &report);
         else if (a.volume.empty()) scene = halo::builtinScene("demo", &report);  // the demo figure
@@ -339,6 +377,13 @@ int main(int argc, char** argv) {
             return true;
         }, &notes);
         if (!notes.empty()) log(notes);
+        if (scene.labels.any()) {
+            log("loading labels " + scene.labels.path);
+            std::string labelNotes;
+            labels = halo::loadSceneLabels(scene.labels, *volume, {}, &labelNotes);
+            if (!labelNotes.empty()) log(labelNotes);
+        }
+        for (const auto& w : halo::labelWarnings(scene, labels.get())) std::cerr << "halo-render: warning: " << w << "\n";
         halo::completeScene(scene, report, *volume);
     } catch (const halo::Error& e) {
         std::cerr << "halo-render: " << e.what() << "\n";
@@ -360,12 +405,14 @@ int main(int argc, char** argv) {
             log("rendering with the CPU reference (double precision)");
             halo::CpuRenderOptions o;
             o.progress = progress;
+            o.labels = labels.get();
             img = halo::renderCpuReference(*volume, scene, scene.width, scene.height, o);
         } else {
             auto ctx = halo::createHeadlessContext(a.context);
             log("context: " + ctx->description());
             halo::Renderer r(ctx->loader());
             r.setVolume(volume);
+            r.setLabels(labels);
             if (a.layers) return renderLayersToFile(a, scene, r, progress);
             const halo::TileLayout tl = halo::tileLayout(scene, scene.width, scene.height, a.tile);
             if (tl.tiled()) return renderTiledToFile(a, scene, r, tl, progress);

@@ -8,6 +8,7 @@
 
 #include "halo/Error.h"
 #include "halo/FramePlan.h"
+#include "halo/LabelMap.h"
 #include "halo/PipelineConstants.h"
 #include "halo/Scene.h"
 #include "halo/Volume.h"
@@ -71,6 +72,62 @@ private:
     glm::ivec3 d_;
     std::vector<double> data_;
 };
+
+// The label tables at a point: the entries of the labels of the 8 voxels around it (nearest
+// lookups, clamped at the edges) blended with the trilinear weights, so a label's boundary is a
+// smooth ramp of its weights (FramePlan.h, LabelRow). grad: the gradient of the blended h_l of the
+// four channels along the index axes i, j, k (per voxel).
+struct LabelSample {
+    glm::dvec4 halo{1}, color{0};
+    double show = 1, solid = 0;
+    std::array<glm::dvec4, 3> grad{};
+    glm::dvec3 solidGrad{0};  // the gradient of the least opacity: a solid label's surface normal
+};
+class LabelSampler {
+public:
+    LabelSampler(const LabelMap* map, const FramePlan& plan) : map_(plan.usesLabels() ? map : nullptr), plan_(plan) {}
+    bool active() const { return map_ != nullptr; }
+    LabelSample operator()(glm::dvec3 t) const {
+        LabelSample s;
+        if (!map_) return s;
+        const glm::ivec3 d = map_->dims;
+        const glm::dvec3 u = t * glm::dvec3(d) - 0.5;
+        const glm::dvec3 f = glm::floor(u);
+        const glm::dvec3 w = u - f;
+        const glm::ivec3 i0(f);
+        s.halo = glm::dvec4(0);
+        s.show = 0;
+        const std::size_t n = std::size_t(plan_.labelCount);
+        for (int c = 0; c < 8; ++c) {
+            const int dx = c & 1, dy = (c >> 1) & 1, dz = (c >> 2) & 1;
+            const std::size_t l = std::size_t(map_->at(i0.x + dx, i0.y + dy, i0.z + dz));
+            const glm::dvec3 t(dx ? w.x : 1 - w.x, dy ? w.y : 1 - w.y, dz ? w.z : 1 - w.z);
+            const double wt = t.x * t.y * t.z;
+            const glm::dvec4 h = plan_.labelTable[kLabelRowHalo * n + l];
+            s.grad[0] += (dx ? 1.0 : -1.0) * t.y * t.z * h;
+            s.grad[1] += (dy ? 1.0 : -1.0) * t.x * t.z * h;
+            s.grad[2] += (dz ? 1.0 : -1.0) * t.x * t.y * h;
+            s.halo += wt * h;
+            s.color += wt * plan_.labelTable[kLabelRowColor * n + l];
+            s.show += wt * plan_.labelTable[kLabelRowShow * n + l].r;
+            const double sl = plan_.labelTable[kLabelRowShow * n + l].g;
+            s.solid += wt * sl;
+            s.solidGrad += glm::dvec3((dx ? 1.0 : -1.0) * t.y * t.z, (dy ? 1.0 : -1.0) * t.x * t.z,
+                                      (dz ? 1.0 : -1.0) * t.x * t.y) * sl;
+        }
+        return s;
+    }
+
+private:
+    const LabelMap* map_;
+    const FramePlan& plan_;
+};
+
+// The transfer function's colour at a point with its labels applied: recoloured, hidden, faded or
+// made solid.
+glm::dvec4 labelled(glm::dvec4 c, const LabelSample& l) {
+    return glm::dvec4(glm::dvec3(c) * (1.0 - l.color.a) + glm::dvec3(l.color), std::max(c.a * l.show, l.solid));
+}
 
 template <class F> void parallelRows(int height, int threads, F&& fn) {
     std::atomic<int> next{0};
@@ -140,8 +197,8 @@ namespace {
 class CpuFrame {
 public:
     CpuFrame(const Volume& volume, const Scene& scene, int width, int height, const CpuRenderOptions& options)
-        : scene_(scene), rs_(scene.render), plan_(makeFramePlan(scene, volume, width, height, -1, options.window)), fs_(plan_.setup),
-          sample_(volume), w_(width), h_(height), np_(std::size_t(width) * height),
+        : scene_(scene), rs_(scene.render), plan_(makeFramePlan(scene, volume, width, height, -1, options.window, options.labels)), fs_(plan_.setup),
+          sample_(volume), labels_(options.labels, plan_), w_(width), h_(height), np_(std::size_t(width) * height),
           threads_(options.threads > 0 ? options.threads : std::max(1, int(std::thread::hardware_concurrency()))),
           spacing_(volume.spacing()), texStep_(1.0 / glm::dvec3(fs_.dims)), eyeToWorld_(glm::inverse(fs_.view)),
           worldToEye3_(glm::dmat3(fs_.view)), color_(np_, glm::dvec4(0)), seed_(np_, glm::dvec4(0)),
@@ -167,7 +224,7 @@ private:
         bool live = false;
     };
     SeedGate seedGate(double f, double tfAlpha, const glm::dvec3& pWorld, double weight) const;
-    void seedAt(const Ray& r, const SeedGate& gate, const glm::dvec3& g, glm::dvec4& S) const;
+    void seedAt(const Ray& r, const SeedGate& gate, const glm::dvec3& g, const LabelSample& ls, glm::dvec4& S) const;
     // Generation: the field of S for every active channel, queued for the depth window.
     void generation();
     // The seeds averaged over each field pixel of a reduced field (into reducedSeed_).
@@ -195,6 +252,7 @@ private:
     const FramePlan plan_;
     const FrameSetup& fs_;
     const Sampler sample_;
+    const LabelSampler labels_;
     const int w_, h_;
     const std::size_t np_;
     const int threads_;
@@ -267,20 +325,33 @@ CpuFrame::SeedGate CpuFrame::seedGate(double f, double tfAlpha, const glm::dvec3
 
 // The seeds of the four halos at one point (its gate, world gradient), max-ed into S (Section
 // 3.1; the edge term capped, docs/halo-pipeline.md).
-void CpuFrame::seedAt(const Ray& r, const SeedGate& gate, const glm::dvec3& g, glm::dvec4& S) const {
+// A channel limited to labels is seeded by the edges of its h_l instead of the data's: edge term
+// min(1, |grad h_l|) times the contour term of h_l's normal (docs/halo-pipeline.md, "Label
+// influence"; slab.frag, labelSeedAt).
+void CpuFrame::seedAt(const Ray& r, const SeedGate& gate, const glm::dvec3& gData, const LabelSample& ls,
+                      glm::dvec4& S) const {
     if (!gate.live) return;
-    const double gm = glm::length(g);
-    const bool hasNormal = gm > kGradientEpsilon;
-    const glm::dvec3 n = hasNormal ? -g / gm : glm::dvec3(0);
-    const double ndv = hasNormal ? std::fabs(glm::dot(n, r.dWorld)) : 1.0;
-    const glm::dvec3 ne = worldToEye3_ * n;
-    const double pl2 = ne.x * ne.x + ne.y * ne.y;
-    const double theta = std::atan2(ne.x, ne.y);
     for (int j = 0; j < kMaxHalos; ++j) {
         const HaloChannel& h = plan_.halos[j];
         if (!h.active) continue;
-        const double hd = hasNormal && pl2 > kDirectionEpsilon ? h.params.directionalInfluence.evaluate(theta) : h.hdMean;
-        const double edge = std::min(kSeedEdgeCap, guardedPow(gm * h.gradientScale, h.alpha) * guardedPow(1.0 - ndv, h.beta));
+        const bool byLabel = (plan_.labelMask >> j) & 1;
+        glm::dvec3 g = gData;
+        if (byLabel) {
+            glm::dvec3 gi;
+            for (int a = 0; a < 3; ++a) gi[a] = ls.grad[std::size_t(a)][j] / spacing_[a] * fs_.unitLength;
+            g = fs_.axes * gi;
+        }
+        const double gm = glm::length(g);
+        const bool hasNormal = gm > kGradientEpsilon;
+        if (byLabel && !hasNormal) continue;
+        const glm::dvec3 n = hasNormal ? -g / gm : glm::dvec3(0);
+        const double ndv = hasNormal ? std::fabs(glm::dot(n, r.dWorld)) : 1.0;
+        const glm::dvec3 ne = worldToEye3_ * n;
+        const double pl2 = ne.x * ne.x + ne.y * ne.y;
+        const double hd = hasNormal && pl2 > kDirectionEpsilon ? h.params.directionalInfluence.evaluate(std::atan2(ne.x, ne.y))
+                                                               : h.hdMean;
+        const double edge = byLabel ? std::min(1.0, gm) * guardedPow(1.0 - ndv, h.beta)
+                                    : std::min(kSeedEdgeCap, guardedPow(gm * h.gradientScale, h.alpha) * guardedPow(1.0 - ndv, h.beta));
         S[j] = std::max(S[j], std::clamp(gate.hv[j] * hd * gate.hp[j] * edge, 0.0, 1.0) * gate.weight);
     }
 }
@@ -301,14 +372,23 @@ void CpuFrame::rayChunk(std::size_t pi, int kBegin, int kEnd) {
         const double t = (fs_.dmin + (k + 0.5) * fs_.step - r.d0) / r.c;
         const glm::dvec3 p = r.oTex + t * r.dTex;
         const double f = sample_(p);
-        const glm::dvec4 c = scene_.transferFunction.evaluate(f);
+        const LabelSample ls = labels_(p);
+        const glm::dvec4 c = labelled(scene_.transferFunction.evaluate(f), ls);
         const double a = 1.0 - std::pow(1.0 - std::clamp(c.a, 0.0, 1.0), expo);
         const glm::dvec3 g = gradientAt(p);
         const double gm = glm::length(g);
-        const bool hasNormal = gm > kGradientEpsilon;
+        bool hasNormal = gm > kGradientEpsilon;
+        glm::dvec3 n = hasNormal ? -g / gm : glm::dvec3(0);
+        if (plan_.labelDisplay) {  // a solid label's surface is shaded by its own normal
+            const glm::dvec3 gs = fs_.axes * (ls.solidGrad / spacing_ * fs_.unitLength);
+            if (glm::length(gs) > kGradientEpsilon) {
+                n = -glm::normalize(gs);
+                hasNormal = true;
+            }
+        }
         glm::dvec3 rgb(c);
         if (rs_.shading && hasNormal) {
-            const double ndl = std::fabs(glm::dot(-g / gm, -r.dWorld));
+            const double ndl = std::fabs(glm::dot(n, -r.dWorld));
             const Lighting& L = rs_.lighting;
             rgb = glm::clamp(rgb * (L.ambient + L.diffuse * ndl) + glm::dvec3(L.specular * guardedPow(ndl, L.shininess)),
                              0.0, 1.0);
@@ -318,7 +398,7 @@ void CpuFrame::rayChunk(std::size_t pi, int kBegin, int kEnd) {
         const double w = (1.0 - I.a) * a;
         I += glm::dvec4(rgb * w, w);
         if (plan_.anyHalo()) {
-            seedAt(r, seedGate(f, c.a, r.oWorld + t * r.dWorld, cutWeight(p, r.oEye + t * r.dEye)), g, S);
+            seedAt(r, seedGate(f, c.a, r.oWorld + t * r.dWorld, cutWeight(p, r.oEye + t * r.dEye)), g, ls, S);
             // Seed sub-samples within the slice's segment; the first and last slice of the ray
             // keep to their inner half (docs/halo-pipeline.md).
             for (int i = 0; i < substeps && substeps > 1; ++i) {
@@ -327,9 +407,11 @@ void CpuFrame::rayChunk(std::size_t pi, int kBegin, int kEnd) {
                 const double ts = t + off * fs_.step / r.c;
                 const glm::dvec3 ps = r.oTex + ts * r.dTex;
                 const double fsv = sample_(ps);
-                const SeedGate gate = seedGate(fsv, scene_.transferFunction.evaluate(fsv).a, r.oWorld + ts * r.dWorld,
+                const LabelSample lss = labels_(ps);
+                const SeedGate gate = seedGate(fsv, labelled(scene_.transferFunction.evaluate(fsv), lss).a,
+                                               r.oWorld + ts * r.dWorld,
                                                cutWeight(ps, r.oEye + ts * r.dEye));
-                if (gate.live) seedAt(r, gate, gradientAt(ps), S);
+                if (gate.live) seedAt(r, gate, gradientAt(ps), lss, S);
             }
         }
         if (I.a >= plan_.termination) break;

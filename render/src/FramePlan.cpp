@@ -1,5 +1,6 @@
 #include "halo/FramePlan.h"
 
+#include "halo/LabelMap.h"
 #include "halo/Scene.h"
 #include "halo/Volume.h"
 
@@ -7,8 +8,80 @@
 
 namespace halo {
 
+namespace {
+
+// The label tables (FramePlan.h, LabelRow) of the scene's halos and label styles.
+void planLabels(FramePlan& plan, const Scene& scene, const LabelMap& map) {
+    const int n = int(map.entries.size());
+    plan.labelCount = n;
+    plan.labelTable.assign(std::size_t(kLabelRows) * n, glm::dvec4(0));
+    auto at = [&](int row, int i) -> glm::dvec4& { return plan.labelTable[std::size_t(row) * n + i]; };
+    for (int i = 0; i < n; ++i) {
+        at(kLabelRowHalo, i) = glm::dvec4(1);
+        at(kLabelRowShow, i) = glm::dvec4(1, 0, 0, 0);
+    }
+    for (int j = 0; j < kMaxHalos; ++j) {
+        HaloChannel& c = plan.halos[j];
+        if (!c.active || !c.params.labelInfluence.enabled) continue;
+        for (int i = 0; i < n; ++i) at(kLabelRowHalo, i)[j] = 0;
+        bool any = false;
+        for (const LabelWeight& w : c.params.labelInfluence.labels) {
+            const int i = resolveLabel(map, w.name, w.value);
+            if (i < 0) continue;
+            at(kLabelRowHalo, i)[j] = std::clamp(w.weight, 0.0, 1.0);
+            any = any || w.weight > 0;
+        }
+        if (any) plan.labelMask |= 1 << j;
+        else c.active = false;  // seeds nowhere
+    }
+    const double tint = std::clamp(scene.labels.tint, 0.0, 1.0);
+    if (tint > 0)
+        for (int i = 1; i < n; ++i) at(kLabelRowColor, i) = glm::dvec4(map.entries[std::size_t(i)].color * tint, tint);
+    bool display = tint > 0;
+    auto apply = [&](const LabelStyle& st, int i) {
+        if (st.shown() != 1.0 || (st.visible && st.solid > 0)) {
+            at(kLabelRowShow, i).r = std::clamp(st.shown(), 0.0, 1.0);
+            at(kLabelRowShow, i).g = st.visible ? std::clamp(st.solid, 0.0, 1.0) : 0.0;
+            display = true;
+        }
+        if (st.recolor) {
+            at(kLabelRowColor, i) = glm::dvec4(glm::clamp(st.color, 0.0, 1.0), 1.0);
+            display = true;
+        }
+    };
+    // A style named "*" applies to every label but the background; named ones override it.
+    for (const LabelStyle& st : scene.labels.styles)
+        if (st.name == kAllLabels)
+            for (int i = 1; i < n; ++i) apply(st, i);
+    for (const LabelStyle& st : scene.labels.styles) {
+        const int i = st.name == kAllLabels ? -1 : resolveLabel(map, st.name, st.value);
+        if (i >= 0) apply(st, i);
+    }
+    plan.labelDisplay = display;
+    if (!plan.usesLabels()) {
+        plan.labelCount = 0;
+        plan.labelTable.clear();
+    }
+}
+
+// Drops the channels planLabels made inactive from the masks.
+void recountMasks(FramePlan& plan) {
+    plan.occlusiveMask = plan.emissiveMask = 0;
+    plan.valueTables = plan.directionTables = plan.anyFocus = false;
+    for (int j = 0; j < kMaxHalos; ++j) {
+        const HaloChannel& c = plan.halos[j];
+        if (!c.active) continue;
+        (c.emissive ? plan.emissiveMask : plan.occlusiveMask) |= 1 << j;
+        plan.valueTables |= c.needsValueTable;
+        plan.directionTables |= c.needsDirectionTable;
+        plan.anyFocus |= c.params.focus.enabled;
+    }
+}
+
+} // namespace
+
 FramePlan makeFramePlan(const Scene& scene, const Volume& volume, int width, int height, double autoScale,
-                        const FrameWindow& window) {
+                        const FrameWindow& window, const LabelMap* labels) {
     FramePlan plan;
     plan.setup = makeFrameSetup(scene, volume, width, height, window);
     for (int j = 0; j < kMaxHalos && j < int(scene.halos.size()); ++j) {
@@ -38,6 +111,13 @@ FramePlan makeFramePlan(const Scene& scene, const Volume& volume, int width, int
         plan.directionTables |= c.needsDirectionTable;
         plan.anyFocus |= p.focus.enabled;
     }
+    if (labels && labels->dims == volume.dims()) {
+        planLabels(plan, scene, *labels);
+    } else {
+        for (HaloChannel& c : plan.halos)
+            if (c.active && c.params.labelInfluence.enabled) c = HaloChannel{};  // seeds nowhere
+    }
+    recountMasks(plan);
     const bool halos = plan.anyHalo();
     plan.M = halos ? std::max(1, scene.haloSettings.slicesPerGeneration) : std::max(1, plan.setup.sliceCount);
     plan.chunks = (plan.setup.sliceCount + plan.M - 1) / plan.M;

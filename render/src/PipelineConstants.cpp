@@ -1,5 +1,6 @@
 #include "halo/PipelineConstants.h"
 
+#include "halo/FramePlan.h"
 #include "halo/Halo.h"
 #include "halo/Scene.h"
 
@@ -53,6 +54,11 @@ std::vector<std::string> shaderConstantDefines() {
         i("UNIT_CHUNK_SEED", kUnitChunkSeed),
         i("UNIT_SPREAD_IN", kUnitSpreadIn),
         i("UNIT_H0", kUnitH0),
+        i("UNIT_LABELS", kUnitLabels),
+        i("UNIT_LABEL_TABLE", kUnitLabelTable),
+        i("LABEL_ROW_HALO", kLabelRowHalo),
+        i("LABEL_ROW_COLOR", kLabelRowColor),
+        i("LABEL_ROW_SHOW", kLabelRowShow),
         i("GENERATION_TILE", kGenerationTile),
         i("MAX_CLIP_PLANES", kMaxClipPlanes),
         i("BUFFER_DIRTY_TILES", kBufferDirtyTiles),

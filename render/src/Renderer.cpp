@@ -126,6 +126,17 @@ void Renderer::setVolume(std::shared_ptr<const Volume> vol) {
     d_->volume.upload(std::move(vol), max3DTextureSize());
 }
 
+const LabelMap* Renderer::labels() const { return d_->volume.labels(); }
+
+void Renderer::setLabels(std::shared_ptr<const LabelMap> labels) {
+    GLint units = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
+    if (labels && units <= kUnitLabelTable)
+        throw RenderError("label maps need " + std::to_string(kUnitLabelTable + 1) + " texture units; this GPU offers " +
+                          std::to_string(units));
+    d_->volume.uploadLabels(std::move(labels));
+}
+
 FrameStats Renderer::render(const Scene& scene, int width, int height, const RenderOptions& options) {
     Impl& d = *d_;
     if (!d.volume.volume()) throw RenderError("no volume loaded");
@@ -140,7 +151,8 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
 
     // 1. The plan and the scene's functions as tables.
     const Volume& vol = *d.volume.volume();
-    const FramePlan plan = makeFramePlan(scene, vol, width, height, d.volume.autoGradientScale(), options.window);
+    const FramePlan plan = makeFramePlan(scene, vol, width, height, d.volume.autoGradientScale(), options.window,
+                                         d.volume.labels());
     d.luts->bake(scene, plan);
     // 2. Rays clipped to the occupied bricks (and the crop box); passes scissored to the
     //    rectangle they and the halos' reach cover.

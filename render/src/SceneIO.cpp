@@ -162,6 +162,9 @@ HaloSharedSettings readHaloSettings(Obj& parent, int legacyReferenceSize) {
     return s;
 }
 
+LabelInfluence readLabelInfluence(Obj& o);
+json writeLabelInfluence(const LabelInfluence& li);
+
 HaloParams readHalo(const json& j, const std::string& path, const Ctx& c) {
     Obj o(j, path, c);
     HaloParams h;
@@ -217,6 +220,7 @@ HaloParams readHalo(const json& j, const std::string& path, const Ctx& c) {
     h.spread = o.number("spread", h.spread, 0, 1);
     h.profile = readRamp(o, "profile", ColorRamp({{0.0, {0, 0, 0, 0}}, {1.0, {0, 0, 0, 1}}}));
     h.opacityScale = o.number("opacityScale", h.opacityScale, 0, 100);
+    if (o.has("labelInfluence")) h.labelInfluence = readLabelInfluence(o);
     return h;
 }
 
@@ -244,6 +248,116 @@ json writeHalo(const HaloParams& h) {
     j["spread"] = h.spread;
     j["profile"] = writeRamp(h.profile);
     j["opacityScale"] = h.opacityScale;
+    if (h.labelInfluence.enabled || !h.labelInfluence.labels.empty()) j["labelInfluence"] = writeLabelInfluence(h.labelInfluence);
+    return j;
+}
+
+// A label named by "name" and/or "value" (LabelWeight, LabelStyle).
+void readLabelRef(Obj& o, std::string& name, int& value) {
+    name = o.string("name", "");
+    value = o.integer("value", -1, 0, 65535);
+    if (name.empty() && value < 0) o.ctx().fail(o.sub("name"), "a label needs a \"name\" or a \"value\"");
+}
+
+void writeLabelRef(json& j, const std::string& name, int value) {
+    if (!name.empty()) j["name"] = name;
+    if (value >= 0) j["value"] = value;
+}
+
+LabelInfluence readLabelInfluence(Obj& o) {
+    Obj li(o.at("labelInfluence"), o.sub("labelInfluence"), o.ctx());
+    LabelInfluence r;
+    r.enabled = li.boolean("enabled", true);
+    if (li.has("labels")) {
+        const json& arr = arrayAt(li, "labels");
+        for (std::size_t i = 0; i < arr.size(); ++i) {
+            Obj w(arr[i], li.sub("labels") + "[" + std::to_string(i) + "]", o.ctx());
+            LabelWeight lw;
+            readLabelRef(w, lw.name, lw.value);
+            lw.weight = w.number("weight", 1, 0, 1);
+            r.labels.push_back(lw);
+        }
+    }
+    return r;
+}
+
+json writeLabelInfluence(const LabelInfluence& li) {
+    json arr = json::array();
+    for (const LabelWeight& w : li.labels) {
+        json e = {{"weight", w.weight}};
+        writeLabelRef(e, w.name, w.value);
+        arr.push_back(e);
+    }
+    return {{"enabled", li.enabled}, {"labels", arr}};
+}
+
+// "labels": the label map (scenes only), its tables, the tint and the label styles.
+void readLabelSettings(Obj& root, LabelSettings& ls, const std::string& baseDir, bool files) {
+    if (!root.has("labels")) return;
+    Obj o(root.at("labels"), root.sub("labels"), root.ctx());
+    auto resolve = [&](std::string p) {
+        if (!baseDir.empty() && fs::path(p).is_relative()) p = (fs::path(baseDir) / p).lexically_normal().string();
+        return p;
+    };
+    if (files) {
+        ls.path = o.string("path", "");
+        if (o.has("path") && ls.path.empty()) o.ctx().fail(o.sub("path"), "empty");
+        if (!ls.path.empty()) ls.path = resolve(ls.path);
+        if (o.has("tables")) {
+            const json& arr = arrayAt(o, "tables");
+            for (std::size_t i = 0; i < arr.size(); ++i) {
+                if (!arr[i].is_string() || arr[i].get<std::string>().empty())
+                    o.ctx().fail(o.sub("tables") + "[" + std::to_string(i) + "]", "expected a file name");
+                ls.tables.push_back(resolve(arr[i].get<std::string>()));
+            }
+        }
+    }
+    ls.tint = o.number("tint", ls.tint, 0, 1);
+    if (o.has("styles")) {
+        const json& arr = arrayAt(o, "styles");
+        for (std::size_t i = 0; i < arr.size(); ++i) {
+            Obj so(arr[i], o.sub("styles") + "[" + std::to_string(i) + "]", o.ctx());
+            LabelStyle st;
+            readLabelRef(so, st.name, st.value);
+            st.visible = so.boolean("visible", st.visible);
+            st.opacity = so.number("opacity", st.opacity, 0, 1);
+            st.solid = so.number("solid", st.solid, 0, 1);
+            if (so.has("color")) {
+                st.recolor = true;
+                st.color = so.vec<3>("color", st.color, 0, 1);
+            }
+            ls.styles.push_back(st);
+        }
+    }
+}
+
+json writeLabelSettings(const LabelSettings& ls, const std::string& baseDir, bool files) {
+    json j = json::object();
+    auto rel = [&](std::string p) {
+        if (!baseDir.empty() && fs::path(p).is_absolute()) {
+            const fs::path r = fs::path(p).lexically_relative(fs::absolute(baseDir));
+            if (!r.empty()) p = r.string();
+        }
+        return p;
+    };
+    if (files) {
+        if (!ls.path.empty()) j["path"] = rel(ls.path);
+        if (!ls.tables.empty()) {
+            json t = json::array();
+            for (const auto& p : ls.tables) t.push_back(rel(p));
+            j["tables"] = t;
+        }
+    }
+    j["tint"] = ls.tint;
+    json st = json::array();
+    for (const LabelStyle& s : ls.styles) {
+        json e = {{"visible", s.visible}, {"opacity", s.opacity}};
+        if (s.solid > 0) e["solid"] = s.solid;
+        writeLabelRef(e, s.name, s.value);
+        if (s.recolor) e["color"] = vecJson<3>(s.color);
+        st.push_back(e);
+    }
+    j["styles"] = st;
     return j;
 }
 
@@ -403,6 +517,7 @@ Scene sceneFromJson(const std::string& text, const std::string& origin, const st
             s.haloSettings = readHaloSettings(root, version >= 3 ? kDefaultReferenceSize : std::min(s.width, s.height));
             s.halos = readHalos(root);
         }
+        readLabelSettings(root, s.labels, baseDir, true);  // version 4; older files have none
         // Version 1 has no halos: any "halos" key is reported as unknown by Obj.
     }
     if (report) *report = local;
@@ -469,6 +584,8 @@ std::string sceneToJson(const Scene& s, const std::string& baseDir) {
     json halos = json::array();
     for (const auto& h : s.halos) halos.push_back(writeHalo(h));
     j["halos"] = halos;
+    if (s.labels.any() || !s.labels.styles.empty() || s.labels.tint > 0)
+        j["labels"] = writeLabelSettings(s.labels, baseDir, true);
     return j.dump(2) + "\n";
 }
 
@@ -493,6 +610,10 @@ HaloPreset presetFromJson(const std::string& text, const std::string& origin, Re
         if (root.has("render")) {
             Obj r(root.at("render"), "$.render", c);
             if (r.has("shading")) { p.hasShading = true; p.shading = r.boolean("shading", true); }
+        }
+        if (root.has("labels")) {
+            p.hasLabelStyles = true;
+            readLabelSettings(root, p.labelStyles, "", false);
         }
     }
     if (report) *report = local;
@@ -530,6 +651,7 @@ std::string presetToJson(const HaloPreset& p) {
     for (const auto& h : p.halos) halos.push_back(writeHalo(h));
     j["halos"] = halos;
     if (p.hasShading) j["render"] = {{"shading", p.shading}};
+    if (p.hasLabelStyles) j["labels"] = writeLabelSettings(p.labelStyles, "", false);
     return j.dump(2) + "\n";
 }
 
@@ -539,6 +661,10 @@ void applyPreset(Scene& s, const HaloPreset& p) {
     s.halos = p.halos;
     s.haloSettings = p.settings;
     if (p.hasShading) s.render.shading = p.shading;
+    if (p.hasLabelStyles) {
+        s.labels.tint = p.labelStyles.tint;
+        s.labels.styles = p.labelStyles.styles;
+    }
 }
 
 namespace {

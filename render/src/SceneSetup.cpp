@@ -21,6 +21,21 @@ std::shared_ptr<Volume> loadSceneVolume(const VolumeSource& src, const std::func
     return v;
 }
 
+std::shared_ptr<LabelMap> loadSceneLabels(const LabelSettings& ls, const Volume& scan,
+                                          const std::function<bool(double)>& progress, std::string* notes) {
+    if (ls.path.empty()) return nullptr;
+    LabelLoadOptions o;
+    o.tables = ls.tables;
+    o.progress = progress;
+    auto m = std::make_shared<LabelMap>(loadLabelMap(ls.path, o));
+    checkLabelGrid(*m, scan);
+    if (notes) {
+        *notes += ls.path + ": " + std::to_string(m->entries.size() - 1) + " labels\n";
+        for (const auto& n : m->notes) *notes += n + "\n";
+    }
+    return m;
+}
+
 ContentBox visibleContent(const Volume& v, const ColorRamp& tf) {
     const glm::ivec3 d = v.dims();
     // A voxel counts when the baked table (as the renderers read it) is non-zero at its value

@@ -13,6 +13,7 @@
 namespace halo {
 
 class Volume;
+class LabelMap;
 struct Scene;
 
 /// Every buffer of the frame, for tests that must check them all (NaN, range).
@@ -28,6 +29,7 @@ struct CpuRenderOptions {
     int threads = 0;                          ///< 0: hardware concurrency
     std::function<bool(double)> progress;     ///< return false to cancel (throws Cancelled)
     FrameWindow window;                       ///< render one tile of a larger image (FrameSetup.h)
+    const LabelMap* labels = nullptr;         ///< the scene's label map, on the volume's grid
 };
 
 /// Renders the scene's volume, premultiplied RGBA; the background is composited unless the

@@ -5,6 +5,7 @@
 // slices fall into chunks of M, where the halo field lives, and how long fields wait (the depth
 // window). docs/halo-pipeline.md follows one halo through the stages that read it.
 #include <array>
+#include <vector>
 
 #include "halo/FrameSetup.h"
 #include "halo/Halo.h"
@@ -12,7 +13,19 @@
 namespace halo {
 
 class Volume;
+class LabelMap;
 struct Scene;
+
+/// Rows of the label tables (FramePlan::labelTable), each labelCount RGBA entries indexed by the
+/// label map's dense index.
+enum LabelRow {
+    kLabelRowHalo = 0,   ///< h_l of the four channels (1 for a channel without label influence)
+    kLabelRowColor = 1,  ///< rgb: the label's colour times its weight; a: that weight (how much it
+                         ///< replaces the transfer function's colour)
+    kLabelRowShow = 2,   ///< r: multiplies the transfer function's opacity (0 hidden); g: the
+                         ///< opacity the label has at least (LabelStyle::solid)
+    kLabelRows = 3
+};
 
 /// One halo channel of the frame (the RGBA channel j of the halo images).
 struct HaloChannel {
@@ -45,6 +58,15 @@ struct FramePlan {
     /// volume's box unless cropped, and the clip planes): the halos' reach, 2^N + 1 frame pixels,
     /// at the depth of the volume's centre. 0 when the scene lets cut faces seed halos.
     double cutFade = 0;
+    /// Labels (a label map loaded): bit j, channel j's seeds are weighted by its label influence;
+    /// labelDisplay, some label is hidden, tinted or recoloured. Both need labelTable, read at a
+    /// sample by blending the entries of its 8 nearest voxels' labels trilinearly.
+    int labelMask = 0;
+    bool labelDisplay = false;
+    int labelCount = 0;
+    std::vector<glm::dvec4> labelTable;  ///< kLabelRows x labelCount, row-major
+
+    bool usesLabels() const { return labelMask != 0 || labelDisplay; }
 
     bool anyHalo() const { return (occlusiveMask | emissiveMask) != 0; }
     /// Slices [chunkFirst(g), chunkLast(g)] make chunk g.
@@ -53,9 +75,12 @@ struct FramePlan {
 };
 
 /// The plan of a width x height frame (a window of a larger image if `window` says so).
+/// `labels` is the scene's label map when one is loaded: a halo limited to labels is inactive
+/// without one (it could seed nothing).
 /// `autoGradientScale` is the volume's automatic gradient scale when the caller has it cached;
 /// below 0 it is computed when a halo needs it.
 FramePlan makeFramePlan(const Scene& scene, const Volume& volume, int width, int height,
-                        double autoGradientScale = -1, const FrameWindow& window = {});
+                        double autoGradientScale = -1, const FrameWindow& window = {},
+                        const LabelMap* labels = nullptr);
 
 } // namespace halo

@@ -3,6 +3,7 @@
 // by the four halos of a scene. docs/halo-pipeline.md names the stages that use them.
 #include <array>
 #include <string>
+#include <vector>
 
 #include "halo/Curves.h"
 
@@ -19,6 +20,24 @@ struct FocusRegion {
     bool operator==(const FocusRegion&) const = default;
 };
 
+/// One label a halo's label influence names: by name (so a preset works on another case segmented
+/// with the same atlas), else by value; with a weight in [0, 1].
+struct LabelWeight {
+    std::string name;  ///< matched first (exact, then ignoring case)
+    int value = -1;    ///< used when the name is empty or the map has no such name
+    double weight = 1;
+    bool operator==(const LabelWeight&) const = default;
+};
+
+/// Label influence h_l: when enabled, the halo seeds only inside the labels listed, each with its
+/// weight (0 in every other label and the background); multiplied into h_v h_d h_p. The weights
+/// are blended trilinearly between voxels, so a label's edge seeds a smooth halo.
+struct LabelInfluence {
+    bool enabled = false;
+    std::vector<LabelWeight> labels;
+    bool operator==(const LabelInfluence&) const = default;
+};
+
 struct HaloParams {
     bool enabled = true;
     std::string name = "Halo";
@@ -29,6 +48,7 @@ struct HaloParams {
     bool linkToTransferFunction = false;
     AngularFunction directionalInfluence;
     FocusRegion focus;
+    LabelInfluence labelInfluence;
     // The scan lost which exponent is which; we read alpha = 0.125 on the gradient and beta = 32
     // on the contour term: seeds at contours only, no stripes (docs/halo-pipeline.md).
     double alpha = 0.125;      ///< exponent on the scaled gradient magnitude

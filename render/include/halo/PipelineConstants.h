@@ -55,6 +55,8 @@ enum TextureUnit : int {
     kUnitChunkSeed = 12,    ///< the seeds of the current chunk alone
     kUnitSpreadIn = 13,     ///< the previous spreading pass's output
     kUnitH0 = 14,           ///< the seed gradient H0
+    kUnitLabels = 15,       ///< the label map's dense indices, R16UI, nearest
+    kUnitLabelTable = 16,   ///< the label tables (FramePlan::labelTable), kLabelRows rows
 };
 
 /// Clip planes a scene may have (Clipping::planes).

@@ -16,6 +16,7 @@
 namespace halo {
 
 class Volume;
+class LabelMap;
 struct Scene;
 
 struct FrameStats {
@@ -62,6 +63,11 @@ public:
     /// stays in place then.
     void setVolume(std::shared_ptr<const Volume> volume);
     const Volume* volume() const;
+    /// Uploads a label map on the volume's grid (LabelMap.h); frames then apply the scene's label
+    /// styles and label influences. Null removes it; a new volume of another grid drops it.
+    /// Throws RenderError when the grid differs or the GPU lacks memory or texture units.
+    void setLabels(std::shared_ptr<const LabelMap> labels);
+    const LabelMap* labels() const;
 
     /// Renders a frame into the renderer's own target. Throws RenderError, Cancelled.
     FrameStats render(const Scene& scene, int width, int height, const RenderOptions& options = {});

@@ -78,8 +78,42 @@ struct Clipping {
     bool cropped() const { return cropLo != glm::dvec3(0) || cropHi != glm::dvec3(1); }
 };
 
+/// How one label shows: hidden or faded (its opacity multiplies the transfer function's), or
+/// recoloured (its colour replaces the transfer function's). Matched to the map's labels like
+/// LabelWeight: by name, else by value.
+/// The LabelStyle name that styles every label but the background (named styles override it).
+inline constexpr const char* kAllLabels = "*";
+
+struct LabelStyle {
+    std::string name;
+    int value = -1;
+    bool visible = true;
+    double opacity = 1;         ///< while visible: multiplies the transfer function's opacity
+    /// While visible: the label is at least this opaque whatever the transfer function (a
+    /// structure of low-contrast tissue shown as a solid).
+    double solid = 0;
+    double shown() const { return visible ? opacity : 0.0; }
+    bool recolor = false;
+    glm::dvec3 color{1, 1, 1};  ///< used when recolor is set
+    bool operator==(const LabelStyle&) const = default;
+};
+
+/// A segmentation beside the scan (LabelMap.h): where it is, and how its labels show.
+struct LabelSettings {
+    /// The label map file; empty: none. Absolute, or relative to the scene file's folder.
+    std::string path;
+    /// Colour tables / name lists; empty: those found beside the label file.
+    std::vector<std::string> tables;
+    /// How much every label takes its table colour over the transfer function's (0 none, 1 all).
+    double tint = 0;
+    std::vector<LabelStyle> styles;  ///< labels that differ from the default (visible, untinted)
+    bool operator==(const LabelSettings&) const = default;
+    bool any() const { return !path.empty(); }
+};
+
 struct Scene {
     VolumeSource volume;
+    LabelSettings labels;
     Clipping clipping;
     ColorRamp transferFunction;
     Camera camera;

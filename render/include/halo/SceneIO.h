@@ -14,9 +14,12 @@ constexpr const char* kPresetFormat = "halo-studio-halo-preset";
 /// Version 2: adds "halos" and "haloSettings". Version 1 files load with no halos.
 /// Version 3: halo widths are relative to the image (haloSettings.referenceSize, default 512);
 /// a version 2 file without "referenceSize" gets its saved output size, so it keeps its look.
-constexpr int kSceneVersion = 3;
+/// Version 4: adds "labels" (a label map, its tables, tint and label styles) and per halo
+/// "labelInfluence"; older files have neither and read as before.
+constexpr int kSceneVersion = 4;
 /// Preset version 2: the same for presets; a version 1 preset was made at the default size.
-constexpr int kPresetVersion = 2;
+/// Preset version 3: label influences and label styles, by label name (an atlas's names).
+constexpr int kPresetVersion = 3;
 
 struct ReadReport {
     /// Unknown keys and other things that were accepted but worth telling ("$.camera.foo: unknown key").
@@ -50,6 +53,9 @@ struct HaloPreset {
     /// Optional render overrides some styles need (the cartoon style turns shading off).
     bool hasShading = false;
     bool shading = true;
+    /// Label styles and tint (no files) for a case segmented with the same atlas.
+    bool hasLabelStyles = false;
+    LabelSettings labelStyles;
 };
 
 HaloPreset presetFromJson(const std::string& text, const std::string& origin,
@@ -57,7 +63,8 @@ HaloPreset presetFromJson(const std::string& text, const std::string& origin,
 HaloPreset readPresetFile(const std::string& path, ReadReport* report = nullptr);
 std::string presetToJson(const HaloPreset& p);
 void writePresetFile(const std::string& path, const HaloPreset& p);
-/// Replaces the scene's halos and halo settings with the preset's.
+/// Replaces the scene's halos and halo settings with the preset's (and its label styles and
+/// tint when it has them).
 void applyPreset(Scene& s, const HaloPreset& p);
 
 /// Built-in templates (resources/presets), by name.

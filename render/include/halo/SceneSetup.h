@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "halo/LabelMap.h"
 #include "halo/SceneIO.h"
 #include "halo/Volume.h"
 #include "halo/VolumeIO.h"
@@ -16,6 +17,11 @@ namespace halo {
 std::shared_ptr<Volume> loadSceneVolume(const VolumeSource& src,
                                         const std::function<bool(double)>& progress = {},
                                         std::string* notes = nullptr, const LoadOptions& options = {});
+/// Loads the label map a scene names (LabelSettings::path, with its tables) and checks that it lies
+/// on the scan's grid; null when the scene names none. Throws InputError naming the file.
+std::shared_ptr<LabelMap> loadSceneLabels(const LabelSettings& labels, const Volume& scan,
+                                          const std::function<bool(double)>& progress = {},
+                                          std::string* notes = nullptr);
 /// Fills the parts the scene file did not give from the volume: transfer function, camera
 /// orientation (standard view) and framing.
 void completeScene(Scene& s, const ReadReport& given, const Volume& v);

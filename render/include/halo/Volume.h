@@ -72,6 +72,8 @@ public:
     /// Free-form description of where the volume came from ("demo", a path, modality...).
     std::string source;
     std::string modality;
+    /// LPS position (mm) of the centre of voxel (0,0,0), where the file says (loadVolume sets it).
+    glm::dvec3 origin{0, 0, 0};
 
 private:
     glm::ivec3 dims_{0, 0, 0};

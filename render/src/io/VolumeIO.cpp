@@ -100,6 +100,7 @@ Volume loadVolume(const std::string& path, const LoadOptions& o, VolumeInfo* inf
         local = std::move(p.info);
     }
     local.type = v.type();
+    v.origin = local.origin;
     if (o.downsample > 1)
         local.notes.push_back("downsampled by " + std::to_string(o.downsample) + " (box filter) from " +
                               std::to_string(local.dims.x) + "x" + std::to_string(local.dims.y) + "x" +

@@ -19,6 +19,7 @@ set(HALO_IO_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/DicomReader.cpp
   ${CMAKE_CURRENT_LIST_DIR}/TiffReader.cpp
   ${CMAKE_CURRENT_LIST_DIR}/VolumeIO.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/LabelReader.cpp
 )
 set(HALO_IO_LIBRARIES ZLIB::ZLIB DCMTK::dcmdata DCMTK::dcmjpeg DCMTK::dcmjpls DCMTK::oflog DCMTK::ofstd
     tinyxml2::tinyxml2)

@@ -32,6 +32,14 @@ void LookupTables::bake(const Scene& scene, const FramePlan& plan) {
             for (int k = 0; k < 4; ++k) profile_[(std::size_t(j) * kProfileSize + i) * 4 + k] = float(col[k]);
         }
     }
+    if (plan.usesLabels()) {
+        if (labelCount_ != plan.labelCount) {
+            labelTex_ = gl::createTexture2D(plan.labelCount, kLabelRows, GL_RGBA32F, false);
+            labelCount_ = plan.labelCount;
+        }
+        const std::vector<glm::vec4> rows(plan.labelTable.begin(), plan.labelTable.end());
+        glTextureSubImage2D(labelTex_.id(), 0, 0, 0, plan.labelCount, kLabelRows, GL_RGBA, GL_FLOAT, rows.data());
+    }
     if (!plan.anyHalo()) return;
     glTextureSubImage1D(hvTex_.id(), 0, 0, kHvSize, GL_RGBA, GL_FLOAT, hv_.data());
     glTextureSubImage1D(hdTex_.id(), 0, 0, kHdSize, GL_RGBA, GL_FLOAT, hd_.data());
@@ -43,6 +51,7 @@ void LookupTables::bind() const {
     glBindTextureUnit(kUnitProfile, profileTex_.id());
     glBindTextureUnit(kUnitHv, hvTex_.id());
     glBindTextureUnit(kUnitHd, hdTex_.id());
+    if (labelTex_) glBindTextureUnit(kUnitLabelTable, labelTex_.id());
 }
 
 } // namespace halo::pipeline

@@ -15,7 +15,8 @@ namespace halo::pipeline {
 class LookupTables {
 public:
     LookupTables();
-    /// Bakes and uploads the tables the frame needs (halo tables only when a halo is active).
+    /// Bakes and uploads the tables the frame needs (halo tables only when a halo is active, the
+    /// label tables only when the plan uses labels).
     void bake(const Scene& scene, const FramePlan& plan);
     /// Binds the tables to their units (PipelineConstants.h).
     void bind() const;
@@ -26,7 +27,8 @@ public:
     const std::vector<float>& valueInfluence() const { return hv_; }
 
 private:
-    gl::Texture tfTex_, hvTex_, hdTex_, profileTex_;
+    gl::Texture tfTex_, hvTex_, hdTex_, profileTex_, labelTex_;
+    int labelCount_ = 0;
     std::vector<float> tf_, hv_, hd_, profile_;
 };
 

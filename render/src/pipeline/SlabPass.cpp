@@ -17,6 +17,8 @@ std::vector<std::string> slabFeatures(const Scene& scene, const FramePlan& plan)
     if (plan.valueTables) defs.push_back("HV_TEXTURE");
     if (plan.directionTables) defs.push_back("HD_TEXTURE");
     if (plan.anyFocus) defs.push_back("FOCUS");
+    if (plan.labelDisplay) defs.push_back("LABEL_DISPLAY");
+    if (plan.labelMask) defs.push_back("LABEL_MASK " + std::to_string(plan.labelMask));
     if (plan.cutFade > 0) {
         defs.push_back("CUT_FADE");
         defs.push_back("CUT_PLANES " + std::to_string(std::min(kMaxClipPlanes, int(plan.setup.planesEye.size()))));

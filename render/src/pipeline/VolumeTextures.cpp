@@ -4,6 +4,7 @@
 
 #include "halo/Error.h"
 #include "halo/FramePlan.h"
+#include "halo/LabelMap.h"
 #include "halo/PipelineConstants.h"
 #include "halo/Scene.h"
 #include "halo/Volume.h"
@@ -108,10 +109,37 @@ void VolumeTextures::upload(std::shared_ptr<const Volume> vol, int max3D) {
     gl::checkError("uploading the volume");
     values_ = std::move(t);
     gradients_.reset();
+    if (labels_ && labels_->dims != dm) {  // a new grid: the old labels no longer fit
+        labels_.reset();
+        labelTex_.reset();
+    }
     texels_ = std::move(texels);
     volume_ = std::move(vol);
     buildBricks();
     autoGradientScale_ = halo::autoGradientScale(*volume_);
+}
+
+void VolumeTextures::uploadLabels(std::shared_ptr<const LabelMap> labels) {
+    if (!labels) {
+        labels_.reset();
+        labelTex_.reset();
+        return;
+    }
+    if (!volume_ || labels->dims != volume_->dims())
+        throw RenderError("the label map's grid does not match the volume's");
+    const glm::ivec3 dm = labels->dims;
+    while (glGetError() != GL_NO_ERROR) {}
+    gl::Texture t = gl::createTexture(GL_TEXTURE_3D);
+    glTextureStorage3D(t.id(), 1, GL_R16UI, dm.x, dm.y, dm.z);
+    if (glGetError() == GL_OUT_OF_MEMORY) throw RenderError("not enough GPU memory for the label map");
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTextureSubImage3D(t.id(), 0, 0, 0, 0, dm.x, dm.y, dm.z, GL_RED_INTEGER, GL_UNSIGNED_SHORT, labels->voxels.data());
+    glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    for (GLenum w : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) glTextureParameteri(t.id(), w, GL_CLAMP_TO_EDGE);
+    gl::checkError("uploading the label map");
+    labelTex_ = std::move(t);
+    labels_ = std::move(labels);
 }
 
 void VolumeTextures::buildBricks() {
@@ -140,6 +168,7 @@ void VolumeTextures::bind(bool gradients) {
     if (gradients && !gradients_) gradients_ = makeGradientTexture(texels_, volume_->dims());
     glBindTextureUnit(kUnitVolume, values_.id());
     if (gradients_) glBindTextureUnit(kUnitGradient, gradients_.id());
+    if (labelTex_) glBindTextureUnit(kUnitLabels, labelTex_.id());
 }
 
 bool VolumeTextures::occupiedBox(const LookupTables& luts, const FramePlan& plan, glm::dvec3& boxLo, glm::dvec3& boxHi) const {

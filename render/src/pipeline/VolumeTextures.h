@@ -11,6 +11,7 @@
 
 namespace halo {
 class Volume;
+class LabelMap;
 struct FramePlan;
 }
 
@@ -27,6 +28,11 @@ public:
     /// The automatic gradient scale of the volume (Scene.h, autoGradientScale), computed once.
     double autoGradientScale() const { return autoGradientScale_; }
 
+    /// Uploads a label map on the volume's grid (dense indices, R16UI); null removes it. Throws
+    /// RenderError when its grid is not the volume's or GPU memory runs out (the previous stays).
+    void uploadLabels(std::shared_ptr<const LabelMap> labels);
+    const LabelMap* labels() const { return labels_.get(); }
+
     /// Binds the values (and, when `gradients` is set, the gradients, made on first use).
     void bind(bool gradients);
 
@@ -40,7 +46,8 @@ private:
 
     static constexpr int kBrick = 8;
     std::shared_ptr<const Volume> volume_;
-    gl::Texture values_, gradients_;
+    gl::Texture values_, gradients_, labelTex_;
+    std::shared_ptr<const LabelMap> labels_;
     std::vector<std::uint16_t> texels_;  // the uploaded values, kept to build the gradients
     double autoGradientScale_ = 1;
     // Min and max uploaded value of each brick, over the brick and a one-voxel apron (what
