@@ -3,10 +3,15 @@
 // halo on the AAL atlas's hippocampi lying around them and nowhere else.
 #include "TestUtil.h"
 
+#include "halo/Error.h"
 #include "halo/FramePlan.h"
 #include "halo/LabelMap.h"
 #include "halo/SceneIO.h"
 #include "halo/VolumeIO.h"
+
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -225,3 +230,192 @@ TEST(Labels, HippocampusHaloLiesAroundTheHippocampi) {
 }
 
 } // namespace
+
+// ---- label files --------------------------------------------------------------------------
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TempDir {
+    fs::path path;
+    TempDir() {
+        path = fs::temp_directory_path() / ("halo_labels_" + std::to_string(::getpid()) + "_" +
+                                            std::to_string(std::rand()));
+        fs::create_directories(path);
+    }
+    ~TempDir() { fs::remove_all(path); }
+    std::string file(const std::string& name, const std::string& bytes) const {
+        const fs::path p = path / name;
+        std::ofstream(p, std::ios::binary) << bytes;
+        return p.string();
+    }
+};
+
+// A 4x3x2 NRRD label map with the given header lines and raw samples.
+std::string nrrd(const std::string& type, const std::string& extra, const std::string& data,
+                 const std::string& spacing = "1 1 1") {
+    return "NRRD0004\ntype: " + type + "\ndimension: 3\nsizes: 4 3 2\nspacings: " + spacing +
+           "\nencoding: raw\nendian: little\n" + extra + "\n" + data;
+}
+
+std::string bytesOf(std::initializer_list<int> v) {
+    std::string s;
+    for (int x : v) s.push_back(char(x));
+    return s;
+}
+
+std::string expectInputError(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    ADD_FAILURE() << "no InputError";
+    return "";
+}
+
+} // namespace
+
+TEST(LabelFiles, SegNrrdNamesAndColoursAndTableFormats) {
+    TempDir t;
+    const std::string data = bytesOf({0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 5, 5, 0, 0, 0, 0, 5, 5, 5, 5, 0, 0, 0, 0});
+    const std::string seg = t.file("case.seg.nrrd", nrrd("uint8",
+        "Segment0_Name:=Tumour\nSegment0_Color:=1 0 0\nSegment0_LabelValue:=1\nSegment0_Layer:=0\n"
+        "Segment1_Name:=Nerve\nSegment1_Color:=0 0.5 1\nSegment1_LabelValue:=5\n", data));
+    const LabelMap m = loadLabelMap(seg);
+    ASSERT_EQ(m.entries.size(), 3u);
+    EXPECT_EQ(m.entries[1].value, 1);
+    EXPECT_EQ(m.entries[1].name, "Tumour");
+    EXPECT_EQ(m.entries[2].name, "Nerve");
+    EXPECT_NEAR(m.entries[2].color.b, 1.0, 1e-9);
+    EXPECT_EQ(m.voxelCounts[2], 6u);
+    EXPECT_EQ(m.at(2, 2, 0), 2);
+    EXPECT_EQ(m.indexOfName("nerve"), 2);
+
+    // A plain label map with an ITK-SNAP description, a FreeSurfer table and a name list.
+    const std::string map = t.file("plain.nrrd", nrrd("uint16", "", std::string(48, '\0')));
+    const std::string itk = t.file("snap.txt", "# ITK-SNAP Label Description File\n"
+                                               "    0     0    0    0        0  0  0    \"Clear Label\"\n"
+                                               "    7   255  128    0        1  1  1    \"Left hippocampus\"\n");
+    const std::string fsl = t.file("fs.ctbl", "#$Id$\n0 Unknown 0 0 0 0\n17 Left-Hippocampus 220 216 20 0\n");
+    const std::string names = t.file("names.txt", "1 Precentral_L 2001\n2 Precentral_R 2002\n");
+    const auto a = readLabelTable(itk);
+    ASSERT_EQ(a.size(), 2u);
+    EXPECT_EQ(a[1].name, "Left hippocampus");
+    EXPECT_NEAR(a[1].color.g, 128 / 255.0, 1e-9);
+    const auto b = readLabelTable(fsl);
+    ASSERT_EQ(b.size(), 2u);
+    EXPECT_EQ(b[1].value, 17);
+    EXPECT_NEAR(b[1].color.r, 220 / 255.0, 1e-9);
+    const auto c = readLabelTable(names);
+    ASSERT_EQ(c.size(), 2u);
+    EXPECT_EQ(c[1].name, "Precentral_R");
+    EXPECT_LT(c[1].color.r, 0);  // no colour in a name list
+    (void)map;
+}
+
+TEST(LabelFiles, AalTablesBesideTheAtlas) {
+    if (!test::sharedDataAvailable()) GTEST_SKIP() << "no shared data";
+    const LabelMap m = loadLabelMap(test::sharedData("nifti_ch2/aal.nii.gz"));
+    EXPECT_EQ(m.entries.size(), 117u);
+    EXPECT_EQ(m.entries[37].name, "Hippocampus_L");
+    EXPECT_EQ(m.entries[38].name, "Hippocampus_R");
+    EXPECT_EQ(m.notes.size(), 2u);  // the .txt names and the .lut colours
+    const auto lut = readLabelTable(test::sharedData("nifti_ch2/aal.nii.lut"));
+    ASSERT_EQ(lut.size(), 256u);
+    EXPECT_EQ(m.entries[37].color, lut[37].color);
+}
+
+TEST(LabelFiles, BadLabelMapsAndTablesAreRefusedWithTheFileAndTheProblem) {
+    TempDir t;
+    auto err = [&](const std::string& path, const std::string& what) {
+        const std::string msg = expectInputError([&] { loadLabelMap(path); });
+        EXPECT_NE(msg.find(path), std::string::npos) << msg;
+        EXPECT_NE(msg.find(what), std::string::npos) << msg;
+    };
+    err(t.file("trunc.nrrd", nrrd("uint8", "", std::string(10, '\1'))), "");
+    std::string floats;
+    for (int i = 0; i < 24; ++i) {
+        const float f = i == 5 ? 2.5f : 1.0f;
+        floats.append(reinterpret_cast<const char*>(&f), 4);
+    }
+    err(t.file("frac.nrrd", nrrd("float", "", floats)), "holds 2.5");
+    std::string shorts;
+    for (int i = 0; i < 24; ++i) {
+        const std::int16_t v = i == 3 ? -4 : 2;
+        shorts.append(reinterpret_cast<const char*>(&v), 2);
+    }
+    err(t.file("neg.nrrd", nrrd("short", "", shorts)), "holds -4");
+    err(t.file("layers.seg.nrrd", nrrd("uint8", "Segment0_Layer:=1\n", std::string(24, '\0'))), "layers");
+    auto tableErr = [&](const std::string& name, const std::string& text, const std::string& what) {
+        const std::string p = t.file(name, text);
+        const std::string msg = expectInputError([&] { readLabelTable(p); });
+        EXPECT_NE(msg.find(p), std::string::npos) << msg;
+        EXPECT_NE(msg.find(what), std::string::npos) << msg;
+    };
+    tableErr("bad1.txt", "1 A\nx B\n", ":2: 'x' is not a label value");
+    tableErr("bad2.txt", "1 A\n1 B\n", "listed twice");
+    tableErr("bad3.txt", "3 \"unterminated 1 2 3\n", "closing quote");
+    tableErr("bad4.txt", "4 Name 300 0 0 0\n", "'300' is not a colour component");
+    tableErr("bad5.txt", "4 a b c\n", "expected 'value name [code]'");
+    tableErr("bad6.txt", "# only a comment\n", "holds no labels");
+    tableErr("bad.lut", std::string(700, '\0'), "not an MRIcron colour table");
+    // A good map with a bad table named for it fails as a whole.
+    const std::string good = t.file("good.nrrd", nrrd("uint8", "", std::string(24, '\1')));
+    const std::string bad = t.file("good.nrrd.txt", "1 A\n1 B\n");
+    const std::string msg = expectInputError([&] { loadLabelMap(good); });
+    EXPECT_NE(msg.find(bad), std::string::npos) << msg;
+}
+
+TEST(LabelFiles, AGridThatIsNotTheScansIsRefused) {
+    TempDir t;
+    const std::string p = t.file("labels.nrrd", nrrd("uint8", "", std::string(24, '\1')));
+    const LabelMap m = loadLabelMap(p);
+    Volume scan({4, 3, 2}, VoxelType::UInt8);
+    EXPECT_NO_THROW(checkLabelGrid(m, scan));
+    Volume other({4, 3, 3}, VoxelType::UInt8);
+    EXPECT_NE(expectInputError([&] { checkLabelGrid(m, other); }).find("voxels"), std::string::npos);
+    scan.setSpacing({1, 1, 2});
+    EXPECT_NE(expectInputError([&] { checkLabelGrid(m, scan); }).find("spacing"), std::string::npos);
+    scan.setSpacing({1, 1, 1});
+    scan.setDirection(glm::dmat3(glm::dvec3(-1, 0, 0), glm::dvec3(0, 1, 0), glm::dvec3(0, 0, 1)));
+    EXPECT_NE(expectInputError([&] { checkLabelGrid(m, scan); }).find("direction"), std::string::npos);
+    scan.setDirection(glm::dmat3(1.0));
+    scan.origin = {0, 0, 5};
+    EXPECT_NE(expectInputError([&] { checkLabelGrid(m, scan); }).find("origin"), std::string::npos);
+}
+
+TEST(LabelFiles, ScenesAndPresetsKeepLabelsAndInfluences) {
+    Scene s = defaultScene(makeDemoVolume(16));
+    s.labels.path = "/data/case/labels.nii.gz";
+    s.labels.tables = {"/data/case/labels.txt"};
+    s.labels.tint = 0.3;
+    s.labels.styles = {{.name = "*", .opacity = 0.1},
+                       {.name = "Tumour", .value = 4, .solid = 0.8, .recolor = true, .color = {1, 0, 0}},
+                       {.value = 9, .visible = false}};
+    HaloParams h;
+    h.labelInfluence = {true, {{"Tumour", -1, 1.0}, {"", 12, 0.5}}};
+    s.halos = {h};
+    const Scene back = sceneFromJson(sceneToJson(s), "roundtrip");
+    EXPECT_EQ(back.labels, s.labels);
+    EXPECT_EQ(back.halos[0].labelInfluence, s.halos[0].labelInfluence);
+    // Relative to the scene file's folder.
+    const std::string rel = sceneToJson(s, "/data");
+    EXPECT_NE(rel.find("\"case/labels.nii.gz\""), std::string::npos);
+    EXPECT_EQ(sceneFromJson(rel, "rel", "/data").labels.path, s.labels.path);
+    // Bad fields name their JSON path.
+    std::string bad = sceneToJson(s);
+    bad.replace(bad.find("\"weight\": 0.5"), 13, "\"weight\": 2");
+    EXPECT_NE(expectInputError([&] { sceneFromJson(bad, "bad.json"); }).find("labelInfluence.labels[1].weight"),
+              std::string::npos);
+    // The preset names its labels and keeps its styles (no files).
+    const HaloPreset p = builtinPreset("hippocampus-halo");
+    ASSERT_TRUE(p.hasLabelStyles);
+    EXPECT_EQ(p.halos[0].labelInfluence.labels[0].name, "Hippocampus_L");
+    EXPECT_TRUE(p.labelStyles.path.empty());
+    Scene withPreset = s;
+    applyPreset(withPreset, p);
+    EXPECT_EQ(withPreset.labels.path, s.labels.path);
+    EXPECT_EQ(withPreset.labels.styles, p.labelStyles.styles);
+}

@@ -103,7 +103,7 @@ std::vector<LabelEntry> readSegNrrdSegments(const std::string& path) {
     const io::TextHeader h = io::readTextHeader(path, io::TextHeader::Style::Nrrd);
     std::map<int, LabelEntry> segs;
     std::map<int, bool> haveValue;
-    for (const auto& [key, value] : h.fields) {
+    for (const auto& [key, value] : h.keyValues) {
         if (key.rfind("segment", 0) != 0) continue;
         std::size_t i = 7;
         while (i < key.size() && std::isdigit(static_cast<unsigned char>(key[i]))) ++i;

@@ -59,7 +59,10 @@ bool parse(const std::string& path, const std::string& text, bool wholeFile, Tex
                 return true;
             }
             if (t.empty() || t[0] == '#') continue;
-            if (line.find(":=") != std::string::npos) continue; // key/value pairs: not ours
+            if (const std::size_t kv = line.find(":="); kv != std::string::npos) {  // key/value pairs
+                h.keyValues.emplace_back(lower(trim(line.substr(0, kv))), trim(line.substr(kv + 2)));
+                continue;
+            }
             const std::size_t c = line.find(": ");
             if (c == std::string::npos) {
                 // "field:" with an empty value is tolerated only at the end of a line

@@ -16,6 +16,7 @@ struct TextHeader {
     };
     std::string firstLine;
     std::vector<std::pair<std::string, std::string>> fields; ///< keys lower-cased and trimmed
+    std::vector<std::pair<std::string, std::string>> keyValues; ///< NRRD "key:=value" pairs, keys lower-cased
     std::vector<std::string> trailing; ///< lines after a "data file: LIST"/"ElementDataFile = LIST"
     bool blankLineEnded = false;       ///< NRRD: a blank line ended the header
     std::uint64_t dataOffset = 0;      ///< first byte after the header
