@@ -74,6 +74,7 @@ TEST_P(LabelGlVsCpu, MatchesReference) {
     s.camera.projection = c.perspective ? Projection::Perspective : Projection::Orthographic;
     s.camera.fitTight(v->extent(), 64.0 / 56.0);
     s.haloSettings.spreadingPasses = 3;
+    s.labels.path = labels->path;
     c.setup(s);
     r.render(s, s.width, s.height);
     const Image gl = r.readImage();
@@ -127,6 +128,7 @@ TEST(Labels, PlanLeavesOutWhatTheSceneDoesNotUse) {
     const Volume v = makeDemoVolume(24);
     const auto labels = geometricLabels(v);
     Scene s = test::sceneFor(v, 32, 32);
+    s.labels.path = labels->path;
     HaloParams h = glow(HaloType::Emissive, {1, 1, 1});
     s.halos = {h};
     FramePlan p = makeFramePlan(s, v, 32, 32, -1, {}, labels.get());
@@ -162,6 +164,7 @@ TEST(Labels, HippocampusHaloLiesAroundTheHippocampi) {
     ASSERT_GE(labels->indexOfName("Hippocampus_L"), 1);
     const int size = 192;
     Scene s = test::sceneFor(*v, size, size);
+    s.labels.path = labels->path;
     s.camera.setStandardView(StandardView::Inferior, v->extent());
     test::applyTemplate(s, "hippocampus-halo");
     Renderer& r = test::renderer();

@@ -18,6 +18,7 @@ add_library(halo_widgets STATIC
   FocusPanel.cpp
   RenderSettingsPanel.cpp
   ClippingPanel.cpp
+  LabelsPanel.cpp
 )
 set_target_properties(halo_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(halo_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

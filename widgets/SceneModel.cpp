@@ -10,15 +10,23 @@ SceneModel::SceneModel(QObject* parent) : QObject(parent), undo_(new QUndoStack(
 
 SceneModel::~SceneModel() = default;
 
-void SceneModel::setDocument(const halo::Scene& scene, std::shared_ptr<const halo::Volume> volume) {
+void SceneModel::setLabels(std::shared_ptr<const halo::LabelMap> labels) {
+    labels_ = std::move(labels);
+    emit labelsChanged();
+}
+
+void SceneModel::setDocument(const halo::Scene& scene, std::shared_ptr<const halo::Volume> volume,
+                             std::shared_ptr<const halo::LabelMap> labels) {
     undo_->clear();
-    const bool newVolume = volume != volume_;
+    const bool newVolume = volume != volume_, newLabels = labels != labels_;
     scene_ = scene;
     volume_ = std::move(volume);
+    labels_ = std::move(labels);
     clampCurrentHalo();
     if (currentHalo_ < 0 && !scene_.halos.empty()) currentHalo_ = 0;
     undo_->setClean();
     if (newVolume) emit volumeChanged();
+    if (newLabels) emit labelsChanged();
     emit sceneChanged();
     emit currentHaloChanged(currentHalo_);
 }

@@ -8,6 +8,7 @@
 #include <QObject>
 #include <QString>
 
+#include "halo/LabelMap.h"
 #include "halo/Scene.h"
 #include "halo/Volume.h"
 
@@ -23,10 +24,20 @@ public:
 
     const halo::Scene& scene() const { return scene_; }
     const std::shared_ptr<const halo::Volume>& volume() const { return volume_; }
+    /// The label map loaded for the scene's LabelSettings::path (null: none). Frames use it while
+    /// the scene names it (an undone "Open label map" leaves it loaded, unused).
+    const std::shared_ptr<const halo::LabelMap>& labels() const { return labels_; }
+    /// The label map when the scene uses it, else null.
+    const halo::LabelMap* activeLabels() const {
+        return labels_ && scene_.labels.path == labels_->path ? labels_.get() : nullptr;
+    }
+    /// A label map was loaded (for the scene's path; the caller records the path as an edit).
+    void setLabels(std::shared_ptr<const halo::LabelMap> labels);
     QUndoStack* undoStack() const { return undo_; }
 
     /// Replaces the whole document (a file was opened): clears the undo history, marks it clean.
-    void setDocument(const halo::Scene& scene, std::shared_ptr<const halo::Volume> volume);
+    void setDocument(const halo::Scene& scene, std::shared_ptr<const halo::Volume> volume,
+                     std::shared_ptr<const halo::LabelMap> labels = nullptr);
 
     /// Applies `change` to a copy of the scene and pushes it as one undo step named `text`.
     /// Nothing is pushed when the scene does not change. Inside an interaction, edits with the
@@ -55,6 +66,7 @@ public:
 signals:
     void sceneChanged();
     void volumeChanged();
+    void labelsChanged();
     void currentHaloChanged(int index);
     void interactionChanged(bool interacting);
 
@@ -63,6 +75,7 @@ private:
 
     halo::Scene scene_;
     std::shared_ptr<const halo::Volume> volume_;
+    std::shared_ptr<const halo::LabelMap> labels_;
     QUndoStack* undo_;
     int currentHalo_ = -1;
     int interactionDepth_ = 0;

@@ -57,8 +57,22 @@ Document loadSceneDocument(const QString& path, const Progress& progress) {
     std::string notes;
     d.volume = halo::loadSceneVolume(d.scene.volume, progress, &notes);
     if (!notes.empty()) d.warnings << QString::fromStdString(notes).trimmed();
+    notes.clear();
+    d.labels = halo::loadSceneLabels(d.scene.labels, *d.volume, progress, &notes);
+    for (const auto& w : halo::labelWarnings(d.scene, d.labels.get())) d.warnings << QString::fromStdString(w);
     halo::completeScene(d.scene, report, *d.volume);
     return d;
+}
+
+std::shared_ptr<halo::LabelMap> loadLabelDocument(const QString& path, const halo::Volume& volume,
+                                                  const Progress& progress) {
+    halo::LabelSettings ls;
+    ls.path = QFileInfo(path).absoluteFilePath().toStdString();
+    return halo::loadSceneLabels(ls, volume, progress);
+}
+
+QString labelFileFilter() {
+    return QObject::tr("Label maps (*.nii *.nii.gz *.nrrd *.nhdr *.seg.nrrd *.mha *.mhd);;All files (*)");
 }
 
 Document loadVolumeDocument(const QString& path, const halo::Scene& style, const Progress& progress,
@@ -70,6 +84,8 @@ Document loadVolumeDocument(const QString& path, const halo::Scene& style, const
     d.scene.volume.path = QFileInfo(path).absoluteFilePath().toStdString();
     d.scene.camera = halo::Camera{};
     d.scene.camera.projection = style.camera.projection;
+    d.scene.labels.path.clear();  // another scan: the old label map does not lie on its grid
+    d.scene.labels.tables.clear();
     std::string notes;
     d.volume = halo::loadSceneVolume(d.scene.volume, progress, &notes, options);
     if (!notes.empty()) d.warnings << QString::fromStdString(notes).trimmed();

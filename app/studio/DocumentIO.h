@@ -7,6 +7,7 @@
 #include <QString>
 #include <QStringList>
 
+#include "halo/LabelMap.h"
 #include "halo/Scene.h"
 #include "halo/SceneIO.h"
 #include "halo/Volume.h"
@@ -22,6 +23,7 @@ FileKind classifyFile(const QString& path);
 struct Document {
     halo::Scene scene;
     std::shared_ptr<halo::Volume> volume;
+    std::shared_ptr<halo::LabelMap> labels;  ///< the scene's label map, when it names one
     QStringList warnings;  ///< unknown keys, reader notes
 };
 
@@ -67,6 +69,13 @@ using LoadRunner = std::function<bool(const QString& title, const std::function<
 /// too large and not downsampled. The caller's document is untouched until it takes `out`.
 bool openDocument(const QString& path, FileKind kind, const halo::Scene& style, const OpenQuestions& ask,
                   const GpuLimits& gpu, const LoadRunner& run, Document& out, QString* refusal);
+
+/// Loads a label map for `scene`'s volume (checked against its grid). Throws halo::InputError
+/// naming the file, or halo::Cancelled.
+std::shared_ptr<halo::LabelMap> loadLabelDocument(const QString& path, const halo::Volume& volume,
+                                                  const Progress& progress);
+/// The label maps and tables the label dialogs offer.
+QString labelFileFilter();
 
 /// The extensions the open dialog offers, as a Qt filter list.
 QString openFileFilter();

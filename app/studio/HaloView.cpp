@@ -49,6 +49,10 @@ HaloView::HaloView(SceneModel* model, QWidget* parent)
         syncVolume();
         sceneChanged();
     });
+    connect(model_, &SceneModel::labelsChanged, this, [this] {
+        syncVolume();
+        sceneChanged();
+    });
     connect(model_, &SceneModel::interactionChanged, this, [this](bool on) {
         if (on) service_->cancelViewFrames();
         else idle_.start();
@@ -109,9 +113,15 @@ halo::Scene HaloView::viewScene() const {
 }
 
 void HaloView::syncVolume() {
-    if (!ready() || !model_->volume() || service_->volume() == model_->volume().get()) return;
+    if (!ready() || !model_->volume()) return;
     QString err;
-    if (!uploadVolume(model_->volume(), &err)) emit errorOccurred(tr("Volume"), err);
+    if (service_->volume() != model_->volume().get() && !uploadVolume(model_->volume(), &err))
+        emit errorOccurred(tr("Volume"), err);
+    // The label map follows the volume (a new grid drops it on the renderer).
+    const auto& labels = model_->labels();
+    if (service_->volume() == model_->volume().get() && service_->labels() != labels.get() &&
+        !service_->setLabels(labels, &err))
+        emit errorOccurred(tr("Labels"), err);
 }
 
 bool HaloView::canUpload(const std::shared_ptr<const halo::Volume>& v) const {
@@ -293,7 +303,15 @@ bool HaloView::placeFocusAt(QPointF pos) {
         h.focus.enabled = true;
     }, kKeyFocus);
     focusDepth_ = halo::projectToView(model_->scene(), *v, p, width(), height()).z;
-    emit statusMessage(tr("Focus at (%1, %2, %3) mm").arg(p.x, 0, 'f', 1).arg(p.y, 0, 'f', 1).arg(p.z, 0, 'f', 1));
+    QString where;
+    if (const halo::LabelMap* labels = model_->activeLabels()) {
+        // The label at the picked point: world -> texture coordinates of the box.
+        const glm::dvec3 t = glm::inverse(halo::sceneAxes(model_->scene(), *v)) * p / v->extent() + 0.5;
+        const int l = labels->atTexture(t);
+        if (l > 0) where = tr(" in %1 (label %2)").arg(QString::fromStdString(labels->entries[std::size_t(l)].name))
+                               .arg(labels->entries[std::size_t(l)].value);
+    }
+    emit statusMessage(tr("Focus at (%1, %2, %3) mm%4").arg(p.x, 0, 'f', 1).arg(p.y, 0, 'f', 1).arg(p.z, 0, 'f', 1).arg(where));
     return true;
 }
 

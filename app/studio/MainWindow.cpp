@@ -47,6 +47,7 @@
 #include "halo/Image.h"
 #include "halo/SceneIO.h"
 #include "halo/SceneSetup.h"
+#include "LabelsPanel.h"
 #include "halo/VolumeIO.h"
 #include "StudioSettings.h"
 
@@ -64,7 +65,7 @@ constexpr DockName kDockNames[] = {
     {"ValueInfluenceDock", "value-influence"},     {"DirectionDock", "direction"},
     {"ProfileDock", "profile"},                    {"FocusDock", "focus"},
     {"RenderSettingsDock", "render"},              {"HistoryDock", "history"},
-    {"ClippingDock", "clipping"},
+    {"ClippingDock", "clipping"},                  {"LabelsDock", "labels"},
 };
 } // namespace
 
@@ -138,6 +139,9 @@ void MainWindow::buildDocks() {
     auto* clippingPanel = new ClippingPanel(model_);
     connect(clippingPanel, &ClippingPanel::dragInViewRequested, this, [this] { view_->setTool(HaloView::Tool::Cut); });
     auto* clipping = addDock(clippingPanel, "ClippingDock", tr("Clipping"), Qt::LeftDockWidgetArea);
+    auto* labelsPanel = new LabelsPanel(model_);
+    connect(labelsPanel, &LabelsPanel::openRequested, this, &MainWindow::openLabelsInteractive);
+    auto* labels = addDock(labelsPanel, "LabelsDock", tr("Labels"), Qt::RightDockWidgetArea);
     auto* tf = addDock(new TransferFunctionPanel(model_), "TransferFunctionDock", tr("Transfer function"), Qt::RightDockWidgetArea);
     auto* profile = addDock(new ProfilePanel(model_), "ProfileDock", tr("Profile"), Qt::RightDockWidgetArea);
     auto* value = addDock(new ValueInfluencePanel(model_), "ValueInfluenceDock", tr("Value influence"), Qt::RightDockWidgetArea);
@@ -148,6 +152,7 @@ void MainWindow::buildDocks() {
     focus->raise();
     tabifyDockWidget(profile, value);
     tabifyDockWidget(value, direction);
+    tabifyDockWidget(direction, labels);
     profile->raise();
     resizeDocks({halos, focus}, {420, 380}, Qt::Vertical);
     resizeDocks({tf, profile}, {330, 470}, Qt::Vertical);
@@ -212,10 +217,59 @@ void MainWindow::setDocument(Document d, const QString& path) {
         showError(tr("Volume"), err);
         return;
     }
-    model_->setDocument(d.scene, d.volume);
+    model_->setDocument(d.scene, d.volume, d.labels);
     documentPath_ = path;
     updateTitle();
     if (!d.warnings.isEmpty()) statusBar()->showMessage(d.warnings.join("; "), 10000);
+}
+
+bool MainWindow::openLabels(const QString& path) {
+    const auto& vol = model_->volume();
+    if (!vol) return false;
+    QProgressDialog dlg(tr("Opening %1").arg(QFileInfo(path).fileName()), tr("Cancel"), 0, 1000, this);
+    dlg.setWindowModality(Qt::WindowModal);
+    dlg.setMinimumDuration(400);
+    std::shared_ptr<halo::LabelMap> labels;
+    QString failure;
+    try {
+        labels = loadLabelDocument(path, *vol, [&](double f) {
+            dlg.setValue(int(f * 1000));
+            QCoreApplication::processEvents();
+            return !dlg.wasCanceled();
+        });
+    } catch (const halo::Cancelled&) {
+        statusBar()->showMessage(tr("Cancelled"), 4000);
+        return false;
+    } catch (const std::exception& e) {
+        failure = QString::fromStdString(e.what());
+    }
+    dlg.reset();
+    dlg.close();
+    if (!failure.isEmpty()) {
+        showError(tr("Label map"), failure);
+        return false;
+    }
+    const std::string p = labels->path;
+    model_->setLabels(labels);
+    model_->edit(tr("Open label map"), [&](halo::Scene& s) {
+        s.labels.path = p;
+        s.labels.tables.clear();
+    });
+    QStringList notes;
+    for (const auto& n : labels->notes) notes << QString::fromStdString(n);
+    statusBar()->showMessage(tr("%1 labels. %2").arg(labels->entries.size() - 1).arg(notes.join("; ")), 10000);
+    if (QDockWidget* d = dock("labels")) {
+        d->show();
+        d->raise();
+    }
+    return true;
+}
+
+void MainWindow::openLabelsInteractive() {
+    const QString p = QFileDialog::getOpenFileName(this, tr("Open a label map"), lastFolder("labels"), labelFileFilter());
+    if (p.isEmpty()) return;
+    rememberFolder("labels", p);
+    openLabels(p);
 }
 
 OpenQuestions MainWindow::openQuestions() {

@@ -25,6 +25,7 @@ struct StartOptions {
     QString screenshot;        ///< save the window once the first full frame is drawn, then quit
     QString dock;              ///< dock to raise (object name or short name)
     QString templateName;      ///< built-in template name or preset file applied at start
+    QString labels;            ///< label map opened at start, for the volume
     int demoSize = 192;
     QSize windowSize;          ///< empty: the saved geometry or a default
     int halo = -1;             ///< halo to select
@@ -50,6 +51,9 @@ public:
 
     /// Opens a volume, scene, figure or preset; false (and a message) when it cannot.
     bool openPath(const QString& path);
+    /// Loads a label map for the current volume and records it in the scene (one undo step);
+    /// false (and a message naming the file and the problem) when it cannot.
+    bool openLabels(const QString& path);
     bool saveSceneTo(const QString& path);
     /// Applies a built-in template or a preset file as one undo step.
     bool applyTemplate(const QString& nameOrFile);
@@ -97,6 +101,7 @@ private:
     void saveScene(bool saveAs);
     void exportFigureInteractive();
     void importPreset();
+    void openLabelsInteractive();
     void exportPreset();
     void standardView(int view);
     void resetView();

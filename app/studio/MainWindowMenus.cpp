@@ -51,6 +51,7 @@ void MainWindow::buildFileMenu() {
         rememberFolder("open", QFileInfo(p).absolutePath());
         openPath(p);
     });
+    file->addAction(tr("Open &label map…"), this, &MainWindow::openLabelsInteractive);
     recentMenu_ = file->addMenu(tr("Open &recent"));
     file->addSeparator();
     file->addAction(tr("&Save scene"), QKeySequence::Save, this, [this] { saveScene(false); });

@@ -39,6 +39,10 @@ void MainWindow::startup() {
             showError(tr("Demo"), QString::fromStdString(e.what()));
         }
     }
+    if (!opt_.labels.isEmpty()) {
+        openLabels(opt_.labels);
+        model_->undoStack()->setClean();
+    }
     if (!opt_.templateName.isEmpty()) {
         applyTemplate(opt_.templateName);
         model_->undoStack()->setClean();

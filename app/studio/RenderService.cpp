@@ -210,6 +210,37 @@ bool RenderService::setVolume(std::shared_ptr<const halo::Volume> v, QString* er
     return true;
 }
 
+bool RenderService::setLabels(std::shared_ptr<const halo::LabelMap> labels, QString* error) {
+    if (!ok()) {
+        if (error) *error = error_;
+        return false;
+    }
+    if (labels == labels_) return true;
+    std::promise<QString> done;
+    auto f = done.get_future();
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        cancelView_ = true;
+        view_.reset();
+        tasks_.push_back([this, labels, &done] {
+            try {
+                renderer_->setLabels(labels);
+                done.set_value({});
+            } catch (const std::exception& e) {
+                done.set_value(QString::fromStdString(e.what()));
+            }
+        });
+    }
+    wake_.notify_all();
+    const QString msg = f.get();
+    if (!msg.isEmpty()) {
+        if (error) *error = msg;
+        return false;
+    }
+    labels_ = std::move(labels);
+    return true;
+}
+
 quint64 RenderService::requestFrame(const halo::Scene& s, int w, int h, FrameKind kind, quint64 revision) {
     const quint64 id = nextId_++;
     {

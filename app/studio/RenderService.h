@@ -23,6 +23,7 @@
 
 #include "halo/Image.h"
 #include "halo/Layers.h"
+#include "halo/LabelMap.h"
 #include "halo/Renderer.h"
 #include "halo/Scene.h"
 
@@ -62,6 +63,9 @@ public:
     /// with the renderer's message when the GPU cannot hold the volume; the old one stays.
     bool setVolume(std::shared_ptr<const halo::Volume> v, QString* error);
     const halo::Volume* volume() const { return volume_.get(); }
+    /// The label map on the worker's renderer (null removes it), like setVolume.
+    bool setLabels(std::shared_ptr<const halo::LabelMap> labels, QString* error);
+    const halo::LabelMap* labels() const { return labels_.get(); }
 
     /// A view frame of `kind` Preview or Full; replaces a view request still waiting.
     quint64 requestFrame(const halo::Scene& s, int w, int h, FrameKind kind, quint64 revision);
@@ -104,6 +108,7 @@ private:
     FrameKind runningKind_ = FrameKind::Preview;  // guarded by mutex_
     halo::Renderer* renderer_ = nullptr;          // the worker's
     std::shared_ptr<const halo::Volume> volume_;  // GUI thread's view of what is uploaded
+    std::shared_ptr<const halo::LabelMap> labels_;
     QString error_, description_;
     int maxTexture_ = 2048;
 };

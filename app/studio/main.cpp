@@ -31,8 +31,9 @@ int main(int argc, char** argv) {
     cli.addVersionOption();
     cli.addPositionalArgument("FILE", "A volume, a scene (.json), a figure carrying a scene, or a halo preset.", "[FILE]");
     const QCommandLineOption screenshot("screenshot", "Save an image of the main window once the first full frame is drawn, then quit.", "FILE");
-    const QCommandLineOption dock("dock", "Raise a dock: transfer-function, halos, value-influence, direction, profile, focus, render, history, clipping.", "NAME");
+    const QCommandLineOption dock("dock", "Raise a dock: transfer-function, halos, value-influence, direction, profile, focus, render, history, clipping, labels.", "NAME");
     const QCommandLineOption templ("template", "Apply a built-in template (see the Templates menu) or a preset file at start.", "NAME");
+    const QCommandLineOption labels("labels", "Open this label map (on the volume's grid) at start.", "FILE");
     const QCommandLineOption demoSize("demo-size", "Size of the built-in demo volume (8 to 1024; default 192).", "N", "192");
     const QCommandLineOption windowSize("window-size", "Window size, e.g. 1400x900.", "WxH");
     const QCommandLineOption halo("halo", "Select this halo (0 to 3) at start.", "INDEX");
@@ -42,7 +43,7 @@ int main(int argc, char** argv) {
     const QCommandLineOption noRestore("no-restore", "Do not offer to restore an autosave.");
     const QCommandLineOption exportOut("export", "Export the figure through Export figure's path (PNG, TIFF, EXR, JPEG by extension), then quit.", "OUT");
     const QCommandLineOption exportSize("export-size", "Size of the exported figure (default: the scene's output size).", "WxH");
-    for (const auto& o : {screenshot, dock, templ, demoSize, windowSize, halo, focus, focusTool, resetLayout, noRestore,
+    for (const auto& o : {screenshot, dock, templ, labels, demoSize, windowSize, halo, focus, focusTool, resetLayout, noRestore,
                           exportOut, exportSize})
         cli.addOption(o);
     cli.process(app);
@@ -57,6 +58,7 @@ int main(int argc, char** argv) {
     opt.screenshot = cli.value(screenshot);
     opt.dock = cli.value(dock);
     opt.templateName = cli.value(templ);
+    opt.labels = cli.value(labels);
     bool ok = false;
     opt.demoSize = cli.value(demoSize).toInt(&ok);
     if (!ok || opt.demoSize < 8 || opt.demoSize > 1024) {

@@ -111,7 +111,7 @@ FramePlan makeFramePlan(const Scene& scene, const Volume& volume, int width, int
         plan.directionTables |= c.needsDirectionTable;
         plan.anyFocus |= p.focus.enabled;
     }
-    if (labels && labels->dims == volume.dims()) {
+    if (labels && scene.labels.any() && labels->dims == volume.dims()) {
         planLabels(plan, scene, *labels);
     } else {
         for (HaloChannel& c : plan.halos)

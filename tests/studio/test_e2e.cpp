@@ -12,6 +12,7 @@
 #include <QTextBrowser>
 #include <QDockWidget>
 #include <QDropEvent>
+#include <QFile>
 #include <QFileInfo>
 #include <QMimeData>
 #include <QSettings>
@@ -444,6 +445,62 @@ private slots:
         QTest::keyClick(v, Qt::Key_Escape);
         QCOMPARE(v->tool(), HaloView::Tool::Navigate);
         w.model()->undoStack()->setClean();
+    }
+    // Labels in the studio: a label map on the demo's grid opens into the Labels dock, a halo
+    // limited to a label changes the view, the scene saves and reopens with its label map, and a
+    // map on another grid is refused with a message naming the file (the document unchanged).
+    void labelMapInTheStudio() {
+        StartOptions o = startOptions(48, QSize(1200, 800));
+        MainWindow w(o);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QTRY_VERIFY_WITH_TIMEOUT(w.model()->volume() != nullptr, 30000);
+        QTRY_VERIFY_WITH_TIMEOUT(!w.view()->lastFrame().isNull(), 30000);
+        auto writeLabels = [](const QString& path, int n) {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            const double sp = 192.0 / 48;
+            f.write(QString("NRRD0004\ntype: uint8\ndimension: 3\nsizes: %1 %1 %1\nspacings: %2 %2 %2\n"
+                            "encoding: raw\n\n").arg(n).arg(sp).toLatin1());
+            QByteArray data(n * n * n, 0);
+            for (int k = 0; k < n; ++k)
+                for (int j = 0; j < n; ++j)
+                    for (int i = 0; i < n; ++i)
+                        if (std::hypot(i - n * 0.4, j - n * 0.5, k - n * 0.6) < n * 0.2) data[(k * n + j) * n + i] = 7;
+            f.write(data);
+        };
+        const QString good = outDir() + "/labels48.nrrd", bad = outDir() + "/labels47.nrrd";
+        writeLabels(good, 48);
+        writeLabels(bad, 47);
+        {
+            QFile t(outDir() + "/labels48.txt");
+            QVERIFY(t.open(QIODevice::WriteOnly));
+            t.write("7 Ball\n");
+        }
+        const halo::Scene before = w.model()->scene();
+        QVERIFY(!w.openLabels(bad));
+        QVERIFY(w.model()->scene() == before);
+        QVERIFY(w.openLabels(good));
+        QVERIFY(w.model()->activeLabels() != nullptr);
+        QCOMPARE(QString::fromStdString(w.model()->activeLabels()->entries[1].name), QString("Ball"));
+        QDockWidget* d = w.dock("labels");
+        QVERIFY(d && d->isVisible());
+        QTRY_VERIFY_WITH_TIMEOUT(!w.view()->busy(), 60000);
+        const QImage unlimited = w.view()->lastFrame();
+        w.model()->editHalo(0, "limit", [](halo::HaloParams& h) { h.labelInfluence = {true, {{"Ball", -1, 1.0}}}; });
+        QTRY_VERIFY_WITH_TIMEOUT(w.view()->lastFrame() != unlimited && !w.view()->busy(), 60000);
+        const QImage limited = w.view()->lastFrame();
+        limited.save(outDir() + "/labels-limited.png");
+        QVERIFY(limited != unlimited);
+        // Saved and reopened: the label map comes back with the scene.
+        const QString scene = outDir() + "/labels-scene.json";
+        QVERIFY(w.saveSceneTo(scene));
+        MainWindow w2(startOptions(48, QSize(900, 600)));
+        QVERIFY(w2.openPath(scene));
+        QVERIFY(w2.model()->activeLabels() != nullptr);
+        QCOMPARE(w2.model()->scene().halos[0].labelInfluence, w.model()->scene().halos[0].labelInfluence);
+        w.model()->undoStack()->setClean();
+        w2.model()->undoStack()->setClean();
     }
     // The smaller things a new user met: Ctrl+Y redoes, the focus tool hands back to navigation,
     // a restored autosave keeps its file name, the user guide opens, a template keeps the view's

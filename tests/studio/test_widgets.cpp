@@ -5,6 +5,7 @@
 #include <QListWidget>
 #include <QMouseEvent>
 #include <QPushButton>
+#include <QTreeWidget>
 #include <QTest>
 #include <QUndoStack>
 
@@ -16,6 +17,7 @@
 #include "DirectionPanel.h"
 #include "DragField.h"
 #include "HalosPanel.h"
+#include "LabelsPanel.h"
 #include "Presets.h"
 #include "ProfilePanel.h"
 #include "RampEditor.h"
@@ -75,6 +77,66 @@ class TestWidgets : public QObject {
     Q_OBJECT
 private slots:
     void initTestCase() { QCoreApplication::setOrganizationName("HaloStudioTest"); }
+
+    // The Labels dock: search, show/hide, solid, which halos a label feeds; one undo step each,
+    // styles and influences by label name.
+    void labelsPanelEditsStylesAndInfluences() {
+        SceneModel m;
+        setUp(m);
+        auto map = std::make_shared<halo::LabelMap>();
+        map->dims = {8, 8, 8};
+        map->path = "/case/labels.nrrd";
+        map->entries = {{0, "(none)", {0, 0, 0}}, {4, "Hippocampus_L", {1, 0, 0}}, {5, "Hippocampus_R", {0, 1, 0}},
+                        {9, "Amygdala_L", {0, 0, 1}}};
+        map->voxelCounts = {500, 4, 4, 4};
+        map->voxels.assign(512, 0);
+        LabelsPanel panel(&m);
+        QTreeWidget* list = panel.list();
+        QCOMPARE(list->topLevelItemCount(), 0);  // no map used yet
+        m.setLabels(map);
+        m.edit("Open label map", [&](halo::Scene& s) { s.labels.path = map->path; });
+        QCOMPARE(list->topLevelItemCount(), 4);
+        QCOMPARE(list->columnCount(), LabelsPanel::haloColumn(0) + 1);
+        QCOMPARE(list->headerItem()->text(LabelsPanel::haloColumn(0)), QString("Test halo"));
+        panel.setFilter("hippo");
+        QVERIFY(list->topLevelItem(0)->isHidden());
+        QVERIFY(!list->topLevelItem(1)->isHidden() && !list->topLevelItem(2)->isHidden());
+        QVERIFY(list->topLevelItem(3)->isHidden());
+        panel.setFilter("9");
+        QVERIFY(!list->topLevelItem(3)->isHidden());
+        panel.setFilter("");
+
+        const halo::Scene before = m.scene();
+        const int undoBefore = m.undoStack()->count();
+        list->topLevelItem(0)->setCheckState(LabelsPanel::kShow, Qt::Unchecked);  // hide the background
+        QCOMPARE(m.undoStack()->count(), undoBefore + 1);
+        QCOMPARE(int(m.scene().labels.styles.size()), 1);
+        QCOMPARE(QString::fromStdString(m.scene().labels.styles[0].name), QString("(none)"));
+        QVERIFY(!m.scene().labels.styles[0].visible);
+        list->topLevelItem(1)->setCheckState(LabelsPanel::kSolid, Qt::Checked);
+        QVERIFY(m.scene().labels.styles[1].solid > 0 && m.scene().labels.styles[1].recolor);
+        list->topLevelItem(1)->setCheckState(LabelsPanel::haloColumn(0), Qt::Checked);
+        list->topLevelItem(2)->setCheckState(LabelsPanel::haloColumn(0), Qt::Checked);
+        const halo::LabelInfluence& li = m.scene().halos[0].labelInfluence;
+        QVERIFY(li.enabled);
+        QCOMPARE(int(li.labels.size()), 2);
+        QCOMPARE(QString::fromStdString(li.labels[1].name), QString("Hippocampus_R"));
+        QCOMPARE(m.undoStack()->count(), undoBefore + 4);
+        const halo::Scene after = m.scene();
+        checkUndoRedo(m, 4, before, after);
+        // The checks follow the model (undo shows the label again).
+        m.undoStack()->undo();
+        QCOMPARE(list->topLevelItem(2)->checkState(LabelsPanel::haloColumn(0)), Qt::Unchecked);
+        m.undoStack()->redo();
+        QCOMPARE(list->topLevelItem(2)->checkState(LabelsPanel::haloColumn(0)), Qt::Checked);
+        // Unticking every label lifts the limit: the halo seeds from the data again.
+        list->topLevelItem(1)->setCheckState(LabelsPanel::haloColumn(0), Qt::Unchecked);
+        list->topLevelItem(2)->setCheckState(LabelsPanel::haloColumn(0), Qt::Unchecked);
+        QVERIFY(!m.scene().halos[0].labelInfluence.enabled);
+        // Showing the background again drops its style.
+        list->topLevelItem(0)->setCheckState(LabelsPanel::kShow, Qt::Checked);
+        QCOMPARE(int(m.scene().labels.styles.size()), 1);
+    }
 
     void modelMergesOneInteraction() {
         SceneModel m;

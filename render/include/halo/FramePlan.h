@@ -75,8 +75,9 @@ struct FramePlan {
 };
 
 /// The plan of a width x height frame (a window of a larger image if `window` says so).
-/// `labels` is the scene's label map when one is loaded: a halo limited to labels is inactive
-/// without one (it could seed nothing).
+/// `labels` is the scene's label map when one is loaded (used while the scene names a label
+/// file, LabelSettings::any): a halo limited to labels is inactive without one (it could seed
+/// nothing).
 /// `autoGradientScale` is the volume's automatic gradient scale when the caller has it cached;
 /// below 0 it is computed when a halo needs it.
 FramePlan makeFramePlan(const Scene& scene, const Volume& volume, int width, int height,

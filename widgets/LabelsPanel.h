@@ -1,0 +1,52 @@
+#pragma once
+// Dock content: the labels of the scene's label map. One row a label: its colour and name, its
+// value, whether it shows, whether it is drawn solid in its own colour, and one column a halo
+// (the halo's name as the header): ticked, the label feeds that halo (its label influence). A
+// search field filters the rows (AAL has 116); the tint mixes every label's table colour into
+// the transfer function's. Every change is one undo step; styles and influences name labels by
+// name, so they carry over to another case segmented with the same atlas.
+#include <QWidget>
+
+class QLabel;
+class QLineEdit;
+class QPushButton;
+class QTreeWidget;
+class QTreeWidgetItem;
+
+namespace studio {
+
+class DragField;
+class SceneModel;
+
+class LabelsPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit LabelsPanel(SceneModel* model, QWidget* parent = nullptr);
+
+    /// Column of halo j in the list.
+    static int haloColumn(int j) { return kFirstHaloColumn + j; }
+    enum Column { kName = 0, kValue = 1, kShow = 2, kSolid = 3, kFirstHaloColumn = 4 };
+    QTreeWidget* list() const { return list_; }
+    /// Shows only the labels whose name contains `text` (case-insensitive) or whose value is it.
+    void setFilter(const QString& text);
+
+signals:
+    /// "Open…": the user wants to load a label map (the main window asks for the file).
+    void openRequested();
+
+private:
+    void rebuild();
+    void refreshChecks();
+    void itemChanged(QTreeWidgetItem* item, int column);
+
+    SceneModel* model_;
+    QLabel* file_;
+    QPushButton* open_;
+    QPushButton* clear_;
+    QLineEdit* search_;
+    DragField* tint_;
+    QTreeWidget* list_;
+    bool updating_ = false;
+};
+
+} // namespace studio
