@@ -387,6 +387,29 @@ TEST(LabelFiles, AGridThatIsNotTheScansIsRefused) {
     scan.setDirection(glm::dmat3(1.0));
     scan.origin = {0, 0, 5};
     EXPECT_NE(expectInputError([&] { checkLabelGrid(m, scan); }).find("origin"), std::string::npos);
+    EXPECT_NE(expectInputError([&] { conformLabelGrid(m, scan); }).find("origin"), std::string::npos);
+}
+
+// A map stored with its i axis flipped and j, k swapped (the same points in space) is reindexed
+// exactly onto the scan's grid.
+TEST(LabelFiles, AFlippedAndPermutedGridIsReindexedExactly) {
+    Volume scan({4, 3, 2}, VoxelType::UInt8, {1, 2, 3});
+    scan.origin = {10, 20, 30};
+    LabelMap m;
+    m.path = "flipped";
+    m.dims = {4, 2, 3};  // label axes: -x, z, y
+    m.spacing = {1, 3, 2};
+    m.direction = glm::dmat3(glm::dvec3(-1, 0, 0), glm::dvec3(0, 0, 1), glm::dvec3(0, 1, 0));
+    m.origin = scan.origin + glm::dvec3(3 * 1, 0, 0);  // label voxel 0 is scan voxel i = 3
+    m.entries = {{0, "(none)", {}}, {1, "A", {}}};
+    m.voxels.assign(24, 0);
+    m.voxels[m.index(0, 1, 2)] = 1;  // x = 3, z index 1, y index 2
+    const LabelMap c = conformLabelGrid(m, scan);
+    EXPECT_EQ(c.dims, scan.dims());
+    for (int k = 0; k < 2; ++k)
+        for (int j = 0; j < 3; ++j)
+            for (int i = 0; i < 4; ++i) EXPECT_EQ(c.at(i, j, k), (i == 3 && j == 2 && k == 1) ? 1 : 0) << i << j << k;
+    EXPECT_NO_THROW(checkLabelGrid(c, scan));
 }
 
 TEST(LabelFiles, ScenesAndPresetsKeepLabelsAndInfluences) {

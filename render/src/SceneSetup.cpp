@@ -27,8 +27,7 @@ std::shared_ptr<LabelMap> loadSceneLabels(const LabelSettings& ls, const Volume&
     LabelLoadOptions o;
     o.tables = ls.tables;
     o.progress = progress;
-    auto m = std::make_shared<LabelMap>(loadLabelMap(ls.path, o));
-    checkLabelGrid(*m, scan);
+    auto m = std::make_shared<LabelMap>(conformLabelGrid(loadLabelMap(ls.path, o), scan));
     if (notes) {
         *notes += ls.path + ": " + std::to_string(m->entries.size() - 1) + " labels\n";
         for (const auto& n : m->notes) *notes += n + "\n";

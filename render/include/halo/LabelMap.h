@@ -84,6 +84,11 @@ std::vector<LabelEntry> readLabelTable(const std::string& path);
 /// unless the label map lies on the scan's grid (as loadVolume read it).
 void checkLabelGrid(const LabelMap& labels, const Volume& scan);
 
+/// The label map on the scan's grid: itself when it lies there, else the same voxels reindexed
+/// when its grid is the scan's with the axes permuted or flipped (the same points in space, an
+/// exact resampling: a map saved in another orientation). Otherwise fails as checkLabelGrid.
+LabelMap conformLabelGrid(LabelMap labels, const Volume& scan);
+
 /// The dense index of the label a scene names: by name (exact, then ignoring case), else by value;
 /// -1 when the map holds neither.
 int resolveLabel(const LabelMap& map, const std::string& name, int value);

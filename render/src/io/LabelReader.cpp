@@ -285,4 +285,53 @@ void checkLabelGrid(const LabelMap& labels, const Volume& scan) {
                         ") mm; the grids are shifted");
 }
 
+LabelMap conformLabelGrid(LabelMap m, const Volume& scan) {
+    try {
+        checkLabelGrid(m, scan);
+        return m;
+    } catch (const InputError&) {
+        // An axis permutation or flip of the same grid? For each scan axis a: the label axis b
+        // along +-d_a with the same size and spacing, and an origin that puts voxel 0 on voxel 0
+        // (or on the last one, flipped).
+        const glm::ivec3 n = scan.dims();
+        const glm::dvec3 sp = scan.spacing();
+        const glm::dmat3 d = scan.direction();
+        int axisOf[3] = {-1, -1, -1};
+        int sign[3] = {1, 1, 1};
+        bool ok = true;
+        for (int a = 0; a < 3 && ok; ++a) {
+            for (int b = 0; b < 3; ++b) {
+                const double c = glm::dot(m.direction[b], d[a]);
+                if (std::fabs(std::fabs(c) - 1) > 1e-4 || m.dims[b] != n[a] || std::fabs(m.spacing[b] - sp[a]) > 1e-4 * sp[a])
+                    continue;
+                const int s = c > 0 ? 1 : -1;
+                const double k = glm::dot(scan.origin - m.origin, d[a]) / sp[a];
+                if ((s > 0 && std::fabs(k) < 1e-3) || (s < 0 && std::fabs(k + (n[a] - 1)) < 1e-3)) {
+                    axisOf[a] = b;
+                    sign[a] = s;
+                }
+            }
+            ok = axisOf[a] >= 0;
+        }
+        if (!ok || axisOf[0] == axisOf[1] || axisOf[1] == axisOf[2] || axisOf[0] == axisOf[2]) throw;
+        std::vector<std::uint16_t> out(m.voxels.size());
+        for (int k = 0; k < n.z; ++k)
+            for (int j = 0; j < n.y; ++j)
+                for (int i = 0; i < n.x; ++i) {
+                    const int idx[3] = {i, j, k};
+                    int src[3];
+                    for (int a = 0; a < 3; ++a) src[axisOf[a]] = sign[a] > 0 ? idx[a] : n[a] - 1 - idx[a];
+                    out[std::size_t(i) + std::size_t(n.x) * (std::size_t(j) + std::size_t(n.y) * k)] = m.voxels[m.index(src[0], src[1], src[2])];
+                }
+        m.voxels = std::move(out);
+        m.notes.push_back("stored as " + orientationCode(m.direction) + ", reindexed onto the scan's grid (" +
+                          orientationCode(d) + "); no value was interpolated");
+        m.dims = n;
+        m.spacing = sp;
+        m.direction = d;
+        m.origin = scan.origin;
+        return m;
+    }
+}
+
 } // namespace halo
