@@ -6,6 +6,7 @@ add_library(halo_core STATIC
   src/Camera.cpp
   src/Scene.cpp
   src/SceneIO.cpp
+  src/SceneIOLabels.cpp
   src/TextFile.cpp
   src/FrameSetup.cpp
   src/Image.cpp

@@ -145,3 +145,43 @@ TEST(Cli, TiledFigureEqualsUntiled) {
 }
 
 } // namespace
+
+// Labels on the command line: a map on another grid is refused (exit 3, the file and the
+// problem named), a table without a map is a usage error, --label-info lists the labels, and a
+// map on the demo's grid renders with a label-limited halo.
+TEST(Cli, LabelMaps) {
+    auto nrrd = [](const std::string& name, int n) {
+        std::string s = "NRRD0004\ntype: uint8\ndimension: 3\nsizes: " + std::to_string(n) + " " + std::to_string(n) +
+                        " " + std::to_string(n) + "\nspacings: 6 6 6\nencoding: raw\n\n";
+        for (int k = 0; k < n; ++k)
+            for (int j = 0; j < n; ++j)
+                for (int i = 0; i < n; ++i) s.push_back(char(i < n / 2 ? 1 : 2));
+        return write(name, s);
+    };
+    const std::string good = nrrd("demo32.nrrd", 32), bad = nrrd("demo31.nrrd", 31);
+    write("demo32.txt", "1 LeftHalf\n2 RightHalf\n");
+    Result r = run("--label-table x.txt --out a.png");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("--label-table needs --labels"), std::string::npos) << r.err;
+    r = run("--label-info " + good);
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("LeftHalf"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("16384 voxels"), std::string::npos) << r.err;
+    const std::string scene = write("labels-scene.json", R"({"format": "halo-studio-scene", "version": 4,
+        "volume": {"builtin": "demo", "size": 32},
+        "halos": [{"name": "Left", "labelInfluence": {"labels": [{"name": "LeftHalf"}]},
+                   "profile": [{"pos": 0, "rgba": [1, 0.5, 0, 0]}, {"pos": 1, "rgba": [1, 0.5, 0, 1]}]}]})");
+    const std::string out = (tmp() / "labels.png").string();
+    r = run("--scene " + scene + " --labels " + bad + " --size 48x48 --out " + out);
+    EXPECT_EQ(r.code, 3) << r.err;
+    EXPECT_NE(r.err.find(bad + ": the label map's grid is 31 x 31 x 31 voxels"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+    r = run("--scene " + scene + " --labels " + good + " --size 48x48 --out " + out);
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(out));
+    // A name the map does not hold is a warning, not an error.
+    r = run("--scene " + scene + " --labels " + good + " --label-table " + write("other.txt", "1 A\n2 B\n") +
+            " --size 32x32 --out " + out);
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("has no label 'LeftHalf'"), std::string::npos) << r.err;
+}

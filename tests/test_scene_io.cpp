@@ -81,9 +81,9 @@ TEST(SceneIO, VersionTwoHaloWidthsAreAtItsSavedSize) {
                   .haloSettings.referenceSize, 0);
     const std::string v3 = R"({"format": "halo-studio-scene", "version": 3, "output": {"width": 800, "height": 300}})";
     EXPECT_EQ(sceneFromJson(v3, "v3.json").haloSettings.referenceSize, kDefaultReferenceSize);
-    // Written back, the converted scene is version 3 and keeps the converted size.
+    // Written back, the converted scene is the current version and keeps the converted size.
     const std::string again = sceneToJson(sceneFromJson(v2, "v2.json"));
-    EXPECT_NE(again.find("\"version\": 3"), std::string::npos);
+    EXPECT_NE(again.find("\"version\": " + std::to_string(halo::kSceneVersion)), std::string::npos);
     EXPECT_EQ(sceneFromJson(again, "again.json").haloSettings.referenceSize, 300);
     EXPECT_EQ(presetFromJson(R"({"format": "halo-studio-halo-preset", "version": 1, "halos": [{}]})", "p.json")
                   .settings.referenceSize, kDefaultReferenceSize);

@@ -3,7 +3,9 @@
 #include "DragField.h"
 #include "SceneModel.h"
 
+#include <QColorDialog>
 #include <QHBoxLayout>
+#include <QMenu>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
@@ -101,6 +103,25 @@ LabelsPanel::LabelsPanel(SceneModel* model, QWidget* parent) : QWidget(parent), 
         model_->edit(tr("Label tint"), [v](halo::Scene& s) { s.labels.tint = v; }, /*mergeKey=*/0x4c54);
     });
     connect(list_, &QTreeWidget::itemChanged, this, &LabelsPanel::itemChanged);
+    connect(list_, &QTreeWidget::itemDoubleClicked, this, [this](QTreeWidgetItem* it, int column) {
+        if (column != kName) return;
+        const QColor c = QColorDialog::getColor(it->icon(kName).pixmap(12).toImage().pixelColor(6, 6), this,
+                                                tr("Colour of %1").arg(it->text(kName)));
+        if (c.isValid()) recolor(list_->indexOfTopLevelItem(it), c);
+    });
+    list_->setContextMenuPolicy(Qt::CustomContextMenu);
+    connect(list_, &QWidget::customContextMenuRequested, this, [this](const QPoint& pos) {
+        QTreeWidgetItem* it = list_->itemAt(pos);
+        if (!it) return;
+        const int row = list_->indexOfTopLevelItem(it);
+        QMenu menu(this);
+        menu.addAction(tr("Recolour %1…").arg(it->text(kName)), this, [this, it, row] {
+            const QColor c = QColorDialog::getColor(Qt::white, this, tr("Colour of %1").arg(it->text(kName)));
+            if (c.isValid()) recolor(row, c);
+        });
+        menu.addAction(tr("Transfer function's colour"), this, [this, row] { recolor(row, QColor()); });
+        menu.exec(list_->viewport()->mapToGlobal(pos));
+    });
     connect(model_, &SceneModel::labelsChanged, this, &LabelsPanel::rebuild);
     connect(model_, &SceneModel::sceneChanged, this, &LabelsPanel::rebuild);
     rebuild();
@@ -166,6 +187,7 @@ void LabelsPanel::refreshChecks() {
         const halo::LabelStyle* st = styleOf(s, e);
         it->setCheckState(kShow, !st || st->visible ? Qt::Checked : Qt::Unchecked);
         it->setCheckState(kSolid, st && st->solid > 0 ? Qt::Checked : Qt::Unchecked);
+        it->setIcon(kName, swatch(st && st->recolor ? st->color : e.color));
         for (std::size_t j = 0; j < s.halos.size(); ++j)
             it->setCheckState(haloColumn(int(j)), feeds(s.halos[j], e) ? Qt::Checked : Qt::Unchecked);
     }
@@ -179,6 +201,19 @@ void LabelsPanel::setFilter(const QString& text) {
         const bool match = t.isEmpty() || it->text(kName).contains(t, Qt::CaseInsensitive) || it->text(kValue) == t;
         it->setHidden(!match);
     }
+}
+
+void LabelsPanel::recolor(int row, const QColor& c) {
+    const halo::LabelMap* map = model_->activeLabels();
+    QTreeWidgetItem* it = list_->topLevelItem(row);
+    if (!map || !it) return;
+    const halo::LabelEntry e = map->entries[std::size_t(it->data(kName, Qt::UserRole).toInt())];
+    model_->edit(tr("Recolour %1").arg(QString::fromStdString(e.name)), [&](halo::Scene& s) {
+        halo::LabelStyle& st = styleFor(s, e);
+        st.recolor = c.isValid();
+        if (c.isValid()) st.color = {c.redF(), c.greenF(), c.blueF()};
+        pruneStyles(s);
+    });
 }
 
 void LabelsPanel::itemChanged(QTreeWidgetItem* it, int column) {

@@ -7,6 +7,7 @@
 // name, so they carry over to another case segmented with the same atlas.
 #include <QWidget>
 
+class QColor;
 class QLabel;
 class QLineEdit;
 class QPushButton;
@@ -29,6 +30,9 @@ public:
     QTreeWidget* list() const { return list_; }
     /// Shows only the labels whose name contains `text` (case-insensitive) or whose value is it.
     void setFilter(const QString& text);
+    /// Recolours the label of row `row` (one undo step); an invalid colour gives it back the
+    /// transfer function's colour. A double-click on a label's name, or its context menu, asks.
+    void recolor(int row, const QColor& color);
 
 signals:
     /// "Open…": the user wants to load a label map (the main window asks for the file).

@@ -148,6 +148,40 @@ int renderLayersToFile(const Args& a, const halo::Scene& scene, halo::Renderer& 
     return 0;
 }
 
+// --labels, --label-table, --label-info, --label-tint.
+void parseLabelOption(Args& a, const std::string& f, const std::string& v) {
+    if (f == "--labels") a.labels = v;
+    else if (f == "--label-table") a.labelTables.push_back(v);
+    else if (f == "--label-info") a.labelInfo = v;
+    else if (f == "--label-tint") {
+        char* end = nullptr;
+        const double t = std::strtod(v.c_str(), &end);
+        if (end == v.c_str() || *end || !(t >= 0 && t <= 1)) throw UsageError{"--label-tint: a number from 0 to 1 (got '" + v + "')"};
+        a.labelTint = t;
+    } else {
+        throw UsageError{"unknown option '" + f + "' (see --help)"};
+    }
+}
+
+// --info and --label-info: print what a file holds.
+int printInfo(const Args& a) {
+    try {
+        if (!a.labelInfo.empty()) {
+            halo::LabelLoadOptions lo;
+            lo.tables = a.labelTables;
+            std::cout << halo::formatLabelInfo(halo::loadLabelMap(a.labelInfo, lo));
+        } else {
+            halo::VolumeInfo info;
+            const halo::Volume v = halo::loadVolume(a.info, {}, &info);
+            std::cout << halo::formatVolumeInfo(v, info);
+        }
+        return 0;
+    } catch (const halo::Error& e) {
+        std::cerr << "halo-render: " << e.what() << "\n";
+        return kInput;
+    }
+}
+
 Args parse(int argc, char** argv) {
     Args a;
     auto value = [&](int& i, const char* flag) -> std::string {
@@ -249,16 +283,7 @@ Args parse(int argc, char** argv) {
             if (f == "--tile") a.tile = int(n);
             else a.referenceSize = int(n);
         }
-        else if (f == "--labels") a.labels = value(i, "--labels");
-        else if (f == "--label-table") a.labelTables.push_back(value(i, "--label-table"));
-        else if (f == "--label-info") a.labelInfo = value(i, "--label-info");
-        else if (f == "--label-tint") {
-            const std::string v = value(i, "--label-tint");
-            char* end = nullptr;
-            const double t = std::strtod(v.c_str(), &end);
-            if (end == v.c_str() || *end || !(t >= 0 && t <= 1)) throw UsageError{"--label-tint: a number from 0 to 1 (got '" + v + "')"};
-            a.labelTint = t;
-        }
+        else if (f.rfind("--label", 0) == 0) parseLabelOption(a, f, value(i, f.c_str()));
         else if (f == "--layers") a.layers = true;
         else if (f == "--no-halos") a.noHalos = true;
         else if (f == "--cpu-reference") a.cpu = true;
@@ -324,30 +349,7 @@ int main(int argc, char** argv) {
         }
         return 0;
     }
-    if (!a.info.empty()) {
-        try {
-            halo::VolumeInfo info;
-            const halo::Volume v = halo::loadVolume(a.info, {}, &info);
-            std::cout << halo::formatVolumeInfo(v, info);
-            return 0;
-        } catch (const halo::Error& e) {
-            std::cerr << "halo-render: " << e.what() << "\n";
-            return kInput;
-        }
-    }
-
-    if (!a.labelInfo.empty()) {
-        try {
-            halo::LabelLoadOptions lo;
-            lo.tables = a.labelTables;
-            const halo::LabelMap m = halo::loadLabelMap(a.labelInfo, lo);
-            std::cout << halo::formatLabelInfo(m);
-            return 0;
-        } catch (const halo::Error& e) {
-            std::cerr << "halo-render: " << e.what() << "\n";
-            return kInput;
-        }
-    }
+    if (!a.info.empty() || !a.labelInfo.empty()) return printInfo(a);
 
     // Inputs: everything is read and validated before any rendering starts.
     halo::Scene scene;

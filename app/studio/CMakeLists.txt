@@ -10,6 +10,7 @@ add_library(halo_studio_lib STATIC
   MainWindow.cpp
   MainWindowMenus.cpp
   MainWindowStartup.cpp
+  MainWindowLabels.cpp
   HaloView.cpp
   RenderService.cpp
   FocusOverlay.cpp

@@ -223,55 +223,6 @@ void MainWindow::setDocument(Document d, const QString& path) {
     if (!d.warnings.isEmpty()) statusBar()->showMessage(d.warnings.join("; "), 10000);
 }
 
-bool MainWindow::openLabels(const QString& path) {
-    const auto& vol = model_->volume();
-    if (!vol) return false;
-    QProgressDialog dlg(tr("Opening %1").arg(QFileInfo(path).fileName()), tr("Cancel"), 0, 1000, this);
-    dlg.setWindowModality(Qt::WindowModal);
-    dlg.setMinimumDuration(400);
-    std::shared_ptr<halo::LabelMap> labels;
-    QString failure;
-    try {
-        labels = loadLabelDocument(path, *vol, [&](double f) {
-            dlg.setValue(int(f * 1000));
-            QCoreApplication::processEvents();
-            return !dlg.wasCanceled();
-        });
-    } catch (const halo::Cancelled&) {
-        statusBar()->showMessage(tr("Cancelled"), 4000);
-        return false;
-    } catch (const std::exception& e) {
-        failure = QString::fromStdString(e.what());
-    }
-    dlg.reset();
-    dlg.close();
-    if (!failure.isEmpty()) {
-        showError(tr("Label map"), failure);
-        return false;
-    }
-    const std::string p = labels->path;
-    model_->setLabels(labels);
-    model_->edit(tr("Open label map"), [&](halo::Scene& s) {
-        s.labels.path = p;
-        s.labels.tables.clear();
-    });
-    QStringList notes;
-    for (const auto& n : labels->notes) notes << QString::fromStdString(n);
-    statusBar()->showMessage(tr("%1 labels. %2").arg(labels->entries.size() - 1).arg(notes.join("; ")), 10000);
-    if (QDockWidget* d = dock("labels")) {
-        d->show();
-        d->raise();
-    }
-    return true;
-}
-
-void MainWindow::openLabelsInteractive() {
-    const QString p = QFileDialog::getOpenFileName(this, tr("Open a label map"), lastFolder("labels"), labelFileFilter());
-    if (p.isEmpty()) return;
-    rememberFolder("labels", p);
-    openLabels(p);
-}
-
 OpenQuestions MainWindow::openQuestions() {
     OpenQuestions ask;
     if (opt_.quietErrors || !opt_.screenshot.isEmpty()) return ask;  // nobody to ask

@@ -4,6 +4,7 @@
 #include "halo/SceneIO.h"
 
 #include "halo/Error.h"
+#include "JsonFields.h"
 
 #include <cmath>
 #include <filesystem>
@@ -24,98 +25,9 @@ namespace halo {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+using namespace sceneio;
+
 namespace {
-
-struct Ctx {
-    std::string origin;
-    ReadReport* report;
-    [[noreturn]] void fail(const std::string& path, const std::string& msg) const {
-        throw InputError(origin + ": " + path + ": " + msg);
-    }
-    void warn(const std::string& path, const std::string& msg) const {
-        if (report) report->warnings.push_back(origin + ": " + path + ": " + msg);
-    }
-};
-
-std::string typeName(const json& j) { return j.type_name(); }
-
-// A JSON object being read: remembers which keys were used to report the others.
-class Obj {
-public:
-    Obj(const json& j, std::string path, const Ctx& c) : j_(j), path_(std::move(path)), c_(c) {
-        if (!j.is_object()) c_.fail(path_, "expected an object, found " + typeName(j));
-    }
-    ~Obj() noexcept(false) {
-        if (std::uncaught_exceptions()) return;
-        for (auto it = j_.begin(); it != j_.end(); ++it)
-            if (!used_.count(it.key())) c_.warn(path_ + "." + it.key(), "unknown key (ignored)");
-    }
-    bool has(const std::string& k) { used_.insert(k); return j_.contains(k); }
-    const json& at(const std::string& k) { used_.insert(k); return j_.at(k); }
-    std::string sub(const std::string& k) const { return path_ + "." + k; }
-    const Ctx& ctx() const { return c_; }
-
-    double number(const std::string& k, double def, double lo, double hi, bool openLo = false) {
-        if (!has(k)) return def;
-        return checkNumber(at(k), sub(k), lo, hi, openLo);
-    }
-    int integer(const std::string& k, int def, int lo, int hi) {
-        if (!has(k)) return def;
-        const json& v = at(k);
-        if (!v.is_number_integer()) c_.fail(sub(k), "expected an integer, found " + typeName(v));
-        const auto x = v.get<long long>();
-        if (x < lo || x > hi)
-            c_.fail(sub(k), std::to_string(x) + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-        return int(x);
-    }
-    bool boolean(const std::string& k, bool def) {
-        if (!has(k)) return def;
-        const json& v = at(k);
-        if (!v.is_boolean()) c_.fail(sub(k), "expected true or false, found " + typeName(v));
-        return v.get<bool>();
-    }
-    std::string string(const std::string& k, const std::string& def) {
-        if (!has(k)) return def;
-        const json& v = at(k);
-        if (!v.is_string()) c_.fail(sub(k), "expected a string, found " + typeName(v));
-        return v.get<std::string>();
-    }
-    template <int N> glm::vec<N, double> vec(const std::string& k, glm::vec<N, double> def, double lo, double hi) {
-        if (!has(k)) return def;
-        return checkVec<N>(at(k), sub(k), lo, hi);
-    }
-
-    double checkNumber(const json& v, const std::string& p, double lo, double hi, bool openLo = false) const {
-        if (!v.is_number()) c_.fail(p, "expected a number, found " + typeName(v));
-        const double x = v.get<double>();
-        if (!std::isfinite(x) || x < lo || x > hi || (openLo && x <= lo)) {
-            std::ostringstream s;
-            s << x << " is out of range " << (openLo ? "(" : "[") << lo << ", " << hi << "]";
-            c_.fail(p, s.str());
-        }
-        return x;
-    }
-    template <int N> glm::vec<N, double> checkVec(const json& v, const std::string& p, double lo, double hi) const {
-        if (!v.is_array() || v.size() != N)
-            c_.fail(p, "expected an array of " + std::to_string(N) + " numbers, found " +
-                           (v.is_array() ? "an array of " + std::to_string(v.size()) : typeName(v)));
-        glm::vec<N, double> r;
-        for (int i = 0; i < N; ++i) r[i] = checkNumber(v[i], p + "[" + std::to_string(i) + "]", lo, hi);
-        return r;
-    }
-
-private:
-    const json& j_;
-    std::string path_;
-    const Ctx& c_;
-    std::set<std::string> used_;
-};
-
-const json& arrayAt(Obj& o, const std::string& k) {
-    const json& v = o.at(k);
-    if (!v.is_array()) o.ctx().fail(o.sub(k), "expected an array, found " + typeName(v));
-    return v;
-}
 
 ColorRamp readRamp(Obj& o, const std::string& k, const ColorRamp& def) {
     if (!o.has(k)) return def;
@@ -139,11 +51,6 @@ json writeRamp(const ColorRamp& r) {
     return a;
 }
 
-template <int N> json vecJson(const glm::vec<N, double>& v) {
-    json a = json::array();
-    for (int i = 0; i < N; ++i) a.push_back(v[i]);
-    return a;
-}
 
 // legacyReferenceSize: what an older file without "referenceSize" meant (its widths were in
 // frame pixels, so at its saved output size; a preset of version 1: the default size).
@@ -161,9 +68,6 @@ HaloSharedSettings readHaloSettings(Obj& parent, int legacyReferenceSize) {
     s.referenceSize = o.integer("referenceSize", s.referenceSize, 0, 65536);
     return s;
 }
-
-LabelInfluence readLabelInfluence(Obj& o);
-json writeLabelInfluence(const LabelInfluence& li);
 
 HaloParams readHalo(const json& j, const std::string& path, const Ctx& c) {
     Obj o(j, path, c);
@@ -249,115 +153,6 @@ json writeHalo(const HaloParams& h) {
     j["profile"] = writeRamp(h.profile);
     j["opacityScale"] = h.opacityScale;
     if (h.labelInfluence.enabled || !h.labelInfluence.labels.empty()) j["labelInfluence"] = writeLabelInfluence(h.labelInfluence);
-    return j;
-}
-
-// A label named by "name" and/or "value" (LabelWeight, LabelStyle).
-void readLabelRef(Obj& o, std::string& name, int& value) {
-    name = o.string("name", "");
-    value = o.integer("value", -1, 0, 65535);
-    if (name.empty() && value < 0) o.ctx().fail(o.sub("name"), "a label needs a \"name\" or a \"value\"");
-}
-
-void writeLabelRef(json& j, const std::string& name, int value) {
-    if (!name.empty()) j["name"] = name;
-    if (value >= 0) j["value"] = value;
-}
-
-LabelInfluence readLabelInfluence(Obj& o) {
-    Obj li(o.at("labelInfluence"), o.sub("labelInfluence"), o.ctx());
-    LabelInfluence r;
-    r.enabled = li.boolean("enabled", true);
-    if (li.has("labels")) {
-        const json& arr = arrayAt(li, "labels");
-        for (std::size_t i = 0; i < arr.size(); ++i) {
-            Obj w(arr[i], li.sub("labels") + "[" + std::to_string(i) + "]", o.ctx());
-            LabelWeight lw;
-            readLabelRef(w, lw.name, lw.value);
-            lw.weight = w.number("weight", 1, 0, 1);
-            r.labels.push_back(lw);
-        }
-    }
-    return r;
-}
-
-json writeLabelInfluence(const LabelInfluence& li) {
-    json arr = json::array();
-    for (const LabelWeight& w : li.labels) {
-        json e = {{"weight", w.weight}};
-        writeLabelRef(e, w.name, w.value);
-        arr.push_back(e);
-    }
-    return {{"enabled", li.enabled}, {"labels", arr}};
-}
-
-// "labels": the label map (scenes only), its tables, the tint and the label styles.
-void readLabelSettings(Obj& root, LabelSettings& ls, const std::string& baseDir, bool files) {
-    if (!root.has("labels")) return;
-    Obj o(root.at("labels"), root.sub("labels"), root.ctx());
-    auto resolve = [&](std::string p) {
-        if (!baseDir.empty() && fs::path(p).is_relative()) p = (fs::path(baseDir) / p).lexically_normal().string();
-        return p;
-    };
-    if (files) {
-        ls.path = o.string("path", "");
-        if (o.has("path") && ls.path.empty()) o.ctx().fail(o.sub("path"), "empty");
-        if (!ls.path.empty()) ls.path = resolve(ls.path);
-        if (o.has("tables")) {
-            const json& arr = arrayAt(o, "tables");
-            for (std::size_t i = 0; i < arr.size(); ++i) {
-                if (!arr[i].is_string() || arr[i].get<std::string>().empty())
-                    o.ctx().fail(o.sub("tables") + "[" + std::to_string(i) + "]", "expected a file name");
-                ls.tables.push_back(resolve(arr[i].get<std::string>()));
-            }
-        }
-    }
-    ls.tint = o.number("tint", ls.tint, 0, 1);
-    if (o.has("styles")) {
-        const json& arr = arrayAt(o, "styles");
-        for (std::size_t i = 0; i < arr.size(); ++i) {
-            Obj so(arr[i], o.sub("styles") + "[" + std::to_string(i) + "]", o.ctx());
-            LabelStyle st;
-            readLabelRef(so, st.name, st.value);
-            st.visible = so.boolean("visible", st.visible);
-            st.opacity = so.number("opacity", st.opacity, 0, 1);
-            st.solid = so.number("solid", st.solid, 0, 1);
-            if (so.has("color")) {
-                st.recolor = true;
-                st.color = so.vec<3>("color", st.color, 0, 1);
-            }
-            ls.styles.push_back(st);
-        }
-    }
-}
-
-json writeLabelSettings(const LabelSettings& ls, const std::string& baseDir, bool files) {
-    json j = json::object();
-    auto rel = [&](std::string p) {
-        if (!baseDir.empty() && fs::path(p).is_absolute()) {
-            const fs::path r = fs::path(p).lexically_relative(fs::absolute(baseDir));
-            if (!r.empty()) p = r.string();
-        }
-        return p;
-    };
-    if (files) {
-        if (!ls.path.empty()) j["path"] = rel(ls.path);
-        if (!ls.tables.empty()) {
-            json t = json::array();
-            for (const auto& p : ls.tables) t.push_back(rel(p));
-            j["tables"] = t;
-        }
-    }
-    j["tint"] = ls.tint;
-    json st = json::array();
-    for (const LabelStyle& s : ls.styles) {
-        json e = {{"visible", s.visible}, {"opacity", s.opacity}};
-        if (s.solid > 0) e["solid"] = s.solid;
-        writeLabelRef(e, s.name, s.value);
-        if (s.recolor) e["color"] = vecJson<3>(s.color);
-        st.push_back(e);
-    }
-    j["styles"] = st;
     return j;
 }
 

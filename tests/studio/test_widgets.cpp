@@ -133,9 +133,16 @@ private slots:
         list->topLevelItem(1)->setCheckState(LabelsPanel::haloColumn(0), Qt::Unchecked);
         list->topLevelItem(2)->setCheckState(LabelsPanel::haloColumn(0), Qt::Unchecked);
         QVERIFY(!m.scene().halos[0].labelInfluence.enabled);
+        // Recolouring is one step; the transfer function's colour again drops the colour.
+        panel.recolor(3, QColor(0, 255, 0));
+        const halo::LabelStyle& amy = m.scene().labels.styles.back();
+        QCOMPARE(QString::fromStdString(amy.name), QString("Amygdala_L"));
+        QVERIFY(amy.recolor && amy.color == glm::dvec3(0, 1, 0));
+        panel.recolor(3, QColor());
+        QCOMPARE(int(m.scene().labels.styles.size()), 2);
         // Showing the background again drops its style.
         list->topLevelItem(0)->setCheckState(LabelsPanel::kShow, Qt::Checked);
-        QCOMPARE(int(m.scene().labels.styles.size()), 1);
+        QCOMPARE(int(m.scene().labels.styles.size()), 1);  // Hippocampus_L stays solid
     }
 
     void modelMergesOneInteraction() {

@@ -1,0 +1,126 @@
+#pragma once
+// The JSON walking the scene and preset readers share (SceneIO.cpp, SceneIOLabels.cpp): a
+// reading context that names the file, and an object that checks each value's type and range,
+// reports the keys nobody read, and fails with the value's JSON path.
+#include "halo/Error.h"
+#include "halo/Halo.h"
+#include "halo/Scene.h"
+#include "halo/SceneIO.h"
+
+#include <cmath>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace halo::sceneio {
+
+using nlohmann::json;
+
+struct Ctx {
+    std::string origin;
+    ReadReport* report;
+    [[noreturn]] void fail(const std::string& path, const std::string& msg) const {
+        throw InputError(origin + ": " + path + ": " + msg);
+    }
+    void warn(const std::string& path, const std::string& msg) const {
+        if (report) report->warnings.push_back(origin + ": " + path + ": " + msg);
+    }
+};
+
+inline std::string typeName(const json& j) { return j.type_name(); }
+
+// A JSON object being read: remembers which keys were used to report the others.
+class Obj {
+public:
+    Obj(const json& j, std::string path, const Ctx& c) : j_(j), path_(std::move(path)), c_(c) {
+        if (!j.is_object()) c_.fail(path_, "expected an object, found " + typeName(j));
+    }
+    ~Obj() noexcept(false) {
+        if (std::uncaught_exceptions()) return;
+        for (auto it = j_.begin(); it != j_.end(); ++it)
+            if (!used_.count(it.key())) c_.warn(path_ + "." + it.key(), "unknown key (ignored)");
+    }
+    bool has(const std::string& k) { used_.insert(k); return j_.contains(k); }
+    const json& at(const std::string& k) { used_.insert(k); return j_.at(k); }
+    std::string sub(const std::string& k) const { return path_ + "." + k; }
+    const Ctx& ctx() const { return c_; }
+
+    double number(const std::string& k, double def, double lo, double hi, bool openLo = false) {
+        if (!has(k)) return def;
+        return checkNumber(at(k), sub(k), lo, hi, openLo);
+    }
+    int integer(const std::string& k, int def, int lo, int hi) {
+        if (!has(k)) return def;
+        const json& v = at(k);
+        if (!v.is_number_integer()) c_.fail(sub(k), "expected an integer, found " + typeName(v));
+        const auto x = v.get<long long>();
+        if (x < lo || x > hi)
+            c_.fail(sub(k), std::to_string(x) + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+        return int(x);
+    }
+    bool boolean(const std::string& k, bool def) {
+        if (!has(k)) return def;
+        const json& v = at(k);
+        if (!v.is_boolean()) c_.fail(sub(k), "expected true or false, found " + typeName(v));
+        return v.get<bool>();
+    }
+    std::string string(const std::string& k, const std::string& def) {
+        if (!has(k)) return def;
+        const json& v = at(k);
+        if (!v.is_string()) c_.fail(sub(k), "expected a string, found " + typeName(v));
+        return v.get<std::string>();
+    }
+    template <int N> glm::vec<N, double> vec(const std::string& k, glm::vec<N, double> def, double lo, double hi) {
+        if (!has(k)) return def;
+        return checkVec<N>(at(k), sub(k), lo, hi);
+    }
+
+    double checkNumber(const json& v, const std::string& p, double lo, double hi, bool openLo = false) const {
+        if (!v.is_number()) c_.fail(p, "expected a number, found " + typeName(v));
+        const double x = v.get<double>();
+        if (!std::isfinite(x) || x < lo || x > hi || (openLo && x <= lo)) {
+            std::ostringstream s;
+            s << x << " is out of range " << (openLo ? "(" : "[") << lo << ", " << hi << "]";
+            c_.fail(p, s.str());
+        }
+        return x;
+    }
+    template <int N> glm::vec<N, double> checkVec(const json& v, const std::string& p, double lo, double hi) const {
+        if (!v.is_array() || v.size() != N)
+            c_.fail(p, "expected an array of " + std::to_string(N) + " numbers, found " +
+                           (v.is_array() ? "an array of " + std::to_string(v.size()) : typeName(v)));
+        glm::vec<N, double> r;
+        for (int i = 0; i < N; ++i) r[i] = checkNumber(v[i], p + "[" + std::to_string(i) + "]", lo, hi);
+        return r;
+    }
+
+private:
+    const json& j_;
+    std::string path_;
+    const Ctx& c_;
+    std::set<std::string> used_;
+};
+
+inline const json& arrayAt(Obj& o, const std::string& k) {
+    const json& v = o.at(k);
+    if (!v.is_array()) o.ctx().fail(o.sub(k), "expected an array, found " + typeName(v));
+    return v;
+}
+
+
+template <int N> json vecJson(const glm::vec<N, double>& v) {
+    json a = json::array();
+    for (int i = 0; i < N; ++i) a.push_back(v[i]);
+    return a;
+}
+
+// Label references, label influences and label settings (SceneIOLabels.cpp).
+LabelInfluence readLabelInfluence(Obj& o);
+json writeLabelInfluence(const LabelInfluence& li);
+/// "labels": with `files`, the label map's path and tables (scenes), resolved against baseDir.
+void readLabelSettings(Obj& root, LabelSettings& ls, const std::string& baseDir, bool files);
+json writeLabelSettings(const LabelSettings& ls, const std::string& baseDir, bool files);
+
+} // namespace halo::sceneio
