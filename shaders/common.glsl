@@ -12,12 +12,46 @@ vec4 guardedPow(vec4 x, vec4 e) {
 // Halo profile j at intensity t: colour and opacity (times the opacity scale), transparent at 0
 // with a linear fade over [0, 1/PROFILE_FADE].
 uniform vec4 uOpacityScale;
-layout(binding = UNIT_PROFILE) uniform sampler2D uProfile;  // PROFILE_SIZE x MAX_HALOS, row j = halo j
+// PROFILE_SIZE x 2 MAX_HALOS: row j the profile of halo j, row MAX_HALOS + j its premultiplied
+// integral from 0 (the profile filter).
+layout(binding = UNIT_PROFILE) uniform sampler2D uProfile;
+vec4 profileRow(int row, float t) {
+    return texture(uProfile, vec2((t * float(PROFILE_SIZE - 1) + 0.5) / float(PROFILE_SIZE),
+                                  (float(row) + 0.5) / float(2 * MAX_HALOS)));
+}
 vec4 mapProfile(int j, float t) {
     if (!(t > 0.0)) return vec4(0.0);
     t = min(t, 1.0);
-    vec4 c = texture(uProfile, vec2((t * float(PROFILE_SIZE - 1) + 0.5) / float(PROFILE_SIZE),
-                                    (float(j) + 0.5) / float(MAX_HALOS)));
+    vec4 c = profileRow(j, t);
     c.a = clamp(c.a * uOpacityScale[j] * min(1.0, t * PROFILE_FADE), 0.0, 1.0);
     return c;
+}
+// The integral from 0 to t of halo j's premultiplied profile: the table, linear between its
+// entries; 0 below 0, growing with the profile's value at 1 above 1.
+vec4 profileIntegral(int j, float t) {
+    vec4 c = profileRow(MAX_HALOS + j, clamp(t, 0.0, 1.0));
+    if (t > 1.0) {
+        vec4 p1 = profileRow(j, 1.0);
+        c += (t - 1.0) * vec4(p1.rgb * p1.a, p1.a);
+    }
+    return c;
+}
+// The profile box-filtered over [t - w/2, t + w/2], w at least one table entry (the profile
+// filter: w is the intensity the field spans within the pixel). The fade and the opacity scale
+// apply at t, as in mapProfile.
+vec4 mapProfileFiltered(int j, float t, float w) {
+    if (!(t > 0.0)) return vec4(0.0);
+    w = max(w, PROFILE_FILTER_MIN);
+    vec4 pm = (profileIntegral(j, t + 0.5 * w) - profileIntegral(j, max(t - 0.5 * w, 0.0))) / w;
+    vec4 c = vec4(pm.a > 0.0 ? pm.rgb / pm.a : vec3(0.0), pm.a);
+    c.a = clamp(c.a * uOpacityScale[j] * min(1.0, t * PROFILE_FADE), 0.0, 1.0);
+    return c;
+}
+// The intensity a field image spans within pixel px (central differences, clamped at the edges),
+// channel by channel.
+vec4 fieldFootprint(sampler2D img, ivec2 px) {
+    ivec2 hi = textureSize(img, 0) - 1;
+    vec4 dx = texelFetch(img, min(px + ivec2(1, 0), hi), 0) - texelFetch(img, max(px - ivec2(1, 0), ivec2(0)), 0);
+    vec4 dy = texelFetch(img, min(px + ivec2(0, 1), hi), 0) - texelFetch(img, max(px - ivec2(0, 1), ivec2(0)), 0);
+    return 0.5 * sqrt(dx * dx + dy * dy);
 }

@@ -1,7 +1,8 @@
 // After a generation: the running max A of every channel's halo field (the occlusion image for
 // occlusive halos), and for emissive halos the composite of the opacity increase from
 // profile(A_old) to profile(A_new) onto the colour (docs/halo-pipeline.md, "Update").
-// Defines: EMI_MASK, FIELD_SCALED.
+// Defines: EMI_MASK, FIELD_SCALED, PROFILE_FILTER (emissive profiles box-filtered over the
+// intensity A spans within the pixel, before and after the update).
 #include "common.glsl"
 layout(binding = UNIT_FIELD) uniform sampler2D uField;
 layout(binding = UNIT_ACCUMULATED) uniform sampler2D uAccIn;
@@ -12,29 +13,44 @@ uniform float uFieldScale;  // FIELD_SCALED: frame pixels per field pixel
 layout(binding = UNIT_SEED_REDUCED) uniform sampler2D uSeedReduced;  // FIELD_SCALED: S at the field's resolution
 layout(location = 0) out vec4 oAcc;
 layout(location = 1) out vec4 oColor;
+// The running max after this update at frame pixel q.
+vec4 updatedAt(ivec2 q) {
+    vec4 A = texelFetch(uAccIn, q, 0);
+#ifdef FIELD_SCALED
+    // A reduced field, bilinear at this pixel's centre (uFieldScale frame pixels a field pixel),
+    // masked by the field pixels' mean seeds, read bilinearly like the field: the same mask as
+    // at the reference size, and no blocks where a large export magnifies the field.
+    vec2 uv = ((vec2(q) + 0.5) / uFieldScale);
+    vec4 field = texture(uField, uv / vec2(textureSize(uField, 0)));
+    vec4 mask = texture(uSeedReduced, uv / vec2(textureSize(uSeedReduced, 0)));
+#else
+    vec4 field = texelFetch(uField, q, 0);
+    vec4 mask = texelFetch(uSeed, q, 0);
+#endif
+    return max(A, field * (vec4(1.0) - mask) * uActive);
+}
 void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
     vec4 A = texelFetch(uAccIn, px, 0);
-#ifdef FIELD_SCALED
-    // A reduced field, bilinear at this pixel's centre (uFieldScale frame pixels a field pixel).
-    vec4 field = texture(uField, (gl_FragCoord.xy / uFieldScale) / vec2(textureSize(uField, 0)));
-#else
-    vec4 field = texelFetch(uField, px, 0);
-#endif
-#ifdef FIELD_SCALED
-    // Masked by the field pixels' mean seeds, read bilinearly like the field: the same mask as
-    // at the reference size, and no blocks where a large export magnifies the field.
-    vec4 mask = texture(uSeedReduced, (gl_FragCoord.xy / uFieldScale) / vec2(textureSize(uSeedReduced, 0)));
-#else
-    vec4 mask = texelFetch(uSeed, px, 0);
-#endif
-    vec4 An = max(A, field * (vec4(1.0) - mask) * uActive);
+    vec4 An = updatedAt(px);
     vec4 I = texelFetch(uColorIn, px, 0);
 #if EMI_MASK != 0
+#ifdef PROFILE_FILTER
+    vec4 wOld = fieldFootprint(uAccIn, px);
+    ivec2 hi = textureSize(uAccIn, 0) - 1;
+    vec4 dx = updatedAt(min(px + ivec2(1, 0), hi)) - updatedAt(max(px - ivec2(1, 0), ivec2(0)));
+    vec4 dy = updatedAt(min(px + ivec2(0, 1), hi)) - updatedAt(max(px - ivec2(0, 1), ivec2(0)));
+    vec4 wNew = 0.5 * sqrt(dx * dx + dy * dy);
+#endif
     for (int j = 0; j < MAX_HALOS; ++j) {
         if (((EMI_MASK >> j) & 1) == 0) continue;
+#ifdef PROFILE_FILTER
+        float pOld = mapProfileFiltered(j, A[j], wOld[j]).a;
+        vec4 m = mapProfileFiltered(j, An[j], wNew[j]);
+#else
         float pOld = mapProfile(j, A[j]).a;
         vec4 m = mapProfile(j, An[j]);
+#endif
         if (m.a > pOld) {
             float inc = 1.0 - (1.0 - m.a) / (1.0 - pOld);
             float t = (1.0 - I.a) * inc;

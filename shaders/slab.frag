@@ -6,7 +6,8 @@
 // Feature defines: PERSPECTIVE, SHADING, HALOS, OCC_MASK, HV_TEXTURE, HD_TEXTURE, FOCUS,
 // SEED_SUBSTEPS (seed samples per slice), LABEL_DISPLAY (labels hidden, tinted or recoloured),
 // LABEL_MASK (bit j: halo j's seeds weighted by its label influence), CUT_FADE (seeds fade out towards the cut surfaces) with
-// CUT_PLANES (how many clip planes; a constant, so the loop over them unrolls).
+// CUT_PLANES (how many clip planes; a constant, so the loop over them unrolls), PROFILE_FILTER
+// (occlusive profiles box-filtered over the pixel's footprint in A).
 #include "common.glsl"
 
 layout(binding = UNIT_VOLUME) uniform sampler3D uVolume;   // normalised value, R16
@@ -259,7 +260,12 @@ void main() {
 #if OCC_MASK != 0
     vec4 occ[MAX_HALOS];
     vec4 acc = texelFetch(uAcc, px, 0);
+#ifdef PROFILE_FILTER
+    vec4 wAcc = fieldFootprint(uAcc, px);
+    for (int j = 0; j < MAX_HALOS; ++j) occ[j] = ((OCC_MASK >> j) & 1) != 0 ? mapProfileFiltered(j, acc[j], wAcc[j]) : vec4(0.0);
+#else
     for (int j = 0; j < MAX_HALOS; ++j) occ[j] = ((OCC_MASK >> j) & 1) != 0 ? mapProfile(j, acc[j]) : vec4(0.0);
+#endif
 #endif
     for (int k = ka; k <= kb; ++k) {
         float t = (uDmin + (float(k) + 0.5) * uStep - d0) / c;

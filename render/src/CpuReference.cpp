@@ -32,6 +32,30 @@ glm::dvec4 mapProfile(const HaloChannel& c, double t) {
     return col;
 }
 
+// The profile filter (mapProfileFiltered in shaders/common.glsl): the profile box-filtered over
+// [t - w/2, t + w/2] (w at least one table entry) through its premultiplied integral, read from
+// the table of kProfileSize entries linearly like the GL texture; 0 below 0, the profile's value
+// at 1 above 1. The fade and the opacity scale apply at t.
+glm::dvec4 profileIntegralAt(const std::vector<glm::dvec4>& table, const HaloChannel& c, double t) {
+    const double u = std::clamp(t, 0.0, 1.0) * (kProfileSize - 1);
+    const int i0 = std::min(int(std::floor(u)), kProfileSize - 2);
+    const double f = u - i0;
+    glm::dvec4 v = (1 - f) * table[std::size_t(i0)] + f * table[std::size_t(i0 + 1)];
+    if (t > 1.0) {
+        const glm::dvec4 p1 = c.params.profile.evaluate(1.0);
+        v += (t - 1.0) * glm::dvec4(glm::dvec3(p1) * p1.a, p1.a);
+    }
+    return v;
+}
+glm::dvec4 mapProfileFiltered(const std::vector<glm::dvec4>& table, const HaloChannel& c, double t, double w) {
+    if (!(t > 0)) return glm::dvec4(0);
+    w = std::max(w, kProfileFilterMin);
+    const glm::dvec4 pm = (profileIntegralAt(table, c, t + 0.5 * w) - profileIntegralAt(table, c, std::max(t - 0.5 * w, 0.0))) / w;
+    glm::dvec4 col(pm.a > 0 ? glm::dvec3(pm) / pm.a : glm::dvec3(0), pm.a);
+    col.a = std::clamp(col.a * c.opacityScale * std::min(1.0, t * kProfileFade), 0.0, 1.0);
+    return col;
+}
+
 // h_p: 1 inside the focus sphere, a smoothstep over the transition, a hard edge without one.
 double focusWeight(const FocusRegion& f, const glm::dvec3& pWorld) {
     if (!f.enabled) return 1.0;
@@ -204,6 +228,9 @@ public:
           worldToEye3_(glm::dmat3(fs_.view)), color_(np_, glm::dvec4(0)), seed_(np_, glm::dvec4(0)),
           acc_(np_, glm::dvec4(0)), field_(np_, glm::dvec4(0)) {
         setupRays();
+        for (int j = 0; j < kMaxHalos; ++j)
+            if (plan_.profileFilter && plan_.halos[j].active)
+                profileIntegral_[std::size_t(j)] = plan_.halos[j].params.profile.premultipliedIntegral(kProfileSize);
     }
 
     Image run(const CpuRenderOptions& options, CpuFrameBuffers* buffers);
@@ -232,6 +259,18 @@ private:
     // Update: running max of the masked field; emissive increments in channel order.
     void update(const std::vector<glm::dvec4>& field);
     Image finalPass() const;
+    // A halo channel's profile at intensity t, filtered over the footprint w when the plan says.
+    glm::dvec4 profile(int j, double t, double w) const {
+        return plan_.profileFilter ? mapProfileFiltered(profileIntegral_[std::size_t(j)], plan_.halos[j], t, w)
+                                   : mapProfile(plan_.halos[j], t);
+    }
+    // The intensity image `img` spans within pixel (x, y), channel j: half the central
+    // differences' length, clamped at the frame's edges (fieldFootprint in common.glsl).
+    double footprint(const std::vector<glm::dvec4>& img, int x, int y, int j) const {
+        auto at = [&](int u, int v) { return img[std::size_t(std::clamp(v, 0, h_ - 1)) * w_ + std::clamp(u, 0, w_ - 1)][j]; };
+        const double dx = at(x + 1, y) - at(x - 1, y), dy = at(x, y + 1) - at(x, y - 1);
+        return 0.5 * std::sqrt(dx * dx + dy * dy);
+    }
     // A reduced field's value at frame pixel (x, y): bilinear at the pixel's centre in field
     // pixels, clamped at the edges (GL: texture() with GL_LINEAR and CLAMP_TO_EDGE).
     template <class T> T bilinearField(const std::vector<T>& f, int x, int y) const {
@@ -263,6 +302,7 @@ private:
     std::vector<glm::dvec4> color_, seed_, acc_, field_;
     std::deque<std::vector<glm::dvec4>> pending_;  // fields waiting out the depth window
     std::vector<glm::dvec4> reducedSeed_;
+    std::array<std::vector<glm::dvec4>, kMaxHalos> profileIntegral_;  // the profile filter's tables
     int generations_ = 0;
 };
 
@@ -365,7 +405,8 @@ void CpuFrame::rayChunk(std::size_t pi, int kBegin, int kEnd) {
     // Occlusive halo colours from the accumulated field (constant over the chunk).
     std::array<glm::dvec4, kMaxHalos> occ{};
     for (int j = 0; j < kMaxHalos; ++j)
-        if (plan_.halos[j].active && !plan_.halos[j].emissive) occ[j] = mapProfile(plan_.halos[j], acc_[pi][j]);
+        if (plan_.halos[j].active && !plan_.halos[j].emissive)
+            occ[j] = profile(j, acc_[pi][j], footprint(acc_, int(pi % std::size_t(w_)), int(pi / std::size_t(w_)), j));
     const double expo = (fs_.step / r.c) / fs_.unitLength;
     const int substeps = plan_.seedSubsteps;
     for (int k = ka; k <= kb; ++k) {
@@ -475,17 +516,22 @@ void CpuFrame::reduceSeeds() {
 // bilinearly; a full one by the seeds themselves.
 void CpuFrame::update(const std::vector<glm::dvec4>& fieldIn) {
     const int q = plan_.field.scaleQ64;
+    std::vector<glm::dvec4> accNew(np_);
     for (std::size_t i = 0; i < np_; ++i) {
         const int px = int(i % std::size_t(w_)), py = int(i / std::size_t(w_));
         const glm::dvec4 mask = q == 64 ? seed_[i] : bilinearField(reducedSeed_, px, py);
+        for (int j = 0; j < kMaxHalos; ++j)
+            accNew[i][j] = plan_.halos[j].active ? std::max(acc_[i][j], fieldIn[i][j] * (1.0 - mask[j])) : acc_[i][j];
+    }
+    for (std::size_t i = 0; i < np_; ++i) {
+        const int px = int(i % std::size_t(w_)), py = int(i / std::size_t(w_));
         for (int j = 0; j < kMaxHalos; ++j) {
             const HaloChannel& h = plan_.halos[j];
-            if (!h.active) continue;
-            const double aOld = acc_[i][j], aNew = std::max(aOld, fieldIn[i][j] * (1.0 - mask[j]));
-            acc_[i][j] = aNew;
-            if (!h.emissive) continue;
-            const double pOld = mapProfile(h, aOld).a;
-            const glm::dvec4 mNew = mapProfile(h, aNew);
+            if (!h.active || !h.emissive) continue;
+            const double aOld = acc_[i][j], aNew = accNew[i][j];
+            const bool filter = plan_.profileFilter;
+            const double pOld = profile(j, aOld, filter ? footprint(acc_, px, py, j) : 0.0).a;
+            const glm::dvec4 mNew = profile(j, aNew, filter ? footprint(accNew, px, py, j) : 0.0);
             if (!(mNew.a > pOld)) continue;
             const double inc = 1.0 - (1.0 - mNew.a) / (1.0 - pOld);
             glm::dvec4& I = color_[i];
@@ -493,6 +539,7 @@ void CpuFrame::update(const std::vector<glm::dvec4>& fieldIn) {
             I += glm::dvec4(glm::dvec3(mNew) * t, t);
         }
     }
+    acc_ = std::move(accNew);
 }
 
 Image CpuFrame::finalPass() const {

@@ -65,6 +65,33 @@ std::vector<float> ColorRamp::bake(int n) const {
     return out;
 }
 
+std::vector<glm::dvec4> ColorRamp::premultipliedIntegral(int n) const {
+    auto pm = [&](double x) {
+        const glm::dvec4 c = evaluate(x);
+        return glm::dvec4(glm::dvec3(c) * c.a, c.a);
+    };
+    // Simpson on [a, b], exact for the quadratic premultiplied colour of one linear piece.
+    auto simpson = [&](double a, double b) { return (b - a) / 6.0 * (pm(a) + 4.0 * pm(0.5 * (a + b)) + pm(b)); };
+    std::vector<double> knots;
+    for (const auto& p : points_)
+        if (p.pos > 0 && p.pos < 1) knots.push_back(p.pos);
+    std::vector<glm::dvec4> out(std::size_t(std::max(n, 1)), glm::dvec4(0));
+    glm::dvec4 sum(0);
+    double x0 = 0;
+    std::size_t k = 0;
+    for (int i = 1; i < n; ++i) {
+        const double x1 = double(i) / (n - 1);
+        for (; k < knots.size() && knots[k] <= x1; ++k) {  // split at the ramp's points
+            if (knots[k] > x0) sum += simpson(x0, knots[k]);
+            x0 = std::max(x0, knots[k]);
+        }
+        sum += simpson(x0, x1);
+        x0 = x1;
+        out[std::size_t(i)] = sum;
+    }
+    return out;
+}
+
 double ColorRamp::maxAlpha() const {
     double m = 0;
     for (const auto& p : points_) m = std::max(m, p.rgba.a);

@@ -123,6 +123,7 @@ FramePlan makeFramePlan(const Scene& scene, const Volume& volume, int width, int
     plan.chunks = (plan.setup.sliceCount + plan.M - 1) / plan.M;
     plan.lag = halos ? haloLagGenerations(scene.haloSettings, scene.render.sampleDistance, plan.M) : 0;
     plan.seedSubsteps = halos ? std::clamp(scene.render.seedSubsteps, 1, kMaxSeedSubsteps) : 1;
+    plan.profileFilter = halos && scene.render.profileFilter;
     // Hidden structures still seed halos, so rays go on through opaque material while one is active.
     plan.termination = halos ? 2.0 : scene.render.earlyTermination;
     plan.tfMaxAlpha = scene.transferFunction.maxAlpha();

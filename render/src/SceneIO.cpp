@@ -270,6 +270,7 @@ Scene sceneFromJson(const std::string& text, const std::string& origin, const st
             s.render.earlyTermination = r.number("earlyTermination", s.render.earlyTermination, 0.5, 1);
             s.render.precomputedGradients = r.boolean("precomputedGradients", s.render.precomputedGradients);
             s.render.seedSubsteps = r.integer("seedSubsteps", s.render.seedSubsteps, 1, kMaxSeedSubsteps);
+            s.render.profileFilter = r.boolean("profileFilter", s.render.profileFilter);
         }
         if (root.has("clipping")) {
             Obj cl(root.at("clipping"), "$.clipping", c);
@@ -358,7 +359,8 @@ std::string sceneToJson(const Scene& s, const std::string& baseDir) {
                    {"transparentBackground", r.transparentBackground},
                    {"earlyTermination", r.earlyTermination},
                    {"precomputedGradients", r.precomputedGradients},
-                   {"seedSubsteps", r.seedSubsteps}};
+                   {"seedSubsteps", r.seedSubsteps},
+                   {"profileFilter", r.profileFilter}};
     if (s.clipping.cropped() || !s.clipping.planes.empty() || s.clipping.cutFaceHalos) {
         json cl = json::object();
         if (s.clipping.cutFaceHalos) cl["cutFaceHalos"] = true;

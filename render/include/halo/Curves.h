@@ -32,6 +32,10 @@ public:
     glm::dvec4 evaluate(double x) const;
     /// n samples at x = i/(n-1), as floats RGBA (for a GL_LINEAR lookup texture).
     std::vector<float> bake(int n) const;
+    /// The integral from 0 of the premultiplied ramp (rgb * a, a) at x = i/(n-1), exact (Simpson's
+    /// rule on each piece between points, where the product is quadratic): the table a profile
+    /// is box-filtered with (docs/halo-pipeline.md, "Profile filter").
+    std::vector<glm::dvec4> premultipliedIntegral(int n) const;
     /// Largest opacity over the whole ramp.
     double maxAlpha() const;
     bool operator==(const ColorRamp&) const = default;

@@ -51,6 +51,7 @@ struct FramePlan {
     int chunks = 0;        ///< slab passes
     int lag = 0;           ///< generations a field waits (the depth window)
     int seedSubsteps = 1;  ///< seed samples per slice
+    bool profileFilter = false;  ///< profiles box-filtered over each pixel's field footprint
     double termination = 1;  ///< opacity at which rays stop (never while a halo is active)
     double tfMaxAlpha = 0;   ///< the transfer function's largest opacity (linked h_v)
     HaloFieldLayout field;   ///< where the halo field lives and its spreading passes

@@ -34,6 +34,9 @@ constexpr double kPowMaxExponent = 100.0;
 /// (Section 3.2 of the paper).
 constexpr double kSpreadTapOuter = 0.25;
 constexpr double kSpreadTapCentre = 0.5;
+/// The profile filter's least width (intensity): one profile table entry, so every lookup is a
+/// box filter over at least the table's own resolution.
+constexpr double kProfileFilterMin = 1.0 / (kProfileSize - 1);
 /// A seed sub-sample offset (in slice steps) below this is the slice's own sample.
 constexpr double kSubstepCentre = 1e-6;
 

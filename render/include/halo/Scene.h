@@ -49,6 +49,9 @@ struct RenderSettings {
     /// Seed samples per slice (1: the slice's own sample only). More find the thin contours that
     /// fall between slices, without the colour's cost of a smaller sample distance.
     int seedSubsteps = 3;
+    /// Box-filter each halo's profile over the intensity its field spans within a pixel, so a
+    /// sharp-border profile draws an anti-aliased line, not a chain of pixels.
+    bool profileFilter = true;
     bool operator==(const RenderSettings&) const = default;
 };
 

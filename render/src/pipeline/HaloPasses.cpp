@@ -34,6 +34,7 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
     }
     std::vector<std::string> defs = {"EMI_MASK " + std::to_string(plan.emissiveMask)};
     if (plan.field.scaleQ64 != 64) defs.push_back("FIELD_SCALED");
+    if (plan.profileFilter && plan.emissiveMask) defs.push_back("PROFILE_FILTER");
     update_ = ctx.shaders.program("fullscreen.vert", "halo_update.frag", defs);
     const Uniforms u{update_};
     u.v4("uActive", active);

@@ -11,7 +11,8 @@ LookupTables::LookupTables() {
     tfTex_ = gl::createLut1D(kTfSize, false);
     hvTex_ = gl::createLut1D(kHvSize, false);
     hdTex_ = gl::createLut1D(kHdSize, true);
-    profileTex_ = gl::createTexture2D(kProfileSize, kMaxHalos, GL_RGBA32F, true);
+    // Rows 0..3: the profiles; rows 4..7: their premultiplied integrals (the profile filter).
+    profileTex_ = gl::createTexture2D(kProfileSize, 2 * kMaxHalos, GL_RGBA32F, true);
 }
 
 void LookupTables::bake(const Scene& scene, const FramePlan& plan) {
@@ -19,7 +20,7 @@ void LookupTables::bake(const Scene& scene, const FramePlan& plan) {
     glTextureSubImage1D(tfTex_.id(), 0, 0, kTfSize, GL_RGBA, GL_FLOAT, tf_.data());
     hv_.assign(std::size_t(kHvSize) * 4, 1.0f);
     hd_.assign(std::size_t(kHdSize) * 4, 1.0f);
-    profile_.assign(std::size_t(kProfileSize) * kMaxHalos * 4, 0.0f);
+    profile_.assign(std::size_t(kProfileSize) * 2 * kMaxHalos * 4, 0.0f);
     for (int j = 0; j < kMaxHalos; ++j) {
         const HaloChannel& c = plan.halos[j];
         if (!c.active) continue;
@@ -31,6 +32,10 @@ void LookupTables::bake(const Scene& scene, const FramePlan& plan) {
             const glm::dvec4 col = p.profile.evaluate(double(i) / (kProfileSize - 1));
             for (int k = 0; k < 4; ++k) profile_[(std::size_t(j) * kProfileSize + i) * 4 + k] = float(col[k]);
         }
+        const std::vector<glm::dvec4> integral = p.profile.premultipliedIntegral(kProfileSize);
+        for (int i = 0; i < kProfileSize; ++i)
+            for (int k = 0; k < 4; ++k)
+                profile_[(std::size_t(kMaxHalos + j) * kProfileSize + i) * 4 + k] = float(integral[std::size_t(i)][k]);
     }
     if (plan.usesLabels()) {
         if (labelCount_ != plan.labelCount) {
@@ -43,7 +48,7 @@ void LookupTables::bake(const Scene& scene, const FramePlan& plan) {
     if (!plan.anyHalo()) return;
     glTextureSubImage1D(hvTex_.id(), 0, 0, kHvSize, GL_RGBA, GL_FLOAT, hv_.data());
     glTextureSubImage1D(hdTex_.id(), 0, 0, kHdSize, GL_RGBA, GL_FLOAT, hd_.data());
-    glTextureSubImage2D(profileTex_.id(), 0, 0, 0, kProfileSize, kMaxHalos, GL_RGBA, GL_FLOAT, profile_.data());
+    glTextureSubImage2D(profileTex_.id(), 0, 0, 0, kProfileSize, 2 * kMaxHalos, GL_RGBA, GL_FLOAT, profile_.data());
 }
 
 void LookupTables::bind() const {

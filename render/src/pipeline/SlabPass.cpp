@@ -17,6 +17,7 @@ std::vector<std::string> slabFeatures(const Scene& scene, const FramePlan& plan)
     if (plan.valueTables) defs.push_back("HV_TEXTURE");
     if (plan.directionTables) defs.push_back("HD_TEXTURE");
     if (plan.anyFocus) defs.push_back("FOCUS");
+    if (plan.profileFilter && plan.occlusiveMask) defs.push_back("PROFILE_FILTER");
     if (plan.labelDisplay) defs.push_back("LABEL_DISPLAY");
     if (plan.labelMask) defs.push_back("LABEL_MASK " + std::to_string(plan.labelMask));
     if (plan.cutFade > 0) {
