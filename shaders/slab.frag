@@ -89,9 +89,8 @@ vec3 gradientAt(vec3 p) {
 // The label tables at p: the entries of the labels of the 8 voxels around it (nearest lookups,
 // clamped at the edges) blended with the trilinear weights, so a label's boundary is a smooth
 // ramp (CpuReference.cpp, LabelSampler). Inside a label one lookup does. hGrad receives the
-// gradient of the blended h_l of the four channels along the index axes (per voxel), sGrad that of
-// the blended least opacity (a solid label's surface normal).
-void labelsAt(vec3 p, out vec4 halo, out vec4 color, out vec2 show, out mat3x4 hGrad, out vec3 sGrad) {
+// gradient of the blended h_l of the four channels along the index axes (per voxel).
+void labelsAt(vec3 p, out vec4 halo, out vec4 color, out vec2 show, out mat3x4 hGrad) {
     vec3 u = p * uVolumeDims - 0.5;
     vec3 fl = floor(u);
     vec3 w = u - fl;
@@ -103,7 +102,6 @@ void labelsAt(vec3 p, out vec4 halo, out vec4 color, out vec2 show, out mat3x4 h
         same = same && l[c] == l[0];
     }
     hGrad = mat3x4(0.0);
-    sGrad = vec3(0.0);
     if (same) {
         halo = texelFetch(uLabelTable, ivec2(l[0], LABEL_ROW_HALO), 0);
         color = texelFetch(uLabelTable, ivec2(l[0], LABEL_ROW_COLOR), 0);
@@ -124,11 +122,18 @@ void labelsAt(vec3 p, out vec4 halo, out vec4 color, out vec2 show, out mat3x4 h
         hGrad[2] += (t.x * t.y * sg.z) * h;
         halo += wt * h;
         color += wt * texelFetch(uLabelTable, ivec2(l[c], LABEL_ROW_COLOR), 0);
-        vec2 sh = texelFetch(uLabelTable, ivec2(l[c], LABEL_ROW_SHOW), 0).rg;
-        show += wt * sh;
-        sGrad += vec3(sg.x * t.y * t.z, t.x * sg.y * t.z, t.x * t.y * sg.z) * sh.y;
+        show += wt * texelFetch(uLabelTable, ivec2(l[c], LABEL_ROW_SHOW), 0).rg;
     }
 }
+#ifdef LABEL_SOLID
+layout(binding = UNIT_SOLID_FIELD) uniform sampler3D uSolidField;  // solidLabelField, trilinear
+// Central differences of the solid labels' blurred field, index-axis units (as gradientAt).
+vec3 solidGradientAt(vec3 p) {
+    return vec3(texture(uSolidField, p + vec3(uTexStep.x, 0.0, 0.0)).r - texture(uSolidField, p - vec3(uTexStep.x, 0.0, 0.0)).r,
+                texture(uSolidField, p + vec3(0.0, uTexStep.y, 0.0)).r - texture(uSolidField, p - vec3(0.0, uTexStep.y, 0.0)).r,
+                texture(uSolidField, p + vec3(0.0, 0.0, uTexStep.z)).r - texture(uSolidField, p - vec3(0.0, 0.0, uTexStep.z)).r) * uGradAxis;
+}
+#endif
 // The transfer function's colour with the labels applied: recoloured, hidden, faded or made solid
 // (show: the opacity factor and the least opacity).
 vec4 labelled(vec4 tf, vec4 color, vec2 show) {
@@ -276,8 +281,7 @@ void main() {
         vec4 lHalo, lColor;
         vec2 lShow;
         mat3x4 lGrad;
-        vec3 lSolid;
-        labelsAt(p, lHalo, lColor, lShow, lGrad, lSolid);
+        labelsAt(p, lHalo, lColor, lShow, lGrad);
         tf = labelled(tf, lColor, lShow);
 #endif
         float a = 1.0 - pow(1.0 - clamp(tf.a, 0.0, 1.0), expo);
@@ -285,12 +289,15 @@ void main() {
         float gm = length(g);
         bool hasNormal = gm > GRADIENT_EPSILON;
         vec3 n = hasNormal ? -g / gm : vec3(0.0);
-#ifdef LABEL_DISPLAY
-        // At a solid label's surface its own normal shades it (the tissue inside is noise).
-        vec3 gs = uAxes * (lSolid * (2.0 * uGradAxis));
-        if (length(gs) > GRADIENT_EPSILON) {
-            n = -normalize(gs);
-            hasNormal = true;
+#ifdef LABEL_SOLID
+        // Within a solid label its blurred field's normal shades it (the tissue inside is noise,
+        // the label map a staircase).
+        if (lShow.y > 0.0) {
+            vec3 gs = uAxes * solidGradientAt(p);
+            if (length(gs) > GRADIENT_EPSILON) {
+                n = -normalize(gs);
+                hasNormal = true;
+            }
         }
 #endif
         vec3 rgb = tf.rgb;
@@ -328,8 +335,7 @@ void main() {
             vec4 lHs, lCs;
             vec2 lSs;
             mat3x4 lGs;
-            vec3 lSs3;
-            labelsAt(ps, lHs, lCs, lSs, lGs, lSs3);
+            labelsAt(ps, lHs, lCs, lSs, lGs);
             tfs = labelled(vec4(0.0, 0.0, 0.0, tfs), lCs, lSs).a;
 #endif
             vec4 hvs = valueInfluence(fs, tfs), hps = positionInfluence(oWorld + ts * dWorld);

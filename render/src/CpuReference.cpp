@@ -72,6 +72,10 @@ public:
             for (int j = 0; j < d_.y; ++j)
                 for (int i = 0; i < d_.x; ++i) data_[idx(i, j, k)] = v.normalizedAt(i, j, k);
     }
+    /// Any field in the volume's voxel order (the solid labels' field).
+    Sampler(glm::ivec3 dims, const std::vector<float>& f) : d_(dims), data_(f.begin(), f.end()) {}
+    Sampler() = default;
+    bool empty() const { return data_.empty(); }
     // Trilinear with clamp-to-edge on texture coordinates, like GL_LINEAR + GL_CLAMP_TO_EDGE.
     double operator()(glm::dvec3 t) const {
         const glm::dvec3 u = t * glm::dvec3(d_) - 0.5;
@@ -93,7 +97,7 @@ private:
     std::size_t idx(int i, int j, int k) const {
         return std::size_t(i) + std::size_t(d_.x) * (std::size_t(j) + std::size_t(d_.y) * k);
     }
-    glm::ivec3 d_;
+    glm::ivec3 d_{0};
     std::vector<double> data_;
 };
 
@@ -105,7 +109,6 @@ struct LabelSample {
     glm::dvec4 halo{1}, color{0};
     double show = 1, solid = 0;
     std::array<glm::dvec4, 3> grad{};
-    glm::dvec3 solidGrad{0};  // the gradient of the least opacity: a solid label's surface normal
 };
 class LabelSampler {
 public:
@@ -134,10 +137,7 @@ public:
             s.halo += wt * h;
             s.color += wt * plan_.labelTable[kLabelRowColor * n + l];
             s.show += wt * plan_.labelTable[kLabelRowShow * n + l].r;
-            const double sl = plan_.labelTable[kLabelRowShow * n + l].g;
-            s.solid += wt * sl;
-            s.solidGrad += glm::dvec3((dx ? 1.0 : -1.0) * t.y * t.z, (dy ? 1.0 : -1.0) * t.x * t.z,
-                                      (dz ? 1.0 : -1.0) * t.x * t.y) * sl;
+            s.solid += wt * plan_.labelTable[kLabelRowShow * n + l].g;
         }
         return s;
     }
@@ -222,7 +222,8 @@ class CpuFrame {
 public:
     CpuFrame(const Volume& volume, const Scene& scene, int width, int height, const CpuRenderOptions& options)
         : scene_(scene), rs_(scene.render), plan_(makeFramePlan(scene, volume, width, height, -1, options.window, options.labels)), fs_(plan_.setup),
-          sample_(volume), labels_(options.labels, plan_), w_(width), h_(height), np_(std::size_t(width) * height),
+          sample_(volume), labels_(options.labels, plan_),
+          solid_(plan_.labelSolid && options.labels ? Sampler(volume.dims(), solidLabelField(*options.labels, plan_)) : Sampler()), w_(width), h_(height), np_(std::size_t(width) * height),
           threads_(options.threads > 0 ? options.threads : std::max(1, int(std::thread::hardware_concurrency()))),
           spacing_(volume.spacing()), texStep_(1.0 / glm::dvec3(fs_.dims)), eyeToWorld_(glm::inverse(fs_.view)),
           worldToEye3_(glm::dmat3(fs_.view)), color_(np_, glm::dvec4(0)), seed_(np_, glm::dvec4(0)),
@@ -292,6 +293,7 @@ private:
     const FrameSetup& fs_;
     const Sampler sample_;
     const LabelSampler labels_;
+    const Sampler solid_;  // the solid labels' blurred field (solidLabelField), when the plan has one
     const int w_, h_;
     const std::size_t np_;
     const int threads_;
@@ -420,8 +422,14 @@ void CpuFrame::rayChunk(std::size_t pi, int kBegin, int kEnd) {
         const double gm = glm::length(g);
         bool hasNormal = gm > kGradientEpsilon;
         glm::dvec3 n = hasNormal ? -g / gm : glm::dvec3(0);
-        if (plan_.labelDisplay) {  // a solid label's surface is shaded by its own normal
-            const glm::dvec3 gs = fs_.axes * (ls.solidGrad / spacing_ * fs_.unitLength);
+        if (!solid_.empty() && ls.solid > 0) {  // within a solid label, its blurred field's normal
+            glm::dvec3 gi;
+            for (int ax = 0; ax < 3; ++ax) {
+                glm::dvec3 e(0);
+                e[ax] = texStep_[ax];
+                gi[ax] = (solid_(p + e) - solid_(p - e)) / (2.0 * spacing_[ax]) * fs_.unitLength;
+            }
+            const glm::dvec3 gs = fs_.axes * gi;
             if (glm::length(gs) > kGradientEpsilon) {
                 n = -glm::normalize(gs);
                 hasNormal = true;

@@ -5,6 +5,7 @@
 #include "halo/Volume.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace halo {
 
@@ -58,6 +59,7 @@ void planLabels(FramePlan& plan, const Scene& scene, const LabelMap& map) {
         if (i >= 0) apply(st, i);
     }
     plan.labelDisplay = display;
+    for (int i = 0; i < n && !plan.labelSolid; ++i) plan.labelSolid = at(kLabelRowShow, i).g > 0;
     if (!plan.usesLabels()) {
         plan.labelCount = 0;
         plan.labelTable.clear();
@@ -79,6 +81,33 @@ void recountMasks(FramePlan& plan) {
 }
 
 } // namespace
+
+std::vector<float> solidLabelField(const LabelMap& m, const FramePlan& plan) {
+    const glm::ivec3 d = m.dims;
+    const std::size_t n = m.voxels.size();
+    std::vector<float> a(n), b(n);
+    const std::size_t count = std::size_t(plan.labelCount);
+    for (std::size_t i = 0; i < n; ++i)
+        a[i] = m.voxels[i] < count ? float(plan.labelTable[kLabelRowShow * count + m.voxels[i]].g) : 0.0f;
+    // exp(-x^2 / 2) for x = 0, 1, 2, normalised.
+    const double g1 = std::exp(-0.5), g2 = std::exp(-2.0), norm = 1 + 2 * g1 + 2 * g2;
+    const float w[3] = {float(1 / norm), float(g1 / norm), float(g2 / norm)};
+    const std::size_t stride[3] = {1, std::size_t(d.x), std::size_t(d.x) * std::size_t(d.y)};
+    for (int axis = 0; axis < 3; ++axis) {
+        const int len = d[axis];
+        for (std::size_t i = 0; i < n; ++i) {
+            const int c = int((i / stride[axis]) % std::size_t(len));
+            float s = w[0] * a[i];
+            for (int k = 1; k <= 2; ++k) {
+                const int lo = std::max(c - k, 0), hi = std::min(c + k, len - 1);
+                s += w[k] * (a[i - std::size_t(c - lo) * stride[axis]] + a[i + std::size_t(hi - c) * stride[axis]]);
+            }
+            b[i] = s;
+        }
+        std::swap(a, b);
+    }
+    return a;
+}
 
 FramePlan makeFramePlan(const Scene& scene, const Volume& volume, int width, int height, double autoScale,
                         const FrameWindow& window, const LabelMap* labels) {

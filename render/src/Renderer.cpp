@@ -82,10 +82,11 @@ struct Renderer::Impl {
     // The state every slab pass relies on: set at the start and again after each progress
     // callback, since a caller that processes events there (or shares the context) may have
     // changed the viewport, the scissor or the bindings.
-    void frameState(bool gradients) {
+    void frameState(bool gradients, const FramePlan& plan) {
         ctx.frameState();
         glBindTextureUnit(kUnitSliceRange, targets.sliceRange.id());
         volume.bind(gradients);
+        volume.bindSolidField(plan);
         luts->bind();
     }
 };
@@ -131,8 +132,8 @@ const LabelMap* Renderer::labels() const { return d_->volume.labels(); }
 void Renderer::setLabels(std::shared_ptr<const LabelMap> labels) {
     GLint units = 0;
     glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
-    if (labels && units <= kUnitLabelTable)
-        throw RenderError("label maps need " + std::to_string(kUnitLabelTable + 1) + " texture units; this GPU offers " +
+    if (labels && units <= kUnitSolidField)
+        throw RenderError("label maps need " + std::to_string(kUnitSolidField + 1) + " texture units; this GPU offers " +
                           std::to_string(units));
     d_->volume.uploadLabels(std::move(labels));
 }
@@ -180,7 +181,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     d.targets.updateSliceRanges(clipped);
     d.slab.begin(d.ctx, scene, plan, vol.spacing());
     if (plan.anyHalo()) d.halos.begin(d.ctx, d.targets, plan, options.fullGeneration);
-    d.frameState(scene.render.precomputedGradients);
+    d.frameState(scene.render.precomputedGradients, plan);
 
     // 4. The chunks of M slices, front to back, a generation before each but the first.
     for (int g = 0; g < plan.chunks; ++g) {
@@ -189,7 +190,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
                 glDisable(GL_SCISSOR_TEST);
                 throw Cancelled();
             }
-            d.frameState(scene.render.precomputedGradients);
+            d.frameState(scene.render.precomputedGradients, plan);
         }
         if (g > 0 && plan.anyHalo()) d.halos.generation();
         d.slab.draw(g, d.targets);

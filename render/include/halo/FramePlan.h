@@ -67,6 +67,10 @@ struct FramePlan {
     int labelCount = 0;
     std::vector<glm::dvec4> labelTable;  ///< kLabelRows x labelCount, row-major
 
+    /// Some label is solid (LabelStyle::solid): its surface is shaded with the normal of
+    /// solidField, not the tissue's.
+    bool labelSolid = false;
+
     bool usesLabels() const { return labelMask != 0 || labelDisplay; }
 
     bool anyHalo() const { return (occlusiveMask | emissiveMask) != 0; }
@@ -74,6 +78,12 @@ struct FramePlan {
     int chunkFirst(int g) const { return g * M; }
     int chunkLast(int g) const { return std::min(setup.sliceCount, (g + 1) * M) - 1; }
 };
+
+/// The solid labels' field for shading: each voxel's least opacity (its label's LabelStyle::solid)
+/// blurred with a Gaussian of sigma 1 voxel (radius 2, clamped at the edges), so the normal of a
+/// solid label follows its shape, not the voxel staircase of the label map. Voxel order as the
+/// volume's; sampled trilinearly with central differences one voxel apart, like the values.
+std::vector<float> solidLabelField(const LabelMap& labels, const FramePlan& plan);
 
 /// The plan of a width x height frame (a window of a larger image if `window` says so).
 /// `labels` is the scene's label map when one is loaded (used while the scene names a label

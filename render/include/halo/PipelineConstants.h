@@ -60,6 +60,7 @@ enum TextureUnit : int {
     kUnitH0 = 14,           ///< the seed gradient H0
     kUnitLabels = 15,       ///< the label map's dense indices, R16UI, nearest
     kUnitLabelTable = 16,   ///< the label tables (FramePlan::labelTable), kLabelRows rows
+    kUnitSolidField = 17,   ///< the solid labels' blurred field (solidLabelField), R32F, trilinear
 };
 
 /// Clip planes a scene may have (Clipping::planes).

@@ -112,6 +112,8 @@ void VolumeTextures::upload(std::shared_ptr<const Volume> vol, int max3D) {
     if (labels_ && labels_->dims != dm) {  // a new grid: the old labels no longer fit
         labels_.reset();
         labelTex_.reset();
+        solidTex_.reset();
+        solidKey_.clear();
     }
     texels_ = std::move(texels);
     volume_ = std::move(vol);
@@ -120,6 +122,8 @@ void VolumeTextures::upload(std::shared_ptr<const Volume> vol, int max3D) {
 }
 
 void VolumeTextures::uploadLabels(std::shared_ptr<const LabelMap> labels) {
+    solidTex_.reset();
+    solidKey_.clear();
     if (!labels) {
         labels_.reset();
         labelTex_.reset();
@@ -140,6 +144,27 @@ void VolumeTextures::uploadLabels(std::shared_ptr<const LabelMap> labels) {
     gl::checkError("uploading the label map");
     labelTex_ = std::move(t);
     labels_ = std::move(labels);
+}
+
+void VolumeTextures::bindSolidField(const FramePlan& plan) {
+    if (!plan.labelSolid || !labels_) return;
+    std::vector<float> key(std::size_t(plan.labelCount));
+    for (int i = 0; i < plan.labelCount; ++i)
+        key[std::size_t(i)] = float(plan.labelTable[std::size_t(kLabelRowShow) * plan.labelCount + i].g);
+    if (!solidTex_ || key != solidKey_) {
+        const std::vector<float> field = solidLabelField(*labels_, plan);
+        const glm::ivec3 dm = labels_->dims;
+        gl::Texture t = gl::createTexture(GL_TEXTURE_3D);
+        glTextureStorage3D(t.id(), 1, GL_R32F, dm.x, dm.y, dm.z);
+        if (glGetError() == GL_OUT_OF_MEMORY) throw RenderError("not enough GPU memory for the solid labels' field");
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glTextureSubImage3D(t.id(), 0, 0, 0, 0, dm.x, dm.y, dm.z, GL_RED, GL_FLOAT, field.data());
+        gl::setLinearClamp3D(t);
+        gl::checkError("uploading the solid labels' field");
+        solidTex_ = std::move(t);
+        solidKey_ = std::move(key);
+    }
+    glBindTextureUnit(kUnitSolidField, solidTex_.id());
 }
 
 void VolumeTextures::buildBricks() {

@@ -33,6 +33,10 @@ public:
     void uploadLabels(std::shared_ptr<const LabelMap> labels);
     const LabelMap* labels() const { return labels_.get(); }
 
+    /// The solid labels' field of `plan` (solidLabelField), made when the labels' solid values
+    /// change, bound to its unit. Only when the plan has solid labels.
+    void bindSolidField(const FramePlan& plan);
+
     /// Binds the values (and, when `gradients` is set, the gradients, made on first use).
     void bind(bool gradients);
 
@@ -48,6 +52,8 @@ private:
     std::shared_ptr<const Volume> volume_;
     gl::Texture values_, gradients_, labelTex_;
     std::shared_ptr<const LabelMap> labels_;
+    gl::Texture solidTex_;
+    std::vector<float> solidKey_;  // the per-label solid values solidTex_ was made of
     std::vector<std::uint16_t> texels_;  // the uploaded values, kept to build the gradients
     double autoGradientScale_ = 1;
     // Min and max uploaded value of each brick, over the brick and a one-voxel apron (what
