@@ -21,7 +21,10 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
       ambient_(new DragField(tr("ambient"), 0, 1, 2, this)), diffuse_(new DragField(tr("diffuse"), 0, 1, 2, this)),
       specular_(new DragField(tr("specular"), 0, 1, 2, this)), shading_(new QCheckBox(tr("Shading"), this)),
       transparent_(new QCheckBox(tr("Transparent background (export)"), this)), projection_(new QComboBox(this)),
-      background_(new ColorButton(tr("Background"), this)) {
+      background_(new ColorButton(tr("Background"), this)),
+      profileFilter_(new QCheckBox(tr("Anti-aliased halo profiles"), this)) {
+    profileFilter_->setToolTip(tr("Filter each halo's profile over what its field spans within a pixel, so sharp "
+                                  "borders draw smooth lines"));
     sample_->setLogarithmic(true);
     m_->setStep(0.1);
     n_->setStep(0.05);
@@ -40,6 +43,7 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
     form->addRow(n_);
     form->addRow(reference_);
     form->addRow(substeps_);
+    form->addRow(profileFilter_);
     form->addRow(shading_);
     form->addRow(ambient_);
     form->addRow(diffuse_);
@@ -63,6 +67,9 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
     bind(specular_, tr("Specular light"), [](halo::Scene& s, double v) { s.render.lighting.specular = v; });
     connect(shading_, &QCheckBox::clicked, this,
             [this](bool on) { model_->edit(tr("Shading"), [&](halo::Scene& s) { s.render.shading = on; }); });
+    connect(profileFilter_, &QCheckBox::clicked, this, [this](bool on) {
+        model_->edit(tr("Anti-aliased halo profiles"), [&](halo::Scene& s) { s.render.profileFilter = on; });
+    });
     connect(transparent_, &QCheckBox::clicked, this, [this](bool on) {
         model_->edit(tr("Transparent background"), [&](halo::Scene& s) { s.render.transparentBackground = on; });
     });
@@ -89,6 +96,7 @@ void RenderSettingsPanel::refresh() {
     diffuse_->setValue(s.render.lighting.diffuse);
     specular_->setValue(s.render.lighting.specular);
     shading_->setChecked(s.render.shading);
+    profileFilter_->setChecked(s.render.profileFilter);
     transparent_->setChecked(s.render.transparentBackground);
     projection_->setCurrentIndex(s.camera.projection == halo::Projection::Orthographic ? 0 : 1);
     background_->setColor(toQColor(s.render.background));

@@ -25,6 +25,7 @@ private:
     QCheckBox *shading_, *transparent_;
     QComboBox* projection_;
     ColorButton* background_;
+    QCheckBox* profileFilter_;
 };
 
 } // namespace studio
