@@ -184,6 +184,10 @@ void MainWindow::showError(const QString& title, const QString& message) {
 
 bool MainWindow::loadWithProgress(const QString& title, const std::function<Document(const Progress&)>& load,
                                   Document& out) {
+    return runWithProgress(title, [&](const Progress& progress) { out = load(progress); });
+}
+
+bool MainWindow::runWithProgress(const QString& title, const std::function<void(const Progress&)>& work) {
     QProgressDialog dlg(title, tr("Cancel"), 0, 1000, this);
     dlg.setWindowModality(Qt::WindowModal);
     dlg.setMinimumDuration(400);
@@ -194,7 +198,7 @@ bool MainWindow::loadWithProgress(const QString& title, const std::function<Docu
     };
     QString failure;
     try {
-        out = load(progress);
+        work(progress);
     } catch (const halo::Cancelled&) {
         statusBar()->showMessage(tr("Cancelled"), 4000);
         return false;

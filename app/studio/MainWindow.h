@@ -93,6 +93,8 @@ private:
     QDockWidget* addDock(QWidget* panel, const QString& objectName, const QString& title, Qt::DockWidgetArea area);
     void setDocument(Document d, const QString& path);
     bool loadWithProgress(const QString& title, const std::function<Document(const Progress&)>& load, Document& out);
+    /// Runs `work` with a progress dialog and Cancel; false (and the error shown) when it fails.
+    bool runWithProgress(const QString& title, const std::function<void(const Progress&)>& work);
     void showError(const QString& title, const QString& message);
     void updateTitle();
     void addRecent(const QString& path);

@@ -4,11 +4,9 @@
 #include "SceneModel.h"
 #include "StudioSettings.h"
 
-#include <QCoreApplication>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QProgressDialog>
 #include <QStatusBar>
 
 #include "halo/Error.h"
@@ -18,29 +16,10 @@ namespace studio {
 bool MainWindow::openLabels(const QString& path) {
     const auto& vol = model_->volume();
     if (!vol) return false;
-    QProgressDialog dlg(tr("Opening %1").arg(QFileInfo(path).fileName()), tr("Cancel"), 0, 1000, this);
-    dlg.setWindowModality(Qt::WindowModal);
-    dlg.setMinimumDuration(400);
     std::shared_ptr<halo::LabelMap> labels;
-    QString failure;
-    try {
-        labels = loadLabelDocument(path, *vol, [&](double f) {
-            dlg.setValue(int(f * 1000));
-            QCoreApplication::processEvents();
-            return !dlg.wasCanceled();
-        });
-    } catch (const halo::Cancelled&) {
-        statusBar()->showMessage(tr("Cancelled"), 4000);
+    if (!runWithProgress(tr("Opening %1").arg(QFileInfo(path).fileName()),
+                         [&](const Progress& progress) { labels = loadLabelDocument(path, *vol, progress); }))
         return false;
-    } catch (const std::exception& e) {
-        failure = QString::fromStdString(e.what());
-    }
-    dlg.reset();
-    dlg.close();
-    if (!failure.isEmpty()) {
-        showError(tr("Label map"), failure);
-        return false;
-    }
     const std::string p = labels->path;
     model_->setLabels(labels);
     model_->edit(tr("Open label map"), [&](halo::Scene& s) {

@@ -185,27 +185,8 @@ bool RenderService::setVolume(std::shared_ptr<const halo::Volume> v, QString* er
         return false;
     }
     if (!v || v == volume_) return true;
-    std::promise<QString> done;
-    auto f = done.get_future();
-    {
-        std::lock_guard<std::mutex> lock(mutex_);
-        cancelView_ = true;  // frames of the old volume are of no use
-        view_.reset();
-        tasks_.push_back([this, v, &done] {
-            try {
-                renderer_->setVolume(v);
-                done.set_value({});
-            } catch (const std::exception& e) {
-                done.set_value(QString::fromStdString(e.what()));
-            }
-        });
-    }
-    wake_.notify_all();
-    const QString msg = f.get();
-    if (!msg.isEmpty()) {
-        if (error) *error = msg;
-        return false;
-    }
+    // Frames of the old volume are of no use.
+    if (!runOnWorker([v](halo::Renderer& r) { r.setVolume(v); }, error)) return false;
     volume_ = std::move(v);
     return true;
 }
@@ -216,15 +197,21 @@ bool RenderService::setLabels(std::shared_ptr<const halo::LabelMap> labels, QStr
         return false;
     }
     if (labels == labels_) return true;
+    if (!runOnWorker([labels](halo::Renderer& r) { r.setLabels(labels); }, error)) return false;
+    labels_ = std::move(labels);
+    return true;
+}
+
+bool RenderService::runOnWorker(const std::function<void(halo::Renderer&)>& task, QString* error) {
     std::promise<QString> done;
     auto f = done.get_future();
     {
         std::lock_guard<std::mutex> lock(mutex_);
-        cancelView_ = true;
+        cancelView_ = true;  // the view's frames in flight are abandoned
         view_.reset();
-        tasks_.push_back([this, labels, &done] {
+        tasks_.push_back([this, &task, &done] {
             try {
-                renderer_->setLabels(labels);
+                task(*renderer_);
                 done.set_value({});
             } catch (const std::exception& e) {
                 done.set_value(QString::fromStdString(e.what()));
@@ -233,12 +220,8 @@ bool RenderService::setLabels(std::shared_ptr<const halo::LabelMap> labels, QStr
     }
     wake_.notify_all();
     const QString msg = f.get();
-    if (!msg.isEmpty()) {
-        if (error) *error = msg;
-        return false;
-    }
-    labels_ = std::move(labels);
-    return true;
+    if (!msg.isEmpty() && error) *error = msg;
+    return msg.isEmpty();
 }
 
 quint64 RenderService::requestFrame(const halo::Scene& s, int w, int h, FrameKind kind, quint64 revision) {

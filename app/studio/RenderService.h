@@ -65,6 +65,9 @@ public:
     const halo::Volume* volume() const { return volume_.get(); }
     /// The label map on the worker's renderer (null removes it), like setVolume.
     bool setLabels(std::shared_ptr<const halo::LabelMap> labels, QString* error);
+    /// Runs `task` on the worker's renderer and waits for it (the view's frames in flight are
+    /// abandoned first); false with the task's message when it throws.
+    bool runOnWorker(const std::function<void(halo::Renderer&)>& task, QString* error);
     const halo::LabelMap* labels() const { return labels_.get(); }
 
     /// A view frame of `kind` Preview or Full; replaces a view request still waiting.
