@@ -451,3 +451,31 @@ TEST(RoundTrip, InfoText) {
                              "modality:    unknown", "orientation: LPS"})
         EXPECT_NE(s.find(want), std::string::npos) << "missing '" << want << "' in\n" << s;
 }
+
+// An MR series with localizers: the slices of another orientation and size in the same series
+// are left out with a note, the main stack loads.
+TEST(RoundTrip, DicomSeriesWithLocalizersLoadsItsMainStack) {
+    TempDir t("dcm_loc");
+    const std::string dir = t.sub("series");
+    for (int k = 0; k < 4; ++k) {
+        DicomSliceSpec s;
+        s.seriesUid = "1.2.3.300";
+        s.position = {0, 0, double(k)};
+        s.instance = k + 2;
+        writeDicomSlice(dir + "/ax" + std::to_string(k) + ".dcm", s, slicePixels(s.rows, s.cols, k));
+    }
+    DicomSliceSpec loc;  // a sagittal localizer of another size, first in the series
+    loc.seriesUid = "1.2.3.300";
+    loc.rows = 4;
+    loc.cols = 4;
+    const double sag[6] = {0, 1, 0, 0, 0, -1};
+    std::copy(sag, sag + 6, loc.orientation);
+    loc.instance = 1;
+    writeDicomSlice(dir + "/loc.dcm", loc, slicePixels(4, 4, 9));
+    VolumeInfo info;
+    const Volume v = loadVolume(dir, {}, &info);
+    EXPECT_EQ(v.dims().z, 4);
+    bool noted = false;
+    for (const auto& n : info.notes) noted = noted || n.find("left out 1 slice(s)") != std::string::npos;
+    EXPECT_TRUE(noted);
+}

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <map>
@@ -228,6 +229,47 @@ std::map<std::string, std::vector<Slice>> scanSeries(const std::string& path, st
     return series;
 }
 
+// A series whose slices fall into stacks of different orientation or size (an MR series with its
+// localizers) keeps its main stack, when one stack holds more slices than any other and at least
+// two; the others are left out with a note. Otherwise the slices stay as they are, and the checks
+// that follow refuse the mix.
+void leaveOutLocalizers(std::vector<Slice>& slices, VolumeInfo& info) {
+    auto key = [](const Slice& s) {
+        char b[160];
+        const glm::dvec3 r = s.hasOri ? rowDir(s) : glm::dvec3(0), c = s.hasOri ? colDir(s) : glm::dvec3(0);
+        std::snprintf(b, sizeof b, "%dx%d %.2f %.2f %.2f %.2f %.2f %.2f", s.cols, s.rows, r.x, r.y, r.z, c.x, c.y, c.z);
+        return std::string(b);
+    };
+    std::map<std::string, std::size_t> count;
+    for (const Slice& s : slices) ++count[key(s)];
+    if (count.size() < 2) return;
+    std::string main;
+    std::size_t best = 0, second = 0;
+    for (const auto& [k, n] : count) {
+        if (n > best) {
+            second = best;
+            best = n;
+            main = k;
+        } else {
+            second = std::max(second, n);
+        }
+    }
+    if (best < 2 || best == second) return;
+    std::vector<Slice> kept;
+    std::string left;
+    std::size_t dropped = 0;
+    for (Slice& s : slices) {
+        if (key(s) == main) {
+            kept.push_back(std::move(s));
+        } else {
+            if (dropped++ < 3) left += (left.empty() ? "" : ", ") + fileName(s.path);
+        }
+    }
+    if (dropped > 3) left += ", ...";
+    info.notes.push_back("left out " + std::to_string(dropped) + " slice(s) of another orientation or size (localizers?): " + left);
+    slices = std::move(kept);
+}
+
 Plan plan(const std::string& path, const LoadOptions& o) {
     std::string own, folder, skipped;
     auto series = scanSeries(path, &own, &folder, &skipped);
@@ -258,6 +300,7 @@ Plan plan(const std::string& path, const LoadOptions& o) {
                                std::to_string(slices.size()) + " slices" +
                                (slices[0].description.empty() ? std::string() : ", '" + slices[0].description + "'") + ")");
     }
+    leaveOutLocalizers(slices, p.info);
     const std::string& label = path; // messages name what the user opened
     const Slice& a = slices.front();
     for (const Slice& s : slices) {
