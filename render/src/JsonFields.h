@@ -8,6 +8,7 @@
 #include "halo/SceneIO.h"
 
 #include <cmath>
+#include <filesystem>
 #include <set>
 #include <sstream>
 #include <string>
@@ -114,6 +115,20 @@ template <int N> json vecJson(const glm::vec<N, double>& v) {
     json a = json::array();
     for (int i = 0; i < N; ++i) a.push_back(v[i]);
     return a;
+}
+
+/// A path read from a scene file: a relative one is taken relative to the file's folder.
+inline std::string pathFromFile(const std::string& p, const std::string& baseDir) {
+    namespace fs = std::filesystem;
+    if (baseDir.empty() || !fs::path(p).is_relative()) return p;
+    return (fs::path(baseDir) / p).lexically_normal().string();
+}
+/// A path written into a scene file: relative to the file's folder when it can be.
+inline std::string pathForFile(const std::string& p, const std::string& baseDir) {
+    namespace fs = std::filesystem;
+    if (baseDir.empty() || !fs::path(p).is_absolute()) return p;
+    const fs::path rel = fs::path(p).lexically_relative(fs::absolute(baseDir));
+    return rel.empty() ? p : rel.string();
 }
 
 // Label references, label influences and label settings (SceneIOLabels.cpp).

@@ -3,20 +3,13 @@
 #include "halo/LabelMap.h"
 
 #include "halo/Scene.h"
+#include "io/IoCommon.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 
 namespace halo {
-
-namespace {
-std::string lowered(std::string s) {
-    for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-}
-} // namespace
 
 int LabelMap::at(int i, int j, int k) const {
     if (voxels.empty()) return 0;
@@ -43,9 +36,9 @@ int LabelMap::indexOfValue(int value) const {
 int LabelMap::indexOfName(const std::string& name) const {
     for (std::size_t i = 0; i < entries.size(); ++i)
         if (entries[i].name == name) return int(i);
-    const std::string l = lowered(name);
+    const std::string l = io::lower(name);
     for (std::size_t i = 0; i < entries.size(); ++i)
-        if (lowered(entries[i].name) == l) return int(i);
+        if (io::lower(entries[i].name) == l) return int(i);
     return -1;
 }
 

@@ -207,8 +207,7 @@ Scene sceneFromJson(const std::string& text, const std::string& origin, const st
                 s.volume.builtin.clear();
                 s.volume.path = v.string("path", "");
                 if (s.volume.path.empty()) c.fail("$.volume.path", "empty");
-                if (!baseDir.empty() && fs::path(s.volume.path).is_relative())
-                    s.volume.path = (fs::path(baseDir) / s.volume.path).lexically_normal().string();
+                s.volume.path = pathFromFile(s.volume.path, baseDir);
             } else {
                 s.volume.builtin = v.string("builtin", "demo");
                 if (s.volume.builtin != "demo") c.fail("$.volume.builtin", "\"" + s.volume.builtin + "\" is not a built-in volume (only \"demo\")");
@@ -331,12 +330,7 @@ std::string sceneToJson(const Scene& s, const std::string& baseDir) {
     j["format"] = kSceneFormat;
     j["version"] = kSceneVersion;
     if (!s.volume.path.empty()) {
-        std::string p = s.volume.path;
-        if (!baseDir.empty() && fs::path(p).is_absolute()) {
-            const fs::path rel = fs::path(p).lexically_relative(fs::absolute(baseDir));
-            if (!rel.empty()) p = rel.string();
-        }
-        j["volume"] = {{"path", p}};
+        j["volume"] = {{"path", pathForFile(s.volume.path, baseDir)}};
     } else {
         j["volume"] = {{"builtin", s.volume.builtin.empty() ? "demo" : s.volume.builtin}, {"size", s.volume.demoSize}};
     }

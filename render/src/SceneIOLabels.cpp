@@ -2,11 +2,7 @@
 // tables, the tint, label styles, and each halo's label influence; labels by name or value.
 #include "JsonFields.h"
 
-#include <filesystem>
-
 namespace halo::sceneio {
-
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -55,10 +51,7 @@ json writeLabelInfluence(const LabelInfluence& li) {
 void readLabelSettings(Obj& root, LabelSettings& ls, const std::string& baseDir, bool files) {
     if (!root.has("labels")) return;
     Obj o(root.at("labels"), root.sub("labels"), root.ctx());
-    auto resolve = [&](std::string p) {
-        if (!baseDir.empty() && fs::path(p).is_relative()) p = (fs::path(baseDir) / p).lexically_normal().string();
-        return p;
-    };
+    auto resolve = [&](const std::string& p) { return pathFromFile(p, baseDir); };
     if (files) {
         ls.path = o.string("path", "");
         if (o.has("path") && ls.path.empty()) o.ctx().fail(o.sub("path"), "empty");
@@ -93,13 +86,7 @@ void readLabelSettings(Obj& root, LabelSettings& ls, const std::string& baseDir,
 
 json writeLabelSettings(const LabelSettings& ls, const std::string& baseDir, bool files) {
     json j = json::object();
-    auto rel = [&](std::string p) {
-        if (!baseDir.empty() && fs::path(p).is_absolute()) {
-            const fs::path r = fs::path(p).lexically_relative(fs::absolute(baseDir));
-            if (!r.empty()) p = r.string();
-        }
-        return p;
-    };
+    auto rel = [&](const std::string& p) { return pathForFile(p, baseDir); };
     if (files) {
         if (!ls.path.empty()) j["path"] = rel(ls.path);
         if (!ls.tables.empty()) {
