@@ -17,6 +17,7 @@ add_library(halo_core STATIC
   src/FramePlan.cpp
   src/CutHandles.cpp
   src/LabelMap.cpp
+  src/Smoothing.cpp
 )
 # Volume readers keep their source list in their own file.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/sources.cmake)

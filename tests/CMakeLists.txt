@@ -41,6 +41,7 @@ target_compile_definitions(test_cli PRIVATE HALO_RENDER_EXE="$<TARGET_FILE:halo-
 add_dependencies(test_cli halo-render)
 halo_gl_test(test_halos test_halos.cpp)
 halo_gl_test(test_invariance test_invariance.cpp)
+halo_gl_test(test_smoothing test_smoothing.cpp)
 halo_gl_test(test_stiff test_stiff.cpp)
 halo_gl_test(test_framing test_framing.cpp)
 halo_gl_test(test_orientation test_orientation.cpp)

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "halo/Image.h"
+#include "halo/SceneIO.h"
 
 #include <array>
 #include <cstdio>
@@ -184,4 +185,18 @@ TEST(Cli, LabelMaps) {
             " --size 32x32 --out " + out);
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.err.find("has no label 'LeftHalf'"), std::string::npos) << r.err;
+}
+
+// --gradient-smoothing: a sigma in mm or auto; anything else is a usage error that names it,
+// and the value reaches the scene that was rendered.
+TEST(Cli, GradientSmoothing) {
+    Result r = run("--gradient-smoothing strong --out a.png");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("--gradient-smoothing"), std::string::npos) << r.err;
+    r = run("--gradient-smoothing -1 --out a.png");
+    EXPECT_EQ(r.code, 2) << r.err;
+    const std::string out = (tmp() / "smoothed.png").string(), scene = (tmp() / "smoothed.json").string();
+    r = run("--gradient-smoothing 2.5 --no-halos --size 32x32 --out " + out + " --save-scene " + scene + " --quiet");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(halo::readSceneFile(scene).render.gradientSmoothing, 2.5);
 }

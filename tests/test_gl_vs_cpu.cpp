@@ -1,6 +1,6 @@
 // The GL reference renderer against the double-precision CPU reference: three volumes, three
-// views, both projections, shading on and off, gradients computed in the shader and read from the
-// precomputed gradient texture. Metric: RMSE over all RGBA channels (at most 1/255) and the
+// views, both projections, shading on and off, gradients computed in the shader (raw values) and
+// read from the precomputed gradient texture (values smoothed as the spacing asks, the default). Metric: RMSE over all RGBA channels (at most 1/255) and the
 // largest single channel difference (thresholds below).
 #include "TestUtil.h"
 
@@ -54,6 +54,8 @@ TEST_P(GlVsCpu, MatchesReference) {
     s.camera.fitTight(v->extent(), 72.0 / 64.0);
     s.render.shading = c.shading;
     s.render.precomputedGradients = c.precomputed;
+    // Smoothed gradients need the texture; the shader's own differences are of the raw values.
+    s.render.gradientSmoothing = c.precomputed ? kAutoGradientSmoothing : 0.0;
     const double maxAbs = c.precomputed ? kMaxAbsPrecomputed : kMaxAbs;
     s.render.background = {0.2, 0.3, 0.4, 1};
     const std::string name = "gl_vs_cpu_" + c.volume + "_" + std::to_string(c.view) + (c.perspective ? "_persp" : "_ortho") +

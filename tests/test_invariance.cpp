@@ -79,19 +79,22 @@ TEST(Invariance, CtHead) {
 // no-halo pair; the templates with a soft profile meet it on the CT head and the MRI, the
 // sharp-border ones (white contour, cartoon) do not yet: a threshold turns a small change of the
 // field into a pixel-wide line. So the bounds below are regression bounds per template, the
-// largest factor measured over the three scans (128^2, volumes at half resolution) plus 15%:
-//   dark-depth-halo 3.03, white-contour 5.85, cyan-glow 2.06, directional-shadow 1.57,
-//   depth-and-contour 4.89, cartoon 9.36 (with point-sampled seeds: 3.81, 6.38, 3.00, 2.00,
-//   6.65, 9.83).
+// largest factor measured over the three scans (128^2, volumes at half resolution) plus about 10%:
+//   dark-depth-halo 2.78, white-contour 8.61, cyan-glow 2.31, directional-shadow 2.13,
+//   depth-and-contour 3.51, cartoon 9.28 (the CT head's, but the demo's for cyan-glow).
+// Smoothed gradients (the default since scene version 5) lowered every measure on the CT head,
+// the no-halo pair most (9.92 -> 4.56/255; white-contour 44.1 -> 39.3, dark-depth-halo
+// 18.1 -> 12.7, directional-shadow 15.1 -> 9.7), so the factors over that pair rose while the
+// images came closer to their converged renders. Before: 3.03, 5.85, 2.06, 1.57, 4.89, 9.36.
 namespace {
 
 double stripeFactor(const std::string& preset) {
-    if (preset == "dark-depth-halo") return 3.5;
-    if (preset == "white-contour") return 6.7;
-    if (preset == "cyan-glow") return 2.4;
-    if (preset == "directional-shadow") return 1.8;
-    if (preset == "depth-and-contour") return 5.6;
-    if (preset == "cartoon") return 10.8;
+    if (preset == "dark-depth-halo") return 3.1;
+    if (preset == "white-contour") return 9.5;
+    if (preset == "cyan-glow") return 2.6;
+    if (preset == "directional-shadow") return 2.4;
+    if (preset == "depth-and-contour") return 3.9;
+    if (preset == "cartoon") return 10.2;
     return 1.5;
 }
 constexpr double kStripeSlack = 1.0;  // 1/255 for quantisation at these sizes

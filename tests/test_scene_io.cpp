@@ -34,6 +34,7 @@ TEST(SceneIO, RoundTripKeepsEverything) {
     s.render.sampleDistance = 0.25;
     s.render.shading = false;
     s.render.transparentBackground = true;
+    s.render.gradientSmoothing = 1.25;
     s.width = 640;
     s.height = 480;
     HaloParams h;
@@ -89,6 +90,22 @@ TEST(SceneIO, VersionTwoHaloWidthsAreAtItsSavedSize) {
                   .settings.referenceSize, kDefaultReferenceSize);
 }
 
+// Version 5 added render.gradientSmoothing: "auto" or a sigma in mm; older files read as auto.
+TEST(SceneIO, GradientSmoothingAutoOrMillimetres) {
+    auto read = [](const std::string& render) {
+        return sceneFromJson(R"({"format": "halo-studio-scene", "version": 5, "render": )" + render + "}", "g.json")
+            .render.gradientSmoothing;
+    };
+    EXPECT_EQ(read(R"({"gradientSmoothing": "auto"})"), kAutoGradientSmoothing);
+    EXPECT_EQ(read(R"({"gradientSmoothing": 0})"), 0.0);
+    EXPECT_EQ(read(R"({"gradientSmoothing": 2.5})"), 2.5);
+    EXPECT_EQ(sceneFromJson(minimal(4), "v4.json").render.gradientSmoothing, kAutoGradientSmoothing);
+    Scene s;
+    EXPECT_NE(sceneToJson(s).find(R"("gradientSmoothing": "auto")"), std::string::npos);
+    s.render.gradientSmoothing = 0;
+    EXPECT_EQ(sceneFromJson(sceneToJson(s), "w.json").render.gradientSmoothing, 0.0);
+}
+
 TEST(SceneIO, UnknownKeysAreReported) {
     ReadReport r;
     sceneFromJson(R"({"format": "halo-studio-scene", "version": 2, "camera": {"zoom": 2}, "extra": 1})", "u.json", "", &r);
@@ -118,6 +135,8 @@ INSTANTIATE_TEST_SUITE_P(Files, BadScene, ::testing::Values(
     Bad{"versionString", R"({"format": "halo-studio-scene", "version": "2"})", "$.version"},
     Bad{"sampleDistanceType", R"({"format": "halo-studio-scene", "version": 2, "render": {"sampleDistance": "fine"}})", "$.render.sampleDistance"},
     Bad{"sampleDistanceRange", R"({"format": "halo-studio-scene", "version": 2, "render": {"sampleDistance": -1}})", "$.render.sampleDistance"},
+    Bad{"smoothingWord", R"({"format": "halo-studio-scene", "version": 5, "render": {"gradientSmoothing": "strong"}})", "$.render.gradientSmoothing"},
+    Bad{"smoothingRange", R"({"format": "halo-studio-scene", "version": 5, "render": {"gradientSmoothing": -2}})", "$.render.gradientSmoothing"},
     Bad{"widthZero", R"({"format": "halo-studio-scene", "version": 2, "output": {"width": 0}})", "$.output.width"},
     Bad{"widthFloat", R"({"format": "halo-studio-scene", "version": 2, "output": {"width": 12.5}})", "$.output.width"},
     Bad{"colourRange", R"({"format": "halo-studio-scene", "version": 2, "transferFunction": {"points": [{"pos": 0.5, "rgba": [1, 2, 0, 1]}]}})", "$.transferFunction.points[0].rgba[1]"},

@@ -22,7 +22,13 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
       specular_(new DragField(tr("specular"), 0, 1, 2, this)), shading_(new QCheckBox(tr("Shading"), this)),
       transparent_(new QCheckBox(tr("Transparent background (export)"), this)), projection_(new QComboBox(this)),
       background_(new ColorButton(tr("Background"), this)),
-      profileFilter_(new QCheckBox(tr("Anti-aliased halo profiles"), this)) {
+      profileFilter_(new QCheckBox(tr("Anti-aliased halo profiles"), this)),
+      autoSmoothing_(new QCheckBox(tr("Smoothed gradients from the voxel spacing"), this)),
+      smoothing_(new DragField(tr("gradient smoothing σ (mm)"), 0, halo::kMaxGradientSmoothing, 2, this)) {
+    autoSmoothing_->setToolTip(tr("Shade and seed halos with the gradients of the values smoothed by a small Gaussian, "
+                                  "chosen from the voxel spacing, so the terraces of thick slices show no lines"));
+    smoothing_->setToolTip(tr("Sigma of the Gaussian the shading and seeding gradients are taken from; 0: none"));
+    smoothing_->setStep(0.01);
     profileFilter_->setToolTip(tr("Filter each halo's profile over what its field spans within a pixel, so sharp "
                                   "borders draw smooth lines"));
     sample_->setLogarithmic(true);
@@ -44,6 +50,8 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
     form->addRow(reference_);
     form->addRow(substeps_);
     form->addRow(profileFilter_);
+    form->addRow(autoSmoothing_);
+    form->addRow(smoothing_);
     form->addRow(shading_);
     form->addRow(ambient_);
     form->addRow(diffuse_);
@@ -62,6 +70,12 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
     bind(n_, tr("Spreading passes"), [](halo::Scene& s, double v) { s.haloSettings.spreadingPasses = int(std::lround(v)); });
     bind(reference_, tr("Halo widths set at"), [](halo::Scene& s, double v) { s.haloSettings.referenceSize = int(std::lround(v)); });
     bind(substeps_, tr("Seed samples per slice"), [](halo::Scene& s, double v) { s.render.seedSubsteps = int(std::lround(v)); });
+    bind(smoothing_, tr("Gradient smoothing"), [](halo::Scene& s, double v) { s.render.gradientSmoothing = v; });
+    connect(autoSmoothing_, &QCheckBox::clicked, this, [this](bool on) {
+        // Unticked, the sigma starts at what "auto" was for this volume.
+        const double v = on ? halo::kAutoGradientSmoothing : autoSigma();
+        model_->edit(tr("Automatic gradient smoothing"), [&](halo::Scene& s) { s.render.gradientSmoothing = v; });
+    });
     bind(ambient_, tr("Ambient light"), [](halo::Scene& s, double v) { s.render.lighting.ambient = v; });
     bind(diffuse_, tr("Diffuse light"), [](halo::Scene& s, double v) { s.render.lighting.diffuse = v; });
     bind(specular_, tr("Specular light"), [](halo::Scene& s, double v) { s.render.lighting.specular = v; });
@@ -82,7 +96,12 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
         model_->edit(tr("Background colour"), [&](halo::Scene& s) { s.render.background = {glm::dvec3(fromQColor(c)), 1.0}; });
     });
     connect(model_, &SceneModel::sceneChanged, this, &RenderSettingsPanel::refresh);
+    connect(model_, &SceneModel::volumeChanged, this, &RenderSettingsPanel::refresh);
     refresh();
+}
+
+double RenderSettingsPanel::autoSigma() const {
+    return model_->volume() ? halo::autoGradientSmoothing(*model_->volume()) : 1.0;
 }
 
 void RenderSettingsPanel::refresh() {
@@ -97,6 +116,10 @@ void RenderSettingsPanel::refresh() {
     specular_->setValue(s.render.lighting.specular);
     shading_->setChecked(s.render.shading);
     profileFilter_->setChecked(s.render.profileFilter);
+    const bool autoSmooth = s.render.gradientSmoothing < 0;
+    autoSmoothing_->setChecked(autoSmooth);
+    smoothing_->setEnabled(!autoSmooth);
+    smoothing_->setValue(autoSmooth ? autoSigma() : s.render.gradientSmoothing);
     transparent_->setChecked(s.render.transparentBackground);
     projection_->setCurrentIndex(s.camera.projection == halo::Projection::Orthographic ? 0 : 1);
     background_->setColor(toQColor(s.render.background));

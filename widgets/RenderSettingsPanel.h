@@ -1,5 +1,6 @@
 #pragma once
-// Dock content: sampling (and seed samples per slice), the shared halo settings M and N,
+// Dock content: sampling (and seed samples per slice), the shared halo settings M and N, the
+// gradient smoothing,
 // shading, projection, background.
 #include <QWidget>
 
@@ -19,13 +20,15 @@ public:
 
 private:
     void refresh();
+    double autoSigma() const;  // what "auto" smoothing is for the document's volume (mm)
 
     SceneModel* model_;
     DragField *sample_, *m_, *n_, *reference_, *substeps_, *ambient_, *diffuse_, *specular_;
     QCheckBox *shading_, *transparent_;
     QComboBox* projection_;
     ColorButton* background_;
-    QCheckBox* profileFilter_;
+    QCheckBox *profileFilter_, *autoSmoothing_;
+    DragField* smoothing_;
 };
 
 } // namespace studio

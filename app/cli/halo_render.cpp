@@ -46,6 +46,9 @@ Options:
                     the wrong thing: three letters of L/R, P/A, S/I (e.g. LPI: slices head to toe)
   --perspective     perspective projection (default: the scene's, orthographic)
   --sample-distance DS  sample distance in voxels (default: the scene's, 0.5)
+  --gradient-smoothing S  sigma (mm) of the Gaussian the shading and seeding gradients are
+                    taken from, 0 for none, or auto (default: the scene's, auto: from the
+                    voxel spacing, so thick slices show no terraces)
   --M M             slices per halo generation (default: the scene's or the preset's)
   --crop X0,Y0,Z0,X1,Y1,Z1  keep only this part of the volume's box (fractions along i, j, k)
   --cut-face-halos  let what the box, the crop box and the planes cut seed halos along the cut
@@ -84,6 +87,7 @@ struct Args {
     std::optional<double> labelTint;
     std::optional<std::pair<int, int>> size;
     std::optional<double> sampleDistance;
+    std::optional<double> gradientSmoothing;
     std::optional<int> slicesPerGeneration, referenceSize;
     int tile = halo::kDefaultMaxTile;
     std::optional<std::pair<glm::dvec3, glm::dvec3>> crop;
@@ -182,6 +186,38 @@ int printInfo(const Args& a) {
     }
 }
 
+// --crop X0,Y0,Z0,X1,Y1,Z1 and --clip-plane PX,PY,PZ,NX,NY,NZ.
+void parseCutOption(Args& a, const std::string& f, const std::string& v) {
+    std::vector<double> n;
+    std::size_t pos = 0;
+    while (pos <= v.size()) {
+        const std::size_t comma = std::min(v.find(',', pos), v.size());
+        const std::string part = v.substr(pos, comma - pos);
+        char* end = nullptr;
+        const double x = std::strtod(part.c_str(), &end);
+        if (part.empty() || *end || !std::isfinite(x)) throw UsageError{f + ": '" + v + "' is not six numbers separated by commas"};
+        n.push_back(x);
+        pos = comma + 1;
+    }
+    if (n.size() != 6) throw UsageError{f + ": '" + v + "' is not six numbers separated by commas"};
+    if (f == "--crop") {
+        const glm::dvec3 lo(n[0], n[1], n[2]), hi(n[3], n[4], n[5]);
+        for (int k = 0; k < 3; ++k)
+            if (!(lo[k] >= 0 && hi[k] <= 1 && lo[k] < hi[k]))
+                throw UsageError{"--crop: fractions of the box, 0 <= lo < hi <= 1 on each axis (got '" + v + "')"};
+        a.crop = std::pair{lo, hi};
+    } else {
+        halo::ClipPlane p;
+        p.point = {n[0], n[1], n[2]};
+        p.normal = {n[3], n[4], n[5]};
+        if (!(glm::length(p.normal) > 1e-9)) throw UsageError{"--clip-plane: the normal must not be zero"};
+        p.normal = glm::normalize(p.normal);
+        if (int(a.planes.size()) >= halo::kMaxClipPlanes)
+            throw UsageError{"--clip-plane: at most " + std::to_string(halo::kMaxClipPlanes) + " planes"};
+        a.planes.push_back(p);
+    }
+}
+
 Args parse(int argc, char** argv) {
     Args a;
     auto value = [&](int& i, const char* flag) -> std::string {
@@ -233,38 +269,17 @@ Args parse(int argc, char** argv) {
                 throw UsageError{"--sample-distance: a number from 0.01 to 16 voxels (got '" + v + "')"};
             a.sampleDistance = ds;
         }
-        else if (f == "--cut-face-halos") a.cutFaceHalos = true;
-        else if (f == "--crop" || f == "--clip-plane") {
-            const std::string v = value(i, f.c_str());
-            std::vector<double> n;
-            std::size_t pos = 0;
-            while (pos <= v.size()) {
-                const std::size_t comma = std::min(v.find(',', pos), v.size());
-                const std::string part = v.substr(pos, comma - pos);
-                char* end = nullptr;
-                const double x = std::strtod(part.c_str(), &end);
-                if (part.empty() || *end || !std::isfinite(x)) throw UsageError{f + ": '" + v + "' is not six numbers separated by commas"};
-                n.push_back(x);
-                pos = comma + 1;
-            }
-            if (n.size() != 6) throw UsageError{f + ": '" + v + "' is not six numbers separated by commas"};
-            if (f == "--crop") {
-                const glm::dvec3 lo(n[0], n[1], n[2]), hi(n[3], n[4], n[5]);
-                for (int k = 0; k < 3; ++k)
-                    if (!(lo[k] >= 0 && hi[k] <= 1 && lo[k] < hi[k]))
-                        throw UsageError{"--crop: fractions of the box, 0 <= lo < hi <= 1 on each axis (got '" + v + "')"};
-                a.crop = std::pair{lo, hi};
-            } else {
-                halo::ClipPlane p;
-                p.point = {n[0], n[1], n[2]};
-                p.normal = {n[3], n[4], n[5]};
-                if (!(glm::length(p.normal) > 1e-9)) throw UsageError{"--clip-plane: the normal must not be zero"};
-                p.normal = glm::normalize(p.normal);
-                if (int(a.planes.size()) >= halo::kMaxClipPlanes)
-                    throw UsageError{"--clip-plane: at most " + std::to_string(halo::kMaxClipPlanes) + " planes"};
-                a.planes.push_back(p);
-            }
+        else if (f == "--gradient-smoothing") {
+            const std::string v = value(i, "--gradient-smoothing");
+            char* end = nullptr;
+            const double mm = std::strtod(v.c_str(), &end);
+            if (v == "auto") a.gradientSmoothing = halo::kAutoGradientSmoothing;
+            else if (end == v.c_str() || *end || !(mm >= 0 && mm <= halo::kMaxGradientSmoothing))
+                throw UsageError{"--gradient-smoothing: auto or a sigma from 0 to 16 mm (got '" + v + "')"};
+            else a.gradientSmoothing = mm;
         }
+        else if (f == "--cut-face-halos") a.cutFaceHalos = true;
+        else if (f == "--crop" || f == "--clip-plane") parseCutOption(a, f, value(i, f.c_str()));
         else if (f == "--M") {
             const std::string v = value(i, "--M");
             char* end = nullptr;
@@ -309,6 +324,7 @@ void applyOverrides(const Args& a, halo::Scene& scene, halo::ReadReport& report)
     if (a.transparent) scene.render.transparentBackground = true;
     if (a.perspective) scene.camera.projection = halo::Projection::Perspective;
     if (a.sampleDistance) scene.render.sampleDistance = *a.sampleDistance;
+    if (a.gradientSmoothing) scene.render.gradientSmoothing = *a.gradientSmoothing;
     if (a.cutFaceHalos) scene.clipping.cutFaceHalos = true;
     if (a.crop) {
         scene.clipping.cropLo = a.crop->first;

@@ -12,6 +12,7 @@
 #include "CpuLabels.h"
 #include "halo/PipelineConstants.h"
 #include "halo/Scene.h"
+#include "halo/Smoothing.h"
 #include "halo/Volume.h"
 
 #include <algorithm>
@@ -79,6 +80,9 @@ public:
     }
     /// Any field in the volume's voxel order (the solid labels' field).
     Sampler(glm::ivec3 dims, const std::vector<float>& f) : d_(dims), data_(f.begin(), f.end()) {}
+    /// The volume's normalised values smoothed by a Gaussian of `sigma` voxels per axis (in
+    /// double precision, from the file's values rather than the GL renderer's 16-bit copy).
+    Sampler(const Volume& v, glm::dvec3 sigma) : Sampler(v) { gaussianSmooth(data_, d_, sigma); }
     Sampler() = default;
     bool empty() const { return data_.empty(); }
     // Trilinear with clamp-to-edge on texture coordinates, like GL_LINEAR + GL_CLAMP_TO_EDGE.
@@ -175,7 +179,8 @@ class CpuFrame {
 public:
     CpuFrame(const Volume& volume, const Scene& scene, int width, int height, const CpuRenderOptions& options)
         : scene_(scene), rs_(scene.render), plan_(makeFramePlan(scene, volume, width, height, -1, options.window, options.labels)), fs_(plan_.setup),
-          sample_(volume), labels_(options.labels, plan_),
+          sample_(volume), gradSample_(plan_.smoothedGradients() ? Sampler(volume, plan_.gradientSigma) : Sampler()),
+          labels_(options.labels, plan_),
           solid_(plan_.labelSolid && options.labels ? Sampler(volume.dims(), solidLabelField(*options.labels, plan_)) : Sampler()), w_(width), h_(height), np_(std::size_t(width) * height),
           threads_(options.threads > 0 ? options.threads : std::max(1, int(std::thread::hardware_concurrency()))),
           spacing_(volume.spacing()), texStep_(1.0 / glm::dvec3(fs_.dims)), eyeToWorld_(glm::inverse(fs_.view)),
@@ -245,6 +250,7 @@ private:
     const FramePlan plan_;
     const FrameSetup& fs_;
     const Sampler sample_;
+    const Sampler gradSample_;  // the smoothed values the gradients come from, when the plan smooths
     const LabelSampler labels_;
     const Sampler solid_;  // the solid labels' blurred field (solidLabelField), when the plan has one
     const int w_, h_;
@@ -281,11 +287,12 @@ void CpuFrame::setupRays() {
 }
 
 glm::dvec3 CpuFrame::gradientAt(const glm::dvec3& p) const {
+    const Sampler& f = gradSample_.empty() ? sample_ : gradSample_;
     glm::dvec3 g;
     for (int ax = 0; ax < 3; ++ax) {
         glm::dvec3 e(0);
         e[ax] = texStep_[ax];
-        g[ax] = (sample_(p + e) - sample_(p - e)) / (2.0 * spacing_[ax]) * fs_.unitLength;
+        g[ax] = (f(p + e) - f(p - e)) / (2.0 * spacing_[ax]) * fs_.unitLength;
     }
     return fs_.axes * g;  // index axes -> world
 }

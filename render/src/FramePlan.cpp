@@ -2,6 +2,7 @@
 
 #include "halo/LabelMap.h"
 #include "halo/Scene.h"
+#include "halo/Smoothing.h"
 #include "halo/Volume.h"
 
 #include <algorithm>
@@ -85,27 +86,11 @@ void recountMasks(FramePlan& plan) {
 std::vector<float> solidLabelField(const LabelMap& m, const FramePlan& plan) {
     const glm::ivec3 d = m.dims;
     const std::size_t n = m.voxels.size();
-    std::vector<float> a(n), b(n);
+    std::vector<float> a(n);
     const std::size_t count = std::size_t(plan.labelCount);
     for (std::size_t i = 0; i < n; ++i)
         a[i] = m.voxels[i] < count ? float(plan.labelTable[kLabelRowShow * count + m.voxels[i]].g) : 0.0f;
-    // exp(-x^2 / 2) for x = 0, 1, 2, normalised.
-    const double g1 = std::exp(-0.5), g2 = std::exp(-2.0), norm = 1 + 2 * g1 + 2 * g2;
-    const float w[3] = {float(1 / norm), float(g1 / norm), float(g2 / norm)};
-    const std::size_t stride[3] = {1, std::size_t(d.x), std::size_t(d.x) * std::size_t(d.y)};
-    for (int axis = 0; axis < 3; ++axis) {
-        const int len = d[axis];
-        for (std::size_t i = 0; i < n; ++i) {
-            const int c = int((i / stride[axis]) % std::size_t(len));
-            float s = w[0] * a[i];
-            for (int k = 1; k <= 2; ++k) {
-                const int lo = std::max(c - k, 0), hi = std::min(c + k, len - 1);
-                s += w[k] * (a[i - std::size_t(c - lo) * stride[axis]] + a[i + std::size_t(hi - c) * stride[axis]]);
-            }
-            b[i] = s;
-        }
-        std::swap(a, b);
-    }
+    gaussianSmooth(a, d, glm::dvec3(1.0));
     return a;
 }
 
@@ -153,6 +138,9 @@ FramePlan makeFramePlan(const Scene& scene, const Volume& volume, int width, int
     plan.lag = halos ? haloLagGenerations(scene.haloSettings, scene.render.sampleDistance, plan.M) : 0;
     plan.seedSubsteps = halos ? std::clamp(scene.render.seedSubsteps, 1, kMaxSeedSubsteps) : 1;
     plan.profileFilter = halos && scene.render.profileFilter;
+    // Gradients only where a sample is shaded or seeds; smoothed ones need the texture.
+    if (scene.render.shading || halos) plan.gradientSigma = gradientSmoothingSigma(scene.render, volume);
+    plan.gradientTexture = (scene.render.shading || halos) && (scene.render.precomputedGradients || plan.smoothedGradients());
     // Hidden structures still seed halos, so rays go on through opaque material while one is active.
     plan.termination = halos ? 2.0 : scene.render.earlyTermination;
     plan.tfMaxAlpha = scene.transferFunction.maxAlpha();

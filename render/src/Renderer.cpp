@@ -82,10 +82,10 @@ struct Renderer::Impl {
     // The state every slab pass relies on: set at the start and again after each progress
     // callback, since a caller that processes events there (or shares the context) may have
     // changed the viewport, the scissor or the bindings.
-    void frameState(bool gradients, const FramePlan& plan) {
+    void frameState(const FramePlan& plan) {
         ctx.frameState();
         glBindTextureUnit(kUnitSliceRange, targets.sliceRange.id());
-        volume.bind(gradients);
+        volume.bind(plan.gradientTexture, plan.gradientSigma);
         volume.bindSolidField(plan);
         luts->bind();
     }
@@ -181,7 +181,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     d.targets.updateSliceRanges(clipped);
     d.slab.begin(d.ctx, scene, plan, vol.spacing());
     if (plan.anyHalo()) d.halos.begin(d.ctx, d.targets, plan, options.fullGeneration);
-    d.frameState(scene.render.precomputedGradients, plan);
+    d.frameState(plan);
 
     // 4. The chunks of M slices, front to back, a generation before each but the first.
     for (int g = 0; g < plan.chunks; ++g) {
@@ -190,7 +190,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
                 glDisable(GL_SCISSOR_TEST);
                 throw Cancelled();
             }
-            d.frameState(scene.render.precomputedGradients, plan);
+            d.frameState(plan);
         }
         if (g > 0 && plan.anyHalo()) d.halos.generation();
         d.slab.draw(g, d.targets);

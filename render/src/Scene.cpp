@@ -1,5 +1,6 @@
 #include "halo/Scene.h"
 
+#include "halo/Smoothing.h"
 #include "halo/Volume.h"
 
 #include <algorithm>
@@ -180,6 +181,24 @@ glm::dmat3 sceneAxes(const Scene& s, const Volume& v) {
     glm::dmat3 m;
     if (!s.volume.orientation.empty() && parseOrientation(s.volume.orientation, m)) return m;
     return v.displayAxes();
+}
+
+} // namespace halo
+
+namespace halo {
+
+double autoGradientSmoothing(const Volume& v) {
+    const glm::dvec3 sp = v.spacing();
+    return std::min(0.75 * std::max({sp.x, sp.y, sp.z}), 2.0 * std::min({sp.x, sp.y, sp.z}));
+}
+
+glm::dvec3 gradientSmoothingSigma(const RenderSettings& rs, const Volume& v) {
+    const double mm = rs.gradientSmoothing < 0 ? autoGradientSmoothing(v) : rs.gradientSmoothing;
+    if (!(mm > 0)) return glm::dvec3(0);
+    glm::dvec3 s = mm / v.spacing();
+    for (int a = 0; a < 3; ++a)
+        if (s[a] < kMinSmoothingSigma || v.dims()[a] < 2) s[a] = 0;
+    return s;
 }
 
 } // namespace halo

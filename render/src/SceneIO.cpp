@@ -270,6 +270,16 @@ Scene sceneFromJson(const std::string& text, const std::string& origin, const st
             s.render.precomputedGradients = r.boolean("precomputedGradients", s.render.precomputedGradients);
             s.render.seedSubsteps = r.integer("seedSubsteps", s.render.seedSubsteps, 1, kMaxSeedSubsteps);
             s.render.profileFilter = r.boolean("profileFilter", s.render.profileFilter);
+            if (r.has("gradientSmoothing")) {  // version 5; older files: automatic
+                const json& g = r.at("gradientSmoothing");
+                if (g.is_string()) {
+                    if (g.get<std::string>() != "auto")
+                        c.fail("$.render.gradientSmoothing", "expected \"auto\" or a sigma in mm, found \"" + g.get<std::string>() + "\"");
+                    s.render.gradientSmoothing = kAutoGradientSmoothing;
+                } else {
+                    s.render.gradientSmoothing = r.checkNumber(g, "$.render.gradientSmoothing", 0, kMaxGradientSmoothing);
+                }
+            }
         }
         if (root.has("clipping")) {
             Obj cl(root.at("clipping"), "$.clipping", c);
@@ -354,7 +364,8 @@ std::string sceneToJson(const Scene& s, const std::string& baseDir) {
                    {"earlyTermination", r.earlyTermination},
                    {"precomputedGradients", r.precomputedGradients},
                    {"seedSubsteps", r.seedSubsteps},
-                   {"profileFilter", r.profileFilter}};
+                   {"profileFilter", r.profileFilter},
+                   {"gradientSmoothing", r.gradientSmoothing < 0 ? json("auto") : json(r.gradientSmoothing)}};
     if (s.clipping.cropped() || !s.clipping.planes.empty() || s.clipping.cutFaceHalos) {
         json cl = json::object();
         if (s.clipping.cutFaceHalos) cl["cutFaceHalos"] = true;

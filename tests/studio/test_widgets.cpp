@@ -20,6 +20,7 @@
 #include "LabelsPanel.h"
 #include "Presets.h"
 #include "ProfilePanel.h"
+#include "RenderSettingsPanel.h"
 #include "RampEditor.h"
 #include "SceneModel.h"
 #include "TransferFunctionPanel.h"
@@ -327,6 +328,38 @@ private slots:
         auto* list = panel.findChild<QListWidget*>();
         list->item(0)->setCheckState(Qt::Unchecked);
         QVERIFY(!m.scene().clipping.planes[0].enabled);
+    }
+
+    // Gradient smoothing: automatic by default (the field shows what auto is for the volume and is
+    // off); unticked, the sigma starts there and a drag edits it; each change is one undo step.
+    void renderSettingsGradientSmoothing() {
+        SceneModel m;
+        setUp(m);
+        RenderSettingsPanel panel(&m);
+        panel.resize(340, 620);
+        panel.show();
+        const halo::Scene s0 = m.scene();
+        QCheckBox* autoBox = nullptr;
+        for (QCheckBox* b : panel.findChildren<QCheckBox*>())
+            if (b->text().startsWith("Smoothed gradients")) autoBox = b;
+        QVERIFY(autoBox);
+        DragField* sigma = nullptr;
+        for (DragField* f : panel.findChildren<DragField*>())
+            if (f->isEnabled() == false) sigma = f;
+        QVERIFY(sigma);
+        QVERIFY(autoBox->isChecked());
+        QCOMPARE(sigma->value(), halo::autoGradientSmoothing(*m.volume()));
+        autoBox->click();
+        QCOMPARE(m.scene().render.gradientSmoothing, halo::autoGradientSmoothing(*m.volume()));
+        QVERIFY(sigma->isEnabled());
+        const QPointF c(sigma->width() / 2.0, sigma->height() / 2.0);
+        drag(sigma, c, c + QPointF(40, 0), {}, 8);
+        QVERIFY(m.scene().render.gradientSmoothing > halo::autoGradientSmoothing(*m.volume()) + 0.1);
+        QCOMPARE(m.undoStack()->count(), 2);
+        checkUndoRedo(m, 2, s0, m.scene());
+        autoBox->click();
+        QCOMPARE(m.scene().render.gradientSmoothing, halo::kAutoGradientSmoothing);
+        QVERIFY(!sigma->isEnabled());
     }
 
     void dragFieldEditsOneStep() {

@@ -52,6 +52,11 @@ struct FramePlan {
     int lag = 0;           ///< generations a field waits (the depth window)
     int seedSubsteps = 1;  ///< seed samples per slice
     bool profileFilter = false;  ///< profiles box-filtered over each pixel's field footprint
+    /// Sigma (voxels, per index axis) of the Gaussian the gradients are taken from; 0: raw values.
+    glm::dvec3 gradientSigma{0};
+    /// GL: gradients from the per-voxel gradient texture (the scene asks, or they are smoothed).
+    bool gradientTexture = true;
+    bool smoothedGradients() const { return glm::any(glm::greaterThan(gradientSigma, glm::dvec3(0))); }
     double termination = 1;  ///< opacity at which rays stop (never while a halo is active)
     double tfMaxAlpha = 0;   ///< the transfer function's largest opacity (linked h_v)
     HaloFieldLayout field;   ///< where the halo field lives and its spreading passes

@@ -34,6 +34,10 @@ struct Lighting {
     bool operator==(const Lighting&) const = default;
 };
 
+constexpr double kAutoGradientSmoothing = -1;
+/// The largest gradient smoothing sigma a scene may ask for (mm).
+constexpr double kMaxGradientSmoothing = 16;
+
 struct RenderSettings {
     /// Object sample distance between slices, in voxels of the smallest spacing.
     double sampleDistance = 0.5;
@@ -52,6 +56,11 @@ struct RenderSettings {
     /// Box-filter each halo's profile over the intensity its field spans within a pixel, so a
     /// sharp-border profile draws an anti-aliased line, not a chain of pixels.
     bool profileFilter = true;
+    /// Gradients for shading and seeding from the values smoothed by a Gaussian of this sigma
+    /// (mm, along every axis; 0: the raw values' central differences). Negative: automatic from
+    /// the voxel spacing (autoGradientSmoothing), so the terraces of thick slices neither shade
+    /// nor seed contour halos.
+    double gradientSmoothing = kAutoGradientSmoothing;
     bool operator==(const RenderSettings&) const = default;
 };
 
@@ -151,5 +160,11 @@ Scene defaultScene(const Volume& v);
 /// magnitude in normalised value per voxel), so that alpha = 32 soft-thresholds the strong edges
 /// (skin, bone) and not the noise of soft tissue. Deterministic; subsamples large volumes.
 double autoGradientScale(const Volume& v);
+
+/// The automatic gradient smoothing sigma (mm) for a volume's spacing (docs/halo-pipeline.md,
+/// "Smoothed gradients").
+double autoGradientSmoothing(const Volume& v);
+/// The gradient smoothing sigma of `rs` along the volume's index axes, in voxels (0: none).
+glm::dvec3 gradientSmoothingSigma(const RenderSettings& rs, const Volume& v);
 
 } // namespace halo

@@ -11,7 +11,7 @@ namespace {
 std::vector<std::string> slabFeatures(const Scene& scene, const FramePlan& plan) {
     std::vector<std::string> defs;
     if (plan.setup.perspective) defs.push_back("PERSPECTIVE");
-    if (scene.render.precomputedGradients) defs.push_back("GRADIENT_TEXTURE");
+    if (plan.gradientTexture) defs.push_back("GRADIENT_TEXTURE");
     if (scene.render.shading) defs.push_back("SHADING");
     if (plan.anyHalo()) defs.push_back("HALOS");
     if (plan.valueTables) defs.push_back("HV_TEXTURE");

@@ -7,6 +7,7 @@
 #include "halo/LabelMap.h"
 #include "halo/PipelineConstants.h"
 #include "halo/Scene.h"
+#include "halo/Smoothing.h"
 #include "halo/Volume.h"
 
 #include <algorithm>
@@ -17,14 +18,15 @@ namespace halo::pipeline {
 
 namespace {
 
-// Per-voxel central differences of the uploaded values, in normalised value per voxel step
-// along each index axis: (f(i+1) - f(i-1)) / 2 with edge voxels repeated. Trilinear
+// Per-voxel central differences of `v` (the uploaded values normalised to [0, 1], smoothed when
+// the plan says), in normalised value per voxel step along each index axis:
+// (f(i+1) - f(i-1)) / 2 with edge voxels repeated. Trilinear
 // interpolation of these equals the central difference of trilinearly interpolated values one
 // voxel apart (what the shader computes without this texture). The texture has one ghost voxel
 // on every side so that this also holds within half a voxel of the faces, where the shader's
 // difference falls linearly to 0 at the ghost: a ghost's component along the axis it lies
 // outside is 0, the others repeat the nearest voxel's.
-gl::Texture makeGradientTexture(const std::vector<std::uint16_t>& v, glm::ivec3 d) {
+gl::Texture makeGradientTexture(const std::vector<float>& v, glm::ivec3 d) {
     const glm::ivec3 p = d + 2;  // padded
     const std::size_t n = std::size_t(p.x) * p.y * p.z;
     std::vector<std::uint16_t> half(n * 4, 0);
@@ -49,15 +51,15 @@ gl::Texture makeGradientTexture(const std::vector<std::uint16_t>& v, glm::ivec3 
         if (m & 0x1000u) ++r;
         return std::uint16_t(sign | r);
     };
-    const float s = 1.0f / (2.0f * 65535.0f);
+    const float s = 0.5f;
     for (int pk = 0; pk < p.z; ++pk)
         for (int pj = 0; pj < p.y; ++pj)
             for (int pi = 0; pi < p.x; ++pi) {
                 const int i = std::clamp(pi - 1, 0, d.x - 1), j = std::clamp(pj - 1, 0, d.y - 1), k = std::clamp(pk - 1, 0, d.z - 1);
                 const bool outX = pi == 0 || pi == p.x - 1, outY = pj == 0 || pj == p.y - 1, outZ = pk == 0 || pk == p.z - 1;
-                const float gx = outX ? 0.0f : float(int(v[idx(std::min(i + 1, d.x - 1), j, k)]) - int(v[idx(std::max(i - 1, 0), j, k)])) * s;
-                const float gy = outY ? 0.0f : float(int(v[idx(i, std::min(j + 1, d.y - 1), k)]) - int(v[idx(i, std::max(j - 1, 0), k)])) * s;
-                const float gz = outZ ? 0.0f : float(int(v[idx(i, j, std::min(k + 1, d.z - 1))]) - int(v[idx(i, j, std::max(k - 1, 0))])) * s;
+                const float gx = outX ? 0.0f : (v[idx(std::min(i + 1, d.x - 1), j, k)] - v[idx(std::max(i - 1, 0), j, k)]) * s;
+                const float gy = outY ? 0.0f : (v[idx(i, std::min(j + 1, d.y - 1), k)] - v[idx(i, std::max(j - 1, 0), k)]) * s;
+                const float gz = outZ ? 0.0f : (v[idx(i, j, std::min(k + 1, d.z - 1))] - v[idx(i, j, std::max(k - 1, 0))]) * s;
                 std::uint16_t* o = &half[(std::size_t(pi) + std::size_t(p.x) * (std::size_t(pj) + std::size_t(p.y) * pk)) * 4];
                 o[0] = toHalf(gx); o[1] = toHalf(gy); o[2] = toHalf(gz); o[3] = 0;
             }
@@ -189,8 +191,15 @@ void VolumeTextures::buildBricks() {
             }
 }
 
-void VolumeTextures::bind(bool gradients) {
-    if (gradients && !gradients_) gradients_ = makeGradientTexture(texels_, volume_->dims());
+void VolumeTextures::bind(bool gradients, glm::dvec3 sigma) {
+    if (gradients && (!gradients_ || sigma != gradientSigma_)) {
+        // The values as the shader reads them (16-bit, normalised), smoothed when asked.
+        std::vector<float> f(texels_.size());
+        for (std::size_t i = 0; i < f.size(); ++i) f[i] = float(texels_[i]) / 65535.0f;
+        gaussianSmooth(f, volume_->dims(), sigma);
+        gradients_ = makeGradientTexture(f, volume_->dims());
+        gradientSigma_ = sigma;
+    }
     glBindTextureUnit(kUnitVolume, values_.id());
     if (gradients_) glBindTextureUnit(kUnitGradient, gradients_.id());
     if (labelTex_) glBindTextureUnit(kUnitLabels, labelTex_.id());

@@ -37,8 +37,9 @@ public:
     /// change, bound to its unit. Only when the plan has solid labels.
     void bindSolidField(const FramePlan& plan);
 
-    /// Binds the values (and, when `gradients` is set, the gradients, made on first use).
-    void bind(bool gradients);
+    /// Binds the values (and, when `gradients` is set, the gradients of the values smoothed with
+    /// `sigma` voxels per axis, made on first use and again when sigma changes).
+    void bind(bool gradients, glm::dvec3 sigma);
 
     /// Empty-space skipping: the part of the box (texture coordinates) holding the bricks whose
     /// values can be visible (the transfer function's opacity) or seed an active halo. Rays
@@ -56,6 +57,7 @@ private:
     std::vector<float> solidKey_;  // the per-label solid values solidTex_ was made of
     std::vector<std::uint16_t> texels_;  // the uploaded values, kept to build the gradients
     double autoGradientScale_ = 1;
+    glm::dvec3 gradientSigma_{0};  // the smoothing gradients_ was made with
     // Min and max uploaded value of each brick, over the brick and a one-voxel apron (what
     // trilinear samples inside the brick can read).
     glm::ivec3 bricks_{0};
