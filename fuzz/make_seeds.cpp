@@ -50,6 +50,15 @@ int main(int argc, char** argv) {
     seed("nifti", "b.nii.gz", gzipBytes(niftiHeader(n) + i16));
     n.version = 2;
     seed("nifti", "c.nii", niftiHeader(n) + i16);
+    {
+        // Analyze 7.5 as the harness reads it: 348 header bytes without magic, then the image.
+        NiftiSpec an = n;
+        an.version = 1;
+        an.voxOffset = 0;
+        std::string a = niftiHeader(an).substr(0, 348);
+        std::fill(a.begin() + 344, a.end(), '\0');
+        seed("nifti", "d-analyze.nii", a + i16);
+    }
     // MetaImage
     const std::string m = "ObjectType = Image\nNDims = 3\nDimSize = 4 3 2\nElementSpacing = 1 1 2\n"
                           "TransformMatrix = 1 0 0 0 -1 0 0 0 1\nElementType = MET_UCHAR\n";

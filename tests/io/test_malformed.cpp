@@ -164,6 +164,21 @@ std::vector<Case> corpus() {
                      std::memcpy(h.data() + 344, "xxxx", 4);
                      return put(t, "magic.nii", h + bytes(24));
                  }, "magic", ""});
+    c.push_back({"nifti_cifti", [](const TempDir& t) {
+                     NiftiSpec s;
+                     s.version = 2;
+                     std::string h = niftiHeader(s);
+                     set<std::int32_t>(h, 504, 3006);  // NIFTI_INTENT_CONNECTIVITY_DENSE_SERIES
+                     return put(t, "cifti.dtseries.nii", h + bytes(24));
+                 }, "CIFTI", ""});
+    c.push_back({"nifti_matrix_on_axis5", [](const TempDir& t) {
+                     NiftiSpec s;
+                     s.dims = {1, 1, 1};
+                     std::string h = niftiHeader(s);
+                     set<std::int16_t>(h, 40, 5);
+                     set<std::int16_t>(h, 50, 24);  // dim[5]
+                     return put(t, "matrix.nii", h + bytes(24));
+                 }, "no 3D volume", ""});
     c.push_back({"nifti_truncated_data", [](const TempDir& t) { return put(t, "trunc.nii", nifti({}, 10)); }, "holds", ""});
     c.push_back({"nifti_negative_dim", [](const TempDir& t) {
                      NiftiSpec s;

@@ -172,6 +172,61 @@ TEST(RoundTrip, NiftiScaleQformSform) {
     EXPECT_NEAR(info.origin.x, -1, 1e-6);
 }
 
+// Analyze 7.5: a .hdr/.img pair with NIfTI-1's layout but no magic and no orientation. It loads
+// with its pixdim, SPM's scale factor (funused1, scl_slope's bytes) and the LAS caveat in a note,
+// and big-endian files too (the byte order from sizeof_hdr).
+TEST(RoundTrip, Analyze75Pair) {
+    TempDir t("analyze");
+    const auto v16 = ramp<std::int16_t>(D);
+    NiftiSpec s;
+    s.dims = D;
+    s.datatype = 4;
+    s.bitpix = 16;
+    s.pixdim = {0.9, 0.8, 2.5};
+    s.voxOffset = 0;
+    s.slope = 2;
+    std::string h = niftiHeader(s).substr(0, 348);
+    std::memcpy(h.data() + 344, "\0\0\0\0", 4);       // no magic
+    std::memcpy(h.data() + 252, "\0\x05\0\x05", 4);  // Analyze's orient and originator, not qform/sform codes
+    writeFile(t.file("brain.hdr"), h);
+    writeFile(t.file("brain.img"), bytesOf(v16));
+    VolumeInfo info;
+    Volume a = loadVolume(t.file("brain.hdr"), {}, &info);
+    EXPECT_EQ(info.format, "Analyze 7.5");
+    EXPECT_EQ(a.dims(), D);
+    expectVoxels(a, v16, 2, 0);
+    EXPECT_NEAR(a.spacing().x, 0.9, 1e-6);
+    EXPECT_NEAR(a.spacing().z, 2.5, 1e-6);
+    EXPECT_NEAR(a.direction()[0].x, 1, 1e-12);  // i -> patient left (LPS +x)
+    EXPECT_NEAR(a.direction()[1].y, -1, 1e-12); // j -> anterior
+    bool caveat = false;
+    for (const std::string& n : info.notes) caveat |= n.find("no reliable orientation") != std::string::npos;
+    EXPECT_TRUE(caveat);
+    // Big-endian: every header field and the voxels swapped.
+    std::string be = h;
+    auto swapAt = [&](std::size_t off, std::size_t n) { std::reverse(be.begin() + long(off), be.begin() + long(off + n)); };
+    swapAt(0, 4);
+    for (int i = 0; i < 8; ++i) swapAt(40 + 2 * i, 2);
+    swapAt(70, 2);
+    swapAt(72, 2);
+    for (int i = 0; i < 8; ++i) swapAt(76 + 4 * i, 4);
+    swapAt(108, 4);
+    swapAt(112, 4);
+    std::string img = bytesOf(v16);
+    for (std::size_t i = 0; i + 1 < img.size(); i += 2) std::swap(img[i], img[i + 1]);
+    writeFile(t.file("be.hdr"), be);
+    writeFile(t.file("be.img"), img);
+    expectVoxels(loadVolume(t.file("be.hdr")), v16, 2, 0);
+    // Without its .img it names the missing file.
+    writeFile(t.file("alone.hdr"), h);
+    try {
+        loadVolume(t.file("alone.hdr"));
+        ADD_FAILURE() << "loaded a header without its image";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("alone.img"), std::string::npos) << e.what();
+    }
+}
+
 TEST(RoundTrip, Nifti2AndTypes) {
     TempDir t("nii2");
     std::vector<std::int16_t> v16 = ramp<std::int16_t>(D);

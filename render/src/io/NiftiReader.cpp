@@ -1,5 +1,6 @@
-// NIfTI-1 and NIfTI-2: .nii, .nii.gz, and the two-file .hdr/.img form. The fixed-size header
-// is decoded here (both byte orders); orientation from sform, else qform (RAS -> LPS).
+// NIfTI-1 and NIfTI-2: .nii, .nii.gz, and the two-file .hdr/.img form, and its ancestor Analyze
+// 7.5 (a .hdr/.img pair without NIfTI's magic). The fixed-size header is decoded here (both byte
+// orders); orientation from sform, else qform (RAS -> LPS); Analyze has none that can be trusted.
 // Length: parseNifti checks the NIfTI-1/2 header field by field in the order of nifti1.h; split up,
 // the checks would be scattered over functions that share all of the header's state.
 #include "io/IoCommon.h"
@@ -87,12 +88,15 @@ Parsed parseNifti(const std::string& path, const LoadOptions&) {
     double pixdim[8];
     int datatype, qcode, scode, units;
     double slope, inter, voxOffset, quat[3], qoff[3], srow[3][4];
-    bool twoFile = false;
+    bool twoFile = false, analyze = false;
+    int intent = 0;
     if (version == 1) {
         const std::string magic = head.substr(344, 4);
         if (magic == std::string("n+1\0", 4)) twoFile = false;
         else if (magic == std::string("ni1\0", 4)) twoFile = true;
-        else fail(path, "NIfTI-1 magic is missing (an Analyze 7.5 file is not supported)");
+        else if (endsWith(path, ".hdr") || endsWith(path, ".hdr.gz")) twoFile = analyze = true;
+        else fail(path, "NIfTI-1 magic is missing (and the file is not an Analyze 7.5 .hdr)");
+        intent = b.at<std::int16_t>(68);
         for (int i = 0; i < 8; ++i) dim[i] = b.at<std::int16_t>(40 + 2 * i);
         datatype = b.at<std::int16_t>(70);
         for (int i = 0; i < 8; ++i) pixdim[i] = b.at<float>(76 + 4 * i);
@@ -106,6 +110,16 @@ Parsed parseNifti(const std::string& path, const LoadOptions&) {
         for (int r = 0; r < 3; ++r)
             for (int c = 0; c < 4; ++c) srow[r][c] = b.at<float>(280 + 16 * r + 4 * c);
         p.info.format = "NIfTI-1";
+        if (analyze) {
+            // Analyze 7.5 has the same image dimensions and pixdim, but no qform/sform (those
+            // bytes are its data history) and no intent; SPM keeps a scale factor in funused1
+            // (the bytes of scl_slope) and 0 in scl_inter's.
+            qcode = scode = 0;
+            intent = 0;
+            inter = 0;
+            units = 2;
+            p.info.format = "Analyze 7.5";
+        }
     } else {
         const std::string magic = head.substr(4, 8);
         if (magic == std::string("n+2\0\r\n\032\n", 8)) twoFile = false;
@@ -124,6 +138,7 @@ Parsed parseNifti(const std::string& path, const LoadOptions&) {
         for (int r = 0; r < 3; ++r)
             for (int c = 0; c < 4; ++c) srow[r][c] = b.at<double>(400 + 32 * r + 8 * c);
         units = b.at<std::int32_t>(500);
+        intent = b.at<std::int32_t>(504);
         p.info.format = "NIfTI-2";
     }
     p.info.format += gz ? " (gzip)" : "";
@@ -133,6 +148,12 @@ Parsed parseNifti(const std::string& path, const LoadOptions&) {
     if (nd < 1 || nd > 7) fail(path, "dim[0] = " + std::to_string(nd) + " must be 1..7");
     std::int64_t n[3] = {1, 1, 1};
     for (int i = 0; i < 3 && i < nd; ++i) n[i] = dim[i + 1];
+    // CIFTI (intents 3000-3099) and other matrices put their data on the 5th axis and keep the
+    // first three at 1: not a volume.
+    if (intent >= 3000 && intent < 3100)
+        fail(path, "a CIFTI file (NIfTI intent " + std::to_string(intent) + "): a matrix of surface and grey-ordinate data, not a volume");
+    if (nd >= 5 && n[0] == 1 && n[1] == 1 && n[2] == 1)
+        fail(path, "holds no 3D volume (dimensions 1 x 1 x 1, its data on axis 5 and beyond): a matrix, not a volume");
     std::int64_t extra = 1;
     for (int i = 4; i <= nd; ++i) {
         if (dim[i] < 1) fail(path, "dim[" + std::to_string(i) + "] = " + std::to_string(dim[i]) + " must be >= 1");
@@ -191,6 +212,11 @@ Parsed parseNifti(const std::string& path, const LoadOptions&) {
             p.info.direction = kRasToLps * normalizedAxes(path, quaternionMatrix(quat[0], quat[1], quat[2], qfac), nullptr);
             origin = glm::dvec3(qoff[0], qoff[1], qoff[2]) * unit;
             p.info.notes.push_back("orientation from qform (code " + std::to_string(qcode) + ")");
+        } else if (analyze) {
+            // LAS, the radiological storage that SPM and FSL assume for Analyze: i to the left.
+            p.info.direction = glm::dmat3(glm::dvec3(1, 0, 0), glm::dvec3(0, -1, 0), glm::dvec3(0, 0, 1));
+            p.info.notes.push_back("Analyze 7.5 carries no reliable orientation: axes taken as LAS (radiological, as SPM and "
+                                   "FSL read it); set the orientation (--orient) if left and right are swapped");
         } else {
             p.info.direction = kRasToLps;
             p.info.notes.push_back("no qform or sform: axes taken as RAS");
