@@ -200,3 +200,22 @@ TEST(Cli, GradientSmoothing) {
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(halo::readSceneFile(scene).render.gradientSmoothing, 2.5);
 }
+
+// DICOM series on the command line: --list-series lists the shared MR series (headers only) and
+// --series picks by number or UID; a number beyond the list is an input error naming the choices.
+TEST(Cli, DicomSeries) {
+    const std::string dir = std::string(HALO_SHARED_DATA) + "/dicom_series_mr";
+    if (!fs::exists(dir)) GTEST_SKIP() << "no " << dir << " (../shared/data absent)";
+    Result r = run("--list-series " + dir);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("1 series"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("MR     35 slices of  256 x 256"), std::string::npos) << r.err;
+    r = run("--volume " + dir + " --series 2 --out x.png");
+    EXPECT_EQ(r.code, 3) << r.err;
+    EXPECT_NE(r.err.find("no series '2'"), std::string::npos) << r.err;
+    const std::string scene = (tmp() / "series.json").string();
+    r = run("--volume " + dir + " --series 1 --no-halos --size 24x24 --quiet --out " + (tmp() / "s.png").string() +
+            " --save-scene " + scene);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(halo::readSceneFile(scene).volume.series.rfind("1.3.12.2.1107.5.2.43", 0), 0u);
+}

@@ -35,6 +35,9 @@ TEST(SceneIO, RoundTripKeepsEverything) {
     s.render.shading = false;
     s.render.transparentBackground = true;
     s.render.gradientSmoothing = 1.25;
+    s.volume.builtin.clear();
+    s.volume.path = "/data/cd";
+    s.volume.series = "1.2.840.1.2.3";
     s.width = 640;
     s.height = 480;
     HaloParams h;
@@ -56,6 +59,7 @@ TEST(SceneIO, RoundTripKeepsEverything) {
     EXPECT_EQ(back.halos, s.halos);
     EXPECT_EQ(back.haloSettings, s.haloSettings);
     EXPECT_EQ(back.render, s.render);
+    EXPECT_EQ(back.volume, s.volume);
     EXPECT_EQ(back.width, 640);
     EXPECT_NEAR(back.camera.rotation.x, s.camera.rotation.x, 1e-12);
     EXPECT_EQ(back.camera.projection, Projection::Perspective);

@@ -31,6 +31,7 @@ Usage:
   halo-render [--scene FILE] [--volume FILE] [--preset FILE|NAME] [--size WxH] --out FILE
   halo-render --list-presets
   halo-render --info FILE
+  halo-render --list-series PATH
 
 Options:
   --scene FILE      scene file (JSON, format "halo-studio-scene"); default: the built-in demo
@@ -73,6 +74,11 @@ Options:
   --save-scene FILE also write the scene that was rendered
   --list-presets    list the built-in halo templates
   --info FILE       print a volume's dimensions, spacing, type, value range, orientation
+  --list-series PATH  list the DICOM series in a folder tree, a patient CD (its folder or its
+                    DICOMDIR) or beside a file: number, modality, slices, size, date, patient,
+                    study, description, UID (headers only)
+  --series S        the DICOM series to load: its number in --list-series or its UID (kept in
+                    the scene); default: the file's own series, else the largest
   --quiet           no progress on stderr
   --help            this text
 
@@ -82,7 +88,7 @@ Exit codes: 0 done, 2 usage error, 3 an input cannot be read, 4 rendering failed
 struct UsageError { std::string msg; };
 
 struct Args {
-    std::string scene, volume, preset, out, info, saveScene, view, orient, labels, labelInfo;
+    std::string scene, volume, preset, out, info, saveScene, view, orient, labels, labelInfo, listSeries, series;
     std::vector<std::string> labelTables;
     std::optional<double> labelTint;
     std::optional<std::pair<int, int>> size;
@@ -170,7 +176,10 @@ void parseLabelOption(Args& a, const std::string& f, const std::string& v) {
 // --info and --label-info: print what a file holds.
 int printInfo(const Args& a) {
     try {
-        if (!a.labelInfo.empty()) {
+        if (!a.listSeries.empty()) {
+            const auto list = halo::listDicomSeries(a.listSeries);
+            std::cout << a.listSeries << ": " << list.size() << " series\n" << halo::formatDicomSeries(list);
+        } else if (!a.labelInfo.empty()) {
             halo::LabelLoadOptions lo;
             lo.tables = a.labelTables;
             std::cout << halo::formatLabelInfo(halo::loadLabelMap(a.labelInfo, lo));
@@ -232,6 +241,8 @@ Args parse(int argc, char** argv) {
         else if (f == "--preset") a.preset = value(i, "--preset");
         else if (f == "--out" || f == "-o") a.out = value(i, "--out");
         else if (f == "--info") a.info = value(i, "--info");
+        else if (f == "--list-series") a.listSeries = value(i, "--list-series");
+        else if (f == "--series") a.series = value(i, "--series");
         else if (f == "--save-scene") a.saveScene = value(i, "--save-scene");
         else if (f == "--orient") {
             a.orient = value(i, "--orient");
@@ -307,7 +318,7 @@ Args parse(int argc, char** argv) {
         else throw UsageError{"unknown option '" + f + "' (see --help)"};
     }
     if (!a.labelTables.empty() && a.labels.empty()) throw UsageError{"--label-table needs --labels FILE"};
-    if (!a.help && !a.listPresets && a.info.empty() && a.labelInfo.empty() && a.out.empty())
+    if (!a.help && !a.listPresets && a.info.empty() && a.labelInfo.empty() && a.listSeries.empty() && a.out.empty())
         throw UsageError{"--out FILE is required (see --help)"};
     if (!a.out.empty() && !halo::isSupportedImageExtension(a.out))
         throw UsageError{"--out: '" + a.out + "' has no known image extension (.png, .tif, .exr, .jpg)"};
@@ -365,7 +376,7 @@ int main(int argc, char** argv) {
         }
         return 0;
     }
-    if (!a.info.empty() || !a.labelInfo.empty()) return printInfo(a);
+    if (!a.info.empty() || !a.labelInfo.empty() || !a.listSeries.empty()) return printInfo(a);
 
     // Inputs: everything is read and validated before any rendering starts.
     halo::Scene scene;
@@ -379,7 +390,12 @@ int main(int argc, char** argv) {
         if (!a.volume.empty()) {
             scene.volume.builtin.clear();
             scene.volume.path = a.volume;
+            scene.volume.series.clear();  // the scene's pick was in its own data
             report.hasTransferFunction = false;
+        }
+        if (!a.series.empty()) {
+            if (scene.volume.path.empty()) throw halo::InputError("--series needs DICOM data (--volume or the scene's)");
+            scene.volume.series = halo::pickDicomSeries(scene.volume.path, a.series);
         }
         if (!a.preset.empty()) {
             halo::applyPreset(scene, halo::loadPreset(a.preset));

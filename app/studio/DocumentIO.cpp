@@ -82,6 +82,7 @@ Document loadVolumeDocument(const QString& path, const halo::Scene& style, const
     d.scene.volume = halo::VolumeSource{};
     d.scene.volume.builtin.clear();
     d.scene.volume.path = QFileInfo(path).absoluteFilePath().toStdString();
+    d.scene.volume.series = options.dicomSeries;  // the series picked, kept in the scene by UID
     d.scene.camera = halo::Camera{};
     d.scene.camera.projection = style.camera.projection;
     d.scene.labels.path.clear();  // another scan: the old label map does not lie on its grid
@@ -101,7 +102,9 @@ bool openDocument(const QString& path, FileKind kind, const halo::Scene& style, 
     const std::string p = path.toStdString();
     const QString name = QFileInfo(path).fileName();
     // A folder of DICOM files holding several series: let the user pick one.
-    if (kind == FileKind::Volume && ask.pickSeries && (QFileInfo(path).isDir() || path.endsWith(".dcm", Qt::CaseInsensitive))) {
+    if (kind == FileKind::Volume && ask.pickSeries &&
+        (QFileInfo(path).isDir() || path.endsWith(".dcm", Qt::CaseInsensitive) ||
+         QFileInfo(path).fileName().compare("DICOMDIR", Qt::CaseInsensitive) == 0)) {
         std::vector<halo::DicomSeriesInfo> series;
         try {
             series = halo::listDicomSeries(p);
@@ -143,9 +146,9 @@ bool openDocument(const QString& path, FileKind kind, const halo::Scene& style, 
 
 QString openFileFilter() {
     return QObject::tr("Everything Halo Studio opens (*.json *.png *.tif *.tiff *.exr *.jpg *.jpeg *.nrrd *.nhdr *.nii "
-                       "*.nii.gz *.mha *.mhd *.raw *.dat *.vvd *.dcm);;"
+                       "*.nii.gz *.hdr *.mha *.mhd *.raw *.dat *.vvd *.dcm DICOMDIR);;"
                        "Scenes (*.json);;Figures with a scene (*.png *.tif *.tiff *.exr *.jpg *.jpeg);;"
-                       "Volumes (*.nrrd *.nhdr *.nii *.nii.gz *.mha *.mhd *.raw *.dat *.vvd *.dcm *.tif *.tiff);;"
+                       "Volumes (*.nrrd *.nhdr *.nii *.nii.gz *.hdr *.mha *.mhd *.raw *.dat *.vvd *.dcm DICOMDIR *.tif *.tiff);;"
                        "All files (*)");
 }
 

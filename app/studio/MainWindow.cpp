@@ -232,12 +232,16 @@ OpenQuestions MainWindow::openQuestions() {
     if (opt_.quietErrors || !opt_.screenshot.isEmpty()) return ask;  // nobody to ask
     ask.pickSeries = [this](const std::vector<halo::DicomSeriesInfo>& series) {
         QStringList items;
-        for (const auto& s : series)
-            items << tr("%1 %2 — %3 slices of %4×%5")
-                         .arg(QString::fromStdString(s.modality), QString::fromStdString(s.description))
-                         .arg(s.slices).arg(s.size.x).arg(s.size.y);
+        for (const auto& s : series) {
+            QString date = QString::fromStdString(s.date);
+            if (date.size() == 8) date = date.left(4) + "-" + date.mid(4, 2) + "-" + date.right(2);
+            items << tr("%1 #%2 %3 — %4 slices of %5×%6 — %7, %8 %9")
+                         .arg(QString::fromStdString(s.modality)).arg(s.number)
+                         .arg(QString::fromStdString(s.description)).arg(s.slices).arg(s.size.x).arg(s.size.y)
+                         .arg(QString::fromStdString(s.patient).replace('^', ' '), QString::fromStdString(s.study), date);
+        }
         bool picked = false;
-        const QString item = QInputDialog::getItem(this, tr("Open DICOM"), tr("This folder holds %1 series:").arg(series.size()),
+        const QString item = QInputDialog::getItem(this, tr("Open DICOM"), tr("This folder or CD holds %1 series:").arg(series.size()),
                                                    items, 0, false, &picked);
         return picked ? int(items.indexOf(item)) : -1;
     };

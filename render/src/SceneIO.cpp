@@ -208,6 +208,7 @@ Scene sceneFromJson(const std::string& text, const std::string& origin, const st
                 s.volume.path = v.string("path", "");
                 if (s.volume.path.empty()) c.fail("$.volume.path", "empty");
                 s.volume.path = pathFromFile(s.volume.path, baseDir);
+                s.volume.series = v.string("series", "");  // version 5
             } else {
                 s.volume.builtin = v.string("builtin", "demo");
                 if (s.volume.builtin != "demo") c.fail("$.volume.builtin", "\"" + s.volume.builtin + "\" is not a built-in volume (only \"demo\")");
@@ -341,6 +342,7 @@ std::string sceneToJson(const Scene& s, const std::string& baseDir) {
     j["version"] = kSceneVersion;
     if (!s.volume.path.empty()) {
         j["volume"] = {{"path", pathForFile(s.volume.path, baseDir)}};
+        if (!s.volume.series.empty()) j["volume"]["series"] = s.volume.series;
     } else {
         j["volume"] = {{"builtin", s.volume.builtin.empty() ? "demo" : s.volume.builtin}, {"size", s.volume.demoSize}};
     }

@@ -14,6 +14,7 @@ std::shared_ptr<Volume> loadSceneVolume(const VolumeSource& src, const std::func
     if (src.path.empty()) return std::make_shared<Volume>(makeDemoVolume(src.demoSize));
     LoadOptions opt = options;
     opt.progress = progress;
+    if (opt.dicomSeries.empty()) opt.dicomSeries = src.series;
     VolumeInfo info;
     auto v = std::make_shared<Volume>(loadVolume(src.path, opt, &info));
     if (notes)

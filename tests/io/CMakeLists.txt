@@ -17,6 +17,12 @@ add_executable(halo_io_tests
 target_link_libraries(halo_io_tests PRIVATE halo_core GTest::gtest GTest::gtest_main
                       DCMTK::dcmdata ZLIB::ZLIB)
 target_compile_definitions(halo_io_tests PRIVATE HALO_SHARED_DATA="${HALO_SHARED_DATA}")
+# DCMTK's dcmmkdir (Debian package dcmtk, in .ci/packages-io.txt) writes the patient CD's
+# DICOMDIR in RoundTrip.PatientCdWithDicomdir; without it the test says so and uses a stand-in.
+find_program(HALO_DCMMKDIR dcmmkdir)
+if(HALO_DCMMKDIR)
+  target_compile_definitions(halo_io_tests PRIVATE HALO_DCMMKDIR="${HALO_DCMMKDIR}")
+endif()
 gtest_discover_tests(halo_io_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # `halo-volume-info FILE [--mem] [--downsample N]`: prints what `halo-render --info` prints and,

@@ -130,6 +130,13 @@ void writeDicomSlice(const std::string& path, const DicomSliceSpec& s, const std
     str(DCM_SeriesInstanceUID, s.seriesUid);
     str(DCM_Modality, s.modality);
     str(DCM_SeriesDescription, s.description);
+    str(DCM_PatientName, s.patient);
+    str(DCM_PatientID, "HALO0001");
+    str(DCM_StudyDate, "20261215");
+    str(DCM_StudyTime, "120000");
+    str(DCM_StudyID, "1");
+    str(DCM_StudyDescription, "halo test study");
+    str(DCM_SeriesNumber, std::to_string(s.seriesNumber));
     str(DCM_InstanceNumber, std::to_string(s.instance));
     if (s.writePosition) {
         str(DCM_ImagePositionPatient, num(s.position.x) + "\\" + num(s.position.y) + "\\" + num(s.position.z));

@@ -77,6 +77,8 @@ struct DicomSliceSpec {
     std::string seriesUid = "1.2.3.4.5";
     std::string modality = "CT";
     std::string description = "test series";
+    std::string patient = "Test^Patient";
+    int seriesNumber = 1;
     glm::dvec3 position{0, 0, 0};
     double orientation[6] = {1, 0, 0, 0, 1, 0};
     bool writePosition = true;

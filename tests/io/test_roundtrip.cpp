@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 using namespace halo;
 using namespace halo::test;
@@ -405,6 +406,64 @@ TEST(RoundTrip, DicomNonIntegerSlopeSeveralSeriesMissingSlice) {
     // Opening a file of series B takes series B.
     Volume b2 = loadVolume(dir + "/b1.dcm");
     EXPECT_EQ(b2.dims(), glm::ivec3(4, 4, 2));
+}
+
+// A patient CD: PATIENT/STUDY/SERIES folders of files without extensions and a DICOMDIR at the
+// top (written by DCMTK's dcmmkdir where it is installed). Opening the DICOMDIR, or the CD's folder,
+// lists both series with patient, study, date and number from their headers, and each series
+// loads from it with the voxels of its own folder.
+TEST(RoundTrip, PatientCdWithDicomdir) {
+    TempDir t("cd");
+    const std::string root = t.file("CD");
+    auto writeSeries = [&](const std::string& folder, const std::string& uid, int number, int n, int size) {
+        fs::create_directories(root + "/" + folder);
+        for (int k = 0; k < n; ++k) {
+            DicomSliceSpec s;
+            s.seriesUid = uid;
+            s.seriesNumber = number;
+            s.description = "series " + std::to_string(number);
+            s.rows = s.cols = size;
+            s.position = {0, 0, 2.0 * k};
+            s.instance = k + 1;
+            char name[16];
+            std::snprintf(name, sizeof name, "/IM%05d", k);
+            writeDicomSlice(root + "/" + folder + name, s, slicePixels(size, size, k + number * 10));
+        }
+    };
+    writeSeries("PATIENT1/STUDY1/SERIES1", "1.2.3.301", 3, 5, 6);
+    writeSeries("PATIENT1/STUDY1/SERIES2", "1.2.3.302", 4, 3, 8);
+#ifdef HALO_DCMMKDIR
+    const std::string cmd = std::string(HALO_DCMMKDIR) + " -q +I +r +id " + root + " --output-file " + root + "/DICOMDIR";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+#else
+    std::printf("[note] dcmmkdir not found (Debian package dcmtk): a stand-in DICOMDIR is used\n");
+    writeFile(root + "/DICOMDIR", "not a real DICOMDIR");
+#endif
+    for (const std::string& open : {root + "/DICOMDIR", root}) {
+        const auto series = listDicomSeries(open);
+        ASSERT_EQ(series.size(), 2u) << open;
+        EXPECT_EQ(series[0].uid, "1.2.3.301");
+        EXPECT_EQ(series[0].slices, 5);
+        EXPECT_EQ(series[0].patient, "Test^Patient");
+        EXPECT_EQ(series[0].study, "halo test study");
+        EXPECT_EQ(series[0].date, "20261215");
+        EXPECT_EQ(series[0].number, 3);
+        EXPECT_EQ(series[1].size, glm::ivec2(8, 8));
+        EXPECT_NE(formatDicomSeries(series).find("2026-12-15"), std::string::npos);
+        EXPECT_EQ(pickDicomSeries(open, "2"), "1.2.3.302");
+        EXPECT_EQ(pickDicomSeries(open, "1.2.3.301"), "1.2.3.301");
+        EXPECT_THROW(pickDicomSeries(open, "3"), InputError);
+        LoadOptions o;
+        o.dicomSeries = "1.2.3.302";
+        const Volume fromCd = loadVolume(open, o), direct = loadVolume(root + "/PATIENT1/STUDY1/SERIES2");
+        ASSERT_EQ(fromCd.dims(), glm::ivec3(8, 8, 3));
+        ASSERT_EQ(fromCd.byteSize(), direct.byteSize());
+        EXPECT_EQ(std::memcmp(fromCd.data(), direct.data(), direct.byteSize()), 0);
+        // Without a pick: the largest series, and a note that says so.
+        VolumeInfo info;
+        EXPECT_EQ(loadVolume(open, {}, &info).dims().z, 5);
+        EXPECT_EQ(info.seriesUid, "1.2.3.301");
+    }
 }
 
 TEST(RoundTrip, TiffFolderAndMultipage) {

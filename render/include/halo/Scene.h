@@ -23,6 +23,9 @@ struct VolumeSource {
     /// Where the index axes i, j, k point, as three letters of L/R, P/A, S/I (e.g. "LPI" for
     /// slices that run head to toe); replaces the file's direction matrix. Empty: the file's.
     std::string orientation;
+    /// DICOM: the SeriesInstanceUID of the series to load from a folder, tree or patient CD that
+    /// holds several (empty: the file's own series, else the largest).
+    std::string series;
     bool operator==(const VolumeSource&) const = default;
 };
 

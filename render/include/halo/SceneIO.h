@@ -16,7 +16,8 @@ constexpr const char* kPresetFormat = "halo-studio-halo-preset";
 /// a version 2 file without "referenceSize" gets its saved output size, so it keeps its look.
 /// Version 4: adds "labels" (a label map, its tables, tint and label styles) and per halo
 /// "labelInfluence"; older files have neither and read as before.
-/// Version 5: render.gradientSmoothing ("auto" or a sigma in mm); older files read as "auto".
+/// Version 5: render.gradientSmoothing ("auto" or a sigma in mm; older files read as "auto") and
+/// volume.series (the DICOM series picked from a folder or patient CD, by SeriesInstanceUID).
 constexpr int kSceneVersion = 5;
 /// Preset version 2: the same for presets; a version 1 preset was made at the default size.
 /// Preset version 3: label influences and label styles, by label name (an atlas's names).

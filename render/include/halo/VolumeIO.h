@@ -61,12 +61,18 @@ struct VolumeInfo {
                                     ///< "folder holds 3 series; took the largest (35 slices)"
 };
 
-/// One series in a DICOM folder, for letting the user pick.
+/// One series in a DICOM folder tree or patient CD, for letting the user pick (from the files'
+/// headers; no pixel data is read).
 struct DicomSeriesInfo {
-    std::string uid;
-    std::string description;
+    std::string uid;           ///< SeriesInstanceUID
+    std::string description;   ///< SeriesDescription
     std::string modality;
-    int slices = 0;
+    std::string patient;       ///< PatientName as stored (DICOM's ^ between name parts)
+    std::string study;         ///< StudyDescription
+    std::string date;          ///< StudyDate (else SeriesDate), YYYYMMDD as stored
+    int number = 0;            ///< SeriesNumber
+    std::string folder;        ///< where its first file lies
+    int slices = 0;            ///< files (a multi-frame file counts once)
     glm::ivec2 size{0, 0};     ///< columns x rows
 };
 
@@ -78,8 +84,16 @@ VolumeInfo probeVolume(const std::string& path, const LoadOptions& options = {})
 Volume loadVolume(const std::string& path, const LoadOptions& options = {},
                   VolumeInfo* info = nullptr);
 
-/// The series in a DICOM folder (or in the folder of a DICOM file), largest first.
+/// The series in a DICOM folder (or in the folder of a DICOM file, or below a DICOMDIR, or in the
+/// sub-folders of a folder without DICOM files of its own), largest first.
 std::vector<DicomSeriesInfo> listDicomSeries(const std::string& path);
+/// The text `halo-render --list-series PATH` prints: two lines a series, numbered from 1 in
+/// listDicomSeries order (number, modality, slices, size, date, patient | study | number and
+/// description; then the UID and the folder).
+std::string formatDicomSeries(const std::vector<DicomSeriesInfo>& series);
+/// The SeriesInstanceUID that `which` names in the DICOM data at `path`: a number in the list's
+/// order (from 1) or a UID. Throws InputError naming the path and the choices otherwise.
+std::string pickDicomSeries(const std::string& path, const std::string& which);
 
 /// Smallest downsampling factor that makes the volume fit both a 3D texture of maxTextureSize
 /// per axis and maxBytes (1 when it fits as it is). Use it to offer a smaller load.

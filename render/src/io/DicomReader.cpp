@@ -38,6 +38,8 @@ void initDcmtk() {
 struct Slice {
     std::string path;
     std::string uid, description, modality, photometric;
+    std::string patient, study, date;  // PatientName, StudyDescription, StudyDate (or SeriesDate)
+    int seriesNumber = 0;
     int rows = 0, cols = 0, bitsAllocated = 0, bitsStored = 0, highBit = -1, pixelRep = 0, spp = 1;
     int frames = 1, instance = 0;
     double slope = 1, inter = 0;
@@ -123,6 +125,11 @@ std::optional<Slice> readSliceHeader(const std::string& path, std::string* error
     s.uid = getString(d, DCM_SeriesInstanceUID);
     s.description = getString(d, DCM_SeriesDescription);
     s.modality = getString(d, DCM_Modality);
+    s.patient = getString(d, DCM_PatientName);
+    s.study = getString(d, DCM_StudyDescription);
+    s.date = getString(d, DCM_StudyDate);
+    if (s.date.empty()) s.date = getString(d, DCM_SeriesDate);
+    s.seriesNumber = getInt(d, DCM_SeriesNumber, 0);
     s.photometric = getString(d, DCM_PhotometricInterpretation);
     s.rows = getInt(d, DCM_Rows, 0);
     s.cols = getInt(d, DCM_Columns, 0);
@@ -192,10 +199,19 @@ glm::dvec3 colDir(const Slice& s) { return {s.ori[3], s.ori[4], s.ori[5]}; }
 std::string fileName(const std::string& p) { return fs::path(p).filename().string(); }
 
 
+// A patient CD's index: the file named DICOMDIR (any case). Opening it opens the tree below its
+// folder, where the files it lists lie (their series are found by reading their headers).
+bool isDicomDir(const std::string& path) {
+    std::string name = fs::path(path).filename().string();
+    std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return char(std::toupper(c)); });
+    std::error_code ec;
+    return name == "DICOMDIR" && fs::is_regular_file(path, ec);
+}
+
 std::map<std::string, std::vector<Slice>> scanSeries(const std::string& path, std::string* seriesOfFile,
                                                       std::string* folder, std::string* skipped = nullptr) {
     std::error_code ec;
-    const bool isDir = fs::is_directory(path, ec);
+    const bool isDir = fs::is_directory(path, ec) || isDicomDir(path);
     if (!isDir) {
         regularFileSize(path, path);
         std::string err;
@@ -203,7 +219,7 @@ std::map<std::string, std::vector<Slice>> scanSeries(const std::string& path, st
         if (!s) fail(path, err);
         *seriesOfFile = s->uid;
     }
-    *folder = isDir ? path : parentDir(path);
+    *folder = isDir && !isDicomDir(path) ? path : parentDir(path);
     std::map<std::string, std::vector<Slice>> series;
     bool sawGiven = isDir;
     std::error_code ec2;
@@ -274,7 +290,7 @@ Plan plan(const std::string& path, const LoadOptions& o) {
     std::string own, folder, skipped;
     auto series = scanSeries(path, &own, &folder, &skipped);
     std::error_code ec;
-    const bool fromFile = !fs::is_directory(path, ec);
+    const bool fromFile = !fs::is_directory(path, ec) && !isDicomDir(path);
     Plan p;
     p.info.path = path;
     p.info.format = "DICOM";
@@ -452,6 +468,11 @@ std::vector<DicomSeriesInfo> listDicom(const std::string& path) {
         s.uid = uid;
         s.description = sl[0].description;
         s.modality = sl[0].modality;
+        s.patient = sl[0].patient;
+        s.study = sl[0].study;
+        s.date = sl[0].date;
+        s.number = sl[0].seriesNumber;
+        s.folder = parentDir(sl[0].path);
         s.slices = static_cast<int>(sl.size());
         s.size = glm::ivec2(sl[0].cols, sl[0].rows);
         out.push_back(s);

@@ -3,6 +3,8 @@
 
 #include "io/IoCommon.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -110,6 +112,40 @@ Volume loadVolume(const std::string& path, const LoadOptions& o, VolumeInfo* inf
 }
 
 std::vector<DicomSeriesInfo> listDicomSeries(const std::string& path) { return io::listDicom(path); }
+
+std::string formatDicomSeries(const std::vector<DicomSeriesInfo>& list) {
+    std::string out;
+    char line[160];
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        const DicomSeriesInfo& s = list[i];
+        std::string date = s.date;
+        if (date.size() == 8) date = date.substr(0, 4) + "-" + date.substr(4, 2) + "-" + date.substr(6, 2);
+        std::string patient = s.patient;
+        std::replace(patient.begin(), patient.end(), '^', ' ');
+        std::snprintf(line, sizeof line, "%3zu  %-4s %4d slices of %4d x %-4d  %-10s  ", i + 1,
+                      s.modality.empty() ? "?" : s.modality.c_str(), s.slices, s.size.x, s.size.y,
+                      date.empty() ? "-" : date.c_str());
+        out += line;
+        out += (patient.empty() ? std::string("-") : patient) + "  |  " + (s.study.empty() ? "-" : s.study) + "  |  #" +
+               std::to_string(s.number) + " " + (s.description.empty() ? "-" : s.description) + "\n";
+        out += "     " + s.uid + "  " + s.folder + "\n";
+    }
+    return out;
+}
+
+std::string pickDicomSeries(const std::string& path, const std::string& which) {
+    const std::vector<DicomSeriesInfo> list = listDicomSeries(path);
+    const bool number = !which.empty() && which.size() < 6 && std::all_of(which.begin(), which.end(), [](unsigned char c) { return std::isdigit(c); });
+    if (number) {
+        const int n = std::stoi(which);
+        if (n >= 1 && n <= int(list.size())) return list[std::size_t(n - 1)].uid;
+    }
+    for (const DicomSeriesInfo& s : list)
+        if (s.uid == which) return s.uid;
+    throw InputError(path + ": no series '" + which + "' (it holds " + std::to_string(list.size()) +
+                     (list.size() == 1 ? " series: 1" : " series: 1 to " + std::to_string(list.size())) +
+                     ", or a SeriesInstanceUID; --list-series shows them)");
+}
 
 int suggestDownsample(const VolumeInfo& info, int maxTextureSize, std::size_t maxBytes) {
     for (int f = 1; f <= 4096; ++f) {
