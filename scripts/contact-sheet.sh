@@ -13,7 +13,10 @@ DATA=../shared/data
 R="$BUILD/app/halo-render"
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
-templates=$("$R" --list-presets | awk '{print $1}')
+# Templates for a label map (hippocampus-halo: docs/labels-hippocampus.png) show nothing on a scan
+# without one, so they are left out of the sheet.
+templates=$("$R" --list-presets | awk '{print $1}' | while read -r t; do
+  grep -q labelInfluence "resources/presets/$t.json" 2>/dev/null || echo "$t"; done)
 # name | halo-render volume options
 scans=(
   "demo|"

@@ -176,6 +176,22 @@ TEST(RoundTrip, NiftiScaleQformSform) {
 // Analyze 7.5: a .hdr/.img pair with NIfTI-1's layout but no magic and no orientation. It loads
 // with its pixdim, SPM's scale factor (funused1, scl_slope's bytes) and the LAS caveat in a note,
 // and big-endian files too (the byte order from sizeof_hdr).
+// NRRD spaces without anatomy: a right-handed one is taken as LPS, a left-handed one as LPI (its
+// third axis inferior), with and without space directions.
+TEST(RoundTrip, NrrdSpaceHandedness) {
+    TempDir t("handed");
+    const auto v8 = ramp<std::uint8_t>(D);
+    writeFile(t.file("l.nrrd"), nrrdHead("uchar", D, "space: 3D-left-handed\nspacings: 1 1 2\nencoding: raw\n\n") + bytesOf(v8));
+    writeFile(t.file("r.nrrd"), nrrdHead("uchar", D, "space: 3D-right-handed\nencoding: raw\n\n") + bytesOf(v8));
+    writeFile(t.file("ld.nrrd"), nrrdHead("uchar", D, "space: 3D-left-handed\nspace directions: (1,0,0) (0,1,0) (0,0,2)\n"
+                                                     "encoding: raw\n\n") + bytesOf(v8));
+    EXPECT_EQ(orientationCode(loadVolume(t.file("l.nrrd")).direction()), "LPI");
+    EXPECT_EQ(orientationCode(loadVolume(t.file("r.nrrd")).direction()), "LPS");
+    const Volume ld = loadVolume(t.file("ld.nrrd"));
+    EXPECT_EQ(orientationCode(ld.direction()), "LPI");
+    EXPECT_NEAR(ld.spacing().z, 2, 1e-12);
+}
+
 TEST(RoundTrip, Analyze75Pair) {
     TempDir t("analyze");
     const auto v16 = ramp<std::int16_t>(D);

@@ -59,6 +59,9 @@ TEST(SharedData, HeadsqQuarterNrrdFileList) {
     expectSpacing(v, {3.2, 3.2, 1.5});
     EXPECT_EQ(v.minValue(), 0);
     EXPECT_EQ(v.maxValue(), 3926);
+    // Its space is "3D-left-handed": taken as L, P, I, a left-handed frame (the face is upright
+    // from the anterior view; LPS, right-handed, would mirror it upside down).
+    EXPECT_EQ(orientationCode(v.direction()), "LPI");
 }
 
 TEST(SharedData, WalnutVoreenVvd) {

@@ -159,8 +159,15 @@ Parsed parseNrrd(const std::string& path, const LoadOptions&) {
         if (s == "left-posterior-superior" || s == "lps") anatomical = true;
         else if (s == "right-anterior-superior" || s == "ras") anatomical = true, toLps = glm::dmat3(glm::dvec3(-1, 0, 0), glm::dvec3(0, -1, 0), glm::dvec3(0, 0, 1));
         else if (s == "left-anterior-superior" || s == "las") anatomical = true, toLps = glm::dmat3(glm::dvec3(1, 0, 0), glm::dvec3(0, -1, 0), glm::dvec3(0, 0, 1));
-        else if (s == "scanner-xyz" || s == "3d-right-handed" || s == "3d-left-handed")
+        else if (s == "scanner-xyz" || s == "3d-right-handed")
             p.info.notes.push_back("NRRD space '" + trim(*sp) + "' has no anatomical meaning; taken as LPS");
+        else if (s == "3d-left-handed") {
+            // A left-handed frame cannot be LPS (right-handed) without a mirror: its third axis is
+            // taken as inferior (L, P, I), which puts the shared quarter head's face upright.
+            toLps = glm::dmat3(glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0), glm::dvec3(0, 0, -1));
+            p.info.notes.push_back("NRRD space '" + trim(*sp) + "' has no anatomical meaning; taken as left, posterior, "
+                                   "inferior (left-handed, as the space says); set the orientation if that is wrong");
+        }
         else
             fail(path, "unsupported NRRD space '" + trim(*sp) + "'");
     } else if (auto sd = get({"space dimension"})) {
@@ -233,8 +240,9 @@ Parsed parseNrrd(const std::string& path, const LoadOptions&) {
         glm::dvec3 len;
         p.info.direction = normalizedAxes(path, m, &len);
         for (std::size_t i = 0; i < axes.size(); ++i) spacing[static_cast<int>(i)] = len[static_cast<int>(i)];
-    } else if (!haveSpacings) {
-        p.info.notes.push_back("no spacings in the header; 1 mm assumed");
+    } else {
+        p.info.direction = toLps;  // the space's frame (identity but for a left-handed space)
+        if (!haveSpacings) p.info.notes.push_back("no spacings in the header; 1 mm assumed");
     }
     checkSpacing(path, spacing);
     p.info.dims = dims;
