@@ -20,6 +20,11 @@ target_compile_definitions(halo_io_tests PRIVATE HALO_SHARED_DATA="${HALO_SHARED
 # DCMTK's dcmmkdir (Debian package dcmtk, in .ci/packages-io.txt) writes the patient CD's
 # DICOMDIR in RoundTrip.PatientCdWithDicomdir; without it the test says so and uses a stand-in.
 find_program(HALO_DCMMKDIR dcmmkdir)
+# GDCM's gdcmconv (libgdcm-tools) compresses the test series to JPEG 2000, JPEG-LS and RLE.
+find_program(HALO_GDCMCONV gdcmconv)
+if(HALO_GDCMCONV)
+  target_compile_definitions(halo_io_tests PRIVATE HALO_GDCMCONV="${HALO_GDCMCONV}")
+endif()
 if(HALO_DCMMKDIR)
   target_compile_definitions(halo_io_tests PRIVATE HALO_DCMMKDIR="${HALO_DCMMKDIR}")
 endif()

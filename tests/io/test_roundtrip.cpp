@@ -482,6 +482,59 @@ TEST(RoundTrip, PatientCdWithDicomdir) {
     }
 }
 
+// Compressed DICOM: a series copied by GDCM's gdcmconv to JPEG 2000 (decoded by GDCM), JPEG-LS
+// and RLE (decoded by DCMTK) loads with the voxels of the uncompressed series, bit for bit; a
+// truncated JPEG 2000 file is refused naming the file.
+TEST(RoundTrip, CompressedDicomEqualsUncompressed) {
+#ifndef HALO_GDCMCONV
+    GTEST_SKIP() << "gdcmconv not found (Debian package libgdcm-tools, in .ci/packages-io.txt)";
+#else
+    TempDir t("j2k");
+    const std::string plain = t.file("plain");
+    fs::create_directories(plain);
+    for (int k = 0; k < 4; ++k) {
+        DicomSliceSpec s;
+        s.rows = 24;
+        s.cols = 20;
+        s.position = {0, 0, 1.5 * k};
+        s.instance = k + 1;
+        std::vector<std::uint16_t> px(std::size_t(s.rows) * s.cols);
+        for (std::size_t i = 0; i < px.size(); ++i) px[i] = std::uint16_t((i * 37 + std::size_t(k) * 911) % 4096);
+        writeDicomSlice(plain + "/im" + std::to_string(k) + ".dcm", s, px);
+    }
+    const Volume ref = loadVolume(plain);
+    for (const std::string mode : {"--j2k", "--jpegls", "--rle"}) {
+        const std::string dir = t.file(mode.substr(2));
+        fs::create_directories(dir);
+        for (int k = 0; k < 4; ++k) {
+            const std::string cmd = std::string(HALO_GDCMCONV) + " " + mode + " " + plain + "/im" + std::to_string(k) +
+                                    ".dcm " + dir + "/im" + std::to_string(k) + ".dcm";
+            ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+        }
+        VolumeInfo info;
+        const Volume v = loadVolume(dir, {}, &info);
+        ASSERT_EQ(v.dims(), ref.dims()) << mode;
+        ASSERT_EQ(v.byteSize(), ref.byteSize()) << mode;
+        EXPECT_EQ(std::memcmp(v.data(), ref.data(), ref.byteSize()), 0) << mode << ": voxels differ";
+    }
+    // A JPEG 2000 stream cut short.
+    const std::string cut = t.file("cut");
+    fs::create_directories(cut);
+    std::string bytes = readFile(t.file("j2k") + "/im0.dcm");
+    bytes.resize(bytes.size() - 200);
+    writeFile(cut + "/im0.dcm", bytes);
+    try {
+        loadVolume(cut + "/im0.dcm");
+        ADD_FAILURE() << "a truncated JPEG 2000 file loaded";
+    } catch (const InputError& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("im0.dcm"), std::string::npos) << m;
+        // Cut short, the encapsulated pixel data's items no longer add up: DCMTK refuses the file.
+        EXPECT_TRUE(m.find("JPEG 2000") != std::string::npos || m.find("not readable as DICOM") != std::string::npos) << m;
+    }
+#endif
+}
+
 TEST(RoundTrip, TiffFolderAndMultipage) {
     TempDir t("tif");
     const std::string dir = t.sub("stack");

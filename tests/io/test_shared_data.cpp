@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <cstdlib>
 #include <filesystem>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 using namespace halo;
@@ -217,4 +219,36 @@ TEST(SharedData, CtHeadDownsampled) {
     EXPECT_GT(v.maxValue(), 1000);
     EXPECT_EQ(suggestDownsample(info, 128, std::size_t(1) << 30), 2);
     EXPECT_EQ(suggestDownsample(info, 2048, std::size_t(1) << 30), 1);
+}
+
+// The shared MR series compressed by gdcmconv to JPEG 2000 (GDCM decodes it), JPEG-LS and RLE
+// (DCMTK) loads with the voxels of the original, bit for bit.
+TEST(SharedData, DicomSeriesCompressedCopiesEqualTheOriginal) {
+    REQUIRE_SHARED("dicom_series_mr");
+#ifndef HALO_GDCMCONV
+    GTEST_SKIP() << "gdcmconv not found (Debian package libgdcm-tools, in .ci/packages-io.txt)";
+#else
+    const std::string src = shared("dicom_series_mr");
+    const Volume ref = loadVolume(src);
+    const fs::path tmp = fs::temp_directory_path() / ("halo-io-mr-" + std::to_string(::getpid()));
+    for (const std::string mode : {"--j2k", "--jpegls", "--rle"}) {
+        const fs::path dir = tmp / mode.substr(2);
+        fs::create_directories(dir);
+        int files = 0;
+        for (const auto& e : fs::directory_iterator(src)) {
+            if (e.path().extension() != ".dcm") continue;
+            const std::string cmd = std::string(HALO_GDCMCONV) + " " + mode + " '" + e.path().string() + "' '" +
+                                    (dir / e.path().filename()).string() + "'";
+            ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+            ++files;
+        }
+        EXPECT_EQ(files, 35);
+        const Volume v = loadVolume(dir.string());
+        ASSERT_EQ(v.dims(), ref.dims()) << mode;
+        ASSERT_EQ(v.byteSize(), ref.byteSize()) << mode;
+        EXPECT_EQ(std::memcmp(v.data(), ref.data(), ref.byteSize()), 0) << mode << ": voxels differ";
+    }
+    std::error_code ec;
+    fs::remove_all(tmp, ec);
+#endif
 }

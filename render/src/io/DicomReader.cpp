@@ -1,4 +1,5 @@
-// DICOM series through DCMTK (dcmdata + its JPEG, JPEG-LS and RLE decoders). Ours: grouping
+// DICOM series through DCMTK (dcmdata + its JPEG, JPEG-LS and RLE decoders), and GDCM for the
+// pixel data DCMTK cannot decode (JPEG 2000). Ours: grouping
 // files into series, sorting slices along the slice normal, geometry, and checks.
 // Length: plan() orders and checks a series' slices (orientation, spacing, gaps, rescale) in one
 // pass over the slices' attributes, each check next to the attribute it reads.
@@ -10,6 +11,8 @@
 #include <dcmtk/dcmjpeg/djdecode.h>
 #include <dcmtk/dcmjpls/djdecode.h>
 #include <dcmtk/oflog/oflog.h>
+#include <gdcmImageReader.h>
+#include <gdcmTrace.h>
 
 #include <algorithm>
 #include <cmath>
@@ -102,6 +105,36 @@ int getInt(DcmItem* d, const DcmTagKey& tag, int def) {
     const auto v = getNumbers(d, tag);
     if (!v.empty() && std::abs(v[0]) < 1e9) return static_cast<int>(v[0]);
     return def;
+}
+
+/// Decodes a file's pixel data with GDCM (all frames, host byte order, no rescale), for the
+/// transfer syntaxes DCMTK's free codecs cannot decode (JPEG 2000). False with the reason.
+bool decodeWithGdcm(const std::string& path, std::vector<char>& out, std::string& why) {
+    static const bool quiet = [] {  // GDCM reports to stderr; our errors say what went wrong
+        gdcm::Trace::SetWarning(false);
+        gdcm::Trace::SetError(false);
+        gdcm::Trace::SetDebug(false);
+        return true;
+    }();
+    (void)quiet;
+    gdcm::ImageReader reader;
+    reader.SetFileName(path.c_str());
+    if (!reader.Read()) {
+        why = "the file cannot be read";
+        return false;
+    }
+    const gdcm::Image& image = reader.GetImage();
+    const unsigned long n = image.GetBufferLength();
+    if (n == 0 || n > kMaxDicomFile * 8) {
+        why = "no pixel data to decode";
+        return false;
+    }
+    out.assign(n, 0);
+    if (!image.GetBuffer(out.data())) {
+        why = "the compressed stream cannot be decoded (truncated or damaged)";
+        return false;
+    }
+    return true;
 }
 
 /// Reads one file's header (large elements such as pixel data are not loaded).
@@ -495,17 +528,31 @@ Volume loadDicom(const std::string& path, const LoadOptions& o, VolumeInfo& info
         const OFCondition c = ff.loadFile(s.path.c_str(), EXS_Unknown, EGL_noChange, DCM_MaxReadLength, ERM_autoDetect);
         if (c.bad()) fail(s.path, std::string("cannot read DICOM: ") + c.text());
         DcmDataset* d = ff.getDataset();
+        const Uint8* px = nullptr;
+        std::size_t have = 0;
+        std::vector<char> decoded;  // GDCM's output, when DCMTK cannot decode the file
+        bool viaDcmtk = true;
         if (DcmXfer(d->getOriginalXfer()).isEncapsulated()) {
             const OFCondition r = d->chooseRepresentation(EXS_LittleEndianExplicit, nullptr);
-            if (r.bad() || !d->canWriteXfer(EXS_LittleEndianExplicit))
-                fail(s.path, std::string("cannot decompress pixel data (transfer syntax ") +
-                                 DcmXfer(d->getOriginalXfer()).getXferName() + "): " + r.text());
+            if (r.bad() || !d->canWriteXfer(EXS_LittleEndianExplicit)) {
+                // JPEG 2000 and anything else DCMTK's free codecs lack: GDCM decodes it.
+                std::string why;
+                if (!decodeWithGdcm(s.path, decoded, why))
+                    fail(s.path, std::string("cannot decompress pixel data (transfer syntax ") +
+                                     DcmXfer(d->getOriginalXfer()).getXferName() + "): DCMTK: " + r.text() + "; GDCM: " + why);
+                viaDcmtk = false;
+                px = reinterpret_cast<const Uint8*>(decoded.data());
+                have = decoded.size();
+            }
         }
-        DcmElement* el = nullptr;
-        if (d->findAndGetElement(DCM_PixelData, el).bad() || !el) fail(s.path, "no pixel data");
-        Uint8* px = nullptr;
-        if (el->getUint8Array(px).bad() || !px) fail(s.path, "pixel data cannot be read");
-        const std::size_t have = el->getLength();
+        if (viaDcmtk) {
+            DcmElement* el = nullptr;
+            if (d->findAndGetElement(DCM_PixelData, el).bad() || !el) fail(s.path, "no pixel data");
+            Uint8* raw = nullptr;
+            if (el->getUint8Array(raw).bad() || !raw) fail(s.path, "pixel data cannot be read");
+            px = raw;
+            have = el->getLength();
+        }
         const std::size_t need = perFrame * bps * static_cast<std::size_t>(s.frames);
         if (have < need)
             fail(s.path, "pixel data hold " + std::to_string(have) + " bytes, " + std::to_string(s.cols) + "x" +

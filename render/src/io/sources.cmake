@@ -3,6 +3,8 @@
 find_package(ZLIB REQUIRED)
 find_package(DCMTK CONFIG REQUIRED)
 find_package(tinyxml2 CONFIG REQUIRED)
+# GDCM (libgdcm-dev, with OpenJPEG and CharLS) decodes what DCMTK's free codecs cannot: JPEG 2000.
+find_package(GDCM CONFIG REQUIRED)
 
 set(HALO_IO_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/TextParsing.cpp
@@ -22,10 +24,12 @@ set(HALO_IO_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/LabelReader.cpp
 )
 set(HALO_IO_LIBRARIES ZLIB::ZLIB DCMTK::dcmdata DCMTK::dcmjpeg DCMTK::dcmjpls DCMTK::oflog DCMTK::ofstd
-    tinyxml2::tinyxml2)
+    tinyxml2::tinyxml2 gdcmMSFF)
+set(HALO_IO_INCLUDES ${GDCM_INCLUDE_DIRS})
 
 if(TARGET halo_core AND NOT HALO_IO_SOURCES_ONLY)
   target_sources(halo_core PRIVATE ${HALO_IO_SOURCES})
   target_include_directories(halo_core PRIVATE ${CMAKE_CURRENT_LIST_DIR}/..)
+  target_include_directories(halo_core SYSTEM PRIVATE ${HALO_IO_INCLUDES})
   target_link_libraries(halo_core PRIVATE ${HALO_IO_LIBRARIES})
 endif()
