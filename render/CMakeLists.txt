@@ -18,6 +18,7 @@ add_library(halo_core STATIC
   src/CutHandles.cpp
   src/LabelMap.cpp
   src/Smoothing.cpp
+  src/Animation.cpp
 )
 # Volume readers keep their source list in their own file.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/sources.cmake)
@@ -25,11 +26,12 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/sources.cmake)
 endif()
 target_include_directories(halo_core PUBLIC include PRIVATE src)
 target_link_libraries(halo_core PUBLIC glm::glm nlohmann_json::nlohmann_json
-                      PkgConfig::OIIO Threads::Threads)
+                      PkgConfig::OIIO Threads::Threads PRIVATE PkgConfig::AV)
 
 add_library(halo_render STATIC
   src/Renderer.cpp
   src/TiledRender.cpp
+  src/TurntableRender.cpp
   src/Layers.cpp
   src/pipeline/LookupTables.cpp
   src/pipeline/VolumeTextures.cpp

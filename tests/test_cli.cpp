@@ -219,3 +219,30 @@ TEST(Cli, DicomSeries) {
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(halo::readSceneFile(scene).volume.series.rfind("1.3.12.2.1107.5.2.43", 0), 0u);
 }
+
+// --turntable: to an MP4 or a frame pattern; anything else for --out is a usage error, as are
+// --layers and --cpu-reference with it, and a bad axis.
+TEST(Cli, Turntable) {
+    Result r = run("--turntable 4 --out a.png");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("frame pattern"), std::string::npos) << r.err;
+    r = run("--turntable 4 --layers --out a.mp4");
+    EXPECT_EQ(r.code, 2) << r.err;
+    r = run("--turntable 4 --turntable-axis Q --out a.mp4");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("--turntable-axis"), std::string::npos) << r.err;
+    r = run("--turntable 0 --out a.mp4");
+    EXPECT_EQ(r.code, 2) << r.err;
+    const fs::path mp4 = tmp() / "turn.mp4", frames = tmp() / "frames";
+    r = run("--turntable 3 --turntable-axis s --size 32x32 --quiet --out " + mp4.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_GT(fs::file_size(mp4), 100u);
+    r = run("--turntable 2 --turntable-degrees 45 --size 32x32 --quiet --out " + (frames / "f_%03d.png").string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(frames / "f_000.png"));
+    EXPECT_TRUE(fs::exists(frames / "f_001.png"));
+    EXPECT_FALSE(fs::exists(frames / "f_002.png"));
+    r = run("--turntable 2 --size 33x32 --quiet --out " + (tmp() / "odd.mp4").string());
+    EXPECT_EQ(r.code, 4) << r.err;
+    EXPECT_NE(r.err.find("even width and height"), std::string::npos) << r.err;
+}

@@ -10,12 +10,14 @@
 #include "halo/Renderer.h"
 #include "halo/SceneIO.h"
 #include "halo/TiledRender.h"
+#include "halo/TurntableRender.h"
 #include "halo/VolumeIO.h"
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <optional>
@@ -61,6 +63,12 @@ Options:
   --cpu-reference   render with the double-precision CPU reference instead of OpenGL
   --layers          write the figure as layers for a paint program: background, volume, one
                     layer a halo (normal blend, together the flat figure); .tif pages or .exr parts
+  --turntable N     an animation of N frames turning the camera about an axis through its
+                    target, each frame as the still of its pose; --out is an .mp4 (H.264) or
+                    a frame pattern such as frames/ct_%04d.png (each frame keeps its scene)
+  --turntable-axis A  up (the view's up, default), or S, I, L, R, P, A
+  --turntable-degrees D  the whole turn (default 360)
+  --fps F           frames per second of the video (default 24)
   --tile PX         longest side of a render tile (default 4096): larger figures render in
                     tiles with a margin for the halos' reach and stream to the file
   --reference-size PX  image size (shorter side) at which halo widths are defined (default:
@@ -96,6 +104,7 @@ struct Args {
     std::optional<double> gradientSmoothing;
     std::optional<int> slicesPerGeneration, referenceSize;
     int tile = halo::kDefaultMaxTile;
+    std::optional<halo::Turntable> turntable;
     std::optional<std::pair<glm::dvec3, glm::dvec3>> crop;
     bool cutFaceHalos = false;
     std::vector<halo::ClipPlane> planes;
@@ -193,6 +202,63 @@ int printInfo(const Args& a) {
         std::cerr << "halo-render: " << e.what() << "\n";
         return kInput;
     }
+}
+
+bool isMp4(const std::string& p) {
+    return p.size() > 4 && (p.compare(p.size() - 4, 4, ".mp4") == 0 || p.compare(p.size() - 4, 4, ".MP4") == 0);
+}
+
+// --turntable N, --turntable-axis A, --turntable-degrees D, --fps F.
+void parseTurntableOption(Args& a, const std::string& f, const std::string& v) {
+    if (!a.turntable) a.turntable = halo::Turntable{};
+    halo::Turntable& t = *a.turntable;
+    char* end = nullptr;
+    const double x = std::strtod(v.c_str(), &end);
+    const bool number = end != v.c_str() && !*end && std::isfinite(x);
+    if (f == "--turntable") {
+        if (!number || x != std::floor(x) || x < 1 || x > 100000) throw UsageError{"--turntable: frames, 1 to 100000 (got '" + v + "')"};
+        t.frames = int(x);
+    } else if (f == "--turntable-axis") {
+        t.axis = v;
+        if (t.axis != "up")
+            for (char& c : t.axis) c = char(std::toupper(static_cast<unsigned char>(c)));
+        try { halo::validateTurntable(t); } catch (const halo::InputError&) {
+            throw UsageError{"--turntable-axis: up, S, I, L, R, P or A (got '" + v + "')"};
+        }
+    } else if (f == "--turntable-degrees") {
+        if (!number || std::abs(x) > 3600) throw UsageError{"--turntable-degrees: -3600 to 3600 (got '" + v + "')"};
+        t.degrees = x;
+    } else if (f == "--fps") {
+        if (!number || x != std::floor(x) || x < 1 || x > 240) throw UsageError{"--fps: frames per second, 1 to 240 (got '" + v + "')"};
+        t.fps = int(x);
+    } else {
+        throw UsageError{"unknown option '" + f + "' (see --help)"};
+    }
+}
+
+// --turntable: the frames to an MP4 or an image sequence, each as the still of its pose.
+int renderTurntableToFile(const Args& a, const halo::Scene& scene, halo::Renderer& r) {
+    const halo::Turntable& t = *a.turntable;
+    halo::TurntableOutput out;
+    out.path = a.out;
+    out.image = writeOptions(a, scene);
+    out.progress = [&](int done, int n) {
+        if (!a.quiet) std::cerr << "  frame " << done << " of " << n << "\r" << std::flush;
+        return true;
+    };
+    try {
+        if (!isMp4(a.out)) std::filesystem::create_directories(std::filesystem::path(a.out).parent_path());
+        halo::renderTurntable(r, scene, t, out);
+        if (!a.saveScene.empty()) halo::writeSceneFile(a.saveScene, scene);
+    } catch (const halo::Error& e) {
+        std::cerr << "halo-render: " << e.what() << "\n";
+        return kRender;
+    } catch (const std::filesystem::filesystem_error& e) {
+        std::cerr << "halo-render: " << a.out << ": " << e.what() << "\n";
+        return kRender;
+    }
+    if (!a.quiet) std::cerr << "wrote " << t.frames << " frames (" << t.degrees << " degrees about " << t.axis << ") to " << a.out << "\n";
+    return 0;
 }
 
 // --crop X0,Y0,Z0,X1,Y1,Z1 and --clip-plane PX,PY,PZ,NX,NY,NZ.
@@ -311,6 +377,7 @@ Args parse(int argc, char** argv) {
         }
         else if (f.rfind("--label", 0) == 0) parseLabelOption(a, f, value(i, f.c_str()));
         else if (f == "--layers") a.layers = true;
+        else if (f.rfind("--turntable", 0) == 0 || f == "--fps") parseTurntableOption(a, f, value(i, f.c_str()));
         else if (f == "--no-halos") a.noHalos = true;
         else if (f == "--cpu-reference") a.cpu = true;
         else if (f == "--quiet" || f == "-q") a.quiet = true;
@@ -320,8 +387,13 @@ Args parse(int argc, char** argv) {
     if (!a.labelTables.empty() && a.labels.empty()) throw UsageError{"--label-table needs --labels FILE"};
     if (!a.help && !a.listPresets && a.info.empty() && a.labelInfo.empty() && a.listSeries.empty() && a.out.empty())
         throw UsageError{"--out FILE is required (see --help)"};
-    if (!a.out.empty() && !halo::isSupportedImageExtension(a.out))
+    if (a.turntable) {
+        if (!a.out.empty() && !isMp4(a.out) && !halo::isFramePattern(a.out))
+            throw UsageError{"--turntable: --out is an .mp4 or a frame pattern with %d or %04d (e.g. frames/ct_%04d.png), not '" + a.out + "'"};
+        if (a.layers || a.cpu) throw UsageError{"--turntable renders flat frames with OpenGL; leave out --layers and --cpu-reference"};
+    } else if (!a.out.empty() && !halo::isSupportedImageExtension(a.out)) {
         throw UsageError{"--out: '" + a.out + "' has no known image extension (.png, .tif, .exr, .jpg)"};
+    }
     if (a.layers && !a.out.empty() && !halo::isLayeredImageExtension(a.out))
         throw UsageError{"--layers: '" + a.out + "' cannot hold layers; write a .tif (pages) or an .exr (parts)"};
     if (a.layers && a.cpu) throw UsageError{"--layers renders with OpenGL; leave out --cpu-reference"};
@@ -447,6 +519,7 @@ int main(int argc, char** argv) {
             halo::Renderer r(ctx->loader());
             r.setVolume(volume);
             r.setLabels(labels);
+            if (a.turntable) return renderTurntableToFile(a, scene, r);
             if (a.layers) return renderLayersToFile(a, scene, r, progress);
             const halo::TileLayout tl = halo::tileLayout(scene, scene.width, scene.height, a.tile);
             if (tl.tiled()) return renderTiledToFile(a, scene, r, tl, progress);

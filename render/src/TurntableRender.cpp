@@ -1,0 +1,49 @@
+#include "halo/TurntableRender.h"
+
+#include "halo/Error.h"
+#include "halo/Renderer.h"
+#include "halo/SceneIO.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <memory>
+
+namespace halo {
+
+namespace {
+bool endsWithMp4(const std::string& p) {
+    std::string e = std::filesystem::path(p).extension().string();
+    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return e == ".mp4";
+}
+} // namespace
+
+void renderTurntable(Renderer& r, const Scene& scene, const Turntable& t, const TurntableOutput& out) {
+    validateTurntable(t);
+    const bool video = endsWithMp4(out.path);
+    if (!video && !isFramePattern(out.path))
+        throw InputError(out.path + ": a turntable goes to an .mp4 or a frame pattern with %d or %04d and an image "
+                                    "extension (e.g. frames/ct_%04d.png)");
+    std::unique_ptr<VideoWriter> writer;
+    if (video) {
+        // The scene (frame 0's pose) and the animation in the video's metadata.
+        const std::string comment = "{\"scene\": " + sceneToJson(scene) + ", \"animation\": " + turntableJson(t) + "}";
+        writer = std::make_unique<VideoWriter>(out.path, scene.width, scene.height, t.fps, comment);
+    }
+    for (int i = 0; i < t.frames; ++i) {
+        const Scene frame = turntableFrame(scene, t, i);
+        r.render(frame, frame.width, frame.height);
+        const Image img = r.readImage();
+        if (writer) {
+            writer->write(img);
+        } else {
+            ImageWriteOptions o = out.image;
+            o.sceneJson = sceneToJson(frame);  // each frame reopens as the still of its pose
+            writeImage(framePath(out.path, i), img, o);
+        }
+        if (out.progress && !out.progress(i + 1, t.frames)) throw Cancelled();
+    }
+    if (writer) writer->finish();
+}
+
+} // namespace halo

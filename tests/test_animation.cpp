@@ -1,0 +1,189 @@
+// Turntables (halo/Animation.h, halo/TurntableRender.h): the poses, frame patterns, a frame
+// against the still of its pose (equal to the 8-bit quantum), the MP4 read back through the
+// FFmpeg libraries (frame count, size, codec, metadata, first frame against the still), and the
+// frame-to-frame change of a slow turntable with halos against the same without halos (flicker).
+#include "TestUtil.h"
+
+#include "halo/Animation.h"
+#include "halo/Error.h"
+#include "halo/SceneIO.h"
+#include "halo/TurntableRender.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+using namespace halo;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::shared_ptr<Volume> demo() {
+    static auto v = std::make_shared<Volume>(makeDemoVolume(48));
+    return v;
+}
+
+Scene demoScene(int w, int h) {
+    Scene s = test::sceneFor(*demo(), w, h);
+    test::applyTemplate(s, "depth-and-contour");
+    return s;
+}
+
+// Mean over pixels and RGB channels of |a - b|.
+double meanChange(const Image& a, const Image& b) {
+    double sum = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); i += 4)
+        for (int k = 0; k < 3; ++k) sum += std::abs(double(a.pixels[i + k]) - double(b.pixels[i + k]));
+    return sum / double(a.pixels.size() / 4 * 3);
+}
+
+TEST(Turntable, PosesTurnAboutTheAxisThroughTheTarget) {
+    Scene s = demoScene(32, 32);
+    s.camera.target = {3, -2, 5};
+    Turntable t;
+    t.frames = 8;
+    t.axis = "S";
+    EXPECT_EQ(turntableFrame(s, t, 0).camera, s.camera);
+    const Scene quarter = turntableFrame(s, t, 2);  // 90 degrees about +z
+    EXPECT_EQ(quarter.camera.target, s.camera.target);
+    const glm::dvec3 d0 = s.camera.rotation * glm::dvec3(0, 0, 1), d1 = quarter.camera.rotation * glm::dvec3(0, 0, 1);
+    const glm::dvec3 expect(-d0.y, d0.x, d0.z);  // d0 turned by +90 degrees about z
+    EXPECT_LT(glm::length(d1 - expect), 1e-9);
+    // The whole turn comes back to the start; "up" turns about the view's up, which stays.
+    const Scene full = turntableFrame(s, t, 8);
+    EXPECT_LT(glm::length(full.camera.rotation * glm::dvec3(0, 0, 1) - d0), 1e-9);
+    t.axis = "up";
+    const glm::dvec3 up0 = s.camera.rotation * glm::dvec3(0, 1, 0);
+    EXPECT_LT(glm::length(turntableFrame(s, t, 3).camera.rotation * glm::dvec3(0, 1, 0) - up0), 1e-9);
+    t.axis = "Q";
+    EXPECT_THROW(validateTurntable(t), InputError);
+    t.axis = "up";
+    t.frames = 0;
+    EXPECT_THROW(validateTurntable(t), InputError);
+}
+
+TEST(Turntable, FramePatterns) {
+    EXPECT_TRUE(isFramePattern("frames/ct_%04d.png"));
+    EXPECT_TRUE(isFramePattern("f%d.exr"));
+    EXPECT_FALSE(isFramePattern("f.png"));
+    EXPECT_FALSE(isFramePattern("f_%d_%d.png"));
+    EXPECT_FALSE(isFramePattern("f_%s.png"));
+    EXPECT_FALSE(isFramePattern("f_%04d.mp4"));
+    EXPECT_EQ(framePath("frames/ct_%04d.png", 7), "frames/ct_0007.png");
+    EXPECT_EQ(framePath("f%d.png", 12), "f12.png");
+}
+
+// Each frame of the sequence carries its scene; rendered again as a still, it is the same image.
+TEST(Turntable, FrameEqualsTheStillOfItsPose) {
+    const fs::path dir = test::outputDir("turntable_frames");
+    Scene s = demoScene(48, 40);
+    Turntable t;
+    t.frames = 3;
+    t.degrees = 90;
+    test::renderer().setVolume(demo());
+    TurntableOutput out;
+    out.path = (dir / "f_%02d.png").string();
+    int calls = 0;
+    out.progress = [&](int done, int n) { EXPECT_EQ(n, 3); calls = done; return true; };
+    renderTurntable(test::renderer(), s, t, out);
+    EXPECT_EQ(calls, 3);
+    std::string json;
+    const Image frame = readImage((dir / "f_02.png").string(), &json);
+    ASSERT_FALSE(json.empty());
+    const Scene pose = sceneFromJson(json, "f_02.png");
+    EXPECT_EQ(pose.camera, turntableFrame(s, t, 2).camera);
+    test::renderer().render(pose, pose.width, pose.height);
+    const Image still = test::renderer().readImage();
+    writeImage((dir / "still.png").string(), still);
+    const ImageDifference d = compareImages(frame, readImage((dir / "still.png").string()));
+    std::printf("[metric] frame 2 vs still: max %.6f\n", d.maxAbs);
+    EXPECT_EQ(d.maxAbs, 0.0) << "images in " << dir;
+    // Frames differ from each other: the camera did turn.
+    EXPECT_GT(compareImages(readImage((dir / "f_00.png").string()), frame).rmse, 0.01);
+}
+
+TEST(Turntable, Mp4HasTheFramesSizeAndScene) {
+    const fs::path dir = test::outputDir("turntable_mp4");
+    Scene s = demoScene(64, 48);
+    Turntable t;
+    t.frames = 8;
+    t.fps = 12;
+    test::renderer().setVolume(demo());
+    TurntableOutput out;
+    out.path = (dir / "turn.mp4").string();
+    renderTurntable(test::renderer(), s, t, out);
+    const VideoInfo info = readVideoInfo(out.path, true);
+    EXPECT_EQ(info.frames, 8);
+    EXPECT_EQ(info.width, 64);
+    EXPECT_EQ(info.height, 48);
+    EXPECT_EQ(info.codec, "h264");
+    EXPECT_NE(info.comment.find("\"turntable\""), std::string::npos);
+    EXPECT_NE(info.comment.find("halo-studio-scene"), std::string::npos);
+    // The first frame against the still of frame 0, both over the scene's opaque background:
+    // what H.264 at CRF 18 and 4:2:0 chroma lose.
+    test::renderer().render(s, s.width, s.height);
+    const ImageDifference d = compareImages(overBackground(test::renderer().readImage(), {1, 1, 1}), info.firstFrame);
+    std::printf("[metric] mp4 frame 0 vs still: rmse %.4f\n", d.rmse);
+    EXPECT_LT(d.rmse, 0.04);
+    // Nothing is left behind by a video that cannot be made.
+    s.width = 63;
+    out.path = (dir / "odd.mp4").string();
+    try {
+        renderTurntable(test::renderer(), s, t, out);
+        ADD_FAILURE() << "an odd width was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("even width and height"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(fs::exists(out.path));
+}
+
+// A slow turntable (1 degree a frame): frame-to-frame change with halos against the same scene
+// without them. Motion changes every frame about equally, so the first temporal difference grows
+// with what there is to see (halos add edges); flicker (halos that come and go between poses)
+// shows in the second temporal difference |f(i+1) - 2 f(i) + f(i-1)|, which smooth motion keeps
+// small: that one is bounded against the no-halo scene's. Measured (demo 48^3, 96^2, 1 degree a
+// frame, 2026-12-15): white-contour 1.05x the no-halo scene's, cyan-glow 1.43x, dark-depth-halo
+// 1.95x, depth-and-contour 2.86x. The volume itself shimmers (its view-aligned slices fall
+// elsewhere in every pose); the seeds, taken on those slices, shimmer with it and the wide dark
+// halos spread that over more pixels. The bound is a regression bound: 1.5x for the contour and
+// the glow, 3.2x for the dark depth halos.
+TEST(Turntable, HalosDoNotFlicker) {
+  for (const char* tpl : {"dark-depth-halo", "cyan-glow", "depth-and-contour", "white-contour"}) {
+    Scene halos = test::sceneFor(*demo(), 96, 96);
+    test::applyTemplate(halos, tpl);
+    Scene plain = halos;
+    plain.halos.clear();
+    Turntable t;
+    t.frames = 360;
+    t.axis = "S";
+    test::renderer().setVolume(demo());
+    struct Change { double first = 0, second = 0; };
+    auto change = [&](const Scene& s) {
+        std::vector<Image> f;
+        for (int i = 0; i < 7; ++i) {
+            const Scene pose = turntableFrame(s, t, i);
+            test::renderer().render(pose, pose.width, pose.height);
+            f.push_back(test::renderer().readImage());
+        }
+        Change c;
+        for (std::size_t i = 1; i < f.size(); ++i) c.first += meanChange(f[i - 1], f[i]) / double(f.size() - 1);
+        for (std::size_t i = 1; i + 1 < f.size(); ++i) {
+            double sum = 0;
+            for (std::size_t p = 0; p < f[i].pixels.size(); p += 4)
+                for (int k = 0; k < 3; ++k)
+                    sum += std::abs(double(f[i + 1].pixels[p + k]) - 2.0 * f[i].pixels[p + k] + f[i - 1].pixels[p + k]);
+            c.second += sum / double(f[i].pixels.size() / 4 * 3) / double(f.size() - 2);
+        }
+        return c;
+    };
+    const Change p = change(plain), h = change(halos);
+    std::printf("[metric] %s ", tpl);
+    std::printf("turntable 1 deg/frame: change a frame %.5f without halos, %.5f with; second difference "
+                "%.5f without, %.5f with (%.2fx)\n", p.first, h.first, p.second, h.second, h.second / p.second);
+    EXPECT_GT(p.first, 0.0);
+    const double bound = std::string(tpl) == "white-contour" || std::string(tpl) == "cyan-glow" ? 1.5 : 3.2;
+    EXPECT_LT(h.second, bound * p.second) << tpl;
+  }
+}
+
+} // namespace
