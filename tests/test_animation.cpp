@@ -125,6 +125,15 @@ TEST(Turntable, Mp4HasTheFramesSizeAndScene) {
     const ImageDifference d = compareImages(overBackground(test::renderer().readImage(), {1, 1, 1}), info.firstFrame);
     std::printf("[metric] mp4 frame 0 vs still: rmse %.4f\n", d.rmse);
     EXPECT_LT(d.rmse, 0.04);
+    // Short clips keep every frame (each packet lasts a frame, or the MP4's edit list ends early
+    // and the last frame is dropped: a 1-frame video once decoded to none).
+    for (const int n : {1, 3}) {
+        Turntable shortTurn = t;
+        shortTurn.frames = n;
+        out.path = (dir / ("short" + std::to_string(n) + ".mp4")).string();
+        renderTurntable(test::renderer(), s, shortTurn, out);
+        EXPECT_EQ(readVideoInfo(out.path).frames, n);
+    }
     // Nothing is left behind by a video that cannot be made.
     s.width = 63;
     out.path = (dir / "odd.mp4").string();

@@ -16,6 +16,8 @@ add_library(halo_studio_lib STATIC
   FocusOverlay.cpp
   DocumentIO.cpp
   ExportDialog.cpp
+  TurntableDialog.cpp
+  MainWindowTurntable.cpp
 )
 set_target_properties(halo_studio_lib PROPERTIES AUTOMOC ON)
 # The user guide, for Help > User guide.

@@ -325,6 +325,31 @@ void MainWindow::saveScene(bool saveAs) {
     saveSceneTo(path);
 }
 
+FrameResultPtr MainWindow::waitForExport(quint64 id, const QString& label) {
+    RenderService* rs = view_->service();
+    QProgressDialog dlg(label, tr("Cancel"), 0, 1000, this);
+    dlg.setWindowModality(Qt::WindowModal);
+    dlg.setMinimumDuration(500);
+    dlg.setAutoReset(false);
+    dlg.setAutoClose(false);
+    QEventLoop loop;
+    FrameResultPtr result;
+    const auto c1 = connect(rs, &RenderService::frameReady, &loop, [&](const FrameResultPtr& r) {
+        if (r->id != id) return;
+        result = r;
+        loop.quit();
+    });
+    const auto c2 = connect(rs, &RenderService::progress, &dlg, [&](quint64 pid, FrameKind, double f) {
+        if (pid == id) dlg.setValue(int(f * 1000));
+    });
+    connect(&dlg, &QProgressDialog::canceled, rs, &RenderService::cancelExport);
+    loop.exec();
+    disconnect(c1);
+    disconnect(c2);
+    dlg.close();
+    return result;
+}
+
 bool MainWindow::exportFigure(const ExportOptions& o, QString* error) {
     halo::Scene s = model_->scene();
     s.width = o.width;
@@ -340,27 +365,8 @@ bool MainWindow::exportFigure(const ExportOptions& o, QString* error) {
     // The figure renders on the render worker at its own size, whatever the window's; the view
     // keeps showing its last frame meanwhile.
     RenderService* rs = view_->service();
-    QProgressDialog dlg(tr("Rendering the figure (%1×%2)").arg(o.width).arg(o.height), tr("Cancel"), 0, 1000, this);
-    dlg.setWindowModality(Qt::WindowModal);
-    dlg.setMinimumDuration(500);
-    dlg.setAutoReset(false);
-    dlg.setAutoClose(false);
-    QEventLoop loop;
-    FrameResultPtr result;
-    const quint64 id = rs->requestExport(s, o.width, o.height, o.layers);
-    const auto c1 = connect(rs, &RenderService::frameReady, &loop, [&](const FrameResultPtr& r) {
-        if (r->id != id) return;
-        result = r;
-        loop.quit();
-    });
-    const auto c2 = connect(rs, &RenderService::progress, &dlg, [&](quint64 pid, FrameKind, double f) {
-        if (pid == id) dlg.setValue(int(f * 1000));
-    });
-    connect(&dlg, &QProgressDialog::canceled, rs, &RenderService::cancelExport);
-    loop.exec();
-    disconnect(c1);
-    disconnect(c2);
-    dlg.close();
+    const FrameResultPtr result = waitForExport(rs->requestExport(s, o.width, o.height, o.layers),
+                                                tr("Rendering the figure (%1×%2)").arg(o.width).arg(o.height));
     if (result->cancelled) return fail(tr("Cancelled"));
     if (!result->error.isEmpty()) return fail(result->error);
     try {

@@ -8,6 +8,8 @@
 
 #include "DocumentIO.h"
 #include "ExportDialog.h"
+#include "RenderService.h"
+#include "TurntableDialog.h"
 
 class QDockWidget;
 class QLabel;
@@ -59,6 +61,8 @@ public:
     bool applyTemplate(const QString& nameOrFile);
     /// Renders the figure and writes it with the scene in its metadata.
     bool exportFigure(const ExportOptions& o, QString* error = nullptr);
+    /// Renders a turntable of the scene (MainWindowTurntable.cpp) with progress and cancel.
+    bool exportTurntable(const TurntableOptions& o, QString* error = nullptr);
     QString documentPath() const { return documentPath_; }
 
     /// Where the autosave lives, and writing it now (the timer does it every minute).
@@ -102,6 +106,9 @@ private:
     bool maybeSave();
     void saveScene(bool saveAs);
     void exportFigureInteractive();
+    void exportTurntableInteractive();
+    /// Waits for export `id` on the render worker with a progress dialog whose Cancel stops it.
+    FrameResultPtr waitForExport(quint64 id, const QString& label);
     void importPreset();
     void openLabelsInteractive();
     void exportPreset();
@@ -123,6 +130,7 @@ private:
     QToolButton* cancel_;
     QTimer autosave_;
     ExportOptions lastExport_;
+    TurntableOptions lastTurntable_;
     bool screenshotTaken_ = false;
     bool showHint_ = true;
 };

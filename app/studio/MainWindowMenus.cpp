@@ -61,6 +61,7 @@ void MainWindow::buildFileMenu() {
     file->addAction(tr("Export halo &preset…"), this, &MainWindow::exportPreset);
     file->addSeparator();
     file->addAction(tr("&Export figure…"), QKeySequence(tr("Ctrl+E")), this, &MainWindow::exportFigureInteractive);
+    file->addAction(tr("Export &turntable…"), this, &MainWindow::exportTurntableInteractive);
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 }

@@ -11,6 +11,7 @@
 #include "halo/Context.h"
 #include "halo/Error.h"
 #include "halo/TiledRender.h"
+#include "halo/TurntableRender.h"
 #include "halo/Volume.h"
 
 namespace studio {
@@ -156,7 +157,14 @@ void RenderService::render(const Job& job) {
             halo::TileOptions to;
             to.progress = opt.progress;
             const auto t0 = std::chrono::steady_clock::now();
-            if (job.layers) r->layers = halo::renderLayers(*renderer_, job.scene, job.w, job.h, to);
+            if (job.turntable) {
+                halo::TurntableOutput out;
+                out.path = job.output;
+                out.image.alpha = job.scene.render.transparentBackground;
+                out.progress = [&](int done, int n) { return opt.progress(double(done) / n); };
+                opt.progress(0.0);
+                halo::renderTurntable(*renderer_, job.scene, *job.turntable, out);
+            } else if (job.layers) r->layers = halo::renderLayers(*renderer_, job.scene, job.w, job.h, to);
             else r->image = halo::renderTiledImage(*renderer_, job.scene, job.w, job.h, to);
             r->stats.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         } else {
@@ -245,6 +253,19 @@ quint64 RenderService::requestExport(const halo::Scene& s, int w, int h, bool la
     {
         std::lock_guard<std::mutex> lock(mutex_);
         export_ = Job{id, FrameKind::Export, 0, s, w, h, layers};
+    }
+    wake_.notify_all();
+    return id;
+}
+
+quint64 RenderService::requestTurntable(const halo::Scene& s, const halo::Turntable& t, const QString& path) {
+    const quint64 id = nextId_++;
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        Job j{id, FrameKind::Export, 0, s, s.width, s.height, false};
+        j.turntable = t;
+        j.output = path.toStdString();
+        export_ = std::move(j);
     }
     wake_.notify_all();
     return id;

@@ -21,6 +21,7 @@
 #include <QObject>
 #include <QString>
 
+#include "halo/Animation.h"
 #include "halo/Image.h"
 #include "halo/Layers.h"
 #include "halo/LabelMap.h"
@@ -76,6 +77,9 @@ public:
     void cancelViewFrames();
     /// An exported figure at w x h (any size the GL limits allow).
     quint64 requestExport(const halo::Scene& s, int w, int h, bool layers = false);
+    /// A turntable (Animation.h) written to `path` (an .mp4 or a frame pattern) as an export:
+    /// progress is frames done over frames, cancelExport() stops it after the current frame.
+    quint64 requestTurntable(const halo::Scene& s, const halo::Turntable& t, const QString& path);
     void cancelExport();
     /// Whether a full view frame is being rendered or waits.
     bool refining() const;
@@ -94,6 +98,8 @@ private:
         halo::Scene scene;
         int w = 0, h = 0;
         bool layers = false;  ///< an export as layers (Layers.h)
+        std::optional<halo::Turntable> turntable{};  ///< an animation to `output` instead of a figure
+        std::string output{};
     };
     void run(std::promise<void>* started);
     void render(const Job& job);

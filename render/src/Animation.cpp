@@ -119,6 +119,9 @@ struct VideoWriter::Impl {
             const int r = avcodec_receive_packet(enc, packet);
             if (r == AVERROR(EAGAIN) || r == AVERROR_EOF) return;
             if (r < 0) fail("encoding failed", r);
+            // Every frame lasts one frame: without a duration the MP4's edit list ends at the last
+            // frame's start and players drop that frame (a 1-frame video showed none).
+            if (packet->duration == 0) packet->duration = 1;
             av_packet_rescale_ts(packet, enc->time_base, stream->time_base);
             packet->stream_index = stream->index;
             const int w = av_interleaved_write_frame(fmt, packet);

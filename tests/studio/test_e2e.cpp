@@ -30,6 +30,7 @@
 #include "MainWindow.h"
 #include "RenderService.h"
 #include "SceneModel.h"
+#include "halo/Animation.h"
 #include "halo/CutHandles.h"
 #include "halo/Image.h"
 #include "halo/Layers.h"
@@ -326,6 +327,45 @@ private slots:
 
     // A bad file opened while a full frame renders: the error comes at once, with no progress
     // dialog beneath it, and the window takes input afterwards.
+    // File ▸ Export turntable's path: an MP4 and a frame sequence of the document's scene, on the
+    // render worker; the menu action is there.
+    void turntableFromTheStudio() {
+        StartOptions o = startOptions(48, QSize(500, 400));
+        o.templateName = "dark-depth-halo";
+        MainWindow w(o);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QTRY_VERIFY_WITH_TIMEOUT(w.model()->volume() != nullptr && !w.model()->scene().halos.empty(), 30000);
+        QVERIFY2(w.view()->ready(), qPrintable(w.view()->contextError()));
+        bool hasAction = false;
+        for (QAction* a : w.findChildren<QAction*>()) hasAction |= a->text().contains("turntable");
+        QVERIFY(hasAction);
+        TurntableOptions t;
+        t.width = 64;
+        t.height = 48;
+        t.turntable.frames = 4;
+        t.path = outDir() + "/studio-turn.mp4";
+        QString err;
+        QVERIFY2(w.exportTurntable(t, &err), qPrintable(err));
+        const halo::VideoInfo v = halo::readVideoInfo(t.path.toStdString());
+        QCOMPARE(v.frames, 4);
+        QCOMPARE(v.width, 64);
+        QCOMPARE(v.height, 48);
+        t.path = outDir() + "/studio-turn/f_%02d.png";
+        QDir().mkpath(outDir() + "/studio-turn");
+        t.turntable.frames = 2;
+        QVERIFY2(w.exportTurntable(t, &err), qPrintable(err));
+        std::string json;
+        const halo::Image f1 = halo::readImage((outDir() + "/studio-turn/f_01.png").toStdString(), &json);
+        QCOMPARE(f1.width, 64);
+        QVERIFY(halo::sceneFromJson(json, "f_01.png").camera == halo::turntableFrame(w.model()->scene(), t.turntable, 1).camera);
+        // An odd size for a video is refused with a message.
+        t.path = outDir() + "/odd.mp4";
+        t.width = 63;
+        QVERIFY(!w.exportTurntable(t, &err));
+        QVERIFY2(err.contains("even"), qPrintable(err));
+    }
+
     void badFileWhileRendering() {
         StartOptions o = startOptions(128, QSize(900, 700), /*quietErrors=*/false);
         MainWindow w(o);
