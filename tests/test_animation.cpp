@@ -156,43 +156,49 @@ TEST(Turntable, Mp4HasTheFramesSizeAndScene) {
 // elsewhere in every pose); the seeds, taken on those slices, shimmer with it and the wide dark
 // halos spread that over more pixels. The bound is a regression bound: 1.5x for the contour and
 // the glow, 3.2x for the dark depth halos.
+// The mean first and second temporal differences over 7 frames of a turntable.
+struct TemporalChange { double first = 0, second = 0; };
+TemporalChange temporalChange(const Scene& s, const Turntable& t) {
+    std::vector<Image> f;
+    for (int i = 0; i < 7; ++i) {
+        const Scene pose = turntableFrame(s, t, i);
+        test::renderer().render(pose, pose.width, pose.height);
+        f.push_back(test::renderer().readImage());
+    }
+    TemporalChange c;
+    for (std::size_t i = 1; i < f.size(); ++i) c.first += meanChange(f[i - 1], f[i]) / double(f.size() - 1);
+    for (std::size_t i = 1; i + 1 < f.size(); ++i) {
+        double sum = 0;
+        for (std::size_t p = 0; p < f[i].pixels.size(); p += 4)
+            for (int k = 0; k < 3; ++k)
+                sum += std::abs(double(f[i + 1].pixels[p + k]) - 2.0 * f[i].pixels[p + k] + f[i - 1].pixels[p + k]);
+        c.second += sum / double(f[i].pixels.size() / 4 * 3) / double(f.size() - 2);
+    }
+    return c;
+}
+
 TEST(Turntable, HalosDoNotFlicker) {
-  for (const char* tpl : {"dark-depth-halo", "cyan-glow", "depth-and-contour", "white-contour"}) {
-    Scene halos = test::sceneFor(*demo(), 96, 96);
-    test::applyTemplate(halos, tpl);
-    Scene plain = halos;
-    plain.halos.clear();
     Turntable t;
     t.frames = 360;
     t.axis = "S";
     test::renderer().setVolume(demo());
-    struct Change { double first = 0, second = 0; };
-    auto change = [&](const Scene& s) {
-        std::vector<Image> f;
-        for (int i = 0; i < 7; ++i) {
-            const Scene pose = turntableFrame(s, t, i);
-            test::renderer().render(pose, pose.width, pose.height);
-            f.push_back(test::renderer().readImage());
-        }
-        Change c;
-        for (std::size_t i = 1; i < f.size(); ++i) c.first += meanChange(f[i - 1], f[i]) / double(f.size() - 1);
-        for (std::size_t i = 1; i + 1 < f.size(); ++i) {
-            double sum = 0;
-            for (std::size_t p = 0; p < f[i].pixels.size(); p += 4)
-                for (int k = 0; k < 3; ++k)
-                    sum += std::abs(double(f[i + 1].pixels[p + k]) - 2.0 * f[i].pixels[p + k] + f[i - 1].pixels[p + k]);
-            c.second += sum / double(f[i].pixels.size() / 4 * 3) / double(f.size() - 2);
-        }
-        return c;
-    };
-    const Change p = change(plain), h = change(halos);
-    std::printf("[metric] %s ", tpl);
-    std::printf("turntable 1 deg/frame: change a frame %.5f without halos, %.5f with; second difference "
-                "%.5f without, %.5f with (%.2fx)\n", p.first, h.first, p.second, h.second, h.second / p.second);
+    // The templates leave the transfer function and the background alone: one no-halo scene.
+    const TemporalChange p = temporalChange(test::sceneFor(*demo(), 96, 96), t);
     EXPECT_GT(p.first, 0.0);
-    const double bound = std::string(tpl) == "white-contour" || std::string(tpl) == "cyan-glow" ? 1.5 : 3.2;
-    EXPECT_LT(h.second, bound * p.second) << tpl;
-  }
+    for (const std::string tpl : {"dark-depth-halo", "cyan-glow", "depth-and-contour", "white-contour"}) {
+        Scene halos = test::sceneFor(*demo(), 96, 96);
+        test::applyTemplate(halos, tpl);
+        Scene plain = halos;
+        plain.halos.clear();
+        ASSERT_EQ(plain.transferFunction, test::sceneFor(*demo(), 96, 96).transferFunction) << tpl;
+        ASSERT_EQ(plain.render, test::sceneFor(*demo(), 96, 96).render) << tpl;
+        const TemporalChange h = temporalChange(halos, t);
+        std::printf("[metric] %s turntable 1 deg/frame: change a frame %.5f without halos, %.5f with; second "
+                    "difference %.5f without, %.5f with (%.2fx)\n", tpl.c_str(), p.first, h.first, p.second, h.second,
+                    h.second / p.second);
+        const double bound = tpl == "white-contour" || tpl == "cyan-glow" ? 1.5 : 3.2;
+        EXPECT_LT(h.second, bound * p.second) << tpl;
+    }
 }
 
 } // namespace

@@ -204,10 +204,6 @@ int printInfo(const Args& a) {
     }
 }
 
-bool isMp4(const std::string& p) {
-    return p.size() > 4 && (p.compare(p.size() - 4, 4, ".mp4") == 0 || p.compare(p.size() - 4, 4, ".MP4") == 0);
-}
-
 // --turntable N, --turntable-axis A, --turntable-degrees D, --fps F.
 void parseTurntableOption(Args& a, const std::string& f, const std::string& v) {
     if (!a.turntable) a.turntable = halo::Turntable{};
@@ -247,7 +243,7 @@ int renderTurntableToFile(const Args& a, const halo::Scene& scene, halo::Rendere
         return true;
     };
     try {
-        if (!isMp4(a.out)) std::filesystem::create_directories(std::filesystem::path(a.out).parent_path());
+        if (!halo::isVideoPath(a.out)) std::filesystem::create_directories(std::filesystem::path(a.out).parent_path());
         halo::renderTurntable(r, scene, t, out);
         if (!a.saveScene.empty()) halo::writeSceneFile(a.saveScene, scene);
     } catch (const halo::Error& e) {
@@ -388,7 +384,7 @@ Args parse(int argc, char** argv) {
     if (!a.help && !a.listPresets && a.info.empty() && a.labelInfo.empty() && a.listSeries.empty() && a.out.empty())
         throw UsageError{"--out FILE is required (see --help)"};
     if (a.turntable) {
-        if (!a.out.empty() && !isMp4(a.out) && !halo::isFramePattern(a.out))
+        if (!a.out.empty() && !halo::isVideoPath(a.out) && !halo::isFramePattern(a.out))
             throw UsageError{"--turntable: --out is an .mp4 or a frame pattern with %d or %04d (e.g. frames/ct_%04d.png), not '" + a.out + "'"};
         if (a.layers || a.cpu) throw UsageError{"--turntable renders flat frames with OpenGL; leave out --layers and --cpu-reference"};
     } else if (!a.out.empty() && !halo::isSupportedImageExtension(a.out)) {

@@ -23,7 +23,7 @@ const struct { const char* code; const char* label; } kAxes[] = {
     {"P", QT_TRANSLATE_NOOP("studio::TurntableDialog", "Posterior (P)")},
     {"A", QT_TRANSLATE_NOOP("studio::TurntableDialog", "Anterior (A)")},
 };
-bool isMp4(const QString& p) { return p.endsWith(".mp4", Qt::CaseInsensitive); }
+bool isMp4(const QString& p) { return halo::isVideoPath(p.toStdString()); }
 } // namespace
 
 TurntableDialog::TurntableDialog(const TurntableOptions& o, QWidget* parent)

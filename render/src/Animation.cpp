@@ -76,6 +76,12 @@ bool findPattern(const std::string& out, std::size_t& at, std::size_t& len, int&
 }
 } // namespace
 
+bool isVideoPath(const std::string& out) {
+    std::string e = std::filesystem::path(out).extension().string();
+    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return e == ".mp4";
+}
+
 bool isFramePattern(const std::string& out) {
     std::size_t at = 0, len = 0;
     int width = 0;

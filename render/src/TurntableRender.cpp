@@ -4,23 +4,13 @@
 #include "halo/Renderer.h"
 #include "halo/SceneIO.h"
 
-#include <algorithm>
-#include <filesystem>
 #include <memory>
 
 namespace halo {
 
-namespace {
-bool endsWithMp4(const std::string& p) {
-    std::string e = std::filesystem::path(p).extension().string();
-    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    return e == ".mp4";
-}
-} // namespace
-
 void renderTurntable(Renderer& r, const Scene& scene, const Turntable& t, const TurntableOutput& out) {
     validateTurntable(t);
-    const bool video = endsWithMp4(out.path);
+    const bool video = isVideoPath(out.path);
     if (!video && !isFramePattern(out.path))
         throw InputError(out.path + ": a turntable goes to an .mp4 or a frame pattern with %d or %04d and an image "
                                     "extension (e.g. frames/ct_%04d.png)");

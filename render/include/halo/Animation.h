@@ -31,6 +31,8 @@ Scene turntableFrame(const Scene& scene, const Turntable& t, int i);
 /// The animation settings as JSON (stored in the video's metadata beside the scene).
 std::string turntableJson(const Turntable& t);
 
+/// Whether `out` names an MP4 video (by its extension, any case).
+bool isVideoPath(const std::string& out);
 /// Whether `out` names a frame sequence: a file name with one %d or %0Nd (N 1 to 9) and an image
 /// extension, e.g. "frames/ct_%04d.png".
 bool isFramePattern(const std::string& out);

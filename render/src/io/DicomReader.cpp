@@ -235,16 +235,15 @@ std::string fileName(const std::string& p) { return fs::path(p).filename().strin
 // A patient CD's index: the file named DICOMDIR (any case). Opening it opens the tree below its
 // folder, where the files it lists lie (their series are found by reading their headers).
 bool isDicomDir(const std::string& path) {
-    std::string name = fs::path(path).filename().string();
-    std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return char(std::toupper(c)); });
     std::error_code ec;
-    return name == "DICOMDIR" && fs::is_regular_file(path, ec);
+    return lower(fs::path(path).filename().string()) == "dicomdir" && fs::is_regular_file(path, ec);
 }
 
 std::map<std::string, std::vector<Slice>> scanSeries(const std::string& path, std::string* seriesOfFile,
                                                       std::string* folder, std::string* skipped = nullptr) {
     std::error_code ec;
-    const bool isDir = fs::is_directory(path, ec) || isDicomDir(path);
+    const bool dicomDir = isDicomDir(path);
+    const bool isDir = dicomDir || fs::is_directory(path, ec);
     if (!isDir) {
         regularFileSize(path, path);
         std::string err;
@@ -252,7 +251,7 @@ std::map<std::string, std::vector<Slice>> scanSeries(const std::string& path, st
         if (!s) fail(path, err);
         *seriesOfFile = s->uid;
     }
-    *folder = isDir && !isDicomDir(path) ? path : parentDir(path);
+    *folder = isDir && !dicomDir ? path : parentDir(path);
     std::map<std::string, std::vector<Slice>> series;
     bool sawGiven = isDir;
     std::error_code ec2;
