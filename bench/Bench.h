@@ -75,7 +75,12 @@ struct Options {
     std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
     std::string xvfb = "xvfb-run -a";
     std::string peerScript = std::string(HALO_BENCH_DIR) + "/vtk_peer.py";
-    std::vector<int> gridM{1, 2, 4, 8};
+    std::vector<int> gridM{1, 2, 4, 8};  // error; table1's halo rows too
+    std::vector<int> table1Halos{1, 4};
+    std::vector<std::string> table1Rows{"halo", "whole", "preview"};  // besides the reference
+    bool stages = false;
+    int seedSubsteps = -1;   // -1: the scene's default
+    int profileFilter = -1;  // -1: the scene's default; 0 off, 1 on
     std::vector<double> gridDs{0.25, 0.5, 1, 2};
     std::vector<int> gridN{2, 3, 4, 5};
     std::vector<int> gridHalf{0, 1};

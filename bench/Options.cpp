@@ -25,6 +25,14 @@ Common options:
 
 table1:
   --N N             spreading passes (default 4)
+  --M LIST          M of the halo rows (default 1,2,4,8)
+  --halos LIST      halo counts of the halo rows (default 1,4)
+  --rows LIST       which rows besides the reference: halo, whole (whole-field generation at
+                    M = 4), preview (the studio's drag preview); default halo,whole,preview
+  --seed-substeps N seed samples per slice (default: the scene's, 3)
+  --profile-filter 0|1  the profile filter off or on (default: the scene's, on)
+  --stages          also time one frame of every halo row stage by stage (waits for the GPU
+                    after each stage) and print where its time goes
 peer:
   --rounds R        alternate ours/VTK R times (default 2), medians over all frames
   --python EXE      Python with VTK (default /usr/bin/python3)
@@ -116,6 +124,20 @@ Options parse(int argc, char** argv) {
         else if (f == "--M") {
             o.gridM.clear();
             for (const auto& s : splitList(value(i, "--M"))) o.gridM.push_back(toInt(s, "--M", 1, 4096));
+        } else if (f == "--halos") {
+            o.table1Halos.clear();
+            for (const auto& s : splitList(value(i, "--halos"))) o.table1Halos.push_back(toInt(s, "--halos", 1, 4));
+        } else if (f == "--rows") {
+            o.table1Rows = splitList(value(i, "--rows"));
+            for (const auto& r : o.table1Rows)
+                if (r != "halo" && r != "whole" && r != "preview")
+                    throw UsageError{"--rows wants halo, whole or preview, got '" + r + "'"};
+        } else if (f == "--seed-substeps") {
+            o.seedSubsteps = toInt(value(i, "--seed-substeps"), "--seed-substeps", 1, 16);
+        } else if (f == "--profile-filter") {
+            o.profileFilter = toInt(value(i, "--profile-filter"), "--profile-filter", 0, 1);
+        } else if (f == "--stages") {
+            o.stages = true;
         } else if (f == "--ds") {
             o.gridDs.clear();
             for (const auto& s : splitList(value(i, "--ds"))) o.gridDs.push_back(toDouble(s, "--ds"));
@@ -132,6 +154,8 @@ Options parse(int argc, char** argv) {
     }
     if (o.datasets.empty()) o.datasets = o.mode == "error" ? std::vector<std::string>{"demo"}
                                                            : std::vector<std::string>{"cthead", "demo"};
+    if (o.mode == "table1" && (o.gridM.empty() || o.table1Halos.empty()))
+        throw UsageError{"--M and --halos need at least one value each"};
     if (o.mode == "error" && (o.gridM.empty() || o.gridDs.empty() || o.gridN.empty() || o.gridHalf.empty()))
         throw UsageError{"--M, --ds, --N and --half-res need at least one value each"};
     return o;

@@ -27,17 +27,20 @@ std::vector<Row> table1Rows(const Scene& base, const Options& o) {
     Scene noEt = base;
     noEt.render.earlyTermination = 1.0;
     rows.push_back({"reference_no_early_termination", 0, 0, noEt, {}, {}});
-    for (int halos : {1, 4})
-        for (const PaperRow& p : kPaper) {
+    auto wanted = [&](const char* r) { return std::find(o.table1Rows.begin(), o.table1Rows.end(), r) != o.table1Rows.end(); };
+    for (int halos : o.table1Halos)
+        for (int m : o.gridM) {
+            if (!wanted("halo")) break;
             Scene s = base;
             s.halos = haloSet(halos);
-            s.haloSettings.slicesPerGeneration = p.m;
+            s.haloSettings.slicesPerGeneration = m;
             s.haloSettings.spreadingPasses = o.n;
-            rows.push_back({"halo", p.m, halos, s, {}, {}});
+            rows.push_back({"halo", m, halos, s, {}, {}});
         }
     // The same frames at M = 4 generating the whole halo field every time: what limiting the
     // generation to where the seeds changed saves.
-    for (int halos : {1, 4}) {
+    for (int halos : o.table1Halos) {
+        if (!wanted("whole")) break;
         Scene s = base;
         s.halos = haloSet(halos);
         s.haloSettings.slicesPerGeneration = 4;
@@ -49,6 +52,7 @@ std::vector<Row> table1Rows(const Scene& base, const Options& o) {
     // What the studio renders while the user drags (previewFrame: 1/4 of the view, coarse
     // sample distance, fewer passes), with the reference and with 4 halos at M = 4.
     for (int halos : {0, 4}) {
+        if (!wanted("preview")) break;
         Scene s = base;
         s.halos = haloSet(halos);
         s.haloSettings.slicesPerGeneration = 4;
@@ -69,10 +73,11 @@ void printWhereTheTimeGoes(const std::string& name, const std::vector<Row>& rows
     // termination), b the cost of one generation (gradient + N spreading + update passes).
     std::printf("\nwhere the time goes (%s; fit of median ms = a + b * generations over M):\n", dname.c_str());
     const Row& noEtRow = rows[1];
-    for (int halos : {1, 4}) {
+    for (int halos : o.table1Halos) {
         std::vector<double> x, y;
         for (const Row& r : rows)
             if (r.config == "halo" && r.halos == halos) x.push_back(r.t.generations), y.push_back(r.t.medianMs);
+        if (x.size() < 2) continue;  // a fit needs two M
         const double n = double(x.size());
         const double mx = std::accumulate(x.begin(), x.end(), 0.0) / n, my = std::accumulate(y.begin(), y.end(), 0.0) / n;
         double sxy = 0, sxx = 0;
@@ -92,9 +97,11 @@ void printWhereTheTimeGoes(const std::string& name, const std::vector<Row>& rows
     double m4h1 = 0, m4h4 = 0;
     for (const Row& r : rows)
         if (r.config == "halo" && r.m == 4) (r.halos == 1 ? m4h1 : m4h4) = r.t.medianMs;
-    std::printf("  four halos / one halo at M = 4: %.3fx (goal <= 1.1x); M = 4 at %.1f%% of the reference "
-                "(goal >= 70%%, paper 34.97%%)\n",
-                m4h4 / m4h1, 100.0 * refMs / m4h4);
+    if (m4h1 > 0 && m4h4 > 0)
+        std::printf("  four halos / one halo at M = 4: %.3fx (goal <= 1.1x)\n", m4h4 / m4h1);
+    if (m4h1 > 0)
+        std::printf("  one halo at M = 4: %.1f%% of the reference (paper 34.97%%, goal >= 70%%)\n", 100.0 * refMs / m4h1);
+    if (m4h4 > 0) std::printf("  four halos at M = 4: %.1f%% of the reference\n", 100.0 * refMs / m4h4);
     for (const Row& r : rows) {
         if (r.config != "halo_whole_field_generation") continue;
         const double limited = r.halos == 1 ? m4h1 : m4h4;
@@ -109,6 +116,24 @@ void printWhereTheTimeGoes(const std::string& name, const std::vector<Row>& rows
                         r.halos ? "4 halos at M = 4" : "no halos", r.t.medianMs);
 }
 
+// One frame of every halo row, the first pose, timed stage by stage (RenderOptions::timeStages:
+// a glFinish after every stage, so the sum is a little over the frame's own time).
+void printStages(Renderer& renderer, const std::vector<Row>& rows, const Camera& pose) {
+    std::printf("\nstages (one frame, first pose, ms; the frame waits for the GPU after each stage):\n");
+    std::printf("  %-29s %2s %5s %8s %8s %8s %10s %8s %8s %8s %8s\n", "config", "M", "halos", "setup", "slab", "merge",
+                "generation", "update", "window", "final", "total");
+    for (const Row& r : rows) {
+        RenderOptions opt = r.options;
+        opt.timeStages = true;
+        Scene s = r.scene;
+        s.camera = pose;
+        const StageTimes st = renderer.render(s, s.width, s.height, opt).stages;
+        std::printf("  %-29s %2s %5d %8.1f %8.1f %8.1f %10.1f %8.1f %8.1f %8.1f %8.1f\n", r.config.c_str(),
+                    r.m ? std::to_string(r.m).c_str() : "-", r.halos, st.setup, st.slab, st.merge, st.generation,
+                    st.update, st.depthWindow, st.final, st.total());
+    }
+}
+
 int Bench::table1() {
     std::ofstream csv;
     if (!o.csv.empty()) {
@@ -121,7 +146,9 @@ int Bench::table1() {
     for (const std::string& name : o.datasets) {
         const Dataset d = loadDataset(name, o);
         use(d);
-        const Scene base = baseScene(*d.volume, o.size, o.sampleDistance);
+        Scene base = baseScene(*d.volume, o.size, o.sampleDistance);
+        if (o.seedSubsteps > 0) base.render.seedSubsteps = o.seedSubsteps;
+        if (o.profileFilter >= 0) base.render.profileFilter = o.profileFilter == 1;
         const auto poses = rotationPoses(base.camera, o.steps);
 
         std::vector<Row> rows = table1Rows(base, o);
@@ -162,6 +189,7 @@ int Bench::table1() {
         }
 
         printWhereTheTimeGoes(d.name, rows, o);
+        if (o.stages) printStages(*renderer, rows, poses[0]);
     }
     return 0;
 }

@@ -149,6 +149,8 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
         throw RenderError("viewport " + std::to_string(width) + "x" + std::to_string(height) +
                           " exceeds the GL limit " + std::to_string(maxView[0]) + "x" + std::to_string(maxView[1]));
     gl::FramebufferGuard guard;
+    FrameStats stats;
+    d.ctx.startTiming(options.timeStages ? &stats.stages : nullptr);
 
     // 1. The plan and the scene's functions as tables.
     const Volume& vol = *d.volume.volume();
@@ -182,6 +184,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     d.slab.begin(d.ctx, scene, plan, vol.spacing());
     if (plan.anyHalo()) d.halos.begin(d.ctx, d.targets, plan, options.fullGeneration);
     d.frameState(plan);
+    d.ctx.mark(&StageTimes::setup);
 
     // 4. The chunks of M slices, front to back, a generation before each but the first.
     for (int g = 0; g < plan.chunks; ++g) {
@@ -194,7 +197,11 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
         }
         if (g > 0 && plan.anyHalo()) d.halos.generation();
         d.slab.draw(g, d.targets);
-        if (plan.anyHalo()) d.halos.merge(g);
+        d.ctx.mark(&StageTimes::slab);
+        if (plan.anyHalo()) {
+            d.halos.merge(g);
+            d.ctx.mark(&StageTimes::merge);
+        }
     }
     if (plan.anyHalo()) d.halos.finish();
 
@@ -205,9 +212,10 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     d.finalPass(d.targets.color[d.targets.ci].id(),
                 scene.render.transparentBackground ? glm::dvec4(0) : glm::dvec4(glm::dvec3(bg) * bg.a, bg.a), {0, 0});
     glFinish();
+    d.ctx.mark(&StageTimes::final);
+    d.ctx.timing = nullptr;
     gl::checkError("rendering a frame");
 
-    FrameStats stats;
     stats.slices = plan.setup.sliceCount;
     stats.chunks = plan.chunks;
     stats.features = d.slab.features();

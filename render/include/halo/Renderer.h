@@ -19,6 +19,20 @@ class Volume;
 class LabelMap;
 struct Scene;
 
+/// Where a frame's time went, by stage (ms), measured when RenderOptions::timeStages is set: the
+/// renderer then waits for the GPU after every stage (glFinish), so the frame is slower, but the
+/// shares are those of the work itself (halo-bench prints them).
+struct StageTimes {
+    double setup = 0;       ///< tables, slice ranges, targets, programs
+    double slab = 0;        ///< slab passes (sampling, shading, seeding)
+    double merge = 0;       ///< folding a chunk's seeds into S
+    double generation = 0;  ///< gradient and spreading passes, the tile list
+    double update = 0;      ///< running max and emissive composite
+    double depthWindow = 0; ///< copies into the depth window's ring
+    double final = 0;       ///< over the background
+    double total() const { return setup + slab + merge + generation + update + depthWindow + final; }
+};
+
 struct FrameStats {
     double milliseconds = 0;  ///< wall time of render() including glFinish
     int slices = 0;           ///< K
@@ -31,6 +45,7 @@ struct FrameStats {
     int programs = 0;         ///< specialised programs compiled so far
     /// The feature defines the slab program was specialised with (what the scene needs).
     std::vector<std::string> features;
+    StageTimes stages;        ///< with RenderOptions::timeStages
 };
 
 struct RenderOptions {
@@ -41,6 +56,8 @@ struct RenderOptions {
     bool fullGeneration = false;
     /// Render one tile of a larger image (FrameSetup.h; TiledRender.h puts tiles together).
     FrameWindow window;
+    /// Measure FrameStats::stages (waits for the GPU after every stage; for benchmarks).
+    bool timeStages = false;
 };
 
 /// Halo buffers read back after a frame, 4 floats a pixel, bottom-up.

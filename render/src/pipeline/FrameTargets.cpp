@@ -78,6 +78,7 @@ void FrameTargets::clearForFrame(bool halos) {
         clear(acc[1]);
         clear(h0);
         for (const gl::Texture& t : spread) clear(t);
+        for (const gl::Texture& t : pending) clear(t);  // a limited generation copies only its tiles
         glClearNamedBufferData(dirtyTiles.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
     }
     lastField = h0 ? h0.id() : 0;

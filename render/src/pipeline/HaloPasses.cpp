@@ -16,16 +16,21 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
     generated_ = generations_ = skipped_ = 0;
     tileSum_ = 0;
     limited_ = !fullGeneration && plan.field.scaleQ64 == 64;
-    if (!tileVao_) {
-        tileVao_ = gl::createVertexArray();
+    auto makeTileArray = [](gl::VertexArray& vao, gl::Buffer& vbo) {
+        if (vao) return;
+        vao = gl::createVertexArray();
         GLuint b = 0;
         glCreateBuffers(1, &b);
-        tileVbo_ = gl::Buffer(b);
-        glVertexArrayVertexBuffer(tileVao_.id(), 0, tileVbo_.id(), 0, 2 * sizeof(float));
-        glEnableVertexArrayAttrib(tileVao_.id(), 0);
-        glVertexArrayAttribFormat(tileVao_.id(), 0, 2, GL_FLOAT, GL_FALSE, 0);
-        glVertexArrayAttribBinding(tileVao_.id(), 0, 0);
-    }
+        vbo = gl::Buffer(b);
+        glVertexArrayVertexBuffer(vao.id(), 0, vbo.id(), 0, 2 * sizeof(float));
+        glEnableVertexArrayAttrib(vao.id(), 0);
+        glVertexArrayAttribFormat(vao.id(), 0, 2, GL_FLOAT, GL_FALSE, 0);
+        glVertexArrayAttribBinding(vao.id(), 0, 0);
+    };
+    makeTileArray(tileVao_, tileVbo_);
+    makeTileArray(updateVao_, updateVbo_);
+    ring_.assign(std::size_t(std::max(0, plan.lag)), TileSet{});
+    tiles_ = TileSet{};
     glm::dvec4 active(0), opacity(0);
     for (int j = 0; j < kMaxHalos; ++j) {
         active[j] = plan.halos[j].active ? 1 : 0;
@@ -36,10 +41,14 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
     if (plan.field.scaleQ64 != 64) defs.push_back("FIELD_SCALED");
     if (plan.profileFilter && plan.emissiveMask) defs.push_back("PROFILE_FILTER");
     update_ = ctx.shaders.program("fullscreen.vert", "halo_update.frag", defs);
-    const Uniforms u{update_};
-    u.v4("uActive", active);
-    u.v4("uOpacityScale", opacity);
-    u.f("uFieldScale", plan.field.scale());
+    updateTiles_ = limited_ ? ctx.shaders.program("tiles.vert", "halo_update.frag", defs) : 0;
+    for (GLuint prog : {update_, updateTiles_}) {
+        if (!prog) continue;
+        const Uniforms u{prog};
+        u.v4("uActive", active);
+        u.v4("uOpacityScale", opacity);
+        u.f("uFieldScale", plan.field.scale());
+    }
     merge_ = ctx.shaders.program("fullscreen.vert", "halo_merge.frag");
     Uniforms{merge_}.i("uTilesX", targets.tilesX);
     while (!limited_ && int(queries_.size()) < plan.chunks) {
@@ -106,17 +115,41 @@ GLuint HaloPasses::generate(PassContext& ctx, FrameTargets& t, GLuint seed, int 
     return prev;
 }
 
-void HaloPasses::apply(GLuint field) {
+void HaloPasses::copyRects(GLuint from, GLuint to, const std::vector<ScreenRect>& rects) const {
+    for (const ScreenRect& r : rects)
+        glCopyImageSubData(from, GL_TEXTURE_2D, 0, r.x0, r.y0, 0, to, GL_TEXTURE_2D, 0, r.x0, r.y0, 0, r.width(),
+                           r.height(), 1);
+}
+
+// `tiles` null: the whole rectangle, ping-pong. Otherwise only those tiles: A into the other
+// image and copied back (the profile filter reads A's neighbours as they were), the colour in
+// place (each pixel reads and writes only its own texel, after a barrier).
+void HaloPasses::apply(GLuint field, const TileSet* tiles) {
     FrameTargets& t = *targets_;
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.updateFbo[1 - t.ai][1 - t.ci].id());
+    if (tiles && tiles->rects.empty()) return;  // a skipped generation: its field is the last one
     glBindTextureUnit(kUnitField, field);
     glBindTextureUnit(kUnitAccumulated, t.acc[t.ai].id());
     glBindTextureUnit(kUnitColor, t.color[t.ci].id());
     glBindTextureUnit(kUnitSeed, t.seed.id());
     glBindTextureUnit(kUnitSeedReduced, t.seedReduced.id());
-    ctx_->draw(update_);
-    t.ai = 1 - t.ai;
-    t.ci = 1 - t.ci;
+    if (!tiles) {
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.updateFbo[1 - t.ai][1 - t.ci].id());
+        ctx_->draw(update_);
+        t.ai = 1 - t.ai;
+        t.ci = 1 - t.ci;
+    } else {
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.updateFbo[1 - t.ai][t.ci].id());
+        glNamedBufferData(updateVbo_.id(), GLsizeiptr(tiles->vertices.size() * sizeof(float)), tiles->vertices.data(),
+                          GL_STREAM_DRAW);
+        glTextureBarrier();
+        glUseProgram(updateTiles_);
+        glBindVertexArray(updateVao_.id());
+        glDrawArrays(GL_TRIANGLES, 0, GLsizei(tiles->vertices.size() / 2));
+        glBindVertexArray(ctx_->vao.id());
+        ++ctx_->passes;
+        copyRects(t.acc[1 - t.ai].id(), t.acc[t.ai].id(), tiles->rects);
+    }
+    ctx_->mark(&StageTimes::update);
 }
 
 int HaloPasses::buildTiles() {
@@ -139,9 +172,11 @@ int HaloPasses::buildTiles() {
             for (int v = std::max(0, y - grow); v <= std::min(ty - 1, y + grow); ++v)
                 for (int u = std::max(0, x - grow); u <= std::min(tx - 1, x + grow); ++u) grown_[std::size_t(v) * tx + u] = 1;
         }
+    tiles_.vertices.clear();
+    tiles_.rects.clear();
     if (!marked) return 0;
     // Runs of tiles along each row, two triangles a run.
-    vertices_.clear();
+    std::vector<float>& vertices = tiles_.vertices;
     int tilesDrawn = 0;
     const double sx = 2.0 / t.width(), sy = 2.0 / t.height();
     for (int y = 0; y < ty; ++y)
@@ -152,12 +187,14 @@ int HaloPasses::buildTiles() {
             tilesDrawn += e - x;
             const float x0 = float(x * kGenerationTile * sx - 1.0), x1 = float(std::min(t.width(), e * kGenerationTile) * sx - 1.0);
             const float y0 = float(y * kGenerationTile * sy - 1.0), y1 = float(std::min(t.height(), (y + 1) * kGenerationTile) * sy - 1.0);
-            vertices_.insert(vertices_.end(), {x0, y0, x1, y0, x1, y1, x0, y0, x1, y1, x0, y1});
+            vertices.insert(vertices.end(), {x0, y0, x1, y0, x1, y1, x0, y0, x1, y1, x0, y1});
+            tiles_.rects.push_back({x * kGenerationTile, y * kGenerationTile, std::min(t.width(), e * kGenerationTile),
+                                    std::min(t.height(), (y + 1) * kGenerationTile)});
             x = e;
         }
     tileSum_ += double(tilesDrawn) / n;
-    glNamedBufferData(tileVbo_.id(), GLsizeiptr(vertices_.size() * sizeof(float)), vertices_.data(), GL_STREAM_DRAW);
-    return int(vertices_.size() / 2);
+    glNamedBufferData(tileVbo_.id(), GLsizeiptr(vertices.size() * sizeof(float)), vertices.data(), GL_STREAM_DRAW);
+    return int(vertices.size() / 2);
 }
 
 void HaloPasses::generation() {
@@ -174,15 +211,23 @@ void HaloPasses::generation() {
     }
     t.lastField = field;
     ++generations_;
+    ctx_->mark(&StageTimes::generation);
     const int lag = plan_->lag;
     if (lag == 0) {
-        apply(field);
+        apply(field, limited_ ? &tiles_ : nullptr);
     } else {
-        // The ring: slot g % lag holds the field of generation g until generation g + lag.
+        // The ring: slot g % lag holds the field of generation g until generation g + lag (a
+        // limited generation's only over its tiles, with their list).
         const int slot = generated_ % lag;
-        if (generated_ >= lag) apply(t.pending[slot].id());
-        glCopyImageSubData(field, GL_TEXTURE_2D, 0, 0, 0, 0, t.pending[slot].id(), GL_TEXTURE_2D, 0, 0, 0, 0,
-                           layout.width, layout.height, 1);
+        if (generated_ >= lag) apply(t.pending[slot].id(), limited_ ? &ring_[std::size_t(slot)] : nullptr);
+        if (limited_) {
+            copyRects(field, t.pending[slot].id(), tiles_.rects);
+            ring_[std::size_t(slot)] = tiles_;
+        } else {
+            glCopyImageSubData(field, GL_TEXTURE_2D, 0, 0, 0, 0, t.pending[slot].id(), GL_TEXTURE_2D, 0, 0, 0, 0,
+                               layout.width, layout.height, 1);
+        }
+        ctx_->mark(&StageTimes::depthWindow);
     }
     ++generated_;
 }
@@ -211,7 +256,8 @@ void HaloPasses::finish() {
     if (!plan_->emissiveMask) return;
     generation();
     const int lag = plan_->lag;
-    for (int g = std::max(0, generated_ - lag); lag > 0 && g < generated_; ++g) apply(targets_->pending[g % lag].id());
+    for (int g = std::max(0, generated_ - lag); lag > 0 && g < generated_; ++g)
+        apply(targets_->pending[g % lag].id(), limited_ ? &ring_[std::size_t(g % lag)] : nullptr);
 }
 
 int HaloPasses::skippedGenerations() const {

@@ -8,7 +8,10 @@
 //   all. A reduced field (HaloFieldLayout) and RenderOptions::fullGeneration generate the whole
 //   field instead, skipped on the GPU (conditional rendering on the merge's query).
 // - update: the running max A of the fields (masked by S: halos lie outside their objects) and
-//   the emissive composite, after the field has waited out the depth window.
+//   the emissive composite, after the field has waited out the depth window. A limited
+//   generation's field is applied (and copied into the depth window) only over the tiles it
+//   redrew: elsewhere it equals the field applied before, and since S only grows and A is a
+//   running max, applying that again cannot change A or the colour (docs/halo-pipeline.md).
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -43,7 +46,13 @@ public:
                            GLuint tiles = 0, int tileVertices = 0);
 
 private:
-    void apply(GLuint field);
+    /// The tiles a limited generation redrew: triangles for the passes, rectangles for copies.
+    struct TileSet {
+        std::vector<float> vertices;
+        std::vector<ScreenRect> rects;
+    };
+    void apply(GLuint field, const TileSet* tiles);
+    void copyRects(GLuint from, GLuint to, const std::vector<ScreenRect>& rects) const;
     GLuint fullGeneration(bool scaled);
     /// The dirty tiles since the last generation, grown by the reach, as triangles in the tile
     /// vertex array; 0 when S did not grow. Clears the marks.
@@ -52,18 +61,19 @@ private:
     PassContext* ctx_ = nullptr;
     FrameTargets* targets_ = nullptr;
     const FramePlan* plan_ = nullptr;
-    GLuint update_ = 0, merge_ = 0;
+    GLuint update_ = 0, updateTiles_ = 0, merge_ = 0;
     glm::dvec4 spread_{0};
     std::vector<gl::Query> queries_;  // per chunk: did the merge grow S?
     GLuint lastQuery_ = 0;
     int generated_ = 0, generations_ = 0, skipped_ = 0;
     bool limited_ = false;
     double tileSum_ = 0;
-    gl::VertexArray tileVao_;
-    gl::Buffer tileVbo_;
+    gl::VertexArray tileVao_, updateVao_;
+    gl::Buffer tileVbo_, updateVbo_;
     std::vector<std::uint32_t> dirty_;
     std::vector<std::uint8_t> grown_;
-    std::vector<float> vertices_;
+    TileSet tiles_;               ///< the last limited generation's
+    std::vector<TileSet> ring_;   ///< the tiles of the fields waiting in the depth window
 };
 
 } // namespace halo::pipeline

@@ -4,6 +4,9 @@
 // the count of draw calls.
 #include "gl/GLObjects.h"
 #include "gl/ShaderLibrary.h"
+#include "halo/Renderer.h"
+
+#include <chrono>
 
 namespace halo::pipeline {
 
@@ -21,6 +24,21 @@ public:
     int passes = 0;   ///< draw calls since the frame began
     int width = 0, height = 0;
     ScreenRect rect;  ///< where the frame's passes draw (the scissor)
+    StageTimes* timing = nullptr;  ///< set: every stage ends with glFinish and adds its time here
+
+    /// Ends a stage: with `timing`, waits for the GPU and adds the time since the last mark to
+    /// the stage's member.
+    void mark(double StageTimes::*stage) {
+        if (!timing) return;
+        glFinish();
+        const auto now = std::chrono::steady_clock::now();
+        timing->*stage += std::chrono::duration<double, std::milli>(now - last_).count();
+        last_ = now;
+    }
+    void startTiming(StageTimes* t) {
+        timing = t;
+        last_ = std::chrono::steady_clock::now();
+    }
 
     /// The fixed-function state of a pass over the frame: its viewport, no blending or depth
     /// test, scissored to `rect`.
@@ -38,6 +56,9 @@ public:
         glDrawArrays(GL_TRIANGLES, 0, 3);
         ++passes;
     }
+
+private:
+    std::chrono::steady_clock::time_point last_;
 };
 
 } // namespace halo::pipeline
