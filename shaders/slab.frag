@@ -9,6 +9,9 @@
 // CUT_PLANES (how many clip planes; a constant, so the loop over them unrolls), PROFILE_FILTER
 // (occlusive profiles box-filtered over the pixel's footprint in A).
 #include "common.glsl"
+#define ACTIVE_MASK (OCC_MASK | EMI_MASK)
+#define SMALLEST_NORMAL 1.17549435e-38
+#define LOG2_POW_MIN_BASE (log2(POW_MIN_BASE))
 
 layout(binding = UNIT_VOLUME) uniform sampler3D uVolume;   // normalised value, R16
 layout(binding = UNIT_TF) uniform sampler1D uTF;           // straight RGBA, TF_SIZE entries
@@ -44,7 +47,7 @@ uniform vec4 uActive;      // 1 for active halo channels
 uniform vec4 uLinked;      // 1 where h_v follows the transfer function's opacity
 uniform vec4 uHaloAlpha;
 uniform vec4 uHaloBeta;
-uniform vec4 uGradScale;
+uniform vec4 uLogGradScale;  // log2 of the seeds' gradient scales
 uniform vec4 uHdMean;
 uniform vec4 uFocus[MAX_HALOS];    // xyz focus point (world mm), w radius
 uniform vec4 uFocusTransition;
@@ -197,10 +200,19 @@ vec4 seedAt(vec4 hv, vec4 hp, vec3 g, vec3 dWorld) {
         hd = texture(uHd, theta * 0.15915494309189535);
     }
 #endif
-    // Edge term capped (docs/halo-pipeline.md, "Seed").
-    vec4 edge = min(vec4(SEED_EDGE_CAP), guardedPow(vec4(gm) * uGradScale, uHaloAlpha) *
-                                guardedPow(vec4(1.0 - ndv), uHaloBeta));
-    return clamp(hv * hd * hp * edge, 0.0, 1.0) * uActive;
+    // Edge term (gm s)^alpha (1 - ndv)^beta, capped (docs/halo-pipeline.md, "Seed"), as
+    // guardedPow(gm s, alpha) guardedPow(1 - ndv, beta) = 2^(Ea + Eb): the logarithms of gm and of
+    // 1 - ndv are shared by the channels (log2 s is a uniform), and only the active channels are
+    // computed, one exp2 each.
+    float lg = log2(max(gm, SMALLEST_NORMAL)), lc = log2(max(1.0 - ndv, POW_MIN_BASE));
+    vec4 s = vec4(0.0);
+    for (int j = 0; j < MAX_HALOS; ++j) {
+        if (((ACTIVE_MASK >> j) & 1) == 0) continue;
+        float ea = clamp(uHaloAlpha[j] * max(lg + uLogGradScale[j], LOG2_POW_MIN_BASE), POW_MIN_EXPONENT, POW_MAX_EXPONENT);
+        float eb = clamp(uHaloBeta[j] * lc, POW_MIN_EXPONENT, POW_MAX_EXPONENT);
+        s[j] = clamp(hv[j] * hd[j] * hp[j] * min(SEED_EDGE_CAP, exp2(ea + eb)), 0.0, 1.0);
+    }
+    return s;
 }
 #ifdef LABEL_MASK
 // The seed of a channel limited to labels: the edges of its label influence h_l seed it, not the

@@ -4,6 +4,9 @@
 #include "halo/Scene.h"
 #include "pipeline/Uniforms.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace halo::pipeline {
 
 namespace {
@@ -59,7 +62,7 @@ void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan
     u.v4("uLight", {L.ambient, L.diffuse, L.specular, L.shininess});
     u.f("uTermination", plan.termination);
     u.f("uTfMaxAlphaInv", plan.tfMaxAlpha > 0 ? 1.0 / plan.tfMaxAlpha : 0.0);
-    glm::dvec4 active(0), linked(0), alpha(0), beta(0), gscale(1), hdMean(1), opacity(0), focusT(0), focusOn(0);
+    glm::dvec4 active(0), linked(0), alpha(0), beta(0), gscale(0), hdMean(1), opacity(0), focusT(0), focusOn(0);
     glm::vec4 focus[kMaxHalos] = {};
     for (int j = 0; j < kMaxHalos; ++j) {
         const HaloChannel& c = plan.halos[j];
@@ -68,7 +71,7 @@ void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan
         linked[j] = c.linked ? 1 : 0;
         alpha[j] = c.alpha;
         beta[j] = c.beta;
-        gscale[j] = c.gradientScale;
+        gscale[j] = std::log2(std::max(c.gradientScale, kPowMinBase));
         hdMean[j] = c.hdMean;
         opacity[j] = c.opacityScale;
         if (c.params.focus.enabled) {
@@ -81,7 +84,7 @@ void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan
     u.v4("uLinked", linked);
     u.v4("uHaloAlpha", alpha);
     u.v4("uHaloBeta", beta);
-    u.v4("uGradScale", gscale);
+    u.v4("uLogGradScale", gscale);
     u.v4("uHdMean", hdMean);
     u.v4("uOpacityScale", opacity);
     glProgramUniform4fv(program_, u.loc("uFocus"), kMaxHalos, &focus[0][0]);
