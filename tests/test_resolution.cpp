@@ -100,3 +100,26 @@ TEST(Resolution, LargerRendersLookLikeTheReference) {
         }
     }
 }
+
+// The drag preview (previewFrame): a quarter of the view, the coarse sample distance, one seed
+// sample a slice, and spreading passes kept while the scene has a reference size (the field then
+// lives at that size whatever the frame's) or reduced by log2 of the divisor without one.
+TEST(Resolution, PreviewFrameIsTheCoarseQuarter) {
+    Scene s;
+    s.render.sampleDistance = 0.5;
+    s.render.seedSubsteps = 3;
+    s.haloSettings.spreadingPasses = 4;
+    s.haloSettings.referenceSize = 512;
+    PreviewFrame p = previewFrame(s, 640, 480, 4);
+    EXPECT_EQ(p.width, 160);
+    EXPECT_EQ(p.height, 120);
+    EXPECT_EQ(p.scene.render.sampleDistance, kPreviewSampleDistance);
+    EXPECT_EQ(p.scene.render.seedSubsteps, 1);
+    EXPECT_EQ(p.scene.haloSettings.spreadingPasses, 4);
+    s.haloSettings.referenceSize = 0;
+    s.render.sampleDistance = 3.0;  // coarser than the preview's: kept
+    p = previewFrame(s, 40, 40, 4);
+    EXPECT_EQ(p.width, 16);  // at least 16 pixels a side
+    EXPECT_EQ(p.scene.render.sampleDistance, 3.0);
+    EXPECT_EQ(p.scene.haloSettings.spreadingPasses, 2);
+}

@@ -116,6 +116,10 @@ PreviewFrame previewFrame(const Scene& scene, int viewWidth, int viewHeight, int
     p.width = std::max(16, viewWidth / divisor);
     p.height = std::max(16, viewHeight / divisor);
     p.scene.render.sampleDistance = std::max(scene.render.sampleDistance, kPreviewSampleDistance);
+    // One seed sample a slice: the sub-samples that keep thin contours from striping a figure
+    // cost half the preview's slab work, and at the preview's coarse steps they cannot hide
+    // its sampling anyway.
+    p.scene.render.seedSubsteps = 1;
     if (scene.haloSettings.referenceSize == 0) {
         const int fewer = int(std::lround(std::log2(double(divisor))));
         p.scene.haloSettings.spreadingPasses = std::max(0, scene.haloSettings.spreadingPasses - fewer);

@@ -38,7 +38,8 @@ ContentBox visibleContent(const Volume& v, const ColorRamp& transferFunction);
 void frameVisibleContent(Scene& s, const Volume& v);
 
 /// The frame the studio renders while the user drags: 1/`divisor` of the view's size (at least
-/// 16 pixels a side), a sample distance of at least kPreviewSampleDistance voxels, and, unless the
+/// 16 pixels a side), a sample distance of at least kPreviewSampleDistance voxels, one seed
+/// sample a slice (RenderSettings::seedSubsteps 1), and, unless the
 /// scene has a reference size (the renderer then scales the halos itself), log2(divisor) fewer
 /// spreading passes so halos keep their width when the preview is scaled up. `halo-bench
 /// table1` times exactly this frame.
