@@ -65,7 +65,14 @@ layout(binding = UNIT_LABEL_TABLE) uniform sampler2D uLabelTable; // FramePlan::
 #endif
 
 layout(location = 0) out vec4 oColor;
-layout(location = 1) out vec4 oSeed;
+layout(location = 1) out vec4 oSeed;  // the chunk's seeds, or with MERGE_SEEDS the new S
+
+#ifdef MERGE_SEEDS
+// The merge (halo_merge.frag) in the slab pass: S read and written at this texel only.
+layout(binding = UNIT_SEED) uniform sampler2D uSeed;
+layout(std430, binding = BUFFER_DIRTY_TILES) buffer DirtyTiles { uint dirty[]; };
+uniform int uTilesX;
+#endif
 
 float focusWeight(int j, vec3 pw) {
     if (uFocusEnabled[j] == 0.0) return 1.0;
@@ -246,10 +253,10 @@ vec4 seedsWithLabels(vec4 hv, vec4 hp, vec3 g, vec3 dWorld, mat3x4 hGrad) {
 #endif
 #endif
 
-void main() {
-    ivec2 px = ivec2(gl_FragCoord.xy);
-    vec4 I = texelFetch(uColorIn, px, 0);
-    vec4 S = vec4(0.0);
+// The pixel's chunk: the colour I composited over it and the max S of its seeds.
+void slab(ivec2 px, out vec4 I, out vec4 S) {
+    I = texelFetch(uColorIn, px, 0);
+    S = vec4(0.0);
     vec2 ndc = (gl_FragCoord.xy + uWindowOffset) / uViewport * 2.0 - 1.0;
 #ifdef PERSPECTIVE
     vec3 o = vec3(0.0);
@@ -266,11 +273,7 @@ void main() {
     vec3 dt = mat3(uEyeToTex) * d;
     float c = -d.z, d0 = -o.z;
     int ka = max(kFirst, uKBegin), kb = min(kLast, uKEnd);
-    if (ka > kb || I.a >= uTermination) {
-        oColor = I;
-        oSeed = vec4(0.0);
-        return;
-    }
+    if (ka > kb || I.a >= uTermination) return;
     vec3 dWorld = mat3(uEyeToWorld) * d;
     vec3 oWorld = (uEyeToWorld * vec4(o, 1.0)).xyz;
     float expo = (uStep / c) / uUnit;
@@ -360,6 +363,18 @@ void main() {
 #endif
         if (I.a >= uTermination) break;
     }
+}
+
+void main() {
+    ivec2 px = ivec2(gl_FragCoord.xy);
+    vec4 I, S;
+    slab(px, I, S);
     oColor = I;
+#ifdef MERGE_SEEDS
+    vec4 old = texelFetch(uSeed, px, 0);
+    if (any(greaterThan(S, old))) dirty[(px.y / GENERATION_TILE) * uTilesX + px.x / GENERATION_TILE] = 1u;
+    oSeed = max(S, old);
+#else
     oSeed = S;
+#endif
 }

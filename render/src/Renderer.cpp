@@ -181,7 +181,8 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     }
     d.targets.clearForFrame(plan.anyHalo());
     d.targets.updateSliceRanges(clipped);
-    d.slab.begin(d.ctx, scene, plan, vol.spacing());
+    d.slab.begin(d.ctx, scene, plan, vol.spacing(),
+                 pipeline::HaloPasses::limitedGeneration(plan, options.fullGeneration));
     if (plan.anyHalo()) d.halos.begin(d.ctx, d.targets, plan, options.fullGeneration);
     d.frameState(plan);
     d.ctx.mark(&StageTimes::setup);

@@ -20,6 +20,7 @@ void FrameTargets::ensure(int width, int height) {
     out = gl::createTexture2D(w_, h_);
     for (int k = 0; k < 2; ++k) {
         slabFbo[k] = gl::createFramebuffer({color[k].id(), seedChunk.id()});
+        slabMergeFbo[k] = gl::createFramebuffer({color[k].id(), seed.id()});
         for (int c = 0; c < 2; ++c) updateFbo[k][c] = gl::createFramebuffer({acc[k].id(), color[c].id()});
     }
     sliceRange = gl::createTexture2D(w_, h_, GL_RG32I);

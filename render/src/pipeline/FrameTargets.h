@@ -40,6 +40,7 @@ public:
     gl::Texture color[2], acc[2];
     int ci = 0, ai = 0;
     gl::Framebuffer slabFbo[2];       ///< writes color[k] and seedChunk
+    gl::Framebuffer slabMergeFbo[2];  ///< writes color[k] and seed (the slab merges its seeds)
     gl::Framebuffer updateFbo[2][2];  ///< [a][c]: writes acc[a] and color[c]
     gl::Texture seed, seedChunk;
     gl::Framebuffer mergeFbo;         ///< writes seed

@@ -15,7 +15,7 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
     lastQuery_ = 0;
     generated_ = generations_ = skipped_ = 0;
     tileSum_ = 0;
-    limited_ = !fullGeneration && plan.field.scaleQ64 == 64;
+    limited_ = limitedGeneration(plan, fullGeneration);
     auto makeTileArray = [](gl::VertexArray& vao, gl::Buffer& vbo) {
         if (vao) return;
         vao = gl::createVertexArray();
@@ -59,20 +59,17 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
 }
 
 void HaloPasses::merge(int g) {
+    if (limited_) return;  // the slab pass merged its seeds (SlabPass, mergeSeeds)
     FrameTargets& t = *targets_;
     glTextureBarrier();
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.mergeFbo.id());
     glBindTextureUnit(kUnitChunkSeed, t.seedChunk.id());
     glBindTextureUnit(kUnitSeed, t.seed.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBufferDirtyTiles, t.dirtyTiles.id());
-    if (limited_) {
-        ctx_->draw(merge_);  // the tile marks say whether (and where) S grew
-    } else {
-        lastQuery_ = queries_[g].id();
-        glBeginQuery(GL_SAMPLES_PASSED, lastQuery_);
-        ctx_->draw(merge_);
-        glEndQuery(GL_SAMPLES_PASSED);
-    }
+    lastQuery_ = queries_[g].id();
+    glBeginQuery(GL_SAMPLES_PASSED, lastQuery_);
+    ctx_->draw(merge_);
+    glEndQuery(GL_SAMPLES_PASSED);
     glTextureBarrier();
 }
 
@@ -152,49 +149,57 @@ void HaloPasses::apply(GLuint field, const TileSet* tiles) {
     ctx_->mark(&StageTimes::update);
 }
 
+// The tiles within `grow` tiles of a dirty one, as runs along each row (two triangles a run).
+HaloPasses::TileSet HaloPasses::grownTiles(int grow, int* drawn) const {
+    const FrameTargets& t = *targets_;
+    const int tx = t.tilesX, ty = t.tilesY;
+    std::vector<std::uint8_t> grown(dirty_.size(), 0);
+    for (int y = 0; y < ty; ++y)
+        for (int x = 0; x < tx; ++x) {
+            if (!dirty_[std::size_t(y) * tx + x]) continue;
+            for (int v = std::max(0, y - grow); v <= std::min(ty - 1, y + grow); ++v)
+                for (int u = std::max(0, x - grow); u <= std::min(tx - 1, x + grow); ++u) grown[std::size_t(v) * tx + u] = 1;
+        }
+    TileSet set;
+    const double sx = 2.0 / t.width(), sy = 2.0 / t.height();
+    for (int y = 0; y < ty; ++y)
+        for (int x = 0; x < tx;) {
+            if (!grown[std::size_t(y) * tx + x]) { ++x; continue; }
+            int e = x;
+            while (e < tx && grown[std::size_t(y) * tx + e]) ++e;
+            if (drawn) *drawn += e - x;
+            const ScreenRect r{x * kGenerationTile, y * kGenerationTile, std::min(t.width(), e * kGenerationTile),
+                               std::min(t.height(), (y + 1) * kGenerationTile)};
+            const float x0 = float(r.x0 * sx - 1.0), x1 = float(r.x1 * sx - 1.0);
+            const float y0 = float(r.y0 * sy - 1.0), y1 = float(r.y1 * sy - 1.0);
+            set.vertices.insert(set.vertices.end(), {x0, y0, x1, y0, x1, y1, x0, y0, x1, y1, x0, y1});
+            set.rects.push_back(r);
+            x = e;
+        }
+    return set;
+}
+
 int HaloPasses::buildTiles() {
     FrameTargets& t = *targets_;
-    const int tx = t.tilesX, ty = t.tilesY, n = tx * ty;
+    const int n = t.tilesX * t.tilesY;
     dirty_.resize(std::size_t(n));
     glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
     glGetNamedBufferSubData(t.dirtyTiles.id(), 0, GLsizeiptr(sizeof(std::uint32_t)) * n, dirty_.data());
     glClearNamedBufferData(t.dirtyTiles.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
+    tiles_ = TileSet{};
+    if (std::none_of(dirty_.begin(), dirty_.end(), [](std::uint32_t d) { return d != 0; })) return 0;
     // A seed that changed at a pixel changes H0 within 1 pixel and H_i within 1 + the steps of
-    // passes 1..i, so H_N within 2^N pixels: the tiles within that reach are redrawn.
-    const int reach = (1 << plan_->field.passes) + 1;
-    const int grow = (reach + kGenerationTile - 1) / kGenerationTile;
-    grown_.assign(std::size_t(n), 0);
-    int marked = 0;
-    for (int y = 0; y < ty; ++y)
-        for (int x = 0; x < tx; ++x) {
-            if (!dirty_[std::size_t(y) * tx + x]) continue;
-            ++marked;
-            for (int v = std::max(0, y - grow); v <= std::min(ty - 1, y + grow); ++v)
-                for (int u = std::max(0, x - grow); u <= std::min(tx - 1, x + grow); ++u) grown_[std::size_t(v) * tx + u] = 1;
-        }
-    tiles_.vertices.clear();
-    tiles_.rects.clear();
-    if (!marked) return 0;
-    // Runs of tiles along each row, two triangles a run.
-    std::vector<float>& vertices = tiles_.vertices;
-    int tilesDrawn = 0;
-    const double sx = 2.0 / t.width(), sy = 2.0 / t.height();
-    for (int y = 0; y < ty; ++y)
-        for (int x = 0; x < tx;) {
-            if (!grown_[std::size_t(y) * tx + x]) { ++x; continue; }
-            int e = x;
-            while (e < tx && grown_[std::size_t(y) * tx + e]) ++e;
-            tilesDrawn += e - x;
-            const float x0 = float(x * kGenerationTile * sx - 1.0), x1 = float(std::min(t.width(), e * kGenerationTile) * sx - 1.0);
-            const float y0 = float(y * kGenerationTile * sy - 1.0), y1 = float(std::min(t.height(), (y + 1) * kGenerationTile) * sy - 1.0);
-            vertices.insert(vertices.end(), {x0, y0, x1, y0, x1, y1, x0, y0, x1, y1, x0, y1});
-            tiles_.rects.push_back({x * kGenerationTile, y * kGenerationTile, std::min(t.width(), e * kGenerationTile),
-                                    std::min(t.height(), (y + 1) * kGenerationTile)});
-            x = e;
-        }
-    tileSum_ += double(tilesDrawn) / n;
-    glNamedBufferData(tileVbo_.id(), GLsizeiptr(vertices.size() * sizeof(float)), vertices.data(), GL_STREAM_DRAW);
-    return int(vertices.size() / 2);
+    // passes 1..i, so H_N within 2^N pixels: the generation redraws the tiles within that reach.
+    // The update reads the field and A one pixel further (the profile filter), so it redraws
+    // the tiles within 2^N + 1 pixels (and the depth window keeps those).
+    const int passes = plan_->field.passes;
+    auto tilesFor = [](int reach) { return (reach + kGenerationTile - 1) / kGenerationTile; };
+    int drawn = 0;
+    const TileSet gen = grownTiles(tilesFor(1 << passes), &drawn);
+    tiles_ = grownTiles(tilesFor((1 << passes) + 1), nullptr);
+    tileSum_ += double(drawn) / n;
+    glNamedBufferData(tileVbo_.id(), GLsizeiptr(gen.vertices.size() * sizeof(float)), gen.vertices.data(), GL_STREAM_DRAW);
+    return int(gen.vertices.size() / 2);
 }
 
 void HaloPasses::generation() {

@@ -25,6 +25,11 @@ namespace halo::pipeline {
 
 class HaloPasses {
 public:
+    /// Whether a frame's generations are limited to where the seeds changed (a full-resolution
+    /// field, not RenderOptions::fullGeneration); the slab pass then merges its own seeds.
+    static bool limitedGeneration(const FramePlan& plan, bool fullGeneration) {
+        return !fullGeneration && plan.field.scaleQ64 == 64;
+    }
     /// Prepares the frame's programs and queries (a frame with halos only).
     void begin(PassContext& ctx, FrameTargets& targets, const FramePlan& plan, bool fullGeneration);
     /// Folds chunk g's seeds into S.
@@ -54,9 +59,11 @@ private:
     void apply(GLuint field, const TileSet* tiles);
     void copyRects(GLuint from, GLuint to, const std::vector<ScreenRect>& rects) const;
     GLuint fullGeneration(bool scaled);
-    /// The dirty tiles since the last generation, grown by the reach, as triangles in the tile
-    /// vertex array; 0 when S did not grow. Clears the marks.
+    /// The dirty tiles since the last generation, grown by the field's reach, as triangles in
+    /// the tile vertex array (the vertex count; 0 when S did not grow), and in tiles_ grown one
+    /// pixel further for the update. Clears the marks.
     int buildTiles();
+    TileSet grownTiles(int grow, int* drawn) const;
 
     PassContext* ctx_ = nullptr;
     FrameTargets* targets_ = nullptr;
@@ -71,8 +78,7 @@ private:
     gl::VertexArray tileVao_, updateVao_;
     gl::Buffer tileVbo_, updateVbo_;
     std::vector<std::uint32_t> dirty_;
-    std::vector<std::uint8_t> grown_;
-    TileSet tiles_;               ///< the last limited generation's
+    TileSet tiles_;               ///< where the last limited generation's update draws
     std::vector<TileSet> ring_;   ///< the tiles of the fields waiting in the depth window
 };
 

@@ -11,12 +11,13 @@ namespace halo::pipeline {
 
 namespace {
 // The defines that leave out of the program what the frame does not need.
-std::vector<std::string> slabFeatures(const Scene& scene, const FramePlan& plan) {
+std::vector<std::string> slabFeatures(const Scene& scene, const FramePlan& plan, bool mergeSeeds) {
     std::vector<std::string> defs;
     if (plan.setup.perspective) defs.push_back("PERSPECTIVE");
     if (plan.gradientTexture) defs.push_back("GRADIENT_TEXTURE");
     if (scene.render.shading) defs.push_back("SHADING");
     if (plan.anyHalo()) defs.push_back("HALOS");
+    if (plan.anyHalo() && mergeSeeds) defs.push_back("MERGE_SEEDS");
     if (plan.valueTables) defs.push_back("HV_TEXTURE");
     if (plan.directionTables) defs.push_back("HD_TEXTURE");
     if (plan.anyFocus) defs.push_back("FOCUS");
@@ -35,10 +36,12 @@ std::vector<std::string> slabFeatures(const Scene& scene, const FramePlan& plan)
 }
 } // namespace
 
-void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan, const glm::dvec3& spacing) {
+void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan, const glm::dvec3& spacing,
+                     bool mergeSeeds) {
     ctx_ = &ctx;
     plan_ = &plan;
-    features_ = slabFeatures(scene, plan);
+    mergeSeeds_ = plan.anyHalo() && mergeSeeds;
+    features_ = slabFeatures(scene, plan, mergeSeeds_);
     program_ = ctx.shaders.program("fullscreen.vert", "slab.frag", features_);
     const FrameSetup& fs = plan.setup;
     const Uniforms u{program_};
@@ -102,7 +105,16 @@ void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan
 }
 
 void SlabPass::draw(int g, FrameTargets& t) {
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.slabFbo[1 - t.ci].id());
+    if (mergeSeeds_) {
+        // S is read and written at the same texel by the same invocation: allowed after a barrier.
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.slabMergeFbo[1 - t.ci].id());
+        glBindTextureUnit(kUnitSeed, t.seed.id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBufferDirtyTiles, t.dirtyTiles.id());
+        Uniforms{program_}.i("uTilesX", t.tilesX);
+        glTextureBarrier();
+    } else {
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.slabFbo[1 - t.ci].id());
+    }
     glBindTextureUnit(kUnitColor, t.color[t.ci].id());
     glBindTextureUnit(kUnitAccumulated, t.acc[t.ai].id());
     const Uniforms u{program_};
