@@ -11,6 +11,13 @@ layout(binding = UNIT_SEED) uniform sampler2D uSeed;  // cumulative seeds: halos
 uniform vec4 uActive;
 uniform float uFieldScale;  // FIELD_SCALED: frame pixels per field pixel
 layout(binding = UNIT_SEED_REDUCED) uniform sampler2D uSeedReduced;  // FIELD_SCALED: S at the field's resolution
+#ifdef DEPTH_FADE
+// The depth fade of the generation this field came from (FramePlan::depthFadeStrengths): the
+// field's weight per channel, and how far an emissive halo's colour moves to its far colour.
+uniform vec4 uFade;
+uniform vec4 uFarMix;
+uniform vec3 uFarColor[MAX_HALOS];
+#endif
 layout(location = 0) out vec4 oAcc;
 layout(location = 1) out vec4 oColor;
 // The running max after this update at frame pixel q, whose running max so far is A.
@@ -25,6 +32,9 @@ vec4 updatedAt(ivec2 q, vec4 A) {
 #else
     vec4 field = texelFetch(uField, q, 0);
     vec4 mask = texelFetch(uSeed, q, 0);
+#endif
+#ifdef DEPTH_FADE
+    field *= uFade;
 #endif
     return max(A, field * (vec4(1.0) - mask) * uActive);
 }
@@ -72,6 +82,9 @@ void main() {
 #else
         float pOld = mapProfile(j, A[j]).a;
         vec4 m = mapProfile(j, An[j]);
+#endif
+#ifdef DEPTH_FADE
+        m.rgb = mix(m.rgb, uFarColor[j], uFarMix[j]);
 #endif
         if (m.a > pOld) {
             float inc = 1.0 - (1.0 - m.a) / (1.0 - pOld);

@@ -92,6 +92,13 @@ INSTANTIATE_TEST_SUITE_P(Scenes, HaloGlVsCpu, ::testing::Values(
         s.halos = {h};
         s.render.shading = false;
     }, false},
+    HaloCase{"depthFade", [](Scene& s, const Volume&) {
+        HaloParams a = baseHalo(HaloType::Emissive, {1, 0.8, 0.2}, 1);
+        a.depthFade = {true, 0.3, 0.7, 0.1, {0.1, 0.3, 1.0}, 0.8};
+        HaloParams b = baseHalo(HaloType::Occlusive, {0, 0, 0}, 0.9);
+        b.depthFade = {true, 0.2, 0.6, 0.3, {1, 1, 1}, 1.0};  // the colour fade is for emissive halos only
+        s.halos = {a, b};
+    }, false},
     HaloCase{"fourHalos", [](Scene& s, const Volume& v) {
         HaloParams a = baseHalo(HaloType::Emissive, {0, 0, 0}, 1);
         HaloParams b = baseHalo(HaloType::Occlusive, {0.2, 0, 0}, 0.8);

@@ -52,6 +52,7 @@ TEST(SceneIO, RoundTripKeepsEverything) {
     h.spread = 0.95;
     h.profile = ColorRamp({{0, {0, 0, 0, 0}}, {1, {0.1, 0.2, 0.3, 1}}});
     h.opacityScale = 0.7;
+    h.depthFade = {true, 0.1, 0.7, 0.3, {0.2, 0.3, 0.4}, 0.5};
     s.halos = {h, HaloParams{}};
     s.haloSettings = {8, 5};
     const Scene back = sceneFromJson(sceneToJson(s), "mem");
@@ -154,6 +155,9 @@ INSTANTIATE_TEST_SUITE_P(Files, BadScene, ::testing::Values(
     Bad{"spreadRange", R"({"format": "halo-studio-scene", "version": 2, "halos": [{}, {"spread": 1.5}]})", "$.halos[1].spread"},
     Bad{"gradientScale", R"({"format": "halo-studio-scene", "version": 2, "halos": [{"gradientScale": "big"}]})", "$.halos[0].gradientScale"},
     Bad{"passes", R"({"format": "halo-studio-scene", "version": 2, "haloSettings": {"N": 40}})", "$.haloSettings.N"},
+    Bad{"fadeOrder", R"({"format": "halo-studio-scene", "version": 6, "halos": [{"depthFade": {"near": 0.8, "far": 0.2}}]})", "$.halos[0].depthFade.far"},
+    Bad{"fadeStrength", R"({"format": "halo-studio-scene", "version": 6, "halos": [{"depthFade": {"farStrength": 2}}]})", "$.halos[0].depthFade.farStrength"},
+    Bad{"fadeColour", R"({"format": "halo-studio-scene", "version": 6, "halos": [{"depthFade": {"farColor": [0, 1]}}]})", "$.halos[0].depthFade.farColor"},
     Bad{"volumeBoth", R"({"format": "halo-studio-scene", "version": 2, "volume": {"path": "a.nrrd", "builtin": "demo"}})", "$.volume"}),
     [](const auto& info) { return std::string(info.param.name); });
 

@@ -216,7 +216,8 @@ private:
     // The seeds averaged over each field pixel of a reduced field (into reducedSeed_).
     void reduceSeeds();
     // Update: running max of the masked field; emissive increments in channel order.
-    void update(const std::vector<glm::dvec4>& field);
+    /// Applies a field generated after chunk `chunk` (its depth fade: FramePlan::depthFadeStrengths).
+    void update(const std::vector<glm::dvec4>& field, int chunk);
     Image finalPass() const;
     // A halo channel's profile at intensity t, filtered over the footprint w when the plan says.
     glm::dvec4 profile(int j, double t, double w) const {
@@ -261,7 +262,7 @@ private:
     const glm::dmat3 worldToEye3_;
     std::vector<Ray> rays_;
     std::vector<glm::dvec4> color_, seed_, acc_, field_;
-    std::deque<std::vector<glm::dvec4>> pending_;  // fields waiting out the depth window
+    std::deque<std::pair<std::vector<glm::dvec4>, int>> pending_;  // fields waiting out the depth window, and their chunk
     std::vector<glm::dvec4> reducedSeed_;
     std::array<std::vector<glm::dvec4>, kMaxHalos> profileIntegral_;  // the profile filter's tables
     int generations_ = 0;
@@ -456,9 +457,9 @@ void CpuFrame::generation() {
             for (int x = 0; x < w_; ++x) field_[std::size_t(y) * w_ + x][j] = bilinearField(hf, x, y);
     }
     // The depth window: a field waits `lag` generations, then is masked by the seeds of then.
-    pending_.push_back(field_);
+    pending_.emplace_back(field_, generations_);  // generation g follows chunk g
     if (int(pending_.size()) > plan_.lag) {
-        update(pending_.front());
+        update(pending_.front().first, pending_.front().second);
         pending_.pop_front();
     }
     ++generations_;
@@ -482,14 +483,15 @@ void CpuFrame::reduceSeeds() {
 
 // A reduced field is masked by the mean seeds of the generation just run (reduceSeeds), read
 // bilinearly; a full one by the seeds themselves.
-void CpuFrame::update(const std::vector<glm::dvec4>& fieldIn) {
+void CpuFrame::update(const std::vector<glm::dvec4>& fieldIn, int chunk) {
     const int q = plan_.field.scaleQ64;
+    const glm::dvec4 fade = plan_.depthFadeStrengths(chunk), farMix = plan_.depthFadeColorMixes(chunk);
     std::vector<glm::dvec4> accNew(np_);
     for (std::size_t i = 0; i < np_; ++i) {
         const int px = int(i % std::size_t(w_)), py = int(i / std::size_t(w_));
         const glm::dvec4 mask = q == 64 ? seed_[i] : bilinearField(reducedSeed_, px, py);
         for (int j = 0; j < kMaxHalos; ++j)
-            accNew[i][j] = plan_.halos[j].active ? std::max(acc_[i][j], fieldIn[i][j] * (1.0 - mask[j])) : acc_[i][j];
+            accNew[i][j] = plan_.halos[j].active ? std::max(acc_[i][j], fade[j] * fieldIn[i][j] * (1.0 - mask[j])) : acc_[i][j];
     }
     for (std::size_t i = 0; i < np_; ++i) {
         const int px = int(i % std::size_t(w_)), py = int(i / std::size_t(w_));
@@ -499,7 +501,9 @@ void CpuFrame::update(const std::vector<glm::dvec4>& fieldIn) {
             const double aOld = acc_[i][j], aNew = accNew[i][j];
             const bool filter = plan_.profileFilter;
             const double pOld = profile(j, aOld, filter ? footprint(acc_, px, py, j) : 0.0).a;
-            const glm::dvec4 mNew = profile(j, aNew, filter ? footprint(accNew, px, py, j) : 0.0);
+            glm::dvec4 mNew = profile(j, aNew, filter ? footprint(accNew, px, py, j) : 0.0);
+            const glm::dvec3 rgb = glm::mix(glm::dvec3(mNew), h.params.depthFade.farColor, farMix[j]);
+            mNew = glm::dvec4(rgb, mNew.a);
             if (!(mNew.a > pOld)) continue;
             const double inc = 1.0 - (1.0 - mNew.a) / (1.0 - pOld);
             glm::dvec4& I = color_[i];
@@ -532,7 +536,7 @@ Image CpuFrame::run(const CpuRenderOptions& options, CpuFrameBuffers* buffers) {
     }
     if (plan_.emissiveMask) {
         generation();
-        for (; !pending_.empty(); pending_.pop_front()) update(pending_.front());
+        for (; !pending_.empty(); pending_.pop_front()) update(pending_.front().first, pending_.front().second);
     }
     Image out = finalPass();
     if (buffers) {

@@ -70,7 +70,7 @@ void planLabels(FramePlan& plan, const Scene& scene, const LabelMap& map) {
 // Drops the channels planLabels made inactive from the masks.
 void recountMasks(FramePlan& plan) {
     plan.occlusiveMask = plan.emissiveMask = 0;
-    plan.valueTables = plan.directionTables = plan.anyFocus = false;
+    plan.valueTables = plan.directionTables = plan.anyFocus = plan.anyDepthFade = false;
     for (int j = 0; j < kMaxHalos; ++j) {
         const HaloChannel& c = plan.halos[j];
         if (!c.active) continue;
@@ -78,6 +78,7 @@ void recountMasks(FramePlan& plan) {
         plan.valueTables |= c.needsValueTable;
         plan.directionTables |= c.needsDirectionTable;
         plan.anyFocus |= c.params.focus.enabled;
+        plan.anyDepthFade |= c.params.depthFade.enabled;
     }
 }
 

@@ -125,6 +125,19 @@ HaloParams readHalo(const json& j, const std::string& path, const Ctx& c) {
     h.profile = readRamp(o, "profile", ColorRamp({{0.0, {0, 0, 0, 0}}, {1.0, {0, 0, 0, 1}}}));
     h.opacityScale = o.number("opacityScale", h.opacityScale, 0, 100);
     if (o.has("labelInfluence")) h.labelInfluence = readLabelInfluence(o);
+    if (o.has("depthFade")) {  // scene version 6, preset version 4
+        Obj f(o.at("depthFade"), o.sub("depthFade"), c);
+        DepthFade& d = h.depthFade;
+        d.enabled = f.boolean("enabled", true);
+        d.nearDepth = f.number("near", d.nearDepth, 0, 1);
+        d.farDepth = f.number("far", d.farDepth, 0, 1);
+        if (d.farDepth < d.nearDepth)
+            c.fail(f.sub("far"), "the far depth " + std::to_string(d.farDepth) + " lies in front of the near depth " +
+                                     std::to_string(d.nearDepth));
+        d.farStrength = f.number("farStrength", d.farStrength, 0, 1);
+        d.farColor = f.vec<3>("farColor", d.farColor, 0, 1);
+        d.colorAmount = f.number("colorAmount", d.colorAmount, 0, 1);
+    }
     return h;
 }
 
@@ -153,6 +166,11 @@ json writeHalo(const HaloParams& h) {
     j["profile"] = writeRamp(h.profile);
     j["opacityScale"] = h.opacityScale;
     if (h.labelInfluence.enabled || !h.labelInfluence.labels.empty()) j["labelInfluence"] = writeLabelInfluence(h.labelInfluence);
+    if (h.depthFade != DepthFade{}) {
+        const DepthFade& d = h.depthFade;
+        j["depthFade"] = {{"enabled", d.enabled}, {"near", d.nearDepth}, {"far", d.farDepth}, {"farStrength", d.farStrength},
+                          {"farColor", vecJson<3>(d.farColor)}, {"colorAmount", d.colorAmount}};
+    }
     return j;
 }
 

@@ -47,6 +47,7 @@ struct FramePlan {
     std::array<HaloChannel, kMaxHalos> halos;
     int occlusiveMask = 0, emissiveMask = 0;  ///< bit j: channel j is active and of that kind
     bool valueTables = false, directionTables = false, anyFocus = false;
+    bool anyDepthFade = false;  ///< some active channel's halo fades with depth (DepthFade)
     int M = 1;             ///< slices per chunk (all of them when no halo is active)
     int chunks = 0;        ///< slab passes
     int lag = 0;           ///< generations a field waits (the depth window)
@@ -82,6 +83,24 @@ struct FramePlan {
     /// Slices [chunkFirst(g), chunkLast(g)] make chunk g.
     int chunkFirst(int g) const { return g * M; }
     int chunkLast(int g) const { return std::min(setup.sliceCount, (g + 1) * M) - 1; }
+    /// The depth (fraction of the volume's depth along the view, DepthFade) of the generation
+    /// that follows chunk g: the centre of that chunk's slices, whose seeds it adds.
+    double generationDepth(int g) const {
+        return setup.sliceCount > 0 ? 0.5 * (chunkFirst(g) + chunkLast(g) + 1) / setup.sliceCount : 0.0;
+    }
+    /// Per channel, the weight of the field and the colour mix of the generation after chunk g.
+    glm::dvec4 depthFadeStrengths(int g) const {
+        glm::dvec4 w(1.0);
+        for (int j = 0; j < kMaxHalos; ++j)
+            if (halos[j].active) w[j] = depthFadeStrength(halos[j].params.depthFade, generationDepth(g));
+        return w;
+    }
+    glm::dvec4 depthFadeColorMixes(int g) const {
+        glm::dvec4 m(0.0);
+        for (int j = 0; j < kMaxHalos; ++j)
+            if (halos[j].active && halos[j].emissive) m[j] = depthFadeColorMix(halos[j].params.depthFade, generationDepth(g));
+        return m;
+    }
 };
 
 /// The solid labels' field for shading: each voxel's least opacity (its label's LabelStyle::solid)

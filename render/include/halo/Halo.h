@@ -1,6 +1,7 @@
 #pragma once
 // The parameters of one volumetric halo (Bruckner & Groeller 2007, Section 3) and those shared
 // by the four halos of a scene. docs/halo-pipeline.md names the stages that use them.
+#include <algorithm>
 #include <array>
 #include <string>
 #include <vector>
@@ -19,6 +20,36 @@ struct FocusRegion {
     double transition = 10;  ///< mm over which h_p falls to 0; 0 is a hard edge
     bool operator==(const FocusRegion&) const = default;
 };
+
+/// Depth-dependent halo (after Tao et al., "Opacity volume based halo generation and
+/// depth-dependent halos", The Visual Computer 29, 2013): the halo of a structure fades with its
+/// depth along the view. Depths are fractions of the volume's depth along the view (0 its front,
+/// 1 its back); the field a generation adds is weighted by depthFadeStrength at the depth of the
+/// slices whose seeds it adds, so far halos are narrower and fainter, and an emissive halo's
+/// colour moves towards farColor (docs/halo-pipeline.md, "Depth fade").
+struct DepthFade {
+    bool enabled = false;
+    double nearDepth = 0.25;    ///< full halo in front of this depth
+    double farDepth = 0.9;      ///< farStrength behind this depth; linear in between
+    double farStrength = 0.25;  ///< in [0, 1]: halos only shrink with depth
+    glm::dvec3 farColor{0.45, 0.5, 0.6};
+    double colorAmount = 0;     ///< in [0, 1]: how far an emissive halo's colour moves to farColor
+    bool operator==(const DepthFade&) const = default;
+};
+/// How far depth t lies between the fade's near and far depth, in [0, 1].
+inline double depthFadeProgress(const DepthFade& f, double t) {
+    if (!f.enabled) return 0.0;
+    if (!(f.farDepth > f.nearDepth)) return t >= f.farDepth ? 1.0 : 0.0;
+    return std::clamp((t - f.nearDepth) / (f.farDepth - f.nearDepth), 0.0, 1.0);
+}
+/// The weight of the field a halo adds at depth t (1 without a fade).
+inline double depthFadeStrength(const DepthFade& f, double t) {
+    return 1.0 + (std::clamp(f.farStrength, 0.0, 1.0) - 1.0) * depthFadeProgress(f, t);
+}
+/// How far an emissive halo's colour has moved to the far colour at depth t.
+inline double depthFadeColorMix(const DepthFade& f, double t) {
+    return std::clamp(f.colorAmount, 0.0, 1.0) * depthFadeProgress(f, t);
+}
 
 /// One label a halo's label influence names: by name (so a preset works on another case segmented
 /// with the same atlas), else by value; with a weight in [0, 1].
@@ -49,6 +80,7 @@ struct HaloParams {
     AngularFunction directionalInfluence;
     FocusRegion focus;
     LabelInfluence labelInfluence;
+    DepthFade depthFade;
     // The scan lost which exponent is which; we read alpha = 0.125 on the gradient and beta = 32
     // on the contour term: seeds at contours only, no stripes (docs/halo-pipeline.md).
     double alpha = 0.125;      ///< exponent on the scaled gradient magnitude

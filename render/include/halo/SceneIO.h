@@ -18,10 +18,13 @@ constexpr const char* kPresetFormat = "halo-studio-halo-preset";
 /// "labelInfluence"; older files have neither and read as before.
 /// Version 5: render.gradientSmoothing ("auto" or a sigma in mm; older files read as "auto") and
 /// volume.series (the DICOM series picked from a folder or patient CD, by SeriesInstanceUID).
-constexpr int kSceneVersion = 5;
+/// Version 6: per halo "depthFade" (DepthFade: near, far, farStrength, farColor, colorAmount);
+/// older files have none.
+constexpr int kSceneVersion = 6;
 /// Preset version 2: the same for presets; a version 1 preset was made at the default size.
 /// Preset version 3: label influences and label styles, by label name (an atlas's names).
-constexpr int kPresetVersion = 3;
+/// Preset version 4: per halo "depthFade".
+constexpr int kPresetVersion = 4;
 
 struct ReadReport {
     /// Unknown keys and other things that were accepted but worth telling ("$.camera.foo: unknown key").

@@ -30,6 +30,7 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
     makeTileArray(tileVao_, tileVbo_);
     makeTileArray(updateVao_, updateVbo_);
     ring_.assign(std::size_t(std::max(0, plan.lag)), TileSet{});
+    ringChunk_.assign(ring_.size(), 0);
     tiles_ = TileSet{};
     glm::dvec4 active(0), opacity(0);
     for (int j = 0; j < kMaxHalos; ++j) {
@@ -38,6 +39,7 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
         spread_[j] = plan.halos[j].spread;
     }
     std::vector<std::string> defs = {"EMI_MASK " + std::to_string(plan.emissiveMask)};
+    if (plan.anyDepthFade) defs.push_back("DEPTH_FADE");
     if (plan.field.scaleQ64 != 64) defs.push_back("FIELD_SCALED");
     if (plan.profileFilter && plan.emissiveMask) defs.push_back("PROFILE_FILTER");
     update_ = ctx.shaders.program("fullscreen.vert", "halo_update.frag", defs);
@@ -48,6 +50,9 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
         u.v4("uActive", active);
         u.v4("uOpacityScale", opacity);
         u.f("uFieldScale", plan.field.scale());
+        glm::vec3 far[kMaxHalos] = {};
+        for (int j = 0; j < kMaxHalos; ++j) far[j] = glm::vec3(plan.halos[j].params.depthFade.farColor);
+        glProgramUniform3fv(prog, u.loc("uFarColor"), kMaxHalos, &far[0][0]);
     }
     merge_ = ctx.shaders.program("fullscreen.vert", "halo_merge.frag");
     Uniforms{merge_}.i("uTilesX", targets.tilesX);
@@ -121,9 +126,14 @@ void HaloPasses::copyRects(GLuint from, GLuint to, const std::vector<ScreenRect>
 // `tiles` null: the whole rectangle, ping-pong. Otherwise only those tiles: A into the other
 // image and copied back (the profile filter reads A's neighbours as they were), the colour in
 // place (each pixel reads and writes only its own texel, after a barrier).
-void HaloPasses::apply(GLuint field, const TileSet* tiles) {
+void HaloPasses::apply(GLuint field, const TileSet* tiles, int chunk) {
     FrameTargets& t = *targets_;
     if (tiles && tiles->rects.empty()) return;  // a skipped generation: its field is the last one
+    if (plan_->anyDepthFade) {
+        const Uniforms u{tiles ? updateTiles_ : update_};
+        u.v4("uFade", plan_->depthFadeStrengths(chunk));
+        u.v4("uFarMix", plan_->depthFadeColorMixes(chunk));
+    }
     glBindTextureUnit(kUnitField, field);
     glBindTextureUnit(kUnitAccumulated, t.acc[t.ai].id());
     glBindTextureUnit(kUnitColor, t.color[t.ci].id());
@@ -219,12 +229,14 @@ void HaloPasses::generation() {
     ctx_->mark(&StageTimes::generation);
     const int lag = plan_->lag;
     if (lag == 0) {
-        apply(field, limited_ ? &tiles_ : nullptr);
+        apply(field, limited_ ? &tiles_ : nullptr, generated_);
     } else {
         // The ring: slot g % lag holds the field of generation g until generation g + lag (a
         // limited generation's only over its tiles, with their list).
         const int slot = generated_ % lag;
-        if (generated_ >= lag) apply(t.pending[slot].id(), limited_ ? &ring_[std::size_t(slot)] : nullptr);
+        if (generated_ >= lag)
+            apply(t.pending[slot].id(), limited_ ? &ring_[std::size_t(slot)] : nullptr, ringChunk_[std::size_t(slot)]);
+        ringChunk_[std::size_t(slot)] = generated_;
         if (limited_) {
             copyRects(field, t.pending[slot].id(), tiles_.rects);
             ring_[std::size_t(slot)] = tiles_;
@@ -262,7 +274,7 @@ void HaloPasses::finish() {
     generation();
     const int lag = plan_->lag;
     for (int g = std::max(0, generated_ - lag); lag > 0 && g < generated_; ++g)
-        apply(targets_->pending[g % lag].id(), limited_ ? &ring_[std::size_t(g % lag)] : nullptr);
+        apply(targets_->pending[g % lag].id(), limited_ ? &ring_[std::size_t(g % lag)] : nullptr, g);
 }
 
 int HaloPasses::skippedGenerations() const {

@@ -56,7 +56,8 @@ private:
         std::vector<float> vertices;
         std::vector<ScreenRect> rects;
     };
-    void apply(GLuint field, const TileSet* tiles);
+    /// Applies `field`, generated after chunk `chunk` (its depth fade), over `tiles` (null: all).
+    void apply(GLuint field, const TileSet* tiles, int chunk);
     void copyRects(GLuint from, GLuint to, const std::vector<ScreenRect>& rects) const;
     GLuint fullGeneration(bool scaled);
     /// The dirty tiles since the last generation, grown by the field's reach, as triangles in
@@ -80,6 +81,7 @@ private:
     std::vector<std::uint32_t> dirty_;
     TileSet tiles_;               ///< where the last limited generation's update draws
     std::vector<TileSet> ring_;   ///< the tiles of the fields waiting in the depth window
+    std::vector<int> ringChunk_;  ///< and the chunk each was generated after
 };
 
 } // namespace halo::pipeline
