@@ -16,6 +16,7 @@ add_library(halo_widgets STATIC
   DirectionPanel.cpp
   ProfilePanel.cpp
   FocusPanel.cpp
+  DepthFadePanel.cpp
   RenderSettingsPanel.cpp
   ClippingPanel.cpp
   LabelsPanel.cpp

@@ -8,7 +8,7 @@ namespace studio {
 /// Merge keys: edits of different things in one interaction stay separate steps.
 enum MergeKey {
     kKeyTransferFunction = 1, kKeyValueInfluence, kKeyDirection, kKeyProfile, kKeyFocus,
-    kKeyHaloParam, kKeyRender, kKeyCamera, kKeyClipping
+    kKeyHaloParam, kKeyRender, kKeyCamera, kKeyClipping, kKeyDepthFade
 };
 
 template <class Editor>

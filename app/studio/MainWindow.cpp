@@ -34,6 +34,7 @@
 
 #include "ClippingPanel.h"
 #include "DirectionPanel.h"
+#include "DepthFadePanel.h"
 #include "FocusPanel.h"
 #include "HaloView.h"
 #include "RenderService.h"
@@ -134,6 +135,7 @@ void MainWindow::buildDocks() {
     auto* halos = addDock(new HalosPanel(model_), "HalosDock", tr("Halos"), Qt::LeftDockWidgetArea);
     auto* focusPanel = new FocusPanel(model_);
     auto* focus = addDock(focusPanel, "FocusDock", tr("Focus"), Qt::LeftDockWidgetArea);
+    auto* depthFade = addDock(new DepthFadePanel(model_), "DepthFadeDock", tr("Depth fade"), Qt::LeftDockWidgetArea);
     auto* render = addDock(new RenderSettingsPanel(model_), "RenderSettingsDock", tr("Render settings"), Qt::LeftDockWidgetArea);
     auto* history = addDock(new QUndoView(model_->undoStack()), "HistoryDock", tr("History"), Qt::LeftDockWidgetArea);
     auto* clippingPanel = new ClippingPanel(model_);
@@ -146,7 +148,8 @@ void MainWindow::buildDocks() {
     auto* profile = addDock(new ProfilePanel(model_), "ProfileDock", tr("Profile"), Qt::RightDockWidgetArea);
     auto* value = addDock(new ValueInfluencePanel(model_), "ValueInfluenceDock", tr("Value influence"), Qt::RightDockWidgetArea);
     auto* direction = addDock(new DirectionPanel(model_), "DirectionDock", tr("Direction"), Qt::RightDockWidgetArea);
-    tabifyDockWidget(focus, render);
+    tabifyDockWidget(focus, depthFade);
+    tabifyDockWidget(depthFade, render);
     tabifyDockWidget(render, history);
     tabifyDockWidget(history, clipping);
     focus->raise();

@@ -15,6 +15,8 @@
 #include "AngularBrush.h"
 #include "ClippingPanel.h"
 #include "DirectionPanel.h"
+#include "DepthFadePanel.h"
+#include "halo/SceneIO.h"
 #include "DragField.h"
 #include "HalosPanel.h"
 #include "LabelsPanel.h"
@@ -360,6 +362,36 @@ private slots:
         autoBox->click();
         QCOMPARE(m.scene().render.gradientSmoothing, halo::kAutoGradientSmoothing);
         QVERIFY(!sigma->isEnabled());
+    }
+
+    // The Depth fade dock: on, a drag of the near depth past the far one pushes the far one along
+    // (one undo step a drag), the colour fields only for emissive halos.
+    void depthFadePanelEditsTheFade() {
+        SceneModel m;
+        setUp(m);
+        DepthFadePanel panel(&m);
+        panel.resize(320, 300);
+        panel.show();
+        const halo::Scene s0 = m.scene();
+        auto* on = panel.findChild<QCheckBox*>("depthFadeEnabled");
+        auto* nearField = panel.findChild<DragField*>("depthFadeNear");
+        auto* farField = panel.findChild<DragField*>("depthFadeFar");
+        QVERIFY(on && nearField && farField);
+        QVERIFY(!nearField->isEnabled());
+        on->click();
+        QVERIFY(m.scene().halos[0].depthFade.enabled);
+        QVERIFY(nearField->isEnabled());
+        const QPointF c(nearField->width() / 2.0, nearField->height() / 2.0);
+        drag(nearField, c, c + QPointF(300, 0), {}, 10);  // 0.5 % a pixel: 25 % -> 100 %
+        const halo::DepthFade& d = m.scene().halos[0].depthFade;
+        QVERIFY(d.nearDepth > 0.9);
+        QCOMPARE(d.farDepth, d.nearDepth);  // pushed along
+        QCOMPARE(farField->value(), 100 * d.farDepth);
+        QCOMPARE(m.undoStack()->count(), 2);
+        checkUndoRedo(m, 2, s0, m.scene());
+        // The fade survives a save and a load.
+        const halo::Scene back = halo::sceneFromJson(halo::sceneToJson(m.scene()), "mem");
+        QVERIFY(back.halos[0].depthFade == m.scene().halos[0].depthFade);
     }
 
     void dragFieldEditsOneStep() {
