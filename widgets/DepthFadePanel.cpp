@@ -42,8 +42,7 @@ DepthFadePanel::DepthFadePanel(SceneModel* model, QWidget* parent)
     form->addRow(amount_);
     auto* lay = new QVBoxLayout(this);
     lay->setContentsMargins(4, 4, 4, 4);
-    title_->setWordWrap(true);
-    title_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    setUpHaloTitle(title_);
     lay->addWidget(title_);
     lay->addWidget(enabled_);
     lay->addLayout(form);

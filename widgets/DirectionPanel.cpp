@@ -30,9 +30,7 @@ DirectionPanel::DirectionPanel(SceneModel* model, QWidget* parent)
     fields->addWidget(soft_);
     auto* lay = new QVBoxLayout(this);
     lay->setContentsMargins(4, 4, 4, 4);
-    // Wrapped, so a long halo name never widens the dock (and narrows the view).
-    title_->setWordWrap(true);
-    title_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    setUpHaloTitle(title_);
     lay->addWidget(title_);
     lay->addWidget(brush_, 1);
     lay->addLayout(fields);

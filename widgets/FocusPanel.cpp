@@ -39,9 +39,7 @@ FocusPanel::FocusPanel(SceneModel* model, QWidget* parent)
     form->addRow(transition_);
     auto* lay = new QVBoxLayout(this);
     lay->setContentsMargins(4, 4, 4, 4);
-    // Wrapped, so a long halo name never widens the dock (and narrows the view).
-    title_->setWordWrap(true);
-    title_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    setUpHaloTitle(title_);
     lay->addWidget(title_);
     lay->addWidget(enabled_);
     lay->addWidget(pick_);
