@@ -67,6 +67,7 @@ constexpr DockName kDockNames[] = {
     {"ProfileDock", "profile"},                    {"FocusDock", "focus"},
     {"RenderSettingsDock", "render"},              {"HistoryDock", "history"},
     {"ClippingDock", "clipping"},                  {"LabelsDock", "labels"},
+    {"DepthFadeDock", "depth-fade"},
 };
 } // namespace
 

@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
     cli.addVersionOption();
     cli.addPositionalArgument("FILE", "A volume, a scene (.json), a figure carrying a scene, or a halo preset.", "[FILE]");
     const QCommandLineOption screenshot("screenshot", "Save an image of the main window once the first full frame is drawn, then quit.", "FILE");
-    const QCommandLineOption dock("dock", "Raise a dock: transfer-function, halos, value-influence, direction, profile, focus, render, history, clipping, labels.", "NAME");
+    const QCommandLineOption dock("dock", "Raise a dock: transfer-function, halos, value-influence, direction, profile, focus, depth-fade, render, history, clipping, labels.", "NAME");
     const QCommandLineOption templ("template", "Apply a built-in template (see the Templates menu) or a preset file at start.", "NAME");
     const QCommandLineOption labels("labels", "Open this label map (on the volume's grid) at start.", "FILE");
     const QCommandLineOption demoSize("demo-size", "Size of the built-in demo volume (8 to 1024; default 192).", "N", "192");
