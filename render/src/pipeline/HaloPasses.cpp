@@ -50,13 +50,15 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
         u.v4("uActive", active);
         u.v4("uOpacityScale", opacity);
         u.f("uFieldScale", plan.field.scale());
+        if (!plan.anyDepthFade) continue;
         glm::vec3 far[kMaxHalos] = {};
         for (int j = 0; j < kMaxHalos; ++j) far[j] = glm::vec3(plan.halos[j].params.depthFade.farColor);
         glProgramUniform3fv(prog, u.loc("uFarColor"), kMaxHalos, &far[0][0]);
     }
+    if (limited_) return;  // the slab pass merges its own seeds
     merge_ = ctx.shaders.program("fullscreen.vert", "halo_merge.frag");
     Uniforms{merge_}.i("uTilesX", targets.tilesX);
-    while (!limited_ && int(queries_.size()) < plan.chunks) {
+    while (int(queries_.size()) < plan.chunks) {
         GLuint q = 0;
         glCreateQueries(GL_SAMPLES_PASSED, 1, &q);
         queries_.emplace_back(q);
@@ -205,8 +207,9 @@ int HaloPasses::buildTiles() {
     const int passes = plan_->field.passes;
     auto tilesFor = [](int reach) { return (reach + kGenerationTile - 1) / kGenerationTile; };
     int drawn = 0;
-    const TileSet gen = grownTiles(tilesFor(1 << passes), &drawn);
-    tiles_ = grownTiles(tilesFor((1 << passes) + 1), nullptr);
+    const int genGrow = tilesFor(1 << passes), updateGrow = tilesFor((1 << passes) + 1);
+    const TileSet gen = grownTiles(genGrow, &drawn);
+    tiles_ = updateGrow == genGrow ? gen : grownTiles(updateGrow, nullptr);
     tileSum_ += double(drawn) / n;
     glNamedBufferData(tileVbo_.id(), GLsizeiptr(gen.vertices.size() * sizeof(float)), gen.vertices.data(), GL_STREAM_DRAW);
     return int(gen.vertices.size() / 2);

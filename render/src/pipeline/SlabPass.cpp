@@ -17,7 +17,7 @@ std::vector<std::string> slabFeatures(const Scene& scene, const FramePlan& plan,
     if (plan.gradientTexture) defs.push_back("GRADIENT_TEXTURE");
     if (scene.render.shading) defs.push_back("SHADING");
     if (plan.anyHalo()) defs.push_back("HALOS");
-    if (plan.anyHalo() && mergeSeeds) defs.push_back("MERGE_SEEDS");
+    if (mergeSeeds) defs.push_back("MERGE_SEEDS");
     if (plan.valueTables) defs.push_back("HV_TEXTURE");
     if (plan.directionTables) defs.push_back("HD_TEXTURE");
     if (plan.anyFocus) defs.push_back("FOCUS");
