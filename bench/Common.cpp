@@ -64,13 +64,25 @@ std::vector<Camera> rotationPoses(const Camera& base, int steps) {
 
 /// One halo: the paper's dark smooth halo (emissive). Four halos: that one, an occlusive depth
 /// halo, a cyan glow (emissive) and a directional occlusive shadow, all on their own channels,
-/// so "four" exercises both types and the directional influence.
+/// so "four" exercises both types and the directional influence. More: those four again in each
+/// further group of four channels with their colours turned (the same seeding work a halo, so a
+/// row shows what each further halo costs, not what its structures do).
 std::vector<HaloParams> haloSet(int count) {
-    std::vector<HaloParams> h{builtinPreset("dark-depth-halo").halos.at(0),
-                              builtinPreset("depth-and-contour").halos.at(0),
-                              builtinPreset("cyan-glow").halos.at(0),
-                              builtinPreset("directional-shadow").halos.at(0)};
-    h.resize(std::size_t(std::clamp(count, 0, kMaxHalos)));
+    const std::vector<HaloParams> four{builtinPreset("dark-depth-halo").halos.at(0),
+                                       builtinPreset("depth-and-contour").halos.at(0),
+                                       builtinPreset("cyan-glow").halos.at(0),
+                                       builtinPreset("directional-shadow").halos.at(0)};
+    std::vector<HaloParams> h;
+    for (int j = 0; j < std::clamp(count, 0, kMaxHalos); ++j) {
+        HaloParams p = four[std::size_t(j % 4)];
+        if (j >= 4) {
+            std::vector<ColorPoint> pts = p.profile.points();
+            for (ColorPoint& c : pts) c.rgba = glm::dvec4(c.rgba.g, c.rgba.b, c.rgba.r, c.rgba.a);
+            p.profile = ColorRamp(pts);
+            p.name += " " + std::to_string(j / 4 + 1);
+        }
+        h.push_back(p);
+    }
     return h;
 }
 

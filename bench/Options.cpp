@@ -26,7 +26,7 @@ Common options:
 table1:
   --N N             spreading passes (default 4)
   --M LIST          M of the halo rows (default 1,2,4,8)
-  --halos LIST      halo counts of the halo rows (default 1,4)
+  --halos LIST      halo counts of the halo rows, 1 to 16 (default 1,4)
   --rows LIST       which rows besides the reference: halo, whole (whole-field generation at
                     M = 4), preview (the studio's drag preview); default halo,whole,preview
   --seed-substeps N seed samples per slice (default: the scene's, 3)
@@ -126,7 +126,7 @@ Options parse(int argc, char** argv) {
             for (const auto& s : splitList(value(i, "--M"))) o.gridM.push_back(toInt(s, "--M", 1, 4096));
         } else if (f == "--halos") {
             o.table1Halos.clear();
-            for (const auto& s : splitList(value(i, "--halos"))) o.table1Halos.push_back(toInt(s, "--halos", 1, 4));
+            for (const auto& s : splitList(value(i, "--halos"))) o.table1Halos.push_back(toInt(s, "--halos", 1, kMaxHalos));
         } else if (f == "--rows") {
             o.table1Rows = splitList(value(i, "--rows"));
             for (const auto& r : o.table1Rows)

@@ -19,6 +19,7 @@ add_library(halo_core STATIC
   src/LabelMap.cpp
   src/Smoothing.cpp
   src/Animation.cpp
+  src/AnimationIO.cpp
 )
 # Volume readers keep their source list in their own file.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/sources.cmake)

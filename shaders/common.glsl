@@ -10,8 +10,8 @@ vec4 guardedPow(vec4 x, vec4 e) {
 }
 
 // Halo profile j at intensity t: colour and opacity (times the opacity scale), transparent at 0
-// with a linear fade over [0, 1/PROFILE_FADE].
-uniform vec4 uOpacityScale;
+// with a linear fade over [0, 1/PROFILE_FADE]. Channel j is component j % 4 of group j / 4.
+uniform vec4 uOpacityScale[MAX_HALO_GROUPS];
 // PROFILE_SIZE x 2 MAX_HALOS: row j the profile of halo j, row MAX_HALOS + j its premultiplied
 // integral from 0 (the profile filter).
 layout(binding = UNIT_PROFILE) uniform sampler2D uProfile;
@@ -23,7 +23,7 @@ vec4 mapProfile(int j, float t) {
     if (!(t > 0.0)) return vec4(0.0);
     t = min(t, 1.0);
     vec4 c = profileRow(j, t);
-    c.a = clamp(c.a * uOpacityScale[j] * min(1.0, t * PROFILE_FADE), 0.0, 1.0);
+    c.a = clamp(c.a * uOpacityScale[j >> 2][j & 3] * min(1.0, t * PROFILE_FADE), 0.0, 1.0);
     return c;
 }
 // The integral from 0 to t of halo j's premultiplied profile: the table, linear between its
@@ -44,14 +44,16 @@ vec4 mapProfileFiltered(int j, float t, float w) {
     w = max(w, PROFILE_FILTER_MIN);
     vec4 pm = (profileIntegral(j, t + 0.5 * w) - profileIntegral(j, max(t - 0.5 * w, 0.0))) / w;
     vec4 c = vec4(pm.a > 0.0 ? pm.rgb / pm.a : vec3(0.0), pm.a);
-    c.a = clamp(c.a * uOpacityScale[j] * min(1.0, t * PROFILE_FADE), 0.0, 1.0);
+    c.a = clamp(c.a * uOpacityScale[j >> 2][j & 3] * min(1.0, t * PROFILE_FADE), 0.0, 1.0);
     return c;
 }
-// The intensity a field image spans within pixel px (central differences, clamped at the edges),
-// channel by channel.
-vec4 fieldFootprint(sampler2D img, ivec2 px) {
-    ivec2 hi = textureSize(img, 0) - 1;
-    vec4 dx = texelFetch(img, min(px + ivec2(1, 0), hi), 0) - texelFetch(img, max(px - ivec2(1, 0), ivec2(0)), 0);
-    vec4 dy = texelFetch(img, min(px + ivec2(0, 1), hi), 0) - texelFetch(img, max(px - ivec2(0, 1), ivec2(0)), 0);
+// The intensity layer g of a field image spans within pixel px (central differences, clamped at
+// the edges), channel by channel.
+vec4 fieldFootprint(sampler2DArray img, ivec2 px, int g) {
+    ivec2 hi = textureSize(img, 0).xy - 1;
+    vec4 dx = texelFetch(img, ivec3(min(px + ivec2(1, 0), hi), g), 0) - texelFetch(img, ivec3(max(px - ivec2(1, 0), ivec2(0)), g), 0);
+    vec4 dy = texelFetch(img, ivec3(min(px + ivec2(0, 1), hi), g), 0) - texelFetch(img, ivec3(max(px - ivec2(0, 1), ivec2(0)), g), 0);
     return 0.5 * sqrt(dx * dx + dy * dy);
 }
+// The bits of `mask` (bit j: channel j) that belong to group g, as bits 0..3.
+#define GROUP_BITS(mask, g) (((mask) >> (4 * (g))) & 15)

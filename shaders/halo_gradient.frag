@@ -1,19 +1,20 @@
 // H0 = |grad S| per channel (Section 3.2), scaled so a hard 0 -> 1 seed edge gives 1; edge
-// pixels replicate (docs/halo-pipeline.md, "Generation"; CPU: generateHaloFieldCpu).
+// pixels replicate (docs/halo-pipeline.md, "Generation"; CPU: generateHaloFieldCpu). Every
+// group of four channels (HALO_GROUPS layers) in one pass.
 // A reduced field (uScaleQ64 > 64: one field pixel spans uScaleQ64/64 frame pixels) first takes
 // the mean of the seeds whose pixel centres fall in the field pixel (HaloFieldLayout).
-layout(binding = UNIT_SEED) uniform sampler2D uSeed;
+layout(binding = UNIT_SEED) uniform sampler2DArray uSeed;
 uniform int uScaleQ64;
 uniform ivec2 uFieldMax;  // the last field pixel
-layout(location = 0) out vec4 oField;
-layout(location = 1) out vec4 oSeed;  // S at the field's resolution, the update's mask
+layout(location = 0) out vec4 oField[HALO_GROUPS];
+layout(location = HALO_GROUPS) out vec4 oSeed[HALO_GROUPS];  // S at the field's resolution, the update's mask
 
 int fieldPixelOf(int x) { return ((2 * x + 1) * 32) / uScaleQ64; }
 
-vec4 seedAt(ivec2 q) {
+vec4 seedAt(ivec2 q, int g) {
     q = clamp(q, ivec2(0), uFieldMax);
-    if (uScaleQ64 == 64) return texelFetch(uSeed, q, 0);
-    ivec2 last = textureSize(uSeed, 0) - 1;
+    if (uScaleQ64 == 64) return texelFetch(uSeed, ivec3(q, g), 0);
+    ivec2 last = textureSize(uSeed, 0).xy - 1;
     ivec2 a = max(ivec2(0), (q * uScaleQ64) / 64 - 1);
     ivec2 b = min(last, ((q + 1) * uScaleQ64) / 64 + 1);
     vec4 m = vec4(0.0);
@@ -21,15 +22,17 @@ vec4 seedAt(ivec2 q) {
     for (int y = a.y; y <= b.y; ++y) {
         if (fieldPixelOf(y) != q.y) continue;
         for (int x = a.x; x <= b.x; ++x)
-            if (fieldPixelOf(x) == q.x) { m += texelFetch(uSeed, ivec2(x, y), 0); n += 1.0; }
+            if (fieldPixelOf(x) == q.x) { m += texelFetch(uSeed, ivec3(x, y, g), 0); n += 1.0; }
     }
     return m / max(n, 1.0);
 }
 
 void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
-    vec4 gx = seedAt(px + ivec2(1, 0)) - seedAt(px - ivec2(1, 0));
-    vec4 gy = seedAt(px + ivec2(0, 1)) - seedAt(px - ivec2(0, 1));
-    oField = clamp(sqrt(gx * gx + gy * gy), 0.0, 1.0);
-    oSeed = seedAt(px);
+    for (int g = 0; g < HALO_GROUPS; ++g) {
+        vec4 gx = seedAt(px + ivec2(1, 0), g) - seedAt(px - ivec2(1, 0), g);
+        vec4 gy = seedAt(px + ivec2(0, 1), g) - seedAt(px - ivec2(0, 1), g);
+        oField[g] = clamp(sqrt(gx * gx + gy * gy), 0.0, 1.0);
+        oSeed[g] = seedAt(px, g);
+    }
 }

@@ -2,7 +2,8 @@
 // no halo is active): sample, classify, shade, tint by occlusive halos, composite front to back
 // onto the colour so far, and seed the halos: the output seed is the max over the chunk's
 // slices, max-blended into the cumulative seed image S (docs/halo-pipeline.md, "Seed
-// accumulation", says why S is never cleared).
+// accumulation", says why S is never cleared). The halo images hold HALO_GROUPS groups of four
+// channels (layers of array textures; channel j is component j % 4 of layer j / 4).
 // Feature defines: PERSPECTIVE, SHADING, HALOS, OCC_MASK, HV_TEXTURE, HD_TEXTURE, FOCUS,
 // SEED_SUBSTEPS (seed samples per slice), LABEL_DISPLAY (labels hidden, tinted or recoloured),
 // LABEL_MASK (bit j: halo j's seeds weighted by its label influence), CUT_FADE (seeds fade out towards the cut surfaces) with
@@ -16,9 +17,9 @@
 layout(binding = UNIT_VOLUME) uniform sampler3D uVolume;   // normalised value, R16
 layout(binding = UNIT_TF) uniform sampler1D uTF;           // straight RGBA, TF_SIZE entries
 layout(binding = UNIT_COLOR) uniform sampler2D uColorIn;   // premultiplied colour so far
-layout(binding = UNIT_ACCUMULATED) uniform sampler2D uAcc; // running max of the halo fields
-layout(binding = UNIT_HV) uniform sampler1D uHv;           // h_v of the four halos
-layout(binding = UNIT_HD) uniform sampler1D uHd;           // h_d of the four halos over a full turn
+layout(binding = UNIT_ACCUMULATED) uniform sampler2DArray uAcc; // running max of the halo fields
+layout(binding = UNIT_HV) uniform sampler1DArray uHv;      // h_v of each group's four halos
+layout(binding = UNIT_HD) uniform sampler1DArray uHd;      // h_d of each group's four halos over a full turn
 layout(binding = UNIT_SLICE_RANGE) uniform isampler2D uSliceRange;  // first and last plane index per pixel
 layout(binding = UNIT_GRADIENT) uniform sampler3D uGradient;        // per-voxel central differences (GRADIENT_TEXTURE)
 
@@ -43,15 +44,16 @@ uniform vec3 uGradAxis;    // unit / (2 * spacing): central differences per voxe
 uniform vec4 uLight;       // ambient, diffuse, specular, shininess
 uniform float uTermination;
 uniform float uTfMaxAlphaInv;
-uniform vec4 uActive;      // 1 for active halo channels
-uniform vec4 uLinked;      // 1 where h_v follows the transfer function's opacity
-uniform vec4 uHaloAlpha;
-uniform vec4 uHaloBeta;
-uniform vec4 uLogGradScale;  // log2 of the seeds' gradient scales
-uniform vec4 uHdMean;
-uniform vec4 uFocus[MAX_HALOS];    // xyz focus point (world mm), w radius
-uniform vec4 uFocusTransition;
-uniform vec4 uFocusEnabled;
+// Per group of four channels:
+uniform vec4 uActive[HALO_GROUPS];      // 1 for active halo channels
+uniform vec4 uLinked[HALO_GROUPS];      // 1 where h_v follows the transfer function's opacity
+uniform vec4 uHaloAlpha[HALO_GROUPS];
+uniform vec4 uHaloBeta[HALO_GROUPS];
+uniform vec4 uLogGradScale[HALO_GROUPS];  // log2 of the seeds' gradient scales
+uniform vec4 uHdMean[HALO_GROUPS];
+uniform vec4 uFocus[MAX_HALOS];    // per channel: xyz focus point (world mm), w radius
+uniform vec4 uFocusTransition[HALO_GROUPS];
+uniform vec4 uFocusEnabled[HALO_GROUPS];
 uniform vec3 uCutLo;       // CUT_FADE: the crop box (texture coordinates; the whole box unless cropped)
 uniform vec3 uCutHi;
 uniform vec3 uExtent;      // the volume's box, mm
@@ -65,20 +67,21 @@ layout(binding = UNIT_LABEL_TABLE) uniform sampler2D uLabelTable; // FramePlan::
 #endif
 
 layout(location = 0) out vec4 oColor;
-layout(location = 1) out vec4 oSeed;  // the chunk's seeds, or with MERGE_SEEDS the new S
+layout(location = 1) out vec4 oSeed[HALO_GROUPS];  // the chunk's seeds, or with MERGE_SEEDS the new S
 
 #ifdef MERGE_SEEDS
 // The merge (halo_merge.frag) in the slab pass: S read and written at this texel only.
-layout(binding = UNIT_SEED) uniform sampler2D uSeed;
+layout(binding = UNIT_SEED) uniform sampler2DArray uSeed;
 layout(std430, binding = BUFFER_DIRTY_TILES) buffer DirtyTiles { uint dirty[]; };
 uniform int uTilesX;
 #endif
 
 float focusWeight(int j, vec3 pw) {
-    if (uFocusEnabled[j] == 0.0) return 1.0;
+    if (uFocusEnabled[j >> 2][j & 3] == 0.0) return 1.0;
     float r = length(pw - uFocus[j].xyz);
-    if (!(uFocusTransition[j] > 0.0)) return r <= uFocus[j].w ? 1.0 : 0.0;
-    float t = clamp((r - uFocus[j].w) / uFocusTransition[j], 0.0, 1.0);
+    float tr = uFocusTransition[j >> 2][j & 3];
+    if (!(tr > 0.0)) return r <= uFocus[j].w ? 1.0 : 0.0;
+    float t = clamp((r - uFocus[j].w) / tr, 0.0, 1.0);
     return 1.0 - t * t * (3.0 - 2.0 * t);
 }
 
@@ -98,9 +101,9 @@ vec3 gradientAt(vec3 p) {
 #ifdef LABELS
 // The label tables at p: the entries of the labels of the 8 voxels around it (nearest lookups,
 // clamped at the edges) blended with the trilinear weights, so a label's boundary is a smooth
-// ramp (CpuReference.cpp, LabelSampler). Inside a label one lookup does. hGrad receives the
-// gradient of the blended h_l of the four channels along the index axes (per voxel).
-void labelsAt(vec3 p, out vec4 halo, out vec4 color, out vec2 show, out mat3x4 hGrad) {
+// ramp (CpuReference.cpp, LabelSampler). Inside a label one lookup does. hGrad[g] receives the
+// gradient of the blended h_l of group g's four channels along the index axes (per voxel).
+void labelsAt(vec3 p, out vec4 halo[HALO_GROUPS], out vec4 color, out vec2 show, out mat3x4 hGrad[HALO_GROUPS]) {
     vec3 u = p * uVolumeDims - 0.5;
     vec3 fl = floor(u);
     vec3 w = u - fl;
@@ -111,26 +114,28 @@ void labelsAt(vec3 p, out vec4 halo, out vec4 color, out vec2 show, out mat3x4 h
         l[c] = int(texelFetch(uLabels, clamp(i0 + ivec3(c & 1, (c >> 1) & 1, (c >> 2) & 1), ivec3(0), hi), 0).r);
         same = same && l[c] == l[0];
     }
-    hGrad = mat3x4(0.0);
+    for (int g = 0; g < HALO_GROUPS; ++g) hGrad[g] = mat3x4(0.0);
     if (same) {
-        halo = texelFetch(uLabelTable, ivec2(l[0], LABEL_ROW_HALO), 0);
+        for (int g = 0; g < HALO_GROUPS; ++g) halo[g] = texelFetch(uLabelTable, ivec2(l[0], LABEL_ROW_HALO + g), 0);
         color = texelFetch(uLabelTable, ivec2(l[0], LABEL_ROW_COLOR), 0);
         show = texelFetch(uLabelTable, ivec2(l[0], LABEL_ROW_SHOW), 0).rg;
         return;
     }
-    halo = vec4(0.0);
+    for (int g = 0; g < HALO_GROUPS; ++g) halo[g] = vec4(0.0);
     color = vec4(0.0);
     show = vec2(0.0);
     for (int c = 0; c < 8; ++c) {
         vec3 s = vec3(c & 1, (c >> 1) & 1, (c >> 2) & 1);
         vec3 t = mix(1.0 - w, w, s);
         float wt = t.x * t.y * t.z;
-        vec4 h = texelFetch(uLabelTable, ivec2(l[c], LABEL_ROW_HALO), 0);
         vec3 sg = 2.0 * s - 1.0;  // d t / d w along each axis
-        hGrad[0] += (sg.x * t.y * t.z) * h;
-        hGrad[1] += (t.x * sg.y * t.z) * h;
-        hGrad[2] += (t.x * t.y * sg.z) * h;
-        halo += wt * h;
+        for (int g = 0; g < HALO_GROUPS; ++g) {
+            vec4 h = texelFetch(uLabelTable, ivec2(l[c], LABEL_ROW_HALO + g), 0);
+            hGrad[g][0] += (sg.x * t.y * t.z) * h;
+            hGrad[g][1] += (t.x * sg.y * t.z) * h;
+            hGrad[g][2] += (t.x * t.y * sg.z) * h;
+            halo[g] += wt * h;
+        }
         color += wt * texelFetch(uLabelTable, ivec2(l[c], LABEL_ROW_COLOR), 0);
         show += wt * texelFetch(uLabelTable, ivec2(l[c], LABEL_ROW_SHOW), 0).rg;
     }
@@ -171,55 +176,72 @@ float cutWeight(vec3 pTex, vec3 pEye) { return 1.0; }
 #endif
 
 #ifdef HALOS
-// h_v of the four halos at value f (the transfer function's opacity tfa for linked ones).
-vec4 valueInfluence(float f, float tfa) {
-    vec4 hv = vec4(1.0);
+#define CHANNELS (4 * HALO_GROUPS)
+// h_v of every group's halos at value f (the transfer function's opacity tfa for linked ones).
+void valueInfluence(float f, float tfa, out vec4 hv[HALO_GROUPS]) {
+    for (int g = 0; g < HALO_GROUPS; ++g) {
+        hv[g] = vec4(1.0);
 #ifdef HV_TEXTURE
-    hv = texture(uHv, (f * float(HV_SIZE - 1) + 0.5) / float(HV_SIZE));
+        hv[g] = texture(uHv, vec2((f * float(HV_SIZE - 1) + 0.5) / float(HV_SIZE), float(g)));
 #endif
-    return mix(hv, vec4(tfa * uTfMaxAlphaInv), uLinked);
+        hv[g] = mix(hv[g], vec4(tfa * uTfMaxAlphaInv), uLinked[g]);
+    }
 }
-// h_p of the four halos at world position pw.
-vec4 positionInfluence(vec3 pw) {
-    vec4 hp = vec4(1.0);
+// h_p of every group's halos at world position pw.
+void positionInfluence(vec3 pw, out vec4 hp[HALO_GROUPS]) {
+    for (int g = 0; g < HALO_GROUPS; ++g) {
+        hp[g] = vec4(1.0);
 #ifdef FOCUS
-    hp = vec4(focusWeight(0, pw), focusWeight(1, pw), focusWeight(2, pw), focusWeight(3, pw));
+        for (int c = 0; c < 4; ++c) hp[g][c] = focusWeight(4 * g + c, pw);
 #endif
-    return hp;
+    }
 }
 // Whether a point can seed at all: an active channel with h_v > 0 and h_p > 0. Where it cannot,
 // the seed is 0 whatever the gradient and the cut weight, which are then not computed.
-bool canSeed(vec4 hv, vec4 hp) {
-    return any(greaterThan(min(hv, hp) * uActive, vec4(0.0)));
+bool canSeed(vec4 hv[HALO_GROUPS], vec4 hp[HALO_GROUPS]) {
+    bool any_ = false;
+    for (int g = 0; g < HALO_GROUPS; ++g) any_ = any_ || any(greaterThan(min(hv[g], hp[g]) * uActive[g], vec4(0.0)));
+    return any_;
 }
-// The seeds of the four halos at one point from h_v, h_p, the world gradient g and the world
-// ray direction dWorld.
-vec4 seedAt(vec4 hv, vec4 hp, vec3 g, vec3 dWorld) {
+// Where h_d is read for an eye-space normal ne: x the coordinate in the direction tables (turns
+// from +y towards +x), y 1 where it is defined and 0 where the projected normal vanishes (h_d
+// takes its mean there).
+vec2 directionCoord(bool hasNormal, vec3 ne) {
+#ifdef HD_TEXTURE
+    if (hasNormal && dot(ne.xy, ne.xy) > DIRECTION_EPSILON) return vec2(atan(ne.x, ne.y) * 0.15915494309189535, 1.0);
+#endif
+    return vec2(0.0);
+}
+// h_d of group g at direction coordinate u (directionCoord).
+vec4 directionInfluence(int g, vec2 u) {
+#ifdef HD_TEXTURE
+    if (u.y > 0.0) return texture(uHd, vec2(u.x, float(g)));
+#endif
+    return uHdMean[g];
+}
+// The seeds of every halo at one point from h_v, h_p, the world gradient g and the world ray
+// direction dWorld, times the cut weight, max-ed into S.
+void seedAt(vec4 hv[HALO_GROUPS], vec4 hp[HALO_GROUPS], vec3 g, vec3 dWorld, float cut, inout vec4 S[HALO_GROUPS]) {
     float gm = length(g);
     bool hasNormal = gm > GRADIENT_EPSILON;
     vec3 n = hasNormal ? -g / gm : vec3(0.0);
     float ndv = hasNormal ? abs(dot(n, dWorld)) : 1.0;
-    vec4 hd = uHdMean;
-#ifdef HD_TEXTURE
-    vec3 ne = uWorldToEye * n;
-    if (hasNormal && dot(ne.xy, ne.xy) > DIRECTION_EPSILON) {
-        float theta = atan(ne.x, ne.y);  // from +y towards +x
-        hd = texture(uHd, theta * 0.15915494309189535);
-    }
-#endif
+    vec2 hdU = directionCoord(hasNormal, uWorldToEye * n);  // one atan for every group
     // Edge term (gm s)^alpha (1 - ndv)^beta, capped (docs/halo-pipeline.md, "Seed"), as
     // guardedPow(gm s, alpha) guardedPow(1 - ndv, beta) = 2^(Ea + Eb): the logarithms of gm and of
     // 1 - ndv are shared by the channels (log2 s is a uniform), and only the active channels are
     // computed, one exp2 each.
     float lg = log2(max(gm, SMALLEST_NORMAL)), lc = log2(max(1.0 - ndv, POW_MIN_BASE));
-    vec4 s = vec4(0.0);
-    for (int j = 0; j < MAX_HALOS; ++j) {
-        if (((ACTIVE_MASK >> j) & 1) == 0) continue;
-        float ea = clamp(uHaloAlpha[j] * max(lg + uLogGradScale[j], LOG2_POW_MIN_BASE), POW_MIN_EXPONENT, POW_MAX_EXPONENT);
-        float eb = clamp(uHaloBeta[j] * lc, POW_MIN_EXPONENT, POW_MAX_EXPONENT);
-        s[j] = clamp(hv[j] * hd[j] * hp[j] * min(SEED_EDGE_CAP, exp2(ea + eb)), 0.0, 1.0);
+    for (int gi = 0; gi < HALO_GROUPS; ++gi) {
+        if (GROUP_BITS(ACTIVE_MASK, gi) == 0) continue;
+        vec4 hd = directionInfluence(gi, hdU);
+        for (int c = 0; c < 4; ++c) {
+            if (((ACTIVE_MASK >> (4 * gi + c)) & 1) == 0) continue;
+            float ea = clamp(uHaloAlpha[gi][c] * max(lg + uLogGradScale[gi][c], LOG2_POW_MIN_BASE), POW_MIN_EXPONENT, POW_MAX_EXPONENT);
+            float eb = clamp(uHaloBeta[gi][c] * lc, POW_MIN_EXPONENT, POW_MAX_EXPONENT);
+            S[gi][c] = max(S[gi][c], clamp(hv[gi][c] * hd[c] * hp[gi][c] * min(SEED_EDGE_CAP, exp2(ea + eb)), 0.0, 1.0) * cut);
+        }
     }
-    return s;
 }
 #ifdef LABEL_MASK
 // The seed of a channel limited to labels: the edges of its label influence h_l seed it, not the
@@ -229,34 +251,34 @@ float labelSeedAt(int j, float hv, float hp, vec3 gl, vec3 dWorld) {
     float gm = length(gl);
     if (!(gm > GRADIENT_EPSILON)) return 0.0;
     vec3 n = -gl / gm;
-    float hd = uHdMean[j];
-#ifdef HD_TEXTURE
-    vec3 ne = uWorldToEye * n;
-    if (dot(ne.xy, ne.xy) > DIRECTION_EPSILON) hd = texture(uHd, atan(ne.x, ne.y) * 0.15915494309189535)[j];
-#endif
-    float edge = min(1.0, gm) * guardedPow(1.0 - abs(dot(n, dWorld)), uHaloBeta[j]);
+    float hd = directionInfluence(j >> 2, directionCoord(true, uWorldToEye * n))[j & 3];
+    float edge = min(1.0, gm) * guardedPow(1.0 - abs(dot(n, dWorld)), uHaloBeta[j >> 2][j & 3]);
     return clamp(hv * hd * hp * edge, 0.0, 1.0);
 }
 // seedAt with the label channels' seeds from their h_l (hGrad: index-axis gradients).
-vec4 seedsWithLabels(vec4 hv, vec4 hp, vec3 g, vec3 dWorld, mat3x4 hGrad) {
-    vec4 s = seedAt(hv, hp, g, dWorld);
-    for (int j = 0; j < MAX_HALOS; ++j)
+void seedsWithLabels(vec4 hv[HALO_GROUPS], vec4 hp[HALO_GROUPS], vec3 g, vec3 dWorld, mat3x4 hGrad[HALO_GROUPS], float cut,
+                     inout vec4 S[HALO_GROUPS]) {
+    vec4 s[HALO_GROUPS];
+    for (int gi = 0; gi < HALO_GROUPS; ++gi) s[gi] = vec4(0.0);
+    seedAt(hv, hp, g, dWorld, 1.0, s);
+    for (int j = 0; j < CHANNELS; ++j)
         if (((LABEL_MASK >> j) & 1) != 0) {
-            vec3 gl = uAxes * (vec3(hGrad[0][j], hGrad[1][j], hGrad[2][j]) * (2.0 * uGradAxis));
-            s[j] = labelSeedAt(j, hv[j], hp[j], gl, dWorld);
+            int gi = j >> 2, c = j & 3;
+            vec3 gl = uAxes * (vec3(hGrad[gi][0][c], hGrad[gi][1][c], hGrad[gi][2][c]) * (2.0 * uGradAxis));
+            s[gi][c] = labelSeedAt(j, hv[gi][c], hp[gi][c], gl, dWorld);
         }
-    return s;
+    for (int gi = 0; gi < HALO_GROUPS; ++gi) S[gi] = max(S[gi], s[gi] * cut);
 }
-#define SEEDS(hv, hp, g, dWorld, hGrad) seedsWithLabels(hv, hp, g, dWorld, hGrad)
+#define SEEDS(hv, hp, g, dWorld, hGrad, cut, S) seedsWithLabels(hv, hp, g, dWorld, hGrad, cut, S)
 #else
-#define SEEDS(hv, hp, g, dWorld, hGrad) seedAt(hv, hp, g, dWorld)
+#define SEEDS(hv, hp, g, dWorld, hGrad, cut, S) seedAt(hv, hp, g, dWorld, cut, S)
 #endif
 #endif
 
 // The pixel's chunk: the colour I composited over it and the max S of its seeds.
-void slab(ivec2 px, out vec4 I, out vec4 S) {
+void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
     I = texelFetch(uColorIn, px, 0);
-    S = vec4(0.0);
+    for (int g = 0; g < HALO_GROUPS; ++g) S[g] = vec4(0.0);
     vec2 ndc = (gl_FragCoord.xy + uWindowOffset) / uViewport * 2.0 - 1.0;
 #ifdef PERSPECTIVE
     vec3 o = vec3(0.0);
@@ -278,14 +300,18 @@ void slab(ivec2 px, out vec4 I, out vec4 S) {
     vec3 oWorld = (uEyeToWorld * vec4(o, 1.0)).xyz;
     float expo = (uStep / c) / uUnit;
 #if OCC_MASK != 0
-    vec4 occ[MAX_HALOS];
-    vec4 acc = texelFetch(uAcc, px, 0);
+    vec4 occ[4 * HALO_GROUPS];
+    for (int g = 0; g < HALO_GROUPS; ++g) {
+        vec4 acc = texelFetch(uAcc, ivec3(px, g), 0);
 #ifdef PROFILE_FILTER
-    vec4 wAcc = fieldFootprint(uAcc, px);
-    for (int j = 0; j < MAX_HALOS; ++j) occ[j] = ((OCC_MASK >> j) & 1) != 0 ? mapProfileFiltered(j, acc[j], wAcc[j]) : vec4(0.0);
+        vec4 wAcc = fieldFootprint(uAcc, px, g);
+        for (int c = 0; c < 4; ++c)
+            occ[4 * g + c] = ((OCC_MASK >> (4 * g + c)) & 1) != 0 ? mapProfileFiltered(4 * g + c, acc[c], wAcc[c]) : vec4(0.0);
 #else
-    for (int j = 0; j < MAX_HALOS; ++j) occ[j] = ((OCC_MASK >> j) & 1) != 0 ? mapProfile(j, acc[j]) : vec4(0.0);
+        for (int c = 0; c < 4; ++c)
+            occ[4 * g + c] = ((OCC_MASK >> (4 * g + c)) & 1) != 0 ? mapProfile(4 * g + c, acc[c]) : vec4(0.0);
 #endif
+    }
 #endif
     for (int k = ka; k <= kb; ++k) {
         float t = (uDmin + (float(k) + 0.5) * uStep - d0) / c;
@@ -293,9 +319,9 @@ void slab(ivec2 px, out vec4 I, out vec4 S) {
         float f = texture(uVolume, p).r;
         vec4 tf = texture(uTF, (f * float(TF_SIZE - 1) + 0.5) / float(TF_SIZE));
 #ifdef LABELS
-        vec4 lHalo, lColor;
+        vec4 lHalo[HALO_GROUPS], lColor;
         vec2 lShow;
-        mat3x4 lGrad;
+        mat3x4 lGrad[HALO_GROUPS];
         labelsAt(p, lHalo, lColor, lShow, lGrad);
         tf = labelled(tf, lColor, lShow);
 #endif
@@ -323,16 +349,18 @@ void slab(ivec2 px, out vec4 I, out vec4 S) {
         }
 #endif
 #if OCC_MASK != 0
-        for (int j = 0; j < MAX_HALOS; ++j)
+        for (int j = 0; j < 4 * HALO_GROUPS; ++j)
             if (((OCC_MASK >> j) & 1) != 0) rgb = mix(rgb, occ[j].rgb, occ[j].a);
 #endif
         float w = (1.0 - I.a) * a;
         I += vec4(rgb * w, w);
 #ifdef HALOS
-        vec4 hv = valueInfluence(f, tf.a), hp = positionInfluence(oWorld + t * dWorld);
+        vec4 hv[HALO_GROUPS], hp[HALO_GROUPS];
+        valueInfluence(f, tf.a, hv);
+        positionInfluence(oWorld + t * dWorld, hp);
         if (canSeed(hv, hp)) {
             float cut = cutWeight(p, o + t * d);
-            if (cut > 0.0) S = max(S, SEEDS(hv, hp, g, dWorld, lGrad) * cut);
+            if (cut > 0.0) SEEDS(hv, hp, g, dWorld, lGrad, cut, S);
         }
 #if SEED_SUBSTEPS > 1
         // More seed samples within the slice's segment (offsets (i + 0.5) / n - 0.5 of a slice
@@ -347,17 +375,18 @@ void slab(ivec2 px, out vec4 I, out vec4 S) {
             float fs = texture(uVolume, ps).r;
             float tfs = texture(uTF, (fs * float(TF_SIZE - 1) + 0.5) / float(TF_SIZE)).a;
 #ifdef LABELS
-            vec4 lHs, lCs;
+            vec4 lHs[HALO_GROUPS], lCs;
             vec2 lSs;
-            mat3x4 lGs;
+            mat3x4 lGs[HALO_GROUPS];
             labelsAt(ps, lHs, lCs, lSs, lGs);
             tfs = labelled(vec4(0.0, 0.0, 0.0, tfs), lCs, lSs).a;
 #endif
-            vec4 hvs = valueInfluence(fs, tfs), hps = positionInfluence(oWorld + ts * dWorld);
-
+            vec4 hvs[HALO_GROUPS], hps[HALO_GROUPS];
+            valueInfluence(fs, tfs, hvs);
+            positionInfluence(oWorld + ts * dWorld, hps);
             if (!canSeed(hvs, hps)) continue;
             float cuts = cutWeight(ps, o + ts * d);
-            if (cuts > 0.0) S = max(S, SEEDS(hvs, hps, uAxes * gradientAt(ps), dWorld, lGs) * cuts);
+            if (cuts > 0.0) SEEDS(hvs, hps, uAxes * gradientAt(ps), dWorld, lGs, cuts, S);
         }
 #endif
 #endif
@@ -367,14 +396,18 @@ void slab(ivec2 px, out vec4 I, out vec4 S) {
 
 void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
-    vec4 I, S;
+    vec4 I, S[HALO_GROUPS];
     slab(px, I, S);
     oColor = I;
 #ifdef MERGE_SEEDS
-    vec4 old = texelFetch(uSeed, px, 0);
-    if (any(greaterThan(S, old))) dirty[(px.y / GENERATION_TILE) * uTilesX + px.x / GENERATION_TILE] = 1u;
-    oSeed = max(S, old);
+    bool grew = false;
+    for (int g = 0; g < HALO_GROUPS; ++g) {
+        vec4 old = texelFetch(uSeed, ivec3(px, g), 0);
+        grew = grew || any(greaterThan(S[g], old));
+        oSeed[g] = max(S[g], old);
+    }
+    if (grew) dirty[(px.y / GENERATION_TILE) * uTilesX + px.x / GENERATION_TILE] = 1u;
 #else
-    oSeed = S;
+    for (int g = 0; g < HALO_GROUPS; ++g) oSeed[g] = S[g];
 #endif
 }

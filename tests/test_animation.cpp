@@ -201,4 +201,154 @@ TEST(Turntable, HalosDoNotFlicker) {
     }
 }
 
+// Sweeps: frame 0 takes `from`, the last frame `to`, linear in between; the focus point turns the
+// focus region on. Nothing but the swept setting changes.
+TEST(Animation, SweepsRunFromFirstToLastFrame) {
+    Scene s = demoScene(32, 32);
+    ASSERT_GE(s.halos.size(), 2u);
+    Turntable t;
+    t.frames = 5;
+    t.degrees = 0;
+    t.sweeps = {HaloSweep{0, "opacity", {0, 0, 0}, {2, 0, 0}},
+                HaloSweep{1, "focusPoint", {-20, 0, 0}, {20, 10, 0}},
+                HaloSweep{1, "focusRadius", {10, 0, 0}, {30, 0, 0}}};
+    validateAnimation(t, s);
+    EXPECT_DOUBLE_EQ(turntableFrame(s, t, 0).halos[0].opacityScale, 0.0);
+    EXPECT_DOUBLE_EQ(turntableFrame(s, t, 4).halos[0].opacityScale, 2.0);
+    const Scene mid = turntableFrame(s, t, 1);
+    EXPECT_DOUBLE_EQ(mid.halos[0].opacityScale, 0.5);
+    EXPECT_TRUE(mid.halos[1].focus.enabled);
+    EXPECT_LT(glm::length(mid.halos[1].focus.point - glm::dvec3(-10, 2.5, 0)), 1e-12);
+    EXPECT_DOUBLE_EQ(mid.halos[1].focus.radius, 15.0);
+    EXPECT_EQ(mid.camera, s.camera);
+    Scene rest = mid;
+    rest.halos = s.halos;
+    EXPECT_EQ(rest, s);
+    // Errors name the sweep: a halo the scene lacks, a value out of range, an unknown parameter.
+    auto message = [&](Turntable bad) {
+        try { validateAnimation(bad, s); } catch (const InputError& e) { return std::string(e.what()); }
+        return std::string();
+    };
+    Turntable bad = t;
+    bad.sweeps[1].halo = 9;
+    EXPECT_NE(message(bad).find("sweep 2: halo 10 does not exist"), std::string::npos) << message(bad);
+    bad = t;
+    bad.sweeps[0].to.x = -1;
+    EXPECT_NE(message(bad).find("sweep 1: opacity"), std::string::npos) << message(bad);
+    bad = t;
+    bad.sweeps[2].parameter = "colour";
+    EXPECT_NE(message(bad).find("sweep 3: parameter 'colour'"), std::string::npos) << message(bad);
+}
+
+// Keyframes: at each key the key's camera; between two keys the rotation slerped (halfway: half
+// the angle), the target moved linearly, the zoom geometric; before the first and after the
+// last key the end keys hold.
+TEST(Animation, KeyframesInterpolateTheCamera) {
+    Scene s = demoScene(32, 32);
+    Camera a = s.camera, b = s.camera;
+    b.rotation = glm::normalize(glm::angleAxis(glm::radians(80.0), glm::dvec3(0, 0, 1)) * a.rotation);
+    b.target = a.target + glm::dvec3(10, 0, -4);
+    b.orthoHeight = a.orthoHeight / 4;
+    Turntable t;
+    t.frames = 12;
+    t.keys = {CameraKey{2, a, ""}, CameraKey{10, b, ""}};
+    validateAnimation(t, s);
+    EXPECT_EQ(turntableFrame(s, t, 0).camera, a);
+    EXPECT_EQ(turntableFrame(s, t, 2).camera, a);
+    EXPECT_EQ(turntableFrame(s, t, 10).camera, b);
+    EXPECT_EQ(turntableFrame(s, t, 11).camera, b);
+    const Camera m = turntableFrame(s, t, 6).camera;
+    const glm::dquat half = glm::normalize(glm::angleAxis(glm::radians(40.0), glm::dvec3(0, 0, 1)) * a.rotation);
+    EXPECT_LT(std::abs(std::abs(glm::dot(m.rotation, half)) - 1.0), 1e-12);
+    EXPECT_LT(glm::length(m.target - (a.target + glm::dvec3(5, 0, -2))), 1e-12);
+    EXPECT_NEAR(m.orthoHeight, a.orthoHeight / 2, 1e-9);
+    // Keys out of order, outside the frames, or of two projections are refused, naming the key.
+    Turntable bad = t;
+    bad.keys[1].frame = 1;
+    EXPECT_THROW(validateAnimation(bad, s), InputError);
+    bad = t;
+    bad.keys[1].frame = 12;
+    EXPECT_THROW(validateAnimation(bad, s), InputError);
+    bad = t;
+    bad.keys[1].camera.projection = Projection::Perspective;
+    try {
+        validateAnimation(bad, s);
+        ADD_FAILURE() << "two projections accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("key 2"), std::string::npos) << e.what();
+    }
+    // A key at a standard view takes the scene's camera there.
+    Turntable views = t;
+    views.keys[1].view = "left";
+    resolveKeyViews(views, s, *demo());
+    Camera left = s.camera;
+    left.setStandardView(StandardView::Left, demo()->extent(), sceneAxes(s, *demo()));
+    EXPECT_EQ(views.keys[1].camera, left);
+    EXPECT_TRUE(views.keys[1].view.empty());
+}
+
+// The animation file: what turntableJson writes reads back the same; bad fields are named by
+// their JSON path.
+TEST(Animation, FileRoundTripAndErrors) {
+    Scene s = demoScene(32, 32);
+    Turntable t;
+    t.frames = 24;
+    t.fps = 12;
+    t.axis = "S";
+    t.sweeps = {HaloSweep{1, "focusPoint", {-20, 0, 0}, {20, 10, 0}}, HaloSweep{0, "spread", {0.5, 0, 0}, {0.9, 0, 0}}};
+    Camera b = s.camera;
+    b.target = {1, 2, 3};
+    t.keys = {CameraKey{0, s.camera, ""}, CameraKey{12, Camera{}, "left"}, CameraKey{23, b, ""}};
+    const Turntable back = animationFromJson(turntableJson(t), "anim.json");
+    EXPECT_EQ(back.frames, 24);
+    EXPECT_EQ(back.fps, 12);
+    EXPECT_EQ(back.sweeps, t.sweeps);
+    ASSERT_EQ(back.keys.size(), 3u);
+    EXPECT_EQ(back.keys[1].view, "left");
+    EXPECT_EQ(back.keys[2].camera.target, b.target);
+    EXPECT_LT(std::abs(std::abs(glm::dot(back.keys[0].camera.rotation, s.camera.rotation)) - 1.0), 1e-12);
+    auto message = [](const std::string& text) {
+        try { animationFromJson(text, "anim.json"); } catch (const InputError& e) { return std::string(e.what()); }
+        return std::string();
+    };
+    const std::string head = R"({"format": "halo-studio-animation", "version": 1, "turntable": )";
+    EXPECT_NE(message(head + R"({"frames": 10, "sweeps": [{"halo": 1, "parameter": "opacity", "from": 0, "to": -2}]}})")
+                  .find("anim.json: $.turntable.sweeps[0].to"), std::string::npos);
+    EXPECT_NE(message(head + R"({"frames": 10, "keys": [{"frame": 4, "view": "left"}, {"frame": 2, "view": "right"}]}})")
+                  .find("$.turntable.keys[1].frame"), std::string::npos);
+    EXPECT_NE(message(head + R"({"frames": 10, "keys": [{"frame": 12, "view": "left"}]}})").find("$.turntable.keys[0].frame"),
+              std::string::npos);
+    EXPECT_NE(message(head + R"({"frames": 10, "keys": [{"frame": 1}]}})").find("needs a \"camera\" or a \"view\""),
+              std::string::npos);
+    EXPECT_NE(message(head + R"({"frames": 10, "keys": [{"frame": 1, "camera": {"rotation": [0, 0, 0, 0]}}]}})")
+                  .find("$.turntable.keys[0].camera.rotation"), std::string::npos);
+    EXPECT_NE(message(R"({"format": "halo-studio-animation", "version": 9})").find("newer"), std::string::npos);
+    EXPECT_NE(message(R"({"format": "halo-studio-scene", "version": 1})").find("$.format"), std::string::npos);
+}
+
+// A frame of a swept, keyframed animation is the still of its scene, as a turntable's is.
+TEST(Animation, SweptKeyframedFrameEqualsItsStill) {
+    const fs::path dir = test::outputDir("animation_frames");
+    Scene s = demoScene(48, 40);
+    Camera b = s.camera;
+    b.orbit(60, 20);
+    b.zoom(1.5);
+    Turntable t;
+    t.frames = 3;
+    t.keys = {CameraKey{0, s.camera, ""}, CameraKey{2, b, ""}};
+    t.sweeps = {HaloSweep{0, "opacity", {0.2, 0, 0}, {1.5, 0, 0}}};
+    test::renderer().setVolume(demo());
+    TurntableOutput out;
+    out.path = (dir / "a_%02d.png").string();
+    renderTurntable(test::renderer(), s, t, out);
+    std::string json;
+    const Image frame = readImage((dir / "a_01.png").string(), &json);
+    const Scene pose = sceneFromJson(json, "a_01.png");
+    EXPECT_EQ(pose.halos, turntableFrame(s, t, 1).halos);
+    test::renderer().render(turntableFrame(s, t, 1), s.width, s.height);
+    writeImage((dir / "still.png").string(), test::renderer().readImage());
+    EXPECT_EQ(compareImages(frame, readImage((dir / "still.png").string())).maxAbs, 0.0) << "images in " << dir;
+    EXPECT_GT(compareImages(readImage((dir / "a_00.png").string()), frame).rmse, 0.01);
+}
+
 } // namespace

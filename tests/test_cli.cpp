@@ -68,7 +68,7 @@ INSTANTIATE_TEST_SUITE_P(BadInput, Cli, ::testing::Values(
     Case{"truncatedScene", "--scene " + write("trunc.json", R"({"format": "halo-studio-scene", "version": 2, "render": {"shad)") + out, 3, "not valid JSON"},
     Case{"wrongType", "--scene " + write("type.json", R"({"format": "halo-studio-scene", "version": 2, "render": {"shading": "yes"}})") + out, 3, "$.render.shading"},
     Case{"outOfRange", "--scene " + write("range.json", R"({"format": "halo-studio-scene", "version": 2, "haloSettings": {"M": 0}})") + out, 3, "$.haloSettings.M"},
-    Case{"unknownVersion", "--scene " + write("ver.json", R"({"format": "halo-studio-scene", "version": 7})") + out, 3, "newer than this program reads"},
+    Case{"unknownVersion", "--scene " + write("ver.json", R"({"format": "halo-studio-scene", "version": 99})") + out, 3, "newer than this program reads"},
     Case{"sceneIsFolder", "--scene " + tmp().string() + out, 3, "is a folder"},
     Case{"missingVolume", "--volume /nonexistent/head.nrrd" + out, 3, "/nonexistent/head.nrrd"},
     Case{"missingVolumeInScene", "--scene " + write("vol.json", R"({"format": "halo-studio-scene", "version": 2, "volume": {"path": "gone.nrrd"}})") + out, 3, "gone.nrrd"},
@@ -245,4 +245,41 @@ TEST(Cli, Turntable) {
     r = run("--turntable 2 --size 33x32 --quiet --out " + (tmp() / "odd.mp4").string());
     EXPECT_EQ(r.code, 4) << r.err;
     EXPECT_NE(r.err.find("even width and height"), std::string::npos) << r.err;
+}
+
+// Halo sweeps and camera keyframes from the command line.
+TEST(Cli, AnimationSweepsAndKeyframes) {
+    Result r = run("--sweep 1:opacity:0:1 --out a.mp4");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("--sweep needs an animation"), std::string::npos) << r.err;
+    r = run("--turntable 3 --sweep 1:colour:0:1 --out a.mp4");
+    EXPECT_EQ(r.code, 2) << r.err;
+    r = run("--turntable 3 --sweep 1:focusPoint:0,0:1,1,1 --out a.mp4");
+    EXPECT_EQ(r.code, 2) << r.err;
+    const fs::path frames = tmp() / "swept";
+    r = run("--turntable 3 --turntable-degrees 0 --sweep 1:opacity:0:1 --size 32x32 --quiet --out " +
+            (frames / "s_%d.png").string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    std::string j0, j2;
+    halo::readImage((frames / "s_0.png").string(), &j0);
+    halo::readImage((frames / "s_2.png").string(), &j2);
+    EXPECT_DOUBLE_EQ(halo::sceneFromJson(j0, "s_0.png").halos.at(0).opacityScale, 0.0);
+    EXPECT_DOUBLE_EQ(halo::sceneFromJson(j2, "s_2.png").halos.at(0).opacityScale, 1.0);
+    // A sweep of a halo the scene lacks is an input error naming it.
+    r = run("--turntable 2 --sweep 9:spread:0:1 --size 32x32 --out " + (frames / "t_%d.png").string());
+    EXPECT_EQ(r.code, 3) << r.err;
+    EXPECT_NE(r.err.find("sweep 1: halo 9 does not exist"), std::string::npos) << r.err;
+    // An animation file with keys at standard views.
+    const std::string anim = write("anim.json", R"({"format": "halo-studio-animation", "version": 1, "turntable":
+        {"frames": 3, "keys": [{"frame": 0, "view": "anterior"}, {"frame": 2, "view": "left"}],
+         "sweeps": [{"halo": 1, "parameter": "spread", "from": 0.5, "to": 0.9}]}})");
+    r = run("--animation " + anim + " --size 32x32 --quiet --out " + (frames / "k_%d.png").string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(frames / "k_2.png"));
+    r = run("--animation " + anim + " --turntable 5 --out a.mp4");
+    EXPECT_EQ(r.code, 2) << r.err;
+    r = run("--animation " + write("bad.json", R"({"format": "halo-studio-animation", "version": 1, "turntable": {"keys": [{"frame": 0}]}})") +
+            " --size 32x32 --out " + (frames / "b_%d.png").string());
+    EXPECT_EQ(r.code, 3) << r.err;
+    EXPECT_NE(r.err.find("$.turntable.keys[0]"), std::string::npos) << r.err;
 }

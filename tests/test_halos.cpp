@@ -38,6 +38,30 @@ std::shared_ptr<Volume> demo() {
     return v;
 }
 
+// `n` halos of every kind, each seeding a different part of the data: alternately emissive and
+// occlusive, value bands across the range, every third directional, every fourth focused, every
+// fifth fading with depth, every sixth with a sharp profile; channel 6 is disabled.
+std::vector<HaloParams> manyHalos(const Volume& v, int n) {
+    std::vector<HaloParams> hs;
+    for (int j = 0; j < n; ++j) {
+        const double hue = double(j) / n;
+        const glm::dvec3 col(0.5 + 0.5 * std::cos(6.283 * hue), 0.5 + 0.5 * std::cos(6.283 * (hue + 0.33)),
+                             0.5 + 0.5 * std::cos(6.283 * (hue + 0.67)));
+        HaloParams h = baseHalo(j % 2 ? HaloType::Occlusive : HaloType::Emissive, col, 0.6 + 0.4 * ((j * 7) % 5) / 4.0);
+        h.name = "halo " + std::to_string(j + 1);
+        const double lo = 0.15 + 0.6 * ((j * 5) % n) / n;
+        h.valueInfluence.setPoints({{lo, 0.0}, {lo + 0.1, 1.0}});
+        h.spread = 0.7 + 0.25 * ((j * 3) % 4) / 3.0;
+        if (j % 3 == 2) h.directionalInfluence.ranges = {{30.0 * j, 100, 30}};
+        if (j % 4 == 3) h.focus = {true, {0.1 * v.extent().x * (j % 3 - 1), 0, 0}, 0.3 * v.extent().y, 0.1 * v.extent().y};
+        if (j % 5 == 4) h.depthFade = {true, 0.2, 0.8, 0.2, {0.2, 0.3, 0.9}, 0.7};
+        if (j % 6 == 5) h.profile = ColorRamp({{0, {col, 1}}, {1, {col, 1}}});
+        if (j == 6) h.enabled = false;
+        hs.push_back(h);
+    }
+    return hs;
+}
+
 struct HaloCase { std::string name; std::function<void(Scene&, const Volume&)> setup; bool perspective; };
 
 class HaloGlVsCpu : public ::testing::TestWithParam<HaloCase> {};
@@ -112,8 +136,65 @@ INSTANTIATE_TEST_SUITE_P(Scenes, HaloGlVsCpu, ::testing::Values(
         s.halos = {a, b, c, d};
         s.haloSettings.slicesPerGeneration = 3;
         s.haloSettings.spreadingPasses = 3;
-    }, false}),
+    }, false},
+    // Two groups of four channels: the second group's halos use every influence the first's do
+    // (value, direction, focus, depth fade, a sharp profile), one channel in between is off.
+    HaloCase{"eightHalos", [](Scene& s, const Volume& v) { s.halos = manyHalos(v, 8); }, false},
+    HaloCase{"sixteenHalos", [](Scene& s, const Volume& v) {
+        s.halos = manyHalos(v, 16);
+        s.haloSettings.halfResolution = true;  // the reduced field's mask, group by group
+    }, true}),
     [](const auto& info) { return info.param.name; });
+
+// A halo is the same halo whichever channel of whichever group it runs in: one halo alone in
+// channel 0, and the same halo in channel 13 behind 13 disabled ones (four groups). Metric: the
+// largest difference of the two images; bound 1e-6 (the same arithmetic, programs specialised
+// for one group or four).
+TEST(HaloGroups, ChannelPlacementDoesNotChangeTheImage) {
+    const auto v = demo();
+    for (HaloType type : {HaloType::Emissive, HaloType::Occlusive}) {
+        Scene s = test::sceneFor(*v, 96, 80);
+        s.camera.orbit(25, 10);
+        HaloParams h = baseHalo(type, {0.9, 0.3, 0.1}, 0.9);
+        h.directionalInfluence.ranges = {{90, 100, 30}};
+        h.focus = {true, {0, 0, 0}, 0.3 * v->extent().y, 0.1 * v->extent().y};
+        s.halos = {h};
+        test::renderer().setVolume(v);
+        test::renderer().render(s, s.width, s.height);
+        const Image first = test::renderer().readImage();
+        HaloParams off = h;
+        off.enabled = false;
+        s.halos = std::vector<HaloParams>(13, off);
+        s.halos.push_back(h);
+        const FrameStats st = test::renderer().render(s, s.width, s.height);
+        const Image last = test::renderer().readImage();
+        const HaloBuffers b = test::renderer().readHaloBuffers();
+        const ImageDifference d = compareImages(first, last);
+        std::printf("[metric] channel 0 vs channel 13 (%s): max %.3g\n", type == HaloType::Emissive ? "emissive" : "occlusive",
+                    d.maxAbs);
+        EXPECT_LE(d.maxAbs, 1e-6);
+        EXPECT_GT(st.generations, 0);
+        s.halos.clear();
+        test::renderer().render(s, s.width, s.height);
+        EXPECT_GT(compareImages(test::renderer().readImage(), last).maxAbs, 0.05) << "the halo in channel 13 shows";
+        EXPECT_EQ(b.groups, 4);
+        EXPECT_EQ(b.seed.size(), std::size_t(s.width) * s.height * 4 * 4);
+    }
+}
+
+// A frame computes only the groups up to its last active halo: two halos, one group.
+TEST(HaloGroups, OnlyTheGroupsInUse) {
+    const auto v = demo();
+    Scene s = test::sceneFor(*v, 48, 40);
+    s.halos = manyHalos(*v, 6);
+    for (int j = 2; j < 6; ++j) s.halos[std::size_t(j)].enabled = false;
+    test::renderer().setVolume(v);
+    test::renderer().render(s, s.width, s.height);
+    EXPECT_EQ(test::renderer().readHaloBuffers().groups, 1);
+    s.halos[5].enabled = true;
+    test::renderer().render(s, s.width, s.height);
+    EXPECT_EQ(test::renderer().readHaloBuffers().groups, 2);
+}
 
 // Halo generation limited to where the seeds changed (the default) must give exactly the image
 // and the buffers of whole-field generation. Metric: the largest difference over every channel

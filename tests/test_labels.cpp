@@ -121,6 +121,18 @@ INSTANTIATE_TEST_SUITE_P(Scenes, LabelGlVsCpu, ::testing::Values(
         s.halos = {a, b};
         s.render.seedSubsteps = 3;
         s.labels.styles = {{.name = "(none)", .opacity = 0.3}, {.name = "Ball", .solid = 0.8}};
+    }, true},
+    // Label influence in the second and third groups of four (channels 5 and 9; the label
+    // tables hold a row of h_l a group).
+    LabelCase{"limited_halos_in_later_groups", [](Scene& s) {
+        HaloParams a = glow(HaloType::Emissive, {0, 0.5, 1});
+        HaloParams off = a;
+        off.enabled = false;
+        HaloParams b = glow(HaloType::Occlusive, {0, 0, 0});
+        b.labelInfluence = {true, {{"ball", -1, 1.0}}};
+        HaloParams c = glow(HaloType::Emissive, {1, 0.3, 0});
+        c.labelInfluence = {true, {{"Ball", -1, 0.7}}};
+        s.halos = {a, off, off, off, off, b, off, off, off, c};
     }, true}),
     [](const auto& info) { return info.param.name; });
 

@@ -95,6 +95,32 @@ TEST(SceneIO, VersionTwoHaloWidthsAreAtItsSavedSize) {
                   .settings.referenceSize, kDefaultReferenceSize);
 }
 
+// Version 7 holds up to 16 halos (four groups of four); a version 6 scene with four halos reads
+// as before, and the same halos written back come out as version 7; presets alike.
+TEST(SceneIO, SixteenHalosRoundTrip) {
+    Scene s;
+    for (int j = 0; j < kMaxHalos; ++j) {
+        HaloParams h;
+        h.name = "halo " + std::to_string(j + 1);
+        h.type = j % 2 ? HaloType::Occlusive : HaloType::Emissive;
+        h.spread = 0.5 + 0.02 * j;
+        h.enabled = j != 9;
+        s.halos.push_back(h);
+    }
+    const Scene back = sceneFromJson(sceneToJson(s), "sixteen.json");
+    EXPECT_EQ(back.halos, s.halos);
+    EXPECT_EQ(back.activeHaloCount(), kMaxHalos - 1);
+    const Scene v6 = sceneFromJson(R"({"format": "halo-studio-scene", "version": 6, "halos": [{}, {}, {}, {"name": "d"}]})", "v6.json");
+    ASSERT_EQ(v6.halos.size(), 4u);
+    EXPECT_EQ(v6.halos[3].name, "d");
+    HaloPreset p;
+    p.name = "many";
+    p.halos = s.halos;
+    EXPECT_EQ(presetFromJson(presetToJson(p), "many.json").halos, s.halos);
+    EXPECT_THROW(presetFromJson(R"({"format": "halo-studio-halo-preset", "version": 4, "halos": [{}, {}, {}, {}, {}]})", "p4.json"),
+                 InputError);
+}
+
 // Version 5 added render.gradientSmoothing: "auto" or a sigma in mm; older files read as auto.
 TEST(SceneIO, GradientSmoothingAutoOrMillimetres) {
     auto read = [](const std::string& render) {
@@ -150,7 +176,8 @@ INSTANTIATE_TEST_SUITE_P(Files, BadScene, ::testing::Values(
     Bad{"projection", R"({"format": "halo-studio-scene", "version": 2, "camera": {"projection": "fisheye"}})", "$.camera.projection"},
     Bad{"zeroQuaternion", R"({"format": "halo-studio-scene", "version": 2, "camera": {"rotation": [0, 0, 0, 0]}})", "$.camera.rotation"},
     Bad{"view", R"({"format": "halo-studio-scene", "version": 2, "camera": {"view": "sideways"}})", "$.camera.view"},
-    Bad{"tooManyHalos", R"({"format": "halo-studio-scene", "version": 2, "halos": [{}, {}, {}, {}, {}]})", "$.halos"},
+    Bad{"tooManyHalos", R"({"format": "halo-studio-scene", "version": 7, "halos": [{}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}]})", "$.halos"},
+    Bad{"fiveHalosInVersion6", R"({"format": "halo-studio-scene", "version": 6, "halos": [{}, {}, {}, {}, {}]})", "$.halos"},
     Bad{"haloType", R"({"format": "halo-studio-scene", "version": 2, "halos": [{"type": "glowing"}]})", "$.halos[0].type"},
     Bad{"spreadRange", R"({"format": "halo-studio-scene", "version": 2, "halos": [{}, {"spread": 1.5}]})", "$.halos[1].spread"},
     Bad{"gradientScale", R"({"format": "halo-studio-scene", "version": 2, "halos": [{"gradientScale": "big"}]})", "$.halos[0].gradientScale"},

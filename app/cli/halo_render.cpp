@@ -13,6 +13,7 @@
 #include "halo/TurntableRender.h"
 #include "halo/VolumeIO.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -69,6 +70,11 @@ Options:
   --turntable-axis A  up (the view's up, default), or S, I, L, R, P, A
   --turntable-degrees D  the whole turn (default 360)
   --fps F           frames per second of the video (default 24)
+  --sweep H:P:FROM:TO  with an animation: sweep halo H's (1 = the first) parameter P linearly
+                    from FROM at the first frame to TO at the last; P is opacity, spread,
+                    focusRadius (mm) or focusPoint (x,y,z world mm); repeatable
+  --animation FILE  an animation file (halo-studio-animation: frames, fps, turn, sweeps and
+                    camera keyframes interpolated between them, docs/animation.md)
   --tile PX         longest side of a render tile (default 4096): larger figures render in
                     tiles with a margin for the halos' reach and stream to the file
   --reference-size PX  image size (shorter side) at which halo widths are defined (default:
@@ -105,6 +111,9 @@ struct Args {
     std::optional<int> slicesPerGeneration, referenceSize;
     int tile = halo::kDefaultMaxTile;
     std::optional<halo::Turntable> turntable;
+    std::string animation;                  // --animation FILE
+    bool turntableOptions = false;          // some --turntable* or --fps given
+    std::vector<halo::HaloSweep> sweeps;    // --sweep
     std::optional<std::pair<glm::dvec3, glm::dvec3>> crop;
     bool cutFaceHalos = false;
     std::vector<halo::ClipPlane> planes;
@@ -204,9 +213,47 @@ int printInfo(const Args& a) {
     }
 }
 
+// --sweep H:P:FROM:TO (FROM and TO x,y,z for focusPoint); H counts from 1.
+halo::HaloSweep parseSweep(const std::string& v) {
+    const std::string usage = "--sweep: HALO:PARAMETER:FROM:TO, e.g. 1:opacity:0:1 or 2:focusPoint:-30,0,0:30,0,0 (got '" + v + "')";
+    std::vector<std::string> parts;
+    std::size_t at = 0;
+    for (std::size_t c; (c = v.find(':', at)) != std::string::npos; at = c + 1) parts.push_back(v.substr(at, c - at));
+    parts.push_back(v.substr(at));
+    if (parts.size() != 4) throw UsageError{usage};
+    halo::HaloSweep w;
+    char* end = nullptr;
+    const long h = std::strtol(parts[0].c_str(), &end, 10);
+    if (end == parts[0].c_str() || *end || h < 1 || h > halo::kMaxHalos) throw UsageError{usage};
+    w.halo = int(h) - 1;
+    w.parameter = parts[1];
+    const auto& ps = halo::sweepParameters();
+    if (std::find(ps.begin(), ps.end(), w.parameter) == ps.end())
+        throw UsageError{"--sweep: parameter '" + w.parameter + "' is not opacity, spread, focusRadius or focusPoint"};
+    const int n = w.parameter == "focusPoint" ? 3 : 1;
+    for (int k = 0; k < 2; ++k) {
+        const std::string& txt = parts[std::size_t(2 + k)];
+        glm::dvec3& out = k == 0 ? w.from : w.to;
+        out = glm::dvec3(0);
+        std::size_t pos = 0;
+        for (int c = 0; c < n; ++c) {
+            const std::size_t comma = c < n - 1 ? txt.find(',', pos) : txt.size();
+            if (comma == std::string::npos) throw UsageError{usage};
+            const std::string num = txt.substr(pos, comma - pos);
+            char* e = nullptr;
+            out[c] = std::strtod(num.c_str(), &e);
+            if (num.empty() || *e || !std::isfinite(out[c])) throw UsageError{usage};
+            pos = comma + 1;
+        }
+        if (n == 1 && txt.find(',') != std::string::npos) throw UsageError{usage};
+    }
+    return w;
+}
+
 // --turntable N, --turntable-axis A, --turntable-degrees D, --fps F.
 void parseTurntableOption(Args& a, const std::string& f, const std::string& v) {
     if (!a.turntable) a.turntable = halo::Turntable{};
+    a.turntableOptions = true;
     halo::Turntable& t = *a.turntable;
     char* end = nullptr;
     const double x = std::strtod(v.c_str(), &end);
@@ -233,8 +280,7 @@ void parseTurntableOption(Args& a, const std::string& f, const std::string& v) {
 }
 
 // --turntable: the frames to an MP4 or an image sequence, each as the still of its pose.
-int renderTurntableToFile(const Args& a, const halo::Scene& scene, halo::Renderer& r) {
-    const halo::Turntable& t = *a.turntable;
+int renderTurntableToFile(const Args& a, const halo::Scene& scene, halo::Renderer& r, const halo::Turntable& t) {
     halo::TurntableOutput out;
     out.path = a.out;
     out.image = writeOptions(a, scene);
@@ -253,7 +299,13 @@ int renderTurntableToFile(const Args& a, const halo::Scene& scene, halo::Rendere
         std::cerr << "halo-render: " << a.out << ": " << e.what() << "\n";
         return kRender;
     }
-    if (!a.quiet) std::cerr << "wrote " << t.frames << " frames (" << t.degrees << " degrees about " << t.axis << ") to " << a.out << "\n";
+    if (!a.quiet) {
+        std::cerr << "wrote " << t.frames << " frames (";
+        if (t.keys.empty()) std::cerr << t.degrees << " degrees about " << t.axis;
+        else std::cerr << t.keys.size() << " camera keys";
+        if (!t.sweeps.empty()) std::cerr << ", " << t.sweeps.size() << " halo sweep" << (t.sweeps.size() > 1 ? "s" : "");
+        std::cerr << ") to " << a.out << "\n";
+    }
     return 0;
 }
 
@@ -374,6 +426,11 @@ Args parse(int argc, char** argv) {
         else if (f.rfind("--label", 0) == 0) parseLabelOption(a, f, value(i, f.c_str()));
         else if (f == "--layers") a.layers = true;
         else if (f.rfind("--turntable", 0) == 0 || f == "--fps") parseTurntableOption(a, f, value(i, f.c_str()));
+        else if (f == "--sweep") a.sweeps.push_back(parseSweep(value(i, "--sweep")));
+        else if (f == "--animation") {
+            a.animation = value(i, "--animation");
+            if (!a.turntable) a.turntable = halo::Turntable{};
+        }
         else if (f == "--no-halos") a.noHalos = true;
         else if (f == "--cpu-reference") a.cpu = true;
         else if (f == "--quiet" || f == "-q") a.quiet = true;
@@ -383,6 +440,9 @@ Args parse(int argc, char** argv) {
     if (!a.labelTables.empty() && a.labels.empty()) throw UsageError{"--label-table needs --labels FILE"};
     if (!a.help && !a.listPresets && a.info.empty() && a.labelInfo.empty() && a.listSeries.empty() && a.out.empty())
         throw UsageError{"--out FILE is required (see --help)"};
+    if (!a.sweeps.empty() && !a.turntable) throw UsageError{"--sweep needs an animation: --turntable N or --animation FILE"};
+    if (!a.animation.empty() && a.turntableOptions)
+        throw UsageError{"--animation: give frames, axis, degrees and fps in the animation file, not also as --turntable options"};
     if (a.turntable) {
         if (!a.out.empty() && !halo::isVideoPath(a.out) && !halo::isFramePattern(a.out))
             throw UsageError{"--turntable: --out is an .mp4 or a frame pattern with %d or %04d (e.g. frames/ct_%04d.png), not '" + a.out + "'"};
@@ -515,7 +575,19 @@ int main(int argc, char** argv) {
             halo::Renderer r(ctx->loader());
             r.setVolume(volume);
             r.setLabels(labels);
-            if (a.turntable) return renderTurntableToFile(a, scene, r);
+            if (a.turntable) {
+                halo::Turntable t = *a.turntable;
+                try {
+                    if (!a.animation.empty()) t = halo::readAnimationFile(a.animation);
+                    t.sweeps.insert(t.sweeps.end(), a.sweeps.begin(), a.sweeps.end());
+                    halo::resolveKeyViews(t, scene, *volume);
+                    halo::validateAnimation(t, scene);
+                } catch (const halo::InputError& e) {
+                    std::cerr << "halo-render: " << e.what() << "\n";
+                    return kInput;
+                }
+                return renderTurntableToFile(a, scene, r, t);
+            }
             if (a.layers) return renderLayersToFile(a, scene, r, progress);
             const halo::TileLayout tl = halo::tileLayout(scene, scene.width, scene.height, a.tile);
             if (tl.tiled()) return renderTiledToFile(a, scene, r, tl, progress);

@@ -23,7 +23,7 @@ bool MainWindow::exportTurntable(const TurntableOptions& o, QString* error) {
     if (!view_->ready()) return fail(view_->contextError());
     if (!model_->volume()) return fail(tr("there is no volume to render"));
     try {
-        halo::validateTurntable(o.turntable);
+        halo::validateAnimation(o.turntable, s);
     } catch (const std::exception& e) {
         return fail(QString::fromStdString(e.what()));
     }
@@ -45,9 +45,16 @@ void MainWindow::exportTurntableInteractive() {
         o.width = (s.width + 1) / 2 * 2;  // even, as H.264 needs
         o.height = (s.height + 1) / 2 * 2;
     }
+    o.camera = s.camera;  // a key added now is this view
+    o.haloNames.clear();
+    for (const halo::HaloParams& h : s.halos) o.haloNames << QString::fromStdString(h.name);
     TurntableDialog dlg(o, this);
-    if (dlg.exec() != QDialog::Accepted) return;
+    const bool accepted = dlg.exec() == QDialog::Accepted;
     o = dlg.options();
+    if (!accepted) {
+        lastTurntable_ = o;  // the keys added and the settings typed stay for the next time
+        return;
+    }
     lastTurntable_ = o;
     rememberFolder("figure", o.path);
     exportTurntable(o);

@@ -40,18 +40,6 @@ glm::dvec3 turntableAxis(const Turntable& t, const Scene& scene) {
     return glm::normalize(scene.camera.rotation * glm::dvec3(0, 1, 0));
 }
 
-Scene turntableFrame(const Scene& scene, const Turntable& t, int i) {
-    Scene s = scene;
-    const double angle = glm::radians(t.degrees * double(i) / double(std::max(1, t.frames)));
-    const glm::dquat q = glm::angleAxis(angle, turntableAxis(t, scene));
-    s.camera.rotation = glm::normalize(q * scene.camera.rotation);
-    return s;
-}
-
-std::string turntableJson(const Turntable& t) {
-    return nlohmann::json{{"turntable", {{"frames", t.frames}, {"axis", t.axis}, {"degrees", t.degrees}, {"fps", t.fps}}}}.dump();
-}
-
 namespace {
 // The position and width of the pattern's one %d / %0Nd; false when it has none or more.
 bool findPattern(const std::string& out, std::size_t& at, std::size_t& len, int& width) {

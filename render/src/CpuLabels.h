@@ -11,12 +11,14 @@ namespace halo::cpu {
 
 // The label tables at a point: the entries of the labels of the 8 voxels around it (nearest
 // lookups, clamped at the edges) blended with the trilinear weights, so a label's boundary is a
-// smooth ramp of its weights (FramePlan.h, LabelRow). grad: the gradient of the blended h_l of the
-// four channels along the index axes i, j, k (per voxel).
+// smooth ramp of its weights (FramePlan.h, LabelRow). grad: the gradient of the blended h_l of
+// every channel along the index axes i, j, k (per voxel).
 struct LabelSample {
-    glm::dvec4 halo{1}, color{0};
+    LabelSample() { halo.fill(1.0); }
+    HaloValues halo;
+    glm::dvec4 color{0};
     double show = 1, solid = 0;
-    std::array<glm::dvec4, 3> grad{};
+    std::array<HaloValues, 3> grad{};
 };
 class LabelSampler {
 public:
@@ -30,7 +32,7 @@ public:
         const glm::dvec3 f = glm::floor(u);
         const glm::dvec3 w = u - f;
         const glm::ivec3 i0(f);
-        s.halo = glm::dvec4(0);
+        s.halo.fill(0.0);
         s.show = 0;
         const std::size_t n = std::size_t(plan_.labelCount);
         for (int c = 0; c < 8; ++c) {
@@ -38,11 +40,13 @@ public:
             const std::size_t l = std::size_t(map_->at(i0.x + dx, i0.y + dy, i0.z + dz));
             const glm::dvec3 t(dx ? w.x : 1 - w.x, dy ? w.y : 1 - w.y, dz ? w.z : 1 - w.z);
             const double wt = t.x * t.y * t.z;
-            const glm::dvec4 h = plan_.labelTable[kLabelRowHalo * n + l];
-            s.grad[0] += (dx ? 1.0 : -1.0) * t.y * t.z * h;
-            s.grad[1] += (dy ? 1.0 : -1.0) * t.x * t.z * h;
-            s.grad[2] += (dz ? 1.0 : -1.0) * t.x * t.y * h;
-            s.halo += wt * h;
+            for (int j = 0; j < plan_.groups * kHaloGroupSize; ++j) {
+                const double h = plan_.labelTable[(kLabelRowHalo + j / kHaloGroupSize) * n + l][j % kHaloGroupSize];
+                s.grad[0][j] += (dx ? 1.0 : -1.0) * t.y * t.z * h;
+                s.grad[1][j] += (dy ? 1.0 : -1.0) * t.x * t.z * h;
+                s.grad[2][j] += (dz ? 1.0 : -1.0) * t.x * t.y * h;
+                s.halo[j] += wt * h;
+            }
             s.color += wt * plan_.labelTable[kLabelRowColor * n + l];
             s.show += wt * plan_.labelTable[kLabelRowShow * n + l].r;
             s.solid += wt * plan_.labelTable[kLabelRowShow * n + l].g;

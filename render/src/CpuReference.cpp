@@ -184,8 +184,8 @@ public:
           solid_(plan_.labelSolid && options.labels ? Sampler(volume.dims(), solidLabelField(*options.labels, plan_)) : Sampler()), w_(width), h_(height), np_(std::size_t(width) * height),
           threads_(options.threads > 0 ? options.threads : std::max(1, int(std::thread::hardware_concurrency()))),
           spacing_(volume.spacing()), texStep_(1.0 / glm::dvec3(fs_.dims)), eyeToWorld_(glm::inverse(fs_.view)),
-          worldToEye3_(glm::dmat3(fs_.view)), color_(np_, glm::dvec4(0)), seed_(np_, glm::dvec4(0)),
-          acc_(np_, glm::dvec4(0)), field_(np_, glm::dvec4(0)) {
+          worldToEye3_(glm::dmat3(fs_.view)), nc_(plan_.groups * kHaloGroupSize), color_(np_, glm::dvec4(0)),
+          seed_(np_ * nc_, 0.0), acc_(np_ * nc_, 0.0), field_(np_ * nc_, 0.0) {
         setupRays();
         for (int j = 0; j < kMaxHalos; ++j)
             if (plan_.profileFilter && plan_.halos[j].active)
@@ -203,41 +203,44 @@ private:
     void rayChunk(std::size_t pi, int kBegin, int kEnd);
     glm::dvec3 gradientAt(const glm::dvec3& p) const;
     double cutWeight(const glm::dvec3& pTex, const glm::dvec3& pEye) const;
-    // h_v and h_p of the four channels at a point, and whether it can seed at all.
+    // h_v and h_p of every channel at a point, and whether it can seed at all.
     struct SeedGate {
-        glm::dvec4 hv{0}, hp{0};
+        HaloValues hv{}, hp{};
         double weight = 1;  // the cut weight
         bool live = false;
     };
     SeedGate seedGate(double f, double tfAlpha, const glm::dvec3& pWorld, double weight) const;
-    void seedAt(const Ray& r, const SeedGate& gate, const glm::dvec3& g, const LabelSample& ls, glm::dvec4& S) const;
+    void seedAt(const Ray& r, const SeedGate& gate, const glm::dvec3& g, const LabelSample& ls, double* S) const;
     // Generation: the field of S for every active channel, queued for the depth window.
     void generation();
     // The seeds averaged over each field pixel of a reduced field (into reducedSeed_).
     void reduceSeeds();
     // Update: running max of the masked field; emissive increments in channel order.
     /// Applies a field generated after chunk `chunk` (its depth fade: FramePlan::depthFadeStrengths).
-    void update(const std::vector<glm::dvec4>& field, int chunk);
+    void update(const std::vector<double>& field, int chunk);
     Image finalPass() const;
     // A halo channel's profile at intensity t, filtered over the footprint w when the plan says.
     glm::dvec4 profile(int j, double t, double w) const {
         return plan_.profileFilter ? mapProfileFiltered(profileIntegral_[std::size_t(j)], plan_.halos[j], t, w)
                                    : mapProfile(plan_.halos[j], t);
     }
-    // The intensity image `img` spans within pixel (x, y), channel j: half the central
-    // differences' length, clamped at the frame's edges (fieldFootprint in common.glsl).
-    double footprint(const std::vector<glm::dvec4>& img, int x, int y, int j) const {
-        auto at = [&](int u, int v) { return img[std::size_t(std::clamp(v, 0, h_ - 1)) * w_ + std::clamp(u, 0, w_ - 1)][j]; };
+    // The intensity image `img` (nc_ channels a pixel) spans within pixel (x, y), channel j: half
+    // the central differences' length, clamped at the frame's edges (fieldFootprint in common.glsl).
+    double footprint(const std::vector<double>& img, int x, int y, int j) const {
+        auto at = [&](int u, int v) {
+            return img[(std::size_t(std::clamp(v, 0, h_ - 1)) * w_ + std::clamp(u, 0, w_ - 1)) * nc_ + j];
+        };
         const double dx = at(x + 1, y) - at(x - 1, y), dy = at(x, y + 1) - at(x, y - 1);
         return 0.5 * std::sqrt(dx * dx + dy * dy);
     }
-    // A reduced field's value at frame pixel (x, y): bilinear at the pixel's centre in field
-    // pixels, clamped at the edges (GL: texture() with GL_LINEAR and CLAMP_TO_EDGE).
-    template <class T> T bilinearField(const std::vector<T>& f, int x, int y) const {
+    // A reduced field's value at frame pixel (x, y), channel j of `stride` a pixel: bilinear at
+    // the pixel's centre in field pixels, clamped at the edges (GL: texture() with GL_LINEAR and
+    // CLAMP_TO_EDGE).
+    double bilinearField(const std::vector<double>& f, int x, int y, int stride = 1, int j = 0) const {
         const HaloFieldLayout& L = plan_.field;
         const double fscale = L.scale();
         auto at = [&](int u, int v) {
-            return f[std::size_t(std::clamp(v, 0, L.height - 1)) * L.width + std::clamp(u, 0, L.width - 1)];
+            return f[(std::size_t(std::clamp(v, 0, L.height - 1)) * L.width + std::clamp(u, 0, L.width - 1)) * stride + j];
         };
         const double u = (x + 0.5) / fscale - 0.5, v = (y + 0.5) / fscale - 0.5;
         const int x0 = int(std::floor(u)), y0 = int(std::floor(v));
@@ -260,10 +263,12 @@ private:
     const glm::dvec3 spacing_, texStep_;
     const glm::dmat4 eyeToWorld_;
     const glm::dmat3 worldToEye3_;
+    const int nc_;  // halo channels a pixel: the plan's groups of four
     std::vector<Ray> rays_;
-    std::vector<glm::dvec4> color_, seed_, acc_, field_;
-    std::deque<std::pair<std::vector<glm::dvec4>, int>> pending_;  // fields waiting out the depth window, and their chunk
-    std::vector<glm::dvec4> reducedSeed_;
+    std::vector<glm::dvec4> color_;
+    std::vector<double> seed_, acc_, field_;  // nc_ a pixel
+    std::deque<std::pair<std::vector<double>, int>> pending_;  // fields waiting out the depth window, and their chunk
+    std::vector<double> reducedSeed_;
     std::array<std::vector<glm::dvec4>, kMaxHalos> profileIntegral_;  // the profile filter's tables
     int generations_ = 0;
 };
@@ -315,7 +320,7 @@ double CpuFrame::cutWeight(const glm::dvec3& pTex, const glm::dvec3& pEye) const
 CpuFrame::SeedGate CpuFrame::seedGate(double f, double tfAlpha, const glm::dvec3& pWorld, double weight) const {
     SeedGate s;
     s.weight = weight;
-    for (int j = 0; j < kMaxHalos; ++j) {
+    for (int j = 0; j < nc_; ++j) {
         const HaloChannel& h = plan_.halos[j];
         if (!h.active) continue;
         s.hv[j] = h.linked ? (plan_.tfMaxAlpha > 0 ? tfAlpha / plan_.tfMaxAlpha : 0.0) : h.params.valueInfluence.evaluate(f);
@@ -326,15 +331,15 @@ CpuFrame::SeedGate CpuFrame::seedGate(double f, double tfAlpha, const glm::dvec3
     return s;
 }
 
-// The seeds of the four halos at one point (its gate, world gradient), max-ed into S (Section
+// The seeds of every halo at one point (its gate, world gradient), max-ed into S (Section
 // 3.1; the edge term capped, docs/halo-pipeline.md).
 // A channel limited to labels is seeded by the edges of its h_l instead of the data's: edge term
 // min(1, |grad h_l|) times the contour term of h_l's normal (docs/halo-pipeline.md, "Label
 // influence"; slab.frag, labelSeedAt).
 void CpuFrame::seedAt(const Ray& r, const SeedGate& gate, const glm::dvec3& gData, const LabelSample& ls,
-                      glm::dvec4& S) const {
+                      double* S) const {
     if (!gate.live) return;
-    for (int j = 0; j < kMaxHalos; ++j) {
+    for (int j = 0; j < nc_; ++j) {
         const HaloChannel& h = plan_.halos[j];
         if (!h.active) continue;
         const bool byLabel = (plan_.labelMask >> j) & 1;
@@ -363,13 +368,13 @@ void CpuFrame::rayChunk(std::size_t pi, int kBegin, int kEnd) {
     const Ray& r = rays_[pi];
     const int ka = std::max(r.k0, kBegin), kb = std::min(r.k1, kEnd);
     glm::dvec4 I = color_[pi];
-    glm::dvec4 S = seed_[pi];
+    double* S = &seed_[pi * nc_];
     if (ka > kb || I.a >= plan_.termination) return;
     // Occlusive halo colours from the accumulated field (constant over the chunk).
     std::array<glm::dvec4, kMaxHalos> occ{};
-    for (int j = 0; j < kMaxHalos; ++j)
+    for (int j = 0; j < nc_; ++j)
         if (plan_.halos[j].active && !plan_.halos[j].emissive)
-            occ[j] = profile(j, acc_[pi][j], footprint(acc_, int(pi % std::size_t(w_)), int(pi / std::size_t(w_)), j));
+            occ[j] = profile(j, acc_[pi * nc_ + j], footprint(acc_, int(pi % std::size_t(w_)), int(pi / std::size_t(w_)), j));
     const double expo = (fs_.step / r.c) / fs_.unitLength;
     const int substeps = plan_.seedSubsteps;
     for (int k = ka; k <= kb; ++k) {
@@ -403,7 +408,7 @@ void CpuFrame::rayChunk(std::size_t pi, int kBegin, int kEnd) {
             rgb = glm::clamp(rgb * (L.ambient + L.diffuse * ndl) + glm::dvec3(L.specular * guardedPow(ndl, L.shininess)),
                              0.0, 1.0);
         }
-        for (int j = 0; j < kMaxHalos; ++j)
+        for (int j = 0; j < nc_; ++j)
             if (plan_.halos[j].active && !plan_.halos[j].emissive) rgb = glm::mix(rgb, glm::dvec3(occ[j]), occ[j].a);
         const double w = (1.0 - I.a) * a;
         I += glm::dvec4(rgb * w, w);
@@ -427,7 +432,6 @@ void CpuFrame::rayChunk(std::size_t pi, int kBegin, int kEnd) {
         if (I.a >= plan_.termination) break;
     }
     color_[pi] = I;
-    seed_[pi] = S;
 }
 
 void CpuFrame::slabPass(int kBegin, int kEnd) {
@@ -444,17 +448,17 @@ void CpuFrame::generation() {
     const HaloFieldLayout& layout = plan_.field;
     const int fq = layout.scaleQ64, fw = layout.width, fh = layout.height;
     if (fq != 64) reduceSeeds();
-    for (int j = 0; j < kMaxHalos; ++j) {
+    for (int j = 0; j < nc_; ++j) {
         if (!plan_.halos[j].active) continue;
         std::vector<double> s(std::size_t(fw) * fh);
-        for (std::size_t q = 0; q < s.size(); ++q) s[q] = fq == 64 ? seed_[q][j] : reducedSeed_[q][j];
+        for (std::size_t q = 0; q < s.size(); ++q) s[q] = fq == 64 ? seed_[q * nc_ + j] : reducedSeed_[q * nc_ + j];
         const std::vector<double> hf = generateHaloFieldCpu(s, fw, fh, layout.passes, plan_.halos[j].spread);
         if (fq == 64) {
-            for (std::size_t i = 0; i < np_; ++i) field_[i][j] = hf[i];
+            for (std::size_t i = 0; i < np_; ++i) field_[i * nc_ + j] = hf[i];
             continue;
         }
         for (int y = 0; y < h_; ++y)
-            for (int x = 0; x < w_; ++x) field_[std::size_t(y) * w_ + x][j] = bilinearField(hf, x, y);
+            for (int x = 0; x < w_; ++x) field_[(std::size_t(y) * w_ + x) * nc_ + j] = bilinearField(hf, x, y);
     }
     // The depth window: a field waits `lag` generations, then is masked by the seeds of then.
     pending_.emplace_back(field_, generations_);  // generation g follows chunk g
@@ -470,35 +474,39 @@ void CpuFrame::generation() {
 void CpuFrame::reduceSeeds() {
     const HaloFieldLayout& layout = plan_.field;
     const int q = layout.scaleQ64;
-    reducedSeed_.assign(std::size_t(layout.width) * layout.height, glm::dvec4(0));
-    std::vector<double> n(reducedSeed_.size(), 0.0);
+    const std::size_t nf = std::size_t(layout.width) * layout.height;
+    reducedSeed_.assign(nf * nc_, 0.0);
+    std::vector<double> n(nf, 0.0);
     for (int y = 0; y < h_; ++y)
         for (int x = 0; x < w_; ++x) {
             const std::size_t r = std::size_t(fieldPixelOf(y, q)) * layout.width + fieldPixelOf(x, q);
-            reducedSeed_[r] += seed_[std::size_t(y) * w_ + x];
+            for (int j = 0; j < nc_; ++j) reducedSeed_[r * nc_ + j] += seed_[(std::size_t(y) * w_ + x) * nc_ + j];
             n[r] += 1.0;
         }
-    for (std::size_t r = 0; r < n.size(); ++r) reducedSeed_[r] /= std::max(n[r], 1.0);
+    for (std::size_t r = 0; r < nf; ++r)
+        for (int j = 0; j < nc_; ++j) reducedSeed_[r * nc_ + j] /= std::max(n[r], 1.0);
 }
 
 // A reduced field is masked by the mean seeds of the generation just run (reduceSeeds), read
 // bilinearly; a full one by the seeds themselves.
-void CpuFrame::update(const std::vector<glm::dvec4>& fieldIn, int chunk) {
+void CpuFrame::update(const std::vector<double>& fieldIn, int chunk) {
     const int q = plan_.field.scaleQ64;
-    const glm::dvec4 fade = plan_.depthFadeStrengths(chunk), farMix = plan_.depthFadeColorMixes(chunk);
-    std::vector<glm::dvec4> accNew(np_);
+    const HaloValues fade = plan_.depthFadeStrengths(chunk), farMix = plan_.depthFadeColorMixes(chunk);
+    std::vector<double> accNew(np_ * nc_);
     for (std::size_t i = 0; i < np_; ++i) {
         const int px = int(i % std::size_t(w_)), py = int(i / std::size_t(w_));
-        const glm::dvec4 mask = q == 64 ? seed_[i] : bilinearField(reducedSeed_, px, py);
-        for (int j = 0; j < kMaxHalos; ++j)
-            accNew[i][j] = plan_.halos[j].active ? std::max(acc_[i][j], fade[j] * fieldIn[i][j] * (1.0 - mask[j])) : acc_[i][j];
+        for (int j = 0; j < nc_; ++j) {
+            const std::size_t c = i * nc_ + j;
+            const double mask = q == 64 ? seed_[c] : bilinearField(reducedSeed_, px, py, nc_, j);
+            accNew[c] = plan_.halos[j].active ? std::max(acc_[c], fade[j] * fieldIn[c] * (1.0 - mask)) : acc_[c];
+        }
     }
     for (std::size_t i = 0; i < np_; ++i) {
         const int px = int(i % std::size_t(w_)), py = int(i / std::size_t(w_));
-        for (int j = 0; j < kMaxHalos; ++j) {
+        for (int j = 0; j < nc_; ++j) {
             const HaloChannel& h = plan_.halos[j];
             if (!h.active || !h.emissive) continue;
-            const double aOld = acc_[i][j], aNew = accNew[i][j];
+            const double aOld = acc_[i * nc_ + j], aNew = accNew[i * nc_ + j];
             const bool filter = plan_.profileFilter;
             const double pOld = profile(j, aOld, filter ? footprint(acc_, px, py, j) : 0.0).a;
             glm::dvec4 mNew = profile(j, aNew, filter ? footprint(accNew, px, py, j) : 0.0);
@@ -540,12 +548,16 @@ Image CpuFrame::run(const CpuRenderOptions& options, CpuFrameBuffers* buffers) {
     }
     Image out = finalPass();
     if (buffers) {
-        auto flat = [&](const std::vector<glm::dvec4>& v) {
-            std::vector<double> o(np_ * 4);
-            for (std::size_t i = 0; i < np_; ++i)
-                for (int k = 0; k < 4; ++k) o[i * 4 + k] = v[i][k];
+        // Group by group, 4 channels a pixel (the layers of the GL images).
+        auto flat = [&](const std::vector<double>& v) {
+            std::vector<double> o(np_ * nc_);
+            for (int g = 0; g < plan_.groups; ++g)
+                for (std::size_t i = 0; i < np_; ++i)
+                    for (int k = 0; k < kHaloGroupSize; ++k)
+                        o[(std::size_t(g) * np_ + i) * kHaloGroupSize + k] = v[i * nc_ + g * kHaloGroupSize + k];
             return o;
         };
+        buffers->groups = plan_.groups;
         buffers->lastSeed = flat(seed_);
         buffers->lastField = flat(field_);
         buffers->accumulated = flat(acc_);

@@ -19,18 +19,19 @@ void planLabels(FramePlan& plan, const Scene& scene, const LabelMap& map) {
     plan.labelTable.assign(std::size_t(kLabelRows) * n, glm::dvec4(0));
     auto at = [&](int row, int i) -> glm::dvec4& { return plan.labelTable[std::size_t(row) * n + i]; };
     for (int i = 0; i < n; ++i) {
-        at(kLabelRowHalo, i) = glm::dvec4(1);
+        for (int g = 0; g < kMaxHaloGroups; ++g) at(kLabelRowHalo + g, i) = glm::dvec4(1);
         at(kLabelRowShow, i) = glm::dvec4(1, 0, 0, 0);
     }
     for (int j = 0; j < kMaxHalos; ++j) {
         HaloChannel& c = plan.halos[j];
         if (!c.active || !c.params.labelInfluence.enabled) continue;
-        for (int i = 0; i < n; ++i) at(kLabelRowHalo, i)[j] = 0;
+        const int row = kLabelRowHalo + j / kHaloGroupSize, k = j % kHaloGroupSize;
+        for (int i = 0; i < n; ++i) at(row, i)[k] = 0;
         bool any = false;
         for (const LabelWeight& w : c.params.labelInfluence.labels) {
             const int i = resolveLabel(map, w.name, w.value);
             if (i < 0) continue;
-            at(kLabelRowHalo, i)[j] = std::clamp(w.weight, 0.0, 1.0);
+            at(row, i)[k] = std::clamp(w.weight, 0.0, 1.0);
             any = any || w.weight > 0;
         }
         if (any) plan.labelMask |= 1 << j;
@@ -71,9 +72,11 @@ void planLabels(FramePlan& plan, const Scene& scene, const LabelMap& map) {
 void recountMasks(FramePlan& plan) {
     plan.occlusiveMask = plan.emissiveMask = 0;
     plan.valueTables = plan.directionTables = plan.anyFocus = plan.anyDepthFade = false;
+    plan.groups = 1;
     for (int j = 0; j < kMaxHalos; ++j) {
         const HaloChannel& c = plan.halos[j];
         if (!c.active) continue;
+        plan.groups = j / kHaloGroupSize + 1;
         (c.emissive ? plan.emissiveMask : plan.occlusiveMask) |= 1 << j;
         plan.valueTables |= c.needsValueTable;
         plan.directionTables |= c.needsDirectionTable;

@@ -133,6 +133,9 @@ inline std::string pathForFile(const std::string& p, const std::string& baseDir)
 
 // Label references, label influences and label settings (SceneIOLabels.cpp).
 LabelInfluence readLabelInfluence(Obj& o);
+/// A camera object as scenes and animation keys hold it (SceneIO.cpp).
+void readCamera(Obj& o, Camera& cam, ReadReport& local);
+json writeCamera(const Camera& c);
 json writeLabelInfluence(const LabelInfluence& li);
 /// "labels": with `files`, the label map's path and tables (scenes), resolved against baseDir.
 void readLabelSettings(Obj& root, LabelSettings& ls, const std::string& baseDir, bool files);

@@ -25,6 +25,7 @@ std::vector<std::string> shaderConstantDefines() {
     auto f = [](const char* n, double v) { return std::string(n) + " " + floatLiteral(v); };
     return {
         i("MAX_HALOS", kMaxHalos),
+        i("MAX_HALO_GROUPS", kMaxHaloGroups),
         i("TF_SIZE", kTfSize),
         i("HV_SIZE", kHvSize),
         i("HD_SIZE", kHdSize),

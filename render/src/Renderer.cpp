@@ -174,7 +174,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     d.ctx.rect = coveredRect(clipped, 2.0 + reach);
     d.ctx.passes = 0;
     // 3. Targets, slice ranges and programs.
-    d.targets.ensure(width, height);
+    d.targets.ensure(width, height, plan.groups);
     if (plan.anyHalo()) {
         d.targets.ensureField(plan.field);
         d.targets.ensureDepthWindow(plan.lag);
@@ -242,7 +242,8 @@ Image Renderer::readImage() const {
 HaloBuffers Renderer::readHaloBuffers() const {
     const pipeline::FrameTargets& t = d_->targets;
     HaloBuffers b;
-    const std::size_t n = std::size_t(t.width()) * t.height() * 4;
+    b.groups = t.groups();
+    const std::size_t n = std::size_t(t.width()) * t.height() * 4 * std::size_t(b.groups);
     auto read = [&](GLuint t, std::vector<float>& v) {
         v.resize(n);
         if (n) glGetTextureImage(t, 0, GL_RGBA, GL_FLOAT, GLsizei(n * sizeof(float)), v.data());
@@ -250,7 +251,7 @@ HaloBuffers Renderer::readHaloBuffers() const {
     read(t.seed.id(), b.seed);
     b.fieldWidth = t.fieldLayout().width;
     b.fieldHeight = t.fieldLayout().height;
-    b.field.resize(std::size_t(b.fieldWidth) * b.fieldHeight * 4);
+    b.field.resize(std::size_t(b.fieldWidth) * b.fieldHeight * 4 * std::size_t(b.groups));
     if (!b.field.empty() && t.lastField)
         glGetTextureImage(t.lastField, 0, GL_RGBA, GL_FLOAT, GLsizei(b.field.size() * sizeof(float)), b.field.data());
     read(t.acc[t.ai].id(), b.accumulated);
@@ -275,17 +276,17 @@ std::vector<float> Renderer::generateHaloField(const std::vector<float>& seedRGB
     Impl& d = *d_;
     if (seedRGBA.size() != std::size_t(w) * h * 4) throw RenderError("seed image size mismatch");
     gl::FramebufferGuard guard;
-    d.targets.ensure(w, h);
+    d.targets.ensure(w, h, 1);
     HaloFieldLayout layout = haloFieldLayout(HaloSharedSettings{}, w, h);
     layout.passes = std::clamp(passes, 0, 16);
     d.targets.ensureField(layout);
-    glTextureSubImage2D(d.targets.seed.id(), 0, 0, 0, w, h, GL_RGBA, GL_FLOAT, seedRGBA.data());
+    glTextureSubImage3D(d.targets.seed.id(), 0, 0, 0, 0, w, h, 1, GL_RGBA, GL_FLOAT, seedRGBA.data());
     glBindVertexArray(d.ctx.vao.id());
     glViewport(0, 0, w, h);
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_BLEND);
     const GLuint field = pipeline::HaloPasses::generate(d.ctx, d.targets, d.targets.seed.id(), layout.passes,
-                                                        glm::dvec4(spread));
+                                                        {spread});
     std::vector<float> out(seedRGBA.size());
     glGetTextureImage(field, 0, GL_RGBA, GL_FLOAT, GLsizei(out.size() * sizeof(float)), out.data());
     gl::checkError("generating a halo field");

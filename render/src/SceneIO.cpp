@@ -27,6 +27,45 @@ using nlohmann::json;
 
 using namespace sceneio;
 
+namespace sceneio {
+
+void readCamera(Obj& o, Camera& cam, ReadReport& local) {
+    const Ctx& c = o.ctx();
+    const std::string proj = o.string("projection", "orthographic");
+    if (proj == "orthographic") cam.projection = Projection::Orthographic;
+    else if (proj == "perspective") cam.projection = Projection::Perspective;
+    else c.fail(o.sub("projection"), "'" + proj + "' is not 'orthographic' or 'perspective'");
+    if (o.has("view")) {
+        const std::string vn = o.string("view", "");
+        StandardView sv;
+        if (!parseStandardView(vn, sv)) c.fail(o.sub("view"), "'" + vn + "' is not a standard view (anterior, posterior, left, right, superior, inferior)");
+        local.standardView = vn;
+    }
+    cam.target = o.vec<3>("target", cam.target, -1e6, 1e6);
+    if (o.has("rotation")) {
+        const glm::dvec4 q = o.checkVec<4>(o.at("rotation"), o.sub("rotation"), -1e6, 1e6);
+        const double len = glm::length(q);
+        if (!(len > 1e-9)) c.fail(o.sub("rotation"), "a zero quaternion is not a rotation");
+        cam.rotation = glm::dquat(q.x / len, q.y / len, q.z / len, q.w / len);
+        local.hasRotation = true;
+    }
+    cam.distance = o.number("distance", cam.distance, 0, 1e7, true);
+    cam.fovYDeg = o.number("fovY", cam.fovYDeg, 0.1, 170);
+    cam.orthoHeight = o.number("orthoHeight", cam.orthoHeight, 0, 1e7, true);
+    local.hasCameraSize = o.has("distance") || o.has("orthoHeight");
+}
+
+json writeCamera(const Camera& c) {
+    return {{"projection", c.projection == Projection::Perspective ? "perspective" : "orthographic"},
+            {"target", vecJson<3>(c.target)},
+            {"rotation", {c.rotation.w, c.rotation.x, c.rotation.y, c.rotation.z}},
+            {"distance", c.distance},
+            {"fovY", c.fovYDeg},
+            {"orthoHeight", c.orthoHeight}};
+}
+
+} // namespace sceneio
+
 namespace {
 
 ColorRamp readRamp(Obj& o, const std::string& k, const ColorRamp& def) {
@@ -174,12 +213,17 @@ json writeHalo(const HaloParams& h) {
     return j;
 }
 
-std::vector<HaloParams> readHalos(Obj& o) {
+// Files before scene version 7 (preset version 5) were written with at most four halos.
+constexpr int kMaxHalosBeforeGroups = 4;
+
+std::vector<HaloParams> readHalos(Obj& o, bool groups) {
     std::vector<HaloParams> out;
     if (!o.has("halos")) return out;
     const json& arr = arrayAt(o, "halos");
-    if (arr.size() > std::size_t(kMaxHalos))
-        o.ctx().fail(o.sub("halos"), std::to_string(arr.size()) + " halos; at most " + std::to_string(kMaxHalos));
+    const int most = groups ? kMaxHalos : kMaxHalosBeforeGroups;
+    if (arr.size() > std::size_t(most))
+        o.ctx().fail(o.sub("halos"), std::to_string(arr.size()) + " halos; at most " + std::to_string(most) +
+                                         (groups ? "" : " in a file of this version"));
     for (std::size_t i = 0; i < arr.size(); ++i)
         out.push_back(readHalo(arr[i], o.sub("halos") + "[" + std::to_string(i) + "]", o.ctx()));
     return out;
@@ -249,28 +293,7 @@ Scene sceneFromJson(const std::string& text, const std::string& origin, const st
         if (root.has("camera")) {
             Obj o(root.at("camera"), "$.camera", c);
             local.hasCamera = true;
-            const std::string proj = o.string("projection", "orthographic");
-            if (proj == "orthographic") s.camera.projection = Projection::Orthographic;
-            else if (proj == "perspective") s.camera.projection = Projection::Perspective;
-            else c.fail("$.camera.projection", "'" + proj + "' is not 'orthographic' or 'perspective'");
-            if (o.has("view")) {
-                const std::string vn = o.string("view", "");
-                StandardView sv;
-                if (!parseStandardView(vn, sv)) c.fail("$.camera.view", "'" + vn + "' is not a standard view (anterior, posterior, left, right, superior, inferior)");
-                local.standardView = vn;
-            }
-            s.camera.target = o.vec<3>("target", s.camera.target, -1e6, 1e6);
-            if (o.has("rotation")) {
-                const glm::dvec4 q = o.checkVec<4>(o.at("rotation"), o.sub("rotation"), -1e6, 1e6);
-                const double len = glm::length(q);
-                if (!(len > 1e-9)) c.fail("$.camera.rotation", "a zero quaternion is not a rotation");
-                s.camera.rotation = glm::dquat(q.x / len, q.y / len, q.z / len, q.w / len);
-                local.hasRotation = true;
-            }
-            s.camera.distance = o.number("distance", s.camera.distance, 0, 1e7, true);
-            s.camera.fovYDeg = o.number("fovY", s.camera.fovYDeg, 0.1, 170);
-            s.camera.orthoHeight = o.number("orthoHeight", s.camera.orthoHeight, 0, 1e7, true);
-            local.hasCameraSize = o.has("distance") || o.has("orthoHeight");
+            readCamera(o, s.camera, local);
         }
         if (root.has("render")) {
             Obj r(root.at("render"), "$.render", c);
@@ -339,7 +362,7 @@ Scene sceneFromJson(const std::string& text, const std::string& origin, const st
             // Version 2 put halo widths in frame pixels unless it said otherwise: at the saved
             // output size the look is the same, and other sizes now scale it (version 3).
             s.haloSettings = readHaloSettings(root, version >= 3 ? kDefaultReferenceSize : std::min(s.width, s.height));
-            s.halos = readHalos(root);
+            s.halos = readHalos(root, version >= 7);
         }
         readLabelSettings(root, s.labels, baseDir, true);  // version 4; older files have none
         // Version 1 has no halos: any "halos" key is reported as unknown by Obj.
@@ -367,13 +390,7 @@ std::string sceneToJson(const Scene& s, const std::string& baseDir) {
     if (!s.volume.orientation.empty()) j["volume"]["orientation"] = s.volume.orientation;
     if (!s.transferFunction.points().empty())
         j["transferFunction"] = {{"points", writeRamp(s.transferFunction)}};
-    const Camera& c = s.camera;
-    j["camera"] = {{"projection", c.projection == Projection::Perspective ? "perspective" : "orthographic"},
-                   {"target", vecJson<3>(c.target)},
-                   {"rotation", {c.rotation.w, c.rotation.x, c.rotation.y, c.rotation.z}},
-                   {"distance", c.distance},
-                   {"fovY", c.fovYDeg},
-                   {"orthoHeight", c.orthoHeight}};
+    j["camera"] = writeCamera(s.camera);
     const RenderSettings& r = s.render;
     j["render"] = {{"sampleDistance", r.sampleDistance},
                    {"shading", r.shading},
@@ -427,8 +444,8 @@ HaloPreset presetFromJson(const std::string& text, const std::string& origin, Re
         p.name = root.string("name", "");
         p.description = root.string("description", "");
         p.settings = readHaloSettings(root, kDefaultReferenceSize);  // version 1: made at the default size
-        p.halos = readHalos(root);
-        if (p.halos.empty()) c.fail("$.halos", "a preset needs one to four halos");
+        p.halos = readHalos(root, version >= 5);
+        if (p.halos.empty()) c.fail("$.halos", "a preset needs at least one halo");
         if (root.has("render")) {
             Obj r(root.at("render"), "$.render", c);
             if (r.has("shading")) { p.hasShading = true; p.shading = r.boolean("shading", true); }

@@ -3,13 +3,16 @@
 #include "halo/Error.h"
 #include "halo/Renderer.h"
 #include "halo/SceneIO.h"
+#include "halo/Volume.h"
 
 #include <memory>
 
 namespace halo {
 
-void renderTurntable(Renderer& r, const Scene& scene, const Turntable& t, const TurntableOutput& out) {
-    validateTurntable(t);
+void renderTurntable(Renderer& r, const Scene& scene, const Turntable& animation, const TurntableOutput& out) {
+    Turntable t = animation;
+    if (r.volume()) resolveKeyViews(t, scene, *r.volume());
+    validateAnimation(t, scene);
     const bool video = isVideoPath(out.path);
     if (!video && !isFramePattern(out.path))
         throw InputError(out.path + ": a turntable goes to an .mp4 or a frame pattern with %d or %04d and an image "

@@ -22,6 +22,10 @@
 #include <QPushButton>
 #include <QTest>
 #include <QUndoStack>
+#include <QComboBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QSpinBox>
 
 #include <algorithm>
 #include <cmath>
@@ -359,6 +363,45 @@ private slots:
         const halo::Image f1 = halo::readImage((outDir() + "/studio-turn/f_01.png").toStdString(), &json);
         QCOMPARE(f1.width, 64);
         QVERIFY(halo::sceneFromJson(json, "f_01.png").camera == halo::turntableFrame(w.model()->scene(), t.turntable, 1).camera);
+        // Keyframes and a sweep, set in the dialog: two keys (the view, then the view orbited),
+        // the first halo's opacity from 0 to 1.
+        {
+            TurntableOptions d = t;
+            d.turntable.frames = 3;
+            d.camera = w.model()->scene().camera;
+            d.haloNames = {"first"};
+            TurntableDialog dlg(d);
+            dlg.findChild<QSpinBox*>("keyFrame")->setValue(0);
+            dlg.addKey();
+            halo::Camera turned = d.camera;
+            turned.orbit(90, 0);
+            TurntableOptions d2 = dlg.options();
+            QCOMPARE(int(d2.turntable.keys.size()), 1);
+            d2.camera = turned;
+            TurntableDialog dlg2(d2);
+            dlg2.findChild<QSpinBox*>("keyFrame")->setValue(2);
+            dlg2.addKey();
+            auto* halo = dlg2.findChild<QComboBox*>("sweepHalo");
+            halo->setCurrentIndex(1);
+            dlg2.findChild<QLineEdit*>("sweepFrom")->setText("0");
+            dlg2.findChild<QLineEdit*>("sweepTo")->setText("1");
+            QVERIFY(dlg2.findChild<QLabel*>("keysLabel")->text().contains("0, 2"));
+            TurntableOptions k = dlg2.options();
+            QCOMPARE(int(k.turntable.keys.size()), 2);
+            QCOMPARE(int(k.turntable.sweeps.size()), 1);
+            k.path = outDir() + "/studio-keys/k_%d.png";
+            QDir().mkpath(outDir() + "/studio-keys");
+            QVERIFY2(w.exportTurntable(k, &err), qPrintable(err));
+            std::string j2;
+            halo::readImage((outDir() + "/studio-keys/k_2.png").toStdString(), &j2);
+            const halo::Scene last = halo::sceneFromJson(j2, "k_2.png");
+            QVERIFY(last.camera == turned);
+            QCOMPARE(last.halos.at(0).opacityScale, 1.0);
+            // A sweep of a halo that is not there is refused with a message naming it.
+            k.turntable.sweeps[0].halo = 5;
+            QVERIFY(!w.exportTurntable(k, &err));
+            QVERIFY2(err.contains("halo 6 does not exist"), qPrintable(err));
+        }
         // An odd size for a video is refused with a message.
         t.path = outDir() + "/odd.mp4";
         t.width = 63;

@@ -428,14 +428,14 @@ private slots:
         panel.moveHalo(-1);
         QCOMPARE(m.currentHalo(), 1);
         QCOMPARE(m.scene().halos[1].name, std::string("Halo 2 copy"));
-        panel.addHalo();
-        panel.addHalo();  // a fifth is refused
+        for (int i = 3; i <= halo::kMaxHalos; ++i) panel.addHalo();  // the last is refused
         QCOMPARE(int(m.scene().halos.size()), halo::kMaxHalos);
         // Rename and disable through the list.
         panel.list()->item(0)->setText("Renamed");
         panel.list()->item(0)->setCheckState(Qt::Unchecked);
         QCOMPARE(m.scene().halos[0].name, std::string("Renamed"));
         QVERIFY(!m.scene().halos[0].enabled);
+        while (m.scene().halos.size() > 4) panel.removeHalo();
         panel.removeHalo();
         QCOMPARE(int(m.scene().halos.size()), 3);
         const int steps = m.undoStack()->count();

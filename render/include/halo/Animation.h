@@ -4,6 +4,7 @@
 // (H.264 through the FFmpeg libraries) for the frames.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -12,24 +13,71 @@
 
 namespace halo {
 
+class Volume;
+
+/// A halo setting swept linearly over an animation: `from` at frame 0, `to` at the last frame.
+/// Scalars use x; the focus point all three coordinates (world mm).
+struct HaloSweep {
+    int halo = 0;  ///< index into Scene::halos (files and the command line count from 1)
+    /// "opacity" (opacityScale, 0 to 100), "spread" (d, 0 to 1), "focusRadius" (mm, above 0) or
+    /// "focusPoint" (world mm; turns the halo's focus region on).
+    std::string parameter = "opacity";
+    glm::dvec3 from{0}, to{1, 0, 0};
+    bool operator==(const HaloSweep&) const = default;
+};
+/// The parameters a sweep may name.
+const std::vector<std::string>& sweepParameters();
+
+/// A camera keyframe: at frame `frame` the camera is `camera` (or, with `view` set, the scene's
+/// camera moved to that standard view: resolveKeyViews).
+struct CameraKey {
+    int frame = 0;
+    Camera camera;
+    std::string view;  ///< "anterior", ... ; empty: `camera` as given
+    bool operator==(const CameraKey&) const = default;
+};
+
+/// An animation: a turntable (the camera turned about an axis), or with camera keyframes the
+/// camera interpolated between them instead; either with halo sweeps.
 struct Turntable {
     int frames = 36;
     /// "up" (the camera's up at frame 0) or a patient axis: "S"/"I", "L"/"R", "P"/"A".
     std::string axis = "up";
     double degrees = 360;  ///< the whole turn; frame i is at i * degrees / frames
     int fps = 24;          ///< frames per second of a video
+    std::vector<HaloSweep> sweeps;
+    /// When not empty the camera follows these (sorted by frame) and does not turn.
+    std::vector<CameraKey> keys;
     bool operator==(const Turntable&) const = default;
 };
 
 /// Checks a turntable's settings; throws InputError naming the field otherwise.
 void validateTurntable(const Turntable& t);
+/// Checks the sweeps and keyframes against a scene (the halos exist, values in range, keys in
+/// order within the frames, one projection); throws InputError naming the sweep or key.
+void validateAnimation(const Turntable& t, const Scene& scene);
+/// Replaces each key's `view` by the scene's camera at that standard view of the volume.
+void resolveKeyViews(Turntable& t, const Scene& scene, const Volume& volume);
 /// The world direction of the turntable's axis for a scene (unit length).
 glm::dvec3 turntableAxis(const Turntable& t, const Scene& scene);
+/// The camera at (fractional) frame f between the keys: the rotation slerped, the target moved
+/// linearly, distance and orthographic height interpolated geometrically (a steady zoom), the
+/// field of view linearly; before the first key the first, after the last the last.
+Camera keyframeCamera(const std::vector<CameraKey>& keys, double f);
 /// The scene of frame i: its camera turned by i * degrees / frames about the axis through the
-/// camera's target. Nothing else changes.
+/// camera's target, or from the keys when there are any; the sweeps applied. Nothing else changes.
 Scene turntableFrame(const Scene& scene, const Turntable& t, int i);
-/// The animation settings as JSON (stored in the video's metadata beside the scene).
+/// The animation settings as JSON (stored in the video's metadata beside the scene; the body of
+/// an animation file).
 std::string turntableJson(const Turntable& t);
+/// Reads an animation file's JSON ({"format": "halo-studio-animation", "version": 1, "frames",
+/// "fps", "axis", "degrees", "sweeps": [{"halo": 1, "parameter": "opacity", "from": 0, "to": 1}],
+/// "keys": [{"frame": 0, "camera": {...as in a scene...}} or {"frame": 0, "view": "left"}]}).
+/// Throws InputError naming `origin` and the JSON path.
+Turntable animationFromJson(const std::string& text, const std::string& origin);
+Turntable readAnimationFile(const std::string& path);
+constexpr const char* kAnimationFormat = "halo-studio-animation";
+constexpr int kAnimationVersion = 1;
 
 /// Whether `out` names an MP4 video (by its extension, any case).
 bool isVideoPath(const std::string& out);

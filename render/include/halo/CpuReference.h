@@ -18,11 +18,13 @@ struct Scene;
 
 /// Every buffer of the frame, for tests that must check them all (NaN, range).
 struct CpuFrameBuffers {
-    /// Halo channels as 4 doubles a pixel (the RGBA of the GL images), bottom-up rows.
+    /// Halo channels group by group (the layers of the GL images), each 4 doubles a pixel,
+    /// bottom-up rows.
     std::vector<double> lastSeed;     ///< S (cumulative seeds) after the last chunk
     std::vector<double> lastField;    ///< H of the last generation
     std::vector<double> accumulated;  ///< running max of H (emissive and occlusive channels)
     int generations = 0;
+    int groups = 1;  ///< groups of four channels in the buffers (FramePlan::groups)
 };
 
 struct CpuRenderOptions {

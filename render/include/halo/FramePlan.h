@@ -19,15 +19,16 @@ struct Scene;
 /// Rows of the label tables (FramePlan::labelTable), each labelCount RGBA entries indexed by the
 /// label map's dense index.
 enum LabelRow {
-    kLabelRowHalo = 0,   ///< h_l of the four channels (1 for a channel without label influence)
-    kLabelRowColor = 1,  ///< rgb: the label's colour times its weight; a: that weight (how much it
+    kLabelRowColor = 0,  ///< rgb: the label's colour times its weight; a: that weight (how much it
                          ///< replaces the transfer function's colour)
-    kLabelRowShow = 2,   ///< r: multiplies the transfer function's opacity (0 hidden); g: the
+    kLabelRowShow = 1,   ///< r: multiplies the transfer function's opacity (0 hidden); g: the
                          ///< opacity the label has at least (LabelStyle::solid)
-    kLabelRows = 3
+    kLabelRowHalo = 2,   ///< row kLabelRowHalo + group: h_l of that group's four channels (1 for
+                         ///< a channel without label influence)
+    kLabelRows = kLabelRowHalo + kMaxHaloGroups
 };
 
-/// One halo channel of the frame (the RGBA channel j of the halo images).
+/// One halo channel of the frame (channel j % 4 of group j / 4 of the halo images).
 struct HaloChannel {
     bool active = false;         ///< enabled with an opacity scale above 0
     bool emissive = true;
@@ -46,6 +47,11 @@ struct FramePlan {
     FrameSetup setup;
     std::array<HaloChannel, kMaxHalos> halos;
     int occlusiveMask = 0, emissiveMask = 0;  ///< bit j: channel j is active and of that kind
+    /// Groups of four channels the frame's halo images hold: up to the last active channel's
+    /// (1 without halos). Groups beyond it are neither allocated nor computed.
+    int groups = 1;
+    /// The bits of `mask` that belong to group g (bit i: channel 4 g + i).
+    static int groupBits(int mask, int g) { return (mask >> (kHaloGroupSize * g)) & 0xF; }
     bool valueTables = false, directionTables = false, anyFocus = false;
     bool anyDepthFade = false;  ///< some active channel's halo fades with depth (DepthFade)
     int M = 1;             ///< slices per chunk (all of them when no halo is active)
@@ -73,6 +79,9 @@ struct FramePlan {
     int labelCount = 0;
     std::vector<glm::dvec4> labelTable;  ///< kLabelRows x labelCount, row-major
 
+    /// The row of label table entries for label i, table row `row` (LabelRow).
+    const glm::dvec4& labelEntry(int row, int i) const { return labelTable[std::size_t(row) * labelCount + i]; }
+
     /// Some label is solid (LabelStyle::solid): its surface is shaded with the normal of
     /// solidField, not the tissue's.
     bool labelSolid = false;
@@ -89,14 +98,15 @@ struct FramePlan {
         return setup.sliceCount > 0 ? 0.5 * (chunkFirst(g) + chunkLast(g) + 1) / setup.sliceCount : 0.0;
     }
     /// Per channel, the weight of the field and the colour mix of the generation after chunk g.
-    glm::dvec4 depthFadeStrengths(int g) const {
-        glm::dvec4 w(1.0);
+    HaloValues depthFadeStrengths(int g) const {
+        HaloValues w;
+        w.fill(1.0);
         for (int j = 0; j < kMaxHalos; ++j)
             if (halos[j].active) w[j] = depthFadeStrength(halos[j].params.depthFade, generationDepth(g));
         return w;
     }
-    glm::dvec4 depthFadeColorMixes(int g) const {
-        glm::dvec4 m(0.0);
+    HaloValues depthFadeColorMixes(int g) const {
+        HaloValues m{};
         for (int j = 0; j < kMaxHalos; ++j)
             if (halos[j].active && halos[j].emissive) m[j] = depthFadeColorMix(halos[j].params.depthFade, generationDepth(g));
         return m;

@@ -1,6 +1,6 @@
 #pragma once
 // The parameters of one volumetric halo (Bruckner & Groeller 2007, Section 3) and those shared
-// by the four halos of a scene. docs/halo-pipeline.md names the stages that use them.
+// by all halos of a scene. docs/halo-pipeline.md names the stages that use them.
 #include <algorithm>
 #include <array>
 #include <string>
@@ -99,7 +99,7 @@ struct HaloParams {
 /// The image size halo widths are defined at unless a scene says otherwise (the default output).
 constexpr int kDefaultReferenceSize = 512;
 
-/// Settings all four halos share.
+/// Settings all halos of a scene share.
 struct HaloSharedSettings {
     int slicesPerGeneration = 4;  ///< M
     int spreadingPasses = 4;      ///< N
@@ -118,7 +118,14 @@ struct HaloSharedSettings {
     bool operator==(const HaloSharedSettings&) const = default;
 };
 
-constexpr int kMaxHalos = 4;
+/// Halos a scene may have. They run in groups of four, the RGBA channels of one set of halo
+/// images (channel j is component j % 4 of group j / 4); a frame allocates and computes only the
+/// groups up to its last active halo.
+constexpr int kMaxHalos = 16;
+constexpr int kHaloGroupSize = 4;
+constexpr int kMaxHaloGroups = kMaxHalos / kHaloGroupSize;
+/// One number per halo channel.
+using HaloValues = std::array<double, kMaxHalos>;
 
 /// The number of generations a halo field waits: the depth window over the depth of one
 /// generation (M slices of the sample distance), rounded up.

@@ -60,10 +60,12 @@ struct RenderOptions {
     bool timeStages = false;
 };
 
-/// Halo buffers read back after a frame, 4 floats a pixel, bottom-up.
+/// Halo buffers read back after a frame: group by group (FramePlan::groups), 4 floats a pixel,
+/// bottom-up.
 struct HaloBuffers {
     std::vector<float> seed, field, accumulated;
     int fieldWidth = 0, fieldHeight = 0;  ///< the field's size (half the frame's at half resolution)
+    int groups = 1;                       ///< groups of four channels
 };
 
 class Renderer {

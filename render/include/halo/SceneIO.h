@@ -20,11 +20,14 @@ constexpr const char* kPresetFormat = "halo-studio-halo-preset";
 /// volume.series (the DICOM series picked from a folder or patient CD, by SeriesInstanceUID).
 /// Version 6: per halo "depthFade" (DepthFade: near, far, farStrength, farColor, colorAmount);
 /// older files have none.
-constexpr int kSceneVersion = 6;
+/// Version 7: up to 16 halos (kMaxHalos, run in groups of four); older files, written with at
+/// most four, read as before (a file of an older version with more is refused).
+constexpr int kSceneVersion = 7;
 /// Preset version 2: the same for presets; a version 1 preset was made at the default size.
 /// Preset version 3: label influences and label styles, by label name (an atlas's names).
 /// Preset version 4: per halo "depthFade".
-constexpr int kPresetVersion = 4;
+/// Preset version 5: up to 16 halos, as scene version 7.
+constexpr int kPresetVersion = 5;
 
 struct ReadReport {
     /// Unknown keys and other things that were accepted but worth telling ("$.camera.foo: unknown key").
@@ -49,7 +52,7 @@ std::string sceneToJson(const Scene& s, const std::string& baseDir = "");
 /// Writes atomically (temporary file in the same folder, then rename). Throws InputError.
 void writeSceneFile(const std::string& path, const Scene& s);
 
-/// A halo preset: one to four halos and the shared halo settings, without volume or camera.
+/// A halo preset: one to kMaxHalos halos and the shared halo settings, without volume or camera.
 struct HaloPreset {
     std::string name;
     std::string description;

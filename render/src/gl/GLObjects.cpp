@@ -52,6 +52,26 @@ Texture createTexture2D(int w, int h, GLenum internalFormat, bool linear) {
     return t;
 }
 
+Texture createTexture2DArray(int w, int h, int layers, GLenum internalFormat, bool linear) {
+    Texture t = createTexture(GL_TEXTURE_2D_ARRAY);
+    glTextureStorage3D(t.id(), 1, internalFormat, w, h, layers);
+    const GLint filter = linear ? GL_LINEAR : GL_NEAREST;
+    glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, filter);
+    glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, filter);
+    glTextureParameteri(t.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(t.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    return t;
+}
+
+Texture createLut1DArray(int n, int layers, bool repeat) {
+    Texture t = createTexture(GL_TEXTURE_1D_ARRAY);
+    glTextureStorage2D(t.id(), 1, GL_RGBA32F, n, layers);
+    glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(t.id(), GL_TEXTURE_WRAP_S, repeat ? GL_REPEAT : GL_CLAMP_TO_EDGE);
+    return t;
+}
+
 Texture createLut1D(int n, bool repeat) {
     Texture t = createTexture(GL_TEXTURE_1D);
     glTextureStorage1D(t.id(), 1, GL_RGBA32F, n);
@@ -68,18 +88,29 @@ void setLinearClamp3D(const Texture& t) {
         glTextureParameteri(t.id(), w, GL_CLAMP_TO_EDGE);
 }
 
-Framebuffer createFramebuffer(std::initializer_list<GLuint> textures) {
+Framebuffer createFramebuffer(const std::vector<Attachment>& attachments) {
     Framebuffer f = createFramebuffer();
     std::vector<GLenum> bufs;
-    for (GLuint t : textures) {
+    for (const Attachment& a : attachments) {
         const GLenum attachment = GLenum(GL_COLOR_ATTACHMENT0 + bufs.size());
-        glNamedFramebufferTexture(f.id(), attachment, t, 0);
+        if (a.layer < 0) glNamedFramebufferTexture(f.id(), attachment, a.texture, 0);
+        else glNamedFramebufferTextureLayer(f.id(), attachment, a.texture, 0, a.layer);
         bufs.push_back(attachment);
     }
     glNamedFramebufferDrawBuffers(f.id(), GLsizei(bufs.size()), bufs.data());
     const GLenum st = glCheckNamedFramebufferStatus(f.id(), GL_DRAW_FRAMEBUFFER);
     if (st != GL_FRAMEBUFFER_COMPLETE) throw RenderError("framebuffer incomplete (status " + hex(st) + ")");
     return f;
+}
+
+Framebuffer createFramebuffer(std::initializer_list<GLuint> textures) {
+    std::vector<Attachment> a;
+    for (GLuint t : textures) a.emplace_back(t);
+    return createFramebuffer(a);
+}
+
+void appendLayers(std::vector<Attachment>& to, GLuint arrayTexture, int layers) {
+    for (int l = 0; l < layers; ++l) to.emplace_back(arrayTexture, l);
 }
 
 FramebufferGuard::FramebufferGuard() {

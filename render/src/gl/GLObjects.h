@@ -6,6 +6,7 @@
 #include <initializer_list>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace halo::gl {
 
@@ -51,13 +52,27 @@ VertexArray createVertexArray();
 /// A 2D texture of `w` x `h` in `internalFormat`, clamped at the edges, nearest (or linear)
 /// filtering: the frame's render targets and halo fields.
 Texture createTexture2D(int w, int h, GLenum internalFormat = GL_RGBA32F, bool linear = false);
+/// A 2D array texture of `layers` layers of `w` x `h` (the halo images, one layer a group of
+/// four halo channels), clamped at the edges, nearest (or linear within a layer).
+Texture createTexture2DArray(int w, int h, int layers, GLenum internalFormat = GL_RGBA32F, bool linear = false);
 /// A 1D RGBA32F lookup table of `n` entries, linear, repeating (angles) or clamped.
 Texture createLut1D(int n, bool repeat);
+/// `layers` 1D RGBA32F lookup tables of `n` entries in one array texture (one a halo group).
+Texture createLut1DArray(int n, int layers, bool repeat);
 /// Trilinear filtering, clamped at the faces: how volume textures are sampled.
 void setLinearClamp3D(const Texture& t);
-/// A framebuffer with `textures` as colour attachments 0, 1, ... all drawn to. Throws
+/// A colour attachment: a texture, or one layer of an array texture.
+struct Attachment {
+    Attachment(GLuint t, int l = -1) : texture(t), layer(l) {}
+    GLuint texture;
+    int layer;  ///< -1: the whole texture
+};
+/// A framebuffer with `attachments` as colour attachments 0, 1, ... all drawn to. Throws
 /// RenderError if it is incomplete.
+Framebuffer createFramebuffer(const std::vector<Attachment>& attachments);
 Framebuffer createFramebuffer(std::initializer_list<GLuint> textures);
+/// Appends layers 0 .. layers - 1 of an array texture.
+void appendLayers(std::vector<Attachment>& to, GLuint arrayTexture, int layers);
 
 /// Restores the bound draw framebuffer and viewport on scope exit.
 class FramebufferGuard {

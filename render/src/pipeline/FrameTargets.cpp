@@ -6,22 +6,34 @@
 
 namespace halo::pipeline {
 
-void FrameTargets::ensure(int width, int height) {
-    if (width == w_ && height == h_) return;
+void FrameTargets::ensure(int width, int height, int groups) {
+    if (width == w_ && height == h_ && groups == groups_) return;
     w_ = width;
     h_ = height;
+    groups_ = groups;
+    const int G = groups_;
     for (int k = 0; k < 2; ++k) {
         color[k] = gl::createTexture2D(w_, h_);
-        acc[k] = gl::createTexture2D(w_, h_);
+        acc[k] = gl::createTexture2DArray(w_, h_, G);
     }
-    seed = gl::createTexture2D(w_, h_);
-    seedChunk = gl::createTexture2D(w_, h_);
-    mergeFbo = gl::createFramebuffer({seed.id()});
+    seed = gl::createTexture2DArray(w_, h_, G);
+    seedChunk = gl::createTexture2DArray(w_, h_, G);
+    std::vector<gl::Attachment> m;
+    gl::appendLayers(m, seed.id(), G);
+    mergeFbo = gl::createFramebuffer(m);
     out = gl::createTexture2D(w_, h_);
     for (int k = 0; k < 2; ++k) {
-        slabFbo[k] = gl::createFramebuffer({color[k].id(), seedChunk.id()});
-        slabMergeFbo[k] = gl::createFramebuffer({color[k].id(), seed.id()});
-        for (int c = 0; c < 2; ++c) updateFbo[k][c] = gl::createFramebuffer({acc[k].id(), color[c].id()});
+        std::vector<gl::Attachment> a = {color[k].id()}, b = {color[k].id()};
+        gl::appendLayers(a, seedChunk.id(), G);
+        gl::appendLayers(b, seed.id(), G);
+        slabFbo[k] = gl::createFramebuffer(a);
+        slabMergeFbo[k] = gl::createFramebuffer(b);
+        for (int c = 0; c < 2; ++c) {
+            std::vector<gl::Attachment> u;
+            gl::appendLayers(u, acc[k].id(), G);
+            u.emplace_back(color[c].id());
+            updateFbo[k][c] = gl::createFramebuffer(u);
+        }
     }
     sliceRange = gl::createTexture2D(w_, h_, GL_RG32I);
     tilesX = (w_ + kGenerationTile - 1) / kGenerationTile;
@@ -39,20 +51,27 @@ void FrameTargets::ensure(int width, int height) {
 // Halo field targets at 1/scale of the frame (bilinear when read at the frame's size).
 void FrameTargets::ensureField(const HaloFieldLayout& layout) {
     const bool same = layout.width == fw_ && layout.height == fh_ && layout.scaleQ64 == field_.scaleQ64 &&
-                      int(spread.size()) == std::max(1, layout.passes);
+                      int(spread.size()) == std::max(1, layout.passes) && fieldGroups_ == groups_;
     field_ = layout;
     if (same) return;
     fw_ = layout.width;
     fh_ = layout.height;
-    h0 = gl::createTexture2D(fw_, fh_, GL_RGBA32F, true);
+    fieldGroups_ = groups_;
+    const int G = groups_;
+    h0 = gl::createTexture2DArray(fw_, fh_, G, GL_RGBA32F, true);
     spread.clear();
     spreadFbo.clear();
     for (int k = 0; k < std::max(1, layout.passes); ++k) {
-        spread.push_back(gl::createTexture2D(fw_, fh_, GL_RGBA32F, true));
-        spreadFbo.push_back(gl::createFramebuffer({spread.back().id()}));
+        spread.push_back(gl::createTexture2DArray(fw_, fh_, G, GL_RGBA32F, true));
+        std::vector<gl::Attachment> a;
+        gl::appendLayers(a, spread.back().id(), G);
+        spreadFbo.push_back(gl::createFramebuffer(a));
     }
-    seedReduced = gl::createTexture2D(fw_, fh_, GL_RGBA32F, true);  // read bilinearly like the field
-    gradFbo = gl::createFramebuffer({h0.id(), seedReduced.id()});
+    seedReduced = gl::createTexture2DArray(fw_, fh_, G, GL_RGBA32F, true);  // read bilinearly like the field
+    std::vector<gl::Attachment> g;
+    gl::appendLayers(g, h0.id(), G);
+    gl::appendLayers(g, seedReduced.id(), G);
+    gradFbo = gl::createFramebuffer(g);
     pending.clear();
     pendingW_ = pendingH_ = 0;
     gl::checkError("allocating halo field targets");
@@ -61,7 +80,7 @@ void FrameTargets::ensureField(const HaloFieldLayout& layout) {
 void FrameTargets::ensureDepthWindow(int lag) {
     if (int(pending.size()) >= lag && pendingW_ == w_ && pendingH_ == h_) return;
     if (pendingW_ != w_ || pendingH_ != h_) pending.clear();
-    while (int(pending.size()) < lag) pending.push_back(gl::createTexture2D(fw_, fh_, GL_RGBA32F, true));
+    while (int(pending.size()) < lag) pending.push_back(gl::createTexture2DArray(fw_, fh_, groups_, GL_RGBA32F, true));
     pendingW_ = w_;
     pendingH_ = h_;
 }

@@ -1,5 +1,7 @@
 #pragma once
-// The images a frame works on, made when the frame size (or the field's) changes:
+// The images a frame works on, made when the frame size (or the field's, or the number of halo
+// groups) changes. Every halo image (A, S, the chunk's seeds, the field targets, the depth
+// window) is an array texture of one layer a group of four halo channels (FramePlan::groups):
 // - colour I and accumulated halo field A, each a ping-pong pair (a pass reads one, writes the other);
 // - the cumulative seed image S and the seeds of the current chunk;
 // - the halo field targets (H0, one target for each spreading pass's H_i, S at the field's
@@ -19,8 +21,8 @@ namespace halo::pipeline {
 
 class FrameTargets {
 public:
-    /// (Re)makes the frame targets for width x height.
-    void ensure(int width, int height);
+    /// (Re)makes the frame targets for width x height with `groups` layers of halo images.
+    void ensure(int width, int height, int groups = 1);
     /// (Re)makes the halo field targets for `layout`.
     void ensureField(const HaloFieldLayout& layout);
     /// Makes sure the depth window's ring holds `lag` fields of the field's size.
@@ -33,15 +35,16 @@ public:
 
     int width() const { return w_; }
     int height() const { return h_; }
+    int groups() const { return groups_; }
     const HaloFieldLayout& fieldLayout() const { return field_; }
 
     // Ping-pong: colour[ci] and acc[ai] hold the current images; a pass writes the others and
     // then flips its index.
     gl::Texture color[2], acc[2];
     int ci = 0, ai = 0;
-    gl::Framebuffer slabFbo[2];       ///< writes color[k] and seedChunk
-    gl::Framebuffer slabMergeFbo[2];  ///< writes color[k] and seed (the slab merges its seeds)
-    gl::Framebuffer updateFbo[2][2];  ///< [a][c]: writes acc[a] and color[c]
+    gl::Framebuffer slabFbo[2];       ///< writes color[k] and seedChunk's layers
+    gl::Framebuffer slabMergeFbo[2];  ///< writes color[k] and seed's layers (the slab merges its seeds)
+    gl::Framebuffer updateFbo[2][2];  ///< [a][c]: writes acc[a]'s layers and color[c]
     gl::Texture seed, seedChunk;
     gl::Framebuffer mergeFbo;         ///< writes seed
     gl::Texture h0, seedReduced;
@@ -57,8 +60,9 @@ public:
     GLuint lastField = 0;             ///< the texture holding the last generated field
 
 private:
-    int w_ = 0, h_ = 0;
+    int w_ = 0, h_ = 0, groups_ = 0;
     HaloFieldLayout field_;
+    int fieldGroups_ = 0;
     int fw_ = 0, fh_ = 0;
     int pendingW_ = 0, pendingH_ = 0;
     std::vector<std::int32_t> rangeData_;

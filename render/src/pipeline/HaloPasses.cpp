@@ -32,13 +32,15 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
     ring_.assign(std::size_t(std::max(0, plan.lag)), TileSet{});
     ringChunk_.assign(ring_.size(), 0);
     tiles_ = TileSet{};
-    glm::dvec4 active(0), opacity(0);
+    HaloValues active{}, opacity{}, spread{};
     for (int j = 0; j < kMaxHalos; ++j) {
         active[j] = plan.halos[j].active ? 1 : 0;
         opacity[j] = plan.halos[j].opacityScale;
-        spread_[j] = plan.halos[j].spread;
+        spread[j] = plan.halos[j].spread;
     }
-    std::vector<std::string> defs = {"EMI_MASK " + std::to_string(plan.emissiveMask)};
+    spread_ = perGroup(spread, plan.groups);
+    const std::string groups = "HALO_GROUPS " + std::to_string(plan.groups);
+    std::vector<std::string> defs = {groups, "EMI_MASK " + std::to_string(plan.emissiveMask)};
     if (plan.anyDepthFade) defs.push_back("DEPTH_FADE");
     if (plan.field.scaleQ64 != 64) defs.push_back("FIELD_SCALED");
     if (plan.profileFilter && plan.emissiveMask) defs.push_back("PROFILE_FILTER");
@@ -47,8 +49,8 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
     for (GLuint prog : {update_, updateTiles_}) {
         if (!prog) continue;
         const Uniforms u{prog};
-        u.v4("uActive", active);
-        u.v4("uOpacityScale", opacity);
+        u.v4s("uActive", perGroup(active, plan.groups));
+        u.v4s("uOpacityScale", perGroup(opacity, kMaxHaloGroups));
         u.f("uFieldScale", plan.field.scale());
         if (!plan.anyDepthFade) continue;
         glm::vec3 far[kMaxHalos] = {};
@@ -56,7 +58,7 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
         glProgramUniform3fv(prog, u.loc("uFarColor"), kMaxHalos, &far[0][0]);
     }
     if (limited_) return;  // the slab pass merges its own seeds
-    merge_ = ctx.shaders.program("fullscreen.vert", "halo_merge.frag");
+    merge_ = ctx.shaders.program("fullscreen.vert", "halo_merge.frag", {groups});
     Uniforms{merge_}.i("uTilesX", targets.tilesX);
     while (int(queries_.size()) < plan.chunks) {
         GLuint q = 0;
@@ -80,8 +82,8 @@ void HaloPasses::merge(int g) {
     glTextureBarrier();
 }
 
-GLuint HaloPasses::generate(PassContext& ctx, FrameTargets& t, GLuint seed, int n, glm::dvec4 spread, GLuint tiles,
-                            int tileVertices) {
+GLuint HaloPasses::generate(PassContext& ctx, FrameTargets& t, GLuint seed, int n, const std::vector<glm::vec4>& spread,
+                            GLuint tiles, int tileVertices) {
     const HaloFieldLayout& field = t.fieldLayout();
     if (n > int(t.spread.size())) throw RenderError("halo generation: " + std::to_string(n) + " passes, targets for " +
                                                     std::to_string(t.spread.size()));
@@ -93,16 +95,17 @@ GLuint HaloPasses::generate(PassContext& ctx, FrameTargets& t, GLuint seed, int 
         glDrawArrays(GL_TRIANGLES, 0, tileVertices);
         ++ctx.passes;
     };
-    const GLuint gp = ctx.shaders.program(vert, "halo_gradient.frag");
+    const std::vector<std::string> groups = {"HALO_GROUPS " + std::to_string(t.groups())};
+    const GLuint gp = ctx.shaders.program(vert, "halo_gradient.frag", groups);
     Uniforms{gp}.i("uScaleQ64", field.scaleQ64);
     Uniforms{gp}.i2("uFieldMax", {field.width - 1, field.height - 1});
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.gradFbo.id());
     glBindTextureUnit(kUnitSeed, seed);
     draw(gp);
     GLuint prev = t.h0.id();
-    const GLuint sp = ctx.shaders.program(vert, "halo_spread.frag");
+    const GLuint sp = ctx.shaders.program(vert, "halo_spread.frag", groups);
     const Uniforms u{sp};
-    u.v4("uSpread", spread);
+    u.v4s("uSpread", spread);
     glBindTextureUnit(kUnitH0, t.h0.id());
     // A limited generation: pass i writes its own target, so every H_i stays that of the
     // current S outside what it redraws. A whole-field one ping-pongs between two (fewer
@@ -120,9 +123,10 @@ GLuint HaloPasses::generate(PassContext& ctx, FrameTargets& t, GLuint seed, int 
 }
 
 void HaloPasses::copyRects(GLuint from, GLuint to, const std::vector<ScreenRect>& rects) const {
+    const int layers = targets_->groups();
     for (const ScreenRect& r : rects)
-        glCopyImageSubData(from, GL_TEXTURE_2D, 0, r.x0, r.y0, 0, to, GL_TEXTURE_2D, 0, r.x0, r.y0, 0, r.width(),
-                           r.height(), 1);
+        glCopyImageSubData(from, GL_TEXTURE_2D_ARRAY, 0, r.x0, r.y0, 0, to, GL_TEXTURE_2D_ARRAY, 0, r.x0, r.y0, 0,
+                           r.width(), r.height(), layers);
 }
 
 // `tiles` null: the whole rectangle, ping-pong. Otherwise only those tiles: A into the other
@@ -133,8 +137,8 @@ void HaloPasses::apply(GLuint field, const TileSet* tiles, int chunk) {
     if (tiles && tiles->rects.empty()) return;  // a skipped generation: its field is the last one
     if (plan_->anyDepthFade) {
         const Uniforms u{tiles ? updateTiles_ : update_};
-        u.v4("uFade", plan_->depthFadeStrengths(chunk));
-        u.v4("uFarMix", plan_->depthFadeColorMixes(chunk));
+        u.v4s("uFade", perGroup(plan_->depthFadeStrengths(chunk), plan_->groups));
+        u.v4s("uFarMix", perGroup(plan_->depthFadeColorMixes(chunk), plan_->groups));
     }
     glBindTextureUnit(kUnitField, field);
     glBindTextureUnit(kUnitAccumulated, t.acc[t.ai].id());
@@ -244,8 +248,8 @@ void HaloPasses::generation() {
             copyRects(field, t.pending[slot].id(), tiles_.rects);
             ring_[std::size_t(slot)] = tiles_;
         } else {
-            glCopyImageSubData(field, GL_TEXTURE_2D, 0, 0, 0, 0, t.pending[slot].id(), GL_TEXTURE_2D, 0, 0, 0, 0,
-                               layout.width, layout.height, 1);
+            glCopyImageSubData(field, GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, t.pending[slot].id(), GL_TEXTURE_2D_ARRAY, 0, 0,
+                               0, 0, layout.width, layout.height, t.groups());
         }
         ctx_->mark(&StageTimes::depthWindow);
     }

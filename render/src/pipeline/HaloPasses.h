@@ -44,11 +44,12 @@ public:
     /// Generations the queries let pass without work (read after the frame's glFinish).
     int skippedGenerations() const;
 
-    /// Gradient + N spreading passes from the texture `seed` (bound to its unit) into the
-    /// field targets; returns the texture holding H. The viewport must be the field's. With
-    /// `tiles` (a vertex array of `tileVertices` vertices) only those pixels are drawn.
-    static GLuint generate(PassContext& ctx, FrameTargets& targets, GLuint seed, int passes, glm::dvec4 spread,
-                           GLuint tiles = 0, int tileVertices = 0);
+    /// Gradient + N spreading passes from the array texture `seed` (bound to its unit) into the
+    /// field targets, every group at once; returns the texture holding H. `spread`: d, one vec4
+    /// a group. The viewport must be the field's. With `tiles` (a vertex array of
+    /// `tileVertices` vertices) only those pixels are drawn.
+    static GLuint generate(PassContext& ctx, FrameTargets& targets, GLuint seed, int passes,
+                           const std::vector<glm::vec4>& spread, GLuint tiles = 0, int tileVertices = 0);
 
 private:
     /// The tiles a limited generation redrew: triangles for the passes, rectangles for copies.
@@ -70,7 +71,7 @@ private:
     FrameTargets* targets_ = nullptr;
     const FramePlan* plan_ = nullptr;
     GLuint update_ = 0, updateTiles_ = 0, merge_ = 0;
-    glm::dvec4 spread_{0};
+    std::vector<glm::vec4> spread_;  // d, one vec4 a group
     std::vector<gl::Query> queries_;  // per chunk: did the merge grow S?
     GLuint lastQuery_ = 0;
     int generated_ = 0, generations_ = 0, skipped_ = 0;

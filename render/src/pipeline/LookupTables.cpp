@@ -9,25 +9,28 @@ namespace halo::pipeline {
 
 LookupTables::LookupTables() {
     tfTex_ = gl::createLut1D(kTfSize, false);
-    hvTex_ = gl::createLut1D(kHvSize, false);
-    hdTex_ = gl::createLut1D(kHdSize, true);
-    // Rows 0..3: the profiles; rows 4..7: their premultiplied integrals (the profile filter).
+    // One layer a group of four channels.
+    hvTex_ = gl::createLut1DArray(kHvSize, kMaxHaloGroups, false);
+    hdTex_ = gl::createLut1DArray(kHdSize, kMaxHaloGroups, true);
+    // Rows 0..kMaxHalos-1: the profiles; the next kMaxHalos rows: their premultiplied integrals
+    // (the profile filter).
     profileTex_ = gl::createTexture2D(kProfileSize, 2 * kMaxHalos, GL_RGBA32F, true);
 }
 
 void LookupTables::bake(const Scene& scene, const FramePlan& plan) {
     tf_ = scene.transferFunction.bake(kTfSize);
     glTextureSubImage1D(tfTex_.id(), 0, 0, kTfSize, GL_RGBA, GL_FLOAT, tf_.data());
-    hv_.assign(std::size_t(kHvSize) * 4, 1.0f);
-    hd_.assign(std::size_t(kHdSize) * 4, 1.0f);
+    hv_.assign(std::size_t(kHvSize) * kMaxHalos, 1.0f);
+    hd_.assign(std::size_t(kHdSize) * kMaxHalos, 1.0f);
     profile_.assign(std::size_t(kProfileSize) * 2 * kMaxHalos * 4, 0.0f);
     for (int j = 0; j < kMaxHalos; ++j) {
         const HaloChannel& c = plan.halos[j];
         if (!c.active) continue;
         const HaloParams& p = c.params;
-        for (int i = 0; i < kHvSize; ++i) hv_[i * 4 + j] = float(p.valueInfluence.evaluate(double(i) / (kHvSize - 1)));
+        for (int i = 0; i < kHvSize; ++i) hv_[valueInfluenceIndex(i, j)] = float(p.valueInfluence.evaluate(double(i) / (kHvSize - 1)));
+        const std::size_t hdLayer = std::size_t(j / kHaloGroupSize) * kHdSize * 4 + std::size_t(j % kHaloGroupSize);
         for (int i = 0; i < kHdSize; ++i)
-            hd_[i * 4 + j] = float(p.directionalInfluence.evaluate((i + 0.5) / kHdSize * 2.0 * std::numbers::pi));
+            hd_[hdLayer + std::size_t(i) * 4] = float(p.directionalInfluence.evaluate((i + 0.5) / kHdSize * 2.0 * std::numbers::pi));
         for (int i = 0; i < kProfileSize; ++i) {
             const glm::dvec4 col = p.profile.evaluate(double(i) / (kProfileSize - 1));
             for (int k = 0; k < 4; ++k) profile_[(std::size_t(j) * kProfileSize + i) * 4 + k] = float(col[k]);
@@ -46,8 +49,8 @@ void LookupTables::bake(const Scene& scene, const FramePlan& plan) {
         glTextureSubImage2D(labelTex_.id(), 0, 0, 0, plan.labelCount, kLabelRows, GL_RGBA, GL_FLOAT, rows.data());
     }
     if (!plan.anyHalo()) return;
-    glTextureSubImage1D(hvTex_.id(), 0, 0, kHvSize, GL_RGBA, GL_FLOAT, hv_.data());
-    glTextureSubImage1D(hdTex_.id(), 0, 0, kHdSize, GL_RGBA, GL_FLOAT, hd_.data());
+    glTextureSubImage2D(hvTex_.id(), 0, 0, 0, kHvSize, kMaxHaloGroups, GL_RGBA, GL_FLOAT, hv_.data());
+    glTextureSubImage2D(hdTex_.id(), 0, 0, 0, kHdSize, kMaxHaloGroups, GL_RGBA, GL_FLOAT, hd_.data());
     glTextureSubImage2D(profileTex_.id(), 0, 0, 0, kProfileSize, 2 * kMaxHalos, GL_RGBA, GL_FLOAT, profile_.data());
 }
 

@@ -5,6 +5,7 @@
 
 #include "gl/GLObjects.h"
 #include "halo/FramePlan.h"
+#include "halo/PipelineConstants.h"
 
 namespace halo {
 struct Scene;
@@ -21,10 +22,14 @@ public:
     /// Binds the tables to their units (PipelineConstants.h).
     void bind() const;
 
-    /// RGBA entries, 4 floats each: the transfer function (kTfSize) and the value influences of
-    /// the four channels (kHvSize; channel j in component j).
+    /// RGBA entries, 4 floats each: the transfer function (kTfSize) and the value influences,
+    /// one layer of kHvSize entries a group of four channels (valueInfluenceIndex).
     const std::vector<float>& transferFunction() const { return tf_; }
     const std::vector<float>& valueInfluence() const { return hv_; }
+    /// Where entry i of channel j's value influence lies in valueInfluence().
+    static std::size_t valueInfluenceIndex(int i, int j) {
+        return (std::size_t(j / kHaloGroupSize) * kHvSize + std::size_t(i)) * 4 + std::size_t(j % kHaloGroupSize);
+    }
 
 private:
     gl::Texture tfTex_, hvTex_, hdTex_, profileTex_, labelTex_;

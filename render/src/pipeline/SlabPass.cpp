@@ -30,6 +30,7 @@ std::vector<std::string> slabFeatures(const Scene& scene, const FramePlan& plan,
         defs.push_back("CUT_PLANES " + std::to_string(std::min(kMaxClipPlanes, int(plan.setup.planesEye.size()))));
     }
     defs.push_back("SEED_SUBSTEPS " + std::to_string(plan.seedSubsteps));
+    defs.push_back("HALO_GROUPS " + std::to_string(plan.groups));
     defs.push_back("OCC_MASK " + std::to_string(plan.occlusiveMask));
     defs.push_back("EMI_MASK " + std::to_string(plan.emissiveMask));
     return defs;
@@ -65,7 +66,8 @@ void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan
     u.v4("uLight", {L.ambient, L.diffuse, L.specular, L.shininess});
     u.f("uTermination", plan.termination);
     u.f("uTfMaxAlphaInv", plan.tfMaxAlpha > 0 ? 1.0 / plan.tfMaxAlpha : 0.0);
-    glm::dvec4 active(0), linked(0), alpha(0), beta(0), gscale(0), hdMean(1), opacity(0), focusT(0), focusOn(0);
+    HaloValues active{}, linked{}, alpha{}, beta{}, gscale{}, hdMean{}, opacity{}, focusT{}, focusOn{};
+    hdMean.fill(1.0);
     glm::vec4 focus[kMaxHalos] = {};
     for (int j = 0; j < kMaxHalos; ++j) {
         const HaloChannel& c = plan.halos[j];
@@ -83,16 +85,17 @@ void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan
             focusT[j] = c.params.focus.transition;
         }
     }
-    u.v4("uActive", active);
-    u.v4("uLinked", linked);
-    u.v4("uHaloAlpha", alpha);
-    u.v4("uHaloBeta", beta);
-    u.v4("uLogGradScale", gscale);
-    u.v4("uHdMean", hdMean);
-    u.v4("uOpacityScale", opacity);
+    const int G = plan.groups;
+    u.v4s("uActive", perGroup(active, G));
+    u.v4s("uLinked", perGroup(linked, G));
+    u.v4s("uHaloAlpha", perGroup(alpha, G));
+    u.v4s("uHaloBeta", perGroup(beta, G));
+    u.v4s("uLogGradScale", perGroup(gscale, G));
+    u.v4s("uHdMean", perGroup(hdMean, G));
+    u.v4s("uOpacityScale", perGroup(opacity, kMaxHaloGroups));
     glProgramUniform4fv(program_, u.loc("uFocus"), kMaxHalos, &focus[0][0]);
-    u.v4("uFocusTransition", focusT);
-    u.v4("uFocusEnabled", focusOn);
+    u.v4s("uFocusTransition", perGroup(focusT, G));
+    u.v4s("uFocusEnabled", perGroup(focusOn, G));
     // The cut surfaces seeds fade towards (the scene's crop box, not the occupied one).
     u.v3("uCutLo", fs.clipLo);
     u.v3("uCutHi", fs.clipHi);

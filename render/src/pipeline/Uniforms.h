@@ -4,6 +4,10 @@
 
 #include <glm/glm.hpp>
 
+#include <vector>
+
+#include "halo/Halo.h"
+
 namespace halo::pipeline {
 
 struct Uniforms {
@@ -19,6 +23,10 @@ struct Uniforms {
     void v4(const char* n, glm::dvec4 v) const {
         glProgramUniform4f(prog, loc(n), float(v.x), float(v.y), float(v.z), float(v.w));
     }
+    /// A vec4 array (one entry a halo group, say).
+    void v4s(const char* n, const std::vector<glm::vec4>& v) const {
+        if (!v.empty()) glProgramUniform4fv(prog, loc(n), GLsizei(v.size()), &v[0][0]);
+    }
     void m3(const char* n, const glm::dmat3& m) const {
         const glm::mat3 fm(m);
         glProgramUniformMatrix3fv(prog, loc(n), 1, GL_FALSE, &fm[0][0]);
@@ -28,5 +36,13 @@ struct Uniforms {
         glProgramUniformMatrix4fv(prog, loc(n), 1, GL_FALSE, &fm[0][0]);
     }
 };
+
+/// Per-channel values as one vec4 a group of four channels, for the first `groups` groups.
+inline std::vector<glm::vec4> perGroup(const HaloValues& v, int groups) {
+    std::vector<glm::vec4> out(std::size_t(groups), glm::vec4(0));
+    for (int g = 0; g < groups; ++g)
+        for (int c = 0; c < kHaloGroupSize; ++c) out[std::size_t(g)][c] = float(v[std::size_t(g * kHaloGroupSize + c)]);
+    return out;
+}
 
 } // namespace halo::pipeline

@@ -207,15 +207,18 @@ void VolumeTextures::bind(bool gradients, glm::dvec3 sigma) {
 
 bool VolumeTextures::occupiedBox(const LookupTables& luts, const FramePlan& plan, glm::dvec3& boxLo, glm::dvec3& boxHi) const {
     // Prefix counts of the non-zero entries of each table: a brick's test is O(1).
-    auto prefix = [](int lutSize, const std::vector<float>& lut, int channel) {
+    auto prefix = [](int lutSize, auto&& entry) {
         std::vector<int> c(std::size_t(lutSize) + 1, 0);
-        for (int i = 0; i < lutSize; ++i) c[i + 1] = c[i] + (lut[std::size_t(i) * 4 + channel] > 0.0f ? 1 : 0);
+        for (int i = 0; i < lutSize; ++i) c[i + 1] = c[i] + (entry(i) > 0.0f ? 1 : 0);
         return c;
     };
-    const std::vector<int> tfCount = prefix(kTfSize, luts.transferFunction(), 3);
+    const std::vector<float>& tf = luts.transferFunction();
+    const std::vector<int> tfCount = prefix(kTfSize, [&](int i) { return tf[std::size_t(i) * 4 + 3]; });
     std::vector<int> hvCount[kMaxHalos];
+    const std::vector<float>& hv = luts.valueInfluence();
     for (int j = 0; j < kMaxHalos; ++j)
-        if (plan.halos[j].active && !plan.halos[j].linked) hvCount[j] = prefix(kHvSize, luts.valueInfluence(), j);
+        if (plan.halos[j].active && !plan.halos[j].linked)
+            hvCount[j] = prefix(kHvSize, [&](int i) { return hv[LookupTables::valueInfluenceIndex(i, j)]; });
     auto occupied = [](int lutSize, const std::vector<int>& count, std::uint16_t lo, std::uint16_t hi) {
         const int a = std::max(0, int(std::floor(lo / 65535.0 * (lutSize - 1))) - 1);
         const int b = std::min(lutSize - 1, int(std::ceil(hi / 65535.0 * (lutSize - 1))) + 1);
