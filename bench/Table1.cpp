@@ -1,5 +1,6 @@
 // halo-bench table1: the paper's Table 1 as ratios to the reference renderer.
 #include "Bench.h"
+#include <map>
 
 namespace halo::bench {
 
@@ -94,14 +95,18 @@ void printWhereTheTimeGoes(const std::string& name, const std::vector<Row>& rows
                         return 0.0;
                     }());
     }
-    double m4h1 = 0, m4h4 = 0;
+    std::map<int, double> m4;  // halos -> median ms at M = 4
     for (const Row& r : rows)
-        if (r.config == "halo" && r.m == 4) (r.halos == 1 ? m4h1 : m4h4) = r.t.medianMs;
+        if (r.config == "halo" && r.m == 4) m4[r.halos] = r.t.medianMs;
+    const double m4h1 = m4.count(1) ? m4[1] : 0.0, m4h4 = m4.count(4) ? m4[4] : 0.0;
     if (m4h1 > 0 && m4h4 > 0)
         std::printf("  four halos / one halo at M = 4: %.3fx (goal <= 1.1x)\n", m4h4 / m4h1);
     if (m4h1 > 0)
         std::printf("  one halo at M = 4: %.1f%% of the reference (paper 34.97%%, goal >= 70%%)\n", 100.0 * refMs / m4h1);
     if (m4h4 > 0) std::printf("  four halos at M = 4: %.1f%% of the reference\n", 100.0 * refMs / m4h4);
+    for (const auto& [n, ms] : m4)
+        if (n > 4 && m4h4 > 0)
+            std::printf("  %d halos / four halos at M = 4: %.3fx%s\n", n, ms / m4h4, n == 8 ? " (goal well under 2x)" : "");
     for (const Row& r : rows) {
         if (r.config != "halo_whole_field_generation") continue;
         const double limited = r.halos == 1 ? m4h1 : m4h4;

@@ -233,10 +233,13 @@ void seedAt(vec4 hv[HALO_GROUPS], vec4 hp[HALO_GROUPS], vec3 g, vec3 dWorld, flo
     // computed, one exp2 each.
     float lg = log2(max(gm, SMALLEST_NORMAL)), lc = log2(max(1.0 - ndv, POW_MIN_BASE));
     for (int gi = 0; gi < HALO_GROUPS; ++gi) {
-        if (GROUP_BITS(ACTIVE_MASK, gi) == 0) continue;
+        // A channel with h_v h_p = 0 here seeds 0 (S stays): neither its h_d nor its power is
+        // computed.
+        vec4 live = hv[gi] * hp[gi] * uActive[gi];
+        if (GROUP_BITS(ACTIVE_MASK, gi) == 0 || !any(greaterThan(live, vec4(0.0)))) continue;
         vec4 hd = directionInfluence(gi, hdU);
         for (int c = 0; c < 4; ++c) {
-            if (((ACTIVE_MASK >> (4 * gi + c)) & 1) == 0) continue;
+            if (((ACTIVE_MASK >> (4 * gi + c)) & 1) == 0 || !(live[c] > 0.0)) continue;
             float ea = clamp(uHaloAlpha[gi][c] * max(lg + uLogGradScale[gi][c], LOG2_POW_MIN_BASE), POW_MIN_EXPONENT, POW_MAX_EXPONENT);
             float eb = clamp(uHaloBeta[gi][c] * lc, POW_MIN_EXPONENT, POW_MAX_EXPONENT);
             S[gi][c] = max(S[gi][c], clamp(hv[gi][c] * hd[c] * hp[gi][c] * min(SEED_EDGE_CAP, exp2(ea + eb)), 0.0, 1.0) * cut);
@@ -300,17 +303,27 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
     vec3 oWorld = (uEyeToWorld * vec4(o, 1.0)).xyz;
     float expo = (uStep / c) / uUnit;
 #if OCC_MASK != 0
-    vec4 occ[4 * HALO_GROUPS];
+    // The occlusive tints in channel order, rgb -> mix(rgb, c_j, a_j) for each, folded into one
+    // affine map rgb * occKeep + occAdd (constant over the chunk; the CPU reference mixes them
+    // one by one).
+    float occKeep = 1.0;
+    vec3 occAdd = vec3(0.0);
     for (int g = 0; g < HALO_GROUPS; ++g) {
+        if (GROUP_BITS(OCC_MASK, g) == 0) continue;
         vec4 acc = texelFetch(uAcc, ivec3(px, g), 0);
 #ifdef PROFILE_FILTER
         vec4 wAcc = fieldFootprint(uAcc, px, g);
-        for (int c = 0; c < 4; ++c)
-            occ[4 * g + c] = ((OCC_MASK >> (4 * g + c)) & 1) != 0 ? mapProfileFiltered(4 * g + c, acc[c], wAcc[c]) : vec4(0.0);
-#else
-        for (int c = 0; c < 4; ++c)
-            occ[4 * g + c] = ((OCC_MASK >> (4 * g + c)) & 1) != 0 ? mapProfile(4 * g + c, acc[c]) : vec4(0.0);
 #endif
+        for (int c = 0; c < 4; ++c) {
+            if (((OCC_MASK >> (4 * g + c)) & 1) == 0) continue;
+#ifdef PROFILE_FILTER
+            vec4 o = mapProfileFiltered(4 * g + c, acc[c], wAcc[c]);
+#else
+            vec4 o = mapProfile(4 * g + c, acc[c]);
+#endif
+            occAdd = occAdd * (1.0 - o.a) + o.rgb * o.a;
+            occKeep *= 1.0 - o.a;
+        }
     }
 #endif
     for (int k = ka; k <= kb; ++k) {
@@ -349,8 +362,7 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
         }
 #endif
 #if OCC_MASK != 0
-        for (int j = 0; j < 4 * HALO_GROUPS; ++j)
-            if (((OCC_MASK >> j) & 1) != 0) rgb = mix(rgb, occ[j].rgb, occ[j].a);
+        rgb = rgb * occKeep + occAdd;
 #endif
         float w = (1.0 - I.a) * a;
         I += vec4(rgb * w, w);

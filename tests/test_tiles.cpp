@@ -195,3 +195,18 @@ TEST(Layers, RecombineToTheFlatFigure) {
     }
     EXPECT_THROW(writeLayeredImage(test::outputDir("tiles") + "/layers.png", layers), InputError);
 }
+
+// More halo groups take smaller tiles of about the same memory: a 4000-pixel figure is one tile
+// with four halos, several with sixteen (groups 4: tiles of 4096 * sqrt(120 / 312) = 2540 px).
+TEST(Tiles, MoreHaloGroupsTakeSmallerTiles) {
+    Scene s;
+    s.halos.assign(4, HaloParams{});
+    EXPECT_FALSE(tileLayout(s, 4000, 4000, kDefaultMaxTile).tiled());
+    s.halos.assign(16, HaloParams{});
+    const TileLayout t = tileLayout(s, 4000, 4000, kDefaultMaxTile);
+    EXPECT_TRUE(t.tiled());
+    EXPECT_LE(t.core + 2 * t.margin, 2540);
+    s.halos.resize(5);
+    for (std::size_t j = 0; j < 4; ++j) s.halos[j].enabled = false;  // the last group in use counts
+    EXPECT_TRUE(tileLayout(s, 4000, 4000, kDefaultMaxTile).tiled());
+}

@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
     const QCommandLineOption labels("labels", "Open this label map (on the volume's grid) at start.", "FILE");
     const QCommandLineOption demoSize("demo-size", "Size of the built-in demo volume (8 to 1024; default 192).", "N", "192");
     const QCommandLineOption windowSize("window-size", "Window size, e.g. 1400x900.", "WxH");
-    const QCommandLineOption halo("halo", "Select this halo (0 to 3) at start.", "INDEX");
+    const QCommandLineOption halo("halo", "Select this halo (0 to 15, the first is 0) at start.", "INDEX");
     const QCommandLineOption focus("focus-at", "Place the focus at this point of the view (fractions, e.g. 0.5,0.4).", "X,Y");
     const QCommandLineOption focusTool("focus-tool", "Start with the focus tool.");
     const QCommandLineOption resetLayout("reset-layout", "Ignore the saved window layout.");

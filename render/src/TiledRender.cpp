@@ -18,6 +18,13 @@ int roundUp(int v, int m) { return (v + m - 1) / m * m; }
 TileLayout tileLayout(const Scene& scene, int width, int height, int maxTile) {
     if (width < 1 || height < 1) throw RenderError("a figure must be at least 1x1");
     if (maxTile < 16) throw RenderError("tiles must be at least 16 pixels a side (asked for " + std::to_string(maxTile) + ")");
+    // Each group of four halos adds about 64 bytes a pixel to a frame's targets (A twice, S, the
+    // chunk's seeds) to the 120 of one group: with more groups tiles shrink so that a tile holds
+    // about what a one-group tile of maxTile does.
+    int groups = 1;
+    for (std::size_t j = 0; j < scene.halos.size() && j < std::size_t(kMaxHalos); ++j)
+        if (scene.halos[j].draws()) groups = int(j) / kHaloGroupSize + 1;
+    if (groups > 1) maxTile = std::max(16, int(maxTile * std::sqrt(120.0 / (56.0 + 64.0 * groups))));
     TileLayout t;
     if (width <= maxTile && height <= maxTile) {
         t.core = std::max(width, height);

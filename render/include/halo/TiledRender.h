@@ -18,7 +18,9 @@ struct Scene;
 constexpr int kDefaultMaxTile = 4096;
 
 struct TileOptions {
-    int maxTile = kDefaultMaxTile;              ///< longest tile side in pixels, margins included
+    /// Longest tile side in pixels, margins included, for scenes of up to four halos; scenes with
+    /// more groups of four take smaller tiles of about the same memory (tileLayout).
+    int maxTile = kDefaultMaxTile;
     std::function<bool(double)> progress;       ///< fraction of the figure; false cancels (Cancelled)
 };
 
