@@ -1,3 +1,4 @@
+#include "halo_images.glsl"
 // Shared helpers; the constants in capitals come from render/include/halo/PipelineConstants.h.
 // The CPU reference (render/src/CpuReference.cpp) computes the same in double precision.
 
@@ -49,10 +50,10 @@ vec4 mapProfileFiltered(int j, float t, float w) {
 }
 // The intensity layer g of a field image spans within pixel px (central differences, clamped at
 // the edges), channel by channel.
-vec4 fieldFootprint(sampler2DArray img, ivec2 px, int g) {
-    ivec2 hi = textureSize(img, 0).xy - 1;
-    vec4 dx = texelFetch(img, ivec3(min(px + ivec2(1, 0), hi), g), 0) - texelFetch(img, ivec3(max(px - ivec2(1, 0), ivec2(0)), g), 0);
-    vec4 dy = texelFetch(img, ivec3(min(px + ivec2(0, 1), hi), g), 0) - texelFetch(img, ivec3(max(px - ivec2(0, 1), ivec2(0)), g), 0);
+vec4 fieldFootprint(HALO_IMAGE img, ivec2 px, int g) {
+    ivec2 hi = haloSize(img) - 1;
+    vec4 dx = haloFetch(img, min(px + ivec2(1, 0), hi), g) - haloFetch(img, max(px - ivec2(1, 0), ivec2(0)), g);
+    vec4 dy = haloFetch(img, min(px + ivec2(0, 1), hi), g) - haloFetch(img, max(px - ivec2(0, 1), ivec2(0)), g);
     return 0.5 * sqrt(dx * dx + dy * dy);
 }
 // The bits of `mask` (bit j: channel j) that belong to group g, as bits 0..3.

@@ -3,7 +3,8 @@
 // group of four channels (HALO_GROUPS layers) in one pass.
 // A reduced field (uScaleQ64 > 64: one field pixel spans uScaleQ64/64 frame pixels) first takes
 // the mean of the seeds whose pixel centres fall in the field pixel (HaloFieldLayout).
-layout(binding = UNIT_SEED) uniform sampler2DArray uSeed;
+#include "halo_images.glsl"
+layout(binding = UNIT_SEED) uniform HALO_IMAGE uSeed;
 uniform int uScaleQ64;
 uniform ivec2 uFieldMax;  // the last field pixel
 layout(location = 0) out vec4 oField[HALO_GROUPS];
@@ -13,8 +14,8 @@ int fieldPixelOf(int x) { return ((2 * x + 1) * 32) / uScaleQ64; }
 
 vec4 seedAt(ivec2 q, int g) {
     q = clamp(q, ivec2(0), uFieldMax);
-    if (uScaleQ64 == 64) return texelFetch(uSeed, ivec3(q, g), 0);
-    ivec2 last = textureSize(uSeed, 0).xy - 1;
+    if (uScaleQ64 == 64) return haloFetch(uSeed, q, g);
+    ivec2 last = haloSize(uSeed) - 1;
     ivec2 a = max(ivec2(0), (q * uScaleQ64) / 64 - 1);
     ivec2 b = min(last, ((q + 1) * uScaleQ64) / 64 + 1);
     vec4 m = vec4(0.0);
@@ -22,7 +23,7 @@ vec4 seedAt(ivec2 q, int g) {
     for (int y = a.y; y <= b.y; ++y) {
         if (fieldPixelOf(y) != q.y) continue;
         for (int x = a.x; x <= b.x; ++x)
-            if (fieldPixelOf(x) == q.x) { m += texelFetch(uSeed, ivec3(x, y, g), 0); n += 1.0; }
+            if (fieldPixelOf(x) == q.x) { m += haloFetch(uSeed, ivec2(x, y), g); n += 1.0; }
     }
     return m / max(n, 1.0);
 }

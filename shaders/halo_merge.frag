@@ -5,8 +5,9 @@
 // the same invocation (allowed after a glTextureBarrier). Every tile where S grows is marked in
 // the dirty-tile buffer: the next generation redraws only those tiles and their neighbours
 // within the halos' reach.
-layout(binding = UNIT_CHUNK_SEED) uniform sampler2DArray uChunkSeed;
-layout(binding = UNIT_SEED) uniform sampler2DArray uSeed;
+#include "halo_images.glsl"
+layout(binding = UNIT_CHUNK_SEED) uniform HALO_IMAGE uChunkSeed;
+layout(binding = UNIT_SEED) uniform HALO_IMAGE uSeed;
 layout(std430, binding = BUFFER_DIRTY_TILES) buffer DirtyTiles { uint dirty[]; };
 uniform int uTilesX;  // tiles in a row
 layout(location = 0) out vec4 oSeed[HALO_GROUPS];
@@ -15,8 +16,8 @@ void main() {
     bool grows = false;
     vec4 c[HALO_GROUPS], s[HALO_GROUPS];
     for (int g = 0; g < HALO_GROUPS; ++g) {
-        c[g] = texelFetch(uChunkSeed, ivec3(px, g), 0);
-        s[g] = texelFetch(uSeed, ivec3(px, g), 0);
+        c[g] = haloFetch(uChunkSeed, px, g);
+        s[g] = haloFetch(uSeed, px, g);
         grows = grows || any(greaterThan(c[g], s[g]));
     }
     if (!grows) discard;

@@ -1,14 +1,15 @@
 // One spreading pass (Section 3.2): H_i = d F_i + (1 - d F_i) H0, F_i the 3x3 Gaussian of
 // H_{i-1} with taps uStep pixels apart; outside the image reads 0. Every group of four channels
 // (HALO_GROUPS layers) in one pass.
-layout(binding = UNIT_SPREAD_IN) uniform sampler2DArray uPrev;
-layout(binding = UNIT_H0) uniform sampler2DArray uH0;
+#include "halo_images.glsl"
+layout(binding = UNIT_SPREAD_IN) uniform HALO_IMAGE uPrev;
+layout(binding = UNIT_H0) uniform HALO_IMAGE uH0;
 uniform int uStepPx;
 uniform vec4 uSpread[HALO_GROUPS];
 layout(location = 0) out vec4 oField[HALO_GROUPS];
 void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
-    ivec2 size = textureSize(uPrev, 0).xy;
+    ivec2 size = haloSize(uPrev);
     const float w[3] = float[3](SPREAD_TAP_OUTER, SPREAD_TAP_CENTRE, SPREAD_TAP_OUTER);
     for (int g = 0; g < HALO_GROUPS; ++g) {
         vec4 F = vec4(0.0);
@@ -16,9 +17,9 @@ void main() {
             for (int u = -1; u <= 1; ++u) {
                 ivec2 q = px + uStepPx * ivec2(u, v);
                 if (any(lessThan(q, ivec2(0))) || any(greaterThanEqual(q, size))) continue;
-                F += w[u + 1] * w[v + 1] * texelFetch(uPrev, ivec3(q, g), 0);
+                F += w[u + 1] * w[v + 1] * haloFetch(uPrev, q, g);
             }
         vec4 dF = uSpread[g] * F;
-        oField[g] = dF + (vec4(1.0) - dF) * texelFetch(uH0, ivec3(px, g), 0);
+        oField[g] = dF + (vec4(1.0) - dF) * haloFetch(uH0, px, g);
     }
 }

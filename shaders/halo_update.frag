@@ -5,13 +5,13 @@
 // Defines: HALO_GROUPS, EMI_MASK (bit j: channel j), FIELD_SCALED, PROFILE_FILTER (emissive
 // profiles box-filtered over the intensity A spans within the pixel, before and after the update).
 #include "common.glsl"
-layout(binding = UNIT_FIELD) uniform sampler2DArray uField;
-layout(binding = UNIT_ACCUMULATED) uniform sampler2DArray uAccIn;
+layout(binding = UNIT_FIELD) uniform HALO_IMAGE uField;
+layout(binding = UNIT_ACCUMULATED) uniform HALO_IMAGE uAccIn;
 layout(binding = UNIT_COLOR) uniform sampler2D uColorIn;
-layout(binding = UNIT_SEED) uniform sampler2DArray uSeed;  // cumulative seeds: halos lie outside their objects
+layout(binding = UNIT_SEED) uniform HALO_IMAGE uSeed;  // cumulative seeds: halos lie outside their objects
 uniform vec4 uActive[HALO_GROUPS];
 uniform float uFieldScale;  // FIELD_SCALED: frame pixels per field pixel
-layout(binding = UNIT_SEED_REDUCED) uniform sampler2DArray uSeedReduced;  // FIELD_SCALED: S at the field's resolution
+layout(binding = UNIT_SEED_REDUCED) uniform HALO_IMAGE uSeedReduced;  // FIELD_SCALED: S at the field's resolution
 #ifdef DEPTH_FADE
 // The depth fade of the generation this field came from (FramePlan::depthFadeStrengths): the
 // field's weight per channel, and how far an emissive halo's colour moves to its far colour.
@@ -28,11 +28,11 @@ vec4 updatedAt(ivec2 q, int g, vec4 A) {
     // masked by the field pixels' mean seeds, read bilinearly like the field: the same mask as
     // at the reference size, and no blocks where a large export magnifies the field.
     vec2 uv = ((vec2(q) + 0.5) / uFieldScale);
-    vec4 field = texture(uField, vec3(uv / vec2(textureSize(uField, 0).xy), g));
-    vec4 mask = texture(uSeedReduced, vec3(uv / vec2(textureSize(uSeedReduced, 0).xy), g));
+    vec4 field = haloSample(uField, uv / vec2(haloSize(uField)), g);
+    vec4 mask = haloSample(uSeedReduced, uv / vec2(haloSize(uSeedReduced)), g);
 #else
-    vec4 field = texelFetch(uField, ivec3(q, g), 0);
-    vec4 mask = texelFetch(uSeed, ivec3(q, g), 0);
+    vec4 field = haloFetch(uField, q, g);
+    vec4 mask = haloFetch(uSeed, q, g);
 #endif
 #ifdef DEPTH_FADE
     field *= uFade[g];
@@ -51,39 +51,51 @@ void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
     vec4 A[HALO_GROUPS], An[HALO_GROUPS];
     for (int g = 0; g < HALO_GROUPS; ++g) {
-        A[g] = texelFetch(uAccIn, ivec3(px, g), 0);
+        A[g] = haloFetch(uAccIn, px, g);
         An[g] = updatedAt(px, g, A[g]);
         oAcc[g] = An[g];
     }
     vec4 I = texelFetch(uColorIn, px, 0);
     oColor = I;
 #if EMI_MASK != 0
-#ifdef PROFILE_FILTER
-    ivec2 hi = textureSize(uAccIn, 0).xy - 1;
-    ivec2 qr = min(px + ivec2(1, 0), hi), ql = max(px - ivec2(1, 0), ivec2(0));
-    ivec2 qu = min(px + ivec2(0, 1), hi), qd = max(px - ivec2(0, 1), ivec2(0));
-    vec4 wOld[HALO_GROUPS], wNew[HALO_GROUPS];
-#endif
     // Where no emissive channel's A changes (within the profile filter's footprint), the
     // composite adds nothing: the same profile value before and after.
+#ifdef PROFILE_FILTER
+    ivec2 hi = haloSize(uAccIn) - 1;
+    ivec2 qr = min(px + ivec2(1, 0), hi), ql = max(px - ivec2(1, 0), ivec2(0));
+    ivec2 qu = min(px + ivec2(0, 1), hi), qd = max(px - ivec2(0, 1), ivec2(0));
+    vec4 ar[HALO_GROUPS], al[HALO_GROUPS], au[HALO_GROUPS], ad[HALO_GROUPS];
+    vec4 nr[HALO_GROUPS], nl[HALO_GROUPS], nu[HALO_GROUPS], nd[HALO_GROUPS];
+#endif
     bool changed = false;
     for (int g = 0; g < HALO_GROUPS; ++g) {
         if (GROUP_BITS(EMI_MASK, g) == 0) continue;
-        changed = changed || emissiveChanged(g, An[g], A[g]);
 #ifdef PROFILE_FILTER
-        vec4 ar = texelFetch(uAccIn, ivec3(qr, g), 0), al = texelFetch(uAccIn, ivec3(ql, g), 0);
-        vec4 au = texelFetch(uAccIn, ivec3(qu, g), 0), ad = texelFetch(uAccIn, ivec3(qd, g), 0);
-        vec4 nr = updatedAt(qr, g, ar), nl = updatedAt(ql, g, al), nu = updatedAt(qu, g, au), nd = updatedAt(qd, g, ad);
-        changed = changed || emissiveChanged(g, nr, ar) || emissiveChanged(g, nl, al) || emissiveChanged(g, nu, au) ||
-                  emissiveChanged(g, nd, ad);
-        // fieldFootprint's formula, before and after.
-        vec4 ox = ar - al, oy = au - ad;
-        wOld[g] = 0.5 * sqrt(ox * ox + oy * oy);
-        vec4 dx = nr - nl, dy = nu - nd;
-        wNew[g] = 0.5 * sqrt(dx * dx + dy * dy);
+        ar[g] = haloFetch(uAccIn, qr, g);
+        al[g] = haloFetch(uAccIn, ql, g);
+        au[g] = haloFetch(uAccIn, qu, g);
+        ad[g] = haloFetch(uAccIn, qd, g);
+        nr[g] = updatedAt(qr, g, ar[g]);
+        nl[g] = updatedAt(ql, g, al[g]);
+        nu[g] = updatedAt(qu, g, au[g]);
+        nd[g] = updatedAt(qd, g, ad[g]);
+        changed = changed || emissiveChanged(g, nr[g], ar[g]) || emissiveChanged(g, nl[g], al[g]) ||
+                  emissiveChanged(g, nu[g], au[g]) || emissiveChanged(g, nd[g], ad[g]);
 #endif
+        changed = changed || emissiveChanged(g, An[g], A[g]);
     }
     if (!changed) return;
+#ifdef PROFILE_FILTER
+    // fieldFootprint's formula, before and after.
+    vec4 wOld[HALO_GROUPS], wNew[HALO_GROUPS];
+    for (int g = 0; g < HALO_GROUPS; ++g) {
+        if (GROUP_BITS(EMI_MASK, g) == 0) continue;
+        vec4 ox = ar[g] - al[g], oy = au[g] - ad[g];
+        wOld[g] = 0.5 * sqrt(ox * ox + oy * oy);
+        vec4 dx = nr[g] - nl[g], dy = nu[g] - nd[g];
+        wNew[g] = 0.5 * sqrt(dx * dx + dy * dy);
+    }
+#endif
     for (int j = 0; j < 4 * HALO_GROUPS; ++j) {
         if (((EMI_MASK >> j) & 1) == 0) continue;
         int g = j >> 2, c = j & 3;

@@ -17,9 +17,9 @@
 layout(binding = UNIT_VOLUME) uniform sampler3D uVolume;   // normalised value, R16
 layout(binding = UNIT_TF) uniform sampler1D uTF;           // straight RGBA, TF_SIZE entries
 layout(binding = UNIT_COLOR) uniform sampler2D uColorIn;   // premultiplied colour so far
-layout(binding = UNIT_ACCUMULATED) uniform sampler2DArray uAcc; // running max of the halo fields
-layout(binding = UNIT_HV) uniform sampler1DArray uHv;      // h_v of each group's four halos
-layout(binding = UNIT_HD) uniform sampler1DArray uHd;      // h_d of each group's four halos over a full turn
+layout(binding = UNIT_ACCUMULATED) uniform HALO_IMAGE uAcc; // running max of the halo fields
+layout(binding = UNIT_HV) uniform HALO_LUT uHv;      // h_v of each group's four halos
+layout(binding = UNIT_HD) uniform HALO_LUT uHd;      // h_d of each group's four halos over a full turn
 layout(binding = UNIT_SLICE_RANGE) uniform isampler2D uSliceRange;  // first and last plane index per pixel
 layout(binding = UNIT_GRADIENT) uniform sampler3D uGradient;        // per-voxel central differences (GRADIENT_TEXTURE)
 
@@ -71,7 +71,7 @@ layout(location = 1) out vec4 oSeed[HALO_GROUPS];  // the chunk's seeds, or with
 
 #ifdef MERGE_SEEDS
 // The merge (halo_merge.frag) in the slab pass: S read and written at this texel only.
-layout(binding = UNIT_SEED) uniform sampler2DArray uSeed;
+layout(binding = UNIT_SEED) uniform HALO_IMAGE uSeed;
 layout(std430, binding = BUFFER_DIRTY_TILES) buffer DirtyTiles { uint dirty[]; };
 uniform int uTilesX;
 #endif
@@ -182,7 +182,7 @@ void valueInfluence(float f, float tfa, out vec4 hv[HALO_GROUPS]) {
     for (int g = 0; g < HALO_GROUPS; ++g) {
         hv[g] = vec4(1.0);
 #ifdef HV_TEXTURE
-        hv[g] = texture(uHv, vec2((f * float(HV_SIZE - 1) + 0.5) / float(HV_SIZE), float(g)));
+        hv[g] = haloLut(uHv, (f * float(HV_SIZE - 1) + 0.5) / float(HV_SIZE), g);
 #endif
         hv[g] = mix(hv[g], vec4(tfa * uTfMaxAlphaInv), uLinked[g]);
     }
@@ -215,7 +215,7 @@ vec2 directionCoord(bool hasNormal, vec3 ne) {
 // h_d of group g at direction coordinate u (directionCoord).
 vec4 directionInfluence(int g, vec2 u) {
 #ifdef HD_TEXTURE
-    if (u.y > 0.0) return texture(uHd, vec2(u.x, float(g)));
+    if (u.y > 0.0) return haloLut(uHd, u.x, g);
 #endif
     return uHdMean[g];
 }
@@ -232,19 +232,19 @@ void seedAt(vec4 hv[HALO_GROUPS], vec4 hp[HALO_GROUPS], vec3 g, vec3 dWorld, flo
     // 1 - ndv are shared by the channels (log2 s is a uniform), and only the active channels are
     // computed, one exp2 each.
     float lg = log2(max(gm, SMALLEST_NORMAL)), lc = log2(max(1.0 - ndv, POW_MIN_BASE));
+    vec4 hd[HALO_GROUPS], s[HALO_GROUPS];
     for (int gi = 0; gi < HALO_GROUPS; ++gi) {
-        // A channel with h_v h_p = 0 here seeds 0 (S stays): neither its h_d nor its power is
-        // computed.
-        vec4 live = hv[gi] * hp[gi] * uActive[gi];
-        if (GROUP_BITS(ACTIVE_MASK, gi) == 0 || !any(greaterThan(live, vec4(0.0)))) continue;
-        vec4 hd = directionInfluence(gi, hdU);
-        for (int c = 0; c < 4; ++c) {
-            if (((ACTIVE_MASK >> (4 * gi + c)) & 1) == 0 || !(live[c] > 0.0)) continue;
-            float ea = clamp(uHaloAlpha[gi][c] * max(lg + uLogGradScale[gi][c], LOG2_POW_MIN_BASE), POW_MIN_EXPONENT, POW_MAX_EXPONENT);
-            float eb = clamp(uHaloBeta[gi][c] * lc, POW_MIN_EXPONENT, POW_MAX_EXPONENT);
-            S[gi][c] = max(S[gi][c], clamp(hv[gi][c] * hd[c] * hp[gi][c] * min(SEED_EDGE_CAP, exp2(ea + eb)), 0.0, 1.0) * cut);
-        }
+        hd[gi] = directionInfluence(gi, hdU);
+        s[gi] = vec4(0.0);
     }
+    for (int j = 0; j < 4 * HALO_GROUPS; ++j) {
+        if (((ACTIVE_MASK >> j) & 1) == 0) continue;
+        int gi = j >> 2, c = j & 3;
+        float ea = clamp(uHaloAlpha[gi][c] * max(lg + uLogGradScale[gi][c], LOG2_POW_MIN_BASE), POW_MIN_EXPONENT, POW_MAX_EXPONENT);
+        float eb = clamp(uHaloBeta[gi][c] * lc, POW_MIN_EXPONENT, POW_MAX_EXPONENT);
+        s[gi][c] = clamp(hv[gi][c] * hd[gi][c] * hp[gi][c] * min(SEED_EDGE_CAP, exp2(ea + eb)), 0.0, 1.0);
+    }
+    for (int gi = 0; gi < HALO_GROUPS; ++gi) S[gi] = max(S[gi], s[gi] * cut);
 }
 #ifdef LABEL_MASK
 // The seed of a channel limited to labels: the edges of its label influence h_l seed it, not the
@@ -310,7 +310,7 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
     vec3 occAdd = vec3(0.0);
     for (int g = 0; g < HALO_GROUPS; ++g) {
         if (GROUP_BITS(OCC_MASK, g) == 0) continue;
-        vec4 acc = texelFetch(uAcc, ivec3(px, g), 0);
+        vec4 acc = haloFetch(uAcc, px, g);
 #ifdef PROFILE_FILTER
         vec4 wAcc = fieldFootprint(uAcc, px, g);
 #endif
@@ -414,7 +414,7 @@ void main() {
 #ifdef MERGE_SEEDS
     bool grew = false;
     for (int g = 0; g < HALO_GROUPS; ++g) {
-        vec4 old = texelFetch(uSeed, ivec3(px, g), 0);
+        vec4 old = haloFetch(uSeed, px, g);
         grew = grew || any(greaterThan(S[g], old));
         oSeed[g] = max(S[g], old);
     }

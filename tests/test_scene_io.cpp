@@ -221,7 +221,7 @@ TEST(Presets, BuiltinsLoadAndApply) {
     for (const auto& n : names) {
         const HaloPreset p = builtinPreset(n);
         EXPECT_GE(p.halos.size(), 1u);
-        EXPECT_LE(p.halos.size(), 4u);
+        EXPECT_LE(p.halos.size(), std::size_t(kMaxHalos));
         Scene s;
         applyPreset(s, p);
         EXPECT_EQ(s.halos, p.halos);

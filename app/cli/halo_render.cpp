@@ -13,6 +13,8 @@
 #include "halo/TurntableRender.h"
 #include "halo/VolumeIO.h"
 
+#include "CliAnimation.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -213,43 +215,6 @@ int printInfo(const Args& a) {
     }
 }
 
-// --sweep H:P:FROM:TO (FROM and TO x,y,z for focusPoint); H counts from 1.
-halo::HaloSweep parseSweep(const std::string& v) {
-    const std::string usage = "--sweep: HALO:PARAMETER:FROM:TO, e.g. 1:opacity:0:1 or 2:focusPoint:-30,0,0:30,0,0 (got '" + v + "')";
-    std::vector<std::string> parts;
-    std::size_t at = 0;
-    for (std::size_t c; (c = v.find(':', at)) != std::string::npos; at = c + 1) parts.push_back(v.substr(at, c - at));
-    parts.push_back(v.substr(at));
-    if (parts.size() != 4) throw UsageError{usage};
-    halo::HaloSweep w;
-    char* end = nullptr;
-    const long h = std::strtol(parts[0].c_str(), &end, 10);
-    if (end == parts[0].c_str() || *end || h < 1 || h > halo::kMaxHalos) throw UsageError{usage};
-    w.halo = int(h) - 1;
-    w.parameter = parts[1];
-    const auto& ps = halo::sweepParameters();
-    if (std::find(ps.begin(), ps.end(), w.parameter) == ps.end())
-        throw UsageError{"--sweep: parameter '" + w.parameter + "' is not opacity, spread, focusRadius or focusPoint"};
-    const int n = w.parameter == "focusPoint" ? 3 : 1;
-    for (int k = 0; k < 2; ++k) {
-        const std::string& txt = parts[std::size_t(2 + k)];
-        glm::dvec3& out = k == 0 ? w.from : w.to;
-        out = glm::dvec3(0);
-        std::size_t pos = 0;
-        for (int c = 0; c < n; ++c) {
-            const std::size_t comma = c < n - 1 ? txt.find(',', pos) : txt.size();
-            if (comma == std::string::npos) throw UsageError{usage};
-            const std::string num = txt.substr(pos, comma - pos);
-            char* e = nullptr;
-            out[c] = std::strtod(num.c_str(), &e);
-            if (num.empty() || *e || !std::isfinite(out[c])) throw UsageError{usage};
-            pos = comma + 1;
-        }
-        if (n == 1 && txt.find(',') != std::string::npos) throw UsageError{usage};
-    }
-    return w;
-}
-
 // --turntable N, --turntable-axis A, --turntable-degrees D, --fps F.
 void parseTurntableOption(Args& a, const std::string& f, const std::string& v) {
     if (!a.turntable) a.turntable = halo::Turntable{};
@@ -426,7 +391,13 @@ Args parse(int argc, char** argv) {
         else if (f.rfind("--label", 0) == 0) parseLabelOption(a, f, value(i, f.c_str()));
         else if (f == "--layers") a.layers = true;
         else if (f.rfind("--turntable", 0) == 0 || f == "--fps") parseTurntableOption(a, f, value(i, f.c_str()));
-        else if (f == "--sweep") a.sweeps.push_back(parseSweep(value(i, "--sweep")));
+        else if (f == "--sweep") {
+            const std::string v = value(i, "--sweep");
+            std::string why;
+            const auto w = parseSweep(v, why);
+            if (!w) throw UsageError{"--sweep: " + why};
+            a.sweeps.push_back(*w);
+        }
         else if (f == "--animation") {
             a.animation = value(i, "--animation");
             if (!a.turntable) a.turntable = halo::Turntable{};
@@ -511,6 +482,7 @@ int main(int argc, char** argv) {
     halo::ReadReport report;
     std::shared_ptr<halo::Volume> volume;
     std::shared_ptr<halo::LabelMap> labels;
+    halo::Turntable animation;  // with --turntable or --animation: checked against the scene
     try {
         if (!a.scene.empty()) scene = halo::readSceneFile(a.scene, &report);
         else if (a.volume.empty()) scene = halo::builtinScene("demo", &report);  // the demo figure
@@ -547,6 +519,7 @@ int main(int argc, char** argv) {
         }
         for (const auto& w : halo::labelWarnings(scene, labels.get())) std::cerr << "halo-render: warning: " << w << "\n";
         halo::completeScene(scene, report, *volume);
+        if (a.turntable) animation = animationForRun(*a.turntable, a.animation, a.sweeps, scene, *volume);
     } catch (const halo::Error& e) {
         std::cerr << "halo-render: " << e.what() << "\n";
         return kInput;
@@ -575,19 +548,7 @@ int main(int argc, char** argv) {
             halo::Renderer r(ctx->loader());
             r.setVolume(volume);
             r.setLabels(labels);
-            if (a.turntable) {
-                halo::Turntable t = *a.turntable;
-                try {
-                    if (!a.animation.empty()) t = halo::readAnimationFile(a.animation);
-                    t.sweeps.insert(t.sweeps.end(), a.sweeps.begin(), a.sweeps.end());
-                    halo::resolveKeyViews(t, scene, *volume);
-                    halo::validateAnimation(t, scene);
-                } catch (const halo::InputError& e) {
-                    std::cerr << "halo-render: " << e.what() << "\n";
-                    return kInput;
-                }
-                return renderTurntableToFile(a, scene, r, t);
-            }
+            if (a.turntable) return renderTurntableToFile(a, scene, r, animation);
             if (a.layers) return renderLayersToFile(a, scene, r, progress);
             const halo::TileLayout tl = halo::tileLayout(scene, scene.width, scene.height, a.tile);
             if (tl.tiled()) return renderTiledToFile(a, scene, r, tl, progress);

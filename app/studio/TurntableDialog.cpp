@@ -95,65 +95,8 @@ TurntableDialog::TurntableDialog(const TurntableOptions& o, QWidget* parent)
     form->addRow(tr("Camera"), camera_);
     form->addRow(tr("Turn about"), axis_);
     form->addRow(tr("Whole turn"), degrees_);
-    // Keyframes: the view as it is now, at a frame; the camera moves between keys.
-    keyFrame_->setObjectName("keyFrame");
-    keyFrame_->setRange(0, 99999);
-    keyFrame_->setPrefix(tr("frame "));
-    auto* addKey = new QPushButton(tr("Add the view as a key"), this);
-    addKey->setObjectName("addKey");
-    auto* clear = new QPushButton(tr("Clear"), this);
-    auto* keyRow = new QHBoxLayout;
-    keyRow->addWidget(keyFrame_);
-    keyRow->addWidget(addKey);
-    keyRow->addWidget(clear);
-    keysLabel_->setObjectName("keysLabel");
-    keysLabel_->setWordWrap(true);
-    form->addRow(tr("Keyframes"), keyRow);
-    form->addRow(QString(), keysLabel_);
-    connect(addKey, &QPushButton::clicked, this, &TurntableDialog::addKey);
-    connect(clear, &QPushButton::clicked, this, &TurntableDialog::clearKeys);
-    auto modeChanged = [this] {
-        const bool keys = camera_->currentIndex() == 1;
-        axis_->setEnabled(!keys);
-        degrees_->setEnabled(!keys);
-        keyFrame_->setEnabled(keys);
-    };
-    connect(camera_, &QComboBox::currentIndexChanged, this, modeChanged);
-    modeChanged();
-    updateKeys();
-    // One halo setting swept from the first frame to the last.
-    sweepHalo_->setObjectName("sweepHalo");
-    sweepHalo_->addItem(tr("None"), -1);
-    for (int i = 0; i < o.haloNames.size(); ++i) sweepHalo_->addItem(QString("%1. %2").arg(i + 1).arg(o.haloNames[i]), i);
-    sweepParameter_->setObjectName("sweepParameter");
-    for (const auto& p : kSweepParameters) sweepParameter_->addItem(tr(p.label), QString(p.code));
-    sweepFrom_->setObjectName("sweepFrom");
-    sweepTo_->setObjectName("sweepTo");
-    sweepFrom_->setText("0");
-    sweepTo_->setText("1");
-    if (!o.turntable.sweeps.empty()) {
-        const halo::HaloSweep& w = o.turntable.sweeps.front();
-        sweepHalo_->setCurrentIndex(std::max(0, sweepHalo_->findData(w.halo)));
-        sweepParameter_->setCurrentIndex(std::max(0, sweepParameter_->findData(QString::fromStdString(w.parameter))));
-        sweepFrom_->setText(valueText(w.from, w.parameter == "focusPoint"));
-        sweepTo_->setText(valueText(w.to, w.parameter == "focusPoint"));
-    }
-    auto* sweepRow = new QHBoxLayout;
-    sweepRow->addWidget(sweepHalo_);
-    sweepRow->addWidget(sweepParameter_);
-    auto* range = new QHBoxLayout;
-    range->addWidget(new QLabel(tr("from"), this));
-    range->addWidget(sweepFrom_);
-    range->addWidget(new QLabel(tr("to"), this));
-    range->addWidget(sweepTo_);
-    form->addRow(tr("Sweep"), sweepRow);
-    form->addRow(QString(), range);
-    auto sweepChanged = [this] {
-        const bool on = sweepHalo_->currentData().toInt() >= 0;
-        for (QWidget* w : std::initializer_list<QWidget*>{sweepParameter_, sweepFrom_, sweepTo_}) w->setEnabled(on);
-    };
-    connect(sweepHalo_, &QComboBox::currentIndexChanged, this, sweepChanged);
-    sweepChanged();
+    addKeyRows(form);
+    addSweepRows(form, o);
     form->addRow(tr("Frame rate (video)"), fps_);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     buttons->button(QDialogButtonBox::Ok)->setText(tr("Export"));
@@ -186,6 +129,71 @@ TurntableDialog::TurntableDialog(const TurntableOptions& o, QWidget* parent)
         const QString p = QFileDialog::getSaveFileName(this, windowTitle(), path_->text(), tr("MP4 video (*.mp4)"));
         if (!p.isEmpty()) path_->setText(isMp4(p) ? p : p + ".mp4");
     });
+}
+
+// Keyframes: the view as it is now, at a frame; the camera moves between keys.
+void TurntableDialog::addKeyRows(QFormLayout* form) {
+    keyFrame_->setObjectName("keyFrame");
+    keyFrame_->setRange(0, 99999);
+    keyFrame_->setPrefix(tr("frame "));
+    auto* addKey = new QPushButton(tr("Add the view as a key"), this);
+    addKey->setObjectName("addKey");
+    auto* clear = new QPushButton(tr("Clear"), this);
+    auto* keyRow = new QHBoxLayout;
+    keyRow->addWidget(keyFrame_);
+    keyRow->addWidget(addKey);
+    keyRow->addWidget(clear);
+    keysLabel_->setObjectName("keysLabel");
+    keysLabel_->setWordWrap(true);
+    form->addRow(tr("Keyframes"), keyRow);
+    form->addRow(QString(), keysLabel_);
+    connect(addKey, &QPushButton::clicked, this, &TurntableDialog::addKey);
+    connect(clear, &QPushButton::clicked, this, &TurntableDialog::clearKeys);
+    auto modeChanged = [this] {
+        const bool keys = camera_->currentIndex() == 1;
+        axis_->setEnabled(!keys);
+        degrees_->setEnabled(!keys);
+        keyFrame_->setEnabled(keys);
+    };
+    connect(camera_, &QComboBox::currentIndexChanged, this, modeChanged);
+    modeChanged();
+    updateKeys();
+}
+
+// One halo setting swept from the first frame to the last.
+void TurntableDialog::addSweepRows(QFormLayout* form, const TurntableOptions& o) {
+    sweepHalo_->setObjectName("sweepHalo");
+    sweepHalo_->addItem(tr("None"), -1);
+    for (int i = 0; i < o.haloNames.size(); ++i) sweepHalo_->addItem(QString("%1. %2").arg(i + 1).arg(o.haloNames[i]), i);
+    sweepParameter_->setObjectName("sweepParameter");
+    for (const auto& p : kSweepParameters) sweepParameter_->addItem(tr(p.label), QString(p.code));
+    sweepFrom_->setObjectName("sweepFrom");
+    sweepTo_->setObjectName("sweepTo");
+    sweepFrom_->setText("0");
+    sweepTo_->setText("1");
+    if (!o.turntable.sweeps.empty()) {
+        const halo::HaloSweep& w = o.turntable.sweeps.front();
+        sweepHalo_->setCurrentIndex(std::max(0, sweepHalo_->findData(w.halo)));
+        sweepParameter_->setCurrentIndex(std::max(0, sweepParameter_->findData(QString::fromStdString(w.parameter))));
+        sweepFrom_->setText(valueText(w.from, w.parameter == "focusPoint"));
+        sweepTo_->setText(valueText(w.to, w.parameter == "focusPoint"));
+    }
+    auto* sweepRow = new QHBoxLayout;
+    sweepRow->addWidget(sweepHalo_);
+    sweepRow->addWidget(sweepParameter_);
+    auto* range = new QHBoxLayout;
+    range->addWidget(new QLabel(tr("from"), this));
+    range->addWidget(sweepFrom_);
+    range->addWidget(new QLabel(tr("to"), this));
+    range->addWidget(sweepTo_);
+    form->addRow(tr("Sweep"), sweepRow);
+    form->addRow(QString(), range);
+    auto sweepChanged = [this] {
+        const bool on = sweepHalo_->currentData().toInt() >= 0;
+        for (QWidget* w : std::initializer_list<QWidget*>{sweepParameter_, sweepFrom_, sweepTo_}) w->setEnabled(on);
+    };
+    connect(sweepHalo_, &QComboBox::currentIndexChanged, this, sweepChanged);
+    sweepChanged();
 }
 
 TurntableOptions TurntableDialog::options() const {

@@ -9,6 +9,7 @@
 
 class QComboBox;
 class QDoubleSpinBox;
+class QFormLayout;
 class QLabel;
 class QLineEdit;
 class QSpinBox;
@@ -34,6 +35,8 @@ public:
     void clearKeys();
 
 private:
+    void addKeyRows(QFormLayout* form);
+    void addSweepRows(QFormLayout* form, const TurntableOptions& o);
     void updateKeys();
     /// The sweep the fields describe (false with a message when a number does not parse).
     bool sweep(halo::HaloSweep& out, QString* error) const;

@@ -87,7 +87,7 @@ struct Renderer::Impl {
         glBindTextureUnit(kUnitSliceRange, targets.sliceRange.id());
         volume.bind(plan.gradientTexture, plan.gradientSigma);
         volume.bindSolidField(plan);
-        luts->bind();
+        luts->bind(plan);
     }
 };
 
@@ -280,7 +280,7 @@ std::vector<float> Renderer::generateHaloField(const std::vector<float>& seedRGB
     HaloFieldLayout layout = haloFieldLayout(HaloSharedSettings{}, w, h);
     layout.passes = std::clamp(passes, 0, 16);
     d.targets.ensureField(layout);
-    glTextureSubImage3D(d.targets.seed.id(), 0, 0, 0, 0, w, h, 1, GL_RGBA, GL_FLOAT, seedRGBA.data());
+    glTextureSubImage2D(d.targets.seed.id(), 0, 0, 0, w, h, GL_RGBA, GL_FLOAT, seedRGBA.data());  // one group: 2D
     glBindVertexArray(d.ctx.vao.id());
     glViewport(0, 0, w, h);
     glDisable(GL_SCISSOR_TEST);

@@ -6,6 +6,18 @@
 
 namespace halo::pipeline {
 
+namespace {
+// A halo image of `groups` layers: an array texture, or for one group a plain 2D texture.
+gl::Texture haloImage(int w, int h, int groups, bool linear = false) {
+    return groups > 1 ? gl::createTexture2DArray(w, h, groups, GL_RGBA32F, linear) : gl::createTexture2D(w, h, GL_RGBA32F, linear);
+}
+// Its layers as colour attachments (the texture itself for one group).
+void attachHalo(std::vector<gl::Attachment>& to, const gl::Texture& t, int groups) {
+    if (groups > 1) gl::appendLayers(to, t.id(), groups);
+    else to.emplace_back(t.id());
+}
+} // namespace
+
 void FrameTargets::ensure(int width, int height, int groups) {
     if (width == w_ && height == h_ && groups == groups_) return;
     w_ = width;
@@ -14,23 +26,23 @@ void FrameTargets::ensure(int width, int height, int groups) {
     const int G = groups_;
     for (int k = 0; k < 2; ++k) {
         color[k] = gl::createTexture2D(w_, h_);
-        acc[k] = gl::createTexture2DArray(w_, h_, G);
+        acc[k] = haloImage(w_, h_, G);
     }
-    seed = gl::createTexture2DArray(w_, h_, G);
-    seedChunk = gl::createTexture2DArray(w_, h_, G);
+    seed = haloImage(w_, h_, G);
+    seedChunk = haloImage(w_, h_, G);
     std::vector<gl::Attachment> m;
-    gl::appendLayers(m, seed.id(), G);
+    attachHalo(m, seed, G);
     mergeFbo = gl::createFramebuffer(m);
     out = gl::createTexture2D(w_, h_);
     for (int k = 0; k < 2; ++k) {
         std::vector<gl::Attachment> a = {color[k].id()}, b = {color[k].id()};
-        gl::appendLayers(a, seedChunk.id(), G);
-        gl::appendLayers(b, seed.id(), G);
+        attachHalo(a, seedChunk, G);
+        attachHalo(b, seed, G);
         slabFbo[k] = gl::createFramebuffer(a);
         slabMergeFbo[k] = gl::createFramebuffer(b);
         for (int c = 0; c < 2; ++c) {
             std::vector<gl::Attachment> u;
-            gl::appendLayers(u, acc[k].id(), G);
+            attachHalo(u, acc[k], G);
             u.emplace_back(color[c].id());
             updateFbo[k][c] = gl::createFramebuffer(u);
         }
@@ -58,19 +70,19 @@ void FrameTargets::ensureField(const HaloFieldLayout& layout) {
     fh_ = layout.height;
     fieldGroups_ = groups_;
     const int G = groups_;
-    h0 = gl::createTexture2DArray(fw_, fh_, G, GL_RGBA32F, true);
+    h0 = haloImage(fw_, fh_, G, true);
     spread.clear();
     spreadFbo.clear();
     for (int k = 0; k < std::max(1, layout.passes); ++k) {
-        spread.push_back(gl::createTexture2DArray(fw_, fh_, G, GL_RGBA32F, true));
+        spread.push_back(haloImage(fw_, fh_, G, true));
         std::vector<gl::Attachment> a;
-        gl::appendLayers(a, spread.back().id(), G);
+        attachHalo(a, spread.back(), G);
         spreadFbo.push_back(gl::createFramebuffer(a));
     }
-    seedReduced = gl::createTexture2DArray(fw_, fh_, G, GL_RGBA32F, true);  // read bilinearly like the field
+    seedReduced = haloImage(fw_, fh_, G, true);  // read bilinearly like the field
     std::vector<gl::Attachment> g;
-    gl::appendLayers(g, h0.id(), G);
-    gl::appendLayers(g, seedReduced.id(), G);
+    attachHalo(g, h0, G);
+    attachHalo(g, seedReduced, G);
     gradFbo = gl::createFramebuffer(g);
     pending.clear();
     pendingW_ = pendingH_ = 0;
@@ -80,7 +92,7 @@ void FrameTargets::ensureField(const HaloFieldLayout& layout) {
 void FrameTargets::ensureDepthWindow(int lag) {
     if (int(pending.size()) >= lag && pendingW_ == w_ && pendingH_ == h_) return;
     if (pendingW_ != w_ || pendingH_ != h_) pending.clear();
-    while (int(pending.size()) < lag) pending.push_back(gl::createTexture2DArray(fw_, fh_, groups_, GL_RGBA32F, true));
+    while (int(pending.size()) < lag) pending.push_back(haloImage(fw_, fh_, groups_, true));
     pendingW_ = w_;
     pendingH_ = h_;
 }

@@ -1,7 +1,8 @@
 #pragma once
 // The images a frame works on, made when the frame size (or the field's, or the number of halo
 // groups) changes. Every halo image (A, S, the chunk's seeds, the field targets, the depth
-// window) is an array texture of one layer a group of four halo channels (FramePlan::groups):
+// window) is an array texture of one layer a group of four halo channels (FramePlan::groups;
+// a plain 2D texture for one group, see shaders/halo_images.glsl):
 // - colour I and accumulated halo field A, each a ping-pong pair (a pass reads one, writes the other);
 // - the cumulative seed image S and the seeds of the current chunk;
 // - the halo field targets (H0, one target for each spreading pass's H_i, S at the field's
@@ -36,6 +37,8 @@ public:
     int width() const { return w_; }
     int height() const { return h_; }
     int groups() const { return groups_; }
+    /// The GL target of the halo images: an array texture with more than one group.
+    GLenum haloTarget() const { return groups_ > 1 ? GL_TEXTURE_2D_ARRAY : GL_TEXTURE_2D; }
     const HaloFieldLayout& fieldLayout() const { return field_; }
 
     // Ping-pong: colour[ci] and acc[ai] hold the current images; a pass writes the others and

@@ -8,6 +8,12 @@
 
 namespace halo::pipeline {
 
+std::vector<std::string> groupDefines(int groups) {
+    std::vector<std::string> d = {"HALO_GROUPS " + std::to_string(groups)};
+    if (groups > 1) d.push_back("HALO_LAYERED");
+    return d;
+}
+
 void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan& plan, bool fullGeneration) {
     ctx_ = &ctx;
     targets_ = &targets;
@@ -39,8 +45,9 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
         spread[j] = plan.halos[j].spread;
     }
     spread_ = perGroup(spread, plan.groups);
-    const std::string groups = "HALO_GROUPS " + std::to_string(plan.groups);
-    std::vector<std::string> defs = {groups, "EMI_MASK " + std::to_string(plan.emissiveMask)};
+    const std::vector<std::string> groups = groupDefines(plan.groups);
+    std::vector<std::string> defs = groups;
+    defs.push_back("EMI_MASK " + std::to_string(plan.emissiveMask));
     if (plan.anyDepthFade) defs.push_back("DEPTH_FADE");
     if (plan.field.scaleQ64 != 64) defs.push_back("FIELD_SCALED");
     if (plan.profileFilter && plan.emissiveMask) defs.push_back("PROFILE_FILTER");
@@ -58,7 +65,7 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
         glProgramUniform3fv(prog, u.loc("uFarColor"), kMaxHalos, &far[0][0]);
     }
     if (limited_) return;  // the slab pass merges its own seeds
-    merge_ = ctx.shaders.program("fullscreen.vert", "halo_merge.frag", {groups});
+    merge_ = ctx.shaders.program("fullscreen.vert", "halo_merge.frag", groups);
     Uniforms{merge_}.i("uTilesX", targets.tilesX);
     while (int(queries_.size()) < plan.chunks) {
         GLuint q = 0;
@@ -95,7 +102,7 @@ GLuint HaloPasses::generate(PassContext& ctx, FrameTargets& t, GLuint seed, int 
         glDrawArrays(GL_TRIANGLES, 0, tileVertices);
         ++ctx.passes;
     };
-    const std::vector<std::string> groups = {"HALO_GROUPS " + std::to_string(t.groups())};
+    const std::vector<std::string> groups = groupDefines(t.groups());
     const GLuint gp = ctx.shaders.program(vert, "halo_gradient.frag", groups);
     Uniforms{gp}.i("uScaleQ64", field.scaleQ64);
     Uniforms{gp}.i2("uFieldMax", {field.width - 1, field.height - 1});
@@ -124,9 +131,9 @@ GLuint HaloPasses::generate(PassContext& ctx, FrameTargets& t, GLuint seed, int 
 
 void HaloPasses::copyRects(GLuint from, GLuint to, const std::vector<ScreenRect>& rects) const {
     const int layers = targets_->groups();
+    const GLenum target = targets_->haloTarget();
     for (const ScreenRect& r : rects)
-        glCopyImageSubData(from, GL_TEXTURE_2D_ARRAY, 0, r.x0, r.y0, 0, to, GL_TEXTURE_2D_ARRAY, 0, r.x0, r.y0, 0,
-                           r.width(), r.height(), layers);
+        glCopyImageSubData(from, target, 0, r.x0, r.y0, 0, to, target, 0, r.x0, r.y0, 0, r.width(), r.height(), layers);
 }
 
 // `tiles` null: the whole rectangle, ping-pong. Otherwise only those tiles: A into the other
@@ -248,8 +255,8 @@ void HaloPasses::generation() {
             copyRects(field, t.pending[slot].id(), tiles_.rects);
             ring_[std::size_t(slot)] = tiles_;
         } else {
-            glCopyImageSubData(field, GL_TEXTURE_2D_ARRAY, 0, 0, 0, 0, t.pending[slot].id(), GL_TEXTURE_2D_ARRAY, 0, 0,
-                               0, 0, layout.width, layout.height, t.groups());
+            glCopyImageSubData(field, t.haloTarget(), 0, 0, 0, 0, t.pending[slot].id(), t.haloTarget(), 0, 0, 0, 0,
+                               layout.width, layout.height, t.groups());
         }
         ctx_->mark(&StageTimes::depthWindow);
     }

@@ -23,6 +23,10 @@
 
 namespace halo::pipeline {
 
+/// The defines of a program over `groups` groups of halo channels (HALO_GROUPS, and
+/// HALO_LAYERED when the halo images are array textures; shaders/halo_images.glsl).
+std::vector<std::string> groupDefines(int groups);
+
 class HaloPasses {
 public:
     /// Whether a frame's generations are limited to where the seeds changed (a full-resolution

@@ -9,9 +9,12 @@ namespace halo::pipeline {
 
 LookupTables::LookupTables() {
     tfTex_ = gl::createLut1D(kTfSize, false);
-    // One layer a group of four channels.
-    hvTex_ = gl::createLut1DArray(kHvSize, kMaxHaloGroups, false);
-    hdTex_ = gl::createLut1DArray(kHdSize, kMaxHaloGroups, true);
+    // One layer a group of four channels, and for frames of one group plain 1D tables
+    // (shaders/halo_images.glsl).
+    hvTex_ = gl::createLut1D(kHvSize, false);
+    hdTex_ = gl::createLut1D(kHdSize, true);
+    hvLayers_ = gl::createLut1DArray(kHvSize, kMaxHaloGroups, false);
+    hdLayers_ = gl::createLut1DArray(kHdSize, kMaxHaloGroups, true);
     // Rows 0..kMaxHalos-1: the profiles; the next kMaxHalos rows: their premultiplied integrals
     // (the profile filter).
     profileTex_ = gl::createTexture2D(kProfileSize, 2 * kMaxHalos, GL_RGBA32F, true);
@@ -49,16 +52,21 @@ void LookupTables::bake(const Scene& scene, const FramePlan& plan) {
         glTextureSubImage2D(labelTex_.id(), 0, 0, 0, plan.labelCount, kLabelRows, GL_RGBA, GL_FLOAT, rows.data());
     }
     if (!plan.anyHalo()) return;
-    glTextureSubImage2D(hvTex_.id(), 0, 0, 0, kHvSize, kMaxHaloGroups, GL_RGBA, GL_FLOAT, hv_.data());
-    glTextureSubImage2D(hdTex_.id(), 0, 0, 0, kHdSize, kMaxHaloGroups, GL_RGBA, GL_FLOAT, hd_.data());
+    if (plan.groups > 1) {
+        glTextureSubImage2D(hvLayers_.id(), 0, 0, 0, kHvSize, kMaxHaloGroups, GL_RGBA, GL_FLOAT, hv_.data());
+        glTextureSubImage2D(hdLayers_.id(), 0, 0, 0, kHdSize, kMaxHaloGroups, GL_RGBA, GL_FLOAT, hd_.data());
+    } else {  // the first layer
+        glTextureSubImage1D(hvTex_.id(), 0, 0, kHvSize, GL_RGBA, GL_FLOAT, hv_.data());
+        glTextureSubImage1D(hdTex_.id(), 0, 0, kHdSize, GL_RGBA, GL_FLOAT, hd_.data());
+    }
     glTextureSubImage2D(profileTex_.id(), 0, 0, 0, kProfileSize, 2 * kMaxHalos, GL_RGBA, GL_FLOAT, profile_.data());
 }
 
-void LookupTables::bind() const {
+void LookupTables::bind(const FramePlan& plan) const {
     glBindTextureUnit(kUnitTf, tfTex_.id());
     glBindTextureUnit(kUnitProfile, profileTex_.id());
-    glBindTextureUnit(kUnitHv, hvTex_.id());
-    glBindTextureUnit(kUnitHd, hdTex_.id());
+    glBindTextureUnit(kUnitHv, plan.groups > 1 ? hvLayers_.id() : hvTex_.id());
+    glBindTextureUnit(kUnitHd, plan.groups > 1 ? hdLayers_.id() : hdTex_.id());
     if (labelTex_) glBindTextureUnit(kUnitLabelTable, labelTex_.id());
 }
 

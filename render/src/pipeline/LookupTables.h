@@ -19,8 +19,8 @@ public:
     /// Bakes and uploads the tables the frame needs (halo tables only when a halo is active, the
     /// label tables only when the plan uses labels).
     void bake(const Scene& scene, const FramePlan& plan);
-    /// Binds the tables to their units (PipelineConstants.h).
-    void bind() const;
+    /// Binds the tables the plan's programs read to their units (PipelineConstants.h).
+    void bind(const FramePlan& plan) const;
 
     /// RGBA entries, 4 floats each: the transfer function (kTfSize) and the value influences,
     /// one layer of kHvSize entries a group of four channels (valueInfluenceIndex).
@@ -32,7 +32,7 @@ public:
     }
 
 private:
-    gl::Texture tfTex_, hvTex_, hdTex_, profileTex_, labelTex_;
+    gl::Texture tfTex_, hvTex_, hdTex_, hvLayers_, hdLayers_, profileTex_, labelTex_;
     int labelCount_ = 0;
     std::vector<float> tf_, hv_, hd_, profile_;
 };

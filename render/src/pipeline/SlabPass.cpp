@@ -2,6 +2,7 @@
 
 #include "halo/PipelineConstants.h"
 #include "halo/Scene.h"
+#include "pipeline/HaloPasses.h"
 #include "pipeline/Uniforms.h"
 
 #include <algorithm>
@@ -30,7 +31,7 @@ std::vector<std::string> slabFeatures(const Scene& scene, const FramePlan& plan,
         defs.push_back("CUT_PLANES " + std::to_string(std::min(kMaxClipPlanes, int(plan.setup.planesEye.size()))));
     }
     defs.push_back("SEED_SUBSTEPS " + std::to_string(plan.seedSubsteps));
-    defs.push_back("HALO_GROUPS " + std::to_string(plan.groups));
+    for (const std::string& d : groupDefines(plan.groups)) defs.push_back(d);
     defs.push_back("OCC_MASK " + std::to_string(plan.occlusiveMask));
     defs.push_back("EMI_MASK " + std::to_string(plan.emissiveMask));
     return defs;
