@@ -232,19 +232,30 @@ void seedAt(vec4 hv[HALO_GROUPS], vec4 hp[HALO_GROUPS], vec3 g, vec3 dWorld, flo
     // 1 - ndv are shared by the channels (log2 s is a uniform), and only the active channels are
     // computed, one exp2 each.
     float lg = log2(max(gm, SMALLEST_NORMAL)), lc = log2(max(1.0 - ndv, POW_MIN_BASE));
-    vec4 hd[HALO_GROUPS], s[HALO_GROUPS];
+    // One loop over the channels for one group, a loop over the groups for more: llvmpipe ran
+    // each the faster of the two (four halos: 8% of the slab; sixteen: 1.6x; bench/README.md).
+#if HALO_GROUPS == 1
+    vec4 hd = directionInfluence(0, hdU), s = vec4(0.0);
+    for (int c = 0; c < 4; ++c) {
+        if (((ACTIVE_MASK >> c) & 1) == 0) continue;
+        float ea = clamp(uHaloAlpha[0][c] * max(lg + uLogGradScale[0][c], LOG2_POW_MIN_BASE), POW_MIN_EXPONENT, POW_MAX_EXPONENT);
+        float eb = clamp(uHaloBeta[0][c] * lc, POW_MIN_EXPONENT, POW_MAX_EXPONENT);
+        s[c] = clamp(hv[0][c] * hd[c] * hp[0][c] * min(SEED_EDGE_CAP, exp2(ea + eb)), 0.0, 1.0);
+    }
+    S[0] = max(S[0], s * cut);
+#else
     for (int gi = 0; gi < HALO_GROUPS; ++gi) {
-        hd[gi] = directionInfluence(gi, hdU);
-        s[gi] = vec4(0.0);
+        if (GROUP_BITS(ACTIVE_MASK, gi) == 0) continue;
+        vec4 hd = directionInfluence(gi, hdU), s = vec4(0.0);
+        for (int c = 0; c < 4; ++c) {
+            if (((ACTIVE_MASK >> (4 * gi + c)) & 1) == 0) continue;
+            float ea = clamp(uHaloAlpha[gi][c] * max(lg + uLogGradScale[gi][c], LOG2_POW_MIN_BASE), POW_MIN_EXPONENT, POW_MAX_EXPONENT);
+            float eb = clamp(uHaloBeta[gi][c] * lc, POW_MIN_EXPONENT, POW_MAX_EXPONENT);
+            s[c] = clamp(hv[gi][c] * hd[c] * hp[gi][c] * min(SEED_EDGE_CAP, exp2(ea + eb)), 0.0, 1.0);
+        }
+        S[gi] = max(S[gi], s * cut);
     }
-    for (int j = 0; j < 4 * HALO_GROUPS; ++j) {
-        if (((ACTIVE_MASK >> j) & 1) == 0) continue;
-        int gi = j >> 2, c = j & 3;
-        float ea = clamp(uHaloAlpha[gi][c] * max(lg + uLogGradScale[gi][c], LOG2_POW_MIN_BASE), POW_MIN_EXPONENT, POW_MAX_EXPONENT);
-        float eb = clamp(uHaloBeta[gi][c] * lc, POW_MIN_EXPONENT, POW_MAX_EXPONENT);
-        s[gi][c] = clamp(hv[gi][c] * hd[gi][c] * hp[gi][c] * min(SEED_EDGE_CAP, exp2(ea + eb)), 0.0, 1.0);
-    }
-    for (int gi = 0; gi < HALO_GROUPS; ++gi) S[gi] = max(S[gi], s[gi] * cut);
+#endif
 }
 #ifdef LABEL_MASK
 // The seed of a channel limited to labels: the edges of its label influence h_l seed it, not the
