@@ -41,25 +41,28 @@ VertexArray createVertexArray() {
     return VertexArray(id);
 }
 
-Texture createTexture2D(int w, int h, GLenum internalFormat, bool linear) {
-    Texture t = createTexture(GL_TEXTURE_2D);
-    glTextureStorage2D(t.id(), 1, internalFormat, w, h);
+namespace {
+// Nearest or linear filtering within an image, clamped at its edges.
+void setFilterClamp2D(const Texture& t, bool linear) {
     const GLint filter = linear ? GL_LINEAR : GL_NEAREST;
     glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, filter);
     glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, filter);
     glTextureParameteri(t.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTextureParameteri(t.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+}
+} // namespace
+
+Texture createTexture2D(int w, int h, GLenum internalFormat, bool linear) {
+    Texture t = createTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(t.id(), 1, internalFormat, w, h);
+    setFilterClamp2D(t, linear);
     return t;
 }
 
 Texture createTexture2DArray(int w, int h, int layers, GLenum internalFormat, bool linear) {
     Texture t = createTexture(GL_TEXTURE_2D_ARRAY);
     glTextureStorage3D(t.id(), 1, internalFormat, w, h, layers);
-    const GLint filter = linear ? GL_LINEAR : GL_NEAREST;
-    glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, filter);
-    glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, filter);
-    glTextureParameteri(t.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTextureParameteri(t.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    setFilterClamp2D(t, linear);
     return t;
 }
 
