@@ -3,7 +3,8 @@
 // onto the colour so far, and seed the halos: the output seed is the max over the chunk's
 // slices, max-blended into the cumulative seed image S (docs/halo-pipeline.md, "Seed
 // accumulation", says why S is never cleared). The halo images hold HALO_GROUPS groups of four
-// channels (layers of array textures; channel j is component j % 4 of layer j / 4).
+// channels (layers of array textures, plain textures for one group: halo_images.glsl; channel j
+// is component j % 4 of group j / 4).
 // Feature defines: PERSPECTIVE, SHADING, HALOS, OCC_MASK, HV_TEXTURE, HD_TEXTURE, FOCUS,
 // SEED_SUBSTEPS (seed samples per slice), LABEL_DISPLAY (labels hidden, tinted or recoloured),
 // LABEL_MASK (bit j: halo j's seeds weighted by its label influence), CUT_FADE (seeds fade out towards the cut surfaces) with
@@ -233,7 +234,7 @@ void seedAt(vec4 hv[HALO_GROUPS], vec4 hp[HALO_GROUPS], vec3 g, vec3 dWorld, flo
     // computed, one exp2 each.
     float lg = log2(max(gm, SMALLEST_NORMAL)), lc = log2(max(1.0 - ndv, POW_MIN_BASE));
     // One loop over the channels for one group, a loop over the groups for more: llvmpipe ran
-    // each the faster of the two (four halos: 8% of the slab; sixteen: 1.6x; bench/README.md).
+    // each the faster of the two (four halos: 8% of the slab; sixteen: 1.3x; bench/README.md).
 #if HALO_GROUPS == 1
     vec4 hd = directionInfluence(0, hdU), s = vec4(0.0);
     for (int c = 0; c < 4; ++c) {
