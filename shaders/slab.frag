@@ -234,7 +234,8 @@ void seedAt(vec4 hv[HALO_GROUPS], vec4 hp[HALO_GROUPS], vec3 g, vec3 dWorld, flo
     // computed, one exp2 each.
     float lg = log2(max(gm, SMALLEST_NORMAL)), lc = log2(max(1.0 - ndv, POW_MIN_BASE));
     // One loop over the channels for one group, a loop over the groups for more: llvmpipe ran
-    // each the faster of the two (four halos: 8% of the slab; sixteen: 1.3x; bench/README.md).
+    // each the faster (the group loop at one group: a slab 10-15% slower at four halos,
+    // alternated runs; a flat loop over 16 channels: 1.3x slower; bench/README.md).
 #if HALO_GROUPS == 1
     vec4 hd = directionInfluence(0, hdU), s = vec4(0.0);
     for (int c = 0; c < 4; ++c) {

@@ -4,7 +4,6 @@
 
 #include "halo/Error.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -21,9 +20,8 @@ std::optional<halo::HaloSweep> parseSweep(const std::string& v, std::string& why
     if (end == parts[0].c_str() || *end || h < 1 || h > halo::kMaxHalos) return std::nullopt;
     w.halo = int(h) - 1;
     w.parameter = parts[1];
-    const auto& ps = halo::sweepParameters();
-    if (std::find(ps.begin(), ps.end(), w.parameter) == ps.end()) {
-        why = "parameter '" + w.parameter + "' is not opacity, spread, focusRadius or focusPoint";
+    if (!halo::isSweepParameter(w.parameter)) {
+        why = halo::unknownSweepParameter(w.parameter);
         return std::nullopt;
     }
     const int n = w.parameter == "focusPoint" ? 3 : 1;

@@ -16,9 +16,12 @@ namespace halo {
 
 using namespace sceneio;
 
-const std::vector<std::string>& sweepParameters() {
-    static const std::vector<std::string> p = {"opacity", "spread", "focusRadius", "focusPoint"};
-    return p;
+bool isSweepParameter(const std::string& p) {
+    return p == "opacity" || p == "spread" || p == "focusRadius" || p == "focusPoint";
+}
+
+std::string unknownSweepParameter(const std::string& p) {
+    return "parameter '" + p + "' is not opacity, spread, focusRadius or focusPoint";
 }
 
 namespace {
@@ -41,9 +44,7 @@ void validateAnimation(const Turntable& t, const Scene& scene) {
     validateTurntable(t);
     for (std::size_t i = 0; i < t.sweeps.size(); ++i) {
         const HaloSweep& w = t.sweeps[i];
-        const auto& ps = sweepParameters();
-        if (std::find(ps.begin(), ps.end(), w.parameter) == ps.end())
-            throw InputError(sweepName(i) + ": parameter '" + w.parameter + "' is not opacity, spread, focusRadius or focusPoint");
+        if (!isSweepParameter(w.parameter)) throw InputError(sweepName(i) + ": " + unknownSweepParameter(w.parameter));
         if (w.halo < 0 || w.halo >= int(scene.halos.size()))
             throw InputError(sweepName(i) + ": halo " + std::to_string(w.halo + 1) + " does not exist (the scene has " +
                              std::to_string(scene.halos.size()) + ")");
@@ -190,9 +191,7 @@ Turntable animationFromJson(const std::string& text, const std::string& origin) 
             HaloSweep w;
             w.halo = o.integer("halo", 1, 1, kMaxHalos) - 1;
             w.parameter = o.string("parameter", w.parameter);
-            const auto& ps = sweepParameters();
-            if (std::find(ps.begin(), ps.end(), w.parameter) == ps.end())
-                c.fail(o.sub("parameter"), "'" + w.parameter + "' is not opacity, spread, focusRadius or focusPoint");
+            if (!isSweepParameter(w.parameter)) c.fail(o.sub("parameter"), unknownSweepParameter(w.parameter));
             const SweepRange r = sweepRange(w.parameter);
             for (const char* k : {"from", "to"}) {
                 if (!o.has(k)) c.fail(o.sub(k), "missing");

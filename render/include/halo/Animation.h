@@ -25,8 +25,10 @@ struct HaloSweep {
     glm::dvec3 from{0}, to{1, 0, 0};
     bool operator==(const HaloSweep&) const = default;
 };
-/// The parameters a sweep may name.
-const std::vector<std::string>& sweepParameters();
+/// Whether a sweep may name `parameter` (opacity, spread, focusRadius, focusPoint).
+bool isSweepParameter(const std::string& parameter);
+/// What to tell a user who named another: "parameter 'x' is not opacity, ...".
+std::string unknownSweepParameter(const std::string& parameter);
 
 /// A camera keyframe: at frame `frame` the camera is `camera` (or, with `view` set, the scene's
 /// camera moved to that standard view: resolveKeyViews).

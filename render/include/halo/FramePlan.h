@@ -50,8 +50,6 @@ struct FramePlan {
     /// Groups of four channels the frame's halo images hold: up to the last active channel's
     /// (1 without halos). Groups beyond it are neither allocated nor computed.
     int groups = 1;
-    /// The bits of `mask` that belong to group g (bit i: channel 4 g + i).
-    static int groupBits(int mask, int g) { return (mask >> (kHaloGroupSize * g)) & 0xF; }
     bool valueTables = false, directionTables = false, anyFocus = false;
     bool anyDepthFade = false;  ///< some active channel's halo fades with depth (DepthFade)
     int M = 1;             ///< slices per chunk (all of them when no halo is active)
@@ -78,9 +76,6 @@ struct FramePlan {
     bool labelDisplay = false;
     int labelCount = 0;
     std::vector<glm::dvec4> labelTable;  ///< kLabelRows x labelCount, row-major
-
-    /// The row of label table entries for label i, table row `row` (LabelRow).
-    const glm::dvec4& labelEntry(int row, int i) const { return labelTable[std::size_t(row) * labelCount + i]; }
 
     /// Some label is solid (LabelStyle::solid): its surface is shaded with the normal of
     /// solidField, not the tissue's.
