@@ -50,8 +50,10 @@ foreach(_f nrrd nifti metaimage voreen raw dicom)
   target_compile_options(fuzz_${_f} PRIVATE ${HALO_FUZZ_FLAGS} -fsanitize=fuzzer)
   target_link_options(fuzz_${_f} PRIVATE -fsanitize=fuzzer)
 endforeach()
+# fuzz_dicom also loads a DICOM SEG as a label map (the internal io/DicomSegReader.h).
+target_include_directories(fuzz_dicom PRIVATE ${HALO_ROOT}/render/src)
 
-# Writes small valid files of each format as seed corpora.
-add_executable(halo_fuzz_seeds make_seeds.cpp ${HALO_ROOT}/tests/io/TestFiles.cpp)
+# Writes small valid files of each format as seed corpora (a DICOM SEG through dcmseg).
+add_executable(halo_fuzz_seeds make_seeds.cpp ${HALO_ROOT}/tests/io/TestFiles.cpp ${HALO_ROOT}/tests/io/SegFiles.cpp)
 target_include_directories(halo_fuzz_seeds PRIVATE ${HALO_ROOT}/tests/io)
-target_link_libraries(halo_fuzz_seeds PRIVATE glm::glm DCMTK::dcmdata ZLIB::ZLIB)
+target_link_libraries(halo_fuzz_seeds PRIVATE glm::glm DCMTK::dcmseg DCMTK::dcmfg DCMTK::dcmiod DCMTK::dcmdata ZLIB::ZLIB)

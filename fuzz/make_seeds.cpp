@@ -1,6 +1,7 @@
 // halo_fuzz_seeds OUT: writes small valid files of each format into OUT/<fuzzer>/ as seeds.
 // The detached ones refer to data.raw (4096 bytes) and s1..s4 (1024 bytes), which every
 // harness creates beside its input.
+#include "SegFiles.h"
 #include "TestFiles.h"
 
 #include <cstdio>
@@ -85,5 +86,18 @@ int main(int argc, char** argv) {
     DicomSliceSpec s;
     s.intercept = "-1024";
     writeDicomSlice(dir + "/dicom/slice.dcm", s, std::vector<std::uint16_t>(static_cast<std::size_t>(s.rows) * s.cols, 700));
+    // A DICOM SEG of two segments on the fuzz_dicom scan's grid (8 x 6 x 10, coronal).
+    SegSpec seg;
+    seg.rowDir = {1, 0, 0};
+    seg.colDir = {0, 0, -1};
+    seg.segments = {{"One", glm::dvec3(1, 0.5, 0)}, {"Two", std::nullopt}};
+    for (int k = 2; k < 6; ++k) {
+        SegFrameSpec f;
+        f.segment = 1 + k % 2;
+        f.position = glm::dvec3(10, 20 + 2 * k, 30);
+        for (int p = 0; p < seg.rows * seg.cols; ++p) f.pixels.push_back(std::uint8_t((p + k) % 3 == 0));
+        seg.frames.push_back(f);
+    }
+    writeSeg(dir + "/dicom/seg.dcm", seg);
     return 0;
 }

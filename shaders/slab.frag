@@ -9,7 +9,8 @@
 // SEED_SUBSTEPS (seed samples per slice), LABEL_DISPLAY (labels hidden, tinted or recoloured),
 // LABEL_MASK (bit j: halo j's seeds weighted by its label influence), CUT_FADE (seeds fade out towards the cut surfaces) with
 // CUT_PLANES (how many clip planes; a constant, so the loop over them unrolls), PROFILE_FILTER
-// (occlusive profiles box-filtered over the pixel's footprint in A).
+// (occlusive profiles box-filtered over the pixel's footprint in A), VOLUME_COLORS (a colour
+// volume's own colours replace the transfer function's).
 #include "common.glsl"
 #define ACTIVE_MASK (OCC_MASK | EMI_MASK)
 #define SMALLEST_NORMAL 1.17549435e-38
@@ -23,6 +24,9 @@ layout(binding = UNIT_HV) uniform HALO_LUT uHv;      // h_v of each group's four
 layout(binding = UNIT_HD) uniform HALO_LUT uHd;      // h_d of each group's four halos over a full turn
 layout(binding = UNIT_SLICE_RANGE) uniform isampler2D uSliceRange;  // first and last plane index per pixel
 layout(binding = UNIT_GRADIENT) uniform sampler3D uGradient;        // per-voxel central differences (GRADIENT_TEXTURE)
+#ifdef VOLUME_COLORS
+layout(binding = UNIT_COLOR_VOLUME) uniform sampler3D uColorVolume;  // the volume's own colours, RGB8
+#endif
 
 uniform mat4 uEyeToTex;
 uniform mat4 uEyeToWorld;
@@ -344,6 +348,9 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
         vec3 p = ot + t * dt;
         float f = texture(uVolume, p).r;
         vec4 tf = texture(uTF, (f * float(TF_SIZE - 1) + 0.5) / float(TF_SIZE));
+#ifdef VOLUME_COLORS
+        tf.rgb = texture(uColorVolume, p).rgb;  // the opacity stays the transfer function's
+#endif
 #ifdef LABELS
         vec4 lHalo[HALO_GROUPS], lColor;
         vec2 lShow;

@@ -52,6 +52,7 @@ halo_gl_test(test_clipping test_clipping.cpp)
 halo_gl_test(test_resolution test_resolution.cpp)
 halo_gl_test(test_tiles test_tiles.cpp)
 halo_gl_test(test_labels test_labels.cpp)
+halo_gl_test(test_color_volumes test_color_volumes.cpp)
 halo_test(test_pipeline test_pipeline.cpp)
 
 # The code's layout limits: functions of at most about 120 lines, files of at most about 600,

@@ -121,6 +121,22 @@ TEST(SceneIO, SixteenHalosRoundTrip) {
                  InputError);
 }
 
+// Version 8 added colour volumes' settings: what their scalar values are made of, and whether
+// their own colours replace the transfer function's; older files read with the defaults.
+TEST(SceneIO, ColourVolumeSettingsRoundTrip) {
+    Scene s;
+    s.volume.builtin.clear();
+    s.volume.path = "/data/cryosection";
+    s.volume.colorScalar = ColorScalar::Red;
+    s.render.volumeColors = false;
+    const Scene back = sceneFromJson(sceneToJson(s), "colour.json");
+    EXPECT_EQ(back.volume.colorScalar, ColorScalar::Red);
+    EXPECT_FALSE(back.render.volumeColors);
+    const Scene v7 = sceneFromJson(R"({"format": "halo-studio-scene", "version": 7})", "v7.json");
+    EXPECT_EQ(v7.volume.colorScalar, ColorScalar::Luminance);
+    EXPECT_TRUE(v7.render.volumeColors);
+}
+
 // Version 5 added render.gradientSmoothing: "auto" or a sigma in mm; older files read as auto.
 TEST(SceneIO, GradientSmoothingAutoOrMillimetres) {
     auto read = [](const std::string& render) {
@@ -178,6 +194,7 @@ INSTANTIATE_TEST_SUITE_P(Files, BadScene, ::testing::Values(
     Bad{"view", R"({"format": "halo-studio-scene", "version": 2, "camera": {"view": "sideways"}})", "$.camera.view"},
     Bad{"tooManyHalos", R"({"format": "halo-studio-scene", "version": 7, "halos": [{}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}]})", "$.halos"},
     Bad{"fiveHalosInVersion6", R"({"format": "halo-studio-scene", "version": 6, "halos": [{}, {}, {}, {}, {}]})", "$.halos"},
+    Bad{"colorScalar", R"({"format": "halo-studio-scene", "version": 8, "volume": {"path": "x", "colorScalar": "alpha"}})", "$.volume.colorScalar"},
     Bad{"haloType", R"({"format": "halo-studio-scene", "version": 2, "halos": [{"type": "glowing"}]})", "$.halos[0].type"},
     Bad{"spreadRange", R"({"format": "halo-studio-scene", "version": 2, "halos": [{}, {"spread": 1.5}]})", "$.halos[1].spread"},
     Bad{"gradientScale", R"({"format": "halo-studio-scene", "version": 2, "halos": [{"gradientScale": "big"}]})", "$.halos[0].gradientScale"},

@@ -69,7 +69,7 @@ LabelsPanel::LabelsPanel(SceneModel* model, QWidget* parent) : QWidget(parent), 
     file_ = new QLabel;
     file_->setWordWrap(true);
     open_ = new QPushButton(tr("Open…"));
-    open_->setToolTip(tr("Load a label map on the scan's grid (NIfTI, NRRD, Slicer .seg.nrrd)"));
+    open_->setToolTip(tr("Load a label map on the scan's grid (NIfTI, NRRD, Slicer .seg.nrrd) or a DICOM SEG of the scan"));
     clear_ = new QPushButton(tr("Remove"));
     clear_->setToolTip(tr("Stop using the label map (undoable)"));
     top->addWidget(file_, 1);

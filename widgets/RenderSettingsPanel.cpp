@@ -24,7 +24,12 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
       background_(new ColorButton(tr("Background"), this)),
       profileFilter_(new QCheckBox(tr("Anti-aliased halo profiles"), this)),
       autoSmoothing_(new QCheckBox(tr("Smoothed gradients from the voxel spacing"), this)),
-      smoothing_(new DragField(tr("gradient smoothing σ (mm)"), 0, halo::kMaxGradientSmoothing, 2, this)) {
+      smoothing_(new DragField(tr("gradient smoothing σ (mm)"), 0, halo::kMaxGradientSmoothing, 2, this)),
+      volumeColors_(new QCheckBox(tr("The volume's own colours"), this)), colorScalar_(new QComboBox(this)) {
+    volumeColors_->setToolTip(tr("A colour volume (cryosection photographs, secondary captures) shows its own colours; "
+                                 "the transfer function gives the opacity. Unticked, the transfer function colours it."));
+    colorScalar_->setToolTip(tr("What the transfer function's opacity and the halos' seeds read of a colour volume"));
+    for (const QString& n : {tr("Luminance"), tr("Red"), tr("Green"), tr("Blue")}) colorScalar_->addItem(n);
     autoSmoothing_->setToolTip(tr("Shade and seed halos with the gradients of the values smoothed by a small Gaussian, "
                                   "chosen from the voxel spacing, so the terraces of thick slices show no lines"));
     smoothing_->setToolTip(tr("Sigma of the Gaussian the shading and seeding gradients are taken from; 0: none"));
@@ -43,7 +48,10 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
     projection_->addItem(tr("Orthographic"));
     projection_->addItem(tr("Perspective"));
     auto* form = new QFormLayout(this);
+    form_ = form;
     form->setContentsMargins(4, 4, 4, 4);
+    form->addRow(volumeColors_);
+    form->addRow(tr("Opacity from"), colorScalar_);
     form->addRow(sample_);
     form->addRow(m_);
     form->addRow(n_);
@@ -84,6 +92,13 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
     connect(profileFilter_, &QCheckBox::clicked, this, [this](bool on) {
         model_->edit(tr("Anti-aliased halo profiles"), [&](halo::Scene& s) { s.render.profileFilter = on; });
     });
+    connect(volumeColors_, &QCheckBox::clicked, this, [this](bool on) {
+        model_->edit(tr("The volume's own colours"), [&](halo::Scene& s) { s.render.volumeColors = on; });
+    });
+    connect(colorScalar_, &QComboBox::activated, this, [this](int i) {
+        model_->edit(tr("Opacity from %1").arg(colorScalar_->itemText(i)),
+                     [&](halo::Scene& s) { s.volume.colorScalar = halo::ColorScalar(i); });
+    });
     connect(transparent_, &QCheckBox::clicked, this, [this](bool on) {
         model_->edit(tr("Transparent background"), [&](halo::Scene& s) { s.render.transparentBackground = on; });
     });
@@ -116,6 +131,11 @@ void RenderSettingsPanel::refresh() {
     specular_->setValue(s.render.lighting.specular);
     shading_->setChecked(s.render.shading);
     profileFilter_->setChecked(s.render.profileFilter);
+    const bool colour = model_->volume() && model_->volume()->hasColor();
+    form_->setRowVisible(volumeColors_, colour);
+    form_->setRowVisible(colorScalar_, colour);
+    volumeColors_->setChecked(s.render.volumeColors);
+    colorScalar_->setCurrentIndex(int(s.volume.colorScalar));
     const bool autoSmooth = s.render.gradientSmoothing < 0;
     autoSmoothing_->setChecked(autoSmooth);
     smoothing_->setEnabled(!autoSmooth);

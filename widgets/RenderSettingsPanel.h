@@ -6,6 +6,7 @@
 
 class QCheckBox;
 class QComboBox;
+class QFormLayout;
 
 namespace studio {
 
@@ -29,6 +30,9 @@ private:
     ColorButton* background_;
     QCheckBox *profileFilter_, *autoSmoothing_;
     DragField* smoothing_;
+    QCheckBox* volumeColors_;  // colour volumes: their own colours (rows shown only for them)
+    QComboBox* colorScalar_;   // colour volumes: what opacity and halo seeds read
+    QFormLayout* form_;
 };
 
 } // namespace studio

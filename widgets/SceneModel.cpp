@@ -21,6 +21,7 @@ void SceneModel::setDocument(const halo::Scene& scene, std::shared_ptr<const hal
     const bool newVolume = volume != volume_, newLabels = labels != labels_;
     scene_ = scene;
     volume_ = std::move(volume);
+    volumeScalar_ = scene_.volume.colorScalar;  // what the volume was loaded with
     labels_ = std::move(labels);
     clampCurrentHalo();
     if (currentHalo_ < 0 && !scene_.halos.empty()) currentHalo_ = 0;
@@ -80,8 +81,18 @@ void SceneModel::restore(const halo::Scene& scene) {
     scene_ = scene;
     const int before = currentHalo_;
     clampCurrentHalo();
+    followColorScalar();
     emit sceneChanged();
     if (currentHalo_ != before) emit currentHaloChanged(currentHalo_);
+}
+
+void SceneModel::followColorScalar() {
+    if (!volume_ || !volume_->hasColor() || scene_.volume.colorScalar == volumeScalar_) return;
+    auto v = std::make_shared<halo::Volume>(*volume_);
+    v->deriveScalarFromColor(scene_.volume.colorScalar);
+    volume_ = std::move(v);
+    volumeScalar_ = scene_.volume.colorScalar;
+    emit volumeChanged();
 }
 
 void SceneModel::clampCurrentHalo() {

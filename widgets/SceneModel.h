@@ -72,9 +72,13 @@ signals:
 
 private:
     void clampCurrentHalo();
+    /// A colour volume's scalar values made again from its colours when the scene's
+    /// VolumeSource::colorScalar changed (an edit, its undo or redo).
+    void followColorScalar();
 
     halo::Scene scene_;
     std::shared_ptr<const halo::Volume> volume_;
+    halo::ColorScalar volumeScalar_ = halo::ColorScalar::Luminance;  ///< what volume_'s values are made of
     std::shared_ptr<const halo::LabelMap> labels_;
     QUndoStack* undo_;
     int currentHalo_ = -1;

@@ -50,6 +50,9 @@ Options:
   --view NAME       anterior, posterior, left, right, superior or inferior
   --orient CODE     where the volume's index axes i, j, k point, when the file says nothing or
                     the wrong thing: three letters of L/R, P/A, S/I (e.g. LPI: slices head to toe)
+  --color-scalar C  colour volumes: opacity and halo seeds from luminance (default), red,
+                    green or blue
+  --no-volume-colors  colour volumes: colour them by the transfer function, not their own colours
   --perspective     perspective projection (default: the scene's, orthographic)
   --sample-distance DS  sample distance in voxels (default: the scene's, 0.5)
   --gradient-smoothing S  sigma (mm) of the Gaussian the shading and seeding gradients are
@@ -81,12 +84,14 @@ Options:
                     tiles with a margin for the halos' reach and stream to the file
   --reference-size PX  image size (shorter side) at which halo widths are defined (default:
                     the scene's, 512); 0: widths in pixels of each image
-  --labels FILE     a label map on the volume's grid (NIfTI, NRRD, Slicer .seg.nrrd, MetaImage):
-                    halos can be limited to labels, labels hidden or recoloured (docs/labels.md)
+  --labels FILE     a label map on the volume's grid (NIfTI, NRRD, Slicer .seg.nrrd, MetaImage),
+                    or a DICOM SEG of the volume (placed on its grid): halos can be limited to
+                    labels, labels hidden or recoloured (docs/labels.md)
   --label-table FILE  label names/colours (MRIcron .lut, ITK-SNAP .txt, FreeSurfer LUT, or
                     'value name' lines); repeatable; default: the ones beside the label file
   --label-tint T    0..1: how much every label shows its table colour
-  --label-info FILE print a label map's labels (value, name, colour, voxels)
+  --label-info FILE print a label map's labels (value, name, colour, voxels); a DICOM SEG
+                    on its own grid
   --save-scene FILE also write the scene that was rendered
   --list-presets    list the built-in halo templates
   --info FILE       print a volume's dimensions, spacing, type, value range, orientation
@@ -110,6 +115,8 @@ struct Args {
     std::optional<std::pair<int, int>> size;
     std::optional<double> sampleDistance;
     std::optional<double> gradientSmoothing;
+    std::optional<halo::ColorScalar> colorScalar;
+    bool noVolumeColors = false;
     std::optional<int> slicesPerGeneration, referenceSize;
     int tile = halo::kDefaultMaxTile;
     std::optional<halo::Turntable> turntable;
@@ -306,6 +313,26 @@ void parseCutOption(Args& a, const std::string& f, const std::string& v) {
     }
 }
 
+// Options that only make sense together, or not at all together.
+void checkCombinations(const Args& a) {
+    if (!a.labelTables.empty() && a.labels.empty()) throw UsageError{"--label-table needs --labels FILE"};
+    if (!a.help && !a.listPresets && a.info.empty() && a.labelInfo.empty() && a.listSeries.empty() && a.out.empty())
+        throw UsageError{"--out FILE is required (see --help)"};
+    if (!a.sweeps.empty() && !a.turntable) throw UsageError{"--sweep needs an animation: --turntable N or --animation FILE"};
+    if (!a.animation.empty() && a.turntableOptions)
+        throw UsageError{"--animation: give frames, axis, degrees and fps in the animation file, not also as --turntable options"};
+    if (a.turntable) {
+        if (!a.out.empty() && !halo::isVideoPath(a.out) && !halo::isFramePattern(a.out))
+            throw UsageError{"--turntable: --out is an .mp4 or a frame pattern with %d or %04d (e.g. frames/ct_%04d.png), not '" + a.out + "'"};
+        if (a.layers || a.cpu) throw UsageError{"--turntable renders flat frames with OpenGL; leave out --layers and --cpu-reference"};
+    } else if (!a.out.empty() && !halo::isSupportedImageExtension(a.out)) {
+        throw UsageError{"--out: '" + a.out + "' has no known image extension (.png, .tif, .exr, .jpg)"};
+    }
+    if (a.layers && !a.out.empty() && !halo::isLayeredImageExtension(a.out))
+        throw UsageError{"--layers: '" + a.out + "' cannot hold layers; write a .tif (pages) or an .exr (parts)"};
+    if (a.layers && a.cpu) throw UsageError{"--layers renders with OpenGL; leave out --cpu-reference"};
+}
+
 Args parse(int argc, char** argv) {
     Args a;
     auto value = [&](int& i, const char* flag) -> std::string {
@@ -329,6 +356,12 @@ Args parse(int argc, char** argv) {
             if (!halo::parseOrientation(a.orient, m))
                 throw UsageError{"--orient: '" + a.orient + "' is not an orientation code (three letters, one of L/R, P/A, S/I each, e.g. LPI)"};
         }
+        else if (f == "--color-scalar") {
+            const std::string c = value(i, "--color-scalar");
+            halo::ColorScalar cs;
+            if (!halo::parseColorScalar(c, cs)) throw UsageError{"--color-scalar: '" + c + "' is not luminance, red, green or blue"};
+            a.colorScalar = cs;
+        } else if (f == "--no-volume-colors") a.noVolumeColors = true;
         else if (f == "--view") {
             a.view = value(i, "--view");
             halo::StandardView v;
@@ -408,22 +441,7 @@ Args parse(int argc, char** argv) {
         else if (f == "--list-presets") a.listPresets = true;
         else throw UsageError{"unknown option '" + f + "' (see --help)"};
     }
-    if (!a.labelTables.empty() && a.labels.empty()) throw UsageError{"--label-table needs --labels FILE"};
-    if (!a.help && !a.listPresets && a.info.empty() && a.labelInfo.empty() && a.listSeries.empty() && a.out.empty())
-        throw UsageError{"--out FILE is required (see --help)"};
-    if (!a.sweeps.empty() && !a.turntable) throw UsageError{"--sweep needs an animation: --turntable N or --animation FILE"};
-    if (!a.animation.empty() && a.turntableOptions)
-        throw UsageError{"--animation: give frames, axis, degrees and fps in the animation file, not also as --turntable options"};
-    if (a.turntable) {
-        if (!a.out.empty() && !halo::isVideoPath(a.out) && !halo::isFramePattern(a.out))
-            throw UsageError{"--turntable: --out is an .mp4 or a frame pattern with %d or %04d (e.g. frames/ct_%04d.png), not '" + a.out + "'"};
-        if (a.layers || a.cpu) throw UsageError{"--turntable renders flat frames with OpenGL; leave out --layers and --cpu-reference"};
-    } else if (!a.out.empty() && !halo::isSupportedImageExtension(a.out)) {
-        throw UsageError{"--out: '" + a.out + "' has no known image extension (.png, .tif, .exr, .jpg)"};
-    }
-    if (a.layers && !a.out.empty() && !halo::isLayeredImageExtension(a.out))
-        throw UsageError{"--layers: '" + a.out + "' cannot hold layers; write a .tif (pages) or an .exr (parts)"};
-    if (a.layers && a.cpu) throw UsageError{"--layers renders with OpenGL; leave out --cpu-reference"};
+    checkCombinations(a);
     return a;
 }
 
@@ -449,6 +467,8 @@ void applyOverrides(const Args& a, halo::Scene& scene, halo::ReadReport& report)
     if (a.referenceSize) scene.haloSettings.referenceSize = *a.referenceSize;
     if (!a.view.empty()) { report.standardView = a.view; report.hasRotation = false; }
     if (!a.orient.empty()) scene.volume.orientation = a.orient;
+    if (a.colorScalar) scene.volume.colorScalar = *a.colorScalar;
+    if (a.noVolumeColors) scene.render.volumeColors = false;
     if (!a.labels.empty()) {
         scene.labels.path = a.labels;
         scene.labels.tables = a.labelTables;

@@ -72,7 +72,7 @@ std::shared_ptr<halo::LabelMap> loadLabelDocument(const QString& path, const hal
 }
 
 QString labelFileFilter() {
-    return QObject::tr("Label maps (*.nii *.nii.gz *.nrrd *.nhdr *.seg.nrrd *.mha *.mhd);;All files (*)");
+    return QObject::tr("Label maps (*.nii *.nii.gz *.nrrd *.nhdr *.seg.nrrd *.mha *.mhd *.dcm);;All files (*)");
 }
 
 Document loadVolumeDocument(const QString& path, const halo::Scene& style, const Progress& progress,

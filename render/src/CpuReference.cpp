@@ -110,6 +110,17 @@ private:
     std::vector<double> data_;
 };
 
+// A colour volume's colours, one sampler a component in [0, 1] (GL: an RGB8 texture, trilinear).
+std::array<Sampler, 3> colorSamplers(const Volume& v) {
+    std::array<Sampler, 3> s;
+    std::vector<float> c(v.voxelCount());
+    for (int k = 0; k < 3; ++k) {
+        for (std::size_t i = 0; i < c.size(); ++i) c[i] = float(v.colors()[3 * i + std::size_t(k)]) / 255.0f;
+        s[std::size_t(k)] = Sampler(v.dims(), c);
+    }
+    return s;
+}
+
 template <class F> void parallelRows(int height, int threads, F&& fn) {
     std::atomic<int> next{0};
     auto worker = [&] {
@@ -180,7 +191,7 @@ public:
     CpuFrame(const Volume& volume, const Scene& scene, int width, int height, const CpuRenderOptions& options)
         : scene_(scene), rs_(scene.render), plan_(makeFramePlan(scene, volume, width, height, -1, options.window, options.labels)), fs_(plan_.setup),
           sample_(volume), gradSample_(plan_.smoothedGradients() ? Sampler(volume, plan_.gradientSigma) : Sampler()),
-          labels_(options.labels, plan_),
+          colors_(plan_.volumeColors ? colorSamplers(volume) : std::array<Sampler, 3>{}), labels_(options.labels, plan_),
           solid_(plan_.labelSolid && options.labels ? Sampler(volume.dims(), solidLabelField(*options.labels, plan_)) : Sampler()), w_(width), h_(height), np_(std::size_t(width) * height),
           threads_(options.threads > 0 ? options.threads : std::max(1, int(std::thread::hardware_concurrency()))),
           spacing_(volume.spacing()), texStep_(1.0 / glm::dvec3(fs_.dims)), eyeToWorld_(glm::inverse(fs_.view)),
@@ -255,6 +266,7 @@ private:
     const FrameSetup& fs_;
     const Sampler sample_;
     const Sampler gradSample_;  // the smoothed values the gradients come from, when the plan smooths
+    const std::array<Sampler, 3> colors_;  // the volume's own colours, when the plan uses them
     const LabelSampler labels_;
     const Sampler solid_;  // the solid labels' blurred field (solidLabelField), when the plan has one
     const int w_, h_;
@@ -382,7 +394,9 @@ void CpuFrame::rayChunk(std::size_t pi, int kBegin, int kEnd) {
         const glm::dvec3 p = r.oTex + t * r.dTex;
         const double f = sample_(p);
         const LabelSample ls = labels_(p);
-        const glm::dvec4 c = labelled(scene_.transferFunction.evaluate(f), ls);
+        glm::dvec4 tf = scene_.transferFunction.evaluate(f);
+        if (plan_.volumeColors) tf = glm::dvec4(colors_[0](p), colors_[1](p), colors_[2](p), tf.a);
+        const glm::dvec4 c = labelled(tf, ls);
         const double a = 1.0 - std::pow(1.0 - std::clamp(c.a, 0.0, 1.0), expo);
         const glm::dvec3 g = gradientAt(p);
         const double gm = glm::length(g);

@@ -102,6 +102,7 @@ FramePlan makeFramePlan(const Scene& scene, const Volume& volume, int width, int
                         const FrameWindow& window, const LabelMap* labels) {
     FramePlan plan;
     plan.setup = makeFrameSetup(scene, volume, width, height, window);
+    plan.volumeColors = volume.hasColor() && scene.render.volumeColors;
     for (int j = 0; j < kMaxHalos && j < int(scene.halos.size()); ++j) {
         const HaloParams& p = scene.halos[j];
         if (!p.draws()) continue;

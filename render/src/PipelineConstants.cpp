@@ -59,6 +59,7 @@ std::vector<std::string> shaderConstantDefines() {
         i("UNIT_LABELS", kUnitLabels),
         i("UNIT_LABEL_TABLE", kUnitLabelTable),
         i("UNIT_SOLID_FIELD", kUnitSolidField),
+        i("UNIT_COLOR_VOLUME", kUnitColorVolume),
         i("LABEL_ROW_HALO", kLabelRowHalo),
         i("LABEL_ROW_COLOR", kLabelRowColor),
         i("LABEL_ROW_SHOW", kLabelRowShow),

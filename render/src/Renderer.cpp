@@ -124,6 +124,11 @@ int Renderer::max3DTextureSize() const {
 const Volume* Renderer::volume() const { return d_->volume.volume(); }
 
 void Renderer::setVolume(std::shared_ptr<const Volume> vol) {
+    GLint units = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
+    if (vol && vol->hasColor() && units <= kUnitColorVolume)
+        throw RenderError("colour volumes need " + std::to_string(kUnitColorVolume + 1) + " texture units; this GPU offers " +
+                          std::to_string(units));
     d_->volume.upload(std::move(vol), max3DTextureSize());
 }
 

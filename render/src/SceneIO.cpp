@@ -276,6 +276,11 @@ Scene sceneFromJson(const std::string& text, const std::string& origin, const st
                 if (s.volume.builtin != "demo") c.fail("$.volume.builtin", "\"" + s.volume.builtin + "\" is not a built-in volume (only \"demo\")");
                 s.volume.demoSize = v.integer("size", s.volume.demoSize, 8, 1024);
             }
+            if (v.has("colorScalar")) {  // version 8
+                const std::string cs = v.string("colorScalar", "luminance");
+                if (!parseColorScalar(cs, s.volume.colorScalar))
+                    c.fail("$.volume.colorScalar", "\"" + cs + "\" is not one of \"luminance\", \"red\", \"green\", \"blue\"");
+            }
             if (v.has("orientation")) {
                 s.volume.orientation = v.string("orientation", "");
                 glm::dmat3 m;
@@ -312,6 +317,7 @@ Scene sceneFromJson(const std::string& text, const std::string& origin, const st
             s.render.precomputedGradients = r.boolean("precomputedGradients", s.render.precomputedGradients);
             s.render.seedSubsteps = r.integer("seedSubsteps", s.render.seedSubsteps, 1, kMaxSeedSubsteps);
             s.render.profileFilter = r.boolean("profileFilter", s.render.profileFilter);
+            s.render.volumeColors = r.boolean("volumeColors", s.render.volumeColors);  // version 8
             if (r.has("gradientSmoothing")) {  // version 5; older files: automatic
                 const json& g = r.at("gradientSmoothing");
                 if (g.is_string()) {
@@ -388,6 +394,7 @@ std::string sceneToJson(const Scene& s, const std::string& baseDir) {
         j["volume"] = {{"builtin", s.volume.builtin.empty() ? "demo" : s.volume.builtin}, {"size", s.volume.demoSize}};
     }
     if (!s.volume.orientation.empty()) j["volume"]["orientation"] = s.volume.orientation;
+    if (s.volume.colorScalar != ColorScalar::Luminance) j["volume"]["colorScalar"] = colorScalarName(s.volume.colorScalar);
     if (!s.transferFunction.points().empty())
         j["transferFunction"] = {{"points", writeRamp(s.transferFunction)}};
     j["camera"] = writeCamera(s.camera);
@@ -402,6 +409,7 @@ std::string sceneToJson(const Scene& s, const std::string& baseDir) {
                    {"precomputedGradients", r.precomputedGradients},
                    {"seedSubsteps", r.seedSubsteps},
                    {"profileFilter", r.profileFilter},
+                   {"volumeColors", r.volumeColors},
                    {"gradientSmoothing", r.gradientSmoothing < 0 ? json("auto") : json(r.gradientSmoothing)}};
     if (s.clipping.cropped() || !s.clipping.planes.empty() || s.clipping.cutFaceHalos) {
         json cl = json::object();

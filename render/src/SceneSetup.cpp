@@ -15,6 +15,7 @@ std::shared_ptr<Volume> loadSceneVolume(const VolumeSource& src, const std::func
     LoadOptions opt = options;
     opt.progress = progress;
     if (opt.dicomSeries.empty()) opt.dicomSeries = src.series;
+    opt.colorScalar = src.colorScalar;
     VolumeInfo info;
     auto v = std::make_shared<Volume>(loadVolume(src.path, opt, &info));
     if (notes)
@@ -28,6 +29,7 @@ std::shared_ptr<LabelMap> loadSceneLabels(const LabelSettings& ls, const Volume&
     LabelLoadOptions o;
     o.tables = ls.tables;
     o.progress = progress;
+    o.scan = &scan;  // a DICOM SEG is placed on the scan's grid (conformLabelGrid then keeps it as is)
     auto m = std::make_shared<LabelMap>(conformLabelGrid(loadLabelMap(ls.path, o), scan));
     if (notes) {
         *notes += ls.path + ": " + std::to_string(m->entries.size() - 1) + " labels\n";

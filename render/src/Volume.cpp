@@ -29,6 +29,25 @@ const char* voxelTypeName(VoxelType t) {
     return "?";
 }
 
+const char* colorScalarName(ColorScalar c) {
+    switch (c) {
+    case ColorScalar::Luminance: return "luminance";
+    case ColorScalar::Red: return "red";
+    case ColorScalar::Green: return "green";
+    case ColorScalar::Blue: return "blue";
+    }
+    return "?";
+}
+
+bool parseColorScalar(const std::string& name, ColorScalar& out) {
+    for (ColorScalar c : {ColorScalar::Luminance, ColorScalar::Red, ColorScalar::Green, ColorScalar::Blue})
+        if (name == colorScalarName(c)) {
+            out = c;
+            return true;
+        }
+    return false;
+}
+
 Volume::Volume(glm::ivec3 dims, VoxelType type, glm::dvec3 spacing, std::size_t maxBytes)
     : dims_(dims), type_(type) {
     if (dims.x < 1 || dims.y < 1 || dims.z < 1)
@@ -146,6 +165,39 @@ double Volume::normalized(double raw) const {
     if (!std::isfinite(raw)) return 0.0;
     if (max_ <= min_) return 0.0;
     return std::clamp((raw - min_) / (max_ - min_), 0.0, 1.0);
+}
+
+void Volume::setColors(std::vector<std::uint8_t> rgb) {
+    if (!rgb.empty() && rgb.size() != 3 * voxelCount())
+        throw InputError("colour data hold " + std::to_string(rgb.size()) + " bytes; " + std::to_string(dims_.x) + "x" +
+                         std::to_string(dims_.y) + "x" + std::to_string(dims_.z) + " voxels need " +
+                         std::to_string(3 * voxelCount()));
+    colors_ = std::move(rgb);
+}
+
+glm::dvec3 Volume::colorAt(int i, int j, int k) const {
+    if (colors_.empty()) return glm::dvec3(1.0);
+    const std::uint8_t* c = &colors_[3 * index(dims_, i, j, k)];
+    return glm::dvec3(c[0], c[1], c[2]) / 255.0;
+}
+
+void Volume::deriveScalarFromColor(ColorScalar c) {
+    if (colors_.empty()) return;
+    if (type_ != VoxelType::UInt8) throw InputError("a colour volume's scalar values must be uint8");
+    const std::size_t n = voxelCount();
+    for (std::size_t v = 0; v < n; ++v) {
+        const std::uint8_t* p = &colors_[3 * v];
+        switch (c) {
+        case ColorScalar::Luminance:
+            // Rec. 709 luma weights (ITU-R BT.709-6, item 3.2), on the stored components.
+            data_[v] = static_cast<std::uint8_t>(std::lround(0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2]));
+            break;
+        case ColorScalar::Red: data_[v] = p[0]; break;
+        case ColorScalar::Green: data_[v] = p[1]; break;
+        case ColorScalar::Blue: data_[v] = p[2]; break;
+        }
+    }
+    updateStatistics();
 }
 
 } // namespace halo

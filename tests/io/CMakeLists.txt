@@ -10,12 +10,16 @@ endif()
 
 add_executable(halo_io_tests
   TestFiles.cpp
+  SegFiles.cpp
   test_shared_data.cpp
   test_roundtrip.cpp
   test_malformed.cpp
+  test_color_files.cpp
+  test_dicom_seg.cpp
 )
+# dcmseg (with dcmfg, dcmiod) writes the DICOM SEG files of test_dicom_seg.cpp.
 target_link_libraries(halo_io_tests PRIVATE halo_core GTest::gtest GTest::gtest_main
-                      DCMTK::dcmdata ZLIB::ZLIB)
+                      DCMTK::dcmseg DCMTK::dcmfg DCMTK::dcmiod DCMTK::dcmdata ZLIB::ZLIB PkgConfig::OIIO)
 target_compile_definitions(halo_io_tests PRIVATE HALO_SHARED_DATA="${HALO_SHARED_DATA}")
 # DCMTK's dcmmkdir (Debian package dcmtk, in .ci/packages-io.txt) writes the patient CD's
 # DICOMDIR in RoundTrip.PatientCdWithDicomdir; without it the test says so and uses a stand-in.
@@ -27,6 +31,11 @@ if(HALO_GDCMCONV)
 endif()
 if(HALO_DCMMKDIR)
   target_compile_definitions(halo_io_tests PRIVATE HALO_DCMMKDIR="${HALO_DCMMKDIR}")
+endif()
+# DCMTK's dcmcrle RLE-compresses the colour series (gdcmconv's RLE encoder asserts on odd sizes).
+find_program(HALO_DCMCRLE dcmcrle)
+if(HALO_DCMCRLE)
+  target_compile_definitions(halo_io_tests PRIVATE HALO_DCMCRLE="${HALO_DCMCRLE}")
 endif()
 gtest_discover_tests(halo_io_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 

@@ -81,6 +81,10 @@ struct FramePlan {
     /// solidField, not the tissue's.
     bool labelSolid = false;
 
+    /// The volume's own colours replace the transfer function's (a colour volume, and the scene
+    /// uses them: RenderSettings::volumeColors); the opacity still comes from the transfer function.
+    bool volumeColors = false;
+
     bool usesLabels() const { return labelMask != 0 || labelDisplay; }
 
     bool anyHalo() const { return (occlusiveMask | emissiveMask) != 0; }

@@ -65,11 +65,20 @@ struct LabelLoadOptions {
     std::vector<std::string> tables;
     /// Called with the fraction done; return false to cancel (throws Cancelled).
     std::function<bool(double)> progress;
+    /// The scan the labels belong to. A DICOM SEG's frames are placed on its grid (the result has
+    /// the scan's dims, spacing, direction and origin; voxels no frame covers are 0), or the load
+    /// fails saying why they do not fit. Null: a SEG gets its own grid spanning its frames. Other
+    /// formats ignore it (conformLabelGrid checks them).
+    const Volume* scan = nullptr;
 };
 
 /// Loads a label map: NIfTI, NRRD (with Slicer's .seg.nrrd segment names and colours), MetaImage
-/// or any format loadVolume reads, holding whole numbers 0..65535. Fails on a truncated file,
-/// fractional, negative or too large values, more than kMaxLabels labels, or a bad table.
+/// or any format loadVolume reads, holding whole numbers 0..65535; or a DICOM Segmentation
+/// (SEG, binary or fractional: label value = segment number, name = SegmentLabel, colour =
+/// RecommendedDisplayCIELabValue; where segments overlap the higher number wins; a fractional
+/// voxel belongs where it holds at least half the MaximumFractionalValue). Fails on a truncated
+/// file, fractional, negative or too large values, more than kMaxLabels labels, a bad table, or
+/// a SEG without frames or segments, with frames of undefined segments or off the scan's grid.
 LabelMap loadLabelMap(const std::string& path, const LabelLoadOptions& options = {});
 
 /// Reads a colour table or name list; the format is told from its content:

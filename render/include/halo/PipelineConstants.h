@@ -61,6 +61,7 @@ enum TextureUnit : int {
     kUnitLabels = 15,       ///< the label map's dense indices, R16UI, nearest
     kUnitLabelTable = 16,   ///< the label tables (FramePlan::labelTable), kLabelRows rows
     kUnitSolidField = 17,   ///< the solid labels' blurred field (solidLabelField), R32F, trilinear
+    kUnitColorVolume = 18,  ///< a colour volume's colours, RGB8, trilinear
 };
 
 /// Clip planes a scene may have (Clipping::planes).

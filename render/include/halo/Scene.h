@@ -8,6 +8,7 @@
 #include "halo/Curves.h"
 #include "halo/Halo.h"
 #include "halo/PipelineConstants.h"
+#include "halo/Volume.h"
 
 namespace halo {
 
@@ -26,6 +27,9 @@ struct VolumeSource {
     /// DICOM: the SeriesInstanceUID of the series to load from a folder, tree or patient CD that
     /// holds several (empty: the file's own series, else the largest).
     std::string series;
+    /// Colour volumes: what the scalar values (the transfer function's opacity, the halos'
+    /// seeds) are made of; ignored for scalar volumes (scene version 8).
+    ColorScalar colorScalar = ColorScalar::Luminance;
     bool operator==(const VolumeSource&) const = default;
 };
 
@@ -64,6 +68,9 @@ struct RenderSettings {
     /// the voxel spacing (autoGradientSmoothing), so the terraces of thick slices neither shade
     /// nor seed contour halos.
     double gradientSmoothing = kAutoGradientSmoothing;
+    /// Colour volumes: their own colours replace the transfer function's (its opacity stays);
+    /// off, the transfer function colours them as a scalar volume (scene version 8).
+    bool volumeColors = true;
     bool operator==(const RenderSettings&) const = default;
 };
 

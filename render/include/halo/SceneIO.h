@@ -22,7 +22,7 @@ constexpr const char* kPresetFormat = "halo-studio-halo-preset";
 /// older files have none.
 /// Version 7: up to 16 halos (kMaxHalos, run in groups of four); older files, written with at
 /// most four, read as before (a file of an older version with more is refused).
-constexpr int kSceneVersion = 7;
+constexpr int kSceneVersion = 8;
 /// Preset version 2: the same for presets; a version 1 preset was made at the default size.
 /// Preset version 3: label influences and label styles, by label name (an atlas's names).
 /// Preset version 4: per halo "depthFade".

@@ -18,7 +18,8 @@ std::shared_ptr<Volume> loadSceneVolume(const VolumeSource& src,
                                         const std::function<bool(double)>& progress = {},
                                         std::string* notes = nullptr, const LoadOptions& options = {});
 /// Loads the label map a scene names (LabelSettings::path, with its tables) and checks that it lies
-/// on the scan's grid; null when the scene names none. Throws InputError naming the file.
+/// on the scan's grid (a DICOM SEG is placed on it); null when the scene names none. Throws
+/// InputError naming the file.
 std::shared_ptr<LabelMap> loadSceneLabels(const LabelSettings& labels, const Volume& scan,
                                           const std::function<bool(double)>& progress = {},
                                           std::string* notes = nullptr);

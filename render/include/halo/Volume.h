@@ -17,6 +17,14 @@ std::size_t voxelSize(VoxelType t);
 /// "uint8", "uint16", "int16", "float32".
 const char* voxelTypeName(VoxelType t);
 
+/// What the scalar values of a colour volume are made of: the colours' luminance (Rec. 709
+/// weights on the stored, gamma-encoded components, i.e. luma) or one of the components.
+enum class ColorScalar { Luminance, Red, Green, Blue };
+/// "luminance", "red", "green", "blue".
+const char* colorScalarName(ColorScalar c);
+/// The channel a name gives (as colorScalarName writes it); false when it names none.
+bool parseColorScalar(const std::string& name, ColorScalar& out);
+
 /// A scalar volume. Voxel (i,j,k) is stored at index i + dims.x*(j + dims.y*k) in native
 /// (little-endian host) byte order. Voxel centres lie at (i+0.5)*spacing in the volume's box.
 class Volume {
@@ -69,6 +77,19 @@ public:
     /// The smallest spacing component: the "voxel" unit of sample distances and gradients.
     double unitLength() const;
 
+    /// Colour volumes (RGB cryosections, secondary captures, RGB TIFF and NRRD): three bytes a
+    /// voxel (R, G, B, 0..255) in voxel order beside the scalar values, which the readers derive
+    /// from them (deriveScalarFromColor). Empty for scalar volumes.
+    bool hasColor() const { return !colors_.empty(); }
+    const std::vector<std::uint8_t>& colors() const { return colors_; }
+    /// Sets the colours; throws InputError unless `rgb` holds 3 bytes per voxel.
+    void setColors(std::vector<std::uint8_t> rgb);
+    /// A voxel's colour, components in [0, 1] (white for a scalar volume).
+    glm::dvec3 colorAt(int i, int j, int k) const;
+    /// Rewrites the scalar values (the volume must be uint8) from the colours, then updates the
+    /// statistics: the luminance rounded to the nearest whole value, or one component.
+    void deriveScalarFromColor(ColorScalar c);
+
     /// Free-form description of where the volume came from ("demo", a path, modality...).
     std::string source;
     std::string modality;
@@ -81,6 +102,7 @@ private:
     glm::dvec3 spacing_{1, 1, 1};
     glm::dmat3 direction_{1.0};
     std::vector<std::uint8_t> data_;
+    std::vector<std::uint8_t> colors_;
     double min_ = 0, max_ = 0;
     std::size_t nonFinite_ = 0;
     std::vector<std::uint64_t> histogram_;

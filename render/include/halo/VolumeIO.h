@@ -32,6 +32,10 @@ struct LoadOptions {
     // the series of the file given, else the largest (the choice is reported in VolumeInfo::notes).
     std::string dicomSeries;
 
+    /// Colour volumes (RGB DICOM, RGB TIFF stacks, RGB NRRD): what their scalar values, which
+    /// the transfer function's opacity and the halos' seeds read, are made of.
+    ColorScalar colorScalar = ColorScalar::Luminance;
+
     /// Largest voxel buffer the load may allocate (after downsampling).
     std::size_t maxBytes = std::size_t(16) << 30;
     /// Integer downsampling factor per axis (1 = none). Box filter, applied while reading, so
@@ -57,6 +61,8 @@ struct VolumeInfo {
     double rescaleSlope = 1, rescaleIntercept = 0; ///< applied to the stored values
     int downsample = 1;        ///< factor the load used
     std::string seriesUid;     ///< DICOM SeriesInstanceUID
+    bool color = false;        ///< RGB (or RGBA: alpha left out) samples; loads as a colour volume
+    ColorScalar colorScalar = ColorScalar::Luminance; ///< colour volumes: what the values are made of
     std::vector<std::string> notes; ///< things the user should know, e.g.
                                     ///< "folder holds 3 series; took the largest (35 slices)"
 };

@@ -3,6 +3,7 @@
 // files into series, sorting slices along the slice normal, geometry, and checks.
 // Length: plan() orders and checks a series' slices (orientation, spacing, gaps, rescale) in one
 // pass over the slices' attributes, each check next to the attribute it reads.
+#include "io/DicomPixels.h"
 #include "io/IoCommon.h"
 
 #include <dcmtk/config/osconfig.h>
@@ -44,7 +45,7 @@ struct Slice {
     std::string patient, study, date;  // PatientName, StudyDescription, StudyDate (or SeriesDate)
     int seriesNumber = 0;
     int rows = 0, cols = 0, bitsAllocated = 0, bitsStored = 0, highBit = -1, pixelRep = 0, spp = 1;
-    int frames = 1, instance = 0;
+    int frames = 1, instance = 0, planar = 0;
     double slope = 1, inter = 0;
     bool hasPos = false, hasOri = false;
     glm::dvec3 pos{0};
@@ -109,7 +110,8 @@ int getInt(DcmItem* d, const DcmTagKey& tag, int def) {
 
 /// Decodes a file's pixel data with GDCM (all frames, host byte order, no rescale), for the
 /// transfer syntaxes DCMTK's free codecs cannot decode (JPEG 2000). False with the reason.
-bool decodeWithGdcm(const std::string& path, std::vector<char>& out, std::string& why) {
+bool decodeWithGdcm(const std::string& path, std::vector<char>& out, std::string& why, std::string& photometric,
+                    int& planar) {
     static const bool quiet = [] {  // GDCM reports to stderr; our errors say what went wrong
         gdcm::Trace::SetWarning(false);
         gdcm::Trace::SetError(false);
@@ -124,6 +126,8 @@ bool decodeWithGdcm(const std::string& path, std::vector<char>& out, std::string
         return false;
     }
     const gdcm::Image& image = reader.GetImage();
+    if (const char* pi = image.GetPhotometricInterpretation().GetString()) photometric = trim(pi);
+    planar = int(image.GetPlanarConfiguration());
     const unsigned long n = image.GetBufferLength();
     if (n == 0 || n > kMaxDicomFile * 8) {
         why = "no pixel data to decode";
@@ -175,6 +179,7 @@ std::optional<Slice> readSliceHeader(const std::string& path, std::string* error
     s.highBit = getInt(d, DCM_HighBit, s.bitsStored - 1);
     s.pixelRep = getInt(d, DCM_PixelRepresentation, 0);
     s.spp = getInt(d, DCM_SamplesPerPixel, 1);
+    s.planar = getInt(d, DCM_PlanarConfiguration, 0);
     s.frames = getInt(d, DCM_NumberOfFrames, 1);
     s.instance = getInt(d, DCM_InstanceNumber, 0);
     const auto sl = getNumbers(d, DCM_RescaleSlope), in = getNumbers(d, DCM_RescaleIntercept);
@@ -361,7 +366,13 @@ Plan plan(const std::string& path, const LoadOptions& o) {
         if (s.hasOri != a.hasOri || (s.hasOri && (glm::length(rowDir(s) - rowDir(a)) > 1e-3 || glm::length(colDir(s) - colDir(a)) > 1e-3)))
             fail(label, "series mixes slice orientations (" + fileName(a.path) + ", " + fileName(s.path) + ")");
     }
-    if (a.spp != 1) fail(label, "colour DICOM images (SamplesPerPixel " + std::to_string(a.spp) + ") are not supported");
+    if (a.modality == "SEG")
+        fail(label, "a DICOM Segmentation, not a scan: open it as the label map of the scan it segments "
+                    "(halo-render --labels, the studio's File > Open label map...)");
+    p.info.color = a.spp == 3;
+    if (a.spp != 1 && !(p.info.color && isSupportedColorPhotometric(a.photometric) && a.bitsAllocated != 32))
+        fail(label, "colour DICOM images of SamplesPerPixel " + std::to_string(a.spp) + ", " + a.photometric + ", " +
+                        std::to_string(a.bitsAllocated) + " bits are not supported (RGB or YBR_FULL of 8 or 16 bits are)");
     if (a.bitsAllocated != 8 && a.bitsAllocated != 16 && a.bitsAllocated != 32)
         fail(label, "BitsAllocated " + std::to_string(a.bitsAllocated) + " is not supported");
     if (a.bitsStored < 1 || a.bitsStored > a.bitsAllocated || a.highBit < a.bitsStored - 1 || a.highBit >= a.bitsAllocated)
@@ -431,7 +442,7 @@ Plan plan(const std::string& path, const LoadOptions& o) {
     if (a.hasPos && slices.size() == 1) p.info.origin = a.pos;
     checkSpacing(label, spacing, "DICOM spacing");
     const std::int64_t nz = slices.size() == 1 ? a.frames : static_cast<std::int64_t>(slices.size());
-    checkedVoxelCount(label, a.cols, a.rows, nz, a.bitsAllocated / 8);
+    checkedVoxelCount(label, a.cols, a.rows, nz, a.bitsAllocated / 8 * a.spp);
     p.info.dims = glm::ivec3(a.cols, a.rows, static_cast<int>(nz));
     p.info.spacing = spacing;
     p.info.direction = dir;
@@ -462,27 +473,12 @@ Plan plan(const std::string& path, const LoadOptions& o) {
     else if (lo >= -32768 && hi <= 32767) p.info.type = VoxelType::Int16;
     else p.info.type = VoxelType::Float32;
     p.info.sourceType = std::string(sampleTypeName(p.stored)) + " (" + std::to_string(a.bitsStored) + " bits stored)";
+    if (p.info.color) p.info.type = VoxelType::UInt8, p.info.sourceType += ", " + a.photometric;
     p.info.rescaleSlope = a.slope;
     p.info.rescaleIntercept = a.inter;
     if (!sameScale) p.info.notes.push_back("slices have different rescale slopes/intercepts; each is applied");
     p.slices = std::move(slices);
     return p;
-}
-
-/// Masks the stored bits (and sign-extends) in place.
-template <class T> void maskBits(std::uint8_t* data, std::size_t n, int stored, int high, bool sign) {
-    using U = std::make_unsigned_t<T>;
-    const int shift = high + 1 - stored;
-    const int bits = static_cast<int>(sizeof(T) * 8);
-    if (stored == bits && shift == 0) return;
-    const U mask = static_cast<U>(stored >= bits ? ~U(0) : static_cast<U>((U(1) << stored) - 1));
-    for (std::size_t i = 0; i < n; ++i) {
-        U u;
-        std::memcpy(&u, data + i * sizeof(T), sizeof(T));
-        u = static_cast<U>((u >> shift) & mask);
-        if (sign && stored < bits && (u >> (stored - 1)) & 1) u = static_cast<U>(u | ~mask);
-        std::memcpy(data + i * sizeof(T), &u, sizeof(T));
-    }
 }
 
 } // namespace
@@ -519,9 +515,9 @@ Volume loadDicom(const std::string& path, const LoadOptions& o, VolumeInfo& info
     info.downsample = o.downsample;
     const Slice& a = p.slices.front();
     const std::size_t perFrame = static_cast<std::size_t>(a.rows) * a.cols;
-    const std::size_t bps = static_cast<std::size_t>(a.bitsAllocated / 8);
+    const std::size_t bps = static_cast<std::size_t>(a.bitsAllocated / 8) * static_cast<std::size_t>(a.spp);
     VolumeBuilder b(path, info.dims, info.type, info.spacing, o);
-    std::vector<std::uint8_t> buf(perFrame * bps);
+    std::vector<std::uint8_t> buf(perFrame * bps), rgb;
     for (const Slice& s : p.slices) {
         DcmFileFormat ff;
         const OFCondition c = ff.loadFile(s.path.c_str(), EXS_Unknown, EGL_noChange, DCM_MaxReadLength, ERM_autoDetect);
@@ -531,12 +527,14 @@ Volume loadDicom(const std::string& path, const LoadOptions& o, VolumeInfo& info
         std::size_t have = 0;
         std::vector<char> decoded;  // GDCM's output, when DCMTK cannot decode the file
         bool viaDcmtk = true;
+        std::string photometric = s.photometric;  // as the decoded data are (codecs may convert)
+        int planar = s.planar;
         if (DcmXfer(d->getOriginalXfer()).isEncapsulated()) {
             const OFCondition r = d->chooseRepresentation(EXS_LittleEndianExplicit, nullptr);
             if (r.bad() || !d->canWriteXfer(EXS_LittleEndianExplicit)) {
                 // JPEG 2000 and anything else DCMTK's free codecs lack: GDCM decodes it.
                 std::string why;
-                if (!decodeWithGdcm(s.path, decoded, why))
+                if (!decodeWithGdcm(s.path, decoded, why, photometric, planar))
                     fail(s.path, std::string("cannot decompress pixel data (transfer syntax ") +
                                      DcmXfer(d->getOriginalXfer()).getXferName() + "): DCMTK: " + r.text() + "; GDCM: " + why);
                 viaDcmtk = false;
@@ -551,6 +549,8 @@ Volume loadDicom(const std::string& path, const LoadOptions& o, VolumeInfo& info
             if (el->getUint8Array(raw).bad() || !raw) fail(s.path, "pixel data cannot be read");
             px = raw;
             have = el->getLength();
+            photometric = getString(d, DCM_PhotometricInterpretation);
+            planar = getInt(d, DCM_PlanarConfiguration, 0);
         }
         const std::size_t need = perFrame * bps * static_cast<std::size_t>(s.frames);
         if (have < need)
@@ -558,6 +558,13 @@ Volume loadDicom(const std::string& path, const LoadOptions& o, VolumeInfo& info
                              std::to_string(s.rows) + "x" + std::to_string(s.frames) + " needs " + std::to_string(need));
         for (int f = 0; f < s.frames; ++f) {
             std::memcpy(buf.data(), px + perFrame * bps * static_cast<std::size_t>(f), buf.size());
+            if (info.color) {
+                if (photometric != "RGB" && photometric != "YBR_FULL")
+                    fail(s.path, "colour pixel data in " + photometric + " after decoding (RGB or YBR_FULL expected)");
+                colorFrameToRgb(buf.data(), perFrame, a.bitsAllocated, a.bitsStored, planar == 1, photometric, rgb);
+                b.addColorSlice(rgb.data(), SampleType::UInt8, false, 3);
+                continue;
+            }
             const bool sign = a.pixelRep == 1;
             switch (a.bitsAllocated) {
             case 8: maskBits<std::int8_t>(buf.data(), perFrame, a.bitsStored, a.highBit, sign); break;

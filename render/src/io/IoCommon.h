@@ -96,6 +96,9 @@ struct RawSpec {
     SampleType sample = SampleType::UInt8;
     bool bigEndian = false;
     double slope = 1, inter = 0;
+    /// Samples a voxel, interleaved: 1, or 3 / 4 for RGB / RGBA colour (the first axis of a
+    /// NRRD's sizes).
+    int components = 1;
     std::vector<DataPiece> pieces; ///< concatenated in order; their bytes add up to the volume
 };
 
@@ -111,6 +114,8 @@ std::uint64_t checkedVoxelCount(const std::string& file, std::int64_t nx, std::i
                                 std::int64_t nz, std::size_t bytesPerVoxel);
 /// Fails unless every component is finite and > 0.
 void checkSpacing(const std::string& file, glm::dvec3 s, const char* what = "spacing");
+/// Bytes a voxel takes in the file: the sample size times the components.
+std::size_t voxelBytes(const RawSpec& spec);
 /// Splits the volume's bytes evenly over the pieces (each piece.bytes), checking divisibility.
 void distributeBytes(RawSpec& spec);
 /// Checks every piece against its file before anything is allocated: the file exists and is
@@ -150,17 +155,27 @@ public:
     /// The next z slice, dims.x*dims.y samples of type t (byte-swapped first if swap).
     void addSlice(const std::uint8_t* samples, SampleType t, bool swap, double slope = 1,
                   double inter = 0);
+    /// The next z slice of a colour volume: dims.x*dims.y pixels of `components` (3 or 4; a
+    /// fourth, alpha, is left out) samples each, interleaved, or `planar` (all red, then all
+    /// green, then all blue), 8- or 16-bit unsigned (16-bit components are scaled to 8 bits). The
+    /// builder must have been made for uint8 values; finish() derives them from the colours.
+    void addColorSlice(const std::uint8_t* samples, SampleType t, bool swap, int components, bool planar = false);
     /// The finished volume (statistics updated). Fails if slices are missing.
     Volume finish();
     glm::ivec3 outDims() const { return out_; }
 
 private:
     void flush();
+    void flushColors();
+    void advance();
     std::string file_;
     glm::ivec3 in_, out_;
     int f_;
     Volume vol_;
     std::vector<double> acc_;
+    std::vector<std::uint8_t> colors_;  // colour volumes: 3 bytes an output voxel
+    std::vector<double> colorAcc_;      // downsampling: 3 sums an output pixel of the slice
+    ColorScalar colorScalar_ = ColorScalar::Luminance;
     int z_ = 0;
     double p0_, p1_;
     std::function<bool(double)> progress_;

@@ -1,10 +1,12 @@
 // Label maps and their tables (halo/LabelMap.h): the voxels through the volume readers, checked
-// to be whole label values; names and colours from a .seg.nrrd header, MRIcron .lut, ITK-SNAP
-// label descriptions, FreeSurfer colour tables and plain name lists.
+// to be whole label values (a DICOM SEG through io/DicomSegReader.cpp); names and colours from a
+// .seg.nrrd header, MRIcron .lut, ITK-SNAP label descriptions, FreeSurfer colour tables and plain
+// name lists.
 #include "halo/LabelMap.h"
 
 #include "halo/Volume.h"
 #include "halo/VolumeIO.h"
+#include "io/DicomSegReader.h"
 #include "io/IoCommon.h"
 #include "io/TextHeader.h"
 
@@ -190,7 +192,44 @@ std::vector<LabelEntry> readLabelTable(const std::string& path) {
     return out;
 }
 
+namespace {
+
+// Names and colours: the .seg.nrrd's segments, then the tables (later ones fill what is still
+// missing: a SEG's names and colours come first), then "Label N" and the palette.
+void nameLabels(LabelMap& m, const std::string& path, const LabelLoadOptions& options) {
+    std::vector<std::vector<LabelEntry>> tables;
+    if (io::endsWith(path, ".seg.nrrd")) tables.push_back(readSegNrrdSegments(path));
+    const std::vector<std::string> files = options.tables.empty() ? tablesBeside(path) : options.tables;
+    for (const std::string& t : files) {
+        tables.push_back(readLabelTable(t));
+        m.notes.push_back("label names/colours from " + t);
+    }
+    std::size_t unnamed = 0;
+    for (std::size_t e = 1; e < m.entries.size(); ++e) {
+        LabelEntry& le = m.entries[e];
+        for (const auto& t : tables)
+            for (const LabelEntry& te : t) {
+                if (te.value != le.value) continue;
+                if (le.name.empty() && !te.name.empty()) le.name = te.name;
+                if (le.color.r < 0 && te.color.r >= 0) le.color = te.color;
+            }
+        if (le.name.empty()) {
+            le.name = "Label " + std::to_string(le.value);
+            ++unnamed;
+        }
+        if (le.color.r < 0) le.color = paletteColor(le.value);
+    }
+    if (unnamed) m.notes.push_back(std::to_string(unnamed) + " labels have no name in a table");
+}
+
+} // namespace
+
 LabelMap loadLabelMap(const std::string& path, const LabelLoadOptions& options) {
+    if (io::isDicomSeg(path)) {
+        LabelMap m = io::loadDicomSeg(path, options);
+        nameLabels(m, path, options);
+        return m;
+    }
     LoadOptions lo;
     lo.progress = options.progress;
     VolumeInfo info;
@@ -231,32 +270,7 @@ LabelMap loadLabelMap(const std::string& path, const LabelLoadOptions& options) 
     }
     m.voxels.resize(n);
     for (std::size_t p = 0; p < n; ++p) m.voxels[p] = dense[raw[p]];
-
-    // Names and colours: the .seg.nrrd's segments, then the tables (later ones fill what is
-    // still missing).
-    std::vector<std::vector<LabelEntry>> tables;
-    if (io::endsWith(path, ".seg.nrrd")) tables.push_back(readSegNrrdSegments(path));
-    const std::vector<std::string> files = options.tables.empty() ? tablesBeside(path) : options.tables;
-    for (const std::string& t : files) {
-        tables.push_back(readLabelTable(t));
-        m.notes.push_back("label names/colours from " + t);
-    }
-    std::size_t unnamed = 0;
-    for (std::size_t e = 1; e < m.entries.size(); ++e) {
-        LabelEntry& le = m.entries[e];
-        for (const auto& t : tables)
-            for (const LabelEntry& te : t) {
-                if (te.value != le.value) continue;
-                if (le.name.empty() && !te.name.empty()) le.name = te.name;
-                if (le.color.r < 0 && te.color.r >= 0) le.color = te.color;
-            }
-        if (le.name.empty()) {
-            le.name = "Label " + std::to_string(le.value);
-            ++unnamed;
-        }
-        if (le.color.r < 0) le.color = paletteColor(le.value);
-    }
-    if (unnamed) m.notes.push_back(std::to_string(unnamed) + " labels have no name in a table");
+    nameLabels(m, path, options);
     return m;
 }
 

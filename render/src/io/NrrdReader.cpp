@@ -201,15 +201,23 @@ Parsed parseNrrd(const std::string& path, const LoadOptions&) {
         haveSpacings = true;
     }
 
+    // A colour NRRD: a first, non-spatial axis of 3 or 4 components whose kind says colour.
+    std::vector<std::string> kinds;
+    if (auto k = get({"kinds"})) kinds = splitWords(lower(*k));
+    const bool colorAxis = dim == 4 && !kinds.empty() && (sizes[0] == 3 || sizes[0] == 4) &&
+                           (kinds[0] == "rgb-color" || kinds[0] == "rgba-color" || kinds[0] == "3-color" ||
+                            kinds[0] == "4-color") && (!haveDirs || !dirs[0].has_value());
+    if (colorAxis) p.spec.components = static_cast<int>(sizes[0]);
     // Keep the spatial axes; non-spatial axes ("none" direction, or beyond the third) must be 1.
     std::vector<int> axes;
-    for (int a = 0; a < dim; ++a) {
-        const bool spatial = haveDirs ? dirs[a].has_value() : a < 3;
+    for (int a = colorAxis ? 1 : 0; a < dim; ++a) {
+        const bool spatial = haveDirs ? dirs[a].has_value() : a < (colorAxis ? 4 : 3);
         if (spatial) {
             axes.push_back(a);
         } else if (sizes[a] != 1) {
             fail(path, "axis " + std::to_string(a) + " of size " + std::to_string(sizes[a]) +
-                           " is not spatial (multi-component or time series data is not supported)");
+                           " is not spatial (multi-component or time series data is not supported; a colour "
+                           "volume has its 3 or 4 components on the first axis, of kind RGB-color or RGBA-color)");
         }
     }
     if (axes.size() > 3) fail(path, "more than 3 spatial axes");
@@ -229,7 +237,7 @@ Parsed parseNrrd(const std::string& path, const LoadOptions&) {
             spacing[static_cast<int>(i)] = spacings[a];
         }
     }
-    checkedVoxelCount(path, sizes.size() > 0 ? dims.x : 1, dims.y, dims.z, sampleSize(p.spec.sample));
+    checkedVoxelCount(path, dims.x, dims.y, dims.z, voxelBytes(p.spec));
     if (haveDirs) {
         // Complete missing axes (2D images) with a perpendicular unit vector.
         if (axes.size() == 1) m[1] = glm::dvec3(0, 1, 0), m[2] = glm::dvec3(0, 0, 1);

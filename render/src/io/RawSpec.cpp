@@ -47,10 +47,12 @@ void checkSpacing(const std::string& file, glm::dvec3 s, const char* what) {
                            std::to_string(a) + " is " + std::to_string(s[a]) + ")");
 }
 
+std::size_t voxelBytes(const RawSpec& spec) { return sampleSize(spec.sample) * std::size_t(spec.components); }
+
 void distributeBytes(RawSpec& spec) {
     const std::uint64_t total = checkedVoxelCount(spec.file, spec.dims.x, spec.dims.y, spec.dims.z,
-                                                  sampleSize(spec.sample)) *
-                                sampleSize(spec.sample);
+                                                  voxelBytes(spec)) *
+                                voxelBytes(spec);
     const std::uint64_t n = spec.pieces.size();
     if (n == 0) fail(spec.file, "no data file");
     if (total % n != 0)
@@ -61,8 +63,8 @@ void distributeBytes(RawSpec& spec) {
 
 void validateSpec(RawSpec& spec) {
     const std::uint64_t total = checkedVoxelCount(spec.file, spec.dims.x, spec.dims.y, spec.dims.z,
-                                                  sampleSize(spec.sample)) *
-                                sampleSize(spec.sample);
+                                                  voxelBytes(spec)) *
+                                voxelBytes(spec);
     std::uint64_t sum = 0;
     for (auto& p : spec.pieces) {
         const std::uint64_t size = regularFileSize(spec.file, p.path);
@@ -110,7 +112,7 @@ namespace {
 constexpr bool kHostBig = std::endian::native == std::endian::big;
 
 std::size_t sliceBytes(const RawSpec& s, std::size_t maxBytes) {
-    const std::uint64_t b = static_cast<std::uint64_t>(s.dims.x) * s.dims.y * sampleSize(s.sample);
+    const std::uint64_t b = static_cast<std::uint64_t>(s.dims.x) * s.dims.y * voxelBytes(s);
     if (b > maxBytes) fail(s.file, "one slice needs " + std::to_string(b) + " bytes, more than the limit");
     return static_cast<std::size_t>(b);
 }
@@ -139,6 +141,16 @@ std::pair<double, double> scanRange(const RawSpec& s, const LoadOptions& o) {
 } // namespace
 
 void fillTypeInfo(Parsed& p) {
+    if (p.spec.components > 1) {
+        if (p.spec.sample != SampleType::UInt8 && p.spec.sample != SampleType::UInt16)
+            fail(p.spec.file, std::string("colour samples of type ") + sampleTypeName(p.spec.sample) +
+                                  " are not supported (8- or 16-bit unsigned components)");
+        p.info.color = true;
+        p.info.type = VoxelType::UInt8;
+        p.info.sourceType = std::string(sampleTypeName(p.spec.sample)) + (p.spec.components == 4 ? " RGBA" : " RGB");
+        if (sampleSize(p.spec.sample) > 1) p.info.sourceType += p.spec.bigEndian ? " big-endian" : " little-endian";
+        return;
+    }
     const auto t = chooseVoxelType(p.spec.sample, p.spec.slope, p.spec.inter, std::nullopt);
     p.info.type = t.value_or(VoxelType::Float32);
     p.info.sourceType = sampleTypeName(p.spec.sample);
@@ -149,8 +161,30 @@ void fillTypeInfo(Parsed& p) {
                                    " samples: the loaded type is chosen from the value range when loading");
 }
 
+namespace {
+Volume loadColorSpec(Parsed& p, const LoadOptions& o) {
+    const RawSpec& s = p.spec;
+    p.info.type = VoxelType::UInt8;
+    p.info.downsample = o.downsample;
+    VolumeBuilder b(s.file, s.dims, VoxelType::UInt8, p.info.spacing, o);
+    PieceReader r(s);
+    std::vector<std::uint8_t> buf(sliceBytes(s, o.maxBytes));
+    const bool swap = s.bigEndian != kHostBig && sampleSize(s.sample) > 1;
+    for (int z = 0; z < s.dims.z; ++z) {
+        r.read(buf.data(), buf.size());
+        b.addColorSlice(buf.data(), s.sample, swap, s.components);
+    }
+    Volume v = b.finish();
+    v.setDirection(p.info.direction);
+    v.modality = p.info.modality;
+    v.source = p.info.path;
+    return v;
+}
+} // namespace
+
 Volume loadSpec(Parsed& p, const LoadOptions& o) {
     RawSpec& s = p.spec;
+    if (s.components > 1) return loadColorSpec(p, o);
     auto t = chooseVoxelType(s.sample, s.slope, s.inter, std::nullopt);
     double p0 = 0;
     if (!t) {

@@ -118,7 +118,11 @@ Stack planStack(const std::string& path) {
     const std::int64_t nz = s.multipage ? pages : static_cast<std::int64_t>(s.files.size());
     s.channels = spec.nchannels;
     if (s.channels < 1) fail(path, "TIFF has no channels");
-    if (s.channels > 1) s.info.notes.push_back("TIFF has " + std::to_string(s.channels) + " channels; the first is loaded");
+    // RGB and RGBA pages of 8 or 16 bits load as a colour volume; other channel counts take the first.
+    s.info.color = (s.channels == 3 || s.channels == 4) &&
+                   (spec.format.basetype == OIIO::TypeDesc::UINT8 || spec.format.basetype == OIIO::TypeDesc::UINT16);
+    if (s.channels > 1 && !s.info.color)
+        s.info.notes.push_back("TIFF has " + std::to_string(s.channels) + " channels; the first is loaded");
     switch (spec.format.basetype) {
     case OIIO::TypeDesc::UINT8: s.readType = OIIO::TypeDesc::UINT8; s.sample = SampleType::UInt8; break;
     case OIIO::TypeDesc::UINT16: s.readType = OIIO::TypeDesc::UINT16; s.sample = SampleType::UInt16; break;
@@ -136,7 +140,8 @@ Stack planStack(const std::string& path) {
                        std::to_string(nz) + " pixels, more than its " + std::to_string(fileBytes) + " bytes can hold");
     s.info.dims = glm::ivec3(spec.width, spec.height, static_cast<int>(nz));
     s.info.sourceType = spec.format.c_str();
-    s.info.type = *chooseVoxelType(s.sample, 1, 0, std::nullopt);
+    s.info.type = s.info.color ? VoxelType::UInt8 : *chooseVoxelType(s.sample, 1, 0, std::nullopt);
+    if (s.info.color) s.info.sourceType += s.channels == 4 ? " RGBA" : " RGB";
     spacingFromSpec(spec, s.info);
     checkSpacing(path, s.info.spacing);
     // Image rows run top to bottom: index j points down (patient-agnostic; LPS identity).
@@ -158,7 +163,8 @@ Volume loadTiff(const std::string& path, const LoadOptions& o, VolumeInfo& info)
     const std::size_t n = static_cast<std::size_t>(d.x) * d.y;
     if (n * s.channels * sampleSize(s.sample) > std::min<std::size_t>(o.maxBytes, std::size_t(4) << 30))
         fail(path, "one TIFF page is larger than the memory limit");
-    std::vector<std::uint8_t> buf(n * sampleSize(s.sample));
+    const int channels = s.info.color ? s.channels : 1;
+    std::vector<std::uint8_t> buf(n * sampleSize(s.sample) * std::size_t(channels));
     VolumeBuilder b(path, d, info.type, info.spacing, o);
     std::unique_ptr<OIIO::ImageInput> in;
     for (int z = 0; z < d.z; ++z) {
@@ -171,10 +177,14 @@ Volume loadTiff(const std::string& path, const LoadOptions& o, VolumeInfo& info)
             fail(path, "'" + file + "' page " + std::to_string(sub) + " is " + std::to_string(spec.width) + "x" +
                            std::to_string(spec.height) + ", the stack is " + std::to_string(d.x) + "x" + std::to_string(d.y));
         // OIIO may return true yet log errors (e.g. strips missing from a truncated file).
-        const bool ok = in->read_image(sub, 0, 0, 1, s.readType, buf.data());
+        if (spec.nchannels != s.channels)
+            fail(path, "'" + file + "' page " + std::to_string(sub) + " has " + std::to_string(spec.nchannels) +
+                           " channels, the stack " + std::to_string(s.channels));
+        const bool ok = in->read_image(sub, 0, 0, channels, s.readType, buf.data());
         const std::string e = in->geterror();
         if (!ok || !e.empty()) fail(path, "cannot read '" + file + "': " + (e.empty() ? "unknown error" : e.substr(0, 300)));
-        b.addSlice(buf.data(), s.sample, false);
+        if (s.info.color) b.addColorSlice(buf.data(), s.sample, false, channels);
+        else b.addSlice(buf.data(), s.sample, false);
     }
     Volume v = b.finish();
     v.setDirection(info.direction);

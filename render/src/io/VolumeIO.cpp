@@ -101,6 +101,7 @@ Volume loadVolume(const std::string& path, const LoadOptions& o, VolumeInfo* inf
         v = io::loadSpec(p, o);
         local = std::move(p.info);
     }
+    local.colorScalar = o.colorScalar;
     local.type = v.type();
     v.origin = local.origin;
     if (o.downsample > 1)
@@ -199,6 +200,7 @@ std::string formatVolumeInfo(const Volume& v, const VolumeInfo& info) {
     std::string range = num(v.minValue()) + " .. " + num(v.maxValue());
     if (v.nonFiniteCount()) range += "  (" + std::to_string(v.nonFiniteCount()) + " non-finite voxels)";
     line("value range", range);
+    if (v.hasColor()) line("colour", "RGB, 8 bits a component; the values above are its " + std::string(colorScalarName(info.colorScalar)));
     line("modality", v.modality.empty() ? (info.modality.empty() ? "unknown" : info.modality) : v.modality);
     const glm::dmat3 m = v.direction();
     const std::string code = orientationCode(m);

@@ -19,11 +19,15 @@ set(HALO_IO_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/MetaImageReader.cpp
   ${CMAKE_CURRENT_LIST_DIR}/RawReaders.cpp
   ${CMAKE_CURRENT_LIST_DIR}/DicomReader.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/DicomPixels.cpp
   ${CMAKE_CURRENT_LIST_DIR}/TiffReader.cpp
   ${CMAKE_CURRENT_LIST_DIR}/VolumeIO.cpp
   ${CMAKE_CURRENT_LIST_DIR}/LabelReader.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/DicomSegReader.cpp
 )
-set(HALO_IO_LIBRARIES ZLIB::ZLIB DCMTK::dcmdata DCMTK::dcmjpeg DCMTK::dcmjpls DCMTK::oflog DCMTK::ofstd
+# DICOM SEG label maps (DicomSegReader.cpp) through DCMTK's dcmseg, on dcmfg and dcmiod.
+set(HALO_IO_LIBRARIES ZLIB::ZLIB DCMTK::dcmseg DCMTK::dcmfg DCMTK::dcmiod DCMTK::dcmdata DCMTK::dcmjpeg DCMTK::dcmjpls
+    DCMTK::oflog DCMTK::ofstd
     tinyxml2::tinyxml2 gdcmMSFF)
 set(HALO_IO_INCLUDES ${GDCM_INCLUDE_DIRS})
 

@@ -25,6 +25,7 @@ std::vector<std::string> slabFeatures(const Scene& scene, const FramePlan& plan,
     if (plan.profileFilter && plan.occlusiveMask) defs.push_back("PROFILE_FILTER");
     if (plan.labelDisplay) defs.push_back("LABEL_DISPLAY");
     if (plan.labelSolid) defs.push_back("LABEL_SOLID");
+    if (plan.volumeColors) defs.push_back("VOLUME_COLORS");
     if (plan.labelMask) defs.push_back("LABEL_MASK " + std::to_string(plan.labelMask));
     if (plan.cutFade > 0) {
         defs.push_back("CUT_FADE");

@@ -109,7 +109,19 @@ void VolumeTextures::upload(std::shared_ptr<const Volume> vol, int max3D) {
     glTextureSubImage3D(t.id(), 0, 0, 0, 0, dm.x, dm.y, dm.z, GL_RED, GL_UNSIGNED_SHORT, texels.data());
     gl::setLinearClamp3D(t);
     gl::checkError("uploading the volume");
+    gl::Texture colors;
+    if (vol->hasColor()) {  // the volume's own colours, 8 bits a component as the files hold them
+        colors = gl::createTexture(GL_TEXTURE_3D);
+        glTextureStorage3D(colors.id(), 1, GL_RGB8, dm.x, dm.y, dm.z);
+        if (glGetError() == GL_OUT_OF_MEMORY)
+            throw RenderError("not enough GPU memory for a " + std::to_string(n * 3 >> 20) +
+                              " MiB colour texture; load it downsampled");
+        glTextureSubImage3D(colors.id(), 0, 0, 0, 0, dm.x, dm.y, dm.z, GL_RGB, GL_UNSIGNED_BYTE, vol->colors().data());
+        gl::setLinearClamp3D(colors);
+        gl::checkError("uploading the volume's colours");
+    }
     values_ = std::move(t);
+    colors_ = std::move(colors);
     gradients_.reset();
     if (labels_ && labels_->dims != dm) {  // a new grid: the old labels no longer fit
         labels_.reset();
@@ -203,6 +215,7 @@ void VolumeTextures::bind(bool gradients, glm::dvec3 sigma) {
     glBindTextureUnit(kUnitVolume, values_.id());
     if (gradients_) glBindTextureUnit(kUnitGradient, gradients_.id());
     if (labelTex_) glBindTextureUnit(kUnitLabels, labelTex_.id());
+    if (colors_) glBindTextureUnit(kUnitColorVolume, colors_.id());
 }
 
 bool VolumeTextures::occupiedBox(const LookupTables& luts, const FramePlan& plan, glm::dvec3& boxLo, glm::dvec3& boxHi) const {

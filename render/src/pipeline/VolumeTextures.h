@@ -1,6 +1,6 @@
 #pragma once
-// The volume on the GPU: normalised 16-bit values, the per-voxel gradients (made on first use),
-// and the value range of every 8^3 brick for empty-space skipping.
+// The volume on the GPU: normalised 16-bit values, a colour volume's colours, the per-voxel
+// gradients (made on first use), and the value range of every 8^3 brick for empty-space skipping.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -52,6 +52,7 @@ private:
     static constexpr int kBrick = 8;
     std::shared_ptr<const Volume> volume_;
     gl::Texture values_, gradients_, labelTex_;
+    gl::Texture colors_;  // a colour volume's colours (RGB8), else none
     std::shared_ptr<const LabelMap> labels_;
     gl::Texture solidTex_;
     std::vector<float> solidKey_;  // the per-label solid values solidTex_ was made of
