@@ -2,6 +2,7 @@
 // as intended and is one undo step that undoes and redoes exactly.
 #include <QApplication>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QListWidget>
 #include <QMouseEvent>
 #include <QPushButton>
@@ -362,6 +363,45 @@ private slots:
         autoBox->click();
         QCOMPARE(m.scene().render.gradientSmoothing, halo::kAutoGradientSmoothing);
         QVERIFY(!sigma->isEnabled());
+    }
+
+    // A colour volume shows the colour rows (hidden for scalar volumes): the volume's own colours
+    // and what the opacity reads; choosing a channel makes the scalar values again from the
+    // colours, and undo brings the luminance back.
+    void renderSettingsColourVolume() {
+        SceneModel m;
+        setUp(m);
+        RenderSettingsPanel panel(&m);
+        panel.resize(340, 700);
+        panel.show();
+        QCheckBox* own = nullptr;
+        for (QCheckBox* b : panel.findChildren<QCheckBox*>())
+            if (b->text().startsWith("The volume's own colours")) own = b;
+        QVERIFY(own);
+        QVERIFY(!own->isVisible());  // the demo is a scalar volume
+        auto colour = std::make_shared<halo::Volume>(glm::ivec3(4, 3, 2), halo::VoxelType::UInt8);
+        std::vector<std::uint8_t> rgb(3 * colour->voxelCount());
+        for (std::size_t i = 0; i < rgb.size(); ++i) rgb[i] = std::uint8_t((i * 37) % 256);
+        colour->setColors(rgb);
+        colour->deriveScalarFromColor(halo::ColorScalar::Luminance);
+        m.setDocument(halo::defaultScene(*colour), colour);
+        QVERIFY(own->isVisible() && own->isChecked());
+        QComboBox* channel = nullptr;
+        for (QComboBox* c : panel.findChildren<QComboBox*>())
+            if (c->itemText(0) == "Luminance") channel = c;
+        QVERIFY(channel && channel->isVisible());
+        channel->setCurrentIndex(1);
+        emit channel->activated(1);
+        QCOMPARE(m.scene().volume.colorScalar, halo::ColorScalar::Red);
+        QCOMPARE(m.volume()->value(1, 0, 0), double(rgb[3]));  // red of voxel 1
+        own->click();
+        QVERIFY(!m.scene().render.volumeColors);
+        QCOMPARE(m.undoStack()->count(), 2);
+        m.undoStack()->undo();
+        m.undoStack()->undo();
+        QCOMPARE(m.scene().volume.colorScalar, halo::ColorScalar::Luminance);
+        QCOMPARE(m.volume()->value(1, 0, 0), double(std::lround(0.2126 * rgb[3] + 0.7152 * rgb[4] + 0.0722 * rgb[5])));
+        QCOMPARE(channel->currentIndex(), 0);
     }
 
     // The Depth fade dock: on, a drag of the near depth past the far one pushes the far one along
