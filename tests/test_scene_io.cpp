@@ -285,3 +285,34 @@ TEST(Scenes, HounsfieldTransferFunctionForCt) {
     EXPECT_FALSE(holdsHounsfieldUnits(hounsfieldPhantom("CT", 1024)));  // stored values, not HU
     EXPECT_NE(defaultTransferFunction(hounsfieldPhantom("MR", 0)), tf);
 }
+
+// An MR (modality MR, or a NIfTI / MetaImage file without one and without negative values) gets
+// its object's surface opaque at Otsu's split of background and object: the background and its
+// noise clear, the tissue behind the surface hidden. Other scans keep the histogram's bands.
+TEST(Scenes, MrTransferFunctionMakesTheSurfaceOpaque) {
+    Volume mr({24, 24, 24}, VoxelType::UInt8, {1, 1, 1});
+    for (int k = 0; k < 24; ++k)
+        for (int j = 0; j < 24; ++j)
+            for (int i = 0; i < 24; ++i) {
+                const double r = glm::length(glm::dvec3(i, j, k) - glm::dvec3(11.5));
+                const double noise = double((i * 7 + j * 13 + k * 5) % 9);  // air noise 0..8
+                mr.setValue(i, j, k, r < 9 ? 120 + noise : noise);
+            }
+    mr.setValue(0, 0, 0, 200);  // the range ends above the tissue
+    mr.updateStatistics();
+    mr.modality = "MR";
+    ASSERT_TRUE(looksLikeMr(mr));
+    const ColorRamp tf = defaultTransferFunction(mr);
+    EXPECT_EQ(tf.evaluate(mr.normalized(8)).a, 0.0) << "the background's noise must stay clear";
+    EXPECT_GT(tf.evaluate(mr.normalized(120)).a, 0.8) << "the object's surface must be opaque";
+    Volume nifti = mr;
+    nifti.modality.clear();
+    nifti.source = "/data/ch2.nii.gz";
+    EXPECT_TRUE(looksLikeMr(nifti));
+    nifti.source = "/data/walnut.vvd";
+    EXPECT_FALSE(looksLikeMr(nifti));
+    EXPECT_FALSE(looksLikeMr(hounsfieldPhantom("CT", 0)));
+    Volume ctNifti = hounsfieldPhantom("", 0);
+    ctNifti.source = "/data/ct.nii";
+    EXPECT_FALSE(looksLikeMr(ctNifti)) << "Hounsfield units in a NIfTI: a CT";
+}

@@ -16,6 +16,7 @@ add_library(halo_studio_lib STATIC
   FocusOverlay.cpp
   DocumentIO.cpp
   ExportDialog.cpp
+  SeriesDialog.cpp
   TurntableDialog.cpp
   MainWindowTurntable.cpp
 )

@@ -14,7 +14,6 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QInputDialog>
 #include <QLineEdit>
 #include <QLabel>
 #include <QMenuBar>
@@ -38,6 +37,7 @@
 #include "FocusPanel.h"
 #include "HaloView.h"
 #include "RenderService.h"
+#include "SeriesDialog.h"
 #include "HalosPanel.h"
 #include "ProfilePanel.h"
 #include "RenderSettingsPanel.h"
@@ -234,21 +234,7 @@ void MainWindow::setDocument(Document d, const QString& path) {
 OpenQuestions MainWindow::openQuestions() {
     OpenQuestions ask;
     if (opt_.quietErrors || !opt_.screenshot.isEmpty()) return ask;  // nobody to ask
-    ask.pickSeries = [this](const std::vector<halo::DicomSeriesInfo>& series) {
-        QStringList items;
-        for (const auto& s : series) {
-            QString date = QString::fromStdString(s.date);
-            if (date.size() == 8) date = date.left(4) + "-" + date.mid(4, 2) + "-" + date.right(2);
-            items << tr("%1 #%2 %3 — %4 slices of %5×%6 — %7, %8 %9")
-                         .arg(QString::fromStdString(s.modality)).arg(s.number)
-                         .arg(QString::fromStdString(s.description)).arg(s.slices).arg(s.size.x).arg(s.size.y)
-                         .arg(QString::fromStdString(s.patient).replace('^', ' '), QString::fromStdString(s.study), date);
-        }
-        bool picked = false;
-        const QString item = QInputDialog::getItem(this, tr("Open DICOM"), tr("This folder or CD holds %1 series:").arg(series.size()),
-                                                   items, 0, false, &picked);
-        return picked ? int(items.indexOf(item)) : -1;
-    };
+    ask.pickSeries = [this](const std::vector<halo::DicomSeriesInfo>& series) { return SeriesDialog::pick(series, this); };
     ask.acceptDownsample = [this](glm::ivec3 dm, int f) {
         const QString question = tr("The volume (%1×%2×%3) is too large for this GPU. Load it downsampled by %4 "
                                     "(%5×%6×%7)?").arg(dm.x).arg(dm.y).arg(dm.z).arg(f)

@@ -4,6 +4,7 @@
 #include "halo/Volume.h"
 
 #include <algorithm>
+#include <cstring>
 #include <cmath>
 #include <vector>
 
@@ -29,6 +30,33 @@ double histogramQuantile(const Volume& v, double fraction) {
         if (double(acc) >= fraction * double(total)) return (b + 0.5) / double(h.size());
     }
     return 1.0;
+}
+
+// Otsu's threshold (N. Otsu, "A threshold selection method from gray-level histograms", IEEE
+// Trans. SMC 9(1), 1979): the normalised value that splits the histogram into the two classes of
+// largest between-class variance; for a scan, the background (air, noise) against the object.
+double otsuThreshold(const Volume& v) {
+    const auto& h = v.histogram();
+    double total = 0, sum = 0;
+    for (std::size_t b = 0; b < h.size(); ++b) total += double(h[b]), sum += double(b) * double(h[b]);
+    if (total == 0) return 0.5;
+    std::vector<double> between(h.size(), -1.0);
+    double w0 = 0, sum0 = 0, best = 0;
+    for (std::size_t b = 0; b + 1 < h.size(); ++b) {
+        w0 += double(h[b]);
+        sum0 += double(b) * double(h[b]);
+        const double w1 = total - w0;
+        if (w0 == 0 || w1 == 0) continue;
+        const double m0 = sum0 / w0, m1 = (sum - sum0) / w1;
+        between[b] = w0 * w1 * (m0 - m1) * (m0 - m1);
+        best = std::max(best, between[b]);
+    }
+    // Where empty bins separate the classes every split between them is as good: the middle.
+    std::size_t first = h.size(), last = 0;
+    for (std::size_t b = 0; b < h.size(); ++b)
+        if (between[b] >= best * (1.0 - 1e-9) && best > 0) first = std::min(first, b), last = b;
+    if (first > last) return 0.5;
+    return (0.5 * double(first + last) + 1.0) / double(h.size());  // the top of the lower class
 }
 } // namespace
 
@@ -64,6 +92,20 @@ ColorRamp hounsfieldTransferFunction(const Volume& v) {
 }
 } // namespace
 
+bool looksLikeMr(const Volume& v) {
+    std::string m = v.modality;
+    std::transform(m.begin(), m.end(), m.begin(), [](unsigned char c) { return std::toupper(c); });
+    if (m == "MR") return true;
+    if (!m.empty() || v.minValue() < 0) return false;
+    // No modality: NIfTI and Analyze files are neuroimaging's (MR in the main; a CT in them holds
+    // Hounsfield units, below 0).
+    std::string src = v.source;
+    std::transform(src.begin(), src.end(), src.begin(), [](unsigned char c) { return std::tolower(c); });
+    for (const char* e : {".nii", ".nii.gz", ".hdr", ".hdr.gz", ".mha", ".mhd"})
+        if (src.size() >= std::strlen(e) && src.compare(src.size() - std::strlen(e), std::string::npos, e) == 0) return true;
+    return false;
+}
+
 ColorRamp defaultTransferFunction(const Volume& v) {
     if (holdsHounsfieldUnits(v)) return hounsfieldTransferFunction(v);
     if (v.source == "demo") {
@@ -81,10 +123,24 @@ ColorRamp defaultTransferFunction(const Volume& v) {
                           {0.75, {1.0, 0.98, 0.94, 0.95}},
                           {1.00, {1.0, 1.0, 1.0, 1.0}}});
     }
+    const double otsu = otsuThreshold(v);
+    if (looksLikeMr(v)) {
+        // An MR: no value scale to go by, but the object against the background is clear (Otsu):
+        // its surface opaque (the skin of a head, the surface of a skull-stripped brain), so the
+        // figure shows a shape rather than the texture of soft tissue seen through a veil (whose
+        // every fold a contour halo would outline).
+        const double t = std::clamp(otsu, 0.02, 0.8);
+        const double w = std::clamp(0.5 * t, 0.02, 0.12);  // the ramp up to the surface's opacity
+        return ColorRamp({{0.0, {0, 0, 0, 0}},
+                          {t, {0.93, 0.74, 0.64, 0.0}},
+                          {t + w, {0.93, 0.76, 0.67, 0.85}},
+                          {1.0, {1.0, 0.96, 0.92, 0.95}}});
+    }
     // Generic: transparent up to the value most voxels (air, background) have, then a soft
     // tissue band and an opaque top.
-    // Most voxels of a scan are air or background: start above their values and noise.
-    const double bg = std::clamp(histogramQuantile(v, 0.6) + 0.08, 0.05, 0.8);
+    // Most voxels of a scan are air or background: start above their values and noise, and
+    // above Otsu's split of background and object (noisy air, as around the walnut CT).
+    const double bg = std::clamp(std::max(histogramQuantile(v, 0.6) + 0.08, otsu), 0.05, 0.8);
     const double hi = std::clamp(histogramQuantile(v, 0.995), bg + 0.05, 1.0);
     const double mid = 0.5 * (bg + hi);
     return ColorRamp({{0.0, {0, 0, 0, 0}},

@@ -231,6 +231,32 @@ TEST(ColourFiles, RgbDicomInterleavedPlanarAndYbr) {
     EXPECT_NE(info.sourceType.find("YBR_FULL"), std::string::npos) << info.sourceType;
 }
 
+// The series browser's thumbnail of an RGB series: the middle slice's own colours (k = 2 of 4),
+// at its size (7 x 5, never enlarged) or scaled down keeping its shape.
+TEST(ColourFiles, RgbDicomThumbnailShowsTheMiddleSlicesColours) {
+    for (const DicomColour& dc : {DicomColour{}, DicomColour{"RGB", true, 8}, DicomColour{"RGB", false, 16},
+                                  DicomColour{"YBR_FULL", false, 8}}) {
+        SCOPED_TRACE(dc.photometric + (dc.planar ? " planar " : " ") + std::to_string(dc.bits));
+        const std::string d = writeColourSeries("dcm_thumb", dc);
+        const auto series = listDicomSeries(d);
+        ASSERT_EQ(series.size(), 1u);
+        const SeriesThumbnail t = dicomSeriesThumbnail(series[0], 96);
+        EXPECT_TRUE(t.color);
+        EXPECT_EQ(fs::path(t.file).filename(), "slice2.dcm");
+        ASSERT_EQ(t.width, kDims.x);
+        ASSERT_EQ(t.height, kDims.y);
+        int worst = 0;
+        for (int j = 0; j < kDims.y; ++j)
+            for (int i = 0; i < kDims.x; ++i)
+                for (int c = 0; c < 3; ++c)
+                    worst = std::max(worst, std::abs(int(t.rgb[3 * std::size_t(j * kDims.x + i) + std::size_t(c)]) - colourOf(i, j, 2)[c]));
+        EXPECT_LE(worst, dc.photometric == "YBR_FULL" ? 2 : 0);
+        const SeriesThumbnail small = dicomSeriesThumbnail(series[0], 4);
+        EXPECT_EQ(small.width, 4);
+        EXPECT_EQ(small.height, 3);
+    }
+}
+
 // Colour DICOM compressed by GDCM's gdcmconv (lossless JPEG, JPEG-LS: DCMTK decodes them; JPEG
 // 2000: GDCM decodes it) and DCMTK's dcmcrle (RLE) gives the uncompressed colours exactly.
 TEST(ColourFiles, CompressedRgbDicomEqualsUncompressed) {

@@ -9,6 +9,20 @@ add_test(NAME studio_widgets COMMAND test_studio_widgets)
 set_tests_properties(studio_widgets PROPERTIES TIMEOUT 120
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/data")
 
+# The Open DICOM series browser (app/studio/SeriesDialog), offscreen, on series written with the
+# reader tests' helpers (tests/io/TestFiles.cpp, through DCMTK).
+find_package(DCMTK CONFIG REQUIRED)
+find_package(ZLIB REQUIRED)
+add_executable(test_studio_series test_series_dialog.cpp ${PROJECT_SOURCE_DIR}/tests/io/TestFiles.cpp)
+target_include_directories(test_studio_series PRIVATE ${PROJECT_SOURCE_DIR}/tests/io)
+target_link_libraries(test_studio_series PRIVATE halo_studio_lib Qt6::Test DCMTK::dcmdata ZLIB::ZLIB)
+set_target_properties(test_studio_series PROPERTIES AUTOMOC ON)
+target_compile_definitions(test_studio_series PRIVATE HALO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output"
+                           HALO_SHARED_DATA="${HALO_SHARED_DATA}")
+add_test(NAME studio_series_dialog COMMAND test_studio_series)
+set_tests_properties(studio_series_dialog PROPERTIES TIMEOUT 120
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/data")
+
 add_executable(test_studio_e2e test_e2e.cpp)
 target_link_libraries(test_studio_e2e PRIVATE halo_studio_lib Qt6::Test)
 set_target_properties(test_studio_e2e PROPERTIES AUTOMOC ON)

@@ -159,10 +159,14 @@ glm::dmat3 sceneAxes(const Scene& s, const Volume& v);
 
 /// A default transfer function for a volume: skin translucent, bone opaque. A CT whose values
 /// are Hounsfield units (modality CT, air near -1000 HU) gets one set in HU (holdsHounsfieldUnits);
-/// other scans one from their histogram (air and background transparent).
+/// an MR (looksLikeMr) its surface against the background (Otsu's threshold) opaque; other scans
+/// one from their histogram (air and background transparent).
 ColorRamp defaultTransferFunction(const Volume& v);
 /// Whether a volume's values are Hounsfield units: modality CT and a minimum at or below -500.
 bool holdsHounsfieldUnits(const Volume& v);
+/// Whether a volume is taken as an MR for its default transfer function: modality MR, or no
+/// modality, no negative values and a NIfTI or Analyze file.
+bool looksLikeMr(const Volume& v);
 /// A scene framing the volume with the default transfer function and no halos.
 Scene defaultScene(const Volume& v);
 

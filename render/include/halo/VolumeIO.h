@@ -80,6 +80,18 @@ struct DicomSeriesInfo {
     std::string folder;        ///< where its first file lies
     int slices = 0;            ///< files (a multi-frame file counts once)
     glm::ivec2 size{0, 0};     ///< columns x rows
+    /// The files the reader stacks, in its order (by position along the slice normal, else by
+    /// InstanceNumber); slices of another orientation or size (localizers) are not among them.
+    std::vector<std::string> files;
+};
+
+/// A small picture of a series' middle slice, for a series browser.
+struct SeriesThumbnail {
+    int width = 0, height = 0;
+    std::vector<std::uint8_t> rgb; ///< width*height pixels, 8-bit RGB, rows top to bottom (grey: r = g = b)
+    bool color = false;            ///< an RGB series' colours (else a windowed grey slice)
+    std::string file;              ///< the file shown
+    int frame = 0;                 ///< its frame shown (the middle one of a multi-frame file)
 };
 
 /// Reads the header(s) only (cheap; for DICOM, every file's header). Throws InputError.
@@ -100,6 +112,15 @@ std::string formatDicomSeries(const std::vector<DicomSeriesInfo>& series);
 /// The SeriesInstanceUID that `which` names in the DICOM data at `path`: a number in the list's
 /// order (from 1) or a UID. Throws InputError naming the path and the choices otherwise.
 std::string pickDicomSeries(const std::string& path, const std::string& which);
+/// The middle slice of a series of listDicomSeries (the middle of its `files`; of a multi-frame
+/// file, the middle frame), scaled to fit maxSize x maxSize keeping its shape in mm (never
+/// enlarged). Grey slices are windowed from their 1st to their 99th percentile value, MONOCHROME1
+/// inverted. Reads one file: its header and pixel data, decoded as loadVolume decodes them.
+/// Throws InputError naming the file when it cannot be read or decoded.
+SeriesThumbnail dicomSeriesThumbnail(const DicomSeriesInfo& series, int maxSize = 96);
+/// The same for the series with this SeriesInstanceUID in the DICOM data at `path` (which it
+/// lists first). Throws InputError naming the path when the series is not there.
+SeriesThumbnail dicomSeriesThumbnail(const std::string& path, const std::string& seriesUid, int maxSize = 96);
 
 /// Smallest downsampling factor that makes the volume fit both a 3D texture of maxTextureSize
 /// per axis and maxBytes (1 when it fits as it is). Use it to offer a smaller load.

@@ -4,6 +4,7 @@
 // Length: plan() orders and checks a series' slices (orientation, spacing, gaps, rescale) in one
 // pass over the slices' attributes, each check next to the attribute it reads.
 #include "io/DicomPixels.h"
+#include "io/DicomSlice.h"
 #include "io/IoCommon.h"
 
 #include <dcmtk/config/osconfig.h>
@@ -39,22 +40,7 @@ void initDcmtk() {
     });
 }
 
-struct Slice {
-    std::string path;
-    std::string uid, description, modality, photometric;
-    std::string patient, study, date;  // PatientName, StudyDescription, StudyDate (or SeriesDate)
-    int seriesNumber = 0;
-    int rows = 0, cols = 0, bitsAllocated = 0, bitsStored = 0, highBit = -1, pixelRep = 0, spp = 1;
-    int frames = 1, instance = 0, planar = 0;
-    double slope = 1, inter = 0;
-    bool hasPos = false, hasOri = false;
-    glm::dvec3 pos{0};
-    double ori[6] = {1, 0, 0, 0, 1, 0};
-    bool hasSpacing = false;
-    glm::dvec2 pixelSpacing{1, 1}; // (row spacing, column spacing) as in DICOM
-    double thickness = 0, between = 0;
-    double key = 0; // position along the normal
-};
+using Slice = DicomSlice;
 
 constexpr std::uint64_t kMaxDicomFile = std::uint64_t(4) << 30;
 
@@ -483,6 +469,53 @@ Plan plan(const std::string& path, const LoadOptions& o) {
 
 } // namespace
 
+std::optional<DicomSlice> readDicomSlice(const std::string& path, std::string* error) { return readSliceHeader(path, error); }
+
+void keepMainStack(std::vector<DicomSlice>& slices, VolumeInfo& info) { leaveOutLocalizers(slices, info); }
+
+DicomPixelData decodeDicomPixels(const DicomSlice& s) {
+    initDcmtk();
+    struct Held {
+        DcmFileFormat ff;
+        std::vector<char> decoded;  // GDCM's output, when DCMTK cannot decode the file
+    };
+    const auto held = std::make_shared<Held>();
+    DicomPixelData out{nullptr, 0, s.photometric, s.planar, held};
+    const OFCondition c = held->ff.loadFile(s.path.c_str(), EXS_Unknown, EGL_noChange, DCM_MaxReadLength, ERM_autoDetect);
+    if (c.bad()) fail(s.path, std::string("cannot read DICOM: ") + c.text());
+    DcmDataset* d = held->ff.getDataset();
+    bool viaDcmtk = true;
+    if (DcmXfer(d->getOriginalXfer()).isEncapsulated()) {
+        const OFCondition r = d->chooseRepresentation(EXS_LittleEndianExplicit, nullptr);
+        if (r.bad() || !d->canWriteXfer(EXS_LittleEndianExplicit)) {
+            // JPEG 2000 and anything else DCMTK's free codecs lack: GDCM decodes it.
+            std::string why;
+            if (!decodeWithGdcm(s.path, held->decoded, why, out.photometric, out.planar))
+                fail(s.path, std::string("cannot decompress pixel data (transfer syntax ") +
+                                 DcmXfer(d->getOriginalXfer()).getXferName() + "): DCMTK: " + r.text() + "; GDCM: " + why);
+            viaDcmtk = false;
+            out.bytes = reinterpret_cast<const std::uint8_t*>(held->decoded.data());
+            out.size = held->decoded.size();
+        }
+    }
+    if (viaDcmtk) {
+        DcmElement* el = nullptr;
+        if (d->findAndGetElement(DCM_PixelData, el).bad() || !el) fail(s.path, "no pixel data");
+        Uint8* raw = nullptr;
+        if (el->getUint8Array(raw).bad() || !raw) fail(s.path, "pixel data cannot be read");
+        out.bytes = raw;
+        out.size = el->getLength();
+        out.photometric = getString(d, DCM_PhotometricInterpretation);
+        out.planar = getInt(d, DCM_PlanarConfiguration, 0);
+    }
+    const std::size_t need = std::size_t(s.rows) * std::size_t(s.cols) * std::size_t(std::max(s.bitsAllocated, 0) / 8) *
+                             std::size_t(std::max(s.spp, 0)) * std::size_t(std::max(s.frames, 0));
+    if (out.size < need)
+        fail(s.path, "pixel data hold " + std::to_string(out.size) + " bytes, " + std::to_string(s.cols) + "x" +
+                         std::to_string(s.rows) + "x" + std::to_string(s.frames) + " needs " + std::to_string(need));
+    return out;
+}
+
 bool looksLikeDicom(const std::string& path) { return hasDicomMagic(path); }
 
 VolumeInfo probeDicom(const std::string& path, const LoadOptions& o) { return plan(path, o).info; }
@@ -503,6 +536,7 @@ std::vector<DicomSeriesInfo> listDicom(const std::string& path) {
         s.folder = parentDir(sl[0].path);
         s.slices = static_cast<int>(sl.size());
         s.size = glm::ivec2(sl[0].cols, sl[0].rows);
+        s.files = stackedDicomFiles(sl);
         out.push_back(s);
     }
     std::stable_sort(out.begin(), out.end(), [](const auto& x, const auto& y) { return x.slices > y.slices; });
@@ -519,43 +553,10 @@ Volume loadDicom(const std::string& path, const LoadOptions& o, VolumeInfo& info
     VolumeBuilder b(path, info.dims, info.type, info.spacing, o);
     std::vector<std::uint8_t> buf(perFrame * bps), rgb;
     for (const Slice& s : p.slices) {
-        DcmFileFormat ff;
-        const OFCondition c = ff.loadFile(s.path.c_str(), EXS_Unknown, EGL_noChange, DCM_MaxReadLength, ERM_autoDetect);
-        if (c.bad()) fail(s.path, std::string("cannot read DICOM: ") + c.text());
-        DcmDataset* d = ff.getDataset();
-        const Uint8* px = nullptr;
-        std::size_t have = 0;
-        std::vector<char> decoded;  // GDCM's output, when DCMTK cannot decode the file
-        bool viaDcmtk = true;
-        std::string photometric = s.photometric;  // as the decoded data are (codecs may convert)
-        int planar = s.planar;
-        if (DcmXfer(d->getOriginalXfer()).isEncapsulated()) {
-            const OFCondition r = d->chooseRepresentation(EXS_LittleEndianExplicit, nullptr);
-            if (r.bad() || !d->canWriteXfer(EXS_LittleEndianExplicit)) {
-                // JPEG 2000 and anything else DCMTK's free codecs lack: GDCM decodes it.
-                std::string why;
-                if (!decodeWithGdcm(s.path, decoded, why, photometric, planar))
-                    fail(s.path, std::string("cannot decompress pixel data (transfer syntax ") +
-                                     DcmXfer(d->getOriginalXfer()).getXferName() + "): DCMTK: " + r.text() + "; GDCM: " + why);
-                viaDcmtk = false;
-                px = reinterpret_cast<const Uint8*>(decoded.data());
-                have = decoded.size();
-            }
-        }
-        if (viaDcmtk) {
-            DcmElement* el = nullptr;
-            if (d->findAndGetElement(DCM_PixelData, el).bad() || !el) fail(s.path, "no pixel data");
-            Uint8* raw = nullptr;
-            if (el->getUint8Array(raw).bad() || !raw) fail(s.path, "pixel data cannot be read");
-            px = raw;
-            have = el->getLength();
-            photometric = getString(d, DCM_PhotometricInterpretation);
-            planar = getInt(d, DCM_PlanarConfiguration, 0);
-        }
-        const std::size_t need = perFrame * bps * static_cast<std::size_t>(s.frames);
-        if (have < need)
-            fail(s.path, "pixel data hold " + std::to_string(have) + " bytes, " + std::to_string(s.cols) + "x" +
-                             std::to_string(s.rows) + "x" + std::to_string(s.frames) + " needs " + std::to_string(need));
+        const DicomPixelData pd = decodeDicomPixels(s);
+        const Uint8* px = pd.bytes;
+        const std::string& photometric = pd.photometric;
+        const int planar = pd.planar;
         for (int f = 0; f < s.frames; ++f) {
             std::memcpy(buf.data(), px + perFrame * bps * static_cast<std::size_t>(f), buf.size());
             if (info.color) {

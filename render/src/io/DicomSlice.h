@@ -1,0 +1,59 @@
+#pragma once
+// Internal: what the DICOM reader (DicomReader.cpp) knows of one file from its header, and the
+// file's decoded pixel data - shared with the series thumbnails (DicomThumbnail.cpp).
+#include "halo/VolumeIO.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace halo::io {
+
+struct DicomSlice {
+    std::string path;
+    std::string uid, description, modality, photometric;
+    std::string patient, study, date;  // PatientName, StudyDescription, StudyDate (or SeriesDate)
+    int seriesNumber = 0;
+    int rows = 0, cols = 0, bitsAllocated = 0, bitsStored = 0, highBit = -1, pixelRep = 0, spp = 1;
+    int frames = 1, instance = 0, planar = 0;
+    double slope = 1, inter = 0;
+    bool hasPos = false, hasOri = false;
+    glm::dvec3 pos{0};
+    double ori[6] = {1, 0, 0, 0, 1, 0};
+    bool hasSpacing = false;
+    glm::dvec2 pixelSpacing{1, 1}; // (row spacing, column spacing) as in DICOM
+    double thickness = 0, between = 0;
+    double key = 0; // position along the normal
+};
+
+/// Reads one file's header (pixel data are not loaded); nullopt, with the reason in *error,
+/// when it is not a readable DICOM image.
+std::optional<DicomSlice> readDicomSlice(const std::string& path, std::string* error);
+
+/// A file's pixel data decoded (all frames, host byte order, stored bits not yet masked) by
+/// DCMTK or, where its free codecs cannot (JPEG 2000), by GDCM.
+struct DicomPixelData {
+    const std::uint8_t* bytes = nullptr;
+    std::size_t size = 0;
+    std::string photometric;      ///< as the decoded data are (codecs may convert)
+    int planar = 0;               ///< PlanarConfiguration of the decoded data
+    std::shared_ptr<void> owner;  ///< keeps `bytes` alive
+};
+/// Fails naming the file when it cannot be read or decoded, or holds fewer bytes than its
+/// frames need.
+DicomPixelData decodeDicomPixels(const DicomSlice& s);
+
+/// A series whose slices fall into stacks of different orientation or size keeps its main
+/// stack (the reader's rule; the localizers left out are noted in info.notes).
+void keepMainStack(std::vector<DicomSlice>& slices, VolumeInfo& info);
+
+/// The files of a series' main stack in the order the reader stacks them: by position along
+/// the slice normal when every slice has one, else by InstanceNumber (DicomThumbnail.cpp).
+std::vector<std::string> stackedDicomFiles(std::vector<DicomSlice> slices);
+
+} // namespace halo::io
