@@ -72,7 +72,12 @@ void TransferFunctionPanel::updateSelection() {
     const int i = editor_->selected();
     const auto& pts = editor_->ramp().points();
     const bool ok = i >= 0 && i < int(pts.size());
-    color_->setEnabled(ok);
+    // A colour volume showing its own colours takes only the opacity from here.
+    const bool ownColours = model_->volume() && model_->volume()->hasColor() && model_->scene().render.volumeColors;
+    color_->setEnabled(ok && !ownColours);
+    color_->setToolTip(ownColours ? tr("The volume shows its own colours; the transfer function gives its opacity "
+                                       "(Render settings: The volume's own colours)")
+                                  : QString());
     remove_->setEnabled(ok);
     if (ok) color_->setColor(toQColor({glm::dvec3(pts[std::size_t(i)].rgba), 1.0}));
 }
