@@ -123,23 +123,26 @@ int Renderer::max3DTextureSize() const {
 
 const Volume* Renderer::volume() const { return d_->volume.volume(); }
 
-void Renderer::setVolume(std::shared_ptr<const Volume> vol) {
+namespace {
+// Fails unless the GPU offers texture unit `unit` (what needs it names the error).
+void requireTextureUnit(int unit, const char* what) {
     GLint units = 0;
     glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
-    if (vol && vol->hasColor() && units <= kUnitColorVolume)
-        throw RenderError("colour volumes need " + std::to_string(kUnitColorVolume + 1) + " texture units; this GPU offers " +
+    if (units <= unit)
+        throw RenderError(std::string(what) + " need " + std::to_string(unit + 1) + " texture units; this GPU offers " +
                           std::to_string(units));
+}
+} // namespace
+
+void Renderer::setVolume(std::shared_ptr<const Volume> vol) {
+    if (vol && vol->hasColor()) requireTextureUnit(kUnitColorVolume, "colour volumes");
     d_->volume.upload(std::move(vol), max3DTextureSize());
 }
 
 const LabelMap* Renderer::labels() const { return d_->volume.labels(); }
 
 void Renderer::setLabels(std::shared_ptr<const LabelMap> labels) {
-    GLint units = 0;
-    glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
-    if (labels && units <= kUnitSolidField)
-        throw RenderError("label maps need " + std::to_string(kUnitSolidField + 1) + " texture units; this GPU offers " +
-                          std::to_string(units));
+    if (labels) requireTextureUnit(kUnitSolidField, "label maps");
     d_->volume.uploadLabels(std::move(labels));
 }
 

@@ -2,9 +2,9 @@
 
 #include "halo/Smoothing.h"
 #include "halo/Volume.h"
+#include "io/IoCommon.h"
 
 #include <algorithm>
-#include <cstring>
 #include <cmath>
 #include <vector>
 
@@ -93,16 +93,13 @@ ColorRamp hounsfieldTransferFunction(const Volume& v) {
 } // namespace
 
 bool looksLikeMr(const Volume& v) {
-    std::string m = v.modality;
-    std::transform(m.begin(), m.end(), m.begin(), [](unsigned char c) { return std::toupper(c); });
-    if (m == "MR") return true;
+    const std::string m = io::lower(v.modality);
+    if (m == "mr") return true;
     if (!m.empty() || v.minValue() < 0) return false;
-    // No modality: NIfTI and Analyze files are neuroimaging's (MR in the main; a CT in them holds
-    // Hounsfield units, below 0).
-    std::string src = v.source;
-    std::transform(src.begin(), src.end(), src.begin(), [](unsigned char c) { return std::tolower(c); });
+    // No modality: NIfTI, Analyze and MetaImage files are neuroimaging's (MR in the main; a CT in
+    // them holds Hounsfield units, below 0).
     for (const char* e : {".nii", ".nii.gz", ".hdr", ".hdr.gz", ".mha", ".mhd"})
-        if (src.size() >= std::strlen(e) && src.compare(src.size() - std::strlen(e), std::string::npos, e) == 0) return true;
+        if (io::endsWith(v.source, e)) return true;
     return false;
 }
 

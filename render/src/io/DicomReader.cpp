@@ -28,8 +28,6 @@ namespace fs = std::filesystem;
 
 namespace halo::io {
 
-namespace {
-
 void initDcmtk() {
     static std::once_flag once;
     std::call_once(once, [] {
@@ -39,6 +37,8 @@ void initDcmtk() {
         DcmRLEDecoderRegistration::registerCodecs();
     });
 }
+
+namespace {
 
 using Slice = DicomSlice;
 

@@ -10,11 +10,11 @@
 #include "io/DicomSegReader.h"
 
 #include "halo/Volume.h"
+#include "io/DicomSlice.h"
 #include "io/IoCommon.h"
 
 #include <dcmtk/config/osconfig.h>
 #include <dcmtk/dcmdata/dctk.h>
-#include <dcmtk/dcmdata/dcrledrg.h>
 #include <dcmtk/dcmfg/fginterface.h>
 #include <dcmtk/dcmfg/fgpixmsr.h>
 #include <dcmtk/dcmfg/fgplanor.h>
@@ -24,12 +24,10 @@
 #include <dcmtk/dcmiod/iodutil.h>
 #include <dcmtk/dcmseg/segdoc.h>
 #include <dcmtk/dcmseg/segment.h>
-#include <dcmtk/oflog/oflog.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <mutex>
 
 namespace halo::io {
 
@@ -41,14 +39,6 @@ constexpr double kGridTol = 0.02;
 constexpr double kDirTol = 1e-3;
 /// Relative difference of spacings taken as equal.
 constexpr double kSpacingTol = 1e-3;
-
-void initDcmtk() {
-    static std::once_flag once;
-    std::call_once(once, [] {
-        OFLog::configure(OFLogger::FATAL_LOG_LEVEL);  // DCMTK's warnings would go to stderr
-        DcmRLEDecoderRegistration::registerCodecs();   // RLE-compressed segmentations
-    });
-}
 
 std::string num(double v, int digits = 4) {
     char b[40];

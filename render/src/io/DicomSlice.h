@@ -14,6 +14,10 @@
 
 namespace halo::io {
 
+/// DCMTK's one-time set-up for every DICOM reader here: its log quietened (our errors say what
+/// went wrong) and its JPEG, JPEG-LS and RLE decoders registered.
+void initDcmtk();
+
 struct DicomSlice {
     std::string path;
     std::string uid, description, modality, photometric;

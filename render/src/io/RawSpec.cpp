@@ -161,31 +161,10 @@ void fillTypeInfo(Parsed& p) {
                                    " samples: the loaded type is chosen from the value range when loading");
 }
 
-namespace {
-Volume loadColorSpec(Parsed& p, const LoadOptions& o) {
-    const RawSpec& s = p.spec;
-    p.info.type = VoxelType::UInt8;
-    p.info.downsample = o.downsample;
-    VolumeBuilder b(s.file, s.dims, VoxelType::UInt8, p.info.spacing, o);
-    PieceReader r(s);
-    std::vector<std::uint8_t> buf(sliceBytes(s, o.maxBytes));
-    const bool swap = s.bigEndian != kHostBig && sampleSize(s.sample) > 1;
-    for (int z = 0; z < s.dims.z; ++z) {
-        r.read(buf.data(), buf.size());
-        b.addColorSlice(buf.data(), s.sample, swap, s.components);
-    }
-    Volume v = b.finish();
-    v.setDirection(p.info.direction);
-    v.modality = p.info.modality;
-    v.source = p.info.path;
-    return v;
-}
-} // namespace
-
 Volume loadSpec(Parsed& p, const LoadOptions& o) {
     RawSpec& s = p.spec;
-    if (s.components > 1) return loadColorSpec(p, o);
-    auto t = chooseVoxelType(s.sample, s.slope, s.inter, std::nullopt);
+    const bool color = s.components > 1;  // colour volumes load as uint8 (fillTypeInfo)
+    auto t = color ? std::optional<VoxelType>(VoxelType::UInt8) : chooseVoxelType(s.sample, s.slope, s.inter, std::nullopt);
     double p0 = 0;
     if (!t) {
         const auto range = scanRange(s, o);
@@ -211,7 +190,8 @@ Volume loadSpec(Parsed& p, const LoadOptions& o) {
     const bool swap = s.bigEndian != kHostBig && sampleSize(s.sample) > 1;
     for (int z = 0; z < s.dims.z; ++z) {
         r.read(buf.data(), buf.size());
-        b.addSlice(buf.data(), s.sample, swap, s.slope, s.inter);
+        if (color) b.addColorSlice(buf.data(), s.sample, swap, s.components);
+        else b.addSlice(buf.data(), s.sample, swap, s.slope, s.inter);
     }
     Volume v = b.finish();
     v.setDirection(p.info.direction);
