@@ -378,6 +378,16 @@ TEST(SegMalformed, Truncated) {
     b.expectRefused("truncated");
 }
 
+// A header value whose length claims gigabytes (found by fuzz_dicom: the SEG check read it and
+// allocated the claim) is not read; the file is refused as what it is, without the allocation.
+TEST(SegMalformed, HeaderValueClaimingGigabytes) {
+    BadSeg b;
+    // Implicit VR little endian: SOP Class UID (0008,0016) of length 0xE0000000, then 3 bytes.
+    writeFile(b.path, std::string("\x08\x00\x16\x00\x00\x00\x00\xe0" "1.2", 11));
+    const std::string e = expectInputError([&] { loadLabelMap(b.path); });
+    EXPECT_NE(e.find(b.path), std::string::npos) << e;
+}
+
 TEST(SegMalformed, FrameBetweenTheScansSlices) {
     BadSeg b;
     b.spec.frames[1].position += glm::dvec3(0, 0.7, 0);  // slices 2 mm apart along +y

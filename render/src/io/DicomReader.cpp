@@ -61,16 +61,24 @@ bool hasDicomMagic(const std::string& path) {
     return false;
 }
 
-std::string getString(DcmItem* d, const DcmTagKey& tag) {
+} // namespace
+
+std::string dicomString(DcmItem* d, const DcmTagKey& tag) {
+    // A header value is short; one that claims more is not read (its bytes are loaded only on
+    // access, and a damaged length would allocate it whatever the file holds).
+    DcmElement* el = nullptr;
+    if (!d || d->findAndGetElement(tag, el).bad() || !el || el->getLengthField() > kMaxDicomHeaderValue) return {};
     OFString s;
-    if (d->findAndGetOFStringArray(tag, s).good()) return trim(s.c_str());
+    if (el->getOFStringArray(s).good()) return trim(s.c_str());
     return {};
 }
+
+namespace {
 
 /// Finite numbers of a multi-valued DS/IS/US element; empty when absent or damaged.
 std::vector<double> getNumbers(DcmItem* d, const DcmTagKey& tag) {
     std::vector<double> out;
-    const std::string s = getString(d, tag);
+    const std::string s = dicomString(d, tag);
     if (s.empty()) return out;
     std::string w;
     for (std::size_t i = 0; i <= s.size(); ++i) {
@@ -145,15 +153,15 @@ std::optional<Slice> readSliceHeader(const std::string& path, std::string* error
     DcmDataset* d = ff.getDataset();
     Slice s;
     s.path = path;
-    s.uid = getString(d, DCM_SeriesInstanceUID);
-    s.description = getString(d, DCM_SeriesDescription);
-    s.modality = getString(d, DCM_Modality);
-    s.patient = getString(d, DCM_PatientName);
-    s.study = getString(d, DCM_StudyDescription);
-    s.date = getString(d, DCM_StudyDate);
-    if (s.date.empty()) s.date = getString(d, DCM_SeriesDate);
+    s.uid = dicomString(d, DCM_SeriesInstanceUID);
+    s.description = dicomString(d, DCM_SeriesDescription);
+    s.modality = dicomString(d, DCM_Modality);
+    s.patient = dicomString(d, DCM_PatientName);
+    s.study = dicomString(d, DCM_StudyDescription);
+    s.date = dicomString(d, DCM_StudyDate);
+    if (s.date.empty()) s.date = dicomString(d, DCM_SeriesDate);
     s.seriesNumber = getInt(d, DCM_SeriesNumber, 0);
-    s.photometric = getString(d, DCM_PhotometricInterpretation);
+    s.photometric = dicomString(d, DCM_PhotometricInterpretation);
     s.rows = getInt(d, DCM_Rows, 0);
     s.cols = getInt(d, DCM_Columns, 0);
     if (s.rows <= 0 || s.cols <= 0 || !d->tagExists(DCM_PixelData)) {
@@ -505,7 +513,7 @@ DicomPixelData decodeDicomPixels(const DicomSlice& s) {
         if (el->getUint8Array(raw).bad() || !raw) fail(s.path, "pixel data cannot be read");
         out.bytes = raw;
         out.size = el->getLength();
-        out.photometric = getString(d, DCM_PhotometricInterpretation);
+        out.photometric = dicomString(d, DCM_PhotometricInterpretation);
         out.planar = getInt(d, DCM_PlanarConfiguration, 0);
     }
     const std::size_t need = std::size_t(s.rows) * std::size_t(s.cols) * std::size_t(std::max(s.bitsAllocated, 0) / 8) *

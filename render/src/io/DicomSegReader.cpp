@@ -200,10 +200,9 @@ void readSeg(const std::string& path, SegFile& s) {
     const OFCondition c = s.file.loadFile(path.c_str(), EXS_Unknown, EGL_noChange, DCM_MaxReadLength, ERM_autoDetect);
     if (c.bad()) fail(path, std::string("cannot read the DICOM segmentation (") + c.text() + "): the file is truncated or damaged");
     DcmDataset& d = *s.file.getDataset();
-    OFString sop;
-    d.findAndGetOFString(DCM_SOPClassUID, sop);
+    const std::string sop = dicomString(&d, DCM_SOPClassUID);
     if (sop != UID_SegmentationStorage)
-        fail(path, "a DICOM segmentation of SOP class '" + std::string(sop.c_str()) +
+        fail(path, "a DICOM segmentation of SOP class '" + sop +
                        "'; label maps read Segmentation Storage (" UID_SegmentationStorage ") objects");
     Sint32 frames = 0;
     if (d.findAndGetSint32(DCM_NumberOfFrames, frames).bad() || frames < 1)
@@ -404,13 +403,10 @@ bool isDicomSeg(const std::string& path) {
     DcmFileFormat ff;
     // Up to the Modality; a file cut short later still counts (the full read then says so).
     (void)ff.loadFileUntilTag(path.c_str(), EXS_Unknown, EGL_noChange, 256, ERM_autoDetect, DcmTagKey(0x0008, 0x0061));
-    OFString media, sop, modality;
-    if (ff.getMetaInfo()) ff.getMetaInfo()->findAndGetOFString(DCM_MediaStorageSOPClassUID, media);
-    if (ff.getDataset()) {
-        ff.getDataset()->findAndGetOFString(DCM_SOPClassUID, sop);
-        ff.getDataset()->findAndGetOFString(DCM_Modality, modality);
-    }
-    return media == UID_SegmentationStorage || sop == UID_SegmentationStorage || trim(modality.c_str()) == "SEG";
+    const std::string media = dicomString(ff.getMetaInfo(), DCM_MediaStorageSOPClassUID);
+    const std::string sop = dicomString(ff.getDataset(), DCM_SOPClassUID);
+    return media == UID_SegmentationStorage || sop == UID_SegmentationStorage ||
+           dicomString(ff.getDataset(), DCM_Modality) == "SEG";
 }
 
 LabelMap loadDicomSeg(const std::string& path, const LabelLoadOptions& options) {

@@ -12,7 +12,16 @@
 
 #include <glm/glm.hpp>
 
+class DcmItem;
+class DcmTagKey;
+
 namespace halo::io {
+
+/// The longest header value (bytes) the readers take; longer ones read as absent.
+constexpr unsigned long kMaxDicomHeaderValue = 1 << 16;
+/// A header element's value as text (multiple values joined by backslashes, trimmed), or empty
+/// when it is absent or longer than kMaxDicomHeaderValue.
+std::string dicomString(DcmItem* item, const DcmTagKey& tag);
 
 /// DCMTK's one-time set-up for every DICOM reader here: its log quietened (our errors say what
 /// went wrong) and its JPEG, JPEG-LS and RLE decoders registered.
