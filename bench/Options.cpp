@@ -29,7 +29,9 @@ table1:
   --halos LIST      halo counts of the halo rows, 1 to 16 (default 1,4)
   --rows LIST       which rows besides the reference: halo, whole (whole-field generation at
                     M = 4), preview (the studio's drag preview); default halo,whole,preview
-  --seed-substeps N seed samples per slice (default: the scene's, 3)
+  --seed-substeps N seed samples per slice (default: the scene's, 1)
+  --seed-crossings 0|1  seeds at the contour crossings between slices off or on (default: the
+                    scene's, on)
   --profile-filter 0|1  the profile filter off or on (default: the scene's, on)
   --stages          also time one frame of every halo row stage by stage (waits for the GPU
                     after each stage) and print where its time goes
@@ -134,6 +136,8 @@ Options parse(int argc, char** argv) {
                     throw UsageError{"--rows wants halo, whole or preview, got '" + r + "'"};
         } else if (f == "--seed-substeps") {
             o.seedSubsteps = toInt(value(i, "--seed-substeps"), "--seed-substeps", 1, 16);
+        } else if (f == "--seed-crossings") {
+            o.seedCrossings = toInt(value(i, "--seed-crossings"), "--seed-crossings", 0, 1);
         } else if (f == "--profile-filter") {
             o.profileFilter = toInt(value(i, "--profile-filter"), "--profile-filter", 0, 1);
         } else if (f == "--stages") {

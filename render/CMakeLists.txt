@@ -11,6 +11,7 @@ add_library(halo_core STATIC
   src/FrameSetup.cpp
   src/Image.cpp
   src/CpuReference.cpp
+  src/CpuHaloField.cpp
   src/Picking.cpp
   src/SceneSetup.cpp
   src/PipelineConstants.cpp

@@ -293,6 +293,43 @@ void seedsWithLabels(vec4 hv[HALO_GROUPS], vec4 hp[HALO_GROUPS], vec3 g, vec3 dW
 #else
 #define SEEDS(hv, hp, g, dWorld, hGrad, cut, S) seedAt(hv, hp, g, dWorld, cut, S)
 #endif
+
+#ifdef SEED_CROSSINGS
+// Seed crossings (docs/halo-pipeline.md): the inputs of a slice sample's seed, kept for the
+// crossing between it and the next slice's sample.
+struct SeedPoint {
+    vec4 hv[HALO_GROUPS], hp[HALO_GROUPS];
+    vec3 g;  // world gradient
+    float cut;
+};
+// Where the gradient's component along the ray changes sign between two consecutive slice
+// samples, the contour term (1 - |n.v|)^beta peaks in between, where the samples miss it: the
+// seed there, from the inputs of the two interpolated linearly to the crossing (where the
+// interpolated gradient is perpendicular to the ray). Channels seeded by their labels' edges
+// are left to the samples.
+void seedCrossing(SeedPoint a, SeedPoint b, vec3 dWorld, inout vec4 S[HALO_GROUPS]) {
+    float da = dot(a.g, dWorld), db = dot(b.g, dWorld);
+    if (!(da * db < 0.0)) return;
+    float u = da / (da - db);
+    vec4 hv[HALO_GROUPS], hp[HALO_GROUPS];
+    for (int g = 0; g < HALO_GROUPS; ++g) {
+        hv[g] = mix(a.hv[g], b.hv[g], u);
+        hp[g] = mix(a.hp[g], b.hp[g], u);
+    }
+    float cut = mix(a.cut, b.cut, u);
+    if (!(cut > 0.0) || !canSeed(hv, hp)) return;
+#ifdef LABEL_MASK
+    vec4 s[HALO_GROUPS];
+    for (int g = 0; g < HALO_GROUPS; ++g) s[g] = vec4(0.0);
+    seedAt(hv, hp, mix(a.g, b.g, u), dWorld, cut, s);
+    for (int j = 0; j < CHANNELS; ++j)
+        if (((LABEL_MASK >> j) & 1) != 0) s[j >> 2][j & 3] = 0.0;
+    for (int g = 0; g < HALO_GROUPS; ++g) S[g] = max(S[g], s[g]);
+#else
+    seedAt(hv, hp, mix(a.g, b.g, u), dWorld, cut, S);
+#endif
+}
+#endif
 #endif
 
 // The pixel's chunk: the colour I composited over it and the max S of its seeds.
@@ -343,6 +380,29 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
         }
     }
 #endif
+#ifdef SEED_CROSSINGS
+    // The previous slice's sample, for the crossing between it and the chunk's first: the last
+    // chunk's, taken again here (its seed inputs only).
+    SeedPoint prev;
+    bool hasPrev = ka > kFirst;
+    if (hasPrev) {
+        float t = (uDmin + (float(ka - 1) + 0.5) * uStep - d0) / c;
+        vec3 p = ot + t * dt;
+        float f = texture(uVolume, p).r;
+        float tfa = texture(uTF, (f * float(TF_SIZE - 1) + 0.5) / float(TF_SIZE)).a;
+#ifdef LABELS
+        vec4 lH[HALO_GROUPS], lC;
+        vec2 lS;
+        mat3x4 lG[HALO_GROUPS];
+        labelsAt(p, lH, lC, lS, lG);
+        tfa = labelled(vec4(0.0, 0.0, 0.0, tfa), lC, lS).a;
+#endif
+        valueInfluence(f, tfa, prev.hv);
+        positionInfluence(oWorld + t * dWorld, prev.hp);
+        prev.g = uAxes * gradientAt(p);
+        prev.cut = cutWeight(p, o + t * d);
+    }
+#endif
     for (int k = ka; k <= kb; ++k) {
         float t = (uDmin + (float(k) + 0.5) * uStep - d0) / c;
         vec3 p = ot + t * dt;
@@ -390,10 +450,22 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
         vec4 hv[HALO_GROUPS], hp[HALO_GROUPS];
         valueInfluence(f, tf.a, hv);
         positionInfluence(oWorld + t * dWorld, hp);
+#ifdef SEED_CROSSINGS
+        SeedPoint cur;
+        cur.hv = hv;
+        cur.hp = hp;
+        cur.g = g;
+        cur.cut = cutWeight(p, o + t * d);
+        if (cur.cut > 0.0 && canSeed(hv, hp)) SEEDS(hv, hp, g, dWorld, lGrad, cur.cut, S);
+        if (hasPrev) seedCrossing(prev, cur, dWorld, S);
+        prev = cur;
+        hasPrev = true;
+#else
         if (canSeed(hv, hp)) {
             float cut = cutWeight(p, o + t * d);
             if (cut > 0.0) SEEDS(hv, hp, g, dWorld, lGrad, cut, S);
         }
+#endif
 #if SEED_SUBSTEPS > 1
         // More seed samples within the slice's segment (offsets (i + 0.5) / n - 0.5 of a slice
         // step; the centre is the sample above when n is odd), so thin contours are not missed

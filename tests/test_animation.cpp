@@ -150,12 +150,15 @@ TEST(Turntable, Mp4HasTheFramesSizeAndScene) {
 // without them. Motion changes every frame about equally, so the first temporal difference grows
 // with what there is to see (halos add edges); flicker (halos that come and go between poses)
 // shows in the second temporal difference |f(i+1) - 2 f(i) + f(i-1)|, which smooth motion keeps
-// small: that one is bounded against the no-halo scene's. Measured (demo 48^3, 96^2, 1 degree a
-// frame, 2026-12-15): white-contour 1.05x the no-halo scene's, cyan-glow 1.43x, dark-depth-halo
-// 1.95x, depth-and-contour 2.86x. The volume itself shimmers (its view-aligned slices fall
-// elsewhere in every pose); the seeds, taken on those slices, shimmer with it and the wide dark
-// halos spread that over more pixels. The bound is a regression bound: 1.5x for the contour and
-// the glow, 3.2x for the dark depth halos.
+// small. Both grow with the edges there are to see, so the bound is on their ratio (second over
+// first), against the no-halo scene's: more halo that moves smoothly keeps the ratio, halos that
+// come and go raise it. The volume itself shimmers (its view-aligned slices fall elsewhere in
+// every pose); the seeds, taken on those slices, shimmer with it. Measured (demo 48^3, 96^2,
+// 1 degree a frame, 2026-12-17), ratio over the no-halo scene's 1.43: with the seed crossings
+// dark-depth-halo 1.02x, cyan-glow 1.01x, depth-and-contour 1.06x, white-contour 1.04x; with
+// three seed samples a slice and no crossings (the defaults before) 1.17x, 1.10x, 1.19x, 1.02x
+// (the crossings find more of the contours, so the halos change more between frames, but
+// smoothly: the second difference of depth-and-contour rose 1.24x, the first 1.38x). Bound 1.12x.
 // The mean first and second temporal differences over 7 frames of a turntable.
 struct TemporalChange { double first = 0, second = 0; };
 TemporalChange temporalChange(const Scene& s, const Turntable& t) {
@@ -196,8 +199,9 @@ TEST(Turntable, HalosDoNotFlicker) {
         std::printf("[metric] %s turntable 1 deg/frame: change a frame %.5f without halos, %.5f with; second "
                     "difference %.5f without, %.5f with (%.2fx)\n", tpl.c_str(), p.first, h.first, p.second, h.second,
                     h.second / p.second);
-        const double bound = tpl == "white-contour" || tpl == "cyan-glow" ? 1.5 : 3.2;
-        EXPECT_LT(h.second, bound * p.second) << tpl;
+        const double ratio = (h.second / h.first) / (p.second / p.first);
+        std::printf("[metric] %s: second over first difference %.3fx the no-halo scene's\n", tpl.c_str(), ratio);
+        EXPECT_LT(ratio, 1.12) << tpl;
     }
 }
 

@@ -115,6 +115,25 @@ INSTANTIATE_TEST_SUITE_P(Scenes, HaloGlVsCpu, ::testing::Values(
         h.linkToTransferFunction = true;
         s.halos = {h};
         s.render.shading = false;
+        s.render.seedSubsteps = 3;  // seed sub-samples and crossings together
+    }, false},
+    // The templates' contour reading (0.125 on the gradient, 32 on the contour term), where the
+    // seed crossings between slices find most of the seeds; and the same without them.
+    HaloCase{"contourCrossings", [](Scene& s, const Volume&) {
+        HaloParams e = baseHalo(HaloType::Emissive, {0.2, 0.9, 1}, 1), o = baseHalo(HaloType::Occlusive, {0, 0, 0}, 0.8);
+        for (HaloParams* h : {&e, &o}) {
+            h->alpha = 0.125;
+            h->beta = 32;
+        }
+        o.spread = 0.5;
+        s.halos = {e, o};
+    }, false},
+    HaloCase{"contourSamplesOnly", [](Scene& s, const Volume&) {
+        HaloParams h = baseHalo(HaloType::Emissive, {1, 1, 1}, 1);
+        h.alpha = 0.125;
+        h.beta = 32;
+        s.halos = {h};
+        s.render.seedCrossings = false;
     }, false},
     HaloCase{"depthFade", [](Scene& s, const Volume&) {
         HaloParams a = baseHalo(HaloType::Emissive, {1, 0.8, 0.2}, 1);

@@ -73,15 +73,19 @@ TEST(Invariance, CtHead) {
 
 } // namespace
 
-// Stripes: the default settings (sample distance 0.5, the template's M, 3 seed samples per slice)
-// against the converged render (0.125, M = 1), on the stripe measure (halo/Image.h), which thin
-// lines cannot hide from, relative to the same pair without halos. The goal is 1.5 times the
-// no-halo pair; the templates with a soft profile meet it on the CT head and the MRI, the
-// sharp-border ones (white contour, cartoon) do not yet: a threshold turns a small change of the
-// field into a pixel-wide line. So the bounds below are regression bounds per template, the
-// largest factor measured over the three scans (128^2, volumes at half resolution) plus about 10%:
-//   dark-depth-halo 2.78, white-contour 8.61, cyan-glow 2.31, directional-shadow 2.13,
-//   depth-and-contour 3.51, cartoon 9.28 (the CT head's, but the demo's for cyan-glow).
+// Stripes: the default settings (sample distance 0.5, the template's M, one seed sample a slice
+// and the seed crossings between slices) against the converged render (0.125, M = 1), on the
+// stripe measure (halo/Image.h), which thin lines cannot hide from, relative to the same pair
+// without halos. The goal is 1.5 times the no-halo pair; since the seed crossings (2026-12-17)
+// every template but white-contour, depth-and-contour and cartoon meets it on the CT head, and all
+// but cartoon on the MRI; the sharp-border ones are left with speckles where the noise inside the
+// translucent face seeds a contour at one setting and not at the other. So the bounds below are
+// regression bounds per template, the largest factor measured over the three scans (128^2,
+// volumes at half resolution) plus about 10%:
+//   dark-depth-halo 1.42 (CT head), white-contour 3.33 (CT head), cyan-glow 1.60 (demo),
+//   directional-shadow 1.19 (CT head), depth-and-contour 1.80 (demo), cartoon 7.52 (demo).
+// With three seed samples a slice and no crossings (the defaults before) they were 2.92, 7.72,
+// 2.31, 2.08, 3.55 and 9.13.
 // Smoothed gradients (the default since scene version 5) lowered every measure on the CT head,
 // the no-halo pair most (9.92 -> 4.56/255; white-contour 44.1 -> 39.3, dark-depth-halo
 // 18.1 -> 12.7, directional-shadow 15.1 -> 9.7), so the factors over that pair rose while the
@@ -89,12 +93,12 @@ TEST(Invariance, CtHead) {
 namespace {
 
 double stripeFactor(const std::string& preset) {
-    if (preset == "dark-depth-halo") return 3.1;
-    if (preset == "white-contour") return 9.5;
-    if (preset == "cyan-glow") return 2.6;
-    if (preset == "directional-shadow") return 2.4;
-    if (preset == "depth-and-contour") return 3.9;
-    if (preset == "cartoon") return 10.2;
+    if (preset == "dark-depth-halo") return 1.6;
+    if (preset == "white-contour") return 3.7;
+    if (preset == "cyan-glow") return 1.8;
+    if (preset == "directional-shadow") return 1.35;
+    if (preset == "depth-and-contour") return 2.0;
+    if (preset == "cartoon") return 8.3;
     return 1.5;
 }
 constexpr double kStripeSlack = 1.0;  // 1/255 for quantisation at these sizes
@@ -149,4 +153,34 @@ TEST(Stripes, MriWithSkull) {
     o.downsample = 2;
     auto v = std::make_shared<Volume>(loadVolume(path, o));
     checkStripes(v, "mri", "", kStripePresets);
+}
+
+// Seed crossings: the contour a ray grazes between two slices seeds at the crossing, so contour
+// halos at the default sample distance come out as they do converged. On the demo with the
+// sharpest contour template, M = 1 (so only the sampling differs), the stripe measure of
+// Δs 0.5 against 0.125 with the crossings is well below that without them (measured 2026-12-17:
+// 3.77 against 20.18/255; without them the eye opening's contour is broken at Δs 0.5), and the
+// crossings change the image (25.7/255 at Δs 0.5: they are not a no-op).
+TEST(SeedCrossings, ContoursDoNotDependOnWhereSlicesFall) {
+    auto v = std::make_shared<Volume>(makeDemoVolume(96));
+    Scene s = test::sceneFor(*v, 128, 128);
+    s.camera.orbit(20, 10);
+    s.camera.fitTight(v->extent(), 1.0);
+    test::applyTemplate(s, "white-contour");
+    Scene off = s;
+    off.render.seedCrossings = false;
+    ASSERT_TRUE(s.render.seedCrossings);
+    const Image onCoarse = renderWith(v, s, 1, 0.5), onFine = renderWith(v, s, 1, 0.125);
+    const Image offCoarse = renderWith(v, off, 1, 0.5), offFine = renderWith(v, off, 1, 0.125);
+    const double on = stripeMeasure(onCoarse, onFine), without = stripeMeasure(offCoarse, offFine);
+    const double change = stripeMeasure(onCoarse, offCoarse);
+    std::printf("[metric] white-contour on the demo, ds 0.5 vs 0.125 (M 1): stripe %.2f/255 with the seed crossings, "
+                "%.2f/255 without; crossings vs none at ds 0.5: %.2f/255\n", on, without, change);
+    const std::string dir = test::outputDir("seed_crossings");
+    writeImage(dir + "/with_ds05.png", onCoarse);
+    writeImage(dir + "/with_ds0125.png", onFine);
+    writeImage(dir + "/without_ds05.png", offCoarse);
+    writeImage(dir + "/without_ds0125.png", offFine);
+    EXPECT_LT(on, 0.6 * without) << dir;
+    EXPECT_GT(change, 5.0) << dir;
 }

@@ -137,6 +137,29 @@ TEST(SceneIO, ColourVolumeSettingsRoundTrip) {
     EXPECT_TRUE(v7.render.volumeColors);
 }
 
+// Version 9 added render.seedCrossings (on); an older file's seedSubsteps of 3, the default
+// then, reads as 1 (the crossings find what the extra samples were for); other counts stay.
+TEST(SceneIO, SeedCrossingsAndTheOldSubstepDefault) {
+    auto read = [](int version, const std::string& render) {
+        return sceneFromJson(R"({"format": "halo-studio-scene", "version": )" + std::to_string(version) +
+                             R"(, "render": )" + render + "}", "c.json").render;
+    };
+    EXPECT_EQ(read(8, R"({"seedSubsteps": 3})").seedSubsteps, 1);
+    EXPECT_TRUE(read(8, R"({"seedSubsteps": 3})").seedCrossings);
+    EXPECT_EQ(read(8, R"({"seedSubsteps": 5})").seedSubsteps, 5);
+    EXPECT_EQ(read(9, R"({"seedSubsteps": 3})").seedSubsteps, 3);
+    EXPECT_FALSE(read(9, R"({"seedCrossings": false})").seedCrossings);
+    Scene s;
+    EXPECT_TRUE(s.render.seedCrossings);
+    EXPECT_EQ(s.render.seedSubsteps, 1);
+    s.render.seedCrossings = false;
+    s.render.seedSubsteps = 3;
+    const RenderSettings back = sceneFromJson(sceneToJson(s), "w.json").render;
+    EXPECT_FALSE(back.seedCrossings);
+    EXPECT_EQ(back.seedSubsteps, 3);
+    EXPECT_THROW(read(9, R"({"seedCrossings": 2})"), InputError);
+}
+
 // Version 5 added render.gradientSmoothing: "auto" or a sigma in mm; older files read as auto.
 TEST(SceneIO, GradientSmoothingAutoOrMillimetres) {
     auto read = [](const std::string& render) {

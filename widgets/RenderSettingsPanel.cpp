@@ -23,6 +23,7 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
       transparent_(new QCheckBox(tr("Transparent background (export)"), this)), projection_(new QComboBox(this)),
       background_(new ColorButton(tr("Background"), this)),
       profileFilter_(new QCheckBox(tr("Anti-aliased halo profiles"), this)),
+      seedCrossings_(new QCheckBox(tr("Seeds at contour crossings"), this)),
       autoSmoothing_(new QCheckBox(tr("Smoothed gradients from the voxel spacing"), this)),
       smoothing_(new DragField(tr("gradient smoothing σ (mm)"), 0, halo::kMaxGradientSmoothing, 2, this)),
       volumeColors_(new QCheckBox(tr("The volume's own colours"), this)), colorScalar_(new QComboBox(this)) {
@@ -44,6 +45,8 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
     reference_->setToolTip(tr("The image size (shorter side, pixels) at which N passes give the halo widths. Larger and "
                               "smaller images scale them, so the view, the preview while dragging and a figure "
                               "exported at any size look alike. 0: widths in pixels of each image."));
+    seedCrossings_->setToolTip(tr("Seed where a surface turns away from the view between two slices, so contour halos "
+                                  "stay unbroken at the default sample distance"));
     substeps_->setToolTip(tr("More seed samples between slices find thin contours without a smaller sample distance"));
     projection_->addItem(tr("Orthographic"));
     projection_->addItem(tr("Perspective"));
@@ -57,6 +60,7 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
     form->addRow(n_);
     form->addRow(reference_);
     form->addRow(substeps_);
+    form->addRow(seedCrossings_);
     form->addRow(profileFilter_);
     form->addRow(autoSmoothing_);
     form->addRow(smoothing_);
@@ -89,6 +93,9 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
     bind(specular_, tr("Specular light"), [](halo::Scene& s, double v) { s.render.lighting.specular = v; });
     connect(shading_, &QCheckBox::clicked, this,
             [this](bool on) { model_->edit(tr("Shading"), [&](halo::Scene& s) { s.render.shading = on; }); });
+    connect(seedCrossings_, &QCheckBox::clicked, this, [this](bool on) {
+        model_->edit(tr("Seeds at contour crossings"), [&](halo::Scene& s) { s.render.seedCrossings = on; });
+    });
     connect(profileFilter_, &QCheckBox::clicked, this, [this](bool on) {
         model_->edit(tr("Anti-aliased halo profiles"), [&](halo::Scene& s) { s.render.profileFilter = on; });
     });
@@ -131,6 +138,7 @@ void RenderSettingsPanel::refresh() {
     specular_->setValue(s.render.lighting.specular);
     shading_->setChecked(s.render.shading);
     profileFilter_->setChecked(s.render.profileFilter);
+    seedCrossings_->setChecked(s.render.seedCrossings);
     const bool colour = model_->volume() && model_->volume()->hasColor();
     form_->setRowVisible(volumeColors_, colour);
     form_->setRowVisible(colorScalar_, colour);

@@ -28,7 +28,7 @@ private:
     QCheckBox *shading_, *transparent_;
     QComboBox* projection_;
     ColorButton* background_;
-    QCheckBox *profileFilter_, *autoSmoothing_;
+    QCheckBox *profileFilter_, *seedCrossings_, *autoSmoothing_;
     DragField* smoothing_;
     QCheckBox* volumeColors_;  // colour volumes: their own colours (rows shown only for them)
     QComboBox* colorScalar_;   // colour volumes: what opacity and halo seeds read

@@ -53,6 +53,8 @@ Options:
   --color-scalar C  colour volumes: opacity and halo seeds from luminance (default), red,
                     green or blue
   --no-volume-colors  colour volumes: colour them by the transfer function, not their own colours
+  --seed-substeps N seed samples per slice (default: the scene's, 1)
+  --no-seed-crossings  seeds at the slice samples only, not at the contour crossings between them
   --perspective     perspective projection (default: the scene's, orthographic)
   --sample-distance DS  sample distance in voxels (default: the scene's, 0.5)
   --gradient-smoothing S  sigma (mm) of the Gaussian the shading and seeding gradients are
@@ -116,7 +118,8 @@ struct Args {
     std::optional<double> sampleDistance;
     std::optional<double> gradientSmoothing;
     std::optional<halo::ColorScalar> colorScalar;
-    bool noVolumeColors = false;
+    bool noVolumeColors = false, noSeedCrossings = false;
+    int seedSubsteps = 0;  // 0: the scene's
     std::optional<int> slicesPerGeneration, referenceSize;
     int tile = halo::kDefaultMaxTile;
     std::optional<halo::Turntable> turntable;
@@ -313,6 +316,15 @@ void parseCutOption(Args& a, const std::string& f, const std::string& v) {
     }
 }
 
+// An integer option's value from lo to hi; `what` says what it counts.
+int intValue(const std::string& flag, const std::string& v, long lo, long hi, const std::string& what) {
+    char* end = nullptr;
+    const long n = std::strtol(v.c_str(), &end, 10);
+    if (end == v.c_str() || *end || n < lo || n > hi)
+        throw UsageError{flag + ": " + what + ", " + std::to_string(lo) + " to " + std::to_string(hi) + " (got '" + v + "')"};
+    return int(n);
+}
+
 // Options that only make sense together, or not at all together.
 void checkCombinations(const Args& a) {
     if (!a.labelTables.empty() && a.labels.empty()) throw UsageError{"--label-table needs --labels FILE"};
@@ -362,6 +374,7 @@ Args parse(int argc, char** argv) {
             if (!halo::parseColorScalar(c, cs)) throw UsageError{"--color-scalar: '" + c + "' is not luminance, red, green or blue"};
             a.colorScalar = cs;
         } else if (f == "--no-volume-colors") a.noVolumeColors = true;
+        else if (f == "--no-seed-crossings") a.noSeedCrossings = true;
         else if (f == "--view") {
             a.view = value(i, "--view");
             halo::StandardView v;
@@ -403,24 +416,11 @@ Args parse(int argc, char** argv) {
         }
         else if (f == "--cut-face-halos") a.cutFaceHalos = true;
         else if (f == "--crop" || f == "--clip-plane") parseCutOption(a, f, value(i, f.c_str()));
-        else if (f == "--M") {
-            const std::string v = value(i, "--M");
-            char* end = nullptr;
-            const long m = std::strtol(v.c_str(), &end, 10);
-            if (end == v.c_str() || *end || m < 1 || m > 100000)
-                throw UsageError{"--M: slices per halo generation, 1 to 100000 (got '" + v + "')"};
-            a.slicesPerGeneration = int(m);
-        }
-        else if (f == "--tile" || f == "--reference-size") {
-            const std::string v = value(i, f.c_str());
-            char* end = nullptr;
-            const long n = std::strtol(v.c_str(), &end, 10);
-            const long lo = f == "--tile" ? 64 : 0;
-            if (end == v.c_str() || *end || n < lo || n > 16384)
-                throw UsageError{f + ": pixels, " + std::to_string(lo) + " to 16384 (got '" + v + "')"};
-            if (f == "--tile") a.tile = int(n);
-            else a.referenceSize = int(n);
-        }
+        else if (f == "--M") a.slicesPerGeneration = intValue(f, value(i, "--M"), 1, 100000, "slices per halo generation");
+        else if (f == "--seed-substeps")
+            a.seedSubsteps = intValue(f, value(i, "--seed-substeps"), 1, halo::kMaxSeedSubsteps, "seed samples per slice");
+        else if (f == "--tile") a.tile = intValue(f, value(i, "--tile"), 64, 16384, "pixels");
+        else if (f == "--reference-size") a.referenceSize = intValue(f, value(i, "--reference-size"), 0, 16384, "pixels");
         else if (f.rfind("--label", 0) == 0) parseLabelOption(a, f, value(i, f.c_str()));
         else if (f == "--layers") a.layers = true;
         else if (f.rfind("--turntable", 0) == 0 || f == "--fps") parseTurntableOption(a, f, value(i, f.c_str()));
@@ -469,6 +469,8 @@ void applyOverrides(const Args& a, halo::Scene& scene, halo::ReadReport& report)
     if (!a.orient.empty()) scene.volume.orientation = a.orient;
     if (a.colorScalar) scene.volume.colorScalar = *a.colorScalar;
     if (a.noVolumeColors) scene.render.volumeColors = false;
+    if (a.noSeedCrossings) scene.render.seedCrossings = false;
+    if (a.seedSubsteps > 0) scene.render.seedSubsteps = a.seedSubsteps;
     if (!a.labels.empty()) {
         scene.labels.path = a.labels;
         scene.labels.tables = a.labelTables;

@@ -135,55 +135,6 @@ template <class F> void parallelRows(int height, int threads, F&& fn) {
 } // namespace
 
 namespace {
-// Generation (Section 3.2), one channel. A spreading pass: F = 3x3 Gaussian of `cur` with taps
-// k pixels apart (0 outside the image), then out = d F + (1 - d F) base.
-void spreadPass(const std::vector<double>& cur, const std::vector<double>& base, std::vector<double>& out,
-                int w, int h, int k, double spread) {
-    const double wts[3] = {kSpreadTapOuter, kSpreadTapCentre, kSpreadTapOuter};
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            double f = 0;
-            for (int v = -1; v <= 1; ++v)
-                for (int u = -1; u <= 1; ++u) {
-                    const int xx = x + k * u, yy = y + k * v;
-                    if (xx < 0 || yy < 0 || xx >= w || yy >= h) continue;
-                    f += wts[u + 1] * wts[v + 1] * cur[std::size_t(yy) * w + xx];
-                }
-            const double df = spread * f;
-            out[std::size_t(y) * w + x] = df + (1.0 - df) * base[std::size_t(y) * w + x];
-        }
-}
-
-std::vector<double> spreadAll(std::vector<double> base, int w, int h, int passes, double spread) {
-    std::vector<double> cur = base, nxt(base.size());
-    for (int i = 1; i <= passes; ++i) {
-        spreadPass(cur, base, nxt, w, h, 1 << std::max(0, passes - i), spread);
-        std::swap(cur, nxt);
-    }
-    return cur;
-}
-} // namespace
-
-std::vector<double> generateHaloFieldCpu(const std::vector<double>& seed, int w, int h, int passes,
-                                         double spread) {
-    auto s = [&](int x, int y) {
-        return seed[std::size_t(std::clamp(y, 0, h - 1)) * w + std::clamp(x, 0, w - 1)];
-    };
-    std::vector<double> h0(std::size_t(w) * h);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            const double gx = s(x + 1, y) - s(x - 1, y), gy = s(x, y + 1) - s(x, y - 1);
-            h0[std::size_t(y) * w + x] = std::clamp(std::sqrt(gx * gx + gy * gy), 0.0, 1.0);
-        }
-    return spreadAll(std::move(h0), w, h, passes, spread);
-}
-
-std::vector<double> lowPassSeedsCpu(const std::vector<double>& seed, int w, int h, int passes,
-                                    double spread) {
-    return spreadAll(seed, w, h, passes, spread);
-}
-
-namespace {
 
 // One frame on the CPU, stage by stage.
 class CpuFrame {
@@ -221,7 +172,15 @@ private:
         bool live = false;
     };
     SeedGate seedGate(double f, double tfAlpha, const glm::dvec3& pWorld, double weight) const;
-    void seedAt(const Ray& r, const SeedGate& gate, const glm::dvec3& g, const LabelSample& ls, double* S) const;
+    // ls null: a seed crossing, where the channels seeded by their labels' edges take no part.
+    void seedAt(const Ray& r, const SeedGate& gate, const glm::dvec3& g, const LabelSample* ls, double* S) const;
+    // A slice sample's seed inputs, kept for the crossing between it and the next slice's.
+    struct SeedPoint {
+        SeedGate gate;
+        glm::dvec3 g{0};  // world gradient
+    };
+    SeedPoint seedPoint(const Ray& r, int k) const;
+    void seedCrossing(const Ray& r, const SeedPoint& a, const SeedPoint& b, double* S) const;
     // Generation: the field of S for every active channel, queued for the depth window.
     void generation();
     // The seeds averaged over each field pixel of a reduced field (into reducedSeed_).
@@ -348,17 +307,18 @@ CpuFrame::SeedGate CpuFrame::seedGate(double f, double tfAlpha, const glm::dvec3
 // A channel limited to labels is seeded by the edges of its h_l instead of the data's: edge term
 // min(1, |grad h_l|) times the contour term of h_l's normal (docs/halo-pipeline.md, "Label
 // influence"; slab.frag, labelSeedAt).
-void CpuFrame::seedAt(const Ray& r, const SeedGate& gate, const glm::dvec3& gData, const LabelSample& ls,
+void CpuFrame::seedAt(const Ray& r, const SeedGate& gate, const glm::dvec3& gData, const LabelSample* ls,
                       double* S) const {
     if (!gate.live) return;
     for (int j = 0; j < nc_; ++j) {
         const HaloChannel& h = plan_.halos[j];
         if (!h.active) continue;
         const bool byLabel = (plan_.labelMask >> j) & 1;
+        if (byLabel && !ls) continue;
         glm::dvec3 g = gData;
         if (byLabel) {
             glm::dvec3 gi;
-            for (int a = 0; a < 3; ++a) gi[a] = ls.grad[std::size_t(a)][j] / spacing_[a] * fs_.unitLength;
+            for (int a = 0; a < 3; ++a) gi[a] = ls->grad[std::size_t(a)][j] / spacing_[a] * fs_.unitLength;
             g = fs_.axes * gi;
         }
         const double gm = glm::length(g);
@@ -376,6 +336,37 @@ void CpuFrame::seedAt(const Ray& r, const SeedGate& gate, const glm::dvec3& gDat
     }
 }
 
+// The seed inputs of slice k's sample (as rayChunk computes them), for a crossing.
+CpuFrame::SeedPoint CpuFrame::seedPoint(const Ray& r, int k) const {
+    const double t = (fs_.dmin + (k + 0.5) * fs_.step - r.d0) / r.c;
+    const glm::dvec3 p = r.oTex + t * r.dTex;
+    const double f = sample_(p);
+    SeedPoint sp;
+    sp.gate = seedGate(f, labelled(scene_.transferFunction.evaluate(f), labels_(p)).a, r.oWorld + t * r.dWorld,
+                       cutWeight(p, r.oEye + t * r.dEye));
+    sp.g = gradientAt(p);
+    return sp;
+}
+
+// Seed crossings (docs/halo-pipeline.md; slab.frag, seedCrossing): where the gradient's
+// component along the ray changes sign between two consecutive slice samples, the seed at the
+// crossing from the two samples' inputs interpolated linearly to it.
+void CpuFrame::seedCrossing(const Ray& r, const SeedPoint& a, const SeedPoint& b, double* S) const {
+    const double da = glm::dot(a.g, r.dWorld), db = glm::dot(b.g, r.dWorld);
+    if (!(da * db < 0)) return;
+    const double u = da / (da - db);
+    SeedGate gate;
+    gate.weight = a.gate.weight + u * (b.gate.weight - a.gate.weight);
+    for (int j = 0; j < nc_; ++j) {
+        if (!plan_.halos[j].active) continue;
+        gate.hv[j] = a.gate.hv[j] + u * (b.gate.hv[j] - a.gate.hv[j]);
+        gate.hp[j] = a.gate.hp[j] + u * (b.gate.hp[j] - a.gate.hp[j]);
+        gate.live = gate.live || (gate.hv[j] > 0 && gate.hp[j] > 0);
+    }
+    gate.live = gate.live && gate.weight > 0;
+    seedAt(r, gate, a.g + u * (b.g - a.g), nullptr, S);
+}
+
 void CpuFrame::rayChunk(std::size_t pi, int kBegin, int kEnd) {
     const Ray& r = rays_[pi];
     const int ka = std::max(r.k0, kBegin), kb = std::min(r.k1, kEnd);
@@ -389,6 +380,10 @@ void CpuFrame::rayChunk(std::size_t pi, int kBegin, int kEnd) {
             occ[j] = profile(j, acc_[pi * nc_ + j], footprint(acc_, int(pi % std::size_t(w_)), int(pi / std::size_t(w_)), j));
     const double expo = (fs_.step / r.c) / fs_.unitLength;
     const int substeps = plan_.seedSubsteps;
+    const bool crossings = plan_.seedCrossings && plan_.anyHalo();
+    SeedPoint prev;
+    bool hasPrev = crossings && ka > r.k0;
+    if (hasPrev) prev = seedPoint(r, ka - 1);  // the last chunk's, taken again
     for (int k = ka; k <= kb; ++k) {
         const double t = (fs_.dmin + (k + 0.5) * fs_.step - r.d0) / r.c;
         const glm::dvec3 p = r.oTex + t * r.dTex;
@@ -427,7 +422,11 @@ void CpuFrame::rayChunk(std::size_t pi, int kBegin, int kEnd) {
         const double w = (1.0 - I.a) * a;
         I += glm::dvec4(rgb * w, w);
         if (plan_.anyHalo()) {
-            seedAt(r, seedGate(f, c.a, r.oWorld + t * r.dWorld, cutWeight(p, r.oEye + t * r.dEye)), g, ls, S);
+            const SeedPoint cur{seedGate(f, c.a, r.oWorld + t * r.dWorld, cutWeight(p, r.oEye + t * r.dEye)), g};
+            seedAt(r, cur.gate, g, &ls, S);
+            if (hasPrev) seedCrossing(r, prev, cur, S);
+            prev = cur;
+            hasPrev = crossings;
             // Seed sub-samples within the slice's segment; the first and last slice of the ray
             // keep to their inner half (docs/halo-pipeline.md).
             for (int i = 0; i < substeps && substeps > 1; ++i) {
@@ -440,7 +439,7 @@ void CpuFrame::rayChunk(std::size_t pi, int kBegin, int kEnd) {
                 const SeedGate gate = seedGate(fsv, labelled(scene_.transferFunction.evaluate(fsv), lss).a,
                                                r.oWorld + ts * r.dWorld,
                                                cutWeight(ps, r.oEye + ts * r.dEye));
-                if (gate.live) seedAt(r, gate, gradientAt(ps), lss, S);
+                if (gate.live) seedAt(r, gate, gradientAt(ps), &lss, S);
             }
         }
         if (I.a >= plan_.termination) break;

@@ -142,6 +142,7 @@ FramePlan makeFramePlan(const Scene& scene, const Volume& volume, int width, int
     plan.chunks = (plan.setup.sliceCount + plan.M - 1) / plan.M;
     plan.lag = halos ? haloLagGenerations(scene.haloSettings, scene.render.sampleDistance, plan.M) : 0;
     plan.seedSubsteps = halos ? std::clamp(scene.render.seedSubsteps, 1, kMaxSeedSubsteps) : 1;
+    plan.seedCrossings = halos && scene.render.seedCrossings;
     plan.profileFilter = halos && scene.render.profileFilter;
     // Gradients only where a sample is shaded or seeds; smoothed ones need the texture.
     if (scene.render.shading || halos) plan.gradientSigma = gradientSmoothingSigma(scene.render, volume);

@@ -58,8 +58,13 @@ struct RenderSettings {
     /// of six; the same values up to half-float precision).
     bool precomputedGradients = true;
     /// Seed samples per slice (1: the slice's own sample only). More find the thin contours that
-    /// fall between slices, without the colour's cost of a smaller sample distance.
-    int seedSubsteps = 3;
+    /// fall between slices, without the colour's cost of a smaller sample distance; the seed
+    /// crossings below find them for less (3 was the default before scene version 9).
+    int seedSubsteps = 1;
+    /// Also seed at each contour crossing between two consecutive slices: where the component
+    /// of the gradient along the ray changes sign, the inputs of the seed interpolated linearly
+    /// to the crossing, where the contour term peaks (docs/halo-pipeline.md, "Seed crossings").
+    bool seedCrossings = true;
     /// Box-filter each halo's profile over the intensity its field spans within a pixel, so a
     /// sharp-border profile draws an anti-aliased line, not a chain of pixels.
     bool profileFilter = true;

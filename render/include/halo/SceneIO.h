@@ -22,7 +22,11 @@ constexpr const char* kPresetFormat = "halo-studio-halo-preset";
 /// older files have none.
 /// Version 7: up to 16 halos (kMaxHalos, run in groups of four); older files, written with at
 /// most four, read as before (a file of an older version with more is refused).
-constexpr int kSceneVersion = 8;
+/// Version 8: volume.colorScalar and render.volumeColors (colour volumes).
+/// Version 9: render.seedCrossings (seeds at the contour crossings between slices; on). Older
+/// files read with it on, and their seedSubsteps of 3, the default then, as 1: the crossings
+/// find the contours those extra seed samples were for, at a third of their cost.
+constexpr int kSceneVersion = 9;
 /// Preset version 2: the same for presets; a version 1 preset was made at the default size.
 /// Preset version 3: label influences and label styles, by label name (an atlas's names).
 /// Preset version 4: per halo "depthFade".
