@@ -78,12 +78,15 @@ TEST(Invariance, CtHead) {
 // stripe measure (halo/Image.h), which thin lines cannot hide from, relative to the same pair
 // without halos. The goal is 1.5 times the no-halo pair; since the seed crossings (2026-12-17)
 // every template but white-contour, depth-and-contour and cartoon meets it on the CT head, and all
-// but cartoon on the MRI; the sharp-border ones are left with speckles where the noise inside the
-// translucent face seeds a contour at one setting and not at the other. So the bounds below are
-// regression bounds per template, the largest factor measured over the three scans (128^2,
-// volumes at half resolution) plus about 10%:
-//   dark-depth-halo 1.42 (CT head), white-contour 3.33 (CT head), cyan-glow 1.60 (demo),
-//   directional-shadow 1.19 (CT head), depth-and-contour 1.80 (demo), cartoon 7.52 (demo).
+// on the MRI. The two sharp-border templates take M = 2: their error follows the depth of a
+// chunk, M x the sample distance (cartoon on the CT head at 256^2 against a render at 1/16 voxel:
+// 21.6/255 at 0.5 x 4, 16.5 at 0.5 x 2, 16.7 at 0.25 x 4, 12.6 at 0.5 x 1, 12.3 at 0.125 x 4);
+// what is left is contour lines a little bolder than converged and speckles where the noise
+// inside the translucent face seeds a contour at one setting and not at the other. So the bounds
+// below are regression bounds per template, the largest factor measured over the three scans
+// (128^2, volumes at half resolution) plus about 10%:
+//   dark-depth-halo 1.42 (CT head), white-contour 2.70 (CT head), cyan-glow 1.60 (demo),
+//   directional-shadow 1.19 (CT head), depth-and-contour 1.80 (demo), cartoon 4.92 (CT head).
 // With three seed samples a slice and no crossings (the defaults before) they were 2.92, 7.72,
 // 2.31, 2.08, 3.55 and 9.13.
 // Smoothed gradients (the default since scene version 5) lowered every measure on the CT head,
@@ -94,11 +97,11 @@ namespace {
 
 double stripeFactor(const std::string& preset) {
     if (preset == "dark-depth-halo") return 1.6;
-    if (preset == "white-contour") return 3.7;
+    if (preset == "white-contour") return 3.0;
     if (preset == "cyan-glow") return 1.8;
     if (preset == "directional-shadow") return 1.35;
     if (preset == "depth-and-contour") return 2.0;
-    if (preset == "cartoon") return 8.3;
+    if (preset == "cartoon") return 5.4;
     return 1.5;
 }
 constexpr double kStripeSlack = 1.0;  // 1/255 for quantisation at these sizes
