@@ -6,7 +6,8 @@
 // channels (layers of array textures, plain textures for one group: halo_images.glsl; channel j
 // is component j % 4 of group j / 4).
 // Feature defines: PERSPECTIVE, SHADING, HALOS, OCC_MASK, HV_TEXTURE, HD_TEXTURE, FOCUS,
-// SEED_SUBSTEPS (seed samples per slice), LABEL_DISPLAY (labels hidden, tinted or recoloured),
+// SEED_SUBSTEPS (seed samples per slice), SEED_CROSSINGS (seeds also at the contour crossings
+// between consecutive slices, seedCrossing), LABEL_DISPLAY (labels hidden, tinted or recoloured),
 // LABEL_MASK (bit j: halo j's seeds weighted by its label influence), CUT_FADE (seeds fade out towards the cut surfaces) with
 // CUT_PLANES (how many clip planes; a constant, so the loop over them unrolls), PROFILE_FILTER
 // (occlusive profiles box-filtered over the pixel's footprint in A), VOLUME_COLORS (a colour
