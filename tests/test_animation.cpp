@@ -157,7 +157,7 @@ TEST(Turntable, Mp4HasTheFramesSizeAndScene) {
 // 1 degree a frame, 2026-12-17), ratio over the no-halo scene's 1.43: with the seed crossings
 // dark-depth-halo 1.01x, cyan-glow 1.01x, depth-and-contour 1.06x, white-contour 1.07x (its M = 2;
 // 1.04x at M = 4; depth-and-contour at M = 2 rose to 1.19x, so it keeps M = 4); with
-// three seed samples a slice and no crossings (the defaults before) 1.17x, 1.10x, 1.19x, 1.02x
+// three seed samples a slice and no crossings (the defaults before) 1.16x, 1.10x, 1.18x, 1.02x
 // (the crossings find more of the contours, so the halos change more between frames, but
 // smoothly: the second difference of depth-and-contour rose 1.24x, the first 1.38x). Bound 1.12x.
 // The mean first and second temporal differences over 7 frames of a turntable.
