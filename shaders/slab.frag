@@ -456,6 +456,8 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
         cur.hv = hv;
         cur.hp = hp;
         cur.g = g;
+        // At every sample, also where it cannot seed: taking it only where a seed or a crossing
+        // needs it made no measurable difference (halo-bench table1, 256^2, M 4, two rounds).
         cur.cut = cutWeight(p, o + t * d);
         if (cur.cut > 0.0 && canSeed(hv, hp)) SEEDS(hv, hp, g, dWorld, lGrad, cur.cut, S);
         if (hasPrev) seedCrossing(prev, cur, dWorld, S);

@@ -66,6 +66,7 @@ void TransferFunctionPanel::refresh() {
 
 void TransferFunctionPanel::refreshHistogram() {
     editor_->setHistogram(model_->volume() ? model_->volume()->histogram() : std::vector<std::uint64_t>{});
+    updateSelection();  // whether the volume has colours of its own
 }
 
 void TransferFunctionPanel::updateSelection() {
