@@ -139,6 +139,7 @@ struct Timing {
     // Means over the timed frames.
     double slices = 0, chunks = 0, generations = 0, passes = 0;
     double generatedFraction = 0;  // of the frame, a generation
+    double slabFraction = 0;       // of the frame, a slab pass
     Image first;  // the first pose's image
 };
 

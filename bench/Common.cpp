@@ -107,6 +107,7 @@ double timeOne(Renderer& r, Scene s, const Camera& pose, Timing& t, bool keepIma
     t.generations += st.generations;
     t.passes += st.passes;
     t.generatedFraction += st.generatedFraction;
+    t.slabFraction += st.slabFraction;
     return st.milliseconds;
 }
 
@@ -118,6 +119,7 @@ void finish(Timing& t) {
     t.generations /= n;
     t.passes /= n;
     t.generatedFraction /= n;
+    t.slabFraction /= n;
     t.medianMs = median(t.ms);
     if (!t.ms.empty()) {
         t.minMs = *std::min_element(t.ms.begin(), t.ms.end());

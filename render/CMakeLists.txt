@@ -40,6 +40,7 @@ add_library(halo_render STATIC
   src/pipeline/FrameTargets.cpp
   src/pipeline/SlabPass.cpp
   src/pipeline/HaloPasses.cpp
+  src/pipeline/TileRuns.cpp
   src/gl/GLObjects.cpp
   src/gl/ShaderLibrary.cpp
   src/context/OSMesaContext.cpp

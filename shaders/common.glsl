@@ -32,7 +32,7 @@ vec4 mapProfile(int j, float t) {
 vec4 profileIntegral(int j, float t) {
     vec4 c = profileRow(MAX_HALOS + j, clamp(t, 0.0, 1.0));
     if (t > 1.0) {
-        vec4 p1 = profileRow(j, 1.0);
+        vec4 p1 = texelFetch(uProfile, ivec2(PROFILE_SIZE - 1, j), 0);  // profileRow(j, 1.0), unfiltered
         c += (t - 1.0) * vec4(p1.rgb * p1.a, p1.a);
     }
     return c;

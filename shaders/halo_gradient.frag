@@ -2,7 +2,8 @@
 // pixels replicate (docs/halo-pipeline.md, "Generation"; CPU: generateHaloFieldCpu). Every
 // group of four channels (HALO_GROUPS layers) in one pass.
 // A reduced field (uScaleQ64 > 64: one field pixel spans uScaleQ64/64 frame pixels) first takes
-// the mean of the seeds whose pixel centres fall in the field pixel (HaloFieldLayout).
+// the mean of the seeds whose pixel centres fall in the field pixel (HaloFieldLayout), with the
+// define FIELD_SCALED (without it, llvmpipe would still run the loops for nothing).
 #include "halo_images.glsl"
 layout(binding = UNIT_SEED) uniform HALO_IMAGE uSeed;
 uniform int uScaleQ64;
@@ -14,7 +15,9 @@ int fieldPixelOf(int x) { return ((2 * x + 1) * 32) / uScaleQ64; }
 
 vec4 seedAt(ivec2 q, int g) {
     q = clamp(q, ivec2(0), uFieldMax);
-    if (uScaleQ64 == 64) return haloFetch(uSeed, q, g);
+#ifndef FIELD_SCALED
+    return haloFetch(uSeed, q, g);  // uScaleQ64 == 64
+#else
     ivec2 last = haloSize(uSeed) - 1;
     ivec2 a = max(ivec2(0), (q * uScaleQ64) / 64 - 1);
     ivec2 b = min(last, ((q + 1) * uScaleQ64) / 64 + 1);
@@ -26,6 +29,7 @@ vec4 seedAt(ivec2 q, int g) {
             if (fieldPixelOf(x) == q.x) { m += haloFetch(uSeed, ivec2(x, y), g); n += 1.0; }
     }
     return m / max(n, 1.0);
+#endif
 }
 
 void main() {

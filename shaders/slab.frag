@@ -404,7 +404,8 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
         prev.cut = cutWeight(p, o + t * d);
     }
 #endif
-    for (int k = ka; k <= kb; ++k) {
+    int k = ka;
+    do {
         float t = (uDmin + (float(k) + 0.5) * uStep - d0) / c;
         vec3 p = ot + t * dt;
         float f = texture(uVolume, p).r;
@@ -498,7 +499,7 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
 #endif
 #endif
         if (I.a >= uTermination) break;
-    }
+    } while (++k <= kb);
 }
 
 void main() {

@@ -228,6 +228,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     stats.slices = plan.setup.sliceCount;
     stats.chunks = plan.chunks;
     stats.features = d.slab.features();
+    stats.slabFraction = d.slab.drawnFraction();
     if (plan.anyHalo()) {
         stats.generations = d.halos.generations();
         stats.skippedGenerations = d.halos.skippedGenerations();

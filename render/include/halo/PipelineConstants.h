@@ -68,9 +68,10 @@ enum TextureUnit : int {
 constexpr int kMaxClipPlanes = 6;
 
 /// Halo generation limited to where the seeds changed works on square tiles of this many frame
-/// pixels: the merge marks the tiles where S grew, the generation redraws those tiles and their
-/// neighbours within the halos' reach.
-constexpr int kGenerationTile = 16;
+/// pixels: the merge marks the tiles where S grew, each generation pass redraws those tiles and
+/// their neighbours within its reach; the slab pass draws the tiles its chunk has samples in.
+/// 8 (against 16) halves what the generation and the update draw (halo-bench table1, bench/README.md).
+constexpr int kGenerationTile = 8;
 /// Shader storage buffer bindings.
 enum BufferBinding : int {
     kBufferDirtyTiles = 0,  ///< one uint a tile: did S grow there since the last generation?

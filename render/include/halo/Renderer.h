@@ -41,6 +41,8 @@ struct FrameStats {
     int skippedGenerations = 0;  ///< generations with nothing to do: the seeds had not changed
     /// Mean fraction of the frame a generation redrew (limited to where the seeds changed).
     double generatedFraction = 0;
+    /// Mean fraction of the frame's tiles a slab pass drew (those with samples in its chunk).
+    double slabFraction = 0;
     int passes = 0;           ///< draw calls
     int programs = 0;         ///< specialised programs compiled so far
     /// The feature defines the slab program was specialised with (what the scene needs).

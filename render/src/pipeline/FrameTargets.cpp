@@ -3,6 +3,7 @@
 #include "halo/PipelineConstants.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace halo::pipeline {
 
@@ -127,6 +128,8 @@ void FrameTargets::updateSliceRanges(const FrameSetup& fs) {
         for (int c = 0; c < 4; ++c) key.push_back(pl[c]);
     if (key == rangeKey_) return;
     rangeData_.assign(std::size_t(w_) * h_ * 2, 0);
+    tileFirst.assign(std::size_t(tilesX) * tilesY, std::numeric_limits<std::int32_t>::max());
+    tileLast.assign(tileFirst.size(), std::numeric_limits<std::int32_t>::min());
     for (int y = 0; y < h_; ++y)
         for (int x = 0; x < w_; ++x) {
             glm::dvec3 o, dir;
@@ -135,6 +138,10 @@ void FrameTargets::updateSliceRanges(const FrameSetup& fs) {
             if (!fs.sliceRange(o, dir, k0, k1)) { k0 = 1; k1 = 0; }
             rangeData_[(std::size_t(y) * w_ + x) * 2] = k0;
             rangeData_[(std::size_t(y) * w_ + x) * 2 + 1] = k1;
+            if (k0 > k1) continue;
+            const std::size_t tile = std::size_t(y / kGenerationTile) * tilesX + x / kGenerationTile;
+            tileFirst[tile] = std::min(tileFirst[tile], k0);
+            tileLast[tile] = std::max(tileLast[tile], k1);
         }
     glTextureSubImage2D(sliceRange.id(), 0, 0, 0, w_, h_, GL_RG_INTEGER, GL_INT, rangeData_.data());
     rangeKey_ = std::move(key);

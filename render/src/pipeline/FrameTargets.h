@@ -58,6 +58,9 @@ public:
     int tilesX = 0, tilesY = 0;
     std::vector<gl::Texture> pending; ///< the depth window's ring
     gl::Texture sliceRange;           ///< RG32I: first and last plane per pixel
+    /// Per tile of kGenerationTile pixels (tilesX x tilesY): the least first and the greatest
+    /// last plane of its pixels' rays (first > last: no ray of the tile meets the volume).
+    std::vector<std::int32_t> tileFirst, tileLast;
     gl::Texture out;
     gl::Framebuffer outFbo;
     GLuint lastField = 0;             ///< the texture holding the last generated field

@@ -22,19 +22,6 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
     generated_ = generations_ = skipped_ = 0;
     tileSum_ = 0;
     limited_ = limitedGeneration(plan, fullGeneration);
-    auto makeTileArray = [](gl::VertexArray& vao, gl::Buffer& vbo) {
-        if (vao) return;
-        vao = gl::createVertexArray();
-        GLuint b = 0;
-        glCreateBuffers(1, &b);
-        vbo = gl::Buffer(b);
-        glVertexArrayVertexBuffer(vao.id(), 0, vbo.id(), 0, 2 * sizeof(float));
-        glEnableVertexArrayAttrib(vao.id(), 0);
-        glVertexArrayAttribFormat(vao.id(), 0, 2, GL_FLOAT, GL_FALSE, 0);
-        glVertexArrayAttribBinding(vao.id(), 0, 0);
-    };
-    makeTileArray(tileVao_, tileVbo_);
-    makeTileArray(updateVao_, updateVbo_);
     ring_.assign(std::size_t(std::max(0, plan.lag)), TileSet{});
     ringChunk_.assign(ring_.size(), 0);
     tiles_ = TileSet{};
@@ -90,25 +77,25 @@ void HaloPasses::merge(int g) {
 }
 
 GLuint HaloPasses::generate(PassContext& ctx, FrameTargets& t, GLuint seed, int n, const std::vector<glm::vec4>& spread,
-                            GLuint tiles, int tileVertices) {
+                            const std::vector<TileDraw>* tiles) {
     const HaloFieldLayout& field = t.fieldLayout();
     if (n > int(t.spread.size())) throw RenderError("halo generation: " + std::to_string(n) + " passes, targets for " +
                                                     std::to_string(t.spread.size()));
     const char* vert = tiles ? "tiles.vert" : "fullscreen.vert";
-    auto draw = [&](GLuint prog) {
+    auto draw = [&](GLuint prog, int pass) {
         if (!tiles) return ctx.draw(prog);
-        glUseProgram(prog);
-        glBindVertexArray(tiles);
-        glDrawArrays(GL_TRIANGLES, 0, tileVertices);
+        (*tiles)[std::size_t(pass)].draw(prog, ctx.vao.id());
         ++ctx.passes;
     };
     const std::vector<std::string> groups = groupDefines(t.groups());
-    const GLuint gp = ctx.shaders.program(vert, "halo_gradient.frag", groups);
+    std::vector<std::string> gradDefs = groups;
+    if (field.scaleQ64 != 64) gradDefs.push_back("FIELD_SCALED");
+    const GLuint gp = ctx.shaders.program(vert, "halo_gradient.frag", gradDefs);
     Uniforms{gp}.i("uScaleQ64", field.scaleQ64);
     Uniforms{gp}.i2("uFieldMax", {field.width - 1, field.height - 1});
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.gradFbo.id());
     glBindTextureUnit(kUnitSeed, seed);
-    draw(gp);
+    draw(gp, 0);
     GLuint prev = t.h0.id();
     const GLuint sp = ctx.shaders.program(vert, "halo_spread.frag", groups);
     const Uniforms u{sp};
@@ -122,10 +109,9 @@ GLuint HaloPasses::generate(PassContext& ctx, FrameTargets& t, GLuint seed, int 
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.spreadFbo[k].id());
         glBindTextureUnit(kUnitSpreadIn, prev);
         u.i("uStepPx", 1 << (n - i));
-        draw(sp);
+        draw(sp, i);
         prev = t.spread[k].id();
     }
-    if (tiles) glBindVertexArray(ctx.vao.id());
     return prev;
 }
 
@@ -159,21 +145,17 @@ void HaloPasses::apply(GLuint field, const TileSet* tiles, int chunk) {
         t.ci = 1 - t.ci;
     } else {
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.updateFbo[1 - t.ai][t.ci].id());
-        glNamedBufferData(updateVbo_.id(), GLsizeiptr(tiles->vertices.size() * sizeof(float)), tiles->vertices.data(),
-                          GL_STREAM_DRAW);
+        updateDraw_.upload(*tiles);
         glTextureBarrier();
-        glUseProgram(updateTiles_);
-        glBindVertexArray(updateVao_.id());
-        glDrawArrays(GL_TRIANGLES, 0, GLsizei(tiles->vertices.size() / 2));
-        glBindVertexArray(ctx_->vao.id());
+        updateDraw_.draw(updateTiles_, ctx_->vao.id());
         ++ctx_->passes;
         copyRects(t.acc[1 - t.ai].id(), t.acc[t.ai].id(), tiles->rects);
     }
     ctx_->mark(&StageTimes::update);
 }
 
-// The tiles within `grow` tiles of a dirty one, as runs along each row (two triangles a run).
-HaloPasses::TileSet HaloPasses::grownTiles(int grow, int* drawn) const {
+TileSet HaloPasses::grownTiles(int reach) const {
+    const int grow = (reach + kGenerationTile - 1) / kGenerationTile;
     const FrameTargets& t = *targets_;
     const int tx = t.tilesX, ty = t.tilesY;
     std::vector<std::uint8_t> grown(dirty_.size(), 0);
@@ -183,26 +165,10 @@ HaloPasses::TileSet HaloPasses::grownTiles(int grow, int* drawn) const {
             for (int v = std::max(0, y - grow); v <= std::min(ty - 1, y + grow); ++v)
                 for (int u = std::max(0, x - grow); u <= std::min(tx - 1, x + grow); ++u) grown[std::size_t(v) * tx + u] = 1;
         }
-    TileSet set;
-    const double sx = 2.0 / t.width(), sy = 2.0 / t.height();
-    for (int y = 0; y < ty; ++y)
-        for (int x = 0; x < tx;) {
-            if (!grown[std::size_t(y) * tx + x]) { ++x; continue; }
-            int e = x;
-            while (e < tx && grown[std::size_t(y) * tx + e]) ++e;
-            if (drawn) *drawn += e - x;
-            const ScreenRect r{x * kGenerationTile, y * kGenerationTile, std::min(t.width(), e * kGenerationTile),
-                               std::min(t.height(), (y + 1) * kGenerationTile)};
-            const float x0 = float(r.x0 * sx - 1.0), x1 = float(r.x1 * sx - 1.0);
-            const float y0 = float(r.y0 * sy - 1.0), y1 = float(r.y1 * sy - 1.0);
-            set.vertices.insert(set.vertices.end(), {x0, y0, x1, y0, x1, y1, x0, y0, x1, y1, x0, y1});
-            set.rects.push_back(r);
-            x = e;
-        }
-    return set;
+    return tileRuns(grown, tx, ty, t.width(), t.height());
 }
 
-int HaloPasses::buildTiles() {
+bool HaloPasses::buildTiles() {
     FrameTargets& t = *targets_;
     const int n = t.tilesX * t.tilesY;
     dirty_.resize(std::size_t(n));
@@ -210,20 +176,22 @@ int HaloPasses::buildTiles() {
     glGetNamedBufferSubData(t.dirtyTiles.id(), 0, GLsizeiptr(sizeof(std::uint32_t)) * n, dirty_.data());
     glClearNamedBufferData(t.dirtyTiles.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
     tiles_ = TileSet{};
-    if (std::none_of(dirty_.begin(), dirty_.end(), [](std::uint32_t d) { return d != 0; })) return 0;
+    if (std::none_of(dirty_.begin(), dirty_.end(), [](std::uint32_t d) { return d != 0; })) return false;
     // A seed that changed at a pixel changes H0 within 1 pixel and H_i within 1 + the steps of
-    // passes 1..i, so H_N within 2^N pixels: the generation redraws the tiles within that reach.
-    // The update reads the field and A one pixel further (the profile filter), so it redraws
-    // the tiles within 2^N + 1 pixels (and the depth window keeps those).
+    // passes 1..i (2^(N-1), ..., 2^(N-i)), so H_N within 2^N pixels: pass i redraws the tiles
+    // within its own reach. The update reads the field and A one pixel further (the profile
+    // filter), so it redraws the tiles within 2^N + 1 pixels (and the depth window keeps those).
     const int passes = plan_->field.passes;
-    auto tilesFor = [](int reach) { return (reach + kGenerationTile - 1) / kGenerationTile; };
-    int drawn = 0;
-    const int genGrow = tilesFor(1 << passes), updateGrow = tilesFor((1 << passes) + 1);
-    const TileSet gen = grownTiles(genGrow, &drawn);
-    tiles_ = updateGrow == genGrow ? gen : grownTiles(updateGrow, nullptr);
-    tileSum_ += double(drawn) / n;
-    glNamedBufferData(tileVbo_.id(), GLsizeiptr(gen.vertices.size() * sizeof(float)), gen.vertices.data(), GL_STREAM_DRAW);
-    return int(gen.vertices.size() / 2);
+    genDraw_.resize(std::size_t(passes) + 1);
+    int reach = 1;
+    for (int i = 0; i <= passes; ++i) {
+        if (i > 0) reach += 1 << (passes - i);
+        const TileSet set = grownTiles(reach);
+        if (i == passes) tileSum_ += double(set.tiles) / n;
+        genDraw_[std::size_t(i)].upload(set);
+    }
+    tiles_ = grownTiles(reach + 1);
+    return true;
 }
 
 void HaloPasses::generation() {
@@ -232,8 +200,7 @@ void HaloPasses::generation() {
     const bool scaled = layout.scaleQ64 != 64;
     GLuint field = t.lastField;
     if (limited_) {
-        const int vertices = buildTiles();
-        if (vertices) field = generate(*ctx_, t, t.seed.id(), layout.passes, spread_, tileVao_.id(), vertices);
+        if (buildTiles()) field = generate(*ctx_, t, t.seed.id(), layout.passes, spread_, &genDraw_);
         else ++skipped_;  // S did not grow: every H_i is still that of S
     } else {
         field = fullGeneration(scaled);

@@ -20,6 +20,7 @@
 #include "halo/FramePlan.h"
 #include "pipeline/FrameTargets.h"
 #include "pipeline/PassContext.h"
+#include "pipeline/TileRuns.h"
 
 namespace halo::pipeline {
 
@@ -50,26 +51,22 @@ public:
 
     /// Gradient + N spreading passes from the array texture `seed` (bound to its unit) into the
     /// field targets, every group at once; returns the texture holding H. `spread`: d, one vec4
-    /// a group. The viewport must be the field's. With `tiles` (a vertex array of
-    /// `tileVertices` vertices) only those pixels are drawn.
+    /// a group. The viewport must be the field's. With `tiles` (passes + 1 of them) pass i
+    /// (0: the gradient) draws only the pixels of tiles[i].
     static GLuint generate(PassContext& ctx, FrameTargets& targets, GLuint seed, int passes,
-                           const std::vector<glm::vec4>& spread, GLuint tiles = 0, int tileVertices = 0);
+                           const std::vector<glm::vec4>& spread, const std::vector<TileDraw>* tiles = nullptr);
 
 private:
-    /// The tiles a limited generation redrew: triangles for the passes, rectangles for copies.
-    struct TileSet {
-        std::vector<float> vertices;
-        std::vector<ScreenRect> rects;
-    };
     /// Applies `field`, generated after chunk `chunk` (its depth fade), over `tiles` (null: all).
     void apply(GLuint field, const TileSet* tiles, int chunk);
     void copyRects(GLuint from, GLuint to, const std::vector<ScreenRect>& rects) const;
     GLuint fullGeneration(bool scaled);
-    /// The dirty tiles since the last generation, grown by the field's reach, as triangles in
-    /// the tile vertex array (the vertex count; 0 when S did not grow), and in tiles_ grown one
-    /// pixel further for the update. Clears the marks.
-    int buildTiles();
-    TileSet grownTiles(int grow, int* drawn) const;
+    /// The dirty tiles since the last generation, grown for each pass by how far its image can
+    /// change (genDraw_; false when S did not grow), and in tiles_ by the update's reach.
+    /// Clears the marks.
+    bool buildTiles();
+    /// The dirty tiles grown by `reach` pixels.
+    TileSet grownTiles(int reach) const;
 
     PassContext* ctx_ = nullptr;
     FrameTargets* targets_ = nullptr;
@@ -81,8 +78,8 @@ private:
     int generated_ = 0, generations_ = 0, skipped_ = 0;
     bool limited_ = false;
     double tileSum_ = 0;
-    gl::VertexArray tileVao_, updateVao_;
-    gl::Buffer tileVbo_, updateVbo_;
+    std::vector<TileDraw> genDraw_;  ///< one a generation pass
+    TileDraw updateDraw_;
     std::vector<std::uint32_t> dirty_;
     TileSet tiles_;               ///< where the last limited generation's update draws
     std::vector<TileSet> ring_;   ///< the tiles of the fields waiting in the depth window

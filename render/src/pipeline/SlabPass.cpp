@@ -47,8 +47,16 @@ void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan
     mergeSeeds_ = plan.anyHalo() && mergeSeeds;
     features_ = slabFeatures(scene, plan, mergeSeeds_);
     program_ = ctx.shaders.program("fullscreen.vert", "slab.frag", features_);
+    tileProgram_ = mergeSeeds_ ? ctx.shaders.program("tiles.vert", "slab.frag", features_) : 0;
+    drawnSum_ = 0;
+    draws_ = 0;
+    for (GLuint prog : {program_, tileProgram_})
+        if (prog) setUniforms(prog, scene, plan, spacing);
+}
+
+void SlabPass::setUniforms(GLuint prog, const Scene& scene, const FramePlan& plan, const glm::dvec3& spacing) const {
     const FrameSetup& fs = plan.setup;
-    const Uniforms u{program_};
+    const Uniforms u{prog};
     u.m4("uEyeToTex", fs.eyeToTex);
     u.m4("uEyeToWorld", glm::inverse(fs.view));
     u.m3("uWorldToEye", glm::dmat3(fs.view));
@@ -96,7 +104,7 @@ void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan
     u.v4s("uLogGradScale", perGroup(gscale, G));
     u.v4s("uHdMean", perGroup(hdMean, G));
     u.v4s("uOpacityScale", perGroup(opacity, kMaxHaloGroups));
-    glProgramUniform4fv(program_, u.loc("uFocus"), kMaxHalos, &focus[0][0]);
+    glProgramUniform4fv(prog, u.loc("uFocus"), kMaxHalos, &focus[0][0]);
     u.v4s("uFocusTransition", perGroup(focusT, G));
     u.v4s("uFocusEnabled", perGroup(focusOn, G));
     // The cut surfaces seeds fade towards (the scene's crop box, not the occupied one).
@@ -106,28 +114,45 @@ void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan
     glm::vec4 planes[kMaxClipPlanes] = {};
     const int np = std::min(kMaxClipPlanes, int(fs.planesEye.size()));
     for (int i = 0; i < np; ++i) planes[i] = glm::vec4(fs.planesEye[std::size_t(i)]);
-    glProgramUniform4fv(program_, u.loc("uPlanes"), kMaxClipPlanes, &planes[0][0]);
+    glProgramUniform4fv(prog, u.loc("uPlanes"), kMaxClipPlanes, &planes[0][0]);
     u.f("uCutFadeInv", plan.cutFade > 0 ? 1.0 / plan.cutFade : 0.0);
 }
 
 void SlabPass::draw(int g, FrameTargets& t) {
-    if (mergeSeeds_) {
-        // S is read and written at the same texel by the same invocation: allowed after a barrier.
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.slabMergeFbo[1 - t.ci].id());
-        glBindTextureUnit(kUnitSeed, t.seed.id());
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBufferDirtyTiles, t.dirtyTiles.id());
-        Uniforms{program_}.i("uTilesX", t.tilesX);
-        glTextureBarrier();
-    } else {
+    const int first = plan_->chunkFirst(g), last = plan_->chunkLast(g);
+    ++draws_;
+    if (!mergeSeeds_) {
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.slabFbo[1 - t.ci].id());
+        glBindTextureUnit(kUnitColor, t.color[t.ci].id());
+        glBindTextureUnit(kUnitAccumulated, t.acc[t.ai].id());
+        const Uniforms u{program_};
+        u.i("uKBegin", first);
+        u.i("uKEnd", last);
+        ctx_->draw(program_);
+        t.ci = 1 - t.ci;
+        drawnSum_ += 1.0;
+        return;
     }
+    // In place: colour and S are read and written at the same texel by the same invocation,
+    // allowed after a barrier; only the tiles some ray of which has samples in [first, last].
+    mask_.assign(t.tileFirst.size(), 0);
+    for (std::size_t i = 0; i < mask_.size(); ++i) mask_[i] = t.tileFirst[i] <= last && t.tileLast[i] >= first;
+    const TileSet set = tileRuns(mask_, t.tilesX, t.tilesY, t.width(), t.height());
+    drawnSum_ += mask_.empty() ? 0.0 : double(set.tiles) / double(mask_.size());
+    if (set.empty()) return;
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.slabMergeFbo[t.ci].id());
+    glBindTextureUnit(kUnitSeed, t.seed.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBufferDirtyTiles, t.dirtyTiles.id());
     glBindTextureUnit(kUnitColor, t.color[t.ci].id());
     glBindTextureUnit(kUnitAccumulated, t.acc[t.ai].id());
-    const Uniforms u{program_};
-    u.i("uKBegin", plan_->chunkFirst(g));
-    u.i("uKEnd", plan_->chunkLast(g));
-    ctx_->draw(program_);
-    t.ci = 1 - t.ci;
+    const Uniforms u{tileProgram_};
+    u.i("uTilesX", t.tilesX);
+    u.i("uKBegin", first);
+    u.i("uKEnd", last);
+    tiles_.upload(set);
+    glTextureBarrier();
+    tiles_.draw(tileProgram_, ctx_->vao.id());
+    ++ctx_->passes;
 }
 
 } // namespace halo::pipeline

@@ -1,0 +1,74 @@
+#include "pipeline/TileRuns.h"
+
+#include "halo/PipelineConstants.h"
+
+
+#include <algorithm>
+
+namespace halo::pipeline {
+
+TileSet tileRuns(const std::vector<std::uint8_t>& mask, int tilesX, int tilesY, int width, int height) {
+    TileSet set;
+    set.paddedWidth = tilesX * kGenerationTile;
+    set.paddedHeight = tilesY * kGenerationTile;
+    const double px = 2.0 / set.paddedWidth, py = 2.0 / set.paddedHeight, half = 0.5 * kGenerationTile;
+    const double sx = 2.0 / width, sy = 2.0 / height;
+    for (int y = 0; y < tilesY; ++y)
+        for (int x = 0; x < tilesX;) {
+            if (!mask[std::size_t(y) * tilesX + x]) { ++x; continue; }
+            int e = x;
+            for (; e < tilesX && mask[std::size_t(y) * tilesX + e]; ++e) {
+                set.points.push_back(float((e * kGenerationTile + half) * px - 1.0));
+                set.points.push_back(float((y * kGenerationTile + half) * py - 1.0));
+            }
+            set.tiles += e - x;
+            const ScreenRect r{x * kGenerationTile, y * kGenerationTile, std::min(width, e * kGenerationTile),
+                               std::min(height, (y + 1) * kGenerationTile)};
+            const float x0 = float(r.x0 * sx - 1.0), x1 = float(r.x1 * sx - 1.0);
+            const float y0 = float(r.y0 * sy - 1.0), y1 = float(r.y1 * sy - 1.0);
+            set.triangles.insert(set.triangles.end(), {x0, y0, x1, y0, x1, y1, x0, y0, x1, y1, x0, y1});
+            set.rects.push_back(r);
+            x = e;
+        }
+    return set;
+}
+
+void TileDraw::upload(const TileSet& set) {
+    if (!vao_) {
+        vao_ = gl::createVertexArray();
+        GLuint b = 0;
+        glCreateBuffers(1, &b);
+        vbo_ = gl::Buffer(b);
+        glVertexArrayVertexBuffer(vao_.id(), 0, vbo_.id(), 0, 2 * sizeof(float));
+        glEnableVertexArrayAttrib(vao_.id(), 0);
+        glVertexArrayAttribFormat(vao_.id(), 0, 2, GL_FLOAT, GL_FALSE, 0);
+        glVertexArrayAttribBinding(vao_.id(), 0, 0);
+    }
+    if (maxPoint_ < 0) {
+        GLfloat sizes[2] = {1, 1};
+        glGetFloatv(GL_POINT_SIZE_RANGE, sizes);
+        glGetIntegerv(GL_MAX_VIEWPORT_DIMS, maxView_);
+        maxPoint_ = sizes[1];
+    }
+    points_ = maxPoint_ >= float(kGenerationTile) && set.paddedWidth <= maxView_[0] && set.paddedHeight <= maxView_[1];
+    const std::vector<float>& v = points_ ? set.points : set.triangles;
+    glNamedBufferData(vbo_.id(), GLsizeiptr(v.size() * sizeof(float)), v.data(), GL_STREAM_DRAW);
+    count_ = int(v.size() / 2);
+    paddedWidth_ = set.paddedWidth;
+    paddedHeight_ = set.paddedHeight;
+}
+
+void TileDraw::draw(GLuint prog, GLuint restore) const {
+    GLint view[4] = {0, 0, 0, 0};
+    glGetIntegerv(GL_VIEWPORT, view);
+    const bool widen = points_ && (view[0] != 0 || view[1] != 0 || view[2] != paddedWidth_ || view[3] != paddedHeight_);
+    if (widen) glViewport(0, 0, paddedWidth_, paddedHeight_);
+    if (points_) glPointSize(float(kGenerationTile));
+    glUseProgram(prog);
+    glBindVertexArray(vao_.id());
+    glDrawArrays(points_ ? GL_POINTS : GL_TRIANGLES, 0, GLsizei(count_));
+    glBindVertexArray(restore);
+    if (widen) glViewport(view[0], view[1], view[2], view[3]);
+}
+
+} // namespace halo::pipeline
