@@ -11,7 +11,8 @@
 // LABEL_MASK (bit j: halo j's seeds weighted by its label influence), CUT_FADE (seeds fade out towards the cut surfaces) with
 // CUT_PLANES (how many clip planes; a constant, so the loop over them unrolls), PROFILE_FILTER
 // (occlusive profiles box-filtered over the pixel's footprint in A), VOLUME_COLORS (a colour
-// volume's own colours replace the transfer function's).
+// volume's own colours replace the transfer function's), MERGE_SEEDS (the chunk's seeds merged
+// into S here), TILE_TERMINATION (tiles still below the tile termination opacity marked).
 #include "common.glsl"
 #define ACTIVE_MASK (OCC_MASK | EMI_MASK)
 #define SMALLEST_NORMAL 1.17549435e-38
@@ -75,11 +76,16 @@ layout(binding = UNIT_LABEL_TABLE) uniform sampler2D uLabelTable; // FramePlan::
 layout(location = 0) out vec4 oColor;
 layout(location = 1) out vec4 oSeed[HALO_GROUPS];  // the chunk's seeds, or with MERGE_SEEDS the new S
 
+uniform int uTilesX;  // tiles of GENERATION_TILE pixels in a row
 #ifdef MERGE_SEEDS
 // The merge (halo_merge.frag) in the slab pass: S read and written at this texel only.
 layout(binding = UNIT_SEED) uniform HALO_IMAGE uSeed;
 layout(std430, binding = BUFFER_DIRTY_TILES) buffer DirtyTiles { uint dirty[]; };
-uniform int uTilesX;
+#endif
+#ifdef TILE_TERMINATION
+// Tile termination (SlabPass.h): the tiles with a pixel still below uTileTermination opacity.
+layout(std430, binding = BUFFER_OPEN_TILES) buffer OpenTiles { uint open[]; };
+uniform float uTileTermination;
 #endif
 
 float focusWeight(int j, vec3 pw) {
@@ -404,6 +410,8 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
         prev.cut = cutWeight(p, o + t * d);
     }
 #endif
+    // do-while: llvmpipe runs a for loop's body once more with every pixel masked off before it
+    // leaves (its loops test at the end); the pixels without a sample in the chunk returned above.
     int k = ka;
     do {
         float t = (uDmin + (float(k) + 0.5) * uStep - d0) / c;
@@ -517,5 +525,8 @@ void main() {
     if (grew) dirty[(px.y / GENERATION_TILE) * uTilesX + px.x / GENERATION_TILE] = 1u;
 #else
     for (int g = 0; g < HALO_GROUPS; ++g) oSeed[g] = S[g];
+#endif
+#ifdef TILE_TERMINATION
+    if (I.a < uTileTermination) open[(px.y / GENERATION_TILE) * uTilesX + px.x / GENERATION_TILE] = 1u;
 #endif
 }

@@ -225,10 +225,13 @@ void expectLimitedEqualsFull(const std::shared_ptr<Volume>& v, const Scene& s, c
     r.setVolume(v);
     RenderOptions full;
     full.fullGeneration = true;
+    full.tileTermination = false;  // it changes the buffers behind opaque pixels (test_termination)
     r.render(s, s.width, s.height, full);
     const Image a = r.readImage();
     const HaloBuffers ba = r.readHaloBuffers();
-    const FrameStats st = r.render(s, s.width, s.height);
+    RenderOptions limited;
+    limited.tileTermination = false;
+    const FrameStats st = r.render(s, s.width, s.height, limited);
     const Image b = r.readImage();
     const HaloBuffers bb = r.readHaloBuffers();
     EXPECT_EQ(compareImages(a, b).maxAbs, 0.0) << name << ": image";

@@ -147,8 +147,10 @@ FramePlan makeFramePlan(const Scene& scene, const Volume& volume, int width, int
     // Gradients only where a sample is shaded or seeds; smoothed ones need the texture.
     if (scene.render.shading || halos) plan.gradientSigma = gradientSmoothingSigma(scene.render, volume);
     plan.gradientTexture = (scene.render.shading || halos) && (scene.render.precomputedGradients || plan.smoothedGradients());
-    // Hidden structures still seed halos, so rays go on through opaque material while one is active.
+    // Hidden structures still seed halos, so rays go on through opaque material while one is
+    // active (the slab pass stops whole tiles instead: SlabPass, tileTermination).
     plan.termination = halos ? 2.0 : scene.render.earlyTermination;
+    plan.tileTermination = halos ? scene.render.earlyTermination : 2.0;
     plan.tfMaxAlpha = scene.transferFunction.maxAlpha();
     plan.field = haloFieldLayout(scene.haloSettings, width, height, window);
     if (halos && !scene.clipping.cutFaceHalos) {

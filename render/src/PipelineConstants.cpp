@@ -66,6 +66,7 @@ std::vector<std::string> shaderConstantDefines() {
         i("GENERATION_TILE", kGenerationTile),
         i("MAX_CLIP_PLANES", kMaxClipPlanes),
         i("BUFFER_DIRTY_TILES", kBufferDirtyTiles),
+        i("BUFFER_OPEN_TILES", kBufferOpenTiles),
     };
 }
 

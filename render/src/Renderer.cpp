@@ -190,7 +190,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     d.targets.clearForFrame(plan.anyHalo());
     d.targets.updateSliceRanges(clipped);
     d.slab.begin(d.ctx, scene, plan, vol.spacing(),
-                 pipeline::HaloPasses::limitedGeneration(plan, options.fullGeneration));
+                 pipeline::HaloPasses::limitedGeneration(plan, options.fullGeneration), options.tileTermination);
     if (plan.anyHalo()) d.halos.begin(d.ctx, d.targets, plan, options.fullGeneration);
     d.frameState(plan);
     d.ctx.mark(&StageTimes::setup);
@@ -208,7 +208,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
         d.slab.draw(g, d.targets);
         d.ctx.mark(&StageTimes::slab);
         if (plan.anyHalo()) {
-            d.halos.merge(g);
+            d.halos.merge(g, d.slab.lastTiles(), d.slab.drewNothing());
             d.ctx.mark(&StageTimes::merge);
         }
     }
@@ -229,6 +229,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     stats.chunks = plan.chunks;
     stats.features = d.slab.features();
     stats.slabFraction = d.slab.drawnFraction();
+    stats.terminatedFraction = d.slab.terminatedFraction();
     if (plan.anyHalo()) {
         stats.generations = d.halos.generations();
         stats.skippedGenerations = d.halos.skippedGenerations();

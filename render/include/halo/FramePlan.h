@@ -64,6 +64,9 @@ struct FramePlan {
     bool gradientTexture = true;
     bool smoothedGradients() const { return glm::any(glm::greaterThan(gradientSigma, glm::dvec3(0))); }
     double termination = 1;  ///< opacity at which rays stop (never while a halo is active)
+    /// With halos: the opacity at which whole tiles stop, once their neighbours within the
+    /// halos' reach are as opaque (SlabPass; 2 without halos).
+    double tileTermination = 2;
     double tfMaxAlpha = 0;   ///< the transfer function's largest opacity (linked h_v)
     HaloFieldLayout field;   ///< where the halo field lives and its spreading passes
     /// Seeds fade in over this distance (mm) from every cut surface (the crop box, which is the

@@ -75,6 +75,7 @@ constexpr int kGenerationTile = 8;
 /// Shader storage buffer bindings.
 enum BufferBinding : int {
     kBufferDirtyTiles = 0,  ///< one uint a tile: did S grow there since the last generation?
+    kBufferOpenTiles = 1,   ///< one uint a tile: is a pixel there below the termination opacity?
 };
 
 /// "NAME VALUE" for every constant above, for the shader library's header.

@@ -43,6 +43,9 @@ struct FrameStats {
     double generatedFraction = 0;
     /// Mean fraction of the frame's tiles a slab pass drew (those with samples in its chunk).
     double slabFraction = 0;
+    /// Fraction of the tiles with samples that the frame's end found stopped early (opaque, and
+    /// their neighbours within the halos' reach too).
+    double terminatedFraction = 0;
     int passes = 0;           ///< draw calls
     int programs = 0;         ///< specialised programs compiled so far
     /// The feature defines the slab program was specialised with (what the scene needs).
@@ -56,6 +59,10 @@ struct RenderOptions {
     /// Generate the whole halo field every time instead of only where the seeds changed (the
     /// same image, slower; for tests and benchmarks that compare the two).
     bool fullGeneration = false;
+    /// Stop tiles early once they and their neighbours within the halos' reach are opaque
+    /// (FramePlan::tileTermination; the image changes by less than 1 - that opacity). Off for
+    /// tests that compare the halo buffers, which it changes behind opaque pixels.
+    bool tileTermination = true;
     /// Render one tile of a larger image (FrameSetup.h; TiledRender.h puts tiles together).
     FrameWindow window;
     /// Measure FrameStats::stages (waits for the GPU after every stage; for benchmarks).

@@ -55,6 +55,9 @@ void FrameTargets::ensure(int width, int height, int groups) {
     glCreateBuffers(1, &buf);
     dirtyTiles = gl::Buffer(buf);
     glNamedBufferData(buf, GLsizeiptr(sizeof(std::uint32_t)) * tilesX * tilesY, nullptr, GL_DYNAMIC_READ);
+    glCreateBuffers(1, &buf);
+    openTiles = gl::Buffer(buf);
+    glNamedBufferData(buf, GLsizeiptr(sizeof(std::uint32_t)) * tilesX * tilesY, nullptr, GL_DYNAMIC_READ);
     rangeKey_.clear();
     outFbo = gl::createFramebuffer({out.id()});
     fw_ = fh_ = 0;
@@ -113,6 +116,7 @@ void FrameTargets::clearForFrame(bool halos) {
         for (const gl::Texture& t : spread) clear(t);
         for (const gl::Texture& t : pending) clear(t);  // a limited generation copies only its tiles
         glClearNamedBufferData(dirtyTiles.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
+        glClearNamedBufferData(openTiles.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
     }
     lastField = h0 ? h0.id() : 0;
 }

@@ -55,6 +55,7 @@ public:
     std::vector<gl::Texture> spread;  ///< H_i of spreading pass i in spread[i - 1]
     std::vector<gl::Framebuffer> spreadFbo;
     gl::Buffer dirtyTiles;            ///< one uint a tile of kGenerationTile pixels
+    gl::Buffer openTiles;             ///< one uint a tile: a pixel below the tile termination opacity
     int tilesX = 0, tilesY = 0;
     std::vector<gl::Texture> pending; ///< the depth window's ring
     gl::Texture sliceRange;           ///< RG32I: first and last plane per pixel

@@ -53,7 +53,9 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
     }
     if (limited_) return;  // the slab pass merges its own seeds
     merge_ = ctx.shaders.program("fullscreen.vert", "halo_merge.frag", groups);
+    mergeTiles_ = ctx.shaders.program("tiles.vert", "halo_merge.frag", groups);
     Uniforms{merge_}.i("uTilesX", targets.tilesX);
+    Uniforms{mergeTiles_}.i("uTilesX", targets.tilesX);
     while (int(queries_.size()) < plan.chunks) {
         GLuint q = 0;
         glCreateQueries(GL_SAMPLES_PASSED, 1, &q);
@@ -61,7 +63,7 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
     }
 }
 
-void HaloPasses::merge(int g) {
+void HaloPasses::merge(int g, const TileDraw* tiles, bool nothing) {
     if (limited_) return;  // the slab pass merged its seeds (SlabPass, mergeSeeds)
     FrameTargets& t = *targets_;
     glTextureBarrier();
@@ -71,7 +73,12 @@ void HaloPasses::merge(int g) {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBufferDirtyTiles, t.dirtyTiles.id());
     lastQuery_ = queries_[g].id();
     glBeginQuery(GL_SAMPLES_PASSED, lastQuery_);
-    ctx_->draw(merge_);
+    if (tiles) {
+        tiles->draw(mergeTiles_, ctx_->vao.id());
+        ++ctx_->passes;
+    } else if (!nothing) {
+        ctx_->draw(merge_);
+    }
     glEndQuery(GL_SAMPLES_PASSED);
     glTextureBarrier();
 }

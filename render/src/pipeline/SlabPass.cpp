@@ -41,13 +41,28 @@ std::vector<std::string> slabFeatures(const Scene& scene, const FramePlan& plan,
 } // namespace
 
 void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan, const glm::dvec3& spacing,
-                     bool mergeSeeds) {
+                     bool mergeSeeds, bool tileTermination) {
     ctx_ = &ctx;
     plan_ = &plan;
     mergeSeeds_ = plan.anyHalo() && mergeSeeds;
+    tiled_ = plan.anyHalo();
+    termination_ = tiled_ && tileTermination && plan.tileTermination <= 1.0;
+    // A seed changed at a pixel changes the field within 2^N pixels, and what reads A (the
+    // update, the occlusive tint) reads it one pixel further (HaloPasses::buildTiles). A reduced
+    // field: the field pixel holding it, 2^N + 1 field pixels around (the bilinear reads), and
+    // the pixel the profile filter reads beyond.
+    const HaloFieldLayout& fl = plan.field;
+    const int reach = fl.scaleQ64 == 64 ? (1 << fl.passes) + 1
+                                        : int(std::ceil(((1 << fl.passes) + 3) * fl.scale())) + 1;
+    terminationReach_ = (reach + kGenerationTile - 1) / kGenerationTile;
+    lastMask_.clear();
+    opaque_.clear();
+    stopped_.clear();
+    terminatedFraction_ = 0;
     features_ = slabFeatures(scene, plan, mergeSeeds_);
+    if (termination_) features_.push_back("TILE_TERMINATION");
     program_ = ctx.shaders.program("fullscreen.vert", "slab.frag", features_);
-    tileProgram_ = mergeSeeds_ ? ctx.shaders.program("tiles.vert", "slab.frag", features_) : 0;
+    tileProgram_ = tiled_ ? ctx.shaders.program("tiles.vert", "slab.frag", features_) : 0;
     drawnSum_ = 0;
     draws_ = 0;
     for (GLuint prog : {program_, tileProgram_})
@@ -76,6 +91,7 @@ void SlabPass::setUniforms(GLuint prog, const Scene& scene, const FramePlan& pla
     const Lighting& L = scene.render.lighting;
     u.v4("uLight", {L.ambient, L.diffuse, L.specular, L.shininess});
     u.f("uTermination", plan.termination);
+    u.f("uTileTermination", plan.tileTermination);
     u.f("uTfMaxAlphaInv", plan.tfMaxAlpha > 0 ? 1.0 / plan.tfMaxAlpha : 0.0);
     HaloValues active{}, linked{}, alpha{}, beta{}, gscale{}, hdMean{}, opacity{}, focusT{}, focusOn{};
     hdMean.fill(1.0);
@@ -121,7 +137,8 @@ void SlabPass::setUniforms(GLuint prog, const Scene& scene, const FramePlan& pla
 void SlabPass::draw(int g, FrameTargets& t) {
     const int first = plan_->chunkFirst(g), last = plan_->chunkLast(g);
     ++draws_;
-    if (!mergeSeeds_) {
+    drewTiles_ = false;
+    if (!tiled_) {  // the reference renderer: one pass over every slice
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.slabFbo[1 - t.ci].id());
         glBindTextureUnit(kUnitColor, t.color[t.ci].id());
         glBindTextureUnit(kUnitAccumulated, t.acc[t.ai].id());
@@ -133,16 +150,28 @@ void SlabPass::draw(int g, FrameTargets& t) {
         drawnSum_ += 1.0;
         return;
     }
-    // In place: colour and S are read and written at the same texel by the same invocation,
+    // In place: colour (and S) are read and written at the same texel by the same invocation,
     // allowed after a barrier; only the tiles some ray of which has samples in [first, last].
+    // Without the merge the chunk's seeds outside them stay those of an earlier chunk, which S
+    // already holds: the merge leaves S as it is there.
+    if (termination_) {
+        if (g > 0 && !lastMask_.empty()) updateTermination(t);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBufferOpenTiles, t.openTiles.id());
+    }
     mask_.assign(t.tileFirst.size(), 0);
-    for (std::size_t i = 0; i < mask_.size(); ++i) mask_[i] = t.tileFirst[i] <= last && t.tileLast[i] >= first;
+    for (std::size_t i = 0; i < mask_.size(); ++i)
+        mask_[i] = t.tileFirst[i] <= last && t.tileLast[i] >= first && (stopped_.empty() || !stopped_[i]);
+    if (termination_) lastMask_ = mask_;
     const TileSet set = tileRuns(mask_, t.tilesX, t.tilesY, t.width(), t.height());
     drawnSum_ += mask_.empty() ? 0.0 : double(set.tiles) / double(mask_.size());
     if (set.empty()) return;
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.slabMergeFbo[t.ci].id());
-    glBindTextureUnit(kUnitSeed, t.seed.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBufferDirtyTiles, t.dirtyTiles.id());
+    if (mergeSeeds_) {
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.slabMergeFbo[t.ci].id());
+        glBindTextureUnit(kUnitSeed, t.seed.id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBufferDirtyTiles, t.dirtyTiles.id());
+    } else {
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.slabFbo[t.ci].id());
+    }
     glBindTextureUnit(kUnitColor, t.color[t.ci].id());
     glBindTextureUnit(kUnitAccumulated, t.acc[t.ai].id());
     const Uniforms u{tileProgram_};
@@ -153,6 +182,53 @@ void SlabPass::draw(int g, FrameTargets& t) {
     glTextureBarrier();
     tiles_.draw(tileProgram_, ctx_->vao.id());
     ++ctx_->passes;
+    drewTiles_ = true;
+}
+
+void SlabPass::updateTermination(FrameTargets& t) {
+    const std::size_t n = lastMask_.size();
+    open_.resize(n);
+    glGetNamedBufferSubData(t.openTiles.id(), 0, GLsizeiptr(n * sizeof(std::uint32_t)), open_.data());
+    glClearNamedBufferData(t.openTiles.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
+    if (opaque_.size() != n) opaque_.assign(n, 0);
+    const int tx = t.tilesX, ty = t.tilesY, T = kGenerationTile;
+    const ScreenRect& r = ctx_->rect;  // a tile must lie inside it: outside, no pixel is drawn
+    bool changed = false;
+    for (int y = 0; y < ty; ++y)
+        for (int x = 0; x < tx; ++x) {
+            const std::size_t i = std::size_t(y) * tx + x;
+            if (!lastMask_[i] || open_[i] || opaque_[i]) continue;
+            if (x * T < r.x0 || y * T < r.y0 || std::min(t.width(), (x + 1) * T) > r.x1 ||
+                std::min(t.height(), (y + 1) * T) > r.y1)
+                continue;
+            opaque_[i] = 1;
+            changed = true;
+        }
+    if (!changed) return;
+    // Stopped: every tile within the reach opaque (beyond the frame's edge there are no pixels
+    // to change). An erosion, along the rows and then along the columns.
+    const int R = terminationReach_;
+    rowStopped_.assign(n, 0);
+    stopped_.assign(n, 0);
+    for (int y = 0; y < ty; ++y)
+        for (int x = 0; x < tx; ++x) {
+            bool all = true;
+            for (int u = std::max(0, x - R); all && u <= std::min(tx - 1, x + R); ++u) all = opaque_[std::size_t(y) * tx + u] != 0;
+            rowStopped_[std::size_t(y) * tx + x] = all;
+        }
+    int stoppedCount = 0, withSamples = 0;
+    for (int y = 0; y < ty; ++y)
+        for (int x = 0; x < tx; ++x) {
+            bool all = true;
+            for (int v = std::max(0, y - R); all && v <= std::min(ty - 1, y + R); ++v) all = rowStopped_[std::size_t(v) * tx + x] != 0;
+            const std::size_t i = std::size_t(y) * tx + x;
+            stopped_[i] = all;
+            if (t.tileFirst[i] <= t.tileLast[i]) {
+                ++withSamples;
+                stoppedCount += all;
+            }
+        }
+    terminatedFraction_ = withSamples ? double(stoppedCount) / withSamples : 0.0;
 }
 
 } // namespace halo::pipeline

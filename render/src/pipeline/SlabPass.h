@@ -3,9 +3,15 @@
 // shade, tint by the occlusive halos so far, composite front to back onto the colour, and seed
 // the halos. With `mergeSeeds` the pass folds the chunk's seeds into S itself (max, in place)
 // and marks the tiles where S grew; otherwise they go to their own target and HaloPasses merges
-// them (whole-field generation, whose occlusion query needs a pass of its own). Merging, the pass
-// also composites in place and draws only the tiles where some ray has samples in the chunk
+// them (whole-field generation, whose occlusion query needs a pass of its own). With halos the
+// pass composites in place and draws only the tiles where some ray has samples in the chunk
 // (FrameTargets::tileFirst/tileLast): elsewhere it would leave colour and S as they are.
+// Tile termination (the early ray termination of a frame with halos): a tile whose pixels are
+// all at least FramePlan::tileTermination opaque, with every tile within the halos' reach as
+// opaque, is drawn no more. What its later samples would add, and what the seeds they would
+// leave add through the field to the tiles around it (all opaque), is composited behind that
+// opacity, so no pixel of the image changes by more than 1 - tileTermination
+// (docs/halo-pipeline.md, "Tile termination"). The seeds, the field and A do change there.
 // The program is specialised with feature defines to what the frame needs.
 #include <string>
 #include <vector>
@@ -25,25 +31,41 @@ class SlabPass {
 public:
     /// Selects the program for the frame and sets its uniforms.
     void begin(PassContext& ctx, const Scene& scene, const FramePlan& plan, const glm::dvec3& spacing,
-               bool mergeSeeds);
+               bool mergeSeeds, bool tileTermination = true);
     /// Draws chunk g over targets' current colour (flipping the colour index unless in place).
     void draw(int g, FrameTargets& targets);
     /// Mean fraction of the frame's tiles the chunks drew (1 where they draw the whole frame).
     double drawnFraction() const { return draws_ ? drawnSum_ / draws_ : 0.0; }
+    /// Fraction of the tiles with samples that tile termination has stopped so far.
+    double terminatedFraction() const { return terminatedFraction_; }
+    /// The tiles the last draw drew (null: the whole frame, or nothing when it drew no tile:
+    /// drewNothing()), for the merge pass that follows.
+    const TileDraw* lastTiles() const { return drewTiles_ ? &tiles_ : nullptr; }
+    bool drewNothing() const { return tiled_ && !drewTiles_; }
     /// The feature defines of the frame's program.
     const std::vector<std::string>& features() const { return features_; }
 
 private:
     void setUniforms(GLuint prog, const Scene& scene, const FramePlan& plan, const glm::dvec3& spacing) const;
+    /// Reads which tiles the last chunk left below the termination opacity and updates the
+    /// opaque and the stopped tiles.
+    void updateTermination(FrameTargets& t);
 
     PassContext* ctx_ = nullptr;
     const FramePlan* plan_ = nullptr;
     GLuint program_ = 0, tileProgram_ = 0;
     bool mergeSeeds_ = false;
+    bool tiled_ = false;      // a frame with halos: tile passes, in place
+    bool drewTiles_ = false;
     TileDraw tiles_;
-    std::vector<std::uint8_t> mask_;
+    std::vector<std::uint8_t> mask_, lastMask_;  // the tiles this chunk and the last one drew
     double drawnSum_ = 0;
     int draws_ = 0;
+    bool termination_ = false;
+    int terminationReach_ = 0;  // tiles
+    std::vector<std::uint32_t> open_;
+    std::vector<std::uint8_t> opaque_, stopped_, rowStopped_;
+    double terminatedFraction_ = 0;
     std::vector<std::string> features_;
 };
 
