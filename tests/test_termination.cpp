@@ -64,44 +64,40 @@ std::shared_ptr<Volume> demo() {
     return v;
 }
 
+// The demo at w x h with template `name`, made dense, at termination opacity `theta`.
+Scene denseScene(int w, int h, const std::string& name, double theta) {
+    Scene s = defaultScene(*demo());
+    s.width = w;
+    s.height = h;
+    test::applyTemplate(s, name);
+    makeDense(s);
+    s.render.earlyTermination = theta;
+    return s;
+}
+
 // Every built-in template on the dense demo, at the scenes' termination opacity and at a
 // low one (0.9: more tiles stop, and the bound is large enough that a wrong reach would break it).
 TEST(TileTermination, ImageChangesLessThanTheOpacityLeft) {
     for (const std::string& p : builtinPresetNames())
-        for (double theta : {0.995, 0.9}) {
-            Scene s = defaultScene(*demo());
-            s.width = 320;
-            s.height = 288;
-            test::applyTemplate(s, p);
-            makeDense(s);
-            s.render.earlyTermination = theta;
-            expectWithinBound(demo(), s, p + "_" + std::to_string(theta).substr(0, 5));
-        }
+        for (double theta : {0.995, 0.9})
+            expectWithinBound(demo(), denseScene(320, 288, p, theta), p + "_" + std::to_string(theta).substr(0, 5));
 }
 
 // A perspective view, turned, with an occlusive and an emissive halo of wider reach (N = 5).
 TEST(TileTermination, WideReachPerspective) {
-    Scene s = defaultScene(*demo());
-    s.width = s.height = 416;
-    test::applyTemplate(s, "depth-and-contour");
-    makeDense(s);
+    Scene s = denseScene(416, 416, "depth-and-contour", 0.9);
     s.camera.projection = Projection::Perspective;
     s.camera.orbit(35, 20);
     s.haloSettings.spreadingPasses = 5;
-    s.render.earlyTermination = 0.9;
     expectWithinBound(demo(), s, "perspective_N5");
 }
 
 // A halo field at half the frame's resolution (a figure twice the reference size): the seeds
 // merge in a pass of their own, and the reach is counted in field pixels.
 TEST(TileTermination, ReducedField) {
-    Scene s = defaultScene(*demo());
-    s.width = s.height = 448;
-    test::applyTemplate(s, "dark-depth-halo");
-    makeDense(s);
+    Scene s = denseScene(448, 448, "dark-depth-halo", 0.9);
     s.haloSettings.referenceSize = 224;
     s.haloSettings.spreadingPasses = 3;
-    s.render.earlyTermination = 0.9;
     expectWithinBound(demo(), s, "reduced_field");
 }
 
