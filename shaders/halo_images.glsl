@@ -18,4 +18,7 @@
 #define haloLut(t, x, g) texture(t, x)
 #endif
 #define haloSize(t) textureSize(t, 0).xy
+// The tile (of GENERATION_TILE pixels, uTilesX of them in a row) pixel px lies in: the index of
+// its mark in the dirty and open tile buffers.
+#define TILE_INDEX(px) (((px).y / GENERATION_TILE) * uTilesX + (px).x / GENERATION_TILE)
 #endif

@@ -21,6 +21,6 @@ void main() {
         grows = grows || any(greaterThan(c[g], s[g]));
     }
     if (!grows) discard;
-    dirty[(px.y / GENERATION_TILE) * uTilesX + px.x / GENERATION_TILE] = 1u;
+    dirty[TILE_INDEX(px)] = 1u;
     for (int g = 0; g < HALO_GROUPS; ++g) oSeed[g] = max(c[g], s[g]);
 }

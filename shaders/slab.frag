@@ -522,11 +522,11 @@ void main() {
         grew = grew || any(greaterThan(S[g], old));
         oSeed[g] = max(S[g], old);
     }
-    if (grew) dirty[(px.y / GENERATION_TILE) * uTilesX + px.x / GENERATION_TILE] = 1u;
+    if (grew) dirty[TILE_INDEX(px)] = 1u;
 #else
     for (int g = 0; g < HALO_GROUPS; ++g) oSeed[g] = S[g];
 #endif
 #ifdef TILE_TERMINATION
-    if (I.a < uTileTermination) open[(px.y / GENERATION_TILE) * uTilesX + px.x / GENERATION_TILE] = 1u;
+    if (I.a < uTileTermination) open[TILE_INDEX(px)] = 1u;
 #endif
 }

@@ -208,7 +208,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
         d.slab.draw(g, d.targets);
         d.ctx.mark(&StageTimes::slab);
         if (plan.anyHalo()) {
-            d.halos.merge(g, d.slab.lastTiles(), d.slab.drewNothing());
+            d.halos.merge(g, d.slab.lastTiles());
             d.ctx.mark(&StageTimes::merge);
         }
     }

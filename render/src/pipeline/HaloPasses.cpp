@@ -52,10 +52,8 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
         glProgramUniform3fv(prog, u.loc("uFarColor"), kMaxHalos, &far[0][0]);
     }
     if (limited_) return;  // the slab pass merges its own seeds
-    merge_ = ctx.shaders.program("fullscreen.vert", "halo_merge.frag", groups);
-    mergeTiles_ = ctx.shaders.program("tiles.vert", "halo_merge.frag", groups);
+    merge_ = ctx.shaders.program("tiles.vert", "halo_merge.frag", groups);
     Uniforms{merge_}.i("uTilesX", targets.tilesX);
-    Uniforms{mergeTiles_}.i("uTilesX", targets.tilesX);
     while (int(queries_.size()) < plan.chunks) {
         GLuint q = 0;
         glCreateQueries(GL_SAMPLES_PASSED, 1, &q);
@@ -63,7 +61,7 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
     }
 }
 
-void HaloPasses::merge(int g, const TileDraw* tiles, bool nothing) {
+void HaloPasses::merge(int g, const TileDraw* tiles) {
     if (limited_) return;  // the slab pass merged its seeds (SlabPass, mergeSeeds)
     FrameTargets& t = *targets_;
     glTextureBarrier();
@@ -74,10 +72,8 @@ void HaloPasses::merge(int g, const TileDraw* tiles, bool nothing) {
     lastQuery_ = queries_[g].id();
     glBeginQuery(GL_SAMPLES_PASSED, lastQuery_);
     if (tiles) {
-        tiles->draw(mergeTiles_, ctx_->vao.id());
+        tiles->draw(merge_, ctx_->vao.id());
         ++ctx_->passes;
-    } else if (!nothing) {
-        ctx_->draw(merge_);
     }
     glEndQuery(GL_SAMPLES_PASSED);
     glTextureBarrier();
@@ -162,17 +158,11 @@ void HaloPasses::apply(GLuint field, const TileSet* tiles, int chunk) {
 }
 
 TileSet HaloPasses::grownTiles(int reach) const {
-    const int grow = (reach + kGenerationTile - 1) / kGenerationTile;
     const FrameTargets& t = *targets_;
-    const int tx = t.tilesX, ty = t.tilesY;
-    std::vector<std::uint8_t> grown(dirty_.size(), 0);
-    for (int y = 0; y < ty; ++y)
-        for (int x = 0; x < tx; ++x) {
-            if (!dirty_[std::size_t(y) * tx + x]) continue;
-            for (int v = std::max(0, y - grow); v <= std::min(ty - 1, y + grow); ++v)
-                for (int u = std::max(0, x - grow); u <= std::min(tx - 1, x + grow); ++u) grown[std::size_t(v) * tx + u] = 1;
-        }
-    return tileRuns(grown, tx, ty, t.width(), t.height());
+    std::vector<std::uint8_t> marked(dirty_.size());
+    for (std::size_t i = 0; i < dirty_.size(); ++i) marked[i] = dirty_[i] != 0;
+    const int grow = (reach + kGenerationTile - 1) / kGenerationTile;
+    return tileRuns(dilateTiles(marked, t.tilesX, t.tilesY, grow), t.tilesX, t.tilesY, t.width(), t.height());
 }
 
 bool HaloPasses::buildTiles() {
@@ -190,14 +180,17 @@ bool HaloPasses::buildTiles() {
     // filter), so it redraws the tiles within 2^N + 1 pixels (and the depth window keeps those).
     const int passes = plan_->field.passes;
     genDraw_.resize(std::size_t(passes) + 1);
-    int reach = 1;
+    int reach = 1, lastGrow = -1;
+    TileSet set;
     for (int i = 0; i <= passes; ++i) {
         if (i > 0) reach += 1 << (passes - i);
-        const TileSet set = grownTiles(reach);
-        if (i == passes) tileSum_ += double(set.tiles) / n;
+        const int grow = (reach + kGenerationTile - 1) / kGenerationTile;
+        if (grow != lastGrow) set = grownTiles(reach);  // passes of the same reach in tiles share it
+        lastGrow = grow;
         genDraw_[std::size_t(i)].upload(set);
     }
-    tiles_ = grownTiles(reach + 1);
+    tileSum_ += double(set.tiles) / n;
+    tiles_ = (reach + 1 + kGenerationTile - 1) / kGenerationTile == lastGrow ? set : grownTiles(reach + 1);
     return true;
 }
 

@@ -37,9 +37,9 @@ public:
     }
     /// Prepares the frame's programs and queries (a frame with halos only).
     void begin(PassContext& ctx, FrameTargets& targets, const FramePlan& plan, bool fullGeneration);
-    /// Folds chunk g's seeds into S: over `tiles` (the slab pass's), or the whole frame when
-    /// null; `nothing`: the slab drew nothing, so S cannot grow (the query still runs, empty).
-    void merge(int g, const TileDraw* tiles = nullptr, bool nothing = false);
+    /// Folds chunk g's seeds into S over `tiles`, the ones the slab pass drew (null: it drew
+    /// none, so S cannot grow; the query still runs, empty).
+    void merge(int g, const TileDraw* tiles);
     /// One generation: the field of S, applied now or after the depth window.
     void generation();
     /// After the last chunk: emissive halos get the last generation and the waiting fields.
@@ -72,7 +72,7 @@ private:
     PassContext* ctx_ = nullptr;
     FrameTargets* targets_ = nullptr;
     const FramePlan* plan_ = nullptr;
-    GLuint update_ = 0, updateTiles_ = 0, merge_ = 0, mergeTiles_ = 0;
+    GLuint update_ = 0, updateTiles_ = 0, merge_ = 0;
     std::vector<glm::vec4> spread_;  // d, one vec4 a group
     std::vector<gl::Query> queries_;  // per chunk: did the merge grow S?
     GLuint lastQuery_ = 0;

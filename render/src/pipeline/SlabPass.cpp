@@ -61,15 +61,10 @@ void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan
     terminatedFraction_ = 0;
     features_ = slabFeatures(scene, plan, mergeSeeds_);
     if (termination_) features_.push_back("TILE_TERMINATION");
-    program_ = ctx.shaders.program("fullscreen.vert", "slab.frag", features_);
-    tileProgram_ = tiled_ ? ctx.shaders.program("tiles.vert", "slab.frag", features_) : 0;
+    program_ = ctx.shaders.program(tiled_ ? "tiles.vert" : "fullscreen.vert", "slab.frag", features_);
     drawnSum_ = 0;
     draws_ = 0;
-    for (GLuint prog : {program_, tileProgram_})
-        if (prog) setUniforms(prog, scene, plan, spacing);
-}
-
-void SlabPass::setUniforms(GLuint prog, const Scene& scene, const FramePlan& plan, const glm::dvec3& spacing) const {
+    const GLuint prog = program_;
     const FrameSetup& fs = plan.setup;
     const Uniforms u{prog};
     u.m4("uEyeToTex", fs.eyeToTex);
@@ -174,13 +169,13 @@ void SlabPass::draw(int g, FrameTargets& t) {
     }
     glBindTextureUnit(kUnitColor, t.color[t.ci].id());
     glBindTextureUnit(kUnitAccumulated, t.acc[t.ai].id());
-    const Uniforms u{tileProgram_};
+    const Uniforms u{program_};
     u.i("uTilesX", t.tilesX);
     u.i("uKBegin", first);
     u.i("uKEnd", last);
     tiles_.upload(set);
     glTextureBarrier();
-    tiles_.draw(tileProgram_, ctx_->vao.id());
+    tiles_.draw(program_, ctx_->vao.id());
     ++ctx_->passes;
     drewTiles_ = true;
 }
@@ -206,28 +201,17 @@ void SlabPass::updateTermination(FrameTargets& t) {
         }
     if (!changed) return;
     // Stopped: every tile within the reach opaque (beyond the frame's edge there are no pixels
-    // to change). An erosion, along the rows and then along the columns.
-    const int R = terminationReach_;
-    rowStopped_.assign(n, 0);
-    stopped_.assign(n, 0);
-    for (int y = 0; y < ty; ++y)
-        for (int x = 0; x < tx; ++x) {
-            bool all = true;
-            for (int u = std::max(0, x - R); all && u <= std::min(tx - 1, x + R); ++u) all = opaque_[std::size_t(y) * tx + u] != 0;
-            rowStopped_[std::size_t(y) * tx + x] = all;
-        }
+    // to change): the tiles no open one is within the reach of.
+    std::vector<std::uint8_t> notOpaque(n);
+    for (std::size_t i = 0; i < n; ++i) notOpaque[i] = !opaque_[i];
+    stopped_ = dilateTiles(notOpaque, tx, ty, terminationReach_);
     int stoppedCount = 0, withSamples = 0;
-    for (int y = 0; y < ty; ++y)
-        for (int x = 0; x < tx; ++x) {
-            bool all = true;
-            for (int v = std::max(0, y - R); all && v <= std::min(ty - 1, y + R); ++v) all = rowStopped_[std::size_t(v) * tx + x] != 0;
-            const std::size_t i = std::size_t(y) * tx + x;
-            stopped_[i] = all;
-            if (t.tileFirst[i] <= t.tileLast[i]) {
-                ++withSamples;
-                stoppedCount += all;
-            }
-        }
+    for (std::size_t i = 0; i < n; ++i) {
+        stopped_[i] = !stopped_[i];
+        if (t.tileFirst[i] > t.tileLast[i]) continue;
+        ++withSamples;
+        stoppedCount += stopped_[i];
+    }
     terminatedFraction_ = withSamples ? double(stoppedCount) / withSamples : 0.0;
 }
 

@@ -38,22 +38,19 @@ public:
     double drawnFraction() const { return draws_ ? drawnSum_ / draws_ : 0.0; }
     /// Fraction of the tiles with samples that tile termination has stopped so far.
     double terminatedFraction() const { return terminatedFraction_; }
-    /// The tiles the last draw drew (null: the whole frame, or nothing when it drew no tile:
-    /// drewNothing()), for the merge pass that follows.
+    /// With halos: the tiles the last draw drew (null: none), for the merge pass that follows.
     const TileDraw* lastTiles() const { return drewTiles_ ? &tiles_ : nullptr; }
-    bool drewNothing() const { return tiled_ && !drewTiles_; }
     /// The feature defines of the frame's program.
     const std::vector<std::string>& features() const { return features_; }
 
 private:
-    void setUniforms(GLuint prog, const Scene& scene, const FramePlan& plan, const glm::dvec3& spacing) const;
     /// Reads which tiles the last chunk left below the termination opacity and updates the
     /// opaque and the stopped tiles.
     void updateTermination(FrameTargets& t);
 
     PassContext* ctx_ = nullptr;
     const FramePlan* plan_ = nullptr;
-    GLuint program_ = 0, tileProgram_ = 0;
+    GLuint program_ = 0;  // over the whole frame without halos, over tiles with them
     bool mergeSeeds_ = false;
     bool tiled_ = false;      // a frame with halos: tile passes, in place
     bool drewTiles_ = false;
@@ -64,7 +61,7 @@ private:
     bool termination_ = false;
     int terminationReach_ = 0;  // tiles
     std::vector<std::uint32_t> open_;
-    std::vector<std::uint8_t> opaque_, stopped_, rowStopped_;
+    std::vector<std::uint8_t> opaque_, stopped_;
     double terminatedFraction_ = 0;
     std::vector<std::string> features_;
 };

@@ -7,6 +7,33 @@
 
 namespace halo::pipeline {
 
+std::vector<std::uint8_t> dilateTiles(const std::vector<std::uint8_t>& mask, int tilesX, int tilesY, int grow) {
+    // Along each row: the distance to the last marked tile seen from either side.
+    std::vector<std::uint8_t> rows(mask.size(), 0), out(mask.size(), 0);
+    for (int y = 0; y < tilesY; ++y) {
+        const std::size_t row = std::size_t(y) * tilesX;
+        for (int x = 0, last = -1 - grow; x < tilesX; ++x) {
+            if (mask[row + x]) last = x;
+            rows[row + x] = x - last <= grow;
+        }
+        for (int x = tilesX - 1, next = tilesX + grow; x >= 0; --x) {
+            if (mask[row + x]) next = x;
+            rows[row + x] = rows[row + x] || next - x <= grow;
+        }
+    }
+    for (int x = 0; x < tilesX; ++x) {
+        for (int y = 0, last = -1 - grow; y < tilesY; ++y) {
+            if (rows[std::size_t(y) * tilesX + x]) last = y;
+            out[std::size_t(y) * tilesX + x] = y - last <= grow;
+        }
+        for (int y = tilesY - 1, next = tilesY + grow; y >= 0; --y) {
+            if (rows[std::size_t(y) * tilesX + x]) next = y;
+            out[std::size_t(y) * tilesX + x] = out[std::size_t(y) * tilesX + x] || next - y <= grow;
+        }
+    }
+    return out;
+}
+
 TileSet tileRuns(const std::vector<std::uint8_t>& mask, int tilesX, int tilesY, int width, int height) {
     TileSet set;
     set.paddedWidth = tilesX * kGenerationTile;

@@ -25,6 +25,12 @@ struct TileSet {
     bool empty() const { return tiles == 0; }
 };
 
+/// The tiles within `grow` tiles (a square) of one marked in `mask` (tilesX x tilesY, row by
+/// row), along the rows and then along the columns. Its complement of the complement is the
+/// erosion: the tiles whose every neighbour within `grow` is marked (the frame's edge counting
+/// as marked).
+std::vector<std::uint8_t> dilateTiles(const std::vector<std::uint8_t>& mask, int tilesX, int tilesY, int grow);
+
 /// The runs of the tiles marked in `mask` (tilesX x tilesY, row by row) of a width x height frame.
 TileSet tileRuns(const std::vector<std::uint8_t>& mask, int tilesX, int tilesY, int width, int height);
 
