@@ -1,7 +1,7 @@
 // After a generation: the running max A of every channel's halo field (the occlusion image for
 // occlusive halos), and for emissive halos the composite of the opacity increase from
-// profile(A_old) to profile(A_new) onto the colour (docs/halo-pipeline.md, "Update"), channel by
-// channel in order over every group of four (HALO_GROUPS layers).
+// profile(A_old) to profile(A_new) onto the colour (docs/halo-pipeline.md, "Update"), the
+// increases of every group's channels (HALO_GROUPS layers) together, as media mixed over the chunk.
 // Defines: HALO_GROUPS, EMI_MASK (bit j: channel j), FIELD_SCALED, PROFILE_FILTER (emissive
 // profiles box-filtered over the intensity A spans within the pixel, before and after the update).
 #include "common.glsl"
@@ -96,6 +96,8 @@ void main() {
         wNew[g] = 0.5 * sqrt(dx * dx + dy * dy);
     }
 #endif
+    float depth = 0.0;
+    vec3 rgbDepth = vec3(0.0);
     for (int j = 0; j < 4 * HALO_GROUPS; ++j) {
         if (((EMI_MASK >> j) & 1) == 0) continue;
         int g = j >> 2, c = j & 3;
@@ -110,10 +112,14 @@ void main() {
         m.rgb = mix(m.rgb, uFarColor[j], uFarMix[g][c]);
 #endif
         if (m.a > pOld) {
-            float inc = 1.0 - (1.0 - m.a) / (1.0 - pOld);
-            float t = (1.0 - I.a) * inc;
-            I += vec4(m.rgb * t, t);
+            float s = -log(max((1.0 - m.a) / (1.0 - pOld), EMISSIVE_MIX_MIN_KEEP));
+            depth += s;
+            rgbDepth += s * m.rgb;
         }
+    }
+    if (depth > 0.0) {
+        float t = (1.0 - I.a) * (1.0 - exp(-depth));
+        I += vec4(rgbDepth / depth * t, t);
     }
     oColor = I;
 #endif

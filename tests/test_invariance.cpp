@@ -86,7 +86,9 @@ TEST(Invariance, CtHead) {
 // below are regression bounds per template, the largest factor measured over the three scans
 // (128^2, volumes at half resolution) plus about 10%:
 //   dark-depth-halo 1.42 (CT head), white-contour 2.70 (CT head), cyan-glow 1.60 (demo),
-//   directional-shadow 1.19 (CT head), depth-and-contour 1.80 (demo), cartoon 4.92 (CT head).
+//   directional-shadow 1.19 (CT head), depth-and-contour 1.80 (demo), cartoon 4.20 (CT head; 4.92
+//   before its two emissive halos were composited together, "EmissiveMix" below: demo 4.72 -> 3.82,
+//   MRI 1.19 -> 0.90).
 // With three seed samples a slice and no crossings (the defaults before) they were 2.92, 7.72,
 // 2.31, 2.08, 3.55 and 9.13.
 // Smoothed gradients (the default since scene version 5) lowered every measure on the CT head,
@@ -101,7 +103,7 @@ double stripeFactor(const std::string& preset) {
     if (preset == "cyan-glow") return 1.8;
     if (preset == "directional-shadow") return 1.35;
     if (preset == "depth-and-contour") return 2.0;
-    if (preset == "cartoon") return 5.4;
+    if (preset == "cartoon") return 4.7;
     return 1.5;
 }
 constexpr double kStripeSlack = 1.0;  // 1/255 for quantisation at these sizes
@@ -186,4 +188,42 @@ TEST(SeedCrossings, ContoursDoNotDependOnWhereSlicesFall) {
     writeImage(dir + "/without_ds0125.png", offFine);
     EXPECT_LT(on, 0.6 * without) << dir;
     EXPECT_GT(change, 5.0) << dir;
+}
+
+// Emissive halos that grow in the same chunk are composited together, as media mixed over the
+// chunk (docs/halo-pipeline.md, "Update"), so the order of the halo list does not change the
+// figure. Cartoon (a black contour and a white smooth halo, both emissive, growing at the same
+// silhouettes) with its two halos swapped, M 8 so that a chunk holds much of both halos' growth:
+// GL and the CPU reference each give the same image either way (measured: max 0, the sums
+// commute). Composited one after the other in list order (before 2026-12-18) the two orders
+// differed by up to 0.705 (GL, 128^2) and 0.725 (CPU, 48^2) on this scene.
+TEST(EmissiveMix, HaloOrderDoesNotChangeTheFigure) {
+    auto v = std::make_shared<Volume>(makeDemoVolume(96));
+    Scene s = test::sceneFor(*v, 128, 128);
+    s.camera.orbit(20, 10);
+    s.camera.fitTight(v->extent(), 1.0);
+    test::applyTemplate(s, "cartoon");
+    ASSERT_EQ(s.halos.size(), 2u);
+    ASSERT_TRUE(s.halos[0].type == HaloType::Emissive && s.halos[1].type == HaloType::Emissive);
+    Scene swapped = s;
+    std::swap(swapped.halos[0], swapped.halos[1]);
+    const Image a = renderWith(v, s, 8, 0.5), b = renderWith(v, swapped, 8, 0.5);
+    const auto gl = compareImages(a, b);
+    Scene small = s, smallSwapped = swapped;
+    for (Scene* x : {&small, &smallSwapped}) {
+        x->width = x->height = 48;
+        x->haloSettings.slicesPerGeneration = 8;
+    }
+    const auto cpu = compareImages(renderCpuReference(*v, small, 48, 48), renderCpuReference(*v, smallSwapped, 48, 48));
+    Scene plain = s;
+    plain.halos.clear();
+    const double halos = compareImages(renderWith(v, plain, 8, 0.5), a).maxAbs;
+    std::printf("[metric] cartoon, its halos swapped (M 8): GL max %.2e, CPU max %.2e; the halos change the image by %.3f\n",
+                gl.maxAbs, cpu.maxAbs, halos);
+    const std::string dir = test::outputDir("emissive_mix");
+    writeImage(dir + "/listed.png", a);
+    writeImage(dir + "/swapped.png", b);
+    EXPECT_LE(gl.maxAbs, 1e-5) << dir;
+    EXPECT_LE(cpu.maxAbs, 1e-9);
+    EXPECT_GT(halos, 0.3) << "the halos are there at all";
 }

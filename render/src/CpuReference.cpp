@@ -185,7 +185,8 @@ private:
     void generation();
     // The seeds averaged over each field pixel of a reduced field (into reducedSeed_).
     void reduceSeeds();
-    // Update: running max of the masked field; emissive increments in channel order.
+    // Update: running max of the masked field; the emissive channels' increases composited
+    // together, as media mixed over the chunk (docs/halo-pipeline.md, "Update").
     /// Applies a field generated after chunk `chunk` (its depth fade: FramePlan::depthFadeStrengths).
     void update(const std::vector<double>& field, int chunk);
     Image finalPass() const;
@@ -516,6 +517,8 @@ void CpuFrame::update(const std::vector<double>& fieldIn, int chunk) {
     }
     for (std::size_t i = 0; i < np_; ++i) {
         const int px = int(i % std::size_t(w_)), py = int(i / std::size_t(w_));
+        double depth = 0.0;  // optical depth of the channels' increases, and its colour-weighted sum
+        glm::dvec3 rgbDepth(0.0);
         for (int j = 0; j < nc_; ++j) {
             const HaloChannel& h = plan_.halos[j];
             if (!h.active || !h.emissive) continue;
@@ -526,11 +529,14 @@ void CpuFrame::update(const std::vector<double>& fieldIn, int chunk) {
             const glm::dvec3 rgb = glm::mix(glm::dvec3(mNew), h.params.depthFade.farColor, farMix[j]);
             mNew = glm::dvec4(rgb, mNew.a);
             if (!(mNew.a > pOld)) continue;
-            const double inc = 1.0 - (1.0 - mNew.a) / (1.0 - pOld);
-            glm::dvec4& I = color_[i];
-            const double t = (1.0 - I.a) * inc;
-            I += glm::dvec4(glm::dvec3(mNew) * t, t);
+            const double s = -std::log(std::max((1.0 - mNew.a) / (1.0 - pOld), kEmissiveMixMinKeep));
+            depth += s;
+            rgbDepth += s * glm::dvec3(mNew);
         }
+        if (!(depth > 0.0)) continue;
+        glm::dvec4& I = color_[i];
+        const double t = (1.0 - I.a) * (1.0 - std::exp(-depth));
+        I += glm::dvec4(rgbDepth / depth * t, t);
     }
     acc_ = std::move(accNew);
 }

@@ -34,6 +34,7 @@ std::vector<std::string> shaderConstantDefines() {
         f("GRADIENT_EPSILON", kGradientEpsilon),
         f("SEED_EDGE_CAP", kSeedEdgeCap),
         f("PROFILE_FADE", kProfileFade),
+        f("EMISSIVE_MIX_MIN_KEEP", kEmissiveMixMinKeep),
         f("POW_MIN_BASE", kPowMinBase),
         f("POW_MIN_EXPONENT", kPowMinExponent),
         f("POW_MAX_EXPONENT", kPowMaxExponent),

@@ -26,6 +26,10 @@ constexpr double kSeedEdgeCap = 16.0;
 /// The profile's opacity fades in linearly over intensity [0, 1/kProfileFade] so that t = 0 is
 /// transparent without a jump.
 constexpr double kProfileFade = 256.0;
+/// The emissive channels' increases in one update are composited together as media mixed over
+/// the chunk (docs/halo-pipeline.md, "Update"): a channel's optical depth is -log(max(keep, this)),
+/// keep = 1 - its increase, so an increase to full opacity has a finite depth that dwarfs the rest.
+constexpr double kEmissiveMixMinKeep = 1e-30;
 /// guardedPow(x, e) = exp2(clamp(e * log2(max(x, kPowMinBase)), kPowMinExponent, kPowMaxExponent)).
 constexpr double kPowMinBase = 1e-30;
 constexpr double kPowMinExponent = -126.0;
