@@ -2,6 +2,7 @@
 // synthetic seed images, invariance to M and the sample distance, and what a scene leaves out.
 #include "TestUtil.h"
 
+#include "halo/FramePlan.h"
 #include "halo/SceneIO.h"
 
 #include <cmath>
@@ -198,6 +199,25 @@ TEST(HaloGroups, ChannelPlacementDoesNotChangeTheImage) {
         EXPECT_GT(compareImages(test::renderer().readImage(), last).maxAbs, 0.05) << "the halo in channel 13 shows";
         EXPECT_EQ(b.groups, 4);
         EXPECT_EQ(b.seed.size(), std::size_t(s.width) * s.height * 4 * 4);
+        // Within one group the halo images hold the channels up to the last active one: R for
+        // channel 0, RG for channel 1, RGBA for 2 and 3 (FramePlan::components); the image is
+        // the same in each, and the buffers read 0 in the channels the images do not hold.
+        for (int c = 1; c < 4; ++c) {
+            s.halos = std::vector<HaloParams>(std::size_t(c), off);
+            s.halos.push_back(h);
+            EXPECT_EQ(makeFramePlan(s, *v, s.width, s.height).components, c == 1 ? 2 : 4);
+            test::renderer().render(s, s.width, s.height);
+            const double dc = compareImages(first, test::renderer().readImage()).maxAbs;
+            const HaloBuffers bc = test::renderer().readHaloBuffers();
+            double other = 0;
+            for (std::size_t i = 0; i < bc.seed.size(); ++i)
+                if (int(i % 4) != c) other = std::max({other, double(std::fabs(bc.seed[i])), double(std::fabs(bc.accumulated[i]))});
+            std::printf("[metric] channel 0 vs channel %d: max %.3g; other channels of S and A: max %.3g\n", c, dc, other);
+            EXPECT_LE(dc, 1e-6);
+            EXPECT_EQ(other, 0.0);
+        }
+        s.halos = {h};
+        EXPECT_EQ(makeFramePlan(s, *v, s.width, s.height).components, 1);
     }
 }
 

@@ -73,16 +73,20 @@ void recountMasks(FramePlan& plan) {
     plan.occlusiveMask = plan.emissiveMask = 0;
     plan.valueTables = plan.directionTables = plan.anyFocus = plan.anyDepthFade = false;
     plan.groups = 1;
+    int last = 0;
     for (int j = 0; j < kMaxHalos; ++j) {
         const HaloChannel& c = plan.halos[j];
         if (!c.active) continue;
         plan.groups = j / kHaloGroupSize + 1;
+        last = j;
         (c.emissive ? plan.emissiveMask : plan.occlusiveMask) |= 1 << j;
         plan.valueTables |= c.needsValueTable;
         plan.directionTables |= c.needsDirectionTable;
         plan.anyFocus |= c.params.focus.enabled;
         plan.anyDepthFade |= c.params.depthFade.enabled;
     }
+    // RGB32F is not a colour-renderable format GL guarantees: three channels take RGBA.
+    plan.components = plan.groups > 1 || last >= 2 ? 4 : last + 1;
 }
 
 } // namespace

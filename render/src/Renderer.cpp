@@ -182,7 +182,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     d.ctx.rect = coveredRect(clipped, 2.0 + reach);
     d.ctx.passes = 0;
     // 3. Targets, slice ranges and programs.
-    d.targets.ensure(width, height, plan.groups);
+    d.targets.ensure(width, height, plan.groups, plan.components);
     if (plan.anyHalo()) {
         d.targets.ensureField(plan.field);
         d.targets.ensureDepthWindow(plan.lag);
@@ -265,6 +265,11 @@ HaloBuffers Renderer::readHaloBuffers() const {
     if (!b.field.empty() && t.lastField)
         glGetTextureImage(t.lastField, 0, GL_RGBA, GL_FLOAT, GLsizei(b.field.size() * sizeof(float)), b.field.data());
     read(t.acc[t.ai].id(), b.accumulated);
+    // Channels the images do not hold (FramePlan::components) read as 0 (GL returns 1 for alpha).
+    const std::size_t c = std::size_t(t.components());
+    for (std::vector<float>* v : {&b.seed, &b.field, &b.accumulated})
+        for (std::size_t i = 0; i < v->size() && c < 4; ++i)
+            if (i % 4 >= c) (*v)[i] = 0.0f;
     return b;
 }
 

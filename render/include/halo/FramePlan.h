@@ -50,6 +50,10 @@ struct FramePlan {
     /// Groups of four channels the frame's halo images hold: up to the last active channel's
     /// (1 without halos). Groups beyond it are neither allocated nor computed.
     int groups = 1;
+    /// Components a texel of the halo images holds: with one group, R, RG or RGBA as far as its
+    /// last active channel (4 with more groups). A frame of one halo so reads and writes a
+    /// quarter of the bytes (a halo frame 6-10% faster on llvmpipe, bench/README.md).
+    int components = 4;
     bool valueTables = false, directionTables = false, anyFocus = false;
     bool anyDepthFade = false;  ///< some active channel's halo fades with depth (DepthFade)
     int M = 1;             ///< slices per chunk (all of them when no halo is active)

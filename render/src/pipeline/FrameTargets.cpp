@@ -8,9 +8,12 @@
 namespace halo::pipeline {
 
 namespace {
-// A halo image of `groups` layers: an array texture, or for one group a plain 2D texture.
-gl::Texture haloImage(int w, int h, int groups, bool linear = false) {
-    return groups > 1 ? gl::createTexture2DArray(w, h, groups, GL_RGBA32F, linear) : gl::createTexture2D(w, h, GL_RGBA32F, linear);
+// A halo image of `groups` layers: an array texture, or for one group a plain 2D texture of
+// `components` channels (a fetch returns 0 for the missing ones but 1 for a missing alpha, which
+// the shaders mask with the active channels like any unused channel).
+gl::Texture haloImage(int w, int h, int groups, int components, bool linear = false) {
+    if (groups > 1) return gl::createTexture2DArray(w, h, groups, GL_RGBA32F, linear);
+    return gl::createTexture2D(w, h, components == 1 ? GL_R32F : components == 2 ? GL_RG32F : GL_RGBA32F, linear);
 }
 // Its layers as colour attachments (the texture itself for one group).
 void attachHalo(std::vector<gl::Attachment>& to, const gl::Texture& t, int groups) {
@@ -19,18 +22,20 @@ void attachHalo(std::vector<gl::Attachment>& to, const gl::Texture& t, int group
 }
 } // namespace
 
-void FrameTargets::ensure(int width, int height, int groups) {
-    if (width == w_ && height == h_ && groups == groups_) return;
+void FrameTargets::ensure(int width, int height, int groups, int components) {
+    if (groups > 1) components = 4;
+    if (width == w_ && height == h_ && groups == groups_ && components == components_) return;
     w_ = width;
     h_ = height;
     groups_ = groups;
-    const int G = groups_;
+    components_ = components;
+    const int G = groups_, C = components_;
     for (int k = 0; k < 2; ++k) {
         color[k] = gl::createTexture2D(w_, h_);
-        acc[k] = haloImage(w_, h_, G);
+        acc[k] = haloImage(w_, h_, G, C);
     }
-    seed = haloImage(w_, h_, G);
-    seedChunk = haloImage(w_, h_, G);
+    seed = haloImage(w_, h_, G, C);
+    seedChunk = haloImage(w_, h_, G, C);
     std::vector<gl::Attachment> m;
     attachHalo(m, seed, G);
     mergeFbo = gl::createFramebuffer(m);
@@ -67,23 +72,25 @@ void FrameTargets::ensure(int width, int height, int groups) {
 // Halo field targets at 1/scale of the frame (bilinear when read at the frame's size).
 void FrameTargets::ensureField(const HaloFieldLayout& layout) {
     const bool same = layout.width == fw_ && layout.height == fh_ && layout.scaleQ64 == field_.scaleQ64 &&
-                      int(spread.size()) == std::max(1, layout.passes) && fieldGroups_ == groups_;
+                      int(spread.size()) == std::max(1, layout.passes) && fieldGroups_ == groups_ &&
+                      fieldComponents_ == components_;
     field_ = layout;
     if (same) return;
     fw_ = layout.width;
     fh_ = layout.height;
     fieldGroups_ = groups_;
-    const int G = groups_;
-    h0 = haloImage(fw_, fh_, G, true);
+    fieldComponents_ = components_;
+    const int G = groups_, C = components_;
+    h0 = haloImage(fw_, fh_, G, C, true);
     spread.clear();
     spreadFbo.clear();
     for (int k = 0; k < std::max(1, layout.passes); ++k) {
-        spread.push_back(haloImage(fw_, fh_, G, true));
+        spread.push_back(haloImage(fw_, fh_, G, C, true));
         std::vector<gl::Attachment> a;
         attachHalo(a, spread.back(), G);
         spreadFbo.push_back(gl::createFramebuffer(a));
     }
-    seedReduced = haloImage(fw_, fh_, G, true);  // read bilinearly like the field
+    seedReduced = haloImage(fw_, fh_, G, C, true);  // read bilinearly like the field
     std::vector<gl::Attachment> g;
     attachHalo(g, h0, G);
     attachHalo(g, seedReduced, G);
@@ -96,7 +103,7 @@ void FrameTargets::ensureField(const HaloFieldLayout& layout) {
 void FrameTargets::ensureDepthWindow(int lag) {
     if (int(pending.size()) >= lag && pendingW_ == w_ && pendingH_ == h_) return;
     if (pendingW_ != w_ || pendingH_ != h_) pending.clear();
-    while (int(pending.size()) < lag) pending.push_back(haloImage(fw_, fh_, groups_, true));
+    while (int(pending.size()) < lag) pending.push_back(haloImage(fw_, fh_, groups_, components_, true));
     pendingW_ = w_;
     pendingH_ = h_;
 }

@@ -22,8 +22,9 @@ namespace halo::pipeline {
 
 class FrameTargets {
 public:
-    /// (Re)makes the frame targets for width x height with `groups` layers of halo images.
-    void ensure(int width, int height, int groups = 1);
+    /// (Re)makes the frame targets for width x height with `groups` layers of halo images of
+    /// `components` channels a texel (1, 2 or 4; FramePlan::components).
+    void ensure(int width, int height, int groups = 1, int components = 4);
     /// (Re)makes the halo field targets for `layout`.
     void ensureField(const HaloFieldLayout& layout);
     /// Makes sure the depth window's ring holds `lag` fields of the field's size.
@@ -37,6 +38,7 @@ public:
     int width() const { return w_; }
     int height() const { return h_; }
     int groups() const { return groups_; }
+    int components() const { return components_; }
     /// The GL target of the halo images: an array texture with more than one group.
     GLenum haloTarget() const { return groups_ > 1 ? GL_TEXTURE_2D_ARRAY : GL_TEXTURE_2D; }
     const HaloFieldLayout& fieldLayout() const { return field_; }
@@ -67,9 +69,9 @@ public:
     GLuint lastField = 0;             ///< the texture holding the last generated field
 
 private:
-    int w_ = 0, h_ = 0, groups_ = 0;
+    int w_ = 0, h_ = 0, groups_ = 0, components_ = 4;
     HaloFieldLayout field_;
-    int fieldGroups_ = 0;
+    int fieldGroups_ = 0, fieldComponents_ = 0;
     int fw_ = 0, fh_ = 0;
     int pendingW_ = 0, pendingH_ = 0;
     std::vector<std::int32_t> rangeData_;
