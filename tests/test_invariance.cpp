@@ -166,12 +166,20 @@ TEST(Stripes, MriWithSkull) {
 // Δs 0.5 against 0.125 with the crossings is well below that without them (measured 2026-12-17:
 // 3.77 against 20.18/255; without them the eye opening's contour is broken at Δs 0.5), and the
 // crossings change the image (25.7/255 at Δs 0.5: they are not a no-op).
+namespace {
+// The demo at 128^2, turned a little, with template `name`.
+Scene demoWithTemplate(const Volume& v, const std::string& name) {
+    Scene s = test::sceneFor(v, 128, 128);
+    s.camera.orbit(20, 10);
+    s.camera.fitTight(v.extent(), 1.0);
+    test::applyTemplate(s, name);
+    return s;
+}
+} // namespace
+
 TEST(SeedCrossings, ContoursDoNotDependOnWhereSlicesFall) {
     auto v = std::make_shared<Volume>(makeDemoVolume(96));
-    Scene s = test::sceneFor(*v, 128, 128);
-    s.camera.orbit(20, 10);
-    s.camera.fitTight(v->extent(), 1.0);
-    test::applyTemplate(s, "white-contour");
+    Scene s = demoWithTemplate(*v, "white-contour");
     Scene off = s;
     off.render.seedCrossings = false;
     ASSERT_TRUE(s.render.seedCrossings);
@@ -199,10 +207,7 @@ TEST(SeedCrossings, ContoursDoNotDependOnWhereSlicesFall) {
 // differed by up to 0.705 (GL, 128^2) and 0.725 (CPU, 48^2) on this scene.
 TEST(EmissiveMix, HaloOrderDoesNotChangeTheFigure) {
     auto v = std::make_shared<Volume>(makeDemoVolume(96));
-    Scene s = test::sceneFor(*v, 128, 128);
-    s.camera.orbit(20, 10);
-    s.camera.fitTight(v->extent(), 1.0);
-    test::applyTemplate(s, "cartoon");
+    Scene s = demoWithTemplate(*v, "cartoon");
     ASSERT_EQ(s.halos.size(), 2u);
     ASSERT_TRUE(s.halos[0].type == HaloType::Emissive && s.halos[1].type == HaloType::Emissive);
     Scene swapped = s;
