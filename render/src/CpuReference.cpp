@@ -14,13 +14,12 @@
 #include "halo/Scene.h"
 #include "halo/Smoothing.h"
 #include "halo/Volume.h"
+#include "Parallel.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <deque>
 #include <limits>
-#include <thread>
 
 namespace halo {
 
@@ -121,17 +120,6 @@ std::array<Sampler, 3> colorSamplers(const Volume& v) {
     return s;
 }
 
-template <class F> void parallelRows(int height, int threads, F&& fn) {
-    std::atomic<int> next{0};
-    auto worker = [&] {
-        for (int y; (y = next.fetch_add(1)) < height;) fn(y);
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-    worker();
-    for (auto& th : pool) th.join();
-}
-
 } // namespace
 
 namespace {
@@ -144,7 +132,7 @@ public:
           sample_(volume), gradSample_(plan_.smoothedGradients() ? Sampler(volume, plan_.gradientSigma) : Sampler()),
           colors_(plan_.volumeColors ? colorSamplers(volume) : std::array<Sampler, 3>{}), labels_(options.labels, plan_),
           solid_(plan_.labelSolid && options.labels ? Sampler(volume.dims(), solidLabelField(*options.labels, plan_)) : Sampler()), w_(width), h_(height), np_(std::size_t(width) * height),
-          threads_(options.threads > 0 ? options.threads : std::max(1, int(std::thread::hardware_concurrency()))),
+          threads_(workerCount(options.threads)),
           spacing_(volume.spacing()), texStep_(1.0 / glm::dvec3(fs_.dims)), eyeToWorld_(glm::inverse(fs_.view)),
           worldToEye3_(glm::dmat3(fs_.view)), nc_(plan_.groups * kHaloGroupSize), color_(np_, glm::dvec4(0)),
           seed_(np_ * nc_, 0.0), acc_(np_ * nc_, 0.0), field_(np_ * nc_, 0.0) {
@@ -449,7 +437,7 @@ void CpuFrame::rayChunk(std::size_t pi, int kBegin, int kEnd) {
 }
 
 void CpuFrame::slabPass(int kBegin, int kEnd) {
-    parallelRows(h_, threads_, [&](int y) {
+    parallelFor(h_, threads_, [&](int y) {
         for (int x = 0; x < w_; ++x) rayChunk(std::size_t(y) * w_ + x, kBegin, kEnd);
     });
 }

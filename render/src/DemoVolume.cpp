@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
-#include <thread>
+#include "Parallel.h"
 #include <vector>
 
 namespace halo {
@@ -124,8 +124,8 @@ Volume makeDemoVolume(int size) {
     };
 
     std::uint16_t* out = reinterpret_cast<std::uint16_t*>(vol.data());
-    auto work = [&](int z0, int z1) {
-        for (int k = z0; k < z1; ++k)
+    auto work = [&](std::size_t z0, std::size_t z1) {
+        for (int k = int(z0); k < int(z1); ++k)
             for (int j = 0; j < size; ++j)
                 for (int i = 0; i < size; ++i) {
                     const glm::dvec3 p = (glm::dvec3(i, j, k) + 0.5) * spacing - h;
@@ -134,11 +134,7 @@ Volume makeDemoVolume(int size) {
                     out[n] = static_cast<std::uint16_t>(std::clamp(std::lround(v), 0L, 4000L));
                 }
     };
-    const int threads = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t)
-        pool.emplace_back(work, size * t / threads, size * (t + 1) / threads);
-    for (auto& th : pool) th.join();
+    parallelRanges(std::size_t(size), std::min(workerCount(), 8), work);
     vol.updateStatistics();
     return vol;
 }

@@ -100,6 +100,11 @@ void FrameSetup::ray(int x, int y, glm::dvec3& origin, glm::dvec3& dir) const {
 
 bool FrameSetup::sliceRange(const glm::dvec3& origin, const glm::dvec3& dir, int& kFirst,
                             int& kLast) const {
+    double t0 = 0, t1 = 0;
+    return rayInterval(origin, dir, t0, t1) && slicesOf(origin, dir, t0, t1, kFirst, kLast);
+}
+
+bool FrameSetup::rayInterval(const glm::dvec3& origin, const glm::dvec3& dir, double& tFirst, double& tLast) const {
     const glm::dvec3 o = glm::dvec3(eyeToTex * glm::dvec4(origin, 1.0));
     const glm::dvec3 d = glm::dmat3(eyeToTex) * dir;
     double t0 = -std::numeric_limits<double>::infinity(), t1 = -t0;
@@ -125,6 +130,13 @@ bool FrameSetup::sliceRange(const glm::dvec3& origin, const glm::dvec3& dir, int
         else t0 = std::max(t0, th);
     }
     if (!(t0 <= t1)) return false;
+    tFirst = t0;
+    tLast = t1;
+    return true;
+}
+
+bool FrameSetup::slicesOf(const glm::dvec3& origin, const glm::dvec3& dir, double t0, double t1, int& kFirst,
+                          int& kLast) const {
     const double c = -dir.z, d0 = -origin.z;
     const double a = (d0 + t0 * c - dmin) / step - 0.5;
     const double b = (d0 + t1 * c - dmin) / step - 0.5;

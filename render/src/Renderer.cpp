@@ -169,7 +169,8 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     //    rectangle they and the halos' reach cover.
     FrameSetup clipped = plan.setup;
     glm::dvec3 lo, hi;
-    if (d.volume.occupiedBox(*d.luts, plan, lo, hi)) {
+    const pipeline::BrickOccupancy occupancy = d.volume.occupancy(*d.luts, plan);
+    if (d.volume.occupiedBox(occupancy, lo, hi)) {
         clipped.clipLo = glm::max(plan.setup.clipLo, lo);
         clipped.clipHi = glm::min(plan.setup.clipHi, hi);
     } else {
@@ -188,7 +189,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
         d.targets.ensureDepthWindow(plan.lag);
     }
     d.targets.clearForFrame(plan.anyHalo());
-    d.targets.updateSliceRanges(clipped);
+    d.targets.updateSliceRanges(clipped, options.brickRanges ? &occupancy : nullptr);
     d.slab.begin(d.ctx, scene, plan, vol.spacing(),
                  pipeline::HaloPasses::limitedGeneration(plan, options.fullGeneration), options.tileTermination);
     if (plan.anyHalo()) d.halos.begin(d.ctx, d.targets, plan, options.fullGeneration);
@@ -229,6 +230,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     stats.chunks = plan.chunks;
     stats.features = d.slab.features();
     stats.slabFraction = d.slab.drawnFraction();
+    stats.raySamples = d.targets.raySamples();
     stats.terminatedFraction = d.slab.terminatedFraction();
     if (plan.anyHalo()) {
         stats.generations = d.halos.generations();

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <thread>
+#include "Parallel.h"
 
 namespace halo {
 
@@ -54,15 +54,7 @@ template <class T> void gaussianSmooth(std::vector<T>& field, glm::ivec3 d, glm:
                 }
             }
         };
-        const std::size_t threads = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 16);
-        if (threads == 1 || n < (std::size_t(1) << 16)) {
-            run(0, lines);
-        } else {
-            std::vector<std::thread> pool;
-            for (std::size_t t = 0; t < threads; ++t)
-                pool.emplace_back(run, lines * t / threads, lines * (t + 1) / threads);
-            for (std::thread& th : pool) th.join();
-        }
+        parallelRanges(lines, n < (std::size_t(1) << 16) ? 1 : std::min(workerCount(), 16), run);
         field.swap(out);
     }
 }

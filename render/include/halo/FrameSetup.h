@@ -61,6 +61,12 @@ struct FrameSetup {
     void ray(int x, int y, glm::dvec3& origin, glm::dvec3& dir) const;
     /// Slice index range [kFirst, kLast] of the planes the ray meets inside the box; false if none.
     bool sliceRange(const glm::dvec3& origin, const glm::dvec3& dir, int& kFirst, int& kLast) const;
+    /// The ray's parameter interval [t0, t1] (origin + t dir) inside the box and the clip planes;
+    /// false if it misses them.
+    bool rayInterval(const glm::dvec3& origin, const glm::dvec3& dir, double& t0, double& t1) const;
+    /// The planes [kFirst, kLast] whose samples lie in [t0, t1] of a ray with direction `dir`
+    /// from `origin`; false if none.
+    bool slicesOf(const glm::dvec3& origin, const glm::dvec3& dir, double t0, double t1, int& kFirst, int& kLast) const;
 };
 
 /// Where the halo field lives: one field pixel spans f = scaleQ64 / 64 frame pixels (f >= 1,

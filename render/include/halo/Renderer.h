@@ -46,6 +46,9 @@ struct FrameStats {
     /// Fraction of the tiles with samples that the frame's end found stopped early (opaque, and
     /// their neighbours within the halos' reach too).
     double terminatedFraction = 0;
+    /// Slice samples the frame's rays span (the sum of every pixel's slice range), after
+    /// empty-space skipping (RenderOptions::brickRanges).
+    double raySamples = 0;
     int passes = 0;           ///< draw calls
     int programs = 0;         ///< specialised programs compiled so far
     /// The feature defines the slab program was specialised with (what the scene needs).
@@ -63,6 +66,10 @@ struct RenderOptions {
     /// (FramePlan::tileTermination; the image changes by less than 1 - that opacity). Off for
     /// tests that compare the halo buffers, which it changes behind opaque pixels.
     bool tileTermination = true;
+    /// Empty-space skipping per ray: each ray starts at the first brick it meets whose values can
+    /// show or seed and ends after the last (VolumeTextures::occupancy); off, every ray spans the
+    /// box of all such bricks. The same image (tests compare the two).
+    bool brickRanges = true;
     /// Render one tile of a larger image (FrameSetup.h; TiledRender.h puts tiles together).
     FrameWindow window;
     /// Measure FrameStats::stages (waits for the GPU after every stage; for benchmarks).

@@ -1,6 +1,8 @@
 #include "pipeline/FrameTargets.h"
 
 #include "halo/PipelineConstants.h"
+#include "pipeline/VolumeTextures.h"
+#include "Parallel.h"
 
 #include <algorithm>
 #include <limits>
@@ -19,6 +21,47 @@ gl::Texture haloImage(int w, int h, int groups, int components, bool linear = fa
 void attachHalo(std::vector<gl::Attachment>& to, const gl::Texture& t, int groups) {
     if (groups > 1) gl::appendLayers(to, t.id(), groups);
     else to.emplace_back(t.id());
+}
+// The parameter s in [0, sMax] at which the ray q0 + s qd (brick units: brick b spans [b, b + 1]
+// on each axis) first enters a used brick of `occ`; -1 if it enters none. A 3D DDA over the
+// bricks from the one holding q0.
+double firstUsedBrick(const BrickOccupancy& occ, glm::dvec3 q0, glm::dvec3 qd, double sMax) {
+    glm::ivec3 cell = glm::clamp(glm::ivec3(glm::floor(q0)), glm::ivec3(0), occ.bricks - 1);
+    glm::ivec3 step(0);
+    glm::dvec3 next(std::numeric_limits<double>::infinity()), delta = next;
+    for (int a = 0; a < 3; ++a) {
+        if (qd[a] > 0) {
+            step[a] = 1;
+            next[a] = (cell[a] + 1 - q0[a]) / qd[a];
+            delta[a] = 1.0 / qd[a];
+        } else if (qd[a] < 0) {
+            step[a] = -1;
+            next[a] = (cell[a] - q0[a]) / qd[a];
+            delta[a] = -1.0 / qd[a];
+        }
+    }
+    double s = 0;
+    for (;;) {
+        if (occ.at(cell)) return s;
+        const int a = next.x <= next.y ? (next.x <= next.z ? 0 : 2) : (next.y <= next.z ? 1 : 2);
+        s = std::max(s, next[a]);
+        if (!(s <= sMax)) return -1;
+        cell[a] += step[a];
+        if (cell[a] < 0 || cell[a] >= occ.bricks[a]) return -1;
+        next[a] += delta[a];
+    }
+}
+
+// [t0, t1] of the ray o + t d (texture coordinates) narrowed to the span from where it enters
+// its first used brick to where it leaves its last; false if it meets none.
+bool narrowToBricks(const BrickOccupancy& occ, glm::dvec3 o, glm::dvec3 d, double& t0, double& t1) {
+    const glm::dvec3 qd = d / occ.size;
+    const double s0 = firstUsedBrick(occ, (o + t0 * d) / occ.size, qd, t1 - t0);
+    if (s0 < 0) return false;
+    const double s1 = firstUsedBrick(occ, (o + t1 * d) / occ.size, -qd, t1 - t0 - s0);
+    t0 += s0;
+    t1 -= std::max(0.0, s1);
+    return t0 <= t1;
 }
 } // namespace
 
@@ -128,7 +171,7 @@ void FrameTargets::clearForFrame(bool halos) {
     lastField = h0 ? h0.id() : 0;
 }
 
-void FrameTargets::updateSliceRanges(const FrameSetup& fs) {
+void FrameTargets::updateSliceRanges(const FrameSetup& fs, const BrickOccupancy* occ) {
     std::vector<double> key = {double(w_), double(h_), double(fs.fullWidth), double(fs.fullHeight),
                                double(fs.offsetX), double(fs.offsetY), fs.dmin, fs.step, double(fs.sliceCount),
                                fs.tanHalfFovY, fs.orthoHalfHeight, fs.perspective ? 1.0 : 0.0,
@@ -137,25 +180,43 @@ void FrameTargets::updateSliceRanges(const FrameSetup& fs) {
         for (int r = 0; r < 4; ++r) key.push_back(fs.eyeToTex[c][r]);
     for (const glm::dvec4& pl : fs.planesEye)
         for (int c = 0; c < 4; ++c) key.push_back(pl[c]);
-    if (key == rangeKey_) return;
+    const std::vector<std::uint8_t> noBricks;
+    const std::vector<std::uint8_t>& bricks = occ ? occ->used : noBricks;
+    if (key == rangeKey_ && bricks == rangeBricks_) return;
+    raySamples_ = 0;
+    const glm::dmat3 toTex(fs.eyeToTex);
     rangeData_.assign(std::size_t(w_) * h_ * 2, 0);
     tileFirst.assign(std::size_t(tilesX) * tilesY, std::numeric_limits<std::int32_t>::max());
     tileLast.assign(tileFirst.size(), std::numeric_limits<std::int32_t>::min());
-    for (int y = 0; y < h_; ++y)
+    // Rows over the cores (the brick walk is about 10 ms at 512^2 on one), then the tiles.
+    parallelFor(h_, workerCount(), [&](int y) {
         for (int x = 0; x < w_; ++x) {
             glm::dvec3 o, dir;
             fs.ray(x, y, o, dir);
             int k0 = 1, k1 = 0;
-            if (!fs.sliceRange(o, dir, k0, k1)) { k0 = 1; k1 = 0; }
+            double t0 = 0, t1 = 0;
+            if (!fs.rayInterval(o, dir, t0, t1) ||
+                (occ && !narrowToBricks(*occ, glm::dvec3(fs.eyeToTex * glm::dvec4(o, 1.0)), toTex * dir, t0, t1)) ||
+                !fs.slicesOf(o, dir, t0, t1, k0, k1)) {
+                k0 = 1;
+                k1 = 0;
+            }
             rangeData_[(std::size_t(y) * w_ + x) * 2] = k0;
             rangeData_[(std::size_t(y) * w_ + x) * 2 + 1] = k1;
+        }
+    });
+    for (int y = 0; y < h_; ++y)
+        for (int x = 0; x < w_; ++x) {
+            const int k0 = rangeData_[(std::size_t(y) * w_ + x) * 2], k1 = rangeData_[(std::size_t(y) * w_ + x) * 2 + 1];
             if (k0 > k1) continue;
+            raySamples_ += k1 - k0 + 1;
             const std::size_t tile = std::size_t(y / kGenerationTile) * tilesX + x / kGenerationTile;
             tileFirst[tile] = std::min(tileFirst[tile], k0);
             tileLast[tile] = std::max(tileLast[tile], k1);
         }
     glTextureSubImage2D(sliceRange.id(), 0, 0, 0, w_, h_, GL_RG_INTEGER, GL_INT, rangeData_.data());
     rangeKey_ = std::move(key);
+    rangeBricks_ = bricks;
 }
 
 } // namespace halo::pipeline

@@ -20,6 +20,8 @@
 
 namespace halo::pipeline {
 
+struct BrickOccupancy;
+
 class FrameTargets {
 public:
     /// (Re)makes the frame targets for width x height with `groups` layers of halo images of
@@ -32,8 +34,12 @@ public:
     /// Clears colour and seeds (and, with halos, the fields) for a new frame.
     void clearForFrame(bool halos);
     /// Uploads the first and last plane of every pixel's ray under `clipped` (the frame's setup
-    /// narrowed to the occupied box), unless the last upload was for the same rays.
-    void updateSliceRanges(const FrameSetup& clipped);
+    /// narrowed to the occupied box), narrowed further, when `occupancy` is given, to the span
+    /// from the first to the last used brick the ray meets; unless the last upload was for the
+    /// same rays and bricks.
+    void updateSliceRanges(const FrameSetup& clipped, const BrickOccupancy* occupancy);
+    /// The slice samples of the last ranges uploaded: the sum of every ray's range.
+    double raySamples() const { return raySamples_; }
 
     int width() const { return w_; }
     int height() const { return h_; }
@@ -76,6 +82,8 @@ private:
     int pendingW_ = 0, pendingH_ = 0;
     std::vector<std::int32_t> rangeData_;
     std::vector<double> rangeKey_;  // the rays the ranges were computed for
+    std::vector<std::uint8_t> rangeBricks_;  // and the used bricks (none: the box only)
+    double raySamples_ = 0;
 };
 
 } // namespace halo::pipeline

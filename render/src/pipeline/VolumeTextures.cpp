@@ -218,7 +218,15 @@ void VolumeTextures::bind(bool gradients, glm::dvec3 sigma) {
     if (colors_) glBindTextureUnit(kUnitColorVolume, colors_.id());
 }
 
-bool VolumeTextures::occupiedBox(const LookupTables& luts, const FramePlan& plan, glm::dvec3& boxLo, glm::dvec3& boxHi) const {
+BrickOccupancy VolumeTextures::occupancy(const LookupTables& luts, const FramePlan& plan) const {
+    BrickOccupancy occ;
+    occ.bricks = bricks_;
+    occ.size = glm::dvec3(kBrick) / glm::dvec3(volume_->dims());
+    occ.used.assign(brickMin_.size(), 0);
+    if (plan.labelSolid) {  // a solid label is opaque whatever the transfer function says
+        std::fill(occ.used.begin(), occ.used.end(), std::uint8_t(1));
+        return occ;
+    }
     // Prefix counts of the non-zero entries of each table: a brick's test is O(1).
     auto prefix = [](int lutSize, auto&& entry) {
         std::vector<int> c(std::size_t(lutSize) + 1, 0);
@@ -232,28 +240,34 @@ bool VolumeTextures::occupiedBox(const LookupTables& luts, const FramePlan& plan
     for (int j = 0; j < kMaxHalos; ++j)
         if (plan.halos[j].active && !plan.halos[j].linked)
             hvCount[j] = prefix(kHvSize, [&](int i) { return hv[LookupTables::valueInfluenceIndex(i, j)]; });
+    // Lookup tables are checked one entry beyond each range, as GL_LINEAR reads the neighbouring
+    // entry.
     auto occupied = [](int lutSize, const std::vector<int>& count, std::uint16_t lo, std::uint16_t hi) {
         const int a = std::max(0, int(std::floor(lo / 65535.0 * (lutSize - 1))) - 1);
         const int b = std::min(lutSize - 1, int(std::ceil(hi / 65535.0 * (lutSize - 1))) + 1);
         return count[b + 1] - count[a] > 0;
     };
+    for (std::size_t b = 0; b < occ.used.size(); ++b) {
+        bool used = occupied(kTfSize, tfCount, brickMin_[b], brickMax_[b]);
+        for (int j = 0; j < kMaxHalos && !used; ++j)
+            if (!hvCount[j].empty()) used = occupied(kHvSize, hvCount[j], brickMin_[b], brickMax_[b]);
+        occ.used[b] = used ? 1 : 0;
+    }
+    return occ;
+}
+
+bool VolumeTextures::occupiedBox(const BrickOccupancy& occ, glm::dvec3& boxLo, glm::dvec3& boxHi) const {
     glm::ivec3 bLo(INT32_MAX), bHi(-1);
-    for (int bk = 0; bk < bricks_.z; ++bk)
-        for (int bj = 0; bj < bricks_.y; ++bj)
-            for (int bi = 0; bi < bricks_.x; ++bi) {
-                const std::size_t b = std::size_t(bi) + std::size_t(bricks_.x) * (std::size_t(bj) + std::size_t(bricks_.y) * bk);
-                const std::uint16_t lo = brickMin_[b], hi = brickMax_[b];
-                bool used = occupied(kTfSize, tfCount, lo, hi);
-                for (int j = 0; j < kMaxHalos && !used; ++j)
-                    if (!hvCount[j].empty()) used = occupied(kHvSize, hvCount[j], lo, hi);
-                if (!used) continue;
+    for (int bk = 0; bk < occ.bricks.z; ++bk)
+        for (int bj = 0; bj < occ.bricks.y; ++bj)
+            for (int bi = 0; bi < occ.bricks.x; ++bi) {
+                if (!occ.at({bi, bj, bk})) continue;
                 bLo = glm::min(bLo, glm::ivec3(bi, bj, bk));
                 bHi = glm::max(bHi, glm::ivec3(bi, bj, bk));
             }
     if (bHi.x < 0) return false;
     // Voxels bLo*8 .. bHi*8+7 (the apron is inside the brick ranges): samples beyond half a
-    // voxel outside them read nothing else. Lookup tables are checked one entry beyond each
-    // range, as GL_LINEAR reads the neighbouring entry.
+    // voxel outside them read nothing else.
     const glm::dvec3 dm(volume_->dims());
     boxLo = glm::clamp((glm::dvec3(bLo * kBrick) - 0.5) / dm, 0.0, 1.0);
     boxHi = glm::clamp((glm::dvec3(bHi * kBrick + kBrick) + 0.5) / dm, 0.0, 1.0);

@@ -19,6 +19,17 @@ namespace halo::pipeline {
 
 class LookupTables;
 
+/// Which bricks of the volume can show or seed (VolumeTextures::occupancy): brick (i, j, k) spans
+/// texture coordinates [i, i + 1] x [j, j + 1] x [k, k + 1] times `size`, and a trilinear sample
+/// anywhere in that span reads only values its range holds.
+struct BrickOccupancy {
+    glm::ivec3 bricks{0};
+    glm::dvec3 size{0};              ///< a brick's extent in texture coordinates
+    std::vector<std::uint8_t> used;  ///< x fastest
+    bool at(glm::ivec3 b) const { return used[std::size_t(b.x) + std::size_t(bricks.x) * (std::size_t(b.y) + std::size_t(bricks.y) * b.z)] != 0; }
+    bool operator==(const BrickOccupancy&) const = default;
+};
+
 class VolumeTextures {
 public:
     /// Uploads `volume`. Throws RenderError when it exceeds `max3DTextureSize` on an axis or GPU
@@ -44,7 +55,10 @@ public:
     /// Empty-space skipping: the part of the box (texture coordinates) holding the bricks whose
     /// values can be visible (the transfer function's opacity) or seed an active halo. Rays
     /// clipped to it lose no colour and no seed. Returns false when no brick is used.
-    bool occupiedBox(const LookupTables& luts, const FramePlan& plan, glm::dvec3& lo, glm::dvec3& hi) const;
+    bool occupiedBox(const BrickOccupancy& occupancy, glm::dvec3& lo, glm::dvec3& hi) const;
+    /// The bricks whose values can be visible (the transfer function's opacity, or a solid
+    /// label's) or seed an active halo under `plan`'s tables.
+    BrickOccupancy occupancy(const LookupTables& luts, const FramePlan& plan) const;
 
 private:
     void buildBricks();
