@@ -80,6 +80,7 @@ struct Options {
     std::vector<std::string> table1Rows{"halo", "whole", "preview"};  // besides the reference
     bool stages = false;
     int seedSubsteps = -1;   // -1: the scene's default
+    int surfaceSubsamples = -1;  // -1: the scene's default
     int seedCrossings = -1;  // -1: the scene's default, else 0 or 1
     int profileFilter = -1;  // -1: the scene's default; 0 off, 1 on
     std::vector<double> gridDs{0.25, 0.5, 1, 2};

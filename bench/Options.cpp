@@ -30,6 +30,7 @@ table1:
   --rows LIST       which rows besides the reference: halo, whole (whole-field generation at
                     M = 4), preview (the studio's drag preview); default halo,whole,preview
   --seed-substeps N seed samples per slice (default: the scene's, 1)
+  --surface-subsamples N  sub-samples of each opaque surface segment (default: the scene's, 1)
   --seed-crossings 0|1  seeds at the contour crossings between slices off or on (default: the
                     scene's, on)
   --profile-filter 0|1  the profile filter off or on (default: the scene's, on)
@@ -134,6 +135,8 @@ Options parse(int argc, char** argv) {
             for (const auto& r : o.table1Rows)
                 if (r != "halo" && r != "whole" && r != "preview")
                     throw UsageError{"--rows wants halo, whole or preview, got '" + r + "'"};
+        } else if (f == "--surface-subsamples") {
+            o.surfaceSubsamples = toInt(value(i, "--surface-subsamples"), "--surface-subsamples", 1, halo::kMaxSurfaceSubsamples);
         } else if (f == "--seed-substeps") {
             o.seedSubsteps = toInt(value(i, "--seed-substeps"), "--seed-substeps", 1, 16);
         } else if (f == "--seed-crossings") {

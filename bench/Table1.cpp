@@ -153,6 +153,7 @@ int Bench::table1() {
         use(d);
         Scene base = baseScene(*d.volume, o.size, o.sampleDistance);
         if (o.seedSubsteps > 0) base.render.seedSubsteps = o.seedSubsteps;
+        if (o.surfaceSubsamples > 0) base.render.surfaceSubsamples = o.surfaceSubsamples;
         if (o.seedCrossings >= 0) base.render.seedCrossings = o.seedCrossings == 1;
         if (o.profileFilter >= 0) base.render.profileFilter = o.profileFilter == 1;
         const auto poses = rotationPoses(base.camera, o.steps);

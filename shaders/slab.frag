@@ -339,6 +339,59 @@ void seedCrossing(SeedPoint a, SeedPoint b, vec3 dWorld, inout vec4 S[HALO_GROUP
 #endif
 #endif
 
+// A sample's colour: tf (classified, labels applied) shaded with the normal of the world
+// gradient g (a solid label's own where solidShow > 0), tinted by the occlusive halos
+// (rgb * occKeep + occAdd).
+vec3 shadedColor(vec3 p, vec4 tf, vec3 g, float solidShow, vec3 dWorld, float occKeep, vec3 occAdd) {
+    float gm = length(g);
+    bool hasNormal = gm > GRADIENT_EPSILON;
+    vec3 n = hasNormal ? -g / gm : vec3(0.0);
+#ifdef LABEL_SOLID
+    // Within a solid label its blurred field's normal shades it (the tissue inside is noise,
+    // the label map a staircase).
+    if (solidShow > 0.0) {
+        vec3 gs = uAxes * solidGradientAt(p);
+        if (length(gs) > GRADIENT_EPSILON) {
+            n = -normalize(gs);
+            hasNormal = true;
+        }
+    }
+#endif
+    vec3 rgb = tf.rgb;
+#ifdef SHADING
+    if (hasNormal) {
+        float ndl = abs(dot(n, -dWorld));
+        rgb = clamp(rgb * (uLight.x + uLight.y * ndl) + vec3(uLight.z * guardedPow(ndl, uLight.w)), 0.0, 1.0);
+    }
+#endif
+#if OCC_MASK != 0
+    rgb = rgb * occKeep + occAdd;
+#endif
+    return rgb;
+}
+
+#ifdef SURFACE_SUBSAMPLES
+// A sub-sample of a surface segment at p (RenderSettings::surfaceSubsamples): its colour,
+// classified and shaded like a slice sample's, and in a its opacity of a unit step.
+vec4 surfaceSubsample(vec3 p, vec3 dWorld, float occKeep, vec3 occAdd) {
+    float f = texture(uVolume, p).r;
+    vec4 tf = texture(uTF, (f * float(TF_SIZE - 1) + 0.5) / float(TF_SIZE));
+#ifdef VOLUME_COLORS
+    tf.rgb = texture(uColorVolume, p).rgb;
+#endif
+    float solidShow = 0.0;
+#ifdef LABELS
+    vec4 lHalo[HALO_GROUPS], lColor;
+    vec2 lShow;
+    mat3x4 lGrad[HALO_GROUPS];
+    labelsAt(p, lHalo, lColor, lShow, lGrad);
+    tf = labelled(tf, lColor, lShow);
+    solidShow = lShow.y;
+#endif
+    return vec4(shadedColor(p, tf, uAxes * gradientAt(p), solidShow, dWorld, occKeep, occAdd), tf.a);
+}
+#endif
+
 // The pixel's chunk: the colour I composited over it and the max S of its seeds.
 void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
     I = texelFetch(uColorIn, px, 0);
@@ -363,12 +416,12 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
     vec3 dWorld = mat3(uEyeToWorld) * d;
     vec3 oWorld = (uEyeToWorld * vec4(o, 1.0)).xyz;
     float expo = (uStep / c) / uUnit;
-#if OCC_MASK != 0
     // The occlusive tints in channel order, rgb -> mix(rgb, c_j, a_j) for each, folded into one
     // affine map rgb * occKeep + occAdd (constant over the chunk; the CPU reference mixes them
     // one by one).
     float occKeep = 1.0;
     vec3 occAdd = vec3(0.0);
+#if OCC_MASK != 0
     for (int g = 0; g < HALO_GROUPS; ++g) {
         if (GROUP_BITS(OCC_MASK, g) == 0) continue;
         vec4 acc = haloFetch(uAcc, px, g);
@@ -430,29 +483,24 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
 #endif
         float a = 1.0 - pow(1.0 - clamp(tf.a, 0.0, 1.0), expo);
         vec3 g = uAxes * gradientAt(p);
-        float gm = length(g);
-        bool hasNormal = gm > GRADIENT_EPSILON;
-        vec3 n = hasNormal ? -g / gm : vec3(0.0);
-#ifdef LABEL_SOLID
-        // Within a solid label its blurred field's normal shades it (the tissue inside is noise,
-        // the label map a staircase).
-        if (lShow.y > 0.0) {
-            vec3 gs = uAxes * solidGradientAt(p);
-            if (length(gs) > GRADIENT_EPSILON) {
-                n = -normalize(gs);
-                hasNormal = true;
+        float solidShow = 0.0;
+#ifdef LABELS
+        solidShow = lShow.y;
+#endif
+        vec3 rgb = shadedColor(p, tf, g, solidShow, dWorld, occKeep, occAdd);
+#ifdef SURFACE_SUBSAMPLES
+        if (tf.a >= SURFACE_SUBSAMPLE_OPACITY && k > kFirst) {
+            // The segment from the previous slice's sample to this one as SURFACE_SUBSAMPLES
+            // sub-samples, this sample the last, each composited over its part of the step.
+            float e = expo / float(SURFACE_SUBSAMPLES);
+            for (int i = 1; i < SURFACE_SUBSAMPLES; ++i) {
+                float ti = t - (1.0 - float(i) / float(SURFACE_SUBSAMPLES)) * uStep / c;
+                vec4 si = surfaceSubsample(ot + ti * dt, dWorld, occKeep, occAdd);
+                float wi = (1.0 - I.a) * (1.0 - pow(1.0 - clamp(si.a, 0.0, 1.0), e));
+                I += vec4(si.rgb * wi, wi);
             }
+            a = 1.0 - pow(1.0 - clamp(tf.a, 0.0, 1.0), e);
         }
-#endif
-        vec3 rgb = tf.rgb;
-#ifdef SHADING
-        if (hasNormal) {
-            float ndl = abs(dot(n, -dWorld));
-            rgb = clamp(rgb * (uLight.x + uLight.y * ndl) + vec3(uLight.z * guardedPow(ndl, uLight.w)), 0.0, 1.0);
-        }
-#endif
-#if OCC_MASK != 0
-        rgb = rgb * occKeep + occAdd;
 #endif
         float w = (1.0 - I.a) * a;
         I += vec4(rgb * w, w);

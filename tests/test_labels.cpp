@@ -114,6 +114,12 @@ INSTANTIATE_TEST_SUITE_P(Scenes, LabelGlVsCpu, ::testing::Values(
                            {.value = 3, .opacity = 0.5, .recolor = true, .color = {0.1, 0.9, 0.3}},
                            {.name = "*", .solid = 0.4}};
     }},
+    // Surface sub-samples (test_surface_subsamples.cpp) read the labels like a slice sample.
+    LabelCase{"surface_subsamples_with_styles", [](Scene& s) {
+        s.halos = {glow(HaloType::Occlusive, {0, 0, 0})};
+        s.render.surfaceSubsamples = 3;
+        s.labels.styles = {{.value = 3, .recolor = true, .color = {0.9, 0.3, 0.2}}, {.name = "Ball", .solid = 0.8}};
+    }},
     LabelCase{"two_halos_one_limited_with_substeps", [](Scene& s) {
         HaloParams a = glow(HaloType::Emissive, {0, 0.5, 1});
         HaloParams b = glow(HaloType::Occlusive, {0, 0, 0});

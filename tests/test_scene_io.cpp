@@ -160,6 +160,26 @@ TEST(SceneIO, SeedCrossingsAndTheOldSubstepDefault) {
     EXPECT_THROW(read(9, R"({"seedCrossings": 2})"), InputError);
 }
 
+// Version 10 added render.surfaceSubsamples (1, none, when absent: the look older files had);
+// out of 1..8 is an error naming the field.
+TEST(SceneIO, SurfaceSubsamples) {
+    auto read = [](const std::string& render) {
+        return sceneFromJson(R"({"format": "halo-studio-scene", "version": 10, "render": )" + render + "}", "c.json").render;
+    };
+    EXPECT_EQ(Scene().render.surfaceSubsamples, 1);
+    EXPECT_EQ(read("{}").surfaceSubsamples, 1);
+    EXPECT_EQ(read(R"({"surfaceSubsamples": 4})").surfaceSubsamples, 4);
+    Scene s;
+    s.render.surfaceSubsamples = 6;
+    EXPECT_EQ(sceneFromJson(sceneToJson(s), "w.json").render.surfaceSubsamples, 6);
+    try {
+        read(R"({"surfaceSubsamples": 9})");
+        ADD_FAILURE() << "9 sub-samples accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("surfaceSubsamples"), std::string::npos) << e.what();
+    }
+}
+
 // Version 5 added render.gradientSmoothing: "auto" or a sigma in mm; older files read as auto.
 TEST(SceneIO, GradientSmoothingAutoOrMillimetres) {
     auto read = [](const std::string& render) {

@@ -18,6 +18,7 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
       n_(new DragField(tr("N (spreading passes)"), 0, 12, 0, this)),
       reference_(new DragField(tr("halo widths set at (px)"), 0, 16384, 0, this)),
       substeps_(new DragField(tr("seed samples per slice"), 1, halo::kMaxSeedSubsteps, 0, this)),
+      surface_(new DragField(tr("surface sub-samples"), 1, halo::kMaxSurfaceSubsamples, 0, this)),
       ambient_(new DragField(tr("ambient"), 0, 1, 2, this)), diffuse_(new DragField(tr("diffuse"), 0, 1, 2, this)),
       specular_(new DragField(tr("specular"), 0, 1, 2, this)), shading_(new QCheckBox(tr("Shading"), this)),
       transparent_(new QCheckBox(tr("Transparent background (export)"), this)), projection_(new QComboBox(this)),
@@ -41,6 +42,9 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
     m_->setStep(0.1);
     n_->setStep(0.05);
     substeps_->setStep(0.05);
+    surface_->setStep(0.05);
+    surface_->setToolTip(tr("Where a sample is opaque, shade the segment before it at this many points: no rings "
+                            "where a surface faces the viewer in large figures (1: off; slower)"));
     reference_->setStep(4);
     reference_->setToolTip(tr("The image size (shorter side, pixels) at which N passes give the halo widths. Larger and "
                               "smaller images scale them, so the view, the preview while dragging and a figure "
@@ -60,6 +64,7 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
     form->addRow(n_);
     form->addRow(reference_);
     form->addRow(substeps_);
+    form->addRow(surface_);
     form->addRow(seedCrossings_);
     form->addRow(profileFilter_);
     form->addRow(autoSmoothing_);
@@ -82,6 +87,7 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
     bind(n_, tr("Spreading passes"), [](halo::Scene& s, double v) { s.haloSettings.spreadingPasses = int(std::lround(v)); });
     bind(reference_, tr("Halo widths set at"), [](halo::Scene& s, double v) { s.haloSettings.referenceSize = int(std::lround(v)); });
     bind(substeps_, tr("Seed samples per slice"), [](halo::Scene& s, double v) { s.render.seedSubsteps = int(std::lround(v)); });
+    bind(surface_, tr("Surface sub-samples"), [](halo::Scene& s, double v) { s.render.surfaceSubsamples = int(std::lround(v)); });
     bind(smoothing_, tr("Gradient smoothing"), [](halo::Scene& s, double v) { s.render.gradientSmoothing = v; });
     connect(autoSmoothing_, &QCheckBox::clicked, this, [this](bool on) {
         // Unticked, the sigma starts at what "auto" was for this volume.
@@ -133,6 +139,7 @@ void RenderSettingsPanel::refresh() {
     n_->setValue(s.haloSettings.spreadingPasses);
     reference_->setValue(s.haloSettings.referenceSize);
     substeps_->setValue(s.render.seedSubsteps);
+    surface_->setValue(s.render.surfaceSubsamples);
     ambient_->setValue(s.render.lighting.ambient);
     diffuse_->setValue(s.render.lighting.diffuse);
     specular_->setValue(s.render.lighting.specular);

@@ -54,6 +54,8 @@ Options:
                     green or blue
   --no-volume-colors  colour volumes: colour them by the transfer function, not their own colours
   --seed-substeps N seed samples per slice (default: the scene's, 1)
+  --surface-subsamples N  sub-samples of each surface segment (1-8; default: the scene's, 1):
+                    no rings where a surface faces the viewer in large figures, at a cost
   --no-seed-crossings  seeds at the slice samples only, not at the contour crossings between them
   --perspective     perspective projection (default: the scene's, orthographic)
   --sample-distance DS  sample distance in voxels (default: the scene's, 0.5)
@@ -120,6 +122,7 @@ struct Args {
     std::optional<halo::ColorScalar> colorScalar;
     bool noVolumeColors = false, noSeedCrossings = false;
     int seedSubsteps = 0;  // 0: the scene's
+    int surfaceSubsamples = 0;  // 0: the scene's
     std::optional<int> slicesPerGeneration, referenceSize;
     int tile = halo::kDefaultMaxTile;
     std::optional<halo::Turntable> turntable;
@@ -417,6 +420,8 @@ Args parse(int argc, char** argv) {
         else if (f == "--cut-face-halos") a.cutFaceHalos = true;
         else if (f == "--crop" || f == "--clip-plane") parseCutOption(a, f, value(i, f.c_str()));
         else if (f == "--M") a.slicesPerGeneration = intValue(f, value(i, "--M"), 1, 100000, "slices per halo generation");
+        else if (f == "--surface-subsamples")
+            a.surfaceSubsamples = intValue(f, value(i, "--surface-subsamples"), 1, halo::kMaxSurfaceSubsamples, "sub-samples");
         else if (f == "--seed-substeps")
             a.seedSubsteps = intValue(f, value(i, "--seed-substeps"), 1, halo::kMaxSeedSubsteps, "seed samples per slice");
         else if (f == "--tile") a.tile = intValue(f, value(i, "--tile"), 64, 16384, "pixels");
@@ -454,10 +459,7 @@ void applyOverrides(const Args& a, halo::Scene& scene, halo::ReadReport& report)
     if (a.sampleDistance) scene.render.sampleDistance = *a.sampleDistance;
     if (a.gradientSmoothing) scene.render.gradientSmoothing = *a.gradientSmoothing;
     if (a.cutFaceHalos) scene.clipping.cutFaceHalos = true;
-    if (a.crop) {
-        scene.clipping.cropLo = a.crop->first;
-        scene.clipping.cropHi = a.crop->second;
-    }
+    if (a.crop) { scene.clipping.cropLo = a.crop->first; scene.clipping.cropHi = a.crop->second; }
     for (const auto& p : a.planes) {
         if (int(scene.clipping.planes.size()) >= halo::kMaxClipPlanes)
             throw halo::InputError("--clip-plane: the scene already has " + std::to_string(scene.clipping.planes.size()) + " planes; at most " + std::to_string(halo::kMaxClipPlanes));
@@ -471,10 +473,8 @@ void applyOverrides(const Args& a, halo::Scene& scene, halo::ReadReport& report)
     if (a.noVolumeColors) scene.render.volumeColors = false;
     if (a.noSeedCrossings) scene.render.seedCrossings = false;
     if (a.seedSubsteps > 0) scene.render.seedSubsteps = a.seedSubsteps;
-    if (!a.labels.empty()) {
-        scene.labels.path = a.labels;
-        scene.labels.tables = a.labelTables;
-    }
+    if (a.surfaceSubsamples > 0) scene.render.surfaceSubsamples = a.surfaceSubsamples;
+    if (!a.labels.empty()) { scene.labels.path = a.labels; scene.labels.tables = a.labelTables; }
     if (a.labelTint) scene.labels.tint = *a.labelTint;
 }
 

@@ -1,9 +1,11 @@
 // CPU reference of halo generation (Section 3.2): the seed image's gradient spread by N
 // feature-preserving passes (halo_gradient.frag and halo_spread.frag on the GL side), in double
-// precision. Split from CpuReference.cpp, which calls it once a generation.
+// precision, and the halo profile function (CpuProfile.h). Split from CpuReference.cpp, which
+// calls them.
 #include "halo/CpuReference.h"
 
 #include "halo/PipelineConstants.h"
+#include "CpuProfile.h"
 
 #include <algorithm>
 #include <cmath>
@@ -58,5 +60,44 @@ std::vector<double> lowPassSeedsCpu(const std::vector<double>& seed, int w, int 
                                     double spread) {
     return spreadAll(seed, w, h, passes, spread);
 }
+
+namespace cpu {
+
+// The profile of channel c at intensity t (mapProfile in shaders/common.glsl).
+glm::dvec4 mapProfile(const HaloChannel& c, double t) {
+    if (!(t > 0)) return glm::dvec4(0);
+    glm::dvec4 col = c.params.profile.evaluate(std::min(t, 1.0));
+    col.a = std::clamp(col.a * c.opacityScale * std::min(1.0, t * kProfileFade), 0.0, 1.0);
+    return col;
+}
+
+// The profile filter (mapProfileFiltered in shaders/common.glsl): the profile box-filtered over
+// [t - w/2, t + w/2] (w at least one table entry) through its premultiplied integral, read from
+// the table of kProfileSize entries linearly like the GL texture; 0 below 0, the profile's value
+// at 1 above 1. The fade and the opacity scale apply at t.
+namespace {
+glm::dvec4 profileIntegralAt(const std::vector<glm::dvec4>& table, const HaloChannel& c, double t) {
+    const double u = std::clamp(t, 0.0, 1.0) * (kProfileSize - 1);
+    const int i0 = std::min(int(std::floor(u)), kProfileSize - 2);
+    const double f = u - i0;
+    glm::dvec4 v = (1 - f) * table[std::size_t(i0)] + f * table[std::size_t(i0 + 1)];
+    if (t > 1.0) {
+        const glm::dvec4 p1 = c.params.profile.evaluate(1.0);
+        v += (t - 1.0) * glm::dvec4(glm::dvec3(p1) * p1.a, p1.a);
+    }
+    return v;
+}
+} // namespace
+
+glm::dvec4 mapProfileFiltered(const std::vector<glm::dvec4>& table, const HaloChannel& c, double t, double w) {
+    if (!(t > 0)) return glm::dvec4(0);
+    w = std::max(w, kProfileFilterMin);
+    const glm::dvec4 pm = (profileIntegralAt(table, c, t + 0.5 * w) - profileIntegralAt(table, c, std::max(t - 0.5 * w, 0.0))) / w;
+    glm::dvec4 col(pm.a > 0 ? glm::dvec3(pm) / pm.a : glm::dvec3(0), pm.a);
+    col.a = std::clamp(col.a * c.opacityScale * std::min(1.0, t * kProfileFade), 0.0, 1.0);
+    return col;
+}
+
+} // namespace cpu
 
 } // namespace halo

@@ -10,6 +10,7 @@
 #include "halo/FramePlan.h"
 #include "halo/LabelMap.h"
 #include "CpuLabels.h"
+#include "CpuProfile.h"
 #include "halo/PipelineConstants.h"
 #include "halo/Scene.h"
 #include "halo/Smoothing.h"
@@ -26,40 +27,10 @@ namespace halo {
 using cpu::LabelSample;
 using cpu::LabelSampler;
 using cpu::labelled;
+using cpu::mapProfile;
+using cpu::mapProfileFiltered;
 
 namespace {
-
-// The profile of channel c at intensity t (mapProfile in shaders/common.glsl).
-glm::dvec4 mapProfile(const HaloChannel& c, double t) {
-    if (!(t > 0)) return glm::dvec4(0);
-    glm::dvec4 col = c.params.profile.evaluate(std::min(t, 1.0));
-    col.a = std::clamp(col.a * c.opacityScale * std::min(1.0, t * kProfileFade), 0.0, 1.0);
-    return col;
-}
-
-// The profile filter (mapProfileFiltered in shaders/common.glsl): the profile box-filtered over
-// [t - w/2, t + w/2] (w at least one table entry) through its premultiplied integral, read from
-// the table of kProfileSize entries linearly like the GL texture; 0 below 0, the profile's value
-// at 1 above 1. The fade and the opacity scale apply at t.
-glm::dvec4 profileIntegralAt(const std::vector<glm::dvec4>& table, const HaloChannel& c, double t) {
-    const double u = std::clamp(t, 0.0, 1.0) * (kProfileSize - 1);
-    const int i0 = std::min(int(std::floor(u)), kProfileSize - 2);
-    const double f = u - i0;
-    glm::dvec4 v = (1 - f) * table[std::size_t(i0)] + f * table[std::size_t(i0 + 1)];
-    if (t > 1.0) {
-        const glm::dvec4 p1 = c.params.profile.evaluate(1.0);
-        v += (t - 1.0) * glm::dvec4(glm::dvec3(p1) * p1.a, p1.a);
-    }
-    return v;
-}
-glm::dvec4 mapProfileFiltered(const std::vector<glm::dvec4>& table, const HaloChannel& c, double t, double w) {
-    if (!(t > 0)) return glm::dvec4(0);
-    w = std::max(w, kProfileFilterMin);
-    const glm::dvec4 pm = (profileIntegralAt(table, c, t + 0.5 * w) - profileIntegralAt(table, c, std::max(t - 0.5 * w, 0.0))) / w;
-    glm::dvec4 col(pm.a > 0 ? glm::dvec3(pm) / pm.a : glm::dvec3(0), pm.a);
-    col.a = std::clamp(col.a * c.opacityScale * std::min(1.0, t * kProfileFade), 0.0, 1.0);
-    return col;
-}
 
 // h_p: 1 inside the focus sphere, a smoothstep over the transition, a hard edge without one.
 double focusWeight(const FocusRegion& f, const glm::dvec3& pWorld) {
@@ -151,6 +122,10 @@ private:
     // Slab pass: chunk [kBegin, kEnd] of every ray; the seeds go straight into S (the merge).
     void slabPass(int kBegin, int kEnd);
     void rayChunk(std::size_t pi, int kBegin, int kEnd);
+    // A sample's colour c (classified, labels applied) shaded with the normal of the world
+    // gradient g (a solid label's own within it), tinted by the occlusive halos occ.
+    glm::dvec3 shadedColor(const Ray& r, const glm::dvec3& p, const glm::dvec4& c, const glm::dvec3& g,
+                           const LabelSample& ls, const std::array<glm::dvec4, kMaxHalos>& occ) const;
     glm::dvec3 gradientAt(const glm::dvec3& p) const;
     double cutWeight(const glm::dvec3& pTex, const glm::dvec3& pEye) const;
     // h_v and h_p of every channel at a point, and whether it can seed at all.
@@ -356,6 +331,36 @@ void CpuFrame::seedCrossing(const Ray& r, const SeedPoint& a, const SeedPoint& b
     seedAt(r, gate, a.g + u * (b.g - a.g), nullptr, S);
 }
 
+glm::dvec3 CpuFrame::shadedColor(const Ray& r, const glm::dvec3& p, const glm::dvec4& c, const glm::dvec3& g,
+                                 const LabelSample& ls, const std::array<glm::dvec4, kMaxHalos>& occ) const {
+    const double gm = glm::length(g);
+    bool hasNormal = gm > kGradientEpsilon;
+    glm::dvec3 n = hasNormal ? -g / gm : glm::dvec3(0);
+    if (!solid_.empty() && ls.solid > 0) {  // within a solid label, its blurred field's normal
+        glm::dvec3 gi;
+        for (int ax = 0; ax < 3; ++ax) {
+            glm::dvec3 e(0);
+            e[ax] = texStep_[ax];
+            gi[ax] = (solid_(p + e) - solid_(p - e)) / (2.0 * spacing_[ax]) * fs_.unitLength;
+        }
+        const glm::dvec3 gs = fs_.axes * gi;
+        if (glm::length(gs) > kGradientEpsilon) {
+            n = -glm::normalize(gs);
+            hasNormal = true;
+        }
+    }
+    glm::dvec3 rgb(c);
+    if (rs_.shading && hasNormal) {
+        const double ndl = std::fabs(glm::dot(n, -r.dWorld));
+        const Lighting& L = rs_.lighting;
+        rgb = glm::clamp(rgb * (L.ambient + L.diffuse * ndl) + glm::dvec3(L.specular * guardedPow(ndl, L.shininess)),
+                         0.0, 1.0);
+    }
+    for (int j = 0; j < nc_; ++j)
+        if (plan_.halos[j].active && !plan_.halos[j].emissive) rgb = glm::mix(rgb, glm::dvec3(occ[j]), occ[j].a);
+    return rgb;
+}
+
 void CpuFrame::rayChunk(std::size_t pi, int kBegin, int kEnd) {
     const Ray& r = rays_[pi];
     const int ka = std::max(r.k0, kBegin), kb = std::min(r.k1, kEnd);
@@ -381,33 +386,27 @@ void CpuFrame::rayChunk(std::size_t pi, int kBegin, int kEnd) {
         glm::dvec4 tf = scene_.transferFunction.evaluate(f);
         if (plan_.volumeColors) tf = glm::dvec4(colors_[0](p), colors_[1](p), colors_[2](p), tf.a);
         const glm::dvec4 c = labelled(tf, ls);
-        const double a = 1.0 - std::pow(1.0 - std::clamp(c.a, 0.0, 1.0), expo);
+        double a = 1.0 - std::pow(1.0 - std::clamp(c.a, 0.0, 1.0), expo);
         const glm::dvec3 g = gradientAt(p);
-        const double gm = glm::length(g);
-        bool hasNormal = gm > kGradientEpsilon;
-        glm::dvec3 n = hasNormal ? -g / gm : glm::dvec3(0);
-        if (!solid_.empty() && ls.solid > 0) {  // within a solid label, its blurred field's normal
-            glm::dvec3 gi;
-            for (int ax = 0; ax < 3; ++ax) {
-                glm::dvec3 e(0);
-                e[ax] = texStep_[ax];
-                gi[ax] = (solid_(p + e) - solid_(p - e)) / (2.0 * spacing_[ax]) * fs_.unitLength;
+        const glm::dvec3 rgb = shadedColor(r, p, c, g, ls, occ);
+        if (plan_.surfaceSubsamples > 1 && c.a >= kSurfaceSubsampleOpacity && k > r.k0) {
+            // The segment from the previous slice's sample as sub-samples, this one the last
+            // (slab.frag; RenderSettings::surfaceSubsamples).
+            const int n = plan_.surfaceSubsamples;
+            const double e = expo / n;
+            for (int i = 1; i < n; ++i) {
+                const double ti = t - (1.0 - double(i) / n) * fs_.step / r.c;
+                const glm::dvec3 pi = r.oTex + ti * r.dTex;
+                const double fi = sample_(pi);
+                const LabelSample lsi = labels_(pi);
+                glm::dvec4 tfi = scene_.transferFunction.evaluate(fi);
+                if (plan_.volumeColors) tfi = glm::dvec4(colors_[0](pi), colors_[1](pi), colors_[2](pi), tfi.a);
+                const glm::dvec4 ci = labelled(tfi, lsi);
+                const double wi = (1.0 - I.a) * (1.0 - std::pow(1.0 - std::clamp(ci.a, 0.0, 1.0), e));
+                I += glm::dvec4(shadedColor(r, pi, ci, gradientAt(pi), lsi, occ) * wi, wi);
             }
-            const glm::dvec3 gs = fs_.axes * gi;
-            if (glm::length(gs) > kGradientEpsilon) {
-                n = -glm::normalize(gs);
-                hasNormal = true;
-            }
+            a = 1.0 - std::pow(1.0 - std::clamp(c.a, 0.0, 1.0), e);
         }
-        glm::dvec3 rgb(c);
-        if (rs_.shading && hasNormal) {
-            const double ndl = std::fabs(glm::dot(n, -r.dWorld));
-            const Lighting& L = rs_.lighting;
-            rgb = glm::clamp(rgb * (L.ambient + L.diffuse * ndl) + glm::dvec3(L.specular * guardedPow(ndl, L.shininess)),
-                             0.0, 1.0);
-        }
-        for (int j = 0; j < nc_; ++j)
-            if (plan_.halos[j].active && !plan_.halos[j].emissive) rgb = glm::mix(rgb, glm::dvec3(occ[j]), occ[j].a);
         const double w = (1.0 - I.a) * a;
         I += glm::dvec4(rgb * w, w);
         if (plan_.anyHalo()) {

@@ -146,6 +146,7 @@ FramePlan makeFramePlan(const Scene& scene, const Volume& volume, int width, int
     plan.chunks = (plan.setup.sliceCount + plan.M - 1) / plan.M;
     plan.lag = halos ? haloLagGenerations(scene.haloSettings, scene.render.sampleDistance, plan.M) : 0;
     plan.seedSubsteps = halos ? std::clamp(scene.render.seedSubsteps, 1, kMaxSeedSubsteps) : 1;
+    plan.surfaceSubsamples = std::clamp(scene.render.surfaceSubsamples, 1, kMaxSurfaceSubsamples);
     plan.seedCrossings = halos && scene.render.seedCrossings;
     plan.profileFilter = halos && scene.render.profileFilter;
     // Gradients only where a sample is shaded or seeds; smoothed ones need the texture.

@@ -318,6 +318,7 @@ Scene sceneFromJson(const std::string& text, const std::string& origin, const st
             s.render.seedSubsteps = r.integer("seedSubsteps", s.render.seedSubsteps, 1, kMaxSeedSubsteps);
             if (version < 9 && s.render.seedSubsteps == 3) s.render.seedSubsteps = 1;  // see kSceneVersion
             s.render.seedCrossings = r.boolean("seedCrossings", s.render.seedCrossings);  // version 9
+            s.render.surfaceSubsamples = r.integer("surfaceSubsamples", s.render.surfaceSubsamples, 1, kMaxSurfaceSubsamples);  // version 10
             s.render.profileFilter = r.boolean("profileFilter", s.render.profileFilter);
             s.render.volumeColors = r.boolean("volumeColors", s.render.volumeColors);  // version 8
             if (r.has("gradientSmoothing")) {  // version 5; older files: automatic
@@ -411,6 +412,7 @@ std::string sceneToJson(const Scene& s, const std::string& baseDir) {
                    {"precomputedGradients", r.precomputedGradients},
                    {"seedSubsteps", r.seedSubsteps},
                    {"seedCrossings", r.seedCrossings},
+                   {"surfaceSubsamples", r.surfaceSubsamples},
                    {"profileFilter", r.profileFilter},
                    {"volumeColors", r.volumeColors},
                    {"gradientSmoothing", r.gradientSmoothing < 0 ? json("auto") : json(r.gradientSmoothing)}};

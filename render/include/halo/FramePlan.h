@@ -60,6 +60,7 @@ struct FramePlan {
     int chunks = 0;        ///< slab passes
     int lag = 0;           ///< generations a field waits (the depth window)
     int seedSubsteps = 1;  ///< seed samples per slice
+    int surfaceSubsamples = 1;  ///< RenderSettings::surfaceSubsamples, clamped
     bool seedCrossings = false;  ///< seeds also at the contour crossings between slices
     bool profileFilter = false;  ///< profiles box-filtered over each pixel's field footprint
     /// Sigma (voxels, per index axis) of the Gaussian the gradients are taken from; 0: raw values.

@@ -43,6 +43,9 @@ constexpr double kSpreadTapCentre = 0.5;
 constexpr double kProfileFilterMin = 1.0 / (kProfileSize - 1);
 /// A seed sub-sample offset (in slice steps) below this is the slice's own sample.
 constexpr double kSubstepCentre = 1e-6;
+/// RenderSettings::surfaceSubsamples: a slice sample at least this opaque (the transfer
+/// function's opacity of a unit step, labels applied) has its segment sub-sampled.
+constexpr double kSurfaceSubsampleOpacity = 0.1;
 
 /// Texture units. Each texture of a frame has one unit in every program that reads it, so a
 /// pass binds only what changes between passes (the ping-pong targets) and never restores.

@@ -26,7 +26,9 @@ constexpr const char* kPresetFormat = "halo-studio-halo-preset";
 /// Version 9: render.seedCrossings (seeds at the contour crossings between slices; on). Older
 /// files read with it on, and their seedSubsteps of 3, the default then, as 1: the crossings
 /// find the contours those extra seed samples were for, at a third of their cost.
-constexpr int kSceneVersion = 9;
+/// Version 10: render.surfaceSubsamples (sub-samples of the surface segments; 1, none, when
+/// absent, as older files were rendered).
+constexpr int kSceneVersion = 10;
 /// Preset version 2: the same for presets; a version 1 preset was made at the default size.
 /// Preset version 3: label influences and label styles, by label name (an atlas's names).
 /// Preset version 4: per halo "depthFade".

@@ -33,6 +33,7 @@ std::vector<std::string> slabFeatures(const Scene& scene, const FramePlan& plan,
     }
     defs.push_back("SEED_SUBSTEPS " + std::to_string(plan.seedSubsteps));
     if (plan.seedCrossings) defs.push_back("SEED_CROSSINGS");
+    if (plan.surfaceSubsamples > 1) defs.push_back("SURFACE_SUBSAMPLES " + std::to_string(plan.surfaceSubsamples));
     for (const std::string& d : groupDefines(plan.groups)) defs.push_back(d);
     defs.push_back("OCC_MASK " + std::to_string(plan.occlusiveMask));
     defs.push_back("EMI_MASK " + std::to_string(plan.emissiveMask));
