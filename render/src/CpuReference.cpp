@@ -122,6 +122,13 @@ private:
     // Slab pass: chunk [kBegin, kEnd] of every ray; the seeds go straight into S (the merge).
     void slabPass(int kBegin, int kEnd);
     void rayChunk(std::size_t pi, int kBegin, int kEnd);
+    // The colour and opacity at p of value f: the transfer function's (the volume's own colours
+    // where the plan uses them), labels applied.
+    glm::dvec4 classified(const glm::dvec3& p, double f, const LabelSample& ls) const {
+        glm::dvec4 tf = scene_.transferFunction.evaluate(f);
+        if (plan_.volumeColors) tf = glm::dvec4(colors_[0](p), colors_[1](p), colors_[2](p), tf.a);
+        return labelled(tf, ls);
+    }
     // A sample's colour c (classified, labels applied) shaded with the normal of the world
     // gradient g (a solid label's own within it), tinted by the occlusive halos occ.
     glm::dvec3 shadedColor(const Ray& r, const glm::dvec3& p, const glm::dvec4& c, const glm::dvec3& g,
@@ -383,9 +390,7 @@ void CpuFrame::rayChunk(std::size_t pi, int kBegin, int kEnd) {
         const glm::dvec3 p = r.oTex + t * r.dTex;
         const double f = sample_(p);
         const LabelSample ls = labels_(p);
-        glm::dvec4 tf = scene_.transferFunction.evaluate(f);
-        if (plan_.volumeColors) tf = glm::dvec4(colors_[0](p), colors_[1](p), colors_[2](p), tf.a);
-        const glm::dvec4 c = labelled(tf, ls);
+        const glm::dvec4 c = classified(p, f, ls);
         double a = 1.0 - std::pow(1.0 - std::clamp(c.a, 0.0, 1.0), expo);
         const glm::dvec3 g = gradientAt(p);
         const glm::dvec3 rgb = shadedColor(r, p, c, g, ls, occ);
@@ -397,11 +402,8 @@ void CpuFrame::rayChunk(std::size_t pi, int kBegin, int kEnd) {
             for (int i = 1; i < n; ++i) {
                 const double ti = t - (1.0 - double(i) / n) * fs_.step / r.c;
                 const glm::dvec3 pi = r.oTex + ti * r.dTex;
-                const double fi = sample_(pi);
                 const LabelSample lsi = labels_(pi);
-                glm::dvec4 tfi = scene_.transferFunction.evaluate(fi);
-                if (plan_.volumeColors) tfi = glm::dvec4(colors_[0](pi), colors_[1](pi), colors_[2](pi), tfi.a);
-                const glm::dvec4 ci = labelled(tfi, lsi);
+                const glm::dvec4 ci = classified(pi, sample_(pi), lsi);
                 const double wi = (1.0 - I.a) * (1.0 - std::pow(1.0 - std::clamp(ci.a, 0.0, 1.0), e));
                 I += glm::dvec4(shadedColor(r, pi, ci, gradientAt(pi), lsi, occ) * wi, wi);
             }
