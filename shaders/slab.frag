@@ -339,6 +339,26 @@ void seedCrossing(SeedPoint a, SeedPoint b, vec3 dWorld, inout vec4 S[HALO_GROUP
 #endif
 #endif
 
+// The transfer function's colour and opacity at p of value f (the volume's own colours where it
+// has them; the opacity stays the transfer function's), labels applied. solidShow: a solid
+// label's least opacity there (0 elsewhere); lGrad: the gradients of the labels' h_l (written
+// only with LABELS, read only with LABEL_MASK).
+vec4 classifiedAt(vec3 p, float f, out float solidShow, out mat3x4 lGrad[HALO_GROUPS]) {
+    vec4 tf = texture(uTF, (f * float(TF_SIZE - 1) + 0.5) / float(TF_SIZE));
+#ifdef VOLUME_COLORS
+    tf.rgb = texture(uColorVolume, p).rgb;
+#endif
+    solidShow = 0.0;
+#ifdef LABELS
+    vec4 lHalo[HALO_GROUPS], lColor;
+    vec2 lShow;
+    labelsAt(p, lHalo, lColor, lShow, lGrad);
+    tf = labelled(tf, lColor, lShow);
+    solidShow = lShow.y;
+#endif
+    return tf;
+}
+
 // A sample's colour: tf (classified, labels applied) shaded with the normal of the world
 // gradient g (a solid label's own where solidShow > 0), tinted by the occlusive halos
 // (rgb * occKeep + occAdd).
@@ -374,20 +394,9 @@ vec3 shadedColor(vec3 p, vec4 tf, vec3 g, float solidShow, vec3 dWorld, float oc
 // A sub-sample of a surface segment at p (RenderSettings::surfaceSubsamples): its colour,
 // classified and shaded like a slice sample's, and in a its opacity of a unit step.
 vec4 surfaceSubsample(vec3 p, vec3 dWorld, float occKeep, vec3 occAdd) {
-    float f = texture(uVolume, p).r;
-    vec4 tf = texture(uTF, (f * float(TF_SIZE - 1) + 0.5) / float(TF_SIZE));
-#ifdef VOLUME_COLORS
-    tf.rgb = texture(uColorVolume, p).rgb;
-#endif
-    float solidShow = 0.0;
-#ifdef LABELS
-    vec4 lHalo[HALO_GROUPS], lColor;
-    vec2 lShow;
+    float solidShow;
     mat3x4 lGrad[HALO_GROUPS];
-    labelsAt(p, lHalo, lColor, lShow, lGrad);
-    tf = labelled(tf, lColor, lShow);
-    solidShow = lShow.y;
-#endif
+    vec4 tf = classifiedAt(p, texture(uVolume, p).r, solidShow, lGrad);
     return vec4(shadedColor(p, tf, uAxes * gradientAt(p), solidShow, dWorld, occKeep, occAdd), tf.a);
 }
 #endif
@@ -470,23 +479,11 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
         float t = (uDmin + (float(k) + 0.5) * uStep - d0) / c;
         vec3 p = ot + t * dt;
         float f = texture(uVolume, p).r;
-        vec4 tf = texture(uTF, (f * float(TF_SIZE - 1) + 0.5) / float(TF_SIZE));
-#ifdef VOLUME_COLORS
-        tf.rgb = texture(uColorVolume, p).rgb;  // the opacity stays the transfer function's
-#endif
-#ifdef LABELS
-        vec4 lHalo[HALO_GROUPS], lColor;
-        vec2 lShow;
+        float solidShow;
         mat3x4 lGrad[HALO_GROUPS];
-        labelsAt(p, lHalo, lColor, lShow, lGrad);
-        tf = labelled(tf, lColor, lShow);
-#endif
+        vec4 tf = classifiedAt(p, f, solidShow, lGrad);
         float a = 1.0 - pow(1.0 - clamp(tf.a, 0.0, 1.0), expo);
         vec3 g = uAxes * gradientAt(p);
-        float solidShow = 0.0;
-#ifdef LABELS
-        solidShow = lShow.y;
-#endif
         vec3 rgb = shadedColor(p, tf, g, solidShow, dWorld, occKeep, occAdd);
 #ifdef SURFACE_SUBSAMPLES
         if (tf.a >= SURFACE_SUBSAMPLE_OPACITY && k > kFirst) {

@@ -29,15 +29,8 @@ template <class F> void parallelFor(int count, int threads, F&& fn) {
 
 /// fn(begin, end) over `threads` equal parts of [0, count): for items of even cost.
 template <class F> void parallelRanges(std::size_t count, int threads, F&& fn) {
-    const std::size_t n = std::size_t(std::max(1, threads));
-    if (n == 1 || count < 2) {
-        fn(std::size_t(0), count);
-        return;
-    }
-    std::vector<std::thread> pool;
-    for (std::size_t t = 1; t < n; ++t) pool.emplace_back([&fn, count, n, t] { fn(count * t / n, count * (t + 1) / n); });
-    fn(std::size_t(0), count / n);
-    for (auto& th : pool) th.join();
+    const std::size_t n = std::min<std::size_t>(std::size_t(std::max(1, threads)), std::max<std::size_t>(count, 1));
+    parallelFor(int(n), int(n), [&](int t) { fn(count * std::size_t(t) / n, count * std::size_t(t + 1) / n); });
 }
 
 } // namespace halo

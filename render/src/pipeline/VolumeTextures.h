@@ -27,7 +27,6 @@ struct BrickOccupancy {
     glm::dvec3 size{0};              ///< a brick's extent in texture coordinates
     std::vector<std::uint8_t> used;  ///< x fastest
     bool at(glm::ivec3 b) const { return used[std::size_t(b.x) + std::size_t(bricks.x) * (std::size_t(b.y) + std::size_t(bricks.y) * b.z)] != 0; }
-    bool operator==(const BrickOccupancy&) const = default;
 };
 
 class VolumeTextures {
