@@ -31,11 +31,14 @@ double median(std::vector<double> v) {
 }
 
 /// The bench's base view: anterior, orthographic, framed by the bounding sphere so every pose
-/// of a rotation shows the whole volume at the same scale.
+/// of a rotation shows the whole volume at the same scale. One sample a slice, no surface
+/// sub-samples (the paper's renderer and VTK's; `--surface-subsamples` sets them), so that the
+/// tables compare with the paper's and with those of earlier sessions.
 Scene baseScene(const Volume& v, int size, double sampleDistance) {
     Scene s = defaultScene(v);
     s.width = s.height = size;
     s.render.sampleDistance = sampleDistance;
+    s.render.surfaceSubsamples = 1;
     s.halos.clear();
     s.camera.projection = Projection::Orthographic;
     s.camera.setStandardView(StandardView::Anterior, v.extent());

@@ -29,8 +29,8 @@ table1:
   --halos LIST      halo counts of the halo rows, 1 to 16 (default 1,4)
   --rows LIST       which rows besides the reference: halo, whole (whole-field generation at
                     M = 4), preview (the studio's drag preview); default halo,whole,preview
-  --seed-substeps N seed samples per slice (default: the scene's, 1)
-  --surface-subsamples N  sub-samples of each opaque surface segment (default: the scene's, 1)
+  --seed-substeps N seed samples per slice (default 1, as the paper's renderer)
+  --surface-subsamples N  sub-samples of each opaque surface segment (default 1, as the paper's renderer)
   --seed-crossings 0|1  seeds at the contour crossings between slices off or on (default: the
                     scene's, on)
   --profile-filter 0|1  the profile filter off or on (default: the scene's, on)

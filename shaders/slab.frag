@@ -486,17 +486,22 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
         vec3 g = uAxes * gradientAt(p);
         vec3 rgb = shadedColor(p, tf, g, solidShow, dWorld, occKeep, occAdd);
 #ifdef SURFACE_SUBSAMPLES
-        if (tf.a >= SURFACE_SUBSAMPLE_OPACITY && k > kFirst) {
-            // The segment from the previous slice's sample to this one as SURFACE_SUBSAMPLES
-            // sub-samples, this sample the last, each composited over its part of the step.
+        // The segment from the previous slice's sample to this one as SURFACE_SUBSAMPLES
+        // sub-samples, this sample the last, each composited over its part of the step, where
+        // the segment weighs enough in the pixel. A loop of no iterations for the pixels that do
+        // not, not an if: llvmpipe runs the body of a divergent if for every pixel (the frame
+        // without halos 3.2x slower than without sub-samples; 1.8x with the loop).
+        bool sub = (1.0 - I.a) * a >= SURFACE_SUBSAMPLE_WEIGHT && k > kFirst;
+        {
             float e = expo / float(SURFACE_SUBSAMPLES);
-            for (int i = 1; i < SURFACE_SUBSAMPLES; ++i) {
+            int n = sub ? SURFACE_SUBSAMPLES : 1;
+            for (int i = 1; i < n; ++i) {
                 float ti = t - (1.0 - float(i) / float(SURFACE_SUBSAMPLES)) * uStep / c;
                 vec4 si = surfaceSubsample(ot + ti * dt, dWorld, occKeep, occAdd);
                 float wi = (1.0 - I.a) * (1.0 - pow(1.0 - clamp(si.a, 0.0, 1.0), e));
                 I += vec4(si.rgb * wi, wi);
             }
-            a = 1.0 - pow(1.0 - clamp(tf.a, 0.0, 1.0), e);
+            if (sub) a = 1.0 - pow(1.0 - clamp(tf.a, 0.0, 1.0), e);
         }
 #endif
         float w = (1.0 - I.a) * a;

@@ -187,15 +187,19 @@ TEST(Turntable, HalosDoNotFlicker) {
     t.axis = "S";
     test::renderer().setVolume(demo());
     // The templates leave the transfer function and the background alone: one no-halo scene.
-    const TemporalChange p = temporalChange(test::sceneFor(*demo(), 96, 96), t);
+    // Without surface sub-samples: they smooth the colour's own sampling (the yardstick), not
+    // the halos' (whose seeds stay at the slice samples), and the bound was set against it.
+    Scene base = test::sceneFor(*demo(), 96, 96);
+    base.render.surfaceSubsamples = 1;
+    const TemporalChange p = temporalChange(base, t);
     EXPECT_GT(p.first, 0.0);
     for (const std::string tpl : {"dark-depth-halo", "cyan-glow", "depth-and-contour", "white-contour"}) {
-        Scene halos = test::sceneFor(*demo(), 96, 96);
+        Scene halos = base;
         test::applyTemplate(halos, tpl);
         Scene plain = halos;
         plain.halos.clear();
-        ASSERT_EQ(plain.transferFunction, test::sceneFor(*demo(), 96, 96).transferFunction) << tpl;
-        ASSERT_EQ(plain.render, test::sceneFor(*demo(), 96, 96).render) << tpl;
+        ASSERT_EQ(plain.transferFunction, base.transferFunction) << tpl;
+        ASSERT_EQ(plain.render, base.render) << tpl;
         const TemporalChange h = temporalChange(halos, t);
         std::printf("[metric] %s turntable 1 deg/frame: change a frame %.5f without halos, %.5f with; second "
                     "difference %.5f without, %.5f with (%.2fx)\n", tpl.c_str(), p.first, h.first, p.second, h.second,

@@ -161,13 +161,21 @@ TEST(SceneIO, SeedCrossingsAndTheOldSubstepDefault) {
 }
 
 // Version 10 added render.surfaceSubsamples (1, none, when absent: the look older files had);
-// out of 1..8 is an error naming the field.
+// version 11 made 4 the default (absent from a version 11 file: 4; from an older one, with or
+// without a render block: still 1); out of 1..8 is an error naming the field.
 TEST(SceneIO, SurfaceSubsamples) {
-    auto read = [](const std::string& render) {
-        return sceneFromJson(R"({"format": "halo-studio-scene", "version": 10, "render": )" + render + "}", "c.json").render;
+    auto readV = [](int version, const std::string& render) {
+        return sceneFromJson(R"({"format": "halo-studio-scene", "version": )" + std::to_string(version) +
+                                 R"(, "render": )" + render + "}",
+                             "c.json")
+            .render;
     };
-    EXPECT_EQ(Scene().render.surfaceSubsamples, 1);
+    auto read = [&](const std::string& render) { return readV(10, render); };
+    EXPECT_EQ(Scene().render.surfaceSubsamples, 4);
     EXPECT_EQ(read("{}").surfaceSubsamples, 1);
+    EXPECT_EQ(readV(11, "{}").surfaceSubsamples, 4);
+    EXPECT_EQ(readV(11, R"({"surfaceSubsamples": 1})").surfaceSubsamples, 1);
+    EXPECT_EQ(sceneFromJson(R"({"format": "halo-studio-scene", "version": 9})", "o.json").render.surfaceSubsamples, 1);
     EXPECT_EQ(read(R"({"surfaceSubsamples": 4})").surfaceSubsamples, 4);
     Scene s;
     s.render.surfaceSubsamples = 6;

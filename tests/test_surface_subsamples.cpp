@@ -1,11 +1,11 @@
 // Surface sub-samples (RenderSettings::surfaceSubsamples, docs/halo-pipeline.md "Smoothed
-// gradients"): where a slice sample is at least kSurfaceSubsampleOpacity opaque, the segment
-// before it is composited as n sub-samples, each classified and shaded at its own point.
+// gradients"): where a slice sample's segment weighs at least kSurfaceSubsampleWeight in the
+// pixel, the segment before it is composited as n sub-samples, each classified and shaded at its own point.
 // Metrics: GL against the CPU reference with it on (RMSE over all channels, at most 1/255, and
 // the largest channel difference, at most 0.08, the bounds of test_gl_vs_cpu.cpp), with halos
 // (labels: test_labels.cpp, LabelGlVsCpu/surface_subsamples_with_styles); and the stripe measure (halo/Image.h) of the default sample distance against a
 // converged one (Δs 1/8, the same sub-samples) on the CT head's frontal bone, which faces the
-// viewer and which the slices cut in rings: with 4 sub-samples at most half the measure
+// viewer and which the slices cut in rings: with 4 sub-samples at most a quarter of the measure
 // without, which must itself show rings (above 4/255), so that the test cannot pass on a
 // picture without them.
 #include "TestUtil.h"
@@ -80,7 +80,7 @@ TEST(SurfaceSubsamples, NoRingsWhereASurfaceFacesTheViewer) {
     std::printf("[metric] CT head glabella: stripe %.2f/255 without sub-samples, %.2f/255 with 4 (against Δs 0.125)\n",
                 without, with);
     EXPECT_GT(without, 4.0) << "no rings to remove: the test shows nothing";
-    EXPECT_LE(with, 0.5 * without);
+    EXPECT_LE(with, 0.25 * without);  // measured 1.07 against 10.13 (kSurfaceSubsampleWeight)
 }
 
 } // namespace

@@ -54,7 +54,7 @@ Options:
                     green or blue
   --no-volume-colors  colour volumes: colour them by the transfer function, not their own colours
   --seed-substeps N seed samples per slice (default: the scene's, 1)
-  --surface-subsamples N  sub-samples of each surface segment (1-8; default: the scene's, 1):
+  --surface-subsamples N  sub-samples of each surface segment (1-8; default: the scene's, 4 for a new one):
                     no rings where a surface faces the viewer in large figures, at a cost
   --no-seed-crossings  seeds at the slice samples only, not at the contour crossings between them
   --perspective     perspective projection (default: the scene's, orthographic)

@@ -394,7 +394,7 @@ void CpuFrame::rayChunk(std::size_t pi, int kBegin, int kEnd) {
         double a = 1.0 - std::pow(1.0 - std::clamp(c.a, 0.0, 1.0), expo);
         const glm::dvec3 g = gradientAt(p);
         const glm::dvec3 rgb = shadedColor(r, p, c, g, ls, occ);
-        if (plan_.surfaceSubsamples > 1 && c.a >= kSurfaceSubsampleOpacity && k > r.k0) {
+        if (plan_.surfaceSubsamples > 1 && (1.0 - I.a) * a >= kSurfaceSubsampleWeight && k > r.k0) {
             // The segment from the previous slice's sample as sub-samples, this one the last
             // (slab.frag; RenderSettings::surfaceSubsamples).
             const int n = plan_.surfaceSubsamples;

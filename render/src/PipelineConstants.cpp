@@ -41,7 +41,7 @@ std::vector<std::string> shaderConstantDefines() {
         f("SPREAD_TAP_OUTER", kSpreadTapOuter),
         f("SPREAD_TAP_CENTRE", kSpreadTapCentre),
         f("SUBSTEP_CENTRE", kSubstepCentre),
-        f("SURFACE_SUBSAMPLE_OPACITY", kSurfaceSubsampleOpacity),
+        f("SURFACE_SUBSAMPLE_WEIGHT", kSurfaceSubsampleWeight),
         f("PROFILE_FILTER_MIN", kProfileFilterMin),
         i("UNIT_VOLUME", kUnitVolume),
         i("UNIT_TF", kUnitTf),

@@ -300,6 +300,8 @@ Scene sceneFromJson(const std::string& text, const std::string& origin, const st
             local.hasCamera = true;
             readCamera(o, s.camera, local);
         }
+        // Before version 11 a figure had no surface sub-samples unless its file says so.
+        if (version < 11) s.render.surfaceSubsamples = 1;
         if (root.has("render")) {
             Obj r(root.at("render"), "$.render", c);
             s.render.sampleDistance = r.number("sampleDistance", s.render.sampleDistance, 0.01, 16);
@@ -318,7 +320,7 @@ Scene sceneFromJson(const std::string& text, const std::string& origin, const st
             s.render.seedSubsteps = r.integer("seedSubsteps", s.render.seedSubsteps, 1, kMaxSeedSubsteps);
             if (version < 9 && s.render.seedSubsteps == 3) s.render.seedSubsteps = 1;  // see kSceneVersion
             s.render.seedCrossings = r.boolean("seedCrossings", s.render.seedCrossings);  // version 9
-            s.render.surfaceSubsamples = r.integer("surfaceSubsamples", s.render.surfaceSubsamples, 1, kMaxSurfaceSubsamples);  // version 10
+            s.render.surfaceSubsamples = r.integer("surfaceSubsamples", s.render.surfaceSubsamples, 1, kMaxSurfaceSubsamples);  // version 10; 4 from 11
             s.render.profileFilter = r.boolean("profileFilter", s.render.profileFilter);
             s.render.volumeColors = r.boolean("volumeColors", s.render.volumeColors);  // version 8
             if (r.has("gradientSmoothing")) {  // version 5; older files: automatic

@@ -122,6 +122,8 @@ PreviewFrame previewFrame(const Scene& scene, int viewWidth, int viewHeight, int
     // cost half the preview's slab work, and at the preview's coarse steps they cannot hide
     // its sampling anyway.
     p.scene.render.seedSubsteps = 1;
+    // No surface sub-samples: the rings they remove are finer than the preview's pixels.
+    p.scene.render.surfaceSubsamples = 1;
     if (scene.haloSettings.referenceSize == 0) {
         const int fewer = int(std::lround(std::log2(double(divisor))));
         p.scene.haloSettings.spreadingPasses = std::max(0, scene.haloSettings.spreadingPasses - fewer);

@@ -43,9 +43,13 @@ constexpr double kSpreadTapCentre = 0.5;
 constexpr double kProfileFilterMin = 1.0 / (kProfileSize - 1);
 /// A seed sub-sample offset (in slice steps) below this is the slice's own sample.
 constexpr double kSubstepCentre = 1e-6;
-/// RenderSettings::surfaceSubsamples: a slice sample at least this opaque (the transfer
-/// function's opacity of a unit step, labels applied) has its segment sub-sampled.
-constexpr double kSurfaceSubsampleOpacity = 0.1;
+/// RenderSettings::surfaceSubsamples: a slice sample whose segment weighs at least this much in
+/// the pixel ((1 - the pixel's opacity so far) x the sample's opacity over the step) has its
+/// segment sub-sampled. A lighter one would change the pixel by less than this times the
+/// change of its colour over the segment. On the CT head's glabella (384^2, stripe measure
+/// against sample distance 0.125): 0.05: 2.76/255, 0.02: 1.62, 0.01: 1.07, 0.003: 0.85 (10.1
+/// without sub-samples); the frame without halos costs 1.8-2.1x at 0.01, 2.3-2.5x at 0.003.
+constexpr double kSurfaceSubsampleWeight = 0.01;
 
 /// Texture units. Each texture of a frame has one unit in every program that reads it, so a
 /// pass binds only what changes between passes (the ping-pong targets) and never restores.

@@ -65,13 +65,15 @@ struct RenderSettings {
     /// of the gradient along the ray changes sign, the inputs of the seed interpolated linearly
     /// to the crossing, where the contour term peaks (docs/halo-pipeline.md, "Seed crossings").
     bool seedCrossings = true;
-    /// Sub-samples of a surface segment (1: none). Where a slice sample is at least
-    /// kSurfaceSubsampleOpacity opaque (transfer function, labels applied), the segment from the
+    /// Sub-samples of a surface segment (1: none). Where a slice sample's segment weighs at least
+    /// kSurfaceSubsampleWeight in the pixel (its opacity over the step, transfer function and
+    /// labels applied, times what the pixel lets through), the segment from the
     /// previous slice's sample to it is composited as this many sub-samples, each classified and
     /// shaded at its own point: the slices no longer draw rings on surfaces that face the viewer
     /// (visible at large figure sizes). The halos' seeds stay at the slice samples. Scene version
-    /// 10; older files read as 1 (docs/halo-pipeline.md, "Smoothed gradients").
-    int surfaceSubsamples = 1;
+    /// 10, 4 by default since version 11; older files without it read as 1
+    /// (docs/halo-pipeline.md, "Smoothed gradients").
+    int surfaceSubsamples = 4;
     /// Box-filter each halo's profile over the intensity its field spans within a pixel, so a
     /// sharp-border profile draws an anti-aliased line, not a chain of pixels.
     bool profileFilter = true;

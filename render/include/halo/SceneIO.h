@@ -28,7 +28,9 @@ constexpr const char* kPresetFormat = "halo-studio-halo-preset";
 /// find the contours those extra seed samples were for, at a third of their cost.
 /// Version 10: render.surfaceSubsamples (sub-samples of the surface segments; 1, none, when
 /// absent, as older files were rendered).
-constexpr int kSceneVersion = 10;
+/// Version 11: render.surfaceSubsamples 4 by default (a file of version 11 without it reads 4;
+/// older files without it still 1, so they keep their look).
+constexpr int kSceneVersion = 11;
 /// Preset version 2: the same for presets; a version 1 preset was made at the default size.
 /// Preset version 3: label influences and label styles, by label name (an atlas's names).
 /// Preset version 4: per halo "depthFade".
