@@ -390,17 +390,6 @@ vec3 shadedColor(vec3 p, vec4 tf, vec3 g, float solidShow, vec3 dWorld, float oc
     return rgb;
 }
 
-#ifdef SURFACE_SUBSAMPLES
-// A sub-sample of a surface segment at p (RenderSettings::surfaceSubsamples): its colour,
-// classified and shaded like a slice sample's, and in a its opacity of a unit step.
-vec4 surfaceSubsample(vec3 p, vec3 dWorld, float occKeep, vec3 occAdd) {
-    float solidShow;
-    mat3x4 lGrad[HALO_GROUPS];
-    vec4 tf = classifiedAt(p, texture(uVolume, p).r, solidShow, lGrad);
-    return vec4(shadedColor(p, tf, uAxes * gradientAt(p), solidShow, dWorld, occKeep, occAdd), tf.a);
-}
-#endif
-
 // The pixel's chunk: the colour I composited over it and the max S of its seeds.
 void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
     I = texelFetch(uColorIn, px, 0);
@@ -475,8 +464,26 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
     // do-while: llvmpipe runs a for loop's body once more with every pixel masked off before it
     // leaves (its loops test at the end); the pixels without a sample in the chunk returned above.
     int k = ka;
+#ifdef SURFACE_SUBSAMPLES
+    // Surface sub-samples (RenderSettings::surfaceSubsamples): where slice sample k's segment
+    // weighs enough in the pixel, the segment from the previous slice's sample to it is
+    // composited as SURFACE_SUBSAMPLES sub-samples, k's own the last. They are iterations of
+    // this loop (sub: which sub-sample, 0 for a slice sample), each a point classified and
+    // shaded like a sample, so they cost only the pixels that need them: llvmpipe runs a loop
+    // until its last pixel is done but the body of an if, or of an inner loop, for every pixel
+    // of its SIMD block (3.2x the frame without halos with an if, 1.8x with an inner loop of no
+    // iterations where none is needed; bench/README.md).
+    int sub = 0;
+    vec4 pending = vec4(0.0);  // sample k's colour and opacity over its part of the step
+    float e = expo / float(SURFACE_SUBSAMPLES);
+#else
+    const int sub = 0;
+#endif
     do {
         float t = (uDmin + (float(k) + 0.5) * uStep - d0) / c;
+#ifdef SURFACE_SUBSAMPLES
+        if (sub > 0) t -= (1.0 - float(sub) / float(SURFACE_SUBSAMPLES)) * uStep / c;
+#endif
         vec3 p = ot + t * dt;
         float f = texture(uVolume, p).r;
         float solidShow;
@@ -485,79 +492,79 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
         float a = 1.0 - pow(1.0 - clamp(tf.a, 0.0, 1.0), expo);
         vec3 g = uAxes * gradientAt(p);
         vec3 rgb = shadedColor(p, tf, g, solidShow, dWorld, occKeep, occAdd);
+        bool isSample = sub == 0;
 #ifdef SURFACE_SUBSAMPLES
-        // The segment from the previous slice's sample to this one as SURFACE_SUBSAMPLES
-        // sub-samples, this sample the last, each composited over its part of the step, where
-        // the segment weighs enough in the pixel. A loop of no iterations for the pixels that do
-        // not, not an if: llvmpipe runs the body of a divergent if for every pixel (the frame
-        // without halos 3.2x slower than without sub-samples; 1.8x with the loop).
-        bool sub = (1.0 - I.a) * a >= SURFACE_SUBSAMPLE_WEIGHT && k > kFirst;
-        {
-            float e = expo / float(SURFACE_SUBSAMPLES);
-            int n = sub ? SURFACE_SUBSAMPLES : 1;
-            for (int i = 1; i < n; ++i) {
-                float ti = t - (1.0 - float(i) / float(SURFACE_SUBSAMPLES)) * uStep / c;
-                vec4 si = surfaceSubsample(ot + ti * dt, dWorld, occKeep, occAdd);
-                float wi = (1.0 - I.a) * (1.0 - pow(1.0 - clamp(si.a, 0.0, 1.0), e));
-                I += vec4(si.rgb * wi, wi);
+        if (!isSample) {
+            float ws = (1.0 - I.a) * (1.0 - pow(1.0 - clamp(tf.a, 0.0, 1.0), e));
+            I += vec4(rgb * ws, ws);
+            if (++sub == SURFACE_SUBSAMPLES) {  // the segment's last: sample k itself
+                float wk = (1.0 - I.a) * pending.a;
+                I += vec4(pending.rgb * wk, wk);
+                sub = 0;
             }
-            if (sub) a = 1.0 - pow(1.0 - clamp(tf.a, 0.0, 1.0), e);
-        }
+        } else if ((1.0 - I.a) * a >= SURFACE_SUBSAMPLE_WEIGHT && k > kFirst) {
+            pending = vec4(rgb, 1.0 - pow(1.0 - clamp(tf.a, 0.0, 1.0), e));
+            sub = 1;
+        } else
 #endif
-        float w = (1.0 - I.a) * a;
-        I += vec4(rgb * w, w);
-#ifdef HALOS
-        vec4 hv[HALO_GROUPS], hp[HALO_GROUPS];
-        valueInfluence(f, tf.a, hv);
-        positionInfluence(oWorld + t * dWorld, hp);
-#ifdef SEED_CROSSINGS
-        SeedPoint cur;
-        cur.hv = hv;
-        cur.hp = hp;
-        cur.g = g;
-        // At every sample, also where it cannot seed: taking it only where a seed or a crossing
-        // needs it made no measurable difference (halo-bench table1, 256^2, M 4, two rounds).
-        cur.cut = cutWeight(p, o + t * d);
-        if (cur.cut > 0.0 && canSeed(hv, hp)) SEEDS(hv, hp, g, dWorld, lGrad, cur.cut, S);
-        if (hasPrev) seedCrossing(prev, cur, dWorld, S);
-        prev = cur;
-        hasPrev = true;
-#else
-        if (canSeed(hv, hp)) {
-            float cut = cutWeight(p, o + t * d);
-            if (cut > 0.0) SEEDS(hv, hp, g, dWorld, lGrad, cut, S);
+        {
+            float w = (1.0 - I.a) * a;
+            I += vec4(rgb * w, w);
         }
+#ifdef HALOS
+        if (isSample) {  // the seeds stay at the slice samples
+            vec4 hv[HALO_GROUPS], hp[HALO_GROUPS];
+            valueInfluence(f, tf.a, hv);
+            positionInfluence(oWorld + t * dWorld, hp);
+#ifdef SEED_CROSSINGS
+            SeedPoint cur;
+            cur.hv = hv;
+            cur.hp = hp;
+            cur.g = g;
+            // At every sample, also where it cannot seed: taking it only where a seed or a crossing
+            // needs it made no measurable difference (halo-bench table1, 256^2, M 4, two rounds).
+            cur.cut = cutWeight(p, o + t * d);
+            if (cur.cut > 0.0 && canSeed(hv, hp)) SEEDS(hv, hp, g, dWorld, lGrad, cur.cut, S);
+            if (hasPrev) seedCrossing(prev, cur, dWorld, S);
+            prev = cur;
+            hasPrev = true;
+#else
+            if (canSeed(hv, hp)) {
+                float cut = cutWeight(p, o + t * d);
+                if (cut > 0.0) SEEDS(hv, hp, g, dWorld, lGrad, cut, S);
+            }
 #endif
 #if SEED_SUBSTEPS > 1
-        // More seed samples within the slice's segment (offsets (i + 0.5) / n - 0.5 of a slice
-        // step; the centre is the sample above when n is odd), so thin contours are not missed
-        // between slices. The first and last slice of the ray keep to their inner half, inside
-        // the clipped segment.
-        for (int i = 0; i < SEED_SUBSTEPS; ++i) {
-            float off = (float(i) + 0.5) / float(SEED_SUBSTEPS) - 0.5;
-            if (abs(off) < SUBSTEP_CENTRE || (k == kFirst && off < 0.0) || (k == kLast && off > 0.0)) continue;
-            float ts = t + off * uStep / c;
-            vec3 ps = ot + ts * dt;
-            float fs = texture(uVolume, ps).r;
-            float tfs = texture(uTF, (fs * float(TF_SIZE - 1) + 0.5) / float(TF_SIZE)).a;
+            // More seed samples within the slice's segment (offsets (i + 0.5) / n - 0.5 of a slice
+            // step; the centre is the sample above when n is odd), so thin contours are not missed
+            // between slices. The first and last slice of the ray keep to their inner half, inside
+            // the clipped segment.
+            for (int i = 0; i < SEED_SUBSTEPS; ++i) {
+                float off = (float(i) + 0.5) / float(SEED_SUBSTEPS) - 0.5;
+                if (abs(off) < SUBSTEP_CENTRE || (k == kFirst && off < 0.0) || (k == kLast && off > 0.0)) continue;
+                float ts = t + off * uStep / c;
+                vec3 ps = ot + ts * dt;
+                float fs = texture(uVolume, ps).r;
+                float tfs = texture(uTF, (fs * float(TF_SIZE - 1) + 0.5) / float(TF_SIZE)).a;
 #ifdef LABELS
-            vec4 lHs[HALO_GROUPS], lCs;
-            vec2 lSs;
-            mat3x4 lGs[HALO_GROUPS];
-            labelsAt(ps, lHs, lCs, lSs, lGs);
-            tfs = labelled(vec4(0.0, 0.0, 0.0, tfs), lCs, lSs).a;
+                vec4 lHs[HALO_GROUPS], lCs;
+                vec2 lSs;
+                mat3x4 lGs[HALO_GROUPS];
+                labelsAt(ps, lHs, lCs, lSs, lGs);
+                tfs = labelled(vec4(0.0, 0.0, 0.0, tfs), lCs, lSs).a;
 #endif
-            vec4 hvs[HALO_GROUPS], hps[HALO_GROUPS];
-            valueInfluence(fs, tfs, hvs);
-            positionInfluence(oWorld + ts * dWorld, hps);
-            if (!canSeed(hvs, hps)) continue;
-            float cuts = cutWeight(ps, o + ts * d);
-            if (cuts > 0.0) SEEDS(hvs, hps, uAxes * gradientAt(ps), dWorld, lGs, cuts, S);
+                vec4 hvs[HALO_GROUPS], hps[HALO_GROUPS];
+                valueInfluence(fs, tfs, hvs);
+                positionInfluence(oWorld + ts * dWorld, hps);
+                if (!canSeed(hvs, hps)) continue;
+                float cuts = cutWeight(ps, o + ts * d);
+                if (cuts > 0.0) SEEDS(hvs, hps, uAxes * gradientAt(ps), dWorld, lGs, cuts, S);
+            }
+#endif
         }
 #endif
-#endif
-        if (I.a >= uTermination) break;
-    } while (++k <= kb);
+        if (sub == 0 && I.a >= uTermination) break;
+    } while (sub > 0 || ++k <= kb);
 }
 
 void main() {
