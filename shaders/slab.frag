@@ -359,6 +359,20 @@ vec4 classifiedAt(vec3 p, float f, out float solidShow, out mat3x4 lGrad[HALO_GR
     return tf;
 }
 
+// The transfer function's opacity at p of value f, labels applied: what h_v reads at a point that
+// seeds without being composited (the last chunk's sample, seed sub-samples). lGrad as in
+// classifiedAt.
+float seedOpacityAt(vec3 p, float f, out mat3x4 lGrad[HALO_GROUPS]) {
+    float tfa = texture(uTF, (f * float(TF_SIZE - 1) + 0.5) / float(TF_SIZE)).a;
+#ifdef LABELS
+    vec4 lHalo[HALO_GROUPS], lColor;
+    vec2 lShow;
+    labelsAt(p, lHalo, lColor, lShow, lGrad);
+    tfa = labelled(vec4(0.0, 0.0, 0.0, tfa), lColor, lShow).a;
+#endif
+    return tfa;
+}
+
 // A sample's colour: tf (classified, labels applied) shaded with the normal of the world
 // gradient g (a solid label's own where solidShow > 0), tinted by the occlusive halos
 // (rgb * occKeep + occAdd).
@@ -447,15 +461,8 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
         float t = (uDmin + (float(ka - 1) + 0.5) * uStep - d0) / c;
         vec3 p = ot + t * dt;
         float f = texture(uVolume, p).r;
-        float tfa = texture(uTF, (f * float(TF_SIZE - 1) + 0.5) / float(TF_SIZE)).a;
-#ifdef LABELS
-        vec4 lH[HALO_GROUPS], lC;
-        vec2 lS;
         mat3x4 lG[HALO_GROUPS];
-        labelsAt(p, lH, lC, lS, lG);
-        tfa = labelled(vec4(0.0, 0.0, 0.0, tfa), lC, lS).a;
-#endif
-        valueInfluence(f, tfa, prev.hv);
+        valueInfluence(f, seedOpacityAt(p, f, lG), prev.hv);
         positionInfluence(oWorld + t * dWorld, prev.hp);
         prev.g = uAxes * gradientAt(p);
         prev.cut = cutWeight(p, o + t * d);
@@ -545,16 +552,9 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
                 float ts = t + off * uStep / c;
                 vec3 ps = ot + ts * dt;
                 float fs = texture(uVolume, ps).r;
-                float tfs = texture(uTF, (fs * float(TF_SIZE - 1) + 0.5) / float(TF_SIZE)).a;
-#ifdef LABELS
-                vec4 lHs[HALO_GROUPS], lCs;
-                vec2 lSs;
                 mat3x4 lGs[HALO_GROUPS];
-                labelsAt(ps, lHs, lCs, lSs, lGs);
-                tfs = labelled(vec4(0.0, 0.0, 0.0, tfs), lCs, lSs).a;
-#endif
                 vec4 hvs[HALO_GROUPS], hps[HALO_GROUPS];
-                valueInfluence(fs, tfs, hvs);
+                valueInfluence(fs, seedOpacityAt(ps, fs, lGs), hvs);
                 positionInfluence(oWorld + ts * dWorld, hps);
                 if (!canSeed(hvs, hps)) continue;
                 float cuts = cutWeight(ps, o + ts * d);
