@@ -531,6 +531,27 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
             // At every sample, also where it cannot seed: taking it only where a seed or a crossing
             // needs it made no measurable difference (halo-bench table1, 256^2, M 4, two rounds).
             cur.cut = cutWeight(p, o + t * d);
+#if SEED_SUBSTEPS > 1
+            // Seed sub-steps on the segment from the previous point to this sample, in ray
+            // order, each a seed point of its own: the crossings are looked for between every two
+            // consecutive points, so pairs of sign changes within a slice step are not missed.
+            if (hasPrev) {
+                for (int i = 1; i < SEED_SUBSTEPS; ++i) {
+                    float ts = t - (1.0 - float(i) / float(SEED_SUBSTEPS)) * uStep / c;
+                    vec3 ps = ot + ts * dt;
+                    float fs = texture(uVolume, ps).r;
+                    mat3x4 lGs[HALO_GROUPS];
+                    SeedPoint sp;
+                    valueInfluence(fs, seedOpacityAt(ps, fs, lGs), sp.hv);
+                    positionInfluence(oWorld + ts * dWorld, sp.hp);
+                    sp.g = uAxes * gradientAt(ps);
+                    sp.cut = cutWeight(ps, o + ts * d);
+                    if (sp.cut > 0.0 && canSeed(sp.hv, sp.hp)) SEEDS(sp.hv, sp.hp, sp.g, dWorld, lGs, sp.cut, S);
+                    seedCrossing(prev, sp, dWorld, S);
+                    prev = sp;
+                }
+            }
+#endif
             if (cur.cut > 0.0 && canSeed(hv, hp)) SEEDS(hv, hp, g, dWorld, lGrad, cur.cut, S);
             if (hasPrev) seedCrossing(prev, cur, dWorld, S);
             prev = cur;
@@ -541,7 +562,7 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
                 if (cut > 0.0) SEEDS(hv, hp, g, dWorld, lGrad, cut, S);
             }
 #endif
-#if SEED_SUBSTEPS > 1
+#if SEED_SUBSTEPS > 1 && !defined(SEED_CROSSINGS)
             // More seed samples within the slice's segment (offsets (i + 0.5) / n - 0.5 of a slice
             // step; the centre is the sample above when n is odd), so thin contours are not missed
             // between slices. The first and last slice of the ray keep to their inner half, inside

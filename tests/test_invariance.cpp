@@ -240,3 +240,55 @@ TEST(EmissiveMix, HaloOrderDoesNotChangeTheFigure) {
     EXPECT_LE(cpu.maxAbs, 1e-9);
     EXPECT_GT(halos, 0.3) << "the halos are there at all";
 }
+
+// Seed sub-steps with the crossings (RenderSettings::seedSubsteps > 1): the sub-steps lie on the
+// segment before each slice sample, in ray order, and the crossings are looked for between every
+// two consecutive points, so the seed image S at Δs 0.5 with 4 sub-steps is that of Δs 0.125.
+// Before (2026-12-20), the sub-steps were extra points around each sample while the crossings were
+// looked for only between the slice samples: a pair of sign changes of the gradient along the ray
+// within one step (the CT's noise in translucent tissue) went unseen, and 4 sub-steps left S's
+// stripe measure against Δs 0.125 where it was without them (CT head, white-contour, 128^2:
+// 5.78 against 5.87/255; with them in ray order 0.64). Metric: the stripe measure of S's first
+// channel drawn as an image (1 - S over white), M 4, no tile termination (S behind opaque pixels).
+TEST(SeedSubsteps, WithTheCrossingsTheSeedsConverge) {
+    const std::string path = test::sharedData("cthead_unc/CThead.nhdr");
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << "no " << path << " (../shared/data absent)";
+    LoadOptions o;
+    o.downsample = 2;
+    auto v = std::make_shared<Volume>(loadVolume(path, o));
+    Scene s = test::sceneFor(*v, 128, 128);
+    s.volume.orientation = "LPI";
+    s.camera.setStandardView(StandardView::Anterior, v->extent(), sceneAxes(s, *v));
+    s.camera.orbit(20, 10);
+    s.camera.fitTight(v->extent(), 1.0, sceneAxes(s, *v));
+    test::applyTemplate(s, "white-contour");
+    ASSERT_TRUE(s.render.seedCrossings);
+    Renderer& r = test::renderer();
+    if (r.volume() != v.get()) r.setVolume(v);
+    RenderOptions ro;
+    ro.tileTermination = false;
+    auto seeds = [&](double ds, int substeps) {
+        Scene t = s;
+        t.haloSettings.slicesPerGeneration = 4;
+        t.render.sampleDistance = ds;
+        t.render.seedSubsteps = substeps;
+        r.render(t, 128, 128, ro);
+        const HaloBuffers b = r.readHaloBuffers();
+        Image im(128, 128);
+        for (std::size_t i = 0; i < std::size_t(128 * 128); ++i) {
+            for (int c = 0; c < 3; ++c) im.pixels[i * 4 + c] = 1.0f - b.seed[i * 4];
+            im.pixels[i * 4 + 3] = 1.0f;
+        }
+        return im;
+    };
+    const Image fine = seeds(0.125, 1), one = seeds(0.5, 1), four = seeds(0.5, 4);
+    const double without = stripeMeasure(one, fine), with = stripeMeasure(four, fine);
+    std::printf("[metric] CT head white-contour, S at ds 0.5 vs 0.125: stripe %.2f/255 with 4 seed sub-steps, "
+                "%.2f/255 with 1\n", with, without);
+    const std::string dir = test::outputDir("seed_substeps");
+    writeImage(dir + "/seeds_ds05_1.png", one);
+    writeImage(dir + "/seeds_ds05_4.png", four);
+    writeImage(dir + "/seeds_ds0125.png", fine);
+    EXPECT_GT(without, 3.0) << "the coarse seeds differ at all: " << dir;
+    EXPECT_LT(with, 0.25 * without) << dir;
+}

@@ -149,7 +149,7 @@ private:
         SeedGate gate;
         glm::dvec3 g{0};  // world gradient
     };
-    SeedPoint seedPoint(const Ray& r, int k) const;
+    SeedPoint seedPoint(const Ray& r, double t) const;  ///< the seed inputs at ray parameter t
     void seedCrossing(const Ray& r, const SeedPoint& a, const SeedPoint& b, double* S) const;
     // Generation: the field of S for every active channel, queued for the depth window.
     void generation();
@@ -307,9 +307,8 @@ void CpuFrame::seedAt(const Ray& r, const SeedGate& gate, const glm::dvec3& gDat
     }
 }
 
-// The seed inputs of slice k's sample (as rayChunk computes them), for a crossing.
-CpuFrame::SeedPoint CpuFrame::seedPoint(const Ray& r, int k) const {
-    const double t = (fs_.dmin + (k + 0.5) * fs_.step - r.d0) / r.c;
+// The seed inputs at ray parameter t (as rayChunk computes a sample's), for a crossing.
+CpuFrame::SeedPoint CpuFrame::seedPoint(const Ray& r, double t) const {
     const glm::dvec3 p = r.oTex + t * r.dTex;
     const double f = sample_(p);
     SeedPoint sp;
@@ -384,7 +383,7 @@ void CpuFrame::rayChunk(std::size_t pi, int kBegin, int kEnd) {
     const bool crossings = plan_.seedCrossings && plan_.anyHalo();
     SeedPoint prev;
     bool hasPrev = crossings && ka > r.k0;
-    if (hasPrev) prev = seedPoint(r, ka - 1);  // the last chunk's, taken again
+    if (hasPrev) prev = seedPoint(r, (fs_.dmin + (ka - 0.5) * fs_.step - r.d0) / r.c);  // the last chunk's, again
     for (int k = ka; k <= kb; ++k) {
         const double t = (fs_.dmin + (k + 0.5) * fs_.step - r.d0) / r.c;
         const glm::dvec3 p = r.oTex + t * r.dTex;
@@ -413,13 +412,24 @@ void CpuFrame::rayChunk(std::size_t pi, int kBegin, int kEnd) {
         I += glm::dvec4(rgb * w, w);
         if (plan_.anyHalo()) {
             const SeedPoint cur{seedGate(f, c.a, r.oWorld + t * r.dWorld, cutWeight(p, r.oEye + t * r.dEye)), g};
+            // With crossings, the seed sub-steps lie on the segment from the previous point to
+            // this sample, in ray order, each a seed point whose crossing with the one before
+            // is looked for (slab.frag).
+            for (int i = 1; hasPrev && i < substeps; ++i) {
+                const double ts = t - (1.0 - double(i) / substeps) * fs_.step / r.c;
+                const SeedPoint sp = seedPoint(r, ts);
+                const LabelSample lss = labels_(r.oTex + ts * r.dTex);
+                if (sp.gate.live) seedAt(r, sp.gate, sp.g, &lss, S);
+                seedCrossing(r, prev, sp, S);
+                prev = sp;
+            }
             seedAt(r, cur.gate, g, &ls, S);
             if (hasPrev) seedCrossing(r, prev, cur, S);
             prev = cur;
             hasPrev = crossings;
-            // Seed sub-samples within the slice's segment; the first and last slice of the ray
-            // keep to their inner half (docs/halo-pipeline.md).
-            for (int i = 0; i < substeps && substeps > 1; ++i) {
+            // Without crossings, seed sub-samples within the slice's segment; the first and last
+            // slice of the ray keep to their inner half (docs/halo-pipeline.md).
+            for (int i = 0; !crossings && i < substeps && substeps > 1; ++i) {
                 const double off = (i + 0.5) / substeps - 0.5;
                 if (std::fabs(off) < kSubstepCentre || (k == r.k0 && off < 0) || (k == r.k1 && off > 0)) continue;
                 const double ts = t + off * fs_.step / r.c;

@@ -59,7 +59,9 @@ struct RenderSettings {
     bool precomputedGradients = true;
     /// Seed samples per slice (1: the slice's own sample only). More find the thin contours that
     /// fall between slices, without the colour's cost of a smaller sample distance; the seed
-    /// crossings below find them for less (3 was the default before scene version 9).
+    /// crossings below find them for less (3 was the default before scene version 9). With the
+    /// crossings, the extra points lie on the segment before each slice sample and the crossings
+    /// are looked for between every two consecutive points, so n sub-steps at Δs seed as Δs / n.
     int seedSubsteps = 1;
     /// Also seed at each contour crossing between two consecutive slices: where the component
     /// of the gradient along the ray changes sign, the inputs of the seed interpolated linearly
