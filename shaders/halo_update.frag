@@ -3,9 +3,15 @@
 // profile(A_old) to profile(A_new) onto the colour (docs/halo-pipeline.md, "Update"), the
 // increases of every group's channels (HALO_GROUPS layers) together, as media mixed over the chunk.
 // Defines: HALO_GROUPS, EMI_MASK (bit j: channel j), FIELD_SCALED, PROFILE_FILTER (emissive
-// profiles box-filtered over the intensity A spans within the pixel, before and after the update).
+// profiles box-filtered over the intensity A spans within the pixel, before and after the update),
+// LAG_BLEND (the field mixed with the next generation's, FramePlan::lagBlend).
 #include "common.glsl"
 layout(binding = UNIT_FIELD) uniform HALO_IMAGE uField;
+#ifdef LAG_BLEND
+// The next generation's field, mixed in by uBlend (FramePlan::lagBlend; 0 for the last field).
+layout(binding = UNIT_FIELD_NEXT) uniform HALO_IMAGE uFieldNext;
+uniform float uBlend;
+#endif
 layout(binding = UNIT_ACCUMULATED) uniform HALO_IMAGE uAccIn;
 layout(binding = UNIT_COLOR) uniform sampler2D uColorIn;
 layout(binding = UNIT_SEED) uniform HALO_IMAGE uSeed;  // cumulative seeds: halos lie outside their objects
@@ -29,9 +35,15 @@ vec4 updatedAt(ivec2 q, int g, vec4 A) {
     // at the reference size, and no blocks where a large export magnifies the field.
     vec2 uv = ((vec2(q) + 0.5) / uFieldScale);
     vec4 field = haloSample(uField, uv / vec2(haloSize(uField)), g);
+#ifdef LAG_BLEND
+    field = mix(field, haloSample(uFieldNext, uv / vec2(haloSize(uField)), g), uBlend);
+#endif
     vec4 mask = haloSample(uSeedReduced, uv / vec2(haloSize(uSeedReduced)), g);
 #else
     vec4 field = haloFetch(uField, q, g);
+#ifdef LAG_BLEND
+    field = mix(field, haloFetch(uFieldNext, q, g), uBlend);
+#endif
     vec4 mask = haloFetch(uSeed, q, g);
 #endif
 #ifdef DEPTH_FADE

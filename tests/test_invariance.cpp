@@ -76,19 +76,21 @@ TEST(Invariance, CtHead) {
 // Stripes: the default settings (sample distance 0.5, the template's M, one seed sample a slice
 // and the seed crossings between slices) against the converged render (0.125, M = 1), on the
 // stripe measure (halo/Image.h), which thin lines cannot hide from, relative to the same pair
-// without halos. The goal is 1.5 times the no-halo pair; since the seed crossings (2026-12-17)
-// every template but white-contour, depth-and-contour and cartoon meets it on the CT head, and all
-// on the MRI. The two sharp-border templates take M = 2: their error follows the depth of a
-// chunk, M x the sample distance (cartoon on the CT head at 256^2 against a render at 1/16 voxel:
-// 21.6/255 at 0.5 x 4, 16.5 at 0.5 x 2, 16.7 at 0.25 x 4, 12.6 at 0.5 x 1, 12.3 at 0.125 x 4);
+// without halos. The goal is 1.5 times the no-halo pair; every template meets it on the MRI, and
+// all but white-contour and cartoon on the CT head and cartoon and depth-and-contour on the demo.
+// The two sharp-border templates take M = 2: their error follows the depth of a chunk, M x the
+// sample distance (cartoon on the CT head at 256^2 against a render at 1/16 voxel: 21.6/255 at
+// 0.5 x 4, 16.5 at 0.5 x 2, 16.7 at 0.25 x 4, 12.6 at 0.5 x 1, 12.3 at 0.125 x 4);
 // what is left is contour lines a little bolder than converged and speckles where the noise
 // inside the translucent face seeds a contour at one setting and not at the other. So the bounds
 // below are regression bounds per template, the largest factor measured over the three scans
 // (128^2, volumes at half resolution) plus about 10%:
-//   dark-depth-halo 1.42 (CT head), white-contour 2.70 (CT head), cyan-glow 1.60 (demo),
-//   directional-shadow 1.19 (CT head), depth-and-contour 1.80 (demo), cartoon 4.20 (CT head; 4.92
-//   before its two emissive halos were composited together, "EmissiveMix" below: demo 4.72 -> 3.82,
-//   MRI 1.19 -> 0.90).
+//   dark-depth-halo 1.13 (CT head), white-contour 2.86 (CT head), cyan-glow 1.12 (demo),
+//   directional-shadow 1.05 (demo), depth-and-contour 1.55 (demo), cartoon 3.20 (demo).
+// Since the depth window counts from the middle of a chunk, in fractions of a generation
+// (2026-12-20, docs/halo-pipeline.md), from 1.42, 2.70, 1.60, 1.19, 1.80 and 4.20 (CT head 4.20
+// -> 2.91); 4.92 for cartoon before its two emissive halos were composited together
+// ("EmissiveMix" below: demo 4.72 -> 3.82, MRI 1.19 -> 0.90).
 // With three seed samples a slice and no crossings (the defaults before) they were 2.92, 7.72,
 // 2.31, 2.08, 3.55 and 9.13.
 // Smoothed gradients (the default since scene version 5) lowered every measure on the CT head,
@@ -98,12 +100,12 @@ TEST(Invariance, CtHead) {
 namespace {
 
 double stripeFactor(const std::string& preset) {
-    if (preset == "dark-depth-halo") return 1.6;
-    if (preset == "white-contour") return 3.0;
-    if (preset == "cyan-glow") return 1.8;
-    if (preset == "directional-shadow") return 1.35;
-    if (preset == "depth-and-contour") return 2.0;
-    if (preset == "cartoon") return 4.7;
+    if (preset == "dark-depth-halo") return 1.25;
+    if (preset == "white-contour") return 3.15;
+    if (preset == "cyan-glow") return 1.25;
+    if (preset == "directional-shadow") return 1.2;
+    if (preset == "depth-and-contour") return 1.7;
+    if (preset == "cartoon") return 3.5;
     return 1.5;
 }
 constexpr double kStripeSlack = 1.0;  // 1/255 for quantisation at these sizes

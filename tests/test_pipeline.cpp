@@ -73,7 +73,10 @@ TEST(FramePlan, ChannelsChunksAndTheDepthWindow) {
     EXPECT_EQ(p.chunks, (p.setup.sliceCount + 3) / 4);
     EXPECT_EQ(p.chunkFirst(1), 4);
     EXPECT_EQ(p.chunkLast(p.chunks - 1), p.setup.sliceCount - 1);
-    EXPECT_EQ(p.lag, 2);  // 4 voxels of depth over 4 slices of 0.5 voxel
+    // 4 voxels of depth over chunks of 4 slices of 0.5 voxel, from the chunk's middle: 1.5
+    // generations, 2 whole ones mixed half and half with the next.
+    EXPECT_EQ(p.lag, 2);
+    EXPECT_DOUBLE_EQ(p.lagBlend, 0.5);
     EXPECT_EQ(p.seedSubsteps, s.render.seedSubsteps);
     EXPECT_GT(p.termination, 1.0);  // hidden structures still seed: rays never stop
 
@@ -82,6 +85,27 @@ TEST(FramePlan, ChannelsChunksAndTheDepthWindow) {
     EXPECT_FALSE(none.anyHalo());
     EXPECT_EQ(none.chunks, 1);  // the reference renderer: one pass over every slice
     EXPECT_EQ(none.lag, 0);
+    EXPECT_EQ(none.lagBlend, 0);
     EXPECT_EQ(none.seedSubsteps, 1);
     EXPECT_EQ(none.termination, s.render.earlyTermination);
+}
+
+// The depth window in generations (haloLag): L = W / D - 1/2 for chunks of depth D, waited as
+// ceil(L) whole generations and the rest as the next field's share; nothing waits for L <= 0.
+TEST(FramePlan, DepthWindowInFractionsOfAGeneration) {
+    HaloSharedSettings h;
+    h.depthWindow = 4;
+    auto check = [&](double ds, int m, int lag, double blend) {
+        const HaloLag l = haloLag(h, ds, m);
+        EXPECT_EQ(l.generations, lag) << ds << " x " << m;
+        EXPECT_NEAR(l.blend, blend, 1e-12) << ds << " x " << m;
+    };
+    check(0.125, 1, 32, 0.5);  // the converged render: 31.5 generations
+    check(0.5, 2, 4, 0.5);     // the sharp templates
+    check(0.5, 8, 1, 0.5);     // 0.5 generations: the next field's half at once
+    check(1.25, 1, 3, 0.3);    // 3.2 - 0.5 = 2.7
+    check(2.0, 4, 0, 0.0);     // 0.5 - 0.5: no wait
+    check(4.0, 4, 0, 0.0);     // below 0
+    h.depthWindow = 0;
+    check(0.5, 4, 0, 0.0);
 }

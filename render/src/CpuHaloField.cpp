@@ -61,6 +61,12 @@ std::vector<double> lowPassSeedsCpu(const std::vector<double>& seed, int w, int 
     return spreadAll(seed, w, h, passes, spread);
 }
 
+std::vector<double> mixFields(const std::vector<double>& a, const std::vector<double>& b, double t) {
+    std::vector<double> m = a;
+    for (std::size_t i = 0; i < m.size() && i < b.size(); ++i) m[i] += t * (b[i] - m[i]);
+    return m;
+}
+
 namespace cpu {
 
 // The profile of channel c at intensity t (mapProfile in shaders/common.glsl).

@@ -210,6 +210,10 @@ private:
     std::vector<glm::dvec4> color_;
     std::vector<double> seed_, acc_, field_;  // nc_ a pixel
     std::deque<std::pair<std::vector<double>, int>> pending_;  // fields waiting out the depth window, and their chunk
+    void updateOldest() {  // the oldest waiting field, mixed with the next by lagBlend (haloLag); the last alone
+        const auto& [f, chunk] = pending_.front();
+        update(pending_.size() < 2 ? f : mixFields(f, pending_[1].first, plan_.lagBlend), chunk);
+    }
     std::vector<double> reducedSeed_;
     std::array<std::vector<glm::dvec4>, kMaxHalos> profileIntegral_;  // the profile filter's tables
     int generations_ = 0;
@@ -476,7 +480,7 @@ void CpuFrame::generation() {
     // The depth window: a field waits `lag` generations, then is masked by the seeds of then.
     pending_.emplace_back(field_, generations_);  // generation g follows chunk g
     if (int(pending_.size()) > plan_.lag) {
-        update(pending_.front().first, pending_.front().second);
+        updateOldest();
         pending_.pop_front();
     }
     ++generations_;
@@ -562,7 +566,7 @@ Image CpuFrame::run(const CpuRenderOptions& options, CpuFrameBuffers* buffers) {
     }
     if (plan_.emissiveMask) {
         generation();
-        for (; !pending_.empty(); pending_.pop_front()) update(pending_.front().first, pending_.front().second);
+        for (; !pending_.empty(); pending_.pop_front()) updateOldest();
     }
     Image out = finalPass();
     if (buffers) {

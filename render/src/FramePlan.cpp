@@ -144,7 +144,9 @@ FramePlan makeFramePlan(const Scene& scene, const Volume& volume, int width, int
     const bool halos = plan.anyHalo();
     plan.M = halos ? std::max(1, scene.haloSettings.slicesPerGeneration) : std::max(1, plan.setup.sliceCount);
     plan.chunks = (plan.setup.sliceCount + plan.M - 1) / plan.M;
-    plan.lag = halos ? haloLagGenerations(scene.haloSettings, scene.render.sampleDistance, plan.M) : 0;
+    const HaloLag lag = halos ? haloLag(scene.haloSettings, scene.render.sampleDistance, plan.M) : HaloLag{};
+    plan.lag = lag.generations;
+    plan.lagBlend = lag.blend;
     plan.seedSubsteps = halos ? std::clamp(scene.render.seedSubsteps, 1, kMaxSeedSubsteps) : 1;
     plan.surfaceSubsamples = std::clamp(scene.render.surfaceSubsamples, 1, kMaxSurfaceSubsamples);
     plan.seedCrossings = halos && scene.render.seedCrossings;

@@ -203,9 +203,12 @@ double autoGradientScale(const Volume& v) {
     return 2.0 / q;
 }
 
-int haloLagGenerations(const HaloSharedSettings& s, double sampleDistance, int m) {
-    if (!(s.depthWindow > 0) || !(sampleDistance > 0) || m < 1) return 0;
-    return std::min(256, static_cast<int>(std::ceil(s.depthWindow / (sampleDistance * m) - 1e-9)));
+HaloLag haloLag(const HaloSharedSettings& s, double sampleDistance, int m) {
+    if (!(s.depthWindow > 0) || !(sampleDistance > 0) || m < 1) return {};
+    const double L = std::min(256.0, s.depthWindow / (sampleDistance * m) - 0.5);
+    if (!(L > 1e-9)) return {};
+    const int g = static_cast<int>(std::ceil(L - 1e-9));
+    return {g, std::clamp(g - L, 0.0, 1.0)};
 }
 
 bool parseOrientation(const std::string& code, glm::dmat3& out) {

@@ -44,6 +44,9 @@ Image renderCpuReference(const Volume& volume, const Scene& scene, int width, in
 std::vector<double> generateHaloFieldCpu(const std::vector<double>& seed, int w, int h,
                                          int passes, double spread);
 
+/// a + t (b - a), element by element (the depth window's mix of two fields, FramePlan::lagBlend).
+std::vector<double> mixFields(const std::vector<double>& a, const std::vector<double>& b, double t);
+
 /// A plain low-pass of the seeds with the same N passes (Figure 3 (b)): what the paper shows
 /// loses small structures. For the tests.
 std::vector<double> lowPassSeedsCpu(const std::vector<double>& seed, int w, int h, int passes,

@@ -58,7 +58,8 @@ struct FramePlan {
     bool anyDepthFade = false;  ///< some active channel's halo fades with depth (DepthFade)
     int M = 1;             ///< slices per chunk (all of them when no halo is active)
     int chunks = 0;        ///< slab passes
-    int lag = 0;           ///< generations a field waits (the depth window)
+    int lag = 0;           ///< generations a field waits (the depth window; haloLag)
+    double lagBlend = 0;   ///< how much of the next generation's field the update mixes in
     int seedSubsteps = 1;  ///< seed samples per slice
     int surfaceSubsamples = 1;  ///< RenderSettings::surfaceSubsamples, clamped
     bool seedCrossings = false;  ///< seeds also at the contour crossings between slices

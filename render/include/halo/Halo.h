@@ -127,8 +127,15 @@ constexpr int kMaxHaloGroups = kMaxHalos / kHaloGroupSize;
 /// One number per halo channel.
 using HaloValues = std::array<double, kMaxHalos>;
 
-/// The number of generations a halo field waits: the depth window over the depth of one
-/// generation (M slices of the sample distance), rounded up.
-int haloLagGenerations(const HaloSharedSettings& s, double sampleDistance, int slicesPerGeneration);
+/// How long a halo field waits, in generations. The field of generation g holds the seeds of the
+/// chunk before it, which lie on average half a chunk before that chunk's end, so the depth window
+/// W is L = W / D - 1/2 generations (D = M slices of the sample distance): the field waits
+/// `generations` = ceil(L), and the update mixes it with the next generation's by
+/// `blend` = ceil(L) - L (docs/halo-pipeline.md, "Depth window"). Nothing waits when L <= 0.
+struct HaloLag {
+    int generations = 0;
+    double blend = 0;
+};
+HaloLag haloLag(const HaloSharedSettings& s, double sampleDistance, int slicesPerGeneration);
 
 } // namespace halo

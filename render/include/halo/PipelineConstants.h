@@ -74,6 +74,7 @@ enum TextureUnit : int {
     kUnitLabelTable = 16,   ///< the label tables (FramePlan::labelTable), kLabelRows rows
     kUnitSolidField = 17,   ///< the solid labels' blurred field (solidLabelField), R32F, trilinear
     kUnitColorVolume = 18,  ///< a colour volume's colours, RGB8, trilinear
+    kUnitFieldNext = 19,    ///< the field an update mixes with the one it applies (FramePlan::lagBlend)
 };
 
 /// Clip planes a scene may have (Clipping::planes).

@@ -22,9 +22,10 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
     generated_ = generations_ = skipped_ = 0;
     tileSum_ = 0;
     limited_ = limitedGeneration(plan, fullGeneration);
-    ring_.assign(std::size_t(std::max(0, plan.lag)), TileSet{});
+    ring_.assign(std::size_t(std::max(0, plan.lag)), TileMask(std::size_t(targets.tilesX * targets.tilesY), 0));
     ringChunk_.assign(ring_.size(), 0);
     tiles_ = TileSet{};
+    tilesMask_.assign(std::size_t(targets.tilesX * targets.tilesY), 0);
     HaloValues active{}, opacity{}, spread{};
     for (int j = 0; j < kMaxHalos; ++j) {
         active[j] = plan.halos[j].active ? 1 : 0;
@@ -38,6 +39,7 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
     if (plan.anyDepthFade) defs.push_back("DEPTH_FADE");
     if (plan.field.scaleQ64 != 64) defs.push_back("FIELD_SCALED");
     if (plan.profileFilter && plan.emissiveMask) defs.push_back("PROFILE_FILTER");
+    if (plan.lagBlend > 0 && plan.lag > 0) defs.push_back("LAG_BLEND");
     update_ = ctx.shaders.program("fullscreen.vert", "halo_update.frag", defs);
     updateTiles_ = limited_ ? ctx.shaders.program("tiles.vert", "halo_update.frag", defs) : 0;
     for (GLuint prog : {update_, updateTiles_}) {
@@ -128,15 +130,17 @@ void HaloPasses::copyRects(GLuint from, GLuint to, const std::vector<ScreenRect>
 // `tiles` null: the whole rectangle, ping-pong. Otherwise only those tiles: A into the other
 // image and copied back (the profile filter reads A's neighbours as they were), the colour in
 // place (each pixel reads and writes only its own texel, after a barrier).
-void HaloPasses::apply(GLuint field, const TileSet* tiles, int chunk) {
+void HaloPasses::apply(GLuint field, GLuint next, const TileSet* tiles, int chunk) {
     FrameTargets& t = *targets_;
-    if (tiles && tiles->rects.empty()) return;  // a skipped generation: its field is the last one
+    if (tiles && tiles->rects.empty()) return;  // skipped generations: the fields are the last ones
+    const Uniforms u{tiles ? updateTiles_ : update_};
     if (plan_->anyDepthFade) {
-        const Uniforms u{tiles ? updateTiles_ : update_};
         u.v4s("uFade", perGroup(plan_->depthFadeStrengths(chunk), plan_->groups));
         u.v4s("uFarMix", perGroup(plan_->depthFadeColorMixes(chunk), plan_->groups));
     }
+    if (plan_->lagBlend > 0) u.f("uBlend", next ? float(plan_->lagBlend) : 0.0f);
     glBindTextureUnit(kUnitField, field);
+    glBindTextureUnit(kUnitFieldNext, next ? next : field);
     glBindTextureUnit(kUnitAccumulated, t.acc[t.ai].id());
     glBindTextureUnit(kUnitColor, t.color[t.ci].id());
     glBindTextureUnit(kUnitSeed, t.seed.id());
@@ -157,12 +161,26 @@ void HaloPasses::apply(GLuint field, const TileSet* tiles, int chunk) {
     ctx_->mark(&StageTimes::update);
 }
 
-TileSet HaloPasses::grownTiles(int reach) const {
+TileMask HaloPasses::grownTiles(int reach) const {
     const FrameTargets& t = *targets_;
-    std::vector<std::uint8_t> marked(dirty_.size());
+    TileMask marked(dirty_.size());
     for (std::size_t i = 0; i < dirty_.size(); ++i) marked[i] = dirty_[i] != 0;
     const int grow = (reach + kGenerationTile - 1) / kGenerationTile;
-    return tileRuns(dilateTiles(marked, t.tilesX, t.tilesY, grow), t.tilesX, t.tilesY, t.width(), t.height());
+    return dilateTiles(marked, t.tilesX, t.tilesY, grow);
+}
+
+TileSet HaloPasses::tileSet(const TileMask& mask) const {
+    const FrameTargets& t = *targets_;
+    return tileRuns(mask, t.tilesX, t.tilesY, t.width(), t.height());
+}
+
+// A field mixed with the next one changes A only where either changed: outside both tile sets
+// the two fields equal the two applied last time, and S only grew (docs/halo-pipeline.md).
+TileSet HaloPasses::updateTiles(int slot, const TileMask* next) const {
+    TileMask m = ring_[std::size_t(slot)];
+    if (next)
+        for (std::size_t i = 0; i < m.size(); ++i) m[i] |= (*next)[i];
+    return tileSet(m);
 }
 
 bool HaloPasses::buildTiles() {
@@ -173,6 +191,7 @@ bool HaloPasses::buildTiles() {
     glGetNamedBufferSubData(t.dirtyTiles.id(), 0, GLsizeiptr(sizeof(std::uint32_t)) * n, dirty_.data());
     glClearNamedBufferData(t.dirtyTiles.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
     tiles_ = TileSet{};
+    std::fill(tilesMask_.begin(), tilesMask_.end(), 0);
     if (std::none_of(dirty_.begin(), dirty_.end(), [](std::uint32_t d) { return d != 0; })) return false;
     // A seed that changed at a pixel changes H0 within 1 pixel and H_i within 1 + the steps of
     // passes 1..i (2^(N-1), ..., 2^(N-i)), so H_N within 2^N pixels: pass i redraws the tiles
@@ -185,12 +204,13 @@ bool HaloPasses::buildTiles() {
     for (int i = 0; i <= passes; ++i) {
         if (i > 0) reach += 1 << (passes - i);
         const int grow = (reach + kGenerationTile - 1) / kGenerationTile;
-        if (grow != lastGrow) set = grownTiles(reach);  // passes of the same reach in tiles share it
+        if (grow != lastGrow) set = tileSet(grownTiles(reach));  // passes of the same reach in tiles share it
         lastGrow = grow;
         genDraw_[std::size_t(i)].upload(set);
     }
     tileSum_ += double(set.tiles) / n;
-    tiles_ = (reach + 1 + kGenerationTile - 1) / kGenerationTile == lastGrow ? set : grownTiles(reach + 1);
+    tilesMask_ = grownTiles(reach + 1);
+    tiles_ = (reach + 1 + kGenerationTile - 1) / kGenerationTile == lastGrow ? set : tileSet(tilesMask_);
     return true;
 }
 
@@ -210,17 +230,29 @@ void HaloPasses::generation() {
     ctx_->mark(&StageTimes::generation);
     const int lag = plan_->lag;
     if (lag == 0) {
-        apply(field, limited_ ? &tiles_ : nullptr, generated_);
+        apply(field, 0, limited_ ? &tiles_ : nullptr, generated_);
     } else {
-        // The ring: slot g % lag holds the field of generation g until generation g + lag (a
-        // limited generation's only over its tiles, with their list).
-        const int slot = generated_ % lag;
-        if (generated_ >= lag)
-            apply(t.pending[slot].id(), limited_ ? &ring_[std::size_t(slot)] : nullptr, ringChunk_[std::size_t(slot)]);
+        // The ring: slot g % lag holds the field of generation g until generation g + lag, when
+        // it is applied mixed with generation g + 1's (the next slot's; with one slot, the field
+        // just made). A limited generation writes a slot only where the field can differ from
+        // the one it replaces, and keeps the list of its own tiles.
+        const int slot = generated_ % lag, nextSlot = (generated_ + 1) % lag;
+        const bool blend = plan_->lagBlend > 0;
+        if (generated_ >= lag) {
+            const GLuint next = !blend ? 0 : lag > 1 ? t.pending[nextSlot].id() : field;
+            const TileMask* nextTiles = !blend ? nullptr : lag > 1 ? &ring_[std::size_t(nextSlot)] : &tilesMask_;
+            const TileSet drawn = limited_ ? updateTiles(slot, nextTiles) : TileSet{};
+            apply(t.pending[slot].id(), next, limited_ ? &drawn : nullptr, ringChunk_[std::size_t(slot)]);
+        }
         ringChunk_[std::size_t(slot)] = generated_;
         if (limited_) {
-            copyRects(field, t.pending[slot].id(), tiles_.rects);
-            ring_[std::size_t(slot)] = tiles_;
+            // Mixed, a slot must hold its whole field: it differs from the one it replaces
+            // (generation g - lag) within the tiles of generations g - lag + 1 .. g.
+            TileMask written = tilesMask_;
+            for (int s = 0; blend && s < lag; ++s)
+                for (std::size_t i = 0; s != slot && i < written.size(); ++i) written[i] |= ring_[std::size_t(s)][i];
+            copyRects(field, t.pending[slot].id(), tileSet(written).rects);
+            ring_[std::size_t(slot)] = tilesMask_;
         } else {
             glCopyImageSubData(field, t.haloTarget(), 0, 0, 0, 0, t.pending[slot].id(), t.haloTarget(), 0, 0, 0, 0,
                                layout.width, layout.height, t.groups());
@@ -254,8 +286,12 @@ void HaloPasses::finish() {
     if (!plan_->emissiveMask) return;
     generation();
     const int lag = plan_->lag;
-    for (int g = std::max(0, generated_ - lag); lag > 0 && g < generated_; ++g)
-        apply(targets_->pending[g % lag].id(), limited_ ? &ring_[std::size_t(g % lag)] : nullptr, g);
+    for (int g = std::max(0, generated_ - lag); lag > 0 && g < generated_; ++g) {
+        const bool mixed = plan_->lagBlend > 0 && g + 1 < generated_;  // the last alone
+        const int slot = g % lag, nextSlot = (g + 1) % lag;
+        const TileSet drawn = limited_ ? updateTiles(slot, mixed ? &ring_[std::size_t(nextSlot)] : nullptr) : TileSet{};
+        apply(targets_->pending[slot].id(), mixed ? targets_->pending[nextSlot].id() : 0, limited_ ? &drawn : nullptr, g);
+    }
 }
 
 int HaloPasses::skippedGenerations() const {

@@ -58,8 +58,12 @@ public:
                            const std::vector<glm::vec4>& spread, const std::vector<TileDraw>* tiles = nullptr);
 
 private:
-    /// Applies `field`, generated after chunk `chunk` (its depth fade), over `tiles` (null: all).
-    void apply(GLuint field, const TileSet* tiles, int chunk);
+    /// Applies `field`, generated after chunk `chunk` (its depth fade), mixed with the next
+    /// generation's field `next` by the plan's lagBlend (0: alone), over `tiles` (null: all).
+    void apply(GLuint field, GLuint next, const TileSet* tiles, int chunk);
+    /// The tiles an update draws, limited: those of a waiting field's generation (ring slot
+    /// `slot`), with those of the field it is mixed with (`next`, null: alone).
+    TileSet updateTiles(int slot, const TileMask* next) const;
     void copyRects(GLuint from, GLuint to, const std::vector<ScreenRect>& rects) const;
     GLuint fullGeneration(bool scaled);
     /// The dirty tiles since the last generation, grown for each pass by how far its image can
@@ -67,7 +71,8 @@ private:
     /// Clears the marks.
     bool buildTiles();
     /// The dirty tiles grown by `reach` pixels.
-    TileSet grownTiles(int reach) const;
+    TileMask grownTiles(int reach) const;
+    TileSet tileSet(const TileMask& mask) const;
 
     PassContext* ctx_ = nullptr;
     FrameTargets* targets_ = nullptr;
@@ -83,7 +88,8 @@ private:
     TileDraw updateDraw_;
     std::vector<std::uint32_t> dirty_;
     TileSet tiles_;               ///< where the last limited generation's update draws
-    std::vector<TileSet> ring_;   ///< the tiles of the fields waiting in the depth window
+    TileMask tilesMask_;          ///< the same tiles as a mask
+    std::vector<TileMask> ring_;  ///< the tiles of the fields waiting in the depth window
     std::vector<int> ringChunk_;  ///< and the chunk each was generated after
 };
 

@@ -25,6 +25,9 @@ struct TileSet {
     bool empty() const { return tiles == 0; }
 };
 
+/// Tiles marked (1) or not (0), tilesX x tilesY, row by row.
+using TileMask = std::vector<std::uint8_t>;
+
 /// The tiles within `grow` tiles (a square) of one marked in `mask` (tilesX x tilesY, row by
 /// row), along the rows and then along the columns. Its complement of the complement is the
 /// erosion: the tiles whose every neighbour within `grow` is marked (the frame's edge counting
