@@ -10,6 +10,15 @@ using namespace halo;
 
 namespace {
 
+// A shared scan at half resolution (the tests' size), or null where ../shared/data lacks it.
+std::shared_ptr<Volume> halfResolutionScan(const std::string& rel) {
+    const std::string path = test::sharedData(rel);
+    if (!std::filesystem::exists(path)) return nullptr;
+    LoadOptions o;
+    o.downsample = 2;
+    return std::make_shared<Volume>(loadVolume(path, o));
+}
+
 // The volume rendering itself changes with the sample distance (measured: RMSE 0.008 to 0.011
 // without halos between 0.25 and 1 on these scenes); the bound for halos is that plus what the
 // halos may add. M changes only the depth at which halos take effect.
@@ -63,11 +72,8 @@ TEST(Invariance, Demo) {
 }
 
 TEST(Invariance, CtHead) {
-    const std::string path = test::sharedData("cthead_unc/CThead.nhdr");
-    if (!std::filesystem::exists(path)) GTEST_SKIP() << "no " << path << " (../shared/data absent)";
-    LoadOptions o;
-    o.downsample = 2;
-    auto v = std::make_shared<Volume>(loadVolume(path, o));
+    auto v = halfResolutionScan("cthead_unc/CThead.nhdr");
+    if (!v) GTEST_SKIP() << "no " << test::sharedData("cthead_unc/CThead.nhdr") << " (../shared/data absent)";
     for (const char* p : {"dark-depth-halo", "directional-shadow"}) checkInvariance(v, "cthead", p);
 }
 
@@ -153,20 +159,14 @@ TEST(Stripes, Demo) {
 }
 
 TEST(Stripes, CtHead) {
-    const std::string path = test::sharedData("cthead_unc/CThead.nhdr");
-    if (!std::filesystem::exists(path)) GTEST_SKIP() << "no " << path << " (../shared/data absent)";
-    LoadOptions o;
-    o.downsample = 2;
-    auto v = std::make_shared<Volume>(loadVolume(path, o));
+    auto v = halfResolutionScan("cthead_unc/CThead.nhdr");
+    if (!v) GTEST_SKIP() << "no " << test::sharedData("cthead_unc/CThead.nhdr") << " (../shared/data absent)";
     checkStripes(v, "cthead", "LPI", kStripePresets);
 }
 
 TEST(Stripes, MriWithSkull) {
-    const std::string path = test::sharedData("nifti_ch2/ch2.nii.gz");
-    if (!std::filesystem::exists(path)) GTEST_SKIP() << "no " << path << " (../shared/data absent)";
-    LoadOptions o;
-    o.downsample = 2;
-    auto v = std::make_shared<Volume>(loadVolume(path, o));
+    auto v = halfResolutionScan("nifti_ch2/ch2.nii.gz");
+    if (!v) GTEST_SKIP() << "no " << test::sharedData("nifti_ch2/ch2.nii.gz") << " (../shared/data absent)";
     checkStripes(v, "mri", "", kStripePresets);
 }
 
@@ -253,11 +253,8 @@ TEST(EmissiveMix, HaloOrderDoesNotChangeTheFigure) {
 // 5.78 against 5.87/255; with them in ray order 0.64). Metric: the stripe measure of S's first
 // channel drawn as an image (1 - S over white), M 4, no tile termination (S behind opaque pixels).
 TEST(SeedSubsteps, WithTheCrossingsTheSeedsConverge) {
-    const std::string path = test::sharedData("cthead_unc/CThead.nhdr");
-    if (!std::filesystem::exists(path)) GTEST_SKIP() << "no " << path << " (../shared/data absent)";
-    LoadOptions o;
-    o.downsample = 2;
-    auto v = std::make_shared<Volume>(loadVolume(path, o));
+    auto v = halfResolutionScan("cthead_unc/CThead.nhdr");
+    if (!v) GTEST_SKIP() << "no " << test::sharedData("cthead_unc/CThead.nhdr") << " (../shared/data absent)";
     Scene s = test::sceneFor(*v, 128, 128);
     s.volume.orientation = "LPI";
     s.camera.setStandardView(StandardView::Anterior, v->extent(), sceneAxes(s, *v));
