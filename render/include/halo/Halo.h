@@ -103,8 +103,8 @@ constexpr int kDefaultReferenceSize = 512;
 struct HaloSharedSettings {
     int slicesPerGeneration = 4;  ///< M
     int spreadingPasses = 4;      ///< N
-    /// Depth (voxels) a seeding structure must end by before its halo shows; see
-    /// CpuReference.cpp. 0 applies each halo field at once.
+    /// Depth (voxels) a seeding structure must end by before its halo shows, counted from the
+    /// middle of the chunk that seeded it (haloLag). 0 applies each halo field at once.
     double depthWindow = 4.0;
     /// Generate the halo field at half the frame's resolution (box-averaged seeds, one spreading
     /// pass fewer, read back bilinearly): about a quarter of the generation cost.
