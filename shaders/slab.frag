@@ -373,6 +373,20 @@ float seedOpacityAt(vec3 p, float f, out mat3x4 lGrad[HALO_GROUPS]) {
     return tfa;
 }
 
+#if defined(HALOS) && defined(SEED_CROSSINGS)
+// The seed inputs at texture point p (world point pWorld, eye point pEye) of a point that seeds
+// without being composited: the last chunk's sample, a seed sub-step. lGrad as in classifiedAt.
+SeedPoint seedPointAt(vec3 p, vec3 pWorld, vec3 pEye, out mat3x4 lGrad[HALO_GROUPS]) {
+    SeedPoint s;
+    float f = texture(uVolume, p).r;
+    valueInfluence(f, seedOpacityAt(p, f, lGrad), s.hv);
+    positionInfluence(pWorld, s.hp);
+    s.g = uAxes * gradientAt(p);
+    s.cut = cutWeight(p, pEye);
+    return s;
+}
+#endif
+
 // A sample's colour: tf (classified, labels applied) shaded with the normal of the world
 // gradient g (a solid label's own where solidShow > 0), tinted by the occlusive halos
 // (rgb * occKeep + occAdd).
@@ -459,13 +473,8 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
     bool hasPrev = ka > kFirst;
     if (hasPrev) {
         float t = (uDmin + (float(ka - 1) + 0.5) * uStep - d0) / c;
-        vec3 p = ot + t * dt;
-        float f = texture(uVolume, p).r;
         mat3x4 lG[HALO_GROUPS];
-        valueInfluence(f, seedOpacityAt(p, f, lG), prev.hv);
-        positionInfluence(oWorld + t * dWorld, prev.hp);
-        prev.g = uAxes * gradientAt(p);
-        prev.cut = cutWeight(p, o + t * d);
+        prev = seedPointAt(ot + t * dt, oWorld + t * dWorld, o + t * d, lG);
     }
 #endif
     // do-while: llvmpipe runs a for loop's body once more with every pixel masked off before it
@@ -538,14 +547,8 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
             if (hasPrev) {
                 for (int i = 1; i < SEED_SUBSTEPS; ++i) {
                     float ts = t - (1.0 - float(i) / float(SEED_SUBSTEPS)) * uStep / c;
-                    vec3 ps = ot + ts * dt;
-                    float fs = texture(uVolume, ps).r;
                     mat3x4 lGs[HALO_GROUPS];
-                    SeedPoint sp;
-                    valueInfluence(fs, seedOpacityAt(ps, fs, lGs), sp.hv);
-                    positionInfluence(oWorld + ts * dWorld, sp.hp);
-                    sp.g = uAxes * gradientAt(ps);
-                    sp.cut = cutWeight(ps, o + ts * d);
+                    SeedPoint sp = seedPointAt(ot + ts * dt, oWorld + ts * dWorld, o + ts * d, lGs);
                     if (sp.cut > 0.0 && canSeed(sp.hv, sp.hp)) SEEDS(sp.hv, sp.hp, sp.g, dWorld, lGs, sp.cut, S);
                     seedCrossing(prev, sp, dWorld, S);
                     prev = sp;

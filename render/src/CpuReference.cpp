@@ -149,7 +149,7 @@ private:
         SeedGate gate;
         glm::dvec3 g{0};  // world gradient
     };
-    SeedPoint seedPoint(const Ray& r, double t) const;  ///< the seed inputs at ray parameter t
+    SeedPoint seedPoint(const Ray& r, double t, LabelSample* ls = nullptr) const;
     void seedCrossing(const Ray& r, const SeedPoint& a, const SeedPoint& b, double* S) const;
     // Generation: the field of S for every active channel, queued for the depth window.
     void generation();
@@ -311,12 +311,14 @@ void CpuFrame::seedAt(const Ray& r, const SeedGate& gate, const glm::dvec3& gDat
     }
 }
 
-// The seed inputs at ray parameter t (as rayChunk computes a sample's), for a crossing.
-CpuFrame::SeedPoint CpuFrame::seedPoint(const Ray& r, double t) const {
+// The seed inputs at ray parameter t (as rayChunk computes a sample's), its labels into *ls.
+CpuFrame::SeedPoint CpuFrame::seedPoint(const Ray& r, double t, LabelSample* ls) const {
     const glm::dvec3 p = r.oTex + t * r.dTex;
     const double f = sample_(p);
+    const LabelSample l = labels_(p);
     SeedPoint sp;
-    sp.gate = seedGate(f, labelled(scene_.transferFunction.evaluate(f), labels_(p)).a, r.oWorld + t * r.dWorld,
+    if (ls) *ls = l;
+    sp.gate = seedGate(f, labelled(scene_.transferFunction.evaluate(f), l).a, r.oWorld + t * r.dWorld,
                        cutWeight(p, r.oEye + t * r.dEye));
     sp.g = gradientAt(p);
     return sp;
@@ -416,13 +418,12 @@ void CpuFrame::rayChunk(std::size_t pi, int kBegin, int kEnd) {
         I += glm::dvec4(rgb * w, w);
         if (plan_.anyHalo()) {
             const SeedPoint cur{seedGate(f, c.a, r.oWorld + t * r.dWorld, cutWeight(p, r.oEye + t * r.dEye)), g};
-            // With crossings, the seed sub-steps lie on the segment from the previous point to
-            // this sample, in ray order, each a seed point whose crossing with the one before
-            // is looked for (slab.frag).
+            // With crossings, seed sub-steps on the segment from the previous point to this
+            // sample, in ray order, with the crossing between every two points (slab.frag).
             for (int i = 1; hasPrev && i < substeps; ++i) {
                 const double ts = t - (1.0 - double(i) / substeps) * fs_.step / r.c;
-                const SeedPoint sp = seedPoint(r, ts);
-                const LabelSample lss = labels_(r.oTex + ts * r.dTex);
+                LabelSample lss;
+                const SeedPoint sp = seedPoint(r, ts, &lss);
                 if (sp.gate.live) seedAt(r, sp.gate, sp.g, &lss, S);
                 seedCrossing(r, prev, sp, S);
                 prev = sp;
@@ -431,8 +432,7 @@ void CpuFrame::rayChunk(std::size_t pi, int kBegin, int kEnd) {
             if (hasPrev) seedCrossing(r, prev, cur, S);
             prev = cur;
             hasPrev = crossings;
-            // Without crossings, seed sub-samples within the slice's segment; the first and last
-            // slice of the ray keep to their inner half (docs/halo-pipeline.md).
+            // Without crossings, seed sub-samples around the sample, inside the ray's segment.
             for (int i = 0; !crossings && i < substeps && substeps > 1; ++i) {
                 const double off = (i + 0.5) / substeps - 0.5;
                 if (std::fabs(off) < kSubstepCentre || (k == r.k0 && off < 0) || (k == r.k1 && off > 0)) continue;

@@ -176,11 +176,14 @@ TileSet HaloPasses::tileSet(const TileMask& mask) const {
 
 // A field mixed with the next one changes A only where either changed: outside both tile sets
 // the two fields equal the two applied last time, and S only grew (docs/halo-pipeline.md).
-TileSet HaloPasses::updateTiles(int slot, const TileMask* next) const {
-    TileMask m = ring_[std::size_t(slot)];
-    if (next)
-        for (std::size_t i = 0; i < m.size(); ++i) m[i] |= (*next)[i];
-    return tileSet(m);
+void HaloPasses::applySlot(int slot, GLuint next, const TileMask* nextTiles, int chunk) {
+    TileSet drawn;
+    if (limited_) {
+        TileMask m = ring_[std::size_t(slot)];
+        if (nextTiles) markAlso(m, *nextTiles);
+        drawn = tileSet(m);
+    }
+    apply(targets_->pending[std::size_t(slot)].id(), next, limited_ ? &drawn : nullptr, chunk);
 }
 
 bool HaloPasses::buildTiles() {
@@ -239,10 +242,9 @@ void HaloPasses::generation() {
         const int slot = generated_ % lag, nextSlot = (generated_ + 1) % lag;
         const bool blend = plan_->lagBlend > 0;
         if (generated_ >= lag) {
-            const GLuint next = !blend ? 0 : lag > 1 ? t.pending[nextSlot].id() : field;
-            const TileMask* nextTiles = !blend ? nullptr : lag > 1 ? &ring_[std::size_t(nextSlot)] : &tilesMask_;
-            const TileSet drawn = limited_ ? updateTiles(slot, nextTiles) : TileSet{};
-            apply(t.pending[slot].id(), next, limited_ ? &drawn : nullptr, ringChunk_[std::size_t(slot)]);
+            if (!blend) applySlot(slot, 0, nullptr, ringChunk_[std::size_t(slot)]);
+            else if (lag > 1) applySlot(slot, t.pending[nextSlot].id(), &ring_[std::size_t(nextSlot)], ringChunk_[std::size_t(slot)]);
+            else applySlot(slot, field, &tilesMask_, ringChunk_[std::size_t(slot)]);
         }
         ringChunk_[std::size_t(slot)] = generated_;
         if (limited_) {
@@ -250,8 +252,8 @@ void HaloPasses::generation() {
             // (generation g - lag) within the tiles of generations g - lag + 1 .. g.
             TileMask written = tilesMask_;
             for (int s = 0; blend && s < lag; ++s)
-                for (std::size_t i = 0; s != slot && i < written.size(); ++i) written[i] |= ring_[std::size_t(s)][i];
-            copyRects(field, t.pending[slot].id(), tileSet(written).rects);
+                if (s != slot) markAlso(written, ring_[std::size_t(s)]);
+            copyRects(field, t.pending[slot].id(), blend ? tileSet(written).rects : tiles_.rects);
             ring_[std::size_t(slot)] = tilesMask_;
         } else {
             glCopyImageSubData(field, t.haloTarget(), 0, 0, 0, 0, t.pending[slot].id(), t.haloTarget(), 0, 0, 0, 0,
@@ -288,9 +290,9 @@ void HaloPasses::finish() {
     const int lag = plan_->lag;
     for (int g = std::max(0, generated_ - lag); lag > 0 && g < generated_; ++g) {
         const bool mixed = plan_->lagBlend > 0 && g + 1 < generated_;  // the last alone
-        const int slot = g % lag, nextSlot = (g + 1) % lag;
-        const TileSet drawn = limited_ ? updateTiles(slot, mixed ? &ring_[std::size_t(nextSlot)] : nullptr) : TileSet{};
-        apply(targets_->pending[slot].id(), mixed ? targets_->pending[nextSlot].id() : 0, limited_ ? &drawn : nullptr, g);
+        const int nextSlot = (g + 1) % lag;
+        if (mixed) applySlot(g % lag, targets_->pending[nextSlot].id(), &ring_[std::size_t(nextSlot)], g);
+        else applySlot(g % lag, 0, nullptr, g);
     }
 }
 

@@ -61,9 +61,9 @@ private:
     /// Applies `field`, generated after chunk `chunk` (its depth fade), mixed with the next
     /// generation's field `next` by the plan's lagBlend (0: alone), over `tiles` (null: all).
     void apply(GLuint field, GLuint next, const TileSet* tiles, int chunk);
-    /// The tiles an update draws, limited: those of a waiting field's generation (ring slot
-    /// `slot`), with those of the field it is mixed with (`next`, null: alone).
-    TileSet updateTiles(int slot, const TileMask* next) const;
+    /// Applies the field waiting in ring slot `slot`, mixed with `next` (0: alone); limited,
+    /// over the slot's tiles and `nextTiles`, those of `next`.
+    void applySlot(int slot, GLuint next, const TileMask* nextTiles, int chunk);
     void copyRects(GLuint from, GLuint to, const std::vector<ScreenRect>& rects) const;
     GLuint fullGeneration(bool scaled);
     /// The dirty tiles since the last generation, grown for each pass by how far its image can

@@ -28,6 +28,11 @@ struct TileSet {
 /// Tiles marked (1) or not (0), tilesX x tilesY, row by row.
 using TileMask = std::vector<std::uint8_t>;
 
+/// Marks in `mask` also the tiles marked in `other` (the same size).
+inline void markAlso(TileMask& mask, const TileMask& other) {
+    for (std::size_t i = 0; i < mask.size() && i < other.size(); ++i) mask[i] |= other[i];
+}
+
 /// The tiles within `grow` tiles (a square) of one marked in `mask` (tilesX x tilesY, row by
 /// row), along the rows and then along the columns. Its complement of the complement is the
 /// erosion: the tiles whose every neighbour within `grow` is marked (the frame's edge counting
