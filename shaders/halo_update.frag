@@ -4,11 +4,12 @@
 // increases of every group's channels (HALO_GROUPS layers) together, as media mixed over the chunk.
 // Defines: HALO_GROUPS, EMI_MASK (bit j: channel j), FIELD_SCALED, PROFILE_FILTER (emissive
 // profiles box-filtered over the intensity A spans within the pixel, before and after the update),
-// LAG_BLEND (the field mixed with the next generation's, FramePlan::lagBlend).
+// LAG_BLEND (the field whole plus a share of the next generation's increase, FramePlan::lagBlend).
 #include "common.glsl"
 layout(binding = UNIT_FIELD) uniform HALO_IMAGE uField;
 #ifdef LAG_BLEND
-// The next generation's field, mixed in by uBlend (FramePlan::lagBlend; 0 for the last field).
+// The next generation's field: uBlend of its increase over the due field is added (mixFields in
+// the CPU reference; FramePlan::lagBlend, 0 for the last field).
 layout(binding = UNIT_FIELD_NEXT) uniform HALO_IMAGE uFieldNext;
 uniform float uBlend;
 #endif
@@ -36,13 +37,13 @@ vec4 updatedAt(ivec2 q, int g, vec4 A) {
     vec2 uv = ((vec2(q) + 0.5) / uFieldScale);
     vec4 field = haloSample(uField, uv / vec2(haloSize(uField)), g);
 #ifdef LAG_BLEND
-    field = mix(field, haloSample(uFieldNext, uv / vec2(haloSize(uField)), g), uBlend);
+    field += uBlend * max(haloSample(uFieldNext, uv / vec2(haloSize(uField)), g) - field, vec4(0.0));
 #endif
     vec4 mask = haloSample(uSeedReduced, uv / vec2(haloSize(uSeedReduced)), g);
 #else
     vec4 field = haloFetch(uField, q, g);
 #ifdef LAG_BLEND
-    field = mix(field, haloFetch(uFieldNext, q, g), uBlend);
+    field += uBlend * max(haloFetch(uFieldNext, q, g) - field, vec4(0.0));
 #endif
     vec4 mask = haloFetch(uSeed, q, g);
 #endif

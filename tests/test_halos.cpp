@@ -364,6 +364,21 @@ TEST(HaloGeneration, Figure3GradientSpreadingGivesEqualWidths) {
     EXPECT_GT(haloWidth(hs, 2, 0.1) - haloWidth(hs, 0, 0.1), 3.0);
 }
 
+// The depth window's mix (FramePlan::lagBlend): the field that is due counts whole, and the next
+// one adds its share of its increase only. A linear mix halved a field that one generation held
+// and the next did not (an edge the seeds passed through), so the running max never got it whole.
+TEST(HaloGeneration, DepthWindowMixKeepsTheDueFieldWhole) {
+    const std::vector<double> due = {0.8, 0.2, 0.5, 0.0}, next = {0.2, 0.6, 0.5, 1.0};
+    const auto m = mixFields(due, next, 0.5);
+    ASSERT_EQ(m.size(), due.size());
+    EXPECT_DOUBLE_EQ(m[0], 0.8);  // gone in the next field: kept whole (a linear mix gave 0.5)
+    EXPECT_DOUBLE_EQ(m[1], 0.4);  // grows: half its increase
+    EXPECT_DOUBLE_EQ(m[2], 0.5);
+    EXPECT_DOUBLE_EQ(m[3], 0.5);
+    EXPECT_EQ(mixFields(due, next, 0.0), due);
+    EXPECT_DOUBLE_EQ(mixFields(due, next, 1.0)[1], 0.6);
+}
+
 // Effective halo width: the field summed along the line from a disk's edge outwards (px).
 double effectiveWidth(const std::vector<double>& f, int d) {
     double sum = 0;

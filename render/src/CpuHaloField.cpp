@@ -63,7 +63,7 @@ std::vector<double> lowPassSeedsCpu(const std::vector<double>& seed, int w, int 
 
 std::vector<double> mixFields(const std::vector<double>& a, const std::vector<double>& b, double t) {
     std::vector<double> m = a;
-    for (std::size_t i = 0; i < m.size() && i < b.size(); ++i) m[i] += t * (b[i] - m[i]);
+    for (std::size_t i = 0; i < m.size() && i < b.size(); ++i) m[i] += t * std::max(0.0, b[i] - m[i]);
     return m;
 }
 

@@ -44,7 +44,9 @@ Image renderCpuReference(const Volume& volume, const Scene& scene, int width, in
 std::vector<double> generateHaloFieldCpu(const std::vector<double>& seed, int w, int h,
                                          int passes, double spread);
 
-/// a + t (b - a), element by element (the depth window's mix of two fields, FramePlan::lagBlend).
+/// a + t max(0, b - a), element by element: the depth window's mix of a field that is due with
+/// the next one, a fraction t due (FramePlan::lagBlend). Only the next field's increase is mixed
+/// in: the field that is due counts in full, so the running max keeps every field whole.
 std::vector<double> mixFields(const std::vector<double>& a, const std::vector<double>& b, double t);
 
 /// A plain low-pass of the seeds with the same N passes (Figure 3 (b)): what the paper shows
