@@ -82,36 +82,29 @@ TEST(Invariance, CtHead) {
 // Stripes: the default settings (sample distance 0.5, the template's M, one seed sample a slice
 // and the seed crossings between slices) against the converged render (0.125, M = 1), on the
 // stripe measure (halo/Image.h), which thin lines cannot hide from, relative to the same pair
-// without halos. The goal is 1.5 times the no-halo pair; every template meets it on the MRI, and
-// all but white-contour and cartoon on the CT head and cartoon and depth-and-contour on the demo.
-// The two sharp-border templates take M = 2: their error follows the depth of a chunk, M x the
-// sample distance (cartoon on the CT head at 256^2 against a render at 1/16 voxel: 21.6/255 at
-// 0.5 x 4, 16.5 at 0.5 x 2, 16.7 at 0.25 x 4, 12.6 at 0.5 x 1, 12.3 at 0.125 x 4);
-// what is left is contour lines a little bolder than converged and speckles where the noise
-// inside the translucent face seeds a contour at one setting and not at the other. So the bounds
-// below are regression bounds per template, the largest factor measured over the three scans
-// (128^2, volumes at half resolution) plus about 10%:
-//   dark-depth-halo 1.13 (CT head), white-contour 2.86 (CT head), cyan-glow 1.12 (demo),
-//   directional-shadow 1.05 (demo), depth-and-contour 1.55 (demo), cartoon 3.20 (demo).
-// Since the depth window counts from the middle of a chunk, in fractions of a generation
-// (2026-12-20, docs/halo-pipeline.md), from 1.42, 2.70, 1.60, 1.19, 1.80 and 4.20 (CT head 4.20
-// -> 2.91); 4.92 for cartoon before its two emissive halos were composited together
-// ("EmissiveMix" below: demo 4.72 -> 3.82, MRI 1.19 -> 0.90).
-// With three seed samples a slice and no crossings (the defaults before) they were 2.92, 7.72,
-// 2.31, 2.08, 3.55 and 9.13.
-// Smoothed gradients (the default since scene version 5) lowered every measure on the CT head,
-// the no-halo pair most (9.92 -> 4.56/255; white-contour 44.1 -> 39.3, dark-depth-halo
-// 18.1 -> 12.7, directional-shadow 15.1 -> 9.7), so the factors over that pair rose while the
-// images came closer to their converged renders. Before: 3.03, 5.85, 2.06, 1.57, 4.89, 9.36.
+// without halos. The goal is 1.5 times the no-halo pair, and every template meets it on the CT
+// head and the MRI, and all but cartoon on the demo (128^2, volumes at half resolution; measured
+// 2026-12-20, factors demo / CT head / MRI):
+//   dark-depth-halo 1.09 / 1.02 / 0.99, white-contour 1.16 / 1.28 / 1.08,
+//   cyan-glow 1.21 / 0.96 / 1.00, directional-shadow 1.03 / 1.00 / 0.99,
+//   depth-and-contour 1.19 / 1.15 / 1.05, cartoon 4.10 / 0.90 / 0.47.
+// Cartoon on the demo (3.07 with alpha 0.125): the black contour is a threshold (0.40 to 0.46) on
+// the field, and at the phantom's smooth silhouettes the seed grows with the gradient a grazing
+// ray crosses instead of saturating at once, so where the line falls follows the depth steps at
+// which the generations (chunks of M 2 x 0.5 voxel) take effect: the difference is the outlines
+// of the sphere and the eyes shifted by a pixel. Its bound is a regression bound, 4.10 plus 10%.
+// Since 2026-12-20 the templates take alpha = 1 on the gradient magnitude (was 0.125, with which
+// the CT's noise seeded a contour wherever the gradient along the ray changed sign: CT head
+// white-contour 2.71 and cartoon 2.59) and the depth window's mix counts the due field whole (was
+// a linear mix of it with the next: white-contour 2.86, cartoon 2.91 on the CT head).
+// Earlier history (docs/halo-pipeline.md, "Seed crossings" and after): with three seed samples a
+// slice and no crossings (the defaults before) the largest factors were 2.92, 7.72, 2.31, 2.08,
+// 3.55 and 9.13; smoothed gradients (the default since scene version 5) lowered every measure on
+// the CT head, the no-halo pair most (9.92 -> 4.56/255).
 namespace {
 
-double stripeFactor(const std::string& preset) {
-    if (preset == "dark-depth-halo") return 1.25;
-    if (preset == "white-contour") return 3.15;
-    if (preset == "cyan-glow") return 1.25;
-    if (preset == "directional-shadow") return 1.2;
-    if (preset == "depth-and-contour") return 1.7;
-    if (preset == "cartoon") return 3.5;
+double stripeFactor(const std::string& scan, const std::string& preset) {
+    if (scan == "demo" && preset == "cartoon") return 4.5;
     return 1.5;
 }
 constexpr double kStripeSlack = 1.0;  // 1/255 for quantisation at these sizes
@@ -144,7 +137,7 @@ void checkStripes(const std::shared_ptr<Volume>& v, const std::string& name, con
         const std::string dir = test::outputDir("stripes_" + name + "_" + p);
         writeImage(dir + "/default.png", def);
         writeImage(dir + "/converged.png", conv);
-        EXPECT_LE(st, stripeFactor(p) * base + kStripeSlack) << name << " " << p << ": images in " << dir;
+        EXPECT_LE(st, stripeFactor(name, p) * base + kStripeSlack) << name << " " << p << ": images in " << dir;
     }
 }
 
@@ -250,7 +243,8 @@ TEST(EmissiveMix, HaloOrderDoesNotChangeTheFigure) {
 // looked for only between the slice samples: a pair of sign changes of the gradient along the ray
 // within one step (the CT's noise in translucent tissue) went unseen, and 4 sub-steps left S's
 // stripe measure against Δs 0.125 where it was without them (CT head, white-contour, 128^2:
-// 5.78 against 5.87/255; with them in ray order 0.64). Metric: the stripe measure of S's first
+// 5.78 against 5.87/255; with them in ray order 0.64; with the template's alpha of 1 since
+// 2026-12-20, whose seeds leave most of that noise out, 2.80 against 0.34). Metric: the stripe measure of S's first
 // channel drawn as an image (1 - S over white), M 4, no tile termination (S behind opaque pixels).
 TEST(SeedSubsteps, WithTheCrossingsTheSeedsConverge) {
     auto v = halfResolutionScan("cthead_unc/CThead.nhdr");
@@ -288,6 +282,6 @@ TEST(SeedSubsteps, WithTheCrossingsTheSeedsConverge) {
     writeImage(dir + "/seeds_ds05_1.png", one);
     writeImage(dir + "/seeds_ds05_4.png", four);
     writeImage(dir + "/seeds_ds0125.png", fine);
-    EXPECT_GT(without, 3.0) << "the coarse seeds differ at all: " << dir;
+    EXPECT_GT(without, 2.0) << "the coarse seeds differ at all: " << dir;
     EXPECT_LT(with, 0.25 * without) << dir;
 }

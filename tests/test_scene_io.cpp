@@ -188,6 +188,36 @@ TEST(SceneIO, SurfaceSubsamples) {
     }
 }
 
+// Scene version 12 (preset version 6): a halo without "alpha" has the exponent 1 on the gradient
+// magnitude; older files without it keep the 0.125 they were made with.
+TEST(SceneIO, AlphaDefaultByVersion) {
+    auto sceneAlpha = [](int version, const std::string& halo) {
+        return sceneFromJson(R"({"format": "halo-studio-scene", "version": )" + std::to_string(version) +
+                                 R"(, "halos": [)" + halo + "]}",
+                             "a.json")
+            .halos.at(0)
+            .alpha;
+    };
+    auto presetAlpha = [](int version, const std::string& halo) {
+        return presetFromJson(R"({"format": "halo-studio-halo-preset", "version": )" + std::to_string(version) +
+                                  R"(, "halos": [)" + halo + "]}",
+                              "p.json")
+            .halos.at(0)
+            .alpha;
+    };
+    EXPECT_EQ(HaloParams().alpha, 1.0);
+    EXPECT_EQ(sceneAlpha(12, "{}"), 1.0);
+    EXPECT_EQ(sceneAlpha(11, "{}"), 0.125);
+    EXPECT_EQ(sceneAlpha(3, "{}"), 0.125);
+    EXPECT_EQ(sceneAlpha(11, R"({"alpha": 2})"), 2.0);
+    EXPECT_EQ(presetAlpha(6, "{}"), 1.0);
+    EXPECT_EQ(presetAlpha(5, "{}"), 0.125);
+    Scene s;
+    s.halos.emplace_back();
+    s.halos[0].alpha = 0.125;
+    EXPECT_EQ(sceneFromJson(sceneToJson(s), "w.json").halos.at(0).alpha, 0.125);
+}
+
 // Version 5 added render.gradientSmoothing: "auto" or a sigma in mm; older files read as auto.
 TEST(SceneIO, GradientSmoothingAutoOrMillimetres) {
     auto read = [](const std::string& render) {

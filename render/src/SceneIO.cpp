@@ -108,9 +108,14 @@ HaloSharedSettings readHaloSettings(Obj& parent, int legacyReferenceSize) {
     return s;
 }
 
-HaloParams readHalo(const json& j, const std::string& path, const Ctx& c) {
+// The exponent on the gradient magnitude of a halo without "alpha" in files before scene version
+// 12 (preset version 6), the default then.
+constexpr double kAlphaBeforeVersion12 = 0.125;
+
+HaloParams readHalo(const json& j, const std::string& path, const Ctx& c, bool alphaOne) {
     Obj o(j, path, c);
     HaloParams h;
+    if (!alphaOne) h.alpha = kAlphaBeforeVersion12;
     h.enabled = o.boolean("enabled", h.enabled);
     h.name = o.string("name", h.name);
     const std::string type = o.string("type", "emissive");
@@ -216,7 +221,7 @@ json writeHalo(const HaloParams& h) {
 // Files before scene version 7 (preset version 5) were written with at most four halos.
 constexpr int kMaxHalosBeforeGroups = 4;
 
-std::vector<HaloParams> readHalos(Obj& o, bool groups) {
+std::vector<HaloParams> readHalos(Obj& o, bool groups, bool alphaOne) {
     std::vector<HaloParams> out;
     if (!o.has("halos")) return out;
     const json& arr = arrayAt(o, "halos");
@@ -225,7 +230,7 @@ std::vector<HaloParams> readHalos(Obj& o, bool groups) {
         o.ctx().fail(o.sub("halos"), std::to_string(arr.size()) + " halos; at most " + std::to_string(most) +
                                          (groups ? "" : " in a file of this version"));
     for (std::size_t i = 0; i < arr.size(); ++i)
-        out.push_back(readHalo(arr[i], o.sub("halos") + "[" + std::to_string(i) + "]", o.ctx()));
+        out.push_back(readHalo(arr[i], o.sub("halos") + "[" + std::to_string(i) + "]", o.ctx(), alphaOne));
     return out;
 }
 
@@ -373,7 +378,7 @@ Scene sceneFromJson(const std::string& text, const std::string& origin, const st
             // Version 2 put halo widths in frame pixels unless it said otherwise: at the saved
             // output size the look is the same, and other sizes now scale it (version 3).
             s.haloSettings = readHaloSettings(root, version >= 3 ? kDefaultReferenceSize : std::min(s.width, s.height));
-            s.halos = readHalos(root, version >= 7);
+            s.halos = readHalos(root, version >= 7, version >= 12);
         }
         readLabelSettings(root, s.labels, baseDir, true);  // version 4; older files have none
         // Version 1 has no halos: any "halos" key is reported as unknown by Obj.
@@ -459,7 +464,7 @@ HaloPreset presetFromJson(const std::string& text, const std::string& origin, Re
         p.name = root.string("name", "");
         p.description = root.string("description", "");
         p.settings = readHaloSettings(root, kDefaultReferenceSize);  // version 1: made at the default size
-        p.halos = readHalos(root, version >= 5);
+        p.halos = readHalos(root, version >= 5, version >= 6);
         if (p.halos.empty()) c.fail("$.halos", "a preset needs at least one halo");
         if (root.has("render")) {
             Obj r(root.at("render"), "$.render", c);

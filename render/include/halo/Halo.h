@@ -81,9 +81,11 @@ struct HaloParams {
     FocusRegion focus;
     LabelInfluence labelInfluence;
     DepthFade depthFade;
-    // The scan lost which exponent is which; we read alpha = 0.125 on the gradient and beta = 32
-    // on the contour term: seeds at contours only, no stripes (docs/halo-pipeline.md).
-    double alpha = 0.125;      ///< exponent on the scaled gradient magnitude
+    // The scan lost which exponent is which; we read alpha on the gradient and beta = 32 on the
+    // contour term: seeds at contours only, no stripes. alpha is 1, not the paper's 0.125: with
+    // 0.125 the noise of a CT's bone and soft tissue (a scaled gradient of 0.05 gives 0.69)
+    // seeded contours wherever g.v changes sign (docs/halo-pipeline.md, "Which exponent is which").
+    double alpha = 1;          ///< exponent on the scaled gradient magnitude
     double beta = 32;          ///< exponent on the contour term (1 - |n.v|)
     /// |grad f| (normalised value per voxel) is multiplied by this before the exponent alpha;
     /// 0 means "auto": 1 / Volume gradient reference (see Scene.h, autoGradientScale).

@@ -30,12 +30,15 @@ constexpr const char* kPresetFormat = "halo-studio-halo-preset";
 /// absent, as older files were rendered).
 /// Version 11: render.surfaceSubsamples 4 by default (a file of version 11 without it reads 4;
 /// older files without it still 1, so they keep their look).
-constexpr int kSceneVersion = 11;
+/// Version 12: a halo's "alpha" (the exponent on the gradient magnitude) is 1 when absent, was
+/// 0.125 (HaloParams::alpha); older files without it still read 0.125.
+constexpr int kSceneVersion = 12;
 /// Preset version 2: the same for presets; a version 1 preset was made at the default size.
 /// Preset version 3: label influences and label styles, by label name (an atlas's names).
 /// Preset version 4: per halo "depthFade".
 /// Preset version 5: up to 16 halos, as scene version 7.
-constexpr int kPresetVersion = 5;
+/// Preset version 6: "alpha" 1 when absent, as scene version 12.
+constexpr int kPresetVersion = 6;
 
 struct ReadReport {
     /// Unknown keys and other things that were accepted but worth telling ("$.camera.foo: unknown key").
