@@ -4,6 +4,7 @@
 
 #include "halo/FramePlan.h"
 #include "halo/SceneIO.h"
+#include "halo/VolumeIO.h"
 
 #include <cmath>
 
@@ -377,6 +378,77 @@ TEST(HaloGeneration, DepthWindowMixKeepsTheDueFieldWhole) {
     EXPECT_DOUBLE_EQ(m[3], 0.5);
     EXPECT_EQ(mixFields(due, next, 0.0), due);
     EXPECT_DOUBLE_EQ(mixFields(due, next, 1.0)[1], 0.6);
+}
+
+// The profile filter is left out where every active profile is one linear piece that starts
+// transparent (profileNeedsFilter): the box filter leaves such a profile as it is except within
+// half a footprint of intensity 1. Metric: the figure with the filter forced on against the one
+// without, largest channel difference and RMSE, on the demo and the CT head (128^2); bound 6/255
+// (measured 2026-12-20: demo dark-depth-halo 4.4/255, RMSE 4e-4, where the field is steep near
+// 1 at this size; the others at most 2/255; at 512^2 on the CT head, the MRI and the demo at most
+// 3/255, RMSE below 3e-4). That
+// the comparison sees the filter where it matters: white-contour's threshold, unfiltered
+// against filtered, differs by more.
+TEST(ProfileFilter, LeftOutWhereEveryProfileIsOnePiece) {
+    const glm::dvec3 k(0.0);
+    EXPECT_FALSE(profileNeedsFilter(ColorRamp({{0, {k, 0}}, {1, {k, 1}}})));
+    EXPECT_FALSE(profileNeedsFilter(ColorRamp({{0, {k, 0}}, {0.5, {k, 0.45}}, {1, {k, 0.9}}})));  // collinear
+    EXPECT_FALSE(profileNeedsFilter(ColorRamp()));  // transparent
+    EXPECT_TRUE(profileNeedsFilter(ColorRamp({{0, {k, 0}}, {0.3, {k, 0.8}}, {1, {k, 1}}})));  // bends at 0.3
+    EXPECT_TRUE(profileNeedsFilter(ColorRamp({{0.2, {k, 0}}, {1, {k, 1}}})));  // bends at 0.2
+    EXPECT_TRUE(profileNeedsFilter(ColorRamp({{0, {k, 1}}, {1, {k, 1}}})));  // a step at 0
+    // Colour and opacity changing together: the premultiplied colour is quadratic, and the filter
+    // adds w^2/12 of its curvature, a small fraction of a footprint w; left out too.
+    EXPECT_FALSE(profileNeedsFilter(ColorRamp({{0, {k, 0}}, {1, {1, 1, 1, 1}}})));
+    const auto v = std::make_shared<Volume>(makeDemoVolume(64));
+    auto planFor = [&](const std::vector<std::string>& templates, bool filter) {
+        Scene s = test::sceneFor(*v, 64, 64);
+        s.halos.clear();
+        for (const auto& t : templates) {
+            Scene o = s;
+            test::applyTemplate(o, t);
+            s.halos.insert(s.halos.end(), o.halos.begin(), o.halos.end());
+        }
+        s.render.profileFilter = filter;
+        return makeFramePlan(s, *v, 64, 64).profileFilter;
+    };
+    EXPECT_FALSE(planFor({"dark-depth-halo"}, true));
+    EXPECT_FALSE(planFor({"dark-depth-halo", "directional-shadow"}, true));
+    EXPECT_TRUE(planFor({"white-contour"}, true));
+    EXPECT_TRUE(planFor({"dark-depth-halo", "cyan-glow"}, true));
+    EXPECT_FALSE(planFor({"cyan-glow"}, false));
+
+    std::vector<std::pair<std::string, std::shared_ptr<Volume>>> scans = {{"demo", std::make_shared<Volume>(makeDemoVolume(96))}};
+    const std::string ct = test::sharedData("cthead_unc/CThead.nhdr");
+    if (std::filesystem::exists(ct)) {
+        LoadOptions o;
+        o.downsample = 2;
+        scans.emplace_back("cthead", std::make_shared<Volume>(loadVolume(ct, o)));
+    }
+    Renderer& r = test::renderer();
+    for (const auto& [name, vol] : scans) {
+        r.setVolume(vol);
+        auto render = [&](const std::string& t, bool filter, bool everywhere) {
+            Scene s = test::sceneFor(*vol, 128, 128);
+            if (name == "cthead") s.volume.orientation = "LPI";
+            s.camera.orbit(20, 10);
+            test::applyTemplate(s, t);
+            s.render.profileFilter = filter;
+            RenderOptions ro;
+            ro.profileFilterEverywhere = everywhere;
+            r.render(s, 128, 128, ro);
+            return r.readImage();
+        };
+        for (const char* t : {"dark-depth-halo", "directional-shadow", "depth-fade"}) {
+            const auto c = compareImages(render(t, true, false), render(t, true, true));
+            std::printf("[metric] %s %s: unfiltered vs filtered max %.4f rmse %.6f\n", name.c_str(), t, c.maxAbs, c.rmse);
+            EXPECT_LE(c.maxAbs, 6.0 / 255.0) << name << " " << t;
+            EXPECT_LE(c.rmse, 1e-3) << name << " " << t;
+        }
+        const auto sharp = compareImages(render("white-contour", false, false), render("white-contour", true, false));
+        std::printf("[metric] %s white-contour: unfiltered vs filtered max %.4f\n", name.c_str(), sharp.maxAbs);
+        EXPECT_GT(sharp.maxAbs, 8.0 / 255.0) << name;
+    }
 }
 
 // Effective halo width: the field summed along the line from a disk's edge outwards (px).

@@ -98,6 +98,23 @@ double ColorRamp::maxAlpha() const {
     return m;
 }
 
+bool ColorRamp::isOnePiece() const {
+    if (points_.size() < 2) return true;
+    const ColorPoint &a = points_.front(), &b = points_.back();
+    constexpr double kEps = 1e-9;
+    if (a.pos > kEps || b.pos < 1 - kEps) {  // constant beyond an end inside [0,1]: a bend there
+        for (const auto& p : points_)
+            if (glm::any(glm::greaterThan(glm::abs(p.rgba - a.rgba), glm::dvec4(kEps)))) return false;
+        return true;
+    }
+    for (const auto& p : points_) {
+        const double t = (p.pos - a.pos) / (b.pos - a.pos);
+        const glm::dvec4 onLine = a.rgba + t * (b.rgba - a.rgba);
+        if (glm::any(glm::greaterThan(glm::abs(p.rgba - onLine), glm::dvec4(kEps)))) return false;
+    }
+    return true;
+}
+
 Curve::Curve(std::vector<CurvePoint> pts) { setPoints(std::move(pts)); }
 
 void Curve::setPoints(std::vector<CurvePoint> pts) {

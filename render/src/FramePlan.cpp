@@ -102,6 +102,12 @@ std::vector<float> solidLabelField(const LabelMap& m, const FramePlan& plan) {
     return a;
 }
 
+bool profileNeedsFilter(const ColorRamp& profile) {
+    // The filter reads the profile as 0 below 0: one linear piece that starts transparent is
+    // continuous there and bends only at 1, where the intensity is clamped.
+    return !profile.isOnePiece() || profile.evaluate(0.0).a > 0.0;
+}
+
 FramePlan makeFramePlan(const Scene& scene, const Volume& volume, int width, int height, double autoScale,
                         const FrameWindow& window, const LabelMap* labels) {
     FramePlan plan;
@@ -150,7 +156,10 @@ FramePlan makeFramePlan(const Scene& scene, const Volume& volume, int width, int
     plan.seedSubsteps = halos ? std::clamp(scene.render.seedSubsteps, 1, kMaxSeedSubsteps) : 1;
     plan.surfaceSubsamples = std::clamp(scene.render.surfaceSubsamples, 1, kMaxSurfaceSubsamples);
     plan.seedCrossings = halos && scene.render.seedCrossings;
-    plan.profileFilter = halos && scene.render.profileFilter;
+    plan.profileFilter = halos && scene.render.profileFilter &&
+                         std::any_of(plan.halos.begin(), plan.halos.end(), [](const HaloChannel& c) {
+                             return c.active && profileNeedsFilter(c.params.profile);
+                         });
     // Gradients only where a sample is shaded or seeds; smoothed ones need the texture.
     if (scene.render.shading || halos) plan.gradientSigma = gradientSmoothingSigma(scene.render, volume);
     plan.gradientTexture = (scene.render.shading || halos) && (scene.render.precomputedGradients || plan.smoothedGradients());

@@ -162,8 +162,9 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
 
     // 1. The plan and the scene's functions as tables.
     const Volume& vol = *d.volume.volume();
-    const FramePlan plan = makeFramePlan(scene, vol, width, height, d.volume.autoGradientScale(), options.window,
-                                         d.volume.labels());
+    FramePlan plan = makeFramePlan(scene, vol, width, height, d.volume.autoGradientScale(), options.window,
+                                   d.volume.labels());
+    if (options.profileFilterEverywhere) plan.profileFilter = plan.anyHalo() && scene.render.profileFilter;
     d.luts->bake(scene, plan);
     // 2. Rays clipped to the occupied bricks (and the crop box); passes scissored to the
     //    rectangle they and the halos' reach cover.

@@ -38,6 +38,11 @@ public:
     std::vector<glm::dvec4> premultipliedIntegral(int n) const;
     /// Largest opacity over the whole ramp.
     double maxAlpha() const;
+    /// Whether the ramp is one linear piece over [0,1] (no point inside where its slope changes;
+    /// constant ramps too): box-filtering it over an interval inside [0,1] gives its value at
+    /// the middle, up to the curvature of the premultiplied colour where colour and opacity both
+    /// change (FramePlan::profileFilter).
+    bool isOnePiece() const;
     bool operator==(const ColorRamp&) const = default;
 
 private:

@@ -63,7 +63,9 @@ struct FramePlan {
     int seedSubsteps = 1;  ///< seed samples per slice
     int surfaceSubsamples = 1;  ///< RenderSettings::surfaceSubsamples, clamped
     bool seedCrossings = false;  ///< seeds also at the contour crossings between slices
-    bool profileFilter = false;  ///< profiles box-filtered over each pixel's field footprint
+    /// Profiles box-filtered over each pixel's field footprint: when the scene asks and some
+    /// active channel's profile is changed by it (profileNeedsFilter).
+    bool profileFilter = false;
     /// Sigma (voxels, per index axis) of the Gaussian the gradients are taken from; 0: raw values.
     glm::dvec3 gradientSigma{0};
     /// GL: gradients from the per-voxel gradient texture (the scene asks, or they are smoothed).
@@ -127,6 +129,11 @@ struct FramePlan {
 /// solid label follows its shape, not the voxel staircase of the label map. Voxel order as the
 /// volume's; sampled trilinearly with central differences one voxel apart, like the values.
 std::vector<float> solidLabelField(const LabelMap& labels, const FramePlan& plan);
+
+/// Whether box-filtering `profile` over a footprint (the profile filter, which reads it as 0
+/// below 0) changes it: not where it is one linear piece over [0,1] starting transparent, except
+/// within half a footprint of 1 (measured: at most 4.4/255 in a figure, test_halos.cpp).
+bool profileNeedsFilter(const ColorRamp& profile);
 
 /// The plan of a width x height frame (a window of a larger image if `window` says so).
 /// `labels` is the scene's label map when one is loaded (used while the scene names a label

@@ -74,6 +74,10 @@ struct RenderOptions {
     FrameWindow window;
     /// Measure FrameStats::stages (waits for the GPU after every stage; for benchmarks).
     bool timeStages = false;
+    /// Box-filter the profiles whenever the scene asks, also where every profile is one linear
+    /// piece (FramePlan::profileFilter leaves the filter out there: the image within 6/255; for
+    /// the test that shows it).
+    bool profileFilterEverywhere = false;
 };
 
 /// Halo buffers read back after a frame: group by group (FramePlan::groups), 4 floats a pixel,
