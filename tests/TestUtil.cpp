@@ -1,5 +1,6 @@
 #include "TestUtil.h"
 #include "halo/SceneIO.h"
+#include "halo/VolumeIO.h"
 
 #include "halo/FrameSetup.h"
 
@@ -98,5 +99,13 @@ Comparison compareGlCpu(const std::shared_ptr<Volume>& v, const Scene& s, const 
 
 bool sharedDataAvailable() { return std::filesystem::exists(HALO_SHARED_DATA); }
 std::string sharedData(const std::string& rel) { return std::string(HALO_SHARED_DATA) + "/" + rel; }
+
+std::shared_ptr<Volume> sharedScan(const std::string& rel, int downsample) {
+    const std::string path = sharedData(rel);
+    if (!std::filesystem::exists(path)) return nullptr;
+    LoadOptions o;
+    o.downsample = downsample;
+    return std::make_shared<Volume>(loadVolume(path, o));
+}
 
 } // namespace halo::test

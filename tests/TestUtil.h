@@ -45,5 +45,8 @@ Comparison compareGlCpu(const std::shared_ptr<Volume>& v, const Scene& s, const 
 std::string outputDir(const std::string& name);
 bool sharedDataAvailable();
 std::string sharedData(const std::string& rel);
+/// A scan of ../shared/data (path relative to it) loaded at 1/downsample of its resolution (2:
+/// the tests' size), or null where the folder lacks it.
+std::shared_ptr<Volume> sharedScan(const std::string& rel, int downsample = 2);
 
 } // namespace halo::test

@@ -4,7 +4,6 @@
 
 #include "halo/FramePlan.h"
 #include "halo/SceneIO.h"
-#include "halo/VolumeIO.h"
 
 #include <cmath>
 
@@ -386,9 +385,8 @@ TEST(HaloGeneration, DepthWindowMixKeepsTheDueFieldWhole) {
 // without, largest channel difference and RMSE, on the demo and the CT head (128^2); bound 6/255
 // (measured 2026-12-20: demo dark-depth-halo 4.4/255, RMSE 4e-4, where the field is steep near
 // 1 at this size; the others at most 2/255; at 512^2 on the CT head, the MRI and the demo at most
-// 3/255, RMSE below 3e-4). That
-// the comparison sees the filter where it matters: white-contour's threshold, unfiltered
-// against filtered, differs by more.
+// 3/255, RMSE below 3e-4). That the comparison sees the filter where it matters: white-contour's
+// threshold, unfiltered against filtered, differs by more.
 TEST(ProfileFilter, LeftOutWhereEveryProfileIsOnePiece) {
     const glm::dvec3 k(0.0);
     EXPECT_FALSE(profileNeedsFilter(ColorRamp({{0, {k, 0}}, {1, {k, 1}}})));
@@ -419,12 +417,7 @@ TEST(ProfileFilter, LeftOutWhereEveryProfileIsOnePiece) {
     EXPECT_FALSE(planFor({"cyan-glow"}, false));
 
     std::vector<std::pair<std::string, std::shared_ptr<Volume>>> scans = {{"demo", std::make_shared<Volume>(makeDemoVolume(96))}};
-    const std::string ct = test::sharedData("cthead_unc/CThead.nhdr");
-    if (std::filesystem::exists(ct)) {
-        LoadOptions o;
-        o.downsample = 2;
-        scans.emplace_back("cthead", std::make_shared<Volume>(loadVolume(ct, o)));
-    }
+    if (auto ct = test::sharedScan("cthead_unc/CThead.nhdr")) scans.emplace_back("cthead", ct);
     Renderer& r = test::renderer();
     for (const auto& [name, vol] : scans) {
         r.setVolume(vol);

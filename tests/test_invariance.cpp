@@ -4,20 +4,10 @@
 #include "TestUtil.h"
 
 #include "halo/SceneIO.h"
-#include "halo/VolumeIO.h"
 
 using namespace halo;
 
 namespace {
-
-// A shared scan at half resolution (the tests' size), or null where ../shared/data lacks it.
-std::shared_ptr<Volume> halfResolutionScan(const std::string& rel) {
-    const std::string path = test::sharedData(rel);
-    if (!std::filesystem::exists(path)) return nullptr;
-    LoadOptions o;
-    o.downsample = 2;
-    return std::make_shared<Volume>(loadVolume(path, o));
-}
 
 // The volume rendering itself changes with the sample distance (measured: RMSE 0.008 to 0.011
 // without halos between 0.25 and 1 on these scenes); the bound for halos is that plus what the
@@ -72,7 +62,7 @@ TEST(Invariance, Demo) {
 }
 
 TEST(Invariance, CtHead) {
-    auto v = halfResolutionScan("cthead_unc/CThead.nhdr");
+    auto v = test::sharedScan("cthead_unc/CThead.nhdr");
     if (!v) GTEST_SKIP() << "no " << test::sharedData("cthead_unc/CThead.nhdr") << " (../shared/data absent)";
     for (const char* p : {"dark-depth-halo", "directional-shadow"}) checkInvariance(v, "cthead", p);
 }
@@ -152,13 +142,13 @@ TEST(Stripes, Demo) {
 }
 
 TEST(Stripes, CtHead) {
-    auto v = halfResolutionScan("cthead_unc/CThead.nhdr");
+    auto v = test::sharedScan("cthead_unc/CThead.nhdr");
     if (!v) GTEST_SKIP() << "no " << test::sharedData("cthead_unc/CThead.nhdr") << " (../shared/data absent)";
     checkStripes(v, "cthead", "LPI", kStripePresets);
 }
 
 TEST(Stripes, MriWithSkull) {
-    auto v = halfResolutionScan("nifti_ch2/ch2.nii.gz");
+    auto v = test::sharedScan("nifti_ch2/ch2.nii.gz");
     if (!v) GTEST_SKIP() << "no " << test::sharedData("nifti_ch2/ch2.nii.gz") << " (../shared/data absent)";
     checkStripes(v, "mri", "", kStripePresets);
 }
@@ -247,7 +237,7 @@ TEST(EmissiveMix, HaloOrderDoesNotChangeTheFigure) {
 // 2026-12-20, whose seeds leave most of that noise out, 2.80 against 0.34). Metric: the stripe measure of S's first
 // channel drawn as an image (1 - S over white), M 4, no tile termination (S behind opaque pixels).
 TEST(SeedSubsteps, WithTheCrossingsTheSeedsConverge) {
-    auto v = halfResolutionScan("cthead_unc/CThead.nhdr");
+    auto v = test::sharedScan("cthead_unc/CThead.nhdr");
     if (!v) GTEST_SKIP() << "no " << test::sharedData("cthead_unc/CThead.nhdr") << " (../shared/data absent)";
     Scene s = test::sceneFor(*v, 128, 128);
     s.volume.orientation = "LPI";

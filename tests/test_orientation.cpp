@@ -9,7 +9,6 @@
 #include "halo/Picking.h"
 #include "halo/SceneIO.h"
 #include "halo/SceneSetup.h"
-#include "halo/VolumeIO.h"
 
 using namespace halo;
 
@@ -87,11 +86,9 @@ TEST(Orientation, FlippingHeadFootMirrorsTheAnteriorView) {
 }
 
 TEST(Orientation, CtHeadSlicesHeadToToeShowUpright) {
-    const std::string path = test::sharedData("cthead_unc/CThead.nhdr");
-    if (!std::filesystem::exists(path)) GTEST_SKIP() << "no " << path << " (../shared/data absent)";
-    LoadOptions o;
-    o.downsample = 4;
-    const Volume v = loadVolume(path, o);
+    const auto scan = test::sharedScan("cthead_unc/CThead.nhdr", 4);
+    if (!scan) GTEST_SKIP() << "no " << test::sharedData("cthead_unc/CThead.nhdr") << " (../shared/data absent)";
+    const Volume& v = *scan;
     // The file carries no orientation, and its first slice is the top of the head.
     Scene s = defaultScene(v);
     s.volume.orientation = "LPI";
