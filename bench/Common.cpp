@@ -111,6 +111,7 @@ double timeOne(Renderer& r, Scene s, const Camera& pose, Timing& t, bool keepIma
     t.passes += st.passes;
     t.generatedFraction += st.generatedFraction;
     t.slabFraction += st.slabFraction;
+    t.raySamples += st.raySamples;
     return st.milliseconds;
 }
 
@@ -123,6 +124,7 @@ void finish(Timing& t) {
     t.passes /= n;
     t.generatedFraction /= n;
     t.slabFraction /= n;
+    t.raySamples /= n;
     t.medianMs = median(t.ms);
     if (!t.ms.empty()) {
         t.minMs = *std::min_element(t.ms.begin(), t.ms.end());

@@ -9,7 +9,9 @@ layout(binding = UNIT_SEED) uniform HALO_IMAGE uSeed;
 uniform int uScaleQ64;
 uniform ivec2 uFieldMax;  // the last field pixel
 layout(location = 0) out vec4 oField[HALO_GROUPS];
+#ifdef FIELD_SCALED
 layout(location = HALO_GROUPS) out vec4 oSeed[HALO_GROUPS];  // S at the field's resolution, the update's mask
+#endif
 
 int fieldPixelOf(int x) { return ((2 * x + 1) * 32) / uScaleQ64; }
 
@@ -38,6 +40,8 @@ void main() {
         vec4 gx = seedAt(px + ivec2(1, 0), g) - seedAt(px - ivec2(1, 0), g);
         vec4 gy = seedAt(px + ivec2(0, 1), g) - seedAt(px - ivec2(0, 1), g);
         oField[g] = clamp(sqrt(gx * gx + gy * gy), 0.0, 1.0);
+#ifdef FIELD_SCALED
         oSeed[g] = seedAt(px, g);
+#endif
     }
 }

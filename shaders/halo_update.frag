@@ -27,7 +27,9 @@ uniform vec4 uFarMix[HALO_GROUPS];
 uniform vec3 uFarColor[MAX_HALOS];
 #endif
 layout(location = 0) out vec4 oAcc[HALO_GROUPS];
-layout(location = HALO_GROUPS) out vec4 oColor;
+#if EMI_MASK != 0
+layout(location = HALO_GROUPS) out vec4 oColor;  // without emissive halos the colour is not touched
+#endif
 // The running max of group g after this update at frame pixel q, whose running max so far is A.
 vec4 updatedAt(ivec2 q, int g, vec4 A) {
 #ifdef FIELD_SCALED
@@ -68,9 +70,9 @@ void main() {
         An[g] = updatedAt(px, g, A[g]);
         oAcc[g] = An[g];
     }
+#if EMI_MASK != 0
     vec4 I = texelFetch(uColorIn, px, 0);
     oColor = I;
-#if EMI_MASK != 0
     // Where no emissive channel's A changes (within the profile filter's footprint), the
     // composite adds nothing: the same profile value before and after.
 #ifdef PROFILE_FILTER
@@ -84,6 +86,8 @@ void main() {
     for (int g = 0; g < HALO_GROUPS; ++g) {
         if (GROUP_BITS(EMI_MASK, g) == 0) continue;
 #ifdef PROFILE_FILTER
+        // (Every group with an emissive channel: a group without a filtered one only composites
+        // where its pixel changed, which this includes.)
         ar[g] = haloFetch(uAccIn, qr, g);
         al[g] = haloFetch(uAccIn, ql, g);
         au[g] = haloFetch(uAccIn, qu, g);
@@ -115,8 +119,10 @@ void main() {
         if (((EMI_MASK >> j) & 1) == 0) continue;
         int g = j >> 2, c = j & 3;
 #ifdef PROFILE_FILTER
-        float pOld = mapProfileFiltered(j, A[g][c], wOld[g][c]).a;
-        vec4 m = mapProfileFiltered(j, An[g][c], wNew[g][c]);
+        // FILTER_MASK (bit j: channel j's profile filtered, FramePlan::filterMask).
+        bool filtered = ((FILTER_MASK >> j) & 1) != 0;
+        float pOld = filtered ? mapProfileFiltered(j, A[g][c], wOld[g][c]).a : mapProfile(j, A[g][c]).a;
+        vec4 m = filtered ? mapProfileFiltered(j, An[g][c], wNew[g][c]) : mapProfile(j, An[g][c]);
 #else
         float pOld = mapProfile(j, A[g][c]).a;
         vec4 m = mapProfile(j, An[g][c]);

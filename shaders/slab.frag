@@ -12,7 +12,8 @@
 // CUT_PLANES (how many clip planes; a constant, so the loop over them unrolls), PROFILE_FILTER
 // (occlusive profiles box-filtered over the pixel's footprint in A), VOLUME_COLORS (a colour
 // volume's own colours replace the transfer function's), MERGE_SEEDS (the chunk's seeds merged
-// into S here), TILE_TERMINATION (tiles still below the tile termination opacity marked).
+// into S here), TILE_TERMINATION (tiles still below the tile termination opacity marked),
+// PREV_POINT (the crossings' previous point kept from the last chunk, uPrevPoint).
 #include "common.glsl"
 #define ACTIVE_MASK (OCC_MASK | EMI_MASK)
 #define SMALLEST_NORMAL 1.17549435e-38
@@ -75,6 +76,14 @@ layout(binding = UNIT_LABEL_TABLE) uniform sampler2D uLabelTable; // FramePlan::
 
 layout(location = 0) out vec4 oColor;
 layout(location = 1) out vec4 oSeed[HALO_GROUPS];  // the chunk's seeds, or with MERGE_SEEDS the new S
+#ifdef PREV_POINT
+// With SEED_CROSSINGS: the value and world gradient of the pixel's last slice sample so far, read
+// and written at this texel only: the next chunk's first crossing starts from it, instead of
+// sampling the volume and the gradients there again.
+layout(binding = UNIT_PREV_POINT) uniform sampler2D uPrevPoint;
+layout(location = 1 + HALO_GROUPS) out vec4 oPrevPoint;
+vec4 gPrevPoint;
+#endif
 
 uniform int uTilesX;  // tiles of GENERATION_TILE pixels in a row
 #ifdef MERGE_SEEDS
@@ -385,6 +394,18 @@ SeedPoint seedPointAt(vec3 p, vec3 pWorld, vec3 pEye, out mat3x4 lGrad[HALO_GROU
     s.cut = cutWeight(p, pEye);
     return s;
 }
+#ifdef PREV_POINT
+// seedPointAt of a point whose value f and world gradient g are known (the last chunk's sample).
+SeedPoint seedPointOf(float f, vec3 g, vec3 p, vec3 pWorld, vec3 pEye) {
+    SeedPoint s;
+    mat3x4 lGrad[HALO_GROUPS];
+    valueInfluence(f, seedOpacityAt(p, f, lGrad), s.hv);
+    positionInfluence(pWorld, s.hp);
+    s.g = g;
+    s.cut = cutWeight(p, pEye);
+    return s;
+}
+#endif
 #endif
 
 // A sample's colour: tf (classified, labels applied) shaded with the normal of the world
@@ -452,12 +473,15 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
         if (GROUP_BITS(OCC_MASK, g) == 0) continue;
         vec4 acc = haloFetch(uAcc, px, g);
 #ifdef PROFILE_FILTER
-        vec4 wAcc = fieldFootprint(uAcc, px, g);
+        vec4 wAcc = vec4(0.0);
+        if (GROUP_BITS(OCC_MASK & FILTER_MASK, g) != 0) wAcc = fieldFootprint(uAcc, px, g);
 #endif
         for (int c = 0; c < 4; ++c) {
             if (((OCC_MASK >> (4 * g + c)) & 1) == 0) continue;
 #ifdef PROFILE_FILTER
-            vec4 o = mapProfileFiltered(4 * g + c, acc[c], wAcc[c]);
+            // FILTER_MASK (bit j: channel j's profile filtered, FramePlan::filterMask).
+            vec4 o = ((FILTER_MASK >> (4 * g + c)) & 1) != 0 ? mapProfileFiltered(4 * g + c, acc[c], wAcc[c])
+                                                              : mapProfile(4 * g + c, acc[c]);
 #else
             vec4 o = mapProfile(4 * g + c, acc[c]);
 #endif
@@ -473,8 +497,12 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
     bool hasPrev = ka > kFirst;
     if (hasPrev) {
         float t = (uDmin + (float(ka - 1) + 0.5) * uStep - d0) / c;
+#ifdef PREV_POINT
+        prev = seedPointOf(gPrevPoint.x, gPrevPoint.yzw, ot + t * dt, oWorld + t * dWorld, o + t * d);
+#else
         mat3x4 lG[HALO_GROUPS];
         prev = seedPointAt(ot + t * dt, oWorld + t * dWorld, o + t * d, lG);
+#endif
     }
 #endif
     // do-while: llvmpipe runs a for loop's body once more with every pixel masked off before it
@@ -559,6 +587,9 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
             if (hasPrev) seedCrossing(prev, cur, dWorld, S);
             prev = cur;
             hasPrev = true;
+#ifdef PREV_POINT
+            gPrevPoint = vec4(f, g);
+#endif
 #else
             if (canSeed(hv, hp)) {
                 float cut = cutWeight(p, o + t * d);
@@ -594,8 +625,14 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
 void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
     vec4 I, S[HALO_GROUPS];
+#ifdef PREV_POINT
+    gPrevPoint = texelFetch(uPrevPoint, px, 0);
+#endif
     slab(px, I, S);
     oColor = I;
+#ifdef PREV_POINT
+    oPrevPoint = gPrevPoint;
+#endif
 #ifdef MERGE_SEEDS
     bool grew = false;
     for (int g = 0; g < HALO_GROUPS; ++g) {

@@ -408,13 +408,14 @@ TEST(ProfileFilter, LeftOutWhereEveryProfileIsOnePiece) {
             s.halos.insert(s.halos.end(), o.halos.begin(), o.halos.end());
         }
         s.render.profileFilter = filter;
-        return makeFramePlan(s, *v, 64, 64).profileFilter;
+        return makeFramePlan(s, *v, 64, 64).filterMask;
     };
-    EXPECT_FALSE(planFor({"dark-depth-halo"}, true));
-    EXPECT_FALSE(planFor({"dark-depth-halo", "directional-shadow"}, true));
-    EXPECT_TRUE(planFor({"white-contour"}, true));
-    EXPECT_TRUE(planFor({"dark-depth-halo", "cyan-glow"}, true));
-    EXPECT_FALSE(planFor({"cyan-glow"}, false));
+    EXPECT_EQ(planFor({"dark-depth-halo"}, true), 0);
+    EXPECT_EQ(planFor({"dark-depth-halo", "directional-shadow"}, true), 0);
+    EXPECT_EQ(planFor({"white-contour"}, true), 1);
+    EXPECT_EQ(planFor({"dark-depth-halo", "cyan-glow"}, true), 2);  // channel by channel: the glow's only
+    EXPECT_EQ(planFor({"cyan-glow", "dark-depth-halo", "white-contour"}, true), 5);
+    EXPECT_EQ(planFor({"cyan-glow"}, false), 0);
 
     std::vector<std::pair<std::string, std::shared_ptr<Volume>>> scans = {{"demo", std::make_shared<Volume>(makeDemoVolume(96))}};
     if (auto ct = test::sharedScan("cthead_unc/CThead.nhdr")) scans.emplace_back("cthead", ct);
@@ -442,6 +443,41 @@ TEST(ProfileFilter, LeftOutWhereEveryProfileIsOnePiece) {
         std::printf("[metric] %s white-contour: unfiltered vs filtered max %.4f\n", name.c_str(), sharp.maxAbs);
         EXPECT_GT(sharp.maxAbs, 8.0 / 255.0) << name;
     }
+}
+
+// The filter is decided channel by channel: a halo looks the same whether or not another halo
+// of the scene has a profile that needs the filter (with one decision for the frame, adding a
+// sharp halo filtered the others too).
+TEST(ProfileFilter, DecidedChannelByChannel) {
+    const auto vol = std::make_shared<Volume>(makeDemoVolume(96));
+    Renderer& r = test::renderer();
+    r.setVolume(vol);
+    auto render = [&](bool withSharp, bool everywhere) {
+        Scene s = test::sceneFor(*vol, 128, 128);
+        s.camera.orbit(20, 10);
+        test::applyTemplate(s, "dark-depth-halo");
+        if (withSharp) {
+            Scene o = s;
+            test::applyTemplate(o, "white-contour");
+            HaloParams sharp = o.halos.at(0);
+            sharp.focus.enabled = true;  // h_p = 0 everywhere: it never seeds, its field stays 0
+            sharp.focus.point = glm::dvec3(1e6);
+            sharp.focus.radius = 1e-3;
+            sharp.focus.transition = 0;
+            s.halos.push_back(sharp);
+        }
+        RenderOptions ro;
+        ro.profileFilterEverywhere = everywhere;
+        r.render(s, 128, 128, ro);
+        return r.readImage();
+    };
+    const Image alone = render(false, false);
+    const auto c = compareImages(alone, render(true, false));
+    const auto f = compareImages(alone, render(false, true));
+    std::printf("[metric] dark-depth-halo alone vs beside a sharp halo: max %.6f; the filter on it: max %.4f\n", c.maxAbs,
+                f.maxAbs);
+    EXPECT_LE(c.maxAbs, 1e-5);
+    EXPECT_GT(f.maxAbs, 1.0 / 255.0);  // what the frame-wide decision would have changed
 }
 
 // Effective halo width: the field summed along the line from a disk's edge outwards (px).

@@ -109,7 +109,7 @@ public:
           seed_(np_ * nc_, 0.0), acc_(np_ * nc_, 0.0), field_(np_ * nc_, 0.0) {
         setupRays();
         for (int j = 0; j < kMaxHalos; ++j)
-            if (plan_.profileFilter && plan_.halos[j].active)
+            if (filtered(j))
                 profileIntegral_[std::size_t(j)] = plan_.halos[j].params.profile.premultipliedIntegral(kProfileSize);
     }
 
@@ -160,10 +160,10 @@ private:
     /// Applies a field generated after chunk `chunk` (its depth fade: FramePlan::depthFadeStrengths).
     void update(const std::vector<double>& field, int chunk);
     Image finalPass() const;
-    // A halo channel's profile at intensity t, filtered over the footprint w when the plan says.
+    // A halo channel's profile at intensity t, filtered over the footprint w where the plan says.
+    bool filtered(int j) const { return ((plan_.filterMask >> j) & 1) != 0; }
     glm::dvec4 profile(int j, double t, double w) const {
-        return plan_.profileFilter ? mapProfileFiltered(profileIntegral_[std::size_t(j)], plan_.halos[j], t, w)
-                                   : mapProfile(plan_.halos[j], t);
+        return filtered(j) ? mapProfileFiltered(profileIntegral_[std::size_t(j)], plan_.halos[j], t, w) : mapProfile(plan_.halos[j], t);
     }
     // The intensity image `img` (nc_ channels a pixel) spans within pixel (x, y), channel j: half
     // the central differences' length, clamped at the frame's edges (fieldFootprint in common.glsl).
@@ -526,7 +526,7 @@ void CpuFrame::update(const std::vector<double>& fieldIn, int chunk) {
             const HaloChannel& h = plan_.halos[j];
             if (!h.active || !h.emissive) continue;
             const double aOld = acc_[i * nc_ + j], aNew = accNew[i * nc_ + j];
-            const bool filter = plan_.profileFilter;
+            const bool filter = filtered(j);
             const double pOld = profile(j, aOld, filter ? footprint(acc_, px, py, j) : 0.0).a;
             glm::dvec4 mNew = profile(j, aNew, filter ? footprint(accNew, px, py, j) : 0.0);
             const glm::dvec3 rgb = glm::mix(glm::dvec3(mNew), h.params.depthFade.farColor, farMix[j]);

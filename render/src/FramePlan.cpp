@@ -156,10 +156,8 @@ FramePlan makeFramePlan(const Scene& scene, const Volume& volume, int width, int
     plan.seedSubsteps = halos ? std::clamp(scene.render.seedSubsteps, 1, kMaxSeedSubsteps) : 1;
     plan.surfaceSubsamples = std::clamp(scene.render.surfaceSubsamples, 1, kMaxSurfaceSubsamples);
     plan.seedCrossings = halos && scene.render.seedCrossings;
-    plan.profileFilter = halos && scene.render.profileFilter &&
-                         std::any_of(plan.halos.begin(), plan.halos.end(), [](const HaloChannel& c) {
-                             return c.active && profileNeedsFilter(c.params.profile);
-                         });
+    for (int j = 0; j < kMaxHalos && halos && scene.render.profileFilter; ++j)
+        if (plan.halos[j].active && profileNeedsFilter(plan.halos[j].params.profile)) plan.filterMask |= 1 << j;
     // Gradients only where a sample is shaded or seeds; smoothed ones need the texture.
     if (scene.render.shading || halos) plan.gradientSigma = gradientSmoothingSigma(scene.render, volume);
     plan.gradientTexture = (scene.render.shading || halos) && (scene.render.precomputedGradients || plan.smoothedGradients());

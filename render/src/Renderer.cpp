@@ -164,7 +164,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     const Volume& vol = *d.volume.volume();
     FramePlan plan = makeFramePlan(scene, vol, width, height, d.volume.autoGradientScale(), options.window,
                                    d.volume.labels());
-    if (options.profileFilterEverywhere) plan.profileFilter = plan.anyHalo() && scene.render.profileFilter;
+    if (options.profileFilterEverywhere && scene.render.profileFilter) plan.filterMask = plan.occlusiveMask | plan.emissiveMask;
     d.luts->bake(scene, plan);
     // 2. Rays clipped to the occupied bricks (and the crop box); passes scissored to the
     //    rectangle they and the halos' reach cover.

@@ -63,9 +63,10 @@ struct FramePlan {
     int seedSubsteps = 1;  ///< seed samples per slice
     int surfaceSubsamples = 1;  ///< RenderSettings::surfaceSubsamples, clamped
     bool seedCrossings = false;  ///< seeds also at the contour crossings between slices
-    /// Profiles box-filtered over each pixel's field footprint: when the scene asks and some
-    /// active channel's profile is changed by it (profileNeedsFilter).
-    bool profileFilter = false;
+    /// Bit j: channel j's profile is box-filtered over each pixel's field footprint (the scene
+    /// asks and the channel's profile is changed by it: profileNeedsFilter).
+    int filterMask = 0;
+    bool profileFilter() const { return filterMask != 0; }
     /// Sigma (voxels, per index axis) of the Gaussian the gradients are taken from; 0: raw values.
     glm::dvec3 gradientSigma{0};
     /// GL: gradients from the per-voxel gradient texture (the scene asks, or they are smoothed).

@@ -75,6 +75,7 @@ enum TextureUnit : int {
     kUnitSolidField = 17,   ///< the solid labels' blurred field (solidLabelField), R32F, trilinear
     kUnitColorVolume = 18,  ///< a colour volume's colours, RGB8, trilinear
     kUnitFieldNext = 19,    ///< the field an update mixes with the one it applies (FramePlan::lagBlend)
+    kUnitPrevPoint = 20,    ///< the value and gradient of each pixel's last slice sample (seed crossings)
 };
 
 /// Clip planes a scene may have (Clipping::planes).

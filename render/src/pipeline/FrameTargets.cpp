@@ -95,7 +95,11 @@ void FrameTargets::ensure(int width, int height, int groups, int components) {
             u.emplace_back(color[c].id());
             updateFbo[k][c] = gl::createFramebuffer(u);
         }
+        std::vector<gl::Attachment> a2;
+        attachHalo(a2, acc[k], G);
+        accFbo[k] = gl::createFramebuffer(a2);
     }
+    prevPoint.reset();
     sliceRange = gl::createTexture2D(w_, h_, GL_RG32I);
     tilesX = (w_ + kGenerationTile - 1) / kGenerationTile;
     tilesY = (h_ + kGenerationTile - 1) / kGenerationTile;
@@ -110,6 +114,21 @@ void FrameTargets::ensure(int width, int height, int groups, int components) {
     outFbo = gl::createFramebuffer({out.id()});
     fw_ = fh_ = 0;
     gl::checkError("allocating frame targets");
+}
+
+void FrameTargets::ensurePrevPoint() {
+    if (prevPoint) return;
+    prevPoint = gl::createTexture2D(w_, h_);
+    for (int k = 0; k < 2; ++k) {
+        std::vector<gl::Attachment> a = {color[k].id()}, b = {color[k].id()};
+        attachHalo(a, seedChunk, groups_);
+        attachHalo(b, seed, groups_);
+        a.emplace_back(prevPoint.id());
+        b.emplace_back(prevPoint.id());
+        slabPrevFbo[k] = gl::createFramebuffer(a);
+        slabMergePrevFbo[k] = gl::createFramebuffer(b);
+    }
+    gl::checkError("allocating the previous-point image");
 }
 
 // Halo field targets at 1/scale of the frame (bilinear when read at the frame's size).
@@ -136,7 +155,7 @@ void FrameTargets::ensureField(const HaloFieldLayout& layout) {
     seedReduced = haloImage(fw_, fh_, G, C, true);  // read bilinearly like the field
     std::vector<gl::Attachment> g;
     attachHalo(g, h0, G);
-    attachHalo(g, seedReduced, G);
+    if (layout.scaleQ64 != 64) attachHalo(g, seedReduced, G);  // at the frame's size the update reads S
     gradFbo = gl::createFramebuffer(g);
     pending.clear();
     pendingW_ = pendingH_ = 0;

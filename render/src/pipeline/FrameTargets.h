@@ -29,6 +29,8 @@ public:
     void ensure(int width, int height, int groups = 1, int components = 4);
     /// (Re)makes the halo field targets for `layout`.
     void ensureField(const HaloFieldLayout& layout);
+    /// Makes the previous-point image and the slab framebuffers that write it too (prevFbo).
+    void ensurePrevPoint();
     /// Makes sure the depth window's ring holds `lag` fields of the field's size.
     void ensureDepthWindow(int lag);
     /// Clears colour and seeds (and, with halos, the fields) for a new frame.
@@ -56,10 +58,15 @@ public:
     gl::Framebuffer slabFbo[2];       ///< writes color[k] and seedChunk's layers
     gl::Framebuffer slabMergeFbo[2];  ///< writes color[k] and seed's layers (the slab merges its seeds)
     gl::Framebuffer updateFbo[2][2];  ///< [a][c]: writes acc[a]'s layers and color[c]
+    gl::Framebuffer accFbo[2];        ///< writes acc[a]'s layers (an update without emissive halos)
+    /// RGBA32F: the value and the world gradient of each pixel's last slice sample so far, the
+    /// previous point of the next chunk's first seed crossing (ensurePrevPoint).
+    gl::Texture prevPoint;
+    gl::Framebuffer slabPrevFbo[2], slabMergePrevFbo[2];  ///< slabFbo, slabMergeFbo with prevPoint last
     gl::Texture seed, seedChunk;
     gl::Framebuffer mergeFbo;         ///< writes seed
     gl::Texture h0, seedReduced;
-    gl::Framebuffer gradFbo;          ///< writes h0 and seedReduced
+    gl::Framebuffer gradFbo;          ///< writes h0 (and seedReduced for a reduced field)
     std::vector<gl::Texture> spread;  ///< H_i of spreading pass i in spread[i - 1]
     std::vector<gl::Framebuffer> spreadFbo;
     gl::Buffer dirtyTiles;            ///< one uint a tile of kGenerationTile pixels

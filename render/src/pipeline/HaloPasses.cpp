@@ -38,7 +38,9 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
     defs.push_back("EMI_MASK " + std::to_string(plan.emissiveMask));
     if (plan.anyDepthFade) defs.push_back("DEPTH_FADE");
     if (plan.field.scaleQ64 != 64) defs.push_back("FIELD_SCALED");
-    if (plan.profileFilter && plan.emissiveMask) defs.push_back("PROFILE_FILTER");
+    updateFilters_ = (plan.filterMask & plan.emissiveMask) != 0;
+    if (updateFilters_) defs.push_back("PROFILE_FILTER");
+    defs.push_back("FILTER_MASK " + std::to_string(plan.filterMask));
     if (plan.lagBlend > 0 && plan.lag > 0) defs.push_back("LAG_BLEND");
     update_ = ctx.shaders.program("fullscreen.vert", "halo_update.frag", defs);
     updateTiles_ = limited_ ? ctx.shaders.program("tiles.vert", "halo_update.frag", defs) : 0;
@@ -127,9 +129,10 @@ void HaloPasses::copyRects(GLuint from, GLuint to, const std::vector<ScreenRect>
         glCopyImageSubData(from, target, 0, r.x0, r.y0, 0, to, target, 0, r.x0, r.y0, 0, r.width(), r.height(), layers);
 }
 
-// `tiles` null: the whole rectangle, ping-pong. Otherwise only those tiles: A into the other
-// image and copied back (the profile filter reads A's neighbours as they were), the colour in
-// place (each pixel reads and writes only its own texel, after a barrier).
+// `tiles` null: the whole rectangle, ping-pong. Otherwise only those tiles, the colour and A in
+// place (each pixel reads and writes only its own texel, after a barrier), except where the
+// update's profile filter reads A's neighbours as they were: then A into the other image and
+// copied back.
 void HaloPasses::apply(GLuint field, GLuint next, const TileSet* tiles, int chunk) {
     FrameTargets& t = *targets_;
     if (tiles && tiles->rects.empty()) return;  // skipped generations: the fields are the last ones
@@ -145,18 +148,23 @@ void HaloPasses::apply(GLuint field, GLuint next, const TileSet* tiles, int chun
     glBindTextureUnit(kUnitColor, t.color[t.ci].id());
     glBindTextureUnit(kUnitSeed, t.seed.id());
     glBindTextureUnit(kUnitSeedReduced, t.seedReduced.id());
+    // Without emissive halos the update leaves the colour alone and writes A only.
+    const bool emissive = plan_->emissiveMask != 0;
     if (!tiles) {
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.updateFbo[1 - t.ai][1 - t.ci].id());
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, (emissive ? t.updateFbo[1 - t.ai][1 - t.ci] : t.accFbo[1 - t.ai]).id());
         ctx_->draw(update_);
         t.ai = 1 - t.ai;
-        t.ci = 1 - t.ci;
+        if (emissive) t.ci = 1 - t.ci;
     } else {
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.updateFbo[1 - t.ai][t.ci].id());
+        // A in place unless the profile filter reads its neighbours as they were: then into the
+        // other image and copied back.
+        const int a = updateFilters_ ? 1 - t.ai : t.ai;
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, (emissive ? t.updateFbo[a][t.ci] : t.accFbo[a]).id());
         updateDraw_.upload(*tiles);
         glTextureBarrier();
         updateDraw_.draw(updateTiles_, ctx_->vao.id());
         ++ctx_->passes;
-        copyRects(t.acc[1 - t.ai].id(), t.acc[t.ai].id(), tiles->rects);
+        if (updateFilters_) copyRects(t.acc[1 - t.ai].id(), t.acc[t.ai].id(), tiles->rects);
     }
     ctx_->mark(&StageTimes::update);
 }

@@ -12,7 +12,7 @@ namespace halo::pipeline {
 
 namespace {
 // The defines that leave out of the program what the frame does not need.
-std::vector<std::string> slabFeatures(const Scene& scene, const FramePlan& plan, bool mergeSeeds) {
+std::vector<std::string> slabFeatures(const Scene& scene, const FramePlan& plan, bool mergeSeeds, bool prevPoint) {
     std::vector<std::string> defs;
     if (plan.setup.perspective) defs.push_back("PERSPECTIVE");
     if (plan.gradientTexture) defs.push_back("GRADIENT_TEXTURE");
@@ -22,7 +22,8 @@ std::vector<std::string> slabFeatures(const Scene& scene, const FramePlan& plan,
     if (plan.valueTables) defs.push_back("HV_TEXTURE");
     if (plan.directionTables) defs.push_back("HD_TEXTURE");
     if (plan.anyFocus) defs.push_back("FOCUS");
-    if (plan.profileFilter && plan.occlusiveMask) defs.push_back("PROFILE_FILTER");
+    if (plan.filterMask & plan.occlusiveMask) defs.push_back("PROFILE_FILTER");
+    defs.push_back("FILTER_MASK " + std::to_string(plan.filterMask));
     if (plan.labelDisplay) defs.push_back("LABEL_DISPLAY");
     if (plan.labelSolid) defs.push_back("LABEL_SOLID");
     if (plan.volumeColors) defs.push_back("VOLUME_COLORS");
@@ -33,6 +34,7 @@ std::vector<std::string> slabFeatures(const Scene& scene, const FramePlan& plan,
     }
     defs.push_back("SEED_SUBSTEPS " + std::to_string(plan.seedSubsteps));
     if (plan.seedCrossings) defs.push_back("SEED_CROSSINGS");
+    if (prevPoint) defs.push_back("PREV_POINT");
     if (plan.surfaceSubsamples > 1) defs.push_back("SURFACE_SUBSAMPLES " + std::to_string(plan.surfaceSubsamples));
     for (const std::string& d : groupDefines(plan.groups)) defs.push_back(d);
     defs.push_back("OCC_MASK " + std::to_string(plan.occlusiveMask));
@@ -60,7 +62,12 @@ void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan
     opaque_.clear();
     stopped_.clear();
     terminatedFraction_ = 0;
-    features_ = slabFeatures(scene, plan, mergeSeeds_);
+    // The seed crossings' previous point from the last chunk's sample, kept in an image, instead
+    // of sampled again (where the GL offers the unit).
+    GLint units = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
+    prevPoint_ = plan.anyHalo() && plan.seedCrossings && units > kUnitPrevPoint;
+    features_ = slabFeatures(scene, plan, mergeSeeds_, prevPoint_);
     if (termination_) features_.push_back("TILE_TERMINATION");
     program_ = ctx.shaders.program(tiled_ ? "tiles.vert" : "fullscreen.vert", "slab.frag", features_);
     drawnSum_ = 0;
@@ -161,12 +168,16 @@ void SlabPass::draw(int g, FrameTargets& t) {
     const TileSet set = tileRuns(mask_, t.tilesX, t.tilesY, t.width(), t.height());
     drawnSum_ += mask_.empty() ? 0.0 : double(set.tiles) / double(mask_.size());
     if (set.empty()) return;
+    if (prevPoint_) {
+        t.ensurePrevPoint();
+        glBindTextureUnit(kUnitPrevPoint, t.prevPoint.id());
+    }
     if (mergeSeeds_) {
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.slabMergeFbo[t.ci].id());
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, (prevPoint_ ? t.slabMergePrevFbo : t.slabMergeFbo)[t.ci].id());
         glBindTextureUnit(kUnitSeed, t.seed.id());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBufferDirtyTiles, t.dirtyTiles.id());
     } else {
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.slabFbo[t.ci].id());
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, (prevPoint_ ? t.slabPrevFbo : t.slabFbo)[t.ci].id());
     }
     glBindTextureUnit(kUnitColor, t.color[t.ci].id());
     glBindTextureUnit(kUnitAccumulated, t.acc[t.ai].id());

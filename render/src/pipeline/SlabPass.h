@@ -53,6 +53,7 @@ private:
     GLuint program_ = 0;  // over the whole frame without halos, over tiles with them
     bool mergeSeeds_ = false;
     bool tiled_ = false;      // a frame with halos: tile passes, in place
+    bool prevPoint_ = false;  // the crossings' previous point kept in FrameTargets::prevPoint
     bool drewTiles_ = false;
     TileDraw tiles_;
     std::vector<std::uint8_t> mask_, lastMask_;  // the tiles this chunk and the last one drew
