@@ -118,11 +118,16 @@ void main() {
     for (int j = 0; j < 4 * HALO_GROUPS; ++j) {
         if (((EMI_MASK >> j) & 1) == 0) continue;
         int g = j >> 2, c = j & 3;
-#ifdef PROFILE_FILTER
-        // FILTER_MASK (bit j: channel j's profile filtered, FramePlan::filterMask).
+#if defined(PROFILE_FILTER) && (EMI_MASK & ~FILTER_MASK) != 0
+        // FILTER_MASK (bit j: channel j's profile filtered, FramePlan::filterMask). Only where
+        // some emissive channel is not filtered: the choice in the loop's body kept NIR from
+        // unrolling the loop (the update 10-15% slower with four halos).
         bool filtered = ((FILTER_MASK >> j) & 1) != 0;
         float pOld = filtered ? mapProfileFiltered(j, A[g][c], wOld[g][c]).a : mapProfile(j, A[g][c]).a;
         vec4 m = filtered ? mapProfileFiltered(j, An[g][c], wNew[g][c]) : mapProfile(j, An[g][c]);
+#elif defined(PROFILE_FILTER)
+        float pOld = mapProfileFiltered(j, A[g][c], wOld[g][c]).a;
+        vec4 m = mapProfileFiltered(j, An[g][c], wNew[g][c]);
 #else
         float pOld = mapProfile(j, A[g][c]).a;
         vec4 m = mapProfile(j, An[g][c]);

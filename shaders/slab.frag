@@ -478,10 +478,13 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
 #endif
         for (int c = 0; c < 4; ++c) {
             if (((OCC_MASK >> (4 * g + c)) & 1) == 0) continue;
-#ifdef PROFILE_FILTER
-            // FILTER_MASK (bit j: channel j's profile filtered, FramePlan::filterMask).
+#if defined(PROFILE_FILTER) && (OCC_MASK & ~FILTER_MASK) != 0
+            // FILTER_MASK (bit j: channel j's profile filtered, FramePlan::filterMask), as in
+            // halo_update.frag.
             vec4 o = ((FILTER_MASK >> (4 * g + c)) & 1) != 0 ? mapProfileFiltered(4 * g + c, acc[c], wAcc[c])
                                                               : mapProfile(4 * g + c, acc[c]);
+#elif defined(PROFILE_FILTER)
+            vec4 o = mapProfileFiltered(4 * g + c, acc[c], wAcc[c]);
 #else
             vec4 o = mapProfile(4 * g + c, acc[c]);
 #endif
