@@ -2,7 +2,7 @@
 // occlusive halos), and for emissive halos the composite of the opacity increase from
 // profile(A_old) to profile(A_new) onto the colour (docs/halo-pipeline.md, "Update"), the
 // increases of every group's channels (HALO_GROUPS layers) together, as media mixed over the chunk.
-// Defines: HALO_GROUPS, EMI_MASK (bit j: channel j), FIELD_SCALED, PROFILE_FILTER (emissive
+// Defines: HALO_GROUPS, EMI_MASK (bit j: channel j), FIELD_SCALED, FILTER_MASK (bit j: channel j filtered), PROFILE_FILTER (emissive
 // profiles box-filtered over the intensity A spans within the pixel, before and after the update),
 // LAG_BLEND (the field whole plus a share of the next generation's increase, FramePlan::lagBlend).
 #include "common.glsl"
@@ -62,6 +62,31 @@ bool emissiveChanged(int g, vec4 a, vec4 b) {
     return (c.x && (m & 1) != 0) || (c.y && (m & 2) != 0) || (c.z && (m & 4) != 0) || (c.w && (m & 8) != 0);
 }
 #endif
+#if EMI_MASK != 0
+// Channel j's opacity increase from pOld to the profile value m, as optical depth s and its
+// colour-weighted s m.rgb, added to the pixel's sums.
+void addIncrease(int j, float pOld, vec4 m, inout float depth, inout vec3 rgbDepth) {
+#ifdef DEPTH_FADE
+    m.rgb = mix(m.rgb, uFarColor[j], uFarMix[j >> 2][j & 3]);
+#endif
+    if (m.a > pOld) {
+        float s = -log(max((1.0 - m.a) / (1.0 - pOld), EMISSIVE_MIX_MIN_KEEP));
+        depth += s;
+        rgbDepth += s * m.rgb;
+    }
+}
+// Channel j's increase from A to An (wOld, wNew: the footprints before and after, read where the
+// channel's profile is filtered) added to the pixel's sums.
+void increase(int j, vec4 A[HALO_GROUPS], vec4 An[HALO_GROUPS], vec4 wOld[HALO_GROUPS], vec4 wNew[HALO_GROUPS],
+              inout float depth, inout vec3 rgbDepth) {
+    int g = j >> 2, c = j & 3;
+    if (((FILTER_MASK >> j) & 1) != 0)
+        addIncrease(j, mapProfileFiltered(j, A[g][c], wOld[g][c]).a, mapProfileFiltered(j, An[g][c], wNew[g][c]), depth,
+                    rgbDepth);
+    else
+        addIncrease(j, mapProfile(j, A[g][c]).a, mapProfile(j, An[g][c]), depth, rgbDepth);
+}
+#endif
 void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
     vec4 A[HALO_GROUPS], An[HALO_GROUPS];
@@ -115,32 +140,27 @@ void main() {
 #endif
     float depth = 0.0;
     vec3 rgbDepth = vec3(0.0);
-    for (int j = 0; j < 4 * HALO_GROUPS; ++j) {
-        if (((EMI_MASK >> j) & 1) == 0) continue;
-        int g = j >> 2, c = j & 3;
-#if defined(PROFILE_FILTER) && (EMI_MASK & ~FILTER_MASK) != 0
-        // FILTER_MASK (bit j: channel j's profile filtered, FramePlan::filterMask). Only where
-        // some emissive channel is not filtered: the choice in the loop's body kept NIR from
-        // unrolling the loop (the update 10-15% slower with four halos).
-        bool filtered = ((FILTER_MASK >> j) & 1) != 0;
-        float pOld = filtered ? mapProfileFiltered(j, A[g][c], wOld[g][c]).a : mapProfile(j, A[g][c]).a;
-        vec4 m = filtered ? mapProfileFiltered(j, An[g][c], wNew[g][c]) : mapProfile(j, An[g][c]);
-#elif defined(PROFILE_FILTER)
-        float pOld = mapProfileFiltered(j, A[g][c], wOld[g][c]).a;
-        vec4 m = mapProfileFiltered(j, An[g][c], wNew[g][c]);
+    // Channel by channel, each call with a constant channel: a loop over the channels was not
+    // unrolled, and llvmpipe ran the lookups of every channel, masked (FILTER_MASK, bit j:
+    // channel j's profile filtered, FramePlan::filterMask).
+#define INCREASE(j) if (((EMI_MASK >> (j)) & 1) != 0) increase(j, A, An, WOLD, WNEW, depth, rgbDepth);
+#ifdef PROFILE_FILTER
+#define WOLD wOld
+#define WNEW wNew
 #else
-        float pOld = mapProfile(j, A[g][c]).a;
-        vec4 m = mapProfile(j, An[g][c]);
+#define WOLD A
+#define WNEW A
 #endif
-#ifdef DEPTH_FADE
-        m.rgb = mix(m.rgb, uFarColor[j], uFarMix[g][c]);
+    INCREASE(0) INCREASE(1) INCREASE(2) INCREASE(3)
+#if HALO_GROUPS > 1
+    INCREASE(4) INCREASE(5) INCREASE(6) INCREASE(7)
 #endif
-        if (m.a > pOld) {
-            float s = -log(max((1.0 - m.a) / (1.0 - pOld), EMISSIVE_MIX_MIN_KEEP));
-            depth += s;
-            rgbDepth += s * m.rgb;
-        }
-    }
+#if HALO_GROUPS > 2
+    INCREASE(8) INCREASE(9) INCREASE(10) INCREASE(11)
+#endif
+#if HALO_GROUPS > 3
+    INCREASE(12) INCREASE(13) INCREASE(14) INCREASE(15)
+#endif
     if (depth > 0.0) {
         float t = (1.0 - I.a) * (1.0 - exp(-depth));
         I += vec4(rgbDepth / depth * t, t);
