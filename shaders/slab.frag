@@ -439,6 +439,17 @@ vec3 shadedColor(vec3 p, vec4 tf, vec3 g, float solidShow, vec3 dWorld, float oc
     return rgb;
 }
 
+#if OCC_MASK != 0
+// Occlusive channel j's tint at the pixel (running max acc, its footprint wAcc where the
+// channel's profile is filtered: FILTER_MASK, FramePlan::filterMask) folded into the affine map
+// rgb * occKeep + occAdd, after the channels before it.
+void occlusiveTint(int j, vec4 acc[HALO_GROUPS], vec4 wAcc[HALO_GROUPS], inout float occKeep, inout vec3 occAdd) {
+    int g = j >> 2, c = j & 3;
+    vec4 o = ((FILTER_MASK >> j) & 1) != 0 ? mapProfileFiltered(j, acc[g][c], wAcc[g][c]) : mapProfile(j, acc[g][c]);
+    occAdd = occAdd * (1.0 - o.a) + o.rgb * o.a;
+    occKeep *= 1.0 - o.a;
+}
+#endif
 // The pixel's chunk: the colour I composited over it and the max S of its seeds.
 void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
     I = texelFetch(uColorIn, px, 0);
@@ -469,29 +480,28 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
     float occKeep = 1.0;
     vec3 occAdd = vec3(0.0);
 #if OCC_MASK != 0
+    vec4 acc[HALO_GROUPS], wAcc[HALO_GROUPS];
     for (int g = 0; g < HALO_GROUPS; ++g) {
         if (GROUP_BITS(OCC_MASK, g) == 0) continue;
-        vec4 acc = haloFetch(uAcc, px, g);
+        acc[g] = haloFetch(uAcc, px, g);
+        wAcc[g] = vec4(0.0);
 #ifdef PROFILE_FILTER
-        vec4 wAcc = vec4(0.0);
-        if (GROUP_BITS(OCC_MASK & FILTER_MASK, g) != 0) wAcc = fieldFootprint(uAcc, px, g);
+        if (GROUP_BITS(OCC_MASK & FILTER_MASK, g) != 0) wAcc[g] = fieldFootprint(uAcc, px, g);
 #endif
-        for (int c = 0; c < 4; ++c) {
-            if (((OCC_MASK >> (4 * g + c)) & 1) == 0) continue;
-#if defined(PROFILE_FILTER) && (OCC_MASK & ~FILTER_MASK) != 0
-            // FILTER_MASK (bit j: channel j's profile filtered, FramePlan::filterMask), as in
-            // halo_update.frag.
-            vec4 o = ((FILTER_MASK >> (4 * g + c)) & 1) != 0 ? mapProfileFiltered(4 * g + c, acc[c], wAcc[c])
-                                                              : mapProfile(4 * g + c, acc[c]);
-#elif defined(PROFILE_FILTER)
-            vec4 o = mapProfileFiltered(4 * g + c, acc[c], wAcc[c]);
-#else
-            vec4 o = mapProfile(4 * g + c, acc[c]);
-#endif
-            occAdd = occAdd * (1.0 - o.a) + o.rgb * o.a;
-            occKeep *= 1.0 - o.a;
-        }
     }
+    // Channel by channel with constant channels, as the update's composite (halo_update.frag):
+    // a loop with a test on OCC_MASK ran every channel's lookup, masked.
+#define TINT(j) if (((OCC_MASK >> (j)) & 1) != 0) occlusiveTint(j, acc, wAcc, occKeep, occAdd);
+    TINT(0) TINT(1) TINT(2) TINT(3)
+#if HALO_GROUPS > 1
+    TINT(4) TINT(5) TINT(6) TINT(7)
+#endif
+#if HALO_GROUPS > 2
+    TINT(8) TINT(9) TINT(10) TINT(11)
+#endif
+#if HALO_GROUPS > 3
+    TINT(12) TINT(13) TINT(14) TINT(15)
+#endif
 #endif
 #ifdef SEED_CROSSINGS
     // The previous slice's sample, for the crossing between it and the chunk's first: the last
