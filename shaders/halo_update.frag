@@ -127,9 +127,9 @@ void main() {
         changed = changed || emissiveChanged(g, An[g], A[g]);
     }
     if (!changed) return;
+    vec4 wOld[HALO_GROUPS], wNew[HALO_GROUPS];  // read only for the filtered channels
 #ifdef PROFILE_FILTER
     // fieldFootprint's formula, before and after.
-    vec4 wOld[HALO_GROUPS], wNew[HALO_GROUPS];
     for (int g = 0; g < HALO_GROUPS; ++g) {
         if (GROUP_BITS(EMI_MASK, g) == 0) continue;
         vec4 ox = ar[g] - al[g], oy = au[g] - ad[g];
@@ -143,14 +143,7 @@ void main() {
     // Channel by channel, each call with a constant channel: a loop over the channels was not
     // unrolled, and llvmpipe ran the lookups of every channel, masked (FILTER_MASK, bit j:
     // channel j's profile filtered, FramePlan::filterMask).
-#define INCREASE(j) if (((EMI_MASK >> (j)) & 1) != 0) increase(j, A, An, WOLD, WNEW, depth, rgbDepth);
-#ifdef PROFILE_FILTER
-#define WOLD wOld
-#define WNEW wNew
-#else
-#define WOLD A
-#define WNEW A
-#endif
+#define INCREASE(j) if (((EMI_MASK >> (j)) & 1) != 0) increase(j, A, An, wOld, wNew, depth, rgbDepth);
     INCREASE(0) INCREASE(1) INCREASE(2) INCREASE(3)
 #if HALO_GROUPS > 1
     INCREASE(4) INCREASE(5) INCREASE(6) INCREASE(7)

@@ -22,6 +22,13 @@ void attachHalo(std::vector<gl::Attachment>& to, const gl::Texture& t, int group
     if (groups > 1) gl::appendLayers(to, t.id(), groups);
     else to.emplace_back(t.id());
 }
+// A slab pass's framebuffer: the colour, the seed image's layers, and `extra` (0: none).
+gl::Framebuffer slabFramebuffer(const gl::Texture& color, const gl::Texture& seeds, int groups, GLuint extra) {
+    std::vector<gl::Attachment> a = {color.id()};
+    attachHalo(a, seeds, groups);
+    if (extra) a.emplace_back(extra);
+    return gl::createFramebuffer(a);
+}
 // The parameter s in [0, sMax] at which the ray q0 + s qd (brick units: brick b spans [b, b + 1]
 // on each axis) first enters a used brick of `occ`; -1 if it enters none. A 3D DDA over the
 // bricks from the one holding q0.
@@ -84,11 +91,8 @@ void FrameTargets::ensure(int width, int height, int groups, int components) {
     mergeFbo = gl::createFramebuffer(m);
     out = gl::createTexture2D(w_, h_);
     for (int k = 0; k < 2; ++k) {
-        std::vector<gl::Attachment> a = {color[k].id()}, b = {color[k].id()};
-        attachHalo(a, seedChunk, G);
-        attachHalo(b, seed, G);
-        slabFbo[k] = gl::createFramebuffer(a);
-        slabMergeFbo[k] = gl::createFramebuffer(b);
+        slabFbo[k] = slabFramebuffer(color[k], seedChunk, G, 0);
+        slabMergeFbo[k] = slabFramebuffer(color[k], seed, G, 0);
         for (int c = 0; c < 2; ++c) {
             std::vector<gl::Attachment> u;
             attachHalo(u, acc[k], G);
@@ -120,13 +124,8 @@ void FrameTargets::ensurePrevPoint() {
     if (prevPoint) return;
     prevPoint = gl::createTexture2D(w_, h_);
     for (int k = 0; k < 2; ++k) {
-        std::vector<gl::Attachment> a = {color[k].id()}, b = {color[k].id()};
-        attachHalo(a, seedChunk, groups_);
-        attachHalo(b, seed, groups_);
-        a.emplace_back(prevPoint.id());
-        b.emplace_back(prevPoint.id());
-        slabPrevFbo[k] = gl::createFramebuffer(a);
-        slabMergePrevFbo[k] = gl::createFramebuffer(b);
+        slabPrevFbo[k] = slabFramebuffer(color[k], seedChunk, groups_, prevPoint.id());
+        slabMergePrevFbo[k] = slabFramebuffer(color[k], seed, groups_, prevPoint.id());
     }
     gl::checkError("allocating the previous-point image");
 }
