@@ -58,3 +58,8 @@ vec4 fieldFootprint(HALO_IMAGE img, ivec2 px, int g) {
 }
 // The bits of `mask` (bit j: channel j) that belong to group g, as bits 0..3.
 #define GROUP_BITS(mask, g) (((mask) >> (4 * (g))) & 15)
+// The same bits as a bvec4, for mix(x, y, GROUP_ON(mask, g)): a constant where g is one (an
+// unrolled loop over the groups), so the compiler drops the work of the channels that are off. A
+// uniform in its place left llvmpipe computing every channel.
+#define GROUP_ON(mask, g) bvec4((GROUP_BITS(mask, g) & 1) != 0, (GROUP_BITS(mask, g) & 2) != 0, \
+                                (GROUP_BITS(mask, g) & 4) != 0, (GROUP_BITS(mask, g) & 8) != 0)

@@ -2,7 +2,7 @@
 // occlusive halos), and for emissive halos the composite of the opacity increase from
 // profile(A_old) to profile(A_new) onto the colour (docs/halo-pipeline.md, "Update"), the
 // increases of every group's channels (HALO_GROUPS layers) together, as media mixed over the chunk.
-// Defines: HALO_GROUPS, EMI_MASK (bit j: channel j), FIELD_SCALED, FILTER_MASK (bit j: channel j filtered), PROFILE_FILTER (emissive
+// Defines: HALO_GROUPS, ACTIVE_MASK and EMI_MASK (bit j: channel j active, emissive), FIELD_SCALED, FILTER_MASK (bit j: channel j filtered), PROFILE_FILTER (emissive
 // profiles box-filtered over the intensity A spans within the pixel, before and after the update),
 // LAG_BLEND (the field whole plus a share of the next generation's increase, FramePlan::lagBlend).
 #include "common.glsl"
@@ -16,7 +16,6 @@ uniform float uBlend;
 layout(binding = UNIT_ACCUMULATED) uniform HALO_IMAGE uAccIn;
 layout(binding = UNIT_COLOR) uniform sampler2D uColorIn;
 layout(binding = UNIT_SEED) uniform HALO_IMAGE uSeed;  // cumulative seeds: halos lie outside their objects
-uniform vec4 uActive[HALO_GROUPS];
 uniform float uFieldScale;  // FIELD_SCALED: frame pixels per field pixel
 layout(binding = UNIT_SEED_REDUCED) uniform HALO_IMAGE uSeedReduced;  // FIELD_SCALED: S at the field's resolution
 #ifdef DEPTH_FADE
@@ -52,7 +51,7 @@ vec4 updatedAt(ivec2 q, int g, vec4 A) {
 #ifdef DEPTH_FADE
     field *= uFade[g];
 #endif
-    return max(A, field * (vec4(1.0) - mask) * uActive[g]);
+    return max(A, mix(vec4(0.0), field * (vec4(1.0) - mask), GROUP_ON(ACTIVE_MASK, g)));
 }
 #if EMI_MASK != 0
 // Whether an emissive channel of group g has a running max that differs between `a` and `b`.

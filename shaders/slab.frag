@@ -5,7 +5,7 @@
 // accumulation", says why S is never cleared). The halo images hold HALO_GROUPS groups of four
 // channels (layers of array textures, plain textures for one group: halo_images.glsl; channel j
 // is component j % 4 of group j / 4).
-// Feature defines: PERSPECTIVE, SHADING, HALOS, OCC_MASK, HV_TEXTURE, HD_TEXTURE, FOCUS,
+// Feature defines: LINKED_MASK (bit j: channel j's h_v follows the transfer function's opacity), PERSPECTIVE, SHADING, HALOS, OCC_MASK, HV_TEXTURE, HD_TEXTURE, FOCUS,
 // SEED_SUBSTEPS (seed samples per slice), SEED_CROSSINGS (seeds also at the contour crossings
 // between consecutive slices, seedCrossing), LABEL_DISPLAY (labels hidden, tinted or recoloured),
 // LABEL_MASK (bit j: halo j's seeds weighted by its label influence), CUT_FADE (seeds fade out towards the cut surfaces) with
@@ -53,8 +53,6 @@ uniform vec4 uLight;       // ambient, diffuse, specular, shininess
 uniform float uTermination;
 uniform float uTfMaxAlphaInv;
 // Per group of four channels:
-uniform vec4 uActive[HALO_GROUPS];      // 1 for active halo channels
-uniform vec4 uLinked[HALO_GROUPS];      // 1 where h_v follows the transfer function's opacity
 uniform vec4 uHaloAlpha[HALO_GROUPS];
 uniform vec4 uHaloBeta[HALO_GROUPS];
 uniform vec4 uLogGradScale[HALO_GROUPS];  // log2 of the seeds' gradient scales
@@ -205,7 +203,7 @@ void valueInfluence(float f, float tfa, out vec4 hv[HALO_GROUPS]) {
 #ifdef HV_TEXTURE
         hv[g] = haloLut(uHv, (f * float(HV_SIZE - 1) + 0.5) / float(HV_SIZE), g);
 #endif
-        hv[g] = mix(hv[g], vec4(tfa * uTfMaxAlphaInv), uLinked[g]);
+        hv[g] = mix(hv[g], vec4(tfa * uTfMaxAlphaInv), GROUP_ON(LINKED_MASK, g));
     }
 }
 // h_p of every group's halos at world position pw.
@@ -221,7 +219,7 @@ void positionInfluence(vec3 pw, out vec4 hp[HALO_GROUPS]) {
 // the seed is 0 whatever the gradient and the cut weight, which are then not computed.
 bool canSeed(vec4 hv[HALO_GROUPS], vec4 hp[HALO_GROUPS]) {
     bool any_ = false;
-    for (int g = 0; g < HALO_GROUPS; ++g) any_ = any_ || any(greaterThan(min(hv[g], hp[g]) * uActive[g], vec4(0.0)));
+    for (int g = 0; g < HALO_GROUPS; ++g) any_ = any_ || any(greaterThan(mix(vec4(0.0), min(hv[g], hp[g]), GROUP_ON(ACTIVE_MASK, g)), vec4(0.0)));
     return any_;
 }
 // Where h_d is read for an eye-space normal ne: x the coordinate in the direction tables (turns

@@ -26,9 +26,8 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
     ringChunk_.assign(ring_.size(), 0);
     tiles_ = TileSet{};
     tilesMask_.assign(std::size_t(targets.tilesX * targets.tilesY), 0);
-    HaloValues active{}, opacity{}, spread{};
+    HaloValues opacity{}, spread{};
     for (int j = 0; j < kMaxHalos; ++j) {
-        active[j] = plan.halos[j].active ? 1 : 0;
         opacity[j] = plan.halos[j].opacityScale;
         spread[j] = plan.halos[j].spread;
     }
@@ -36,6 +35,7 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
     const std::vector<std::string> groups = groupDefines(plan.groups);
     std::vector<std::string> defs = groups;
     defs.push_back("EMI_MASK " + std::to_string(plan.emissiveMask));
+    defs.push_back("ACTIVE_MASK " + std::to_string(plan.emissiveMask | plan.occlusiveMask));
     if (plan.anyDepthFade) defs.push_back("DEPTH_FADE");
     if (plan.field.scaleQ64 != 64) defs.push_back("FIELD_SCALED");
     updateFilters_ = (plan.filterMask & plan.emissiveMask) != 0;
@@ -47,7 +47,6 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
     for (GLuint prog : {update_, updateTiles_}) {
         if (!prog) continue;
         const Uniforms u{prog};
-        u.v4s("uActive", perGroup(active, plan.groups));
         u.v4s("uOpacityScale", perGroup(opacity, kMaxHaloGroups));
         u.f("uFieldScale", plan.field.scale());
         if (!plan.anyDepthFade) continue;

@@ -39,6 +39,10 @@ std::vector<std::string> slabFeatures(const Scene& scene, const FramePlan& plan,
     for (const std::string& d : groupDefines(plan.groups)) defs.push_back(d);
     defs.push_back("OCC_MASK " + std::to_string(plan.occlusiveMask));
     defs.push_back("EMI_MASK " + std::to_string(plan.emissiveMask));
+    int linked = 0;
+    for (int j = 0; j < kMaxHalos; ++j)
+        if (plan.halos[j].active && plan.halos[j].linked) linked |= 1 << j;
+    defs.push_back("LINKED_MASK " + std::to_string(linked));
     return defs;
 }
 } // namespace
@@ -96,14 +100,12 @@ void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan
     u.f("uTermination", plan.termination);
     u.f("uTileTermination", plan.tileTermination);
     u.f("uTfMaxAlphaInv", plan.tfMaxAlpha > 0 ? 1.0 / plan.tfMaxAlpha : 0.0);
-    HaloValues active{}, linked{}, alpha{}, beta{}, gscale{}, hdMean{}, opacity{}, focusT{}, focusOn{};
+    HaloValues alpha{}, beta{}, gscale{}, hdMean{}, opacity{}, focusT{}, focusOn{};
     hdMean.fill(1.0);
     glm::vec4 focus[kMaxHalos] = {};
     for (int j = 0; j < kMaxHalos; ++j) {
         const HaloChannel& c = plan.halos[j];
         if (!c.active) continue;
-        active[j] = 1;
-        linked[j] = c.linked ? 1 : 0;
         alpha[j] = c.alpha;
         beta[j] = c.beta;
         gscale[j] = std::log2(std::max(c.gradientScale, kPowMinBase));
@@ -116,8 +118,6 @@ void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan
         }
     }
     const int G = plan.groups;
-    u.v4s("uActive", perGroup(active, G));
-    u.v4s("uLinked", perGroup(linked, G));
     u.v4s("uHaloAlpha", perGroup(alpha, G));
     u.v4s("uHaloBeta", perGroup(beta, G));
     u.v4s("uLogGradScale", perGroup(gscale, G));
