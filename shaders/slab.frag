@@ -56,6 +56,7 @@ uniform float uTfMaxAlphaInv;
 uniform vec4 uHaloAlpha[HALO_GROUPS];
 uniform vec4 uHaloBeta[HALO_GROUPS];
 uniform vec4 uLogGradScale[HALO_GROUPS];  // log2 of the seeds' gradient scales
+uniform vec4 uGradScale[HALO_GROUPS];     // the seeds' gradient scales
 uniform vec4 uHdMean[HALO_GROUPS];
 uniform vec4 uFocus[MAX_HALOS];    // per channel: xyz focus point (world mm), w radius
 uniform vec4 uFocusTransition[HALO_GROUPS];
@@ -238,6 +239,31 @@ vec4 directionInfluence(int g, vec2 u) {
 #endif
     return uHdMean[g];
 }
+// x^n for a whole n from 1 to 127 by squaring (n a constant: the tests on its bits fold).
+float powWhole(float x, int n) {
+    float r = 1.0;
+    for (int i = 0; i < 7; ++i) {
+        if (((n >> i) & 1) != 0) r *= x;
+        x *= x;
+    }
+    return r;
+}
+// Channel j's edge term min(K, (gm s)^alpha (1 - ndv)^beta) at gradient magnitude gm (lg: its
+// log2) and x = 1 - ndv (lc: log2 of max(x, POW_MIN_BASE)), as guardedPow(gm s, alpha)
+// guardedPow(x, beta) = 2^(Ea + Eb) (docs/halo-pipeline.md, "Seed"). With alpha 1 and a whole
+// beta, the product itself: gm s, and x^beta by
+// squaring, where the logarithms and the power were two thirds of a seed's work on llvmpipe. The
+// two differ only below guardedPow's least value, 2^POW_MIN_EXPONENT. betaWhole: BETA_WHOLE_j,
+// channel j's beta where it is a whole number from 1 to 64 and alpha is 1 (the templates' 1 and
+// 32), else 0; a literal, so the choice folds (read from a constant array, it did not).
+float edgeTerm(int j, int betaWhole, float gm, float lg, float x, float lc) {
+    int g = j >> 2, c = j & 3;
+    if (betaWhole > 0)
+        return min(SEED_EDGE_CAP, max(gm * uGradScale[g][c], POW_MIN_BASE) * powWhole(max(x, POW_MIN_BASE), betaWhole));
+    float ea = clamp(uHaloAlpha[g][c] * max(lg + uLogGradScale[g][c], LOG2_POW_MIN_BASE), POW_MIN_EXPONENT, POW_MAX_EXPONENT);
+    float eb = clamp(uHaloBeta[g][c] * lc, POW_MIN_EXPONENT, POW_MAX_EXPONENT);
+    return min(SEED_EDGE_CAP, exp2(ea + eb));
+}
 // The seeds of every halo at one point from h_v, h_p, the world gradient g and the world ray
 // direction dWorld, times the cut weight, max-ed into S.
 void seedAt(vec4 hv[HALO_GROUPS], vec4 hp[HALO_GROUPS], vec3 g, vec3 dWorld, float cut, inout vec4 S[HALO_GROUPS]) {
@@ -246,36 +272,33 @@ void seedAt(vec4 hv[HALO_GROUPS], vec4 hp[HALO_GROUPS], vec3 g, vec3 dWorld, flo
     vec3 n = hasNormal ? -g / gm : vec3(0.0);
     float ndv = hasNormal ? abs(dot(n, dWorld)) : 1.0;
     vec2 hdU = directionCoord(hasNormal, uWorldToEye * n);  // one atan for every group
-    // Edge term (gm s)^alpha (1 - ndv)^beta, capped (docs/halo-pipeline.md, "Seed"), as
-    // guardedPow(gm s, alpha) guardedPow(1 - ndv, beta) = 2^(Ea + Eb): the logarithms of gm and of
-    // 1 - ndv are shared by the channels (log2 s is a uniform), and only the active channels are
-    // computed, one exp2 each.
+    // Edge term (gm s)^alpha (1 - ndv)^beta, capped (edgeTerm): the logarithms of gm and of
+    // 1 - ndv are shared by the channels that need them (log2 s is a uniform; channels squaring
+    // leave them unused), and only the active channels are computed.
     float lg = log2(max(gm, SMALLEST_NORMAL)), lc = log2(max(1.0 - ndv, POW_MIN_BASE));
-    // One loop over the channels for one group, a loop over the groups for more: llvmpipe ran
-    // each the faster (the group loop at one group: a slab 10-15% slower at four halos,
-    // alternated runs; a flat loop over 16 channels: 1.3x slower; bench/README.md).
-#if HALO_GROUPS == 1
-    vec4 hd = directionInfluence(0, hdU), s = vec4(0.0);
-    for (int c = 0; c < 4; ++c) {
-        if (((ACTIVE_MASK >> c) & 1) == 0) continue;
-        float ea = clamp(uHaloAlpha[0][c] * max(lg + uLogGradScale[0][c], LOG2_POW_MIN_BASE), POW_MIN_EXPONENT, POW_MAX_EXPONENT);
-        float eb = clamp(uHaloBeta[0][c] * lc, POW_MIN_EXPONENT, POW_MAX_EXPONENT);
-        s[c] = clamp(hv[0][c] * hd[c] * hp[0][c] * min(SEED_EDGE_CAP, exp2(ea + eb)), 0.0, 1.0);
+    // Channel by channel with constant channels (SEED_CHANNEL), so the choice of edgeTerm's form
+    // folds: written as loops over the channels, they were not unrolled once edgeTerm had two
+    // forms, and llvmpipe ran both for every channel, masked (a one-halo slab 1.7x slower).
+    vec4 hd[HALO_GROUPS], s[HALO_GROUPS];
+    for (int g = 0; g < HALO_GROUPS; ++g) {
+        hd[g] = GROUP_BITS(ACTIVE_MASK, g) != 0 ? directionInfluence(g, hdU) : vec4(0.0);
+        s[g] = vec4(0.0);
     }
-    S[0] = max(S[0], s * cut);
-#else
-    for (int gi = 0; gi < HALO_GROUPS; ++gi) {
-        if (GROUP_BITS(ACTIVE_MASK, gi) == 0) continue;
-        vec4 hd = directionInfluence(gi, hdU), s = vec4(0.0);
-        for (int c = 0; c < 4; ++c) {
-            if (((ACTIVE_MASK >> (4 * gi + c)) & 1) == 0) continue;
-            float ea = clamp(uHaloAlpha[gi][c] * max(lg + uLogGradScale[gi][c], LOG2_POW_MIN_BASE), POW_MIN_EXPONENT, POW_MAX_EXPONENT);
-            float eb = clamp(uHaloBeta[gi][c] * lc, POW_MIN_EXPONENT, POW_MAX_EXPONENT);
-            s[c] = clamp(hv[gi][c] * hd[c] * hp[gi][c] * min(SEED_EDGE_CAP, exp2(ea + eb)), 0.0, 1.0);
-        }
-        S[gi] = max(S[gi], s * cut);
-    }
+#define SEED_CHANNEL(j) \
+    if (((ACTIVE_MASK >> (j)) & 1) != 0) \
+        s[(j) >> 2][(j) & 3] = clamp(hv[(j) >> 2][(j) & 3] * hd[(j) >> 2][(j) & 3] * hp[(j) >> 2][(j) & 3] * \
+                                     edgeTerm(j, BETA_WHOLE_##j, gm, lg, 1.0 - ndv, lc), 0.0, 1.0);
+    SEED_CHANNEL(0) SEED_CHANNEL(1) SEED_CHANNEL(2) SEED_CHANNEL(3)
+#if HALO_GROUPS > 1
+    SEED_CHANNEL(4) SEED_CHANNEL(5) SEED_CHANNEL(6) SEED_CHANNEL(7)
 #endif
+#if HALO_GROUPS > 2
+    SEED_CHANNEL(8) SEED_CHANNEL(9) SEED_CHANNEL(10) SEED_CHANNEL(11)
+#endif
+#if HALO_GROUPS > 3
+    SEED_CHANNEL(12) SEED_CHANNEL(13) SEED_CHANNEL(14) SEED_CHANNEL(15)
+#endif
+    for (int g = 0; g < HALO_GROUPS; ++g) S[g] = max(S[g], s[g] * cut);
 }
 #ifdef LABEL_MASK
 // The seed of a channel limited to labels: the edges of its label influence h_l seed it, not the

@@ -129,6 +129,20 @@ INSTANTIATE_TEST_SUITE_P(Scenes, HaloGlVsCpu, ::testing::Values(
         o.spread = 0.5;
         s.halos = {e, o};
     }, false},
+    // The templates' exponents (1 on the gradient, a whole number on the contour term), whose
+    // power the slab takes by squaring (slab.frag, edgeTerm), beside one with a fractional beta
+    // (the logarithms) in the same program: 1 and 32, 1 and 7 (every bit of the squaring), 1 and
+    // 32.5.
+    HaloCase{"wholeExponents", [](Scene& s, const Volume&) {
+        HaloParams e = baseHalo(HaloType::Emissive, {0.2, 0.9, 1}, 1), o = baseHalo(HaloType::Occlusive, {0, 0, 0}, 0.8),
+                   f = baseHalo(HaloType::Emissive, {1, 0.6, 0}, 0.7);
+        for (HaloParams* h : {&e, &o, &f}) h->alpha = 1;
+        e.beta = 32;
+        o.beta = 7;
+        f.beta = 32.5;
+        o.spread = 0.5;
+        s.halos = {e, o, f};
+    }, false},
     HaloCase{"contourSamplesOnly", [](Scene& s, const Volume&) {
         HaloParams h = baseHalo(HaloType::Emissive, {1, 1, 1}, 1);
         h.alpha = 0.125;
@@ -233,6 +247,46 @@ TEST(HaloGroups, OnlyTheGroupsInUse) {
     s.halos[5].enabled = true;
     test::renderer().render(s, s.width, s.height);
     EXPECT_EQ(test::renderer().readHaloBuffers().groups, 2);
+}
+
+// The seeds themselves where the slab takes the contour term's power by squaring (alpha 1, a
+// whole beta: slab.frag, edgeTerm) and by logarithms (a fractional beta) in one program: GL's S
+// against the CPU reference's (double precision, guardedPow), channel by channel. Metric: the
+// largest difference of a seed; bound 4e-3 (measured 4e-4 to 2.4e-3, the float arithmetic of the
+// crossings; x^(beta + 1) in the squaring instead gives 7.7e-3 to 0.034).
+TEST(SeedEdge, WholePowersMatchTheReferenceSeeds) {
+    for (auto v : {spheres(), demo()}) {
+        Scene s = test::sceneFor(*v, 96, 80);
+        s.camera.orbit(20, 15);
+        s.camera.fitTight(v->extent(), 96.0 / 80.0);
+        HaloParams e = baseHalo(HaloType::Emissive, {0.2, 0.9, 1}, 1), o = baseHalo(HaloType::Occlusive, {0, 0, 0}, 0.8),
+                   f = baseHalo(HaloType::Emissive, {1, 0.6, 0}, 0.7);
+        for (HaloParams* h : {&e, &o, &f}) h->alpha = 1;
+        e.beta = 32;
+        o.beta = 7;
+        f.beta = 32.5;
+        s.halos = {e, o, f};
+        Renderer& r = test::renderer();
+        r.setVolume(v);
+        RenderOptions ro;
+        ro.tileTermination = false;  // S behind opaque pixels too, as the reference has it
+        r.render(s, s.width, s.height, ro);
+        const HaloBuffers gl = r.readHaloBuffers();
+        CpuFrameBuffers cpu;
+        renderCpuReference(*v, s, s.width, s.height, {}, &cpu);
+        ASSERT_EQ(gl.seed.size(), cpu.lastSeed.size());
+        for (int c = 0; c < 3; ++c) {
+            double m = 0, peak = 0;
+            for (std::size_t i = std::size_t(c); i < gl.seed.size(); i += 4) {
+                m = std::max(m, std::fabs(double(gl.seed[i]) - cpu.lastSeed[i]));
+                peak = std::max(peak, cpu.lastSeed[i]);
+            }
+            std::printf("[metric] %s seeds of channel %d (beta %g): max difference %.3g, largest seed %.3f\n",
+                        v == demo() ? "demo" : "spheres", c, s.halos[std::size_t(c)].beta, m, peak);
+            EXPECT_LE(m, 4e-3) << "channel " << c;
+            EXPECT_GT(peak, 0.1) << "channel " << c << " seeds";
+        }
+    }
 }
 
 // Halo generation limited to where the seeds changed (the default) must give exactly the image

@@ -12,6 +12,13 @@ namespace halo::pipeline {
 
 namespace {
 // The defines that leave out of the program what the frame does not need.
+// The seed's contour exponent where the slab takes its power by squaring (slab.frag, edgeTerm):
+// alpha 1 and a whole beta from 1 to 64; else 0.
+int wholeBeta(const HaloChannel& c) {
+    if (!c.active || c.alpha != 1.0 || !(c.beta >= 1.0 && c.beta <= 64.0) || c.beta != std::floor(c.beta)) return 0;
+    return int(c.beta);
+}
+
 std::vector<std::string> slabFeatures(const Scene& scene, const FramePlan& plan, bool mergeSeeds, bool prevPoint) {
     std::vector<std::string> defs;
     if (plan.setup.perspective) defs.push_back("PERSPECTIVE");
@@ -43,6 +50,8 @@ std::vector<std::string> slabFeatures(const Scene& scene, const FramePlan& plan,
     for (int j = 0; j < kMaxHalos; ++j)
         if (plan.halos[j].active && plan.halos[j].linked) linked |= 1 << j;
     defs.push_back("LINKED_MASK " + std::to_string(linked));
+    for (int j = 0; j < 4 * plan.groups; ++j)
+        defs.push_back("BETA_WHOLE_" + std::to_string(j) + " " + std::to_string(wholeBeta(plan.halos[j])));
     return defs;
 }
 } // namespace
@@ -100,7 +109,7 @@ void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan
     u.f("uTermination", plan.termination);
     u.f("uTileTermination", plan.tileTermination);
     u.f("uTfMaxAlphaInv", plan.tfMaxAlpha > 0 ? 1.0 / plan.tfMaxAlpha : 0.0);
-    HaloValues alpha{}, beta{}, gscale{}, hdMean{}, opacity{}, focusT{}, focusOn{};
+    HaloValues alpha{}, beta{}, gscale{}, linScale{}, hdMean{}, opacity{}, focusT{}, focusOn{};
     hdMean.fill(1.0);
     glm::vec4 focus[kMaxHalos] = {};
     for (int j = 0; j < kMaxHalos; ++j) {
@@ -109,6 +118,7 @@ void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan
         alpha[j] = c.alpha;
         beta[j] = c.beta;
         gscale[j] = std::log2(std::max(c.gradientScale, kPowMinBase));
+        linScale[j] = c.gradientScale;
         hdMean[j] = c.hdMean;
         opacity[j] = c.opacityScale;
         if (c.params.focus.enabled) {
@@ -121,6 +131,7 @@ void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan
     u.v4s("uHaloAlpha", perGroup(alpha, G));
     u.v4s("uHaloBeta", perGroup(beta, G));
     u.v4s("uLogGradScale", perGroup(gscale, G));
+    u.v4s("uGradScale", perGroup(linScale, G));
     u.v4s("uHdMean", perGroup(hdMean, G));
     u.v4s("uOpacityScale", perGroup(opacity, kMaxHaloGroups));
     glProgramUniform4fv(prog, u.loc("uFocus"), kMaxHalos, &focus[0][0]);
