@@ -181,18 +181,35 @@ vec4 labelled(vec4 tf, vec4 color, vec2 show) {
 #endif
 
 #ifdef CUT_FADE
-// Seeds fade in with the distance from the nearest cut surface (docs/halo-pipeline.md).
-float cutWeight(vec3 pTex, vec3 pEye) {
-    vec3 lo = (pTex - uCutLo) * uExtent, hi = (uCutHi - pTex) * uExtent;
+// Seeds fade in with the distance from the nearest cut surface (docs/halo-pipeline.md). Along the
+// pixel's ray every distance (to a face of the crop box, mm; to a clip plane) is affine in the ray
+// parameter t: cutRay sets their values at t = 0 and their slopes once a pixel, so a sample pays
+// a multiply-add a surface instead of its point's distances.
+vec3 gCutLo, gCutHi, gCutSlope;  // the crop box's faces: distances lo + t slope, hi - t slope
+#if CUT_PLANES > 0
+vec2 gCutPlane[CUT_PLANES];      // a clip plane's distance x - t y
+#endif
+void cutRay(vec3 ot, vec3 dt, vec3 o, vec3 d) {
+    gCutLo = (ot - uCutLo) * uExtent;
+    gCutHi = (uCutHi - ot) * uExtent;
+    gCutSlope = dt * uExtent;
+#if CUT_PLANES > 0
+    for (int i = 0; i < CUT_PLANES; ++i) gCutPlane[i] = vec2(uPlanes[i].w - dot(uPlanes[i].xyz, o), dot(uPlanes[i].xyz, d));
+#endif
+}
+// The cut weight at ray parameter t.
+float cutWeight(float t) {
+    vec3 lo = gCutLo + t * gCutSlope, hi = gCutHi - t * gCutSlope;
     float d = min(min(min(lo.x, lo.y), lo.z), min(min(hi.x, hi.y), hi.z));
 #if CUT_PLANES > 0
-    for (int i = 0; i < CUT_PLANES; ++i) d = min(d, uPlanes[i].w - dot(uPlanes[i].xyz, pEye));
+    for (int i = 0; i < CUT_PLANES; ++i) d = min(d, gCutPlane[i].x - t * gCutPlane[i].y);
 #endif
-    float t = clamp(d * uCutFadeInv, 0.0, 1.0);
-    return t * t * (3.0 - 2.0 * t);
+    float w = clamp(d * uCutFadeInv, 0.0, 1.0);
+    return w * w * (3.0 - 2.0 * w);
 }
 #else
-float cutWeight(vec3 pTex, vec3 pEye) { return 1.0; }
+void cutRay(vec3 ot, vec3 dt, vec3 o, vec3 d) {}
+float cutWeight(float t) { return 1.0; }
 #endif
 
 #ifdef HALOS
@@ -256,26 +273,32 @@ float powWhole(float x, int n) {
 // two differ only below guardedPow's least value, 2^POW_MIN_EXPONENT. betaWhole: BETA_WHOLE_j,
 // channel j's beta where it is a whole number from 1 to 64 and alpha is 1 (the templates' 1 and
 // 32), else 0; a literal, so the choice folds (read from a constant array, it did not).
-float edgeTerm(int j, int betaWhole, float gm, float lg, float x, float lc) {
+// At a crossing (a constant) x is 1 or 0, its power x itself.
+float edgeTerm(int j, int betaWhole, float gm, float lg, float x, float lc, bool crossing) {
     int g = j >> 2, c = j & 3;
     if (betaWhole > 0)
-        return min(SEED_EDGE_CAP, max(gm * uGradScale[g][c], POW_MIN_BASE) * powWhole(max(x, POW_MIN_BASE), betaWhole));
+        return min(SEED_EDGE_CAP, max(gm * uGradScale[g][c], POW_MIN_BASE) *
+                                      (crossing ? x : powWhole(max(x, POW_MIN_BASE), betaWhole)));
     float ea = clamp(uHaloAlpha[g][c] * max(lg + uLogGradScale[g][c], LOG2_POW_MIN_BASE), POW_MIN_EXPONENT, POW_MAX_EXPONENT);
     float eb = clamp(uHaloBeta[g][c] * lc, POW_MIN_EXPONENT, POW_MAX_EXPONENT);
     return min(SEED_EDGE_CAP, exp2(ea + eb));
 }
 // The seeds of every halo at one point from h_v, h_p, the world gradient g and the world ray
-// direction dWorld, times the cut weight, max-ed into S.
-void seedAt(vec4 hv[HALO_GROUPS], vec4 hp[HALO_GROUPS], vec3 g, vec3 dWorld, float cut, inout vec4 S[HALO_GROUPS]) {
+// direction dWorld, times the cut weight, max-ed into S. crossing (a constant): g is the gradient
+// at a seed crossing (seedCrossing), perpendicular to the ray by construction, so n.v is 0 there
+// (in float it was a rounding error of the order of 1e-7) and its power is not taken.
+void seedAt(vec4 hv[HALO_GROUPS], vec4 hp[HALO_GROUPS], vec3 g, vec3 dWorld, float cut, bool crossing,
+            inout vec4 S[HALO_GROUPS]) {
     float gm = length(g);
     bool hasNormal = gm > GRADIENT_EPSILON;
     vec3 n = hasNormal ? -g / gm : vec3(0.0);
-    float ndv = hasNormal ? abs(dot(n, dWorld)) : 1.0;
+    float ndv = !hasNormal ? 1.0 : crossing ? 0.0 : abs(dot(n, dWorld));
     vec2 hdU = directionCoord(hasNormal, uWorldToEye * n);  // one atan for every group
     // Edge term (gm s)^alpha (1 - ndv)^beta, capped (edgeTerm): the logarithms of gm and of
     // 1 - ndv are shared by the channels that need them (log2 s is a uniform; channels squaring
     // leave them unused), and only the active channels are computed.
-    float lg = log2(max(gm, SMALLEST_NORMAL)), lc = log2(max(1.0 - ndv, POW_MIN_BASE));
+    float lg = log2(max(gm, SMALLEST_NORMAL));
+    float lc = crossing ? (hasNormal ? 0.0 : LOG2_POW_MIN_BASE) : log2(max(1.0 - ndv, POW_MIN_BASE));
     // Channel by channel with constant channels (SEED_CHANNEL), so the choice of edgeTerm's form
     // folds: written as loops over the channels, they were not unrolled once edgeTerm had two
     // forms, and llvmpipe ran both for every channel, masked (a one-halo slab 1.7x slower).
@@ -287,7 +310,7 @@ void seedAt(vec4 hv[HALO_GROUPS], vec4 hp[HALO_GROUPS], vec3 g, vec3 dWorld, flo
 #define SEED_CHANNEL(j) \
     if (((ACTIVE_MASK >> (j)) & 1) != 0) \
         s[(j) >> 2][(j) & 3] = clamp(hv[(j) >> 2][(j) & 3] * hd[(j) >> 2][(j) & 3] * hp[(j) >> 2][(j) & 3] * \
-                                     edgeTerm(j, BETA_WHOLE_##j, gm, lg, 1.0 - ndv, lc), 0.0, 1.0);
+                                     edgeTerm(j, BETA_WHOLE_##j, gm, lg, 1.0 - ndv, lc, crossing), 0.0, 1.0);
     SEED_CHANNEL(0) SEED_CHANNEL(1) SEED_CHANNEL(2) SEED_CHANNEL(3)
 #if HALO_GROUPS > 1
     SEED_CHANNEL(4) SEED_CHANNEL(5) SEED_CHANNEL(6) SEED_CHANNEL(7)
@@ -317,7 +340,7 @@ void seedsWithLabels(vec4 hv[HALO_GROUPS], vec4 hp[HALO_GROUPS], vec3 g, vec3 dW
                      inout vec4 S[HALO_GROUPS]) {
     vec4 s[HALO_GROUPS];
     for (int gi = 0; gi < HALO_GROUPS; ++gi) s[gi] = vec4(0.0);
-    seedAt(hv, hp, g, dWorld, 1.0, s);
+    seedAt(hv, hp, g, dWorld, 1.0, false, s);
     for (int j = 0; j < CHANNELS; ++j)
         if (((LABEL_MASK >> j) & 1) != 0) {
             int gi = j >> 2, c = j & 3;
@@ -328,7 +351,7 @@ void seedsWithLabels(vec4 hv[HALO_GROUPS], vec4 hp[HALO_GROUPS], vec3 g, vec3 dW
 }
 #define SEEDS(hv, hp, g, dWorld, hGrad, cut, S) seedsWithLabels(hv, hp, g, dWorld, hGrad, cut, S)
 #else
-#define SEEDS(hv, hp, g, dWorld, hGrad, cut, S) seedAt(hv, hp, g, dWorld, cut, S)
+#define SEEDS(hv, hp, g, dWorld, hGrad, cut, S) seedAt(hv, hp, g, dWorld, cut, false, S)
 #endif
 
 #ifdef SEED_CROSSINGS
@@ -336,7 +359,8 @@ void seedsWithLabels(vec4 hv[HALO_GROUPS], vec4 hp[HALO_GROUPS], vec3 g, vec3 dW
 // crossing between it and the next slice's sample.
 struct SeedPoint {
     vec4 hv[HALO_GROUPS], hp[HALO_GROUPS];
-    vec3 g;  // world gradient
+    vec3 g;    // world gradient
+    float gv;  // its component along the ray, g.v (each point's once: a crossing reads two)
     float cut;
 };
 // Where the gradient's component along the ray changes sign between two consecutive slice
@@ -345,7 +369,7 @@ struct SeedPoint {
 // interpolated gradient is perpendicular to the ray). Channels seeded by their labels' edges
 // are left to the samples.
 void seedCrossing(SeedPoint a, SeedPoint b, vec3 dWorld, inout vec4 S[HALO_GROUPS]) {
-    float da = dot(a.g, dWorld), db = dot(b.g, dWorld);
+    float da = a.gv, db = b.gv;
     if (!(da * db < 0.0)) return;
     float u = da / (da - db);
     vec4 hv[HALO_GROUPS], hp[HALO_GROUPS];
@@ -358,12 +382,12 @@ void seedCrossing(SeedPoint a, SeedPoint b, vec3 dWorld, inout vec4 S[HALO_GROUP
 #ifdef LABEL_MASK
     vec4 s[HALO_GROUPS];
     for (int g = 0; g < HALO_GROUPS; ++g) s[g] = vec4(0.0);
-    seedAt(hv, hp, mix(a.g, b.g, u), dWorld, cut, s);
+    seedAt(hv, hp, mix(a.g, b.g, u), dWorld, cut, true, s);
     for (int j = 0; j < CHANNELS; ++j)
         if (((LABEL_MASK >> j) & 1) != 0) s[j >> 2][j & 3] = 0.0;
     for (int g = 0; g < HALO_GROUPS; ++g) S[g] = max(S[g], s[g]);
 #else
-    seedAt(hv, hp, mix(a.g, b.g, u), dWorld, cut, S);
+    seedAt(hv, hp, mix(a.g, b.g, u), dWorld, cut, true, S);
 #endif
 }
 #endif
@@ -404,26 +428,28 @@ float seedOpacityAt(vec3 p, float f, out mat3x4 lGrad[HALO_GROUPS]) {
 }
 
 #if defined(HALOS) && defined(SEED_CROSSINGS)
-// The seed inputs at texture point p (world point pWorld, eye point pEye) of a point that seeds
+// The seed inputs at texture point p (world point pWorld, ray parameter t) of a point that seeds
 // without being composited: the last chunk's sample, a seed sub-step. lGrad as in classifiedAt.
-SeedPoint seedPointAt(vec3 p, vec3 pWorld, vec3 pEye, out mat3x4 lGrad[HALO_GROUPS]) {
+SeedPoint seedPointAt(vec3 p, vec3 pWorld, float t, vec3 dWorld, out mat3x4 lGrad[HALO_GROUPS]) {
     SeedPoint s;
     float f = texture(uVolume, p).r;
     valueInfluence(f, seedOpacityAt(p, f, lGrad), s.hv);
     positionInfluence(pWorld, s.hp);
     s.g = uAxes * gradientAt(p);
-    s.cut = cutWeight(p, pEye);
+    s.gv = dot(s.g, dWorld);
+    s.cut = cutWeight(t);
     return s;
 }
 #ifdef PREV_POINT
 // seedPointAt of a point whose value f and world gradient g are known (the last chunk's sample).
-SeedPoint seedPointOf(float f, vec3 g, vec3 p, vec3 pWorld, vec3 pEye) {
+SeedPoint seedPointOf(float f, vec3 g, vec3 p, vec3 pWorld, float t, vec3 dWorld) {
     SeedPoint s;
     mat3x4 lGrad[HALO_GROUPS];
     valueInfluence(f, seedOpacityAt(p, f, lGrad), s.hv);
     positionInfluence(pWorld, s.hp);
     s.g = g;
-    s.cut = cutWeight(p, pEye);
+    s.gv = dot(g, dWorld);
+    s.cut = cutWeight(t);
     return s;
 }
 #endif
@@ -450,7 +476,7 @@ vec3 shadedColor(vec3 p, vec4 tf, vec3 g, float solidShow, vec3 dWorld, float oc
     vec3 rgb = tf.rgb;
 #ifdef SHADING
     if (hasNormal) {
-        float ndl = abs(dot(n, -dWorld));
+        float ndl = abs(dot(n, dWorld));  // = |n.(-v)| exactly; written as the seed's n.v, computed once
         rgb = clamp(rgb * (uLight.x + uLight.y * ndl) + vec3(uLight.z * guardedPow(ndl, uLight.w)), 0.0, 1.0);
     }
 #endif
@@ -494,6 +520,7 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
     if (ka > kb || I.a >= uTermination) return;
     vec3 dWorld = mat3(uEyeToWorld) * d;
     vec3 oWorld = (uEyeToWorld * vec4(o, 1.0)).xyz;
+    cutRay(ot, dt, o, d);
     float expo = (uStep / c) / uUnit;
     // The occlusive tints in channel order, rgb -> mix(rgb, c_j, a_j) for each, folded into one
     // affine map rgb * occKeep + occAdd (constant over the chunk; the CPU reference mixes them
@@ -532,10 +559,10 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
     if (hasPrev) {
         float t = (uDmin + (float(ka - 1) + 0.5) * uStep - d0) / c;
 #ifdef PREV_POINT
-        prev = seedPointOf(gPrevPoint.x, gPrevPoint.yzw, ot + t * dt, oWorld + t * dWorld, o + t * d);
+        prev = seedPointOf(gPrevPoint.x, gPrevPoint.yzw, ot + t * dt, oWorld + t * dWorld, t, dWorld);
 #else
         mat3x4 lG[HALO_GROUPS];
-        prev = seedPointAt(ot + t * dt, oWorld + t * dWorld, o + t * d, lG);
+        prev = seedPointAt(ot + t * dt, oWorld + t * dWorld, t, dWorld, lG);
 #endif
     }
 #endif
@@ -599,9 +626,10 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
             cur.hv = hv;
             cur.hp = hp;
             cur.g = g;
+            cur.gv = dot(g, dWorld);
             // At every sample, also where it cannot seed: taking it only where a seed or a crossing
             // needs it made no measurable difference (halo-bench table1, 256^2, M 4, two rounds).
-            cur.cut = cutWeight(p, o + t * d);
+            cur.cut = cutWeight(t);
 #if SEED_SUBSTEPS > 1
             // Seed sub-steps on the segment from the previous point to this sample, in ray
             // order, each a seed point of its own: the crossings are looked for between every two
@@ -610,7 +638,7 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
                 for (int i = 1; i < SEED_SUBSTEPS; ++i) {
                     float ts = t - (1.0 - float(i) / float(SEED_SUBSTEPS)) * uStep / c;
                     mat3x4 lGs[HALO_GROUPS];
-                    SeedPoint sp = seedPointAt(ot + ts * dt, oWorld + ts * dWorld, o + ts * d, lGs);
+                    SeedPoint sp = seedPointAt(ot + ts * dt, oWorld + ts * dWorld, ts, dWorld, lGs);
                     if (sp.cut > 0.0 && canSeed(sp.hv, sp.hp)) SEEDS(sp.hv, sp.hp, sp.g, dWorld, lGs, sp.cut, S);
                     seedCrossing(prev, sp, dWorld, S);
                     prev = sp;
@@ -626,7 +654,7 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
 #endif
 #else
             if (canSeed(hv, hp)) {
-                float cut = cutWeight(p, o + t * d);
+                float cut = cutWeight(t);
                 if (cut > 0.0) SEEDS(hv, hp, g, dWorld, lGrad, cut, S);
             }
 #endif
@@ -646,7 +674,7 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
                 valueInfluence(fs, seedOpacityAt(ps, fs, lGs), hvs);
                 positionInfluence(oWorld + ts * dWorld, hps);
                 if (!canSeed(hvs, hps)) continue;
-                float cuts = cutWeight(ps, o + ts * d);
+                float cuts = cutWeight(ts);
                 if (cuts > 0.0) SEEDS(hvs, hps, uAxes * gradientAt(ps), dWorld, lGs, cuts, S);
             }
 #endif
