@@ -141,6 +141,7 @@ struct Timing {
     double slices = 0, chunks = 0, generations = 0, passes = 0;
     double generatedFraction = 0;  // of the frame, a generation
     double slabFraction = 0;       // of the frame, a slab pass
+    double terminatedFraction = 0; // of the tiles with samples, stopped early (FrameStats::terminatedFraction)
     double raySamples = 0;         // slice samples of every ray together (FrameStats::raySamples)
     Image first;  // the first pose's image
 };

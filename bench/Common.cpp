@@ -111,6 +111,7 @@ double timeOne(Renderer& r, Scene s, const Camera& pose, Timing& t, bool keepIma
     t.passes += st.passes;
     t.generatedFraction += st.generatedFraction;
     t.slabFraction += st.slabFraction;
+    t.terminatedFraction += st.terminatedFraction;
     t.raySamples += st.raySamples;
     return st.milliseconds;
 }
@@ -124,6 +125,7 @@ void finish(Timing& t) {
     t.passes /= n;
     t.generatedFraction /= n;
     t.slabFraction /= n;
+    t.terminatedFraction /= n;
     t.raySamples /= n;
     t.medianMs = median(t.ms);
     if (!t.ms.empty()) {

@@ -2,8 +2,8 @@
 // (HALO_GROUPS layers). Pixels where S does not grow are discarded, so an occlusion query around
 // this pass tells whether S changed at all; when it did not, the next generation (which depends
 // on S alone) is skipped by conditional rendering. S is read and written at the same texel by
-// the same invocation (allowed after a glTextureBarrier). Every tile where S grows is marked in
-// the dirty-tile buffer: the next generation redraws only those tiles and their neighbours
+// the same invocation (allowed after a glTextureBarrier). Every square of SEED_MARK pixels where S
+// grows is marked in the dirty buffer: the next generation redraws only those tiles and their neighbours
 // within the halos' reach.
 #include "halo_images.glsl"
 layout(binding = UNIT_CHUNK_SEED) uniform HALO_IMAGE uChunkSeed;
@@ -21,6 +21,6 @@ void main() {
         grows = grows || any(greaterThan(c[g], s[g]));
     }
     if (!grows) discard;
-    dirty[TILE_INDEX(px)] = 1u;
+    dirty[MARK_INDEX(px)] = 1u;
     for (int g = 0; g < HALO_GROUPS; ++g) oSeed[g] = max(c[g], s[g]);
 }

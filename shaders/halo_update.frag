@@ -143,16 +143,7 @@ void main() {
     // unrolled, and llvmpipe ran the lookups of every channel, masked (FILTER_MASK, bit j:
     // channel j's profile filtered, FramePlan::filterMask).
 #define INCREASE(j) if (((EMI_MASK >> (j)) & 1) != 0) increase(j, A, An, wOld, wNew, depth, rgbDepth);
-    INCREASE(0) INCREASE(1) INCREASE(2) INCREASE(3)
-#if HALO_GROUPS > 1
-    INCREASE(4) INCREASE(5) INCREASE(6) INCREASE(7)
-#endif
-#if HALO_GROUPS > 2
-    INCREASE(8) INCREASE(9) INCREASE(10) INCREASE(11)
-#endif
-#if HALO_GROUPS > 3
-    INCREASE(12) INCREASE(13) INCREASE(14) INCREASE(15)
-#endif
+    EACH_CHANNEL(INCREASE)
     if (depth > 0.0) {
         float t = (1.0 - I.a) * (1.0 - exp(-depth));
         I += vec4(rgbDepth / depth * t, t);

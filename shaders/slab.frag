@@ -5,7 +5,7 @@
 // accumulation", says why S is never cleared). The halo images hold HALO_GROUPS groups of four
 // channels (layers of array textures, plain textures for one group: halo_images.glsl; channel j
 // is component j % 4 of group j / 4).
-// Feature defines: LINKED_MASK (bit j: channel j's h_v follows the transfer function's opacity), PERSPECTIVE, SHADING, HALOS, OCC_MASK, HV_TEXTURE, HD_TEXTURE, FOCUS,
+// Feature defines: FOCUS_MASK (bit j: channel j has a focus point; with FOCUS), LINKED_MASK (bit j: channel j's h_v follows the transfer function's opacity), PERSPECTIVE, SHADING, HALOS, OCC_MASK, HV_TEXTURE, HD_TEXTURE, FOCUS,
 // SEED_SUBSTEPS (seed samples per slice), SEED_CROSSINGS (seeds also at the contour crossings
 // between consecutive slices, seedCrossing), LABEL_DISPLAY (labels hidden, tinted or recoloured),
 // LABEL_MASK (bit j: halo j's seeds weighted by its label influence), CUT_FADE (seeds fade out towards the cut surfaces) with
@@ -60,7 +60,6 @@ uniform vec4 uGradScale[HALO_GROUPS];     // the seeds' gradient scales
 uniform vec4 uHdMean[HALO_GROUPS];
 uniform vec4 uFocus[MAX_HALOS];    // per channel: xyz focus point (world mm), w radius
 uniform vec4 uFocusTransition[HALO_GROUPS];
-uniform vec4 uFocusEnabled[HALO_GROUPS];
 uniform vec3 uCutLo;       // CUT_FADE: the crop box (texture coordinates; the whole box unless cropped)
 uniform vec3 uCutHi;
 uniform vec3 uExtent;      // the volume's box, mm
@@ -96,8 +95,8 @@ layout(std430, binding = BUFFER_OPEN_TILES) buffer OpenTiles { uint open[]; };
 uniform float uTileTermination;
 #endif
 
+// Channel j's focus weight (a channel of FOCUS_MASK) at world point pw.
 float focusWeight(int j, vec3 pw) {
-    if (uFocusEnabled[j >> 2][j & 3] == 0.0) return 1.0;
     float r = length(pw - uFocus[j].xyz);
     float tr = uFocusTransition[j >> 2][j & 3];
     if (!(tr > 0.0)) return r <= uFocus[j].w ? 1.0 : 0.0;
@@ -228,10 +227,12 @@ void valueInfluence(float f, float tfa, out vec4 hv[HALO_GROUPS]) {
 void positionInfluence(vec3 pw, out vec4 hp[HALO_GROUPS]) {
     for (int g = 0; g < HALO_GROUPS; ++g) {
         hp[g] = vec4(1.0);
-#ifdef FOCUS
-        for (int c = 0; c < 4; ++c) hp[g][c] = focusWeight(4 * g + c, pw);
-#endif
     }
+#ifdef FOCUS
+    // Only the channels with a focus (FOCUS_MASK, bit j), each with a constant channel.
+#define FOCUS_CHANNEL(j) if (((FOCUS_MASK >> (j)) & 1) != 0) hp[(j) >> 2][(j) & 3] = focusWeight(j, pw);
+    EACH_CHANNEL(FOCUS_CHANNEL)
+#endif
 }
 // Whether a point can seed at all: an active channel with h_v > 0 and h_p > 0. Where it cannot,
 // the seed is 0 whatever the gradient and the cut weight, which are then not computed.
@@ -311,16 +312,7 @@ void seedAt(vec4 hv[HALO_GROUPS], vec4 hp[HALO_GROUPS], vec3 g, vec3 dWorld, flo
     if (((ACTIVE_MASK >> (j)) & 1) != 0) \
         s[(j) >> 2][(j) & 3] = clamp(hv[(j) >> 2][(j) & 3] * hd[(j) >> 2][(j) & 3] * hp[(j) >> 2][(j) & 3] * \
                                      edgeTerm(j, BETA_WHOLE_##j, gm, lg, 1.0 - ndv, lc, crossing), 0.0, 1.0);
-    SEED_CHANNEL(0) SEED_CHANNEL(1) SEED_CHANNEL(2) SEED_CHANNEL(3)
-#if HALO_GROUPS > 1
-    SEED_CHANNEL(4) SEED_CHANNEL(5) SEED_CHANNEL(6) SEED_CHANNEL(7)
-#endif
-#if HALO_GROUPS > 2
-    SEED_CHANNEL(8) SEED_CHANNEL(9) SEED_CHANNEL(10) SEED_CHANNEL(11)
-#endif
-#if HALO_GROUPS > 3
-    SEED_CHANNEL(12) SEED_CHANNEL(13) SEED_CHANNEL(14) SEED_CHANNEL(15)
-#endif
+    EACH_CHANNEL(SEED_CHANNEL)
     for (int g = 0; g < HALO_GROUPS; ++g) S[g] = max(S[g], s[g] * cut);
 }
 #ifdef LABEL_MASK
@@ -540,16 +532,7 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
     // Channel by channel with constant channels, as the update's composite (halo_update.frag):
     // a loop with a test on OCC_MASK ran every channel's lookup, masked.
 #define TINT(j) if (((OCC_MASK >> (j)) & 1) != 0) occlusiveTint(j, acc, wAcc, occKeep, occAdd);
-    TINT(0) TINT(1) TINT(2) TINT(3)
-#if HALO_GROUPS > 1
-    TINT(4) TINT(5) TINT(6) TINT(7)
-#endif
-#if HALO_GROUPS > 2
-    TINT(8) TINT(9) TINT(10) TINT(11)
-#endif
-#if HALO_GROUPS > 3
-    TINT(12) TINT(13) TINT(14) TINT(15)
-#endif
+    EACH_CHANNEL(TINT)
 #endif
 #ifdef SEED_CROSSINGS
     // The previous slice's sample, for the crossing between it and the chunk's first: the last
@@ -702,7 +685,7 @@ void main() {
         grew = grew || any(greaterThan(S[g], old));
         oSeed[g] = max(S[g], old);
     }
-    if (grew) dirty[TILE_INDEX(px)] = 1u;
+    if (grew) dirty[MARK_INDEX(px)] = 1u;
 #else
     for (int g = 0; g < HALO_GROUPS; ++g) oSeed[g] = S[g];
 #endif

@@ -68,6 +68,7 @@ std::vector<std::string> shaderConstantDefines() {
         i("LABEL_ROW_COLOR", kLabelRowColor),
         i("LABEL_ROW_SHOW", kLabelRowShow),
         i("GENERATION_TILE", kGenerationTile),
+        i("SEED_MARK", kSeedMark),
         i("MAX_CLIP_PLANES", kMaxClipPlanes),
         i("BUFFER_DIRTY_TILES", kBufferDirtyTiles),
         i("BUFFER_OPEN_TILES", kBufferOpenTiles),

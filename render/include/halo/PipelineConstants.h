@@ -86,9 +86,13 @@ constexpr int kMaxClipPlanes = 6;
 /// their neighbours within its reach; the slab pass draws the tiles its chunk has samples in.
 /// 8 (against 16) halves what the generation and the update draw (halo-bench table1, bench/README.md).
 constexpr int kGenerationTile = 8;
+/// The merge marks where S grew on a finer grid of squares of this many pixels (kGenerationTile
+/// / 2), so the reach a pass redraws is grown from the marks at that precision before it is
+/// rounded out to whole tiles (HaloPasses::grownTiles).
+constexpr int kSeedMark = kGenerationTile / 2;
 /// Shader storage buffer bindings.
 enum BufferBinding : int {
-    kBufferDirtyTiles = 0,  ///< one uint a tile: did S grow there since the last generation?
+    kBufferDirtyTiles = 0,  ///< one uint a square of kSeedMark pixels: did S grow there since the last generation?
     kBufferOpenTiles = 1,   ///< one uint a tile: is a pixel there below the termination opacity?
 };
 

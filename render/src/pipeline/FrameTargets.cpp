@@ -110,7 +110,7 @@ void FrameTargets::ensure(int width, int height, int groups, int components) {
     GLuint buf = 0;
     glCreateBuffers(1, &buf);
     dirtyTiles = gl::Buffer(buf);
-    glNamedBufferData(buf, GLsizeiptr(sizeof(std::uint32_t)) * tilesX * tilesY, nullptr, GL_DYNAMIC_READ);
+    glNamedBufferData(buf, GLsizeiptr(sizeof(std::uint32_t)) * marksX() * marksY(), nullptr, GL_DYNAMIC_READ);
     glCreateBuffers(1, &buf);
     openTiles = gl::Buffer(buf);
     glNamedBufferData(buf, GLsizeiptr(sizeof(std::uint32_t)) * tilesX * tilesY, nullptr, GL_DYNAMIC_READ);

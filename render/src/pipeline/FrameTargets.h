@@ -69,7 +69,9 @@ public:
     gl::Framebuffer gradFbo;          ///< writes h0 (and seedReduced for a reduced field)
     std::vector<gl::Texture> spread;  ///< H_i of spreading pass i in spread[i - 1]
     std::vector<gl::Framebuffer> spreadFbo;
-    gl::Buffer dirtyTiles;            ///< one uint a tile of kGenerationTile pixels
+    gl::Buffer dirtyTiles;            ///< one uint a square of kSeedMark pixels (marksX x marksY)
+    int marksX() const { return tilesX * (kGenerationTile / kSeedMark); }
+    int marksY() const { return tilesY * (kGenerationTile / kSeedMark); }
     gl::Buffer openTiles;             ///< one uint a tile: a pixel below the tile termination opacity
     int tilesX = 0, tilesY = 0;
     std::vector<gl::Texture> pending; ///< the depth window's ring

@@ -168,12 +168,42 @@ void HaloPasses::apply(GLuint field, GLuint next, const TileSet* tiles, int chun
     ctx_->mark(&StageTimes::update);
 }
 
+// The marks (squares of kSeedMark pixels) grown by the reach at their own precision, then each
+// tile that holds a grown mark: with marks a whole tile, a reach of 9 pixels grew two tiles. The
+// marks are rows of bits (markRows_), grown along a row by shifts and across rows by ORs: the
+// CPU waits on this between the slab and the generation (as bytes it cost 0.3 ms a generation,
+// three times the tiles' own).
 TileMask HaloPasses::grownTiles(int reach) const {
     const FrameTargets& t = *targets_;
-    TileMask marked(dirty_.size());
-    for (std::size_t i = 0; i < dirty_.size(); ++i) marked[i] = dirty_[i] != 0;
-    const int grow = (reach + kGenerationTile - 1) / kGenerationTile;
-    return dilateTiles(marked, t.tilesX, t.tilesY, grow);
+    const int my = t.marksY(), r = kGenerationTile / kSeedMark, words = markWords_;
+    const int g = (reach + kSeedMark - 1) / kSeedMark;
+    std::vector<std::uint64_t> rows(markRows_);
+    for (int y = 0; y < my; ++y) {
+        std::uint64_t* row = &rows[std::size_t(y) * words];
+        for (int k = 0; k < g; ++k) {  // one mark further along the row each time
+            std::uint64_t carryL = 0;
+            std::vector<std::uint64_t> was(row, row + words);
+            for (int w = 0; w < words; ++w) {
+                const std::uint64_t carryR = w + 1 < words ? was[std::size_t(w) + 1] << 63 : 0;
+                row[w] = was[std::size_t(w)] | (was[std::size_t(w)] << 1) | carryL | (was[std::size_t(w)] >> 1) | carryR;
+                carryL = was[std::size_t(w)] >> 63;
+            }
+        }
+    }
+    TileMask tiles(std::size_t(t.tilesX * t.tilesY), 0);
+    std::vector<std::uint64_t> band(std::size_t(words), 0);
+    for (int ty = 0; ty < t.tilesY; ++ty) {
+        std::fill(band.begin(), band.end(), 0);
+        for (int y = std::max(0, r * ty - g); y <= std::min(my - 1, r * ty + r - 1 + g); ++y)
+            for (int w = 0; w < words; ++w) band[std::size_t(w)] |= rows[std::size_t(y) * words + w];
+        for (int tx = 0; tx < t.tilesX; ++tx)
+            for (int x = r * tx; x < r * tx + r; ++x)
+                if ((band[std::size_t(x >> 6)] >> (x & 63)) & 1) {
+                    tiles[std::size_t(ty) * t.tilesX + tx] = 1;
+                    break;
+                }
+    }
+    return tiles;
 }
 
 TileSet HaloPasses::tileSet(const TileMask& mask) const {
@@ -195,7 +225,7 @@ void HaloPasses::applySlot(int slot, GLuint next, const TileMask* nextTiles, int
 
 bool HaloPasses::buildTiles() {
     FrameTargets& t = *targets_;
-    const int n = t.tilesX * t.tilesY;
+    const int n = t.marksX() * t.marksY();
     dirty_.resize(std::size_t(n));
     glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
     glGetNamedBufferSubData(t.dirtyTiles.id(), 0, GLsizeiptr(sizeof(std::uint32_t)) * n, dirty_.data());
@@ -203,6 +233,12 @@ bool HaloPasses::buildTiles() {
     tiles_ = TileSet{};
     std::fill(tilesMask_.begin(), tilesMask_.end(), 0);
     if (std::none_of(dirty_.begin(), dirty_.end(), [](std::uint32_t d) { return d != 0; })) return false;
+    const int mx = t.marksX();
+    markWords_ = (mx + 63) / 64;
+    markRows_.assign(std::size_t(t.marksY()) * markWords_, 0);
+    for (int y = 0; y < t.marksY(); ++y)
+        for (int x = 0; x < mx; ++x)
+            if (dirty_[std::size_t(y) * mx + x]) markRows_[std::size_t(y) * markWords_ + (x >> 6)] |= std::uint64_t(1) << (x & 63);
     // A seed that changed at a pixel changes H0 within 1 pixel and H_i within 1 + the steps of
     // passes 1..i (2^(N-1), ..., 2^(N-i)), so H_N within 2^N pixels: pass i redraws the tiles
     // within its own reach. The update reads the field and A one pixel further (the profile
@@ -213,14 +249,14 @@ bool HaloPasses::buildTiles() {
     TileSet set;
     for (int i = 0; i <= passes; ++i) {
         if (i > 0) reach += 1 << (passes - i);
-        const int grow = (reach + kGenerationTile - 1) / kGenerationTile;
-        if (grow != lastGrow) set = tileSet(grownTiles(reach));  // passes of the same reach in tiles share it
+        const int grow = (reach + kSeedMark - 1) / kSeedMark;
+        if (grow != lastGrow) set = tileSet(grownTiles(reach));  // passes of the same reach in marks share it
         lastGrow = grow;
         genDraw_[std::size_t(i)].upload(set);
     }
-    tileSum_ += double(set.tiles) / n;
+    tileSum_ += double(set.tiles) / (t.tilesX * t.tilesY);
     tilesMask_ = grownTiles(reach + 1);
-    tiles_ = (reach + 1 + kGenerationTile - 1) / kGenerationTile == lastGrow ? set : tileSet(tilesMask_);
+    tiles_ = (reach + 1 + kSeedMark - 1) / kSeedMark == lastGrow ? set : tileSet(tilesMask_);
     return true;
 }
 

@@ -87,7 +87,9 @@ private:
     double tileSum_ = 0;
     std::vector<TileDraw> genDraw_;  ///< one a generation pass
     TileDraw updateDraw_;
-    std::vector<std::uint32_t> dirty_;
+    std::vector<std::uint32_t> dirty_;     ///< the marks read back (FrameTargets::marksX x marksY)
+    std::vector<std::uint64_t> markRows_;  ///< the same as rows of bits, markWords_ words a row
+    int markWords_ = 0;
     TileSet tiles_;               ///< where the last limited generation's update draws
     TileMask tilesMask_;          ///< the same tiles as a mask
     std::vector<TileMask> ring_;  ///< the tiles of the fields waiting in the depth window

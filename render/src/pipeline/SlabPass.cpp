@@ -46,10 +46,14 @@ std::vector<std::string> slabFeatures(const Scene& scene, const FramePlan& plan,
     for (const std::string& d : groupDefines(plan.groups)) defs.push_back(d);
     defs.push_back("OCC_MASK " + std::to_string(plan.occlusiveMask));
     defs.push_back("EMI_MASK " + std::to_string(plan.emissiveMask));
-    int linked = 0;
-    for (int j = 0; j < kMaxHalos; ++j)
-        if (plan.halos[j].active && plan.halos[j].linked) linked |= 1 << j;
+    int linked = 0, focus = 0;
+    for (int j = 0; j < kMaxHalos; ++j) {
+        if (!plan.halos[j].active) continue;
+        if (plan.halos[j].linked) linked |= 1 << j;
+        if (plan.halos[j].params.focus.enabled) focus |= 1 << j;
+    }
     defs.push_back("LINKED_MASK " + std::to_string(linked));
+    defs.push_back("FOCUS_MASK " + std::to_string(focus));
     for (int j = 0; j < 4 * plan.groups; ++j)
         defs.push_back("BETA_WHOLE_" + std::to_string(j) + " " + std::to_string(wholeBeta(plan.halos[j])));
     return defs;
@@ -109,7 +113,7 @@ void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan
     u.f("uTermination", plan.termination);
     u.f("uTileTermination", plan.tileTermination);
     u.f("uTfMaxAlphaInv", plan.tfMaxAlpha > 0 ? 1.0 / plan.tfMaxAlpha : 0.0);
-    HaloValues alpha{}, beta{}, gscale{}, linScale{}, hdMean{}, opacity{}, focusT{}, focusOn{};
+    HaloValues alpha{}, beta{}, gscale{}, linScale{}, hdMean{}, opacity{}, focusT{};
     hdMean.fill(1.0);
     glm::vec4 focus[kMaxHalos] = {};
     for (int j = 0; j < kMaxHalos; ++j) {
@@ -122,7 +126,6 @@ void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan
         hdMean[j] = c.hdMean;
         opacity[j] = c.opacityScale;
         if (c.params.focus.enabled) {
-            focusOn[j] = 1;
             focus[j] = glm::vec4(glm::vec3(c.params.focus.point), float(c.params.focus.radius));
             focusT[j] = c.params.focus.transition;
         }
@@ -136,7 +139,6 @@ void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan
     u.v4s("uOpacityScale", perGroup(opacity, kMaxHaloGroups));
     glProgramUniform4fv(prog, u.loc("uFocus"), kMaxHalos, &focus[0][0]);
     u.v4s("uFocusTransition", perGroup(focusT, G));
-    u.v4s("uFocusEnabled", perGroup(focusOn, G));
     // The cut surfaces seeds fade towards (the scene's crop box, not the occupied one).
     u.v3("uCutLo", fs.clipLo);
     u.v3("uCutHi", fs.clipHi);
