@@ -5,7 +5,22 @@
 // Defines: HALO_GROUPS, ACTIVE_MASK and EMI_MASK (bit j: channel j active, emissive), FIELD_SCALED, FILTER_MASK (bit j: channel j filtered), PROFILE_FILTER (emissive
 // profiles box-filtered over the intensity A spans within the pixel, before and after the update),
 // LAG_BLEND (the field whole plus a share of the next generation's increase, FramePlan::lagBlend).
+// UPDATE_STEP (0 when not defined: both in one pass): a limited update with PROFILE_FILTER runs
+// in two passes over its tiles, 1 writing the new A (into the other image), 2 compositing from
+// the old and the new A read at the pixel and its four neighbours, instead of one pass that
+// computed the new A at every neighbour again (HaloPasses::apply).
 #include "common.glsl"
+#ifndef UPDATE_STEP
+#define UPDATE_STEP 0
+#endif
+#if UPDATE_STEP == 2
+layout(binding = UNIT_ACCUMULATED_NEW) uniform HALO_IMAGE uAccNew;  // the new A (step 1's)
+// The new A at q (whose old A is a): step 1's, read; outside its tiles both images hold the
+// same A, which the update leaves as it is there.
+#define NEW_AT(q, g, a) haloFetch(uAccNew, q, g)
+#else
+#define NEW_AT(q, g, a) updatedAt(q, g, a)
+#endif
 layout(binding = UNIT_FIELD) uniform HALO_IMAGE uField;
 #ifdef LAG_BLEND
 // The next generation's field: uBlend of its increase over the due field is added (mixFields in
@@ -25,9 +40,11 @@ uniform vec4 uFade[HALO_GROUPS];
 uniform vec4 uFarMix[HALO_GROUPS];
 uniform vec3 uFarColor[MAX_HALOS];
 #endif
+#if UPDATE_STEP != 2
 layout(location = 0) out vec4 oAcc[HALO_GROUPS];
-#if EMI_MASK != 0
-layout(location = HALO_GROUPS) out vec4 oColor;  // without emissive halos the colour is not touched
+#endif
+#if EMI_MASK != 0 && UPDATE_STEP != 1
+layout(location = UPDATE_STEP == 2 ? 0 : HALO_GROUPS) out vec4 oColor;  // without emissive halos the colour is not touched
 #endif
 // The running max of group g after this update at frame pixel q, whose running max so far is A.
 vec4 updatedAt(ivec2 q, int g, vec4 A) {
@@ -91,10 +108,12 @@ void main() {
     vec4 A[HALO_GROUPS], An[HALO_GROUPS];
     for (int g = 0; g < HALO_GROUPS; ++g) {
         A[g] = haloFetch(uAccIn, px, g);
-        An[g] = updatedAt(px, g, A[g]);
+        An[g] = NEW_AT(px, g, A[g]);
+#if UPDATE_STEP != 2
         oAcc[g] = An[g];
+#endif
     }
-#if EMI_MASK != 0
+#if EMI_MASK != 0 && UPDATE_STEP != 1
     vec4 I = texelFetch(uColorIn, px, 0);
     oColor = I;
     // Where no emissive channel's A changes (within the profile filter's footprint), the
@@ -116,10 +135,10 @@ void main() {
         al[g] = haloFetch(uAccIn, ql, g);
         au[g] = haloFetch(uAccIn, qu, g);
         ad[g] = haloFetch(uAccIn, qd, g);
-        nr[g] = updatedAt(qr, g, ar[g]);
-        nl[g] = updatedAt(ql, g, al[g]);
-        nu[g] = updatedAt(qu, g, au[g]);
-        nd[g] = updatedAt(qd, g, ad[g]);
+        nr[g] = NEW_AT(qr, g, ar[g]);
+        nl[g] = NEW_AT(ql, g, al[g]);
+        nu[g] = NEW_AT(qu, g, au[g]);
+        nd[g] = NEW_AT(qd, g, ad[g]);
         changed = changed || emissiveChanged(g, nr[g], ar[g]) || emissiveChanged(g, nl[g], al[g]) ||
                   emissiveChanged(g, nu[g], au[g]) || emissiveChanged(g, nd[g], ad[g]);
 #endif

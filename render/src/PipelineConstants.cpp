@@ -64,6 +64,7 @@ std::vector<std::string> shaderConstantDefines() {
         i("UNIT_COLOR_VOLUME", kUnitColorVolume),
         i("UNIT_FIELD_NEXT", kUnitFieldNext),
         i("UNIT_PREV_POINT", kUnitPrevPoint),
+        i("UNIT_ACCUMULATED_NEW", kUnitAccumulatedNew),
         i("LABEL_ROW_HALO", kLabelRowHalo),
         i("LABEL_ROW_COLOR", kLabelRowColor),
         i("LABEL_ROW_SHOW", kLabelRowShow),

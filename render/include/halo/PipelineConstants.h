@@ -76,6 +76,7 @@ enum TextureUnit : int {
     kUnitColorVolume = 18,  ///< a colour volume's colours, RGB8, trilinear
     kUnitFieldNext = 19,    ///< the field an update mixes with the one it applies (FramePlan::lagBlend)
     kUnitPrevPoint = 20,    ///< the value and gradient of each pixel's last slice sample (seed crossings)
+    kUnitAccumulatedNew = 21,  ///< the new A, for the second pass of a two-pass update (HaloPasses::apply)
 };
 
 /// Clip planes a scene may have (Clipping::planes).

@@ -102,6 +102,7 @@ void FrameTargets::ensure(int width, int height, int groups, int components) {
         std::vector<gl::Attachment> a2;
         attachHalo(a2, acc[k], G);
         accFbo[k] = gl::createFramebuffer(a2);
+        colorFbo[k] = gl::createFramebuffer({color[k].id()});
     }
     prevPoint.reset();
     sliceRange = gl::createTexture2D(w_, h_, GL_RG32I);

@@ -59,6 +59,7 @@ public:
     gl::Framebuffer slabMergeFbo[2];  ///< writes color[k] and seed's layers (the slab merges its seeds)
     gl::Framebuffer updateFbo[2][2];  ///< [a][c]: writes acc[a]'s layers and color[c]
     gl::Framebuffer accFbo[2];        ///< writes acc[a]'s layers (an update without emissive halos)
+    gl::Framebuffer colorFbo[2];      ///< writes color[c] alone (the composite of a two-step update)
     /// RGBA32F: the value and the world gradient of each pixel's last slice sample so far, the
     /// previous point of the next chunk's first seed crossing (ensurePrevPoint).
     gl::Texture prevPoint;

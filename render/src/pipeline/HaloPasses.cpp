@@ -44,7 +44,19 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
     if (plan.lagBlend > 0 && plan.lag > 0) defs.push_back("LAG_BLEND");
     update_ = ctx.shaders.program("fullscreen.vert", "halo_update.frag", defs);
     updateTiles_ = limited_ ? ctx.shaders.program("tiles.vert", "halo_update.frag", defs) : 0;
-    for (GLuint prog : {update_, updateTiles_}) {
+    // A limited update with the profile filter in two passes (apply), where the GL has the unit.
+    GLint units = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
+    twoStep_ = limited_ && updateFilters_ && units > kUnitAccumulatedNew;
+    updateNew_ = updateComposite_ = 0;
+    if (twoStep_) {
+        std::vector<std::string> d1 = defs, d2 = defs;
+        d1.push_back("UPDATE_STEP 1");
+        d2.push_back("UPDATE_STEP 2");
+        updateNew_ = ctx.shaders.program("tiles.vert", "halo_update.frag", d1);
+        updateComposite_ = ctx.shaders.program("tiles.vert", "halo_update.frag", d2);
+    }
+    for (GLuint prog : {update_, updateTiles_, updateNew_, updateComposite_}) {
         if (!prog) continue;
         const Uniforms u{prog};
         u.v4s("uOpacityScale", perGroup(opacity, kMaxHaloGroups));
@@ -135,12 +147,15 @@ void HaloPasses::copyRects(GLuint from, GLuint to, const std::vector<ScreenRect>
 void HaloPasses::apply(GLuint field, GLuint next, const TileSet* tiles, int chunk) {
     FrameTargets& t = *targets_;
     if (tiles && tiles->rects.empty()) return;  // skipped generations: the fields are the last ones
-    const Uniforms u{tiles ? updateTiles_ : update_};
-    if (plan_->anyDepthFade) {
-        u.v4s("uFade", perGroup(plan_->depthFadeStrengths(chunk), plan_->groups));
-        u.v4s("uFarMix", perGroup(plan_->depthFadeColorMixes(chunk), plan_->groups));
+    for (GLuint prog : {tiles ? updateTiles_ : update_, tiles ? updateNew_ : 0u, tiles ? updateComposite_ : 0u}) {
+        if (!prog) continue;
+        const Uniforms u{prog};
+        if (plan_->anyDepthFade) {
+            u.v4s("uFade", perGroup(plan_->depthFadeStrengths(chunk), plan_->groups));
+            u.v4s("uFarMix", perGroup(plan_->depthFadeColorMixes(chunk), plan_->groups));
+        }
+        if (plan_->lagBlend > 0) u.f("uBlend", next ? float(plan_->lagBlend) : 0.0f);
     }
-    if (plan_->lagBlend > 0) u.f("uBlend", next ? float(plan_->lagBlend) : 0.0f);
     glBindTextureUnit(kUnitField, field);
     glBindTextureUnit(kUnitFieldNext, next ? next : field);
     glBindTextureUnit(kUnitAccumulated, t.acc[t.ai].id());
@@ -154,6 +169,21 @@ void HaloPasses::apply(GLuint field, GLuint next, const TileSet* tiles, int chun
         ctx_->draw(update_);
         t.ai = 1 - t.ai;
         if (emissive) t.ci = 1 - t.ci;
+    } else if (twoStep_) {
+        // Two passes: the new A into the other image, then the composite from both. Outside
+        // these tiles the two images hold the same A (each update copies its tiles back, and
+        // the frame starts with both cleared), which is the new A there too: the update changes
+        // A only within its tiles. So step 2 reads the new A at every neighbour it needs.
+        updateDraw_.upload(*tiles);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.accFbo[1 - t.ai].id());
+        glTextureBarrier();
+        updateDraw_.draw(updateNew_, ctx_->vao.id());
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.colorFbo[t.ci].id());
+        glBindTextureUnit(kUnitAccumulatedNew, t.acc[1 - t.ai].id());
+        glTextureBarrier();
+        updateDraw_.draw(updateComposite_, ctx_->vao.id());
+        ctx_->passes += 2;
+        copyRects(t.acc[1 - t.ai].id(), t.acc[t.ai].id(), tiles->rects);
     } else {
         // A in place unless the profile filter reads its neighbours as they were: then into the
         // other image and copied back.

@@ -78,6 +78,8 @@ private:
     FrameTargets* targets_ = nullptr;
     const FramePlan* plan_ = nullptr;
     GLuint update_ = 0, updateTiles_ = 0, merge_ = 0;
+    GLuint updateNew_ = 0, updateComposite_ = 0;  // the two passes of a two-step update (twoStep_)
+    bool twoStep_ = false;
     bool updateFilters_ = false;  // the update reads A's neighbours (PROFILE_FILTER): not in place
     std::vector<glm::vec4> spread_;  // d, one vec4 a group
     std::vector<gl::Query> queries_;  // per chunk: did the merge grow S?
