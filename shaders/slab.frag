@@ -5,7 +5,9 @@
 // accumulation", says why S is never cleared). The halo images hold HALO_GROUPS groups of four
 // channels (layers of array textures, plain textures for one group: halo_images.glsl; channel j
 // is component j % 4 of group j / 4).
-// Feature defines: FOCUS_MASK (bit j: channel j has a focus point; with FOCUS), LINKED_MASK (bit j: channel j's h_v follows the transfer function's opacity), PERSPECTIVE, SHADING, HALOS, OCC_MASK, HV_TEXTURE, HD_TEXTURE, FOCUS,
+// Feature defines: PERSPECTIVE, SHADING, HALOS, OCC_MASK, HV_TEXTURE, HD_TEXTURE, FOCUS with
+// FOCUS_MASK (bit j: channel j has a focus point), LINKED_MASK (bit j: channel j's h_v follows the
+// transfer function's opacity), BETA_WHOLE_j (edgeTerm),
 // SEED_SUBSTEPS (seed samples per slice), SEED_CROSSINGS (seeds also at the contour crossings
 // between consecutive slices, seedCrossing), LABEL_DISPLAY (labels hidden, tinted or recoloured),
 // LABEL_MASK (bit j: halo j's seeds weighted by its label influence), CUT_FADE (seeds fade out towards the cut surfaces) with
@@ -269,12 +271,12 @@ float powWhole(float x, int n) {
 // Channel j's edge term min(K, (gm s)^alpha (1 - ndv)^beta) at gradient magnitude gm (lg: its
 // log2) and x = 1 - ndv (lc: log2 of max(x, POW_MIN_BASE)), as guardedPow(gm s, alpha)
 // guardedPow(x, beta) = 2^(Ea + Eb) (docs/halo-pipeline.md, "Seed"). With alpha 1 and a whole
-// beta, the product itself: gm s, and x^beta by
-// squaring, where the logarithms and the power were two thirds of a seed's work on llvmpipe. The
-// two differ only below guardedPow's least value, 2^POW_MIN_EXPONENT. betaWhole: BETA_WHOLE_j,
-// channel j's beta where it is a whole number from 1 to 64 and alpha is 1 (the templates' 1 and
-// 32), else 0; a literal, so the choice folds (read from a constant array, it did not).
-// At a crossing (a constant) x is 1 or 0, its power x itself.
+// beta, the product itself: gm s, and x^beta by squaring; the logarithms and the exp2 were most
+// of a seed's work on llvmpipe. The two differ only below guardedPow's least value,
+// 2^POW_MIN_EXPONENT, and in rounding. betaWhole: BETA_WHOLE_j, channel j's beta where it is a
+// whole number from 1 to 64 and alpha is 1 (the templates' 1 and 32), else 0; a literal, so the
+// choice folds (read from a constant array, it did not). At a crossing (a constant) x is 1 or 0,
+// and its power x itself.
 float edgeTerm(int j, int betaWhole, float gm, float lg, float x, float lc, bool crossing) {
     int g = j >> 2, c = j & 3;
     if (betaWhole > 0)

@@ -63,6 +63,19 @@ std::vector<HaloParams> manyHalos(const Volume& v, int n) {
     return hs;
 }
 
+// Alpha 1 and three betas: 32 and 7 (whole: the slab squares, 7 sets every bit of the squaring)
+// and 32.5 (the logarithms), in one program.
+std::vector<HaloParams> wholeExponentHalos() {
+    HaloParams e = baseHalo(HaloType::Emissive, {0.2, 0.9, 1}, 1), o = baseHalo(HaloType::Occlusive, {0, 0, 0}, 0.8),
+               f = baseHalo(HaloType::Emissive, {1, 0.6, 0}, 0.7);
+    for (HaloParams* h : {&e, &o, &f}) h->alpha = 1;
+    e.beta = 32;
+    o.beta = 7;
+    f.beta = 32.5;
+    o.spread = 0.5;
+    return {e, o, f};
+}
+
 struct HaloCase { std::string name; std::function<void(Scene&, const Volume&)> setup; bool perspective; };
 
 class HaloGlVsCpu : public ::testing::TestWithParam<HaloCase> {};
@@ -133,16 +146,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, HaloGlVsCpu, ::testing::Values(
     // power the slab takes by squaring (slab.frag, edgeTerm), beside one with a fractional beta
     // (the logarithms) in the same program: 1 and 32, 1 and 7 (every bit of the squaring), 1 and
     // 32.5.
-    HaloCase{"wholeExponents", [](Scene& s, const Volume&) {
-        HaloParams e = baseHalo(HaloType::Emissive, {0.2, 0.9, 1}, 1), o = baseHalo(HaloType::Occlusive, {0, 0, 0}, 0.8),
-                   f = baseHalo(HaloType::Emissive, {1, 0.6, 0}, 0.7);
-        for (HaloParams* h : {&e, &o, &f}) h->alpha = 1;
-        e.beta = 32;
-        o.beta = 7;
-        f.beta = 32.5;
-        o.spread = 0.5;
-        s.halos = {e, o, f};
-    }, false},
+    HaloCase{"wholeExponents", [](Scene& s, const Volume&) { s.halos = wholeExponentHalos(); }, false},
     HaloCase{"contourSamplesOnly", [](Scene& s, const Volume&) {
         HaloParams h = baseHalo(HaloType::Emissive, {1, 1, 1}, 1);
         h.alpha = 0.125;
@@ -259,13 +263,7 @@ TEST(SeedEdge, WholePowersMatchTheReferenceSeeds) {
         Scene s = test::sceneFor(*v, 96, 80);
         s.camera.orbit(20, 15);
         s.camera.fitTight(v->extent(), 96.0 / 80.0);
-        HaloParams e = baseHalo(HaloType::Emissive, {0.2, 0.9, 1}, 1), o = baseHalo(HaloType::Occlusive, {0, 0, 0}, 0.8),
-                   f = baseHalo(HaloType::Emissive, {1, 0.6, 0}, 0.7);
-        for (HaloParams* h : {&e, &o, &f}) h->alpha = 1;
-        e.beta = 32;
-        o.beta = 7;
-        f.beta = 32.5;
-        s.halos = {e, o, f};
+        s.halos = wholeExponentHalos();
         Renderer& r = test::renderer();
         r.setVolume(v);
         RenderOptions ro;
