@@ -198,6 +198,11 @@ void HaloPasses::apply(GLuint field, GLuint next, const TileSet* tiles, int chun
     ctx_->mark(&StageTimes::update);
 }
 
+// 64-bit words a row of marks takes in markRows_.
+namespace {
+int markWords(const FrameTargets& t) { return (t.marksX() + 63) / 64; }
+} // namespace
+
 // The marks (squares of kSeedMark pixels) grown by the reach at their own precision, then each
 // tile that holds a grown mark: with marks a whole tile, a reach of 9 pixels grew two tiles. The
 // marks are rows of bits (markRows_), grown along a row by shifts and across rows by ORs: the
@@ -205,18 +210,18 @@ void HaloPasses::apply(GLuint field, GLuint next, const TileSet* tiles, int chun
 // three times the tiles' own).
 TileMask HaloPasses::grownTiles(int reach) const {
     const FrameTargets& t = *targets_;
-    const int my = t.marksY(), r = kGenerationTile / kSeedMark, words = markWords_;
+    const int my = t.marksY(), r = kGenerationTile / kSeedMark, words = markWords(t);
     const int g = (reach + kSeedMark - 1) / kSeedMark;
     std::vector<std::uint64_t> rows(markRows_);
     for (int y = 0; y < my; ++y) {
         std::uint64_t* row = &rows[std::size_t(y) * words];
         for (int k = 0; k < g; ++k) {  // one mark further along the row each time
-            std::uint64_t carryL = 0;
-            std::vector<std::uint64_t> was(row, row + words);
+            std::uint64_t carryL = 0;  // the bit shifted out of the word before
             for (int w = 0; w < words; ++w) {
-                const std::uint64_t carryR = w + 1 < words ? was[std::size_t(w) + 1] << 63 : 0;
-                row[w] = was[std::size_t(w)] | (was[std::size_t(w)] << 1) | carryL | (was[std::size_t(w)] >> 1) | carryR;
-                carryL = was[std::size_t(w)] >> 63;
+                const std::uint64_t was = row[w];
+                const std::uint64_t carryR = w + 1 < words ? row[w + 1] << 63 : 0;  // not yet changed
+                row[w] = was | (was << 1) | carryL | (was >> 1) | carryR;
+                carryL = was >> 63;
             }
         }
     }
@@ -263,12 +268,11 @@ bool HaloPasses::buildTiles() {
     tiles_ = TileSet{};
     std::fill(tilesMask_.begin(), tilesMask_.end(), 0);
     if (std::none_of(dirty_.begin(), dirty_.end(), [](std::uint32_t d) { return d != 0; })) return false;
-    const int mx = t.marksX();
-    markWords_ = (mx + 63) / 64;
-    markRows_.assign(std::size_t(t.marksY()) * markWords_, 0);
+    const int mx = t.marksX(), words = markWords(t);
+    markRows_.assign(std::size_t(t.marksY()) * words, 0);
     for (int y = 0; y < t.marksY(); ++y)
         for (int x = 0; x < mx; ++x)
-            if (dirty_[std::size_t(y) * mx + x]) markRows_[std::size_t(y) * markWords_ + (x >> 6)] |= std::uint64_t(1) << (x & 63);
+            if (dirty_[std::size_t(y) * mx + x]) markRows_[std::size_t(y) * words + (x >> 6)] |= std::uint64_t(1) << (x & 63);
     // A seed that changed at a pixel changes H0 within 1 pixel and H_i within 1 + the steps of
     // passes 1..i (2^(N-1), ..., 2^(N-i)), so H_N within 2^N pixels: pass i redraws the tiles
     // within its own reach. The update reads the field and A one pixel further (the profile

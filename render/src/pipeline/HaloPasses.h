@@ -90,8 +90,7 @@ private:
     std::vector<TileDraw> genDraw_;  ///< one a generation pass
     TileDraw updateDraw_;
     std::vector<std::uint32_t> dirty_;     ///< the marks read back (FrameTargets::marksX x marksY)
-    std::vector<std::uint64_t> markRows_;  ///< the same as rows of bits, markWords_ words a row
-    int markWords_ = 0;
+    std::vector<std::uint64_t> markRows_;  ///< the same as rows of bits, (marksX + 63) / 64 words a row
     TileSet tiles_;               ///< where the last limited generation's update draws
     TileMask tilesMask_;          ///< the same tiles as a mask
     std::vector<TileMask> ring_;  ///< the tiles of the fields waiting in the depth window

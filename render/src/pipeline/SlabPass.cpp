@@ -11,7 +11,6 @@
 namespace halo::pipeline {
 
 namespace {
-// The defines that leave out of the program what the frame does not need.
 // The seed's contour exponent where the slab takes its power by squaring (slab.frag, edgeTerm):
 // alpha 1 and a whole beta from 1 to 64; else 0.
 int wholeBeta(const HaloChannel& c) {
@@ -19,6 +18,7 @@ int wholeBeta(const HaloChannel& c) {
     return int(c.beta);
 }
 
+// The defines that leave out of the program what the frame does not need.
 std::vector<std::string> slabFeatures(const Scene& scene, const FramePlan& plan, bool mergeSeeds, bool prevPoint) {
     std::vector<std::string> defs;
     if (plan.setup.perspective) defs.push_back("PERSPECTIVE");
