@@ -262,7 +262,6 @@ bool HaloPasses::buildTiles() {
     FrameTargets& t = *targets_;
     const int n = t.marksX() * t.marksY();
     dirty_.resize(std::size_t(n));
-    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
     glGetNamedBufferSubData(t.dirtyTiles.id(), 0, GLsizeiptr(sizeof(std::uint32_t)) * n, dirty_.data());
     glClearNamedBufferData(t.dirtyTiles.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
     tiles_ = TileSet{};
@@ -296,6 +295,11 @@ bool HaloPasses::buildTiles() {
 
 void HaloPasses::generation() {
     FrameTargets& t = *targets_;
+    // The last chunk's marks made visible to the CPU's reads after it (GL 4.5, 7.13.2): the seed
+    // marks (buildTiles) and tile termination's (SlabPass::updateTermination, before the next
+    // chunk). One barrier a chunk: on llvmpipe each drains the queue, and a second one, for the
+    // termination's read alone, cost 13-18% of a halo frame.
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
     const HaloFieldLayout& layout = plan_->field;
     const bool scaled = layout.scaleQ64 != 64;
     GLuint field = t.lastField;

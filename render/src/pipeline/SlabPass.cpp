@@ -208,13 +208,9 @@ void SlabPass::draw(int g, FrameTargets& t) {
 void SlabPass::updateTermination(FrameTargets& t) {
     const std::size_t n = lastMask_.size();
     open_.resize(n);
-    // The last chunk's marks must be visible to the read (GL 4.5, 7.13.2: a buffer-update
-    // barrier after the shader writes). A limited generation issued one before reading its own
-    // marks (HaloPasses::buildTiles), after this chunk's marks were written, and a second barrier
-    // here costs llvmpipe a second drain a chunk (13-18% of a halo frame). Read without any, it
-    // returned an earlier chunk's marks and stopped tiles still open (TileTermination: 0.65
-    // against the bound 0.005). Whole-field generation has no barrier of its own.
-    if (!mergeSeeds_) glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    // The last chunk's marks are visible: the generation between the two chunks issued the
+    // barrier (HaloPasses::generation). Read before it, llvmpipe returned an earlier chunk's
+    // marks and stopped tiles still open (TileTermination: 0.65 against the bound 0.005).
     glGetNamedBufferSubData(t.openTiles.id(), 0, GLsizeiptr(n * sizeof(std::uint32_t)), open_.data());
     glClearNamedBufferData(t.openTiles.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
     if (opaque_.size() != n) opaque_.assign(n, 0);
