@@ -10,6 +10,7 @@ add_library(halo_core STATIC
   src/TextFile.cpp
   src/FrameSetup.cpp
   src/Image.cpp
+  src/PrintSize.cpp
   src/CpuReference.cpp
   src/CpuHaloField.cpp
   src/Picking.cpp

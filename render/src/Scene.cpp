@@ -239,6 +239,11 @@ glm::dmat3 sceneAxes(const Scene& s, const Volume& v) {
     return v.displayAxes();
 }
 
+bool sceneOrientationKnown(const Scene& s, const Volume& v) {
+    glm::dmat3 m;
+    return (!s.volume.orientation.empty() && parseOrientation(s.volume.orientation, m)) || v.orientationKnown;
+}
+
 } // namespace halo
 
 namespace halo {

@@ -25,6 +25,14 @@ struct ImageWriteOptions {
     bool alpha = false;
     /// Stored in the file's metadata (key "HaloStudio:Scene") so the figure can be reopened.
     std::string sceneJson;
+    /// Print resolution in dots per inch written into the file (PNG pHYs, TIFF XResolution,
+    /// YResolution and ResolutionUnit, an EXR attribute); 0 writes none.
+    double dpi = 0;
+    /// Embed the sRGB colour profile (PNG sRGB/iCCP, TIFF ICC tag) in 8- and 16-bit files.
+    bool srgbProfile = true;
+    /// TIFF only: when set, the figure is separated to CMYK through LittleCMS with this output
+    /// profile (an .icc file), rendering intent perceptual, and the profile is embedded.
+    std::string cmykProfile;
 };
 
 /// Writes by the file's extension: .png, .tif/.tiff, .exr, .jpg/.jpeg. Throws InputError naming

@@ -173,6 +173,9 @@ bool parseOrientation(const std::string& code, glm::dmat3& out);
 /// The axes the scene displays its volume with: the scene's orientation when it sets one, else
 /// the volume's own (Volume::displayAxes). Every renderer, the picking and the framing use it.
 glm::dmat3 sceneAxes(const Scene& s, const Volume& v);
+/// Whether the patient directions of sceneAxes are known: the scene sets an orientation (the
+/// user's, e.g. `--orient` or Set orientation), or the volume's file states one.
+bool sceneOrientationKnown(const Scene& s, const Volume& v);
 
 /// A default transfer function for a volume: skin translucent, bone opaque. A CT whose values
 /// are Hounsfield units (modality CT, air near -1000 HU) gets one set in HU (holdsHounsfieldUnits);

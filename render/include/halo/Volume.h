@@ -95,6 +95,11 @@ public:
     std::string modality;
     /// LPS position (mm) of the centre of voxel (0,0,0), where the file says (loadVolume sets it).
     glm::dvec3 origin{0, 0, 0};
+    /// Whether the direction matrix is what the file states (a DICOM series, a NIfTI sform or
+    /// qform, an NRRD space, a MetaImage matrix). False when the file stores no orientation and
+    /// the reader assumed one (LPS for NRRD with only spacings, raw, TIFF stacks, .dat files):
+    /// patient letters must then not be shown as if they were certain (sceneOrientationKnown).
+    bool orientationKnown = true;
 
 private:
     glm::ivec3 dims_{0, 0, 0};

@@ -1,0 +1,344 @@
+#include "CliOptions.h"
+
+#include "halo/Error.h"
+#include "halo/Image.h"
+#include "halo/Layers.h"
+#include "halo/TurntableRender.h"
+#include "halo/VolumeIO.h"
+
+#include "CliAnimation.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace cli {
+
+namespace {
+
+const char* kHelp = R"(halo-render: render a volume with flexible volumetric halos, headless.
+
+Usage:
+  halo-render [--scene FILE] [--volume FILE] [--preset FILE|NAME] [--size WxH] --out FILE
+  halo-render --list-presets
+  halo-render --info FILE
+  halo-render --list-series PATH
+
+Options:
+  --scene FILE      scene file (JSON, format "halo-studio-scene"); default: the built-in demo
+                    scene (resources/scenes/demo.json: the phantom with three halos)
+  --volume FILE     volume to render (replaces the scene's); a file or a DICOM/TIFF folder
+  --preset P        halo preset file, or the name of a built-in template (see --list-presets)
+  --size WxH        output size in pixels (default: the scene's, 512x512)
+  --out FILE        image to write: .png, .tif, .exr or .jpg (by extension)
+  --bits 8|16       bits per channel for PNG and TIFF (default 8)
+  --transparent     transparent background, alpha kept (not for JPEG)
+  --view NAME       anterior, posterior, left, right, superior or inferior
+  --orient CODE     where the volume's index axes i, j, k point, when the file says nothing or
+                    the wrong thing: three letters of L/R, P/A, S/I (e.g. LPI: slices head to toe)
+  --color-scalar C  colour volumes: opacity and halo seeds from luminance (default), red,
+                    green or blue
+  --no-volume-colors  colour volumes: colour them by the transfer function, not their own colours
+  --seed-substeps N seed samples per slice (default: the scene's, 1)
+  --surface-subsamples N  sub-samples of each surface segment (1-8; default: the scene's, 4 for a new one):
+                    no rings where a surface faces the viewer in large figures, at a cost
+  --no-seed-crossings  seeds at the slice samples only, not at the contour crossings between them
+  --perspective     perspective projection (default: the scene's, orthographic)
+  --sample-distance DS  sample distance in voxels (default: the scene's, 0.5)
+  --gradient-smoothing S  sigma (mm) of the Gaussian the shading and seeding gradients are
+                    taken from, 0 for none, or auto (default: the scene's, auto: from the
+                    voxel spacing, so thick slices show no terraces)
+  --M M             slices per halo generation (default: the scene's or the preset's)
+  --crop X0,Y0,Z0,X1,Y1,Z1  keep only this part of the volume's box (fractions along i, j, k)
+  --cut-face-halos  let what the box, the crop box and the planes cut seed halos along the cut
+                    (by default seeds fade out towards every cut)
+  --clip-plane PX,PY,PZ,NX,NY,NZ  cut away the half-space the normal points into (world mm,
+                    box centred at the origin; x patient left, y posterior, z superior); up to 6
+  --no-halos        render without halos (the reference renderer)
+  --context KIND    osmesa (default, CPU) or egl (GPU through EGL, no display needed)
+  --cpu-reference   render with the double-precision CPU reference instead of OpenGL
+  --layers          write the figure as layers for a paint program: background, volume, one
+                    layer a halo (normal blend, together the flat figure); .tif pages or .exr parts
+  --turntable N     an animation of N frames turning the camera about an axis through its
+                    target, each frame as the still of its pose; --out is an .mp4 (H.264) or
+                    a frame pattern such as frames/ct_%04d.png (each frame keeps its scene)
+  --turntable-axis A  up (the view's up, default), or S, I, L, R, P, A
+  --turntable-degrees D  the whole turn (default 360)
+  --fps F           frames per second of the video (default 24)
+  --sweep H:P:FROM:TO  with an animation: sweep halo H's (1 = the first) parameter P linearly
+                    from FROM at the first frame to TO at the last; P is opacity, spread,
+                    focusRadius (mm) or focusPoint (x,y,z world mm); repeatable
+  --animation FILE  an animation file (halo-studio-animation: frames, fps, turn, sweeps and
+                    camera keyframes interpolated between them, docs/animation.md)
+  --tile PX         longest side of a render tile (default 4096): larger figures render in
+                    tiles with a margin for the halos' reach and stream to the file
+  --reference-size PX  image size (shorter side) at which halo widths are defined (default:
+                    the scene's, 512); 0: widths in pixels of each image
+  --labels FILE     a label map on the volume's grid (NIfTI, NRRD, Slicer .seg.nrrd, MetaImage),
+                    or a DICOM SEG of the volume (placed on its grid): halos can be limited to
+                    labels, labels hidden or recoloured (docs/labels.md)
+  --label-table FILE  label names/colours (MRIcron .lut, ITK-SNAP .txt, FreeSurfer LUT, or
+                    'value name' lines); repeatable; default: the ones beside the label file
+  --label-tint T    0..1: how much every label shows its table colour
+  --label-info FILE print a label map's labels (value, name, colour, voxels); a DICOM SEG
+                    on its own grid
+  --save-scene FILE also write the scene that was rendered
+  --list-presets    list the built-in halo templates
+  --info FILE       print a volume's dimensions, spacing, type, value range, orientation
+  --list-series PATH  list the DICOM series in a folder tree, a patient CD (its folder or its
+                    DICOMDIR) or beside a file: number, modality, slices, size, date, patient,
+                    study, description, UID (headers only)
+  --series S        the DICOM series to load: its number in --list-series or its UID (kept in
+                    the scene); default: the file's own series, else the largest
+  --quiet           no progress on stderr
+  --help            this text
+
+Exit codes: 0 done, 2 usage error, 3 an input cannot be read, 4 rendering failed.
+)";
+
+
+// --labels, --label-table, --label-info, --label-tint.
+void parseLabelOption(Args& a, const std::string& f, const std::string& v) {
+    if (f == "--labels") a.labels = v;
+    else if (f == "--label-table") a.labelTables.push_back(v);
+    else if (f == "--label-info") a.labelInfo = v;
+    else if (f == "--label-tint") {
+        char* end = nullptr;
+        const double t = std::strtod(v.c_str(), &end);
+        if (end == v.c_str() || *end || !(t >= 0 && t <= 1)) throw UsageError{"--label-tint: a number from 0 to 1 (got '" + v + "')"};
+        a.labelTint = t;
+    } else {
+        throw UsageError{"unknown option '" + f + "' (see --help)"};
+    }
+}
+
+
+// --turntable N, --turntable-axis A, --turntable-degrees D, --fps F.
+void parseTurntableOption(Args& a, const std::string& f, const std::string& v) {
+    if (!a.turntable) a.turntable = halo::Turntable{};
+    a.turntableOptions = true;
+    halo::Turntable& t = *a.turntable;
+    char* end = nullptr;
+    const double x = std::strtod(v.c_str(), &end);
+    const bool number = end != v.c_str() && !*end && std::isfinite(x);
+    if (f == "--turntable") {
+        if (!number || x != std::floor(x) || x < 1 || x > 100000) throw UsageError{"--turntable: frames, 1 to 100000 (got '" + v + "')"};
+        t.frames = int(x);
+    } else if (f == "--turntable-axis") {
+        t.axis = v;
+        if (t.axis != "up")
+            for (char& c : t.axis) c = char(std::toupper(static_cast<unsigned char>(c)));
+        try { halo::validateTurntable(t); } catch (const halo::InputError&) {
+            throw UsageError{"--turntable-axis: up, S, I, L, R, P or A (got '" + v + "')"};
+        }
+    } else if (f == "--turntable-degrees") {
+        if (!number || std::abs(x) > 3600) throw UsageError{"--turntable-degrees: -3600 to 3600 (got '" + v + "')"};
+        t.degrees = x;
+    } else if (f == "--fps") {
+        if (!number || x != std::floor(x) || x < 1 || x > 240) throw UsageError{"--fps: frames per second, 1 to 240 (got '" + v + "')"};
+        t.fps = int(x);
+    } else {
+        throw UsageError{"unknown option '" + f + "' (see --help)"};
+    }
+}
+
+
+// --crop X0,Y0,Z0,X1,Y1,Z1 and --clip-plane PX,PY,PZ,NX,NY,NZ.
+void parseCutOption(Args& a, const std::string& f, const std::string& v) {
+    std::vector<double> n;
+    std::size_t pos = 0;
+    while (pos <= v.size()) {
+        const std::size_t comma = std::min(v.find(',', pos), v.size());
+        const std::string part = v.substr(pos, comma - pos);
+        char* end = nullptr;
+        const double x = std::strtod(part.c_str(), &end);
+        if (part.empty() || *end || !std::isfinite(x)) throw UsageError{f + ": '" + v + "' is not six numbers separated by commas"};
+        n.push_back(x);
+        pos = comma + 1;
+    }
+    if (n.size() != 6) throw UsageError{f + ": '" + v + "' is not six numbers separated by commas"};
+    if (f == "--crop") {
+        const glm::dvec3 lo(n[0], n[1], n[2]), hi(n[3], n[4], n[5]);
+        for (int k = 0; k < 3; ++k)
+            if (!(lo[k] >= 0 && hi[k] <= 1 && lo[k] < hi[k]))
+                throw UsageError{"--crop: fractions of the box, 0 <= lo < hi <= 1 on each axis (got '" + v + "')"};
+        a.crop = std::pair{lo, hi};
+    } else {
+        halo::ClipPlane p;
+        p.point = {n[0], n[1], n[2]};
+        p.normal = {n[3], n[4], n[5]};
+        if (!(glm::length(p.normal) > 1e-9)) throw UsageError{"--clip-plane: the normal must not be zero"};
+        p.normal = glm::normalize(p.normal);
+        if (int(a.planes.size()) >= halo::kMaxClipPlanes)
+            throw UsageError{"--clip-plane: at most " + std::to_string(halo::kMaxClipPlanes) + " planes"};
+        a.planes.push_back(p);
+    }
+}
+
+// An integer option's value from lo to hi; `what` says what it counts.
+int intValue(const std::string& flag, const std::string& v, long lo, long hi, const std::string& what) {
+    char* end = nullptr;
+    const long n = std::strtol(v.c_str(), &end, 10);
+    if (end == v.c_str() || *end || n < lo || n > hi)
+        throw UsageError{flag + ": " + what + ", " + std::to_string(lo) + " to " + std::to_string(hi) + " (got '" + v + "')"};
+    return int(n);
+}
+
+// Options that only make sense together, or not at all together.
+void checkCombinations(const Args& a) {
+    if (!a.labelTables.empty() && a.labels.empty()) throw UsageError{"--label-table needs --labels FILE"};
+    if (!a.help && !a.listPresets && a.info.empty() && a.labelInfo.empty() && a.listSeries.empty() && a.out.empty())
+        throw UsageError{"--out FILE is required (see --help)"};
+    if (!a.sweeps.empty() && !a.turntable) throw UsageError{"--sweep needs an animation: --turntable N or --animation FILE"};
+    if (!a.animation.empty() && a.turntableOptions)
+        throw UsageError{"--animation: give frames, axis, degrees and fps in the animation file, not also as --turntable options"};
+    if (a.turntable) {
+        if (!a.out.empty() && !halo::isVideoPath(a.out) && !halo::isFramePattern(a.out))
+            throw UsageError{"--turntable: --out is an .mp4 or a frame pattern with %d or %04d (e.g. frames/ct_%04d.png), not '" + a.out + "'"};
+        if (a.layers || a.cpu) throw UsageError{"--turntable renders flat frames with OpenGL; leave out --layers and --cpu-reference"};
+    } else if (!a.out.empty() && !halo::isSupportedImageExtension(a.out)) {
+        throw UsageError{"--out: '" + a.out + "' has no known image extension (.png, .tif, .exr, .jpg)"};
+    }
+    if (a.layers && !a.out.empty() && !halo::isLayeredImageExtension(a.out))
+        throw UsageError{"--layers: '" + a.out + "' cannot hold layers; write a .tif (pages) or an .exr (parts)"};
+    if (a.layers && a.cpu) throw UsageError{"--layers renders with OpenGL; leave out --cpu-reference"};
+}
+
+} // namespace
+
+Args parseArgs(int argc, char** argv) {
+    Args a;
+    auto value = [&](int& i, const char* flag) -> std::string {
+        if (i + 1 >= argc) throw UsageError{std::string(flag) + " needs a value"};
+        return argv[++i];
+    };
+    for (int i = 1; i < argc; ++i) {
+        const std::string f = argv[i];
+        if (f == "--help" || f == "-h") a.help = true;
+        else if (f == "--scene") a.scene = value(i, "--scene");
+        else if (f == "--volume") a.volume = value(i, "--volume");
+        else if (f == "--preset") a.preset = value(i, "--preset");
+        else if (f == "--out" || f == "-o") a.out = value(i, "--out");
+        else if (f == "--info") a.info = value(i, "--info");
+        else if (f == "--list-series") a.listSeries = value(i, "--list-series");
+        else if (f == "--series") a.series = value(i, "--series");
+        else if (f == "--save-scene") a.saveScene = value(i, "--save-scene");
+        else if (f == "--orient") {
+            a.orient = value(i, "--orient");
+            glm::dmat3 m;
+            if (!halo::parseOrientation(a.orient, m))
+                throw UsageError{"--orient: '" + a.orient + "' is not an orientation code (three letters, one of L/R, P/A, S/I each, e.g. LPI)"};
+        }
+        else if (f == "--color-scalar") {
+            const std::string c = value(i, "--color-scalar");
+            halo::ColorScalar cs;
+            if (!halo::parseColorScalar(c, cs)) throw UsageError{"--color-scalar: '" + c + "' is not luminance, red, green or blue"};
+            a.colorScalar = cs;
+        } else if (f == "--no-volume-colors") a.noVolumeColors = true;
+        else if (f == "--no-seed-crossings") a.noSeedCrossings = true;
+        else if (f == "--view") {
+            a.view = value(i, "--view");
+            halo::StandardView v;
+            if (!halo::parseStandardView(a.view, v)) throw UsageError{"--view: unknown view '" + a.view + "'"};
+        } else if (f == "--size") {
+            const std::string s = value(i, "--size");
+            int w = 0, h = 0;
+            char x = 0, extra = 0;
+            if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
+                throw UsageError{"--size: expected WxH, e.g. 512x512 (got '" + s + "')"};
+            if (w < 1 || h < 1 || w > 16384 || h > 16384)
+                throw UsageError{"--size: each side must be 1 to 16384 (got '" + s + "')"};
+            a.size = {w, h};
+        } else if (f == "--bits") {
+            const std::string b = value(i, "--bits");
+            if (b != "8" && b != "16") throw UsageError{"--bits: 8 or 16 (got '" + b + "')"};
+            a.bits = std::stoi(b);
+        } else if (f == "--context") {
+            const std::string k = value(i, "--context");
+            if (!halo::parseContextKind(k, a.context)) throw UsageError{"--context: osmesa or egl (got '" + k + "')"};
+        } else if (f == "--transparent") a.transparent = true;
+        else if (f == "--perspective") a.perspective = true;
+        else if (f == "--sample-distance") {
+            const std::string v = value(i, "--sample-distance");
+            char* end = nullptr;
+            const double ds = std::strtod(v.c_str(), &end);
+            if (end == v.c_str() || *end || !(ds >= 0.01 && ds <= 16))
+                throw UsageError{"--sample-distance: a number from 0.01 to 16 voxels (got '" + v + "')"};
+            a.sampleDistance = ds;
+        }
+        else if (f == "--gradient-smoothing") {
+            const std::string v = value(i, "--gradient-smoothing");
+            char* end = nullptr;
+            const double mm = std::strtod(v.c_str(), &end);
+            if (v == "auto") a.gradientSmoothing = halo::kAutoGradientSmoothing;
+            else if (end == v.c_str() || *end || !(mm >= 0 && mm <= halo::kMaxGradientSmoothing))
+                throw UsageError{"--gradient-smoothing: auto or a sigma from 0 to 16 mm (got '" + v + "')"};
+            else a.gradientSmoothing = mm;
+        }
+        else if (f == "--cut-face-halos") a.cutFaceHalos = true;
+        else if (f == "--crop" || f == "--clip-plane") parseCutOption(a, f, value(i, f.c_str()));
+        else if (f == "--M") a.slicesPerGeneration = intValue(f, value(i, "--M"), 1, 100000, "slices per halo generation");
+        else if (f == "--surface-subsamples")
+            a.surfaceSubsamples = intValue(f, value(i, "--surface-subsamples"), 1, halo::kMaxSurfaceSubsamples, "sub-samples");
+        else if (f == "--seed-substeps")
+            a.seedSubsteps = intValue(f, value(i, "--seed-substeps"), 1, halo::kMaxSeedSubsteps, "seed samples per slice");
+        else if (f == "--tile") a.tile = intValue(f, value(i, "--tile"), 64, 16384, "pixels");
+        else if (f == "--reference-size") a.referenceSize = intValue(f, value(i, "--reference-size"), 0, 16384, "pixels");
+        else if (f.rfind("--label", 0) == 0) parseLabelOption(a, f, value(i, f.c_str()));
+        else if (f == "--layers") a.layers = true;
+        else if (f.rfind("--turntable", 0) == 0 || f == "--fps") parseTurntableOption(a, f, value(i, f.c_str()));
+        else if (f == "--sweep") {
+            const std::string v = value(i, "--sweep");
+            std::string why;
+            const auto w = parseSweep(v, why);
+            if (!w) throw UsageError{"--sweep: " + why};
+            a.sweeps.push_back(*w);
+        }
+        else if (f == "--animation") {
+            a.animation = value(i, "--animation");
+            if (!a.turntable) a.turntable = halo::Turntable{};
+        }
+        else if (f == "--no-halos") a.noHalos = true;
+        else if (f == "--cpu-reference") a.cpu = true;
+        else if (f == "--quiet" || f == "-q") a.quiet = true;
+        else if (f == "--list-presets") a.listPresets = true;
+        else throw UsageError{"unknown option '" + f + "' (see --help)"};
+    }
+    checkCombinations(a);
+    return a;
+}
+
+void applyOverrides(const Args& a, halo::Scene& scene, halo::ReadReport& report) {
+    if (a.noHalos) scene.halos.clear();
+    if (a.size) { scene.width = a.size->first; scene.height = a.size->second; }
+    if (a.transparent) scene.render.transparentBackground = true;
+    if (a.perspective) scene.camera.projection = halo::Projection::Perspective;
+    if (a.sampleDistance) scene.render.sampleDistance = *a.sampleDistance;
+    if (a.gradientSmoothing) scene.render.gradientSmoothing = *a.gradientSmoothing;
+    if (a.cutFaceHalos) scene.clipping.cutFaceHalos = true;
+    if (a.crop) { scene.clipping.cropLo = a.crop->first; scene.clipping.cropHi = a.crop->second; }
+    for (const auto& p : a.planes) {
+        if (int(scene.clipping.planes.size()) >= halo::kMaxClipPlanes)
+            throw halo::InputError("--clip-plane: the scene already has " + std::to_string(scene.clipping.planes.size()) + " planes; at most " + std::to_string(halo::kMaxClipPlanes));
+        scene.clipping.planes.push_back(p);
+    }
+    if (a.slicesPerGeneration) scene.haloSettings.slicesPerGeneration = *a.slicesPerGeneration;
+    if (a.referenceSize) scene.haloSettings.referenceSize = *a.referenceSize;
+    if (!a.view.empty()) { report.standardView = a.view; report.hasRotation = false; }
+    if (!a.orient.empty()) scene.volume.orientation = a.orient;
+    if (a.colorScalar) scene.volume.colorScalar = *a.colorScalar;
+    if (a.noVolumeColors) scene.render.volumeColors = false;
+    if (a.noSeedCrossings) scene.render.seedCrossings = false;
+    if (a.seedSubsteps > 0) scene.render.seedSubsteps = a.seedSubsteps;
+    if (a.surfaceSubsamples > 0) scene.render.surfaceSubsamples = a.surfaceSubsamples;
+    if (!a.labels.empty()) { scene.labels.path = a.labels; scene.labels.tables = a.labelTables; }
+    if (a.labelTint) scene.labels.tint = *a.labelTint;
+}
+
+
+const char* helpText() { return kHelp; }
+
+} // namespace cli

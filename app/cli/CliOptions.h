@@ -1,0 +1,57 @@
+#pragma once
+// halo-render's command line: the options, their parsing and checks, and how they change the
+// scene (CliOptions.cpp). halo_render.cpp runs what they ask for.
+#include "halo/Animation.h"
+#include "halo/Context.h"
+#include "halo/Scene.h"
+#include "halo/SceneIO.h"
+#include "halo/TiledRender.h"
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace cli {
+
+/// Exit codes: usage error, an input cannot be read, rendering failed.
+constexpr int kUsage = 2, kInput = 3, kRender = 4;
+
+/// A command line that cannot be run; the message names the option.
+struct UsageError { std::string msg; };
+
+struct Args {
+    std::string scene, volume, preset, out, info, saveScene, view, orient, labels, labelInfo, listSeries, series;
+    std::vector<std::string> labelTables;
+    std::optional<double> labelTint;
+    std::optional<std::pair<int, int>> size;
+    std::optional<double> sampleDistance;
+    std::optional<double> gradientSmoothing;
+    std::optional<halo::ColorScalar> colorScalar;
+    bool noVolumeColors = false, noSeedCrossings = false;
+    int seedSubsteps = 0;  // 0: the scene's
+    int surfaceSubsamples = 0;  // 0: the scene's
+    std::optional<int> slicesPerGeneration, referenceSize;
+    int tile = halo::kDefaultMaxTile;
+    std::optional<halo::Turntable> turntable;
+    std::string animation;                  // --animation FILE
+    bool turntableOptions = false;          // some --turntable* or --fps given
+    std::vector<halo::HaloSweep> sweeps;    // --sweep
+    std::optional<std::pair<glm::dvec3, glm::dvec3>> crop;
+    bool cutFaceHalos = false;
+    std::vector<halo::ClipPlane> planes;
+    int bits = 8;
+    bool transparent = false, perspective = false, noHalos = false, cpu = false, quiet = false, layers = false,
+         listPresets = false, help = false;
+    halo::ContextKind context = halo::ContextKind::OSMesa;
+};
+
+
+/// The text of --help.
+const char* helpText();
+/// Parses and checks the command line. Throws UsageError naming the option and the problem.
+Args parseArgs(int argc, char** argv);
+/// The command line's settings over the scene's. Throws InputError (too many clip planes).
+void applyOverrides(const Args& a, halo::Scene& scene, halo::ReadReport& report);
+
+} // namespace cli
