@@ -7,6 +7,7 @@ add_library(halo_core STATIC
   src/Scene.cpp
   src/SceneIO.cpp
   src/SceneIOLabels.cpp
+  src/SceneIOAnnotations.cpp
   src/TextFile.cpp
   src/FrameSetup.cpp
   src/Image.cpp

@@ -131,6 +131,9 @@ inline std::string pathForFile(const std::string& p, const std::string& baseDir)
     return rel.empty() ? p : rel.string();
 }
 
+/// "annotations" of a scene (SceneIOAnnotations.cpp); the reader leaves `a` as it is when absent.
+void readAnnotations(Obj& root, Annotations& a);
+json writeAnnotations(const Annotations& a);
 // Label references, label influences and label settings (SceneIOLabels.cpp).
 LabelInfluence readLabelInfluence(Obj& o);
 /// A camera object as scenes and animation keys hold it (SceneIO.cpp).

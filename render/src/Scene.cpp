@@ -239,6 +239,24 @@ glm::dmat3 sceneAxes(const Scene& s, const Volume& v) {
     return v.displayAxes();
 }
 
+const char* figureCornerName(FigureCorner c) {
+    switch (c) {
+    case FigureCorner::BottomLeft: return "bottom-left";
+    case FigureCorner::BottomRight: return "bottom-right";
+    case FigureCorner::TopLeft: return "top-left";
+    case FigureCorner::TopRight: return "top-right";
+    case FigureCorner::Auto: break;
+    }
+    return "auto";
+}
+
+bool parseFigureCorner(const std::string& name, FigureCorner& out) {
+    for (FigureCorner c : {FigureCorner::Auto, FigureCorner::BottomLeft, FigureCorner::BottomRight, FigureCorner::TopLeft,
+                           FigureCorner::TopRight})
+        if (name == figureCornerName(c)) { out = c; return true; }
+    return false;
+}
+
 bool sceneOrientationKnown(const Scene& s, const Volume& v) {
     glm::dmat3 m;
     return (!s.volume.orientation.empty() && parseOrientation(s.volume.orientation, m)) || v.orientationKnown;

@@ -381,6 +381,7 @@ Scene sceneFromJson(const std::string& text, const std::string& origin, const st
             s.halos = readHalos(root, version >= 7, version >= 12);
         }
         readLabelSettings(root, s.labels, baseDir, true);  // version 4; older files have none
+        readAnnotations(root, s.annotations);               // version 13
         // Version 1 has no halos: any "halos" key is reported as unknown by Obj.
     }
     if (report) *report = local;
@@ -445,6 +446,8 @@ std::string sceneToJson(const Scene& s, const std::string& baseDir) {
     j["halos"] = halos;
     if (s.labels.any() || !s.labels.styles.empty() || s.labels.tint > 0)
         j["labels"] = writeLabelSettings(s.labels, baseDir, true);
+    if (s.annotations.any() || s.annotations.scaleBarCorner != FigureCorner::Auto)
+        j["annotations"] = writeAnnotations(s.annotations);
     return j.dump(2) + "\n";
 }
 

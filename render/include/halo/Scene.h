@@ -150,9 +150,41 @@ struct LabelSettings {
     bool any() const { return !path.empty(); }
 };
 
+/// Where a figure's scale bar sits: in the corner that holds the least of the figure (Auto), or
+/// in a given one.
+enum class FigureCorner { Auto, BottomLeft, BottomRight, TopLeft, TopRight };
+/// "auto", "bottom-left", "bottom-right", "top-left", "top-right".
+const char* figureCornerName(FigureCorner c);
+/// The corner a name gives (as figureCornerName writes it); false when it names none.
+bool parseFigureCorner(const std::string& name, FigureCorner& out);
+
+/// A callout: a structure's name beside the figure with a leader line to a point of its surface.
+struct Callout {
+    std::string name;    ///< the label's name (as the label map's table gives it)
+    int value = 0;       ///< the label's value in the map (0: find it by name)
+    /// Where the leader line ends: a 3D point (world mm) on the structure's visible surface, so a
+    /// small camera change keeps it on the structure. Unset until placed (found from the view).
+    bool anchored = false;
+    glm::dvec3 anchor{0, 0, 0};
+    bool operator==(const Callout&) const = default;
+};
+
+/// What is drawn over the figure for print (Annotations.h): a scale bar, the patient directions
+/// at the figure's edges, callouts. In exports they are flattened into the figure, or a layer of
+/// their own ("Annotations") in a layered export (scene version 13).
+struct Annotations {
+    double scaleBarMm = 0;            ///< length of the scale bar in mm; 0: none
+    FigureCorner scaleBarCorner = FigureCorner::Auto;
+    bool orientationLetters = false;  ///< patient directions at the edges (only when known)
+    std::vector<Callout> callouts;
+    bool any() const { return scaleBarMm > 0 || orientationLetters || !callouts.empty(); }
+    bool operator==(const Annotations&) const = default;
+};
+
 struct Scene {
     VolumeSource volume;
     LabelSettings labels;
+    Annotations annotations;
     Clipping clipping;
     ColorRamp transferFunction;
     Camera camera;
