@@ -20,6 +20,9 @@ add_library(halo_core STATIC
   src/FramePlan.cpp
   src/CutHandles.cpp
   src/LabelMap.cpp
+  src/CalloutAnchors.cpp
+  src/CalloutLayout.cpp
+  src/FigureSvg.cpp
   src/Smoothing.cpp
   src/Animation.cpp
   src/AnimationIO.cpp
