@@ -12,6 +12,7 @@ add_library(halo_core STATIC
   src/FrameSetup.cpp
   src/Image.cpp
   src/PrintSize.cpp
+  src/Annotations.cpp
   src/CpuReference.cpp
   src/CpuHaloField.cpp
   src/Picking.cpp
@@ -37,6 +38,7 @@ add_library(halo_render STATIC
   src/TiledRender.cpp
   src/TurntableRender.cpp
   src/Layers.cpp
+  src/AnnotatedRender.cpp
   src/pipeline/LookupTables.cpp
   src/pipeline/VolumeTextures.cpp
   src/pipeline/FrameTargets.cpp

@@ -85,6 +85,11 @@ Options:
   --label-tint T    0..1: how much every label shows its table colour
   --label-info FILE print a label map's labels (value, name, colour, voxels); a DICOM SEG
                     on its own grid
+  --scale-bar MM    a scale bar of MM millimetres in a corner of the figure that holds none of it
+                    (exact for an orthographic camera; a perspective one: at the target's depth)
+  --scale-bar-corner C  auto (default), bottom-left, bottom-right, top-left or top-right
+  --orientation-letters  the patient directions (L/R, A/P, S/I) at the figure's edges; left out
+                    when the scan stores no orientation and none is given (--orient)
   --save-scene FILE also write the scene that was rendered
   --list-presets    list the built-in halo templates
   --info FILE       print a volume's dimensions, spacing, type, value range, orientation
@@ -289,6 +294,18 @@ Args parseArgs(int argc, char** argv) {
         else if (f == "--reference-size") a.referenceSize = intValue(f, value(i, "--reference-size"), 0, 16384, "pixels");
         else if (f.rfind("--label", 0) == 0) parseLabelOption(a, f, value(i, f.c_str()));
         else if (f == "--layers") a.layers = true;
+        else if (f == "--scale-bar") {
+            const std::string v = value(i, "--scale-bar");
+            char* end = nullptr;
+            const double mm = std::strtod(v.c_str(), &end);
+            if (end == v.c_str() || *end || !(mm > 0 && mm <= 10000)) throw UsageError{"--scale-bar: a length in mm, more than 0 and at most 10000 (got '" + v + "')"};
+            a.scaleBarMm = mm;
+        } else if (f == "--scale-bar-corner") {
+            const std::string v = value(i, "--scale-bar-corner");
+            halo::FigureCorner c;
+            if (!halo::parseFigureCorner(v, c)) throw UsageError{"--scale-bar-corner: auto, bottom-left, bottom-right, top-left or top-right (got '" + v + "')"};
+            a.scaleBarCorner = c;
+        } else if (f == "--orientation-letters") a.orientationLetters = true;
         else if (f.rfind("--turntable", 0) == 0 || f == "--fps") parseTurntableOption(a, f, value(i, f.c_str()));
         else if (f == "--sweep") {
             const std::string v = value(i, "--sweep");
@@ -336,6 +353,9 @@ void applyOverrides(const Args& a, halo::Scene& scene, halo::ReadReport& report)
     if (a.surfaceSubsamples > 0) scene.render.surfaceSubsamples = a.surfaceSubsamples;
     if (!a.labels.empty()) { scene.labels.path = a.labels; scene.labels.tables = a.labelTables; }
     if (a.labelTint) scene.labels.tint = *a.labelTint;
+    if (a.scaleBarMm) scene.annotations.scaleBarMm = *a.scaleBarMm;
+    if (a.scaleBarCorner) scene.annotations.scaleBarCorner = *a.scaleBarCorner;
+    if (a.orientationLetters) scene.annotations.orientationLetters = true;
 }
 
 

@@ -39,6 +39,9 @@ struct Args {
     std::vector<halo::HaloSweep> sweeps;    // --sweep
     std::optional<std::pair<glm::dvec3, glm::dvec3>> crop;
     bool cutFaceHalos = false;
+    std::optional<double> scaleBarMm;             // --scale-bar MM
+    std::optional<halo::FigureCorner> scaleBarCorner;
+    bool orientationLetters = false;
     std::vector<halo::ClipPlane> planes;
     int bits = 8;
     bool transparent = false, perspective = false, noHalos = false, cpu = false, quiet = false, layers = false,

@@ -2,6 +2,7 @@
 // Exit codes: 0 success, 2 usage error, 3 input cannot be read, 4 rendering failure.
 #include "halo/SceneSetup.h"
 
+#include "halo/AnnotatedRender.h"
 #include "halo/Context.h"
 #include "halo/CpuReference.h"
 #include "halo/Error.h"
@@ -44,7 +45,7 @@ halo::ImageWriteOptions writeOptions(const Args& a, const halo::Scene& scene) {
 // A figure beyond one tile: rendered tile by tile and written band by band, so neither the GL
 // targets nor the image ever hold the whole figure. Nothing is left behind if it fails.
 int renderTiledToFile(const Args& a, const halo::Scene& scene, halo::Renderer& r, const halo::TileLayout& tl,
-                      const std::function<bool(double)>& progress) {
+                      const std::function<bool(double)>& progress, const halo::AnnotationLayout* annotations) {
     if (!a.quiet)
         std::cerr << "rendering " << scene.width << "x" << scene.height << " in " << tl.columns << "x" << tl.rows
                   << " tiles of " << tl.core << " pixels (+" << tl.margin << " for the halos' reach)\n";
@@ -53,7 +54,18 @@ int renderTiledToFile(const Args& a, const halo::Scene& scene, halo::Renderer& r
         halo::TileOptions to;
         to.maxTile = a.tile;
         to.progress = progress;
-        halo::renderTiled(r, scene, scene.width, scene.height, to, [&](const halo::Image& band) { w.writeBand(band); });
+        int bandTop = 0;  // the band's first row from the figure's top, where its annotations start
+        halo::renderTiled(r, scene, scene.width, scene.height, to, [&](const halo::Image& band) {
+            if (annotations) {
+                halo::Image drawn = band;
+                halo::Canvas c(drawn, bandTop);
+                halo::drawAnnotations(c, *annotations);
+                w.writeBand(drawn);
+            } else {
+                w.writeBand(band);
+            }
+            bandTop += band.height;
+        });
         w.finish();
         if (!a.saveScene.empty()) halo::writeSceneFile(a.saveScene, scene);
     } catch (const halo::Error& e) {
@@ -66,12 +78,13 @@ int renderTiledToFile(const Args& a, const halo::Scene& scene, halo::Renderer& r
 
 // --layers: the figure's layers (Layers.h) in one file.
 int renderLayersToFile(const Args& a, const halo::Scene& scene, halo::Renderer& r,
-                       const std::function<bool(double)>& progress) {
+                       const std::function<bool(double)>& progress, const halo::AnnotationLayout* annotations) {
     try {
         halo::TileOptions to;
         to.maxTile = a.tile;
         to.progress = progress;
-        const std::vector<halo::Layer> layers = halo::renderLayers(r, scene, scene.width, scene.height, to);
+        std::vector<halo::Layer> layers = halo::renderLayers(r, scene, scene.width, scene.height, to);
+        if (annotations) layers.push_back({"Annotations", halo::annotationLayer(*annotations)});
         halo::writeLayeredImage(a.out, layers, halo::sceneToJson(scene));
         if (!a.saveScene.empty()) halo::writeSceneFile(a.saveScene, scene);
         if (!a.quiet) {
@@ -228,16 +241,39 @@ int main(int argc, char** argv) {
             o.progress = progress;
             o.labels = labels.get();
             img = halo::renderCpuReference(*volume, scene, scene.width, scene.height, o);
+            if (scene.annotations.any()) {
+                halo::AnnotationInputs in;
+                in.orientationKnown = halo::sceneOrientationKnown(scene, *volume);
+                in.preview = &img;
+                const halo::AnnotationLayout l = halo::layoutAnnotations(scene, scene.width, scene.height, in);
+                for (const auto& n : l.notes) std::cerr << "halo-render: warning: " << n << "\n";
+                halo::Canvas c(img);
+                halo::drawAnnotations(c, l);
+            }
         } else {
             auto ctx = halo::createHeadlessContext(a.context);
             log("context: " + ctx->description());
             halo::Renderer r(ctx->loader());
             r.setVolume(volume);
             r.setLabels(labels);
-            if (a.turntable) return renderTurntableToFile(a, scene, r, animation);
-            if (a.layers) return renderLayersToFile(a, scene, r, progress);
+            if (a.turntable) {
+                if (scene.annotations.any()) std::cerr << "halo-render: warning: animation frames carry no annotations (scale bar, letters, callouts)\n";
+                return renderTurntableToFile(a, scene, r, animation);
+            }
+            std::optional<halo::AnnotationLayout> ann;
+            if (scene.annotations.any()) {
+                try {
+                    ann = halo::planAnnotations(r, scene, scene.width, scene.height, halo::sceneOrientationKnown(scene, *volume));
+                } catch (const halo::InputError& e) {
+                    std::cerr << "halo-render: " << e.what() << "\n";
+                    return kUsage;
+                }
+                for (const auto& n : ann->notes) std::cerr << "halo-render: warning: " << n << "\n";
+            }
+            const halo::AnnotationLayout* annotations = ann ? &*ann : nullptr;
+            if (a.layers) return renderLayersToFile(a, scene, r, progress, annotations);
             const halo::TileLayout tl = halo::tileLayout(scene, scene.width, scene.height, a.tile);
-            if (tl.tiled()) return renderTiledToFile(a, scene, r, tl, progress);
+            if (tl.tiled()) return renderTiledToFile(a, scene, r, tl, progress, annotations);
             halo::RenderOptions o;
             o.progress = progress;
             const halo::FrameStats st = r.render(scene, scene.width, scene.height, o);
@@ -246,6 +282,10 @@ int main(int argc, char** argv) {
                 " halo generations (" + std::to_string(st.skippedGenerations) + " skipped: seeds unchanged), " +
                 std::to_string(int(st.milliseconds)) + " ms");
             img = r.readImage();
+            if (annotations) {
+                halo::Canvas c(img);
+                halo::drawAnnotations(c, *annotations);
+            }
         }
         try {
             halo::writeImage(a.out, img, writeOptions(a, scene));

@@ -78,7 +78,7 @@ struct AnnotationLayout {
     double textPx = 0;                  ///< the text size of the annotations
     double lineWidth = 1;               ///< bars and leader lines
     glm::dvec4 ink{0, 0, 0, 1};         ///< straight RGBA: dark on a light background, else light
-    glm::dvec4 contrast{1, 1, 1, 0.85}; ///< a thin outline of the other tone around text and lines
+    double margin = 0;                  ///< inset of the bar and letters from the figure's edges
     /// The figure's content (pixels that differ from the background), top-down; the whole
     /// figure when no preview was given.
     glm::dvec2 contentLo{0, 0}, contentHi{0, 0};
