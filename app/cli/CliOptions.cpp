@@ -90,6 +90,11 @@ Options:
   --scale-bar-corner C  auto (default), bottom-left, bottom-right, top-left or top-right
   --orientation-letters  the patient directions (L/R, A/P, S/I) at the figure's edges; left out
                     when the scan stores no orientation and none is given (--orient)
+  --callouts L      callouts: each label's name beside the figure with a leader line to its
+                    visible surface; L is NAME[,NAME...] (as the label table names them, or
+                    values) or visible (every label that shows); needs labels (docs/labels.md)
+  --svg FILE        also write the figure as SVG: the rendering embedded, the annotations as
+                    text and paths to move in Inkscape or Illustrator
   --save-scene FILE also write the scene that was rendered
   --list-presets    list the built-in halo templates
   --info FILE       print a volume's dimensions, spacing, type, value range, orientation
@@ -210,6 +215,11 @@ void checkCombinations(const Args& a) {
     if (a.layers && !a.out.empty() && !halo::isLayeredImageExtension(a.out))
         throw UsageError{"--layers: '" + a.out + "' cannot hold layers; write a .tif (pages) or an .exr (parts)"};
     if (a.layers && a.cpu) throw UsageError{"--layers renders with OpenGL; leave out --cpu-reference"};
+    if (!a.callouts.empty() && a.labels.empty() && a.scene.empty())
+        throw UsageError{"--callouts needs labels: --labels FILE, or a scene with a label map"};
+    if (!a.svg.empty() && (a.svg.size() < 4 || a.svg.compare(a.svg.size() - 4, 4, ".svg") != 0))
+        throw UsageError{"--svg: '" + a.svg + "' is not an .svg file"};
+    if (!a.svg.empty() && (a.layers || a.turntable)) throw UsageError{"--svg writes one flat figure; leave out --layers and --turntable"};
 }
 
 } // namespace
@@ -294,6 +304,8 @@ Args parseArgs(int argc, char** argv) {
         else if (f == "--reference-size") a.referenceSize = intValue(f, value(i, "--reference-size"), 0, 16384, "pixels");
         else if (f.rfind("--label", 0) == 0) parseLabelOption(a, f, value(i, f.c_str()));
         else if (f == "--layers") a.layers = true;
+        else if (f == "--callouts") a.callouts = value(i, "--callouts");
+        else if (f == "--svg") a.svg = value(i, "--svg");
         else if (f == "--scale-bar") {
             const std::string v = value(i, "--scale-bar");
             char* end = nullptr;

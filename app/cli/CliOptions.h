@@ -23,6 +23,7 @@ struct UsageError { std::string msg; };
 struct Args {
     std::string scene, volume, preset, out, info, saveScene, view, orient, labels, labelInfo, listSeries, series;
     std::vector<std::string> labelTables;
+    std::string callouts, svg;  // --callouts NAME[,NAME...]|visible, --svg FILE
     std::optional<double> labelTint;
     std::optional<std::pair<int, int>> size;
     std::optional<double> sampleDistance;

@@ -3,9 +3,11 @@
 #include "halo/SceneSetup.h"
 
 #include "halo/AnnotatedRender.h"
+#include "halo/Callouts.h"
 #include "halo/Context.h"
 #include "halo/CpuReference.h"
 #include "halo/Error.h"
+#include "halo/FigureSvg.h"
 #include "halo/Image.h"
 #include "halo/Layers.h"
 #include "halo/Renderer.h"
@@ -97,6 +99,25 @@ int renderLayersToFile(const Args& a, const halo::Scene& scene, halo::Renderer& 
         return kRender;
     }
     return 0;
+}
+
+
+// --callouts: the named (or visible) labels' callouts replace the scene's; a label the scene
+// already anchors keeps its anchor (a re-render after a camera change keeps it on the structure).
+void setCallouts(halo::Scene& scene, const std::string& list, const halo::Volume& v, const halo::LabelMap& labels) {
+    std::vector<halo::Callout> cs = halo::calloutsFor(list, v, scene, labels);
+    for (halo::Callout& c : cs)
+        for (const halo::Callout& old : scene.annotations.callouts)
+            if (old.anchored && halo::resolveCalloutLabel(labels, old) == labels.indexOfValue(c.value)) c = old;
+    scene.annotations.callouts = cs;
+}
+
+// The scene's callouts placed and laid out into `l` (after layoutAnnotations), notes printed.
+void addCallouts(halo::Scene& scene, const halo::Volume& v, const halo::LabelMap* labels, halo::AnnotationLayout& l) {
+    std::vector<std::string> notes;
+    if (labels && !scene.annotations.callouts.empty()) halo::placeAndLayoutCallouts(scene, v, *labels, l, notes);
+    notes.insert(notes.end(), l.notes.begin(), l.notes.end());
+    for (const auto& n : notes) std::cerr << "halo-render: warning: " << n << "\n";
 }
 
 
@@ -218,6 +239,11 @@ int main(int argc, char** argv) {
         }
         for (const auto& w : halo::labelWarnings(scene, labels.get())) std::cerr << "halo-render: warning: " << w << "\n";
         halo::completeScene(scene, report, *volume);
+        if (!a.callouts.empty() && !labels) {
+            std::cerr << "halo-render: --callouts needs labels: " << (a.scene.empty() ? "--labels FILE" : a.scene + " has no label map; give --labels FILE") << "\n";
+            return kUsage;
+        }
+        if (!a.callouts.empty()) setCallouts(scene, a.callouts, *volume, *labels);
         if (a.turntable) animation = animationForRun(*a.turntable, a.animation, a.sweeps, scene, *volume);
     } catch (const halo::Error& e) {
         std::cerr << "halo-render: " << e.what() << "\n";
@@ -241,12 +267,13 @@ int main(int argc, char** argv) {
             o.progress = progress;
             o.labels = labels.get();
             img = halo::renderCpuReference(*volume, scene, scene.width, scene.height, o);
-            if (scene.annotations.any()) {
+            if (scene.annotations.any() || !a.svg.empty()) {
                 halo::AnnotationInputs in;
                 in.orientationKnown = halo::sceneOrientationKnown(scene, *volume);
                 in.preview = &img;
-                const halo::AnnotationLayout l = halo::layoutAnnotations(scene, scene.width, scene.height, in);
-                for (const auto& n : l.notes) std::cerr << "halo-render: warning: " << n << "\n";
+                halo::AnnotationLayout l = halo::layoutAnnotations(scene, scene.width, scene.height, in);
+                addCallouts(scene, *volume, labels.get(), l);
+                if (!a.svg.empty()) halo::writeFigureSvg(a.svg, img, l, writeOptions(a, scene));
                 halo::Canvas c(img);
                 halo::drawAnnotations(c, l);
             }
@@ -261,18 +288,22 @@ int main(int argc, char** argv) {
                 return renderTurntableToFile(a, scene, r, animation);
             }
             std::optional<halo::AnnotationLayout> ann;
-            if (scene.annotations.any()) {
+            if (scene.annotations.any() || !a.svg.empty()) {
                 try {
                     ann = halo::planAnnotations(r, scene, scene.width, scene.height, halo::sceneOrientationKnown(scene, *volume));
                 } catch (const halo::InputError& e) {
                     std::cerr << "halo-render: " << e.what() << "\n";
                     return kUsage;
                 }
-                for (const auto& n : ann->notes) std::cerr << "halo-render: warning: " << n << "\n";
+                addCallouts(scene, *volume, labels.get(), *ann);
             }
             const halo::AnnotationLayout* annotations = ann ? &*ann : nullptr;
             if (a.layers) return renderLayersToFile(a, scene, r, progress, annotations);
             const halo::TileLayout tl = halo::tileLayout(scene, scene.width, scene.height, a.tile);
+            if (tl.tiled() && !a.svg.empty()) {
+                std::cerr << "halo-render: --svg: a figure beyond one tile (--tile " << a.tile << ") is written in bands; render it within one tile\n";
+                return kUsage;
+            }
             if (tl.tiled()) return renderTiledToFile(a, scene, r, tl, progress, annotations);
             halo::RenderOptions o;
             o.progress = progress;
@@ -282,6 +313,7 @@ int main(int argc, char** argv) {
                 " halo generations (" + std::to_string(st.skippedGenerations) + " skipped: seeds unchanged), " +
                 std::to_string(int(st.milliseconds)) + " ms");
             img = r.readImage();
+            if (!a.svg.empty()) halo::writeFigureSvg(a.svg, img, *annotations, writeOptions(a, scene));
             if (annotations) {
                 halo::Canvas c(img);
                 halo::drawAnnotations(c, *annotations);
@@ -294,7 +326,7 @@ int main(int argc, char** argv) {
             std::cerr << "halo-render: " << e.what() << "\n";
             return kRender;
         }
-        log("wrote " + a.out);
+        log("wrote " + a.out + (a.svg.empty() ? "" : " and " + a.svg));
     } catch (const halo::Error& e) {
         std::cerr << "halo-render: " << e.what() << "\n";
         return kRender;

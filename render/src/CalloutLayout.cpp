@@ -184,7 +184,7 @@ void layoutCalloutTargets(AnnotationLayout& layout, const std::vector<CalloutTar
     m.T = layout.textPx > 0 ? layout.textPx : 12.0;
     m.gap = 0.35 * m.T;   // between two names' boxes
     m.pad = 0.8 * m.T;    // between the content and a column
-    m.edge = 0.5 * m.T;   // between a column and the figure's edge
+    m.edge = layout.margin > 0 ? layout.margin : 0.5 * m.T;  // between a column and the figure's edge
     m.stub = 0.3 * m.T;   // between a name and its leader's start
     std::vector<Item> items;
     for (const CalloutTarget& t : targets) {

@@ -31,12 +31,12 @@
 #include <glm/glm.hpp>
 
 #include "halo/Annotations.h"
+#include "halo/Scene.h"
 
 namespace halo {
 
 class Volume;
 class LabelMap;
-struct Scene;
 
 /// The longer side (pixels) of the grid anchors are searched on.
 constexpr int kCalloutSearchSize = 192;
@@ -94,7 +94,8 @@ void placeAndLayoutCallouts(Scene& scene, const Volume& volume, const LabelMap& 
                             std::vector<std::string>& notes);
 
 /// The radius of the dot at a callout's anchor (figure pixels).
-inline double calloutDotRadius(const AnnotationLayout& layout) { return std::max(1.5 * layout.lineWidth, 0.15 * layout.textPx); }
+/// As drawAnnotations draws it (Annotations.cpp).
+inline double calloutDotRadius(const AnnotationLayout& layout) { return std::max(1.5, layout.lineWidth * 1.5); }
 
 /// Whether segments a-b and c-d cross (share a point), for the layout and its tests.
 bool segmentsCross(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dvec2 d);
