@@ -16,6 +16,7 @@
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <sys/wait.h>
 
 using namespace halo;
 
@@ -305,4 +306,102 @@ TEST(Callouts, UnknownAndHiddenLabels) {
     EXPECT_TRUE(s.annotations.callouts[1].anchored);
     ASSERT_EQ(notes.size(), 1u);
     EXPECT_NE(notes[0].find("Thalamus_L"), std::string::npos) << notes[0];
+}
+
+namespace {
+
+int runCommand(const std::string& cmd, std::string* output = nullptr) {
+    FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+    if (!p) return -1;
+    std::string out;
+    char buf[4096];
+    while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+    const int st = pclose(p);
+    if (output) *output = out;
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+struct SvgCallout {
+    std::string text;
+    glm::dvec2 first{0}, last{0};
+    glm::dvec2 textPos{0};
+    double size = 0;
+};
+
+// The callouts of an SVG figureSvg wrote: each group's <path d="M x y L x y"> and <text>.
+std::vector<SvgCallout> svgCallouts(const std::string& svg) {
+    std::vector<SvgCallout> out;
+    const std::size_t at = svg.find("<g id=\"annotations\">");
+    if (at == std::string::npos) return out;
+    const std::string rest = svg.substr(at);
+    const std::regex group(R"re(<g id="callout-\d+" class="callout">\s*<path d="M ([-\d.]+) ([-\d.]+) L ([-\d.]+) ([-\d.]+)"[^>]*/>\s*<circle[^>]*/>\s*<text x="([-\d.]+)" y="([-\d.]+)" font-family="DejaVu Sans" font-size="([-\d.]+)"[^>]*>([^<]*)</text>)re");
+    for (auto it = std::sregex_iterator(rest.begin(), rest.end(), group); it != std::sregex_iterator(); ++it) {
+        const std::smatch& m = *it;
+        out.push_back({m[8], {std::stod(m[1]), std::stod(m[2])}, {std::stod(m[3]), std::stod(m[4])},
+                       {std::stod(m[5]), std::stod(m[6])}, std::stod(m[7])});
+    }
+    return out;
+}
+
+} // namespace
+
+// The issue's figure from the command line: halo-render --callouts Hippocampus_L,Hippocampus_R
+// --svg. The SVG renders with rsvg-convert (exit 0, a PNG of the figure's size), holds the two
+// names as <text>, and each leader ends on a pixel that shows its label (pickLabel with the
+// scene the run saved, independent of how the anchor was chosen). Against the flat PNG the
+// rendered SVG differs only where text is set (two renderers' glyphs): outside the names' boxes
+// (grown by 2 px) the largest channel difference is at most 0.1 (the leaders and dots, drawn by
+// two rasterisers) and the mean at most 1/255.
+TEST(Callouts, HippocampusSvgFromTheCli) {
+    if (!test::sharedDataAvailable()) GTEST_SKIP() << "no shared data (../shared/data/nifti_ch2)";
+    ASSERT_EQ(runCommand("command -v rsvg-convert"), 0) << "rsvg-convert is missing: apt-get install librsvg2-bin";
+    const std::string dir = test::outputDir("callouts_cli"), data = test::sharedData("nifti_ch2");
+    std::string log;
+    const int rc = runCommand(std::string(HALO_RENDER_EXE) + " --volume " + data + "/ch2.nii.gz --labels " + data +
+                                  "/aal.nii.gz --preset hippocampus-halo --callouts Hippocampus_L,Hippocampus_R --size 384x384 --svg " +
+                                  dir + "/f.svg --out " + dir + "/f.png --save-scene " + dir + "/f.json --quiet", &log);
+    ASSERT_EQ(rc, 0) << log;
+    ASSERT_EQ(runCommand("rsvg-convert " + dir + "/f.svg -o " + dir + "/f-svg.png", &log), 0) << log;
+    const Image svgPng = readImage(dir + "/f-svg.png"), flat = readImage(dir + "/f.png");
+    EXPECT_EQ(svgPng.width, 384);
+    EXPECT_EQ(svgPng.height, 384);
+    const std::vector<SvgCallout> cs = svgCallouts(readTextFile(dir + "/f.svg"));
+    ASSERT_EQ(cs.size(), 2u);
+    std::vector<std::string> names{cs[0].text, cs[1].text};
+    std::sort(names.begin(), names.end());
+    EXPECT_EQ(names, (std::vector<std::string>{"Hippocampus_L", "Hippocampus_R"}));
+    const Scene s = readSceneFile(dir + "/f.json");
+    for (const SvgCallout& c : cs) {
+        const int l = labelAtPixel(s, c.last);
+        ASSERT_GT(l, 0) << c.text << " at " << c.last.x << ", " << c.last.y;
+        EXPECT_EQ(mri().labels->entries[std::size_t(l)].name, c.text);
+    }
+    ASSERT_EQ(svgPng.width, flat.width);
+    ASSERT_EQ(svgPng.height, flat.height);
+    std::vector<TextExtent> extents;
+    for (const SvgCallout& c : cs) extents.push_back(measureText(c.text, c.size));
+    double largest = 0, sum = 0;
+    std::size_t n = 0;
+    for (int y = 0; y < flat.height; ++y)
+        for (int x = 0; x < flat.width; ++x) {
+            const double top = flat.height - 1 - y;
+            bool inText = false;
+            for (std::size_t i = 0; i < cs.size(); ++i) {
+                const SvgCallout& c = cs[i];
+                const TextExtent& e = extents[i];
+                if (x + 1 >= c.textPos.x - 2 && x <= c.textPos.x + e.width + 2 && top + 1 >= c.textPos.y - e.ascent - 2 &&
+                    top <= c.textPos.y + e.descent + 2)
+                    inText = true;
+            }
+            if (inText) continue;
+            for (int k = 0; k < 3; ++k) {
+                const double d = std::fabs(double(flat.at(x, y)[k]) - svgPng.at(x, y)[k]);
+                largest = std::max(largest, d);
+                sum += d;
+                ++n;
+            }
+        }
+    std::printf("SVG against the PNG outside the names: largest %.3f, mean %.2e\n", largest, sum / double(n));
+    EXPECT_LE(largest, 0.1);
+    EXPECT_LE(sum / double(n), 1.0 / 255);
 }

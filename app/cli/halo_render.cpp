@@ -175,81 +175,11 @@ int renderTurntableToFile(const Args& a, const halo::Scene& scene, halo::Rendere
 }
 
 
-} // namespace
-
-
-int main(int argc, char** argv) {
-    Args a;
-    try {
-        a = parseArgs(argc, argv);
-    } catch (const UsageError& e) {
-        std::cerr << "halo-render: " << e.msg << "\n";
-        return kUsage;
-    }
-    if (a.help) { std::cout << helpText(); return 0; }
+// The figure (flat, tiled, layers or turntable) of a scene whose inputs are loaded; its
+// annotations laid out and drawn, the SVG beside it (--svg).
+int renderFigure(const Args& a, halo::Scene& scene, const std::shared_ptr<halo::Volume>& volume,
+                 const std::shared_ptr<halo::LabelMap>& labels, const halo::Turntable& animation) {
     auto log = [&](const std::string& s) { if (!a.quiet) std::cerr << s << "\n"; };
-    if (a.listPresets) {
-        for (const auto& n : halo::builtinPresetNames()) {
-            const auto p = halo::builtinPreset(n);
-            std::cout << n << "\t" << p.description << "\n";
-        }
-        return 0;
-    }
-    if (!a.info.empty() || !a.labelInfo.empty() || !a.listSeries.empty()) return printInfo(a);
-
-    // Inputs: everything is read and validated before any rendering starts.
-    halo::Scene scene;
-    halo::ReadReport report;
-    std::shared_ptr<halo::Volume> volume;
-    std::shared_ptr<halo::LabelMap> labels;
-    halo::Turntable animation;  // with --turntable or --animation: checked against the scene
-    try {
-        if (!a.scene.empty()) scene = halo::readSceneFile(a.scene, &report);
-        else if (a.volume.empty()) scene = halo::builtinScene("demo", &report);  // the demo figure
-        for (const auto& w : report.warnings) std::cerr << "halo-render: warning: " << w << "\n";
-        if (!a.volume.empty()) {
-            scene.volume.builtin.clear();
-            scene.volume.path = a.volume;
-            scene.volume.series.clear();  // the scene's pick was in its own data
-            report.hasTransferFunction = false;
-        }
-        if (!a.series.empty()) {
-            if (scene.volume.path.empty()) throw halo::InputError("--series needs DICOM data (--volume or the scene's)");
-            scene.volume.series = halo::pickDicomSeries(scene.volume.path, a.series);
-        }
-        if (!a.preset.empty()) {
-            halo::applyPreset(scene, halo::loadPreset(a.preset));
-        }
-        applyOverrides(a, scene, report);
-        log(scene.volume.path.empty() ? "loading the built-in demo volume (" + std::to_string(scene.volume.demoSize) + "^3)"
-                                      : "loading " + scene.volume.path);
-        std::string notes;
-        int lastPct = -1;
-        volume = halo::loadSceneVolume(scene.volume, [&](double f) {
-            const int pct = int(f * 100);
-            if (!a.quiet && pct / 10 != lastPct / 10) { std::cerr << "  loading " << pct << "%\r" << std::flush; lastPct = pct; }
-            return true;
-        }, &notes);
-        if (!notes.empty()) log(notes);
-        if (scene.labels.any()) {
-            log("loading labels " + scene.labels.path);
-            std::string labelNotes;
-            labels = halo::loadSceneLabels(scene.labels, *volume, {}, &labelNotes);
-            if (!labelNotes.empty()) log(labelNotes);
-        }
-        for (const auto& w : halo::labelWarnings(scene, labels.get())) std::cerr << "halo-render: warning: " << w << "\n";
-        halo::completeScene(scene, report, *volume);
-        if (!a.callouts.empty() && !labels) {
-            std::cerr << "halo-render: --callouts needs labels: " << (a.scene.empty() ? "--labels FILE" : a.scene + " has no label map; give --labels FILE") << "\n";
-            return kUsage;
-        }
-        if (!a.callouts.empty()) setCallouts(scene, a.callouts, *volume, *labels);
-        if (a.turntable) animation = animationForRun(*a.turntable, a.animation, a.sweeps, scene, *volume);
-    } catch (const halo::Error& e) {
-        std::cerr << "halo-render: " << e.what() << "\n";
-        return kInput;
-    }
-
     try {
         halo::Image img;
         int lastTenth = -1;
@@ -332,4 +262,83 @@ int main(int argc, char** argv) {
         return kRender;
     }
     return 0;
+}
+
+
+} // namespace
+
+
+int main(int argc, char** argv) {
+    Args a;
+    try {
+        a = parseArgs(argc, argv);
+    } catch (const UsageError& e) {
+        std::cerr << "halo-render: " << e.msg << "\n";
+        return kUsage;
+    }
+    if (a.help) { std::cout << helpText(); return 0; }
+    auto log = [&](const std::string& s) { if (!a.quiet) std::cerr << s << "\n"; };
+    if (a.listPresets) {
+        for (const auto& n : halo::builtinPresetNames()) {
+            const auto p = halo::builtinPreset(n);
+            std::cout << n << "\t" << p.description << "\n";
+        }
+        return 0;
+    }
+    if (!a.info.empty() || !a.labelInfo.empty() || !a.listSeries.empty()) return printInfo(a);
+
+    // Inputs: everything is read and validated before any rendering starts.
+    halo::Scene scene;
+    halo::ReadReport report;
+    std::shared_ptr<halo::Volume> volume;
+    std::shared_ptr<halo::LabelMap> labels;
+    halo::Turntable animation;  // with --turntable or --animation: checked against the scene
+    try {
+        if (!a.scene.empty()) scene = halo::readSceneFile(a.scene, &report);
+        else if (a.volume.empty()) scene = halo::builtinScene("demo", &report);  // the demo figure
+        for (const auto& w : report.warnings) std::cerr << "halo-render: warning: " << w << "\n";
+        if (!a.volume.empty()) {
+            scene.volume.builtin.clear();
+            scene.volume.path = a.volume;
+            scene.volume.series.clear();  // the scene's pick was in its own data
+            report.hasTransferFunction = false;
+        }
+        if (!a.series.empty()) {
+            if (scene.volume.path.empty()) throw halo::InputError("--series needs DICOM data (--volume or the scene's)");
+            scene.volume.series = halo::pickDicomSeries(scene.volume.path, a.series);
+        }
+        if (!a.preset.empty()) {
+            halo::applyPreset(scene, halo::loadPreset(a.preset));
+        }
+        applyOverrides(a, scene, report);
+        log(scene.volume.path.empty() ? "loading the built-in demo volume (" + std::to_string(scene.volume.demoSize) + "^3)"
+                                      : "loading " + scene.volume.path);
+        std::string notes;
+        int lastPct = -1;
+        volume = halo::loadSceneVolume(scene.volume, [&](double f) {
+            const int pct = int(f * 100);
+            if (!a.quiet && pct / 10 != lastPct / 10) { std::cerr << "  loading " << pct << "%\r" << std::flush; lastPct = pct; }
+            return true;
+        }, &notes);
+        if (!notes.empty()) log(notes);
+        if (scene.labels.any()) {
+            log("loading labels " + scene.labels.path);
+            std::string labelNotes;
+            labels = halo::loadSceneLabels(scene.labels, *volume, {}, &labelNotes);
+            if (!labelNotes.empty()) log(labelNotes);
+        }
+        for (const auto& w : halo::labelWarnings(scene, labels.get())) std::cerr << "halo-render: warning: " << w << "\n";
+        halo::completeScene(scene, report, *volume);
+        if (!a.callouts.empty() && !labels) {
+            std::cerr << "halo-render: --callouts needs labels: " << (a.scene.empty() ? "--labels FILE" : a.scene + " has no label map; give --labels FILE") << "\n";
+            return kUsage;
+        }
+        if (!a.callouts.empty()) setCallouts(scene, a.callouts, *volume, *labels);
+        if (a.turntable) animation = animationForRun(*a.turntable, a.animation, a.sweeps, scene, *volume);
+    } catch (const halo::Error& e) {
+        std::cerr << "halo-render: " << e.what() << "\n";
+        return kInput;
+    }
+
+    return renderFigure(a, scene, volume, labels, animation);
 }
