@@ -405,3 +405,23 @@ TEST(Callouts, HippocampusSvgFromTheCli) {
     EXPECT_LE(largest, 0.1);
     EXPECT_LE(sum / double(n), 1.0 / 255);
 }
+
+// halo-render's checks: --callouts without labels and a bad --svg are usage errors (2), an
+// unknown label name an input error (3) that suggests the closest names.
+TEST(Callouts, CliErrors) {
+    const std::string dir = test::outputDir("callouts_cli_errors"), exe = HALO_RENDER_EXE;
+    std::string log;
+    EXPECT_EQ(runCommand(exe + " --callouts Hippocampus_L --out " + dir + "/a.png", &log), 2) << log;
+    EXPECT_NE(log.find("--callouts needs labels"), std::string::npos) << log;
+    writeSceneFile(dir + "/demo.json", builtinScene("demo"));
+    EXPECT_EQ(runCommand(exe + " --scene " + dir + "/demo.json --callouts visible --size 32x32 --out " + dir + "/a.png", &log), 2) << log;
+    EXPECT_NE(log.find("has no label map"), std::string::npos) << log;
+    EXPECT_EQ(runCommand(exe + " --svg " + dir + "/a.png --out " + dir + "/a.png", &log), 2) << log;
+    EXPECT_NE(log.find("is not an .svg file"), std::string::npos) << log;
+    EXPECT_EQ(runCommand(exe + " --svg " + dir + "/a.svg --layers --out " + dir + "/a.tif", &log), 2) << log;
+    if (!test::sharedDataAvailable()) GTEST_SKIP() << "no shared data (../shared/data/nifti_ch2)";
+    const std::string data = test::sharedData("nifti_ch2");
+    EXPECT_EQ(runCommand(exe + " --volume " + data + "/ch2.nii.gz --labels " + data + "/aal.nii.gz --callouts Hipocampus_L --out " +
+                             dir + "/a.png", &log), 3) << log;
+    EXPECT_NE(log.find("'Hipocampus_L' is not a label of the map; the closest names: Hippocampus_L"), std::string::npos) << log;
+}
