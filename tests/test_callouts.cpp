@@ -118,6 +118,21 @@ TEST(CalloutLayout, ACrowdWithoutOverlapsOrCrossings) {
     EXPECT_EQ(checkLayout(L), 0);
 }
 
+// More names than a column holds at the layout's text size: they are set smaller, down to
+// kCalloutMinTextScale of it, and all placed.
+TEST(CalloutLayout, CrowdedColumnsSetNamesSmaller) {
+    AnnotationLayout L = syntheticLayout(1000, 500, {300, 50}, {700, 450}, 20);
+    std::vector<CalloutTarget> t;
+    for (int i = 0; i < 40; ++i) t.push_back({"Name_" + std::to_string(i), {350.0 + (i % 2) * 300.0, 100.0 + 7.0 * i}});
+    layoutCalloutTargets(L, t);
+    EXPECT_EQ(L.callouts.size(), t.size());
+    EXPECT_TRUE(L.notes.empty()) << (L.notes.empty() ? "" : L.notes[0]);
+    ASSERT_FALSE(L.callouts.empty());
+    EXPECT_LT(L.callouts[0].label.sizePx, 20.0);
+    EXPECT_GE(L.callouts[0].label.sizePx, kCalloutMinTextScale * 20.0);
+    EXPECT_EQ(checkLayout(L), 0);
+}
+
 // A figure too small for its names: what fits is placed without overlaps, the rest is named in
 // a note; a content box that fills the figure puts the columns at its edges, over it.
 TEST(CalloutLayout, WhatDoesNotFitIsReported) {
@@ -166,20 +181,6 @@ const Mri& mri() {
     return m;
 }
 
-// The box of a figure's pixels that are not background (alpha above 1/64), top-down.
-void contentBox(const Image& img, AnnotationLayout& L) {
-    glm::dvec2 lo(img.width, img.height), hi(0, 0);
-    for (int y = 0; y < img.height; ++y)
-        for (int x = 0; x < img.width; ++x)
-            if (img.at(x, y)[3] > 1.0f / 64) {
-                const double top = img.height - 1 - y;
-                lo = glm::min(lo, glm::dvec2(x, top));
-                hi = glm::max(hi, glm::dvec2(x + 1, top + 1));
-            }
-    L.contentLo = lo;
-    L.contentHi = hi;
-}
-
 // The label the view shows at the figure pixel holding p (top-down), by pickLabel at its centre.
 int labelAtPixel(const Scene& s, glm::dvec2 p) {
     const auto hit = pickLabel(*mri().volume, s, *mri().labels, std::floor(p.x) + 0.5, s.height - std::floor(p.y) - 0.5,
@@ -222,11 +223,13 @@ TEST(Callouts, VisibleOnTheInferiorView) {
     r.render(s, size, size);
     const Image img = r.readImage();
     r.setLabels(nullptr);
-    AnnotationLayout L;
-    L.width = L.height = size;
-    L.textPx = 11;
-    contentBox(img, L);
+    // The figure's own layout (its text size and content box from the figure), then the callouts.
+    AnnotationInputs in;
+    in.preview = &img;
+    AnnotationLayout L = layoutAnnotations(s, size, size, in);
     layoutCallouts(L, s, *mri().volume);
+    ASSERT_FALSE(L.callouts.empty());
+    std::printf("names at %.1f px (the layout's text %.1f px)\n", L.callouts[0].label.sizePx, L.textPx);
     EXPECT_EQ(L.callouts.size(), s.annotations.callouts.size());
     for (const auto& n : L.notes) ADD_FAILURE() << n;
     EXPECT_EQ(checkLayout(L), 0);

@@ -180,18 +180,6 @@ bool segmentsCross(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dvec2 d) {
 void layoutCalloutTargets(AnnotationLayout& layout, const std::vector<CalloutTarget>& targets) {
     layout.callouts.clear();
     if (targets.empty()) return;
-    Metrics m;
-    m.T = layout.textPx > 0 ? layout.textPx : 12.0;
-    m.gap = 0.35 * m.T;   // between two names' boxes
-    m.pad = 0.8 * m.T;    // between the content and a column
-    m.edge = layout.margin > 0 ? layout.margin : 0.5 * m.T;  // between a column and the figure's edge
-    m.stub = 0.3 * m.T;   // between a name and its leader's start
-    std::vector<Item> items;
-    for (const CalloutTarget& t : targets) {
-        items.push_back({&t, measureText(t.name, m.T)});
-        m.ascent = std::max(m.ascent, items.back().extent.ascent);
-        m.descent = std::max(m.descent, items.back().extent.descent);
-    }
     glm::dvec2 lo = layout.contentLo, hi = layout.contentHi;
     if (!(hi.x > lo.x && hi.y > lo.y)) {
         lo = {0, 0};
@@ -200,6 +188,42 @@ void layoutCalloutTargets(AnnotationLayout& layout, const std::vector<CalloutTar
         layout.contentHi = hi;
     }
     const double cx = 0.5 * (lo.x + hi.x);
+    std::size_t nLeft = 0;
+    for (const CalloutTarget& t : targets) nLeft += t.anchorPx.x < cx ? 1 : 0;
+    const double T0 = layout.textPx > 0 ? layout.textPx : 12.0;
+    const double edge = layout.margin > 0 ? layout.margin : 0.5 * T0;  // between a column and the figure's edge
+    // The names' size: the layout's, smaller (down to kCalloutMinTextScale of it, at least 8 px)
+    // where the fuller column would not hold them all at it.
+    const std::size_t fullest = std::max(nLeft, targets.size() - nLeft);
+    double boxAt0 = 0;  // the names' box height at T0 (text scales linearly)
+    {
+        double a = 0, d = 0;
+        for (const CalloutTarget& t : targets) {
+            const TextExtent e = measureText(t.name, T0);
+            a = std::max(a, e.ascent);
+            d = std::max(d, e.descent);
+        }
+        boxAt0 = a + d;
+    }
+    auto holds = [&](double T) {
+        const double pitch = boxAt0 * T / T0 + 0.35 * T + 0.5;  // + rounding of the glyphs' extents
+        return double(fullest) * pitch - 0.35 * T <= layout.height - 2 * edge;
+    };
+    double T = T0;
+    const double minT = std::min(T0, std::max(8.0, kCalloutMinTextScale * T0));
+    while (!holds(T) && T * 0.97 >= minT) T *= 0.97;
+    Metrics m;
+    m.T = T;
+    m.gap = 0.35 * T;   // between two names' boxes
+    m.pad = 0.8 * T;    // between the content and a column
+    m.edge = edge;
+    m.stub = 0.3 * T;   // between a name and its leader's start
+    std::vector<Item> items;
+    for (const CalloutTarget& t : targets) {
+        items.push_back({&t, measureText(t.name, m.T)});
+        m.ascent = std::max(m.ascent, items.back().extent.ascent);
+        m.descent = std::max(m.descent, items.back().extent.descent);
+    }
     std::vector<Item> left, right;
     for (const Item& it : items) (it.target->anchorPx.x < cx ? left : right).push_back(it);
     layoutColumn(layout, left, true, m, cx);

@@ -22,7 +22,8 @@
 // above). Leaders run straight from a text's inner end to its anchor. Then any two leaders of a
 // column that cross exchange their slots (each exchange shortens the leaders' total length, so
 // it ends), so no two leaders of a column cross; the columns' leaders stay on their own sides of
-// the centre. Names that fit nowhere are left out with a note.
+// the centre. Where a column would not hold its names at the layout's text size they are set
+// smaller (kCalloutMinTextScale); names that fit nowhere even so are left out with a note.
 #include <algorithm>
 #include <optional>
 #include <string>
@@ -42,6 +43,9 @@ class LabelMap;
 constexpr int kCalloutSearchSize = 192;
 /// A pixel shows a label when that label gives at least this much of the pixel's opacity.
 constexpr double kCalloutMinShare = 0.25;
+/// Names are set at the layout's text size, or smaller down to this fraction of it (at least
+/// 8 px) where a column would not hold them all.
+constexpr double kCalloutMinTextScale = 0.6;
 /// `--callouts visible` takes every label that shows on at least this many grid pixels.
 constexpr int kCalloutMinPixels = 16;
 
