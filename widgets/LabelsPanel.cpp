@@ -3,6 +3,9 @@
 #include "DragField.h"
 #include "SceneModel.h"
 
+#include "halo/Callouts.h"
+#include "halo/Error.h"
+
 #include <QColorDialog>
 #include <QHBoxLayout>
 #include <QMenu>
@@ -46,6 +49,12 @@ void pruneStyles(halo::Scene& s) {
     v.erase(std::remove_if(v.begin(), v.end(), [](const halo::LabelStyle& st) {
                 return st.visible && st.opacity == 1.0 && st.solid == 0.0 && !st.recolor;
             }), v.end());
+}
+
+const halo::Callout* calloutOf(const halo::Scene& s, const halo::LabelEntry& e) {
+    for (const auto& c : s.annotations.callouts)
+        if (c.value == e.value || (c.value == 0 && c.name == e.name)) return &c;
+    return nullptr;
 }
 
 bool feeds(const halo::HaloParams& h, const halo::LabelEntry& e) {
@@ -138,7 +147,7 @@ void LabelsPanel::rebuild() {
                              .arg(map->entries.size() - 1)
                        : s.labels.path.empty() ? tr("No label map. Open one that lies on the scan's grid.")
                                                : tr("%1 is not loaded").arg(QString::fromStdString(s.labels.path)));
-    QStringList headers{tr("Label"), tr("Value"), tr("Show"), tr("Solid")};
+    QStringList headers{tr("Label"), tr("Value"), tr("Show"), tr("Solid"), tr("Callout")};
     for (const auto& h : s.halos) headers << QString::fromStdString(h.name);
     // Rebuild the rows only when the map or the halos' names change; else update the checks.
     const bool same = list_->columnCount() == headers.size() && list_->topLevelItemCount() ==
@@ -187,6 +196,11 @@ void LabelsPanel::refreshChecks() {
         const halo::LabelStyle* st = styleOf(s, e);
         it->setCheckState(kShow, !st || st->visible ? Qt::Checked : Qt::Unchecked);
         it->setCheckState(kSolid, st && st->solid > 0 ? Qt::Checked : Qt::Unchecked);
+        const halo::Callout* co = calloutOf(s, e);
+        it->setCheckState(kCallout, co ? Qt::Checked : Qt::Unchecked);
+        it->setToolTip(kCallout, !co ? tr("Name this label beside the figure, with a leader line to it")
+                                 : co->anchored ? tr("Anchored on its surface as seen in the current view")
+                                                : tr("Does not show in this view: anchored when the figure is rendered and it shows"));
         it->setIcon(kName, swatch(st && st->recolor ? st->color : e.color));
         for (std::size_t j = 0; j < s.halos.size(); ++j)
             it->setCheckState(haloColumn(int(j)), feeds(s.halos[j], e) ? Qt::Checked : Qt::Unchecked);
@@ -216,6 +230,34 @@ void LabelsPanel::recolor(int row, const QColor& c) {
     });
 }
 
+void LabelsPanel::toggleCallout(const halo::LabelEntry& e, bool on) {
+    const QString name = QString::fromStdString(e.name);
+    if (!on) {
+        model_->edit(tr("Remove callout %1").arg(name), [&](halo::Scene& s) {
+            auto& v = s.annotations.callouts;
+            v.erase(std::remove_if(v.begin(), v.end(), [&](const halo::Callout& c) {
+                        return c.value == e.value || (c.value == 0 && c.name == e.name);
+                    }), v.end());
+        });
+        return;
+    }
+    // The anchor from the current camera at the figure's aspect, found before the edit so that
+    // undo and redo replay the same point.
+    halo::Scene probe = model_->scene();
+    probe.annotations.callouts = {halo::Callout{e.name, e.value}};
+    const halo::LabelMap* map = model_->activeLabels();
+    if (model_->volume() && map) {
+        std::vector<std::string> notes;
+        try {
+            halo::placeCalloutAnchors(probe, *model_->volume(), *map, probe.width, probe.height, notes);
+        } catch (const halo::Error&) {
+            // Left unanchored: a render places it.
+        }
+    }
+    const halo::Callout c = probe.annotations.callouts[0];
+    model_->edit(tr("Callout %1").arg(name), [&](halo::Scene& s) { s.annotations.callouts.push_back(c); });
+}
+
 void LabelsPanel::itemChanged(QTreeWidgetItem* it, int column) {
     const halo::LabelMap* map = model_->activeLabels();
     if (updating_ || !map || column < kShow) return;
@@ -227,6 +269,8 @@ void LabelsPanel::itemChanged(QTreeWidgetItem* it, int column) {
             styleFor(s, e).visible = on;
             pruneStyles(s);
         });
+    } else if (column == kCallout) {
+        toggleCallout(e, on);
     } else if (column == kSolid) {
         model_->edit(on ? tr("Solid %1").arg(name) : tr("Not solid %1").arg(name), [&](halo::Scene& s) {
             halo::LabelStyle& st = styleFor(s, e);

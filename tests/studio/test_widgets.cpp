@@ -149,6 +149,36 @@ private slots:
         QCOMPARE(int(m.scene().labels.styles.size()), 1);  // Hippocampus_L stays solid
     }
 
+    // The Labels dock's Callout column: ticking adds the label's callout (one undo step, by
+    // value and name), unticking removes it. A label that shows nowhere stays unanchored.
+    void labelsPanelAddsCallouts() {
+        SceneModel m;
+        setUp(m);
+        auto map = std::make_shared<halo::LabelMap>();
+        map->dims = {8, 8, 8};
+        map->path = "/case/labels.nrrd";
+        map->entries = {{0, "(none)", {0, 0, 0}}, {4, "Hippocampus_L", {1, 0, 0}}};
+        map->voxelCounts = {512, 0};
+        map->voxels.assign(512, 0);
+        LabelsPanel panel(&m);
+        m.setLabels(map);
+        m.edit("Open label map", [&](halo::Scene& s) { s.labels.path = map->path; });
+        QTreeWidget* list = panel.list();
+        QCOMPARE(list->headerItem()->text(LabelsPanel::kCallout), QString("Callout"));
+        const halo::Scene before = m.scene();
+        list->topLevelItem(1)->setCheckState(LabelsPanel::kCallout, Qt::Checked);
+        QCOMPARE(int(m.scene().annotations.callouts.size()), 1);
+        QCOMPARE(QString::fromStdString(m.scene().annotations.callouts[0].name), QString("Hippocampus_L"));
+        QCOMPARE(m.scene().annotations.callouts[0].value, 4);
+        QVERIFY(!m.scene().annotations.callouts[0].anchored);  // no voxel of it: it shows nowhere
+        const halo::Scene after = m.scene();
+        checkUndoRedo(m, 1, before, after);
+        list->topLevelItem(1)->setCheckState(LabelsPanel::kCallout, Qt::Unchecked);
+        QVERIFY(m.scene().annotations.callouts.empty());
+        m.undoStack()->undo();
+        QCOMPARE(list->topLevelItem(1)->checkState(LabelsPanel::kCallout), Qt::Checked);
+    }
+
     void modelMergesOneInteraction() {
         SceneModel m;
         setUp(m);
