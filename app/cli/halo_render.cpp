@@ -108,7 +108,7 @@ void setCallouts(halo::Scene& scene, const std::string& list, const halo::Volume
     std::vector<halo::Callout> cs = halo::calloutsFor(list, v, scene, labels);
     for (halo::Callout& c : cs)
         for (const halo::Callout& old : scene.annotations.callouts)
-            if (old.anchored && halo::resolveCalloutLabel(labels, old) == labels.indexOfValue(c.value)) c = old;
+            if (old.anchored && halo::resolveLabel(labels, old.name, old.value) == labels.indexOfValue(c.value)) c = old;
     scene.annotations.callouts = cs;
 }
 
@@ -116,6 +116,7 @@ void setCallouts(halo::Scene& scene, const std::string& list, const halo::Volume
 void addCallouts(halo::Scene& scene, const halo::Volume& v, const halo::LabelMap* labels, halo::AnnotationLayout& l) {
     std::vector<std::string> notes;
     if (labels && !scene.annotations.callouts.empty()) halo::placeAndLayoutCallouts(scene, v, *labels, l, notes);
+    else if (!scene.annotations.callouts.empty()) notes.push_back("the scene's callouts are left out: no label map is loaded");
     notes.insert(notes.end(), l.notes.begin(), l.notes.end());
     for (const auto& n : notes) std::cerr << "halo-render: warning: " << n << "\n";
 }

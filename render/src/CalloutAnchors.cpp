@@ -311,7 +311,13 @@ void placeCalloutAnchors(Scene& scene, const Volume& volume, const LabelMap& lab
     std::vector<std::string> hidden;
     for (Callout& c : scene.annotations.callouts) {
         if (c.anchored) continue;
-        const int i = resolveCalloutLabel(labels, c);
+        int i = 0;
+        try {
+            i = resolveCalloutLabel(labels, c);
+        } catch (const InputError& e) {  // a scene's callout of another map: said, not fatal
+            notes.push_back(std::string(e.what()) + "; left out");
+            continue;
+        }
         if (!grid) grid = labelGrid(volume, scene, labels, width, height);
         const auto hit = deepestHit(*grid, i);
         if (!hit) {

@@ -75,7 +75,8 @@ std::vector<Callout> calloutsFor(const std::string& list, const Volume& volume, 
                                  const LabelMap& labels);
 
 /// Places the anchor of every callout of the scene that has none, from the view at the aspect of
-/// width x height. A callout whose label does not show is left unanchored, with a note naming it.
+/// width x height. A callout whose label does not show, or that the map does not hold, is left
+/// unanchored, with a note naming it.
 void placeCalloutAnchors(Scene& scene, const Volume& volume, const LabelMap& labels, int width, int height,
                          std::vector<std::string>& notes);
 
