@@ -20,6 +20,7 @@ add_library(halo_widgets STATIC
   RenderSettingsPanel.cpp
   ClippingPanel.cpp
   LabelsPanel.cpp
+  AnnotationsPanel.cpp
 )
 set_target_properties(halo_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(halo_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

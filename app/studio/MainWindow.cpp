@@ -31,6 +31,7 @@
 
 #include <iostream>
 
+#include "AnnotationsPanel.h"
 #include "ClippingPanel.h"
 #include "DirectionPanel.h"
 #include "DepthFadePanel.h"
@@ -67,7 +68,7 @@ constexpr DockName kDockNames[] = {
     {"ProfileDock", "profile"},                    {"FocusDock", "focus"},
     {"RenderSettingsDock", "render"},              {"HistoryDock", "history"},
     {"ClippingDock", "clipping"},                  {"LabelsDock", "labels"},
-    {"DepthFadeDock", "depth-fade"},
+    {"DepthFadeDock", "depth-fade"},              {"AnnotationsDock", "annotations"},
 };
 } // namespace
 
@@ -142,6 +143,7 @@ void MainWindow::buildDocks() {
     auto* clippingPanel = new ClippingPanel(model_);
     connect(clippingPanel, &ClippingPanel::dragInViewRequested, this, [this] { view_->setTool(HaloView::Tool::Cut); });
     auto* clipping = addDock(clippingPanel, "ClippingDock", tr("Clipping"), Qt::LeftDockWidgetArea);
+    auto* annotations = addDock(new AnnotationsPanel(model_), "AnnotationsDock", tr("Annotations"), Qt::LeftDockWidgetArea);
     auto* labelsPanel = new LabelsPanel(model_);
     connect(labelsPanel, &LabelsPanel::openRequested, this, &MainWindow::openLabelsInteractive);
     auto* labels = addDock(labelsPanel, "LabelsDock", tr("Labels"), Qt::RightDockWidgetArea);
@@ -153,6 +155,7 @@ void MainWindow::buildDocks() {
     tabifyDockWidget(depthFade, render);
     tabifyDockWidget(render, history);
     tabifyDockWidget(history, clipping);
+    tabifyDockWidget(clipping, annotations);
     focus->raise();
     tabifyDockWidget(profile, value);
     tabifyDockWidget(value, direction);

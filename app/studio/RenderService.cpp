@@ -1,5 +1,7 @@
 #include "RenderService.h"
 
+#include "halo/Annotations.h"
+
 #include <QMetaObject>
 
 #include <algorithm>
@@ -164,12 +166,22 @@ void RenderService::render(const Job& job) {
                 out.progress = [&](int done, int n) { return opt.progress(double(done) / n); };
                 opt.progress(0.0);
                 halo::renderTurntable(*renderer_, job.scene, *job.turntable, out);
-            } else if (job.layers) r->layers = halo::renderLayers(*renderer_, job.scene, job.w, job.h, to);
-            else r->image = halo::renderTiledImage(*renderer_, job.scene, job.w, job.h, to);
+            } else if (job.layers) {
+                r->layers = halo::renderLayers(*renderer_, job.scene, job.w, job.h, to);
+                if (job.scene.annotations.any()) {
+                    const halo::Image flat = halo::flattenLayers(r->layers);
+                    r->layers.push_back({"Annotations", halo::annotationLayer(annotationLayout(job.scene, flat))});
+                }
+            } else {
+                r->image = halo::renderTiledImage(*renderer_, job.scene, job.w, job.h, to);
+                annotate(job.scene, r->image, false);
+            }
             r->stats.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         } else {
             r->stats = renderer_->render(job.scene, job.w, job.h, opt);
-            r->display = toDisplay(renderer_->readImage());
+            halo::Image frame = renderer_->readImage();
+            annotate(job.scene, frame, true);  // the view shows the figure's annotations as the export draws them
+            r->display = toDisplay(frame);
         }
     } catch (const halo::Cancelled&) {
         r->cancelled = true;
@@ -181,6 +193,27 @@ void RenderService::render(const Job& job) {
         running_ = false;
     }
     post(std::move(r));
+}
+
+// The scene's annotations laid out over a whole figure (its own pixels say where its content is).
+halo::AnnotationLayout RenderService::annotationLayout(const halo::Scene& scene, const halo::Image& figure) const {
+    halo::AnnotationInputs in;
+    in.orientationKnown = halo::sceneOrientationKnown(scene, *renderer_->volume());
+    in.preview = &figure;
+    return halo::layoutAnnotations(scene, figure.width, figure.height, in);
+}
+
+void RenderService::annotate(const halo::Scene& scene, halo::Image& figure, bool view) const {
+    if (!scene.annotations.any()) return;
+    halo::AnnotationLayout l;
+    try {
+        l = annotationLayout(scene, figure);
+    } catch (const halo::InputError&) {
+        if (!view) throw;  // an export says why (a scale bar too long for the figure)
+        return;            // the view shows the frame without them (the panel can be fixed live)
+    }
+    halo::Canvas c(figure);
+    halo::drawAnnotations(c, l);
 }
 
 void RenderService::post(FrameResultPtr r) {

@@ -22,6 +22,7 @@
 #include <QString>
 
 #include "halo/Animation.h"
+#include "halo/Annotations.h"
 #include "halo/Image.h"
 #include "halo/Layers.h"
 #include "halo/LabelMap.h"
@@ -104,6 +105,10 @@ private:
     void run(std::promise<void>* started);
     void render(const Job& job);
     void post(FrameResultPtr r);
+    halo::AnnotationLayout annotationLayout(const halo::Scene& scene, const halo::Image& figure) const;
+    /// Draws the scene's annotations (scale bar, letters) over a whole figure or view frame.
+    /// A view frame leaves out what does not fit it; an export throws InputError saying why.
+    void annotate(const halo::Scene& scene, halo::Image& figure, bool view) const;
 
     std::thread thread_;
     mutable std::mutex mutex_;

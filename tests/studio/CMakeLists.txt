@@ -9,6 +9,13 @@ add_test(NAME studio_widgets COMMAND test_studio_widgets)
 set_tests_properties(studio_widgets PROPERTIES TIMEOUT 120
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/data")
 
+add_executable(test_studio_annotations test_annotations_panel.cpp)
+target_link_libraries(test_studio_annotations PRIVATE halo_widgets Qt6::Test)
+set_target_properties(test_studio_annotations PROPERTIES AUTOMOC ON)
+add_test(NAME studio_annotations_panel COMMAND test_studio_annotations)
+set_tests_properties(studio_annotations_panel PROPERTIES TIMEOUT 120
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/data")
+
 # The Open DICOM series browser (app/studio/SeriesDialog), offscreen, on series written with the
 # reader tests' helpers (tests/io/TestFiles.cpp, through DCMTK).
 find_package(DCMTK CONFIG REQUIRED)
