@@ -16,6 +16,8 @@ add_library(halo_studio_lib STATIC
   FocusOverlay.cpp
   DocumentIO.cpp
   ExportDialog.cpp
+  ExportFrame.cpp
+  MainWindowExport.cpp
   SeriesDialog.cpp
   TurntableDialog.cpp
   MainWindowTurntable.cpp

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ExportFrame.h"
 #include "FocusOverlay.h"
 #include "PanelUtil.h"
 #include "RenderService.h"
@@ -185,8 +186,10 @@ void HaloView::frameReady(const std::shared_ptr<const FrameResult>& r) {
         needRefine_ = false;
         emit errorOccurred(tr("Rendering"), r->error);
     } else if (!r->cancelled && !r->display.isNull() && r->revision >= shownRevision_) {
-        // A full frame of the current scene is never replaced by an older preview.
-        if (!(r->kind == FrameKind::Preview && lastRefined_ && r->revision == shownRevision_)) {
+        // A full frame of the current scene is never replaced by an older preview, and during an
+        // export not by any preview: the full frame follows the export.
+        const bool keepFull = lastRefined_ && (r->revision == shownRevision_ || service_->exporting());
+        if (!(r->kind == FrameKind::Preview && keepFull)) {
             last_ = r->display;
             shownRevision_ = r->revision;
             lastRefined_ = r->kind == FrameKind::Full;
@@ -213,6 +216,12 @@ void HaloView::paintGL() {
     p.drawImage(QRectF(rect()), last_);
     if (marker_) drawOrientationMarker(p);
     if (tool_ == Tool::Cut) drawCutHandles(p);
+    if (!exportFrame_.isEmpty()) drawExportFrame(p, QSizeF(size()), exportFrame_);
+}
+
+void HaloView::setExportFrame(QSize figure) {
+    exportFrame_ = figure;
+    update();
 }
 
 // The crop box's edges, a square on each face's centre and a disc on each cut, in the view's

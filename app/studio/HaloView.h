@@ -55,6 +55,10 @@ public:
     bool canUpload(const std::shared_ptr<const halo::Volume>& v) const;
     /// A small L/P/S axis marker in the view's corner (not in exported figures).
     void setOrientationMarker(bool on);
+    /// Shows the frame a figure of this size renders (ExportFrame.h), the view dimmed outside it,
+    /// while the export dialog is open; an empty size hides it.
+    void setExportFrame(QSize figure);
+    QSize exportFrame() const { return exportFrame_; }
     /// The frame on screen (8-bit, top-down); null before the first one.
     QImage lastFrame() const { return last_; }
 
@@ -115,6 +119,7 @@ private:
     bool needRefine_ = true, lastRefined_ = false, previewInFlight_ = false, previewWanted_ = false;
     QImage last_;
     bool marker_ = true;
+    QSize exportFrame_;
     Drag drag_ = Drag::None;
     QPointF pressPos_, lastPos_;
     double focusDepth_ = 0;

@@ -315,94 +315,6 @@ void MainWindow::saveScene(bool saveAs) {
     saveSceneTo(path);
 }
 
-FrameResultPtr MainWindow::waitForExport(quint64 id, const QString& label) {
-    RenderService* rs = view_->service();
-    QProgressDialog dlg(label, tr("Cancel"), 0, 1000, this);
-    dlg.setWindowModality(Qt::WindowModal);
-    dlg.setMinimumDuration(500);
-    dlg.setAutoReset(false);
-    dlg.setAutoClose(false);
-    QEventLoop loop;
-    FrameResultPtr result;
-    const auto c1 = connect(rs, &RenderService::frameReady, &loop, [&](const FrameResultPtr& r) {
-        if (r->id != id) return;
-        result = r;
-        loop.quit();
-    });
-    const auto c2 = connect(rs, &RenderService::progress, &dlg, [&](quint64 pid, FrameKind, double f) {
-        if (pid == id) dlg.setValue(int(f * 1000));
-    });
-    connect(&dlg, &QProgressDialog::canceled, rs, &RenderService::cancelExport);
-    loop.exec();
-    disconnect(c1);
-    disconnect(c2);
-    dlg.close();
-    return result;
-}
-
-bool MainWindow::exportFigure(const ExportOptions& o, QString* error) {
-    halo::Scene s = model_->scene();
-    s.width = o.width;
-    s.height = o.height;
-    s.render.transparentBackground = o.transparent;
-    auto fail = [&](const QString& m) {
-        if (error) *error = m;
-        else showError(tr("Export figure"), m);
-        return false;
-    };
-    if (!view_->ready()) return fail(view_->contextError());
-    if (!model_->volume()) return fail(tr("there is no volume to render"));
-    // The figure renders on the render worker at its own size, whatever the window's; the view
-    // keeps showing its last frame meanwhile.
-    RenderService* rs = view_->service();
-    const FrameResultPtr result = waitForExport(rs->requestExport(s, o.width, o.height, o.layers),
-                                                tr("Rendering the figure (%1×%2)").arg(o.width).arg(o.height));
-    if (result->cancelled) return fail(tr("Cancelled"));
-    if (!result->error.isEmpty()) return fail(result->error);
-    try {
-        halo::ImageWriteOptions w;
-        w.bits = o.bits;
-        w.alpha = o.transparent;
-        w.sceneJson = halo::sceneToJson(s, QFileInfo(o.path).absolutePath().toStdString());
-        if (o.layers) halo::writeLayeredImage(o.path.toStdString(), result->layers, w.sceneJson);
-        else halo::writeImage(o.path.toStdString(), result->image, w);
-    } catch (const std::exception& e) {
-        return fail(QString::fromStdString(e.what()));
-    }
-    statusBar()->showMessage(tr("Exported %1 (%2×%3, %4 s)").arg(o.path).arg(o.width).arg(o.height)
-                                 .arg(result->stats.milliseconds / 1000.0, 0, 'f', 1), 8000);
-    return true;
-}
-
-void MainWindow::exportFigureInteractive() {
-    ExportOptions o = lastExport_;
-    const halo::Scene& s = model_->scene();
-    // The view's aspect at the last used scale (the longer side of the last export, or of the
-    // scene's output size).
-    const int longSide = std::max(lastExport_.path.isEmpty() ? std::max(s.width, s.height)
-                                                             : std::max(lastExport_.width, lastExport_.height), 16);
-    const double a = view_->aspect();
-    o.width = a >= 1 ? longSide : std::max(1, int(std::lround(longSide * a)));
-    o.height = a >= 1 ? std::max(1, int(std::lround(longSide / a))) : longSide;
-    o.transparent = s.render.transparentBackground;
-    if (o.path.isEmpty()) {
-        const QString base = documentPath_.isEmpty() ? lastFolder("figure") + "/figure" : documentPath_.chopped(5);
-        o.path = base + ".png";
-    }
-    ExportDialog dlg(o, view_->aspect(), this);
-    if (dlg.exec() != QDialog::Accepted) return;
-    o = dlg.options();
-    lastExport_ = o;
-    rememberFolder("figure", o.path);
-    if (o.width != s.width || o.height != s.height) {
-        model_->edit(tr("Figure size"), [&](halo::Scene& sc) {
-            sc.width = o.width;
-            sc.height = o.height;
-        });
-    }
-    exportFigure(o);
-}
-
 void MainWindow::importPreset() {
     const QString p = QFileDialog::getOpenFileName(this, tr("Import halo preset"), lastFolder("preset"),
                                                    tr("Halo presets (*.json)"));
@@ -490,6 +402,11 @@ bool MainWindow::maybeSave() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {
+    if (exporting_) {  // the close comes back once the export has ended (MainWindowExport.cpp)
+        e->ignore();
+        askToCancelExportAndClose();
+        return;
+    }
     if (!maybeSave()) {
         e->ignore();
         return;

@@ -107,8 +107,11 @@ private:
     void saveScene(bool saveAs);
     void exportFigureInteractive();
     void exportTurntableInteractive();
-    /// Waits for export `id` on the render worker with a progress dialog whose Cancel stops it.
+    /// Waits for export `id` on the render worker with a progress dialog whose Cancel stops it
+    /// (MainWindowExport.cpp). The window's editors are disabled meanwhile, but the window is not
+    /// blocked by a modal dialog, so closing it asks whether to cancel the export.
     FrameResultPtr waitForExport(quint64 id, const QString& label);
+    void askToCancelExportAndClose();
     void importPreset();
     void openLabelsInteractive();
     void exportPreset();
@@ -131,6 +134,8 @@ private:
     QTimer autosave_;
     ExportOptions lastExport_;
     TurntableOptions lastTurntable_;
+    bool exporting_ = false;          // waitForExport is running
+    bool closeAfterExport_ = false;   // the user chose to cancel the export and close
     bool screenshotTaken_ = false;
     bool showHint_ = true;
 };

@@ -22,6 +22,19 @@
 
 namespace studio {
 
+namespace {
+// The platform's keys for a standard action and `extra` where the platform lacks them: each
+// sequence once, since a sequence held twice in one window is an "ambiguous shortcut" that
+// triggers nothing (on Linux QKeySequence::Redo already holds Ctrl+Shift+Z), and some
+// platforms have no QKeySequence::SaveAs at all.
+QList<QKeySequence> keys(QKeySequence::StandardKey standard, const QList<QKeySequence>& extra) {
+    QList<QKeySequence> list = QKeySequence::keyBindings(standard);
+    for (const QKeySequence& k : extra)
+        if (!list.contains(k)) list << k;
+    return list;
+}
+} // namespace
+
 void MainWindow::buildMenus() {
     buildFileMenu();
     buildEditMenu();
@@ -55,12 +68,15 @@ void MainWindow::buildFileMenu() {
     recentMenu_ = file->addMenu(tr("Open &recent"));
     file->addSeparator();
     file->addAction(tr("&Save scene"), QKeySequence::Save, this, [this] { saveScene(false); });
-    file->addAction(tr("Save scene &as…"), QKeySequence::SaveAs, this, [this] { saveScene(true); });
+    QAction* saveAs = file->addAction(tr("Save scene &as…"), this, [this] { saveScene(true); });
+    saveAs->setObjectName("SaveSceneAs");
+    saveAs->setShortcuts(keys(QKeySequence::SaveAs, {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)}));
     file->addSeparator();
     file->addAction(tr("&Import halo preset…"), this, &MainWindow::importPreset);
     file->addAction(tr("Export halo &preset…"), this, &MainWindow::exportPreset);
     file->addSeparator();
-    file->addAction(tr("&Export figure…"), QKeySequence(tr("Ctrl+E")), this, &MainWindow::exportFigureInteractive);
+    file->addAction(tr("&Export figure…"), QKeySequence(tr("Ctrl+E")), this, &MainWindow::exportFigureInteractive)
+        ->setObjectName("ExportFigure");
     file->addAction(tr("Export &turntable…"), this, &MainWindow::exportTurntableInteractive);
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
@@ -72,7 +88,9 @@ void MainWindow::buildEditMenu() {
     undo->setShortcut(QKeySequence::Undo);
     QAction* redo = model_->undoStack()->createRedoAction(this, tr("&Redo"));
     // Ctrl+Shift+Z and Ctrl+Y on every platform.
-    redo->setShortcuts({QKeySequence::Redo, QKeySequence(Qt::CTRL | Qt::Key_Y), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)});
+    redo->setShortcuts(keys(QKeySequence::Redo, {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)}));
+    undo->setObjectName("Undo");
+    redo->setObjectName("Redo");
     edit->addAction(undo);
     edit->addAction(redo);
 }

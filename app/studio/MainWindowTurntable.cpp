@@ -17,7 +17,7 @@ bool MainWindow::exportTurntable(const TurntableOptions& o, QString* error) {
     s.height = o.height;
     auto fail = [&](const QString& m) {
         if (error) *error = m;
-        else showError(tr("Export turntable"), m);
+        else if (!closeAfterExport_) showError(tr("Export turntable"), m);  // no message while closing
         return false;
     };
     if (!view_->ready()) return fail(view_->contextError());

@@ -45,3 +45,14 @@ if(HALO_XVFB_RUN)
 else()
   message(STATUS "xvfb-run not found: the studio end-to-end tests are not registered")
 endif()
+
+# "Export is what you see" and the export dialog's print size (issue 34), with the real view.
+add_executable(test_studio_export test_export.cpp)
+target_link_libraries(test_studio_export PRIVATE halo_studio_lib Qt6::Test)
+set_target_properties(test_studio_export PROPERTIES AUTOMOC ON)
+target_compile_definitions(test_studio_export PRIVATE HALO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output")
+if(HALO_XVFB_RUN)
+  add_test(NAME studio_export
+           COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_studio_export>)
+  set_tests_properties(studio_export PROPERTIES TIMEOUT 300 ENVIRONMENT "${_env}")
+endif()
