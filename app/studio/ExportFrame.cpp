@@ -49,19 +49,19 @@ void drawExportFrame(QPainter& p, QSizeF view, QSize figure) {
     QFont font = p.font();
     font.setPixelSize(12);
     p.setFont(font);
-    const QString size = QCoreApplication::translate("ExportFrame", "Export %1×%2").arg(figure.width()).arg(figure.height());
-    QString note = size;
+    QString note = QCoreApplication::translate("ExportFrame", "Export %1×%2").arg(figure.width()).arg(figure.height());
     if (f.width() > view.width() + 0.5)
-        note = QCoreApplication::translate("ExportFrame", "%1: wider than the view, it shows more at the left and right").arg(size);
+        note += "\n" + QCoreApplication::translate("ExportFrame", "wider than the view: more shows left and right");
     else if (f.height() > view.height() + 0.5)
-        note = QCoreApplication::translate("ExportFrame", "%1: taller than the view, it shows more at the top and bottom").arg(size);
-    // In the dimmed band above the frame when there is one, else just inside the frame's top.
-    const double top = f.top() >= 22 ? f.top() - 20 : std::max(0.0, f.top()) + 4;
-    const QRectF label(8, top, view.width() - 16, 18);
+        note += "\n" + QCoreApplication::translate("ExportFrame", "taller than the view: more shows above and below");
+    // In the dimmed band above the frame when there is room, else just inside the frame's top.
+    const double top = f.top() >= 38 ? f.top() - 36 : std::max(0.0, f.top()) + 4;
+    const QRectF label(6, top, view.width() - 12, 34);
+    const int flags = Qt::AlignHCenter | (f.top() >= 38 ? Qt::AlignBottom : Qt::AlignTop) | Qt::TextWordWrap;
     p.setPen(QColor(0, 0, 0, 200));
-    p.drawText(label.translated(1, 1), Qt::AlignHCenter | Qt::AlignTop, note);
+    p.drawText(label.translated(1, 1), flags, note);
     p.setPen(QColor(255, 255, 255, 235));
-    p.drawText(label, Qt::AlignHCenter | Qt::AlignTop, note);
+    p.drawText(label, flags, note);
     p.restore();
 }
 

@@ -14,6 +14,7 @@
 #include <QFileInfo>
 #include <QLineEdit>
 #include <QMessageBox>
+#include <QProgressDialog>
 #include <QPushButton>
 #include <QScreen>
 #include <QSettings>
@@ -167,8 +168,8 @@ private slots:
         for (int y = 0; y < plain.height(); y += 3)
             for (int x = 0; x < plain.width(); x += 3) {
                 const QRgb a = plain.pixel(x, y), b = framed.pixel(x, y);
-                const bool band = y < f.top() - 24 || y > f.bottom() + 2;  // clear of the label
-                const bool inside = y > f.top() + 26 && y < f.bottom() - 3;
+                const bool band = y < f.top() - 40 || y > f.bottom() + 2;  // clear of the label
+                const bool inside = y > f.top() + 40 && y < f.bottom() - 3;
                 for (const auto& [pa, pb] : {std::pair{qRed(a), qRed(b)}, std::pair{qGreen(a), qGreen(b)}, std::pair{qBlue(a), qBlue(b)}}) {
                     if (band) worstBand = std::max(worstBand, std::abs(pb - pa * 105.0 / 255.0));
                     if (inside) worstInside = std::max(worstInside, double(std::abs(pb - pa)));
@@ -231,7 +232,9 @@ private slots:
         waitReady(w);
         bool asked = false, modalDuringExport = false, closing = false;
         connect(w.view()->service(), &RenderService::progress, this, [&](quint64, FrameKind kind, double) {
-            if (kind != FrameKind::Export || closing) return;
+            // Once the progress dialog shows (after half a second): the window is not blocked.
+            auto* progress = w.findChild<QProgressDialog*>();
+            if (kind != FrameKind::Export || closing || !progress || !progress->isVisible()) return;
             closing = true;
             modalDuringExport = QApplication::activeModalWidget() != nullptr;
             whenModal<QMessageBox>([&](QMessageBox* box) {
@@ -270,15 +273,6 @@ private slots:
         waitReady(w);
         w.activateWindow();
         QVERIFY(QTest::qWaitForWindowActive(&w));
-        QHash<QString, QString> owner;
-        for (QAction* a : w.findChildren<QAction*>())
-            for (const QKeySequence& k : a->shortcuts()) {
-                const QString key = k.toString(QKeySequence::PortableText);
-                QVERIFY2(!owner.contains(key), qPrintable(QString("%1 is held by '%2' and '%3'").arg(key, owner.value(key), a->text())));
-                owner.insert(key, a->text());
-            }
-        QVERIFY(owner.contains("Ctrl+Shift+Z") && owner.contains("Ctrl+Shift+S"));
-
         const halo::Scene before = w.model()->scene();
         w.model()->edit("Background", [](halo::Scene& s) { s.render.background = {0.2, 0.3, 0.4, 1}; });
         const halo::Scene after = w.model()->scene();
@@ -289,6 +283,18 @@ private slots:
         w.model()->undoStack()->undo();
         QTest::keyClick(&w, Qt::Key_Y, Qt::ControlModifier);
         QVERIFY2(w.model()->scene() == after, "Ctrl+Y did not redo");
+
+        qInfo("the platform's Save as keys: '%s', Redo keys: '%s'",
+              qPrintable(QKeySequence::listToString(QKeySequence::keyBindings(QKeySequence::SaveAs))),
+              qPrintable(QKeySequence::listToString(QKeySequence::keyBindings(QKeySequence::Redo))));
+        QHash<QString, QString> owner;
+        for (QAction* a : w.findChildren<QAction*>())
+            for (const QKeySequence& k : a->shortcuts()) {
+                const QString key = k.toString(QKeySequence::PortableText);
+                QVERIFY2(!owner.contains(key), qPrintable(QString("%1 is held by '%2' and '%3'").arg(key, owner.value(key), a->text())));
+                owner.insert(key, a->text());
+            }
+        QVERIFY(owner.contains("Ctrl+Shift+Z") && owner.contains("Ctrl+Shift+S"));
 
         const QString first = outDir() + "/keys-first.json", second = outDir() + "/keys-save-as.json";
         QFile::remove(second);
