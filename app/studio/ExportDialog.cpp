@@ -115,7 +115,9 @@ ExportDialog::ExportDialog(const ExportOptions& o, double viewAspect, QWidget* p
     connect(dpi_, &QSpinBox::valueChanged, this, &ExportDialog::dpiEdited);
     connect(unit_, &QComboBox::currentIndexChanged, this, &ExportDialog::unitChanged);
     connect(keepAspect_, &QCheckBox::toggled, this, [this](bool on) {
-        if (on) aspectW_ = width_->value(), aspectH_ = height_->value();
+        if (!on) return;
+        aspectW_ = width_->value();  // the ratio as it is now is the one kept
+        aspectH_ = height_->value();
     });
     connect(fromView, &QPushButton::clicked, this, [this] {
         // The window's ratio, kept to 1/100000.
@@ -162,7 +164,8 @@ void ExportDialog::pixelsEdited(bool widthSide) {
         if (widthSide) h = std::clamp(int(std::lround(double(w) * aspectH_ / aspectW_)), 1, kMaxPixels);
         else w = std::clamp(int(std::lround(double(h) * aspectW_ / aspectH_)), 1, kMaxPixels);
     } else {
-        aspectW_ = w, aspectH_ = h;
+        aspectW_ = w;
+        aspectH_ = h;
     }
     setPixels(w, h);
     showPrintSize();
@@ -186,7 +189,10 @@ void ExportDialog::printEdited(bool widthSide) {
         if (w == 0) w = int(std::lround(double(h) * aspectW_ / aspectH_));
         if (h == 0) h = int(std::lround(double(w) * aspectH_ / aspectW_));
     }
-    if (!keepAspect_->isChecked()) aspectW_ = std::max(1, w), aspectH_ = std::max(1, h);
+    if (!keepAspect_->isChecked()) {
+        aspectW_ = std::max(1, w);
+        aspectH_ = std::max(1, h);
+    }
     setPixels(std::clamp(w, 1, kMaxPixels), std::clamp(h, 1, kMaxPixels));
     // The other side follows; the edited one stays as typed unless the pixels hit their limit.
     const bool was = syncing_;
