@@ -631,7 +631,7 @@ TEST(RoundTrip, InfoText) {
     Volume v = loadVolume(t.file("i.nrrd"), {}, &info);
     const std::string s = formatVolumeInfo(v, info);
     for (const char* want : {"i.nrrd", "NRRD", "5 x 4 x 3", "0.5 x 0.25 x 2 mm", "int16", "big-endian", "value range: 0 .. 16",
-                             "modality:    unknown", "orientation: LPS"})
+                             "modality:    unknown", "orientation: unknown (the file stores none; LPS assumed)"})
         EXPECT_NE(s.find(want), std::string::npos) << "missing '" << want << "' in\n" << s;
 }
 

@@ -57,6 +57,11 @@ struct VolumeInfo {
     glm::dvec3 spacing{1, 1, 1};       ///< mm, in the file (before downsampling)
     glm::dmat3 direction{1.0}; ///< columns: LPS patient directions of the index axes i, j, k
     glm::dvec3 origin{0, 0, 0};///< LPS position (mm) of the centre of voxel (0,0,0), where known
+    /// Whether `direction` is what the file states (DICOM ImageOrientationPatient with slice
+    /// positions, a NIfTI sform or qform code > 0, an anatomical NRRD space with space directions,
+    /// a MetaImage matrix). False (the default: a reader must find it) when the file stores none
+    /// and the reader assumed one: NRRD with only spacings, raw, TIFF stacks, .dat/.vvd, Analyze.
+    bool orientationKnown = false;
     std::string modality;      ///< "CT", "MR", ... where the file says
     double rescaleSlope = 1, rescaleIntercept = 0; ///< applied to the stored values
     int downsample = 1;        ///< factor the load used

@@ -439,7 +439,8 @@ Plan plan(const std::string& path, const LoadOptions& o) {
     checkedVoxelCount(label, a.cols, a.rows, nz, a.bitsAllocated / 8 * a.spp);
     p.info.dims = glm::ivec3(a.cols, a.rows, static_cast<int>(nz));
     p.info.spacing = spacing;
-    p.info.direction = dir;
+    p.info.direction = dir;  // known from IOP, unless the slice order (so k's sign) was a guess:
+    p.info.orientationKnown = a.hasOri && (positions || slices.size() == 1);
     p.info.modality = a.modality;
     p.info.seriesUid = uid;
     if (a.photometric == "MONOCHROME1") p.info.notes.push_back("MONOCHROME1: low values are displayed bright in the scanner's viewer");

@@ -84,6 +84,7 @@ Parsed parseMetaImage(const std::string& path, const LoadOptions&) {
     p.info.spacing = spacing;
 
     // Direction: rows of TransformMatrix (or Rotation/Orientation) are the axes' directions.
+    // Without one the identity (LPS, ITK's default) is assumed and the orientation is unknown.
     for (const char* key : {"transformmatrix", "rotation", "orientation"}) {
         const auto v = h.get(key);
         if (!v) continue;
@@ -92,6 +93,7 @@ Parsed parseMetaImage(const std::string& path, const LoadOptions&) {
         glm::dmat3 dir;
         for (int axis = 0; axis < 3; ++axis) dir[axis] = glm::dvec3(m[3 * axis], m[3 * axis + 1], m[3 * axis + 2]);
         p.info.direction = normalizedAxes(path, dir, nullptr);
+        p.info.orientationKnown = true;
         break;
     }
     for (const char* key : {"offset", "position", "origin"})

@@ -198,6 +198,7 @@ Parsed parseNifti(const std::string& path, const LoadOptions&) {
         p.info.direction = kRasToLps * normalizedAxes(path, m, &len);
         // Unused axes (2D images) may have a zero column: keep spacing from pixdim there.
         spacing = len;
+        p.info.orientationKnown = true;
         p.info.notes.push_back("orientation from sform (code " + std::to_string(scode) + ")");
     } else {
         for (int i = 0; i < 3; ++i) {
@@ -211,6 +212,7 @@ Parsed parseNifti(const std::string& path, const LoadOptions&) {
             const double qfac = pixdim[0] < 0 ? -1.0 : 1.0;
             p.info.direction = kRasToLps * normalizedAxes(path, quaternionMatrix(quat[0], quat[1], quat[2], qfac), nullptr);
             origin = glm::dvec3(qoff[0], qoff[1], qoff[2]) * unit;
+            p.info.orientationKnown = true;
             p.info.notes.push_back("orientation from qform (code " + std::to_string(qcode) + ")");
         } else if (analyze) {
             // LAS, the radiological storage that SPM and FSL assume for Analyze: i to the left.

@@ -173,7 +173,6 @@ Parsed parseNrrd(const std::string& path, const LoadOptions&) {
     } else if (auto sd = get({"space dimension"})) {
         if (trim(*sd) != "3") fail(path, "space dimension '" + *sd + "' is not supported (only 3)");
     }
-    (void)anatomical;
 
     std::vector<std::optional<glm::dvec3>> dirs(dim);
     bool haveDirs = false;
@@ -248,6 +247,8 @@ Parsed parseNrrd(const std::string& path, const LoadOptions&) {
         glm::dvec3 len;
         p.info.direction = normalizedAxes(path, m, &len);
         for (std::size_t i = 0; i < axes.size(); ++i) spacing[static_cast<int>(i)] = len[static_cast<int>(i)];
+        // Only an anatomical space gives the directions patient meaning (scanner-xyz does not).
+        p.info.orientationKnown = anatomical;
     } else {
         p.info.direction = toLps;  // the space's frame (identity but for a left-handed space)
         if (!haveSpacings) p.info.notes.push_back("no spacings in the header; 1 mm assumed");

@@ -104,6 +104,7 @@ Volume loadVolume(const std::string& path, const LoadOptions& o, VolumeInfo* inf
     local.colorScalar = o.colorScalar;
     local.type = v.type();
     v.origin = local.origin;
+    v.orientationKnown = local.orientationKnown;
     if (o.downsample > 1)
         local.notes.push_back("downsampled by " + std::to_string(o.downsample) + " (box filter) from " +
                               std::to_string(local.dims.x) + "x" + std::to_string(local.dims.y) + "x" +
@@ -211,6 +212,9 @@ std::string formatVolumeInfo(const Volume& v, const VolumeInfo& info) {
         o += std::string(names[c]) + " -> (" + num(m[c].x) + ", " + num(m[c].y) + ", " + num(m[c].z) + ")";
     }
     o += " in LPS)";
+    // An assumed orientation is not printed as if it were the file's: the letters would look as
+    // certain as a DICOM series' and a mirrored figure could follow unnoticed.
+    if (!v.orientationKnown) o = "unknown (the file stores none; " + code + " assumed)";
     line("orientation", o);
     line("origin", num(info.origin.x) + ", " + num(info.origin.y) + ", " + num(info.origin.z) + " mm (LPS)");
     if (!info.seriesUid.empty()) line("series", info.seriesUid);
