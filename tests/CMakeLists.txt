@@ -37,6 +37,7 @@ endif()
 
 halo_test(test_scene_io test_scene_io.cpp)
 halo_test(test_cli test_cli.cpp)
+halo_test(test_orientation_from_views test_orientation_from_views.cpp)
 target_compile_definitions(test_cli PRIVATE HALO_RENDER_EXE="$<TARGET_FILE:halo-render>")
 add_dependencies(test_cli halo-render)
 halo_gl_test(test_halos test_halos.cpp)

@@ -244,6 +244,51 @@ bool sceneOrientationKnown(const Scene& s, const Volume& v) {
     return (!s.volume.orientation.empty() && parseOrientation(s.volume.orientation, m)) || v.orientationKnown;
 }
 
+namespace {
+
+/// The side of the patient (world, LPS) the eye is on in a standard view, from the camera itself.
+glm::dvec3 eyeSide(StandardView view) {
+    Camera c;
+    c.setStandardView(view, glm::dvec3(1));
+    return c.rotation * glm::dvec3(0, 0, 1);
+}
+
+int dominantComponent(const glm::dvec3& d) {
+    int a = 0;
+    for (int i = 1; i < 3; ++i)
+        if (std::abs(d[i]) > std::abs(d[a])) a = i;
+    return a;
+}
+
+} // namespace
+
+std::optional<std::string> orientationFromViews(const glm::dmat3& currentAxes, StandardView front, StandardView top) {
+    // The face is on the eye's side of the front view, the top of the head on the top view's:
+    // those world directions, taken back through the axes shown now, are index directions.
+    const glm::dmat3 toIndex = glm::inverse(currentAxes);
+    const glm::dvec3 anterior = toIndex * eyeSide(front), superior = toIndex * eyeSide(top);
+    const int ia = dominantComponent(anterior), is = dominantComponent(superior);
+    if (ia == is) return std::nullopt;
+    const int ir = 3 - ia - is;
+    glm::dmat3 t(0.0);
+    t[ia] = glm::dvec3(0, anterior[ia] > 0 ? -1 : 1, 0);  // +index towards the face: A (LPS -y)
+    t[is] = glm::dvec3(0, 0, superior[is] > 0 ? 1 : -1);
+    const glm::dvec3 shown = currentAxes[ir];
+    double lr = 1;
+    if (dominantComponent(shown) == 0) lr = shown.x > 0 ? 1 : -1;
+    else {
+        t[ir] = glm::dvec3(1, 0, 0);
+        if ((glm::determinant(t) > 0) != (glm::determinant(currentAxes) > 0)) lr = -1;
+    }
+    t[ir] = glm::dvec3(lr, 0, 0);
+    std::string code;
+    for (int c = 0; c < 3; ++c) {
+        const int a = dominantComponent(t[c]);
+        code += t[c][a] > 0 ? "LPS"[a] : "RAI"[a];
+    }
+    return code;
+}
+
 } // namespace halo
 
 namespace halo {

@@ -1,6 +1,7 @@
 #pragma once
 // Everything that defines a figure except the voxels: what volume, how it is classified, lit,
 // seen, and which halos it carries.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -176,6 +177,15 @@ glm::dmat3 sceneAxes(const Scene& s, const Volume& v);
 /// Whether the patient directions of sceneAxes are known: the scene sets an orientation (the
 /// user's, e.g. `--orient` or Set orientation), or the volume's file states one.
 bool sceneOrientationKnown(const Scene& s, const Volume& v);
+/// The orientation code (index axes i, j, k -> patient L/R, P/A, S/I, as parseOrientation reads
+/// it) of a volume shown with `currentAxes` (sceneAxes), from two of its six standard views as
+/// they look now: the one that shows the face (`front`) and the one that shows the top of the
+/// head (`top`). With it the anterior view shows the face, superior up. Two external views cannot
+/// tell left from right (a head is nearly symmetric): the remaining index axis keeps the side it
+/// is shown towards now when that is left or right (so LPS's i stays L: the image columns run as
+/// the file stores them), else the handedness of `currentAxes`; Flip left–right changes it.
+/// nullopt when both views look along the same axis (the same view, or opposite ones).
+std::optional<std::string> orientationFromViews(const glm::dmat3& currentAxes, StandardView front, StandardView top);
 
 /// A default transfer function for a volume: skin translucent, bone opaque. A CT whose values
 /// are Hounsfield units (modality CT, air near -1000 HU) gets one set in HU (holdsHounsfieldUnits);
