@@ -4,6 +4,7 @@
 
 #include "halo/Image.h"
 #include "halo/SceneIO.h"
+#include "halo/VolumeIO.h"
 
 #include <array>
 #include <cstdio>
@@ -282,4 +283,68 @@ TEST(Cli, AnimationSweepsAndKeyframes) {
             " --size 32x32 --out " + (frames / "b_%d.png").string());
     EXPECT_EQ(r.code, 3) << r.err;
     EXPECT_NE(r.err.find("$.turntable.keys[0]"), std::string::npos) << r.err;
+}
+
+// A scan whose file stores no orientation (the shared CT head's NRRD has only spacings, and a
+// cropped copy of it written here as an attached raw NRRD): --info says the orientation is
+// unknown, and a render warns once, naming --orient; not with --orient, not for a scene that sets
+// "orientation", not for a file that states one (the same crop with an LPS space) or the demo.
+TEST(Cli, UnknownOrientationIsReportedAndWarned) {
+    const std::string head = std::string(HALO_SHARED_DATA) + "/cthead_unc/CThead.nhdr";
+    if (!fs::exists(head)) GTEST_SKIP() << "no " << head << " (../shared/data absent)";
+    const halo::Volume ct = halo::loadVolume(head);
+    const glm::ivec3 lo(64, 40, 20), d(128, 160, 60);
+    std::string voxels;
+    for (int k = 0; k < d.z; ++k)
+        for (int j = 0; j < d.y; ++j)
+            for (int i = 0; i < d.x; ++i) {
+                const auto v = static_cast<std::int16_t>(ct.value(lo.x + i, lo.y + j, lo.z + k));
+                voxels.append(reinterpret_cast<const char*>(&v), 2);  // little-endian host
+            }
+    const std::string sizes = "NRRD0004\ntype: short\ndimension: 3\nsizes: 128 160 60\nendian: little\nencoding: raw\n";
+    const std::string crop = write("ct_crop.nrrd", sizes + "spacings: 1 1 2\n\n" + voxels);
+    const std::string stated = write("ct_crop_lps.nrrd", sizes + "space: left-posterior-superior\n"
+                                     "space directions: (1,0,0) (0,1,0) (0,0,2)\n\n" + voxels);
+    const std::string unknownLine = "orientation: unknown (the file stores none; LPS assumed)\n";
+    for (const std::string& f : {head, crop}) {
+        const Result r = run("--info " + f);
+        EXPECT_EQ(r.code, 0) << r.err;
+        EXPECT_NE(r.err.find(unknownLine), std::string::npos) << r.err;
+    }
+    Result r = run("--info " + stated);
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("orientation: LPS  (i -> (1, 0, 0)"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("orientation: unknown"), std::string::npos) << r.err;
+
+    const std::string warning = "halo-render: warning: ct_crop.nrrd stores no orientation; LPS assumed, so left/right "
+                                "and front/back may be mirrored: give --orient (e.g. --orient LPI) or set it in the studio\n";
+    auto warnings = [](const std::string& err) {
+        int n = 0;
+        for (std::size_t at = err.find("stores no orientation"); at != std::string::npos;
+             at = err.find("stores no orientation", at + 1))
+            ++n;
+        return n;
+    };
+    const std::string png = " --size 32x32 --no-halos --out " + (tmp() / "orient.png").string();
+    const std::string bare = (tmp() / "bare.json").string(), oriented = (tmp() / "oriented.json").string();
+    r = run("--volume " + crop + png + " --save-scene " + bare);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find(warning), std::string::npos) << r.err;
+    EXPECT_EQ(warnings(r.err), 1) << r.err;
+    r = run("--volume " + crop + png + " --quiet");  // a warning, so --quiet keeps it
+    EXPECT_EQ(warnings(r.err), 1) << r.err;
+    r = run("--scene " + bare + png);  // the scene names the file but sets no orientation
+    EXPECT_EQ(warnings(r.err), 1) << r.err;
+    r = run("--volume " + crop + " --orient LPI" + png + " --save-scene " + oriented);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(warnings(r.err), 0) << r.err;
+    ASSERT_EQ(halo::readSceneFile(oriented).volume.orientation, "LPI");
+    r = run("--scene " + oriented + png);
+    EXPECT_EQ(warnings(r.err), 0) << r.err;
+    r = run("--volume " + stated + png);
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(warnings(r.err), 0) << r.err;
+    r = run(png);  // the built-in demo, generated in LPS
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(warnings(r.err), 0) << r.err;
 }
