@@ -248,9 +248,17 @@ void HaloView::setOrientationMarker(bool on) {
     update();
 }
 
+bool HaloView::markerShowsPatientLetters() const {
+    const auto& v = model_->volume();
+    return v && halo::sceneOrientationKnown(model_->scene(), *v);
+}
+
 // The patient axes as the camera sees them: a line towards L, P and S each, labelled, in the
-// lower left corner; an axis pointing away from the viewer is drawn thinner.
+// lower left corner; an axis pointing away from the viewer is drawn thinner. When the
+// orientation is a guess the letters would look as certain as a DICOM series': the lines stay
+// (they still show how the view turns), the letters give way to one "?".
 void HaloView::drawOrientationMarker(QPainter& p) const {
+    const bool letters = markerShowsPatientLetters();
     const glm::dquat toCam = glm::inverse(model_->scene().camera.rotation);
     const QPointF c(34, height() - 34);
     const double len = 22;
@@ -275,8 +283,9 @@ void HaloView::drawOrientationMarker(QPainter& p) const {
         p.setPen(QPen(ink, 1.6));
         p.drawLine(c, tip);
         const QPointF label = c + QPointF(e.x, -e.y) * (len + 8) - QPointF(4, -4);
-        p.drawText(label, QString::fromLatin1(flipEnd ? neg[a] : pos[a]));
+        if (letters) p.drawText(label, QString::fromLatin1(flipEnd ? neg[a] : pos[a]));
     }
+    if (!letters) p.drawText(c + QPointF(len + 6, -len - 2), QStringLiteral("?"));
 }
 
 double HaloView::mmPerPixel(double depth) const {

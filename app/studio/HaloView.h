@@ -55,6 +55,9 @@ public:
     bool canUpload(const std::shared_ptr<const halo::Volume>& v) const;
     /// A small L/P/S axis marker in the view's corner (not in exported figures).
     void setOrientationMarker(bool on);
+    /// Whether the marker labels its axes with patient letters: only while the orientation is
+    /// known (halo::sceneOrientationKnown); a guess shows the axes and a "?".
+    bool markerShowsPatientLetters() const;
     /// The frame on screen (8-bit, top-down); null before the first one.
     QImage lastFrame() const { return last_; }
 

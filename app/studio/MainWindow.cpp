@@ -76,7 +76,7 @@ MainWindow::MainWindow(const StartOptions& options, QWidget* parent)
       frameLabel_(new QLabel(this)), progress_(new QProgressBar(this)), cancel_(new QToolButton(this)) {
     setObjectName("HaloStudioMainWindow");
     setAcceptDrops(true);
-    setCentralWidget(view_);
+    buildOrientationNotice();  // the central widget: the view, a notice bar above it
     setDockOptions(AnimatedDocks | AllowTabbedDocks | AllowNestedDocks);
     buildDocks();
     buildMenus();

@@ -20,6 +20,7 @@ class QToolButton;
 namespace studio {
 
 class HaloView;
+class OrientationDialog;
 class SceneModel;
 
 struct StartOptions {
@@ -74,6 +75,12 @@ public:
     void showUserGuide();
     /// What the status bar says while nothing else is said, until a file is opened.
     QString startHint() const;
+    /// The bar above the view that says the scan stores no orientation (MainWindowOrientation.cpp);
+    /// visible while the scene's orientation is not known (halo::sceneOrientationKnown).
+    QWidget* orientationNotice() const { return orientationNotice_; }
+    /// Set orientation…: opens the dialog (window-modal, not blocking); its OK sets the scene's
+    /// orientation as one undo step. Null without a volume.
+    OrientationDialog* openOrientationDialog();
 
 protected:
     void closeEvent(QCloseEvent*) override;
@@ -88,6 +95,9 @@ private:
     void buildTemplatesMenu();
     void buildViewMenu();
     void buildOrientationMenu(QMenu* menu);
+    /// Makes the central widget: the orientation notice above the view.
+    void buildOrientationNotice();
+    void updateOrientationNotice();
     void buildHelpMenu();
     /// The questions opening a file may put to the user (none in the export and screenshot modes).
     OpenQuestions openQuestions();
@@ -133,6 +143,8 @@ private:
     TurntableOptions lastTurntable_;
     bool screenshotTaken_ = false;
     bool showHint_ = true;
+    QWidget* orientationNotice_ = nullptr;
+    QLabel* orientationText_ = nullptr;
 };
 
 } // namespace studio

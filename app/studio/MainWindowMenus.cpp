@@ -154,6 +154,7 @@ void MainWindow::buildOrientationMenu(QMenu* orient) {
             s.volume.orientation = halo::orientationCode(m);
         });
     };
+    orient->addAction(tr("Set from the &views…"), this, [this] { openOrientationDialog(); });
     orient->addAction(tr("Flip &left–right"), this, [flip, this] { flip(0, tr("Flip left–right")); });
     orient->addAction(tr("Flip &front–back"), this, [flip, this] { flip(1, tr("Flip front–back")); });
     orient->addAction(tr("Flip &head–foot"), this, [flip, this] { flip(2, tr("Flip head–foot")); });

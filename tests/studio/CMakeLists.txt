@@ -30,12 +30,22 @@ target_compile_definitions(test_studio_e2e PRIVATE HALO_TEST_OUTPUT="${CMAKE_BIN
                            HALO_RENDER_EXE="$<TARGET_FILE:halo-render>")
 add_dependencies(test_studio_e2e halo-render)
 
+# Set orientation… on a scan that stores none (the shared CT head), under Xvfb like the e2e test.
+add_executable(test_studio_orientation test_orientation_studio.cpp)
+target_link_libraries(test_studio_orientation PRIVATE halo_studio_lib Qt6::Test)
+set_target_properties(test_studio_orientation PROPERTIES AUTOMOC ON)
+target_compile_definitions(test_studio_orientation PRIVATE HALO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output"
+                           HALO_SHARED_DATA="${HALO_SHARED_DATA}")
+
 find_program(HALO_XVFB_RUN xvfb-run)
 if(HALO_XVFB_RUN)
   set(_env "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/data;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/home/run")
   add_test(NAME studio_e2e
            COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_studio_e2e>)
   set_tests_properties(studio_e2e PROPERTIES TIMEOUT 300 ENVIRONMENT "${_env}")
+  add_test(NAME studio_orientation
+           COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_studio_orientation>)
+  set_tests_properties(studio_orientation PROPERTIES TIMEOUT 400 ENVIRONMENT "${_env}")
   # The --screenshot flag: the program starts, draws a full frame, saves the window and quits.
   add_test(NAME studio_screenshot_flag
            COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:halo-studio>
