@@ -110,6 +110,17 @@ int printInfo(const Args& a) {
 }
 
 
+// A guessed orientation says so once: a mirrored figure would otherwise look as certain as one
+// from a DICOM series (not with --orient, nor for a scene that sets "orientation").
+void warnIfOrientationAssumed(const halo::Scene& scene, const halo::Volume& volume) {
+    if (halo::sceneOrientationKnown(scene, volume)) return;
+    std::cerr << "halo-render: warning: " << std::filesystem::path(scene.volume.path).filename().string()
+              << " stores no orientation; " << halo::orientationCode(halo::sceneAxes(scene, volume))
+              << " assumed, so left/right and front/back may be mirrored: give --orient (e.g. --orient LPI) "
+                 "or set it in the studio\n";
+}
+
+
 // --turntable: the frames to an MP4 or an image sequence, each as the still of its pose.
 int renderTurntableToFile(const Args& a, const halo::Scene& scene, halo::Renderer& r, const halo::Turntable& t) {
     halo::TurntableOutput out;
@@ -205,13 +216,7 @@ int main(int argc, char** argv) {
         }
         for (const auto& w : halo::labelWarnings(scene, labels.get())) std::cerr << "halo-render: warning: " << w << "\n";
         halo::completeScene(scene, report, *volume);
-        // A guessed orientation says so once: a mirrored figure would otherwise look as certain as
-        // one from a DICOM series (not with --orient, nor for a scene that sets "orientation").
-        if (!halo::sceneOrientationKnown(scene, *volume))
-            std::cerr << "halo-render: warning: " << std::filesystem::path(scene.volume.path).filename().string()
-                      << " stores no orientation; " << halo::orientationCode(halo::sceneAxes(scene, *volume))
-                      << " assumed, so left/right and front/back may be mirrored: give --orient (e.g. --orient LPI) "
-                         "or set it in the studio\n";
+        warnIfOrientationAssumed(scene, *volume);
         if (a.turntable) animation = animationForRun(*a.turntable, a.animation, a.sweeps, scene, *volume);
     } catch (const halo::Error& e) {
         std::cerr << "halo-render: " << e.what() << "\n";
