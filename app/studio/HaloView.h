@@ -59,6 +59,9 @@ public:
     /// while the export dialog is open; an empty size hides it.
     void setExportFrame(QSize figure);
     QSize exportFrame() const { return exportFrame_; }
+    /// Whether the marker labels its axes with patient letters: only while the orientation is
+    /// known (halo::sceneOrientationKnown); a guess shows the axes and a "?".
+    bool markerShowsPatientLetters() const;
     /// The frame on screen (8-bit, top-down); null before the first one.
     QImage lastFrame() const { return last_; }
 
