@@ -16,9 +16,13 @@ add_library(halo_studio_lib STATIC
   FocusOverlay.cpp
   DocumentIO.cpp
   ExportDialog.cpp
+  ExportFrame.cpp
+  MainWindowExport.cpp
   SeriesDialog.cpp
   TurntableDialog.cpp
   MainWindowTurntable.cpp
+  MainWindowOrientation.cpp
+  OrientationDialog.cpp
 )
 set_target_properties(halo_studio_lib PROPERTIES AUTOMOC ON)
 # The user guide, for Help > User guide.

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ExportFrame.h"
 #include "FocusOverlay.h"
 #include "PanelUtil.h"
 #include "RenderService.h"
@@ -185,8 +186,10 @@ void HaloView::frameReady(const std::shared_ptr<const FrameResult>& r) {
         needRefine_ = false;
         emit errorOccurred(tr("Rendering"), r->error);
     } else if (!r->cancelled && !r->display.isNull() && r->revision >= shownRevision_) {
-        // A full frame of the current scene is never replaced by an older preview.
-        if (!(r->kind == FrameKind::Preview && lastRefined_ && r->revision == shownRevision_)) {
+        // A full frame of the current scene is never replaced by an older preview, and during an
+        // export not by any preview: the full frame follows the export.
+        const bool keepFull = lastRefined_ && (r->revision == shownRevision_ || service_->exporting());
+        if (!(r->kind == FrameKind::Preview && keepFull)) {
             last_ = r->display;
             shownRevision_ = r->revision;
             lastRefined_ = r->kind == FrameKind::Full;
@@ -213,6 +216,12 @@ void HaloView::paintGL() {
     p.drawImage(QRectF(rect()), last_);
     if (marker_) drawOrientationMarker(p);
     if (tool_ == Tool::Cut) drawCutHandles(p);
+    if (!exportFrame_.isEmpty()) drawExportFrame(p, QSizeF(size()), exportFrame_);
+}
+
+void HaloView::setExportFrame(QSize figure) {
+    exportFrame_ = figure;
+    update();
 }
 
 // The crop box's edges, a square on each face's centre and a disc on each cut, in the view's
@@ -248,9 +257,17 @@ void HaloView::setOrientationMarker(bool on) {
     update();
 }
 
+bool HaloView::markerShowsPatientLetters() const {
+    const auto& v = model_->volume();
+    return v && halo::sceneOrientationKnown(model_->scene(), *v);
+}
+
 // The patient axes as the camera sees them: a line towards L, P and S each, labelled, in the
-// lower left corner; an axis pointing away from the viewer is drawn thinner.
+// lower left corner; an axis pointing away from the viewer is drawn thinner. When the
+// orientation is a guess the letters would look as certain as a DICOM series': the lines stay
+// (they still show how the view turns), the letters give way to one "?".
 void HaloView::drawOrientationMarker(QPainter& p) const {
+    const bool letters = markerShowsPatientLetters();
     const glm::dquat toCam = glm::inverse(model_->scene().camera.rotation);
     const QPointF c(34, height() - 34);
     const double len = 22;
@@ -275,8 +292,9 @@ void HaloView::drawOrientationMarker(QPainter& p) const {
         p.setPen(QPen(ink, 1.6));
         p.drawLine(c, tip);
         const QPointF label = c + QPointF(e.x, -e.y) * (len + 8) - QPointF(4, -4);
-        p.drawText(label, QString::fromLatin1(flipEnd ? neg[a] : pos[a]));
+        if (letters) p.drawText(label, QString::fromLatin1(flipEnd ? neg[a] : pos[a]));
     }
+    if (!letters) p.drawText(c + QPointF(len + 6, -len - 2), QStringLiteral("?"));
 }
 
 double HaloView::mmPerPixel(double depth) const {
