@@ -428,3 +428,29 @@ TEST(Callouts, CliErrors) {
                              dir + "/a.png", &log), 3) << log;
     EXPECT_NE(log.find("'Hipocampus_L' is not a label of the map; the closest names: Hippocampus_L"), std::string::npos) << log;
 }
+
+// Names are XML-escaped, and the SVG of any figure renders at its size (rsvg-convert, exit 0).
+TEST(FigureSvg, EscapesNamesAndRendersAtItsSize) {
+    ASSERT_EQ(runCommand("command -v rsvg-convert"), 0) << "rsvg-convert is missing: apt-get install librsvg2-bin";
+    Image img(300, 80);
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            float* p = img.at(x, y);
+            p[0] = float(x) / img.width, p[1] = float(y) / img.height, p[2] = 0.5f, p[3] = 1;
+        }
+    AnnotationLayout L = syntheticLayout(300, 80, {150, 10}, {290, 70}, 10);
+    layoutCalloutTargets(L, {{"A&B <x> \"q\" 'r'", {200, 40}}});
+    ASSERT_EQ(L.callouts.size(), 1u);
+    const std::string path = test::outputDir("figure_svg") + "/escape.svg";
+    writeFigureSvg(path, img, L);
+    const std::string svg = readTextFile(path);
+    EXPECT_NE(svg.find(">A&amp;B &lt;x&gt; &quot;q&quot; &apos;r&apos;</text>"), std::string::npos);
+    std::string log;
+    ASSERT_EQ(runCommand("rsvg-convert " + path + " -o " + path + ".png", &log), 0) << log;
+    const Image back = readImage(path + ".png");
+    EXPECT_EQ(back.width, 300);
+    EXPECT_EQ(back.height, 80);
+    // The embedded figure comes back: a pixel far from the callout keeps its colour (within 2/255).
+    EXPECT_NEAR(back.at(2, 2)[0], img.at(2, 2)[0], 2.0 / 255);
+    EXPECT_NEAR(back.at(2, 2)[1], img.at(2, 2)[1], 2.0 / 255);
+}
