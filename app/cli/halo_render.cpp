@@ -106,6 +106,7 @@ int renderLayersToFile(const Args& a, const halo::Scene& scene, halo::Renderer& 
 // already anchors keeps its anchor (a re-render after a camera change keeps it on the structure).
 void setCallouts(halo::Scene& scene, const std::string& list, const halo::Volume& v, const halo::LabelMap& labels) {
     std::vector<halo::Callout> cs = halo::calloutsFor(list, v, scene, labels);
+    if (cs.empty()) std::cerr << "halo-render: warning: --callouts visible: no label shows in this view\n";
     for (halo::Callout& c : cs)
         for (const halo::Callout& old : scene.annotations.callouts)
             if (old.anchored && halo::resolveLabel(labels, old.name, old.value) == labels.indexOfValue(c.value)) c = old;

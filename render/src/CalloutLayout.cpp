@@ -193,15 +193,19 @@ void layoutCalloutTargets(AnnotationLayout& layout, const std::vector<CalloutTar
     const double T0 = layout.textPx > 0 ? layout.textPx : 12.0;
     const double edge = layout.margin > 0 ? layout.margin : 0.5 * T0;  // between a column and the figure's edge
     // The names' size: the layout's, smaller (down to kCalloutMinTextScale of it, at least 8 px)
-    // where the fuller column would not hold them all at it.
+    // where the fuller column would not hold them all at it, or a side's widest name would not
+    // fit beside the content (then its column would stand over the content).
     const std::size_t fullest = std::max(nLeft, targets.size() - nLeft);
     double boxAt0 = 0;  // the names' box height at T0 (text scales linearly)
+    double wideAt0[2] = {0, 0};  // the widest name of the left and the right side at T0
     {
         double a = 0, d = 0;
         for (const CalloutTarget& t : targets) {
             const TextExtent e = measureText(t.name, T0);
             a = std::max(a, e.ascent);
             d = std::max(d, e.descent);
+            double& w = wideAt0[t.anchorPx.x < cx ? 0 : 1];
+            w = std::max(w, e.width);
         }
         boxAt0 = a + d;
     }
@@ -209,9 +213,18 @@ void layoutCalloutTargets(AnnotationLayout& layout, const std::vector<CalloutTar
         const double pitch = boxAt0 * T / T0 + 0.35 * T + 0.5;  // + rounding of the glyphs' extents
         return double(fullest) * pitch - 0.35 * T <= layout.height - 2 * edge;
     };
+    auto besideContent = [&](double T) {
+        const double k = T / T0 + 0.01;
+        return wideAt0[0] * k <= lo.x - 0.8 * T - edge && wideAt0[1] * k <= layout.width - hi.x - 0.8 * T - edge;
+    };
     double T = T0;
     const double minT = std::min(T0, std::max(8.0, kCalloutMinTextScale * T0));
     while (!holds(T) && T * 0.97 >= minT) T *= 0.97;
+    if (!besideContent(T)) {
+        double t = T;
+        while (!besideContent(t) && t * 0.97 >= minT) t *= 0.97;
+        if (besideContent(t)) T = t;  // only where it then fits: else the columns go to the edges at T
+    }
     Metrics m;
     m.T = T;
     m.gap = 0.35 * T;   // between two names' boxes
