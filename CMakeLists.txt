@@ -22,6 +22,8 @@ find_package(glm REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 # libtiff for layered TIFFs with named pages (OpenImageIO 2.4 writes no PageName).
 pkg_check_modules(TIFF REQUIRED IMPORTED_TARGET libtiff-4)
+# Colour profiles of exported figures (sRGB made by LittleCMS, CMYK separation): liblcms2-dev.
+pkg_check_modules(LCMS2 REQUIRED IMPORTED_TARGET lcms2)
 # Turntable videos (MP4, H.264): the FFmpeg libraries (libavcodec-dev, libavformat-dev, libswscale-dev).
 pkg_check_modules(AV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswscale)
 find_package(nlohmann_json 3.10 REQUIRED)

@@ -10,6 +10,7 @@ add_library(halo_core STATIC
   src/TextFile.cpp
   src/FrameSetup.cpp
   src/Image.cpp
+  src/ColorProfile.cpp
   src/PrintSize.cpp
   src/CpuReference.cpp
   src/CpuHaloField.cpp
@@ -29,7 +30,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/sources.cmake)
 endif()
 target_include_directories(halo_core PUBLIC include PRIVATE src)
 target_link_libraries(halo_core PUBLIC glm::glm nlohmann_json::nlohmann_json
-                      PkgConfig::OIIO Threads::Threads PRIVATE PkgConfig::AV)
+                      PkgConfig::OIIO Threads::Threads PRIVATE PkgConfig::AV PkgConfig::LCMS2 PkgConfig::TIFF)
 
 add_library(halo_render STATIC
   src/Renderer.cpp

@@ -13,7 +13,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
+#include <tuple>
 
 namespace cli {
 
@@ -36,6 +38,17 @@ Options:
   --out FILE        image to write: .png, .tif, .exr or .jpg (by extension)
   --bits 8|16       bits per channel for PNG and TIFF (default 8)
   --transparent     transparent background, alpha kept (not for JPEG)
+  --width-mm MM     print width: the figure gets round(MM / 25.4 * dpi) pixels across; the
+                    height follows the aspect of --size (or the scene's size) unless given
+  --height-mm MM    print height, likewise (1 to 5000 mm each)
+  --width-in IN, --height-in IN  the same in inches
+  --dpi D           print resolution, 1 to 10000 dots per inch (default 300 with a print size),
+                    written into the file (PNG pHYs, TIFF/JPEG resolution, EXR attribute);
+                    alone it keeps the pixel size of --size or the scene
+  --cmyk PROFILE    separate the figure to CMYK with this ICC output profile (perceptual, black
+                    point compensation) and embed it; --out must be a .tif. A transparent
+                    figure is flattened over its background (a warning says so). Without
+                    --cmyk, PNG, TIFF and JPEG files carry the sRGB profile
   --view NAME       anterior, posterior, left, right, superior or inferior
   --orient CODE     where the volume's index axes i, j, k point, when the file says nothing or
                     the wrong thing: three letters of L/R, P/A, S/I (e.g. LPI: slices head to toe)
@@ -187,6 +200,31 @@ int intValue(const std::string& flag, const std::string& v, long lo, long hi, co
     return int(n);
 }
 
+// --width-mm, --height-mm, --width-in, --height-in, --dpi, --cmyk.
+void parsePrintOption(Args& a, const std::string& f, const std::string& v) {
+    if (f == "--cmyk") {
+        if (v.empty()) throw UsageError{"--cmyk: needs an ICC profile file"};
+        a.cmyk = v;
+        return;
+    }
+    char* end = nullptr;
+    const double x = std::strtod(v.c_str(), &end);
+    const bool number = end != v.c_str() && !*end && std::isfinite(x);
+    if (f == "--dpi") {
+        if (!number || !(x >= 1 && x <= 10000)) throw UsageError{"--dpi: dots per inch, 1 to 10000 (got '" + v + "')"};
+        a.print.dpi = x;
+        a.dpiGiven = true;
+        return;
+    }
+    const bool inches = f.size() > 3 && f.compare(f.size() - 3, 3, "-in") == 0;
+    const double mm = inches ? x * halo::kMmPerInch : x;
+    if (!number || !(mm >= 1 && mm <= 5000))
+        throw UsageError{f + ": " + (inches ? "inches, 0.04 to 196" : "millimetres, 1 to 5000") + " (got '" + v + "')"};
+    double& side = f.rfind("--width", 0) == 0 ? a.print.widthMm : a.print.heightMm;
+    if (side > 0) throw UsageError{f + ": the " + (f.rfind("--width", 0) == 0 ? "width" : "height") + " is already given"};
+    side = mm;
+}
+
 // Options that only make sense together, or not at all together.
 void checkCombinations(const Args& a) {
     if (!a.labelTables.empty() && a.labels.empty()) throw UsageError{"--label-table needs --labels FILE"};
@@ -205,6 +243,12 @@ void checkCombinations(const Args& a) {
     if (a.layers && !a.out.empty() && !halo::isLayeredImageExtension(a.out))
         throw UsageError{"--layers: '" + a.out + "' cannot hold layers; write a .tif (pages) or an .exr (parts)"};
     if (a.layers && a.cpu) throw UsageError{"--layers renders with OpenGL; leave out --cpu-reference"};
+    if (!a.cmyk.empty()) {
+        const std::string e = std::filesystem::path(a.out).extension().string();
+        if (e != ".tif" && e != ".tiff" && e != ".TIF" && e != ".TIFF")
+            throw UsageError{"--cmyk: the CMYK figure is a TIFF; --out must end in .tif (got '" + a.out + "')"};
+        if (a.layers) throw UsageError{"--cmyk: layers stay RGB; leave out --layers (or --cmyk)"};
+    }
 }
 
 } // namespace
@@ -289,6 +333,9 @@ Args parseArgs(int argc, char** argv) {
         else if (f == "--reference-size") a.referenceSize = intValue(f, value(i, "--reference-size"), 0, 16384, "pixels");
         else if (f.rfind("--label", 0) == 0) parseLabelOption(a, f, value(i, f.c_str()));
         else if (f == "--layers") a.layers = true;
+        else if (f == "--dpi" || f == "--cmyk" || f == "--width-mm" || f == "--height-mm" || f == "--width-in" ||
+                 f == "--height-in")
+            parsePrintOption(a, f, value(i, f.c_str()));
         else if (f.rfind("--turntable", 0) == 0 || f == "--fps") parseTurntableOption(a, f, value(i, f.c_str()));
         else if (f == "--sweep") {
             const std::string v = value(i, "--sweep");
@@ -308,12 +355,24 @@ Args parseArgs(int argc, char** argv) {
         else throw UsageError{"unknown option '" + f + "' (see --help)"};
     }
     checkCombinations(a);
+    if (a.print.any() && !a.dpiGiven) a.print.dpi = 300;  // what publishers ask for
     return a;
 }
 
 void applyOverrides(const Args& a, halo::Scene& scene, halo::ReadReport& report) {
     if (a.noHalos) scene.halos.clear();
     if (a.size) { scene.width = a.size->first; scene.height = a.size->second; }
+    if (a.print.any()) {  // before anything sees the size: halos, tiles, the file
+        try {
+            std::tie(scene.width, scene.height) = halo::printSizePixels(a.print, scene.width, scene.height);
+        } catch (const halo::InputError& e) {
+            throw halo::InputError(std::string("--width-mm/--height-mm/--dpi: ") + e.what());
+        }
+    }
+    if (!a.cmyk.empty() && (a.transparent || scene.render.transparentBackground)) {
+        scene.render.transparentBackground = false;
+        std::fprintf(stderr, "halo-render: warning: --cmyk: CMYK has no alpha; the figure is flattened over the scene's background\n");
+    }
     if (a.transparent) scene.render.transparentBackground = true;
     if (a.perspective) scene.camera.projection = halo::Projection::Perspective;
     if (a.sampleDistance) scene.render.sampleDistance = *a.sampleDistance;

@@ -3,6 +3,7 @@
 // scene (CliOptions.cpp). halo_render.cpp runs what they ask for.
 #include "halo/Animation.h"
 #include "halo/Context.h"
+#include "halo/PrintSize.h"
 #include "halo/Scene.h"
 #include "halo/SceneIO.h"
 #include "halo/TiledRender.h"
@@ -41,6 +42,9 @@ struct Args {
     bool cutFaceHalos = false;
     std::vector<halo::ClipPlane> planes;
     int bits = 8;
+    halo::PrintSize print;      // --width-mm/-in, --height-mm/-in; print.dpi: --dpi or 300 with a size
+    bool dpiGiven = false;      // --dpi
+    std::string cmyk;           // --cmyk PROFILE.icc
     bool transparent = false, perspective = false, noHalos = false, cpu = false, quiet = false, layers = false,
          listPresets = false, help = false;
     halo::ContextKind context = halo::ContextKind::OSMesa;

@@ -37,6 +37,8 @@ halo::ImageWriteOptions writeOptions(const Args& a, const halo::Scene& scene) {
     wo.bits = a.bits;
     wo.alpha = scene.render.transparentBackground;
     wo.sceneJson = halo::sceneToJson(scene);
+    wo.dpi = a.print.dpi;  // --dpi, or 300 with a print size; 0: none
+    wo.cmykProfile = a.cmyk;
     return wo;
 }
 
@@ -72,7 +74,7 @@ int renderLayersToFile(const Args& a, const halo::Scene& scene, halo::Renderer& 
         to.maxTile = a.tile;
         to.progress = progress;
         const std::vector<halo::Layer> layers = halo::renderLayers(r, scene, scene.width, scene.height, to);
-        halo::writeLayeredImage(a.out, layers, halo::sceneToJson(scene));
+        halo::writeLayeredImage(a.out, layers, halo::sceneToJson(scene), a.print.dpi);
         if (!a.saveScene.empty()) halo::writeSceneFile(a.saveScene, scene);
         if (!a.quiet) {
             std::cerr << "wrote " << a.out << ":";
@@ -187,6 +189,7 @@ int main(int argc, char** argv) {
             halo::applyPreset(scene, halo::loadPreset(a.preset));
         }
         applyOverrides(a, scene, report);
+        if (!a.cmyk.empty()) halo::checkCmykProfile(a.cmyk);  // before rendering, not after
         log(scene.volume.path.empty() ? "loading the built-in demo volume (" + std::to_string(scene.volume.demoSize) + "^3)"
                                       : "loading " + scene.volume.path);
         std::string notes;

@@ -2,6 +2,7 @@
 
 #include "halo/Error.h"
 
+#include "ColorProfile.h"
 #include "ImageFiles.h"
 
 #include <algorithm>
@@ -52,17 +53,47 @@ struct ImageWriter::Impl {
     std::string path;
     std::filesystem::path tmp;
     std::unique_ptr<OIIO::ImageOutput> out;
+    std::unique_ptr<detail::CmykSeparation> separation;  // with a CMYK profile: written by `cmyk`
+    std::unique_ptr<detail::CmykTiffWriter> cmyk;
     int width = 0, height = 0, channels = 3, next = 0;  // next: the next file row (top-down)
     bool alpha = false, exr = false, done = false;
 
     [[noreturn]] void fail(const std::string& what) {
         const std::string err = out ? out->geterror() : std::string();
         out.reset();
+        cmyk.reset();
         detail::removeQuietly(tmp);
         done = true;
         throw InputError(path + ": " + what + (err.empty() ? "" : ": " + err));
     }
 };
+
+namespace {
+
+// The print resolution and the colour profile, as OpenImageIO's writers take them.
+void printAttributes(OIIO::ImageSpec& spec, const std::string& ext, const ImageWriteOptions& opt) {
+    if (opt.dpi > 0) {
+        if (ext == ".png") {
+            // pHYs holds whole pixels per metre; OpenImageIO truncates what it converts from
+            // inches, so it gets metres, rounded (300 dpi: 11811.02 -> 11811).
+            spec.attribute("XResolution", float(std::lround(opt.dpi / 0.0254)));
+            spec.attribute("YResolution", float(std::lround(opt.dpi / 0.0254)));
+            spec.attribute("ResolutionUnit", "m");
+        } else {
+            spec.attribute("XResolution", float(opt.dpi));
+            spec.attribute("YResolution", float(opt.dpi));
+            // OpenImageIO's JPEG writer takes "in" for JFIF's dots per inch (it reads "inch" as none).
+            spec.attribute("ResolutionUnit", ext == ".jpg" || ext == ".jpeg" ? "in" : "inch");
+        }
+        if (ext == ".exr") spec.attribute("HaloStudio:DPI", float(opt.dpi));
+    }
+    if (opt.srgbProfile && ext != ".exr") {
+        const std::vector<unsigned char>& icc = detail::srgbIccProfile();
+        spec.attribute("ICCProfile", OIIO::TypeDesc(OIIO::TypeDesc::UINT8, int(icc.size())), icc.data());
+    }
+}
+
+} // namespace
 
 ImageWriter::ImageWriter(const std::string& path, int width, int height, const ImageWriteOptions& opt)
     : d_(std::make_unique<Impl>()) {
@@ -73,8 +104,11 @@ ImageWriter::ImageWriter(const std::string& path, int width, int height, const I
         throw InputError(path + ": unknown image type '" + e + "' (use .png, .tif, .exr or .jpg)");
     if (width < 1 || height < 1) throw InputError(path + ": empty image");
     const bool jpeg = e == ".jpg" || e == ".jpeg";
+    const bool tiff = e == ".tif" || e == ".tiff";
+    if (!opt.cmykProfile.empty() && !tiff)
+        throw InputError(path + ": a CMYK figure (profile " + opt.cmykProfile + ") is written to a .tif only, not '" + e + "'");
     d.exr = e == ".exr";
-    d.alpha = opt.alpha && !jpeg;
+    d.alpha = opt.alpha && !jpeg && opt.cmykProfile.empty();
     d.channels = d.alpha ? 4 : 3;
     d.width = width;
     d.height = height;
@@ -83,6 +117,12 @@ ImageWriter::ImageWriter(const std::string& path, int width, int height, const I
     else if (!jpeg && opt.bits == 16) format = OIIO::TypeDesc::UINT16;
     else if (!jpeg && opt.bits != 8) throw InputError(path + ": bits must be 8 or 16");
     d.tmp = detail::temporaryImagePath(path);
+    if (!opt.cmykProfile.empty()) {
+        d.separation = std::make_unique<detail::CmykSeparation>(opt.cmykProfile);
+        d.cmyk = std::make_unique<detail::CmykTiffWriter>(path, d.tmp.string(), width, height, opt.bits, opt.dpi,
+                                                          *d.separation, opt.sceneJson);
+        return;
+    }
     d.out = OIIO::ImageOutput::create(path);
     if (!d.out) throw InputError(path + ": cannot create an image writer: " + OIIO::geterror());
     OIIO::ImageSpec spec(width, height, d.channels, format);
@@ -90,12 +130,14 @@ ImageWriter::ImageWriter(const std::string& path, int width, int height, const I
     if (!opt.sceneJson.empty()) spec.attribute("HaloStudio:Scene", opt.sceneJson);
     spec.attribute("Software", "Halo Studio");
     if (jpeg) spec.attribute("CompressionQuality", 95);
+    printAttributes(spec, e, opt);
     if (!d.out->open(d.tmp.string(), spec)) d.fail("cannot write image");
 }
 
 ImageWriter::~ImageWriter() {
     if (d_ && !d_->done) {  // not finished: nothing half-written stays behind
         d_->out.reset();
+        d_->cmyk.reset();
         detail::removeQuietly(d_->tmp);
     }
 }
@@ -128,8 +170,11 @@ void ImageWriter::writeBand(const Image& band) {
                 o[0] = std::clamp(r, 0.0f, 1.0f); o[1] = std::clamp(g, 0.0f, 1.0f); o[2] = std::clamp(b, 0.0f, 1.0f);
                 if (d.alpha) o[3] = a;
             }
-        if (!d.out->write_scanlines(d.next + y0, d.next + y0 + rows, 0, OIIO::TypeDesc::FLOAT, buf.data()))
+        if (d.cmyk) {
+            try { d.cmyk->writeRows(d.next + y0, rows, buf.data()); } catch (const InputError& e) { d.fail(e.what()); }
+        } else if (!d.out->write_scanlines(d.next + y0, d.next + y0 + rows, 0, OIIO::TypeDesc::FLOAT, buf.data())) {
             d.fail("cannot write image");
+        }
     }
     d.next += band.height;
 }
@@ -138,7 +183,12 @@ void ImageWriter::finish() {
     Impl& d = *d_;
     if (d.done) return;
     if (rowsLeft() != 0) d.fail(std::to_string(rowsLeft()) + " rows were never written");
-    if (!d.out->close()) d.fail("cannot write image");
+    if (d.cmyk) {
+        try { d.cmyk->close(); } catch (const InputError& e) { d.fail(e.what()); }
+        d.cmyk.reset();
+    } else if (!d.out->close()) {
+        d.fail("cannot write image");
+    }
     d.out.reset();
     d.done = true;
     detail::moveIntoPlace(d.tmp, d.path);

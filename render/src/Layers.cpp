@@ -4,6 +4,7 @@
 #include "halo/Renderer.h"
 #include "halo/Scene.h"
 
+#include "ColorProfile.h"
 #include "ImageFiles.h"
 
 #include <algorithm>
@@ -32,10 +33,12 @@ std::vector<float> topDown(const Image& img) {
 }
 
 // One page a layer, 16-bit RGBA with associated (premultiplied) alpha, the layer's name in the
-// PageName tag (GIMP names the layers after it). Through libtiff: OpenImageIO 2.4 writes no
-// PageName.
+// PageName tag (GIMP names the layers after it), the resolution and the sRGB profile on every
+// page (a paint program may take either from any layer). Through libtiff: OpenImageIO 2.4
+// writes no PageName.
 void writeLayeredTiff(const std::string& path, const std::filesystem::path& tmp, const std::vector<Layer>& layers,
-                      const std::string& sceneJson) {
+                      const std::string& sceneJson, double dpi) {
+    const std::vector<unsigned char>& icc = detail::srgbIccProfile();
     TIFF* t = TIFFOpen(tmp.string().c_str(), "w");
     if (!t) throw InputError(path + ": cannot write image (cannot create " + tmp.string() + ")");
     auto fail = [&](const std::string& what) {
@@ -60,6 +63,12 @@ void writeLayeredTiff(const std::string& path, const std::filesystem::path& tmp,
         TIFFSetField(t, TIFFTAG_PAGENAME, layers[k].name.c_str());
         TIFFSetField(t, TIFFTAG_SOFTWARE, "Halo Studio");
         TIFFSetField(t, TIFFTAG_IMAGEDESCRIPTION, k == 0 && !sceneJson.empty() ? sceneJson.c_str() : "blend: normal");
+        TIFFSetField(t, TIFFTAG_ICCPROFILE, uint32_t(icc.size()), icc.data());
+        if (dpi > 0) {
+            TIFFSetField(t, TIFFTAG_XRESOLUTION, float(dpi));
+            TIFFSetField(t, TIFFTAG_YRESOLUTION, float(dpi));
+            TIFFSetField(t, TIFFTAG_RESOLUTIONUNIT, uint16_t(RESUNIT_INCH));
+        }
         std::vector<uint16_t> row(std::size_t(img.width) * 4);
         for (int y = 0; y < img.height; ++y) {
             const float* p = img.at(0, img.height - 1 - y);
@@ -74,7 +83,7 @@ void writeLayeredTiff(const std::string& path, const std::filesystem::path& tmp,
 
 // One named part a layer, half float, premultiplied (EXR's convention).
 void writeLayeredExr(const std::string& path, const std::filesystem::path& tmp, const std::vector<Layer>& layers,
-                     const std::string& sceneJson) {
+                     const std::string& sceneJson, double dpi) {
     std::vector<OIIO::ImageSpec> specs;
     for (const Layer& l : layers) {
         OIIO::ImageSpec spec(l.image.width, l.image.height, 4, OIIO::TypeDesc::HALF);
@@ -82,6 +91,12 @@ void writeLayeredExr(const std::string& path, const std::filesystem::path& tmp, 
         spec.attribute("oiio:subimagename", l.name);
         spec.attribute("HaloStudio:BlendMode", "normal");
         spec.attribute("Software", "Halo Studio");
+        if (dpi > 0) {
+            spec.attribute("XResolution", float(dpi));
+            spec.attribute("YResolution", float(dpi));
+            spec.attribute("ResolutionUnit", "inch");
+            spec.attribute("HaloStudio:DPI", float(dpi));
+        }
         if (!sceneJson.empty() && &l == &layers.front()) spec.attribute("HaloStudio:Scene", sceneJson);
         specs.push_back(spec);
     }
@@ -192,14 +207,16 @@ bool isLayeredImageExtension(const std::string& path) {
     return e == ".tif" || e == ".tiff" || e == ".exr";
 }
 
-void writeLayeredImage(const std::string& path, const std::vector<Layer>& layers, const std::string& sceneJson) {
+void writeLayeredImage(const std::string& path, const std::vector<Layer>& layers, const std::string& sceneJson,
+                       double dpi) {
     if (!isLayeredImageExtension(path))
         throw InputError(path + ": layers go into a .tif or .exr file (got '" + lowerExtension(path) + "')");
     if (layers.empty()) throw InputError(path + ": no layers to write");
+    if (!(dpi >= 0 && dpi <= 10000)) throw InputError(path + ": dpi " + std::to_string(dpi) + " is not from 0 to 10000");
     const bool exr = lowerExtension(path) == ".exr";
     const std::filesystem::path tmp = temporaryImagePath(path);
-    if (exr) writeLayeredExr(path, tmp, layers, sceneJson);
-    else writeLayeredTiff(path, tmp, layers, sceneJson);
+    if (exr) writeLayeredExr(path, tmp, layers, sceneJson, dpi);
+    else writeLayeredTiff(path, tmp, layers, sceneJson, dpi);
     moveIntoPlace(tmp, path);
 }
 

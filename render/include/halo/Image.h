@@ -26,14 +26,22 @@ struct ImageWriteOptions {
     /// Stored in the file's metadata (key "HaloStudio:Scene") so the figure can be reopened.
     std::string sceneJson;
     /// Print resolution in dots per inch written into the file (PNG pHYs, TIFF XResolution,
-    /// YResolution and ResolutionUnit, an EXR attribute); 0 writes none.
+    /// YResolution and ResolutionUnit, JPEG's JFIF density, EXR attributes XResolution,
+    /// YResolution and HaloStudio:DPI); 0 writes none.
     double dpi = 0;
-    /// Embed the sRGB colour profile (PNG sRGB/iCCP, TIFF ICC tag) in 8- and 16-bit files.
+    /// Embed the sRGB colour profile (PNG iCCP, TIFF ICC tag, JPEG APP2) in 8- and 16-bit files.
+    /// EXR holds none (OpenImageIO has no ICC attribute for it).
     bool srgbProfile = true;
     /// TIFF only: when set, the figure is separated to CMYK through LittleCMS with this output
-    /// profile (an .icc file), rendering intent perceptual, and the profile is embedded.
+    /// profile (an .icc file), rendering intent perceptual with black point compensation, and
+    /// the profile is embedded instead of sRGB. CMYK has no alpha: a transparent figure is
+    /// flattened over white (the paper) first. Any other extension is an InputError.
     std::string cmykProfile;
 };
+
+/// Throws InputError naming the file when it cannot serve as ImageWriteOptions::cmykProfile:
+/// missing, not an ICC profile, not CMYK, not an output profile. To check before rendering.
+void checkCmykProfile(const std::string& path);
 
 /// Writes by the file's extension: .png, .tif/.tiff, .exr, .jpg/.jpeg. Throws InputError naming
 /// the file when the extension is unknown or the write fails. Written atomically.

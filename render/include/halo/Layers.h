@@ -36,8 +36,11 @@ Image flattenLayers(const std::vector<Layer>& layers);
 /// Writes the layers into one file: a multi-page TIFF (16 bit, one named page a layer, as GIMP
 /// opens them with "Open pages as layers") or a multi-part OpenEXR (half, one named part a
 /// layer). Each layer's name goes into tiff:PageName / the EXR part name, its blend mode into
-/// "HaloStudio:BlendMode". Throws InputError naming the file.
-void writeLayeredImage(const std::string& path, const std::vector<Layer>& layers, const std::string& sceneJson = {});
+/// "HaloStudio:BlendMode". Every TIFF page carries the sRGB profile; with `dpi` > 0 every page
+/// or part carries that resolution (TIFF X/YResolution in inches; EXR XResolution, YResolution
+/// and HaloStudio:DPI). Throws InputError naming the file.
+void writeLayeredImage(const std::string& path, const std::vector<Layer>& layers, const std::string& sceneJson = {},
+                       double dpi = 0);
 
 /// True for the extensions writeLayeredImage takes (.tif, .tiff, .exr).
 bool isLayeredImageExtension(const std::string& path);
