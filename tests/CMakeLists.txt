@@ -57,6 +57,10 @@ halo_gl_test(test_surface_subsamples test_surface_subsamples.cpp)
 halo_gl_test(test_labels test_labels.cpp)
 halo_gl_test(test_color_volumes test_color_volumes.cpp)
 halo_test(test_pipeline test_pipeline.cpp)
+# Print size and colour profiles: the files read with libtiff, zlib (PNG chunks) and LittleCMS.
+find_package(ZLIB REQUIRED)
+halo_gl_test(test_print test_print.cpp)
+target_link_libraries(test_print PRIVATE PkgConfig::LCMS2 PkgConfig::TIFF ZLIB::ZLIB)
 
 # The code's layout limits: functions of at most about 120 lines, files of at most about 600,
 # unless the file says why at its top (scripts/check-lengths.py).
