@@ -5,10 +5,13 @@
 #include "halo/Image.h"
 #include "halo/SceneIO.h"
 
+#include <OpenImageIO/imageio.h>
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -80,7 +83,20 @@ INSTANTIATE_TEST_SUITE_P(BadInput, Cli, ::testing::Values(
     Case{"badReferenceSize", "--reference-size -3" + out, 2, "--reference-size"},
     Case{"tileTooSmallForReach", "--size 600x600 --tile 64 --quiet --out " + (tmp() / "o.png").string(), 4, "halos' reach"},
     Case{"unwritableTiledOutput", "--out /nonexistent-dir/x.png --size 160x160 --tile 128 --no-halos --quiet", 4, "/nonexistent-dir/x.png"},
-    Case{"unwritableOutput", "--out /nonexistent-dir/x.png --size 16x16 --quiet", 4, "/nonexistent-dir/x.png"}),
+    Case{"unwritableOutput", "--out /nonexistent-dir/x.png --size 16x16 --quiet", 4, "/nonexistent-dir/x.png"},
+    Case{"zeroDpi", "--dpi 0" + out, 2, "--dpi: dots per inch, 1 to 10000 (got '0')"},
+    Case{"negativeDpi", "--dpi -300" + out, 2, "--dpi: dots per inch"},
+    Case{"tinyWidth", "--width-mm 0.2" + out, 2, "--width-mm: millimetres, 1 to 5000 (got '0.2')"},
+    Case{"hugeWidth", "--width-mm 90000" + out, 2, "--width-mm: millimetres, 1 to 5000"},
+    Case{"hugeHeightInches", "--height-in 300" + out, 2, "--height-in: inches"},
+    Case{"widthTwice", "--width-mm 85 --width-in 3" + out, 2, "--width-in: the width is already given"},
+    Case{"tooManyPixels", "--width-mm 5000 --dpi 10000" + out, 3, "at most 65535 a side"},
+    Case{"cmykPng", "--cmyk /usr/share/color/icc/ghostscript/default_cmyk.icc" + out, 2, "--cmyk: the CMYK figure is a TIFF"},
+    Case{"cmykLayers", "--cmyk x.icc --layers --out x.tif", 2, "--cmyk: layers stay RGB"},
+    Case{"cmykMissing", "--cmyk /nonexistent/press.icc --size 16x16 --quiet --out " + (tmp() / "c.tif").string(), 3,
+         "/nonexistent/press.icc: no such colour profile"},
+    Case{"cmykNotIcc", "--cmyk " + write("notes.icc", "not a profile") + " --size 16x16 --quiet --out " + (tmp() / "c.tif").string(), 3,
+         "notes.icc: not an ICC colour profile"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(Cli, HelpAndPresetList) {
@@ -282,4 +298,95 @@ TEST(Cli, AnimationSweepsAndKeyframes) {
             " --size 32x32 --out " + (frames / "b_%d.png").string());
     EXPECT_EQ(r.code, 3) << r.err;
     EXPECT_NE(r.err.find("$.turntable.keys[0]"), std::string::npos) << r.err;
+}
+
+
+namespace {
+// The pHYs chunk's pixels per metre (x) of a PNG, or 0 when it has none.
+uint32_t pngPixelsPerMetre(const fs::path& png) {
+    std::ifstream in(png, std::ios::binary);
+    const std::string b((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::size_t at = b.find("pHYs");
+    if (at == std::string::npos || at + 8 > b.size()) return 0;
+    const auto* p = reinterpret_cast<const unsigned char*>(&b[at + 4]);
+    return uint32_t(p[0]) << 24 | uint32_t(p[1]) << 16 | uint32_t(p[2]) << 8 | p[3];
+}
+} // namespace
+
+// --width-mm 170 at 300 dpi with the aspect of --size 800x600: round(170 / 25.4 * 300) = 2008
+// pixels across, 2008 * 600 / 800 = 1506 down, rendered at that size (the scene saved with the
+// figure says so) and 11811 pixels per metre in pHYs.
+TEST(Cli, PrintSize) {
+    const fs::path png = tmp() / "column.png";
+    Result r = run("--width-mm 170 --dpi 300 --size 800x600 --no-halos --quiet --out " + png.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    std::string meta;
+    halo::Image img = halo::readImage(png.string(), &meta);
+    EXPECT_EQ(img.width, 2008);
+    EXPECT_EQ(img.height, 1506);
+    EXPECT_NE(meta.find("\"width\": 2008"), std::string::npos);
+    EXPECT_EQ(pngPixelsPerMetre(png), 11811u);
+    // The scene's 512 x 512 gives the aspect without --size; 300 dpi is the default.
+    r = run("--width-mm 17 --no-halos --quiet --out " + png.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    img = halo::readImage(png.string());
+    EXPECT_EQ(img.width, 201);
+    EXPECT_EQ(img.height, 201);
+    EXPECT_EQ(pngPixelsPerMetre(png), 11811u);
+    // Both sides given: the aspect is theirs; inches work the same.
+    r = run("--width-mm 20 --height-mm 10 --dpi 254 --size 64x64 --no-halos --quiet --out " + png.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    img = halo::readImage(png.string());
+    EXPECT_EQ(img.width, 200);
+    EXPECT_EQ(img.height, 100);
+    r = run("--width-in 1 --dpi 100 --size 40x20 --no-halos --quiet --out " + png.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    img = halo::readImage(png.string());
+    EXPECT_EQ(img.width, 100);
+    EXPECT_EQ(img.height, 50);
+    // --dpi alone keeps the pixel size and writes the resolution (600 dpi: 23622 per metre).
+    r = run("--dpi 600 --size 32x24 --no-halos --quiet --out " + png.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    img = halo::readImage(png.string());
+    EXPECT_EQ(img.width, 32);
+    EXPECT_EQ(img.height, 24);
+    EXPECT_EQ(pngPixelsPerMetre(png), 23622u);
+    // Without --dpi or a print size the file holds no resolution.
+    ASSERT_EQ(run("--size 32x24 --no-halos --quiet --out " + png.string()).code, 0);
+    EXPECT_EQ(pngPixelsPerMetre(png), 0u);
+}
+
+// Turntable frames, layers and the CMYK TIFF get the dpi too; --cmyk with --transparent warns.
+TEST(Cli, PrintResolutionEverywhere) {
+    const fs::path frames = tmp() / "print_frames";
+    fs::remove_all(frames);
+    Result r = run("--turntable 2 --dpi 300 --size 24x24 --no-halos --quiet --out " + (frames / "f_%02d.png").string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(pngPixelsPerMetre(frames / "f_00.png"), 11811u);
+    EXPECT_EQ(pngPixelsPerMetre(frames / "f_01.png"), 11811u);
+    const fs::path tif = tmp() / "print_layers.tif";
+    r = run("--layers --dpi 300 --size 32x24 --quiet --out " + tif.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    auto in = OIIO::ImageInput::open(tif.string());
+    ASSERT_TRUE(in);
+    int pages = 0;
+    for (int s = 0; in->seek_subimage(s, 0); ++s, ++pages) {
+        EXPECT_FLOAT_EQ(in->spec().get_float_attribute("XResolution"), 300) << "page " << s;
+        EXPECT_EQ(in->spec().get_string_attribute("ResolutionUnit"), "in") << "page " << s;
+        EXPECT_NE(in->spec().find_attribute("ICCProfile"), nullptr) << "page " << s;
+    }
+    EXPECT_GE(pages, 3);
+    const char* profile = "/usr/share/color/icc/ghostscript/default_cmyk.icc";
+    if (!fs::exists(profile)) GTEST_SKIP() << profile << " is missing (Debian package libgs-common)";
+    const fs::path cmyk = tmp() / "print_cmyk.tif";
+    r = run(std::string("--cmyk ") + profile + " --transparent --width-mm 10 --quiet --out " + cmyk.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("warning: --cmyk: CMYK has no alpha; the figure is flattened over the scene's background"),
+              std::string::npos) << r.err;
+    in = OIIO::ImageInput::open(cmyk.string());
+    ASSERT_TRUE(in);
+    EXPECT_EQ(in->spec().width, 118);  // 10 mm at 300 dpi
+    EXPECT_EQ(in->spec().get_int_attribute("tiff:PhotometricInterpretation"), 5);  // separated
+    EXPECT_EQ(in->spec().get_string_attribute("ICCProfile:color_space"), "CMYK");
+    EXPECT_FLOAT_EQ(in->spec().get_float_attribute("XResolution"), 300);
 }
