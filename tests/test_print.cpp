@@ -275,9 +275,14 @@ TEST(Print, BadCmykProfilesAreRejected) {
     cmsHPROFILE srgb = cmsCreate_sRGBProfile();
     ASSERT_TRUE(cmsSaveProfileToFile(srgb, rgbIcc.c_str()));
     cmsCloseProfile(srgb);
+    const std::string linkIcc = out("inklimit.icc");  // CMYK, but a device link
+    cmsHPROFILE link = cmsCreateInkLimitingDeviceLink(cmsSigCmykData, 300);
+    ASSERT_TRUE(cmsSaveProfileToFile(link, linkIcc.c_str()));
+    cmsCloseProfile(link);
     const std::map<std::string, std::string> cases{{"/nonexistent/press.icc", "no such colour profile"},
                                                    {notIcc, "not an ICC colour profile"},
-                                                   {rgbIcc, "not a CMYK profile (its colour space is RGB)"}};
+                                                   {rgbIcc, "not a CMYK profile (its colour space is RGB)"},
+                                                   {linkIcc, "not an output (printer) profile but a device link"}};
     for (const auto& [profile, why] : cases) {
         const std::string f = out("bad_cmyk.tif");
         fs::remove(f);
@@ -405,4 +410,52 @@ TEST(Print, CmykSeparationMatchesTheFigure) {
         EXPECT_GT(swapped.p99, 3.0);
         cmsCloseProfile(cmyk);
     }
+}
+
+// The separation's settings, which the CIEDE2000 bound cannot see with this profile (its
+// perceptual and relative colorimetric tables differ by at most 1.5 % ink): the inks of an 11^3
+// sRGB chart, 16 bit, are LittleCMS's perceptual intent with black point compensation within 1
+// level, and differ from the relative colorimetric intent's and from those without black point
+// compensation by more than 100 levels somewhere.
+TEST(Print, CmykSeparationIsPerceptualWithBlackPointCompensation) {
+    if (!fs::exists(kCmykProfile)) GTEST_SKIP() << kCmykProfile << " is missing (Debian package libgs-common)";
+    constexpr int w = 121, h = 11, n = w * h;  // 11^3 colours
+    Image chart(w, h);
+    std::vector<float> rgb(std::size_t(n) * 3);  // top-down like the file
+    for (int i = 0; i < n; ++i) {
+        const float c[3] = {float(i % 11) / 10, float(i / 11 % 11) / 10, float(i / 121) / 10};
+        float* p = chart.at(i % w, h - 1 - i / w);
+        for (int k = 0; k < 3; ++k) p[k] = rgb[std::size_t(i) * 3 + k] = c[k];
+        p[3] = 1;
+    }
+    const std::string f = out("chart_cmyk16.tif");
+    ImageWriteOptions o;
+    o.bits = 16;
+    o.cmykProfile = kCmykProfile;
+    writeImage(f, chart, o);
+    std::vector<uint16_t> inks(std::size_t(n) * 4);
+    TIFF* t = TIFFOpen(f.c_str(), "r");
+    ASSERT_NE(t, nullptr);
+    for (uint32_t y = 0; y < uint32_t(h); ++y) ASSERT_EQ(TIFFReadScanline(t, &inks[y * w * 4], y, 0), 1);
+    TIFFClose(t);
+    cmsHPROFILE srgb = cmsCreate_sRGBProfile(), cmyk = cmsOpenProfileFromFile(kCmykProfile, "r");
+    auto largestDifference = [&](int intent, cmsUInt32Number flags) {
+        cmsHTRANSFORM x = cmsCreateTransform(srgb, TYPE_RGB_FLT, cmyk, TYPE_CMYK_16, cmsUInt32Number(intent), flags);
+        std::vector<uint16_t> ref(inks.size());
+        cmsDoTransform(x, rgb.data(), ref.data(), cmsUInt32Number(n));
+        cmsDeleteTransform(x);
+        int d = 0;
+        for (std::size_t i = 0; i < ref.size(); ++i) d = std::max(d, std::abs(int(ref[i]) - int(inks[i])));
+        return d;
+    };
+    const int perceptual = largestDifference(INTENT_PERCEPTUAL, cmsFLAGS_BLACKPOINTCOMPENSATION);
+    const int relative = largestDifference(INTENT_RELATIVE_COLORIMETRIC, cmsFLAGS_BLACKPOINTCOMPENSATION);
+    const int noBpc = largestDifference(INTENT_PERCEPTUAL, 0);
+    std::printf("largest ink difference (of 65535) to perceptual+BPC %d, relative+BPC %d, perceptual %d\n", perceptual,
+                relative, noBpc);
+    EXPECT_LE(perceptual, 1);
+    EXPECT_GT(relative, 100);
+    EXPECT_GT(noBpc, 100);
+    cmsCloseProfile(cmyk);
+    cmsCloseProfile(srgb);
 }
