@@ -323,8 +323,10 @@ std::vector<cmsCIELab> labOfSrgb(const float* rgb, std::size_t n) {
 
 // 8/16-bit CMYK back to sRGB through its profile, then to Lab: relative colorimetric (where the
 // inks land; this profile's perceptual table back lifts darks by 5 L*, which is not the
-// separation's doing) with black point compensation, undoing the forward one's.
-std::vector<cmsCIELab> labOfCmyk(cmsHPROFILE cmyk, cmsUInt32Number format, const void* px, std::size_t n) {
+// separation's doing) with black point compensation, undoing the forward one's. With `look`,
+// the sRGB of a 256 x 256 figure is written there, to see.
+std::vector<cmsCIELab> labOfCmyk(cmsHPROFILE cmyk, cmsUInt32Number format, const void* px, std::size_t n,
+                                 const std::string& look = {}) {
     cmsHPROFILE srgb = cmsCreate_sRGBProfile();
     cmsHTRANSFORM t = cmsCreateTransform(cmyk, format, srgb, TYPE_RGB_FLT, INTENT_RELATIVE_COLORIMETRIC,
                                              cmsFLAGS_BLACKPOINTCOMPENSATION);
@@ -332,6 +334,15 @@ std::vector<cmsCIELab> labOfCmyk(cmsHPROFILE cmyk, cmsUInt32Number format, const
     cmsDoTransform(t, px, rgb.data(), cmsUInt32Number(n));
     cmsDeleteTransform(t);
     cmsCloseProfile(srgb);
+    if (!look.empty()) {
+        Image img(256, int(n / 256));
+        for (std::size_t i = 0; i < n; ++i) {
+            float* p = img.at(int(i % 256), img.height - 1 - int(i / 256));
+            for (int c = 0; c < 3; ++c) p[c] = rgb[i * 3 + c];
+            p[3] = 1;
+        }
+        writeImage(look, img);
+    }
     return labOfSrgb(rgb.data(), n);
 }
 
@@ -367,6 +378,7 @@ TEST(Print, CmykSeparationMatchesTheFigure) {
     r.setVolume(volume);
     r.render(scene, 256, 256);
     const Image figure = overBackground(r.readImage(), {1, 1, 1});
+    writeImage(out("demo_rgb.png"), figure);
     const std::size_t n = std::size_t(256) * 256;
     std::vector<float> rgb(n * 3);  // top-down like the file
     for (int y = 0; y < 256; ++y)
@@ -397,7 +409,7 @@ TEST(Print, CmykSeparationMatchesTheFigure) {
         cmsHPROFILE cmyk = cmsOpenProfileFromMem(pages[0].icc.data(), cmsUInt32Number(pages[0].icc.size()));
         ASSERT_NE(cmyk, nullptr);
         const cmsUInt32Number fmt = bits == 8 ? TYPE_CMYK_8 : TYPE_CMYK_16;
-        const DeltaE d = deltaE(want, labOfCmyk(cmyk, fmt, inks.data(), n));
+        const DeltaE d = deltaE(want, labOfCmyk(cmyk, fmt, inks.data(), n, out("demo_cmyk" + std::to_string(bits) + "_back.png")));
         std::printf("CMYK %d bit vs RGB: CIEDE2000 mean %.3f, 99th percentile %.3f, max %.3f\n", bits, d.mean, d.p99, d.max);
         EXPECT_LT(d.mean, 2.0) << f;
         EXPECT_LT(d.p99, 3.0) << f;

@@ -57,6 +57,7 @@ const std::vector<unsigned char>& srgbIccProfile() {
         // Version 2: libpng, older Photoshop and many viewers read v2 profiles best; LittleCMS
         // then stores the tone curves as v2 curves.
         cmsSetProfileVersion(p, 2.1);
+        cmsSetHeaderFlags(p, cmsEmbeddedProfileTrue);  // it only ever travels inside a figure
         cmsUInt32Number n = 0;
         std::vector<unsigned char> b;
         if (cmsSaveProfileToMem(p, nullptr, &n) && n > 0) {
