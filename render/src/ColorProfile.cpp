@@ -65,7 +65,12 @@ const std::vector<unsigned char>& srgbIccProfile() {
             if (!cmsSaveProfileToMem(p, b.data(), &n)) b.clear();
         }
         cmsCloseProfile(p);
-        if (b.empty()) throw RenderError("LittleCMS cannot save the sRGB profile");
+        if (b.size() < 128) throw RenderError("LittleCMS cannot save the sRGB profile");
+        // The header's creation date (bytes 24-35, six big-endian 16-bit numbers) is the same
+        // always, so the same scene gives the same PNG, byte for byte. A v2 profile has no ID
+        // (an MD5 of the bytes) to go stale.
+        const uint16_t date[6] = {2026, 1, 1, 0, 0, 0};
+        for (int k = 0; k < 6; ++k) { b[24 + 2 * k] = (unsigned char)(date[k] >> 8); b[25 + 2 * k] = (unsigned char)(date[k] & 0xff); }
         return b;
     }();
     return bytes;
