@@ -1,4 +1,4 @@
-add_executable(halo-render cli/halo_render.cpp cli/CliOptions.cpp cli/CliAnimation.cpp)
+add_executable(halo-render cli/halo_render.cpp cli/CliOptions.cpp cli/CliAnimation.cpp cli/CliSheet.cpp)
 target_link_libraries(halo-render PRIVATE halo_render)
 target_include_directories(halo-render PRIVATE cli)
 add_executable(halo-compare cli/halo_compare.cpp)

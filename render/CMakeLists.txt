@@ -23,6 +23,7 @@ add_library(halo_core STATIC
   src/Smoothing.cpp
   src/Animation.cpp
   src/AnimationIO.cpp
+  src/FigureSheet.cpp
 )
 # Volume readers keep their source list in their own file.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/sources.cmake)
@@ -37,6 +38,7 @@ add_library(halo_render STATIC
   src/TiledRender.cpp
   src/TurntableRender.cpp
   src/Layers.cpp
+  src/SheetRender.cpp
   src/pipeline/LookupTables.cpp
   src/pipeline/VolumeTextures.cpp
   src/pipeline/FrameTargets.cpp

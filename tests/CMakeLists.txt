@@ -57,6 +57,10 @@ halo_gl_test(test_surface_subsamples test_surface_subsamples.cpp)
 halo_gl_test(test_labels test_labels.cpp)
 halo_gl_test(test_color_volumes test_color_volumes.cpp)
 halo_test(test_pipeline test_pipeline.cpp)
+halo_gl_test(test_sheet test_sheet.cpp)
+halo_test(test_sheet_cli test_sheet_cli.cpp)
+target_compile_definitions(test_sheet_cli PRIVATE HALO_RENDER_EXE="$<TARGET_FILE:halo-render>")
+add_dependencies(test_sheet_cli halo-render)
 
 # The code's layout limits: functions of at most about 120 lines, files of at most about 600,
 # unless the file says why at its top (scripts/check-lengths.py).

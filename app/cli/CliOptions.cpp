@@ -23,6 +23,7 @@ const char* kHelp = R"(halo-render: render a volume with flexible volumetric hal
 
 Usage:
   halo-render [--scene FILE] [--volume FILE] [--preset FILE|NAME] [--size WxH] --out FILE
+  halo-render --sheet SHEET [--scene FILE] [--volume FILE] [--preset P] --out FILE
   halo-render --list-presets
   halo-render --info FILE
   halo-render --list-series PATH
@@ -85,6 +86,9 @@ Options:
   --label-tint T    0..1: how much every label shows its table colour
   --label-info FILE print a label map's labels (value, name, colour, voxels); a DICOM SEG
                     on its own grid
+  --sheet FILE      render a figure sheet (halo-studio-sheet: panels side by side, lettered,
+                    docs/figure-sheets.md); --scene/--volume/--preset give the base scene of
+                    the panels without a scene file of their own
   --save-scene FILE also write the scene that was rendered
   --list-presets    list the built-in halo templates
   --info FILE       print a volume's dimensions, spacing, type, value range, orientation
@@ -205,6 +209,8 @@ void checkCombinations(const Args& a) {
     if (a.layers && !a.out.empty() && !halo::isLayeredImageExtension(a.out))
         throw UsageError{"--layers: '" + a.out + "' cannot hold layers; write a .tif (pages) or an .exr (parts)"};
     if (a.layers && a.cpu) throw UsageError{"--layers renders with OpenGL; leave out --cpu-reference"};
+    if (!a.sheet.empty() && (a.size || a.layers || a.turntable || a.cpu || !a.saveScene.empty()))
+        throw UsageError{"--sheet: the sheet sets the panels' size and renders flat with OpenGL; leave out --size, --layers, --turntable, --animation, --cpu-reference and --save-scene"};
 }
 
 } // namespace
@@ -301,6 +307,7 @@ Args parseArgs(int argc, char** argv) {
             a.animation = value(i, "--animation");
             if (!a.turntable) a.turntable = halo::Turntable{};
         }
+        else if (f == "--sheet") a.sheet = value(i, "--sheet");
         else if (f == "--no-halos") a.noHalos = true;
         else if (f == "--cpu-reference") a.cpu = true;
         else if (f == "--quiet" || f == "-q") a.quiet = true;

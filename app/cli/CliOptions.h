@@ -35,6 +35,7 @@ struct Args {
     int tile = halo::kDefaultMaxTile;
     std::optional<halo::Turntable> turntable;
     std::string animation;                  // --animation FILE
+    std::string sheet;                      // --sheet FILE: a figure sheet (CliSheet.h)
     bool turntableOptions = false;          // some --turntable* or --fps given
     std::vector<halo::HaloSweep> sweeps;    // --sweep
     std::optional<std::pair<glm::dvec3, glm::dvec3>> crop;

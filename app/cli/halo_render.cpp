@@ -15,6 +15,7 @@
 
 #include "CliAnimation.h"
 #include "CliOptions.h"
+#include "CliSheet.h"
 
 #include <algorithm>
 #include <cmath>
@@ -162,6 +163,7 @@ int main(int argc, char** argv) {
         return 0;
     }
     if (!a.info.empty() || !a.labelInfo.empty() || !a.listSeries.empty()) return printInfo(a);
+    if (!a.sheet.empty()) return runSheet(a, writeOptions(a, halo::Scene{}));
 
     // Inputs: everything is read and validated before any rendering starts.
     halo::Scene scene;

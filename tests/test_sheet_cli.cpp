@@ -1,0 +1,126 @@
+// halo-render --sheet: the sheet's panels equal the standalone halo-render runs of their scenes
+// at the panel size (the files compared, away from the letters), and bad sheets, panels and
+// option combinations exit with the documented codes and name the field.
+#include <gtest/gtest.h>
+
+#include "halo/Image.h"
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result { int code; std::string err; };
+
+Result run(const std::string& args) {
+    const std::string cmd = std::string(HALO_RENDER_EXE) + " " + args + " 2>&1";
+    FILE* p = popen(cmd.c_str(), "r");
+    std::string out;
+    std::array<char, 4096> buf;
+    while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+    const int st = pclose(p);
+    return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+}
+
+fs::path tmp() {
+    const fs::path d = fs::temp_directory_path() / ("halo_sheet_cli_" + std::to_string(getpid()));
+    fs::create_directories(d);
+    return d;
+}
+
+std::string write(const std::string& name, const std::string& text) {
+    const fs::path p = tmp() / name;
+    std::ofstream(p) << text;
+    return p.string();
+}
+
+// Largest channel difference of a 96x96 panel at a top-down origin of the sheet and a
+// standalone render, leaving out the top-left corner where the letter is (32x20 pixels: "(a)"
+// at 96/14 pixels a em takes about 17x12 with its inset).
+double panelDifference(const halo::Image& sheet, int ox, const halo::Image& ref) {
+    double m = 0;
+    for (int y = 0; y < 96; ++y)
+        for (int x = 0; x < 96; ++x) {
+            if (x < 32 && 95 - y < 20) continue;
+            const float* a = sheet.at(ox + x, sheet.height - 96 + y);
+            for (int c = 0; c < 4; ++c) m = std::max(m, double(std::abs(a[c] - ref.at(x, y)[c])));
+        }
+    return m;
+}
+
+TEST(SheetCli, PanelsEqualTheStandaloneRuns) {
+    const std::string sheet = write("two.json", R"({"format": "halo-studio-sheet", "version": 1,
+        "panelSize": [96, 96], "gutter": 4, "panels": [{"noHalos": true}, {"preset": "dark-depth-halo"}]})");
+    const std::string out = (tmp() / "sheet.png").string(), a = (tmp() / "a.png").string(), b = (tmp() / "b.png").string();
+    const Result r = run("--sheet " + sheet + " --out " + out);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("panel 1 of 2 (a): the base scene, no halos, 96x96"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("panel 2 of 2 (b): the base scene, dark-depth-halo, 96x96"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("loading the built-in demo"), r.err.rfind("loading the built-in demo")) << "loaded once: " << r.err;
+    ASSERT_EQ(run("--no-halos --size 96x96 --quiet --out " + a).code, 0);
+    ASSERT_EQ(run("--preset dark-depth-halo --size 96x96 --quiet --out " + b).code, 0);
+    const halo::Image s = halo::readImage(out), ra = halo::readImage(a), rb = halo::readImage(b);
+    ASSERT_EQ(s.width, 96 * 2 + 4);
+    ASSERT_EQ(s.height, 96);
+    // The same floats written to 8-bit files: equal, or one step apart at most.
+    const double da = panelDifference(s, 0, ra), db = panelDifference(s, 100, rb);
+    std::cout << "max |sheet - standalone| away from the letters: (a) " << da << ", (b) " << db << "\n";
+    EXPECT_LE(da, 1.0 / 255 + 1e-6);
+    EXPECT_LE(db, 1.0 / 255 + 1e-6);
+    EXPECT_GT(panelDifference(s, 100, ra), 0.2) << "panel (b) must not equal panel (a)'s render";
+    // A scene file of its own and the same panel from the command line's base scene agree too.
+    const std::string scene = write("halo.json", R"({"format": "halo-studio-scene", "version": 13, "volume": {"builtin": "demo", "size": 64}})");
+    const std::string one = write("one.json", R"({"format": "halo-studio-sheet", "version": 1, "panelSize": [96, 96],
+        "panels": [{"scene": "halo.json", "view": "left"}, {"view": "left"}]})");
+    ASSERT_EQ(run("--sheet " + one + " --scene " + scene + " --preset cartoon --quiet --out " + out).code, 0);
+    ASSERT_EQ(run("--scene " + scene + " --view left --size 96x96 --quiet --out " + a).code, 0);
+    ASSERT_EQ(run("--scene " + scene + " --preset cartoon --view left --size 96x96 --quiet --out " + b).code, 0);
+    const halo::Image s2 = halo::readImage(out), ra2 = halo::readImage(a), rb2 = halo::readImage(b);
+    EXPECT_LE(panelDifference(s2, 0, ra2), 1.0 / 255 + 1e-6);
+    EXPECT_LE(panelDifference(s2, 96 + 16, rb2), 1.0 / 255 + 1e-6);
+}
+
+struct Case { const char* name; std::string args; int code; std::string expect; };
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+class SheetCliErrors : public ::testing::TestWithParam<Case> {};
+
+TEST_P(SheetCliErrors, ExitCodeAndMessage) {
+    const Case& c = GetParam();
+    const Result r = run(c.args);
+    EXPECT_EQ(r.code, c.code) << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << r.err;
+}
+
+const std::string out = " --quiet --out " + (tmp() / "bad.png").string();
+const std::string head = R"({"format": "halo-studio-sheet", "version": 1, "panelSize": [32, 32], )";
+
+INSTANTIATE_TEST_SUITE_P(Bad, SheetCliErrors, ::testing::Values(
+    Case{"missingSheet", "--sheet /nonexistent/sheet.json" + out, 3, "/nonexistent/sheet.json"},
+    Case{"badView", "--sheet " + write("v.json", head + R"("panels": [{}, {"view": "frontal"}]})") + out, 3,
+         "v.json: $.panels[1].view: 'frontal' is not a view"},
+    Case{"wrongType", "--sheet " + write("t.json", head + R"("columns": "two", "panels": [{}]})") + out, 3,
+         "t.json: $.columns: expected an integer"},
+    Case{"missingPanelScene", "--sheet " + write("m.json", head + R"("panels": [{"scene": "nowhere.json"}]})") + out, 3,
+         "m.json: $.panels[0].scene: " + (tmp() / "nowhere.json").string()},
+    Case{"badBaseScene", "--sheet " + write("ok.json", head + R"("panels": [{}]})") + " --scene /nonexistent/base.json" + out, 3,
+         "/nonexistent/base.json"},
+    Case{"sheetWithSize", "--sheet x.json --size 64x64" + out, 2, "--sheet: the sheet sets the panels' size"},
+    Case{"sheetWithLayers", "--sheet x.json --layers --out x.tif", 2, "--sheet"},
+    Case{"unwritable", "--sheet " + write("w.json", head + R"("panels": [{"noHalos": true}]})") + " --quiet --out /nonexistent-dir/s.png", 4,
+         "/nonexistent-dir/s.png"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(SheetCli, UnknownKeyWarnsAndStillRenders) {
+    const std::string sheet = write("warn.json", head + R"("gutters": 3, "panels": [{"noHalos": true}]})");
+    const Result r = run("--sheet " + sheet + " --out " + (tmp() / "warn.png").string());
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("warning: " + sheet + ": $.gutters: unknown key (ignored)"), std::string::npos) << r.err;
+}
+
+} // namespace
