@@ -19,6 +19,8 @@ add_library(halo_studio_lib STATIC
   SeriesDialog.cpp
   TurntableDialog.cpp
   MainWindowTurntable.cpp
+  SheetDialog.cpp
+  MainWindowSheet.cpp
 )
 set_target_properties(halo_studio_lib PROPERTIES AUTOMOC ON)
 # The user guide, for Help > User guide.

@@ -9,6 +9,7 @@
 #include "DocumentIO.h"
 #include "ExportDialog.h"
 #include "RenderService.h"
+#include "SheetDialog.h"
 #include "TurntableDialog.h"
 
 class QDockWidget;
@@ -63,6 +64,8 @@ public:
     bool exportFigure(const ExportOptions& o, QString* error = nullptr);
     /// Renders a turntable of the scene (MainWindowTurntable.cpp) with progress and cancel.
     bool exportTurntable(const TurntableOptions& o, QString* error = nullptr);
+    /// Renders a figure sheet of the current scene and writes it (MainWindowSheet.cpp).
+    bool exportSheet(const SheetOptions& o, QString* error = nullptr);
     QString documentPath() const { return documentPath_; }
 
     /// Where the autosave lives, and writing it now (the timer does it every minute).
@@ -107,6 +110,7 @@ private:
     void saveScene(bool saveAs);
     void exportFigureInteractive();
     void exportTurntableInteractive();
+    void exportSheetInteractive();
     /// Waits for export `id` on the render worker with a progress dialog whose Cancel stops it.
     FrameResultPtr waitForExport(quint64 id, const QString& label);
     void importPreset();
@@ -131,6 +135,7 @@ private:
     QTimer autosave_;
     ExportOptions lastExport_;
     TurntableOptions lastTurntable_;
+    SheetOptions lastSheet_;
     bool screenshotTaken_ = false;
     bool showHint_ = true;
 };

@@ -62,6 +62,7 @@ void MainWindow::buildFileMenu() {
     file->addSeparator();
     file->addAction(tr("&Export figure…"), QKeySequence(tr("Ctrl+E")), this, &MainWindow::exportFigureInteractive);
     file->addAction(tr("Export &turntable…"), this, &MainWindow::exportTurntableInteractive);
+    file->addAction(tr("Export figure s&heet…"), this, &MainWindow::exportSheetInteractive);
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 }

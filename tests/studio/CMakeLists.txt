@@ -30,12 +30,23 @@ target_compile_definitions(test_studio_e2e PRIVATE HALO_TEST_OUTPUT="${CMAKE_BIN
                            HALO_RENDER_EXE="$<TARGET_FILE:halo-render>")
 add_dependencies(test_studio_e2e halo-render)
 
+# File > Export figure sheet (app/studio/SheetDialog, MainWindowSheet.cpp), under Xvfb below.
+add_executable(test_studio_sheet test_sheet_export.cpp)
+target_link_libraries(test_studio_sheet PRIVATE halo_studio_lib Qt6::Test)
+set_target_properties(test_studio_sheet PROPERTIES AUTOMOC ON)
+target_compile_definitions(test_studio_sheet PRIVATE HALO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output"
+                           HALO_RENDER_EXE="$<TARGET_FILE:halo-render>")
+add_dependencies(test_studio_sheet halo-render)
+
 find_program(HALO_XVFB_RUN xvfb-run)
 if(HALO_XVFB_RUN)
   set(_env "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/data;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/home/run")
   add_test(NAME studio_e2e
            COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_studio_e2e>)
   set_tests_properties(studio_e2e PROPERTIES TIMEOUT 300 ENVIRONMENT "${_env}")
+  add_test(NAME studio_sheet_export
+           COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_studio_sheet>)
+  set_tests_properties(studio_sheet_export PROPERTIES TIMEOUT 300 ENVIRONMENT "${_env}")
   # The --screenshot flag: the program starts, draws a full frame, saves the window and quits.
   add_test(NAME studio_screenshot_flag
            COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:halo-studio>
