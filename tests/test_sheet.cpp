@@ -35,7 +35,7 @@ TEST(SheetReader, ReadsFieldsAndRoundTrips) {
     ReadReport rep;
     const FigureSheet s = sheetFromJson(R"({"format": "halo-studio-sheet", "version": 1, "columns": 2,
         "panelSize": [120, 80], "gutter": 10, "letters": false, "letterStyle": "A", "background": [0, 0, 0.5],
-        "print": {"widthMm": 170, "dpi": 300},
+        "print": {"widthMm": 170, "dpi": 300, "cmykProfile": "press.icc"},
         "panels": [{"scene": "a.json", "caption": "without"}, {"preset": "mine/p.json", "view": "left"}, {}]})",
                                         "sheet.json", "/figs", &rep);
     EXPECT_TRUE(rep.warnings.empty());
@@ -51,6 +51,15 @@ TEST(SheetReader, ReadsFieldsAndRoundTrips) {
     EXPECT_EQ(s.letterStyle, LetterStyle::Upper);
     EXPECT_FALSE(s.letters);
     EXPECT_EQ(s.print.dpi, 300);
+    EXPECT_EQ(s.cmykProfile, "/figs/press.icc");
+    ImageWriteOptions wo;
+    wo.alpha = true;
+    wo.sceneJson = "{}";
+    applySheetPrint(s, wo);
+    EXPECT_EQ(wo.dpi, 300);
+    EXPECT_EQ(wo.cmykProfile, "/figs/press.icc");
+    EXPECT_FALSE(wo.alpha);
+    EXPECT_TRUE(wo.sceneJson.empty());
     EXPECT_EQ(sheetFromJson(sheetToJson(s, "/figs"), "again.json", "/figs"), s);
     EXPECT_EQ(panelLetter(1, LetterStyle::Parenthesised), "(b)");
     EXPECT_EQ(panelLetter(2, LetterStyle::Lower), "c");
@@ -216,6 +225,31 @@ TEST(SheetRender, LetterToneFollowsThePanel) {
     };
     EXPECT_LT(darkest(0, true), 0.2) << "dark letter on white";
     EXPECT_GT(darkest(1, false), 0.8) << "light letter on black";
+}
+
+} // namespace
+
+namespace {
+
+// Captions sit in the band under their panel, centred; a long one is set smaller to fit it.
+TEST(SheetRender, CaptionsStayUnderTheirPanel) {
+    const FigureSheet sheet = sheetFromJson(R"({"format": "halo-studio-sheet", "version": 1, "panelSize": [70, 70], "gutter": 4,
+        "panels": [{"caption": "a"}, {"caption": "a caption far too long for a panel seventy pixels wide"}]})", "s.json");
+    const SheetLayout layout = layoutSheet(sheet);
+    Image grey(70, 70);
+    for (std::size_t i = 0; i < grey.pixels.size(); ++i) grey.pixels[i] = (i % 4 == 3) ? 1.0f : 0.5f;
+    const SheetRender s = composeSheet(sheet, layout, {grey, grey});
+    ASSERT_EQ(s.captions.size(), 2u);
+    for (int i = 0; i < 2; ++i) {
+        const PlacedText& t = s.captions[i];
+        EXPECT_GE(t.boxLo().x, layout.origins[i].x) << i;
+        EXPECT_LE(t.boxHi().x, layout.origins[i].x + 70) << i;
+        EXPECT_GE(t.boxLo().y, 70) << i;
+        EXPECT_LE(t.boxHi().y, layout.height) << i;
+    }
+    EXPECT_NEAR(s.captions[0].sizePx, 5.0, 1e-9);
+    EXPECT_LT(s.captions[1].sizePx, 5.0);
+    EXPECT_NEAR((s.captions[0].boxLo().x + s.captions[0].boxHi().x) / 2, 35, 0.5) << "centred";
 }
 
 } // namespace

@@ -110,6 +110,8 @@ INSTANTIATE_TEST_SUITE_P(Bad, SheetCliErrors, ::testing::Values(
          "m.json: $.panels[0].scene: " + (tmp() / "nowhere.json").string()},
     Case{"badBaseScene", "--sheet " + write("ok.json", head + R"("panels": [{}]})") + " --scene /nonexistent/base.json" + out, 3,
          "/nonexistent/base.json"},
+    Case{"cmykToPng", "--sheet " + write("c.json", head + R"("print": {"cmykProfile": "press.icc"}, "panels": [{}]})") + out, 3,
+         "c.json: $.print.cmykProfile: a CMYK separation is written to TIFF only"},
     Case{"sheetWithSize", "--sheet x.json --size 64x64" + out, 2, "--sheet: the sheet sets the panels' size"},
     Case{"sheetWithLayers", "--sheet x.json --layers --out x.tif", 2, "--sheet"},
     Case{"unwritable", "--sheet " + write("w.json", head + R"("panels": [{"noHalos": true}]})") + " --quiet --out /nonexistent-dir/s.png", 4,

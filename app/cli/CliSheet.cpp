@@ -9,11 +9,17 @@
 #include "halo/SheetRender.h"
 #include "halo/VolumeIO.h"
 
+#include <filesystem>
 #include <iostream>
 
 namespace cli {
 
 namespace {
+
+bool isTiff(const std::string& path) {
+    const std::string ext = std::filesystem::path(path).extension().string();
+    return ext == ".tif" || ext == ".tiff" || ext == ".TIF" || ext == ".TIFF";
+}
 
 // The scene panels without their own start from: what a plain run would render, before its
 // volume is loaded (halo_render.cpp's input steps, without the output size).
@@ -50,6 +56,8 @@ int runSheet(const Args& a, halo::ImageWriteOptions write) {
         halo::ReadReport report;
         sheet = halo::readSheetFile(a.sheet, &report);
         for (const auto& w : report.warnings) warn(w);
+        if (!sheet.cmykProfile.empty() && !isTiff(a.out))
+            throw halo::InputError(a.sheet + ": $.print.cmykProfile: a CMYK separation is written to TIFF only, not '" + a.out + "'");
         layout = halo::layoutSheet(sheet);
         const halo::SheetBase base = baseScene(a);
         panels = halo::prepareSheetPanels(sheet, a.sheet, &base, layout, log, warn);
@@ -66,9 +74,7 @@ int runSheet(const Args& a, halo::ImageWriteOptions write) {
                 halo::panelLetter(i, halo::LetterStyle::Parenthesised) + ": " + panels[i].what + ", " +
                 std::to_string(layout.panelWidth) + "x" + std::to_string(layout.panelHeight));
         });
-        write.alpha = false;                       // the gutters are the sheet's opaque background
-        write.sceneJson.clear();                   // a sheet is not one scene to reopen
-        if (sheet.print.any()) write.dpi = sheet.print.dpi;
+        halo::applySheetPrint(sheet, write);
         halo::writeImage(a.out, s.image, write);
         log("wrote " + a.out + " (" + std::to_string(layout.width) + "x" + std::to_string(layout.height) + ", " +
             std::to_string(layout.columns) + "x" + std::to_string(layout.rows) + " panels)");

@@ -53,7 +53,7 @@ bool MainWindow::exportSheet(const SheetOptions& o, QString* error) {
     if (!rendered) return fail(renderError);
     try {
         halo::ImageWriteOptions wo;
-        if (o.sheet.print.any()) wo.dpi = o.sheet.print.dpi;
+        halo::applySheetPrint(o.sheet, wo);
         halo::writeImage(o.path.toStdString(), sheet.image, wo);
         if (!o.sheetPath.isEmpty()) {
             // The panels name the scene saved beside the sheet: the file stands on its own.

@@ -58,14 +58,20 @@ SheetPanel readPanel(const json& j, const std::string& path, const Ctx& c, const
     return p;
 }
 
-void readPrint(Obj& root, PrintSize& p) {
+void readPrint(Obj& root, FigureSheet& s, const std::string& baseDir) {
     if (!root.has("print")) return;
     Obj o(root.at("print"), "$.print", root.ctx());
+    PrintSize& p = s.print;
     p.widthMm = o.number("widthMm", 0, 1, 5000);
     p.heightMm = o.number("heightMm", 0, 1, 5000);
-    if (!o.has("dpi")) o.ctx().fail(o.sub("dpi"), "missing (the resolution the print size is at)");
+    if (p.any() && !o.has("dpi")) o.ctx().fail(o.sub("dpi"), "missing (the resolution the print size is at)");
     p.dpi = o.number("dpi", 0, 1, 10000);
-    if (!p.any()) o.ctx().fail("$.print", "give \"widthMm\" or \"heightMm\" (or leave \"print\" out)");
+    s.srgbProfile = o.boolean("srgbProfile", true);
+    if (o.has("cmykProfile")) {
+        s.cmykProfile = o.string("cmykProfile", "");
+        if (s.cmykProfile.empty()) o.ctx().fail(o.sub("cmykProfile"), "empty");
+        s.cmykProfile = pathFromFile(s.cmykProfile, baseDir);
+    }
 }
 
 } // namespace
@@ -114,7 +120,7 @@ FigureSheet sheetFromJson(const std::string& text, const std::string& origin, co
             s.letterStyle = LetterStyle(it - std::begin(kStyleNames));
         }
         s.background = root.vec<3>("background", s.background, 0, 1);
-        readPrint(root, s.print);
+        readPrint(root, s, baseDir);
     }
     if (report) *report = local;
     return s;
@@ -135,12 +141,13 @@ std::string sheetToJson(const FigureSheet& s, const std::string& baseDir) {
     j["letters"] = s.letters;
     j["letterStyle"] = kStyleNames[int(s.letterStyle)];
     j["background"] = vecJson<3>(s.background);
-    if (s.print.any()) {
-        json p = {{"dpi", s.print.dpi}};
-        if (s.print.widthMm > 0) p["widthMm"] = s.print.widthMm;
-        if (s.print.heightMm > 0) p["heightMm"] = s.print.heightMm;
-        j["print"] = p;
-    }
+    json p = json::object();
+    if (s.print.dpi > 0) p["dpi"] = s.print.dpi;
+    if (s.print.widthMm > 0) p["widthMm"] = s.print.widthMm;
+    if (s.print.heightMm > 0) p["heightMm"] = s.print.heightMm;
+    if (!s.srgbProfile) p["srgbProfile"] = false;
+    if (!s.cmykProfile.empty()) p["cmykProfile"] = pathForFile(s.cmykProfile, baseDir);
+    if (!p.empty()) j["print"] = p;
     json panels = json::array();
     for (const SheetPanel& p : s.panels) {
         json o = json::object();
@@ -157,6 +164,14 @@ std::string sheetToJson(const FigureSheet& s, const std::string& baseDir) {
 
 void writeSheetFile(const std::string& path, const FigureSheet& s) {
     writeFileAtomic(path, sheetToJson(s, fs::absolute(fs::path(path)).parent_path().string()));
+}
+
+void applySheetPrint(const FigureSheet& s, ImageWriteOptions& o) {
+    o.alpha = false;
+    o.sceneJson.clear();
+    if (s.print.dpi > 0) o.dpi = s.print.dpi;
+    if (!s.srgbProfile) o.srgbProfile = false;
+    if (!s.cmykProfile.empty()) o.cmykProfile = s.cmykProfile;
 }
 
 std::string panelLetter(int index, LetterStyle style) {

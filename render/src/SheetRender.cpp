@@ -192,10 +192,14 @@ SheetRender composeSheet(const FigureSheet& sheet, const SheetLayout& layout, co
         t.text = sheet.panels[i].caption;
         t.sizePx = px;
         t.extent = measureText(t.text, px);
+        if (t.extent.width > 0.96 * pw) {  // a long caption is set smaller, not into the next panel
+            t.sizePx = px * 0.96 * pw / t.extent.width;
+            t.extent = measureText(t.text, t.sizePx);
+        }
         const glm::dvec2 o(layout.origins[i]);
         const double left = o.x + std::max(0.0, (pw - t.extent.width) / 2);
         t.pos = {left, o.y + ph + (layout.captionHeight + t.extent.ascent - t.extent.descent) / 2};
-        canvas.text(t.text, t.pos, px, inkFor(bgLum));
+        canvas.text(t.text, t.pos, t.sizePx, inkFor(bgLum));
         s.captions.push_back(t);
     }
     return s;

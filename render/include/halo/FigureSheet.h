@@ -10,6 +10,7 @@
 
 #include <glm/glm.hpp>
 
+#include "halo/Image.h"
 #include "halo/PrintSize.h"
 #include "halo/SceneIO.h"
 
@@ -48,12 +49,18 @@ struct FigureSheet {
     LetterStyle letterStyle = LetterStyle::Parenthesised;
     glm::dvec3 background{1, 1, 1};  ///< the gutter's and the captions' colour (opaque RGB)
     /// Optional: the whole sheet's size on paper. The panels shrink or grow (keeping panelSize's
-    /// aspect) so the sheet is that wide (or high) at the dpi, which is written into the file.
+    /// aspect) so the sheet is that wide (or high) at the dpi, which is written into the file
+    /// (a dpi alone is only written).
     PrintSize print;
+    /// The colour profiles of ImageWriteOptions: sRGB embedded (default), or a CMYK separation
+    /// through this output profile (TIFF only; resolved like scene).
+    bool srgbProfile = true;
+    std::string cmykProfile;
     bool operator==(const FigureSheet& o) const {
         return panels == o.panels && columns == o.columns && panelWidth == o.panelWidth && panelHeight == o.panelHeight &&
                gutter == o.gutter && letters == o.letters && letterStyle == o.letterStyle && background == o.background &&
-               print.widthMm == o.print.widthMm && print.heightMm == o.print.heightMm && print.dpi == o.print.dpi;
+               print.widthMm == o.print.widthMm && print.heightMm == o.print.heightMm && print.dpi == o.print.dpi &&
+               srgbProfile == o.srgbProfile && cmykProfile == o.cmykProfile;
     }
 };
 
@@ -67,6 +74,10 @@ FigureSheet readSheetFile(const std::string& path, ReadReport* report = nullptr)
 /// Serialises at the current version; paths relative to baseDir when they can be.
 std::string sheetToJson(const FigureSheet& s, const std::string& baseDir = "");
 void writeSheetFile(const std::string& path, const FigureSheet& s);
+
+/// The sheet's dpi and profiles over a writer's options (the command line's); the alpha and the
+/// scene metadata are cleared: a sheet is opaque, and not one scene to reopen.
+void applySheetPrint(const FigureSheet& s, ImageWriteOptions& o);
 
 /// The panel's letter: "(a)", "a" or "A" for panel 0.
 std::string panelLetter(int index, LetterStyle style);
