@@ -108,6 +108,8 @@ INSTANTIATE_TEST_SUITE_P(Bad, SheetCliErrors, ::testing::Values(
          "t.json: $.columns: expected an integer"},
     Case{"missingPanelScene", "--sheet " + write("m.json", head + R"("panels": [{"scene": "nowhere.json"}]})") + out, 3,
          "m.json: $.panels[0].scene: " + (tmp() / "nowhere.json").string()},
+    Case{"missingPanelVolume", "--sheet " + write("mv.json", head + R"("panels": [{}]})") + " --volume /nonexistent/head.nrrd" + out, 3,
+         "mv.json: $.panels[0]: /nonexistent/head.nrrd"},
     Case{"badBaseScene", "--sheet " + write("ok.json", head + R"("panels": [{}]})") + " --scene /nonexistent/base.json" + out, 3,
          "/nonexistent/base.json"},
     Case{"cmykToPng", "--sheet " + write("c.json", head + R"("print": {"cmykProfile": "press.icc"}, "panels": [{}]})") + out, 3,

@@ -97,7 +97,7 @@ std::vector<SheetPanelInput> prepareSheetPanels(const FigureSheet& sheet, const 
     std::vector<std::pair<VolumeSource, std::shared_ptr<const Volume>>> volumes;  // loaded once a source
     if (base && base->volume) volumes.emplace_back(base->scene.volume, base->volume);
     std::vector<SheetPanelInput> out;
-    for (int i = 0; i < int(resolved.size()); ++i) {
+    for (int i = 0; i < int(resolved.size()); ++i) try {
         ResolvedPanel& r = resolved[i];
         SheetPanelInput in;
         const auto it = std::find_if(volumes.begin(), volumes.end(), [&](const auto& v) { return v.first == r.scene.volume; });
@@ -121,6 +121,8 @@ std::vector<SheetPanelInput> prepareSheetPanels(const FigureSheet& sheet, const 
         in.scene = std::move(r.scene);
         in.what = std::move(r.what);
         out.push_back(std::move(in));
+    } catch (const InputError& e) {
+        throw InputError(origin + ": " + panelPath(i) + ": " + e.what());  // names the panel and the file
     }
     return out;
 }
