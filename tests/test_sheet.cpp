@@ -231,7 +231,7 @@ TEST(SheetRender, LetterToneFollowsThePanel) {
 
 namespace {
 
-// Captions sit in the band under their panel, centred; a long one is set smaller to fit it.
+// Captions sit in the band under their panel, centred; a long one is set smaller and cut to fit.
 TEST(SheetRender, CaptionsStayUnderTheirPanel) {
     const FigureSheet sheet = sheetFromJson(R"({"format": "halo-studio-sheet", "version": 1, "panelSize": [70, 70], "gutter": 4,
         "panels": [{"caption": "a"}, {"caption": "a caption far too long for a panel seventy pixels wide"}]})", "s.json");
@@ -248,7 +248,9 @@ TEST(SheetRender, CaptionsStayUnderTheirPanel) {
         EXPECT_LE(t.boxHi().y, layout.height) << i;
     }
     EXPECT_NEAR(s.captions[0].sizePx, 5.0, 1e-9);
-    EXPECT_LT(s.captions[1].sizePx, 5.0);
+    EXPECT_EQ(s.captions[1].sizePx, 4.0) << "set at the smallest size";
+    EXPECT_TRUE(s.captions[1].text.ends_with("\u2026")) << "and cut: " << s.captions[1].text;
+    EXPECT_EQ(s.captions[1].text.rfind("a caption far", 0), 0u) << s.captions[1].text;
     EXPECT_NEAR((s.captions[0].boxLo().x + s.captions[0].boxHi().x) / 2, 35, 0.5) << "centred";
 }
 

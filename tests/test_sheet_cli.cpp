@@ -128,3 +128,26 @@ TEST(SheetCli, UnknownKeyWarnsAndStillRenders) {
 }
 
 } // namespace
+
+namespace {
+
+// A scene's own annotations (here a scale bar from the command line) are in its panel as in its
+// standalone figure.
+TEST(SheetCli, PanelsKeepTheSceneAnnotations) {
+    const std::string sheet = write("bar.json", R"({"format": "halo-studio-sheet", "version": 1,
+        "panelSize": [96, 96], "gutter": 4, "panels": [{"noHalos": true}, {}]})");
+    const std::string out = (tmp() / "bar-sheet.png").string(), a = (tmp() / "bar-a.png").string(),
+                      plain = (tmp() / "bar-plain.png").string();
+    const std::string bar = " --scale-bar 50 --scale-bar-corner bottom-right";
+    const Result r = run("--sheet " + sheet + bar + " --quiet --out " + out);
+    ASSERT_EQ(r.code, 0) << r.err;
+    ASSERT_EQ(run("--no-halos --size 96x96" + bar + " --quiet --out " + a).code, 0);
+    ASSERT_EQ(run("--no-halos --size 96x96 --quiet --out " + plain).code, 0);
+    const halo::Image s = halo::readImage(out), ra = halo::readImage(a), rp = halo::readImage(plain);
+    const double d = panelDifference(s, 0, ra), withoutBar = panelDifference(s, 0, rp);
+    std::cout << "max |sheet (a) - standalone with the bar| " << d << ", without the bar " << withoutBar << "\n";
+    EXPECT_LE(d, 1.0 / 255 + 1e-6);
+    EXPECT_GT(withoutBar, 0.3) << "the bar is drawn in the panel";
+}
+
+} // namespace

@@ -69,11 +69,17 @@ int runSheet(const Args& a, halo::ImageWriteOptions write) {
         auto ctx = halo::createHeadlessContext(a.context);
         log("context: " + ctx->description());
         halo::Renderer r(ctx->loader());
-        const halo::SheetRender s = halo::renderSheet(r, sheet, layout, panels, [&](int i, int n) {
-            log("panel " + std::to_string(i + 1) + " of " + std::to_string(n) + " " +
-                halo::panelLetter(i, halo::LetterStyle::Parenthesised) + ": " + panels[i].what + ", " +
-                std::to_string(layout.panelWidth) + "x" + std::to_string(layout.panelHeight));
-        });
+        halo::SheetRender s;
+        try {
+            s = halo::renderSheet(r, sheet, layout, panels, [&](int i, int n) {
+                log("panel " + std::to_string(i + 1) + " of " + std::to_string(n) + " " +
+                    halo::panelLetter(i, halo::LetterStyle::Parenthesised) + ": " + panels[i].what + ", " +
+                    std::to_string(layout.panelWidth) + "x" + std::to_string(layout.panelHeight));
+            }, warn);
+        } catch (const halo::InputError& e) {  // a panel's scale bar that does not fit
+            std::cerr << "halo-render: " << a.sheet << ": " << e.what() << "\n";
+            return kInput;
+        }
         halo::applySheetPrint(sheet, write);
         halo::writeImage(a.out, s.image, write);
         log("wrote " + a.out + " (" + std::to_string(layout.width) + "x" + std::to_string(layout.height) + ", " +

@@ -3,12 +3,14 @@
 // panel is that render, pixel for pixel; the sheet only adds gutters, letters and captions.
 #include "halo/SheetRender.h"
 
+#include "halo/AnnotatedRender.h"
 #include "halo/Error.h"
 #include "halo/Renderer.h"
 #include "halo/SceneSetup.h"
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace halo {
 
@@ -81,6 +83,27 @@ double boxLuminance(const Image& panel, glm::dvec2 lo, glm::dvec2 hi, glm::dvec3
     return sum / ((x1 - x0) * (y1 - y0));
 }
 
+// A caption wider than its panel is set smaller (text sizes are whole pixels, at least 4), and
+// what still does not fit is cut with an ellipsis: it never runs into the next panel.
+void fitCaption(PlacedText& t, double px, double maxWidth) {
+    t.sizePx = px;
+    t.extent = measureText(t.text, px);
+    while (t.extent.width > maxWidth && t.sizePx > 4) {
+        t.sizePx = std::max(4.0, std::min(std::round(t.sizePx) - 1, t.sizePx * maxWidth / t.extent.width));
+        t.extent = measureText(t.text, t.sizePx);
+    }
+    const std::string ellipsis = "\u2026";
+    while (t.extent.width > maxWidth && t.text.size() > ellipsis.size()) {
+        std::string body = t.text.ends_with(ellipsis) ? t.text.substr(0, t.text.size() - ellipsis.size()) : t.text;
+        do body.pop_back();  // one UTF-8 character: its continuation bytes and its lead byte
+        while (!body.empty() && (static_cast<unsigned char>(body.back()) & 0xC0) == 0x80);
+        if (!body.empty() && (static_cast<unsigned char>(body.back()) & 0xC0) == 0xC0) body.pop_back();
+        t.text = body + ellipsis;
+        t.extent = measureText(t.text, t.sizePx);
+        if (body.empty()) break;
+    }
+}
+
 glm::dvec4 inkFor(double luminance) { return luminance > 0.5 ? glm::dvec4(0, 0, 0, 1) : glm::dvec4(1, 1, 1, 1); }
 
 } // namespace
@@ -128,16 +151,34 @@ std::vector<SheetPanelInput> prepareSheetPanels(const FigureSheet& sheet, const 
 }
 
 SheetRender renderSheet(Renderer& r, const FigureSheet& sheet, const SheetLayout& layout,
-                        const std::vector<SheetPanelInput>& panels, const std::function<void(int, int)>& onPanel) {
+                        const std::vector<SheetPanelInput>& panels, const std::function<void(int, int)>& onPanel,
+                        const std::function<void(const std::string&)>& warn) {
     std::vector<Image> images;
+    const int w = layout.panelWidth, h = layout.panelHeight;
     for (int i = 0; i < int(panels.size()); ++i) {
         if (onPanel) onPanel(i, int(panels.size()));
         const SheetPanelInput& p = panels[i];
         // Uploaded when it changes: panels of one volume share its textures.
         if (i == 0 || p.volume != panels[i - 1].volume) r.setVolume(p.volume);
         if (i == 0 || p.labels != panels[i - 1].labels) r.setLabels(p.labels);
-        r.render(p.scene, layout.panelWidth, layout.panelHeight);
+        // The scene's own annotations (scale bar, letters, callouts), laid out for the panel as
+        // halo-render lays them out for a figure of that size.
+        std::optional<AnnotationLayout> ann;
+        if (p.scene.annotations.any()) {
+            try {
+                ann = planAnnotations(r, p.scene, w, h, sceneOrientationKnown(p.scene, *p.volume));
+            } catch (const InputError& e) {
+                throw InputError(panelPath(i) + ": " + e.what());
+            }
+            if (warn)
+                for (const auto& n : ann->notes) warn(panelPath(i) + ": " + n);
+        }
+        r.render(p.scene, w, h);
         images.push_back(r.readImage());
+        if (ann) {
+            Canvas c(images.back());
+            drawAnnotations(c, *ann);
+        }
     }
     return composeSheet(sheet, layout, images);
 }
@@ -192,12 +233,7 @@ SheetRender composeSheet(const FigureSheet& sheet, const SheetLayout& layout, co
         if (sheet.panels[i].caption.empty()) continue;
         PlacedText t;
         t.text = sheet.panels[i].caption;
-        t.sizePx = px;
-        t.extent = measureText(t.text, px);
-        if (t.extent.width > 0.96 * pw) {  // a long caption is set smaller, not into the next panel
-            t.sizePx = px * 0.96 * pw / t.extent.width;
-            t.extent = measureText(t.text, t.sizePx);
-        }
+        fitCaption(t, px, 0.96 * pw);
         const glm::dvec2 o(layout.origins[i]);
         const double left = o.x + std::max(0.0, (pw - t.extent.width) / 2);
         t.pos = {left, o.y + ph + (layout.captionHeight + t.extent.ascent - t.extent.descent) / 2};

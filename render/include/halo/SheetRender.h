@@ -56,11 +56,14 @@ struct SheetRender {
     std::vector<PlacedText> captions;
 };
 
-/// Renders the panels with `r` (its volume and labels are set per panel) and composes the sheet.
-/// `onPanel(i, n)` is called before panel i is rendered. Throws RenderError.
+/// Renders the panels with `r` (its volume and labels are set per panel), each with its scene's
+/// annotations as a standalone figure has them, and composes the sheet. `onPanel(i, n)` is
+/// called before panel i is rendered; what the annotations left out goes to `warn`. Throws
+/// RenderError, or InputError naming the panel when its scale bar does not fit.
 SheetRender renderSheet(Renderer& r, const FigureSheet& sheet, const SheetLayout& layout,
                         const std::vector<SheetPanelInput>& panels,
-                        const std::function<void(int, int)>& onPanel = {});
+                        const std::function<void(int, int)>& onPanel = {},
+                        const std::function<void(const std::string&)>& warn = {});
 
 /// Places the rendered panel images (each layout.panelWidth x panelHeight, bottom-up) on the
 /// sheet and draws the letters and captions: the part of renderSheet after the rendering.
