@@ -81,6 +81,8 @@ void MainWindow::exportSheetInteractive() {
         o.sheet.panelWidth = a >= 1 ? 512 : std::max(16, int(std::lround(512 * a)));
         o.sheet.panelHeight = a >= 1 ? std::max(16, int(std::lround(512 / a))) : 512;
     }
+    // The gutters in the scene's background colour: the panels and the space between them match.
+    o.sheet.background = glm::dvec3(model_->scene().render.background);
     SheetDialog dlg(o, this);
     if (dlg.exec() != QDialog::Accepted) return;
     o = dlg.options();
