@@ -25,6 +25,7 @@ const char* kHelp = R"(halo-render: render a volume with flexible volumetric hal
 
 Usage:
   halo-render [--scene FILE] [--volume FILE] [--preset FILE|NAME] [--size WxH] --out FILE
+  halo-render --sheet SHEET [--scene FILE] [--volume FILE] [--preset P] --out FILE
   halo-render --list-presets
   halo-render --info FILE
   halo-render --list-series PATH
@@ -103,6 +104,9 @@ Options:
   --scale-bar-corner C  auto (default), bottom-left, bottom-right, top-left or top-right
   --orientation-letters  the patient directions (L/R, A/P, S/I) at the figure's edges; left out
                     when the scan stores no orientation and none is given (--orient)
+  --sheet FILE      render a figure sheet (halo-studio-sheet: panels side by side, lettered,
+                    docs/figure-sheets.md); --scene/--volume/--preset give the base scene of
+                    the panels without a scene file of their own
   --save-scene FILE also write the scene that was rendered
   --list-presets    list the built-in halo templates
   --info FILE       print a volume's dimensions, spacing, type, value range, orientation
@@ -254,6 +258,8 @@ void checkCombinations(const Args& a) {
             throw UsageError{"--cmyk: the CMYK figure is a TIFF; --out must end in .tif (got '" + a.out + "')"};
         if (a.layers) throw UsageError{"--cmyk: layers stay RGB; leave out --layers (or --cmyk)"};
     }
+    if (!a.sheet.empty() && (a.size || a.layers || a.turntable || a.cpu || !a.saveScene.empty()))
+        throw UsageError{"--sheet: the sheet sets the panels' size and renders flat with OpenGL; leave out --size, --layers, --turntable, --animation, --cpu-reference and --save-scene"};
 }
 
 } // namespace
@@ -365,6 +371,7 @@ Args parseArgs(int argc, char** argv) {
             a.animation = value(i, "--animation");
             if (!a.turntable) a.turntable = halo::Turntable{};
         }
+        else if (f == "--sheet") a.sheet = value(i, "--sheet");
         else if (f == "--no-halos") a.noHalos = true;
         else if (f == "--cpu-reference") a.cpu = true;
         else if (f == "--quiet" || f == "-q") a.quiet = true;

@@ -23,6 +23,8 @@ add_library(halo_studio_lib STATIC
   MainWindowTurntable.cpp
   MainWindowOrientation.cpp
   OrientationDialog.cpp
+  SheetDialog.cpp
+  MainWindowSheet.cpp
 )
 set_target_properties(halo_studio_lib PROPERTIES AUTOMOC ON)
 # The user guide, for Help > User guide.
