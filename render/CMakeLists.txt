@@ -11,6 +11,7 @@ add_library(halo_core STATIC
   src/TextFile.cpp
   src/FrameSetup.cpp
   src/Image.cpp
+  src/ColorProfile.cpp
   src/PrintSize.cpp
   src/Annotations.cpp
   src/CpuReference.cpp
@@ -27,6 +28,7 @@ add_library(halo_core STATIC
   src/Smoothing.cpp
   src/Animation.cpp
   src/AnimationIO.cpp
+  src/FigureSheet.cpp
 )
 # Volume readers keep their source list in their own file.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/sources.cmake)
@@ -34,7 +36,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/sources.cmake)
 endif()
 target_include_directories(halo_core PUBLIC include PRIVATE src)
 target_link_libraries(halo_core PUBLIC glm::glm nlohmann_json::nlohmann_json
-                      PkgConfig::OIIO Threads::Threads PRIVATE PkgConfig::AV)
+                      PkgConfig::OIIO Threads::Threads PRIVATE PkgConfig::AV PkgConfig::LCMS2 PkgConfig::TIFF)
 
 add_library(halo_render STATIC
   src/Renderer.cpp
@@ -42,6 +44,7 @@ add_library(halo_render STATIC
   src/TurntableRender.cpp
   src/Layers.cpp
   src/AnnotatedRender.cpp
+  src/SheetRender.cpp
   src/pipeline/LookupTables.cpp
   src/pipeline/VolumeTextures.cpp
   src/pipeline/FrameTargets.cpp

@@ -18,6 +18,7 @@
 
 #include "CliAnimation.h"
 #include "CliOptions.h"
+#include "CliSheet.h"
 
 #include <algorithm>
 #include <cmath>
@@ -40,6 +41,8 @@ halo::ImageWriteOptions writeOptions(const Args& a, const halo::Scene& scene) {
     wo.bits = a.bits;
     wo.alpha = scene.render.transparentBackground;
     wo.sceneJson = halo::sceneToJson(scene);
+    wo.dpi = a.print.dpi;  // --dpi, or 300 with a print size; 0: none
+    wo.cmykProfile = a.cmyk;
     return wo;
 }
 
@@ -87,7 +90,7 @@ int renderLayersToFile(const Args& a, const halo::Scene& scene, halo::Renderer& 
         to.progress = progress;
         std::vector<halo::Layer> layers = halo::renderLayers(r, scene, scene.width, scene.height, to);
         if (annotations) layers.push_back({"Annotations", halo::annotationLayer(*annotations)});
-        halo::writeLayeredImage(a.out, layers, halo::sceneToJson(scene));
+        halo::writeLayeredImage(a.out, layers, halo::sceneToJson(scene), a.print.dpi);
         if (!a.saveScene.empty()) halo::writeSceneFile(a.saveScene, scene);
         if (!a.quiet) {
             std::cerr << "wrote " << a.out << ":";
@@ -299,6 +302,7 @@ int main(int argc, char** argv) {
         return 0;
     }
     if (!a.info.empty() || !a.labelInfo.empty() || !a.listSeries.empty()) return printInfo(a);
+    if (!a.sheet.empty()) return runSheet(a, writeOptions(a, halo::Scene{}));
 
     // Inputs: everything is read and validated before any rendering starts.
     halo::Scene scene;
@@ -324,6 +328,7 @@ int main(int argc, char** argv) {
             halo::applyPreset(scene, halo::loadPreset(a.preset));
         }
         applyOverrides(a, scene, report);
+        if (!a.cmyk.empty()) halo::checkCmykProfile(a.cmyk);  // before rendering, not after
         log(scene.volume.path.empty() ? "loading the built-in demo volume (" + std::to_string(scene.volume.demoSize) + "^3)"
                                       : "loading " + scene.volume.path);
         std::string notes;

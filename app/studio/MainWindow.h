@@ -9,6 +9,7 @@
 #include "DocumentIO.h"
 #include "ExportDialog.h"
 #include "RenderService.h"
+#include "SheetDialog.h"
 #include "TurntableDialog.h"
 
 class QDockWidget;
@@ -64,6 +65,8 @@ public:
     bool exportFigure(const ExportOptions& o, QString* error = nullptr);
     /// Renders a turntable of the scene (MainWindowTurntable.cpp) with progress and cancel.
     bool exportTurntable(const TurntableOptions& o, QString* error = nullptr);
+    /// Renders a figure sheet of the current scene and writes it (MainWindowSheet.cpp).
+    bool exportSheet(const SheetOptions& o, QString* error = nullptr);
     QString documentPath() const { return documentPath_; }
 
     /// Where the autosave lives, and writing it now (the timer does it every minute).
@@ -117,6 +120,7 @@ private:
     void saveScene(bool saveAs);
     void exportFigureInteractive();
     void exportTurntableInteractive();
+    void exportSheetInteractive();
     /// Waits for export `id` on the render worker with a progress dialog whose Cancel stops it
     /// (MainWindowExport.cpp). The window's editors are disabled meanwhile, but the window is not
     /// blocked by a modal dialog, so closing it asks whether to cancel the export.
@@ -146,6 +150,7 @@ private:
     TurntableOptions lastTurntable_;
     bool exporting_ = false;          // waitForExport is running
     bool closeAfterExport_ = false;   // the user chose to cancel the export and close
+    SheetOptions lastSheet_;
     bool screenshotTaken_ = false;
     bool showHint_ = true;
     QWidget* orientationNotice_ = nullptr;

@@ -100,7 +100,7 @@ bool MainWindow::exportFigure(const ExportOptions& o, QString* error) {
         w.alpha = o.transparent;
         w.dpi = o.dpi;
         w.sceneJson = halo::sceneToJson(s, QFileInfo(o.path).absolutePath().toStdString());
-        if (o.layers) halo::writeLayeredImage(o.path.toStdString(), result->layers, w.sceneJson);
+        if (o.layers) halo::writeLayeredImage(o.path.toStdString(), result->layers, w.sceneJson, w.dpi);
         else halo::writeImage(o.path.toStdString(), result->image, w);
     } catch (const std::exception& e) {
         return fail(QString::fromStdString(e.what()));

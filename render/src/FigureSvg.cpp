@@ -120,7 +120,9 @@ void writeFigureSvg(const std::string& path, const Image& figure, const Annotati
     const std::filesystem::path tmp = detail::temporaryImagePath(path);
     std::string png;
     try {
-        writeImage(tmpPng.string(), figure, options);
+        ImageWriteOptions rgb = options;
+        rgb.cmykProfile.clear();  // the SVG's figure is RGB whatever the raster's separation
+        writeImage(tmpPng.string(), figure, rgb);
         std::ifstream in(tmpPng, std::ios::binary);
         png.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
         if (!in.good() && !in.eof()) throw InputError(path + ": cannot read back the figure's PNG");

@@ -16,7 +16,8 @@ namespace halo {
 std::string figureSvg(const std::string& png, const AnnotationLayout& layout);
 
 /// Writes figureSvg of `figure` (premultiplied, bottom-up, the layout's size) encoded as PNG
-/// with `options`; atomically. Throws InputError naming the file when the write fails.
+/// with `options` (RGB: a CMYK profile is ignored); atomically. Throws InputError naming the
+/// file when the write fails.
 void writeFigureSvg(const std::string& path, const Image& figure, const AnnotationLayout& layout,
                     const ImageWriteOptions& options = {});
 
