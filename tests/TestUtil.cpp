@@ -90,8 +90,10 @@ Comparison compareGlCpu(const std::shared_ptr<Volume>& v, const Scene& s, const 
     c.diff = compareImages(gl, cpu);
     if (c.diff.rmse > maxRmse || c.diff.maxAbs > maxAbs) {
         c.where = outputDir(name);
-        writeImage(c.where + "/gl.png", gl, {8, true, ""});
-        writeImage(c.where + "/cpu.png", cpu, {8, true, ""});
+        ImageWriteOptions o;
+        o.alpha = true;
+        writeImage(c.where + "/gl.png", gl, o);
+        writeImage(c.where + "/cpu.png", cpu, o);
         writeImage(c.where + "/diff.png", differenceImage(gl, cpu), {});
     }
     return c;
