@@ -146,6 +146,10 @@ TEST(Cli, LayeredTiff) {
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.err.find("[Background] [Volume] [Halo:"), std::string::npos) << r.err;
     EXPECT_TRUE(fs::exists(tif));
+    // Annotations are a layer of their own, on top.
+    const Result a = run("--layers --scale-bar 50 --orientation-letters --size 64x48 --out " + tif.string());
+    ASSERT_EQ(a.code, 0) << a.err;
+    EXPECT_NE(a.err.find("] [Annotations]\n"), std::string::npos) << a.err;
 }
 
 // A figure beyond one tile streams to the file band by band and equals the untiled render.
@@ -160,6 +164,14 @@ TEST(Cli, TiledFigureEqualsUntiled) {
     ASSERT_EQ(b.height, 240);
     const auto d = halo::compareImages(a, b);
     EXPECT_LE(d.rmse, 1.0 / 255) << "max " << d.maxAbs;  // 8-bit files: rounding of equal floats
+    // With a scale bar and letters, drawn into each band of the tiled figure from one layout.
+    const std::string ann = " --scale-bar 40 --orientation-letters";
+    ASSERT_EQ(run(ann + common + whole.string()).code, 0);
+    ASSERT_EQ(run("--tile 200" + ann + common + tiled.string()).code, 0);
+    const halo::Image c = halo::readImage(whole.string()), e = halo::readImage(tiled.string());
+    const auto da = halo::compareImages(c, e);
+    EXPECT_LE(da.rmse, 1.0 / 255) << "max " << da.maxAbs;
+    EXPECT_GT(halo::compareImages(a, c).maxAbs, 0.3) << "the annotations are drawn";
 }
 
 } // namespace

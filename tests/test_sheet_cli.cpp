@@ -150,4 +150,42 @@ TEST(SheetCli, PanelsKeepTheSceneAnnotations) {
     EXPECT_GT(withoutBar, 0.3) << "the bar is drawn in the panel";
 }
 
+// Callouts of a scene (the MRI with the AAL atlas): a panel places and lays them out for its own
+// view and size, as a standalone render of its scene does.
+TEST(SheetCli, PanelsPlaceTheSceneCallouts) {
+    const std::string mri = std::string(HALO_SHARED_DATA) + "/nifti_ch2/ch2.nii.gz";
+    const std::string aal = std::string(HALO_SHARED_DATA) + "/nifti_ch2/aal.nii.gz";
+    if (!fs::exists(mri) || !fs::exists(aal)) GTEST_SKIP() << "no " << mri << " (../shared/data absent)";
+    constexpr int kSize = 320;  // room beside the brain for the names
+    const std::string size = " --size " + std::to_string(kSize) + "x" + std::to_string(kSize);
+    const std::string scene = (tmp() / "callouts-scene.json").string();
+    const std::string inputs = " --volume " + mri + " --labels " + aal + " --preset hippocampus-halo" + size;
+    const std::string a = (tmp() / "callouts-a.png").string(), out = (tmp() / "callouts-sheet.png").string();
+    Result r = run(inputs + " --callouts Hippocampus_L,Hippocampus_R --quiet --save-scene " + scene + " --out " + a);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.err.find("left out"), std::string::npos) << r.err;
+    const std::string sheet = write("callouts.json", R"({"format": "halo-studio-sheet", "version": 1,
+        "panelSize": [320, 320], "gutter": 4, "panels": [{}, {"noHalos": true}]})");
+    r = run("--sheet " + sheet + " --scene " + scene + " --quiet --out " + out);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const std::string plain = (tmp() / "callouts-plain.png").string();
+    ASSERT_EQ(run(inputs + " --quiet --out " + plain).code, 0);
+    const halo::Image s = halo::readImage(out), ra = halo::readImage(a), rp = halo::readImage(plain);
+    ASSERT_EQ(s.height, kSize);
+    // Panel (a) against a standalone render, away from its letter (the top-left 64 x 48 pixels).
+    auto difference = [&](const halo::Image& ref) {
+        double m = 0;
+        for (int y = 0; y < kSize; ++y)
+            for (int x = 0; x < kSize; ++x) {
+                if (x < 64 && kSize - 1 - y < 48) continue;
+                for (int c = 0; c < 4; ++c) m = std::max(m, double(std::abs(s.at(x, y)[c] - ref.at(x, y)[c])));
+            }
+        return m;
+    };
+    const double d = difference(ra), without = difference(rp);
+    std::cout << "max |sheet (a) - standalone with callouts| " << d << ", without them " << without << "\n";
+    EXPECT_LE(d, 1.0 / 255 + 1e-6);
+    EXPECT_GT(without, 0.3) << "the callouts are drawn in the panel";
+}
+
 } // namespace

@@ -4,6 +4,7 @@
 #include "halo/SheetRender.h"
 
 #include "halo/AnnotatedRender.h"
+#include "halo/Callouts.h"
 #include "halo/Error.h"
 #include "halo/Renderer.h"
 #include "halo/SceneSetup.h"
@@ -170,8 +171,18 @@ SheetRender renderSheet(Renderer& r, const FigureSheet& sheet, const SheetLayout
             } catch (const InputError& e) {
                 throw InputError(panelPath(i) + ": " + e.what());
             }
+            std::vector<std::string> notes;
+            if (!p.scene.annotations.callouts.empty()) {
+                if (p.labels) {
+                    Scene anchored = p.scene;  // anchors found for this panel's view, as a standalone render finds them
+                    placeAndLayoutCallouts(anchored, *p.volume, *p.labels, *ann, notes);
+                } else {
+                    notes.push_back("the scene's callouts are left out: no label map is loaded");
+                }
+            }
+            notes.insert(notes.end(), ann->notes.begin(), ann->notes.end());  // the layout's, callouts' included
             if (warn)
-                for (const auto& n : ann->notes) warn(panelPath(i) + ": " + n);
+                for (const auto& n : notes) warn(panelPath(i) + ": " + n);
         }
         r.render(p.scene, w, h);
         images.push_back(r.readImage());
