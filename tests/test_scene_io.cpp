@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <unistd.h>
 
 using namespace halo;
 
@@ -396,4 +397,35 @@ TEST(Scenes, MrTransferFunctionMakesTheSurfaceOpaque) {
     Volume ctNifti = hounsfieldPhantom("", 0);
     ctNifti.source = "/data/ct.nii";
     EXPECT_FALSE(looksLikeMr(ctNifti)) << "Hounsfield units in a NIfTI: a CT";
+}
+
+// A path relative to the working directory (as a command line gives it) is written relative to
+// the scene file's folder, so the scene read back names the same file from any folder; and the
+// annotations (scene version 13) round-trip.
+TEST(SceneIO, RelativePathsAndAnnotationsSurviveASaveInAnotherFolder) {
+    namespace fs = std::filesystem;
+    const fs::path work = fs::temp_directory_path() / ("halo_scene_paths_" + std::to_string(::getpid()));
+    fs::create_directories(work / "data");
+    fs::create_directories(work / "figures" / "a");
+    std::ofstream(work / "data" / "scan.nrrd") << "x";
+    const fs::path cwd = fs::current_path();
+    fs::current_path(work);
+    halo::Scene s;
+    s.volume.builtin.clear();
+    s.volume.path = "data/scan.nrrd";  // relative to the working directory
+    s.annotations.scaleBarMm = 25;
+    s.annotations.scaleBarCorner = halo::FigureCorner::TopLeft;
+    s.annotations.orientationLetters = true;
+    halo::Callout c;
+    c.name = "Hippocampus_L";
+    c.value = 37;
+    c.anchored = true;
+    c.anchor = {1.5, -2, 3};
+    s.annotations.callouts = {c};
+    halo::writeSceneFile("figures/a/scene.json", s);
+    fs::current_path(cwd);
+    const halo::Scene r = halo::readSceneFile((work / "figures" / "a" / "scene.json").string());
+    EXPECT_EQ(fs::weakly_canonical(r.volume.path), fs::weakly_canonical(work / "data" / "scan.nrrd")) << r.volume.path;
+    EXPECT_TRUE(r.annotations == s.annotations);
+    fs::remove_all(work);
 }

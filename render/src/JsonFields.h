@@ -123,12 +123,16 @@ inline std::string pathFromFile(const std::string& p, const std::string& baseDir
     if (baseDir.empty() || !fs::path(p).is_relative()) return p;
     return (fs::path(baseDir) / p).lexically_normal().string();
 }
-/// A path written into a scene file: relative to the file's folder when it can be.
+/// A path written into a scene file: relative to the file's folder when it can be. A relative
+/// path in memory is relative to the working directory (as the command line gave it, or as
+/// pathFromFile made it), so it is made absolute first: written as it is, it would be read
+/// against the file's folder and name another file (or none).
 inline std::string pathForFile(const std::string& p, const std::string& baseDir) {
     namespace fs = std::filesystem;
-    if (baseDir.empty() || !fs::path(p).is_absolute()) return p;
-    const fs::path rel = fs::path(p).lexically_relative(fs::absolute(baseDir));
-    return rel.empty() ? p : rel.string();
+    if (baseDir.empty() || p.empty()) return p;
+    const fs::path abs = fs::absolute(p).lexically_normal();
+    const fs::path rel = abs.lexically_relative(fs::absolute(baseDir).lexically_normal());
+    return rel.empty() ? abs.string() : rel.string();
 }
 
 /// "annotations" of a scene (SceneIOAnnotations.cpp); the reader leaves `a` as it is when absent.
