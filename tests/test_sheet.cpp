@@ -117,12 +117,12 @@ TEST(SheetLayout, GridGuttersCaptionsAndPrintSize) {
     SheetLayout l = layoutSheet(s);
     EXPECT_EQ(l.columns, 2);
     EXPECT_EQ(l.rows, 2);
-    EXPECT_EQ(l.captionHeight, 7);  // ceil(1.8 * 50 / 14)
+    EXPECT_EQ(l.captionHeight, 5);  // ceil(1.8 * 50 / 22)
     EXPECT_EQ(l.width, 2 * 100 + 8);
-    EXPECT_EQ(l.height, 2 * (50 + 7) + 8);
+    EXPECT_EQ(l.height, 2 * (50 + 5) + 8);
     ASSERT_EQ(l.origins.size(), 3u);
     EXPECT_EQ(l.origins[1], glm::ivec2(108, 0));
-    EXPECT_EQ(l.origins[2], glm::ivec2(0, 65));
+    EXPECT_EQ(l.origins[2], glm::ivec2(0, 63));
     // 85 mm at 300 dpi is 1004 pixels: two panels and one gutter of 8 fill it.
     s.print = {85, 0, 300};
     l = layoutSheet(s);
@@ -183,7 +183,7 @@ TEST(SheetRender, PanelsAreTheStandaloneRendersAwayFromTheLetters) {
     ASSERT_EQ(s.letters.size(), 2u);
     EXPECT_EQ(s.letters[0].text, "(a)");
     EXPECT_EQ(s.letters[1].text, "(b)");
-    EXPECT_NEAR(s.letters[0].sizePx, 96 / 14.0, 1e-9);
+    EXPECT_NEAR(s.letters[0].sizePx, 96 / 22.0, 1e-9);
     const Image ref[2] = {standalone("", true, 96, 96), standalone("dark-depth-halo", false, 96, 96)};
     EXPECT_GT(compareImages(ref[0], ref[1]).maxAbs, 0.2) << "the two panels must differ for the test to mean anything";
     for (int i = 0; i < 2; ++i) {
@@ -233,25 +233,25 @@ namespace {
 
 // Captions sit in the band under their panel, centred; a long one is set smaller and cut to fit.
 TEST(SheetRender, CaptionsStayUnderTheirPanel) {
-    const FigureSheet sheet = sheetFromJson(R"({"format": "halo-studio-sheet", "version": 1, "panelSize": [70, 70], "gutter": 4,
-        "panels": [{"caption": "a"}, {"caption": "a caption far too long for a panel seventy pixels wide"}]})", "s.json");
+    const FigureSheet sheet = sheetFromJson(R"({"format": "halo-studio-sheet", "version": 1, "panelSize": [110, 110], "gutter": 4,
+        "panels": [{"caption": "a"}, {"caption": "a caption far too long for a panel a hundred and ten pixels wide"}]})", "s.json");
     const SheetLayout layout = layoutSheet(sheet);
-    Image grey(70, 70);
+    Image grey(110, 110);
     for (std::size_t i = 0; i < grey.pixels.size(); ++i) grey.pixels[i] = (i % 4 == 3) ? 1.0f : 0.5f;
     const SheetRender s = composeSheet(sheet, layout, {grey, grey});
     ASSERT_EQ(s.captions.size(), 2u);
     for (int i = 0; i < 2; ++i) {
         const PlacedText& t = s.captions[i];
         EXPECT_GE(t.boxLo().x, layout.origins[i].x) << i;
-        EXPECT_LE(t.boxHi().x, layout.origins[i].x + 70) << i;
-        EXPECT_GE(t.boxLo().y, 70) << i;
+        EXPECT_LE(t.boxHi().x, layout.origins[i].x + 110) << i;
+        EXPECT_GE(t.boxLo().y, 110) << i;
         EXPECT_LE(t.boxHi().y, layout.height) << i;
     }
     EXPECT_NEAR(s.captions[0].sizePx, 5.0, 1e-9);
     EXPECT_EQ(s.captions[1].sizePx, 4.0) << "set at the smallest size";
     EXPECT_TRUE(s.captions[1].text.ends_with("\u2026")) << "and cut: " << s.captions[1].text;
     EXPECT_EQ(s.captions[1].text.rfind("a caption far", 0), 0u) << s.captions[1].text;
-    EXPECT_NEAR((s.captions[0].boxLo().x + s.captions[0].boxHi().x) / 2, 35, 0.5) << "centred";
+    EXPECT_NEAR((s.captions[0].boxLo().x + s.captions[0].boxHi().x) / 2, 55, 0.5) << "centred";
 }
 
 } // namespace

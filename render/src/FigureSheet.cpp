@@ -192,7 +192,7 @@ SheetLayout layoutSheet(const FigureSheet& s) {
     l.panelHeight = s.panelHeight;
     const int gutters = s.gutter * (l.columns - 1), gutterRows = s.gutter * (l.rows - 1);
     const bool captions = std::any_of(s.panels.begin(), s.panels.end(), [](const SheetPanel& p) { return !p.caption.empty(); });
-    auto captionBand = [&](int pw, int ph) { return captions ? int(std::ceil(1.8 * std::min(pw, ph) / 14.0)) : 0; };
+    auto captionBand = [&](int pw, int ph) { return captions ? int(std::ceil(1.8 * std::min(pw, ph) * kSheetTextFraction)) : 0; };
     int fixedWidth = 0;
     if (s.print.any()) {
         // The sheet's natural size gives the aspect for a side the print size leaves open; the
@@ -202,7 +202,7 @@ SheetLayout layoutSheet(const FigureSheet& s) {
         const auto [pw, ph] = printSizePixels(s.print, natW, natH);
         const double aspect = double(s.panelHeight) / s.panelWidth;
         const double byWidth = double(pw - gutters) / l.columns;
-        const double byHeight = (double(ph - gutterRows) / l.rows) / (aspect * (1 + (captions ? 1.8 / 14.0 : 0)));
+        const double byHeight = (double(ph - gutterRows) / l.rows) / (aspect * (1 + (captions ? 1.8 * kSheetTextFraction : 0)));
         l.panelWidth = int(std::floor(s.print.widthMm > 0 ? byWidth : byHeight));
         l.panelHeight = int(std::lround(l.panelWidth * aspect));
         if (l.panelWidth < 16 || l.panelHeight < 16 || l.panelWidth > kMaxSheetPanelSide || l.panelHeight > kMaxSheetPanelSide)
@@ -212,7 +212,7 @@ SheetLayout layoutSheet(const FigureSheet& s) {
         if (s.print.widthMm > 0) fixedWidth = pw;  // the rounding's few pixels go to the right edge
     }
     l.captionHeight = captionBand(l.panelWidth, l.panelHeight);
-    l.textPx = std::min(l.panelWidth, l.panelHeight) / 14.0;
+    l.textPx = std::min(l.panelWidth, l.panelHeight) * kSheetTextFraction;
     l.width = std::max(fixedWidth, l.columns * l.panelWidth + gutters);
     l.height = l.rows * (l.panelHeight + l.captionHeight) + gutterRows;
     for (int i = 0; i < n; ++i) {

@@ -83,12 +83,16 @@ void applySheetPrint(const FigureSheet& s, ImageWriteOptions& o);
 std::string panelLetter(int index, LetterStyle style);
 
 /// Where the panels go. Coordinates are the sheet's pixels, top-down (x right, y down).
+/// The size of panel letters and captions as a fraction of a panel's shorter side: 1/22, so a
+/// panel of 85 mm gives letters of about 3.9 mm (11 pt), the size journals ask for (8 to 12 pt).
+constexpr double kSheetTextFraction = 1.0 / 22;
+
 struct SheetLayout {
     int width = 0, height = 0;
     int columns = 0, rows = 0;
     int panelWidth = 0, panelHeight = 0;  ///< after the print size, if any
     int captionHeight = 0;                ///< a band under each row of panels when any has a caption
-    double textPx = 0;                    ///< letters' and captions' size: 1/14 of the shorter side
+    double textPx = 0;                    ///< letters' and captions' size: kSheetTextFraction of the shorter side
     std::vector<glm::ivec2> origins;      ///< each panel's top-left pixel
 };
 /// Throws InputError when the print size cannot be met (panels would be under 16 pixels).
