@@ -1,5 +1,6 @@
 // Callouts from labels (Callouts.h, FigureSvg.h): anchors on the structures' visible surfaces, a
 // layout without overlapping names or crossing leaders, the SVG a person edits.
+#include "CliRun.h"
 #include "TestUtil.h"
 
 #include "halo/Annotations.h"
@@ -314,14 +315,9 @@ TEST(Callouts, UnknownAndHiddenLabels) {
 namespace {
 
 int runCommand(const std::string& cmd, std::string* output = nullptr) {
-    FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-    if (!p) return -1;
-    std::string out;
-    char buf[4096];
-    while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-    const int st = pclose(p);
-    if (output) *output = out;
-    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    const test::CliResult r = test::runCommand(cmd);
+    if (output) *output = r.err;
+    return r.code;
 }
 
 struct SvgCallout {

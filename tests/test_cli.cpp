@@ -2,6 +2,7 @@
 // documented exit codes (2 usage, 3 unreadable input, 4 rendering failure); good ones write.
 #include <gtest/gtest.h>
 
+#include "CliRun.h"
 #include "halo/Image.h"
 #include "halo/SceneIO.h"
 #include "halo/VolumeIO.h"
@@ -20,31 +21,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result { int code; std::string err; };
-
-Result run(const std::string& args) {
-    const std::string cmd = std::string(HALO_RENDER_EXE) + " " + args + " 2>&1";
-    FILE* p = popen(cmd.c_str(), "r");
-    std::string out;
-    std::array<char, 4096> buf;
-    while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-    const int st = pclose(p);
-    return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
-}
-
-fs::path tmp() {
-    // One folder a process: ctest runs the cases of this file in parallel processes, each of
-    // which writes the input files when it starts.
-    const fs::path d = fs::temp_directory_path() / ("halo_cli_test_" + std::to_string(getpid()));
-    fs::create_directories(d);
-    return d;
-}
-
-std::string write(const std::string& name, const std::string& text) {
-    const fs::path p = tmp() / name;
-    std::ofstream(p) << text;
-    return p.string();
-}
+using Result = halo::test::CliResult;
+Result run(const std::string& args) { return halo::test::runHaloRender(args); }
+fs::path tmp() { return halo::test::processTempDir("halo_cli_test_"); }
+std::string write(const std::string& name, const std::string& text) { return halo::test::writeTextFile(tmp(), name, text); }
 
 struct Case { const char* name; std::string args; int code; const char* expect; };
 

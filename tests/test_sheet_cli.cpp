@@ -3,42 +3,19 @@
 // option combinations exit with the documented codes and name the field.
 #include <gtest/gtest.h>
 
+#include "CliRun.h"
 #include "halo/Image.h"
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result { int code; std::string err; };
-
-Result run(const std::string& args) {
-    const std::string cmd = std::string(HALO_RENDER_EXE) + " " + args + " 2>&1";
-    FILE* p = popen(cmd.c_str(), "r");
-    std::string out;
-    std::array<char, 4096> buf;
-    while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-    const int st = pclose(p);
-    return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
-}
-
-fs::path tmp() {
-    const fs::path d = fs::temp_directory_path() / ("halo_sheet_cli_" + std::to_string(getpid()));
-    fs::create_directories(d);
-    return d;
-}
-
-std::string write(const std::string& name, const std::string& text) {
-    const fs::path p = tmp() / name;
-    std::ofstream(p) << text;
-    return p.string();
-}
+using Result = halo::test::CliResult;
+Result run(const std::string& args) { return halo::test::runHaloRender(args); }
+fs::path tmp() { return halo::test::processTempDir("halo_sheet_cli_"); }
+std::string write(const std::string& name, const std::string& text) { return halo::test::writeTextFile(tmp(), name, text); }
 
 // Largest channel difference of a 96x96 panel at a top-down origin of the sheet and a
 // standalone render, leaving out the top-left corner where the letter is (32x20 pixels: "(a)"

@@ -42,15 +42,11 @@
 #include "halo/SceneIO.h"
 #include "halo/Volume.h"
 
+#include "StudioTestUtil.h"
+
 using namespace studio;
 
 namespace {
-
-QString outDir() {
-    const QString d = QStringLiteral(HALO_TEST_OUTPUT) + "/studio";
-    QDir().mkpath(d);
-    return d;
-}
 
 /// Largest normalised value within one voxel of a world point (mm, box centred at the origin).
 double valueNear(const halo::Volume& v, glm::dvec3 p) {
@@ -67,15 +63,6 @@ double valueNear(const halo::Volume& v, glm::dvec3 p) {
 
 /// A main window on the demo of `demoSize`^3 at `window`, with the default layout and no offer to
 /// restore an autosave.
-StartOptions startOptions(int demoSize, QSize window, bool quietErrors = true) {
-    StartOptions o;
-    o.demoSize = demoSize;
-    o.windowSize = window;
-    o.restoreLayout = false;
-    o.offerRestore = false;
-    o.quietErrors = quietErrors;
-    return o;
-}
 
 } // namespace
 
@@ -88,7 +75,7 @@ private slots:
     }
 
     void demoTemplateFocusExportReopen() {
-        StartOptions o = startOptions(64, QSize(900, 640));
+        StartOptions o = test::startOptions(64, QSize(900, 640));
         MainWindow w(o);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
@@ -130,12 +117,12 @@ private slots:
         ex.width = 160;
         ex.height = 160;
         ex.transparent = true;
-        ex.path = outDir() + "/figure-halos.png";
+        ex.path = test::outputDir() + "/figure-halos.png";
         QString err;
         QVERIFY2(w.exportFigure(ex, &err), qPrintable(err));
         w.model()->editHalo(0, "off", [](halo::HaloParams& h) { h.enabled = false; });
         ExportOptions plain = ex;
-        plain.path = outDir() + "/figure-no-halos.png";
+        plain.path = test::outputDir() + "/figure-no-halos.png";
         QVERIFY2(w.exportFigure(plain, &err), qPrintable(err));
         w.model()->undoStack()->undo();
         QVERIFY(w.model()->scene().halos[0].enabled);
@@ -182,7 +169,7 @@ private slots:
         QCOMPARE(w.model()->scene().halos.size(), exported.halos.size());
         QVERIFY(w.model()->scene().halos[0].focus.point == focus);
         ExportOptions again = ex;
-        again.path = outDir() + "/figure-reopened.png";
+        again.path = test::outputDir() + "/figure-reopened.png";
         QVERIFY2(w.exportFigure(again, &err), qPrintable(err));
         const halo::Image reopened = halo::readImage(again.path.toStdString());
         const halo::ImageDifference diff = halo::compareImages(withHalos, reopened);
@@ -190,7 +177,7 @@ private slots:
         QVERIFY(diff.rmse < 0.002);
 
         // Scenes save atomically and load back identical.
-        const QString scenePath = outDir() + "/scene.json";
+        const QString scenePath = test::outputDir() + "/scene.json";
         QVERIFY(w.saveSceneTo(scenePath));
         QVERIFY(w.model()->undoStack()->isClean());
         const halo::Scene saved = halo::readSceneFile(scenePath.toStdString());
@@ -246,15 +233,15 @@ private slots:
     }
 
     void badFilesLeaveTheDocument() {
-        StartOptions o = startOptions(32, QSize(700, 500));
+        StartOptions o = test::startOptions(32, QSize(700, 500));
         MainWindow w(o);
         w.show();
         QTRY_VERIFY_WITH_TIMEOUT(w.model()->volume() != nullptr, 30000);
         const halo::Scene s0 = w.model()->scene();
-        const QString bad = outDir() + "/bad-preset.json";
+        const QString bad = test::outputDir() + "/bad-preset.json";
         halo::writeFileAtomic(bad.toStdString(), R"({"format": "halo-studio-halo-preset", "version": 1, "halos": [{"spread": 7}]})");
         QVERIFY(!w.applyTemplate(bad));
-        QVERIFY(!w.openPath(outDir() + "/does-not-exist.nrrd"));
+        QVERIFY(!w.openPath(test::outputDir() + "/does-not-exist.nrrd"));
         QVERIFY(w.model()->scene() == s0);
         // Autosave writes the modified scene where the next start looks for it.
         w.model()->edit("x", [](halo::Scene& s) { s.render.sampleDistance = 0.75; });
@@ -268,7 +255,7 @@ private slots:
     // Export figure renders the whole figure at its own size, whatever the window's: a figure
     // larger than the view and of another aspect equals halo-render's on the saved scene.
     void exportLargerThanTheView() {
-        StartOptions o = startOptions(64, QSize(600, 800));
+        StartOptions o = test::startOptions(64, QSize(600, 800));
         o.templateName = "dark-depth-halo";
         MainWindow w(o);
         w.show();
@@ -279,12 +266,12 @@ private slots:
         ExportOptions ex;
         ex.width = 2048;
         ex.height = 1536;
-        ex.path = outDir() + "/export-2048x1536.png";
+        ex.path = test::outputDir() + "/export-2048x1536.png";
         QString err;
         QVERIFY2(w.exportFigure(ex, &err), qPrintable(err));
-        const QString scenePath = outDir() + "/export-2048x1536.json";
+        const QString scenePath = test::outputDir() + "/export-2048x1536.json";
         QVERIFY(w.saveSceneTo(scenePath));
-        const QString ref = outDir() + "/export-2048x1536-halo-render.png";
+        const QString ref = test::outputDir() + "/export-2048x1536-halo-render.png";
         QProcess p;
         p.start(QStringLiteral(HALO_RENDER_EXE), {"--scene", scenePath, "--size", "2048x1536", "--out", ref});
         QVERIFY(p.waitForFinished(600000));
@@ -314,12 +301,12 @@ private slots:
         lx.width = 400;
         lx.height = 300;
         lx.layers = true;
-        lx.path = outDir() + "/export-layers.tif";
+        lx.path = test::outputDir() + "/export-layers.tif";
         QVERIFY2(w.exportFigure(lx, &err), qPrintable(err));
         ExportOptions fx = lx;
         fx.layers = false;
         fx.bits = 16;
-        fx.path = outDir() + "/export-layers-flat.png";
+        fx.path = test::outputDir() + "/export-layers-flat.png";
         QVERIFY2(w.exportFigure(fx, &err), qPrintable(err));
         const std::vector<halo::Layer> layers = halo::readLayeredImage(lx.path.toStdString());
         QCOMPARE(int(layers.size()), 2 + int(w.model()->scene().halos.size()));
@@ -334,7 +321,7 @@ private slots:
     // File ▸ Export turntable's path: an MP4 and a frame sequence of the document's scene, on the
     // render worker; the menu action is there.
     void turntableFromTheStudio() {
-        StartOptions o = startOptions(48, QSize(500, 400));
+        StartOptions o = test::startOptions(48, QSize(500, 400));
         o.templateName = "dark-depth-halo";
         MainWindow w(o);
         w.show();
@@ -348,19 +335,19 @@ private slots:
         t.width = 64;
         t.height = 48;
         t.turntable.frames = 4;
-        t.path = outDir() + "/studio-turn.mp4";
+        t.path = test::outputDir() + "/studio-turn.mp4";
         QString err;
         QVERIFY2(w.exportTurntable(t, &err), qPrintable(err));
         const halo::VideoInfo v = halo::readVideoInfo(t.path.toStdString());
         QCOMPARE(v.frames, 4);
         QCOMPARE(v.width, 64);
         QCOMPARE(v.height, 48);
-        t.path = outDir() + "/studio-turn/f_%02d.png";
-        QDir().mkpath(outDir() + "/studio-turn");
+        t.path = test::outputDir() + "/studio-turn/f_%02d.png";
+        QDir().mkpath(test::outputDir() + "/studio-turn");
         t.turntable.frames = 2;
         QVERIFY2(w.exportTurntable(t, &err), qPrintable(err));
         std::string json;
-        const halo::Image f1 = halo::readImage((outDir() + "/studio-turn/f_01.png").toStdString(), &json);
+        const halo::Image f1 = halo::readImage((test::outputDir() + "/studio-turn/f_01.png").toStdString(), &json);
         QCOMPARE(f1.width, 64);
         QVERIFY(halo::sceneFromJson(json, "f_01.png").camera == halo::turntableFrame(w.model()->scene(), t.turntable, 1).camera);
         // Keyframes and a sweep, set in the dialog: two keys (the view, then the view orbited),
@@ -389,11 +376,11 @@ private slots:
             TurntableOptions k = dlg2.options();
             QCOMPARE(int(k.turntable.keys.size()), 2);
             QCOMPARE(int(k.turntable.sweeps.size()), 1);
-            k.path = outDir() + "/studio-keys/k_%d.png";
-            QDir().mkpath(outDir() + "/studio-keys");
+            k.path = test::outputDir() + "/studio-keys/k_%d.png";
+            QDir().mkpath(test::outputDir() + "/studio-keys");
             QVERIFY2(w.exportTurntable(k, &err), qPrintable(err));
             std::string j2;
-            halo::readImage((outDir() + "/studio-keys/k_2.png").toStdString(), &j2);
+            halo::readImage((test::outputDir() + "/studio-keys/k_2.png").toStdString(), &j2);
             const halo::Scene last = halo::sceneFromJson(j2, "k_2.png");
             QVERIFY(last.camera == turned);
             QCOMPARE(last.halos.at(0).opacityScale, 1.0);
@@ -403,20 +390,20 @@ private slots:
             QVERIFY2(err.contains("halo 6 does not exist"), qPrintable(err));
         }
         // An odd size for a video is refused with a message.
-        t.path = outDir() + "/odd.mp4";
+        t.path = test::outputDir() + "/odd.mp4";
         t.width = 63;
         QVERIFY(!w.exportTurntable(t, &err));
         QVERIFY2(err.contains("even"), qPrintable(err));
     }
 
     void badFileWhileRendering() {
-        StartOptions o = startOptions(128, QSize(900, 700), /*quietErrors=*/false);
+        StartOptions o = test::startOptions(128, QSize(900, 700), /*quietErrors=*/false);
         MainWindow w(o);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         QTRY_VERIFY_WITH_TIMEOUT(w.model()->volume() != nullptr, 30000);
         QTRY_VERIFY_WITH_TIMEOUT(w.view()->busy(), 30000);
-        const QString bad = outDir() + "/bad.nii";
+        const QString bad = test::outputDir() + "/bad.nii";
         halo::writeFileAtomic(bad.toStdString(), "0123456789");
         const halo::Scene before = w.model()->scene();
         QString boxText;
@@ -455,7 +442,7 @@ private slots:
 
     // A modal dialog opened while a frame renders: the view still shows the last frame.
     void viewNeverBlank() {
-        StartOptions o = startOptions(128, QSize(900, 700));
+        StartOptions o = test::startOptions(128, QSize(900, 700));
         MainWindow w(o);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
@@ -481,7 +468,7 @@ private slots:
     // The Cut tool: the crop box's faces are handles in the view; a drag moves one along its
     // normal, as one undo step; the Clipping dock's button picks the tool.
     void cutToolDragsTheCropBox() {
-        StartOptions o = startOptions(48, QSize(1400, 900));
+        StartOptions o = test::startOptions(48, QSize(1400, 900));
         MainWindow w(o);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
@@ -512,7 +499,7 @@ private slots:
         QTest::mousePress(v, Qt::LeftButton, {}, from);
         QMouseEvent move(QEvent::MouseMove, QPointF(to), v->mapToGlobal(QPointF(to)), Qt::NoButton, Qt::LeftButton, {});
         QApplication::sendEvent(v, &move);
-        v->grabFramebuffer().save(outDir() + "/cut-tool.png");
+        v->grabFramebuffer().save(test::outputDir() + "/cut-tool.png");
         QTest::mouseRelease(v, Qt::LeftButton, {}, to);
         const double after = w.model()->scene().clipping.cropHi[face / 2];
         const double mm = (after - before) * w.model()->volume()->extent()[face / 2];
@@ -533,7 +520,7 @@ private slots:
     // limited to a label changes the view, the scene saves and reopens with its label map, and a
     // map on another grid is refused with a message naming the file (the document unchanged).
     void labelMapInTheStudio() {
-        StartOptions o = startOptions(48, QSize(1200, 800));
+        StartOptions o = test::startOptions(48, QSize(1200, 800));
         MainWindow w(o);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
@@ -552,11 +539,11 @@ private slots:
                         if (std::hypot(i - n * 0.4, j - n * 0.5, k - n * 0.6) < n * 0.2) data[(k * n + j) * n + i] = 7;
             f.write(data);
         };
-        const QString good = outDir() + "/labels48.nrrd", bad = outDir() + "/labels47.nrrd";
+        const QString good = test::outputDir() + "/labels48.nrrd", bad = test::outputDir() + "/labels47.nrrd";
         writeLabels(good, 48);
         writeLabels(bad, 47);
         {
-            QFile t(outDir() + "/labels48.txt");
+            QFile t(test::outputDir() + "/labels48.txt");
             QVERIFY(t.open(QIODevice::WriteOnly));
             t.write("7 Ball\n");
         }
@@ -573,12 +560,12 @@ private slots:
         w.model()->editHalo(0, "limit", [](halo::HaloParams& h) { h.labelInfluence = {true, {{"Ball", -1, 1.0}}}; });
         QTRY_VERIFY_WITH_TIMEOUT(w.view()->lastFrame() != unlimited && !w.view()->busy(), 60000);
         const QImage limited = w.view()->lastFrame();
-        limited.save(outDir() + "/labels-limited.png");
+        limited.save(test::outputDir() + "/labels-limited.png");
         QVERIFY(limited != unlimited);
         // Saved and reopened: the label map comes back with the scene.
-        const QString scene = outDir() + "/labels-scene.json";
+        const QString scene = test::outputDir() + "/labels-scene.json";
         QVERIFY(w.saveSceneTo(scene));
-        MainWindow w2(startOptions(48, QSize(900, 600)));
+        MainWindow w2(test::startOptions(48, QSize(900, 600)));
         QVERIFY(w2.openPath(scene));
         QVERIFY(w2.model()->activeLabels() != nullptr);
         QCOMPARE(w2.model()->scene().halos[0].labelInfluence, w.model()->scene().halos[0].labelInfluence);
@@ -590,7 +577,7 @@ private slots:
     // size, and the empty status bar says how to start.
     void smallThings() {
         QSettings().remove("autosave/document");
-        StartOptions o = startOptions(48, QSize(1400, 900));
+        StartOptions o = test::startOptions(48, QSize(1400, 900));
         MainWindow w(o);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
@@ -619,7 +606,7 @@ private slots:
         QTest::mouseClick(w.view(), Qt::LeftButton, {}, QPoint(w.view()->width() / 2, w.view()->height() / 2));
         QCOMPARE(w.view()->tool(), HaloView::Tool::Navigate);
 
-        const QString scenePath = outDir() + "/restored.json";
+        const QString scenePath = test::outputDir() + "/restored.json";
         QVERIFY(w.saveSceneTo(scenePath));
         w.model()->edit("ds", [](halo::Scene& s) { s.render.sampleDistance = 0.6; });
         w.writeAutosave();
@@ -652,14 +639,6 @@ private slots:
     }
 };
 
-int main(int argc, char** argv) {
-    QSurfaceFormat fmt;
-    fmt.setVersion(4, 5);
-    fmt.setProfile(QSurfaceFormat::CoreProfile);
-    QSurfaceFormat::setDefaultFormat(fmt);
-    QApplication app(argc, argv);
-    TestEndToEnd t;
-    return QTest::qExec(&t, argc, argv);
-}
+HALO_STUDIO_GL_TEST_MAIN(TestEndToEnd)
 
 #include "test_e2e.moc"

@@ -38,44 +38,11 @@
 #include "halo/Camera.h"
 #include "halo/Image.h"
 
+#include "StudioTestUtil.h"
+
 using namespace studio;
 
 namespace {
-
-QString outDir() {
-    const QString d = QStringLiteral(HALO_TEST_OUTPUT) + "/studio";
-    QDir().mkpath(d);
-    return d;
-}
-
-StartOptions startOptions(QSize window) {
-    StartOptions o;
-    o.demoSize = 48;
-    o.windowSize = window;
-    o.restoreLayout = false;
-    o.offerRestore = false;
-    o.quietErrors = true;
-    return o;
-}
-
-/// Calls `act` with the first modal widget of type T once one is up (polling, as a modal dialog's
-/// exec() runs its own loop); gives up after 30 s.
-template <class T>
-void whenModal(std::function<void(T*)> act, int triesLeft = 1500) {
-    QTimer::singleShot(20, qApp, [act, triesLeft] {
-        if (T* w = qobject_cast<T*>(QApplication::activeModalWidget())) act(w);
-        else if (triesLeft > 0) whenModal<T>(act, triesLeft - 1);
-    });
-}
-
-/// A window on the demo with its first full frame on screen.
-void waitReady(MainWindow& w) {
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QTRY_VERIFY_WITH_TIMEOUT(w.model()->volume() != nullptr, 30000);
-    QTRY_VERIFY_WITH_TIMEOUT(w.view()->ready(), 30000);
-    QTRY_VERIFY_WITH_TIMEOUT(w.view()->refined(), 120000);
-}
 
 /// Where a point at NDC (x, y) of the figure's projection lands in the view's pixels (y down),
 /// through halo::Camera's own projection matrices: the reference for exportFrameRect.
@@ -136,14 +103,14 @@ private slots:
     // band above the frame each pixel is the undimmed one times 105/255 (an overlay of black at
     // 150/255), within 3/255; inside the frame, away from its outline and label, unchanged.
     void viewShowsTheExportFrame() {
-        MainWindow w(startOptions(QSize(1200, 1000)));
-        waitReady(w);
+        MainWindow w(test::startOptions(48, QSize(1200, 1000)));
+        test::waitReady(w);
         HaloView* v = w.view();
         QVERIFY2(v->height() > v->width(), "the view is not portrait");
         const QImage plain = v->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
         QImage framed, followed, screen;
         QSize shown, afterEdit;
-        whenModal<ExportDialog>([&](ExportDialog* d) {
+        test::whenModal<ExportDialog>([&](ExportDialog* d) {
             d->findChild<QCheckBox*>("ExportKeepAspect")->setChecked(false);
             d->findChild<QSpinBox*>("ExportWidth")->setValue(3000);
             d->findChild<QSpinBox*>("ExportHeight")->setValue(2000);
@@ -157,8 +124,8 @@ private slots:
         });
         w.findChild<QAction*>("ExportFigure")->trigger();
         QVERIFY2(!framed.isNull(), "the export dialog did not open");
-        screen.save(outDir() + "/export-frame-screen.png");
-        framed.save(outDir() + "/export-frame-view.png");
+        screen.save(test::outputDir() + "/export-frame-screen.png");
+        framed.save(test::outputDir() + "/export-frame-view.png");
         QCOMPARE(shown, QSize(3000, 2000));
         QCOMPARE(afterEdit, QSize(3000, 1000));
         QVERIFY(v->exportFrame().isEmpty());
@@ -186,12 +153,12 @@ private slots:
     // Export figure through the dialog: no undo step, not marked modified, and the view keeps
     // its full frame while the figure renders (sampled at each progress report of the export).
     void exportAddsNoUndoStepAndKeepsTheFrame() {
-        MainWindow w(startOptions(QSize(1100, 800)));
-        waitReady(w);
+        MainWindow w(test::startOptions(48, QSize(1100, 800)));
+        test::waitReady(w);
         const int steps = w.model()->undoStack()->count();
         QVERIFY(w.model()->undoStack()->isClean());
         const halo::Scene before = w.model()->scene();
-        const QString path = outDir() + "/export-no-undo.png";
+        const QString path = test::outputDir() + "/export-no-undo.png";
         QFile::remove(path);
         int samples = 0, dropped = 0;
         RenderService* rs = w.view()->service();
@@ -200,7 +167,7 @@ private slots:
             ++samples;
             dropped += !w.view()->refined();
         });
-        whenModal<ExportDialog>([&](ExportDialog* d) {
+        test::whenModal<ExportDialog>([&](ExportDialog* d) {
             d->findChild<QLineEdit*>()->setText(path);
             d->findChild<QSpinBox*>("ExportWidth")->setValue(1200);
             d->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
@@ -228,8 +195,8 @@ private slots:
     }
     void closeDuringExportAsks() {
         QFETCH(bool, cancel);
-        MainWindow w(startOptions(QSize(1100, 800)));
-        waitReady(w);
+        MainWindow w(test::startOptions(48, QSize(1100, 800)));
+        test::waitReady(w);
         bool asked = false, modalDuringExport = false, closing = false;
         connect(w.view()->service(), &RenderService::progress, this, [&](quint64, FrameKind kind, double) {
             // Once the progress dialog shows (after half a second): the window is not blocked.
@@ -237,7 +204,7 @@ private slots:
             if (kind != FrameKind::Export || closing || !progress || !progress->isVisible()) return;
             closing = true;
             modalDuringExport = QApplication::activeModalWidget() != nullptr;
-            whenModal<QMessageBox>([&](QMessageBox* box) {
+            test::whenModal<QMessageBox>([&](QMessageBox* box) {
                 asked = box->objectName() == "CloseDuringExport";
                 for (QAbstractButton* b : box->buttons())
                     if (b->text() == QString(cancel ? "Cancel export and close" : "Keep exporting")) b->click();
@@ -246,7 +213,7 @@ private slots:
         });
         ExportOptions ex;
         ex.width = ex.height = 2048;
-        ex.path = outDir() + "/export-close.png";
+        ex.path = test::outputDir() + "/export-close.png";
         QFile::remove(ex.path);
         QString err;
         const bool ok = w.exportFigure(ex, &err);
@@ -269,8 +236,8 @@ private slots:
     // Ctrl+Shift+Z redoes, Ctrl+Y too; Ctrl+Shift+S is Save as (a file dialog, not a silent
     // save to the scene's file).
     void keysRedoAndSaveAs() {
-        MainWindow w(startOptions(QSize(1100, 800)));
-        waitReady(w);
+        MainWindow w(test::startOptions(48, QSize(1100, 800)));
+        test::waitReady(w);
         w.activateWindow();
         QVERIFY(QTest::qWaitForWindowActive(&w));
         const halo::Scene before = w.model()->scene();
@@ -296,12 +263,12 @@ private slots:
             }
         QVERIFY(owner.contains("Ctrl+Shift+Z") && owner.contains("Ctrl+Shift+S"));
 
-        const QString first = outDir() + "/keys-first.json", second = outDir() + "/keys-save-as.json";
+        const QString first = test::outputDir() + "/keys-first.json", second = test::outputDir() + "/keys-save-as.json";
         QFile::remove(second);
         QVERIFY(w.saveSceneTo(first));
         w.model()->edit("Background", [](halo::Scene& s) { s.render.background = {0.5, 0.3, 0.4, 1}; });
         bool dialog = false;
-        whenModal<QFileDialog>([&](QFileDialog* d) {
+        test::whenModal<QFileDialog>([&](QFileDialog* d) {
             dialog = true;
             d->selectFile(second);
             QMetaObject::invokeMethod(d, "accept");
@@ -318,7 +285,7 @@ private slots:
     // paper size; the options carry the dpi for halo::ImageWriteOptions.
     void dialogPrintSize() {
         ExportOptions o;
-        o.path = outDir() + "/print.png";
+        o.path = test::outputDir() + "/print.png";
         o.width = 800;
         o.height = 600;
         ExportDialog d(o, 800.0 / 600.0);

@@ -27,21 +27,17 @@
 #include "halo/SceneIO.h"
 #include "halo/VolumeIO.h"
 
+#include "StudioTestUtil.h"
+
 using namespace studio;
 
 namespace {
-
-QString outDir() {
-    const QString d = QStringLiteral(HALO_TEST_OUTPUT) + "/studio";
-    QDir().mkpath(d);
-    return d;
-}
 
 /// The CT head at every second voxel (128 x 128 x 57), as an attached raw NRRD with only spacings.
 QString writeHalfHead(const std::string& head) {
     const halo::Volume ct = halo::loadVolume(head);
     const glm::ivec3 d = (ct.dims() + 1) / 2;
-    const QString path = outDir() + "/cthead-half-spacings.nrrd";
+    const QString path = test::outputDir() + "/cthead-half-spacings.nrrd";
     std::ofstream f(path.toStdString(), std::ios::binary);
     f << "NRRD0004\ntype: short\ndimension: 3\nsizes: " << d.x << " " << d.y << " " << d.z
       << "\nspacings: 2 2 4\nendian: little\nencoding: raw\n\n";
@@ -106,7 +102,7 @@ private slots:
         OrientationDialog* dlg = w.findChild<OrientationDialog*>();
         QVERIFY(dlg && dlg->isVisible());
         QTRY_VERIFY_WITH_TIMEOUT(dlg->thumbnailsDone() == 6, 180000);
-        dlg->grab().save(outDir() + "/orientation-dialog-before.png");
+        dlg->grab().save(test::outputDir() + "/orientation-dialog-before.png");
         QCOMPARE(dlg->step(), 0);
 
         // Inconsistent: the face's view and its opposite. Refused, with a message.
@@ -137,7 +133,7 @@ private slots:
         dlg = w.openOrientationDialog();
         QVERIFY(dlg);
         QTRY_VERIFY_WITH_TIMEOUT(dlg->thumbnailsDone() == 6, 180000);
-        dlg->grab().save(outDir() + "/orientation-dialog-after.png");
+        dlg->grab().save(test::outputDir() + "/orientation-dialog-after.png");
         dlg->pick(halo::StandardView::Anterior);
         dlg->pick(halo::StandardView::Superior);
         QCOMPARE(QString::fromStdString(dlg->code().value_or("")), QString("LPI"));
@@ -152,19 +148,11 @@ private slots:
         QCOMPARE(QString::fromStdString(w.model()->scene().volume.orientation), QString("LPI"));
         QVERIFY(!w.orientationNotice()->isVisible());
         QTest::qWait(2000);  // a frame of the scene as it is now, for the picture
-        w.grab().save(outDir() + "/orientation-window-after.png");
+        w.grab().save(test::outputDir() + "/orientation-window-after.png");
         w.model()->undoStack()->setClean();
     }
 };
 
-int main(int argc, char** argv) {
-    QSurfaceFormat fmt;
-    fmt.setVersion(4, 5);
-    fmt.setProfile(QSurfaceFormat::CoreProfile);
-    QSurfaceFormat::setDefaultFormat(fmt);
-    QApplication app(argc, argv);
-    TestOrientationStudio t;
-    return QTest::qExec(&t, argc, argv);
-}
+HALO_STUDIO_GL_TEST_MAIN(TestOrientationStudio)
 
 #include "test_orientation_studio.moc"

@@ -1,0 +1,68 @@
+#pragma once
+// What the studio's window tests (under Xvfb, with a real GL view) share: where they write their
+// pictures, the options of a window that restores nothing, waiting for its first full frame,
+// answering a modal dialog, and a main() that asks for the GL 4.5 core format the view needs.
+#include <QApplication>
+#include <QDir>
+#include <QSize>
+#include <QString>
+#include <QSurfaceFormat>
+#include <QTest>
+#include <QTimer>
+
+#include <functional>
+
+#include "MainWindow.h"
+
+namespace studio::test {
+
+/// HALO_TEST_OUTPUT/studio, made when missing.
+inline QString outputDir() {
+    const QString d = QStringLiteral(HALO_TEST_OUTPUT) + "/studio";
+    QDir().mkpath(d);
+    return d;
+}
+
+/// A window on the demo phantom of demoSize^3 that restores no layout and offers nothing.
+inline StartOptions startOptions(int demoSize, QSize window, bool quietErrors = true) {
+    StartOptions o;
+    o.demoSize = demoSize;
+    o.windowSize = window;
+    o.restoreLayout = false;
+    o.offerRestore = false;
+    o.quietErrors = quietErrors;
+    return o;
+}
+
+/// Calls `act` with the first modal widget of type T once one is up (polling, as a modal dialog's
+/// exec() runs its own loop); gives up after 30 s.
+template <class T>
+void whenModal(std::function<void(T*)> act, int triesLeft = 1500) {
+    QTimer::singleShot(20, qApp, [act, triesLeft] {
+        if (T* w = qobject_cast<T*>(QApplication::activeModalWidget())) act(w);
+        else if (triesLeft > 0) whenModal<T>(act, triesLeft - 1);
+    });
+}
+
+/// Shows the window and waits for its volume, its GL view and its first full frame.
+inline void waitReady(MainWindow& w) {
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QTRY_VERIFY_WITH_TIMEOUT(w.model()->volume() != nullptr, 30000);
+    QTRY_VERIFY_WITH_TIMEOUT(w.view()->ready(), 30000);
+    QTRY_VERIFY_WITH_TIMEOUT(w.view()->refined(), 120000);
+}
+
+} // namespace studio::test
+
+/// main() of a window test: the GL 4.5 core format before the application, then the test class.
+#define HALO_STUDIO_GL_TEST_MAIN(TestClass)                  \
+    int main(int argc, char** argv) {                        \
+        QSurfaceFormat fmt;                                  \
+        fmt.setVersion(4, 5);                                \
+        fmt.setProfile(QSurfaceFormat::CoreProfile);         \
+        QSurfaceFormat::setDefaultFormat(fmt);               \
+        QApplication app(argc, argv);                        \
+        TestClass t;                                         \
+        return QTest::qExec(&t, argc, argv);                 \
+    }
