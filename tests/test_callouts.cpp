@@ -139,7 +139,11 @@ TEST(CalloutLayout, CrowdedColumnsSetNamesSmaller) {
 TEST(CalloutLayout, WhatDoesNotFitIsReported) {
     AnnotationLayout L = syntheticLayout(300, 120, {0, 0}, {300, 120}, 12);
     std::vector<CalloutTarget> t;
-    for (int i = 0; i < 20; ++i) t.push_back({"L" + std::to_string(i), {100.0 + (i % 2) * 100.0 + i, 50.0 + i}});
+    for (int i = 0; i < 20; ++i) {
+        std::string name = std::to_string(i);
+        name.insert(0, 1, 'L');  // not "L" + ...: GCC 12 warns of a memcpy overlap there (-Wrestrict, a false positive)
+        t.push_back({name, {100.0 + (i % 2) * 100.0 + i, 50.0 + i}});
+    }
     layoutCalloutTargets(L, t);
     EXPECT_LT(L.callouts.size(), t.size());
     EXPECT_GT(L.callouts.size(), 4u);

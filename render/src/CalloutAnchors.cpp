@@ -47,15 +47,8 @@ public:
 
     std::optional<LabelHit> cast(double x, double y) const {
         if (x < 0 || y < 0 || x >= width_ || y >= height_) return std::nullopt;
-        const double nx = x / width_ * 2.0 - 1.0, ny = y / height_ * 2.0 - 1.0;
         glm::dvec3 o, d;
-        if (fs_.perspective) {
-            o = glm::dvec3(0);
-            d = glm::normalize(glm::dvec3(nx * fs_.tanHalfFovY * fs_.aspect, ny * fs_.tanHalfFovY, -1.0));
-        } else {
-            o = glm::dvec3(nx * fs_.orthoHalfHeight * fs_.aspect, ny * fs_.orthoHalfHeight, 0.0);
-            d = glm::dvec3(0, 0, -1);
-        }
+        fs_.rayAt(x, y, o, d);
         int k0 = 0, k1 = -1;
         if (!fs_.sliceRange(o, d, k0, k1)) return std::nullopt;
         const Ray r{o, d, glm::dvec3(fs_.eyeToTex * glm::dvec4(o, 1)), glm::dmat3(fs_.eyeToTex) * d, -d.z, -o.z, k0, k1};

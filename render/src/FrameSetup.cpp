@@ -87,8 +87,12 @@ FrameSetup makeFrameSetup(const Scene& scene, const Volume& volume, int width, i
 }
 
 void FrameSetup::ray(int x, int y, glm::dvec3& origin, glm::dvec3& dir) const {
-    const double nx = (x + offsetX + 0.5) / fullWidth * 2.0 - 1.0;
-    const double ny = (y + offsetY + 0.5) / fullHeight * 2.0 - 1.0;
+    rayAt(x + offsetX + 0.5, y + offsetY + 0.5, origin, dir);
+}
+
+void FrameSetup::rayAt(double px, double py, glm::dvec3& origin, glm::dvec3& dir) const {
+    const double nx = px / fullWidth * 2.0 - 1.0;
+    const double ny = py / fullHeight * 2.0 - 1.0;
     if (perspective) {
         origin = glm::dvec3(0);
         dir = glm::normalize(glm::dvec3(nx * tanHalfFovY * aspect, ny * tanHalfFovY, -1.0));

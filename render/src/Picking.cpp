@@ -31,16 +31,8 @@ std::optional<glm::dvec3> pickFirstHit(const Volume& volume, const Scene& scene,
                                        int width, int height, double opacityThreshold) {
     if (width < 1 || height < 1 || x < 0 || y < 0 || x >= width || y >= height) return std::nullopt;
     const FrameSetup fs = makeFrameSetup(scene, volume, width, height);
-    // The ray through the exact (sub-pixel) position.
-    const double nx = x / width * 2.0 - 1.0, ny = y / height * 2.0 - 1.0;
     glm::dvec3 o, d;
-    if (fs.perspective) {
-        o = glm::dvec3(0);
-        d = glm::normalize(glm::dvec3(nx * fs.tanHalfFovY * fs.aspect, ny * fs.tanHalfFovY, -1.0));
-    } else {
-        o = glm::dvec3(nx * fs.orthoHalfHeight * fs.aspect, ny * fs.orthoHalfHeight, 0.0);
-        d = glm::dvec3(0, 0, -1);
-    }
+    fs.rayAt(x, y, o, d);  // the ray through the exact (sub-pixel) position
     int k0 = 0, k1 = -1;
     if (!fs.sliceRange(o, d, k0, k1)) return std::nullopt;
     const glm::dvec3 ot = glm::dvec3(fs.eyeToTex * glm::dvec4(o, 1)), dt = glm::dmat3(fs.eyeToTex) * d;

@@ -59,6 +59,9 @@ struct FrameSetup {
 
     /// Eye-space origin and unit direction of the ray through the centre of pixel (x, y).
     void ray(int x, int y, glm::dvec3& origin, glm::dvec3& dir) const;
+    /// The same through a position (px, py) of the whole frame, 0..fullWidth x 0..fullHeight
+    /// (bottom-up; a pixel's centre at +0.5): for picking at a sub-pixel position.
+    void rayAt(double px, double py, glm::dvec3& origin, glm::dvec3& dir) const;
     /// Slice index range [kFirst, kLast] of the planes the ray meets inside the box; false if none.
     bool sliceRange(const glm::dvec3& origin, const glm::dvec3& dir, int& kFirst, int& kLast) const;
     /// The ray's parameter interval [t0, t1] (origin + t dir) inside the box and the clip planes;
