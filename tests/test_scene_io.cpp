@@ -429,3 +429,29 @@ TEST(SceneIO, RelativePathsAndAnnotationsSurviveASaveInAnotherFolder) {
     EXPECT_TRUE(r.annotations == s.annotations);
     fs::remove_all(work);
 }
+
+// Applying a template is complete: every pair of built-in templates, A then B, gives exactly the
+// scene B gives on its own (Cartoon's shading off, an atlas template's label styles, do not stay).
+TEST(SceneIO, TemplatesAppliedInAnyOrderLeaveNothingBehind) {
+    const std::vector<std::string> names = halo::builtinPresetNames();
+    ASSERT_GE(names.size(), 2u);
+    halo::Scene base;
+    base.labels.path = "atlas.nii.gz";  // a scene with a label map, where the atlas templates apply
+    int pairs = 0;
+    for (const auto& a : names)
+        for (const auto& b : names) {
+            halo::Scene ab = base, onlyB = base;
+            halo::applyPreset(ab, halo::builtinPreset(a));
+            halo::applyPreset(ab, halo::builtinPreset(b));
+            halo::applyPreset(onlyB, halo::builtinPreset(b));
+            EXPECT_TRUE(ab == onlyB) << a << " then " << b;
+            ++pairs;
+        }
+    EXPECT_EQ(pairs, int(names.size() * names.size()));
+    // The pairs can tell: Cartoon turns shading off and the next template turns it on again.
+    halo::Scene s = base;
+    halo::applyPreset(s, halo::builtinPreset("cartoon"));
+    EXPECT_FALSE(s.render.shading);
+    halo::applyPreset(s, halo::builtinPreset("dark-depth-halo"));
+    EXPECT_TRUE(s.render.shading);
+}

@@ -283,7 +283,6 @@ bool MainWindow::applyTemplate(const QString& nameOrFile) {
     }
     model_->edit(tr("Template: %1").arg(QString::fromStdString(p.name)), [&](halo::Scene& s) {
         halo::applyPreset(s, p);
-        if (p.hasShading) s.render.shading = p.shading;
     });
     model_->setCurrentHalo(model_->scene().halos.empty() ? -1 : 0);
     return true;

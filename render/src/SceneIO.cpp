@@ -520,13 +520,15 @@ std::string presetToJson(const HaloPreset& p) {
 void writePresetFile(const std::string& path, const HaloPreset& p) { writeFileAtomic(path, presetToJson(p)); }
 
 void applyPreset(Scene& s, const HaloPreset& p) {
+    // Everything a template's look depends on is set, to the template's or to the default: a
+    // template applied after another (Cartoon turns shading off, an atlas template fades labels)
+    // looks as it does on a fresh scene.
     s.halos = p.halos;
     s.haloSettings = p.settings;
-    if (p.hasShading) s.render.shading = p.shading;
-    if (p.hasLabelStyles) {
-        s.labels.tint = p.labelStyles.tint;
-        s.labels.styles = p.labelStyles.styles;
-    }
+    s.render.shading = p.hasShading ? p.shading : RenderSettings{}.shading;
+    const LabelSettings none;
+    s.labels.tint = p.hasLabelStyles ? p.labelStyles.tint : none.tint;
+    s.labels.styles = p.hasLabelStyles ? p.labelStyles.styles : none.styles;
 }
 
 namespace {

@@ -83,8 +83,9 @@ HaloPreset presetFromJson(const std::string& text, const std::string& origin,
 HaloPreset readPresetFile(const std::string& path, ReadReport* report = nullptr);
 std::string presetToJson(const HaloPreset& p);
 void writePresetFile(const std::string& path, const HaloPreset& p);
-/// Replaces the scene's halos and halo settings with the preset's (and its label styles and
-/// tint when it has them).
+/// Replaces the scene's halos and halo settings with the preset's, and the shading and the label
+/// styles and tint with the preset's or, when it has none, the defaults (shading on, no label
+/// styles): applying A then B gives what B gives on its own.
 void applyPreset(Scene& s, const HaloPreset& p);
 
 /// Built-in templates (resources/presets), by name.
