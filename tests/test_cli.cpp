@@ -5,6 +5,7 @@
 #include "CliRun.h"
 #include "halo/Image.h"
 #include "halo/SceneIO.h"
+#include "halo/SceneSetup.h"
 #include "halo/VolumeIO.h"
 
 #include <OpenImageIO/imageio.h>
@@ -72,6 +73,10 @@ INSTANTIATE_TEST_SUITE_P(BadInput, Cli, ::testing::Values(
     Case{"hugeHeightInches", "--height-in 300" + out, 2, "--height-in: inches"},
     Case{"widthTwice", "--width-mm 85 --width-in 3" + out, 2, "--width-in: the width is already given"},
     Case{"tooManyPixels", "--width-mm 5000 --dpi 10000" + out, 3, "at most 65535 a side"},
+    Case{"downsampleZero", "--downsample 0" + out, 2, "--downsample: downsampling factor, 1 to 16 (got '0')"},
+    Case{"downsampleHuge", "--downsample 17" + out, 2, "--downsample: downsampling factor, 1 to 16 (got '17')"},
+    Case{"downsampleWord", "--downsample two" + out, 2, "--downsample: downsampling factor"},
+    Case{"downsampleDemo", "--downsample 2" + out, 3, "--downsample: the built-in demo is generated at its size"},
     Case{"cmykPng", "--cmyk /usr/share/color/icc/ghostscript/default_cmyk.icc" + out, 2, "--cmyk: the CMYK figure is a TIFF"},
     Case{"cmykLayers", "--cmyk x.icc --layers --out x.tif", 2, "--cmyk: layers stay RGB"},
     Case{"cmykMissing", "--cmyk /nonexistent/press.icc --size 16x16 --quiet --out " + (tmp() / "c.tif").string(), 3,
@@ -227,6 +232,29 @@ TEST(Cli, DicomSeries) {
             " --save-scene " + scene);
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(halo::readSceneFile(scene).volume.series.rfind("1.3.12.2.1107.5.2.43", 0), 0u);
+}
+
+// --downsample 2: the volume renders at half its dims per axis (rounded up), the saved scene says
+// 2, and the scene reloads to the same half-size volume; --volume on a scene resets it to 1.
+TEST(Cli, DownsampleIsRecorded) {
+    const std::string tooth = std::string(HALO_SHARED_DATA) + "/tooth_ct/tooth_103x94x161_uint8.raw";
+    if (!fs::exists(tooth)) GTEST_SKIP() << "no " << tooth << " (../shared/data absent)";
+    const std::string scene = (tmp() / "down.json").string(), png = (tmp() / "down.png").string();
+    Result r = run("--volume " + tooth + " --downsample 2 --size 48x48 --out " + png + " --save-scene " + scene);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("downsampled by 2"), std::string::npos) << r.err;
+    EXPECT_TRUE(fs::exists(png));
+    const halo::Scene saved = halo::readSceneFile(scene);
+    EXPECT_EQ(saved.volume.downsample, 2);
+    const halo::Volume full = halo::loadVolume(tooth);
+    const auto reloaded = halo::loadSceneVolume(saved.volume);
+    EXPECT_EQ(reloaded->dims(), (full.dims() + glm::ivec3(1)) / 2);  // 103x94x161 -> 52x47x81
+    EXPECT_NEAR(reloaded->spacing().x, 2 * full.spacing().x, 1e-12);
+    const std::string again = (tmp() / "again.json").string();
+    r = run("--scene " + scene + " --volume " + tooth + " --no-halos --size 16x16 --quiet --out " + png +
+            " --save-scene " + again);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(halo::readSceneFile(again).volume.downsample, 1);
 }
 
 // --turntable: to an MP4 or a frame pattern; anything else for --out is a usage error, as are

@@ -138,6 +138,34 @@ TEST(SceneIO, ColourVolumeSettingsRoundTrip) {
     EXPECT_TRUE(v7.render.volumeColors);
 }
 
+// Version 14 added volume.downsample (a file's volume loaded downsampled): an older file, or one
+// without the key, reads 1; it round-trips; out of 1..16 is an error naming the field.
+TEST(SceneIO, VolumeDownsample) {
+    auto read = [](int version, const std::string& extra) {
+        return sceneFromJson(R"({"format": "halo-studio-scene", "version": )" + std::to_string(version) +
+                                 R"(, "volume": {"path": "head.nrrd")" + extra + "}}",
+                             "d.json")
+            .volume.downsample;
+    };
+    EXPECT_EQ(read(13, ""), 1);
+    EXPECT_EQ(read(14, ""), 1);
+    EXPECT_EQ(read(14, R"(, "downsample": 3)"), 3);
+    Scene s;
+    s.volume.builtin.clear();
+    s.volume.path = "/data/head.nrrd";
+    s.volume.downsample = 2;
+    EXPECT_NE(sceneToJson(s).find("\"downsample\": 2"), std::string::npos) << sceneToJson(s);
+    EXPECT_EQ(sceneFromJson(sceneToJson(s), "w.json").volume.downsample, 2);
+    for (const char* bad : {R"(, "downsample": 0)", R"(, "downsample": 17)", R"(, "downsample": 1.5)"}) {
+        try {
+            read(14, bad);
+            ADD_FAILURE() << bad << " accepted";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("$.volume.downsample"), std::string::npos) << e.what();
+        }
+    }
+}
+
 // Version 9 added render.seedCrossings (on); an older file's seedSubsteps of 3, the default
 // then, reads as 1 (the crossings find what the extra samples were for); other counts stay.
 TEST(SceneIO, SeedCrossingsAndTheOldSubstepDefault) {

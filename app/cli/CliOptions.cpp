@@ -53,6 +53,8 @@ Options:
   --view NAME       anterior, posterior, left, right, superior or inferior
   --orient CODE     where the volume's index axes i, j, k point, when the file says nothing or
                     the wrong thing: three letters of L/R, P/A, S/I (e.g. LPI: slices head to toe)
+  --downsample N    load the volume downsampled by N per axis (1 to 16; box filter), for speed
+                    or a small GPU; the scene records it (volume.downsample)
   --color-scalar C  colour volumes: opacity and halo seeds from luminance (default), red,
                     green or blue
   --no-volume-colors  colour volumes: colour them by the transfer function, not their own colours
@@ -351,6 +353,8 @@ Args parseArgs(int argc, char** argv) {
             a.surfaceSubsamples = intValue(f, value(i, "--surface-subsamples"), 1, halo::kMaxSurfaceSubsamples, "sub-samples");
         else if (f == "--seed-substeps")
             a.seedSubsteps = intValue(f, value(i, "--seed-substeps"), 1, halo::kMaxSeedSubsteps, "seed samples per slice");
+        else if (f == "--downsample")
+            a.downsample = intValue(f, value(i, "--downsample"), 1, halo::kMaxSceneDownsample, "downsampling factor");
         else if (f == "--tile") a.tile = intValue(f, value(i, "--tile"), 64, 16384, "pixels");
         else if (f == "--reference-size") a.referenceSize = intValue(f, value(i, "--reference-size"), 0, 16384, "pixels");
         else if (f.rfind("--label", 0) == 0) parseLabelOption(a, f, value(i, f.c_str()));
@@ -426,6 +430,12 @@ void applyOverrides(const Args& a, halo::Scene& scene, halo::ReadReport& report)
     if (!a.view.empty()) { report.standardView = a.view; report.hasRotation = false; }
     if (!a.orient.empty()) scene.volume.orientation = a.orient;
     if (a.colorScalar) scene.volume.colorScalar = *a.colorScalar;
+    if (a.downsample) {
+        if (scene.volume.path.empty())
+            throw halo::InputError("--downsample: the built-in demo is generated at its size (the scene's volume.size); "
+                                   "--downsample applies to a volume file");
+        scene.volume.downsample = *a.downsample;
+    }
     if (a.noVolumeColors) scene.render.volumeColors = false;
     if (a.noSeedCrossings) scene.render.seedCrossings = false;
     if (a.seedSubsteps > 0) scene.render.seedSubsteps = a.seedSubsteps;

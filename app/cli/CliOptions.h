@@ -32,6 +32,7 @@ struct Args {
     std::optional<halo::ColorScalar> colorScalar;
     bool noVolumeColors = false, noSeedCrossings = false;
     int seedSubsteps = 0;  // 0: the scene's
+    std::optional<int> downsample;  // --downsample N (1 to 16): the scene's volume.downsample
     int surfaceSubsamples = 0;  // 0: the scene's
     std::optional<int> slicesPerGeneration, referenceSize;
     int tile = halo::kDefaultMaxTile;

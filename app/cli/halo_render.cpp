@@ -130,8 +130,10 @@ void addCallouts(halo::Scene& scene, const halo::Volume& v, const halo::LabelMap
 int printInfo(const Args& a) {
     try {
         if (!a.listSeries.empty()) {
-            const auto list = halo::listDicomSeries(a.listSeries);
+            std::vector<std::string> notes;
+            const auto list = halo::listDicomSeries(a.listSeries, &notes);
             std::cout << a.listSeries << ": " << list.size() << " series\n" << halo::formatDicomSeries(list);
+            for (const auto& n : notes) std::cout << "note: " << n << "\n";
         } else if (!a.labelInfo.empty()) {
             halo::LabelLoadOptions lo;
             lo.tables = a.labelTables;
@@ -318,6 +320,7 @@ int main(int argc, char** argv) {
             scene.volume.builtin.clear();
             scene.volume.path = a.volume;
             scene.volume.series.clear();  // the scene's pick was in its own data
+            scene.volume.downsample = 1;  // likewise its downsampling; --downsample sets one
             report.hasTransferFunction = false;
         }
         if (!a.series.empty()) {

@@ -83,6 +83,7 @@ Document loadVolumeDocument(const QString& path, const halo::Scene& style, const
     d.scene.volume.builtin.clear();
     d.scene.volume.path = QFileInfo(path).absoluteFilePath().toStdString();
     d.scene.volume.series = options.dicomSeries;  // the series picked, kept in the scene by UID
+    d.scene.volume.downsample = std::max(1, options.downsample);  // the downsampled load accepted, likewise
     d.scene.camera = halo::Camera{};
     d.scene.camera.projection = style.camera.projection;
     d.scene.labels.path.clear();  // another scan: the old label map does not lie on its grid

@@ -276,6 +276,7 @@ Scene sceneFromJson(const std::string& text, const std::string& origin, const st
                 if (s.volume.path.empty()) c.fail("$.volume.path", "empty");
                 s.volume.path = pathFromFile(s.volume.path, baseDir);
                 s.volume.series = v.string("series", "");  // version 5
+                s.volume.downsample = v.integer("downsample", 1, 1, kMaxSceneDownsample);  // version 14
             } else {
                 s.volume.builtin = v.string("builtin", "demo");
                 if (s.volume.builtin != "demo") c.fail("$.volume.builtin", "\"" + s.volume.builtin + "\" is not a built-in volume (only \"demo\")");
@@ -401,6 +402,7 @@ std::string sceneToJson(const Scene& s, const std::string& baseDir) {
     if (!s.volume.path.empty()) {
         j["volume"] = {{"path", pathForFile(s.volume.path, baseDir)}};
         if (!s.volume.series.empty()) j["volume"]["series"] = s.volume.series;
+        j["volume"]["downsample"] = s.volume.downsample;
     } else {
         j["volume"] = {{"builtin", s.volume.builtin.empty() ? "demo" : s.volume.builtin}, {"size", s.volume.demoSize}};
     }

@@ -16,6 +16,7 @@ std::shared_ptr<Volume> loadSceneVolume(const VolumeSource& src, const std::func
     opt.progress = progress;
     if (opt.dicomSeries.empty()) opt.dicomSeries = src.series;
     opt.colorScalar = src.colorScalar;
+    if (opt.downsample <= 1) opt.downsample = std::max(1, src.downsample);  // the caller's factor, else the scene's
     VolumeInfo info;
     auto v = std::make_shared<Volume>(loadVolume(src.path, opt, &info));
     if (notes)

@@ -18,6 +18,7 @@ add_executable(halo_io_tests
   test_dicom_seg.cpp
   test_thumbnail.cpp
   test_orientation_known.cpp
+  test_dicomdir.cpp
 )
 # dcmseg (with dcmfg, dcmiod) writes the DICOM SEG files of test_dicom_seg.cpp.
 target_link_libraries(halo_io_tests PRIVATE halo_core GTest::gtest GTest::gtest_main

@@ -15,6 +15,9 @@ namespace halo {
 
 class Volume;
 
+/// The largest downsampling factor a scene records (halo-render --downsample's range).
+constexpr int kMaxSceneDownsample = 16;
+
 /// Where the scene's volume comes from.
 struct VolumeSource {
     /// "demo" for the built-in phantom; otherwise empty and `path` names a file or folder.
@@ -31,6 +34,9 @@ struct VolumeSource {
     /// Colour volumes: what the scalar values (the transfer function's opacity, the halos'
     /// seeds) are made of; ignored for scalar volumes (scene version 8).
     ColorScalar colorScalar = ColorScalar::Luminance;
+    /// A file's volume loaded downsampled by this factor per axis (1 to kMaxSceneDownsample;
+    /// 1: full resolution), for speed or a small GPU (scene version 14; older files read 1).
+    int downsample = 1;
     bool operator==(const VolumeSource&) const = default;
 };
 

@@ -13,7 +13,8 @@
 namespace halo {
 
 /// Loads the volume a scene names (the demo, or a file through VolumeIO). Throws InputError.
-/// `options` chooses a DICOM series or a downsampled load; its progress is replaced by `progress`.
+/// `options` chooses a DICOM series or a downsampled load (a factor above 1 there replaces the
+/// scene's volume.downsample); its progress is replaced by `progress`.
 std::shared_ptr<Volume> loadSceneVolume(const VolumeSource& src,
                                         const std::function<bool(double)>& progress = {},
                                         std::string* notes = nullptr, const LoadOptions& options = {});

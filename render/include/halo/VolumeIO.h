@@ -87,6 +87,7 @@ struct DicomSeriesInfo {
     glm::ivec2 size{0, 0};     ///< columns x rows
     /// The files the reader stacks, in its order (by position along the slice normal, else by
     /// InstanceNumber); slices of another orientation or size (localizers) are not among them.
+    /// From a DICOMDIR: the files it lists, in InstanceNumber order (its records hold no positions).
     std::vector<std::string> files;
 };
 
@@ -107,9 +108,11 @@ VolumeInfo probeVolume(const std::string& path, const LoadOptions& options = {})
 Volume loadVolume(const std::string& path, const LoadOptions& options = {},
                   VolumeInfo* info = nullptr);
 
-/// The series in a DICOM folder (or in the folder of a DICOM file, or below a DICOMDIR, or in the
-/// sub-folders of a folder without DICOM files of its own), largest first.
-std::vector<DicomSeriesInfo> listDicomSeries(const std::string& path);
+/// The series in a DICOM folder tree (or in the folder of a DICOM file), largest first. A patient
+/// CD (a DICOMDIR, or a folder holding one) lists from the index's records, reading one header a
+/// series; files that are not images, or that it does not list, are left out and noted in
+/// `notes`. Throws InputError naming a DICOMDIR that lists no series.
+std::vector<DicomSeriesInfo> listDicomSeries(const std::string& path, std::vector<std::string>* notes = nullptr);
 /// The text `halo-render --list-series PATH` prints: two lines a series, numbered from 1 in
 /// listDicomSeries order (number, modality, slices, size, date, patient | study | number and
 /// description; then the UID and the folder).

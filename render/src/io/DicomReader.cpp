@@ -195,30 +195,6 @@ std::optional<Slice> readSliceHeader(const std::string& path, std::string* error
     return s;
 }
 
-std::vector<std::string> candidateFiles(const std::string& dir) {
-    std::vector<std::string> files;
-    std::error_code ec;
-    auto add = [&](const fs::directory_entry& e) {
-        if (files.size() >= 100000) return;
-        const std::string name = e.path().filename().string();
-        if (name.empty() || name[0] == '.' || name == "DICOMDIR") return;
-        std::error_code ec2;
-        if (!e.is_regular_file(ec2)) return;
-        if (hasDicomMagic(e.path().string())) files.push_back(e.path().string());
-    };
-    for (const auto& e : fs::directory_iterator(dir, fs::directory_options::skip_permission_denied, ec)) add(e);
-    if (files.empty() && !ec) {
-        // Some exports nest the slices in sub-folders.
-        fs::recursive_directory_iterator it(dir, fs::directory_options::skip_permission_denied, ec), end;
-        for (; !ec && it != end; it.increment(ec)) {
-            if (it.depth() > 4) { it.disable_recursion_pending(); continue; }
-            add(*it);
-        }
-    }
-    std::sort(files.begin(), files.end());
-    return files;
-}
-
 struct Plan {
     VolumeInfo info;
     std::vector<Slice> slices; // sorted
@@ -231,8 +207,8 @@ glm::dvec3 colDir(const Slice& s) { return {s.ori[3], s.ori[4], s.ori[5]}; }
 std::string fileName(const std::string& p) { return fs::path(p).filename().string(); }
 
 
-// A patient CD's index: the file named DICOMDIR (any case). Opening it opens the tree below its
-// folder, where the files it lists lie (their series are found by reading their headers).
+// A patient CD's index: the file named DICOMDIR (any case), read by DicomDir.cpp; one that is
+// not an index DCMTK can read opens the tree below its folder, scanned header by header.
 bool isDicomDir(const std::string& path) {
     std::error_code ec;
     return lower(fs::path(path).filename().string()) == "dicomdir" && fs::is_regular_file(path, ec);
@@ -257,7 +233,7 @@ std::map<std::string, std::vector<Slice>> scanSeries(const std::string& path, st
     const fs::path given = isDir ? fs::path() : fs::weakly_canonical(path, ec2);
     std::string firstError;
     int unreadable = 0;
-    for (const auto& f : candidateFiles(*folder)) {
+    for (const auto& f : dicomFilesBelow(*folder)) {
         std::string err;
         auto s = readSliceHeader(f, &err);
         if (!s) {
@@ -317,16 +293,13 @@ void leaveOutLocalizers(std::vector<Slice>& slices, VolumeInfo& info) {
     slices = std::move(kept);
 }
 
-Plan plan(const std::string& path, const LoadOptions& o) {
+// The slices of the series a folder scan picks: the requested one, the file's own, else the largest.
+std::vector<Slice> scannedSeries(const std::string& path, const LoadOptions& o, VolumeInfo& info, std::string& uid) {
     std::string own, folder, skipped;
     auto series = scanSeries(path, &own, &folder, &skipped);
     std::error_code ec;
     const bool fromFile = !fs::is_directory(path, ec) && !isDicomDir(path);
-    Plan p;
-    p.info.path = path;
-    p.info.format = "DICOM";
-    if (!skipped.empty()) p.info.notes.push_back(skipped);
-    std::string uid;
+    if (!skipped.empty()) info.notes.push_back(skipped);
     if (!o.dicomSeries.empty()) {
         if (!series.count(o.dicomSeries)) fail(path, "no series with SeriesInstanceUID " + o.dicomSeries);
         uid = o.dicomSeries;
@@ -343,10 +316,24 @@ Plan plan(const std::string& path, const LoadOptions& o) {
         const std::string how = !o.dicomSeries.empty() ? "took the requested one"
                                 : fromFile            ? "took the series of the file given"
                                                       : "took the largest";
-        p.info.notes.push_back("folder holds " + std::to_string(series.size()) + " series; " + how + " (" +
-                               std::to_string(slices.size()) + " slices" +
-                               (slices[0].description.empty() ? std::string() : ", '" + slices[0].description + "'") + ")");
+        info.notes.push_back("folder holds " + std::to_string(series.size()) + " series; " + how + " (" +
+                             std::to_string(slices.size()) + " slices" +
+                             (slices[0].description.empty() ? std::string() : ", '" + slices[0].description + "'") + ")");
     }
+    return slices;
+}
+
+Plan plan(const std::string& path, const LoadOptions& o) {
+    Plan p;
+    p.info.path = path;
+    p.info.format = "DICOM";
+    std::string uid;
+    // A patient CD opens from its index: only the chosen series' headers are read.
+    std::error_code ec;
+    const bool mayIndex = isDicomDir(path) || fs::is_directory(path, ec);
+    const auto index = mayIndex ? openDicomIndex(path, p.info.notes) : std::nullopt;
+    std::vector<Slice> slices = index ? indexedSeriesSlices(*index, o.dicomSeries, uid, p.info.notes)
+                                      : scannedSeries(path, o, p.info, uid);
     leaveOutLocalizers(slices, p.info);
     const std::string& label = path; // messages name what the user opened
     const Slice& a = slices.front();
@@ -529,7 +516,11 @@ bool looksLikeDicom(const std::string& path) { return hasDicomMagic(path); }
 
 VolumeInfo probeDicom(const std::string& path, const LoadOptions& o) { return plan(path, o).info; }
 
-std::vector<DicomSeriesInfo> listDicom(const std::string& path) {
+std::vector<DicomSeriesInfo> listDicom(const std::string& path, std::vector<std::string>* notes) {
+    std::vector<std::string> local;
+    std::error_code ec;
+    if (isDicomDir(path) || fs::is_directory(path, ec))
+        if (const auto index = openDicomIndex(path, notes ? *notes : local)) return listIndexedSeries(*index);
     std::string own, folder;
     auto series = scanSeries(path, &own, &folder);
     std::vector<DicomSeriesInfo> out;

@@ -69,4 +69,36 @@ void keepMainStack(std::vector<DicomSlice>& slices, VolumeInfo& info);
 /// the slice normal when every slice has one, else by InstanceNumber (DicomThumbnail.cpp).
 std::vector<std::string> stackedDicomFiles(std::vector<DicomSlice> slices);
 
+/// A series as a patient CD's index lists it: what its records say (patient, study, date,
+/// modality, number, description where the record has it) and its files, found on the disc, in
+/// InstanceNumber order. `info.size` and `info.slices` are left for the caller.
+struct IndexedSeries {
+    DicomSeriesInfo info;
+    std::vector<std::string> files;
+};
+struct DicomIndex {
+    std::string dicomdir;
+    std::vector<IndexedSeries> series;   ///< in the index's order
+    std::vector<std::string> notes;      ///< what was left out: missing files, records that are
+                                         ///< not images, files beside the index it does not list
+};
+/// The DICOM files (by their first bytes) in the tree below `dir`, sorted; DICOMDIRs left out.
+std::vector<std::string> dicomFilesBelow(const std::string& dir);
+/// The DICOMDIR that opening `path` reads: the path itself when it is a file named DICOMDIR (any
+/// case), a folder's own DICOMDIR, else empty.
+std::string dicomDirOf(const std::string& path);
+/// Reads a DICOMDIR's records (DicomDir.cpp). nullopt, with the reason in *why, when the file is
+/// not a DICOMDIR DCMTK can read; InputError naming it when it lists no series.
+std::optional<DicomIndex> readDicomIndex(const std::string& dicomdir, std::string* why);
+/// The index `path` opens (dicomDirOf), its notes added to `notes`; nullopt when there is none,
+/// or when it cannot be read as one (a note says so, and the caller scans the folder).
+std::optional<DicomIndex> openDicomIndex(const std::string& path, std::vector<std::string>& notes);
+/// The series of an index, largest first, as listDicomSeries gives them; one header read a series.
+std::vector<DicomSeriesInfo> listIndexedSeries(const DicomIndex& index);
+/// The headers of one series' files: the one with SeriesInstanceUID `want`, or the largest when
+/// `want` is empty (its UID in `uid`; the choice and skipped files noted). InputError naming the
+/// DICOMDIR when there is no such series or none of its files reads.
+std::vector<DicomSlice> indexedSeriesSlices(const DicomIndex& index, const std::string& want, std::string& uid,
+                                            std::vector<std::string>& notes);
+
 } // namespace halo::io

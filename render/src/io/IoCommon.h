@@ -202,7 +202,7 @@ bool looksLikeVoreenDat(const std::string& path);
 
 VolumeInfo probeDicom(const std::string& path, const LoadOptions& o);
 Volume loadDicom(const std::string& path, const LoadOptions& o, VolumeInfo& info);
-std::vector<DicomSeriesInfo> listDicom(const std::string& path);
+std::vector<DicomSeriesInfo> listDicom(const std::string& path, std::vector<std::string>* notes);
 /// True when the file starts like DICOM (preamble + "DICM", or a plausible first tag).
 bool looksLikeDicom(const std::string& path);
 

@@ -113,7 +113,9 @@ Volume loadVolume(const std::string& path, const LoadOptions& o, VolumeInfo* inf
     return v;
 }
 
-std::vector<DicomSeriesInfo> listDicomSeries(const std::string& path) { return io::listDicom(path); }
+std::vector<DicomSeriesInfo> listDicomSeries(const std::string& path, std::vector<std::string>* notes) {
+    return io::listDicom(path, notes);
+}
 
 std::string formatDicomSeries(const std::vector<DicomSeriesInfo>& list) {
     std::string out;
