@@ -299,8 +299,7 @@ Args parseArgs(int argc, char** argv) {
             glm::dmat3 m;
             if (!halo::parseOrientation(a.orient, m))
                 throw UsageError{"--orient: '" + a.orient + "' is not an orientation code (three letters, one of L/R, P/A, S/I each, e.g. LPI)"};
-        }
-        else if (f == "--color-scalar") {
+        } else if (f == "--color-scalar") {
             const std::string c = value(i, "--color-scalar");
             halo::ColorScalar cs;
             if (!halo::parseColorScalar(c, cs)) throw UsageError{"--color-scalar: '" + c + "' is not luminance, red, green or blue"};
@@ -336,8 +335,7 @@ Args parseArgs(int argc, char** argv) {
             if (end == v.c_str() || *end || !(ds >= 0.01 && ds <= 16))
                 throw UsageError{"--sample-distance: a number from 0.01 to 16 voxels (got '" + v + "')"};
             a.sampleDistance = ds;
-        }
-        else if (f == "--gradient-smoothing") {
+        } else if (f == "--gradient-smoothing") {
             const std::string v = value(i, "--gradient-smoothing");
             char* end = nullptr;
             const double mm = std::strtod(v.c_str(), &end);
@@ -383,8 +381,7 @@ Args parseArgs(int argc, char** argv) {
             const auto w = parseSweep(v, why);
             if (!w) throw UsageError{"--sweep: " + why};
             a.sweeps.push_back(*w);
-        }
-        else if (f == "--animation") {
+        } else if (f == "--animation") {
             a.animation = value(i, "--animation");
             if (!a.turntable) a.turntable = halo::Turntable{};
         }

@@ -1,6 +1,7 @@
 // The Open DICOM series browser on the offscreen platform: a row a series with a thumbnail of
 // its middle slice, made after the dialog shows; picking a row, cancelling, and closing while
-// thumbnails load (the work stops). Writes a picture of the dialog to test-output/studio.
+// thumbnails load (the work stops). Writes a picture of the dialog to test-output/studio. And
+// the open's other question: a downsampled load accepted is recorded in the scene.
 #include <QApplication>
 #include <QDialogButtonBox>
 #include <QDir>
@@ -16,7 +17,9 @@
 #include <cmath>
 #include <thread>
 
+#include "DocumentIO.h"
 #include "SeriesDialog.h"
+#include "halo/SceneSetup.h"
 #include "TestFiles.h"
 #include "halo/Error.h"
 #include "halo/VolumeIO.h"
@@ -224,6 +227,33 @@ private slots:
         const QString file = outDir() + "/series-dialog.png";
         QVERIFY(d.grab().save(file));
         qInfo() << "series dialog:" << file << d.size();
+    }
+
+    // The offer of a downsampled load (openDocument, with a GPU whose 3D textures stop at 100 per
+    // axis): accepted, the volume is the tooth at half its dims (rounded up), and the scene
+    // records the factor, so a saved scene reopens at the size the user accepted.
+    void downsampleOfferIsRecordedInTheScene() {
+        const std::string tooth = std::string(HALO_SHARED_DATA) + "/tooth_ct/tooth_103x94x161_uint8.raw";
+        if (!halo::test::fs::exists(tooth)) QSKIP("../shared/data absent: no tooth_ct");
+        GpuLimits gpu;
+        gpu.maxTextureSize = 100;
+        gpu.fits = [](const std::shared_ptr<const halo::Volume>& v) { return v->dims().z <= 100; };
+        OpenQuestions ask;
+        int offered = 0;
+        ask.acceptDownsample = [&](glm::ivec3, int factor) { return (offered = factor) > 0; };
+        const LoadRunner run = [](const QString&, const std::function<Document(const Progress&)>& load, Document& out) {
+            out = load([](double) { return true; });
+            return true;
+        };
+        Document d;
+        QString refusal;
+        QVERIFY(openDocument(QString::fromStdString(tooth), FileKind::Volume, halo::Scene{}, ask, gpu, run, d, &refusal));
+        QCOMPARE(offered, 2);
+        QCOMPARE(d.volume->dims(), glm::ivec3(52, 47, 81));
+        QCOMPARE(d.scene.volume.downsample, 2);
+        const halo::Scene back = halo::sceneFromJson(halo::sceneToJson(d.scene), "offer.json");
+        QCOMPARE(back.volume.downsample, 2);
+        QCOMPARE(halo::loadSceneVolume(back.volume)->dims(), glm::ivec3(52, 47, 81));
     }
 };
 
