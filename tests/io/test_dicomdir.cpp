@@ -52,6 +52,40 @@ void writeReport(const std::string& path) {
     ASSERT_TRUE(ff.saveFile(path.c_str(), EXS_LittleEndianExplicit).good()) << path;
 }
 
+// A Basic Text SR report of the MR's patient and study, complete enough for dcmmkdir to index it
+// (an SR DOCUMENT record in the series of its own).
+void writeIndexedReport(const std::string& path, const std::string& mrSlice) {
+    DcmFileFormat mr;
+    ASSERT_TRUE(mr.loadFile(mrSlice.c_str()).good());
+    OFString name, id, study;
+    mr.getDataset()->findAndGetOFString(DCM_PatientName, name);
+    mr.getDataset()->findAndGetOFString(DCM_PatientID, id);
+    mr.getDataset()->findAndGetOFString(DCM_StudyInstanceUID, study);
+    DcmFileFormat ff;
+    DcmDataset* d = ff.getDataset();
+    d->putAndInsertString(DCM_SOPClassUID, UID_BasicTextSRStorage);
+    d->putAndInsertString(DCM_SOPInstanceUID, "1.2.826.0.1.3680043.10.543.999.1");
+    d->putAndInsertString(DCM_Modality, "SR");
+    d->putAndInsertString(DCM_PatientName, name.c_str());
+    d->putAndInsertString(DCM_PatientID, id.c_str());
+    d->putAndInsertString(DCM_StudyInstanceUID, study.c_str());
+    d->putAndInsertString(DCM_SeriesInstanceUID, "1.2.826.0.1.3680043.10.543.999");
+    d->putAndInsertString(DCM_SeriesNumber, "99");
+    d->putAndInsertString(DCM_InstanceNumber, "1");
+    d->putAndInsertString(DCM_CompletionFlag, "COMPLETE");
+    d->putAndInsertString(DCM_VerificationFlag, "UNVERIFIED");
+    d->putAndInsertString(DCM_ContentDate, "20220407");
+    d->putAndInsertString(DCM_ContentTime, "120000");
+    d->putAndInsertString(DCM_ValueType, "CONTAINER");
+    d->putAndInsertString(DCM_ContinuityOfContent, "SEPARATE");
+    DcmItem* code = nullptr;
+    ASSERT_TRUE(d->findOrCreateSequenceItem(DCM_ConceptNameCodeSequence, code).good());
+    code->putAndInsertString(DCM_CodeValue, "11528-7");
+    code->putAndInsertString(DCM_CodingSchemeDesignator, "LN");
+    code->putAndInsertString(DCM_CodeMeaning, "Radiology Report");
+    ASSERT_TRUE(ff.saveFile(path.c_str(), EXS_LittleEndianExplicit).good()) << path;
+}
+
 bool hasNote(const std::vector<std::string>& notes, const std::string& part) {
     return std::any_of(notes.begin(), notes.end(), [&](const std::string& n) { return n.find(part) != std::string::npos; });
 }
@@ -59,8 +93,9 @@ bool hasNote(const std::vector<std::string>& notes, const std::string& part) {
 } // namespace
 
 // The shared MR series copied into PATIENT/STUDY/SERIES folders with a DICOMDIR by dcmmkdir, and
-// beside the DICOMDIR what CDs carry: a backup index, a report, a viewer's files. The DICOMDIR
-// (and the CD's folder) lists the one series with its 35 slices; damaging every file of the
+// beside the DICOMDIR what CDs carry: a backup index, a report, a viewer's files; and a report
+// the index lists (an SR DOCUMENT record). The DICOMDIR (and the CD's folder) lists the one image
+// series with its 35 slices and notes what it left out; damaging every file of the
 // series but the first leaves the listing as it was (it reads one header); the series loads from
 // the CD with the voxels of the shared folder, bit for bit (metric: bytes differing; bound 0).
 TEST(DicomDir, SharedMrCdListsFromItsIndex) {
@@ -78,6 +113,8 @@ TEST(DicomDir, SharedMrCdListsFromItsIndex) {
         std::snprintf(name, sizeof name, "/IM%05zu", k + 1);
         fs::copy_file(slices[k], series + name);
     }
+    fs::create_directories(root + "/PAT00001/STU00001/SER00002");
+    writeIndexedReport(root + "/PAT00001/STU00001/SER00002/SR00001", slices[0]);
     makeDicomdir(root);
     fs::copy_file(root + "/DICOMDIR", root + "/DICOMDIR.BAK");  // a DICOM file without pixel data
     writeReport(root + "/REPORT.DCM");
@@ -92,6 +129,7 @@ TEST(DicomDir, SharedMrCdListsFromItsIndex) {
         EXPECT_EQ(list[0].modality, "MR");
         EXPECT_EQ(list[0].files.size(), 35u);
         EXPECT_TRUE(hasNote(notes, "4 file(s) beside DICOMDIR that it does not list were not read")) << open;
+        EXPECT_TRUE(hasNote(notes, "records that are not images left out (1 SR DOCUMENT)")) << open;
         for (const auto& n : notes) std::printf("[note] %s\n", n.c_str());
     }
     const auto listed = listDicomSeries(root + "/DICOMDIR");
