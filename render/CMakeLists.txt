@@ -29,6 +29,8 @@ add_library(halo_core STATIC
   src/Animation.cpp
   src/AnimationIO.cpp
   src/FigureSheet.cpp
+  src/TransferFunctionIO.cpp
+  src/TransferFunctionRead.cpp
 )
 # Volume readers keep their source list in their own file.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/io/sources.cmake)

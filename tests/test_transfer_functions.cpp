@@ -1,0 +1,231 @@
+// Transfer functions from 3D Slicer and ParaView (TransferFunctionIO.h): Slicer's CT-Bone and
+// CT-Muscle read from a presets.xml this test writes in Slicer's format, sampled on a synthetic
+// HU volume against the curves' own linear interpolation; exact round trips through .vp.json
+// and ParaView JSON; malformed files of each format refused naming the field; renders.
+#include "TestUtil.h"
+
+#include "halo/Error.h"
+#include "halo/TransferFunctionIO.h"
+
+#include <filesystem>
+#include <fstream>
+
+namespace fs = std::filesystem;
+using namespace halo;
+
+namespace {
+
+// Slicer's CT-Bone and CT-Muscle as published in Slicer's
+// Modules/Loadable/VolumeRendering/Resources/presets.xml (read at Slicer's main branch): the
+// numbers are the presets' stated values, written here in the file's format by this test.
+const char* kPresetsXml = R"(<?xml version="1.0" encoding="UTF-8"?>
+<MRML version="Slicer4.4.0">
+  <VolumeProperty name="CT-Bone" interpolation="1" shade="1" ambient="0.1" diffuse="0.9" specular="0.2" specularPower="10"
+    scalarOpacity="8 -3024 0 -16.4458 0 641.385 0.715686 3071 0.705882"
+    gradientOpacity="4 0 1 255 1"
+    colorTransfer="16 -3024 0 0 0 -16.4458 0.729412 0.254902 0.301961 641.385 0.905882 0.815686 0.552941 3071 1 1 1"/>
+  <VolumeProperty name="CT-Muscle" interpolation="1" shade="1" ambient="0.1" diffuse="0.9" specular="0.2" specularPower="10"
+    scalarOpacity="10 -3024 0 -155.407 0 217.641 0.676471 419.736 0.833333 3071 0.803922"
+    gradientOpacity="4 0 1 255 1"
+    colorTransfer="20 -3024 0 0 0 -155.407 0.54902 0.25098 0.14902 217.641 0.882353 0.603922 0.290196 419.736 1 0.937033 0.954531 3071 0.827451 0.658824 1"/>
+</MRML>
+)";
+
+fs::path outDir() {
+    fs::path d = fs::path(HALO_TEST_OUTPUT) / "transfer-functions";
+    fs::create_directories(d);
+    return d;
+}
+
+fs::path writeFile(const std::string& name, const std::string& text) {
+    const fs::path p = outDir() / name;
+    std::ofstream(p, std::ios::binary) << text;
+    return p;
+}
+
+// A synthetic CT in HU (no HU CT is in the shared data: the UNC head holds 0..3272 with no
+// rescale): air -1000 around a soft-tissue sphere (40 HU) on the left and a bone sphere (700 HU)
+// on the right.
+Volume huPhantom(int n = 48) {
+    Volume v({n, n, n}, VoxelType::Int16);
+    const glm::dvec3 soft(0.3 * n, 0.5 * n, 0.5 * n), bone(0.7 * n, 0.5 * n, 0.5 * n);
+    for (int k = 0; k < n; ++k)
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+                const glm::dvec3 c(i + 0.5, j + 0.5, k + 0.5);
+                double hu = -1000;
+                if (glm::length(c - soft) < 0.18 * n) hu = 40;
+                if (glm::length(c - bone) < 0.18 * n) hu = 700;
+                v.setValue(i, j, k, hu);
+            }
+    v.modality = "CT";
+    v.updateStatistics();
+    return v;
+}
+
+// The curve's own linear interpolation between two stated points, in HU.
+double lerpHu(double x, double x0, double y0, double x1, double y1) { return y0 + (y1 - y0) * (x - x0) / (x1 - x0); }
+
+} // namespace
+
+TEST(TransferFunctionIO, SlicerCtBoneOnHuVolume) {
+    const auto presets = readTransferFunctionFile(writeFile("presets.xml", kPresetsXml).string());
+    ASSERT_EQ(presets.size(), 2u);
+    const Volume v = huPhantom(16);
+    ASSERT_TRUE(holdsHounsfieldUnits(v));
+    Scene s;
+    std::vector<std::string> notes;
+    applyTransferFunction(pickTransferFunction(presets, "CT-Bone", "presets.xml"), v, s, &notes);
+    auto alphaAt = [&](double hu) { return s.transferFunction.evaluate(v.normalized(hu)).a; };
+    // Done when (issue 40): opacity 0 below -16 HU and above 0.7 at 641 HU.
+    for (double hu : {-1000.0, -500.0, -100.0, -16.5}) EXPECT_EQ(alphaAt(hu), 0.0) << hu << " HU";
+    EXPECT_GT(alphaAt(641.385), 0.7);
+    // Between the points, against the curve's stated points (metric: absolute opacity, 1e-9).
+    for (double hu : {0.0, 40.0, 300.0, 641.385})
+        EXPECT_NEAR(alphaAt(hu), lerpHu(hu, -16.4458, 0, 641.385, 0.715686), 1e-9) << hu << " HU";
+    EXPECT_NEAR(alphaAt(700), lerpHu(700, 641.385, 0.715686, 3071, 0.705882), 1e-9);  // cut at the range's end
+    const glm::dvec4 c = s.transferFunction.evaluate(v.normalized(641.385));
+    EXPECT_NEAR(c.r, 0.905882, 1e-9);
+    EXPECT_NEAR(c.g, 0.815686, 1e-9);
+    EXPECT_NEAR(c.b, 0.552941, 1e-9);
+    // The shading terms, and the points beyond the volume's range noted.
+    EXPECT_TRUE(s.render.shading);
+    EXPECT_EQ(s.render.lighting, (Lighting{0.1, 0.9, 0.2, 10}));
+    ASSERT_FALSE(notes.empty());
+    EXPECT_NE(notes[0].find("outside the volume's range"), std::string::npos) << notes[0];
+}
+
+TEST(TransferFunctionIO, SlicerCtMuscleOnHuVolume) {
+    const auto presets = readTransferFunctionFile(writeFile("presets.xml", kPresetsXml).string());
+    const Volume v = huPhantom(16);
+    Scene s;
+    applyTransferFunction(pickTransferFunction(presets, "CT-Muscle", "presets.xml"), v, s);
+    auto alphaAt = [&](double hu) { return s.transferFunction.evaluate(v.normalized(hu)).a; };
+    EXPECT_EQ(alphaAt(-160), 0.0);
+    EXPECT_NEAR(alphaAt(40), lerpHu(40, -155.407, 0, 217.641, 0.676471), 1e-9);
+    EXPECT_NEAR(alphaAt(300), lerpHu(300, 217.641, 0.676471, 419.736, 0.833333), 1e-9);
+    // Muscle shows at soft-tissue values where the bone preset is nearly clear.
+    EXPECT_GT(alphaAt(40), 0.3);
+}
+
+TEST(TransferFunctionIO, PickingNamesThePresets) {
+    const auto presets = readTransferFunctionFile(writeFile("presets.xml", kPresetsXml).string());
+    try {
+        pickTransferFunction(presets, "CT-AAA", "presets.xml");
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_STREQ(e.what(), "presets.xml: no preset 'CT-AAA' (it holds 'CT-Bone', 'CT-Muscle')");
+    }
+    EXPECT_THROW(pickTransferFunction(presets, "", "presets.xml"), InputError);
+}
+
+namespace {
+Scene sceneWithRamp() {
+    Scene s;
+    s.transferFunction = ColorRamp({{0.0, {0, 0, 0, 0}}, {0.3, {0.9, 0.6, 0.5, 0.0}}, {0.31, {0.95, 0.72, 0.62, 0.02}},
+                                    {0.6, {1.0 / 3.0, 0.15, 0.12, 0.14}}, {0.8, {1, 0.97, 0.9, 0.6}}, {1.0, {1, 1, 1, 0.9}}});
+    s.render.shading = false;
+    s.render.lighting = Lighting{0.21, 0.66, 0.37, 17.5};
+    return s;
+}
+
+void expectSameRamp(const ColorRamp& a, const ColorRamp& b) {
+    ASSERT_EQ(a.points().size(), b.points().size());
+    for (std::size_t i = 0; i < a.points().size(); ++i) {
+        EXPECT_NEAR(a.points()[i].pos, b.points()[i].pos, 1e-12) << i;
+        for (int c = 0; c < 4; ++c) EXPECT_EQ(a.points()[i].rgba[c], b.points()[i].rgba[c]) << i;
+    }
+}
+} // namespace
+
+// Exports re-import exactly: the preset in data units bit for bit; the ramp's positions within
+// 1e-12 (x = lo + pos*(hi - lo) and back), its colours and opacities bit for bit.
+TEST(TransferFunctionIO, VpJsonAndParaViewRoundTripsAreExact) {
+    const Scene s = sceneWithRamp();
+    const double lo = -1024, hi = 3071;
+    const auto p = presetFromScene(s, lo, hi, "figure look");
+    for (const char* name : {"look.vp.json", "look.json"}) {
+        const fs::path f = outDir() / name;
+        writeTransferFunctionFile(f.string(), p);
+        const auto back = readTransferFunctionFile(f.string());
+        ASSERT_EQ(back.size(), 1u) << name;
+        EXPECT_EQ(back[0].name, "figure look");
+        EXPECT_EQ(back[0].opacity, p.opacity) << name;
+        EXPECT_EQ(back[0].color, p.color) << name;
+        EXPECT_TRUE(back[0].notes.empty()) << name;
+        expectSameRamp(rampFromPreset(back[0], lo, hi), s.transferFunction);
+        if (std::string(name) == "look.vp.json") {
+            EXPECT_EQ(back[0].shade, std::optional<bool>(false));
+            EXPECT_EQ(back[0].lighting, s.render.lighting);
+        }
+    }
+}
+
+TEST(TransferFunctionIO, SlicerVpTextFile) {
+    const auto f = writeFile("bone.vp", "1\n1\n0.9\n0.1\n0.2\n10\n8 -3024 0 -16.4458 0 641.385 0.715686 3071 0.705882\n"
+                                        "4 0 1 255 0.5\n8 -3024 0 0 0 3071 1 1 1\n");
+    const auto p = readTransferFunctionFile(f.string());
+    ASSERT_EQ(p.size(), 1u);
+    EXPECT_EQ(p[0].name, "bone");
+    EXPECT_EQ(p[0].opacity.size(), 4u);
+    EXPECT_EQ(p[0].opacity[2], (DataOpacityPoint{641.385, 0.715686}));
+    EXPECT_EQ(p[0].color.size(), 2u);
+    EXPECT_EQ(p[0].lighting, (Lighting{0.1, 0.9, 0.2, 10}));  // the file's order: diffuse before ambient
+    ASSERT_EQ(p[0].notes.size(), 1u);  // gradient opacity 0.5 at 255 is left out
+    EXPECT_NE(p[0].notes[0].find("gradient opacity"), std::string::npos);
+}
+
+TEST(TransferFunctionIO, ParaViewMapWithoutOpacityAndItsNotes) {
+    const auto f = writeFile("cool.json", R"([{"Name":"Cool","ColorSpace":"Diverging","NanColor":[1,1,0],
+        "RGBPoints":[-1,0.23,0.299,0.754, 1,0.706,0.016,0.15]},{"Name":"Gray","RGBPoints":[0,0,0,0,255,1,1,1],"Points":[0,0,0.5,0,255,1,0.5,0]}])");
+    const auto p = readTransferFunctionFile(f.string());
+    ASSERT_EQ(p.size(), 2u);
+    EXPECT_EQ(p[0].name, "Cool");
+    EXPECT_EQ(p[0].opacity, (std::vector<DataOpacityPoint>{{-1, 0}, {1, 1}}));
+    EXPECT_EQ(p[0].notes.size(), 3u);  // no opacity, colour space, NaN colour
+    EXPECT_EQ(p[1].opacity, (std::vector<DataOpacityPoint>{{0, 0}, {255, 1}}));
+    EXPECT_TRUE(p[1].notes.empty());
+}
+
+namespace {
+std::string errorOf(const std::string& name, const std::string& text) {
+    try {
+        readTransferFunctionFile(writeFile(name, text).string());
+    } catch (const InputError& e) {
+        const std::string m = e.what();
+        return m.substr(m.find(name));  // from the file's name on
+    }
+    return "(no error)";
+}
+} // namespace
+
+// Malformed files of each format (wrong count, missing attribute, bad number), refused naming
+// the file, the preset and the field: compared as whole messages.
+TEST(TransferFunctionIO, MalformedFilesNameTheField) {
+    EXPECT_EQ(errorOf("presets.xml", R"(<MRML><VolumeProperty name="CT-Bone" scalarOpacity="8 -3024 0 -16 0 641 0.7 3071" colorTransfer="4 0 1 1 1"/></MRML>)"),
+              "presets.xml: VolumeProperty 'CT-Bone': scalarOpacity: 7 numbers after the count 8");
+    EXPECT_EQ(errorOf("presets.xml", R"(<MRML><VolumeProperty name="CT-Bone" scalarOpacity="2 0 0"/></MRML>)"),
+              "presets.xml: VolumeProperty 'CT-Bone': colorTransfer: missing (the attribute is required)");
+    EXPECT_EQ(errorOf("presets.xml", R"(<MRML><VolumeProperty name="CT-Bone" scalarOpacity="2 0 0" colorTransfer="4 0 1 x 1"/></MRML>)"),
+              "presets.xml: VolumeProperty 'CT-Bone': colorTransfer: 'x' is not a number");
+    EXPECT_EQ(errorOf("bad.vp", "1\n1\n0.9\n0.1\n0.2\n10\n6 0 0 1 1\n2 0 1\n4 0 1 1 1\n"),
+              "bad.vp: line 7 (scalarOpacity): 4 numbers after the count 6");
+    EXPECT_EQ(errorOf("bad.vp", "1\n1\n0.9\n0.1\n0.2\n10\n4 0 0 1 1\n2 0 1\n"),
+              "bad.vp: line 9 (colorTransfer): missing (a .vp file has 9 lines)");
+    EXPECT_EQ(errorOf("bad.vp", "1\n1\nzero\n0.1\n0.2\n10\n4 0 0 1 1\n2 0 1\n4 0 1 1 1\n"),
+              "bad.vp: line 3 (diffuse): 'zero' is not a number");
+    const std::string vp = R"({"@schema":"x","volumeProperties":[{"components":[{"scalarOpacity":{"points":[{"x":0,"y":0}]},
+        "rgbTransferFunction":{"points":[{"x":0,"color":COLOR}]}}]}]})";
+    auto withColor = [&](const std::string& c) { return std::string(vp).replace(vp.find("COLOR"), 5, c); };
+    EXPECT_EQ(errorOf("bad.vp.json", withColor("[1,1]")),
+              "bad.vp.json: volume property 'bad': volumeProperties[0].components[0].rgbTransferFunction.points[0].color: 2 numbers (expected r, g, b)");
+    EXPECT_EQ(errorOf("bad.vp.json", withColor("[1,\"1\",1]")),
+              "bad.vp.json: volume property 'bad': volumeProperties[0].components[0].rgbTransferFunction.points[0].color[1]: expected a number, found '1'");
+    EXPECT_EQ(errorOf("bad.vp.json", R"({"volumeProperties":[{"components":[{"scalarOpacity":{"points":[{"x":0}]}}]}]})"),
+              "bad.vp.json: volume property 'bad': volumeProperties[0].components[0].scalarOpacity.points[0].y: missing");
+    EXPECT_EQ(errorOf("bad.json", R"([{"Name":"Jet","RGBPoints":[0,0,0,1,1,1,0]}])"),
+              "bad.json: map 'Jet': RGBPoints: 7 numbers, not a positive multiple of 4 (x, r, g, b per point)");
+    EXPECT_EQ(errorOf("bad.json", R"([{"Name":"Jet","Points":[0,0,0.5,0]}])"), "bad.json: map 'Jet': RGBPoints: missing");
+    EXPECT_EQ(errorOf("bad.json", R"([{"Name":"Jet","RGBPoints":[0,0,0,1,1,1,null,0]}])"),
+              "bad.json: map 'Jet': RGBPoints[6]: expected a number, found null");
+}
