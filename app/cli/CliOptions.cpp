@@ -35,6 +35,10 @@ Options:
                     scene (resources/scenes/demo.json: the phantom with three halos)
   --volume FILE     volume to render (replaces the scene's); a file or a DICOM/TIFF folder
   --preset P        halo preset file, or the name of a built-in template (see --list-presets)
+  --tf-import FILE  transfer function from 3D Slicer (presets.xml, .vp, .vp.json) or ParaView
+                    (colour map .json), in the scan's units, with its shading terms; it stays
+                    over the scene's and a --preset's (docs/transfer-functions.md)
+  --tf-preset NAME  the preset to take from a --tf-import file that holds several
   --size WxH        output size in pixels (default: the scene's, 512x512)
   --out FILE        image to write: .png, .tif, .exr or .jpg (by extension)
   --bits 8|16       bits per channel for PNG and TIFF (default 8)
@@ -269,6 +273,8 @@ void checkCombinations(const Args& a) {
             throw UsageError{"--cmyk: the CMYK figure is a TIFF; --out must end in .tif (got '" + a.out + "')"};
         if (a.layers) throw UsageError{"--cmyk: layers stay RGB; leave out --layers (or --cmyk)"};
     }
+    if (!a.tfPreset.empty() && a.tfImport.empty()) throw UsageError{"--tf-preset: names a preset of a --tf-import FILE; give --tf-import"};
+    if (!a.sheet.empty() && !a.tfImport.empty()) throw UsageError{"--tf-import: not for --sheet (a sheet's panels keep their scenes' transfer functions)"};
     if (!a.sheet.empty() && (a.size || a.layers || a.turntable || a.cpu || !a.saveScene.empty()))
         throw UsageError{"--sheet: the sheet sets the panels' size and renders flat with OpenGL; leave out --size, --layers, --turntable, --animation, --cpu-reference and --save-scene"};
 }
@@ -287,6 +293,8 @@ Args parseArgs(int argc, char** argv) {
         else if (f == "--scene") a.scene = value(i, "--scene");
         else if (f == "--volume") a.volume = value(i, "--volume");
         else if (f == "--preset") a.preset = value(i, "--preset");
+        else if (f == "--tf-import") a.tfImport = value(i, "--tf-import");
+        else if (f == "--tf-preset") a.tfPreset = value(i, "--tf-preset");
         else if (f == "--out" || f == "-o") a.out = value(i, "--out");
         else if (f == "--info") a.info = value(i, "--info");
         else if (f == "--list-series") a.listSeries = value(i, "--list-series");

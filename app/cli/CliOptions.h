@@ -25,6 +25,7 @@ struct Args {
     std::string scene, volume, preset, out, info, saveScene, view, orient, labels, labelInfo, listSeries, series;
     std::vector<std::string> labelTables;
     std::string callouts, svg;  // --callouts NAME[,NAME...]|visible, --svg FILE
+    std::string tfImport, tfPreset;  // --tf-import FILE, --tf-preset NAME (Slicer, ParaView)
     std::optional<double> labelTint;
     std::optional<std::pair<int, int>> size;
     std::optional<double> sampleDistance;

@@ -13,6 +13,7 @@
 #include "halo/Renderer.h"
 #include "halo/SceneIO.h"
 #include "halo/TiledRender.h"
+#include "halo/TransferFunctionIO.h"
 #include "halo/TurntableRender.h"
 #include "halo/VolumeIO.h"
 
@@ -347,6 +348,14 @@ int main(int argc, char** argv) {
         }
         for (const auto& w : halo::labelWarnings(scene, labels.get())) std::cerr << "halo-render: warning: " << w << "\n";
         halo::completeScene(scene, report, *volume);
+        if (!a.tfImport.empty()) {  // after the scene and the template: the user's import stays
+            const auto presets = halo::readTransferFunctionFile(a.tfImport);
+            const auto& tf = halo::pickTransferFunction(presets, a.tfPreset, a.tfImport);
+            std::vector<std::string> tfNotes;
+            halo::applyTransferFunction(tf, *volume, scene, &tfNotes);
+            log("transfer function '" + tf.name + "' from " + a.tfImport);
+            for (const auto& n : tfNotes) log("  note: " + n);
+        }
         warnIfOrientationAssumed(scene, *volume);
         if (!a.callouts.empty() && !labels) {
             std::cerr << "halo-render: --callouts needs labels: " << (a.scene.empty() ? "--labels FILE" : a.scene + " has no label map; give --labels FILE") << "\n";
