@@ -229,3 +229,60 @@ TEST(TransferFunctionIO, MalformedFilesNameTheField) {
     EXPECT_EQ(errorOf("bad.json", R"([{"Name":"Jet","RGBPoints":[0,0,0,1,1,1,null,0]}])"),
               "bad.json: map 'Jet': RGBPoints[6]: expected a number, found null");
 }
+
+namespace {
+// A ball of soft tissue (40 HU, radius 0.4 n) in air with a ball of bone (700 HU, radius 0.16 n)
+// at its centre.
+std::shared_ptr<Volume> boneInSoftTissue(int n) {
+    auto v = std::make_shared<Volume>(glm::ivec3(n), VoxelType::Int16);
+    const glm::dvec3 c(0.5 * n);
+    for (int k = 0; k < n; ++k)
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+                const double r = glm::length(glm::dvec3(i + 0.5, j + 0.5, k + 0.5) - c);
+                v->setValue(i, j, k, r < 0.16 * n ? 700 : r < 0.4 * n ? 40 : -1000);
+            }
+    v->modality = "CT";
+    v->updateStatistics();
+    return v;
+}
+
+// Chromaticity r/(r+g+b), g/(r+g+b) of a pixel or a colour: what shading (white light) keeps.
+glm::dvec2 chroma(glm::dvec3 c) { return glm::dvec2(c.r, c.g) / std::max(c.r + c.g + c.b, 1e-9); }
+} // namespace
+
+// Renders of the phantom with CT-Bone and CT-Muscle (written to test-output/transfer-functions/),
+// the presets' specular term set to 0 so that a pixel is its colours scaled by the shading (white
+// light keeps the chromaticity r/(r+g+b), g/(r+g+b)). Metric: how far the middle pixel (the ray
+// through the soft tissue into the bone) lies from the preset's colour at 40 HU towards its colour
+// at 700 HU, in chromaticity (projected on the line between them; 0: soft tissue only, 1: bone). CT-Muscle stops the rays
+// in the soft tissue: below 0.05, and its chromaticity within 0.03 of the 40 HU colour. CT-Bone
+// lets them through to the bone: above 0.25 (the soft tissue stays a faint red veil).
+TEST(TransferFunctionIO, RendersShowBoneAndMuscle) {
+    const auto presets = readTransferFunctionFile(writeFile("presets.xml", kPresetsXml).string());
+    const auto v = boneInSoftTissue(64);
+    test::renderer().setVolume(v);
+    for (const char* name : {"CT-Bone", "CT-Muscle"}) {
+        Scene s = test::sceneFor(*v, 128, 128);
+        s.halos.clear();
+        applyTransferFunction(pickTransferFunction(presets, name, "presets.xml"), *v, s);
+        s.render.lighting.specular = 0;
+        test::renderer().render(s, 128, 128);
+        const Image img = test::renderer().readImage();
+        writeImage((outDir() / (std::string(name) + ".png")).string(), img);
+        const float* m = img.at(64, 64);
+        const glm::dvec2 mid = chroma({m[0], m[1], m[2]});
+        const glm::dvec2 soft = chroma(glm::dvec3(s.transferFunction.evaluate(v->normalized(40))));
+        const glm::dvec2 bone = chroma(glm::dvec3(s.transferFunction.evaluate(v->normalized(700))));
+        const double towardsBone = glm::dot(mid - soft, bone - soft) / glm::dot(bone - soft, bone - soft);
+        std::printf("%s: middle pixel chromaticity %.3f %.3f; 40 HU %.3f %.3f, 700 HU %.3f %.3f: %.3f of the way to bone\n",
+                    name, mid.x, mid.y, soft.x, soft.y, bone.x, bone.y, towardsBone);
+        EXPECT_GT(m[3], 0.99f) << name;
+        if (std::string(name) == "CT-Bone") {
+            EXPECT_GT(towardsBone, 0.25);
+        } else {
+            EXPECT_LT(towardsBone, 0.05);
+            EXPECT_LT(glm::length(mid - soft), 0.03);
+        }
+    }
+}

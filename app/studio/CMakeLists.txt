@@ -25,6 +25,7 @@ add_library(halo_studio_lib STATIC
   OrientationDialog.cpp
   SheetDialog.cpp
   MainWindowSheet.cpp
+  MainWindowTransferFunction.cpp
 )
 set_target_properties(halo_studio_lib PROPERTIES AUTOMOC ON)
 # The user guide, for Help > User guide.

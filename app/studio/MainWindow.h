@@ -67,6 +67,12 @@ public:
     bool exportTurntable(const TurntableOptions& o, QString* error = nullptr);
     /// Renders a figure sheet of the current scene and writes it (MainWindowSheet.cpp).
     bool exportSheet(const SheetOptions& o, QString* error = nullptr);
+    /// Imports a transfer function from 3D Slicer or ParaView (MainWindowTransferFunction.cpp) as
+    /// one undo step: `presetName`, or the only preset, or the one picked from a list of names.
+    /// False (and a message naming the file, preset and field) when it cannot, or is cancelled.
+    bool importTransferFunction(const QString& path, const QString& presetName = {});
+    /// Writes the transfer function in the scan's units: .vp.json (Slicer 5) or .json (ParaView).
+    bool exportTransferFunction(const QString& path);
     QString documentPath() const { return documentPath_; }
 
     /// Where the autosave lives, and writing it now (the timer does it every minute).
@@ -127,6 +133,8 @@ private:
     FrameResultPtr waitForExport(quint64 id, const QString& label);
     void askToCancelExportAndClose();
     void importPreset();
+    void importTransferFunctionInteractive();
+    void exportTransferFunctionInteractive();
     void openLabelsInteractive();
     void exportPreset();
     void standardView(int view);

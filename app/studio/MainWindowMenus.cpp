@@ -74,6 +74,10 @@ void MainWindow::buildFileMenu() {
     file->addSeparator();
     file->addAction(tr("&Import halo preset…"), this, &MainWindow::importPreset);
     file->addAction(tr("Export halo &preset…"), this, &MainWindow::exportPreset);
+    file->addAction(tr("Import transfer f&unction…"), this, &MainWindow::importTransferFunctionInteractive)
+        ->setObjectName("ImportTransferFunction");
+    file->addAction(tr("Export transfer fu&nction…"), this, &MainWindow::exportTransferFunctionInteractive)
+        ->setObjectName("ExportTransferFunction");
     file->addSeparator();
     file->addAction(tr("&Export figure…"), QKeySequence(tr("Ctrl+E")), this, &MainWindow::exportFigureInteractive)
         ->setObjectName("ExportFigure");

@@ -84,8 +84,9 @@ void applyTransferFunction(const TransferFunctionPreset& p, const Volume& v, Sce
     if (p.lighting) scene.render.lighting = *p.lighting;
     if (notes) {
         for (const auto& n : p.notes) notes->push_back("'" + p.name + "': " + n);
-        // Slicer's CT presets are in HU; on a scan that does not hold them they land elsewhere.
-        if (p.name.rfind("CT", 0) == 0 && !holdsHounsfieldUnits(v))
+        // Slicer's CT presets are in HU; on a scan that does not hold them (no air near -1000)
+        // they land elsewhere.
+        if (p.name.rfind("CT", 0) == 0 && !holdsHounsfieldUnits(v) && v.minValue() > -500)
             notes->push_back("'" + p.name + "' is a CT preset in Hounsfield units, and this volume does not hold them (range " +
                              fmtRange(v.minValue(), v.maxValue()) + ")");
     }

@@ -51,6 +51,12 @@ target_compile_definitions(test_studio_sheet PRIVATE HALO_TEST_OUTPUT="${CMAKE_B
                            HALO_RENDER_EXE="$<TARGET_FILE:halo-render>")
 add_dependencies(test_studio_sheet halo-render)
 
+# File > Import/Export transfer function (MainWindowTransferFunction.cpp), under Xvfb below.
+add_executable(test_studio_transfer_function test_transfer_function_studio.cpp)
+target_link_libraries(test_studio_transfer_function PRIVATE halo_studio_lib Qt6::Test)
+set_target_properties(test_studio_transfer_function PROPERTIES AUTOMOC ON)
+target_compile_definitions(test_studio_transfer_function PRIVATE HALO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output")
+
 find_program(HALO_XVFB_RUN xvfb-run)
 if(HALO_XVFB_RUN)
   set(_env "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/data;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/home/run")
@@ -63,6 +69,9 @@ if(HALO_XVFB_RUN)
   add_test(NAME studio_sheet_export
            COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_studio_sheet>)
   set_tests_properties(studio_sheet_export PROPERTIES TIMEOUT 300 ENVIRONMENT "${_env}")
+  add_test(NAME studio_transfer_function
+           COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_studio_transfer_function>)
+  set_tests_properties(studio_transfer_function PROPERTIES TIMEOUT 300 ENVIRONMENT "${_env}")
   # The --screenshot flag: the program starts, draws a full frame, saves the window and quits.
   add_test(NAME studio_screenshot_flag
            COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:halo-studio>
