@@ -2,9 +2,11 @@
 // CT-Muscle read from a presets.xml this test writes in Slicer's format, sampled on a synthetic
 // HU volume against the curves' own linear interpolation; exact round trips through .vp.json
 // and ParaView JSON; malformed files of each format refused naming the field; renders.
+#include "CliRun.h"
 #include "TestUtil.h"
 
 #include "halo/Error.h"
+#include "halo/SceneIO.h"
 #include "halo/TransferFunctionIO.h"
 
 #include <filesystem>
@@ -37,10 +39,9 @@ fs::path outDir() {
     return d;
 }
 
+// Inputs go to a folder of this process (ctest runs the cases in parallel processes).
 fs::path writeFile(const std::string& name, const std::string& text) {
-    const fs::path p = outDir() / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
+    return test::writeTextFile(test::processTempDir("halo-tf-"), name, text);
 }
 
 // A synthetic CT in HU (no HU CT is in the shared data: the UNC head holds 0..3272 with no
@@ -145,7 +146,7 @@ TEST(TransferFunctionIO, VpJsonAndParaViewRoundTripsAreExact) {
     const double lo = -1024, hi = 3071;
     const auto p = presetFromScene(s, lo, hi, "figure look");
     for (const char* name : {"look.vp.json", "look.json"}) {
-        const fs::path f = outDir() / name;
+        const fs::path f = test::processTempDir("halo-tf-") / name;
         writeTransferFunctionFile(f.string(), p);
         const auto back = readTransferFunctionFile(f.string());
         ASSERT_EQ(back.size(), 1u) << name;
@@ -285,4 +286,34 @@ TEST(TransferFunctionIO, RendersShowBoneAndMuscle) {
             EXPECT_LT(glm::length(mid - soft), 0.03);
         }
     }
+}
+
+// halo-render --tf-import FILE --tf-preset NAME on a HU volume (an NRRD of the phantom written
+// here): the saved scene's transfer function is the preset through the volume's range [-1000,
+// 700], exactly as rampFromPreset gives it; a missing preset and --tf-preset alone are refused.
+TEST(TransferFunctionIO, HaloRenderImportsAPresetByName) {
+    const fs::path dir = test::processTempDir("halo-tf-");
+    const Volume v = huPhantom(24);
+    {
+        std::ofstream raw(dir / "hu.raw", std::ios::binary);
+        raw.write(reinterpret_cast<const char*>(v.data()), std::streamsize(v.byteSize()));
+    }
+    test::writeTextFile(dir, "hu.nhdr", "NRRD0004\ntype: int16\ndimension: 3\nsizes: 24 24 24\nspacings: 1 1 1\n"
+                                        "encoding: raw\nendian: little\ndata file: hu.raw\n");
+    const std::string presets = writeFile("presets.xml", kPresetsXml).string();
+    const std::string scene = (dir / "scene.json").string();
+    const auto r = test::runHaloRender("--volume " + (dir / "hu.nhdr").string() + " --tf-import " + presets +
+                                       " --tf-preset CT-Bone --no-halos --size 32x32 --out " + (dir / "bone.png").string() +
+                                       " --save-scene " + scene);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("transfer function 'CT-Bone'"), std::string::npos) << r.err;
+    const Scene s = readSceneFile(scene);
+    const auto p = readTransferFunctionFile(presets);
+    EXPECT_TRUE(s.transferFunction == rampFromPreset(p[0], -1000, 700));
+    EXPECT_EQ(s.render.lighting, (Lighting{0.1, 0.9, 0.2, 10}));
+    const auto missing = test::runHaloRender("--volume " + (dir / "hu.nhdr").string() + " --tf-import " + presets +
+                                             " --tf-preset CT-AAA --out " + (dir / "x.png").string());
+    EXPECT_EQ(missing.code, 3);
+    EXPECT_NE(missing.err.find("no preset 'CT-AAA' (it holds 'CT-Bone', 'CT-Muscle')"), std::string::npos) << missing.err;
+    EXPECT_EQ(test::runHaloRender("--tf-preset CT-Bone --out " + (dir / "x.png").string()).code, 2);
 }

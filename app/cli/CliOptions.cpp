@@ -279,6 +279,16 @@ void checkCombinations(const Args& a) {
         throw UsageError{"--sheet: the sheet sets the panels' size and renders flat with OpenGL; leave out --size, --layers, --turntable, --animation, --cpu-reference and --save-scene"};
 }
 
+// The options that take a file or a name and only store it.
+std::string Args::*fileOption(const std::string& f) {
+    static const std::pair<const char*, std::string Args::*> kOptions[] = {
+        {"--scene", &Args::scene}, {"--volume", &Args::volume}, {"--preset", &Args::preset},
+        {"--tf-import", &Args::tfImport}, {"--tf-preset", &Args::tfPreset}};
+    for (const auto& [name, member] : kOptions)
+        if (f == name) return member;
+    return nullptr;
+}
+
 } // namespace
 
 Args parseArgs(int argc, char** argv) {
@@ -290,11 +300,7 @@ Args parseArgs(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
         const std::string f = argv[i];
         if (f == "--help" || f == "-h") a.help = true;
-        else if (f == "--scene") a.scene = value(i, "--scene");
-        else if (f == "--volume") a.volume = value(i, "--volume");
-        else if (f == "--preset") a.preset = value(i, "--preset");
-        else if (f == "--tf-import") a.tfImport = value(i, "--tf-import");
-        else if (f == "--tf-preset") a.tfPreset = value(i, "--tf-preset");
+        else if (std::string Args::*m = fileOption(f)) a.*m = value(i, f.c_str());
         else if (f == "--out" || f == "-o") a.out = value(i, "--out");
         else if (f == "--info") a.info = value(i, "--info");
         else if (f == "--list-series") a.listSeries = value(i, "--list-series");
