@@ -311,6 +311,7 @@ int main(int argc, char** argv) {
     std::shared_ptr<halo::Volume> volume;
     std::shared_ptr<halo::LabelMap> labels;
     halo::Turntable animation;  // with --turntable or --animation: checked against the scene
+    std::optional<halo::TransferFunctionPreset> tf;  // --tf-import
     try {
         if (!a.scene.empty()) scene = halo::readSceneFile(a.scene, &report);
         else if (a.volume.empty()) scene = halo::builtinScene("demo", &report);  // the demo figure
@@ -329,6 +330,8 @@ int main(int argc, char** argv) {
             halo::applyPreset(scene, halo::loadPreset(a.preset));
         }
         applyOverrides(a, scene, report);
+        if (!a.tfImport.empty())  // read and picked before the volume loads, applied through its range after
+            tf = halo::pickTransferFunction(halo::readTransferFunctionFile(a.tfImport), a.tfPreset, a.tfImport);
         if (!a.cmyk.empty()) halo::checkCmykProfile(a.cmyk);  // before rendering, not after
         log(scene.volume.path.empty() ? "loading the built-in demo volume (" + std::to_string(scene.volume.demoSize) + "^3)"
                                       : "loading " + scene.volume.path);
@@ -348,12 +351,10 @@ int main(int argc, char** argv) {
         }
         for (const auto& w : halo::labelWarnings(scene, labels.get())) std::cerr << "halo-render: warning: " << w << "\n";
         halo::completeScene(scene, report, *volume);
-        if (!a.tfImport.empty()) {  // after the scene and the template: the user's import stays
-            const auto presets = halo::readTransferFunctionFile(a.tfImport);
-            const auto& tf = halo::pickTransferFunction(presets, a.tfPreset, a.tfImport);
+        if (tf) {  // after the scene and the template: the user's import stays
             std::vector<std::string> tfNotes;
-            halo::applyTransferFunction(tf, *volume, scene, &tfNotes);
-            log("transfer function '" + tf.name + "' from " + a.tfImport);
+            halo::applyTransferFunction(*tf, *volume, scene, &tfNotes);
+            log("transfer function '" + tf->name + "' from " + a.tfImport);
             for (const auto& n : tfNotes) log("  note: " + n);
         }
         warnIfOrientationAssumed(scene, *volume);
