@@ -70,6 +70,9 @@ private slots:
         QVERIFY(w.model()->scene().transferFunction == expected);
         QVERIFY(!w.model()->scene().render.shading);  // CT-Muscle here says shade="0"
         QCOMPARE(w.model()->scene().render.lighting.ambient, 0.3);
+        QTest::qWait(1500);  // a frame with the imported transfer function, for the picture
+        QTRY_VERIFY_WITH_TIMEOUT(w.view()->refined(), 120000);
+        w.grab().save(test::outputDir() + "/transfer-function-imported.png");
 
         // Export as .vp.json and read back: the same ramp.
         const QString out = test::outputDir() + "/exported.vp.json";
