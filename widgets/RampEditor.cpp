@@ -32,6 +32,46 @@ void RampEditor::setRamp(const halo::ColorRamp& r) {
     update();
 }
 
+void RampEditor::setAxis(double lo, double hi, const QString& unit) {
+    axis_ = true;
+    axisLo_ = lo;
+    axisHi_ = hi;
+    unit_ = unit;
+    setMouseTracking(true);  // the readout follows the cursor
+    update();
+}
+
+QString RampEditor::valueText(double pos) const {
+    const double v = axisLo_ + pos * (axisHi_ - axisLo_);
+    // Whole numbers for ranges of scan values (HU, 0..4095); three significant digits otherwise.
+    const QString n = std::abs(axisHi_ - axisLo_) >= 20 ? QString::number(std::lround(v)) : QString::number(v, 'g', 3);
+    return unit_.isEmpty() ? n : n + " " + unit_;
+}
+
+QStringList RampEditor::axisLabels() const {
+    QStringList l;
+    if (!axis_) return l;
+    for (int i = 0; i <= 4; ++i) l << valueText(i / 4.0);
+    return l;
+}
+
+QString RampEditor::readout() const {
+    if (!axis_) return {};
+    QStringList parts;
+    if (hover_ >= 0) parts << tr("%1, opacity %2").arg(valueText(hover_)).arg(ramp_.evaluate(hover_).a, 0, 'f', 2);
+    if (selected_ >= 0 && selected_ < int(ramp_.points().size())) {
+        const auto& cp = ramp_.points()[std::size_t(selected_)];
+        parts << tr("point %1, %2").arg(valueText(cp.pos)).arg(cp.rgba.a, 0, 'f', 2);
+    }
+    return parts.join(QStringLiteral(" · "));
+}
+
+void RampEditor::leaveEvent(QEvent* e) {
+    hover_ = -1;
+    update();
+    QWidget::leaveEvent(e);
+}
+
 void RampEditor::setHistogram(std::vector<std::uint64_t> bins) {
     hist_ = std::move(bins);
     update();
@@ -181,6 +221,23 @@ void RampEditor::paintEvent(QPaintEvent*) {
         p.setBrush(Qt::NoBrush);
         p.drawRect(s);
     }
+    if (axis_) {
+        // The axis's numbers inside the plot's bottom edge, at the grid lines; the readout at
+        // its top left.
+        p.setPen(pal.color(QPalette::PlaceholderText));
+        QFont f = font();
+        f.setPointSizeF(f.pointSizeF() * 0.8);
+        p.setFont(f);
+        const QStringList labels = axisLabels();
+        for (int i = 0; i <= 4; ++i) {
+            const double x = r.left() + r.width() * i / 4;
+            const Qt::Alignment a = i == 0 ? Qt::AlignLeft : i == 4 ? Qt::AlignRight : Qt::AlignHCenter;
+            const double left = i == 0 ? x + 2 : i == 4 ? x - 82 : x - 40;
+            p.drawText(QRectF(left, r.bottom() - 15, 80, 14), a | Qt::AlignVCenter, labels[i]);
+        }
+        p.setPen(pal.color(QPalette::Text));
+        p.drawText(QRectF(r.left() + 4, r.top() + 2, r.width() - 8, 14), Qt::AlignLeft | Qt::AlignVCenter, readout());
+    }
     if (!caption_.isEmpty()) {
         p.setPen(pal.color(QPalette::PlaceholderText));
         QFont f = font();
@@ -223,6 +280,11 @@ void RampEditor::mousePressEvent(QMouseEvent* e) {
 }
 
 void RampEditor::mouseMoveEvent(QMouseEvent* e) {
+    if (axis_) {
+        const bool inside = plotRect().contains(e->position());
+        const double h = inside ? fromWidget(e->position()).x : -1;
+        if (h != hover_) { hover_ = h; update(); }
+    }
     if (dragging_ < 0 || dragging_ >= int(ramp_.points().size())) return;
     const glm::dvec2 v = fromWidget(e->position());
     halo::ColorPoint cp = ramp_.points()[std::size_t(dragging_)];

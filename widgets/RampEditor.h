@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include <QStringList>
 #include <QWidget>
 
 #include "halo/Curves.h"
@@ -26,6 +27,17 @@ public:
     bool logScale() const { return log_; }
     /// Axis caption under the curve ("data value", "halo intensity").
     void setCaption(const QString& c) { caption_ = c; update(); }
+    /// The data values the curve's [0,1] stands for (the volume's range) and their unit ("HU" for
+    /// a CT, or empty): numbers along the axis, and the value under the cursor and at the
+    /// selected point shown in the plot. Without it the axis is unlabelled.
+    void setAxis(double lo, double hi, const QString& unit);
+    void clearAxis() { axis_ = false; update(); }
+    /// The axis's numbers as drawn (empty without an axis), and the text shown for the cursor
+    /// and the selected point ("412 HU, opacity 0.31").
+    QStringList axisLabels() const;
+    QString readout() const;
+    /// A normalised position in the axis's units, as shown ("641 HU").
+    QString valueText(double pos) const;
     /// When a scalar curve is empty it means 1 everywhere; drawn as such.
     void setEmptyValue(double v) { emptyValue_ = v; update(); }
 
@@ -55,6 +67,7 @@ protected:
     void mouseReleaseEvent(QMouseEvent*) override;
     void mouseDoubleClickEvent(QMouseEvent*) override;
     void keyPressEvent(QKeyEvent*) override;
+    void leaveEvent(QEvent*) override;
 
 private:
     int pointAt(QPointF p) const;
@@ -69,6 +82,10 @@ private:
     double emptyValue_ = 0;
     int selected_ = -1;
     int dragging_ = -1;
+    bool axis_ = false;
+    double axisLo_ = 0, axisHi_ = 1;
+    QString unit_;
+    double hover_ = -1;  // normalised position under the cursor, -1 when outside
 };
 
 } // namespace studio

@@ -10,6 +10,9 @@
 #include "PanelUtil.h"
 #include "Presets.h"
 #include "RampEditor.h"
+#include "SceneModel.h"
+#include "halo/Scene.h"
+#include "halo/Volume.h"
 
 namespace studio {
 
@@ -65,7 +68,14 @@ void TransferFunctionPanel::refresh() {
 }
 
 void TransferFunctionPanel::refreshHistogram() {
-    editor_->setHistogram(model_->volume() ? model_->volume()->histogram() : std::vector<std::uint64_t>{});
+    const auto& v = model_->volume();
+    editor_->setHistogram(v ? v->histogram() : std::vector<std::uint64_t>{});
+    // The axis in the scan's units: HU for a CT that holds them (the rescale applied), else the
+    // stored values.
+    const bool hu = v && halo::holdsHounsfieldUnits(*v);
+    if (v) editor_->setAxis(v->minValue(), v->maxValue(), hu ? QStringLiteral("HU") : QString());
+    else editor_->clearAxis();
+    editor_->setCaption(hu ? tr("HU → opacity") : tr("data value → opacity"));
     updateSelection();  // whether the volume has colours of its own
 }
 

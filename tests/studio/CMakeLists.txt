@@ -16,6 +16,15 @@ add_test(NAME studio_annotations_panel COMMAND test_studio_annotations)
 set_tests_properties(studio_annotations_panel PROPERTIES TIMEOUT 120
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/data")
 
+# The transfer function dock's axis in the scan's units (HU for a CT), offscreen.
+add_executable(test_studio_tf_axis test_tf_axis.cpp)
+target_link_libraries(test_studio_tf_axis PRIVATE halo_widgets Qt6::Test)
+set_target_properties(test_studio_tf_axis PROPERTIES AUTOMOC ON)
+target_compile_definitions(test_studio_tf_axis PRIVATE HALO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output")
+add_test(NAME studio_tf_axis COMMAND test_studio_tf_axis)
+set_tests_properties(studio_tf_axis PROPERTIES TIMEOUT 120
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/data")
+
 # The Open DICOM series browser (app/studio/SeriesDialog), offscreen, on series written with the
 # reader tests' helpers (tests/io/TestFiles.cpp, through DCMTK).
 find_package(DCMTK CONFIG REQUIRED)
