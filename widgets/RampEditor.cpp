@@ -221,23 +221,7 @@ void RampEditor::paintEvent(QPaintEvent*) {
         p.setBrush(Qt::NoBrush);
         p.drawRect(s);
     }
-    if (axis_) {
-        // The axis's numbers inside the plot's bottom edge, at the grid lines; the readout at
-        // its top left.
-        p.setPen(pal.color(QPalette::PlaceholderText));
-        QFont f = font();
-        f.setPointSizeF(f.pointSizeF() * 0.8);
-        p.setFont(f);
-        const QStringList labels = axisLabels();
-        for (int i = 0; i <= 4; ++i) {
-            const double x = r.left() + r.width() * i / 4;
-            const Qt::Alignment a = i == 0 ? Qt::AlignLeft : i == 4 ? Qt::AlignRight : Qt::AlignHCenter;
-            const double left = i == 0 ? x + 2 : i == 4 ? x - 82 : x - 40;
-            p.drawText(QRectF(left, r.bottom() - 15, 80, 14), a | Qt::AlignVCenter, labels[i]);
-        }
-        p.setPen(pal.color(QPalette::Text));
-        p.drawText(QRectF(r.left() + 4, r.top() + 2, r.width() - 8, 14), Qt::AlignLeft | Qt::AlignVCenter, readout());
-    }
+    if (axis_) paintAxis(p, r);
     if (!caption_.isEmpty()) {
         p.setPen(pal.color(QPalette::PlaceholderText));
         QFont f = font();
@@ -246,6 +230,25 @@ void RampEditor::paintEvent(QPaintEvent*) {
         p.drawText(QRectF(0, height() - 15, width() - 8, 14), Qt::AlignRight | Qt::AlignVCenter, caption_);
     }
     if (!isEnabled()) p.fillRect(rect(), QColor(128, 128, 128, 90));
+}
+
+void RampEditor::paintAxis(QPainter& p, const QRectF& r) const {
+    const QPalette& pal = palette();
+    // The axis's numbers inside the plot's bottom edge, at the grid lines; the readout at
+    // its top left.
+    p.setPen(pal.color(QPalette::PlaceholderText));
+    QFont f = font();
+    f.setPointSizeF(f.pointSizeF() * 0.8);
+    p.setFont(f);
+    const QStringList labels = axisLabels();
+    for (int i = 0; i <= 4; ++i) {
+        const double x = r.left() + r.width() * i / 4;
+        const Qt::Alignment a = i == 0 ? Qt::AlignLeft : i == 4 ? Qt::AlignRight : Qt::AlignHCenter;
+        const double left = i == 0 ? x + 2 : i == 4 ? x - 82 : x - 40;
+        p.drawText(QRectF(left, r.bottom() - 15, 80, 14), a | Qt::AlignVCenter, labels[i]);
+    }
+    p.setPen(pal.color(QPalette::Text));
+    p.drawText(QRectF(r.left() + 4, r.top() + 2, r.width() - 8, 14), Qt::AlignLeft | Qt::AlignVCenter, readout());
 }
 
 void RampEditor::mousePressEvent(QMouseEvent* e) {

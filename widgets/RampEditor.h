@@ -11,6 +11,8 @@
 
 #include "halo/Curves.h"
 
+class QPainter;
+
 namespace studio {
 
 class RampEditor : public QWidget {
@@ -73,6 +75,7 @@ private:
     int pointAt(QPointF p) const;
     glm::dvec2 fromWidget(QPointF p) const;
     void emitEdit(halo::ColorRamp r);
+    void paintAxis(QPainter& p, const QRectF& plot) const;
 
     Mode mode_;
     halo::ColorRamp ramp_;
