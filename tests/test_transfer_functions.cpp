@@ -317,3 +317,19 @@ TEST(TransferFunctionIO, HaloRenderImportsAPresetByName) {
     EXPECT_NE(missing.err.find("no preset 'CT-AAA' (it holds 'CT-Bone', 'CT-Muscle')"), std::string::npos) << missing.err;
     EXPECT_EQ(test::runHaloRender("--tf-preset CT-Bone --out " + (dir / "x.png").string()).code, 2);
 }
+
+// Window/level (the view's Ctrl+right-drag): against its definition, p' = mid + shift + (p - mid)
+// * factor about the middle of the first and last point, kept in [0, 1]; exact (1e-15).
+TEST(TransferFunctionIO, WindowLevelMovesAndSpreadsThePoints) {
+    const ColorRamp r({{0.2, {1, 0, 0, 0}}, {0.4, {0, 1, 0, 0.5}}, {0.6, {0, 0, 1, 1}}});
+    const ColorRamp w = windowLevel(r, 0.1, 0.5);
+    ASSERT_EQ(w.points().size(), 3u);
+    const double expected[] = {0.4 + 0.1 - 0.1, 0.4 + 0.1, 0.4 + 0.1 + 0.1};
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(w.points()[i].pos, expected[i], 1e-15) << i;
+        EXPECT_EQ(w.points()[i].rgba, r.points()[i].rgba) << i;
+    }
+    const ColorRamp wide = windowLevel(r, 0, 4);  // 0.4 -/+ 0.8: clamped to the ends
+    EXPECT_EQ(wide.points().front().pos, 0.0);
+    EXPECT_EQ(wide.points().back().pos, 1.0);
+}

@@ -20,6 +20,7 @@
 #include "halo/CutHandles.h"
 #include "halo/Picking.h"
 #include "halo/Scene.h"
+#include "halo/TransferFunctionIO.h"
 
 namespace studio {
 
@@ -339,7 +340,13 @@ void HaloView::mousePressEvent(QMouseEvent* e) {
                        (tool_ == Tool::Focus || (e->modifiers() & Qt::ControlModifier));
     model_->beginInteraction();
     cutHandle_ = tool_ == Tool::Cut && e->button() == Qt::LeftButton ? cutHandleAt(e->position()) : -1;
-    if (focus) {
+    // Ctrl+right-drag: window/level on the transfer function (horizontal level, vertical width),
+    // one undo step. (Ctrl+left places the focus, Shift then sets its transition.)
+    const bool windowLevel = e->button() == Qt::RightButton && (e->modifiers() & Qt::ControlModifier);
+    if (windowLevel) {
+        drag_ = Drag::WindowLevel;
+        windowLevelStart_ = model_->scene().transferFunction;
+    } else if (focus) {
         drag_ = placeFocusAt(e->position()) ? Drag::FocusRadius : Drag::None;
     } else if (cutHandle_ >= 0) {
         drag_ = Drag::Cut;
@@ -388,9 +395,21 @@ void HaloView::mouseMoveEvent(QMouseEvent* e) {
                      [&](halo::Scene& s) { halo::dragCutHandle(s, *v, h, {d.x(), -d.y()}); }, kKeyClipping);
         break;
     }
+    case Drag::WindowLevel: {
+        const QPointF t = e->position() - pressPos_;
+        const auto [level, width] = windowLevelOf(t.x(), t.y());
+        model_->edit(tr("Window/level"), [&](halo::Scene& s) { s.transferFunction = halo::windowLevel(windowLevelStart_, level, width); },
+                     kKeyTransferFunction);
+        break;
+    }
     case Drag::None:
         break;
     }
+}
+
+std::pair<double, double> HaloView::windowLevelOf(double dx, double dy) const {
+    // Across the whole view: the level over half the value range; up 200 pixels: half the width.
+    return {0.5 * dx / std::max(1, width()), std::pow(2.0, dy / 200.0)};
 }
 
 void HaloView::mouseReleaseEvent(QMouseEvent*) {

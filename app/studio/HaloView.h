@@ -7,12 +7,14 @@
 // Ctrl-click) places the current halo's focus point by picking, then hands back to navigation.
 #include <functional>
 #include <memory>
+#include <utility>
 
 #include <QOpenGLWidget>
 #include <QTimer>
 
 #include <QImage>
 
+#include "halo/Curves.h"
 #include "halo/Image.h"
 
 namespace halo { class Renderer; class Volume; struct Scene; }
@@ -33,6 +35,10 @@ public:
     ~HaloView() override;
 
     Tool tool() const { return tool_; }
+    /// Ctrl+right-drag sets window/level on the transfer function: the level shift
+    /// (normalised value) and the width factor (halo::windowLevel) of a drag of (dx, dy) pixels
+    /// from where it began (right: higher level; up: narrower).
+    std::pair<double, double> windowLevelOf(double dx, double dy) const;
     void setTool(Tool t);
     /// Preview resolution is 1/divisor of the view's (2, 4 or 8).
     void setPreviewDivisor(int d);
@@ -95,7 +101,7 @@ protected:
     void resizeEvent(QResizeEvent*) override;
 
 private:
-    enum class Drag { None, Orbit, Pan, FocusRadius, FocusTransition, Cut };
+    enum class Drag { None, Orbit, Pan, FocusRadius, FocusTransition, Cut, WindowLevel };
     void sceneChanged();
     void refine();
     void requestPreview();
@@ -124,6 +130,7 @@ private:
     bool marker_ = true;
     QSize exportFrame_;
     Drag drag_ = Drag::None;
+    halo::ColorRamp windowLevelStart_;  // the transfer function when a window/level drag began
     QPointF pressPos_, lastPos_;
     double focusDepth_ = 0;
     bool wheeling_ = false;

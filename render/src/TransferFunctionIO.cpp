@@ -92,6 +92,15 @@ void applyTransferFunction(const TransferFunctionPreset& p, const Volume& v, Sce
     }
 }
 
+ColorRamp windowLevel(const ColorRamp& r, double levelShift, double widthFactor) {
+    const auto& pts = r.points();
+    if (pts.empty()) return r;
+    const double mid = 0.5 * (pts.front().pos + pts.back().pos);
+    std::vector<ColorPoint> out = pts;
+    for (auto& p : out) p.pos = std::clamp(mid + levelShift + (p.pos - mid) * widthFactor, 0.0, 1.0);
+    return ColorRamp(std::move(out));
+}
+
 TransferFunctionPreset presetFromScene(const Scene& scene, double lo, double hi, const std::string& name) {
     TransferFunctionPreset p;
     p.name = name;

@@ -7,6 +7,7 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QInputDialog>
+#include <QMouseEvent>
 #include <QSurfaceFormat>
 #include <QTest>
 #include <QUndoStack>
@@ -94,6 +95,43 @@ private slots:
         QVERIFY(w.model()->scene().transferFunction == before);
         // A preset the file does not hold is refused, the scene untouched.
         QVERIFY(!w.importTransferFunction(file, "CT-AAA"));
+        QVERIFY(w.model()->scene().transferFunction == before);
+        w.model()->undoStack()->setClean();
+    }
+
+    // Ctrl+right-drag in the view: window/level on the transfer function, one undo step. The
+    // ramp after the drag is halo::windowLevel of the ramp before with the drag's total shift
+    // (tests/test_transfer_functions.cpp checks that function against its definition).
+    void windowLevelDragIsOneUndoStep() {
+        StartOptions o;
+        o.demoSize = 48;
+        o.windowSize = QSize(900, 640);
+        o.restoreLayout = false;
+        o.offerRestore = false;
+        o.quietErrors = true;
+        MainWindow w(o);
+        test::waitReady(w);
+        const halo::ColorRamp before = w.model()->scene().transferFunction;
+        const int steps = w.model()->undoStack()->count();
+        HaloView* v = w.view();
+        const QPointF start(v->width() / 2.0, v->height() / 2.0);
+        const auto mods = Qt::ControlModifier;
+        QMouseEvent press(QEvent::MouseButtonPress, start, v->mapToGlobal(start), Qt::RightButton, Qt::RightButton, mods);
+        QApplication::sendEvent(v, &press);
+        for (int i = 1; i <= 4; ++i) {
+            const QPointF at = start + QPointF(25.0 * i, -50.0 * i);
+            QMouseEvent move(QEvent::MouseMove, at, v->mapToGlobal(at), Qt::NoButton, Qt::RightButton, mods);
+            QApplication::sendEvent(v, &move);
+        }
+        const QPointF end = start + QPointF(100, -200);
+        QMouseEvent release(QEvent::MouseButtonRelease, end, v->mapToGlobal(end), Qt::RightButton, Qt::NoButton, mods);
+        QApplication::sendEvent(v, &release);
+        const auto [level, width] = v->windowLevelOf(100, -200);
+        QVERIFY(width < 1 && level > 0);
+        QVERIFY(w.model()->scene().transferFunction == halo::windowLevel(before, level, width));
+        QVERIFY(!(w.model()->scene().transferFunction == before));
+        QCOMPARE(w.model()->undoStack()->count(), steps + 1);
+        w.model()->undoStack()->undo();
         QVERIFY(w.model()->scene().transferFunction == before);
         w.model()->undoStack()->setClean();
     }

@@ -73,6 +73,11 @@ ColorRamp rampFromPreset(const TransferFunctionPreset& p, double lo, double hi, 
 void applyTransferFunction(const TransferFunctionPreset& p, const Volume& v, Scene& scene,
                            std::vector<std::string>* notes = nullptr);
 
+/// Window/level on a transfer function, as a radiology viewer drags it: the points' positions
+/// moved by `levelShift` (normalised units) and spread by `widthFactor` about the middle of the
+/// first and last point, then kept in [0, 1] (colours and opacities unchanged).
+ColorRamp windowLevel(const ColorRamp& r, double levelShift, double widthFactor);
+
 /// Our transfer function (and shading) as a preset in the data units of [lo, hi]: an opacity and
 /// a colour point at each of the ramp's points.
 TransferFunctionPreset presetFromScene(const Scene& scene, double lo, double hi, const std::string& name);
