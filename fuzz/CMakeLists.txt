@@ -1,5 +1,6 @@
 # libFuzzer harnesses for the volume parsers that are ours: NRRD, NIfTI, MetaImage,
-# Voreen .dat/.vvd, raw/VolVis .dat, and our DICOM series logic on top of DCMTK.
+# Voreen .dat/.vvd, raw/VolVis .dat, and our DICOM series logic on top of DCMTK; and the
+# transfer function readers (Slicer, ParaView).
 #
 # Standalone (what fuzz/run.sh does):  cmake -S fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++
 # Inside the project:                  add_subdirectory(fuzz) with -DHALO_BUILD_FUZZERS=ON and clang.
@@ -50,6 +51,14 @@ foreach(_f nrrd nifti metaimage voreen raw dicom)
   target_compile_options(fuzz_${_f} PRIVATE ${HALO_FUZZ_FLAGS} -fsanitize=fuzzer)
   target_link_options(fuzz_${_f} PRIVATE -fsanitize=fuzzer)
 endforeach()
+# The transfer function readers (render/src/TransferFunctionRead.cpp), on nlohmann/json and tinyxml2.
+find_package(nlohmann_json REQUIRED)
+add_executable(fuzz_transfer_function fuzz_transfer_function.cpp ${HALO_ROOT}/render/src/TransferFunctionRead.cpp
+               ${HALO_ROOT}/render/src/TextFile.cpp)
+target_include_directories(fuzz_transfer_function PRIVATE ${HALO_ROOT}/render/include)
+target_link_libraries(fuzz_transfer_function PRIVATE glm::glm nlohmann_json::nlohmann_json tinyxml2::tinyxml2)
+target_compile_options(fuzz_transfer_function PRIVATE ${HALO_FUZZ_FLAGS} -fsanitize=fuzzer)
+target_link_options(fuzz_transfer_function PRIVATE -fsanitize=fuzzer)
 # fuzz_dicom also loads a DICOM SEG as a label map (the internal io/DicomSegReader.h).
 target_include_directories(fuzz_dicom PRIVATE ${HALO_ROOT}/render/src)
 

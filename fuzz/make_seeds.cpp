@@ -81,6 +81,17 @@ int main(int argc, char** argv) {
     seed("raw", "i16be", "v_4x3x2_int16_be.raw\n" + i16be);
     const std::uint16_t vd[3] = {4, 3, 2};
     seed("raw", "volvis", "t.dat\n" + std::string(reinterpret_cast<const char*>(vd), 6) + i16);
+    // Transfer functions: the first byte picks the format (TransferFunctionFormat: 0 presets.xml,
+    // 1 .vp, 2 .vp.json, 3 ParaView JSON).
+    seed("transfer_function", "xml", std::string(1, '\0') + "<MRML><VolumeProperty name=\"a\" shade=\"1\" ambient=\"0.1\" "
+         "scalarOpacity=\"4 -1000 0 700 1\" gradientOpacity=\"4 0 1 255 0.5\" colorTransfer=\"8 -1000 0 0 0 700 1 1 1\"/></MRML>");
+    seed("transfer_function", "vp", std::string(1, '\1') + "1\n1\n0.9\n0.1\n0.2\n10\n4 0 0 1 1\n4 0 1 255 1\n8 0 0 0 0 1 1 1 1\n");
+    seed("transfer_function", "vpjson", std::string(1, '\2') + R"({"volumeProperties":[{"components":[{"shade":true,
+        "lighting":{"ambient":0.1,"diffuse":0.9,"specular":0.2,"specularPower":10},
+        "scalarOpacity":{"points":[{"x":0,"y":0,"midpoint":0.5,"sharpness":0}]},
+        "rgbTransferFunction":{"points":[{"x":0,"color":[1,0,0]}]}}]}]})");
+    seed("transfer_function", "paraview", std::string(1, '\3') + R"([{"Name":"m","ColorSpace":"Lab","NanColor":[1,0,0],
+        "RGBPoints":[0,0,0,0,1,1,1,1],"Points":[0,0,0.5,0,1,1,0.5,0]}])");
     // DICOM
     std::filesystem::create_directories(dir + "/dicom");
     DicomSliceSpec s;

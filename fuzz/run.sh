@@ -8,7 +8,7 @@ SECS=${1:-60}
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 BUILD=${HALO_FUZZ_BUILD:-$ROOT/build-fuzz}
 JOBS=${HALO_FUZZ_JOBS:-2}
-FUZZERS=(nrrd nifti metaimage voreen raw dicom)
+FUZZERS=(nrrd nifti metaimage voreen raw dicom transfer_function)
 
 mkdir -p "$BUILD"
 cmake -S "$ROOT/fuzz" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \

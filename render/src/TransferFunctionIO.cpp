@@ -3,11 +3,11 @@
 #include "halo/TransferFunctionIO.h"
 
 #include "halo/Error.h"
+#include "halo/SceneIO.h"
 #include "halo/Volume.h"
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -159,10 +159,7 @@ void writeTransferFunctionFile(const std::string& path, const TransferFunctionPr
     if (f == TransferFunctionFormat::SlicerVpJson) text = writeSlicerVpJson(p);
     else if (f == TransferFunctionFormat::ParaViewJson) text = writeParaViewJson(p);
     else throw InputError(path + ": transfer functions are written as .vp.json (Slicer 5) or .json (ParaView)");
-    std::ofstream out(path, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out) throw InputError(path + ": cannot be written");
+    writeFileAtomic(path, text);  // a failed write leaves the file that was there
 }
 
 } // namespace halo
