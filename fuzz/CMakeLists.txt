@@ -58,7 +58,7 @@ add_executable(fuzz_transfer_function fuzz_transfer_function.cpp ${HALO_ROOT}/re
 target_include_directories(fuzz_transfer_function PRIVATE ${HALO_ROOT}/render/include)
 target_link_libraries(fuzz_transfer_function PRIVATE glm::glm nlohmann_json::nlohmann_json tinyxml2::tinyxml2)
 target_compile_options(fuzz_transfer_function PRIVATE ${HALO_FUZZ_FLAGS} -fsanitize=fuzzer)
-target_link_options(fuzz_transfer_function PRIVATE -fsanitize=fuzzer)
+target_link_options(fuzz_transfer_function PRIVATE -fsanitize=fuzzer,address,undefined)
 # fuzz_dicom also loads a DICOM SEG as a label map (the internal io/DicomSegReader.h).
 target_include_directories(fuzz_dicom PRIVATE ${HALO_ROOT}/render/src)
 

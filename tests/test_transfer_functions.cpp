@@ -229,6 +229,10 @@ TEST(TransferFunctionIO, MalformedFilesNameTheField) {
     EXPECT_EQ(errorOf("bad.json", R"([{"Name":"Jet","Points":[0,0,0.5,0]}])"), "bad.json: map 'Jet': RGBPoints: missing");
     EXPECT_EQ(errorOf("bad.json", R"([{"Name":"Jet","RGBPoints":[0,0,0,1,1,1,null,0]}])"),
               "bad.json: map 'Jet': RGBPoints[6]: expected a number, found null");
+    // Found by fuzz_transfer_function: a number beyond a double, and a .vp interpolation beyond an int.
+    EXPECT_EQ(errorOf("bad.json", R"([{"Name":"Jet","RGBPoints":[1e999,0,0,0]}])").rfind("bad.json: not JSON (", 0), 0u);
+    EXPECT_NO_THROW(parseTransferFunctions("1e60\n1\n0.9\n0.1\n0.2\n10\n4 0 0 1 1\n2 0 1\n4 0 1 1 1\n",
+                                           TransferFunctionFormat::SlicerVp, "big.vp"));
 }
 
 namespace {

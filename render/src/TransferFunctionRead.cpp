@@ -92,7 +92,7 @@ void noteGradientOpacity(const std::vector<double>& xy, TransferFunctionPreset& 
         }
 }
 
-void noteInterpolation(int interpolation, TransferFunctionPreset& p) {
+void noteInterpolation(double interpolation, TransferFunctionPreset& p) {
     if (interpolation == 0) p.notes.push_back("nearest-neighbour interpolation is rendered linear");
 }
 
@@ -145,7 +145,7 @@ std::vector<TransferFunctionPreset> readPresetsXml(const std::string& text, cons
         l.shininess = xmlNumber(e, "specularPower", 10.0, w);
         p.lighting = l;
         p.shade = xmlNumber(e, "shade", 0, w) != 0;
-        noteInterpolation(int(xmlNumber(e, "interpolation", 1, w)), p);
+        noteInterpolation(xmlNumber(e, "interpolation", 1, w), p);
         out.push_back(std::move(p));
     }
     return out;
@@ -177,7 +177,7 @@ std::vector<TransferFunctionPreset> readVp(const std::string& text, const std::s
         if (ls >> extra) w.fail(field(i), "expected one number, found more");
         s[i] = parseNumber(tok, w, field(i));
     }
-    noteInterpolation(int(s[0]), p);
+    noteInterpolation(s[0], p);
     p.shade = s[1] != 0;
     p.lighting = Lighting{s[3], s[2], s[4], s[5]};
     p.opacity = opacityFromList(countedList(lines[6], 2, w, field(6)), w, field(6));
@@ -254,7 +254,9 @@ void readVpJsonComponent(const json& c, const Where& w, const std::string& at, T
     if (p.opacity.empty()) w.fail(op, "no points");
     if (p.color.empty()) w.fail(cp, "no points");
     if (curved) p.notes.push_back(kNonLinearNote);
-    if (c.contains("gradientOpacity") && !c.value("disableGradientOpacity", false)) {
+    const bool gradientOff = c.contains("disableGradientOpacity") && c["disableGradientOpacity"].is_boolean() &&
+                             c["disableGradientOpacity"].get<bool>();
+    if (c.contains("gradientOpacity") && !gradientOff) {
         std::vector<double> ys;
         const std::string gp = at + ".gradientOpacity.points";
         const json& gs = jsonArray(member(c["gradientOpacity"], "points", w, at + ".gradientOpacity"), w, gp);
@@ -283,7 +285,7 @@ std::vector<TransferFunctionPreset> readVpJson(const json& doc, const std::strin
         if (comps.empty()) w.fail(at + ".components", "empty");
         if (comps.size() > 1) p.notes.push_back("only the first of " + std::to_string(comps.size()) + " components is used");
         readVpJsonComponent(comps[0], w, at + ".components[0]", p);
-        if (vps[i].value("interpolationType", std::string("linear")) == "nearest") noteInterpolation(0, p);
+        if (vps[i].contains("interpolationType") && vps[i]["interpolationType"] == "nearest") noteInterpolation(0, p);
         std::stable_sort(p.opacity.begin(), p.opacity.end(), [](auto& a, auto& b) { return a.x < b.x; });
         std::stable_sort(p.color.begin(), p.color.end(), [](auto& a, auto& b) { return a.x < b.x; });
         out.push_back(std::move(p));
@@ -365,11 +367,11 @@ std::vector<TransferFunctionPreset> parseTransferFunctions(const std::string& te
     json doc;
     try {
         doc = json::parse(text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // a syntax error, or a number beyond a double (out_of_range)
         throw InputError(origin + ": not JSON (" + e.what() + ")");
     }
-    if (doc.is_object() && doc.contains("volumeProperties")) return readVpJson(doc, origin);
-    if (f == TransferFunctionFormat::SlicerVpJson) return readVpJson(doc, origin);  // names what is missing
+    if ((doc.is_object() && doc.contains("volumeProperties")) || f == TransferFunctionFormat::SlicerVpJson)
+        return readVpJson(doc, origin);  // for a .vp.json without it: names what is missing
     return readParaView(doc, origin);
 }
 
