@@ -35,6 +35,10 @@ Options:
                     scene (resources/scenes/demo.json: the phantom with three halos)
   --volume FILE     volume to render (replaces the scene's); a file or a DICOM/TIFF folder
   --preset P        halo preset file, or the name of a built-in template (see --list-presets)
+  --tf-import FILE  transfer function from 3D Slicer (presets.xml, .vp, .vp.json) or ParaView
+                    (colour map .json), in the scan's units, with its shading terms; it stays
+                    over the scene's and a --preset's (docs/transfer-functions.md)
+  --tf-preset NAME  the preset to take from a --tf-import file that holds several
   --size WxH        output size in pixels (default: the scene's, 512x512)
   --out FILE        image to write: .png, .tif, .exr or .jpg (by extension)
   --bits 8|16       bits per channel for PNG and TIFF (default 8)
@@ -271,8 +275,20 @@ void checkCombinations(const Args& a) {
             throw UsageError{"--cmyk: the CMYK figure is a TIFF; --out must end in .tif (got '" + a.out + "')"};
         if (a.layers) throw UsageError{"--cmyk: layers stay RGB; leave out --layers (or --cmyk)"};
     }
+    if (!a.tfPreset.empty() && a.tfImport.empty()) throw UsageError{"--tf-preset: names a preset of a --tf-import FILE; give --tf-import"};
+    if (!a.sheet.empty() && !a.tfImport.empty()) throw UsageError{"--tf-import: not for --sheet (a sheet's panels keep their scenes' transfer functions)"};
     if (!a.sheet.empty() && (a.size || a.layers || a.turntable || a.cpu || !a.saveScene.empty()))
         throw UsageError{"--sheet: the sheet sets the panels' size and renders flat with OpenGL; leave out --size, --layers, --turntable, --animation, --cpu-reference and --save-scene"};
+}
+
+// The options that take a file or a name and only store it.
+std::string Args::*fileOption(const std::string& f) {
+    static const std::pair<const char*, std::string Args::*> kOptions[] = {
+        {"--scene", &Args::scene}, {"--volume", &Args::volume}, {"--preset", &Args::preset},
+        {"--tf-import", &Args::tfImport}, {"--tf-preset", &Args::tfPreset}};
+    for (const auto& [name, member] : kOptions)
+        if (f == name) return member;
+    return nullptr;
 }
 
 } // namespace
@@ -286,9 +302,7 @@ Args parseArgs(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
         const std::string f = argv[i];
         if (f == "--help" || f == "-h") a.help = true;
-        else if (f == "--scene") a.scene = value(i, "--scene");
-        else if (f == "--volume") a.volume = value(i, "--volume");
-        else if (f == "--preset") a.preset = value(i, "--preset");
+        else if (std::string Args::*m = fileOption(f)) a.*m = value(i, f.c_str());
         else if (f == "--out" || f == "-o") a.out = value(i, "--out");
         else if (f == "--info") a.info = value(i, "--info");
         else if (f == "--list-series") a.listSeries = value(i, "--list-series");
