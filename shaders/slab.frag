@@ -15,7 +15,8 @@
 // (occlusive profiles box-filtered over the pixel's footprint in A), VOLUME_COLORS (a colour
 // volume's own colours replace the transfer function's), MERGE_SEEDS (the chunk's seeds merged
 // into S here), TILE_TERMINATION (tiles still below the tile termination opacity marked),
-// PREV_POINT (the crossings' previous point kept from the last chunk, uPrevPoint).
+// PREV_POINT (the crossings' previous point kept from the last chunk, uPrevPoint), CUBIC_AXIS
+// (Catmull-Rom along that index axis: reconstruction.glsl).
 #include "common.glsl"
 #define ACTIVE_MASK (OCC_MASK | EMI_MASK)
 #define SMALLEST_NORMAL 1.17549435e-38
@@ -67,6 +68,7 @@ uniform vec3 uCutHi;
 uniform vec3 uExtent;      // the volume's box, mm
 uniform vec4 uPlanes[MAX_CLIP_PLANES];  // eye space: kept where dot(xyz, p) <= w; CUT_PLANES of them
 uniform float uCutFadeInv; // 1 / the fade distance, mm
+#include "reconstruction.glsl"
 
 #if defined(LABEL_DISPLAY) || defined(LABEL_MASK)
 #define LABELS
@@ -111,11 +113,11 @@ float focusWeight(int j, vec3 pw) {
 vec3 gradientAt(vec3 p) {
 #ifdef GRADIENT_TEXTURE
     // Per-voxel differences with a ghost voxel on each side (see makeGradientTexture).
-    return texture(uGradient, (p * uVolumeDims + 1.0) / (uVolumeDims + 2.0)).xyz * (2.0 * uGradAxis);
+    return gradientTexel(p) * (2.0 * uGradAxis);
 #else
-    return vec3(texture(uVolume, p + vec3(uTexStep.x, 0.0, 0.0)).r - texture(uVolume, p - vec3(uTexStep.x, 0.0, 0.0)).r,
-                texture(uVolume, p + vec3(0.0, uTexStep.y, 0.0)).r - texture(uVolume, p - vec3(0.0, uTexStep.y, 0.0)).r,
-                texture(uVolume, p + vec3(0.0, 0.0, uTexStep.z)).r - texture(uVolume, p - vec3(0.0, 0.0, uTexStep.z)).r) * uGradAxis;
+    return vec3(sampleValue(p + vec3(uTexStep.x, 0.0, 0.0)) - sampleValue(p - vec3(uTexStep.x, 0.0, 0.0)),
+                sampleValue(p + vec3(0.0, uTexStep.y, 0.0)) - sampleValue(p - vec3(0.0, uTexStep.y, 0.0)),
+                sampleValue(p + vec3(0.0, 0.0, uTexStep.z)) - sampleValue(p - vec3(0.0, 0.0, uTexStep.z))) * uGradAxis;
 #endif
 }
 
@@ -426,7 +428,7 @@ float seedOpacityAt(vec3 p, float f, out mat3x4 lGrad[HALO_GROUPS]) {
 // without being composited: the last chunk's sample, a seed sub-step. lGrad as in classifiedAt.
 SeedPoint seedPointAt(vec3 p, vec3 pWorld, float t, vec3 dWorld, out mat3x4 lGrad[HALO_GROUPS]) {
     SeedPoint s;
-    float f = texture(uVolume, p).r;
+    float f = sampleValue(p);
     valueInfluence(f, seedOpacityAt(p, f, lGrad), s.hv);
     positionInfluence(pWorld, s.hp);
     s.g = uAxes * gradientAt(p);
@@ -575,7 +577,7 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
         if (sub > 0) t -= (1.0 - float(sub) / float(SURFACE_SUBSAMPLES)) * uStep / c;
 #endif
         vec3 p = ot + t * dt;
-        float f = texture(uVolume, p).r;
+        float f = sampleValue(p);
         float solidShow;
         mat3x4 lGrad[HALO_GROUPS];
         vec4 tf = classifiedAt(p, f, solidShow, lGrad);
@@ -653,7 +655,7 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
                 if (abs(off) < SUBSTEP_CENTRE || (k == kFirst && off < 0.0) || (k == kLast && off > 0.0)) continue;
                 float ts = t + off * uStep / c;
                 vec3 ps = ot + ts * dt;
-                float fs = texture(uVolume, ps).r;
+                float fs = sampleValue(ps);
                 mat3x4 lGs[HALO_GROUPS];
                 vec4 hvs[HALO_GROUPS], hps[HALO_GROUPS];
                 valueInfluence(fs, seedOpacityAt(ps, fs, lGs), hvs);

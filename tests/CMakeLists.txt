@@ -29,6 +29,7 @@ function(halo_gl_test name)
 endfunction()
 
 halo_gl_test(test_gl_vs_cpu test_gl_vs_cpu.cpp)
+halo_gl_test(test_reconstruction test_reconstruction.cpp)
 
 # Tests of the Qt application live in tests/studio.
 if(HALO_BUILD_APP AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studio/CMakeLists.txt)

@@ -1,6 +1,8 @@
 // The GL reference renderer against the double-precision CPU reference: three volumes, three
 // views, both projections, shading on and off, gradients computed in the shader (raw values) and
-// read from the precomputed gradient texture (values smoothed as the spacing asks, the default). Metric: RMSE over all RGBA channels (at most 1/255) and the
+// read from the precomputed gradient texture (values smoothed as the spacing asks, the default),
+// and (shaded) with the cubic-slices reconstruction (Catmull-Rom along the slice axis, values and
+// gradients; the anisotropic spheres and blob along their thick k axis). Metric: RMSE over all RGBA channels (at most 1/255) and the
 // largest single channel difference (thresholds below).
 #include "TestUtil.h"
 
@@ -21,6 +23,7 @@ struct Case {
     bool perspective;
     bool shading;
     bool precomputed;
+    bool cubic = false;  // RenderSettings::reconstruction cubic-slices
 };
 
 std::shared_ptr<Volume> volumeNamed(const std::string& n) {
@@ -54,12 +57,13 @@ TEST_P(GlVsCpu, MatchesReference) {
     s.camera.fitTight(v->extent(), 72.0 / 64.0);
     s.render.shading = c.shading;
     s.render.precomputedGradients = c.precomputed;
+    s.render.reconstruction = c.cubic ? Reconstruction::CubicSlices : Reconstruction::Linear;
     // Smoothed gradients need the texture; the shader's own differences are of the raw values.
     s.render.gradientSmoothing = c.precomputed ? kAutoGradientSmoothing : 0.0;
     const double maxAbs = c.precomputed ? kMaxAbsPrecomputed : kMaxAbs;
     s.render.background = {0.2, 0.3, 0.4, 1};
     const std::string name = "gl_vs_cpu_" + c.volume + "_" + std::to_string(c.view) + (c.perspective ? "_persp" : "_ortho") +
-                             (c.shading ? "_shaded" : "_flat") + (c.precomputed ? "_gradtex" : "");
+                             (c.shading ? "_shaded" : "_flat") + (c.precomputed ? "_gradtex" : "") + (c.cubic ? "_cubic" : "");
     const auto r = test::compareGlCpu(v, s, name, kMaxRmse, maxAbs);
     RecordProperty("rmse", std::to_string(r.diff.rmse));
     RecordProperty("max", std::to_string(r.diff.maxAbs));
@@ -75,6 +79,10 @@ std::vector<Case> allCases() {
             for (bool p : {false, true})
                 for (bool sh : {false, true})
                     for (bool pre : {false, true}) cs.push_back({v, view, p, sh, pre});
+    for (const char* v : {"demo", "spheres", "blob"})
+        for (int view = 0; view < 3; ++view)
+            for (bool p : {false, true})
+                for (bool pre : {false, true}) cs.push_back({v, view, p, true, pre, true});
     return cs;
 }
 
@@ -82,7 +90,8 @@ INSTANTIATE_TEST_SUITE_P(Volumes, GlVsCpu, ::testing::ValuesIn(allCases()),
                          [](const auto& info) {
                              const Case& c = info.param;
                              return c.volume + "_v" + std::to_string(c.view) + (c.perspective ? "_persp" : "_ortho") +
-                                    (c.shading ? "_shaded" : "_flat") + (c.precomputed ? "_gradtex" : "");
+                                    (c.shading ? "_shaded" : "_flat") + (c.precomputed ? "_gradtex" : "") +
+                                    (c.cubic ? "_cubic" : "");
                          });
 
 TEST(GlVsCpu, SomethingIsVisible) {

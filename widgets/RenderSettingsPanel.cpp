@@ -27,7 +27,16 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
       seedCrossings_(new QCheckBox(tr("Seeds at contour crossings"), this)),
       autoSmoothing_(new QCheckBox(tr("Smoothed gradients from the voxel spacing"), this)),
       smoothing_(new DragField(tr("gradient smoothing σ (mm)"), 0, halo::kMaxGradientSmoothing, 2, this)),
-      volumeColors_(new QCheckBox(tr("The volume's own colours"), this)), colorScalar_(new QComboBox(this)) {
+      volumeColors_(new QCheckBox(tr("The volume's own colours"), this)), colorScalar_(new QComboBox(this)),
+      reconstruction_(new QComboBox(this)) {
+    // In the order of halo::Reconstruction.
+    reconstruction_->addItem(tr("Auto (cubic for exports of thick slices)"));
+    reconstruction_->addItem(tr("Linear"));
+    reconstruction_->addItem(tr("Cubic along the slices"));
+    reconstruction_->setToolTip(tr("How values are read between voxels. Cubic (Catmull-Rom) along the slice axis "
+                                   "draws bone smoothly where the slices are thick, without the terraces of linear, "
+                                   "at about 2 to 3 times the frame time. Auto: linear in the view, cubic for "
+                                   "exports where the slice spacing is at least 1.3 times the pixel spacing."));
     volumeColors_->setToolTip(tr("A colour volume (cryosection photographs, secondary captures) shows its own colours; "
                                  "the transfer function gives the opacity. Unticked, the transfer function colours it."));
     colorScalar_->setToolTip(tr("What the transfer function's opacity and the halos' seeds read of a colour volume"));
@@ -67,6 +76,7 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
     form->addRow(surface_);
     form->addRow(seedCrossings_);
     form->addRow(profileFilter_);
+    form->addRow(tr("Reconstruction"), reconstruction_);
     form->addRow(autoSmoothing_);
     form->addRow(smoothing_);
     form->addRow(shading_);
@@ -112,6 +122,10 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
         model_->edit(tr("Opacity from %1").arg(colorScalar_->itemText(i)),
                      [&](halo::Scene& s) { s.volume.colorScalar = halo::ColorScalar(i); });
     });
+    connect(reconstruction_, &QComboBox::activated, this, [this](int i) {
+        model_->edit(tr("Reconstruction: %1").arg(reconstruction_->itemText(i)),
+                     [&](halo::Scene& s) { s.render.reconstruction = halo::Reconstruction(i); });
+    });
     connect(transparent_, &QCheckBox::clicked, this, [this](bool on) {
         model_->edit(tr("Transparent background"), [&](halo::Scene& s) { s.render.transparentBackground = on; });
     });
@@ -151,6 +165,7 @@ void RenderSettingsPanel::refresh() {
     form_->setRowVisible(colorScalar_, colour);
     volumeColors_->setChecked(s.render.volumeColors);
     colorScalar_->setCurrentIndex(int(s.volume.colorScalar));
+    reconstruction_->setCurrentIndex(int(s.render.reconstruction));
     const bool autoSmooth = s.render.gradientSmoothing < 0;
     autoSmoothing_->setChecked(autoSmooth);
     smoothing_->setEnabled(!autoSmooth);

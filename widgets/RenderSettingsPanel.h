@@ -32,6 +32,7 @@ private:
     DragField* smoothing_;
     QCheckBox* volumeColors_;  // colour volumes: their own colours (rows shown only for them)
     QComboBox* colorScalar_;   // colour volumes: what opacity and halo seeds read
+    QComboBox* reconstruction_;  // halo::Reconstruction, in its order
     QFormLayout* form_;
 };
 

@@ -59,6 +59,10 @@ Options:
   --seed-substeps N seed samples per slice (default: the scene's, 1)
   --surface-subsamples N  sub-samples of each surface segment (1-8; default: the scene's, 4 for a new one):
                     no rings where a surface faces the viewer in large figures, at a cost
+  --reconstruction R  auto, linear or cubic-slices: values and gradients between voxels
+                    trilinear, or Catmull-Rom along the slice axis (no terraces on bone
+                    from thick slices; default: the scene's, auto: cubic-slices where the
+                    largest spacing is at least 1.3 times the smallest)
   --no-seed-crossings  seeds at the slice samples only, not at the contour crossings between them
   --perspective     perspective projection (default: the scene's, orthographic)
   --sample-distance DS  sample distance in voxels (default: the scene's, 0.5)
@@ -349,6 +353,12 @@ Args parseArgs(int argc, char** argv) {
         else if (f == "--M") a.slicesPerGeneration = intValue(f, value(i, "--M"), 1, 100000, "slices per halo generation");
         else if (f == "--surface-subsamples")
             a.surfaceSubsamples = intValue(f, value(i, "--surface-subsamples"), 1, halo::kMaxSurfaceSubsamples, "sub-samples");
+        else if (f == "--reconstruction") {
+            const std::string v = value(i, "--reconstruction");
+            halo::Reconstruction r;
+            if (!halo::parseReconstruction(v, r)) throw UsageError{"--reconstruction: auto, linear or cubic-slices (got '" + v + "')"};
+            a.reconstruction = r;
+        }
         else if (f == "--seed-substeps")
             a.seedSubsteps = intValue(f, value(i, "--seed-substeps"), 1, halo::kMaxSeedSubsteps, "seed samples per slice");
         else if (f == "--tile") a.tile = intValue(f, value(i, "--tile"), 64, 16384, "pixels");
@@ -430,6 +440,7 @@ void applyOverrides(const Args& a, halo::Scene& scene, halo::ReadReport& report)
     if (a.noSeedCrossings) scene.render.seedCrossings = false;
     if (a.seedSubsteps > 0) scene.render.seedSubsteps = a.seedSubsteps;
     if (a.surfaceSubsamples > 0) scene.render.surfaceSubsamples = a.surfaceSubsamples;
+    if (a.reconstruction) scene.render.reconstruction = *a.reconstruction;
     if (!a.labels.empty()) { scene.labels.path = a.labels; scene.labels.tables = a.labelTables; }
     if (a.labelTint) scene.labels.tint = *a.labelTint;
     if (a.scaleBarMm) scene.annotations.scaleBarMm = *a.scaleBarMm;

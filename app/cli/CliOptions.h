@@ -33,6 +33,7 @@ struct Args {
     bool noVolumeColors = false, noSeedCrossings = false;
     int seedSubsteps = 0;  // 0: the scene's
     int surfaceSubsamples = 0;  // 0: the scene's
+    std::optional<halo::Reconstruction> reconstruction;  // --reconstruction; unset: the scene's
     std::optional<int> slicesPerGeneration, referenceSize;
     int tile = halo::kDefaultMaxTile;
     std::optional<halo::Turntable> turntable;

@@ -155,6 +155,9 @@ void RenderService::render(const Job& job) {
     try {
         if (!renderer_->volume()) throw halo::RenderError("no volume loaded");
         if (job.kind == FrameKind::Export) {
+            // An export resolves auto reconstruction: cubic-slices on thick slices (Scene.h).
+            halo::Scene scene = job.scene;
+            scene.render.reconstruction = halo::resolveExportReconstruction(scene.render.reconstruction, *renderer_->volume());
             // Figures beyond one tile render in tiles with a margin for the halos' reach
             // (TiledRender.h): the GL targets stay at tile size whatever the figure's.
             halo::TileOptions to;
@@ -163,19 +166,19 @@ void RenderService::render(const Job& job) {
             if (job.turntable) {
                 halo::TurntableOutput out;
                 out.path = job.output;
-                out.image.alpha = job.scene.render.transparentBackground;
+                out.image.alpha = scene.render.transparentBackground;
                 out.progress = [&](int done, int n) { return opt.progress(double(done) / n); };
                 opt.progress(0.0);
-                halo::renderTurntable(*renderer_, job.scene, *job.turntable, out);
+                halo::renderTurntable(*renderer_, scene, *job.turntable, out);
             } else if (job.layers) {
-                r->layers = halo::renderLayers(*renderer_, job.scene, job.w, job.h, to);
-                if (job.scene.annotations.any()) {
+                r->layers = halo::renderLayers(*renderer_, scene, job.w, job.h, to);
+                if (scene.annotations.any()) {
                     const halo::Image flat = halo::flattenLayers(r->layers);
-                    r->layers.push_back({"Annotations", halo::annotationLayer(annotationLayout(job.scene, flat))});
+                    r->layers.push_back({"Annotations", halo::annotationLayer(annotationLayout(scene, flat))});
                 }
             } else {
-                r->image = halo::renderTiledImage(*renderer_, job.scene, job.w, job.h, to);
-                annotate(job.scene, r->image, false);
+                r->image = halo::renderTiledImage(*renderer_, scene, job.w, job.h, to);
+                annotate(scene, r->image, false);
             }
             r->stats.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         } else {

@@ -55,8 +55,28 @@ public:
     Sampler(const Volume& v, glm::dvec3 sigma) : Sampler(v) { gaussianSmooth(data_, d_, sigma); }
     Sampler() = default;
     bool empty() const { return data_.empty(); }
-    // Trilinear with clamp-to-edge on texture coordinates, like GL_LINEAR + GL_CLAMP_TO_EDGE.
+    /// Catmull-Rom along index axis `axis` from now on (reconstruction.glsl); -1: trilinear.
+    Sampler&& cubicAlong(int axis) && { cubic_ = axis; return std::move(*this); }
+    // Trilinear with clamp-to-edge on texture coordinates, like GL_LINEAR + GL_CLAMP_TO_EDGE; with
+    // a cubic axis, Catmull-Rom through the four nearest slices along it (clamped to the edge
+    // slices), each bilinear, the result clamped to [0, 1] as the shader's.
     double operator()(glm::dvec3 t) const {
+        if (cubic_ < 0) return linear(t);
+        const int a = cubic_;
+        const double u = t[a] * d_[a] - 0.5, i0 = std::floor(u), x = u - i0;
+        const double x2 = x * x, x3 = x2 * x;
+        const double w[4] = {-0.5 * x3 + x2 - 0.5 * x, 1.5 * x3 - 2.5 * x2 + 1.0, -1.5 * x3 + 2.0 * x2 + 0.5 * x, 0.5 * x3 - 0.5 * x2};
+        double r = 0;
+        for (int c = 0; c < 4; ++c) {
+            glm::dvec3 tc = t;
+            tc[a] = (std::clamp(i0 - 1.0 + c, 0.0, d_[a] - 1.0) + 0.5) / d_[a];
+            r += w[c] * linear(tc);
+        }
+        return std::clamp(r, 0.0, 1.0);
+    }
+
+private:
+    double linear(glm::dvec3 t) const {
         const glm::dvec3 u = t * glm::dvec3(d_) - 0.5;
         const glm::dvec3 f = glm::floor(u);
         const glm::dvec3 w = u - f;
@@ -71,13 +91,12 @@ public:
         }
         return r;
     }
-
-private:
     std::size_t idx(int i, int j, int k) const {
         return std::size_t(i) + std::size_t(d_.x) * (std::size_t(j) + std::size_t(d_.y) * k);
     }
     glm::ivec3 d_{0};
     std::vector<double> data_;
+    int cubic_ = -1;
 };
 
 // A colour volume's colours, one sampler a component in [0, 1] (GL: an RGB8 texture, trilinear).
@@ -100,7 +119,8 @@ class CpuFrame {
 public:
     CpuFrame(const Volume& volume, const Scene& scene, int width, int height, const CpuRenderOptions& options)
         : scene_(scene), rs_(scene.render), plan_(makeFramePlan(scene, volume, width, height, -1, options.window, options.labels)), fs_(plan_.setup),
-          sample_(volume), gradSample_(plan_.smoothedGradients() ? Sampler(volume, plan_.gradientSigma) : Sampler()),
+          sample_(Sampler(volume).cubicAlong(plan_.cubicAxis)),
+          gradSample_(plan_.smoothedGradients() ? Sampler(volume, plan_.gradientSigma).cubicAlong(plan_.cubicAxis) : Sampler()),
           colors_(plan_.volumeColors ? colorSamplers(volume) : std::array<Sampler, 3>{}), labels_(options.labels, plan_),
           solid_(plan_.labelSolid && options.labels ? Sampler(volume.dims(), solidLabelField(*options.labels, plan_)) : Sampler()), w_(width), h_(height), np_(std::size_t(width) * height),
           threads_(workerCount(options.threads)),

@@ -160,6 +160,7 @@ FramePlan makeFramePlan(const Scene& scene, const Volume& volume, int width, int
         if (plan.halos[j].active && profileNeedsFilter(plan.halos[j].params.profile)) plan.filterMask |= 1 << j;
     // Gradients only where a sample is shaded or seeds; smoothed ones need the texture.
     if (scene.render.shading || halos) plan.gradientSigma = gradientSmoothingSigma(scene.render, volume);
+    if (cubicSlices(scene.render) && volume.dims()[cubicSliceAxis(volume)] >= 2) plan.cubicAxis = cubicSliceAxis(volume);
     plan.gradientTexture = (scene.render.shading || halos) && (scene.render.precomputedGradients || plan.smoothedGradients());
     // Hidden structures still seed halos, so rays go on through opaque material while one is
     // active (the slab pass stops whole tiles instead: SlabPass, tileTermination).

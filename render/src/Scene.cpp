@@ -325,4 +325,33 @@ glm::dvec3 gradientSmoothingSigma(const RenderSettings& rs, const Volume& v) {
     return s;
 }
 
+bool cubicSlices(const RenderSettings& rs) { return rs.reconstruction == Reconstruction::CubicSlices; }
+
+int cubicSliceAxis(const Volume& v) {
+    const glm::dvec3 sp = v.spacing();
+    if (sp.z >= sp.x && sp.z >= sp.y) return 2;
+    return sp.y >= sp.x ? 1 : 0;
+}
+
+Reconstruction resolveExportReconstruction(Reconstruction r, const Volume& v) {
+    if (r != Reconstruction::Auto) return r;
+    const glm::dvec3 sp = v.spacing();
+    const double lo = std::min({sp.x, sp.y, sp.z}), hi = std::max({sp.x, sp.y, sp.z});
+    return lo > 0 && hi >= kCubicSlicesAnisotropy * lo ? Reconstruction::CubicSlices : Reconstruction::Linear;
+}
+
+const char* reconstructionName(Reconstruction r) {
+    switch (r) {
+    case Reconstruction::Linear: return "linear";
+    case Reconstruction::CubicSlices: return "cubic-slices";
+    default: return "auto";
+    }
+}
+
+bool parseReconstruction(const std::string& s, Reconstruction& r) {
+    for (Reconstruction c : {Reconstruction::Auto, Reconstruction::Linear, Reconstruction::CubicSlices})
+        if (s == reconstructionName(c)) { r = c; return true; }
+    return false;
+}
+
 } // namespace halo

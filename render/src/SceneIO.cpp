@@ -307,6 +307,8 @@ Scene sceneFromJson(const std::string& text, const std::string& origin, const st
         }
         // Before version 11 a figure had no surface sub-samples unless its file says so.
         if (version < 11) s.render.surfaceSubsamples = 1;
+        // Before version 14 every figure was trilinear: an older file exports as it did.
+        if (version < 14) s.render.reconstruction = Reconstruction::Linear;
         if (root.has("render")) {
             Obj r(root.at("render"), "$.render", c);
             s.render.sampleDistance = r.number("sampleDistance", s.render.sampleDistance, 0.01, 16);
@@ -328,6 +330,11 @@ Scene sceneFromJson(const std::string& text, const std::string& origin, const st
             s.render.surfaceSubsamples = r.integer("surfaceSubsamples", s.render.surfaceSubsamples, 1, kMaxSurfaceSubsamples);  // version 10; 4 from 11
             s.render.profileFilter = r.boolean("profileFilter", s.render.profileFilter);
             s.render.volumeColors = r.boolean("volumeColors", s.render.volumeColors);  // version 8
+            if (r.has("reconstruction")) {  // version 14
+                const std::string rec = r.string("reconstruction", "auto");
+                if (!parseReconstruction(rec, s.render.reconstruction))
+                    c.fail("$.render.reconstruction", "expected \"auto\", \"linear\" or \"cubic-slices\", found \"" + rec + "\"");
+            }
             if (r.has("gradientSmoothing")) {  // version 5; older files: automatic
                 const json& g = r.at("gradientSmoothing");
                 if (g.is_string()) {
@@ -423,6 +430,7 @@ std::string sceneToJson(const Scene& s, const std::string& baseDir) {
                    {"surfaceSubsamples", r.surfaceSubsamples},
                    {"profileFilter", r.profileFilter},
                    {"volumeColors", r.volumeColors},
+                   {"reconstruction", reconstructionName(r.reconstruction)},
                    {"gradientSmoothing", r.gradientSmoothing < 0 ? json("auto") : json(r.gradientSmoothing)}};
     if (s.clipping.cropped() || !s.clipping.planes.empty() || s.clipping.cutFaceHalos) {
         json cl = json::object();

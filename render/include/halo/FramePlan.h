@@ -71,6 +71,9 @@ struct FramePlan {
     glm::dvec3 gradientSigma{0};
     /// GL: gradients from the per-voxel gradient texture (the scene asks, or they are smoothed).
     bool gradientTexture = true;
+    /// The index axis values and gradients are read along with Catmull-Rom (bilinear across
+    /// it; RenderSettings::reconstruction cubic-slices); -1: trilinear.
+    int cubicAxis = -1;
     bool smoothedGradients() const { return glm::any(glm::greaterThan(gradientSigma, glm::dvec3(0))); }
     double termination = 1;  ///< opacity at which rays stop (never while a halo is active)
     /// With halos: the opacity at which whole tiles stop, once their neighbours within the

@@ -46,6 +46,17 @@ constexpr double kAutoGradientSmoothing = -1;
 /// The largest gradient smoothing sigma a scene may ask for (mm).
 constexpr double kMaxGradientSmoothing = 16;
 
+/// How values (and the gradients' differences) are read between voxels. Trilinear draws
+/// terraces on the bone of thick slices (the interpolant creases at every slice); Catmull-Rom along
+/// the index axis of the largest spacing (bilinear across it) is C1 there, so isosurfaces and
+/// normals run smoothly from slice to slice. Auto: cubic-slices for exports of a scan whose
+/// largest spacing is at least kCubicSlicesAnisotropy times its smallest, linear in the view
+/// (resolveExportReconstruction).
+enum class Reconstruction { Auto, Linear, CubicSlices };
+/// Auto's threshold: the CT head (1 1 2 mm) and a clinical CT of 0.96 x 0.96 x 1.5 mm (1.56)
+/// qualify; a scan with nearly cubic voxels keeps its trilinear look.
+constexpr double kCubicSlicesAnisotropy = 1.3;
+
 struct RenderSettings {
     /// Object sample distance between slices, in voxels of the smallest spacing.
     double sampleDistance = 0.5;
@@ -88,6 +99,8 @@ struct RenderSettings {
     /// Colour volumes: their own colours replace the transfer function's (its opacity stays);
     /// off, the transfer function colours them as a scalar volume (scene version 8).
     bool volumeColors = true;
+    /// Scene version 14.
+    Reconstruction reconstruction = Reconstruction::Auto;
     bool operator==(const RenderSettings&) const = default;
 };
 
@@ -240,6 +253,16 @@ double autoGradientScale(const Volume& v);
 /// The automatic gradient smoothing sigma (mm) for a volume's spacing (docs/halo-pipeline.md,
 /// "Smoothed gradients").
 double autoGradientSmoothing(const Volume& v);
+/// The reconstruction a frame of `rs` uses (Auto is linear: the view's).
+bool cubicSlices(const RenderSettings& rs);
+/// The index axis Catmull-Rom runs along: the one of the largest spacing (k on ties).
+int cubicSliceAxis(const Volume& v);
+/// For an export: Auto becomes cubic-slices where the volume's largest spacing is at least
+/// kCubicSlicesAnisotropy times its smallest, else linear; an explicit choice stays.
+Reconstruction resolveExportReconstruction(Reconstruction r, const Volume& v);
+const char* reconstructionName(Reconstruction r);
+/// "auto", "linear" or "cubic-slices"; false for anything else.
+bool parseReconstruction(const std::string& s, Reconstruction& r);
 /// The gradient smoothing sigma of `rs` along the volume's index axes, in voxels (0: none).
 glm::dvec3 gradientSmoothingSigma(const RenderSettings& rs, const Volume& v);
 

@@ -33,7 +33,9 @@ constexpr const char* kPresetFormat = "halo-studio-halo-preset";
 /// Version 12: a halo's "alpha" (the exponent on the gradient magnitude) is 1 when absent, was
 /// 0.125 (HaloParams::alpha); older files without it still read 0.125.
 /// Version 13: "annotations" (scale bar, orientation letters, callouts; Annotations in Scene.h).
-constexpr int kSceneVersion = 13;
+/// Version 14: render.reconstruction ("auto", "linear" or "cubic-slices"); older files read as
+/// "linear", as they were rendered.
+constexpr int kSceneVersion = 14;
 /// Preset version 2: the same for presets; a version 1 preset was made at the default size.
 /// Preset version 3: label influences and label styles, by label name (an atlas's names).
 /// Preset version 4: per halo "depthFade".

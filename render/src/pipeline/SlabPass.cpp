@@ -23,6 +23,7 @@ std::vector<std::string> slabFeatures(const Scene& scene, const FramePlan& plan,
     std::vector<std::string> defs;
     if (plan.setup.perspective) defs.push_back("PERSPECTIVE");
     if (plan.gradientTexture) defs.push_back("GRADIENT_TEXTURE");
+    if (plan.cubicAxis >= 0) defs.push_back("CUBIC_AXIS " + std::to_string(plan.cubicAxis));
     if (scene.render.shading) defs.push_back("SHADING");
     if (plan.anyHalo()) defs.push_back("HALOS");
     if (mergeSeeds) defs.push_back("MERGE_SEEDS");

@@ -218,6 +218,28 @@ void VolumeTextures::bind(bool gradients, glm::dvec3 sigma) {
     if (colors_) glBindTextureUnit(kUnitColorVolume, colors_.id());
 }
 
+void VolumeTextures::cubicBrickRanges(std::vector<std::uint16_t>& lo, std::vector<std::uint16_t>& hi) const {
+    // Catmull-Rom reads two slices beyond the cell (the apron is one voxel) and overshoots the
+    // range of its four slices by at most the sum of its negative weights, 2 x 2/27 < 0.15 of
+    // the range: each brick's range becomes its neighbours' and its own, widened by 0.15 of it.
+    auto at = [&](int i, int j, int k) { return std::size_t(i) + std::size_t(bricks_.x) * (std::size_t(j) + std::size_t(bricks_.y) * k); };
+    for (int bk = 0; bk < bricks_.z; ++bk)
+        for (int bj = 0; bj < bricks_.y; ++bj)
+            for (int bi = 0; bi < bricks_.x; ++bi) {
+                int a = 65535, b = 0;
+                for (int k = std::max(0, bk - 1); k <= std::min(bricks_.z - 1, bk + 1); ++k)
+                    for (int j = std::max(0, bj - 1); j <= std::min(bricks_.y - 1, bj + 1); ++j)
+                        for (int i = std::max(0, bi - 1); i <= std::min(bricks_.x - 1, bi + 1); ++i) {
+                            a = std::min(a, int(brickMin_[at(i, j, k)]));
+                            b = std::max(b, int(brickMax_[at(i, j, k)]));
+                        }
+                if (a > b) continue;  // no voxel (cannot happen: every brick holds one)
+                const int m = int(std::ceil(0.15 * (b - a)));
+                lo[at(bi, bj, bk)] = std::uint16_t(std::max(0, a - m));
+                hi[at(bi, bj, bk)] = std::uint16_t(std::min(65535, b + m));
+            }
+}
+
 BrickOccupancy VolumeTextures::occupancy(const LookupTables& luts, const FramePlan& plan) const {
     BrickOccupancy occ;
     occ.bricks = bricks_;
@@ -247,10 +269,12 @@ BrickOccupancy VolumeTextures::occupancy(const LookupTables& luts, const FramePl
         const int b = std::min(lutSize - 1, int(std::ceil(hi / 65535.0 * (lutSize - 1))) + 1);
         return count[b + 1] - count[a] > 0;
     };
+    std::vector<std::uint16_t> lo = brickMin_, hi = brickMax_;
+    if (plan.cubicAxis >= 0) cubicBrickRanges(lo, hi);
     for (std::size_t b = 0; b < occ.used.size(); ++b) {
-        bool used = occupied(kTfSize, tfCount, brickMin_[b], brickMax_[b]);
+        bool used = occupied(kTfSize, tfCount, lo[b], hi[b]);
         for (int j = 0; j < kMaxHalos && !used; ++j)
-            if (!hvCount[j].empty()) used = occupied(kHvSize, hvCount[j], brickMin_[b], brickMax_[b]);
+            if (!hvCount[j].empty()) used = occupied(kHvSize, hvCount[j], lo[b], hi[b]);
         occ.used[b] = used ? 1 : 0;
     }
     return occ;

@@ -76,6 +76,8 @@ private:
     // trilinear samples inside the brick can read).
     glm::ivec3 bricks_{0};
     std::vector<std::uint16_t> brickMin_, brickMax_;
+    // The ranges a cubic-slices frame (FramePlan::cubicAxis) can read in each brick.
+    void cubicBrickRanges(std::vector<std::uint16_t>& lo, std::vector<std::uint16_t>& hi) const;
 };
 
 } // namespace halo::pipeline
