@@ -138,6 +138,28 @@ TEST(SceneIO, ColourVolumeSettingsRoundTrip) {
     EXPECT_TRUE(v7.render.volumeColors);
 }
 
+// Version 14 added render.reconstruction (auto by default); an older file reads as linear, as it
+// was rendered; anything but the three names is refused naming the field.
+TEST(SceneIO, ReconstructionRoundTripsAndOlderFilesAreLinear) {
+    Scene s;
+    EXPECT_EQ(s.render.reconstruction, Reconstruction::Auto);
+    for (Reconstruction r : {Reconstruction::Auto, Reconstruction::Linear, Reconstruction::CubicSlices}) {
+        s.render.reconstruction = r;
+        EXPECT_EQ(sceneFromJson(sceneToJson(s), "r.json").render.reconstruction, r);
+    }
+    EXPECT_EQ(sceneFromJson(R"({"format": "halo-studio-scene", "version": 13})", "v13.json").render.reconstruction,
+              Reconstruction::Linear);
+    EXPECT_EQ(sceneFromJson(R"({"format": "halo-studio-scene", "version": 14})", "v14.json").render.reconstruction,
+              Reconstruction::Auto);
+    try {
+        sceneFromJson(R"({"format": "halo-studio-scene", "version": 14, "render": {"reconstruction": "cubic"}})", "bad.json");
+        ADD_FAILURE() << "a bad reconstruction was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("$.render.reconstruction"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("bad.json"), std::string::npos) << e.what();
+    }
+}
+
 // Version 9 added render.seedCrossings (on); an older file's seedSubsteps of 3, the default
 // then, reads as 1 (the crossings find what the extra samples were for); other counts stay.
 TEST(SceneIO, SeedCrossingsAndTheOldSubstepDefault) {

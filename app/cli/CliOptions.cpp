@@ -277,6 +277,22 @@ void checkCombinations(const Args& a) {
         throw UsageError{"--sheet: the sheet sets the panels' size and renders flat with OpenGL; leave out --size, --layers, --turntable, --animation, --cpu-reference and --save-scene"};
 }
 
+// How the volume is read: --gradient-smoothing S and --reconstruction R.
+void parseReadingOption(Args& a, const std::string& f, const std::string& v) {
+    if (f == "--reconstruction") {
+        halo::Reconstruction r;
+        if (!halo::parseReconstruction(v, r)) throw UsageError{"--reconstruction: auto, linear or cubic-slices (got '" + v + "')"};
+        a.reconstruction = r;
+        return;
+    }
+    char* end = nullptr;
+    const double mm = std::strtod(v.c_str(), &end);
+    if (v == "auto") a.gradientSmoothing = halo::kAutoGradientSmoothing;
+    else if (end == v.c_str() || *end || !(mm >= 0 && mm <= halo::kMaxGradientSmoothing))
+        throw UsageError{"--gradient-smoothing: auto or a sigma from 0 to 16 mm (got '" + v + "')"};
+    else a.gradientSmoothing = mm;
+}
+
 } // namespace
 
 Args parseArgs(int argc, char** argv) {
@@ -339,26 +355,12 @@ Args parseArgs(int argc, char** argv) {
                 throw UsageError{"--sample-distance: a number from 0.01 to 16 voxels (got '" + v + "')"};
             a.sampleDistance = ds;
         }
-        else if (f == "--gradient-smoothing") {
-            const std::string v = value(i, "--gradient-smoothing");
-            char* end = nullptr;
-            const double mm = std::strtod(v.c_str(), &end);
-            if (v == "auto") a.gradientSmoothing = halo::kAutoGradientSmoothing;
-            else if (end == v.c_str() || *end || !(mm >= 0 && mm <= halo::kMaxGradientSmoothing))
-                throw UsageError{"--gradient-smoothing: auto or a sigma from 0 to 16 mm (got '" + v + "')"};
-            else a.gradientSmoothing = mm;
-        }
+        else if (f == "--gradient-smoothing" || f == "--reconstruction") parseReadingOption(a, f, value(i, f.c_str()));
         else if (f == "--cut-face-halos") a.cutFaceHalos = true;
         else if (f == "--crop" || f == "--clip-plane") parseCutOption(a, f, value(i, f.c_str()));
         else if (f == "--M") a.slicesPerGeneration = intValue(f, value(i, "--M"), 1, 100000, "slices per halo generation");
         else if (f == "--surface-subsamples")
             a.surfaceSubsamples = intValue(f, value(i, "--surface-subsamples"), 1, halo::kMaxSurfaceSubsamples, "sub-samples");
-        else if (f == "--reconstruction") {
-            const std::string v = value(i, "--reconstruction");
-            halo::Reconstruction r;
-            if (!halo::parseReconstruction(v, r)) throw UsageError{"--reconstruction: auto, linear or cubic-slices (got '" + v + "')"};
-            a.reconstruction = r;
-        }
         else if (f == "--seed-substeps")
             a.seedSubsteps = intValue(f, value(i, "--seed-substeps"), 1, halo::kMaxSeedSubsteps, "seed samples per slice");
         else if (f == "--tile") a.tile = intValue(f, value(i, "--tile"), 64, 16384, "pixels");
