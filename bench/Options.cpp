@@ -34,6 +34,7 @@ table1:
   --seed-crossings 0|1  seeds at the contour crossings between slices off or on (default: the
                     scene's, on)
   --profile-filter 0|1  the profile filter off or on (default: the scene's, on)
+  --reconstruction R  linear or cubic-slices (default: the scene's, auto: linear in a frame)
   --stages          also time one frame of every halo row stage by stage (waits for the GPU
                     after each stage) and print where its time goes
 peer:
@@ -143,6 +144,9 @@ Options parse(int argc, char** argv) {
             o.seedCrossings = toInt(value(i, "--seed-crossings"), "--seed-crossings", 0, 1);
         } else if (f == "--profile-filter") {
             o.profileFilter = toInt(value(i, "--profile-filter"), "--profile-filter", 0, 1);
+        } else if (f == "--reconstruction") {
+            const std::string v = value(i, "--reconstruction");
+            if (!parseReconstruction(v, o.reconstruction)) throw UsageError{"--reconstruction: auto, linear or cubic-slices, got '" + v + "'"};
         } else if (f == "--stages") {
             o.stages = true;
         } else if (f == "--ds") {

@@ -156,6 +156,7 @@ int Bench::table1() {
         if (o.surfaceSubsamples > 0) base.render.surfaceSubsamples = o.surfaceSubsamples;
         if (o.seedCrossings >= 0) base.render.seedCrossings = o.seedCrossings == 1;
         if (o.profileFilter >= 0) base.render.profileFilter = o.profileFilter == 1;
+        base.render.reconstruction = o.reconstruction;
         const auto poses = rotationPoses(base.camera, o.steps);
 
         std::vector<Row> rows = table1Rows(base, o);
