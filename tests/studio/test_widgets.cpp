@@ -395,6 +395,24 @@ private slots:
         QVERIFY(!sigma->isEnabled());
     }
 
+    // Reconstruction: the combo shows the scene's (auto for a new one) and sets it in one undo step.
+    void renderSettingsReconstruction() {
+        SceneModel m;
+        setUp(m);
+        RenderSettingsPanel panel(&m);
+        QComboBox* rec = nullptr;
+        for (QComboBox* c : panel.findChildren<QComboBox*>())
+            if (c->count() == 3 && c->itemText(2).startsWith("Cubic")) rec = c;
+        QVERIFY(rec);
+        QCOMPARE(rec->currentIndex(), int(m.scene().render.reconstruction));
+        const halo::Scene s0 = m.scene();
+        rec->setCurrentIndex(2);
+        emit rec->activated(2);
+        QCOMPARE(m.scene().render.reconstruction, halo::Reconstruction::CubicSlices);
+        QCOMPARE(m.undoStack()->count(), 1);
+        checkUndoRedo(m, 1, s0, m.scene());
+    }
+
     // A colour volume shows the colour rows (hidden for scalar volumes): the volume's own colours
     // and what the opacity reads; choosing a channel makes the scalar values again from the
     // colours, and undo brings the luminance back.
