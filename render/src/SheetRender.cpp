@@ -184,7 +184,10 @@ SheetRender renderSheet(Renderer& r, const FigureSheet& sheet, const SheetLayout
             if (warn)
                 for (const auto& n : notes) warn(panelPath(i) + ": " + n);
         }
-        r.render(p.scene, w, h);
+        // A sheet is an export: auto reconstruction as halo-render resolves it (Scene.h).
+        Scene scene = p.scene;
+        scene.render.reconstruction = resolveExportReconstruction(scene.render.reconstruction, *p.volume);
+        r.render(scene, w, h);
         images.push_back(r.readImage());
         if (ann) {
             Canvas c(images.back());
