@@ -134,12 +134,16 @@ TEST(Reconstruction, CubicSlicesWithHalosMatchTheCpuReference) {
         }
 }
 
-// Auto resolves per volume for exports: cubic-slices from a largest-to-smallest spacing of
-// kCubicSlicesAnisotropy (1.3) on, linear below; an explicit choice stays; frames of auto are
-// linear (the view).
+// Auto resolves per volume for exports: cubic-slices where the slice axis's spacing is at least
+// kCubicSlicesAnisotropy (1.3) times both others, linear below and where two axes are the
+// coarse ones (the quarter head's 3.2 x 3.2 x 1.5); an explicit choice stays; frames of auto
+// are linear (the view).
 TEST(Reconstruction, AutoIsCubicForExportsOfThickSlices) {
     const Volume iso = test::makeSpheres({8, 8, 8}, {1, 1, 1}), thick = test::makeSpheres({8, 8, 8}, {0.96, 0.96, 1.5}),
-                 near = test::makeSpheres({8, 8, 8}, {1, 1, 1.25}), sideways = test::makeSpheres({8, 8, 8}, {2, 1, 1});
+                 near = test::makeSpheres({8, 8, 8}, {1, 1, 1.25}), sideways = test::makeSpheres({8, 8, 8}, {2, 1, 1}),
+                 quarter = test::makeSpheres({8, 8, 8}, {3.2, 3.2, 1.5});
+    EXPECT_EQ(resolveExportReconstruction(Reconstruction::Auto, quarter), Reconstruction::Linear);
+    EXPECT_EQ(resolveExportReconstruction(Reconstruction::Auto, sideways), Reconstruction::CubicSlices);
     EXPECT_EQ(resolveExportReconstruction(Reconstruction::Auto, iso), Reconstruction::Linear);
     EXPECT_EQ(resolveExportReconstruction(Reconstruction::Auto, near), Reconstruction::Linear);
     EXPECT_EQ(resolveExportReconstruction(Reconstruction::Auto, thick), Reconstruction::CubicSlices);

@@ -62,7 +62,7 @@ Options:
   --reconstruction R  auto, linear or cubic-slices: values and gradients between voxels
                     trilinear, or Catmull-Rom along the slice axis (no terraces on bone
                     from thick slices; default: the scene's, auto: cubic-slices where the
-                    largest spacing is at least 1.3 times the smallest)
+                    slice spacing is at least 1.3 times the in-plane spacing)
   --no-seed-crossings  seeds at the slice samples only, not at the contour crossings between them
   --perspective     perspective projection (default: the scene's, orthographic)
   --sample-distance DS  sample distance in voxels (default: the scene's, 0.5)

@@ -335,9 +335,13 @@ int cubicSliceAxis(const Volume& v) {
 
 Reconstruction resolveExportReconstruction(Reconstruction r, const Volume& v) {
     if (r != Reconstruction::Auto) return r;
+    // The slice axis's spacing against the larger of the other two (the in-plane pixel spacing):
+    // a scan coarse in-plane and fine across (the quarter head's 3.2 x 3.2 x 1.5) has no slice
+    // axis, and Catmull-Rom along one in-plane axis would smooth it one way only.
+    const int a = cubicSliceAxis(v);
     const glm::dvec3 sp = v.spacing();
-    const double lo = std::min({sp.x, sp.y, sp.z}), hi = std::max({sp.x, sp.y, sp.z});
-    return lo > 0 && hi >= kCubicSlicesAnisotropy * lo ? Reconstruction::CubicSlices : Reconstruction::Linear;
+    const double other = std::max(sp[(a + 1) % 3], sp[(a + 2) % 3]);
+    return other > 0 && sp[a] >= kCubicSlicesAnisotropy * other ? Reconstruction::CubicSlices : Reconstruction::Linear;
 }
 
 const char* reconstructionName(Reconstruction r) {

@@ -50,11 +50,12 @@ constexpr double kMaxGradientSmoothing = 16;
 /// terraces on the bone of thick slices (the interpolant creases at every slice); Catmull-Rom along
 /// the index axis of the largest spacing (bilinear across it) is C1 there, so isosurfaces and
 /// normals run smoothly from slice to slice. Auto: cubic-slices for exports of a scan whose
-/// largest spacing is at least kCubicSlicesAnisotropy times its smallest, linear in the view
-/// (resolveExportReconstruction).
+/// slice spacing (the largest) is at least kCubicSlicesAnisotropy times both others, linear in
+/// the view (resolveExportReconstruction).
 enum class Reconstruction { Auto, Linear, CubicSlices };
-/// Auto's threshold: the CT head (1 1 2 mm) and a clinical CT of 0.96 x 0.96 x 1.5 mm (1.56)
-/// qualify; a scan with nearly cubic voxels keeps its trilinear look.
+/// Auto's threshold: the CT head (1 1 2 mm), a clinical CT of 0.96 x 0.96 x 1.5 mm (1.56) and
+/// the MR series (1.016 x 1.016 x 4.8) qualify; a scan with nearly cubic voxels keeps its
+/// trilinear look.
 constexpr double kCubicSlicesAnisotropy = 1.3;
 
 struct RenderSettings {
@@ -257,8 +258,9 @@ double autoGradientSmoothing(const Volume& v);
 bool cubicSlices(const RenderSettings& rs);
 /// The index axis Catmull-Rom runs along: the one of the largest spacing (k on ties).
 int cubicSliceAxis(const Volume& v);
-/// For an export: Auto becomes cubic-slices where the volume's largest spacing is at least
-/// kCubicSlicesAnisotropy times its smallest, else linear; an explicit choice stays.
+/// For an export: Auto becomes cubic-slices where the spacing along cubicSliceAxis is at least
+/// kCubicSlicesAnisotropy times the larger of the other two, else linear; an explicit choice
+/// stays.
 Reconstruction resolveExportReconstruction(Reconstruction r, const Volume& v);
 const char* reconstructionName(Reconstruction r);
 /// "auto", "linear" or "cubic-slices"; false for anything else.
