@@ -166,6 +166,30 @@ TEST(SceneIO, VolumeDownsample) {
     }
 }
 
+// Version 15 added render.reconstruction (auto by default); an older file reads as linear, as it
+// was rendered; anything but the three names is refused naming the field.
+TEST(SceneIO, ReconstructionRoundTripsAndOlderFilesAreLinear) {
+    Scene s;
+    EXPECT_EQ(s.render.reconstruction, Reconstruction::Auto);
+    for (Reconstruction r : {Reconstruction::Auto, Reconstruction::Linear, Reconstruction::CubicSlices}) {
+        s.render.reconstruction = r;
+        EXPECT_EQ(sceneFromJson(sceneToJson(s), "r.json").render.reconstruction, r);
+    }
+    EXPECT_EQ(sceneFromJson(R"({"format": "halo-studio-scene", "version": 13})", "v13.json").render.reconstruction,
+              Reconstruction::Linear);
+    EXPECT_EQ(sceneFromJson(R"({"format": "halo-studio-scene", "version": 14})", "v14.json").render.reconstruction,
+              Reconstruction::Linear);
+    EXPECT_EQ(sceneFromJson(R"({"format": "halo-studio-scene", "version": 15})", "v15.json").render.reconstruction,
+              Reconstruction::Auto);
+    try {
+        sceneFromJson(R"({"format": "halo-studio-scene", "version": 15, "render": {"reconstruction": "cubic"}})", "bad.json");
+        ADD_FAILURE() << "a bad reconstruction was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("$.render.reconstruction"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("bad.json"), std::string::npos) << e.what();
+    }
+}
+
 // Version 9 added render.seedCrossings (on); an older file's seedSubsteps of 3, the default
 // then, reads as 1 (the crossings find what the extra samples were for); other counts stay.
 TEST(SceneIO, SeedCrossingsAndTheOldSubstepDefault) {

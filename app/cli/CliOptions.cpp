@@ -65,6 +65,10 @@ Options:
   --seed-substeps N seed samples per slice (default: the scene's, 1)
   --surface-subsamples N  sub-samples of each surface segment (1-8; default: the scene's, 4 for a new one):
                     no rings where a surface faces the viewer in large figures, at a cost
+  --reconstruction R  auto, linear or cubic-slices: values and gradients between voxels
+                    trilinear, or Catmull-Rom along the slice axis (no terraces on bone
+                    from thick slices; default: the scene's, auto: cubic-slices where the
+                    slice spacing is at least 1.3 times the in-plane spacing)
   --no-seed-crossings  seeds at the slice samples only, not at the contour crossings between them
   --perspective     perspective projection (default: the scene's, orthographic)
   --sample-distance DS  sample distance in voxels (default: the scene's, 0.5)
@@ -291,6 +295,22 @@ std::string Args::*fileOption(const std::string& f) {
     return nullptr;
 }
 
+// How the volume is read: --gradient-smoothing S and --reconstruction R.
+void parseReadingOption(Args& a, const std::string& f, const std::string& v) {
+    if (f == "--reconstruction") {
+        halo::Reconstruction r;
+        if (!halo::parseReconstruction(v, r)) throw UsageError{"--reconstruction: auto, linear or cubic-slices (got '" + v + "')"};
+        a.reconstruction = r;
+        return;
+    }
+    char* end = nullptr;
+    const double mm = std::strtod(v.c_str(), &end);
+    if (v == "auto") a.gradientSmoothing = halo::kAutoGradientSmoothing;
+    else if (end == v.c_str() || *end || !(mm >= 0 && mm <= halo::kMaxGradientSmoothing))
+        throw UsageError{"--gradient-smoothing: auto or a sigma from 0 to 16 mm (got '" + v + "')"};
+    else a.gradientSmoothing = mm;
+}
+
 } // namespace
 
 Args parseArgs(int argc, char** argv) {
@@ -349,15 +369,8 @@ Args parseArgs(int argc, char** argv) {
             if (end == v.c_str() || *end || !(ds >= 0.01 && ds <= 16))
                 throw UsageError{"--sample-distance: a number from 0.01 to 16 voxels (got '" + v + "')"};
             a.sampleDistance = ds;
-        } else if (f == "--gradient-smoothing") {
-            const std::string v = value(i, "--gradient-smoothing");
-            char* end = nullptr;
-            const double mm = std::strtod(v.c_str(), &end);
-            if (v == "auto") a.gradientSmoothing = halo::kAutoGradientSmoothing;
-            else if (end == v.c_str() || *end || !(mm >= 0 && mm <= halo::kMaxGradientSmoothing))
-                throw UsageError{"--gradient-smoothing: auto or a sigma from 0 to 16 mm (got '" + v + "')"};
-            else a.gradientSmoothing = mm;
         }
+        else if (f == "--gradient-smoothing" || f == "--reconstruction") parseReadingOption(a, f, value(i, f.c_str()));
         else if (f == "--cut-face-halos") a.cutFaceHalos = true;
         else if (f == "--crop" || f == "--clip-plane") parseCutOption(a, f, value(i, f.c_str()));
         else if (f == "--M") a.slicesPerGeneration = intValue(f, value(i, "--M"), 1, 100000, "slices per halo generation");
@@ -451,6 +464,7 @@ void applyOverrides(const Args& a, halo::Scene& scene, halo::ReadReport& report)
     if (a.noSeedCrossings) scene.render.seedCrossings = false;
     if (a.seedSubsteps > 0) scene.render.seedSubsteps = a.seedSubsteps;
     if (a.surfaceSubsamples > 0) scene.render.surfaceSubsamples = a.surfaceSubsamples;
+    if (a.reconstruction) scene.render.reconstruction = *a.reconstruction;
     if (!a.labels.empty()) { scene.labels.path = a.labels; scene.labels.tables = a.labelTables; }
     if (a.labelTint) scene.labels.tint = *a.labelTint;
     if (a.scaleBarMm) scene.annotations.scaleBarMm = *a.scaleBarMm;

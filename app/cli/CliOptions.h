@@ -35,6 +35,7 @@ struct Args {
     int seedSubsteps = 0;  // 0: the scene's
     std::optional<int> downsample;  // --downsample N (1 to 16): the scene's volume.downsample
     int surfaceSubsamples = 0;  // 0: the scene's
+    std::optional<halo::Reconstruction> reconstruction;  // --reconstruction; unset: the scene's
     std::optional<int> slicesPerGeneration, referenceSize;
     int tile = halo::kDefaultMaxTile;
     std::optional<halo::Turntable> turntable;

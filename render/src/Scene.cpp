@@ -325,4 +325,37 @@ glm::dvec3 gradientSmoothingSigma(const RenderSettings& rs, const Volume& v) {
     return s;
 }
 
+bool cubicSlices(const RenderSettings& rs) { return rs.reconstruction == Reconstruction::CubicSlices; }
+
+int cubicSliceAxis(const Volume& v) {
+    const glm::dvec3 sp = v.spacing();
+    if (sp.z >= sp.x && sp.z >= sp.y) return 2;
+    return sp.y >= sp.x ? 1 : 0;
+}
+
+Reconstruction resolveExportReconstruction(Reconstruction r, const Volume& v) {
+    if (r != Reconstruction::Auto) return r;
+    // The slice axis's spacing against the larger of the other two (the in-plane pixel spacing):
+    // a scan coarse in-plane and fine across (the quarter head's 3.2 x 3.2 x 1.5) has no slice
+    // axis, and Catmull-Rom along one in-plane axis would smooth it one way only.
+    const int a = cubicSliceAxis(v);
+    const glm::dvec3 sp = v.spacing();
+    const double other = std::max(sp[(a + 1) % 3], sp[(a + 2) % 3]);
+    return other > 0 && sp[a] >= kCubicSlicesAnisotropy * other ? Reconstruction::CubicSlices : Reconstruction::Linear;
+}
+
+const char* reconstructionName(Reconstruction r) {
+    switch (r) {
+    case Reconstruction::Linear: return "linear";
+    case Reconstruction::CubicSlices: return "cubic-slices";
+    default: return "auto";
+    }
+}
+
+bool parseReconstruction(const std::string& s, Reconstruction& r) {
+    for (Reconstruction c : {Reconstruction::Auto, Reconstruction::Linear, Reconstruction::CubicSlices})
+        if (s == reconstructionName(c)) { r = c; return true; }
+    return false;
+}
+
 } // namespace halo
