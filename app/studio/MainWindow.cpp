@@ -109,7 +109,7 @@ MainWindow::MainWindow(const StartOptions& options, QWidget* parent)
         });
     });
 
-    autosave_.setInterval(kAutosaveMs);
+    autosave_.setInterval(opt_.autosaveMs > 0 ? opt_.autosaveMs : kAutosaveMs);
     connect(&autosave_, &QTimer::timeout, this, &MainWindow::writeAutosave);
     autosave_.start();
 

@@ -43,8 +43,9 @@ int main(int argc, char** argv) {
     const QCommandLineOption noRestore("no-restore", "Do not offer to restore an autosave.");
     const QCommandLineOption exportOut("export", "Export the figure through Export figure's path (PNG, TIFF, EXR, JPEG by extension), then quit.", "OUT");
     const QCommandLineOption exportSize("export-size", "Size of the exported figure (default: the scene's output size).", "WxH");
+    const QCommandLineOption autosaveMs("autosave-ms", "Autosave every MS milliseconds while there are unsaved changes (default: every minute).", "MS");
     for (const auto& o : {screenshot, dock, templ, labels, demoSize, windowSize, halo, focus, focusTool, resetLayout, noRestore,
-                          exportOut, exportSize})
+                          exportOut, exportSize, autosaveMs})
         cli.addOption(o);
     cli.process(app);
 
@@ -76,6 +77,13 @@ int main(int argc, char** argv) {
         if (p.size() == 2) opt.focusClick = QPointF(p[0].toDouble(&a), p[1].toDouble(&b));
         if (!a || !b) {
             std::cerr << "halo-studio: --focus-at expects X,Y fractions, e.g. 0.5,0.4\n";
+            return 2;
+        }
+    }
+    if (cli.isSet(autosaveMs)) {
+        opt.autosaveMs = cli.value(autosaveMs).toInt(&ok);
+        if (!ok || opt.autosaveMs < 1) {
+            std::cerr << "halo-studio: --autosave-ms must be a positive number of milliseconds\n";
             return 2;
         }
     }

@@ -46,7 +46,10 @@ void readCamera(Obj& o, Camera& cam, ReadReport& local) {
         const glm::dvec4 q = o.checkVec<4>(o.at("rotation"), o.sub("rotation"), -1e6, 1e6);
         const double len = glm::length(q);
         if (!(len > 1e-9)) c.fail(o.sub("rotation"), "a zero quaternion is not a rotation");
-        cam.rotation = glm::dquat(q.x / len, q.y / len, q.z / len, q.w / len);
+        // A unit quaternion (every one the studio writes) is kept as written: dividing by a
+        // length one rounding off 1 moved the camera by an ulp on every save and reload.
+        const double k = std::fabs(len - 1) < 1e-12 ? 1.0 : len;
+        cam.rotation = glm::dquat(q.x / k, q.y / k, q.z / k, q.w / k);
         local.hasRotation = true;
     }
     cam.distance = o.number("distance", cam.distance, 0, 1e7, true);

@@ -51,6 +51,18 @@ target_compile_definitions(test_studio_sheet PRIVATE HALO_TEST_OUTPUT="${CMAKE_B
                            HALO_RENDER_EXE="$<TARGET_FILE:halo-render>")
 add_dependencies(test_studio_sheet halo-render)
 
+# The studio under random use (issue 41): seeded random gestures through the real widgets.
+add_executable(test_studio_monkey test_monkey.cpp MonkeyRun.cpp)
+target_link_libraries(test_studio_monkey PRIVATE halo_studio_lib Qt6::Test)
+set_target_properties(test_studio_monkey PROPERTIES AUTOMOC ON)
+target_compile_definitions(test_studio_monkey PRIVATE HALO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output")
+
+# Nothing lost after a kill (issue 41): the test kills a child window that autosaves, then restores.
+add_executable(test_studio_autosave_kill test_autosave_kill.cpp)
+target_link_libraries(test_studio_autosave_kill PRIVATE halo_studio_lib Qt6::Test)
+set_target_properties(test_studio_autosave_kill PROPERTIES AUTOMOC ON)
+target_compile_definitions(test_studio_autosave_kill PRIVATE HALO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output")
+
 find_program(HALO_XVFB_RUN xvfb-run)
 if(HALO_XVFB_RUN)
   set(_env "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/data;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/home/run")
@@ -63,6 +75,12 @@ if(HALO_XVFB_RUN)
   add_test(NAME studio_sheet_export
            COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_studio_sheet>)
   set_tests_properties(studio_sheet_export PROPERTIES TIMEOUT 300 ENVIRONMENT "${_env}")
+  add_test(NAME studio_monkey
+           COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_studio_monkey>)
+  set_tests_properties(studio_monkey PROPERTIES TIMEOUT 300 ENVIRONMENT "${_env}")
+  add_test(NAME studio_autosave_kill
+           COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_studio_autosave_kill>)
+  set_tests_properties(studio_autosave_kill PROPERTIES TIMEOUT 300 ENVIRONMENT "${_env}")
   # The --screenshot flag: the program starts, draws a full frame, saves the window and quits.
   add_test(NAME studio_screenshot_flag
            COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:halo-studio>

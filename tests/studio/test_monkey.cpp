@@ -1,0 +1,72 @@
+// The studio under random use (issue 41), under Xvfb: seeded random gestures through the real
+// widgets (MonkeyRun.h); after each, the scene saves and reloads equal and an undo or redo lands
+// on the scene its step had; every 25 actions the view settles on a whole frame; at the end undo
+// all gives the starting scene and redo all the final one, exactly (halo::Scene's ==).
+//
+// The short run (ctest studio_monkey): the fixed seeds below, each a regression case, and one seed
+// from the clock, printed. A failure prints its seed and the action log; replay it with
+//   HALO_MONKEY_SEED=N xvfb-run -a -s "-screen 0 1280x1024x24" build/tests/studio/test_studio_monkey
+// The long run: HALO_MONKEY_SEEDS=1,2,3,4 HALO_MONKEY_ACTIONS=1500 (docs/studio.md).
+#include <QElapsedTimer>
+#include <QTest>
+#include <QUndoStack>
+
+#include <string>
+
+#include "HaloView.h"
+#include "MainWindow.h"
+#include "MonkeyRun.h"
+#include "SceneModel.h"
+
+#include "StudioTestUtil.h"
+
+using namespace studio;
+
+namespace {
+
+/// 41: the issue's number. Seeds that found a failure join this list once it is fixed.
+const std::vector<std::uint64_t> kFixedSeeds = {41};
+
+} // namespace
+
+class TestMonkey : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() {
+        QCoreApplication::setOrganizationName("HaloStudioTest");
+        QCoreApplication::setApplicationName("halo-studio-monkey");
+    }
+
+    void randomUse() {
+        const int actions = test::monkeyActions(120);
+        for (const std::uint64_t seed : test::monkeySeeds(kFixedSeeds)) {
+            QElapsedTimer t;
+            t.start();
+            // A small demo and window: frames settle quickly, so the run stays short.
+            StartOptions o = test::startOptions(32, QSize(820, 600));
+            MainWindow w(o);
+            test::waitReady(w);
+            if (QTest::currentTestFailed()) return;
+            QCOMPARE(w.model()->undoStack()->index(), 0);
+            test::Monkey m(w, seed);
+            const std::string err = m.run(actions);
+            if (!err.empty()) {
+                std::string log;
+                for (const std::string& line : m.log()) log += "  " + line + "\n";
+                qWarning("monkey seed %llu failed %s\naction log:\n%sreplay: HALO_MONKEY_SEED=%llu HALO_MONKEY_ACTIONS=%d "
+                         "xvfb-run -a -s \"-screen 0 1280x1024x24\" build/tests/studio/test_studio_monkey",
+                         (unsigned long long)seed, err.c_str(), log.c_str(), (unsigned long long)seed, actions);
+                QFAIL(qPrintable(QString("seed %1: %2").arg(seed).arg(QString::fromStdString(err))));
+            }
+            qInfo("monkey seed %llu: %d actions, %d settled frames, %d undo steps at the end, %.1f s",
+                  (unsigned long long)seed, actions, m.framesChecked(), w.model()->undoStack()->count(),
+                  t.elapsed() / 1000.0);
+            w.model()->undoStack()->setClean();  // nothing to ask about on close
+            w.close();
+        }
+    }
+};
+
+HALO_STUDIO_GL_TEST_MAIN(TestMonkey)
+
+#include "test_monkey.moc"
