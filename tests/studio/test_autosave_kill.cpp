@@ -2,10 +2,11 @@
 // the test starts itself as a child process (--child) that opens a main window autosaving every
 // 2 ms (StartOptions::autosaveMs), makes numbered edits and writes autosaves in between (most of
 // its time), saying on stdout which edit each autosave holds. The test kills it with SIGKILL at
-// random moments, some of them during an autosave (its temporary file is there after the kill),
-// some between two. After each kill the autosave must be whole and hold exactly the scene of one
-// edit no older than the last autosave reported (a half-written file fails to parse or compares
-// unequal). At the end a new window restores it through the "Restore unsaved work" question.
+// random moments, and as soon as an autosave's temporary file shows, so some kills land during an
+// autosave (its temporary file is still there after the kill) and some between two. After each
+// kill the autosave must be whole and hold exactly the scene of one edit no older than the last
+// autosave reported (a half-written file fails to parse or compares unequal). At the end a new
+// window restores it through the "Restore unsaved work" question.
 #include <QAbstractButton>
 #include <QDir>
 #include <QElapsedTimer>
@@ -124,8 +125,16 @@ private slots:
                 out += QString::fromUtf8(child.readAllStandardOutput());
             }
             QVERIFY2(lastNumber(out, "saved") >= 0, "the child made no autosave within 60 s");
-            // A random moment in the next half second; the child is writing most of the time.
+            // Odd rounds: a random moment in the next half second. Even rounds: as soon as an
+            // autosave's temporary file shows (the write may still finish before the signal lands;
+            // what the folder holds after the kill says which it was).
             QTest::qWait(int(QRandomGenerator::global()->bounded(20, 500)));
+            if (rounds % 2 == 0) {
+                QElapsedTimer poll;
+                poll.start();
+                while (!QFileInfo::exists(tmp) && poll.elapsed() < 3000) {
+                }
+            }
             ::kill(pid_t(child.processId()), SIGKILL);
             QVERIFY(child.waitForFinished(10000));
             out += QString::fromUtf8(child.readAllStandardOutput());
