@@ -67,6 +67,23 @@ TEST(SceneIO, RoundTripKeepsEverything) {
     EXPECT_EQ(back.camera.projection, Projection::Perspective);
 }
 
+// Found by the studio's random-use run (seed 41, issue 41): a camera turned by dragging reloaded
+// an ulp off, as the reader divided the (already unit) quaternion by its length again. Every pose
+// of 200 orbits must now reload exactly (==, no tolerance), and a non-unit one is still normalised.
+TEST(SceneIO, CameraRotationReloadsExactly) {
+    Scene s;
+    int inexact = 0;
+    for (int i = 0; i < 200; ++i) {
+        s.camera.orbit(7.3 + i * 0.01, -3.1);
+        const Scene back = sceneFromJson(sceneToJson(s), "mem");
+        if (!(back.camera == s.camera)) ++inexact;
+    }
+    EXPECT_EQ(inexact, 0);
+    const Scene scaled = sceneFromJson(R"({"format": "halo-studio-scene", "version": 13,
+        "camera": {"rotation": [2, 0, 0, 0]}})", "mem");
+    EXPECT_EQ(scaled.camera.rotation, glm::dquat(1, 0, 0, 0));
+}
+
 TEST(SceneIO, VersionOneLoadsWithoutHalos) {
     ReadReport r;
     const Scene s = sceneFromJson(R"({"format": "halo-studio-scene", "version": 1,
