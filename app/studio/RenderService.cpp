@@ -252,7 +252,7 @@ bool RenderService::runOnWorker(const std::function<void(halo::Renderer&)>& task
     {
         std::lock_guard<std::mutex> lock(mutex_);
         cancelView_ = true;  // the view's frames in flight are abandoned
-        view_.reset();
+        dropQueuedView();
         tasks_.push_back([this, &task, &done] {
             try {
                 task(*renderer_);
@@ -272,6 +272,7 @@ quint64 RenderService::requestFrame(const halo::Scene& s, int w, int h, FrameKin
     const quint64 id = nextId_++;
     {
         std::lock_guard<std::mutex> lock(mutex_);
+        dropQueuedView();
         view_ = Job{id, kind, revision, s, w, h};
     }
     wake_.notify_all();
@@ -280,8 +281,24 @@ quint64 RenderService::requestFrame(const halo::Scene& s, int w, int h, FrameKin
 
 void RenderService::cancelViewFrames() {
     std::lock_guard<std::mutex> lock(mutex_);
-    view_.reset();
+    dropQueuedView();
     cancelView_ = true;
+}
+
+void RenderService::dropQueuedView() {
+    // A dropped request is answered as cancelled, as one the worker abandons: the view waits for
+    // an answer to its preview before it asks for another (the studio under random use, issue 41:
+    // a drag begun while a preview was queued dropped it unanswered, and the view never refined).
+    if (!view_) return;
+    auto r = std::make_shared<FrameResult>();
+    r->id = view_->id;
+    r->kind = view_->kind;
+    r->revision = view_->revision;
+    r->width = view_->w;
+    r->height = view_->h;
+    r->cancelled = true;
+    view_.reset();
+    post(std::move(r));
 }
 
 quint64 RenderService::requestExport(const halo::Scene& s, int w, int h, bool layers) {

@@ -105,6 +105,8 @@ private:
     void run(std::promise<void>* started);
     void render(const Job& job);
     void post(FrameResultPtr r);
+    /// Drops the view's request not yet started, answering it as cancelled. Under mutex_.
+    void dropQueuedView();
     halo::AnnotationLayout annotationLayout(const halo::Scene& scene, const halo::Image& figure) const;
     /// Draws the scene's annotations (scale bar, letters, anchored callouts) over a whole figure or view frame.
     /// A view frame leaves out what does not fit it; an export throws InputError saying why.

@@ -376,7 +376,12 @@ std::string Monkey::checkFrame() {
     QElapsedTimer t;
     t.start();
     while (!v->refined() && t.elapsed() < 60000) QTest::qWait(20);
-    if (!v->refined()) return "rendering did not settle on a full frame within 60 s";
+    if (!v->refined()) {
+        const halo::RenderSettings& r = w_.model()->scene().render;
+        return "rendering did not settle on a full frame within 60 s (view " + std::to_string(v->width()) + "x" +
+               std::to_string(v->height()) + ", rendering " + (v->busy() ? "busy" : "idle") + ", visible " +
+               std::to_string(v->isVisible()) + ", sample distance " + std::to_string(r.sampleDistance) + ")";
+    }
     if (!v->contextError().isEmpty()) return "the view has a GL error: " + v->contextError().toStdString();
     const QImage img = v->grabFramebuffer();
     if (img.isNull() || img.size() != v->size() * v->devicePixelRatio())

@@ -11,11 +11,13 @@
 #include <QTest>
 #include <QUndoStack>
 
+#include <set>
 #include <string>
 
 #include "HaloView.h"
 #include "MainWindow.h"
 #include "MonkeyRun.h"
+#include "RenderService.h"
 #include "SceneModel.h"
 
 #include "StudioTestUtil.h"
@@ -35,6 +37,26 @@ private slots:
     void initTestCase() {
         QCoreApplication::setOrganizationName("HaloStudioTest");
         QCoreApplication::setApplicationName("halo-studio-monkey");
+    }
+
+    /// Found by seed 1 (issue 41): a drag begun while a preview was queued on the render worker
+    /// dropped it unanswered, and the view, waiting for that answer, never refined again. Every view
+    /// request must get an answer (rendered or cancelled), however requests and cancels interleave.
+    void everyViewRequestIsAnswered() {
+        MainWindow w(test::startOptions(32, QSize(640, 480)));
+        test::waitReady(w);
+        if (QTest::currentTestFailed()) return;
+        RenderService* rs = w.view()->service();
+        std::set<quint64> waiting;
+        connect(rs, &RenderService::frameReady, this, [&](const FrameResultPtr& r) { waiting.erase(r->id); });
+        for (int i = 0; i < 60; ++i) {
+            const FrameKind kind = i % 2 ? FrameKind::Preview : FrameKind::Full;
+            waiting.insert(rs->requestFrame(w.model()->scene(), 200, 200, kind, 0));
+            if (i % 3 == 2) rs->cancelViewFrames();
+            if (i % 7 == 0) QTest::qWait(5);
+        }
+        QTRY_VERIFY2_WITH_TIMEOUT(waiting.empty(), qPrintable(QString("%1 of 60 requests unanswered").arg(waiting.size())), 30000);
+        w.model()->undoStack()->setClean();
     }
 
     void randomUse() {
