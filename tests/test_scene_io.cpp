@@ -5,6 +5,7 @@
 #include "halo/SceneIO.h"
 #include "halo/Volume.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
@@ -82,6 +83,22 @@ TEST(SceneIO, CameraRotationReloadsExactly) {
     const Scene scaled = sceneFromJson(R"({"format": "halo-studio-scene", "version": 13,
         "camera": {"rotation": [2, 0, 0, 0]}})", "mem");
     EXPECT_EQ(scaled.camera.rotation, glm::dquat(1, 0, 0, 0));
+}
+
+// The same for a cut's normal (seed 4 of the random-use run): 200 unit normals in many directions
+// reload exactly; one of length 2 is still made unit.
+TEST(SceneIO, ClipPlaneNormalReloadsExactly) {
+    Scene s;
+    s.clipping.planes.resize(1);
+    int inexact = 0;
+    for (int i = 0; i < 200; ++i) {
+        s.clipping.planes[0].normal = glm::normalize(glm::dvec3(std::sin(i * 0.7), std::cos(i * 1.3), 0.1 + i * 0.01));
+        const Scene back = sceneFromJson(sceneToJson(s), "mem");
+        if (!(back.clipping == s.clipping)) ++inexact;
+    }
+    EXPECT_EQ(inexact, 0);
+    s.clipping.planes[0].normal = {0, 2, 0};
+    EXPECT_EQ(sceneFromJson(sceneToJson(s), "mem").clipping.planes[0].normal, glm::dvec3(0, 1, 0));
 }
 
 TEST(SceneIO, VersionOneLoadsWithoutHalos) {

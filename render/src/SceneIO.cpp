@@ -365,7 +365,9 @@ Scene sceneFromJson(const std::string& text, const std::string& origin, const st
                     if (!po.has("normal")) c.fail(path + ".normal", "missing");
                     pl.normal = po.vec<3>("normal", pl.normal, -1e6, 1e6);
                     if (!(glm::length(pl.normal) > 1e-9)) c.fail(path + ".normal", "must not be zero");
-                    pl.normal = glm::normalize(pl.normal);
+                    // A unit normal (the studio writes only those) is kept as written, so a cut
+                    // reloads exactly; normalising it again moved it by an ulp (issue 41, seed 4).
+                    if (!(std::fabs(glm::length(pl.normal) - 1) < 1e-12)) pl.normal = glm::normalize(pl.normal);
                     pl.enabled = po.boolean("enabled", true);
                     s.clipping.planes.push_back(pl);
                 }

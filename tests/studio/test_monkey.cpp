@@ -26,8 +26,9 @@ using namespace studio;
 
 namespace {
 
-/// 41: the number. Seeds that found a failure join this list once it is fixed.
-const std::vector<std::uint64_t> kFixedSeeds = {41};
+/// Seeds that found a failure, kept once it was fixed: 41 (a camera rotation reloaded an ulp off),
+/// 1 (a drag begun while a preview was queued froze the view).
+const std::vector<std::uint64_t> kFixedSeeds = {41, 1};
 
 } // namespace
 
@@ -60,7 +61,7 @@ private slots:
     }
 
     void randomUse() {
-        const int actions = test::monkeyActions(120);
+        const int actions = test::monkeyActions(200);
         for (const std::uint64_t seed : test::monkeySeeds(kFixedSeeds)) {
             QElapsedTimer t;
             t.start();
