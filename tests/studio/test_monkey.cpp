@@ -26,9 +26,10 @@ using namespace studio;
 
 namespace {
 
-/// Seeds that found a failure, kept once it was fixed: 41 (a camera rotation reloaded an ulp off),
-/// 1 (a drag begun while a preview was queued froze the view).
-const std::vector<std::uint64_t> kFixedSeeds = {41, 1};
+/// Seeds that found a failure, kept once it was fixed: 41 (a camera rotation reloaded an ulp
+/// off), 1 (a drag begun while a preview was queued froze the view), 4 (a cut's normal reloaded
+/// an ulp off).
+const std::vector<std::uint64_t> kFixedSeeds = {41, 1, 4};
 
 } // namespace
 
