@@ -361,10 +361,14 @@ std::string Monkey::checkScene(bool undoRedoAction) {
     if (undoRedoAction && known_[std::size_t(idx)] && !(states_[std::size_t(idx)] == s))
         return "undo/redo to step " + std::to_string(idx) + " gives another scene than that step had: " +
                sceneDifference(states_[std::size_t(idx)], s);
-    if (!undoRedoAction) {
-        // An edit: this index holds what is shown now, and the steps after it are gone.
+    if (!undoRedoAction && idx >= prevIndex_) {
+        // An edit pushed the steps after the index before it (an action may push several, e.g. a
+        // click adding a curve point and Delete removing it): those are new, only the last is seen.
+        // A gesture's edits merge only among themselves, so the steps up to prevIndex_ stand.
+        states_.resize(std::size_t(prevIndex_) + 1);
+        known_.resize(std::size_t(prevIndex_) + 1);
         states_.resize(std::size_t(idx) + 1);
-        known_.resize(std::size_t(idx) + 1);
+        known_.resize(std::size_t(idx) + 1, false);
     }
     states_[std::size_t(idx)] = s;
     known_[std::size_t(idx)] = true;
@@ -422,11 +426,14 @@ std::string Monkey::run(int actions) {
     if (std::string e = checkScene(false); !e.empty()) return "at the start: " + e;
     const int frameEvery = 25;
     for (int i = 0; i < actions; ++i) {
+        prevIndex_ = w_.model()->undoStack()->index();
         std::string what = act();
         const bool undoRedo = what.rfind("undo", 0) == 0 || what.rfind("redo", 0) == 0 ||
                               what.find("HistoryDock") != std::string::npos || what.find("menu \"Undo") == 0 ||
                               what.find("menu \"Redo") == 0;
-        log_.push_back("#" + std::to_string(i) + " " + what);
+        std::string line = std::to_string(i);
+        line.insert(0, 1, '#');  // not "#" + ...: GCC 12 warns of a memcpy overlap there (-Wrestrict, a false positive)
+        log_.push_back(line + " " + what);
         settleEvents();
         closeStrayWindows();
         if (std::string e = checkScene(undoRedo); !e.empty()) return "after #" + std::to_string(i) + ": " + e;

@@ -64,6 +64,7 @@ private:
     /// The scene seen at each undo index, as far as known (an edit forgets those after it).
     std::vector<halo::Scene> states_;
     std::vector<bool> known_;
+    int prevIndex_ = 0;  ///< the undo index before the action being checked
     int frames_ = 0;
 };
 
