@@ -82,6 +82,8 @@ private slots:
                          (unsigned long long)seed, err.c_str(), log.c_str(), (unsigned long long)seed, actions);
                 QFAIL(qPrintable(QString("seed %1: %2").arg(seed).arg(QString::fromStdString(err))));
             }
+            // The window as the run left it, to look at.
+            w.grab().save(test::outputDir() + QString("/monkey-seed-%1.png").arg(seed));
             qInfo("monkey seed %llu: %d actions, %d settled frames, %d undo steps at the end, %.1f s",
                   (unsigned long long)seed, actions, m.framesChecked(), w.model()->undoStack()->count(),
                   t.elapsed() / 1000.0);
