@@ -61,35 +61,41 @@ private slots:
         w.model()->undoStack()->setClean();
     }
 
+    /// One row a seed: each seed has QtTest's 300 s per test function to itself.
+    void randomUse_data() {
+        QTest::addColumn<quint64>("seed");
+        for (const std::uint64_t seed : test::monkeySeeds(kFixedSeeds))
+            QTest::newRow(qPrintable(QString("seed %1").arg(seed))) << quint64(seed);
+    }
+
     void randomUse() {
+        QFETCH(quint64, seed);
         const int actions = test::monkeyActions(200);
-        for (const std::uint64_t seed : test::monkeySeeds(kFixedSeeds)) {
-            QElapsedTimer t;
-            t.start();
-            // A small demo and window: frames settle quickly, so the run stays short.
-            StartOptions o = test::startOptions(32, QSize(820, 600));
-            MainWindow w(o);
-            test::waitReady(w);
-            if (QTest::currentTestFailed()) return;
-            QCOMPARE(w.model()->undoStack()->index(), 0);
-            test::Monkey m(w, seed);
-            const std::string err = m.run(actions);
-            if (!err.empty()) {
-                std::string log;
-                for (const std::string& line : m.log()) log += "  " + line + "\n";
-                qWarning("monkey seed %llu failed %s\naction log:\n%sreplay: HALO_MONKEY_SEED=%llu HALO_MONKEY_ACTIONS=%d "
-                         "xvfb-run -a -s \"-screen 0 1280x1024x24\" build/tests/studio/test_studio_monkey",
-                         (unsigned long long)seed, err.c_str(), log.c_str(), (unsigned long long)seed, actions);
-                QFAIL(qPrintable(QString("seed %1: %2").arg(seed).arg(QString::fromStdString(err))));
-            }
-            // The window as the run left it, to look at.
-            w.grab().save(test::outputDir() + QString("/monkey-seed-%1.png").arg(seed));
-            qInfo("monkey seed %llu: %d actions, %d settled frames, %d undo steps at the end, %.1f s",
-                  (unsigned long long)seed, actions, m.framesChecked(), w.model()->undoStack()->count(),
-                  t.elapsed() / 1000.0);
-            w.model()->undoStack()->setClean();  // nothing to ask about on close
-            w.close();
+        QElapsedTimer t;
+        t.start();
+        // A small demo and window: frames settle quickly, so the run stays short.
+        StartOptions o = test::startOptions(32, QSize(820, 600));
+        MainWindow w(o);
+        test::waitReady(w);
+        if (QTest::currentTestFailed()) return;
+        QCOMPARE(w.model()->undoStack()->index(), 0);
+        test::Monkey m(w, seed);
+        const std::string err = m.run(actions);
+        if (!err.empty()) {
+            std::string log;
+            for (const std::string& line : m.log()) log += "  " + line + "\n";
+            qWarning("monkey seed %llu failed %s\naction log:\n%sreplay: HALO_MONKEY_SEED=%llu HALO_MONKEY_ACTIONS=%d "
+                     "xvfb-run -a -s \"-screen 0 1280x1024x24\" build/tests/studio/test_studio_monkey randomUse",
+                     (unsigned long long)seed, err.c_str(), log.c_str(), (unsigned long long)seed, actions);
+            QFAIL(qPrintable(QString("seed %1: %2").arg(seed).arg(QString::fromStdString(err))));
         }
+        // The window as the run left it, to look at.
+        w.grab().save(test::outputDir() + QString("/monkey-seed-%1.png").arg(seed));
+        qInfo("monkey seed %llu: %d actions, %d settled frames, %d undo steps at the end, %.1f s",
+              (unsigned long long)seed, actions, m.framesChecked(), w.model()->undoStack()->count(),
+              t.elapsed() / 1000.0);
+        w.model()->undoStack()->setClean();  // nothing to ask about on close
+        w.close();
     }
 };
 
