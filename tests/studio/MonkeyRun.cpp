@@ -396,10 +396,14 @@ std::string Monkey::checkFrame() {
 
 std::string Monkey::undoAllRedoAll() {
     QUndoStack* u = w_.model()->undoStack();
-    const halo::Scene final = w_.model()->scene();
-    const int top = u->index();
     QAction* undo = w_.findChild<QAction*>("Undo");
     QAction* redo = w_.findChild<QAction*>("Redo");
+    // The final scene is the history's last step: the run may have ended on an undo.
+    while (u->canRedo()) redo->trigger();
+    settleEvents();
+    if (std::string e = checkScene(true); !e.empty()) return "redoing to the last step: " + e;
+    const halo::Scene final = w_.model()->scene();
+    const int top = u->index();
     while (u->canUndo()) undo->trigger();
     settleEvents();
     if (!known_.empty() && known_[0] && !(w_.model()->scene() == states_[0])) return "undo all does not give the starting scene: " + sceneDifference(states_[0], w_.model()->scene());
