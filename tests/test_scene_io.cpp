@@ -5,6 +5,7 @@
 #include "halo/SceneIO.h"
 #include "halo/Volume.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
@@ -65,6 +66,39 @@ TEST(SceneIO, RoundTripKeepsEverything) {
     EXPECT_EQ(back.width, 640);
     EXPECT_NEAR(back.camera.rotation.x, s.camera.rotation.x, 1e-12);
     EXPECT_EQ(back.camera.projection, Projection::Perspective);
+}
+
+// Found by the studio's random-use run (seed 41, issue 41): a camera turned by dragging reloaded
+// an ulp off, as the reader divided the (already unit) quaternion by its length again. Every pose
+// of 200 orbits must now reload exactly (==, no tolerance), and a non-unit one is still normalised.
+TEST(SceneIO, CameraRotationReloadsExactly) {
+    Scene s;
+    int inexact = 0;
+    for (int i = 0; i < 200; ++i) {
+        s.camera.orbit(7.3 + i * 0.01, -3.1);
+        const Scene back = sceneFromJson(sceneToJson(s), "mem");
+        if (!(back.camera == s.camera)) ++inexact;
+    }
+    EXPECT_EQ(inexact, 0);
+    const Scene scaled = sceneFromJson(R"({"format": "halo-studio-scene", "version": 13,
+        "camera": {"rotation": [2, 0, 0, 0]}})", "mem");
+    EXPECT_EQ(scaled.camera.rotation, glm::dquat(1, 0, 0, 0));
+}
+
+// The same for a cut's normal (seed 4 of the random-use run): 200 unit normals in many directions
+// reload exactly; one of length 2 is still made unit.
+TEST(SceneIO, ClipPlaneNormalReloadsExactly) {
+    Scene s;
+    s.clipping.planes.resize(1);
+    int inexact = 0;
+    for (int i = 0; i < 200; ++i) {
+        s.clipping.planes[0].normal = glm::normalize(glm::dvec3(std::sin(i * 0.7), std::cos(i * 1.3), 0.1 + i * 0.01));
+        const Scene back = sceneFromJson(sceneToJson(s), "mem");
+        if (!(back.clipping == s.clipping)) ++inexact;
+    }
+    EXPECT_EQ(inexact, 0);
+    s.clipping.planes[0].normal = {0, 2, 0};
+    EXPECT_EQ(sceneFromJson(sceneToJson(s), "mem").clipping.planes[0].normal, glm::dvec3(0, 1, 0));
 }
 
 TEST(SceneIO, VersionOneLoadsWithoutHalos) {
