@@ -68,6 +68,11 @@ TEST(Annotations, ScaleBarThatCannotFitIsRefused) {
     EXPECT_THROW(layoutAnnotations(s, 400, 300, {}), InputError);
     s.annotations.scaleBarMm = s.camera.orthoHeight / 300;  // one pixel
     EXPECT_THROW(layoutAnnotations(s, 400, 300, {}), InputError);
+    // A figure too narrow for the bar's label (the studio's view squeezed between docks): refused,
+    // so the view leaves the bar out instead of cutting its label.
+    Scene narrow = demoScene(makeDemoVolume(48), 40, 300);
+    narrow.annotations.scaleBarMm = narrow.camera.orthoHeight * 0.25;  // 10 pixels: the bar fits, "NN mm" does not
+    EXPECT_THROW(layoutAnnotations(narrow, 40, 300, {}), InputError);
 }
 
 TEST(Annotations, AutomaticCornerAvoidsTheFigure) {

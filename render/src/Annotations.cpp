@@ -219,6 +219,10 @@ void layoutScaleBar(const Scene& s, const ContentMask& mask, AnnotationLayout& l
     const TextExtent te = measureText(text, l.textPx);
     const double thick = std::max(2.0, l.textPx / 5), gap = l.textPx * 0.35;
     const double boxW = std::max(l.barPixels, te.width), boxH = te.ascent + te.descent + gap + thick;
+    if (boxW > l.width - 2 * l.margin || boxH > l.height - 2 * l.margin)
+        throw InputError("scale bar: its label '" + text + "' needs " + std::to_string(int(std::ceil(boxW))) + " x " +
+                         std::to_string(int(std::ceil(boxH))) + " pixels, more than the " + std::to_string(l.width) + " x " +
+                         std::to_string(l.height) + " figure holds inside its margins");
     // The corners in order of preference; Auto takes the one holding the least of the figure.
     const std::array<FigureCorner, 4> corners{FigureCorner::BottomRight, FigureCorner::BottomLeft, FigureCorner::TopRight,
                                               FigureCorner::TopLeft};
