@@ -40,6 +40,7 @@ struct StartOptions {
     bool quietErrors = false;  ///< errors to stderr instead of dialogs (tests, screenshots)
     QString exportPath;        ///< export the figure through Export figure's path, then quit
     QSize exportSize;          ///< its size; empty: the scene's output size
+    double exportDpi = 0;      ///< its print resolution (dots per inch); 0 writes none
     int autosaveMs = 0;        ///< autosave interval; 0: every minute (the kill test uses a short one)
 };
 

@@ -73,6 +73,7 @@ void MainWindow::startup() {
             ex.width = opt_.exportSize.isValid() ? opt_.exportSize.width() : model_->scene().width;
             ex.height = opt_.exportSize.isValid() ? opt_.exportSize.height() : model_->scene().height;
             ex.bits = 8;
+            ex.dpi = opt_.exportDpi;
             ex.transparent = model_->scene().render.transparentBackground;
             QString err;
             const bool ok = exportFigure(ex, &err);

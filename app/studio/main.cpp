@@ -43,9 +43,10 @@ int main(int argc, char** argv) {
     const QCommandLineOption noRestore("no-restore", "Do not offer to restore an autosave.");
     const QCommandLineOption exportOut("export", "Export the figure through Export figure's path (PNG, TIFF, EXR, JPEG by extension), then quit.", "OUT");
     const QCommandLineOption exportSize("export-size", "Size of the exported figure (default: the scene's output size).", "WxH");
+    const QCommandLineOption exportDpi("export-dpi", "Print resolution written into the exported figure (1 to 10000 dots per inch; default: none).", "DPI");
     const QCommandLineOption autosaveMs("autosave-ms", "Autosave every MS milliseconds while there are unsaved changes (default: every minute).", "MS");
     for (const auto& o : {screenshot, dock, templ, labels, demoSize, windowSize, halo, focus, focusTool, resetLayout, noRestore,
-                          exportOut, exportSize, autosaveMs})
+                          exportOut, exportSize, exportDpi, autosaveMs})
         cli.addOption(o);
     cli.process(app);
 
@@ -92,6 +93,18 @@ int main(int argc, char** argv) {
     if (cli.isSet(exportSize) && !parseSize(cli.value(exportSize), opt.exportSize)) {
         std::cerr << "halo-studio: --export-size expects WxH, e.g. 2048x1536\n";
         return 2;
+    }
+    if (cli.isSet(exportDpi)) {
+        bool okDpi = false;
+        opt.exportDpi = cli.value(exportDpi).toDouble(&okDpi);
+        if (!okDpi || !(opt.exportDpi >= 1 && opt.exportDpi <= 10000)) {
+            std::cerr << "halo-studio: --export-dpi expects dots per inch, 1 to 10000 (got '" << cli.value(exportDpi).toStdString() << "')\n";
+            return 2;
+        }
+        if (opt.exportPath.isEmpty()) {
+            std::cerr << "halo-studio: --export-dpi needs --export OUT\n";
+            return 2;
+        }
     }
     if (cli.isSet(exportSize) && opt.exportPath.isEmpty()) {
         std::cerr << "halo-studio: --export-size needs --export OUT\n";

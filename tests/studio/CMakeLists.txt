@@ -105,6 +105,11 @@ if(HALO_XVFB_RUN)
                    --demo-size 48 --window-size 1000x700 --no-restore
                    --screenshot ${CMAKE_BINARY_DIR}/test-output/studio/screenshot-flag.png)
   set_tests_properties(studio_screenshot_flag PROPERTIES TIMEOUT 240 ENVIRONMENT "${_env}")
+  # The --export flag writes the figure with the print resolution of --export-dpi (tiffinfo: libtiff-tools).
+  set(_flagTif ${CMAKE_CURRENT_BINARY_DIR}/export-flag.tif)  # a folder that exists before any test runs
+  add_test(NAME studio_export_flag
+           COMMAND sh -c "${HALO_XVFB_RUN} -a -s '-screen 0 1280x1024x24' $<TARGET_FILE:halo-studio> --demo-size 48 --no-restore --export ${_flagTif} --export-size 200x150 --export-dpi 300 && tiffinfo ${_flagTif} | grep -q 'Image Width: 200 Image Length: 150' && tiffinfo ${_flagTif} | grep -q 'Resolution: 300, 300 pixels/inch' && tiffinfo ${_flagTif} | grep -q 'ICC Profile: <present>'")
+  set_tests_properties(studio_export_flag PROPERTIES TIMEOUT 240 ENVIRONMENT "${_env}")
 else()
   message(STATUS "xvfb-run not found: the studio end-to-end tests are not registered")
 endif()

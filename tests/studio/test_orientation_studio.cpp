@@ -71,12 +71,8 @@ private slots:
     void setOrientationFromTheViews() {
         const std::string head = std::string(HALO_SHARED_DATA) + "/cthead_unc/CThead.nhdr";
         if (!QFileInfo::exists(QString::fromStdString(head))) QSKIP("no ../shared/data/cthead_unc/CThead.nhdr");
-        StartOptions o;
+        StartOptions o = test::startOptions(StartOptions{}.demoSize, QSize(900, 640));  // opens a file, not the demo
         o.file = writeHalfHead(head);
-        o.windowSize = QSize(900, 640);
-        o.restoreLayout = false;
-        o.offerRestore = false;
-        o.quietErrors = true;
         MainWindow w(o);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));

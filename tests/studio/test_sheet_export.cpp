@@ -20,6 +20,8 @@
 #include "halo/Image.h"
 #include "halo/SceneIO.h"
 
+#include "StudioTestUtil.h"
+
 using namespace studio;
 
 namespace {
@@ -77,13 +79,7 @@ private slots:
     }
 
     void exportsTheSheetAndItsFile() {
-        StartOptions so;
-        so.demoSize = 48;
-        so.windowSize = QSize(800, 600);
-        so.restoreLayout = false;
-        so.offerRestore = false;
-        so.quietErrors = true;
-        MainWindow w(so);
+        MainWindow w(test::startOptions(48, QSize(800, 600)));
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         QTRY_VERIFY_WITH_TIMEOUT(w.model()->volume() != nullptr, 30000);

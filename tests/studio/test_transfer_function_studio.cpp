@@ -44,13 +44,7 @@ private slots:
     void importPicksAPresetByNameAsOneUndoStep() {
         const QString file = test::outputDir() + "/two-presets.xml";
         std::ofstream(file.toStdString()) << kTwoPresets;
-        StartOptions o;
-        o.demoSize = 48;
-        o.windowSize = QSize(900, 640);
-        o.restoreLayout = false;
-        o.offerRestore = false;
-        o.quietErrors = true;
-        MainWindow w(o);
+        MainWindow w(test::startOptions(48, QSize(900, 640)));
         test::waitReady(w);
         const halo::ColorRamp before = w.model()->scene().transferFunction;
         const int steps = w.model()->undoStack()->count();
@@ -103,13 +97,7 @@ private slots:
     // ramp after the drag is halo::windowLevel of the ramp before with the drag's total shift
     // (tests/test_transfer_functions.cpp checks that function against its definition).
     void windowLevelDragIsOneUndoStep() {
-        StartOptions o;
-        o.demoSize = 48;
-        o.windowSize = QSize(900, 640);
-        o.restoreLayout = false;
-        o.offerRestore = false;
-        o.quietErrors = true;
-        MainWindow w(o);
+        MainWindow w(test::startOptions(48, QSize(900, 640)));
         test::waitReady(w);
         const halo::ColorRamp before = w.model()->scene().transferFunction;
         const int steps = w.model()->undoStack()->count();
