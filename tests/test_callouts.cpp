@@ -454,3 +454,30 @@ TEST(FigureSvg, EscapesNamesAndRendersAtItsSize) {
     EXPECT_NEAR(back.at(2, 2)[0], img.at(2, 2)[0], 2.0 / 255);
     EXPECT_NEAR(back.at(2, 2)[1], img.at(2, 2)[1], 2.0 / 255);
 }
+
+// Letters at the sides' middles narrow the room beside the content: the names are set smaller
+// to stay beside it, not placed over it (the inferior view of the MRI at 85 mm put
+// "Hippocampus_R" over the brain's edge, the column having moved inwards past the "R").
+TEST(CalloutLayout, LettersAtTheSidesKeepNamesBesideTheContent) {
+    AnnotationLayout L = syntheticLayout(1000, 1000, {290, 240}, {715, 770}, 31);
+    L.margin = 25;
+    const double px = 34.5;
+    for (const auto& [text, x] : {std::pair{"R", 25.0}, std::pair{"L", 955.0}}) {
+        PlacedText t;
+        t.text = text;
+        t.pos = {x, 515};
+        t.sizePx = px;
+        t.bold = true;
+        t.extent = measureText(text, px, true);
+        L.letters.push_back(t);
+    }
+    layoutCalloutTargets(L, {{"Hippocampus_R", {415, 530}}, {"Hippocampus_L", {590, 525}}});
+    ASSERT_EQ(L.callouts.size(), 2u);
+    for (const PlacedCallout& c : L.callouts) {
+        const glm::dvec2 lo = c.label.boxLo(), hi = c.label.boxHi();
+        EXPECT_TRUE(hi.x <= L.contentLo.x || lo.x >= L.contentHi.x) << c.name << " over the content: " << lo.x << ".." << hi.x;
+        for (const PlacedText& t : L.letters)
+            EXPECT_TRUE(hi.x <= t.boxLo().x || lo.x >= t.boxHi().x) << c.name << " over the letter " << t.text;
+    }
+    EXPECT_EQ(checkLayout(L), 0);
+}

@@ -213,9 +213,18 @@ void layoutCalloutTargets(AnnotationLayout& layout, const std::vector<CalloutTar
         const double pitch = boxAt0 * T / T0 + 0.35 * T + 0.5;  // + rounding of the glyphs' extents
         return double(fullest) * pitch - 0.35 * T <= layout.height - 2 * edge;
     };
+    // The columns' outer ends: the figure's edges, or past a letter at a side's middle (the
+    // column moves inwards past it, as layoutColumn does).
+    double outerL = edge, outerR = layout.width - edge;
+    for (const auto& [olo, ohi] : obstacles(layout)) {
+        const double cy = 0.5 * (olo.y + ohi.y);
+        if (!(cy > layout.height / 3.0 && cy < 2 * layout.height / 3.0)) continue;
+        if (ohi.x < cx) outerL = std::max(outerL, ohi.x + 0.35 * T0);
+        else outerR = std::min(outerR, olo.x - 0.35 * T0);
+    }
     auto besideContent = [&](double T) {
         const double k = T / T0 + 0.01;
-        return wideAt0[0] * k <= lo.x - 0.8 * T - edge && wideAt0[1] * k <= layout.width - hi.x - 0.8 * T - edge;
+        return wideAt0[0] * k <= lo.x - 0.8 * T - outerL && wideAt0[1] * k <= outerR - hi.x - 0.8 * T;
     };
     double T = T0;
     const double minT = std::min(T0, std::max(8.0, kCalloutMinTextScale * T0));
