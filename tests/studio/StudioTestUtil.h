@@ -4,10 +4,12 @@
 // answering a modal dialog, and a main() that asks for the GL 4.5 core format the view needs.
 #include <QApplication>
 #include <QDir>
+#include <QMessageBox>
 #include <QSize>
 #include <QString>
 #include <QSurfaceFormat>
 #include <QTest>
+#include <QThread>
 #include <QTimer>
 
 #include <functional>
@@ -34,13 +36,30 @@ inline StartOptions startOptions(int demoSize, QSize window, bool quietErrors = 
     return o;
 }
 
-/// Calls `act` with the first modal widget of type T once one is up (polling, as a modal dialog's
-/// exec() runs its own loop); gives up after 30 s.
+/// Calls `act` with the first modal widget of type T once one is up and its own event loop runs
+/// (polling, as a modal dialog's exec() runs its own loop). A timer that fired while the dialog
+/// was still being shown, before exec() entered its loop, would close it with no loop to end, and
+/// exec() would then wait forever; so `act` waits for a loop level above the caller's. Gives up
+/// after about 30 s and then closes whatever modal widget is up, with a warning naming it, so that
+/// a dialog the test did not expect (an overwrite question, an error) fails the test instead of
+/// hanging it until the test driver's timeout.
 template <class T>
-void whenModal(std::function<void(T*)> act, int triesLeft = 1500) {
-    QTimer::singleShot(20, qApp, [act, triesLeft] {
-        if (T* w = qobject_cast<T*>(QApplication::activeModalWidget())) act(w);
-        else if (triesLeft > 0) whenModal<T>(act, triesLeft - 1);
+void whenModal(std::function<void(T*)> act, int triesLeft = 1500, int callerLevel = -1) {
+    if (callerLevel < 0) callerLevel = QThread::currentThread()->loopLevel();
+    QTimer::singleShot(20, qApp, [act, triesLeft, callerLevel] {
+        QWidget* modal = QApplication::activeModalWidget();
+        T* w = qobject_cast<T*>(modal);
+        if (w && w->isVisible() && QThread::currentThread()->loopLevel() > callerLevel) {
+            act(w);
+        } else if (triesLeft > 0) {
+            whenModal<T>(act, triesLeft - 1, callerLevel);
+        } else if (modal) {
+            const auto* box = qobject_cast<QMessageBox*>(modal);
+            qWarning("whenModal<%s>: gave up; closing the modal %s '%s'%s%s", T::staticMetaObject.className(),
+                     modal->metaObject()->className(), qPrintable(modal->windowTitle()), box ? ": " : "",
+                     box ? qPrintable(box->text()) : "");
+            modal->close();
+        }
     });
 }
 

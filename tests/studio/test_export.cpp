@@ -267,14 +267,20 @@ private slots:
         QFile::remove(second);
         QVERIFY(w.saveSceneTo(first));
         w.model()->edit("Background", [](halo::Scene& s) { s.render.background = {0.5, 0.3, 0.4, 1}; });
+        // The dialog opens on the document's own (existing) file; accepting that would ask to
+        // overwrite it, so the new name must be the dialog's selection when it is accepted.
         bool dialog = false;
+        QString selected;
         test::whenModal<QFileDialog>([&](QFileDialog* d) {
             dialog = true;
             d->selectFile(second);
-            QMetaObject::invokeMethod(d, "accept");
+            selected = d->selectedFiles().value(0);
+            if (QFileInfo(selected) == QFileInfo(second)) QMetaObject::invokeMethod(d, "accept");
+            else d->reject();
         });
         QTest::keyClick(&w, Qt::Key_S, Qt::ControlModifier | Qt::ShiftModifier);
         QTRY_VERIFY_WITH_TIMEOUT(dialog, 10000);
+        QCOMPARE(QFileInfo(selected).fileName(), QString("keys-save-as.json"));
         QTRY_COMPARE_WITH_TIMEOUT(QFileInfo(w.documentPath()).fileName(), QString("keys-save-as.json"), 10000);
         QVERIFY(QFileInfo::exists(second));
         QVERIFY(w.model()->undoStack()->isClean());
