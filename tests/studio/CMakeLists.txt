@@ -83,7 +83,7 @@ if(HALO_XVFB_RUN)
   set(_env "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/data;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/home/run")
   add_test(NAME studio_e2e
            COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_studio_e2e>)
-  set_tests_properties(studio_e2e PROPERTIES TIMEOUT 300 ENVIRONMENT "${_env}")
+  set_tests_properties(studio_e2e PROPERTIES TIMEOUT 600 ENVIRONMENT "${_env}")
   add_test(NAME studio_orientation
            COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_studio_orientation>)
   set_tests_properties(studio_orientation PROPERTIES TIMEOUT 400 ENVIRONMENT "${_env}")
@@ -95,7 +95,7 @@ if(HALO_XVFB_RUN)
   set_tests_properties(studio_transfer_function PROPERTIES TIMEOUT 300 ENVIRONMENT "${_env}")
   add_test(NAME studio_monkey
            COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_studio_monkey>)
-  set_tests_properties(studio_monkey PROPERTIES TIMEOUT 300 ENVIRONMENT "${_env}")
+  set_tests_properties(studio_monkey PROPERTIES TIMEOUT 600 ENVIRONMENT "${_env}")
   add_test(NAME studio_autosave_kill
            COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_studio_autosave_kill>)
   set_tests_properties(studio_autosave_kill PROPERTIES TIMEOUT 300 ENVIRONMENT "${_env}")

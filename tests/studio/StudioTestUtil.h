@@ -4,6 +4,8 @@
 // answering a modal dialog, and a main() that asks for the GL 4.5 core format the view needs.
 #include <QApplication>
 #include <QDir>
+#include <QFileDialog>
+#include <QPointer>
 #include <QMessageBox>
 #include <QSize>
 #include <QString>
@@ -36,6 +38,34 @@ inline StartOptions startOptions(int demoSize, QSize window, bool quietErrors = 
     return o;
 }
 
+/// A net under every window test: a message box or file dialog that stays up for a minute was
+/// opened by a path the test did not expect and nobody will answer it; it is named and closed,
+/// so the test fails on what follows instead of hanging until the test driver's timeout.
+/// Started by whenModal, waitReady and the GL test main(), once.
+inline void closeForgottenDialogs() {
+    static bool started = false;
+    if (started) return;
+    started = true;
+    static QPointer<QWidget> seen;
+    static int ticks = 0;
+    auto* t = new QTimer(qApp);
+    QObject::connect(t, &QTimer::timeout, [] {
+        QWidget* m = QApplication::activeModalWidget();
+        const bool answerable = qobject_cast<QMessageBox*>(m) || qobject_cast<QFileDialog*>(m);
+        if (!answerable || m != seen) {
+            seen = answerable ? m : nullptr;
+            ticks = 0;
+            return;
+        }
+        if (++ticks < 60) return;
+        const auto* box = qobject_cast<QMessageBox*>(m);
+        qWarning("a %s '%s'%s%s was up for a minute unanswered; closing it", m->metaObject()->className(),
+                 qPrintable(m->windowTitle()), box ? ": " : "", box ? qPrintable(box->text()) : "");
+        m->close();
+    });
+    t->start(1000);
+}
+
 /// Calls `act` with the first modal widget of type T once one is up and its own event loop runs
 /// (polling, as a modal dialog's exec() runs its own loop). A timer that fired while the dialog
 /// was still being shown, before exec() entered its loop, would close it with no loop to end, and
@@ -45,6 +75,7 @@ inline StartOptions startOptions(int demoSize, QSize window, bool quietErrors = 
 /// hanging it until the test driver's timeout.
 template <class T>
 void whenModal(std::function<void(T*)> act, int triesLeft = 1500, int callerLevel = -1) {
+    closeForgottenDialogs();
     if (callerLevel < 0) callerLevel = QThread::currentThread()->loopLevel();
     QTimer::singleShot(20, qApp, [act, triesLeft, callerLevel] {
         QWidget* modal = QApplication::activeModalWidget();
@@ -65,6 +96,7 @@ void whenModal(std::function<void(T*)> act, int triesLeft = 1500, int callerLeve
 
 /// Shows the window and waits for its volume, its GL view and its first full frame.
 inline void waitReady(MainWindow& w) {
+    closeForgottenDialogs();
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     QTRY_VERIFY_WITH_TIMEOUT(w.model()->volume() != nullptr, 30000);
@@ -82,6 +114,7 @@ inline void waitReady(MainWindow& w) {
         fmt.setProfile(QSurfaceFormat::CoreProfile);         \
         QSurfaceFormat::setDefaultFormat(fmt);               \
         QApplication app(argc, argv);                        \
+        studio::test::closeForgottenDialogs();               \
         TestClass t;                                         \
         return QTest::qExec(&t, argc, argv);                 \
     }
