@@ -327,6 +327,16 @@ void RampEditor::setSelectedColor(glm::dvec3 rgb) {
     if (r != ramp_) emitEdit(std::move(r));
 }
 
+void RampEditor::setSelectedPoint(double pos, double alpha) {
+    if (selected_ < 0 || selected_ >= int(ramp_.points().size())) return;
+    halo::ColorPoint cp = ramp_.points()[std::size_t(selected_)];
+    cp.pos = std::clamp(pos, 0.0, 1.0);
+    cp.rgba.a = std::clamp(alpha, 0.0, 1.0);
+    halo::ColorRamp r = ramp_;
+    r.setPoint(selected_, cp);
+    if (r != ramp_) emitEdit(std::move(r));
+}
+
 void RampEditor::removeSelected() {
     if (selected_ < 0 || selected_ >= int(ramp_.points().size())) return;
     halo::ColorRamp r = ramp_;

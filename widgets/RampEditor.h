@@ -34,6 +34,11 @@ public:
     /// selected point shown in the plot. Without it the axis is unlabelled.
     void setAxis(double lo, double hi, const QString& unit);
     void clearAxis() { axis_ = false; update(); }
+    /// The axis's ends and unit, when set (numeric entry converts with them).
+    bool hasAxis() const { return axis_; }
+    double axisLow() const { return axisLo_; }
+    double axisHigh() const { return axisHi_; }
+    const QString& axisUnit() const { return unit_; }
     /// The axis's numbers as drawn (empty without an axis), and the text shown for the cursor
     /// and the selected point ("412 HU, opacity 0.31").
     QStringList axisLabels() const;
@@ -47,6 +52,9 @@ public:
     void setSelected(int index);
     /// Recolours the selected point (keeps its opacity). Emits edited().
     void setSelectedColor(glm::dvec3 rgb);
+    /// Moves the selected point to `pos` in [0,1] with opacity `alpha` (typed in), clamped
+    /// between its neighbours as a drag is. Emits edited() when it changes.
+    void setSelectedPoint(double pos, double alpha);
     void removeSelected();
 
     /// The curve area in widget coordinates, and conversions (for tests and painting).

@@ -2,6 +2,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QHBoxLayout>
 #include <QPushButton>
 #include <QVBoxLayout>
@@ -19,7 +20,8 @@ namespace studio {
 TransferFunctionPanel::TransferFunctionPanel(SceneModel* model, QWidget* parent)
     : QWidget(parent), model_(model), editor_(new RampEditor(RampEditor::Mode::Color, this)),
       log_(new QCheckBox(tr("Log histogram"), this)), color_(new ColorButton(tr("Colour"), this)),
-      remove_(new QPushButton(tr("Delete point"), this)), windows_(new QComboBox(this)) {
+      remove_(new QPushButton(tr("Delete point"), this)), windows_(new QComboBox(this)),
+      value_(new QDoubleSpinBox(this)), opacity_(new QDoubleSpinBox(this)) {
     editor_->setObjectName("transferFunctionEditor");
     editor_->setCaption(tr("data value → opacity"));
     editor_->setToolTip(tr("Click to add a point, drag to move, right-click or Delete to remove, "
@@ -28,9 +30,23 @@ TransferFunctionPanel::TransferFunctionPanel(SceneModel* model, QWidget* parent)
     for (const QString& n : ctWindowNames()) windows_->addItem(n, n);
     windows_->addItem(tr("Default"), QString("Default"));
 
+    // Typing a point in: the value in the axis's units (HU on a CT) and the opacity. Applied when
+    // the number is entered or stepped, not at every key, so a half-typed number moves nothing.
+    value_->setObjectName("TransferFunctionPointValue");
+    value_->setToolTip(tr("The selected point's data value"));
+    value_->setKeyboardTracking(false);
+    opacity_->setObjectName("TransferFunctionPointOpacity");
+    opacity_->setToolTip(tr("The selected point's opacity"));
+    opacity_->setRange(0, 1);
+    opacity_->setDecimals(3);
+    opacity_->setSingleStep(0.01);
+    opacity_->setKeyboardTracking(false);
+
     auto* row = new QHBoxLayout;
     row->addWidget(log_);
     row->addStretch();
+    row->addWidget(value_);
+    row->addWidget(opacity_);
     row->addWidget(color_);
     row->addWidget(remove_);
     row->addWidget(windows_);
@@ -49,6 +65,8 @@ TransferFunctionPanel::TransferFunctionPanel(SceneModel* model, QWidget* parent)
     connect(color_, &ColorButton::colorPicked, this,
             [this](const QColor& c) { editor_->setSelectedColor(glm::dvec3(fromQColor(c))); });
     connect(remove_, &QPushButton::clicked, editor_, &RampEditor::removeSelected);
+    connect(value_, &QDoubleSpinBox::valueChanged, this, &TransferFunctionPanel::applyTypedPoint);
+    connect(opacity_, &QDoubleSpinBox::valueChanged, this, &TransferFunctionPanel::applyTypedPoint);
     connect(windows_, &QComboBox::activated, this, [this](int i) {
         const QString name = windows_->itemData(i).toString();
         windows_->setCurrentIndex(0);
@@ -90,7 +108,30 @@ void TransferFunctionPanel::updateSelection() {
                                        "(Render settings: The volume's own colours)")
                                   : QString());
     remove_->setEnabled(ok);
+    value_->setEnabled(ok);
+    opacity_->setEnabled(ok);
     if (ok) color_->setColor(toQColor({glm::dvec3(pts[std::size_t(i)].rgba), 1.0}));
+
+    // The value box in the axis's units over its range; without an axis, the curve's [0,1].
+    const QSignalBlocker bv(value_), bo(opacity_);
+    const bool axis = editor_->hasAxis() && editor_->axisHigh() > editor_->axisLow();
+    const double lo = axis ? editor_->axisLow() : 0.0, hi = axis ? editor_->axisHigh() : 1.0;
+    const double span = hi - lo;
+    value_->setDecimals(span >= 1000 ? 0 : span >= 10 ? 1 : 3);
+    value_->setRange(lo, hi);
+    value_->setSingleStep(span >= 1000 ? 1.0 : span / 1000.0);
+    value_->setSuffix(axis && !editor_->axisUnit().isEmpty() ? " " + editor_->axisUnit() : QString());
+    if (ok) {
+        value_->setValue(lo + pts[std::size_t(i)].pos * span);
+        opacity_->setValue(pts[std::size_t(i)].rgba.a);
+    }
+}
+
+void TransferFunctionPanel::applyTypedPoint() {
+    const bool axis = editor_->hasAxis() && editor_->axisHigh() > editor_->axisLow();
+    const double lo = axis ? editor_->axisLow() : 0.0, hi = axis ? editor_->axisHigh() : 1.0;
+    editor_->setSelectedPoint((value_->value() - lo) / (hi - lo), opacity_->value());
+    updateSelection();  // shows where the point went (clamped between its neighbours)
 }
 
 } // namespace studio

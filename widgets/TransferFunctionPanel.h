@@ -4,6 +4,7 @@
 
 class QCheckBox;
 class QComboBox;
+class QDoubleSpinBox;
 class QPushButton;
 
 namespace studio {
@@ -22,6 +23,8 @@ private:
     void refresh();
     void refreshHistogram();
     void updateSelection();
+    /// The selected point's value (in the axis's units) and opacity typed in.
+    void applyTypedPoint();
 
     SceneModel* model_;
     RampEditor* editor_;
@@ -29,6 +32,8 @@ private:
     ColorButton* color_;
     QPushButton* remove_;
     QComboBox* windows_;
+    QDoubleSpinBox* value_;
+    QDoubleSpinBox* opacity_;
 };
 
 } // namespace studio

@@ -7,6 +7,7 @@
 #include <QMouseEvent>
 #include <QPushButton>
 #include <QTreeWidget>
+#include <QDoubleSpinBox>
 #include <QTest>
 #include <QUndoStack>
 
@@ -200,6 +201,42 @@ private slots:
         m.edit("x", [&](halo::Scene& s) { s.halos[0].beta = beta0; }, 7);
         m.endInteraction();
         QCOMPARE(m.undoStack()->count(), 3);
+    }
+
+    // Typing a point in: the value box is in the axis's units (the volume's range, 0..224 here),
+    // the position follows exactly (value - lo) / (hi - lo); a value past a neighbour stops at it,
+    // as a drag does, and the box shows where the point went; undo brings the curve back.
+    void transferFunctionTypedPoint() {
+        SceneModel m;
+        setUp(m);
+        TransferFunctionPanel panel(&m);
+        panel.resize(520, 260);
+        panel.show();
+        RampEditor* ed = panel.editor();
+        auto* value = panel.findChild<QDoubleSpinBox*>("TransferFunctionPointValue");
+        auto* opacity = panel.findChild<QDoubleSpinBox*>("TransferFunctionPointOpacity");
+        QVERIFY(value && opacity);
+        const halo::Scene s0 = m.scene();
+        ed->setSelected(-1);
+        QVERIFY(!value->isEnabled());
+        ed->setSelected(0);
+        QVERIFY(value->isEnabled());
+        QCOMPARE(value->minimum(), 0.0);
+        QCOMPARE(value->maximum(), 224.0);
+        QCOMPARE(value->value(), 0.2 * 224);
+
+        value->setValue(112);
+        QCOMPARE(m.scene().transferFunction.points()[0].pos, 0.5);
+        opacity->setValue(0.25);
+        QCOMPARE(m.scene().transferFunction.points()[0].rgba.a, 0.25);
+        QCOMPARE(m.scene().transferFunction.points()[0].rgba.r, 1.0);  // the colour stays
+
+        value->setValue(224);  // past the next point at 0.9
+        const auto& p = m.scene().transferFunction.points();
+        QVERIFY(p[0].pos <= p[1].pos);
+        QCOMPARE(value->value(), std::round(p[0].pos * 224 * 10) / 10);
+        while (m.undoStack()->canUndo()) m.undoStack()->undo();
+        QVERIFY(m.scene() == s0);
     }
 
     void transferFunctionAddAndMovePoint() {
