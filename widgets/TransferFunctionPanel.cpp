@@ -4,6 +4,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>
+#include <QLabel>
 #include <QPushButton>
 #include <QVBoxLayout>
 
@@ -42,18 +43,23 @@ TransferFunctionPanel::TransferFunctionPanel(SceneModel* model, QWidget* parent)
     opacity_->setSingleStep(0.01);
     opacity_->setKeyboardTracking(false);
 
+    // Two short rows rather than one long one: the dock's minimum width is the view's loss.
     auto* row = new QHBoxLayout;
     row->addWidget(log_);
     row->addStretch();
-    row->addWidget(value_);
-    row->addWidget(opacity_);
-    row->addWidget(color_);
-    row->addWidget(remove_);
     row->addWidget(windows_);
+    auto* point = new QHBoxLayout;
+    point->addWidget(new QLabel(tr("Point"), this));
+    point->addWidget(value_);
+    point->addWidget(opacity_);
+    point->addWidget(color_);
+    point->addWidget(remove_);
+    point->addStretch();
     auto* lay = new QVBoxLayout(this);
     lay->setContentsMargins(4, 4, 4, 4);
     lay->addWidget(editor_, 1);
     lay->addLayout(row);
+    lay->addLayout(point);
 
     bindInteraction(editor_, model_);
     connect(editor_, &RampEditor::edited, this, [this](const halo::ColorRamp& r) {

@@ -263,11 +263,26 @@ bool MainWindow::openAs(const QString& path, FileKind kind, const halo::Scene& s
     return true;
 }
 
+halo::Scene MainWindow::styleForNewScan(const halo::Scene& current, bool untouched) {
+    // The demo's halos are tuned to the phantom's values (on a CT head they seed in the air's
+    // noise and cover it in lines); a scan opened over the demo nobody has changed starts from the
+    // general depth template on the page's white instead, as halo-render gives. A scene the user has worked on lends its style as it is.
+    if (current.volume.builtin.empty() || !untouched) return current;
+    halo::Scene s = current;
+    s.render.background = halo::RenderSettings{}.background;  // paper, as halo-render starts; a dark halo shows on it
+    try {
+        halo::applyPreset(s, halo::builtinPreset(kScanStartTemplate));
+    } catch (const halo::Error&) {
+        return current;  // a build without the template keeps the demo's look
+    }
+    return s;
+}
+
 bool MainWindow::openPath(const QString& path) {
     const FileKind kind = classifyFile(path);
     if (kind == FileKind::Preset) return applyTemplate(path);
     if (!maybeSave()) return false;
-    if (!openAs(path, kind, model_->scene())) return false;
+    if (!openAs(path, kind, styleForNewScan(model_->scene(), model_->undoStack()->count() == 0))) return false;
     showHint_ = false;
     return true;
 }

@@ -93,6 +93,11 @@ public:
     /// orientation as one undo step. Null without a volume.
     OrientationDialog* openOrientationDialog();
 
+    /// The style a newly opened scan takes from `current`: the scan start template when `current`
+    /// is the built-in demo as it came (`untouched`), else `current` itself.
+    static halo::Scene styleForNewScan(const halo::Scene& current, bool untouched);
+    static constexpr const char* kScanStartTemplate = "dark-depth-halo";
+
 protected:
     void closeEvent(QCloseEvent*) override;
     void dragEnterEvent(QDragEnterEvent*) override;

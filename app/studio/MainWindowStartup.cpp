@@ -30,7 +30,7 @@ void MainWindow::startup() {
         const QString path = opt_.file;
         const FileKind kind = classifyFile(path);
         if (kind == FileKind::Preset) opt_.templateName = path;
-        else ok = openAs(path, kind, demoDocument(8).scene);
+        else ok = openAs(path, kind, styleForNewScan(demoDocument(8).scene, true));
     }
     if (!ok) {
         try {

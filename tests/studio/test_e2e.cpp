@@ -31,6 +31,7 @@
 #include <cmath>
 
 #include "HaloView.h"
+#include "DocumentIO.h"
 #include "MainWindow.h"
 #include "RenderService.h"
 #include "SceneModel.h"
@@ -69,6 +70,26 @@ double valueNear(const halo::Volume& v, glm::dvec3 p) {
 class TestEndToEnd : public QObject {
     Q_OBJECT
 private slots:
+    // A scan opened over the demo as it came starts from the scan template on white paper (the
+    // demo's phantom-tuned halos covered a CT head's air in lines); once the demo was edited, or
+    // over any other scene, the current style is kept as it is.
+    void scanOverTheUntouchedDemoStartsFromTheScanTemplate() {
+        const halo::Scene demo = demoDocument(8).scene;
+        QVERIFY(!demo.volume.builtin.empty());
+        halo::Scene expected = demo;
+        expected.render.background = halo::RenderSettings{}.background;
+        halo::applyPreset(expected, halo::builtinPreset(MainWindow::kScanStartTemplate));
+        const halo::Scene fresh = MainWindow::styleForNewScan(demo, true);
+        QVERIFY(fresh == expected);
+        QVERIFY(!(fresh.halos == demo.halos));
+        QCOMPARE(fresh.render.background, glm::dvec4(1, 1, 1, 1));
+        QVERIFY(MainWindow::styleForNewScan(demo, false) == demo);
+        halo::Scene mine = expected;
+        mine.volume.builtin.clear();
+        mine.volume.path = "/scans/head.nrrd";
+        QVERIFY(MainWindow::styleForNewScan(mine, true) == mine);
+    }
+
     void initTestCase() {
         QCoreApplication::setOrganizationName("HaloStudioTest");
         QCoreApplication::setApplicationName("halo-studio-e2e");
