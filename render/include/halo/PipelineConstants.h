@@ -49,7 +49,7 @@ constexpr double kSubstepCentre = 1e-6;
 /// change of its colour over the segment. On the CT head's glabella (384^2, stripe measure
 /// against sample distance 0.125): 0.05: 2.76/255, 0.02: 1.62, 0.01: 1.07, 0.003: 0.85 (10.1
 /// without sub-samples). With 4 at 0.01 the frame without halos costs 1.26-1.42x what it
-/// costs without sub-samples on llvmpipe, one halo 1.03-1.10x (bench/README.md, session 14).
+/// costs without sub-samples on llvmpipe, one halo 1.03-1.10x (bench/README.md's history, session 14).
 constexpr double kSurfaceSubsampleWeight = 0.01;
 
 /// Texture units. Each texture of a frame has one unit in every program that reads it, so a
