@@ -3,6 +3,8 @@
 #include "halo/Error.h"
 #include "halo/PipelineConstants.h"
 
+#include <cstdlib>
+#include <cstring>
 #include <regex>
 #include <sstream>
 
@@ -25,7 +27,8 @@ std::string expand(const std::string& file, std::vector<std::string>& files, int
     files.push_back(file);
     std::istringstream in(it->second);
     std::ostringstream out;
-    static const std::regex inc(R"(^\s*#include\s+\"([^\"]+)\"\s*$)");
+    // A comment may follow, saying what the file supplies.
+    static const std::regex inc(R"(^\s*#include\s+\"([^\"]+)\"\s*(//.*)?$)");
     std::string line;
     int n = 0;
     out << "#line 1 " << id << "\n";
@@ -61,7 +64,17 @@ std::string mapLog(const std::string& log, const std::vector<std::string>& files
     return out.str();
 }
 
-GLuint compile(GLenum type, const std::string& file, const std::vector<std::string>& defines) {
+std::string infoLog(GLuint sh) {
+    GLint len = 0;
+    glGetShaderiv(sh, GL_INFO_LOG_LENGTH, &len);
+    std::string log(std::size_t(std::max(len, 1)), '\0');
+    glGetShaderInfoLog(sh, std::max(len, 1), nullptr, log.data());
+    log.resize(std::strlen(log.c_str()));
+    return log;
+}
+
+// Compiles one stage; its info log (warnings) is appended to `log`.
+GLuint compile(GLenum type, const std::string& file, const std::vector<std::string>& defines, std::string& log) {
     std::vector<std::string> files;
     // The pipeline's constants (PipelineConstants.h), then the program's feature defines.
     static const std::vector<std::string> constants = shaderConstantDefines();
@@ -76,14 +89,12 @@ GLuint compile(GLenum type, const std::string& file, const std::vector<std::stri
     glCompileShader(sh);
     GLint ok = 0;
     glGetShaderiv(sh, GL_COMPILE_STATUS, &ok);
+    const std::string shaderLog = infoLog(sh);
     if (!ok) {
-        GLint len = 0;
-        glGetShaderiv(sh, GL_INFO_LOG_LENGTH, &len);
-        std::string log(std::size_t(std::max(len, 1)), '\0');
-        glGetShaderInfoLog(sh, len, nullptr, log.data());
         glDeleteShader(sh);
-        throw RenderError("cannot compile shader " + file + ":\n" + mapLog(log, files));
+        throw RenderError("cannot compile shader " + file + ":\n" + mapLog(shaderLog, files));
     }
+    if (!shaderLog.empty()) log += file + ":\n" + mapLog(shaderLog, files);
     return sh;
 }
 
@@ -98,33 +109,86 @@ GLuint ShaderLibrary::program(const std::string& vertexFile, const std::string& 
                               const std::vector<std::string>& defines) {
     std::string key = vertexFile + "|" + fragmentFile;
     for (const auto& d : defines) key += "|" + d;
-    if (auto it = cache_.find(key); it != cache_.end()) return it->second.id();
-    const GLuint vs = compile(GL_VERTEX_SHADER, vertexFile, defines);
+    if (auto it = cache_.find(key); it != cache_.end()) {
+        use_.splice(use_.begin(), use_, it->second.use);
+        return it->second.program.id();
+    }
+    std::string log;
+    const GLuint vs = compile(GL_VERTEX_SHADER, vertexFile, defines, log);
     GLuint fs = 0;
     try {
-        fs = compile(GL_FRAGMENT_SHADER, fragmentFile, defines);
+        fs = compile(GL_FRAGMENT_SHADER, fragmentFile, defines, log);
     } catch (...) {
         glDeleteShader(vs);
         throw;
     }
     Program p(glCreateProgram());
+    const std::string label = vertexFile + " + " + fragmentFile;  // for messages and GL debuggers
+    glObjectLabel(GL_PROGRAM, p.id(), GLsizei(label.size()), label.c_str());
     glAttachShader(p.id(), vs);
     glAttachShader(p.id(), fs);
     glLinkProgram(p.id());
+    // Deleted while attached, the shaders live on with the program: Uniforms reads their source
+    // to tell a misspelt uniform from one the compiler dropped.
     glDeleteShader(vs);
     glDeleteShader(fs);
     GLint ok = 0;
     glGetProgramiv(p.id(), GL_LINK_STATUS, &ok);
-    if (!ok) {
-        GLint len = 0;
-        glGetProgramiv(p.id(), GL_INFO_LOG_LENGTH, &len);
-        std::string log(std::size_t(std::max(len, 1)), '\0');
-        glGetProgramInfoLog(p.id(), len, nullptr, log.data());
-        throw RenderError("cannot link " + vertexFile + " + " + fragmentFile + ":\n" + log);
-    }
+    GLint len = 0;
+    glGetProgramiv(p.id(), GL_INFO_LOG_LENGTH, &len);
+    std::string linkLog(std::size_t(std::max(len, 1)), '\0');
+    glGetProgramInfoLog(p.id(), std::max(len, 1), nullptr, linkLog.data());
+    linkLog.resize(std::strlen(linkLog.c_str()));
+    if (!ok) throw RenderError("cannot link " + vertexFile + " + " + fragmentFile + ":\n" + linkLog);
+    if (!linkLog.empty()) log += "link " + vertexFile + " + " + fragmentFile + ":\n" + linkLog;
+    lastLog_ = log;
+    ++compiled_;
     const GLuint id = p.id();
-    cache_.emplace(key, std::move(p));
+    if (cache_.size() >= kCacheBound) {  // the least recently used goes
+        cache_.erase(use_.back());
+        use_.pop_back();
+    }
+    use_.push_front(key);
+    cache_.emplace(key, Entry{std::move(p), use_.begin()});
     return id;
 }
 
+namespace {
+bool& checksFlag() {
+#ifdef NDEBUG
+    static bool on = [] {
+        const char* e = std::getenv("HALO_CHECK_UNIFORMS");
+        return e && std::string(e) == "1";
+    }();
+#else
+    static bool on = true;
+#endif
+    return on;
+}
+} // namespace
+
+bool uniformChecks() { return checksFlag(); }
+void setUniformChecks(bool on) { checksFlag() = on; }
+
+void checkUniformDeclared(GLuint prog, const char* name) {
+    GLuint shaders[4] = {};
+    GLsizei n = 0;
+    glGetAttachedShaders(prog, 4, &n, shaders);
+    // "uniform <type> name" followed by an array size, an initialiser or the end of the
+    // declaration; layout qualifiers come before "uniform".
+    const std::regex decl("\\buniform\\s+\\w+\\s+" + std::string(name) + "\\s*[\\[;=]");
+    for (GLsizei i = 0; i < n; ++i) {
+        GLint len = 0;
+        glGetShaderiv(shaders[i], GL_SHADER_SOURCE_LENGTH, &len);
+        std::string src(std::size_t(std::max(len, 1)), '\0');
+        glGetShaderSource(shaders[i], std::max(len, 1), nullptr, src.data());
+        if (std::regex_search(src, decl)) return;
+    }
+    char label[256] = {};
+    glGetObjectLabel(GL_PROGRAM, prog, GLsizei(sizeof label), nullptr, label);
+    throw RenderError("uniform " + std::string(name) + " is set, but program " + std::to_string(prog) + " (" + label +
+                      ") declares no uniform of that name: misspelt, or gone from the shaders");
+}
+
 } // namespace halo::gl
+

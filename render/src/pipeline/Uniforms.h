@@ -1,6 +1,10 @@
 #pragma once
 // Typed glProgramUniform* setters for one program, by uniform name, converting doubles to floats.
+// A name the program lacks is location -1, which GL ignores: with gl::uniformChecks() (debug
+// builds, the tests) a name no shader of the program declares throws instead, so a misspelt or
+// removed uniform cannot silently leave its value unset.
 #include "gl/GLObjects.h"
+#include "gl/ShaderLibrary.h"
 
 #include <glm/glm.hpp>
 
@@ -12,7 +16,11 @@ namespace halo::pipeline {
 
 struct Uniforms {
     GLuint prog;
-    GLint loc(const char* n) const { return glGetUniformLocation(prog, n); }
+    GLint loc(const char* n) const {
+        const GLint l = glGetUniformLocation(prog, n);
+        if (l < 0 && gl::uniformChecks()) gl::checkUniformDeclared(prog, n);
+        return l;
+    }
     void i(const char* n, int v) const { glProgramUniform1i(prog, loc(n), v); }
     void i2(const char* n, glm::ivec2 v) const { glProgramUniform2i(prog, loc(n), v.x, v.y); }
     void f(const char* n, double v) const { glProgramUniform1f(prog, loc(n), float(v)); }
