@@ -51,6 +51,7 @@ add_library(halo_render STATIC
   src/pipeline/VolumeTextures.cpp
   src/pipeline/FrameTargets.cpp
   src/pipeline/SlabPass.cpp
+  src/pipeline/SlabVariant.cpp
   src/pipeline/HaloPasses.cpp
   src/pipeline/TileRuns.cpp
   src/gl/GLObjects.cpp

@@ -8,7 +8,8 @@ function(halo_test name)
   target_compile_definitions(${name} PRIVATE HALO_SHARED_DATA="${HALO_SHARED_DATA}"
                              HALO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # HALO_CHECK_UNIFORMS: a uniform set by a name its program lacks fails (pipeline/Uniforms.h).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT HALO_CHECK_UNIFORMS=1)
 endfunction()
 
 # Tests of the volume readers live in tests/io.
@@ -30,6 +31,10 @@ endfunction()
 
 halo_gl_test(test_gl_vs_cpu test_gl_vs_cpu.cpp)
 halo_gl_test(test_reconstruction test_reconstruction.cpp)
+# The shaders as programs; reaches into the GL pipeline (ShaderLibrary, SlabVariant).
+halo_gl_test(test_shaders test_shaders.cpp)
+target_include_directories(test_shaders PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
+target_link_libraries(test_shaders PRIVATE halo_glad)
 
 # Tests of the Qt application live in tests/studio.
 if(HALO_BUILD_APP AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studio/CMakeLists.txt)

@@ -2,64 +2,13 @@
 
 #include "halo/PipelineConstants.h"
 #include "halo/Scene.h"
-#include "pipeline/HaloPasses.h"
+#include "pipeline/SlabVariant.h"
 #include "pipeline/Uniforms.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace halo::pipeline {
-
-namespace {
-// The seed's contour exponent where the slab takes its power by squaring (slab.frag, edgeTerm):
-// alpha 1 and a whole beta from 1 to 64; else 0.
-int wholeBeta(const HaloChannel& c) {
-    if (!c.active || c.alpha != 1.0 || !(c.beta >= 1.0 && c.beta <= 64.0) || c.beta != std::floor(c.beta)) return 0;
-    return int(c.beta);
-}
-
-// The defines that leave out of the program what the frame does not need.
-std::vector<std::string> slabFeatures(const Scene& scene, const FramePlan& plan, bool mergeSeeds, bool prevPoint) {
-    std::vector<std::string> defs;
-    if (plan.setup.perspective) defs.push_back("PERSPECTIVE");
-    if (plan.gradientTexture) defs.push_back("GRADIENT_TEXTURE");
-    if (plan.cubicAxis >= 0) defs.push_back("CUBIC_AXIS " + std::to_string(plan.cubicAxis));
-    if (scene.render.shading) defs.push_back("SHADING");
-    if (plan.anyHalo()) defs.push_back("HALOS");
-    if (mergeSeeds) defs.push_back("MERGE_SEEDS");
-    if (plan.valueTables) defs.push_back("HV_TEXTURE");
-    if (plan.directionTables) defs.push_back("HD_TEXTURE");
-    if (plan.anyFocus) defs.push_back("FOCUS");
-    if (plan.filterMask & plan.occlusiveMask) defs.push_back("PROFILE_FILTER");
-    defs.push_back("FILTER_MASK " + std::to_string(plan.filterMask));
-    if (plan.labelDisplay) defs.push_back("LABEL_DISPLAY");
-    if (plan.labelSolid) defs.push_back("LABEL_SOLID");
-    if (plan.volumeColors) defs.push_back("VOLUME_COLORS");
-    if (plan.labelMask) defs.push_back("LABEL_MASK " + std::to_string(plan.labelMask));
-    if (plan.cutFade > 0) {
-        defs.push_back("CUT_FADE");
-        defs.push_back("CUT_PLANES " + std::to_string(std::min(kMaxClipPlanes, int(plan.setup.planesEye.size()))));
-    }
-    defs.push_back("SEED_SUBSTEPS " + std::to_string(plan.seedSubsteps));
-    if (plan.seedCrossings) defs.push_back("SEED_CROSSINGS");
-    if (prevPoint) defs.push_back("PREV_POINT");
-    if (plan.surfaceSubsamples > 1) defs.push_back("SURFACE_SUBSAMPLES " + std::to_string(plan.surfaceSubsamples));
-    for (const std::string& d : groupDefines(plan.groups)) defs.push_back(d);
-    defs.push_back("OCC_MASK " + std::to_string(plan.occlusiveMask));
-    defs.push_back("EMI_MASK " + std::to_string(plan.emissiveMask));
-    int linked = 0, focus = 0;
-    for (int j = 0; j < kMaxHalos; ++j) {
-        if (!plan.halos[j].active) continue;
-        if (plan.halos[j].linked) linked |= 1 << j;
-        if (plan.halos[j].params.focus.enabled) focus |= 1 << j;
-    }
-    defs.push_back("LINKED_MASK " + std::to_string(linked));
-    defs.push_back("FOCUS_MASK " + std::to_string(focus));
-    for (int j = 0; j < 4 * plan.groups; ++j)
-        defs.push_back("BETA_WHOLE_" + std::to_string(j) + " " + std::to_string(wholeBeta(plan.halos[j])));
-    return defs;
-}
-} // namespace
 
 void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan, const glm::dvec3& spacing,
                      bool mergeSeeds, bool tileTermination) {
@@ -84,10 +33,10 @@ void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan
     // of sampled again (where the GL offers the unit).
     GLint units = 0;
     glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
-    prevPoint_ = plan.anyHalo() && plan.seedCrossings && units > kUnitPrevPoint;
-    features_ = slabFeatures(scene, plan, mergeSeeds_, prevPoint_);
-    if (termination_) features_.push_back("TILE_TERMINATION");
-    program_ = ctx.shaders.program(tiled_ ? "tiles.vert" : "fullscreen.vert", "slab.frag", features_);
+    const SlabVariant v = slabVariant(scene, plan, mergeSeeds_, termination_, units > kUnitPrevPoint);
+    prevPoint_ = v.halos && v.seedCrossings && v.prevPoint;
+    features_ = v.defines();
+    program_ = ctx.shaders.program(v.vertexShader(), "slab.frag", features_);
     drawnSum_ = 0;
     draws_ = 0;
     const GLuint prog = program_;
@@ -105,7 +54,6 @@ void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan
     u.f("uDmin", fs.dmin);
     u.f("uStep", fs.step);
     u.f("uUnit", fs.unitLength);
-    u.i("uSliceCount", fs.sliceCount);
     u.v3("uTexStep", 1.0 / glm::dvec3(fs.dims));
     u.v3("uVolumeDims", glm::dvec3(fs.dims));
     u.v3("uGradAxis", fs.unitLength / (2.0 * spacing));

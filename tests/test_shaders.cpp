@@ -1,0 +1,176 @@
+// The shaders as programs: every feature of the slab program compiles on its own and all
+// together, for one and sixteen halos, with nothing in the info logs; every uniform the slab
+// declares is used by some variant; a uniform set by a name the program lacks fails; the program
+// cache keeps to its bound.
+#include "TestUtil.h"
+
+#include "gl/ShaderLibrary.h"
+#include "halo/Error.h"
+#include "pipeline/SlabVariant.h"
+#include "pipeline/Uniforms.h"
+
+#include <cstdlib>
+#include <regex>
+#include <set>
+
+namespace {
+
+using namespace halo;
+using pipeline::SlabVariant;
+
+// Mesa's shader cache answers a program it has compiled before without compiling it, and then
+// without its info log: the warnings would pass unseen on a second run. Set before the context.
+const bool kNoShaderCache = [] {
+    setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
+    setenv("MESA_GLSL_CACHE_DISABLE", "true", 1);
+    return true;
+}();
+
+// A slab variant with halos on every channel of `groups` groups (emissive, so every channel
+// seeds) or without halos.
+SlabVariant baseVariant(int groups, bool halos) {
+    SlabVariant v;
+    v.groups = groups;
+    v.halos = halos;
+    if (halos) v.emissiveMask = (1 << (4 * groups)) - 1;
+    return v;
+}
+
+std::string describe(const SlabVariant& v) {
+    std::string s = v.vertexShader();
+    for (const std::string& d : v.defines()) s += " " + d;
+    return s;
+}
+
+// The names of prog's active uniforms, array names without their "[0]".
+std::set<std::string> activeUniforms(GLuint prog) {
+    GLint n = 0, len = 0;
+    glGetProgramiv(prog, GL_ACTIVE_UNIFORMS, &n);
+    glGetProgramiv(prog, GL_ACTIVE_UNIFORM_MAX_LENGTH, &len);
+    std::set<std::string> out;
+    for (GLint i = 0; i < n; ++i) {
+        std::string name(std::size_t(std::max(len, 1)), '\0');
+        GLsizei got = 0;
+        glGetActiveUniformName(prog, GLuint(i), len, &got, name.data());
+        name.resize(std::size_t(got));
+        if (const auto b = name.find('['); b != std::string::npos) name.resize(b);
+        out.insert(name);
+    }
+    return out;
+}
+
+// Every slab variant the compile test builds: the base, each feature alone, all together; with
+// halos for one and four groups (one and sixteen halos), and without halos.
+std::vector<std::pair<std::string, SlabVariant>> everyFeature() {
+    std::vector<std::pair<std::string, SlabVariant>> out;
+    for (const bool halos : {false, true})
+        for (const int groups : {1, kMaxHaloGroups}) {
+            if (!halos && groups > 1) continue;
+            const std::string where = halos ? std::to_string(4 * groups) + " halos" : "no halos";
+            SlabVariant all = baseVariant(groups, halos);
+            out.push_back({"base, " + where, all});
+            for (const auto& sw : pipeline::slabFeatureSwitches(groups)) {
+                SlabVariant v = baseVariant(groups, halos);
+                sw.on(v);
+                sw.on(all);
+                out.push_back({sw.name + ", " + where, v});
+            }
+            out.push_back({"every feature, " + where, all});
+        }
+    return out;
+}
+
+} // namespace
+
+// Fails on any compile or link error and on any warning in the info logs (lastLog: the compile
+// and link logs of the last program compiled). Metric: the number of variants that fail or warn;
+// threshold 0.
+TEST(SlabShaders, EveryFeatureCompilesAloneAndTogetherWithoutWarnings) {
+    test::renderer();  // the context
+    gl::ShaderLibrary lib;
+    int failed = 0, compiled = 0;
+    for (const auto& [name, v] : everyFeature()) {
+        const int before = lib.compiledPrograms();
+        try {
+            lib.program(v.vertexShader(), "slab.frag", v.defines());
+        } catch (const std::exception& e) {
+            ADD_FAILURE() << name << " (" << describe(v) << "): " << e.what();
+            ++failed;
+            continue;
+        }
+        if (lib.compiledPrograms() == before) continue;  // the same defines as an earlier one
+        ++compiled;
+        if (!lib.lastLog().empty()) {
+            ADD_FAILURE() << name << " (" << describe(v) << ") compiled with a log:\n" << lib.lastLog();
+            ++failed;
+        }
+    }
+    EXPECT_EQ(failed, 0);
+    // Each switch makes a program of its own: a switch whose defines change nothing tests nothing.
+    EXPECT_GE(compiled, 2 * int(pipeline::slabFeatureSwitches(1).size()));
+}
+
+// A uniform the slab declares that no variant uses is dead: set or not, it changes nothing.
+// Metric: declared uniforms (slab.frag and its includes) active in none of the compile test's
+// variants; threshold 0.
+TEST(SlabShaders, EveryDeclaredUniformIsUsedBySomeVariant) {
+    test::renderer();
+    gl::ShaderLibrary lib;
+    std::set<std::string> used;
+    for (const auto& [name, v] : everyFeature())
+        for (const std::string& u : activeUniforms(lib.program(v.vertexShader(), "slab.frag", v.defines())))
+            used.insert(u);
+    const std::string src = gl::ShaderLibrary::source("slab.frag");
+    static const std::regex decl(R"(\buniform\s+\w+\s+(\w+)\s*[\[;=])");
+    std::set<std::string> declared;
+    for (std::sregex_iterator it(src.begin(), src.end(), decl), end; it != end; ++it) declared.insert((*it)[1]);
+    EXPECT_GT(declared.size(), 30u);  // the pattern finds the declarations
+    std::vector<std::string> dead;
+    for (const std::string& d : declared)
+        if (!used.count(d)) dead.push_back(d);
+    EXPECT_TRUE(dead.empty()) << "declared in slab.frag but used by no variant: " << ::testing::PrintToString(dead);
+}
+
+// With the checks on (the tests' environment, debug builds), a name the program does not declare
+// throws, naming it; a declared one its variant leaves out (uFocus without FOCUS) does not.
+TEST(SlabShaders, UniformSetByAMissingNameFails) {
+    test::renderer();
+    gl::ShaderLibrary lib;
+    const SlabVariant v = baseVariant(1, true);
+    const GLuint prog = lib.program(v.vertexShader(), "slab.frag", v.defines());
+    const bool was = gl::uniformChecks();
+    gl::setUniformChecks(true);
+    const pipeline::Uniforms u{prog};
+    EXPECT_NO_THROW(u.f("uStep", 0.5));
+    EXPECT_NO_THROW(u.v4s("uFocusTransition", {glm::vec4(0)}));  // declared under FOCUS, off here
+    try {
+        u.f("uSteps", 0.5);
+        ADD_FAILURE() << "a misspelt uniform was accepted";
+    } catch (const RenderError& e) {
+        EXPECT_NE(std::string(e.what()).find("uSteps"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("slab.frag"), std::string::npos) << e.what();
+    }
+    gl::setUniformChecks(false);
+    EXPECT_NO_THROW(u.f("uSteps", 0.5));  // release builds: GL's no-op
+    gl::setUniformChecks(was);
+}
+
+// Metric: programs cached after kCacheBound + 8 distinct ones; threshold kCacheBound. The most
+// recently used stay (asked again, nothing compiles), the least recently used went.
+TEST(ShaderLibrary, ProgramCacheKeepsItsBoundLeastRecentlyUsedFirst) {
+    test::renderer();
+    gl::ShaderLibrary lib;
+    const int n = int(gl::ShaderLibrary::kCacheBound) + 8;
+    auto ask = [&](int i) { return lib.program("fullscreen.vert", "final.frag", {"UNUSED_" + std::to_string(i)}); };
+    for (int i = 0; i < n; ++i) {
+        ask(i);
+        ask(0);  // kept in use: never the least recently used
+    }
+    EXPECT_EQ(lib.cachedPrograms(), gl::ShaderLibrary::kCacheBound);
+    EXPECT_EQ(lib.compiledPrograms(), n);
+    ask(n - 1);
+    ask(0);
+    EXPECT_EQ(lib.compiledPrograms(), n);  // both still cached
+    ask(1);                                // among the first to go
+    EXPECT_EQ(lib.compiledPrograms(), n + 1);
+}
