@@ -1,5 +1,5 @@
 #pragma once
-// The CPU reference's label lookups (CpuReference.cpp; slab.frag's labelsAt is the GL side).
+// The CPU reference's label lookups (CpuReference.cpp; slab_labels.glsl's labelsAt is the GL side).
 #include "halo/FramePlan.h"
 #include "halo/LabelMap.h"
 

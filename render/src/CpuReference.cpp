@@ -245,7 +245,7 @@ CpuFrame::SeedGate CpuFrame::seedGate(double f, double tfAlpha, const glm::dvec3
 // 3.1; the edge term capped, docs/halo-pipeline.md).
 // A channel limited to labels is seeded by the edges of its h_l instead of the data's: edge term
 // min(1, |grad h_l|) times the contour term of h_l's normal (docs/halo-pipeline.md, "Label
-// influence"; slab.frag, labelSeedAt).
+// influence"; slab_label_seeds.glsl, labelSeedAt).
 void CpuFrame::seedAt(const Ray& r, const SeedGate& gate, const glm::dvec3& gData, const LabelSample* ls,
                       double* S) const {
     if (!gate.live) return;
@@ -288,7 +288,7 @@ CpuFrame::SeedPoint CpuFrame::seedPoint(const Ray& r, double t, LabelSample* ls)
     return sp;
 }
 
-// Seed crossings (docs/halo-pipeline.md; slab.frag, seedCrossing): where the gradient's
+// Seed crossings (docs/halo-pipeline.md; slab_crossings.glsl, seedCrossing): where the gradient's
 // component along the ray changes sign between two consecutive slice samples, the seed at the
 // crossing from the two samples' inputs interpolated linearly to it.
 void CpuFrame::seedCrossing(const Ray& r, const SeedPoint& a, const SeedPoint& b, double* S) const {
@@ -365,7 +365,7 @@ void CpuFrame::rayChunk(std::size_t pi, int kBegin, int kEnd) {
         const glm::dvec3 rgb = shadedColor(r, p, c, g, ls, occ);
         if (plan_.surfaceSubsamples > 1 && (1.0 - I.a) * a >= kSurfaceSubsampleWeight && k > r.k0) {
             // The segment from the previous slice's sample as sub-samples, this one the last
-            // (slab.frag; RenderSettings::surfaceSubsamples).
+            // (slab_surface.glsl; RenderSettings::surfaceSubsamples).
             const int n = plan_.surfaceSubsamples;
             const double e = expo / n;
             for (int i = 1; i < n; ++i) {
@@ -383,7 +383,7 @@ void CpuFrame::rayChunk(std::size_t pi, int kBegin, int kEnd) {
         if (plan_.anyHalo()) {
             const SeedPoint cur{seedGate(f, c.a, r.oWorld + t * r.dWorld, cutWeight(p, r.oEye + t * r.dEye)), g};
             // With crossings, seed sub-steps on the segment from the previous point to this
-            // sample, in ray order, with the crossing between every two points (slab.frag).
+            // sample, in ray order, with the crossing between every two points (slab_crossings.glsl).
             for (int i = 1; hasPrev && i < substeps; ++i) {
                 const double ts = t - (1.0 - double(i) / substeps) * fs_.step / r.c;
                 LabelSample lss;
