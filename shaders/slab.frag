@@ -29,32 +29,37 @@
 void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
     I = texelFetch(uColorIn, px, 0);
     for (int g = 0; g < HALO_GROUPS; ++g) S[g] = vec4(0.0);
-    pixelRay(px);
-    int ka = max(gRay.kFirst, uKBegin), kb = min(gRay.kLast, uKEnd);
+    Ray r = pixelRay(px);
+    int ka = max(r.kFirst, uKBegin), kb = min(r.kLast, uKEnd);
     if (ka > kb || I.a >= uTermination) return;
-    cutRay(gRay.ot, gRay.dt, gRay.o, gRay.d);
-    float expo = (uStep / gRay.c) / uUnit;  // the opacity correction for the step
+    cutRay(r.ot, r.dt, r.o, r.d);
+    float expo = (uStep / r.c) / uUnit;  // the opacity correction for the step
     float occKeep;
     vec3 occAdd;
     occlusiveTints(px, occKeep, occAdd);
-    crossingsBegin(ka);
-    surfaceBegin(expo);
+    Crossings x = crossingsBegin(r, ka);
+    Surface sf = surfaceBegin(expo);
     // do-while: llvmpipe runs a for loop's body once more with every pixel masked off before it
     // leaves (its loops test at the end); the pixels without a sample in the chunk returned above.
     int k = ka;
     do {
-        float t = subsampleT(sliceT(k));
-        vec3 p = gRay.ot + t * gRay.dt;
-        float f = sampleValue(p);                                                     // sample
+        float t = subsampleT(sf, r, sliceT(r, k));
+        vec3 p = r.ot + t * r.dt;
+        float f = sampleValue(p);                                                   // sample
         float solidShow;
         mat3x4 lGrad[HALO_GROUPS];
-        vec4 tf = classifiedAt(p, f, solidShow, lGrad);                               // classify
+        vec4 tf = classifiedAt(p, f, solidShow, lGrad);                             // classify
         float a = 1.0 - pow(1.0 - clamp(tf.a, 0.0, 1.0), expo);
         vec3 g = uAxes * gradientAt(p);
-        vec3 rgb = shadedColor(p, tf, g, solidShow, gRay.dWorld, occKeep, occAdd);   // shade, tint
-        if (composite(I, rgb, tf.a, a, k)) seedSample(k, t, f, tf.a, g, lGrad, S);  // composite, seed
-        if (!subsampling() && I.a >= uTermination) break;
-    } while (subsampling() || ++k <= kb);
+        vec3 rgb = shadedColor(p, tf, g, solidShow, r.dWorld, occKeep, occAdd);     // shade, tint
+        bool isSample = !SUBSAMPLING(sf);
+        if (!surfaceSubsample(sf, I, rgb, tf.a, a, k, r.kFirst)) {                   // composite
+            float w = (1.0 - I.a) * a;
+            I += vec4(rgb * w, w);
+        }
+        if (isSample) seedSample(x, r, k, t, f, tf.a, g, lGrad, S);                 // seed
+        if (!SUBSAMPLING(sf) && I.a >= uTermination) break;
+    } while (SUBSAMPLING(sf) || ++k <= kb);
 }
 
 void main() {

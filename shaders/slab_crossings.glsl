@@ -75,56 +75,61 @@ SeedPoint seedPointOf(float f, vec3 g, vec3 p, vec3 pWorld, float t, vec3 dWorld
 void readPrevPoint(ivec2 px) {}
 void writePrevPoint() {}
 #endif
-SeedPoint gPrev;  // the seed point before the next one along the ray, where gHasPrev
-bool gHasPrev;
+// The crossings' state along the ray: the seed point before the next one, where hasPrev.
+struct Crossings {
+    SeedPoint prev;
+    bool hasPrev;
+};
 // The previous slice's sample, for the crossing between it and the chunk's first: the last
 // chunk's, taken again here (its seed inputs only).
-void crossingsBegin(int ka) {
-    gHasPrev = ka > gRay.kFirst;
-    if (gHasPrev) {
-        float t = sliceT(ka - 1);
+Crossings crossingsBegin(Ray r, int ka) {
+    Crossings x;
+    x.hasPrev = ka > r.kFirst;
+    if (x.hasPrev) {
+        float t = sliceT(r, ka - 1);
 #ifdef PREV_POINT
-        gPrev = seedPointOf(gPrevPoint.x, gPrevPoint.yzw, gRay.ot + t * gRay.dt, gRay.oWorld + t * gRay.dWorld, t, gRay.dWorld);
+        x.prev = seedPointOf(gPrevPoint.x, gPrevPoint.yzw, r.ot + t * r.dt, r.oWorld + t * r.dWorld, t, r.dWorld);
 #else
         mat3x4 lG[HALO_GROUPS];
-        gPrev = seedPointAt(gRay.ot + t * gRay.dt, gRay.oWorld + t * gRay.dWorld, t, gRay.dWorld, lG);
+        x.prev = seedPointAt(r.ot + t * r.dt, r.oWorld + t * r.dWorld, t, r.dWorld, lG);
 #endif
     }
+    return x;
 }
 // Seed sub-steps on the segment from the previous point to the sample at t, in ray order, each a
 // seed point of its own: the crossings are looked for between every two consecutive points, so
 // pairs of sign changes within a slice step are not missed.
-void crossingSubsteps(float t, inout vec4 S[HALO_GROUPS]) {
+void crossingSubsteps(inout Crossings x, Ray r, float t, inout vec4 S[HALO_GROUPS]) {
 #if SEED_SUBSTEPS > 1
-    if (gHasPrev) {
+    if (x.hasPrev) {
         for (int i = 1; i < SEED_SUBSTEPS; ++i) {
-            float ts = t - (1.0 - float(i) / float(SEED_SUBSTEPS)) * uStep / gRay.c;
+            float ts = t - (1.0 - float(i) / float(SEED_SUBSTEPS)) * uStep / r.c;
             mat3x4 lGs[HALO_GROUPS];
-            SeedPoint sp = seedPointAt(gRay.ot + ts * gRay.dt, gRay.oWorld + ts * gRay.dWorld, ts, gRay.dWorld, lGs);
-            if (sp.cut > 0.0 && canSeed(sp.hv, sp.hp)) SEEDS(sp.hv, sp.hp, sp.g, gRay.dWorld, lGs, sp.cut, S);
-            seedCrossing(gPrev, sp, gRay.dWorld, S);
-            gPrev = sp;
+            SeedPoint sp = seedPointAt(r.ot + ts * r.dt, r.oWorld + ts * r.dWorld, ts, r.dWorld, lGs);
+            if (sp.cut > 0.0 && canSeed(sp.hv, sp.hp)) SEEDS(sp.hv, sp.hp, sp.g, r.dWorld, lGs, sp.cut, S);
+            seedCrossing(x.prev, sp, r.dWorld, S);
+            x.prev = sp;
         }
     }
 #endif
 }
 // The seeds of slice sample k at t (value f, h_v, h_p, world gradient g) and of the crossings
 // before it.
-void sampleSeeds(int k, float t, float f, vec4 hv[HALO_GROUPS], vec4 hp[HALO_GROUPS], vec3 g, mat3x4 lGrad[HALO_GROUPS],
-                 inout vec4 S[HALO_GROUPS]) {
+void sampleSeeds(inout Crossings x, Ray r, int k, float t, float f, vec4 hv[HALO_GROUPS], vec4 hp[HALO_GROUPS], vec3 g,
+                 mat3x4 lGrad[HALO_GROUPS], inout vec4 S[HALO_GROUPS]) {
     SeedPoint cur;
     cur.hv = hv;
     cur.hp = hp;
     cur.g = g;
-    cur.gv = dot(g, gRay.dWorld);
+    cur.gv = dot(g, r.dWorld);
     // At every sample, also where it cannot seed: taking it only where a seed or a crossing
     // needs it made no measurable difference (halo-bench table1, 256^2, M 4, two rounds).
     cur.cut = cutWeight(t);
-    crossingSubsteps(t, S);
-    if (cur.cut > 0.0 && canSeed(hv, hp)) SEEDS(hv, hp, g, gRay.dWorld, lGrad, cur.cut, S);
-    if (gHasPrev) seedCrossing(gPrev, cur, gRay.dWorld, S);
-    gPrev = cur;
-    gHasPrev = true;
+    crossingSubsteps(x, r, t, S);
+    if (cur.cut > 0.0 && canSeed(hv, hp)) SEEDS(hv, hp, g, r.dWorld, lGrad, cur.cut, S);
+    if (x.hasPrev) seedCrossing(x.prev, cur, r.dWorld, S);
+    x.prev = cur;
+    x.hasPrev = true;
 #ifdef PREV_POINT
     gPrevPoint = vec4(f, g);
 #endif
@@ -132,26 +137,34 @@ void sampleSeeds(int k, float t, float f, vec4 hv[HALO_GROUPS], vec4 hp[HALO_GRO
 #else
 void readPrevPoint(ivec2 px) {}
 void writePrevPoint() {}
-void crossingsBegin(int ka) {}
+struct Crossings {
+    bool hasPrev;
+};
+Crossings crossingsBegin(Ray r, int ka) {
+    Crossings x;
+    x.hasPrev = false;
+    return x;
+}
 #ifdef HALOS
-void sampleSeeds(int k, float t, float f, vec4 hv[HALO_GROUPS], vec4 hp[HALO_GROUPS], vec3 g, mat3x4 lGrad[HALO_GROUPS],
-                 inout vec4 S[HALO_GROUPS]) {
+void sampleSeeds(inout Crossings x, Ray r, int k, float t, float f, vec4 hv[HALO_GROUPS], vec4 hp[HALO_GROUPS], vec3 g,
+                 mat3x4 lGrad[HALO_GROUPS], inout vec4 S[HALO_GROUPS]) {
     if (canSeed(hv, hp)) {
         float cut = cutWeight(t);
-        if (cut > 0.0) SEEDS(hv, hp, g, gRay.dWorld, lGrad, cut, S);
+        if (cut > 0.0) SEEDS(hv, hp, g, r.dWorld, lGrad, cut, S);
     }
-    seedSubsteps(k, t, S);
+    seedSubsteps(r, k, t, S);
 }
 #endif
 #endif
 
 // The seeds slice sample k at t leaves (value f, transfer function opacity tfa, world gradient g,
 // the labels' gradients lGrad), max-ed into S; none without halos.
-void seedSample(int k, float t, float f, float tfa, vec3 g, mat3x4 lGrad[HALO_GROUPS], inout vec4 S[HALO_GROUPS]) {
+void seedSample(inout Crossings x, Ray r, int k, float t, float f, float tfa, vec3 g, mat3x4 lGrad[HALO_GROUPS],
+                inout vec4 S[HALO_GROUPS]) {
 #ifdef HALOS
     vec4 hv[HALO_GROUPS], hp[HALO_GROUPS];
     valueInfluence(f, tfa, hv);
-    positionInfluence(gRay.oWorld + t * gRay.dWorld, hp);
-    sampleSeeds(k, t, f, hv, hp, g, lGrad, S);
+    positionInfluence(r.oWorld + t * r.dWorld, hp);
+    sampleSeeds(x, r, k, t, f, hv, hp, g, lGrad, S);
 #endif
 }

@@ -40,8 +40,9 @@ struct Ray {
     float c, d0;
     int kFirst, kLast;
 };
-Ray gRay;
-void pixelRay(ivec2 px) {
+// A local of slab(), handed to the steps that need it.
+Ray pixelRay(ivec2 px) {
+    Ray r;
     vec2 ndc = (gl_FragCoord.xy + uWindowOffset) / uViewport * 2.0 - 1.0;
 #ifdef PERSPECTIVE
     vec3 o = vec3(0.0);
@@ -50,20 +51,21 @@ void pixelRay(ivec2 px) {
     vec3 o = vec3(ndc.x * uOrthoHalfHeight * uAspect, ndc.y * uOrthoHalfHeight, 0.0);
     vec3 d = vec3(0.0, 0.0, -1.0);
 #endif
-    gRay.o = o;
-    gRay.d = d;
-    gRay.ot = (uEyeToTex * vec4(o, 1.0)).xyz;
-    gRay.dt = mat3(uEyeToTex) * d;
-    gRay.c = -d.z;
-    gRay.d0 = -o.z;
-    gRay.dWorld = mat3(uEyeToWorld) * d;
-    gRay.oWorld = (uEyeToWorld * vec4(o, 1.0)).xyz;
+    r.o = o;
+    r.d = d;
+    r.ot = (uEyeToTex * vec4(o, 1.0)).xyz;
+    r.dt = mat3(uEyeToTex) * d;
+    r.c = -d.z;
+    r.d0 = -o.z;
+    r.dWorld = mat3(uEyeToWorld) * d;
+    r.oWorld = (uEyeToWorld * vec4(o, 1.0)).xyz;
     ivec2 range = texelFetch(uSliceRange, px, 0).xy;
-    gRay.kFirst = range.x;
-    gRay.kLast = range.y;
+    r.kFirst = range.x;
+    r.kLast = range.y;
+    return r;
 }
 // The ray parameter of slice k's sample.
-float sliceT(int k) { return (uDmin + (float(k) + 0.5) * uStep - gRay.d0) / gRay.c; }
+float sliceT(Ray r, int k) { return (uDmin + (float(k) + 0.5) * uStep - r.d0) / r.c; }
 
 // Central differences of the normalised value at p, in index-axis units (world axes applied by
 // the caller).

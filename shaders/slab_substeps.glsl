@@ -5,22 +5,22 @@
 // clipped segment. With SEED_CROSSINGS the sub-steps are seed points of the crossings
 // (slab_crossings.glsl, crossingSubsteps).
 #if defined(HALOS) && SEED_SUBSTEPS > 1 && !defined(SEED_CROSSINGS)
-void seedSubsteps(int k, float t, inout vec4 S[HALO_GROUPS]) {
+void seedSubsteps(Ray r, int k, float t, inout vec4 S[HALO_GROUPS]) {
     for (int i = 0; i < SEED_SUBSTEPS; ++i) {
         float off = (float(i) + 0.5) / float(SEED_SUBSTEPS) - 0.5;
-        if (abs(off) < SUBSTEP_CENTRE || (k == gRay.kFirst && off < 0.0) || (k == gRay.kLast && off > 0.0)) continue;
-        float ts = t + off * uStep / gRay.c;
-        vec3 ps = gRay.ot + ts * gRay.dt;
+        if (abs(off) < SUBSTEP_CENTRE || (k == r.kFirst && off < 0.0) || (k == r.kLast && off > 0.0)) continue;
+        float ts = t + off * uStep / r.c;
+        vec3 ps = r.ot + ts * r.dt;
         float fs = sampleValue(ps);
         mat3x4 lGs[HALO_GROUPS];
         vec4 hvs[HALO_GROUPS], hps[HALO_GROUPS];
         valueInfluence(fs, seedOpacityAt(ps, fs, lGs), hvs);
-        positionInfluence(gRay.oWorld + ts * gRay.dWorld, hps);
+        positionInfluence(r.oWorld + ts * r.dWorld, hps);
         if (!canSeed(hvs, hps)) continue;
         float cuts = cutWeight(ts);
-        if (cuts > 0.0) SEEDS(hvs, hps, uAxes * gradientAt(ps), gRay.dWorld, lGs, cuts, S);
+        if (cuts > 0.0) SEEDS(hvs, hps, uAxes * gradientAt(ps), r.dWorld, lGs, cuts, S);
     }
 }
 #else
-void seedSubsteps(int k, float t, inout vec4 S[HALO_GROUPS]) {}
+void seedSubsteps(Ray r, int k, float t, inout vec4 S[HALO_GROUPS]) {}
 #endif
