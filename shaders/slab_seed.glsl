@@ -3,7 +3,7 @@
 // term of the gradient and the contour term of the normal against the ray, capped
 // (docs/halo-pipeline.md, "Seed"). Feature defines: HV_TEXTURE and HD_TEXTURE (h_v and h_d from
 // tables, else 1 and the mean), LINKED_MASK (bit j: channel j's h_v follows the transfer
-// function's opacity), BETA_WHOLE_j (edgeTerm), OCC_MASK and EMI_MASK (the active channels).
+// function's opacity), WHOLE_BETA_MASK (edgeTerm), OCC_MASK and EMI_MASK (the active channels).
 #ifdef HALOS
 #define CHANNELS (4 * HALO_GROUPS)
 layout(binding = UNIT_HV) uniform HALO_LUT uHv;      // h_v of each group's four halos
@@ -16,6 +16,7 @@ uniform vec4 uHaloBeta[HALO_GROUPS];
 uniform vec4 uLogGradScale[HALO_GROUPS];  // log2 of the seeds' gradient scales
 uniform vec4 uGradScale[HALO_GROUPS];     // the seeds' gradient scales
 uniform vec4 uHdMean[HALO_GROUPS];
+uniform ivec4 uWholeBeta[HALO_GROUPS];  // a channel of WHOLE_BETA_MASK: its beta, 1 to 64
 // h_v of every group's halos at value f (the transfer function's opacity tfa for linked ones).
 void valueInfluence(float f, float tfa, out vec4 hv[HALO_GROUPS]) {
     for (int g = 0; g < HALO_GROUPS; ++g) {
@@ -49,7 +50,8 @@ vec4 directionInfluence(int g, vec2 u) {
 #endif
     return uHdMean[g];
 }
-// x^n for a whole n from 1 to 127 by squaring (n a constant: the tests on its bits fold).
+// x^n for a whole n from 1 to 127 by squaring (n a uniform: seven squarings and selects, where a
+// literal n folded to fewer, but a drag of beta through whole numbers compiled a program each).
 float powWhole(float x, int n) {
     float r = 1.0;
     for (int i = 0; i < 7; ++i) {
@@ -63,15 +65,15 @@ float powWhole(float x, int n) {
 // guardedPow(x, beta) = 2^(Ea + Eb) (docs/halo-pipeline.md, "Seed"). With alpha 1 and a whole
 // beta, the product itself: gm s, and x^beta by squaring; the logarithms and the exp2 were most
 // of a seed's work on llvmpipe. The two differ only below guardedPow's least value,
-// 2^POW_MIN_EXPONENT, and in rounding. betaWhole: BETA_WHOLE_j, channel j's beta where it is a
-// whole number from 1 to 64 and alpha is 1 (the templates' 1 and 32), else 0; a literal, so the
-// choice folds (read from a constant array, it did not). At a crossing (a constant) x is 1 or 0,
-// and its power x itself.
-float edgeTerm(int j, int betaWhole, float gm, float lg, float x, float lc, bool crossing) {
+// 2^POW_MIN_EXPONENT, and in rounding. whole: bit j of WHOLE_BETA_MASK, set where channel j's
+// beta is a whole number from 1 to 64 and alpha is 1 (the templates' 1 and 32); a literal, so the
+// choice folds (read from a constant array, it did not). The power itself, uWholeBeta, is a
+// uniform. At a crossing (a constant) x is 1 or 0, and its power x itself.
+float edgeTerm(int j, bool whole, float gm, float lg, float x, float lc, bool crossing) {
     int g = j >> 2, c = j & 3;
-    if (betaWhole > 0)
+    if (whole)
         return min(SEED_EDGE_CAP, max(gm * uGradScale[g][c], POW_MIN_BASE) *
-                                      (crossing ? x : powWhole(max(x, POW_MIN_BASE), betaWhole)));
+                                      (crossing ? x : powWhole(max(x, POW_MIN_BASE), uWholeBeta[g][c])));
     float ea = clamp(uHaloAlpha[g][c] * max(lg + uLogGradScale[g][c], LOG2_POW_MIN_BASE), POW_MIN_EXPONENT, POW_MAX_EXPONENT);
     float eb = clamp(uHaloBeta[g][c] * lc, POW_MIN_EXPONENT, POW_MAX_EXPONENT);
     return min(SEED_EDGE_CAP, exp2(ea + eb));
@@ -103,7 +105,7 @@ void seedAt(vec4 hv[HALO_GROUPS], vec4 hp[HALO_GROUPS], vec3 g, vec3 dWorld, flo
 #define SEED_CHANNEL(j) \
     if (((ACTIVE_MASK >> (j)) & 1) != 0) \
         s[(j) >> 2][(j) & 3] = clamp(hv[(j) >> 2][(j) & 3] * hd[(j) >> 2][(j) & 3] * hp[(j) >> 2][(j) & 3] * \
-                                     edgeTerm(j, BETA_WHOLE_##j, gm, lg, 1.0 - ndv, lc, crossing), 0.0, 1.0);
+                                     edgeTerm(j, ((WHOLE_BETA_MASK >> (j)) & 1) != 0, gm, lg, 1.0 - ndv, lc, crossing), 0.0, 1.0);
     EACH_CHANNEL(SEED_CHANNEL)
     for (int g = 0; g < HALO_GROUPS; ++g) S[g] = max(S[g], s[g] * cut);
 }

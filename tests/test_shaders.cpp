@@ -9,6 +9,10 @@
 #include "pipeline/SlabVariant.h"
 #include "pipeline/Uniforms.h"
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <regex>
 #include <set>
@@ -173,4 +177,42 @@ TEST(ShaderLibrary, ProgramCacheKeepsItsBoundLeastRecentlyUsedFirst) {
     EXPECT_EQ(lib.compiledPrograms(), n);  // both still cached
     ask(1);                                // among the first to go
     EXPECT_EQ(lib.compiledPrograms(), n + 1);
+}
+
+// Issue 37, "No compile while dragging": beta's power by squaring is a uniform, so a drag of beta
+// compiles at most the two forms of the edge term (a whole beta, another), both in the first two
+// frames here. Metric: programs compiled during a drag of beta over 1..64 in 64 whole steps and
+// 64 logarithmic ones (the widget's scale); threshold 0 (a literal power compiled one a whole
+// number: 63).
+TEST(SlabShaders, NoProgramCompiledDuringABetaDrag) {
+    const auto v = std::make_shared<Volume>(test::makeSpheres({32, 32, 32}));
+    Scene s = test::sceneFor(*v, 40, 40);
+    s.halos = {HaloParams{}};
+    Renderer& r = test::renderer();
+    r.setVolume(v);
+    s.halos[0].beta = 1;
+    r.render(s, s.width, s.height);
+    s.halos[0].beta = 1.5;
+    using Clock = std::chrono::steady_clock;
+    auto ms = [](Clock::time_point a) { return std::chrono::duration<double, std::milli>(Clock::now() - a).count(); };
+    const auto t0 = Clock::now();
+    const int warm = r.render(s, s.width, s.height).programs;  // compiles the other form
+    r.readImage();
+    const double compileFrame = ms(t0);
+    int last = warm;
+    std::vector<double> frames;
+    for (int i = 0; i < 128; ++i) {
+        s.halos[0].beta = i < 64 ? 1.0 + i : std::pow(64.0, (i - 64) / 63.0);
+        const auto t = Clock::now();
+        last = r.render(s, s.width, s.height).programs;
+        r.readImage();
+        frames.push_back(ms(t));
+    }
+    std::sort(frames.begin(), frames.end());
+    // What a compile costs a frame here, the link and llvmpipe's code generation at the first
+    // draw (Mesa's shader cache off in this binary): printed, not a bound (the machine is shared).
+    std::printf("[metric] a frame that compiles the slab program %.0f ms, a drag frame %.1f ms (median)\n",
+                compileFrame, frames[frames.size() / 2]);
+    std::printf("[metric] programs compiled during the beta drag: %d\n", last - warm);
+    EXPECT_EQ(last - warm, 0);
 }

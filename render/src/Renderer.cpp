@@ -239,7 +239,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
         stats.generatedFraction = d.halos.generatedFraction();
     }
     stats.passes = d.ctx.passes;
-    stats.programs = int(d.ctx.shaders.cachedPrograms());
+    stats.programs = d.ctx.shaders.compiledPrograms();  // the cache holds at most its bound
     stats.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return stats;
 }

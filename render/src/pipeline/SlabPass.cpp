@@ -85,6 +85,9 @@ void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan
     u.v4s("uLogGradScale", perGroup(gscale, G));
     u.v4s("uGradScale", perGroup(linScale, G));
     u.v4s("uHdMean", perGroup(hdMean, G));
+    std::vector<glm::ivec4> whole(std::size_t(G), glm::ivec4(0));
+    for (int j = 0; j < 4 * G; ++j) whole[std::size_t(j / 4)][j % 4] = wholeBeta(plan.halos[std::size_t(j)]);
+    u.iv4s("uWholeBeta", whole);
     u.v4s("uOpacityScale", perGroup(opacity, kMaxHaloGroups));
     glProgramUniform4fv(prog, u.loc("uFocus"), kMaxHalos, &focus[0][0]);
     u.v4s("uFocusTransition", perGroup(focusT, G));

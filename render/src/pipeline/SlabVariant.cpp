@@ -48,8 +48,7 @@ std::vector<std::string> SlabVariant::defines() const {
     defs.push_back(num("EMI_MASK", mask(emissiveMask)));
     defs.push_back(num("LINKED_MASK", mask(linkedMask)));
     defs.push_back(num("FOCUS_MASK", mask(focusMask)));
-    for (int j = 0; j < channels; ++j)
-        defs.push_back("BETA_WHOLE_" + std::to_string(j) + " " + std::to_string(halos ? betaWhole[std::size_t(j)] : 0));
+    defs.push_back(num("WHOLE_BETA_MASK", mask(wholeBetaMask)));
     if (halos && tileTermination) defs.push_back("TILE_TERMINATION");
     return defs;
 }
@@ -75,7 +74,7 @@ SlabVariant slabVariant(const Scene& scene, const FramePlan& plan, bool mergeSee
         if (!c.active) continue;
         if (c.linked) v.linkedMask |= 1 << j;
         if (c.params.focus.enabled) v.focusMask |= 1 << j;
-        v.betaWhole[std::size_t(j)] = wholeBeta(c);
+        if (wholeBeta(c) > 0) v.wholeBetaMask |= 1 << j;
     }
     v.labelDisplay = plan.labelDisplay;
     v.labelSolid = plan.labelSolid;
@@ -116,7 +115,7 @@ std::vector<SlabFeatureSwitch> slabFeatureSwitches(int groups) {
         {"crossing substeps", [](SlabVariant& v) { v.seedCrossings = true, v.seedSubsteps = 3; }},
         {"previous point", [](SlabVariant& v) { v.seedCrossings = v.prevPoint = true; }},
         {"surface subsamples", [](SlabVariant& v) { v.surfaceSubsamples = kMaxSurfaceSubsamples; }},
-        {"whole beta", [](SlabVariant& v) { v.betaWhole.fill(32); }},
+        {"whole beta", [=](SlabVariant& v) { v.wholeBetaMask = all; }},
     };
 }
 

@@ -3,7 +3,6 @@
 // can carry, decided here and nowhere else. slabVariant reads them off the scene and the frame's
 // plan; defines() writes them as the program's #defines; slabFeatureSwitches lists each feature
 // turned on alone, for the test that compiles every feature (tests/test_shaders.cpp).
-#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -37,7 +36,9 @@ struct SlabVariant {
     bool seedCrossings = false;
     bool prevPoint = false;        ///< with seedCrossings: the previous point kept between chunks
     int surfaceSubsamples = 1;
-    std::array<int, kMaxHalos> betaWhole{};  ///< channel j's whole beta for edgeTerm, 0 none
+    /// Bit j: channel j's edge term takes beta's power by squaring (wholeBeta > 0); the power
+    /// itself is a uniform, so a drag of beta through whole numbers compiles nothing.
+    int wholeBetaMask = 0;
 
     /// The vertex shader: the tile runs with halos, one full-screen triangle without.
     const char* vertexShader() const { return halos ? "tiles.vert" : "fullscreen.vert"; }
@@ -48,7 +49,7 @@ struct SlabVariant {
 };
 
 /// The seed's contour exponent where the slab takes its power by squaring (slab_seed.glsl,
-/// edgeTerm): alpha 1 and a whole beta from 1 to 64; else 0.
+/// edgeTerm, uWholeBeta): alpha 1 and a whole beta from 1 to 64; else 0.
 int wholeBeta(const HaloChannel& c);
 
 /// The frame's slab program. prevPointUnit: whether the GL has the texture unit the kept

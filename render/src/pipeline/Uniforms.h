@@ -35,6 +35,10 @@ struct Uniforms {
     void v4s(const char* n, const std::vector<glm::vec4>& v) const {
         if (!v.empty()) glProgramUniform4fv(prog, loc(n), GLsizei(v.size()), &v[0][0]);
     }
+    /// An ivec4 array.
+    void iv4s(const char* n, const std::vector<glm::ivec4>& v) const {
+        if (!v.empty()) glProgramUniform4iv(prog, loc(n), GLsizei(v.size()), &v[0][0]);
+    }
     void m3(const char* n, const glm::dmat3& m) const {
         const glm::mat3 fm(m);
         glProgramUniformMatrix3fv(prog, loc(n), 1, GL_FALSE, &fm[0][0]);
