@@ -37,6 +37,8 @@ if(HALO_BUILD_APP AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studio/CMakeLists.txt)
 endif()
 
 halo_test(test_scene_io test_scene_io.cpp)
+halo_test(test_scene_versions test_scene_versions.cpp)
+target_compile_definitions(test_scene_versions PRIVATE HALO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 halo_test(test_cli test_cli.cpp)
 halo_test(test_orientation_from_views test_orientation_from_views.cpp)
 target_compile_definitions(test_cli PRIVATE HALO_RENDER_EXE="$<TARGET_FILE:halo-render>")
