@@ -6,6 +6,8 @@ add_library(halo_core STATIC
   src/Camera.cpp
   src/Scene.cpp
   src/SceneIO.cpp
+  src/SceneMigrations.cpp
+  src/Parameters.cpp
   src/SceneIOLabels.cpp
   src/SceneIOAnnotations.cpp
   src/TextFile.cpp

@@ -42,6 +42,18 @@ std::string loaded(const fs::path& file) {
     return out;
 }
 
+// "" when equal, else the first line that differs, now and before.
+std::string firstDifference(const std::string& now, const std::string& before) {
+    std::istringstream a(now), b(before);
+    std::string la, lb;
+    for (int n = 1;; ++n) {
+        const bool ha = bool(std::getline(a, la)), hb = bool(std::getline(b, lb));
+        if (!ha && !hb) return "";
+        if (ha != hb || la != lb)
+            return "line " + std::to_string(n) + ": now '" + (ha ? la : "(end)") + "', before '" + (hb ? lb : "(end)") + "'";
+    }
+}
+
 std::vector<fs::path> fixtures() {
     std::vector<fs::path> all;
     for (const auto& e : fs::directory_iterator(kDir))
@@ -62,7 +74,7 @@ TEST(SceneVersions, OldFilesLoadAsBefore) {
             continue;
         }
         ASSERT_TRUE(fs::exists(expected)) << expected << " missing (HALO_UPDATE_SCENE_VERSIONS=1 makes it)";
-        EXPECT_EQ(now, slurp(expected)) << f.filename() << " loads to another scene than before";
+        EXPECT_EQ(firstDifference(now, slurp(expected)), "") << f.filename() << " loads to another scene than before";
     }
 }
 

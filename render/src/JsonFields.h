@@ -4,6 +4,7 @@
 // reports the keys nobody read, and fails with the value's JSON path.
 #include "halo/Error.h"
 #include "halo/Halo.h"
+#include "halo/Parameters.h"
 #include "halo/Scene.h"
 #include "halo/SceneIO.h"
 
@@ -72,6 +73,13 @@ public:
         const json& v = at(k);
         if (!v.is_string()) c_.fail(sub(k), "expected a string, found " + typeName(v));
         return v.get<std::string>();
+    }
+    // A parameter of the table (Parameters.h): its key and range; `current` when absent.
+    double number(const Param& p, double current) { return number(p.key, current, p.lo, p.hi, p.openLo); }
+    int integer(const Param& p, int current) { return integer(p.key, current, int(p.lo), int(p.hi)); }
+    bool boolean(const Param& p, bool current) { return boolean(p.key, current); }
+    template <int N> glm::vec<N, double> vec(const Param& p, glm::vec<N, double> current) {
+        return vec<N>(p.key, current, p.lo, p.hi);
     }
     template <int N> glm::vec<N, double> vec(const std::string& k, glm::vec<N, double> def, double lo, double hi) {
         if (!has(k)) return def;

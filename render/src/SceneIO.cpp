@@ -5,12 +5,14 @@
 
 #include "halo/Error.h"
 #include "JsonFields.h"
+#include "halo/SceneMigrations.h"
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
+#include <span>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -94,31 +96,25 @@ json writeRamp(const ColorRamp& r) {
 }
 
 
-// legacyReferenceSize: what an older file without "referenceSize" meant (its widths were in
-// frame pixels, so at its saved output size; a preset of version 1: the default size).
-HaloSharedSettings readHaloSettings(Obj& parent, int legacyReferenceSize) {
+HaloSharedSettings readHaloSettings(Obj& parent) {
+    using namespace param;
     HaloSharedSettings s;
-    s.referenceSize = legacyReferenceSize;
     if (!parent.has("haloSettings")) return s;
     Obj o(parent.at("haloSettings"), parent.sub("haloSettings"), parent.ctx());
-    s.slicesPerGeneration = o.integer("M", s.slicesPerGeneration, 1, 100000);
-    s.spreadingPasses = o.integer("N", s.spreadingPasses, 0, 12);
-    s.depthWindow = o.number("depthWindow", s.depthWindow, 0, 1000);
-    const std::string res = o.string("resolution", "full");
-    if (res != "full" && res != "half") o.ctx().fail(o.sub("resolution"), "'" + res + "' is not 'full' or 'half'");
+    s.slicesPerGeneration = o.integer(kSlicesPerGeneration, s.slicesPerGeneration);
+    s.spreadingPasses = o.integer(kSpreadingPasses, s.spreadingPasses);
+    s.depthWindow = o.number(kDepthWindow, s.depthWindow);
+    const std::string res = o.string(kResolution.key, "full");
+    if (res != "full" && res != "half") o.ctx().fail(o.sub(kResolution.key), "'" + res + "' is not 'full' or 'half'");
     s.halfResolution = res == "half";
-    s.referenceSize = o.integer("referenceSize", s.referenceSize, 0, 65536);
+    s.referenceSize = o.integer(kReferenceSize, s.referenceSize);
     return s;
 }
 
-// The exponent on the gradient magnitude of a halo without "alpha" in files before scene version
-// 12 (preset version 6), the default then.
-constexpr double kAlphaBeforeVersion12 = 0.125;
-
-HaloParams readHalo(const json& j, const std::string& path, const Ctx& c, bool alphaOne) {
+HaloParams readHalo(const json& j, const std::string& path, const Ctx& c) {
+    using namespace param;
     Obj o(j, path, c);
     HaloParams h;
-    if (!alphaOne) h.alpha = kAlphaBeforeVersion12;
     h.enabled = o.boolean("enabled", h.enabled);
     h.name = o.string("name", h.name);
     const std::string type = o.string("type", "emissive");
@@ -144,46 +140,46 @@ HaloParams readHalo(const json& j, const std::string& path, const Ctx& c, bool a
         for (std::size_t i = 0; i < arr.size(); ++i) {
             Obj r(arr[i], o.sub("directionalInfluence") + "[" + std::to_string(i) + "]", c);
             AngularRange a;
-            a.centerDeg = r.number("center", 0, -720, 720);
-            a.widthDeg = r.number("width", a.widthDeg, 0, 360);
-            a.softnessDeg = r.number("softness", a.softnessDeg, 0, 360);
+            a.centerDeg = r.number(kDirectionCenter, a.centerDeg);
+            a.widthDeg = r.number(kDirectionWidth, a.widthDeg);
+            a.softnessDeg = r.number(kDirectionSoftness, a.softnessDeg);
             h.directionalInfluence.ranges.push_back(a);
         }
     }
     if (o.has("focus")) {
         Obj f(o.at("focus"), o.sub("focus"), c);
         h.focus.enabled = f.boolean("enabled", true);
-        h.focus.point = f.vec<3>("point", h.focus.point, -1e6, 1e6);
-        h.focus.radius = f.number("radius", h.focus.radius, 0, 1e6);
-        h.focus.transition = f.number("transition", h.focus.transition, 0, 1e6);
+        h.focus.point = f.vec<3>(kFocusPoint, h.focus.point);
+        h.focus.radius = f.number(kFocusRadius, h.focus.radius);
+        h.focus.transition = f.number(kFocusTransition, h.focus.transition);
     }
-    h.alpha = o.number("alpha", h.alpha, 0, 1e4);
-    h.beta = o.number("beta", h.beta, 0, 1e4);
-    if (o.has("gradientScale")) {
-        const json& g = o.at("gradientScale");
+    h.alpha = o.number(kAlpha, h.alpha);
+    h.beta = o.number(kBeta, h.beta);
+    if (o.has(kGradientScale.key)) {
+        const json& g = o.at(kGradientScale.key);
         if (g.is_string()) {
-            if (g.get<std::string>() != "auto") c.fail(o.sub("gradientScale"), "expected a number or \"auto\"");
+            if (g.get<std::string>() != "auto") c.fail(o.sub(kGradientScale.key), "expected a number or \"auto\"");
             h.gradientScale = 0;
         } else {
-            h.gradientScale = o.checkNumber(g, o.sub("gradientScale"), 0, 1e6, true);
+            h.gradientScale = o.checkNumber(g, o.sub(kGradientScale.key), kGradientScale.lo, kGradientScale.hi, true);
         }
     }
-    h.spread = o.number("spread", h.spread, 0, 1);
+    h.spread = o.number(kSpread, h.spread);
     h.profile = readRamp(o, "profile", ColorRamp({{0.0, {0, 0, 0, 0}}, {1.0, {0, 0, 0, 1}}}));
-    h.opacityScale = o.number("opacityScale", h.opacityScale, 0, 100);
+    h.opacityScale = o.number(kOpacityScale, h.opacityScale);
     if (o.has("labelInfluence")) h.labelInfluence = readLabelInfluence(o);
-    if (o.has("depthFade")) {  // scene version 6, preset version 4
+    if (o.has("depthFade")) {
         Obj f(o.at("depthFade"), o.sub("depthFade"), c);
         DepthFade& d = h.depthFade;
         d.enabled = f.boolean("enabled", true);
-        d.nearDepth = f.number("near", d.nearDepth, 0, 1);
-        d.farDepth = f.number("far", d.farDepth, 0, 1);
+        d.nearDepth = f.number(kFadeNear, d.nearDepth);
+        d.farDepth = f.number(kFadeFar, d.farDepth);
         if (d.farDepth < d.nearDepth)
             c.fail(f.sub("far"), "the far depth " + std::to_string(d.farDepth) + " lies in front of the near depth " +
                                      std::to_string(d.nearDepth));
-        d.farStrength = f.number("farStrength", d.farStrength, 0, 1);
+        d.farStrength = f.number(kFadeFarStrength, d.farStrength);
         d.farColor = f.vec<3>("farColor", d.farColor, 0, 1);
-        d.colorAmount = f.number("colorAmount", d.colorAmount, 0, 1);
+        d.colorAmount = f.number(kFadeColorAmount, d.colorAmount);
     }
     return h;
 }
@@ -221,19 +217,14 @@ json writeHalo(const HaloParams& h) {
     return j;
 }
 
-// Files before scene version 7 (preset version 5) were written with at most four halos.
-constexpr int kMaxHalosBeforeGroups = 4;
-
-std::vector<HaloParams> readHalos(Obj& o, bool groups, bool alphaOne) {
+std::vector<HaloParams> readHalos(Obj& o) {
     std::vector<HaloParams> out;
     if (!o.has("halos")) return out;
     const json& arr = arrayAt(o, "halos");
-    const int most = groups ? kMaxHalos : kMaxHalosBeforeGroups;
-    if (arr.size() > std::size_t(most))
-        o.ctx().fail(o.sub("halos"), std::to_string(arr.size()) + " halos; at most " + std::to_string(most) +
-                                         (groups ? "" : " in a file of this version"));
+    if (arr.size() > std::size_t(kMaxHalos))
+        o.ctx().fail(o.sub("halos"), std::to_string(arr.size()) + " halos; at most " + std::to_string(kMaxHalos));
     for (std::size_t i = 0; i < arr.size(); ++i)
-        out.push_back(readHalo(arr[i], o.sub("halos") + "[" + std::to_string(i) + "]", o.ctx(), alphaOne));
+        out.push_back(readHalo(arr[i], o.sub("halos") + "[" + std::to_string(i) + "]", o.ctx()));
     return out;
 }
 
@@ -245,16 +236,137 @@ json parse(const std::string& text, const std::string& origin) {
     }
 }
 
-void checkFormat(Obj& root, const char* format, int maxVersion, int& version) {
+// Parses the file, checks its format and version, and upgrades it to the current version
+// (SceneMigrations.h), so what follows reads the current version only.
+json currentVersion(const std::string& text, const Ctx& c, const char* format, std::span<const migrate::Step> steps) {
+    json doc = parse(text, c.origin);
+    const int newest = int(steps.size()) + 1;
+    int version = 0;
+    {
+        const Ctx quiet{c.origin, nullptr};  // the reader itself reports the unknown keys
+        Obj root(doc, "$", quiet);
+        if (!root.has("format")) c.fail("$.format", "missing; expected \"" + std::string(format) + "\"");
+        const std::string f = root.string("format", "");
+        if (f != format) c.fail("$.format", "\"" + f + "\" is not \"" + std::string(format) + "\"");
+        if (!root.has("version")) c.fail("$.version", "missing");
+        version = root.integer("version", 0, 1, 1 << 30);
+        if (version > newest)
+            c.fail("$.version", "version " + std::to_string(version) + " is newer than this program reads (" +
+                                    std::to_string(newest) + "); update Halo Studio");
+    }
+    migrate::upgrade(doc, version, steps, migrate::Upgrade{c.origin, &c.report->warnings});
+    return doc;
+}
+
+} // namespace
+
+namespace {
+
+void readVolume(Obj& root, VolumeSource& vs, const std::string& baseDir) {
+    if (!root.has("volume")) return;
     const Ctx& c = root.ctx();
-    if (!root.has("format")) c.fail("$.format", "missing; expected \"" + std::string(format) + "\"");
-    const std::string f = root.string("format", "");
-    if (f != format) c.fail("$.format", "\"" + f + "\" is not \"" + std::string(format) + "\"");
-    if (!root.has("version")) c.fail("$.version", "missing");
-    version = root.integer("version", 0, 1, 1 << 30);
-    if (version > maxVersion)
-        c.fail("$.version", "version " + std::to_string(version) + " is newer than this program reads (" +
-                                std::to_string(maxVersion) + "); update Halo Studio");
+    Obj v(root.at("volume"), "$.volume", c);
+    const bool hasPath = v.has("path"), hasBuiltin = v.has("builtin");
+    if (hasPath && hasBuiltin) c.fail("$.volume", "give either \"path\" or \"builtin\", not both");
+    if (hasPath) {
+        vs.builtin.clear();
+        vs.path = v.string("path", "");
+        if (vs.path.empty()) c.fail("$.volume.path", "empty");
+        vs.path = pathFromFile(vs.path, baseDir);
+        vs.series = v.string("series", "");
+        vs.downsample = v.integer("downsample", 1, 1, kMaxSceneDownsample);
+    } else {
+        vs.builtin = v.string("builtin", "demo");
+        if (vs.builtin != "demo") c.fail("$.volume.builtin", "\"" + vs.builtin + "\" is not a built-in volume (only \"demo\")");
+        vs.demoSize = v.integer("size", vs.demoSize, 8, 1024);
+    }
+    if (v.has("colorScalar")) {
+        const std::string cs = v.string("colorScalar", "luminance");
+        if (!parseColorScalar(cs, vs.colorScalar))
+            c.fail("$.volume.colorScalar", "\"" + cs + "\" is not one of \"luminance\", \"red\", \"green\", \"blue\"");
+    }
+    if (v.has("orientation")) {
+        vs.orientation = v.string("orientation", "");
+        glm::dmat3 m;
+        if (!vs.orientation.empty() && !parseOrientation(vs.orientation, m))
+            c.fail("$.volume.orientation", "\"" + vs.orientation +
+                                               "\" is not an orientation code (three letters naming where i, j, k point, one of L/R, P/A, S/I each, e.g. \"LPI\")");
+    }
+}
+
+void readRender(Obj& root, RenderSettings& rs) {
+    using namespace param;
+    if (!root.has("render")) return;
+    const Ctx& c = root.ctx();
+    Obj r(root.at("render"), "$.render", c);
+    rs.sampleDistance = r.number(kSampleDistance, rs.sampleDistance);
+    rs.shading = r.boolean(kShading, rs.shading);
+    if (r.has("lighting")) {
+        Obj l(r.at("lighting"), "$.render.lighting", c);
+        rs.lighting.ambient = l.number(kAmbient, rs.lighting.ambient);
+        rs.lighting.diffuse = l.number(kDiffuse, rs.lighting.diffuse);
+        rs.lighting.specular = l.number(kSpecular, rs.lighting.specular);
+        rs.lighting.shininess = l.number(kShininess, rs.lighting.shininess);
+    }
+    rs.background = r.vec<4>("background", rs.background, 0, 1);
+    rs.transparentBackground = r.boolean(kTransparentBackground, rs.transparentBackground);
+    rs.earlyTermination = r.number(kEarlyTermination, rs.earlyTermination);
+    rs.precomputedGradients = r.boolean(kPrecomputedGradients, rs.precomputedGradients);
+    rs.seedSubsteps = r.integer(kSeedSubsteps, rs.seedSubsteps);
+    rs.seedCrossings = r.boolean(kSeedCrossings, rs.seedCrossings);
+    rs.surfaceSubsamples = r.integer(kSurfaceSubsamples, rs.surfaceSubsamples);
+    rs.profileFilter = r.boolean(kProfileFilter, rs.profileFilter);
+    rs.volumeColors = r.boolean(kVolumeColors, rs.volumeColors);
+    if (r.has(kReconstruction.key)) {
+        const std::string rec = r.string(kReconstruction.key, "auto");
+        if (!parseReconstruction(rec, rs.reconstruction))
+            c.fail("$.render.reconstruction", "expected \"auto\", \"linear\" or \"cubic-slices\", found \"" + rec + "\"");
+    }
+    if (r.has(kGradientSmoothing.key)) {
+        const json& g = r.at(kGradientSmoothing.key);
+        if (g.is_string()) {
+            if (g.get<std::string>() != "auto")
+                c.fail("$.render.gradientSmoothing", "expected \"auto\" or a sigma in mm, found \"" + g.get<std::string>() + "\"");
+            rs.gradientSmoothing = kAutoGradientSmoothing;
+        } else {
+            rs.gradientSmoothing = r.checkNumber(g, "$.render.gradientSmoothing", kGradientSmoothing.lo, kGradientSmoothing.hi);
+        }
+    }
+}
+
+void readClipping(Obj& root, Clipping& clip) {
+    if (!root.has("clipping")) return;
+    const Ctx& c = root.ctx();
+    Obj cl(root.at("clipping"), "$.clipping", c);
+    if (cl.has("crop")) {
+        Obj cr(cl.at("crop"), "$.clipping.crop", c);
+        clip.cropLo = cr.vec<3>("lo", clip.cropLo, 0, 1);
+        clip.cropHi = cr.vec<3>("hi", clip.cropHi, 0, 1);
+        for (int a = 0; a < 3; ++a)
+            if (!(clip.cropLo[a] < clip.cropHi[a]))
+                c.fail("$.clipping.crop", "lo must be below hi on every axis (axis " + std::to_string(a) + ": " +
+                                              std::to_string(clip.cropLo[a]) + " >= " + std::to_string(clip.cropHi[a]) + ")");
+    }
+    if (cl.has("planes")) {
+        const json& arr = arrayAt(cl, "planes");
+        if (arr.size() > std::size_t(kMaxClipPlanes))
+            c.fail("$.clipping.planes", std::to_string(arr.size()) + " planes; at most " + std::to_string(kMaxClipPlanes));
+        for (std::size_t i = 0; i < arr.size(); ++i) {
+            const std::string path = "$.clipping.planes[" + std::to_string(i) + "]";
+            Obj po(arr[i], path, c);
+            ClipPlane pl;
+            pl.point = po.vec<3>("point", pl.point, -1e6, 1e6);
+            if (!po.has("normal")) c.fail(path + ".normal", "missing");
+            pl.normal = po.vec<3>("normal", pl.normal, -1e6, 1e6);
+            if (!(glm::length(pl.normal) > 1e-9)) c.fail(path + ".normal", "must not be zero");
+            // A unit normal (the studio writes only those) is kept as written, so a cut
+            // reloads exactly; normalising it again moved it by an ulp (issue 41, seed 4).
+            if (!(std::fabs(glm::length(pl.normal) - 1) < 1e-12)) pl.normal = glm::normalize(pl.normal);
+            pl.enabled = po.boolean("enabled", true);
+            clip.planes.push_back(pl);
+        }
+    }
+    clip.cutFaceHalos = cl.boolean("cutFaceHalos", clip.cutFaceHalos);
 }
 
 } // namespace
@@ -263,41 +375,13 @@ Scene sceneFromJson(const std::string& text, const std::string& origin, const st
                     ReadReport* report) {
     ReadReport local;
     Ctx c{origin, &local};
-    const json doc = parse(text, origin);
+    const json doc = currentVersion(text, c, kSceneFormat, migrate::sceneSteps());
     Scene s;
     {
         Obj root(doc, "$", c);
-        int version = 0;
-        checkFormat(root, kSceneFormat, kSceneVersion, version);
-        if (root.has("volume")) {
-            Obj v(root.at("volume"), "$.volume", c);
-            const bool hasPath = v.has("path"), hasBuiltin = v.has("builtin");
-            if (hasPath && hasBuiltin) c.fail("$.volume", "give either \"path\" or \"builtin\", not both");
-            if (hasPath) {
-                s.volume.builtin.clear();
-                s.volume.path = v.string("path", "");
-                if (s.volume.path.empty()) c.fail("$.volume.path", "empty");
-                s.volume.path = pathFromFile(s.volume.path, baseDir);
-                s.volume.series = v.string("series", "");  // version 5
-                s.volume.downsample = v.integer("downsample", 1, 1, kMaxSceneDownsample);  // version 14
-            } else {
-                s.volume.builtin = v.string("builtin", "demo");
-                if (s.volume.builtin != "demo") c.fail("$.volume.builtin", "\"" + s.volume.builtin + "\" is not a built-in volume (only \"demo\")");
-                s.volume.demoSize = v.integer("size", s.volume.demoSize, 8, 1024);
-            }
-            if (v.has("colorScalar")) {  // version 8
-                const std::string cs = v.string("colorScalar", "luminance");
-                if (!parseColorScalar(cs, s.volume.colorScalar))
-                    c.fail("$.volume.colorScalar", "\"" + cs + "\" is not one of \"luminance\", \"red\", \"green\", \"blue\"");
-            }
-            if (v.has("orientation")) {
-                s.volume.orientation = v.string("orientation", "");
-                glm::dmat3 m;
-                if (!s.volume.orientation.empty() && !parseOrientation(s.volume.orientation, m))
-                    c.fail("$.volume.orientation", "\"" + s.volume.orientation +
-                                                       "\" is not an orientation code (three letters naming where i, j, k point, one of L/R, P/A, S/I each, e.g. \"LPI\")");
-            }
-        }
+        root.has("format");
+        root.has("version");
+        readVolume(root, s.volume, baseDir);
         if (root.has("transferFunction")) {
             Obj t(root.at("transferFunction"), "$.transferFunction", c);
             s.transferFunction = readRamp(t, "points", {});
@@ -309,93 +393,17 @@ Scene sceneFromJson(const std::string& text, const std::string& origin, const st
             local.hasCamera = true;
             readCamera(o, s.camera, local);
         }
-        // Before version 11 a figure had no surface sub-samples unless its file says so.
-        if (version < 11) s.render.surfaceSubsamples = 1;
-        // Before version 15 every figure was trilinear: an older file exports as it did.
-        if (version < 15) s.render.reconstruction = Reconstruction::Linear;
-        if (root.has("render")) {
-            Obj r(root.at("render"), "$.render", c);
-            s.render.sampleDistance = r.number("sampleDistance", s.render.sampleDistance, 0.01, 16);
-            s.render.shading = r.boolean("shading", s.render.shading);
-            if (r.has("lighting")) {
-                Obj l(r.at("lighting"), "$.render.lighting", c);
-                s.render.lighting.ambient = l.number("ambient", s.render.lighting.ambient, 0, 10);
-                s.render.lighting.diffuse = l.number("diffuse", s.render.lighting.diffuse, 0, 10);
-                s.render.lighting.specular = l.number("specular", s.render.lighting.specular, 0, 10);
-                s.render.lighting.shininess = l.number("shininess", s.render.lighting.shininess, 0, 1e4);
-            }
-            s.render.background = r.vec<4>("background", s.render.background, 0, 1);
-            s.render.transparentBackground = r.boolean("transparentBackground", s.render.transparentBackground);
-            s.render.earlyTermination = r.number("earlyTermination", s.render.earlyTermination, 0.5, 1);
-            s.render.precomputedGradients = r.boolean("precomputedGradients", s.render.precomputedGradients);
-            s.render.seedSubsteps = r.integer("seedSubsteps", s.render.seedSubsteps, 1, kMaxSeedSubsteps);
-            if (version < 9 && s.render.seedSubsteps == 3) s.render.seedSubsteps = 1;  // see kSceneVersion
-            s.render.seedCrossings = r.boolean("seedCrossings", s.render.seedCrossings);  // version 9
-            s.render.surfaceSubsamples = r.integer("surfaceSubsamples", s.render.surfaceSubsamples, 1, kMaxSurfaceSubsamples);  // version 10; 4 from 11
-            s.render.profileFilter = r.boolean("profileFilter", s.render.profileFilter);
-            s.render.volumeColors = r.boolean("volumeColors", s.render.volumeColors);  // version 8
-            if (r.has("reconstruction")) {  // version 15
-                const std::string rec = r.string("reconstruction", "auto");
-                if (!parseReconstruction(rec, s.render.reconstruction))
-                    c.fail("$.render.reconstruction", "expected \"auto\", \"linear\" or \"cubic-slices\", found \"" + rec + "\"");
-            }
-            if (r.has("gradientSmoothing")) {  // version 5; older files: automatic
-                const json& g = r.at("gradientSmoothing");
-                if (g.is_string()) {
-                    if (g.get<std::string>() != "auto")
-                        c.fail("$.render.gradientSmoothing", "expected \"auto\" or a sigma in mm, found \"" + g.get<std::string>() + "\"");
-                    s.render.gradientSmoothing = kAutoGradientSmoothing;
-                } else {
-                    s.render.gradientSmoothing = r.checkNumber(g, "$.render.gradientSmoothing", 0, kMaxGradientSmoothing);
-                }
-            }
-        }
-        if (root.has("clipping")) {
-            Obj cl(root.at("clipping"), "$.clipping", c);
-            if (cl.has("crop")) {
-                Obj cr(cl.at("crop"), "$.clipping.crop", c);
-                s.clipping.cropLo = cr.vec<3>("lo", s.clipping.cropLo, 0, 1);
-                s.clipping.cropHi = cr.vec<3>("hi", s.clipping.cropHi, 0, 1);
-                for (int a = 0; a < 3; ++a)
-                    if (!(s.clipping.cropLo[a] < s.clipping.cropHi[a]))
-                        c.fail("$.clipping.crop", "lo must be below hi on every axis (axis " + std::to_string(a) + ": " +
-                                                      std::to_string(s.clipping.cropLo[a]) + " >= " + std::to_string(s.clipping.cropHi[a]) + ")");
-            }
-            if (cl.has("planes")) {
-                const json& arr = arrayAt(cl, "planes");
-                if (arr.size() > std::size_t(kMaxClipPlanes))
-                    c.fail("$.clipping.planes", std::to_string(arr.size()) + " planes; at most " + std::to_string(kMaxClipPlanes));
-                for (std::size_t i = 0; i < arr.size(); ++i) {
-                    const std::string path = "$.clipping.planes[" + std::to_string(i) + "]";
-                    Obj po(arr[i], path, c);
-                    ClipPlane pl;
-                    pl.point = po.vec<3>("point", pl.point, -1e6, 1e6);
-                    if (!po.has("normal")) c.fail(path + ".normal", "missing");
-                    pl.normal = po.vec<3>("normal", pl.normal, -1e6, 1e6);
-                    if (!(glm::length(pl.normal) > 1e-9)) c.fail(path + ".normal", "must not be zero");
-                    // A unit normal (the studio writes only those) is kept as written, so a cut
-                    // reloads exactly; normalising it again moved it by an ulp (issue 41, seed 4).
-                    if (!(std::fabs(glm::length(pl.normal) - 1) < 1e-12)) pl.normal = glm::normalize(pl.normal);
-                    pl.enabled = po.boolean("enabled", true);
-                    s.clipping.planes.push_back(pl);
-                }
-            }
-            s.clipping.cutFaceHalos = cl.boolean("cutFaceHalos", s.clipping.cutFaceHalos);
-        }
+        readRender(root, s.render);
+        readClipping(root, s.clipping);
         if (root.has("output")) {
             Obj o(root.at("output"), "$.output", c);
             s.width = o.integer("width", s.width, 1, 16384);
             s.height = o.integer("height", s.height, 1, 16384);
         }
-        if (version >= 2) {
-            // Version 2 put halo widths in frame pixels unless it said otherwise: at the saved
-            // output size the look is the same, and other sizes now scale it (version 3).
-            s.haloSettings = readHaloSettings(root, version >= 3 ? kDefaultReferenceSize : std::min(s.width, s.height));
-            s.halos = readHalos(root, version >= 7, version >= 12);
-        }
-        readLabelSettings(root, s.labels, baseDir, true);  // version 4; older files have none
-        readAnnotations(root, s.annotations);               // version 13
-        // Version 1 has no halos: any "halos" key is reported as unknown by Obj.
+        s.haloSettings = readHaloSettings(root);
+        s.halos = readHalos(root);
+        readLabelSettings(root, s.labels, baseDir, true);
+        readAnnotations(root, s.annotations);
     }
     if (report) *report = local;
     return s;
@@ -473,16 +481,16 @@ void writeSceneFile(const std::string& path, const Scene& s) {
 HaloPreset presetFromJson(const std::string& text, const std::string& origin, ReadReport* report) {
     ReadReport local;
     Ctx c{origin, &local};
-    const json doc = parse(text, origin);
+    const json doc = currentVersion(text, c, kPresetFormat, migrate::presetSteps());
     HaloPreset p;
     {
         Obj root(doc, "$", c);
-        int version = 0;
-        checkFormat(root, kPresetFormat, kPresetVersion, version);
+        root.has("format");
+        root.has("version");
         p.name = root.string("name", "");
         p.description = root.string("description", "");
-        p.settings = readHaloSettings(root, kDefaultReferenceSize);  // version 1: made at the default size
-        p.halos = readHalos(root, version >= 5, version >= 6);
+        p.settings = readHaloSettings(root);
+        p.halos = readHalos(root);
         if (p.halos.empty()) c.fail("$.halos", "a preset needs at least one halo");
         if (root.has("render")) {
             Obj r(root.at("render"), "$.render", c);

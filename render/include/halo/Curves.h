@@ -5,6 +5,8 @@
 
 #include <glm/glm.hpp>
 
+#include "halo/Parameters.h"
+
 namespace halo {
 
 /// A control point: position in [0,1] and straight (not premultiplied) RGBA.
@@ -75,9 +77,9 @@ private:
 /// One brushed range of directions (degrees). The weight is 1 inside |angle-centre| <= width/2
 /// and falls to 0 linearly over `softness` beyond it.
 struct AngularRange {
-    double centerDeg = 0;
-    double widthDeg = 90;
-    double softnessDeg = 30;
+    double centerDeg = param::kDirectionCenter.def;
+    double widthDeg = param::kDirectionWidth.def;
+    double softnessDeg = param::kDirectionSoftness.def;
     bool operator==(const AngularRange&) const = default;
 };
 

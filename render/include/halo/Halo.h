@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "halo/Curves.h"
+#include "halo/Parameters.h"
 
 namespace halo {
 
@@ -16,8 +17,8 @@ enum class HaloType { Emissive, Occlusive };
 struct FocusRegion {
     bool enabled = false;
     glm::dvec3 point{0, 0, 0};
-    double radius = 30;      ///< mm; h_p = 1 inside
-    double transition = 10;  ///< mm over which h_p falls to 0; 0 is a hard edge
+    double radius = param::kFocusRadius.def;          ///< mm; h_p = 1 inside
+    double transition = param::kFocusTransition.def;  ///< mm over which h_p falls to 0; 0 is a hard edge
     bool operator==(const FocusRegion&) const = default;
 };
 
@@ -29,11 +30,11 @@ struct FocusRegion {
 /// colour moves towards farColor (docs/halo-pipeline.md, "Depth fade").
 struct DepthFade {
     bool enabled = false;
-    double nearDepth = 0.25;    ///< full halo in front of this depth
-    double farDepth = 0.9;      ///< farStrength behind this depth; linear in between
-    double farStrength = 0.25;  ///< in [0, 1]: halos only shrink with depth
+    double nearDepth = param::kFadeNear.def;           ///< full halo in front of this depth
+    double farDepth = param::kFadeFar.def;             ///< farStrength behind this depth; linear in between
+    double farStrength = param::kFadeFarStrength.def;  ///< in [0, 1]: halos only shrink with depth
     glm::dvec3 farColor{0.45, 0.5, 0.6};
-    double colorAmount = 0;     ///< in [0, 1]: how far an emissive halo's colour moves to farColor
+    double colorAmount = param::kFadeColorAmount.def;  ///< in [0, 1]: how far an emissive halo's colour moves to farColor
     bool operator==(const DepthFade&) const = default;
 };
 /// How far depth t lies between the fade's near and far depth, in [0, 1].
@@ -85,29 +86,29 @@ struct HaloParams {
     // contour term: seeds at contours only, no stripes. alpha is 1, not the paper's 0.125: with
     // 0.125 the noise of a CT's bone and soft tissue (a scaled gradient of 0.05 gives 0.69)
     // seeded contours wherever g.v changes sign (docs/halo-pipeline.md, "Which exponent is which").
-    double alpha = 1;          ///< exponent on the scaled gradient magnitude
-    double beta = 32;          ///< exponent on the contour term (1 - |n.v|)
+    double alpha = param::kAlpha.def;  ///< exponent on the scaled gradient magnitude
+    double beta = param::kBeta.def;    ///< exponent on the contour term (1 - |n.v|)
     /// |grad f| (normalised value per voxel) is multiplied by this before the exponent alpha;
     /// 0 means "auto": 1 / Volume gradient reference (see Scene.h, autoGradientScale).
-    double gradientScale = 0;
-    double spread = 0.85;      ///< d in [0,1]
+    double gradientScale = param::kGradientScale.def;
+    double spread = param::kSpread.def;  ///< d in [0,1]
     ColorRamp profile;         ///< colour and opacity over intensity (0,1]
-    double opacityScale = 1;
+    double opacityScale = param::kOpacityScale.def;
     /// Whether the halo shows at all (enabled, with some opacity): what the pipeline runs.
     bool draws() const { return enabled && opacityScale > 0; }
     bool operator==(const HaloParams&) const = default;
 };
 
 /// The image size halo widths are defined at unless a scene says otherwise (the default output).
-constexpr int kDefaultReferenceSize = 512;
+constexpr int kDefaultReferenceSize = int(param::kReferenceSize.def);
 
 /// Settings all halos of a scene share.
 struct HaloSharedSettings {
-    int slicesPerGeneration = 4;  ///< M
-    int spreadingPasses = 4;      ///< N
+    int slicesPerGeneration = int(param::kSlicesPerGeneration.def);  ///< M
+    int spreadingPasses = int(param::kSpreadingPasses.def);          ///< N
     /// Depth (voxels) a seeding structure must end by before its halo shows, counted from the
     /// middle of the chunk that seeded it (haloLag). 0 applies each halo field at once.
-    double depthWindow = 4.0;
+    double depthWindow = param::kDepthWindow.def;
     /// Generate the halo field at half the frame's resolution (box-averaged seeds, one spreading
     /// pass fewer, read back bilinearly): about a quarter of the generation cost.
     bool halfResolution = false;

@@ -41,16 +41,16 @@ struct VolumeSource {
 };
 
 struct Lighting {
-    double ambient = 0.25;
-    double diffuse = 0.7;
-    double specular = 0.3;
-    double shininess = 32;
+    double ambient = param::kAmbient.def;
+    double diffuse = param::kDiffuse.def;
+    double specular = param::kSpecular.def;
+    double shininess = param::kShininess.def;
     bool operator==(const Lighting&) const = default;
 };
 
-constexpr double kAutoGradientSmoothing = -1;
+constexpr double kAutoGradientSmoothing = param::kGradientSmoothing.def;
 /// The largest gradient smoothing sigma a scene may ask for (mm).
-constexpr double kMaxGradientSmoothing = 16;
+constexpr double kMaxGradientSmoothing = param::kGradientSmoothing.hi;
 
 /// How values (and the gradients' differences) are read between voxels. Trilinear draws
 /// terraces on the bone of thick slices (the interpolant creases at every slice); Catmull-Rom along
@@ -66,26 +66,26 @@ constexpr double kCubicSlicesAnisotropy = 1.3;
 
 struct RenderSettings {
     /// Object sample distance between slices, in voxels of the smallest spacing.
-    double sampleDistance = 0.5;
-    bool shading = true;
+    double sampleDistance = param::kSampleDistance.def;
+    bool shading = param::kShading.def != 0;
     Lighting lighting;
     glm::dvec4 background{1, 1, 1, 1};  ///< straight RGBA
-    bool transparentBackground = false;
+    bool transparentBackground = param::kTransparentBackground.def != 0;
     /// Stop a ray once its accumulated opacity reaches this (1 disables early termination).
-    double earlyTermination = 0.995;
+    double earlyTermination = param::kEarlyTermination.def;
     /// GL only: read gradients from a per-voxel central-difference texture (one fetch instead
     /// of six; the same values up to half-float precision).
-    bool precomputedGradients = true;
+    bool precomputedGradients = param::kPrecomputedGradients.def != 0;
     /// Seed samples per slice (1: the slice's own sample only). More find the thin contours that
     /// fall between slices, without the colour's cost of a smaller sample distance; the seed
     /// crossings below find them for less (3 was the default before scene version 9). With the
     /// crossings, the extra points lie on the segment before each slice sample and the crossings
     /// are looked for between every two consecutive points, so n sub-steps at Δs seed as Δs / n.
-    int seedSubsteps = 1;
+    int seedSubsteps = int(param::kSeedSubsteps.def);
     /// Also seed at each contour crossing between two consecutive slices: where the component
     /// of the gradient along the ray changes sign, the inputs of the seed interpolated linearly
     /// to the crossing, where the contour term peaks (docs/halo-pipeline.md, "Seed crossings").
-    bool seedCrossings = true;
+    bool seedCrossings = param::kSeedCrossings.def != 0;
     /// Sub-samples of a surface segment (1: none). Where a slice sample's segment weighs at least
     /// kSurfaceSubsampleWeight in the pixel (its opacity over the step, transfer function and
     /// labels applied, times what the pixel lets through), the segment from the
@@ -94,10 +94,10 @@ struct RenderSettings {
     /// (visible at large figure sizes). The halos' seeds stay at the slice samples. Scene version
     /// 10, 4 by default since version 11; older files without it read as 1
     /// (docs/halo-pipeline.md, "Smoothed gradients").
-    int surfaceSubsamples = 4;
+    int surfaceSubsamples = int(param::kSurfaceSubsamples.def);
     /// Box-filter each halo's profile over the intensity its field spans within a pixel, so a
     /// sharp-border profile draws an anti-aliased line, not a chain of pixels.
-    bool profileFilter = true;
+    bool profileFilter = param::kProfileFilter.def != 0;
     /// Gradients for shading and seeding from the values smoothed by a Gaussian of this sigma
     /// (mm, along every axis; 0: the raw values' central differences). Negative: automatic from
     /// the voxel spacing (autoGradientSmoothing), so the terraces of thick slices neither shade
@@ -105,7 +105,7 @@ struct RenderSettings {
     double gradientSmoothing = kAutoGradientSmoothing;
     /// Colour volumes: their own colours replace the transfer function's (its opacity stays);
     /// off, the transfer function colours them as a scalar volume (scene version 8).
-    bool volumeColors = true;
+    bool volumeColors = param::kVolumeColors.def != 0;
     /// Scene version 14.
     Reconstruction reconstruction = Reconstruction::Auto;
     bool operator==(const RenderSettings&) const = default;
@@ -120,8 +120,8 @@ struct ClipPlane {
     bool operator==(const ClipPlane&) const = default;
 };
 
-constexpr int kMaxSeedSubsteps = 8;
-constexpr int kMaxSurfaceSubsamples = 8;
+constexpr int kMaxSeedSubsteps = int(param::kSeedSubsteps.hi);
+constexpr int kMaxSurfaceSubsamples = int(param::kSurfaceSubsamples.hi);
 
 /// Cutaways: a crop box and clip planes. Rays, seeds and picking see only what is kept, in the
 /// GL renderer and the CPU reference alike (both take their ray segments from FrameSetup).

@@ -10,6 +10,8 @@ namespace halo {
 
 constexpr const char* kSceneFormat = "halo-studio-scene";
 constexpr const char* kPresetFormat = "halo-studio-halo-preset";
+/// What each version added; a file of an older version is upgraded one version at a time
+/// (SceneMigrations.h, one step a version) before it is read, so the reader knows only the current one.
 /// Version 1: volume, transfer function, camera, render settings, output size.
 /// Version 2: adds "halos" and "haloSettings". Version 1 files load with no halos.
 /// Version 3: halo widths are relative to the image (haloSettings.referenceSize, default 512);
