@@ -37,7 +37,7 @@ if(HALO_BUILD_APP AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studio/CMakeLists.txt)
 endif()
 
 halo_test(test_scene_io test_scene_io.cpp)
-halo_test(test_scene_versions test_scene_versions.cpp test_scene_migrations.cpp)
+halo_test(test_scene_versions test_scene_versions.cpp test_scene_migrations.cpp test_parameters.cpp)
 target_compile_definitions(test_scene_versions PRIVATE HALO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 halo_test(test_cli test_cli.cpp)
 halo_test(test_orientation_from_views test_orientation_from_views.cpp)

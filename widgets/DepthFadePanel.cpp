@@ -17,9 +17,9 @@ namespace studio {
 DepthFadePanel::DepthFadePanel(SceneModel* model, QWidget* parent)
     : QWidget(parent), model_(model), title_(new QLabel(this)),
       enabled_(new QCheckBox(tr("Fade this halo with depth"), this)),
-      near_(new DragField(tr("near depth"), 0, 100, 0, this)), far_(new DragField(tr("far depth"), 0, 100, 0, this)),
-      strength_(new DragField(tr("strength at far"), 0, 100, 0, this)),
-      amount_(new DragField(tr("far colour amount"), 0, 100, 0, this)),
+      near_(DragField::forParam(halo::param::kFadeNear, this)), far_(DragField::forParam(halo::param::kFadeFar, this)),
+      strength_(DragField::forParam(halo::param::kFadeFarStrength, this)),
+      amount_(DragField::forParam(halo::param::kFadeColorAmount, this)),
       color_(new ColorButton(tr("Far colour"), this)) {
     enabled_->setObjectName("depthFadeEnabled");
     near_->setObjectName("depthFadeNear");
@@ -27,9 +27,6 @@ DepthFadePanel::DepthFadePanel(SceneModel* model, QWidget* parent)
     strength_->setObjectName("depthFadeStrength");
     enabled_->setToolTip(tr("Halos of structures deeper in the volume (along the view) are narrower "
                             "and fainter, so near structures stand out."));
-    near_->setToolTip(tr("In front of this depth (percent of the volume's depth along the view) the halo is whole."));
-    far_->setToolTip(tr("Behind this depth the halo keeps only the strength at far."));
-    amount_->setToolTip(tr("How far an emissive halo's colour moves towards the far colour at the far depth."));
     for (DragField* f : {near_, far_, strength_, amount_}) {
         f->setSuffix(tr(" %"));
         f->setStep(0.5);
@@ -57,7 +54,7 @@ DepthFadePanel::DepthFadePanel(SceneModel* model, QWidget* parent)
     auto bind = [this](DragField* f, const std::function<void(halo::DepthFade&, double)>& set) {
         bindInteraction(f, model_);
         connect(f, &DragField::valueEdited, this, [this, set](double v) {
-            model_->editCurrentHalo(tr("Edit depth fade"), [&](halo::HaloParams& h) { set(h.depthFade, v / 100.0); },
+            model_->editCurrentHalo(tr("Edit depth fade"), [&](halo::HaloParams& h) { set(h.depthFade, v / halo::param::kFadeNear.uiScale); },
                                     kKeyDepthFade);
         });
     };
@@ -92,10 +89,10 @@ void DepthFadePanel::refresh() {
     for (QWidget* w : std::initializer_list<QWidget*>{near_, far_, strength_, amount_, color_}) w->setEnabled(d.enabled);
     amount_->setEnabled(d.enabled && h->type == halo::HaloType::Emissive);
     color_->setEnabled(d.enabled && h->type == halo::HaloType::Emissive);
-    near_->setValue(100 * d.nearDepth);
-    far_->setValue(100 * d.farDepth);
-    strength_->setValue(100 * d.farStrength);
-    amount_->setValue(100 * d.colorAmount);
+    near_->setValue(halo::param::kFadeNear.uiScale * d.nearDepth);  // percent
+    far_->setValue(halo::param::kFadeFar.uiScale * d.farDepth);
+    strength_->setValue(halo::param::kFadeFarStrength.uiScale * d.farStrength);
+    amount_->setValue(halo::param::kFadeColorAmount.uiScale * d.colorAmount);
     color_->setColor(toQColor(glm::dvec4(d.farColor, 1.0)));
 }
 

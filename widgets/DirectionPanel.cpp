@@ -14,8 +14,9 @@ namespace studio {
 DirectionPanel::DirectionPanel(SceneModel* model, QWidget* parent)
     : QWidget(parent), model_(model), title_(new QLabel(this)), brush_(new AngularBrush(this)),
       clear_(new QPushButton(tr("All directions"), this)),
-      centre_(new DragField(tr("centre"), 0, 360, 1, this)), width_(new DragField(tr("width"), 0, 360, 1, this)),
-      soft_(new DragField(tr("softness"), 0, 180, 1, this)) {
+      centre_(DragField::forParam(halo::param::kDirectionCenter, this)),
+      width_(DragField::forParam(halo::param::kDirectionWidth, this)),
+      soft_(DragField::forParam(halo::param::kDirectionSoftness, this)) {
     brush_->setObjectName("directionBrush");
     brush_->setToolTip(tr("Drag to brush a range of directions; drag the dots to turn and widen it "
                           "(Shift: soften); right-click removes"));

@@ -1,5 +1,6 @@
 #include "DragField.h"
 
+#include <QCoreApplication>
 #include <QKeyEvent>
 #include <QLineEdit>
 #include <QMouseEvent>
@@ -19,6 +20,14 @@ DragField::DragField(const QString& label, double minimum, double maximum, int d
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
     setToolTip(tr("Drag sideways to change (Shift: fine); click to type"));
 }
+
+DragField* DragField::forParam(const halo::Param& p, QWidget* parent, const QString& label) {
+    auto* f = new DragField(label.isEmpty() ? paramText(p.label) : label, p.uiLo, p.uiHi, p.decimals, parent);
+    f->setToolTip(paramText(p.tooltip) + "\n" + f->toolTip());
+    return f;
+}
+
+QString DragField::paramText(const char* text) { return QCoreApplication::translate("halo::param", text); }
 
 void DragField::setValue(double v) {
     value_ = clampValue(v);

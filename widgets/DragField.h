@@ -3,6 +3,8 @@
 // steps), a click without dragging types a value, the arrow keys and the wheel step it.
 #include <QWidget>
 
+#include "halo/Parameters.h"
+
 class QLineEdit;
 
 namespace studio {
@@ -11,6 +13,11 @@ class DragField : public QWidget {
     Q_OBJECT
 public:
     DragField(const QString& label, double minimum, double maximum, int decimals, QWidget* parent = nullptr);
+    /// A field for a parameter of the table (halo/Parameters.h): its label (or `label`), the span
+    /// it drags over, its decimals, and its tooltip before the field's own hint.
+    static DragField* forParam(const halo::Param& p, QWidget* parent, const QString& label = {});
+    /// A parameter's label or tooltip, translatable in the context "halo::param".
+    static QString paramText(const char* text);
 
     double value() const { return value_; }
     /// Sets the shown value without emitting anything.

@@ -17,9 +17,11 @@ FocusPanel::FocusPanel(SceneModel* model, QWidget* parent)
     : QWidget(parent), model_(model), title_(new QLabel(this)),
       enabled_(new QCheckBox(tr("Focus region on for this halo"), this)),
       pick_(new QPushButton(tr("Place focus in the view"), this)),
-      x_(new DragField(tr("x"), -2000, 2000, 1, this)), y_(new DragField(tr("y"), -2000, 2000, 1, this)),
-      z_(new DragField(tr("z"), -2000, 2000, 1, this)), radius_(new DragField(tr("radius"), 0, 2000, 1, this)),
-      transition_(new DragField(tr("transition"), 0, 2000, 1, this)) {
+      x_(DragField::forParam(halo::param::kFocusPoint, this, tr("x"))),
+      y_(DragField::forParam(halo::param::kFocusPoint, this, tr("y"))),
+      z_(DragField::forParam(halo::param::kFocusPoint, this, tr("z"))),
+      radius_(DragField::forParam(halo::param::kFocusRadius, this)),
+      transition_(DragField::forParam(halo::param::kFocusTransition, this)) {
     pick_->setCheckable(true);
     pick_->setObjectName("focusPickButton");
     pick_->setToolTip(tr("Click in the view to place the focus where the ray first meets a visible "
@@ -34,7 +36,7 @@ FocusPanel::FocusPanel(SceneModel* model, QWidget* parent)
     point->addWidget(y_);
     point->addWidget(z_);
     auto* form = new QFormLayout;
-    form->addRow(tr("Point"), point);
+    form->addRow(DragField::paramText(halo::param::kFocusPoint.label), point);
     form->addRow(radius_);
     form->addRow(transition_);
     auto* lay = new QVBoxLayout(this);

@@ -24,16 +24,15 @@ QToolButton* toolButton(const QString& text, const QString& tip, QWidget* parent
 
 HalosPanel::HalosPanel(SceneModel* model, QWidget* parent)
     : QWidget(parent), model_(model), list_(new QListWidget(this)),
-      add_(toolButton(tr("Add"), tr("Add a halo (at most four)"), this)),
+      add_(toolButton(tr("Add"), tr("Add a halo (at most %1)").arg(halo::kMaxHalos), this)),
       dup_(toolButton(tr("Duplicate"), tr("Duplicate the current halo"), this)),
       remove_(toolButton(tr("Remove"), tr("Remove the current halo"), this)),
       up_(toolButton(tr("▲"), tr("Move up (earlier channel)"), this)),
       down_(toolButton(tr("▼"), tr("Move down"), this)), type_(new QComboBox(this)),
-      spread_(new DragField(tr("spread d"), 0, 1, 3, this)),
-      alpha_(new DragField(tr("α (gradient)"), 0, 256, 3, this)),
-      beta_(new DragField(tr("β (contour)"), 0, 256, 3, this)),
-      gradScale_(new DragField(tr("gradient scale"), 0, 1000, 2, this)),
-      opacity_(new DragField(tr("opacity scale"), 0, 4, 3, this)) {
+      spread_(DragField::forParam(halo::param::kSpread, this)), alpha_(DragField::forParam(halo::param::kAlpha, this)),
+      beta_(DragField::forParam(halo::param::kBeta, this)),
+      gradScale_(DragField::forParam(halo::param::kGradientScale, this)),
+      opacity_(DragField::forParam(halo::param::kOpacityScale, this)) {
     list_->setObjectName("haloList");
     list_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
     list_->setMaximumHeight(110);
@@ -44,14 +43,14 @@ HalosPanel::HalosPanel(SceneModel* model, QWidget* parent)
     beta_->setLogarithmic(true);  // the contour reading uses 32, the literal one 0.125
     gradScale_->setLogarithmic(true);
     gradScale_->setSpecialValueText(tr("auto"));
-    gradScale_->setToolTip(tr("Multiplies |∇f| before the exponent α; 0 (auto) derives it from the data"));
     opacity_->setStep(0.005);
 
     auto* buttons = new QHBoxLayout;
     for (auto* b : {add_, dup_, remove_, up_, down_}) buttons->addWidget(b);
     buttons->addStretch();
     auto* form = new QFormLayout;
-    form->addRow(tr("Type"), type_);
+    type_->setToolTip(DragField::paramText(halo::param::kType.tooltip));
+    form->addRow(DragField::paramText(halo::param::kType.label), type_);
     form->addRow(spread_);
     form->addRow(alpha_);
     form->addRow(beta_);

@@ -12,55 +12,45 @@
 
 namespace studio {
 
+using namespace halo::param;
+
+namespace {
+// A check box for a true/false parameter of the table: its label and tooltip.
+QCheckBox* paramCheckBox(const halo::Param& p, QWidget* parent) {
+    auto* b = new QCheckBox(DragField::paramText(p.label), parent);
+    b->setToolTip(DragField::paramText(p.tooltip));
+    return b;
+}
+} // namespace
+
 RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
-    : QWidget(parent), model_(model), sample_(new DragField(tr("Δs (voxels)"), 0.05, 8, 3, this)),
-      m_(new DragField(tr("M (slices per generation)"), 1, 64, 0, this)),
-      n_(new DragField(tr("N (spreading passes)"), 0, 12, 0, this)),
-      reference_(new DragField(tr("halo widths set at (px)"), 0, 16384, 0, this)),
-      substeps_(new DragField(tr("seed samples per slice"), 1, halo::kMaxSeedSubsteps, 0, this)),
-      surface_(new DragField(tr("surface sub-samples"), 1, halo::kMaxSurfaceSubsamples, 0, this)),
-      ambient_(new DragField(tr("ambient"), 0, 1, 2, this)), diffuse_(new DragField(tr("diffuse"), 0, 1, 2, this)),
-      specular_(new DragField(tr("specular"), 0, 1, 2, this)), shading_(new QCheckBox(tr("Shading"), this)),
-      transparent_(new QCheckBox(tr("Transparent background (export)"), this)), projection_(new QComboBox(this)),
-      background_(new ColorButton(tr("Background"), this)),
-      profileFilter_(new QCheckBox(tr("Anti-aliased halo profiles"), this)),
-      seedCrossings_(new QCheckBox(tr("Seeds at contour crossings"), this)),
+    : QWidget(parent), model_(model), sample_(DragField::forParam(kSampleDistance, this)),
+      m_(DragField::forParam(kSlicesPerGeneration, this)), n_(DragField::forParam(kSpreadingPasses, this)),
+      reference_(DragField::forParam(kReferenceSize, this)), substeps_(DragField::forParam(kSeedSubsteps, this)),
+      surface_(DragField::forParam(kSurfaceSubsamples, this)), ambient_(DragField::forParam(kAmbient, this)),
+      diffuse_(DragField::forParam(kDiffuse, this)), specular_(DragField::forParam(kSpecular, this)),
+      shading_(paramCheckBox(kShading, this)), transparent_(paramCheckBox(kTransparentBackground, this)),
+      projection_(new QComboBox(this)), background_(new ColorButton(tr("Background"), this)),
+      profileFilter_(paramCheckBox(kProfileFilter, this)), seedCrossings_(paramCheckBox(kSeedCrossings, this)),
       autoSmoothing_(new QCheckBox(tr("Smoothed gradients from the voxel spacing"), this)),
-      smoothing_(new DragField(tr("gradient smoothing σ (mm)"), 0, halo::kMaxGradientSmoothing, 2, this)),
-      volumeColors_(new QCheckBox(tr("The volume's own colours"), this)), colorScalar_(new QComboBox(this)),
-      reconstruction_(new QComboBox(this)) {
+      smoothing_(DragField::forParam(kGradientSmoothing, this)), volumeColors_(paramCheckBox(kVolumeColors, this)),
+      colorScalar_(new QComboBox(this)), reconstruction_(new QComboBox(this)) {
     // In the order of halo::Reconstruction.
     reconstruction_->addItem(tr("Auto (cubic for exports of thick slices)"));
     reconstruction_->addItem(tr("Linear"));
     reconstruction_->addItem(tr("Cubic along the slices"));
-    reconstruction_->setToolTip(tr("How values are read between voxels. Cubic (Catmull-Rom) along the slice axis "
-                                   "draws bone smoothly where the slices are thick, without the terraces of linear, "
-                                   "at about 2 to 3 times the frame time. Auto: linear in the view, cubic for "
-                                   "exports where the slice spacing is at least 1.3 times the pixel spacing."));
-    volumeColors_->setToolTip(tr("A colour volume (cryosection photographs, secondary captures) shows its own colours; "
-                                 "the transfer function gives the opacity. Unticked, the transfer function colours it."));
+    reconstruction_->setToolTip(DragField::paramText(kReconstruction.tooltip));
     colorScalar_->setToolTip(tr("What the transfer function's opacity and the halos' seeds read of a colour volume"));
     for (const QString& n : {tr("Luminance"), tr("Red"), tr("Green"), tr("Blue")}) colorScalar_->addItem(n);
     autoSmoothing_->setToolTip(tr("Shade and seed halos with the gradients of the values smoothed by a small Gaussian, "
                                   "chosen from the voxel spacing, so the terraces of thick slices show no lines"));
-    smoothing_->setToolTip(tr("Sigma of the Gaussian the shading and seeding gradients are taken from; 0: none"));
     smoothing_->setStep(0.01);
-    profileFilter_->setToolTip(tr("Filter each halo's profile over what its field spans within a pixel, so sharp "
-                                  "borders draw smooth lines"));
     sample_->setLogarithmic(true);
     m_->setStep(0.1);
     n_->setStep(0.05);
     substeps_->setStep(0.05);
     surface_->setStep(0.05);
-    surface_->setToolTip(tr("Where a sample is opaque, shade the segment before it at this many points: no rings "
-                            "where a surface faces the viewer in large figures (1: off; slower)"));
     reference_->setStep(4);
-    reference_->setToolTip(tr("The image size (shorter side, pixels) at which N passes give the halo widths. Larger and "
-                              "smaller images scale them, so the view, the preview while dragging and a figure "
-                              "exported at any size look alike. 0: widths in pixels of each image."));
-    seedCrossings_->setToolTip(tr("Seed where a surface turns away from the view between two slices, so contour halos "
-                                  "stay unbroken at the default sample distance"));
-    substeps_->setToolTip(tr("More seed samples between slices find thin contours without a smaller sample distance"));
     projection_->addItem(tr("Orthographic"));
     projection_->addItem(tr("Perspective"));
     auto* form = new QFormLayout(this);
@@ -76,7 +66,7 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
     form->addRow(surface_);
     form->addRow(seedCrossings_);
     form->addRow(profileFilter_);
-    form->addRow(tr("Reconstruction"), reconstruction_);
+    form->addRow(DragField::paramText(kReconstruction.label), reconstruction_);
     form->addRow(autoSmoothing_);
     form->addRow(smoothing_);
     form->addRow(shading_);

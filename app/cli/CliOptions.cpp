@@ -124,6 +124,7 @@ Options:
                     the panels without a scene file of their own
   --save-scene FILE also write the scene that was rendered
   --list-presets    list the built-in halo templates
+  --list-parameters print the table of scene parameters (docs/parameters.md holds it)
   --info FILE       print a volume's dimensions, spacing, type, value range, orientation
   --list-series PATH  list the DICOM series in a folder tree, a patient CD (its folder or its
                     DICOMDIR) or beside a file: number, modality, slices, size, date, patient,
@@ -252,7 +253,7 @@ void parsePrintOption(Args& a, const std::string& f, const std::string& v) {
 // Options that only make sense together, or not at all together.
 void checkCombinations(const Args& a) {
     if (!a.labelTables.empty() && a.labels.empty()) throw UsageError{"--label-table needs --labels FILE"};
-    if (!a.help && !a.listPresets && a.info.empty() && a.labelInfo.empty() && a.listSeries.empty() && a.out.empty())
+    if (!a.help && !a.listPresets && !a.listParameters && a.info.empty() && a.labelInfo.empty() && a.listSeries.empty() && a.out.empty())
         throw UsageError{"--out FILE is required (see --help)"};
     if (!a.sweeps.empty() && !a.turntable) throw UsageError{"--sweep needs an animation: --turntable N or --animation FILE"};
     if (!a.animation.empty() && a.turntableOptions)
@@ -373,7 +374,7 @@ Args parseArgs(int argc, char** argv) {
         else if (f == "--gradient-smoothing" || f == "--reconstruction") parseReadingOption(a, f, value(i, f.c_str()));
         else if (f == "--cut-face-halos") a.cutFaceHalos = true;
         else if (f == "--crop" || f == "--clip-plane") parseCutOption(a, f, value(i, f.c_str()));
-        else if (f == "--M") a.slicesPerGeneration = intValue(f, value(i, "--M"), 1, 100000, "slices per halo generation");
+        else if (f == "--M") a.slicesPerGeneration = intValue(f, value(i, "--M"), int(halo::param::kSlicesPerGeneration.lo), int(halo::param::kSlicesPerGeneration.hi), "slices per halo generation");
         else if (f == "--surface-subsamples")
             a.surfaceSubsamples = intValue(f, value(i, "--surface-subsamples"), 1, halo::kMaxSurfaceSubsamples, "sub-samples");
         else if (f == "--seed-substeps")
@@ -381,7 +382,7 @@ Args parseArgs(int argc, char** argv) {
         else if (f == "--downsample")
             a.downsample = intValue(f, value(i, "--downsample"), 1, halo::kMaxSceneDownsample, "downsampling factor");
         else if (f == "--tile") a.tile = intValue(f, value(i, "--tile"), 64, 16384, "pixels");
-        else if (f == "--reference-size") a.referenceSize = intValue(f, value(i, "--reference-size"), 0, 16384, "pixels");
+        else if (f == "--reference-size") a.referenceSize = intValue(f, value(i, "--reference-size"), 0, int(halo::param::kReferenceSize.hi), "pixels");
         else if (f.rfind("--label", 0) == 0) parseLabelOption(a, f, value(i, f.c_str()));
         else if (f == "--layers") a.layers = true;
         else if (f == "--callouts") a.callouts = value(i, "--callouts");
@@ -417,6 +418,7 @@ Args parseArgs(int argc, char** argv) {
         else if (f == "--cpu-reference") a.cpu = true;
         else if (f == "--quiet" || f == "-q") a.quiet = true;
         else if (f == "--list-presets") a.listPresets = true;
+        else if (f == "--list-parameters") a.listParameters = true;
         else throw UsageError{"unknown option '" + f + "' (see --help)"};
     }
     checkCombinations(a);

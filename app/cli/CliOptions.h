@@ -54,7 +54,7 @@ struct Args {
     bool dpiGiven = false;      // --dpi
     std::string cmyk;           // --cmyk PROFILE.icc
     bool transparent = false, perspective = false, noHalos = false, cpu = false, quiet = false, layers = false,
-         listPresets = false, help = false;
+         listPresets = false, listParameters = false, help = false;
     halo::ContextKind context = halo::ContextKind::OSMesa;
 };
 

@@ -299,6 +299,7 @@ int main(int argc, char** argv) {
     }
     if (a.help) { std::cout << helpText(); return 0; }
     auto log = [&](const std::string& s) { if (!a.quiet) std::cerr << s << "\n"; };
+    if (a.listParameters) { std::cout << halo::parametersMarkdown(); return 0; }
     if (a.listPresets) {
         for (const auto& n : halo::builtinPresetNames()) {
             const auto p = halo::builtinPreset(n);

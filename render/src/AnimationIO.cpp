@@ -26,13 +26,15 @@ std::string unknownSweepParameter(const std::string& p) {
 
 namespace {
 
-// What a sweep may take: [lo, hi] for scalars (open below when openLo).
+// What a sweep may take: [lo, hi] for scalars (open below when openLo), what a scene file may
+// hold (Parameters.h).
 struct SweepRange { double lo, hi; bool openLo; };
 SweepRange sweepRange(const std::string& p) {
-    if (p == "opacity") return {0, 100, false};
-    if (p == "spread") return {0, 1, false};
-    if (p == "focusRadius") return {0, 1e5, true};
-    return {-1e6, 1e6, false};  // focusPoint, world mm
+    const Param& t = p == "opacity"       ? param::kOpacityScale
+                     : p == "spread"      ? param::kSpread
+                     : p == "focusRadius" ? param::kFocusRadius
+                                          : param::kFocusPoint;  // world mm
+    return {t.lo, t.hi, t.openLo};
 }
 
 std::string sweepName(std::size_t i) { return "sweep " + std::to_string(i + 1); }

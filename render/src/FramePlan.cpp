@@ -131,7 +131,7 @@ FramePlan makeFramePlan(const Scene& scene, const Volume& volume, int width, int
         }
         c.hdMean = p.directionalInfluence.mean();
         c.opacityScale = p.opacityScale;
-        c.spread = std::clamp(p.spread, 0.0, 1.0);
+        c.spread = param::kSpread.clamp(p.spread);  // the range a file may hold (Parameters.h)
         c.needsValueTable = !p.linkToTransferFunction &&
                             !(p.valueInfluence.isConstant() && p.valueInfluence.evaluate(0.0) == 1.0);
         c.needsDirectionTable = !p.directionalInfluence.isConstant();
@@ -148,13 +148,13 @@ FramePlan makeFramePlan(const Scene& scene, const Volume& volume, int width, int
     }
     recountMasks(plan);
     const bool halos = plan.anyHalo();
-    plan.M = halos ? std::max(1, scene.haloSettings.slicesPerGeneration) : std::max(1, plan.setup.sliceCount);
+    plan.M = halos ? param::kSlicesPerGeneration.clamp(scene.haloSettings.slicesPerGeneration) : std::max(1, plan.setup.sliceCount);
     plan.chunks = (plan.setup.sliceCount + plan.M - 1) / plan.M;
     const HaloLag lag = halos ? haloLag(scene.haloSettings, scene.render.sampleDistance, plan.M) : HaloLag{};
     plan.lag = lag.generations;
     plan.lagBlend = lag.blend;
-    plan.seedSubsteps = halos ? std::clamp(scene.render.seedSubsteps, 1, kMaxSeedSubsteps) : 1;
-    plan.surfaceSubsamples = std::clamp(scene.render.surfaceSubsamples, 1, kMaxSurfaceSubsamples);
+    plan.seedSubsteps = halos ? param::kSeedSubsteps.clamp(scene.render.seedSubsteps) : 1;
+    plan.surfaceSubsamples = param::kSurfaceSubsamples.clamp(scene.render.surfaceSubsamples);
     plan.seedCrossings = halos && scene.render.seedCrossings;
     for (int j = 0; j < kMaxHalos && halos && scene.render.profileFilter; ++j)
         if (plan.halos[j].active && profileNeedsFilter(plan.halos[j].params.profile)) plan.filterMask |= 1 << j;

@@ -153,7 +153,7 @@ int fieldAlignment(int scaleQ64) { return scaleQ64 / std::gcd(scaleQ64, 64); }
 
 HaloFieldLayout haloFieldLayout(const HaloSharedSettings& s, int width, int height, const FrameWindow& window) {
     HaloFieldLayout L;
-    int n = std::clamp(s.spreadingPasses, 0, 16);
+    int n = param::kSpreadingPasses.clamp(s.spreadingPasses);  // 0 to 12, as a file may hold (was 16 here)
     int k = 64;
     const int fullW = window.whole() ? width : window.fullWidth, fullH = window.whole() ? height : window.fullHeight;
     if (s.referenceSize > 0) {

@@ -58,6 +58,13 @@ std::string defaultOf(const Param& p) {
     return num(p.def);
 }
 
+// A table cell: a '|' of the text (|n·v|) would end it.
+std::string cell(const std::string& t) {
+    std::string r;
+    for (char ch : t) r += ch == '|' ? std::string("\\|") : std::string(1, ch);
+    return r;
+}
+
 } // namespace
 
 std::string parametersMarkdown() {
@@ -66,7 +73,7 @@ std::string parametersMarkdown() {
     s << "|---|---|---|---|---|---|---|\n";
     for (const Param* p : allParams())
         s << "| `" << p->path() << "` | " << kindName(p->kind) << " | " << range(*p) << " | " << defaultOf(*p)
-          << " | " << p->unit << " | " << p->label << " | " << p->tooltip << " |\n";
+          << " | " << p->unit << " | " << cell(p->label) << " | " << cell(p->tooltip) << " |\n";
     return s.str();
 }
 

@@ -50,7 +50,7 @@ inline constexpr Param kType{.object = "halos[]", .key = "type", .kind = ParamKi
     .defaultText = "emissive", .choices = "emissive, occlusive"};
 inline constexpr Param kSpread{.object = "halos[]", .key = "spread", .lo = 0, .hi = 1, .def = 0.85,
     .label = "spread d",
-    .tooltip = "How much of the halo field each spreading pass carries on (d): larger is wider and softer",
+    .tooltip = "How far the halo spreads (d): each spreading pass carries d of the spread field on; 0 keeps the edge unspread",
     .uiLo = 0, .uiHi = 1, .decimals = 3};
 inline constexpr Param kAlpha{.object = "halos[]", .key = "alpha", .lo = 0, .hi = 1e4, .def = 1,
     .label = "α (gradient)",
@@ -110,7 +110,7 @@ inline constexpr Param kSlicesPerGeneration{.object = "haloSettings", .key = "M"
     .uiLo = 1, .uiHi = 64};
 inline constexpr Param kSpreadingPasses{.object = "haloSettings", .key = "N", .kind = ParamKind::Integer,
     .lo = 0, .hi = 12, .def = 4, .unit = "passes", .label = "N (spreading passes)",
-    .tooltip = "Spreading passes of each generation: the halos reach 2^N pixels at the reference size",
+    .tooltip = "Spreading passes of each generation: the halos reach about 2^N - 1 pixels at the reference size",
     .uiLo = 0, .uiHi = 12};
 inline constexpr Param kDepthWindow{.object = "haloSettings", .key = "depthWindow", .lo = 0, .hi = 1000,
     .def = 4, .unit = "voxels", .label = "depth window",
@@ -147,7 +147,8 @@ inline constexpr Param kTransparentBackground{.object = "render", .key = "transp
     .tooltip = "Exported figures keep alpha instead of the background colour"};
 inline constexpr Param kEarlyTermination{.object = "render", .key = "earlyTermination", .lo = 0.5, .hi = 1,
     .def = 0.995, .label = "early termination",
-    .tooltip = "Opacity at which a tile of rays (with all tiles within the halos' reach) is drawn no more"};
+    .tooltip = "Opacity at which a tile of rays (with all tiles within the halos' reach) is drawn no more",
+    .uiLo = 0.5, .uiHi = 1, .decimals = 3};
 inline constexpr Param kPrecomputedGradients{.object = "render", .key = "precomputedGradients",
     .kind = ParamKind::Boolean, .def = 1, .label = "precomputed gradients",
     .tooltip = "Gradients from a texture computed once, not from six samples at every step"};
