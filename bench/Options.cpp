@@ -1,5 +1,6 @@
 // halo-bench's command line.
 #include "Bench.h"
+#include "halo/Parameters.h"
 
 namespace halo::bench {
 
@@ -120,7 +121,7 @@ Options parse(int argc, char** argv) {
         else if (f == "--from-csv") o.fromCsv = value(i, "--from-csv");
         else if (f == "--work-dir") o.workDir = value(i, "--work-dir");
         else if (f == "--quiet") o.quiet = true;
-        else if (f == "--N" && o.mode != "error") o.n = toInt(value(i, "--N"), "--N", 0, 16);
+        else if (f == "--N" && o.mode != "error") o.n = toInt(value(i, "--N"), "--N", 0, int(halo::param::kSpreadingPasses.hi));
         else if (f == "--rounds") o.rounds = toInt(value(i, "--rounds"), "--rounds", 1, 100);
         else if (f == "--python") o.python = value(i, "--python");
         else if (f == "--xvfb") o.xvfb = value(i, "--xvfb");
@@ -154,7 +155,7 @@ Options parse(int argc, char** argv) {
             for (const auto& s : splitList(value(i, "--ds"))) o.gridDs.push_back(toDouble(s, "--ds"));
         } else if (f == "--N") {
             o.gridN.clear();
-            for (const auto& s : splitList(value(i, "--N"))) o.gridN.push_back(toInt(s, "--N", 0, 16));
+            for (const auto& s : splitList(value(i, "--N"))) o.gridN.push_back(toInt(s, "--N", 0, int(halo::param::kSpreadingPasses.hi)));
         } else if (f == "--half-res") {
             o.gridHalf.clear();
             for (const auto& s : splitList(value(i, "--half-res"))) o.gridHalf.push_back(toInt(s, "--half-res", 0, 1));

@@ -8,6 +8,7 @@ add_library(halo_core STATIC
   src/SceneIO.cpp
   src/SceneMigrations.cpp
   src/Parameters.cpp
+  src/SceneIOHalos.cpp
   src/SceneIOLabels.cpp
   src/SceneIOAnnotations.cpp
   src/TextFile.cpp

@@ -20,6 +20,9 @@ public:
     static QString paramText(const char* text);
 
     double value() const { return value_; }
+    double minimum() const { return min_; }
+    double maximum() const { return max_; }
+    const QString& label() const { return label_; }
     /// Sets the shown value without emitting anything.
     void setValue(double v);
     /// Value change per pixel of drag (linear), or per-pixel factor exponent (logarithmic).

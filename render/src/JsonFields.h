@@ -143,6 +143,14 @@ inline std::string pathForFile(const std::string& p, const std::string& baseDir)
     return rel.empty() ? abs.string() : rel.string();
 }
 
+// Halos, their shared settings and colour ramps (SceneIOHalos.cpp).
+ColorRamp readRamp(Obj& o, const std::string& k, const ColorRamp& def);
+json writeRamp(const ColorRamp& r);
+HaloSharedSettings readHaloSettings(Obj& parent);
+json writeHaloSettings(const HaloSharedSettings& s);
+/// "halos": at most kMaxHalos.
+std::vector<HaloParams> readHalos(Obj& o);
+json writeHalo(const HaloParams& h);
 /// "annotations" of a scene (SceneIOAnnotations.cpp); the reader leaves `a` as it is when absent.
 void readAnnotations(Obj& root, Annotations& a);
 json writeAnnotations(const Annotations& a);

@@ -8,6 +8,7 @@
 #include <QPushButton>
 #include <QTreeWidget>
 #include <QTest>
+#include <QToolButton>
 #include <QUndoStack>
 
 #include <cmath>
@@ -480,6 +481,34 @@ private slots:
         // The fade survives a save and a load.
         const halo::Scene back = halo::sceneFromJson(halo::sceneToJson(m.scene()), "mem");
         QVERIFY(back.halos[0].depthFade == m.scene().halos[0].depthFade);
+    }
+
+    // The panels' fields take label, span and tooltip from the parameter table (Parameters.h),
+    // and the add button names the real limit (it said "at most four" with 16 allowed).
+    void panelsTakeTheParameterTable() {
+        SceneModel m;
+        setUp(m);
+        HalosPanel halos(&m);
+        const auto fields = halos.findChildren<DragField*>();
+        const halo::Param* expected[] = {&halo::param::kSpread, &halo::param::kAlpha, &halo::param::kBeta,
+                                         &halo::param::kGradientScale, &halo::param::kOpacityScale};
+        QCOMPARE(fields.size(), qsizetype(std::size(expected)));
+        for (int i = 0; i < fields.size(); ++i) {
+            QCOMPARE(fields[i]->label(), QString::fromUtf8(expected[i]->label));
+            QCOMPARE(fields[i]->minimum(), expected[i]->uiLo);
+            QCOMPARE(fields[i]->maximum(), expected[i]->uiHi);
+            QVERIFY(fields[i]->toolTip().startsWith(QString::fromUtf8(expected[i]->tooltip)));
+        }
+        bool addNamesTheLimit = false;
+        for (QToolButton* b : halos.findChildren<QToolButton*>())
+            if (b->text() == "Add") addNamesTheLimit = b->toolTip().contains(QString::number(halo::kMaxHalos));
+        QVERIFY(addNamesTheLimit);
+        RenderSettingsPanel render(&m);
+        DragField* n = nullptr;
+        for (DragField* f : render.findChildren<DragField*>())
+            if (f->label() == QString::fromUtf8(halo::param::kSpreadingPasses.label)) n = f;
+        QVERIFY(n);
+        QCOMPARE(n->maximum(), halo::param::kSpreadingPasses.hi);  // 12, as a file may hold and the plan clamps
     }
 
     void dragFieldEditsOneStep() {
