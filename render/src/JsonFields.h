@@ -4,6 +4,7 @@
 // reports the keys nobody read, and fails with the value's JSON path.
 #include "halo/Error.h"
 #include "halo/Halo.h"
+#include "halo/Parameters.h"
 #include "halo/Scene.h"
 #include "halo/SceneIO.h"
 
@@ -73,6 +74,13 @@ public:
         if (!v.is_string()) c_.fail(sub(k), "expected a string, found " + typeName(v));
         return v.get<std::string>();
     }
+    // A parameter of the table (Parameters.h): its key and range; `current` when absent.
+    double number(const Param& p, double current) { return number(p.key, current, p.lo, p.hi, p.openLo); }
+    int integer(const Param& p, int current) { return integer(p.key, current, int(p.lo), int(p.hi)); }
+    bool boolean(const Param& p, bool current) { return boolean(p.key, current); }
+    template <int N> glm::vec<N, double> vec(const Param& p, glm::vec<N, double> current) {
+        return vec<N>(p.key, current, p.lo, p.hi);
+    }
     template <int N> glm::vec<N, double> vec(const std::string& k, glm::vec<N, double> def, double lo, double hi) {
         if (!has(k)) return def;
         return checkVec<N>(at(k), sub(k), lo, hi);
@@ -135,6 +143,14 @@ inline std::string pathForFile(const std::string& p, const std::string& baseDir)
     return rel.empty() ? abs.string() : rel.string();
 }
 
+// Halos, their shared settings and colour ramps (SceneIOHalos.cpp).
+ColorRamp readRamp(Obj& o, const std::string& k, const ColorRamp& def);
+json writeRamp(const ColorRamp& r);
+HaloSharedSettings readHaloSettings(Obj& parent);
+json writeHaloSettings(const HaloSharedSettings& s);
+/// "halos": at most kMaxHalos.
+std::vector<HaloParams> readHalos(Obj& o);
+json writeHalo(const HaloParams& h);
 /// "annotations" of a scene (SceneIOAnnotations.cpp); the reader leaves `a` as it is when absent.
 void readAnnotations(Obj& root, Annotations& a);
 json writeAnnotations(const Annotations& a);
