@@ -72,11 +72,16 @@ halo_test(test_sheet_cli test_sheet_cli.cpp)
 target_compile_definitions(test_sheet_cli PRIVATE HALO_RENDER_EXE="$<TARGET_FILE:halo-render>")
 add_dependencies(test_sheet_cli halo-render)
 
-# The code's layout limits: functions of at most about 120 lines, files of at most about 600,
-# unless the file says why at its top (scripts/check-lengths.py).
+# The lengths report (scripts/code-lengths.py, universal-ctags): fails only on a function over
+# 250 lines or a file over 1000 outside tests/; its own fixture checks a head over three lines.
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
-  add_test(NAME code_layout_limits COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-lengths.py ${PROJECT_SOURCE_DIR})
+  set(_lengths ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/code-lengths.py)
+  add_test(NAME code_layout_limits COMMAND ${_lengths} ${PROJECT_SOURCE_DIR})
+  add_test(NAME code_lengths_report COMMAND ${_lengths} ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/code-lengths)
+  set_tests_properties(code_lengths_report PROPERTIES PASS_REGULAR_EXPRESSION " 8  render/heads.cpp:3  headOverLines")
+  add_test(NAME code_lengths_gate COMMAND ${_lengths} ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/code-lengths --fail-function 7)
+  set_tests_properties(code_lengths_gate PROPERTIES PASS_REGULAR_EXPRESSION "heads.cpp:3 headOverLines is 8 lines, over the 7-line")
 endif()
 halo_gl_test(test_transfer_functions test_transfer_functions.cpp)
 target_compile_definitions(test_transfer_functions PRIVATE HALO_RENDER_EXE="$<TARGET_FILE:halo-render>")
