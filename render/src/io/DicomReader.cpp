@@ -1,9 +1,9 @@
 // DICOM series through DCMTK (dcmdata + its JPEG, JPEG-LS and RLE decoders), and GDCM for the
 // pixel data DCMTK cannot decode (JPEG 2000). Ours: grouping
-// files into series, sorting slices along the slice normal, geometry, and checks.
-// Length: plan() orders and checks a series' slices (orientation, spacing, gaps, rescale) in one
-// pass over the slices' attributes, each check next to the attribute it reads.
+// files into series (a folder scanned, or a patient CD's index), reading the headers, and loading
+// the pixels in the order DicomPlan.cpp gives the slices after checking them.
 #include "io/DicomPixels.h"
+#include "io/DicomPlan.h"
 #include "io/DicomSlice.h"
 #include "io/IoCommon.h"
 
@@ -195,15 +195,6 @@ std::optional<Slice> readSliceHeader(const std::string& path, std::string* error
     return s;
 }
 
-struct Plan {
-    VolumeInfo info;
-    std::vector<Slice> slices; // sorted
-    SampleType stored = SampleType::UInt16;
-};
-
-glm::dvec3 rowDir(const Slice& s) { return {s.ori[0], s.ori[1], s.ori[2]}; }
-glm::dvec3 colDir(const Slice& s) { return {s.ori[3], s.ori[4], s.ori[5]}; }
-
 std::string fileName(const std::string& p) { return fs::path(p).filename().string(); }
 
 
@@ -252,47 +243,6 @@ std::map<std::string, std::vector<Slice>> scanSeries(const std::string& path, st
     return series;
 }
 
-// A series whose slices fall into stacks of different orientation or size (an MR series with its
-// localizers) keeps its main stack, when one stack holds more slices than any other and at least
-// two; the others are left out with a note. Otherwise the slices stay as they are, and the checks
-// that follow refuse the mix.
-void leaveOutLocalizers(std::vector<Slice>& slices, VolumeInfo& info) {
-    auto key = [](const Slice& s) {
-        char b[160];
-        const glm::dvec3 r = s.hasOri ? rowDir(s) : glm::dvec3(0), c = s.hasOri ? colDir(s) : glm::dvec3(0);
-        std::snprintf(b, sizeof b, "%dx%d %.2f %.2f %.2f %.2f %.2f %.2f", s.cols, s.rows, r.x, r.y, r.z, c.x, c.y, c.z);
-        return std::string(b);
-    };
-    std::map<std::string, std::size_t> count;
-    for (const Slice& s : slices) ++count[key(s)];
-    if (count.size() < 2) return;
-    std::string main;
-    std::size_t best = 0, second = 0;
-    for (const auto& [k, n] : count) {
-        if (n > best) {
-            second = best;
-            best = n;
-            main = k;
-        } else {
-            second = std::max(second, n);
-        }
-    }
-    if (best < 2 || best == second) return;
-    std::vector<Slice> kept;
-    std::string left;
-    std::size_t dropped = 0;
-    for (Slice& s : slices) {
-        if (key(s) == main) {
-            kept.push_back(std::move(s));
-        } else {
-            if (dropped++ < 3) left += (left.empty() ? "" : ", ") + fileName(s.path);
-        }
-    }
-    if (dropped > 3) left += ", ...";
-    info.notes.push_back("left out " + std::to_string(dropped) + " slice(s) of another orientation or size (localizers?): " + left);
-    slices = std::move(kept);
-}
-
 // The slices of the series a folder scan picks: the requested one, the file's own, else the largest.
 std::vector<Slice> scannedSeries(const std::string& path, const LoadOptions& o, VolumeInfo& info, std::string& uid) {
     std::string own, folder, skipped;
@@ -323,8 +273,8 @@ std::vector<Slice> scannedSeries(const std::string& path, const LoadOptions& o, 
     return slices;
 }
 
-Plan plan(const std::string& path, const LoadOptions& o) {
-    Plan p;
+DicomPlan plan(const std::string& path, const LoadOptions& o) {
+    DicomPlan p;
     p.info.path = path;
     p.info.format = "DICOM";
     std::string uid;
@@ -334,140 +284,13 @@ Plan plan(const std::string& path, const LoadOptions& o) {
     const auto index = mayIndex ? openDicomIndex(path, p.info.notes) : std::nullopt;
     std::vector<Slice> slices = index ? indexedSeriesSlices(*index, o.dicomSeries, uid, p.info.notes)
                                       : scannedSeries(path, o, p.info, uid);
-    leaveOutLocalizers(slices, p.info);
-    const std::string& label = path; // messages name what the user opened
-    const Slice& a = slices.front();
-    for (const Slice& s : slices) {
-        if (s.rows != a.rows || s.cols != a.cols)
-            fail(label, "series mixes slice sizes " + std::to_string(a.cols) + "x" + std::to_string(a.rows) + " (" +
-                            fileName(a.path) + ") and " + std::to_string(s.cols) + "x" + std::to_string(s.rows) + " (" +
-                            fileName(s.path) + ")");
-        if (s.bitsAllocated != a.bitsAllocated || s.pixelRep != a.pixelRep || s.spp != a.spp)
-            fail(label, "series mixes pixel formats (" + fileName(a.path) + ", " + fileName(s.path) + ")");
-        if (s.hasOri != a.hasOri || (s.hasOri && (glm::length(rowDir(s) - rowDir(a)) > 1e-3 || glm::length(colDir(s) - colDir(a)) > 1e-3)))
-            fail(label, "series mixes slice orientations (" + fileName(a.path) + ", " + fileName(s.path) + ")");
-    }
-    if (a.modality == "SEG")
-        fail(label, "a DICOM Segmentation, not a scan: open it as the label map of the scan it segments "
-                    "(halo-render --labels, the studio's File > Open label map...)");
-    p.info.color = a.spp == 3;
-    if (a.spp != 1 && !(p.info.color && isSupportedColorPhotometric(a.photometric) && a.bitsAllocated != 32))
-        fail(label, "colour DICOM images of SamplesPerPixel " + std::to_string(a.spp) + ", " + a.photometric + ", " +
-                        std::to_string(a.bitsAllocated) + " bits are not supported (RGB or YBR_FULL of 8 or 16 bits are)");
-    if (a.bitsAllocated != 8 && a.bitsAllocated != 16 && a.bitsAllocated != 32)
-        fail(label, "BitsAllocated " + std::to_string(a.bitsAllocated) + " is not supported");
-    if (a.bitsStored < 1 || a.bitsStored > a.bitsAllocated || a.highBit < a.bitsStored - 1 || a.highBit >= a.bitsAllocated)
-        fail(label, "BitsStored " + std::to_string(a.bitsStored) + " / HighBit " + std::to_string(a.highBit) +
-                        " do not fit BitsAllocated " + std::to_string(a.bitsAllocated));
-    if (slices.size() > 1)
-        for (const Slice& s : slices)
-            if (s.frames != 1) fail(label, "series of multi-frame files is not supported");
-    if (a.frames < 1 || a.frames > 100000) fail(label, "NumberOfFrames " + std::to_string(a.frames) + " is invalid");
-
-    // Geometry.
-    glm::dmat3 dir(1.0);
-    if (a.hasOri) {
-        glm::dmat3 m(rowDir(a), colDir(a), glm::cross(rowDir(a), colDir(a)));
-        dir = normalizedAxes(label, m, nullptr);
-        dir[2] = glm::normalize(glm::cross(dir[0], dir[1]));
-    }
-    const glm::dvec3 normal = dir[2];
-    glm::dvec3 spacing(a.pixelSpacing[1], a.pixelSpacing[0], 1.0);
-    if (!a.hasSpacing) p.info.notes.push_back("no PixelSpacing; 1 mm assumed");
-    const double fallbackZ = a.between > 0 ? a.between : a.thickness > 0 ? a.thickness : 1.0;
-    const bool positions = std::all_of(slices.begin(), slices.end(), [](const Slice& s) { return s.hasPos && s.hasOri; });
-    if (slices.size() == 1) {
-        spacing.z = fallbackZ;
-        if (a.frames > 1) p.info.notes.push_back("multi-frame file: frames taken in file order, " +
-                                                 std::to_string(fallbackZ) + " mm apart");
-    } else if (positions) {
-        for (Slice& s : slices) s.key = glm::dot(s.pos, normal);
-        std::stable_sort(slices.begin(), slices.end(), [](const Slice& x, const Slice& y) { return x.key < y.key; });
-        std::vector<double> gaps;
-        for (std::size_t i = 1; i < slices.size(); ++i) gaps.push_back(slices[i].key - slices[i - 1].key);
-        std::vector<double> sorted = gaps;
-        std::sort(sorted.begin(), sorted.end());
-        const double med = sorted[sorted.size() / 2];
-        for (std::size_t i = 0; i < gaps.size(); ++i)
-            if (gaps[i] < 1e-4 * std::max(1.0, med))
-                fail(label, "two slices lie at the same position (" + fileName(slices[i].path) + ", " +
-                                fileName(slices[i + 1].path) + ")");
-        spacing.z = med;
-        const double tol = std::max(0.01 * med, 1e-3);
-        int missing = 0;
-        std::string where;
-        bool uneven = false;
-        for (std::size_t i = 0; i < gaps.size(); ++i) {
-            if (std::abs(gaps[i] - med) <= tol) continue;
-            const double ratio = gaps[i] / med;
-            if (ratio > 1.5 && std::abs(ratio - std::round(ratio)) < 0.1) {
-                missing += static_cast<int>(std::round(ratio)) - 1;
-                if (where.empty()) where = " (first gap after " + fileName(slices[i].path) + ")";
-            } else {
-                uneven = true;
-            }
-        }
-        if (missing > 0)
-            p.info.notes.push_back("series has missing slices: about " + std::to_string(missing) + " missing" + where +
-                                   "; loaded with even spacing");
-        if (uneven)
-            p.info.notes.push_back("series has uneven slice spacing (" + std::to_string(sorted.front()) + " to " +
-                                   std::to_string(sorted.back()) + " mm); " + std::to_string(med) + " mm used");
-        p.info.origin = slices.front().pos;
-    } else {
-        std::stable_sort(slices.begin(), slices.end(), [](const Slice& x, const Slice& y) { return x.instance < y.instance; });
-        spacing.z = fallbackZ;
-        p.info.notes.push_back("slices lack ImagePositionPatient/ImageOrientationPatient: sorted by InstanceNumber, " +
-                               std::to_string(fallbackZ) + " mm apart");
-    }
-    if (a.hasPos && slices.size() == 1) p.info.origin = a.pos;
-    checkSpacing(label, spacing, "DICOM spacing");
-    const std::int64_t nz = slices.size() == 1 ? a.frames : static_cast<std::int64_t>(slices.size());
-    checkedVoxelCount(label, a.cols, a.rows, nz, a.bitsAllocated / 8 * a.spp);
-    p.info.dims = glm::ivec3(a.cols, a.rows, static_cast<int>(nz));
-    p.info.spacing = spacing;
-    p.info.direction = dir;  // known from IOP, unless the slice order (so k's sign) was a guess:
-    p.info.orientationKnown = a.hasOri && (positions || slices.size() == 1);
-    p.info.modality = a.modality;
-    p.info.seriesUid = uid;
-    if (a.photometric == "MONOCHROME1") p.info.notes.push_back("MONOCHROME1: low values are displayed bright in the scanner's viewer");
-
-    // Stored sample type and the loaded type from the stored range and each slice's rescale.
-    const bool sign = a.pixelRep == 1;
-    p.stored = a.bitsAllocated == 8 ? (sign ? SampleType::Int8 : SampleType::UInt8)
-             : a.bitsAllocated == 16 ? (sign ? SampleType::Int16 : SampleType::UInt16)
-                                     : (sign ? SampleType::Int32 : SampleType::UInt32);
-    const double smin = sign ? -std::ldexp(1.0, a.bitsStored - 1) : 0.0;
-    const double smax = sign ? std::ldexp(1.0, a.bitsStored - 1) - 1 : std::ldexp(1.0, a.bitsStored) - 1;
-    double lo = INFINITY, hi = -INFINITY;
-    bool integral = true, sameScale = true;
-    for (const Slice& s : slices) {
-        if (!std::isfinite(s.slope) || !std::isfinite(s.inter)) fail(label, "rescale slope/intercept of " + fileName(s.path) + " is not finite");
-        integral = integral && s.slope == std::floor(s.slope) && s.inter == std::floor(s.inter);
-        sameScale = sameScale && s.slope == a.slope && s.inter == a.inter;
-        const double x = smin * s.slope + s.inter, y = smax * s.slope + s.inter;
-        lo = std::min({lo, x, y});
-        hi = std::max({hi, x, y});
-    }
-    if (!integral) p.info.type = VoxelType::Float32;
-    else if (lo >= 0 && hi <= 255 && a.bitsAllocated == 8) p.info.type = VoxelType::UInt8;
-    else if (lo >= 0 && hi <= 65535) p.info.type = VoxelType::UInt16;
-    else if (lo >= -32768 && hi <= 32767) p.info.type = VoxelType::Int16;
-    else p.info.type = VoxelType::Float32;
-    p.info.sourceType = std::string(sampleTypeName(p.stored)) + " (" + std::to_string(a.bitsStored) + " bits stored)";
-    if (p.info.color) p.info.type = VoxelType::UInt8, p.info.sourceType += ", " + a.photometric;
-    p.info.rescaleSlope = a.slope;
-    p.info.rescaleIntercept = a.inter;
-    if (!sameScale) p.info.notes.push_back("slices have different rescale slopes/intercepts; each is applied");
-    p.slices = std::move(slices);
+    planSeries(std::move(slices), path, uid, p);  // messages name what the user opened
     return p;
 }
 
 } // namespace
 
 std::optional<DicomSlice> readDicomSlice(const std::string& path, std::string* error) { return readSliceHeader(path, error); }
-
-void keepMainStack(std::vector<DicomSlice>& slices, VolumeInfo& info) { leaveOutLocalizers(slices, info); }
 
 DicomPixelData decodeDicomPixels(const DicomSlice& s) {
     initDcmtk();
@@ -544,7 +367,7 @@ std::vector<DicomSeriesInfo> listDicom(const std::string& path, std::vector<std:
 }
 
 Volume loadDicom(const std::string& path, const LoadOptions& o, VolumeInfo& info) {
-    Plan p = plan(path, o);
+    DicomPlan p = plan(path, o);
     info = p.info;
     info.downsample = o.downsample;
     const Slice& a = p.slices.front();

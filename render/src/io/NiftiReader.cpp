@@ -1,8 +1,8 @@
 // NIfTI-1 and NIfTI-2: .nii, .nii.gz, and the two-file .hdr/.img form, and its ancestor Analyze
 // 7.5 (a .hdr/.img pair without NIfTI's magic). The fixed-size header is decoded here (both byte
 // orders); orientation from sform, else qform (RAS -> LPS); Analyze has none that can be trusted.
-// Length: parseNifti checks the NIfTI-1/2 header field by field in the order of nifti1.h; split up,
-// the checks would be scattered over functions that share all of the header's state.
+// The header's fields are read through one table (kFields) that gives each field's offset and
+// type in both versions, in the order of nifti1.h; the checks follow, one function a concern.
 #include "io/IoCommon.h"
 
 #include <cmath>
@@ -63,158 +63,180 @@ glm::dmat3 quaternionMatrix(double b, double c, double d, double qfac) {
 
 const glm::dmat3 kRasToLps(glm::dvec3(-1, 0, 0), glm::dvec3(0, -1, 0), glm::dvec3(0, 0, 1));
 
-} // namespace
+// The fields this reader uses, both versions' integers widened to int64 and reals to double.
+struct NiftiHeader {
+    int version = 1;  ///< 1 or 2
+    bool swap = false, twoFile = false, analyze = false;
+    std::int64_t dim[8]{}, intent = 0, datatype = 0, units = 0, qcode = 0, scode = 0;
+    double pixdim[8]{}, voxOffset = 0, slope = 0, inter = 0, quat[3]{}, qoff[3]{}, srow[12]{};
+};
 
-Parsed parseNifti(const std::string& path, const LoadOptions&) {
-    const bool gz = endsWith(path, ".gz");
-    const std::string head = gz ? readGzipHead(path, 544) : readHead(path, 544);
-    if (head.size() < 348) fail(path, "file too short for a NIfTI header (" + std::to_string(head.size()) + " bytes)");
+enum class FieldType { U8, I16, I32, I64, F32, F64 };
+/// Where a field lies in one version's header: byte offset and element type.
+struct FieldPlace {
+    std::size_t offset;
+    FieldType type;
+};
+/// One field (or array of `count` elements, contiguous in both versions) and where it goes.
+struct NiftiField {
+    const char* name;
+    FieldPlace v1, v2;
+    int count;
+    std::int64_t* (*integer)(NiftiHeader&);  ///< the destination of an integer field, or null
+    double* (*real)(NiftiHeader&);           ///< of a real one
+};
 
-    Parsed p;
-    p.info.path = path;
-    p.spec.file = path;
+// In the order of nifti1.h; NIfTI-2 stores integers as 32 or 64 bits and reals as doubles.
+using H = NiftiHeader;
+const NiftiField kFields[] = {
+    {"dim", {40, FieldType::I16}, {16, FieldType::I64}, 8, [](H& h) { return h.dim; }, nullptr},
+    {"intent_code", {68, FieldType::I16}, {504, FieldType::I32}, 1, [](H& h) { return &h.intent; }, nullptr},
+    {"datatype", {70, FieldType::I16}, {12, FieldType::I16}, 1, [](H& h) { return &h.datatype; }, nullptr},
+    {"pixdim", {76, FieldType::F32}, {104, FieldType::F64}, 8, nullptr, [](H& h) { return h.pixdim; }},
+    {"vox_offset", {108, FieldType::F32}, {168, FieldType::I64}, 1, nullptr, [](H& h) { return &h.voxOffset; }},
+    {"scl_slope", {112, FieldType::F32}, {176, FieldType::F64}, 1, nullptr, [](H& h) { return &h.slope; }},
+    {"scl_inter", {116, FieldType::F32}, {184, FieldType::F64}, 1, nullptr, [](H& h) { return &h.inter; }},
+    {"xyzt_units", {123, FieldType::U8}, {500, FieldType::I32}, 1, [](H& h) { return &h.units; }, nullptr},
+    {"qform_code", {252, FieldType::I16}, {344, FieldType::I32}, 1, [](H& h) { return &h.qcode; }, nullptr},
+    {"sform_code", {254, FieldType::I16}, {348, FieldType::I32}, 1, [](H& h) { return &h.scode; }, nullptr},
+    {"quatern_bcd", {256, FieldType::F32}, {352, FieldType::F64}, 3, nullptr, [](H& h) { return h.quat; }},
+    {"qoffset_xyz", {268, FieldType::F32}, {376, FieldType::F64}, 3, nullptr, [](H& h) { return h.qoff; }},
+    {"srow_xyz", {280, FieldType::F32}, {400, FieldType::F64}, 12, nullptr, [](H& h) { return h.srow; }},
+};
+
+std::size_t fieldSize(FieldType t) {
+    switch (t) {
+    case FieldType::U8: return 1;
+    case FieldType::I16: return 2;
+    case FieldType::I32: case FieldType::F32: return 4;
+    default: return 8;
+    }
+}
+
+/// One element as a double and as an integer (the integer of a real is not used).
+std::pair<double, std::int64_t> fieldValue(const Bytes& b, FieldType t, std::size_t off) {
+    switch (t) {
+    case FieldType::U8: return {double(static_cast<unsigned char>(b.s[off])), static_cast<unsigned char>(b.s[off])};
+    case FieldType::I16: { const auto v = b.at<std::int16_t>(off); return {double(v), v}; }
+    case FieldType::I32: { const auto v = b.at<std::int32_t>(off); return {double(v), v}; }
+    case FieldType::I64: { const auto v = b.at<std::int64_t>(off); return {double(v), v}; }
+    case FieldType::F32: return {b.at<float>(off), 0};
+    default: return {b.at<double>(off), 0};
+    }
+}
+
+void readFields(const std::string& head, NiftiHeader& h) {
+    const Bytes b{head, h.swap};
+    for (const auto& f : kFields) {
+        const FieldPlace& at = h.version == 1 ? f.v1 : f.v2;
+        for (int i = 0; i < f.count; ++i) {
+            const auto [real, integer] = fieldValue(b, at.type, at.offset + i * fieldSize(at.type));
+            if (f.integer) f.integer(h)[i] = integer;
+            else f.real(h)[i] = real;
+        }
+    }
+}
+
+/// The version and byte order from sizeof_hdr (348 or 540, either order), then the magic: one
+/// file or a .hdr/.img pair; a NIfTI-1-sized .hdr without magic is Analyze 7.5.
+NiftiHeader headerForm(const std::string& path, const std::string& head) {
+    NiftiHeader h;
     std::int32_t sz;
     std::memcpy(&sz, head.data(), 4);
     const std::int32_t szSwapped = static_cast<std::int32_t>(__builtin_bswap32(static_cast<std::uint32_t>(sz)));
-    int version = 0;
-    bool swap = false;
-    if (sz == 348 || szSwapped == 348) version = 1, swap = sz != 348;
-    else if (sz == 540 || szSwapped == 540) version = 2, swap = sz != 540;
+    if (sz == 348 || szSwapped == 348) h.version = 1, h.swap = sz != 348;
+    else if (sz == 540 || szSwapped == 540) h.version = 2, h.swap = sz != 540;
     else fail(path, "not a NIfTI file (header size field is " + std::to_string(sz) + ")");
-    if (version == 2 && head.size() < 540) fail(path, "file too short for a NIfTI-2 header");
-    const Bytes b{head, swap};
-
-    std::int64_t dim[8];
-    double pixdim[8];
-    int datatype, qcode, scode, units;
-    double slope, inter, voxOffset, quat[3], qoff[3], srow[3][4];
-    bool twoFile = false, analyze = false;
-    int intent = 0;
-    if (version == 1) {
+    if (h.version == 2 && head.size() < 540) fail(path, "file too short for a NIfTI-2 header");
+    if (h.version == 1) {
         const std::string magic = head.substr(344, 4);
-        if (magic == std::string("n+1\0", 4)) twoFile = false;
-        else if (magic == std::string("ni1\0", 4)) twoFile = true;
-        else if (endsWith(path, ".hdr") || endsWith(path, ".hdr.gz")) twoFile = analyze = true;
+        if (magic == std::string("n+1\0", 4)) h.twoFile = false;
+        else if (magic == std::string("ni1\0", 4)) h.twoFile = true;
+        else if (endsWith(path, ".hdr") || endsWith(path, ".hdr.gz")) h.twoFile = h.analyze = true;
         else fail(path, "NIfTI-1 magic is missing (and the file is not an Analyze 7.5 .hdr)");
-        intent = b.at<std::int16_t>(68);
-        for (int i = 0; i < 8; ++i) dim[i] = b.at<std::int16_t>(40 + 2 * i);
-        datatype = b.at<std::int16_t>(70);
-        for (int i = 0; i < 8; ++i) pixdim[i] = b.at<float>(76 + 4 * i);
-        voxOffset = b.at<float>(108);
-        slope = b.at<float>(112);
-        inter = b.at<float>(116);
-        units = static_cast<unsigned char>(head[123]);
-        qcode = b.at<std::int16_t>(252);
-        scode = b.at<std::int16_t>(254);
-        for (int i = 0; i < 3; ++i) quat[i] = b.at<float>(256 + 4 * i), qoff[i] = b.at<float>(268 + 4 * i);
-        for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 4; ++c) srow[r][c] = b.at<float>(280 + 16 * r + 4 * c);
-        p.info.format = "NIfTI-1";
-        if (analyze) {
-            // Analyze 7.5 has the same image dimensions and pixdim, but no qform/sform (those
-            // bytes are its data history) and no intent; SPM keeps a scale factor in funused1
-            // (the bytes of scl_slope) and 0 in scl_inter's.
-            qcode = scode = 0;
-            intent = 0;
-            inter = 0;
-            units = 2;
-            p.info.format = "Analyze 7.5";
-        }
     } else {
         const std::string magic = head.substr(4, 8);
-        if (magic == std::string("n+2\0\r\n\032\n", 8)) twoFile = false;
-        else if (magic == std::string("ni2\0\r\n\032\n", 8)) twoFile = true;
+        if (magic == std::string("n+2\0\r\n\032\n", 8)) h.twoFile = false;
+        else if (magic == std::string("ni2\0\r\n\032\n", 8)) h.twoFile = true;
         else fail(path, "NIfTI-2 magic is missing or damaged");
-        datatype = b.at<std::int16_t>(12);
-        for (int i = 0; i < 8; ++i) dim[i] = b.at<std::int64_t>(16 + 8 * i);
-        for (int i = 0; i < 8; ++i) pixdim[i] = b.at<double>(104 + 8 * i);
-        const std::int64_t vo = b.at<std::int64_t>(168);
-        voxOffset = static_cast<double>(vo);
-        slope = b.at<double>(176);
-        inter = b.at<double>(184);
-        qcode = b.at<std::int32_t>(344);
-        scode = b.at<std::int32_t>(348);
-        for (int i = 0; i < 3; ++i) quat[i] = b.at<double>(352 + 8 * i), qoff[i] = b.at<double>(376 + 8 * i);
-        for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 4; ++c) srow[r][c] = b.at<double>(400 + 32 * r + 8 * c);
-        units = b.at<std::int32_t>(500);
-        intent = b.at<std::int32_t>(504);
-        p.info.format = "NIfTI-2";
     }
-    p.info.format += gz ? " (gzip)" : "";
+    return h;
+}
 
-    // Dimensions: dim[0] axes; take the first 3D volume of a 4D+ file.
-    const std::int64_t nd = dim[0];
+/// Dimensions (the first 3D volume of a 4D+ file), sample type and byte order, and scaling.
+void setGrid(const std::string& path, const NiftiHeader& h, Parsed& p) {
+    // dim[0] axes.
+    const std::int64_t nd = h.dim[0];
     if (nd < 1 || nd > 7) fail(path, "dim[0] = " + std::to_string(nd) + " must be 1..7");
     std::int64_t n[3] = {1, 1, 1};
-    for (int i = 0; i < 3 && i < nd; ++i) n[i] = dim[i + 1];
+    for (int i = 0; i < 3 && i < nd; ++i) n[i] = h.dim[i + 1];
     // CIFTI (intents 3000-3099) and other matrices put their data on the 5th axis and keep the
     // first three at 1: not a volume.
-    if (intent >= 3000 && intent < 3100)
-        fail(path, "a CIFTI file (NIfTI intent " + std::to_string(intent) + "): a matrix of surface and grey-ordinate data, not a volume");
+    if (h.intent >= 3000 && h.intent < 3100)
+        fail(path, "a CIFTI file (NIfTI intent " + std::to_string(h.intent) + "): a matrix of surface and grey-ordinate data, not a volume");
     if (nd >= 5 && n[0] == 1 && n[1] == 1 && n[2] == 1)
         fail(path, "holds no 3D volume (dimensions 1 x 1 x 1, its data on axis 5 and beyond): a matrix, not a volume");
     std::int64_t extra = 1;
     for (int i = 4; i <= nd; ++i) {
-        if (dim[i] < 1) fail(path, "dim[" + std::to_string(i) + "] = " + std::to_string(dim[i]) + " must be >= 1");
+        if (h.dim[i] < 1) fail(path, "dim[" + std::to_string(i) + "] = " + std::to_string(h.dim[i]) + " must be >= 1");
         // (found by fuzz_nifti: the product overflowed before being clamped)
         const std::int64_t cap = std::int64_t(1) << 40;
-        extra = dim[i] > cap / extra ? cap : std::min(cap, extra * dim[i]);
+        extra = h.dim[i] > cap / extra ? cap : std::min(cap, extra * h.dim[i]);
     }
     if (extra > 1) p.info.notes.push_back("file holds " + std::to_string(extra) + " volumes; the first is loaded");
 
-    const auto st = niftiType(datatype);
-    if (!st) fail(path, "NIfTI datatype " + std::to_string(datatype) + " is not supported (complex and RGB are not scalar)");
+    const auto st = niftiType(static_cast<int>(h.datatype));
+    if (!st) fail(path, "NIfTI datatype " + std::to_string(h.datatype) + " is not supported (complex and RGB are not scalar)");
     p.spec.sample = *st;
     checkedVoxelCount(path, n[0], n[1], n[2], sampleSize(*st));
     p.spec.dims = glm::ivec3(static_cast<int>(n[0]), static_cast<int>(n[1]), static_cast<int>(n[2]));
     p.info.dims = p.spec.dims;
-    p.spec.bigEndian = (std::endian::native == std::endian::big) != swap;
+    p.spec.bigEndian = (std::endian::native == std::endian::big) != h.swap;
 
     // Scaling: slope 0 (or non-finite) means none.
-    if (std::isfinite(slope) && slope != 0) {
-        if (!std::isfinite(inter)) fail(path, "scl_inter is not finite");
-        p.spec.slope = slope;
-        p.spec.inter = inter;
+    if (std::isfinite(h.slope) && h.slope != 0) {
+        if (!std::isfinite(h.inter)) fail(path, "scl_inter is not finite");
+        p.spec.slope = h.slope;
+        p.spec.inter = h.inter;
     }
+}
 
-    // Units of space.
-    double unit = 1.0;
-    switch (units & 7) {
+/// Spacing, direction and origin: from sform, else qform (RAS -> LPS), else pixdim alone.
+void setGeometry(const std::string& path, const NiftiHeader& h, Parsed& p) {
+    double unit = 1.0;  // units of space
+    switch (h.units & 7) {
     case 1: unit = 1000.0; break;  // metres
     case 3: unit = 0.001; break;   // micrometres
     default: break;                // mm or unknown
     }
-
-    // Geometry.
+    const std::int64_t nd = h.dim[0];
     glm::dmat3 m(1.0);
     glm::dvec3 origin(0.0);
     glm::dvec3 spacing(1.0);
-    if (scode > 0) {
-        for (int c = 0; c < 3; ++c)
-            m[c] = glm::dvec3(srow[0][c], srow[1][c], srow[2][c]) * unit;
-        origin = glm::dvec3(srow[0][3], srow[1][3], srow[2][3]) * unit;
+    if (h.scode > 0) {
+        for (int c = 0; c < 3; ++c) m[c] = glm::dvec3(h.srow[c], h.srow[4 + c], h.srow[8 + c]) * unit;
+        origin = glm::dvec3(h.srow[3], h.srow[7], h.srow[11]) * unit;
         glm::dvec3 len;
         p.info.direction = kRasToLps * normalizedAxes(path, m, &len);
         // Unused axes (2D images) may have a zero column: keep spacing from pixdim there.
         spacing = len;
         p.info.orientationKnown = true;
-        p.info.notes.push_back("orientation from sform (code " + std::to_string(scode) + ")");
+        p.info.notes.push_back("orientation from sform (code " + std::to_string(h.scode) + ")");
     } else {
         for (int i = 0; i < 3; ++i) {
-            const double v = i < nd ? pixdim[i + 1] : 1.0;
+            const double v = i < nd ? h.pixdim[i + 1] : 1.0;
             spacing[i] = (v == 0 && i >= nd) ? 1.0 : v * unit;
         }
         checkSpacing(path, spacing, "pixdim");
-        if (qcode > 0) {
-            for (double q : quat)
+        if (h.qcode > 0) {
+            for (double q : h.quat)
                 if (!std::isfinite(q)) fail(path, "qform quaternion is not finite");
-            const double qfac = pixdim[0] < 0 ? -1.0 : 1.0;
-            p.info.direction = kRasToLps * normalizedAxes(path, quaternionMatrix(quat[0], quat[1], quat[2], qfac), nullptr);
-            origin = glm::dvec3(qoff[0], qoff[1], qoff[2]) * unit;
+            const double qfac = h.pixdim[0] < 0 ? -1.0 : 1.0;
+            p.info.direction = kRasToLps * normalizedAxes(path, quaternionMatrix(h.quat[0], h.quat[1], h.quat[2], qfac), nullptr);
+            origin = glm::dvec3(h.qoff[0], h.qoff[1], h.qoff[2]) * unit;
             p.info.orientationKnown = true;
-            p.info.notes.push_back("orientation from qform (code " + std::to_string(qcode) + ")");
-        } else if (analyze) {
+            p.info.notes.push_back("orientation from qform (code " + std::to_string(h.qcode) + ")");
+        } else if (h.analyze) {
             // LAS, the radiological storage that SPM and FSL assume for Analyze: i to the left.
             p.info.direction = glm::dmat3(glm::dvec3(1, 0, 0), glm::dvec3(0, -1, 0), glm::dvec3(0, 0, 1));
             p.info.notes.push_back("Analyze 7.5 carries no reliable orientation: axes taken as LAS (radiological, as SPM and "
@@ -227,13 +249,15 @@ Parsed parseNifti(const std::string& path, const LoadOptions&) {
     checkSpacing(path, spacing);
     p.info.spacing = spacing;
     p.info.origin = kRasToLps * origin;
+}
 
-    // Data.
+/// The voxels: after vox_offset in the same file, or in the .img beside a two-file header.
+void addPiece(const std::string& path, bool gz, const NiftiHeader& h, Parsed& p) {
     DataPiece piece;
-    if (!std::isfinite(voxOffset) || voxOffset < 0 || voxOffset > 1e15)
-        fail(path, "vox_offset " + std::to_string(voxOffset) + " is invalid");
-    std::uint64_t off = static_cast<std::uint64_t>(voxOffset);
-    if (twoFile) {
+    if (!std::isfinite(h.voxOffset) || h.voxOffset < 0 || h.voxOffset > 1e15)
+        fail(path, "vox_offset " + std::to_string(h.voxOffset) + " is invalid");
+    std::uint64_t off = static_cast<std::uint64_t>(h.voxOffset);
+    if (h.twoFile) {
         std::string img = path;
         if (endsWith(img, ".hdr")) img = img.substr(0, img.size() - 4) + ".img";
         else if (endsWith(img, ".hdr.gz")) img = img.substr(0, img.size() - 7) + ".img.gz";
@@ -241,7 +265,7 @@ Parsed parseNifti(const std::string& path, const LoadOptions&) {
         piece.path = img;
         piece.encoding = endsWith(img, ".gz") ? Encoding::Zlib : Encoding::Raw;
     } else {
-        if (off < static_cast<std::uint64_t>(version == 1 ? 348 : 540))
+        if (off < static_cast<std::uint64_t>(h.version == 1 ? 348 : 540))
             fail(path, "vox_offset " + std::to_string(off) + " lies inside the header");
         piece.path = path;
         piece.encoding = gz ? Encoding::Zlib : Encoding::Raw;
@@ -249,6 +273,34 @@ Parsed parseNifti(const std::string& path, const LoadOptions&) {
     if (piece.encoding == Encoding::Zlib) piece.skip = off;
     else piece.fileOffset = off;
     p.spec.pieces.push_back(piece);
+}
+
+} // namespace
+
+Parsed parseNifti(const std::string& path, const LoadOptions&) {
+    const bool gz = endsWith(path, ".gz");
+    const std::string head = gz ? readGzipHead(path, 544) : readHead(path, 544);
+    if (head.size() < 348) fail(path, "file too short for a NIfTI header (" + std::to_string(head.size()) + " bytes)");
+    Parsed p;
+    p.info.path = path;
+    p.spec.file = path;
+    NiftiHeader h = headerForm(path, head);
+    readFields(head, h);
+    p.info.format = h.version == 1 ? "NIfTI-1" : "NIfTI-2";
+    if (h.analyze) {
+        // Analyze 7.5 has the same image dimensions and pixdim, but no qform/sform (those
+        // bytes are its data history) and no intent; SPM keeps a scale factor in funused1
+        // (the bytes of scl_slope) and 0 in scl_inter's.
+        h.qcode = h.scode = 0;
+        h.intent = 0;
+        h.inter = 0;
+        h.units = 2;
+        p.info.format = "Analyze 7.5";
+    }
+    p.info.format += gz ? " (gzip)" : "";
+    setGrid(path, h, p);
+    setGeometry(path, h, p);
+    addPiece(path, gz, h, p);
     distributeBytes(p.spec);
     validateSpec(p.spec);
     fillTypeInfo(p);

@@ -19,6 +19,7 @@ set(HALO_IO_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/MetaImageReader.cpp
   ${CMAKE_CURRENT_LIST_DIR}/RawReaders.cpp
   ${CMAKE_CURRENT_LIST_DIR}/DicomReader.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/DicomPlan.cpp
   ${CMAKE_CURRENT_LIST_DIR}/DicomDir.cpp
   ${CMAKE_CURRENT_LIST_DIR}/DicomPixels.cpp
   ${CMAKE_CURRENT_LIST_DIR}/DicomThumbnail.cpp
