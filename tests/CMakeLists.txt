@@ -86,3 +86,6 @@ endif()
 halo_gl_test(test_transfer_functions test_transfer_functions.cpp)
 target_compile_definitions(test_transfer_functions PRIVATE HALO_RENDER_EXE="$<TARGET_FILE:halo-render>")
 add_dependencies(test_transfer_functions halo-render)
+# Stored reference images (tests/baselines, scripts/make-baselines.sh) against GL and the CPU reference.
+halo_gl_test(test_baselines test_baselines.cpp)
+target_compile_definitions(test_baselines PRIVATE HALO_BASELINES="${CMAKE_CURRENT_SOURCE_DIR}/baselines")
