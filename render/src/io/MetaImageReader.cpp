@@ -1,6 +1,6 @@
 // MetaImage (ITK/VTK): .mha with LOCAL data, .mhd + data file(s); raw or zlib-compressed.
-// Length: parseMetaImage reads the header's keys in one pass, one branch a key in the order of
-// ITK's MetaImage documentation.
+// The header's keys are read in the order of ITK's MetaImage documentation: the grid, then the
+// geometry, then where the data are.
 #include "io/IoCommon.h"
 #include "io/TextHeader.h"
 
@@ -30,13 +30,10 @@ bool truthy(const std::string& v) {
 }
 } // namespace
 
-Parsed parseMetaImage(const std::string& path, const LoadOptions&) {
-    TextHeader h = readTextHeader(path, TextHeader::Style::Meta);
-    Parsed p;
-    p.info.path = path;
-    p.info.format = "MetaImage";
-    p.spec.file = path;
+namespace {
 
+/// NDims, DimSize and ElementType: the grid (the first volume of a 4D image). Returns NDims.
+int readGrid(const std::string& path, const TextHeader& h, Parsed& p) {
     if (auto ot = h.get("objecttype"); ot && lower(*ot) != "image")
         fail(path, "MetaImage ObjectType '" + *ot + "' is not Image");
     const auto ndS = h.get("ndims");
@@ -67,7 +64,11 @@ Parsed parseMetaImage(const std::string& path, const LoadOptions&) {
     checkedVoxelCount(path, d[0], d[1], d[2], sampleSize(*st));
     p.spec.dims = glm::ivec3(static_cast<int>(d[0]), static_cast<int>(d[1]), static_cast<int>(d[2]));
     p.info.dims = p.spec.dims;
+    return n;
+}
 
+/// Spacing, direction, origin and modality of an image of n dimensions.
+void readGeometry(const std::string& path, const TextHeader& h, int n, Parsed& p) {
     auto vec = [&](const std::string& key) -> std::optional<glm::dvec3> {
         const auto v = h.get(key);
         if (!v) return std::nullopt;
@@ -106,7 +107,10 @@ Parsed parseMetaImage(const std::string& path, const LoadOptions&) {
         if (m.rfind("MET_MOD_", 0) == 0) m = m.substr(8);
         if (m != "UNKNOWN") p.info.modality = m;
     }
+}
 
+/// Byte order, compression, header size and ElementDataFile: the data pieces.
+void readData(const std::string& path, const TextHeader& h, Parsed& p) {
     bool msb = false;
     if (auto v = h.get("elementbyteordermsb")) msb = truthy(*v);
     else if (auto v2 = h.get("binarydatabyteordermsb")) msb = truthy(*v2);
@@ -159,6 +163,19 @@ Parsed parseMetaImage(const std::string& path, const LoadOptions&) {
         piece.encodedBytes = compressedSize;
         p.spec.pieces.push_back(piece);
     }
+}
+
+} // namespace
+
+Parsed parseMetaImage(const std::string& path, const LoadOptions&) {
+    const TextHeader h = readTextHeader(path, TextHeader::Style::Meta);
+    Parsed p;
+    p.info.path = path;
+    p.info.format = "MetaImage";
+    p.spec.file = path;
+    const int n = readGrid(path, h, p);
+    readGeometry(path, h, n, p);
+    readData(path, h, p);
     distributeBytes(p.spec);
     validateSpec(p.spec);
     fillTypeInfo(p);
