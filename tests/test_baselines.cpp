@@ -52,9 +52,10 @@ Baseline loadBaseline(const std::string& name) {
     b.stored = readImage(path, &json);
     if (json.empty()) throw InputError(path + ": holds no scene (HaloStudio:Scene); remake it with scripts/make-baselines.sh");
     b.scene = sceneFromJson(json, path, HALO_BASELINES);
-    // Every baseline is of the same phantom: generated once.
-    static std::map<int, std::shared_ptr<Volume>> volumes;
-    auto& v = volumes[b.scene.volume.demoSize];
+    // The baselines share their phantom: generated (or loaded) once.
+    static std::map<std::string, std::shared_ptr<Volume>> volumes;
+    const VolumeSource& src = b.scene.volume;
+    auto& v = volumes[src.path.empty() ? "demo:" + std::to_string(src.demoSize) : src.path];
     if (!v) v = loadSceneVolume(b.scene.volume);
     b.volume = v;
     return b;
