@@ -11,6 +11,7 @@
 #include "halo/Image.h"
 #include "halo/Layers.h"
 #include "halo/Renderer.h"
+#include "halo/Picking.h"
 #include "halo/SceneIO.h"
 #include "halo/TiledRender.h"
 #include "halo/TransferFunctionIO.h"
@@ -362,6 +363,8 @@ int main(int argc, char** argv) {
             log("transfer function '" + tf->name + "' from " + a.tfImport);
             for (const auto& n : tfNotes) log("  note: " + n);
         }
+        // A template's focus (at the volume's centre) starts on what the view shows, as in the studio.
+        if (!a.preset.empty() && halo::placeFocusAtViewCentre(scene, *volume)) log("focus placed on the structure at the view's centre");
         warnIfOrientationAssumed(scene, *volume);
         if (!a.callouts.empty() && !labels) {
             std::cerr << "halo-render: --callouts needs labels: " << (a.scene.empty() ? "--labels FILE" : a.scene + " has no label map; give --labels FILE") << "\n";

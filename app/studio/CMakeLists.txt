@@ -11,6 +11,7 @@ add_library(halo_studio_lib STATIC
   MainWindowMenus.cpp
   MainWindowStartup.cpp
   MainWindowLabels.cpp
+  MainWindowTemplates.cpp
   HaloView.cpp
   RenderService.cpp
   FocusOverlay.cpp

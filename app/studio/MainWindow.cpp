@@ -48,6 +48,7 @@
 #include "halo/Error.h"
 #include "halo/Image.h"
 #include "halo/SceneIO.h"
+#include "halo/Picking.h"
 #include "halo/SceneSetup.h"
 #include "LabelsPanel.h"
 #include "halo/VolumeIO.h"
@@ -281,10 +282,15 @@ bool MainWindow::applyTemplate(const QString& nameOrFile) {
         showError(tr("Halo preset"), QString::fromStdString(e.what()));
         return false;
     }
+    bool focusPlaced = false;
     model_->edit(tr("Template: %1").arg(QString::fromStdString(p.name)), [&](halo::Scene& s) {
         halo::applyPreset(s, p);
+        // A focus at the template's point (the volume's centre) glows around nothing the view
+        // shows: it starts on the structure at the view's centre, in the same undo step.
+        if (model_->volume()) focusPlaced = halo::placeFocusAtViewCentre(s, *model_->volume());
     });
     model_->setCurrentHalo(model_->scene().halos.empty() ? -1 : 0);
+    offerTemplateSteps(QString::fromStdString(p.name), focusPlaced);
     return true;
 }
 

@@ -63,6 +63,9 @@ public:
     bool saveSceneTo(const QString& path);
     /// Applies a built-in template or a preset file as one undo step.
     bool applyTemplate(const QString& nameOrFile);
+    /// After a template: says what it needs that the scan lacks and offers the step (a label map
+    /// to open; the focus, placed at the view's centre, to move with the focus tool).
+    void offerTemplateSteps(const QString& templateName, bool focusPlaced);
     /// Renders the figure and writes it with the scene in its metadata.
     bool exportFigure(const ExportOptions& o, QString* error = nullptr);
     /// Renders a turntable of the scene (MainWindowTurntable.cpp) with progress and cancel.

@@ -64,4 +64,31 @@ glm::dvec3 projectToView(const Scene& scene, const Volume& volume, glm::dvec3 wo
     return {(nx + 1.0) * 0.5 * width, (ny + 1.0) * 0.5 * height, depth};
 }
 
+std::optional<glm::dvec3> pickNearViewCentre(const Volume& volume, const Scene& scene) {
+    const int w = std::max(scene.width, 1), h = std::max(scene.height, 1);
+    const double cx = w * 0.5, cy = h * 0.5;
+    if (auto hit = pickFirstHit(volume, scene, cx, cy, w, h)) return hit;
+    // The centre may fall between structures (the tooth's roots, a gap in a cut): the nearest
+    // ring that meets one, 16 rays a ring, so the focus still starts near what the user looks at.
+    const double step = std::min(w, h) / 40.0;
+    for (int ring = 1; ring <= 13; ++ring)
+        for (int a = 0; a < 16; ++a) {
+            const double t = a * (2.0 * 3.14159265358979323846 / 16.0);
+            const double x = cx + ring * step * std::cos(t), y = cy + ring * step * std::sin(t);
+            if (auto hit = pickFirstHit(volume, scene, x, y, w, h)) return hit;
+        }
+    return std::nullopt;
+}
+
+bool placeFocusAtViewCentre(Scene& scene, const Volume& volume) {
+    bool any = false;
+    for (const HaloParams& hp : scene.halos) any |= hp.focus.enabled;
+    if (!any) return false;
+    const std::optional<glm::dvec3> hit = pickNearViewCentre(volume, scene);
+    if (!hit) return false;
+    for (HaloParams& hp : scene.halos)
+        if (hp.focus.enabled) hp.focus.point = *hit;
+    return true;
+}
+
 } // namespace halo

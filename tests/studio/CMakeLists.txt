@@ -60,6 +60,11 @@ target_compile_definitions(test_studio_sheet PRIVATE HALO_TEST_OUTPUT="${CMAKE_B
                            HALO_RENDER_EXE="$<TARGET_FILE:halo-render>")
 add_dependencies(test_studio_sheet halo-render)
 
+# What a template needs that the scan lacks, said and offered when applied, under Xvfb below.
+add_executable(test_studio_template_steps test_template_steps.cpp)
+target_link_libraries(test_studio_template_steps PRIVATE halo_studio_lib Qt6::Test)
+set_target_properties(test_studio_template_steps PROPERTIES AUTOMOC ON)
+target_compile_definitions(test_studio_template_steps PRIVATE HALO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output")
 # File > Import/Export transfer function (MainWindowTransferFunction.cpp), under Xvfb below.
 add_executable(test_studio_transfer_function test_transfer_function_studio.cpp)
 target_link_libraries(test_studio_transfer_function PRIVATE halo_studio_lib Qt6::Test)
@@ -90,6 +95,9 @@ if(HALO_XVFB_RUN)
   add_test(NAME studio_sheet_export
            COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_studio_sheet>)
   set_tests_properties(studio_sheet_export PROPERTIES TIMEOUT 300 ENVIRONMENT "${_env}")
+  add_test(NAME studio_template_steps
+           COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_studio_template_steps>)
+  set_tests_properties(studio_template_steps PROPERTIES TIMEOUT 300 ENVIRONMENT "${_env}")
   add_test(NAME studio_transfer_function
            COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_studio_transfer_function>)
   set_tests_properties(studio_transfer_function PROPERTIES TIMEOUT 300 ENVIRONMENT "${_env}")
