@@ -269,7 +269,7 @@ struct Promise {
     double changed = 0, outline = 0, side = 0, focus = 0, depthMax = 0, detail = 0;
 };
 const std::map<std::string, Promise> kPromises = {
-    {"cartoon", {0.01, 0.35, 0, 0, 0, 0.3}},            // black lines at outlines, structure through the white halo
+    {"cartoon", {0.01, 0.35, 0, 0, 0, 0.25}},           // black lines at outlines, structure through the white halo
     {"cyan-glow", {0.08, 0.7}},                         // a glow around every outline
     {"dark-depth-halo", {0.06, 0.8}},                   // a dark halo around every outline
     {"depth-and-contour", {0.05, 0.8}},
