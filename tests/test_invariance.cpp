@@ -78,6 +78,9 @@ TEST(Invariance, CtHead) {
 //   dark-depth-halo 1.09 / 1.02 / 0.99, white-contour 1.16 / 1.28 / 1.08,
 //   cyan-glow 1.21 / 0.96 / 1.00, directional-shadow 1.03 / 1.00 / 0.99,
 //   depth-and-contour 1.19 / 1.15 / 1.05, cartoon 4.10 / 0.90 / 0.47.
+// 2026-12-24, templates tuned to their promises (tests/test_template_promises.cpp): cartoon
+// (contour step 0.22 to 0.34, white halo 0.4) 1.93 / 1.42 / 0.65; directional-shadow, now
+// emissive, 1.02 / 1.00 / 0.99.
 // Cartoon on the demo (3.07 with alpha 0.125): the black contour is a threshold (0.40 to 0.46) on
 // the field, and at the phantom's smooth silhouettes the seed grows with the gradient a grazing
 // ray crosses instead of saturating at once, so where the line falls follows the depth steps at

@@ -6,6 +6,7 @@
 #include "halo/AnnotatedRender.h"
 #include "halo/Callouts.h"
 #include "halo/Error.h"
+#include "halo/Picking.h"
 #include "halo/Renderer.h"
 #include "halo/SceneSetup.h"
 
@@ -142,6 +143,8 @@ std::vector<SheetPanelInput> prepareSheetPanels(const FigureSheet& sheet, const 
         if (warn)
             for (const auto& w : labelWarnings(r.scene, in.labels.get())) warn(panelPath(i) + ": " + w);
         completeScene(r.scene, r.report, *in.volume);
+        // A panel's template focus starts on what its view shows, as halo-render's --preset.
+        if (!sheet.panels[i].preset.empty()) placeFocusAtViewCentre(r.scene, *in.volume);
         in.scene = std::move(r.scene);
         in.what = std::move(r.what);
         out.push_back(std::move(in));
