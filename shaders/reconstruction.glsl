@@ -1,6 +1,6 @@
 // Reading the volume between voxels (RenderSettings::reconstruction; the CPU reference's Sampler
 // in render/src/CpuReference.cpp computes the same in double precision). Included by slab.frag
-// after uVolume, uGradient and uVolumeDims.
+// after uVolumeDims and bricks.glsl (volumeRead, gradientRead).
 // Trilinear by default. With CUBIC_AXIS (an index axis, the one of the largest spacing):
 // Catmull-Rom along it through the four nearest slices, each read bilinearly across it at its
 // centre (a texture coordinate on the slice's centre, so GL_LINEAR mixes nothing along the
@@ -26,7 +26,7 @@ float sampleValue(vec3 p) {
     for (int c = 0; c < 4; ++c) {
         vec3 pc = p;
         pc[CUBIC_AXIS] = q[c];
-        r += w[c] * texture(uVolume, pc).r;
+        r += w[c] * volumeRead(pc);
     }
     return clamp(r, 0.0, 1.0);
 }
@@ -40,12 +40,12 @@ vec3 gradientTexel(vec3 p) {
     for (int c = 0; c < 4; ++c) {
         vec3 gc = g;
         gc[CUBIC_AXIS] = q[c];
-        r += w[c] * texture(uGradient, gc).xyz;
+        r += w[c] * gradientRead(gc);
     }
     return r;
 }
 #endif
 #else
-float sampleValue(vec3 p) { return texture(uVolume, p).r; }
-vec3 gradientTexel(vec3 p) { return texture(uGradient, (p * uVolumeDims + 1.0) / (uVolumeDims + 2.0)).xyz; }
+float sampleValue(vec3 p) { return volumeRead(p); }
+vec3 gradientTexel(vec3 p) { return gradientRead((p * uVolumeDims + 1.0) / (uVolumeDims + 2.0)); }
 #endif

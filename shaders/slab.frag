@@ -68,13 +68,16 @@ uniform vec3 uCutHi;
 uniform vec3 uExtent;      // the volume's box, mm
 uniform vec4 uPlanes[MAX_CLIP_PLANES];  // eye space: kept where dot(xyz, p) <= w; CUT_PLANES of them
 uniform float uCutFadeInv; // 1 / the fade distance, mm
-#include "reconstruction.glsl"
-
 #if defined(LABEL_DISPLAY) || defined(LABEL_MASK)
 #define LABELS
 layout(binding = UNIT_LABELS) uniform usampler3D uLabels;       // dense label index per voxel
 layout(binding = UNIT_LABEL_TABLE) uniform sampler2D uLabelTable; // FramePlan::labelTable, one row each
 #endif
+#if defined(LABELS) && defined(LABEL_SOLID)
+layout(binding = UNIT_SOLID_FIELD) uniform sampler3D uSolidField;  // solidLabelField, trilinear
+#endif
+#include "bricks.glsl"
+#include "reconstruction.glsl"
 
 layout(location = 0) out vec4 oColor;
 layout(location = 1) out vec4 oSeed[HALO_GROUPS];  // the chunk's seeds, or with MERGE_SEEDS the new S
@@ -134,7 +137,7 @@ void labelsAt(vec3 p, out vec4 halo[HALO_GROUPS], out vec4 color, out vec2 show,
     int l[8];
     bool same = true;
     for (int c = 0; c < 8; ++c) {
-        l[c] = int(texelFetch(uLabels, clamp(i0 + ivec3(c & 1, (c >> 1) & 1, (c >> 2) & 1), ivec3(0), hi), 0).r);
+        l[c] = int(labelFetch(clamp(i0 + ivec3(c & 1, (c >> 1) & 1, (c >> 2) & 1), ivec3(0), hi)));
         same = same && l[c] == l[0];
     }
     for (int g = 0; g < HALO_GROUPS; ++g) hGrad[g] = mat3x4(0.0);
@@ -164,12 +167,11 @@ void labelsAt(vec3 p, out vec4 halo[HALO_GROUPS], out vec4 color, out vec2 show,
     }
 }
 #ifdef LABEL_SOLID
-layout(binding = UNIT_SOLID_FIELD) uniform sampler3D uSolidField;  // solidLabelField, trilinear
 // Central differences of the solid labels' blurred field, index-axis units (as gradientAt).
 vec3 solidGradientAt(vec3 p) {
-    return vec3(texture(uSolidField, p + vec3(uTexStep.x, 0.0, 0.0)).r - texture(uSolidField, p - vec3(uTexStep.x, 0.0, 0.0)).r,
-                texture(uSolidField, p + vec3(0.0, uTexStep.y, 0.0)).r - texture(uSolidField, p - vec3(0.0, uTexStep.y, 0.0)).r,
-                texture(uSolidField, p + vec3(0.0, 0.0, uTexStep.z)).r - texture(uSolidField, p - vec3(0.0, 0.0, uTexStep.z)).r) * uGradAxis;
+    return vec3(solidRead(p + vec3(uTexStep.x, 0.0, 0.0)) - solidRead(p - vec3(uTexStep.x, 0.0, 0.0)),
+                solidRead(p + vec3(0.0, uTexStep.y, 0.0)) - solidRead(p - vec3(0.0, uTexStep.y, 0.0)),
+                solidRead(p + vec3(0.0, 0.0, uTexStep.z)) - solidRead(p - vec3(0.0, 0.0, uTexStep.z))) * uGradAxis;
 }
 #endif
 // The transfer function's colour with the labels applied: recoloured, hidden, faded or made solid
@@ -396,7 +398,7 @@ void seedCrossing(SeedPoint a, SeedPoint b, vec3 dWorld, inout vec4 S[HALO_GROUP
 vec4 classifiedAt(vec3 p, float f, out float solidShow, out mat3x4 lGrad[HALO_GROUPS]) {
     vec4 tf = texture(uTF, (f * float(TF_SIZE - 1) + 0.5) / float(TF_SIZE));
 #ifdef VOLUME_COLORS
-    tf.rgb = texture(uColorVolume, p).rgb;
+    tf.rgb = colorRead(p);
 #endif
     solidShow = 0.0;
 #ifdef LABELS

@@ -30,6 +30,7 @@ endfunction()
 
 halo_gl_test(test_gl_vs_cpu test_gl_vs_cpu.cpp)
 halo_gl_test(test_reconstruction test_reconstruction.cpp)
+halo_gl_test(test_partition test_partition.cpp)
 
 # Tests of the Qt application live in tests/studio.
 if(HALO_BUILD_APP AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studio/CMakeLists.txt)

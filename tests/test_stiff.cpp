@@ -125,16 +125,18 @@ TEST(Stiff, OversizedViewportIsAClearError) {
 
 namespace {
 
-TEST(Stiff, VolumeBeyondTextureLimitIsRefusedClearly) {
+// Past the limit on one axis a volume is held as several textures (test_partition.cpp); past it
+// on two it is refused.
+TEST(Stiff, VolumeBeyondTextureLimitOnTwoAxesIsRefusedClearly) {
     Renderer& r = test::renderer();
     auto small = std::make_shared<Volume>(test::makeSpheres({8, 8, 8}));
     r.setVolume(small);
     const int limit = r.max3DTextureSize();
-    auto big = std::make_shared<Volume>(glm::ivec3(limit + 1, 2, 2), VoxelType::UInt8);
+    auto big = std::make_shared<Volume>(glm::ivec3(limit + 1, limit + 1, 1), VoxelType::UInt8);
     big->updateStatistics();
     try {
         r.setVolume(big);
-        FAIL() << "accepted a volume wider than GL_MAX_3D_TEXTURE_SIZE";
+        FAIL() << "accepted a volume wider than GL_MAX_3D_TEXTURE_SIZE on two axes";
     } catch (const RenderError& e) {
         EXPECT_NE(std::string(e.what()).find("3D texture limit"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("downsampled"), std::string::npos) << e.what();

@@ -128,9 +128,11 @@ void HaloView::syncVolume() {
 
 bool HaloView::canUpload(const std::shared_ptr<const halo::Volume>& v) const {
     if (!v) return true;
+    // A volume past the texture size on one axis is held as several textures along it
+    // (VolumeTextures.h); past it on two it is not.
     const glm::ivec3 d = v->dims();
-    const int m = maxTextureSize();
-    return d.x <= m && d.y <= m && d.z <= m;
+    const int m = maxTextureSize() - 2;  // the gradients' ghost voxels
+    return int(d.x > m) + int(d.y > m) + int(d.z > m) <= 1;
 }
 
 bool HaloView::uploadVolume(std::shared_ptr<const halo::Volume> v, QString* error) {

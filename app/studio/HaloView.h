@@ -57,7 +57,8 @@ public:
     bool uploadVolume(std::shared_ptr<const halo::Volume> v, QString* error);
     /// GL_MAX_3D_TEXTURE_SIZE of the view's context (2048 before it exists).
     int maxTextureSize() const;
-    /// Whether a volume fits this context's 3D texture limit per axis.
+    /// Whether a volume fits this context's 3D textures: past the limit on one axis at most (it is
+    /// then held as several textures along that axis).
     bool canUpload(const std::shared_ptr<const halo::Volume>& v) const;
     /// A small L/P/S axis marker in the view's corner (not in exported figures).
     void setOrientationMarker(bool on);

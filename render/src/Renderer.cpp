@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <optional>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -65,6 +66,7 @@ struct Renderer::Impl {
     ProcLoader loader;
     pipeline::PassContext ctx;
     pipeline::VolumeTextures volume;
+    int maxTextureSize = 0, textureBudgetMiB = 0;  // setTextureLimits
     std::optional<pipeline::LookupTables> luts;  // made once the GL functions are loaded
     pipeline::FrameTargets targets;
     pipeline::SlabPass slab;
@@ -85,7 +87,7 @@ struct Renderer::Impl {
     void frameState(const FramePlan& plan) {
         ctx.frameState();
         glBindTextureUnit(kUnitSliceRange, targets.sliceRange.id());
-        volume.bind(plan.gradientTexture, plan.gradientSigma);
+        volume.bind(plan);
         volume.bindSolidField(plan);
         luts->bind(plan);
     }
@@ -105,7 +107,26 @@ Renderer::Renderer(const ProcLoader& loader) : d_(std::make_unique<Impl>()) {
     d_->ctx.vao = gl::createVertexArray();
     d_->luts.emplace();
     gl::checkError("creating the renderer");
+    auto env = [](const char* name) {
+        const char* v = std::getenv(name);
+        if (!v || !*v) return 0;
+        char* end = nullptr;
+        const long n = std::strtol(v, &end, 10);
+        if (*end || n < 1 || n > (1L << 30))
+            throw RenderError(std::string(name) + "=" + v + " is not a positive whole number");
+        return int(n);
+    };
+    setTextureLimits(env("HALO_MAX_TEXTURE_SIZE"), env("HALO_TEXTURE_BUDGET_MB"));
 }
+
+void Renderer::setTextureLimits(int maxSize, int budgetMiB) {
+    d_->maxTextureSize = std::max(0, maxSize);
+    d_->textureBudgetMiB = std::max(0, budgetMiB);
+}
+
+int Renderer::volumeBricks() const { return d_->volume.volume() ? d_->volume.partition().count : 0; }
+
+std::size_t Renderer::textureBytes() const { return d_->volume.textureBytes(); }
 
 Renderer::~Renderer() = default;
 
@@ -136,7 +157,11 @@ void requireTextureUnit(int unit, const char* what) {
 
 void Renderer::setVolume(std::shared_ptr<const Volume> vol) {
     if (vol && vol->hasColor()) requireTextureUnit(kUnitColorVolume, "colour volumes");
-    d_->volume.upload(std::move(vol), max3DTextureSize());
+    pipeline::TextureLimits limits;
+    limits.maxSize = max3DTextureSize();
+    if (d_->maxTextureSize > 0) limits.maxSize = std::min(limits.maxSize, d_->maxTextureSize);
+    if (d_->textureBudgetMiB > 0) limits.budgetBytes = std::size_t(d_->textureBudgetMiB) << 20;
+    d_->volume.upload(std::move(vol), limits);
 }
 
 const LabelMap* Renderer::labels() const { return d_->volume.labels(); }
@@ -191,7 +216,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     }
     d.targets.clearForFrame(plan.anyHalo());
     d.targets.updateSliceRanges(clipped, options.brickRanges ? &occupancy : nullptr);
-    d.slab.begin(d.ctx, scene, plan, vol.spacing(),
+    d.slab.begin(d.ctx, scene, plan, d.volume,
                  pipeline::HaloPasses::limitedGeneration(plan, options.fullGeneration), options.tileTermination);
     if (plan.anyHalo()) d.halos.begin(d.ctx, d.targets, plan, options.fullGeneration);
     d.frameState(plan);

@@ -77,7 +77,14 @@ enum TextureUnit : int {
     kUnitFieldNext = 19,    ///< the field an update mixes with the one it applies (FramePlan::lagBlend)
     kUnitPrevPoint = 20,    ///< the value and gradient of each pixel's last slice sample (seed crossings)
     kUnitAccumulatedNew = 21,  ///< the new A, for the second pass of a two-pass update (HaloPasses::apply)
+    /// A partitioned volume's bricks after the first of each kind (VolumeTextures::brickUnits):
+    /// the units from here on, as many as the frame reads.
+    kUnitFirstBrick = 22,
 };
+
+/// The most textures of each kind a partitioned volume is split into (VolumePartition; each
+/// brick after the first takes a texture unit of its own from kUnitFirstBrick on).
+constexpr int kMaxVolumeBricks = 8;
 
 /// Clip planes a scene may have (Clipping::planes).
 constexpr int kMaxClipPlanes = 6;

@@ -97,11 +97,22 @@ public:
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
-    /// Uploads the volume as a 3D texture. Throws RenderError when it exceeds the 3D texture
-    /// size limit or GPU memory (the message says which and by how much); the previous volume
-    /// stays in place then.
+    /// Uploads the volume as 3D textures: one of each kind, or, past the limits of one texture
+    /// (setTextureLimits), several bricks along one axis that every pass reads across without a
+    /// seam. Throws RenderError when no such split fits or GPU memory runs out (the message says
+    /// which); the previous volume stays in place then.
     void setVolume(std::shared_ptr<const Volume> volume);
     const Volume* volume() const;
+    /// The limits of one volume texture for the next setVolume: at most `maxSize` texels per
+    /// axis (0 or more than GL_MAX_3D_TEXTURE_SIZE: the GL's) and `budgetMiB` MiB (0: 1024), the
+    /// gradients' texture counting (8 bytes a voxel). For tests and GPUs with little memory; the
+    /// environment's HALO_MAX_TEXTURE_SIZE and HALO_TEXTURE_BUDGET_MB set them when the renderer
+    /// is made (a value that is not a positive whole number is refused, naming the variable).
+    void setTextureLimits(int maxSize, int budgetMiB);
+    /// How many textures of each kind the volume is held in (1 when it fits one).
+    int volumeBricks() const;
+    /// Bytes of volume textures held now (values, gradients, colours, labels).
+    std::size_t textureBytes() const;
     /// Uploads a label map on the volume's grid (LabelMap.h); frames then apply the scene's label
     /// styles and label influences. Null removes it; a new volume of another grid drops it.
     /// Throws RenderError when the grid differs or the GPU lacks memory or texture units.

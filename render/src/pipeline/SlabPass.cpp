@@ -4,6 +4,9 @@
 #include "halo/Scene.h"
 #include "pipeline/HaloPasses.h"
 #include "pipeline/Uniforms.h"
+#include "pipeline/VolumeTextures.h"
+
+#include "halo/Volume.h"
 
 #include <algorithm>
 #include <cmath>
@@ -61,8 +64,9 @@ std::vector<std::string> slabFeatures(const Scene& scene, const FramePlan& plan,
 }
 } // namespace
 
-void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan, const glm::dvec3& spacing,
+void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan, const VolumeTextures& volume,
                      bool mergeSeeds, bool tileTermination) {
+    const glm::dvec3 spacing = volume.volume()->spacing();
     ctx_ = &ctx;
     plan_ = &plan;
     mergeSeeds_ = plan.anyHalo() && mergeSeeds;
@@ -87,12 +91,14 @@ void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan
     prevPoint_ = plan.anyHalo() && plan.seedCrossings && units > kUnitPrevPoint;
     features_ = slabFeatures(scene, plan, mergeSeeds_, prevPoint_);
     if (termination_) features_.push_back("TILE_TERMINATION");
+    for (std::string& d : volume.brickDefines(plan)) features_.push_back(std::move(d));
     program_ = ctx.shaders.program(tiled_ ? "tiles.vert" : "fullscreen.vert", "slab.frag", features_);
     drawnSum_ = 0;
     draws_ = 0;
     const GLuint prog = program_;
     const FrameSetup& fs = plan.setup;
     const Uniforms u{prog};
+    volume.setBrickUniforms(prog);
     u.m4("uEyeToTex", fs.eyeToTex);
     u.m4("uEyeToWorld", glm::inverse(fs.view));
     u.m3("uWorldToEye", glm::dmat3(fs.view));

@@ -27,10 +27,13 @@ struct Scene;
 
 namespace halo::pipeline {
 
+class VolumeTextures;
+
 class SlabPass {
 public:
-    /// Selects the program for the frame and sets its uniforms.
-    void begin(PassContext& ctx, const Scene& scene, const FramePlan& plan, const glm::dvec3& spacing,
+    /// Selects the program for the frame (reading `volume`'s bricks when it is partitioned) and
+    /// sets its uniforms.
+    void begin(PassContext& ctx, const Scene& scene, const FramePlan& plan, const VolumeTextures& volume,
                bool mergeSeeds, bool tileTermination = true);
     /// Draws chunk g over targets' current colour (flipping the colour index unless in place).
     void draw(int g, FrameTargets& targets);

@@ -18,145 +18,259 @@ namespace halo::pipeline {
 
 namespace {
 
-// Per-voxel central differences of `v` (the uploaded values normalised to [0, 1], smoothed when
-// the plan says), in normalised value per voxel step along each index axis:
-// (f(i+1) - f(i-1)) / 2 with edge voxels repeated. Trilinear
-// interpolation of these equals the central difference of trilinearly interpolated values one
-// voxel apart (what the shader computes without this texture). The texture has one ghost voxel
-// on every side so that this also holds within half a voxel of the faces, where the shader's
-// difference falls linearly to 0 at the ghost: a ghost's component along the axis it lies
-// outside is 0, the others repeat the nearest voxel's.
-gl::Texture makeGradientTexture(const std::vector<float>& v, glm::ivec3 d) {
-    const glm::ivec3 p = d + 2;  // padded
-    const std::size_t n = std::size_t(p.x) * p.y * p.z;
-    std::vector<std::uint16_t> half(n * 4, 0);
-    auto idx = [&](int i, int j, int k) { return std::size_t(i) + std::size_t(d.x) * (std::size_t(j) + std::size_t(d.y) * k); };
-    auto toHalf = [](float f) {
-        // IEEE binary16 with round-to-nearest; gradients are small, no infinities arise.
-        std::uint32_t x;
-        std::memcpy(&x, &f, 4);
-        const std::uint32_t sign = (x >> 16) & 0x8000u;
-        int e = int((x >> 23) & 0xff) - 127 + 15;
-        std::uint32_t m = x & 0x7fffffu;
-        if (e <= 0) {
-            if (e < -10) return std::uint16_t(sign);
-            m |= 0x800000u;
-            const int shift = 14 - e;
-            std::uint32_t r = m >> shift;
-            if ((m >> (shift - 1)) & 1u) ++r;
-            return std::uint16_t(sign | r);
-        }
-        if (e >= 31) return std::uint16_t(sign | 0x7bffu);
-        std::uint32_t r = (std::uint32_t(e) << 10) | (m >> 13);
-        if (m & 0x1000u) ++r;
+std::string dimsText(glm::ivec3 d) { return std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z); }
+
+// IEEE binary16 with round-to-nearest; gradients are small, no infinities arise.
+std::uint16_t toHalf(float f) {
+    std::uint32_t x;
+    std::memcpy(&x, &f, 4);
+    const std::uint32_t sign = (x >> 16) & 0x8000u;
+    int e = int((x >> 23) & 0xff) - 127 + 15;
+    std::uint32_t m = x & 0x7fffffu;
+    if (e <= 0) {
+        if (e < -10) return std::uint16_t(sign);
+        m |= 0x800000u;
+        const int shift = 14 - e;
+        std::uint32_t r = m >> shift;
+        if ((m >> (shift - 1)) & 1u) ++r;
         return std::uint16_t(sign | r);
+    }
+    if (e >= 31) return std::uint16_t(sign | 0x7bffu);
+    std::uint32_t r = (std::uint32_t(e) << 10) | (m >> 13);
+    if (m & 0x1000u) ++r;
+    return std::uint16_t(sign | r);
+}
+
+// A box of voxels: lo .. lo + size - 1.
+struct Box {
+    glm::ivec3 lo{0}, size{0};
+    std::size_t count() const { return std::size_t(size.x) * size.y * size.z; }
+};
+
+// The box of brick b of `part` in a volume of `d`, grown by `grow` voxels at both ends along the
+// axis (clamped to the volume).
+Box brickBox(const VolumePartition& part, glm::ivec3 d, int b, int grow = 0) {
+    Box box{glm::ivec3(0), d};
+    const int a = part.axis;
+    const int lo = std::max(0, part.start[std::size_t(b)] - grow);
+    const int hi = std::min(d[a] - 1, part.start[std::size_t(b)] + part.size[std::size_t(b)] - 1 + grow);
+    box.lo[a] = lo;
+    box.size[a] = hi - lo + 1;
+    return box;
+}
+
+// The normalised 16-bit values of `box` of the volume (what the value texture holds): enough
+// precision for 12-bit CT and any 8/16-bit data, half the memory of float. Non-finite floats map
+// to 0 (the range minimum), as in Volume::normalized. Converted box by box, so the whole volume
+// is never held twice.
+std::vector<std::uint16_t> texelsOf(const Volume& vol, const Box& box) {
+    std::vector<std::uint16_t> out(box.count());
+    const glm::ivec3 d = vol.dims();
+    const double lo = vol.minValue(), hi = vol.maxValue();
+    const double scale = hi > lo ? 65535.0 / (hi - lo) : 0.0;
+    auto convert = [&](auto* p) {
+        std::size_t o = 0;
+        for (int k = box.lo.z; k < box.lo.z + box.size.z; ++k)
+            for (int j = box.lo.y; j < box.lo.y + box.size.y; ++j) {
+                const auto* row = p + std::size_t(box.lo.x) + std::size_t(d.x) * (std::size_t(j) + std::size_t(d.y) * k);
+                for (int i = 0; i < box.size.x; ++i) {
+                    const double v = double(row[i]);
+                    out[o++] = std::isfinite(v) ? std::uint16_t(std::clamp((v - lo) * scale + 0.5, 0.0, 65535.0)) : 0;
+                }
+            }
+    };
+    switch (vol.type()) {
+    case VoxelType::UInt8: convert(reinterpret_cast<const std::uint8_t*>(vol.data())); break;
+    case VoxelType::UInt16: convert(reinterpret_cast<const std::uint16_t*>(vol.data())); break;
+    case VoxelType::Int16: convert(reinterpret_cast<const std::int16_t*>(vol.data())); break;
+    case VoxelType::Float32: convert(reinterpret_cast<const float*>(vol.data())); break;
+    }
+    return out;
+}
+
+// A 3D texture of `size` in `format` (trilinear or nearest, clamped); throws RenderError naming
+// `what` when GPU memory runs out.
+gl::Texture makeTexture(GLenum format, glm::ivec3 size, bool linear, const std::string& what) {
+    gl::Texture t = gl::createTexture(GL_TEXTURE_3D);
+    glTextureStorage3D(t.id(), 1, format, size.x, size.y, size.z);
+    if (glGetError() == GL_OUT_OF_MEMORY)
+        throw RenderError("not enough GPU memory for " + what + " (" + dimsText(size) + "); load it downsampled");
+    if (linear) {
+        gl::setLinearClamp3D(t);
+    } else {
+        glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        for (GLenum w : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) glTextureParameteri(t.id(), w, GL_CLAMP_TO_EDGE);
+    }
+    return t;
+}
+
+// Uploads `box` of `data` (a whole grid of `d`, i fastest) into `t` through the unpack skips, so
+// no copy of the box is made.
+void uploadBox(const gl::Texture& t, GLenum format, GLenum type, const void* data, glm::ivec3 d, const Box& box) {
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, d.x);
+    glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, d.y);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, box.lo.x);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, box.lo.y);
+    glPixelStorei(GL_UNPACK_SKIP_IMAGES, box.lo.z);
+    glTextureSubImage3D(t.id(), 0, 0, 0, 0, box.size.x, box.size.y, box.size.z, format, type, data);
+    for (GLenum p : {GL_UNPACK_ROW_LENGTH, GL_UNPACK_IMAGE_HEIGHT, GL_UNPACK_SKIP_PIXELS, GL_UNPACK_SKIP_ROWS, GL_UNPACK_SKIP_IMAGES})
+        glPixelStorei(p, 0);
+}
+
+// Brick b of the gradient texture: per-voxel central differences of the values normalised to
+// [0, 1] (smoothed with `sigma` when set), in normalised value per voxel step along each index
+// axis: (f(i+1) - f(i-1)) / 2 with edge voxels repeated. Trilinear interpolation of these equals
+// the central difference of trilinearly interpolated values one voxel apart (what the shader
+// computes without this texture). The whole texture has one ghost voxel on every side so that
+// this also holds within half a voxel of the faces, where the shader's difference falls linearly
+// to 0 at the ghost: a ghost's component along the axis it lies outside is 0, the others repeat
+// the nearest voxel's. A brick holds the padded slices start .. start + size + 1 along the axis
+// and is made from the values of its voxels and 2 + the smoothing radius beyond (so its texels
+// are the whole texture's, bit for bit).
+gl::Texture makeGradientBrick(const Volume& vol, const VolumePartition& part, int b, glm::dvec3 sigma) {
+    const glm::ivec3 d = vol.dims();
+    const int a = part.axis;
+    const Box src = brickBox(part, d, b, 2 + gaussianRadius(sigma[a]));
+    const std::vector<std::uint16_t> texels = texelsOf(vol, src);
+    std::vector<float> v(texels.size());
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = float(texels[i]) / 65535.0f;
+    gaussianSmooth(v, src.size, sigma);
+    glm::ivec3 p = d + 2, p0(0);  // the brick's padded box
+    p[a] = part.size[std::size_t(b)] + 2;
+    p0[a] = part.start[std::size_t(b)];
+    std::vector<std::uint16_t> half(std::size_t(p.x) * p.y * p.z * 4, 0);
+    auto idx = [&](int i, int j, int k) {
+        const glm::ivec3 q = glm::ivec3(i, j, k) - src.lo;
+        return std::size_t(q.x) + std::size_t(src.size.x) * (std::size_t(q.y) + std::size_t(src.size.y) * q.z);
     };
     const float s = 0.5f;
-    for (int pk = 0; pk < p.z; ++pk)
-        for (int pj = 0; pj < p.y; ++pj)
-            for (int pi = 0; pi < p.x; ++pi) {
+    for (int bk = 0; bk < p.z; ++bk)
+        for (int bj = 0; bj < p.y; ++bj)
+            for (int bi = 0; bi < p.x; ++bi) {
+                const int pi = bi + p0.x, pj = bj + p0.y, pk = bk + p0.z;  // in the whole padded texture
                 const int i = std::clamp(pi - 1, 0, d.x - 1), j = std::clamp(pj - 1, 0, d.y - 1), k = std::clamp(pk - 1, 0, d.z - 1);
-                const bool outX = pi == 0 || pi == p.x - 1, outY = pj == 0 || pj == p.y - 1, outZ = pk == 0 || pk == p.z - 1;
+                const bool outX = pi == 0 || pi == d.x + 1, outY = pj == 0 || pj == d.y + 1, outZ = pk == 0 || pk == d.z + 1;
                 const float gx = outX ? 0.0f : (v[idx(std::min(i + 1, d.x - 1), j, k)] - v[idx(std::max(i - 1, 0), j, k)]) * s;
                 const float gy = outY ? 0.0f : (v[idx(i, std::min(j + 1, d.y - 1), k)] - v[idx(i, std::max(j - 1, 0), k)]) * s;
                 const float gz = outZ ? 0.0f : (v[idx(i, j, std::min(k + 1, d.z - 1))] - v[idx(i, j, std::max(k - 1, 0))]) * s;
-                std::uint16_t* o = &half[(std::size_t(pi) + std::size_t(p.x) * (std::size_t(pj) + std::size_t(p.y) * pk)) * 4];
+                std::uint16_t* o = &half[(std::size_t(bi) + std::size_t(p.x) * (std::size_t(bj) + std::size_t(p.y) * bk)) * 4];
                 o[0] = toHalf(gx); o[1] = toHalf(gy); o[2] = toHalf(gz); o[3] = 0;
             }
-    gl::Texture t = gl::createTexture(GL_TEXTURE_3D);
-    glTextureStorage3D(t.id(), 1, GL_RGBA16F, p.x, p.y, p.z);
-    if (glGetError() == GL_OUT_OF_MEMORY) throw RenderError("not enough GPU memory for the gradient texture");
+    gl::Texture t = makeTexture(GL_RGBA16F, p, true, "the gradient texture");
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTextureSubImage3D(t.id(), 0, 0, 0, 0, p.x, p.y, p.z, GL_RGBA, GL_HALF_FLOAT, half.data());
-    gl::setLinearClamp3D(t);
     gl::checkError("uploading the gradient texture");
     return t;
 }
 
 } // namespace
 
-void VolumeTextures::upload(std::shared_ptr<const Volume> vol, int max3D) {
+VolumePartition partitionVolume(glm::ivec3 d, const TextureLimits& lim) {
+    // The gradients (RGBA16F, one ghost voxel a side) are the largest texture a volume gets.
+    auto bytes = [](glm::ivec3 s) { return std::size_t(s.x + 2) * std::size_t(s.y + 2) * std::size_t(s.z + 2) * 8; };
+    auto fits = [&](glm::ivec3 s) { return s.x + 2 <= lim.maxSize && s.y + 2 <= lim.maxSize && s.z + 2 <= lim.maxSize && bytes(s) <= lim.budgetBytes; };
+    VolumePartition part;
+    int over = 0, axis = d.x > d.y && d.x > d.z ? 0 : d.y > d.z ? 1 : 2;  // the longest, z on ties
+    for (int a = 0; a < 3; ++a)
+        if (d[a] + 2 > lim.maxSize) ++over, axis = a;
+    part.axis = axis;
+    const int n = d[axis];
+    const std::string why = " (" + std::to_string(lim.maxSize) + " texels per axis, " +
+                            std::to_string(lim.budgetBytes >> 20) + " MiB per texture)";
+    if (over > 1) throw RenderError("volume " + dimsText(d) + " exceeds this GPU's 3D texture limit on two axes" + why + "; load it downsampled");
+    for (int count = 1; count <= std::max(1, n - 1); ++count) {
+        // Bricks of `slices` voxels, neighbours sharing one: count * (slices - 1) + 1 >= n.
+        const int slices = count == 1 ? n : (n - 1 + count - 1) / count + 1;
+        glm::ivec3 s = d;
+        s[axis] = slices;
+        if (!fits(s)) continue;
+        if (count > kMaxVolumeBricks)
+            throw RenderError("volume " + dimsText(d) + " needs " + std::to_string(count) + " textures" + why +
+                              ", more than " + std::to_string(kMaxVolumeBricks) + "; load it downsampled");
+        for (int b = 0; b * (slices - 1) < n - 1 || b == 0; ++b) {
+            part.start.push_back(b * (slices - 1));
+            part.size.push_back(std::min(slices, n - b * (slices - 1)));
+        }
+        part.count = int(part.start.size());
+        return part;
+    }
+    throw RenderError("volume " + dimsText(d) + " does not fit this GPU's textures" + why + "; load it downsampled");
+}
+
+void VolumeTextures::upload(std::shared_ptr<const Volume> vol, const TextureLimits& limits) {
     if (!vol || vol->voxelCount() == 0) throw RenderError("no volume to upload");
     const glm::ivec3 dm = vol->dims();
-    if (dm.x > max3D || dm.y > max3D || dm.z > max3D)
-        throw RenderError("volume " + std::to_string(dm.x) + "x" + std::to_string(dm.y) + "x" +
-                          std::to_string(dm.z) + " exceeds this GPU's 3D texture limit of " +
-                          std::to_string(max3D) + " per axis; load it downsampled");
-    // Normalised 16-bit values: enough precision for 12-bit CT and any 8/16-bit data, half the
-    // memory of float. Non-finite floats map to 0 (the range minimum), as in Volume::normalized.
-    const std::size_t n = vol->voxelCount();
-    std::vector<std::uint16_t> texels(n);
-    const double lo = vol->minValue(), hi = vol->maxValue();
-    const double scale = hi > lo ? 65535.0 / (hi - lo) : 0.0;
-    auto convert = [&](auto* p) {
-        for (std::size_t i = 0; i < n; ++i) {
-            const double v = double(p[i]);
-            texels[i] = std::isfinite(v) ? std::uint16_t(std::clamp((v - lo) * scale + 0.5, 0.0, 65535.0)) : 0;
-        }
-    };
-    switch (vol->type()) {
-    case VoxelType::UInt8: convert(reinterpret_cast<const std::uint8_t*>(vol->data())); break;
-    case VoxelType::UInt16: convert(reinterpret_cast<const std::uint16_t*>(vol->data())); break;
-    case VoxelType::Int16: convert(reinterpret_cast<const std::int16_t*>(vol->data())); break;
-    case VoxelType::Float32: convert(reinterpret_cast<const float*>(vol->data())); break;
-    }
+    VolumePartition part = partitionVolume(dm, limits);
     while (glGetError() != GL_NO_ERROR) {}
-    gl::Texture t = gl::createTexture(GL_TEXTURE_3D);
-    glTextureStorage3D(t.id(), 1, GL_R16, dm.x, dm.y, dm.z);
-    if (glGetError() == GL_OUT_OF_MEMORY)
-        throw RenderError("not enough GPU memory for a " + std::to_string(n * 2 >> 20) +
-                          " MiB volume texture; load it downsampled");
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTextureSubImage3D(t.id(), 0, 0, 0, 0, dm.x, dm.y, dm.z, GL_RED, GL_UNSIGNED_SHORT, texels.data());
-    gl::setLinearClamp3D(t);
-    gl::checkError("uploading the volume");
-    gl::Texture colors;
-    if (vol->hasColor()) {  // the volume's own colours, 8 bits a component as the files hold them
-        colors = gl::createTexture(GL_TEXTURE_3D);
-        glTextureStorage3D(colors.id(), 1, GL_RGB8, dm.x, dm.y, dm.z);
-        if (glGetError() == GL_OUT_OF_MEMORY)
-            throw RenderError("not enough GPU memory for a " + std::to_string(n * 3 >> 20) +
-                              " MiB colour texture; load it downsampled");
-        glTextureSubImage3D(colors.id(), 0, 0, 0, 0, dm.x, dm.y, dm.z, GL_RGB, GL_UNSIGNED_BYTE, vol->colors().data());
-        gl::setLinearClamp3D(colors);
-        gl::checkError("uploading the volume's colours");
+    std::vector<gl::Texture> values, colors;
+    for (int b = 0; b < part.count; ++b) {
+        const Box box = brickBox(part, dm, b);
+        gl::Texture t = makeTexture(GL_R16, box.size, true, "the volume texture");
+        const std::vector<std::uint16_t> texels = texelsOf(*vol, box);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glTextureSubImage3D(t.id(), 0, 0, 0, 0, box.size.x, box.size.y, box.size.z, GL_RED, GL_UNSIGNED_SHORT, texels.data());
+        gl::checkError("uploading the volume");
+        values.push_back(std::move(t));
+        if (vol->hasColor()) {  // the volume's own colours, 8 bits a component as the files hold them
+            gl::Texture c = makeTexture(GL_RGB8, box.size, true, "the colour texture");
+            uploadBox(c, GL_RGB, GL_UNSIGNED_BYTE, vol->colors().data(), dm, box);
+            gl::checkError("uploading the volume's colours");
+            colors.push_back(std::move(c));
+        }
     }
-    values_ = std::move(t);
+    values_ = std::move(values);
     colors_ = std::move(colors);
-    gradients_.reset();
-    if (labels_ && labels_->dims != dm) {  // a new grid: the old labels no longer fit
+    gradients_.clear();
+    const bool sameGrid = volume_ && volume_->dims() == dm && partition_.start == part.start && partition_.axis == part.axis;
+    if (labels_ && !sameGrid) {  // a new grid: the old labels no longer fit
         labels_.reset();
-        labelTex_.reset();
-        solidTex_.reset();
+        labelTex_.clear();
+        solidTex_.clear();
         solidKey_.clear();
     }
-    texels_ = std::move(texels);
+    partition_ = std::move(part);
     volume_ = std::move(vol);
     buildBricks();
     autoGradientScale_ = halo::autoGradientScale(*volume_);
 }
 
+std::size_t VolumeTextures::textureBytes() const {
+    if (!volume_) return 0;
+    const glm::ivec3 d = volume_->dims();
+    std::size_t n = 0;
+    for (int b = 0; b < partition_.count; ++b) {
+        const std::size_t voxels = brickBox(partition_, d, b).count();
+        glm::ivec3 p = d + 2;
+        p[partition_.axis] = partition_.size[std::size_t(b)] + 2;
+        n += voxels * (2 + (colors_.empty() ? 0 : 3) + (labelTex_.empty() ? 0 : 2) + (solidTex_.empty() ? 0 : 4));
+        if (!gradients_.empty()) n += std::size_t(p.x) * p.y * p.z * 8;
+    }
+    return n;
+}
+
 void VolumeTextures::uploadLabels(std::shared_ptr<const LabelMap> labels) {
-    solidTex_.reset();
+    solidTex_.clear();
     solidKey_.clear();
     if (!labels) {
         labels_.reset();
-        labelTex_.reset();
+        labelTex_.clear();
         return;
     }
     if (!volume_ || labels->dims != volume_->dims())
         throw RenderError("the label map's grid does not match the volume's");
     const glm::ivec3 dm = labels->dims;
     while (glGetError() != GL_NO_ERROR) {}
-    gl::Texture t = gl::createTexture(GL_TEXTURE_3D);
-    glTextureStorage3D(t.id(), 1, GL_R16UI, dm.x, dm.y, dm.z);
-    if (glGetError() == GL_OUT_OF_MEMORY) throw RenderError("not enough GPU memory for the label map");
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTextureSubImage3D(t.id(), 0, 0, 0, 0, dm.x, dm.y, dm.z, GL_RED_INTEGER, GL_UNSIGNED_SHORT, labels->voxels.data());
-    glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    for (GLenum w : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) glTextureParameteri(t.id(), w, GL_CLAMP_TO_EDGE);
-    gl::checkError("uploading the label map");
-    labelTex_ = std::move(t);
+    std::vector<gl::Texture> tex;
+    for (int b = 0; b < partition_.count; ++b) {
+        const Box box = brickBox(partition_, dm, b);
+        gl::Texture t = makeTexture(GL_R16UI, box.size, false, "the label map");
+        uploadBox(t, GL_RED_INTEGER, GL_UNSIGNED_SHORT, labels->voxels.data(), dm, box);
+        gl::checkError("uploading the label map");
+        tex.push_back(std::move(t));
+    }
+    labelTex_ = std::move(tex);
     labels_ = std::move(labels);
 }
 
@@ -165,20 +279,23 @@ void VolumeTextures::bindSolidField(const FramePlan& plan) {
     std::vector<float> key(std::size_t(plan.labelCount));
     for (int i = 0; i < plan.labelCount; ++i)
         key[std::size_t(i)] = float(plan.labelTable[std::size_t(kLabelRowShow) * plan.labelCount + i].g);
-    if (!solidTex_ || key != solidKey_) {
+    if (solidTex_.empty() || key != solidKey_) {
         const std::vector<float> field = solidLabelField(*labels_, plan);
         const glm::ivec3 dm = labels_->dims;
-        gl::Texture t = gl::createTexture(GL_TEXTURE_3D);
-        glTextureStorage3D(t.id(), 1, GL_R32F, dm.x, dm.y, dm.z);
-        if (glGetError() == GL_OUT_OF_MEMORY) throw RenderError("not enough GPU memory for the solid labels' field");
-        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-        glTextureSubImage3D(t.id(), 0, 0, 0, 0, dm.x, dm.y, dm.z, GL_RED, GL_FLOAT, field.data());
-        gl::setLinearClamp3D(t);
-        gl::checkError("uploading the solid labels' field");
-        solidTex_ = std::move(t);
+        std::vector<gl::Texture> tex;
+        for (int b = 0; b < partition_.count; ++b) {
+            const Box box = brickBox(partition_, dm, b);
+            gl::Texture t = makeTexture(GL_R32F, box.size, true, "the solid labels' field");
+            uploadBox(t, GL_RED, GL_FLOAT, field.data(), dm, box);
+            gl::checkError("uploading the solid labels' field");
+            tex.push_back(std::move(t));
+        }
+        solidTex_ = std::move(tex);
         solidKey_ = std::move(key);
     }
-    glBindTextureUnit(kUnitSolidField, solidTex_.id());
+    glBindTextureUnit(kUnitSolidField, solidTex_[0].id());
+    const int unit = brickUnits(plan).solid;
+    for (int b = 1; b < partition_.count && unit >= 0; ++b) glBindTextureUnit(GLuint(unit + b - 1), solidTex_[std::size_t(b)].id());
 }
 
 void VolumeTextures::buildBricks() {
@@ -187,35 +304,88 @@ void VolumeTextures::buildBricks() {
     const std::size_t nb = std::size_t(bricks_.x) * bricks_.y * bricks_.z;
     brickMin_.assign(nb, 65535);
     brickMax_.assign(nb, 0);
-    for (int k = 0; k < dm.z; ++k)
-        for (int j = 0; j < dm.y; ++j)
-            for (int i = 0; i < dm.x; ++i) {
-                const std::uint16_t v = texels_[std::size_t(i) + std::size_t(dm.x) * (std::size_t(j) + std::size_t(dm.y) * k)];
-                // A voxel is read by samples in its own brick and, through the apron, by
-                // those of the neighbouring bricks it borders.
-                for (int bk = std::max(0, (k - 1) / kBrick); bk <= std::min(bricks_.z - 1, (k + 1) / kBrick); ++bk)
-                    for (int bj = std::max(0, (j - 1) / kBrick); bj <= std::min(bricks_.y - 1, (j + 1) / kBrick); ++bj)
-                        for (int bi = std::max(0, (i - 1) / kBrick); bi <= std::min(bricks_.x - 1, (i + 1) / kBrick); ++bi) {
-                            const std::size_t b = std::size_t(bi) + std::size_t(bricks_.x) * (std::size_t(bj) + std::size_t(bricks_.y) * bk);
-                            brickMin_[b] = std::min(brickMin_[b], v);
-                            brickMax_[b] = std::max(brickMax_[b], v);
-                        }
-            }
+    // The values slab by slab (converted as the texture holds them), not the whole volume twice.
+    const int slab = std::max(1, int((std::size_t(16) << 20) / (std::size_t(dm.x) * dm.y)));
+    for (int k0 = 0; k0 < dm.z; k0 += slab) {
+        const Box box{{0, 0, k0}, {dm.x, dm.y, std::min(slab, dm.z - k0)}};
+        const std::vector<std::uint16_t> texels = texelsOf(*volume_, box);
+        for (int k = k0; k < k0 + box.size.z; ++k)
+            for (int j = 0; j < dm.y; ++j)
+                for (int i = 0; i < dm.x; ++i) {
+                    const std::uint16_t v = texels[std::size_t(i) + std::size_t(dm.x) * (std::size_t(j) + std::size_t(dm.y) * (k - k0))];
+                    // A voxel is read by samples in its own brick and, through the apron, by
+                    // those of the neighbouring bricks it borders.
+                    for (int bk = std::max(0, (k - 1) / kBrick); bk <= std::min(bricks_.z - 1, (k + 1) / kBrick); ++bk)
+                        for (int bj = std::max(0, (j - 1) / kBrick); bj <= std::min(bricks_.y - 1, (j + 1) / kBrick); ++bj)
+                            for (int bi = std::max(0, (i - 1) / kBrick); bi <= std::min(bricks_.x - 1, (i + 1) / kBrick); ++bi) {
+                                const std::size_t b = std::size_t(bi) + std::size_t(bricks_.x) * (std::size_t(bj) + std::size_t(bricks_.y) * bk);
+                                brickMin_[b] = std::min(brickMin_[b], v);
+                                brickMax_[b] = std::max(brickMax_[b], v);
+                            }
+                }
+    }
 }
 
-void VolumeTextures::bind(bool gradients, glm::dvec3 sigma) {
-    if (gradients && (!gradients_ || sigma != gradientSigma_)) {
-        // The values as the shader reads them (16-bit, normalised), smoothed when asked.
-        std::vector<float> f(texels_.size());
-        for (std::size_t i = 0; i < f.size(); ++i) f[i] = float(texels_[i]) / 65535.0f;
-        gaussianSmooth(f, volume_->dims(), sigma);
-        gradients_ = makeGradientTexture(f, volume_->dims());
-        gradientSigma_ = sigma;
-    }
-    glBindTextureUnit(kUnitVolume, values_.id());
-    if (gradients_) glBindTextureUnit(kUnitGradient, gradients_.id());
-    if (labelTex_) glBindTextureUnit(kUnitLabels, labelTex_.id());
-    if (colors_) glBindTextureUnit(kUnitColorVolume, colors_.id());
+void VolumeTextures::makeGradients(glm::dvec3 sigma) {
+    gradients_.clear();  // the old bricks' memory first
+    std::vector<gl::Texture> tex;
+    for (int b = 0; b < partition_.count; ++b) tex.push_back(makeGradientBrick(*volume_, partition_, b, sigma));
+    gradients_ = std::move(tex);
+    gradientSigma_ = sigma;
+}
+
+BrickUnits VolumeTextures::brickUnits(const FramePlan& plan) const {
+    BrickUnits u;
+    u.end = kUnitFirstBrick;
+    if (partition_.count < 2) return u;
+    const int extra = partition_.count - 1;
+    auto take = [&](bool used, int& unit) {
+        if (!used) return;
+        unit = u.end;
+        u.end += extra;
+    };
+    take(true, u.values);
+    take(plan.gradientTexture, u.gradients);
+    take(plan.volumeColors && !colors_.empty(), u.colors);
+    take(plan.usesLabels() && !labelTex_.empty(), u.labels);
+    take(plan.usesLabels() && plan.labelSolid && labels_, u.solid);
+    return u;
+}
+
+std::vector<std::string> VolumeTextures::brickDefines(const FramePlan& plan) const {
+    if (partition_.count < 2) return {};
+    const BrickUnits u = brickUnits(plan);
+    GLint units = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
+    if (u.end > units)
+        throw RenderError("the volume in " + std::to_string(partition_.count) + " textures needs " + std::to_string(u.end) +
+                          " texture units for this frame; this GPU offers " + std::to_string(units) +
+                          ": load it downsampled");
+    auto unit = [](int v) { return std::to_string(std::max(v, 0)); };
+    return {"VOLUME_BRICKS " + std::to_string(partition_.count), "BRICK_AXIS " + std::to_string(partition_.axis),
+            "UNIT_VOLUME_BRICKS " + unit(u.values), "UNIT_GRADIENT_BRICKS " + unit(u.gradients),
+            "UNIT_COLOR_BRICKS " + unit(u.colors), "UNIT_LABEL_BRICKS " + unit(u.labels), "UNIT_SOLID_BRICKS " + unit(u.solid)};
+}
+
+void VolumeTextures::setBrickUniforms(unsigned program) const {
+    if (partition_.count < 2) return;
+    std::vector<float> start(partition_.start.begin(), partition_.start.end()), size(partition_.size.begin(), partition_.size.end());
+    glProgramUniform1fv(program, glGetUniformLocation(program, "uBrickStart"), partition_.count, start.data());
+    glProgramUniform1fv(program, glGetUniformLocation(program, "uBrickSize"), partition_.count, size.data());
+}
+
+void VolumeTextures::bind(const FramePlan& plan) {
+    if (plan.gradientTexture && (gradients_.empty() || plan.gradientSigma != gradientSigma_)) makeGradients(plan.gradientSigma);
+    const BrickUnits u = brickUnits(plan);
+    auto bindAll = [&](const std::vector<gl::Texture>& tex, int first, int rest) {
+        if (tex.empty()) return;
+        glBindTextureUnit(GLuint(first), tex[0].id());
+        for (std::size_t b = 1; b < tex.size() && rest >= 0; ++b) glBindTextureUnit(GLuint(rest) + GLuint(b) - 1, tex[b].id());
+    };
+    bindAll(values_, kUnitVolume, u.values);
+    if (plan.gradientTexture) bindAll(gradients_, kUnitGradient, u.gradients);
+    bindAll(labelTex_, kUnitLabels, u.labels);
+    bindAll(colors_, kUnitColorVolume, u.colors);
 }
 
 void VolumeTextures::cubicBrickRanges(std::vector<std::uint16_t>& lo, std::vector<std::uint16_t>& hi) const {

@@ -1,8 +1,13 @@
 #pragma once
 // The volume on the GPU: normalised 16-bit values, a colour volume's colours, the per-voxel
 // gradients (made on first use), and the value range of every 8^3 brick for empty-space skipping.
+// A volume past the GL's 3D texture size on an axis, or past the memory budget of one texture,
+// is held as several textures along one axis (VolumePartition; shaders/bricks.glsl reads
+// across them).
+#include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -29,11 +34,48 @@ struct BrickOccupancy {
     bool at(glm::ivec3 b) const { return used[std::size_t(b.x) + std::size_t(bricks.x) * (std::size_t(b.y) + std::size_t(bricks.y) * b.z)] != 0; }
 };
 
+/// How the volume's textures are split: `count` bricks along index axis `axis`; brick b holds
+/// the voxels start[b] .. start[b] + size[b] - 1 of that axis and shares its last one with brick
+/// b + 1, so a trilinear read between two voxels finds both in one brick (a gradient brick also
+/// holds one voxel beyond each end, its ghosts). One brick: the plain textures.
+struct VolumePartition {
+    int axis = 2;
+    int count = 1;
+    std::vector<int> start, size;
+};
+
+/// What one texture may be: at most `maxSize` texels per axis (the GL's GL_MAX_3D_TEXTURE_SIZE
+/// or less) and `budgetBytes` bytes (the largest, the gradients' RGBA16F, counts).
+struct TextureLimits {
+    int maxSize = 2048;
+    std::size_t budgetBytes = std::size_t(1) << 30;
+};
+
+/// The partition of a volume of `dims` under `limits`: one brick when every texture fits, else
+/// the fewest bricks along one axis (the one past the size limit, or the longest). Throws
+/// RenderError naming the dims and the limit when no split along one axis fits.
+VolumePartition partitionVolume(glm::ivec3 dims, const TextureLimits& limits);
+
+/// The first texture unit of the bricks 1 .. count - 1 of each kind a frame reads (bricks.glsl's
+/// UNIT_*_BRICKS), from kUnitFirstBrick on; -1 for a kind the frame does not read.
+struct BrickUnits {
+    int values = -1, gradients = -1, colors = -1, labels = -1, solid = -1;
+    int end = 0;  ///< one past the last unit used
+};
+
 class VolumeTextures {
 public:
-    /// Uploads `volume`. Throws RenderError when it exceeds `max3DTextureSize` on an axis or GPU
-    /// memory; the previous volume stays in place then.
-    void upload(std::shared_ptr<const Volume> volume, int max3DTextureSize);
+    /// Uploads `volume`, partitioned under `limits`. Throws RenderError when no partition fits
+    /// or GPU memory runs out; the previous volume stays in place then.
+    void upload(std::shared_ptr<const Volume> volume, const TextureLimits& limits);
+    const VolumePartition& partition() const { return partition_; }
+    /// Bytes of the textures held now (values, colours, gradients, labels, solid field).
+    std::size_t textureBytes() const;
+    /// The units a frame of `plan` reads its bricks from, and the defines and uniforms of
+    /// bricks.glsl for it (none for one brick).
+    BrickUnits brickUnits(const FramePlan& plan) const;
+    std::vector<std::string> brickDefines(const FramePlan& plan) const;
+    void setBrickUniforms(unsigned program) const;
     const Volume* volume() const { return volume_.get(); }
     /// The automatic gradient scale of the volume (Scene.h, autoGradientScale), computed once.
     double autoGradientScale() const { return autoGradientScale_; }
@@ -49,7 +91,7 @@ public:
 
     /// Binds the values (and, when `gradients` is set, the gradients of the values smoothed with
     /// `sigma` voxels per axis, made on first use and again when sigma changes).
-    void bind(bool gradients, glm::dvec3 sigma);
+    void bind(const FramePlan& plan);
 
     /// Empty-space skipping: the part of the box (texture coordinates) holding the bricks whose
     /// values can be visible (the transfer function's opacity) or seed an active halo. Rays
@@ -61,15 +103,17 @@ public:
 
 private:
     void buildBricks();
+    void makeGradients(glm::dvec3 sigma);
 
     static constexpr int kBrick = 8;
     std::shared_ptr<const Volume> volume_;
-    gl::Texture values_, gradients_, labelTex_;
-    gl::Texture colors_;  // a colour volume's colours (RGB8), else none
+    VolumePartition partition_;
+    // One texture a brick of each kind (empty: the kind is not held).
+    std::vector<gl::Texture> values_, gradients_, labelTex_;
+    std::vector<gl::Texture> colors_;  // a colour volume's colours (RGB8), else none
     std::shared_ptr<const LabelMap> labels_;
-    gl::Texture solidTex_;
+    std::vector<gl::Texture> solidTex_;
     std::vector<float> solidKey_;  // the per-label solid values solidTex_ was made of
-    std::vector<std::uint16_t> texels_;  // the uploaded values, kept to build the gradients
     double autoGradientScale_ = 1;
     glm::dvec3 gradientSigma_{0};  // the smoothing gradients_ was made with
     // Min and max uploaded value of each brick, over the brick and a one-voxel apron (what
