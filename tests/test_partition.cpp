@@ -66,6 +66,10 @@ void expectSame(const Result& res, const std::string& name, int bricks) {
     std::printf("[metric] partition_%s bricks=%d rmse=%.3g/255 max=%.3g/255\n", name.c_str(), res.bricks, d.rmse * 255,
                 d.maxAbs * 255);
     EXPECT_EQ(res.bricks, bricks) << name;
+    // Not an empty frame: the volume covers at least a tenth of it.
+    std::size_t covered = 0;
+    for (std::size_t i = 3; i < res.split.pixels.size(); i += 4) covered += res.split.pixels[i] > 0.1f ? 1 : 0;
+    EXPECT_GT(double(covered), 0.1 * res.split.width * res.split.height) << name << ": an empty frame";
     const auto& f = res.stats.features;
     EXPECT_NE(std::find(f.begin(), f.end(), "VOLUME_BRICKS " + std::to_string(bricks)), f.end())
         << name << ": the slab program does not read bricks";

@@ -232,7 +232,17 @@ int renderFigure(const Args& a, halo::Scene& scene, const std::shared_ptr<halo::
             auto ctx = halo::createHeadlessContext(a.context);
             log("context: " + ctx->description());
             halo::Renderer r(ctx->loader());
+            int lastUpload = -1;
+            if (!a.quiet)  // a large volume takes seconds to convert and upload, its gradients more
+                r.setUploadProgress([&](const char* what, double f) {
+                    const int tenth = int(f * 10) + (std::string(what) == "gradients" ? 100 : 0);
+                    if (tenth != lastUpload) std::cerr << "  " << what << " " << int(f * 100) << "%\r" << std::flush;
+                    lastUpload = tenth;
+                });
             r.setVolume(volume);
+            if (r.volumeBricks() > 1)
+                log("volume held as " + std::to_string(r.volumeBricks()) + " textures of each kind (GL limit " +
+                    std::to_string(r.max3DTextureSize()) + " per axis, HALO_TEXTURE_BUDGET_MB for the budget)");
             r.setLabels(labels);
             if (a.turntable) {
                 if (scene.annotations.any()) std::cerr << "halo-render: warning: animation frames carry no annotations (scale bar, letters, callouts)\n";

@@ -124,6 +124,10 @@ void Renderer::setTextureLimits(int maxSize, int budgetMiB) {
     d_->textureBudgetMiB = std::max(0, budgetMiB);
 }
 
+void Renderer::setUploadProgress(std::function<void(const char*, double)> progress) {
+    d_->volume.progress = std::move(progress);
+}
+
 int Renderer::volumeBricks() const { return d_->volume.volume() ? d_->volume.partition().count : 0; }
 
 std::size_t Renderer::textureBytes() const { return d_->volume.textureBytes(); }

@@ -109,6 +109,9 @@ public:
     /// environment's HALO_MAX_TEXTURE_SIZE and HALO_TEXTURE_BUDGET_MB set them when the renderer
     /// is made (a value that is not a positive whole number is refused, naming the variable).
     void setTextureLimits(int maxSize, int budgetMiB);
+    /// Called while the volume's textures are made (setVolume; the gradients on the first frame
+    /// that needs them) with what is made ("uploading", "gradients") and the fraction done.
+    void setUploadProgress(std::function<void(const char* what, double fraction)> progress);
     /// How many textures of each kind the volume is held in (1 when it fits one).
     int volumeBricks() const;
     /// Bytes of volume textures held now (values, gradients, colours, labels).

@@ -133,34 +133,45 @@ gl::Texture makeGradientBrick(const Volume& vol, const VolumePartition& part, in
     const glm::ivec3 d = vol.dims();
     const int a = part.axis;
     const Box src = brickBox(part, d, b, 2 + gaussianRadius(sigma[a]));
-    const std::vector<std::uint16_t> texels = texelsOf(vol, src);
-    std::vector<float> v(texels.size());
-    for (std::size_t i = 0; i < v.size(); ++i) v[i] = float(texels[i]) / 65535.0f;
-    gaussianSmooth(v, src.size, sigma);
+    std::vector<float> v;
+    {
+        const std::vector<std::uint16_t> texels = texelsOf(vol, src);
+        v.resize(texels.size());
+        for (std::size_t i = 0; i < v.size(); ++i) v[i] = float(texels[i]) / 65535.0f;
+    }
+    if (gaussianRadius(sigma.x) + gaussianRadius(sigma.y) + gaussianRadius(sigma.z) > 0) gaussianSmooth(v, src.size, sigma);
     glm::ivec3 p = d + 2, p0(0);  // the brick's padded box
     p[a] = part.size[std::size_t(b)] + 2;
     p0[a] = part.start[std::size_t(b)];
-    std::vector<std::uint16_t> half(std::size_t(p.x) * p.y * p.z * 4, 0);
+    gl::Texture t = makeTexture(GL_RGBA16F, p, true, "the gradient texture");
+    // Made and uploaded in slabs of about 16 MiB along z, not held whole.
+    const int slab = std::max(1, int((std::size_t(16) << 20) / (std::size_t(p.x) * p.y * 8)));
+    std::vector<std::uint16_t> half(std::size_t(p.x) * p.y * std::size_t(std::min(slab, p.z)) * 4, 0);
     auto idx = [&](int i, int j, int k) {
         const glm::ivec3 q = glm::ivec3(i, j, k) - src.lo;
         return std::size_t(q.x) + std::size_t(src.size.x) * (std::size_t(q.y) + std::size_t(src.size.y) * q.z);
     };
     const float s = 0.5f;
-    for (int bk = 0; bk < p.z; ++bk)
-        for (int bj = 0; bj < p.y; ++bj)
-            for (int bi = 0; bi < p.x; ++bi) {
-                const int pi = bi + p0.x, pj = bj + p0.y, pk = bk + p0.z;  // in the whole padded texture
-                const int i = std::clamp(pi - 1, 0, d.x - 1), j = std::clamp(pj - 1, 0, d.y - 1), k = std::clamp(pk - 1, 0, d.z - 1);
-                const bool outX = pi == 0 || pi == d.x + 1, outY = pj == 0 || pj == d.y + 1, outZ = pk == 0 || pk == d.z + 1;
-                const float gx = outX ? 0.0f : (v[idx(std::min(i + 1, d.x - 1), j, k)] - v[idx(std::max(i - 1, 0), j, k)]) * s;
-                const float gy = outY ? 0.0f : (v[idx(i, std::min(j + 1, d.y - 1), k)] - v[idx(i, std::max(j - 1, 0), k)]) * s;
-                const float gz = outZ ? 0.0f : (v[idx(i, j, std::min(k + 1, d.z - 1))] - v[idx(i, j, std::max(k - 1, 0))]) * s;
-                std::uint16_t* o = &half[(std::size_t(bi) + std::size_t(p.x) * (std::size_t(bj) + std::size_t(p.y) * bk)) * 4];
-                o[0] = toHalf(gx); o[1] = toHalf(gy); o[2] = toHalf(gz); o[3] = 0;
-            }
-    gl::Texture t = makeTexture(GL_RGBA16F, p, true, "the gradient texture");
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTextureSubImage3D(t.id(), 0, 0, 0, 0, p.x, p.y, p.z, GL_RGBA, GL_HALF_FLOAT, half.data());
+    auto fill = [&](int bk0, int bk1) {
+        for (int bk = bk0; bk < bk1; ++bk)
+            for (int bj = 0; bj < p.y; ++bj)
+                for (int bi = 0; bi < p.x; ++bi) {
+                    const int pi = bi + p0.x, pj = bj + p0.y, pk = bk + p0.z;  // in the whole padded texture
+                    const int i = std::clamp(pi - 1, 0, d.x - 1), j = std::clamp(pj - 1, 0, d.y - 1), k = std::clamp(pk - 1, 0, d.z - 1);
+                    const bool outX = pi == 0 || pi == d.x + 1, outY = pj == 0 || pj == d.y + 1, outZ = pk == 0 || pk == d.z + 1;
+                    const float gx = outX ? 0.0f : (v[idx(std::min(i + 1, d.x - 1), j, k)] - v[idx(std::max(i - 1, 0), j, k)]) * s;
+                    const float gy = outY ? 0.0f : (v[idx(i, std::min(j + 1, d.y - 1), k)] - v[idx(i, std::max(j - 1, 0), k)]) * s;
+                    const float gz = outZ ? 0.0f : (v[idx(i, j, std::min(k + 1, d.z - 1))] - v[idx(i, j, std::max(k - 1, 0))]) * s;
+                    std::uint16_t* o = &half[(std::size_t(bi) + std::size_t(p.x) * (std::size_t(bj) + std::size_t(p.y) * (bk - bk0))) * 4];
+                    o[0] = toHalf(gx); o[1] = toHalf(gy); o[2] = toHalf(gz); o[3] = 0;
+                }
+    };
+    for (int bk0 = 0; bk0 < p.z; bk0 += slab) {
+        const int bk1 = std::min(p.z, bk0 + slab);
+        fill(bk0, bk1);
+        glTextureSubImage3D(t.id(), 0, 0, 0, bk0, p.x, p.y, bk1 - bk0, GL_RGBA, GL_HALF_FLOAT, half.data());
+    }
     gl::checkError("uploading the gradient texture");
     return t;
 }
@@ -206,6 +217,7 @@ void VolumeTextures::upload(std::shared_ptr<const Volume> vol, const TextureLimi
     while (glGetError() != GL_NO_ERROR) {}
     std::vector<gl::Texture> values, colors;
     for (int b = 0; b < part.count; ++b) {
+        if (progress) progress("uploading", 0.5 * b / part.count);
         const Box box = brickBox(part, dm, b);
         gl::Texture t = makeTexture(GL_R16, box.size, true, "the volume texture");
         const std::vector<std::uint16_t> texels = texelsOf(*vol, box);
@@ -233,6 +245,7 @@ void VolumeTextures::upload(std::shared_ptr<const Volume> vol, const TextureLimi
     partition_ = std::move(part);
     volume_ = std::move(vol);
     buildBricks();
+    if (progress) progress("uploading", 1.0);
     autoGradientScale_ = halo::autoGradientScale(*volume_);
 }
 
@@ -307,6 +320,7 @@ void VolumeTextures::buildBricks() {
     // The values slab by slab (converted as the texture holds them), not the whole volume twice.
     const int slab = std::max(1, int((std::size_t(16) << 20) / (std::size_t(dm.x) * dm.y)));
     for (int k0 = 0; k0 < dm.z; k0 += slab) {
+        if (progress) progress("uploading", 0.5 + 0.5 * k0 / dm.z);
         const Box box{{0, 0, k0}, {dm.x, dm.y, std::min(slab, dm.z - k0)}};
         const std::vector<std::uint16_t> texels = texelsOf(*volume_, box);
         for (int k = k0; k < k0 + box.size.z; ++k)
@@ -329,7 +343,11 @@ void VolumeTextures::buildBricks() {
 void VolumeTextures::makeGradients(glm::dvec3 sigma) {
     gradients_.clear();  // the old bricks' memory first
     std::vector<gl::Texture> tex;
-    for (int b = 0; b < partition_.count; ++b) tex.push_back(makeGradientBrick(*volume_, partition_, b, sigma));
+    for (int b = 0; b < partition_.count; ++b) {
+        if (progress) progress("gradients", double(b) / partition_.count);
+        tex.push_back(makeGradientBrick(*volume_, partition_, b, sigma));
+    }
+    if (progress) progress("gradients", 1.0);
     gradients_ = std::move(tex);
     gradientSigma_ = sigma;
 }

@@ -6,6 +6,7 @@
 // across them).
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -68,6 +69,9 @@ public:
     /// Uploads `volume`, partitioned under `limits`. Throws RenderError when no partition fits
     /// or GPU memory runs out; the previous volume stays in place then.
     void upload(std::shared_ptr<const Volume> volume, const TextureLimits& limits);
+    /// Called with what is being made ("uploading", "gradients") and the fraction done, while
+    /// the volume's textures are converted and uploaded brick by brick.
+    std::function<void(const char*, double)> progress;
     const VolumePartition& partition() const { return partition_; }
     /// Bytes of the textures held now (values, colours, gradients, labels, solid field).
     std::size_t textureBytes() const;
