@@ -10,6 +10,8 @@
 #include "halo/Smoothing.h"
 #include "halo/Volume.h"
 
+#include "Parallel.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -153,9 +155,9 @@ gl::Texture makeGradientBrick(const Volume& vol, const VolumePartition& part, in
     };
     const float s = 0.5f;
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    auto fill = [&](int bk0, int bk1) {
+    auto fill = [&](int bk0, int bk1, int bj0, int bj1) {
         for (int bk = bk0; bk < bk1; ++bk)
-            for (int bj = 0; bj < p.y; ++bj)
+            for (int bj = bj0; bj < bj1; ++bj)
                 for (int bi = 0; bi < p.x; ++bi) {
                     const int pi = bi + p0.x, pj = bj + p0.y, pk = bk + p0.z;  // in the whole padded texture
                     const int i = std::clamp(pi - 1, 0, d.x - 1), j = std::clamp(pj - 1, 0, d.y - 1), k = std::clamp(pk - 1, 0, d.z - 1);
@@ -169,7 +171,7 @@ gl::Texture makeGradientBrick(const Volume& vol, const VolumePartition& part, in
     };
     for (int bk0 = 0; bk0 < p.z; bk0 += slab) {
         const int bk1 = std::min(p.z, bk0 + slab);
-        fill(bk0, bk1);
+        parallelRanges(std::size_t(p.y), workerCount(), [&](std::size_t j0, std::size_t j1) { fill(bk0, bk1, int(j0), int(j1)); });
         glTextureSubImage3D(t.id(), 0, 0, 0, bk0, p.x, p.y, bk1 - bk0, GL_RGBA, GL_HALF_FLOAT, half.data());
     }
     gl::checkError("uploading the gradient texture");
