@@ -216,4 +216,31 @@ TEST(Partition, CtHeadWithHalosEqualsOneTexture) {
     expectSame(renderBoth(v, nullptr, s, {0, 3}), "cthead", 3);
 }
 
+// What no split along one axis fits is refused, saying why, and the previous volume stays.
+TEST(Partition, WhatNoSplitFitsIsRefusedClearly) {
+    Renderer& r = test::renderer();
+    auto small = std::make_shared<Volume>(test::makeSpheres({8, 8, 8}));
+    r.setTextureLimits(0, 0);
+    r.setVolume(small);
+    auto refusal = [&](glm::ivec3 d, Limits l) {
+        auto v = std::make_shared<Volume>(test::makeSpheres(d));
+        r.setTextureLimits(l.maxSize, l.budgetMiB);
+        std::string msg;
+        try {
+            r.setVolume(v);
+        } catch (const RenderError& e) {
+            msg = e.what();
+        }
+        r.setTextureLimits(0, 0);
+        EXPECT_EQ(r.volume(), small.get()) << msg;
+        EXPECT_NE(msg.find("downsampled"), std::string::npos) << msg;
+        return msg;
+    };
+    EXPECT_NE(refusal({120, 120, 20}, {100, 0}).find("limit on two axes (100 texels per axis"), std::string::npos);
+    EXPECT_NE(refusal({20, 20, 2000}, {64, 0}).find("needs 33 textures"), std::string::npos);
+    const std::string budget = refusal({200, 200, 200}, {0, 1});
+    EXPECT_NE(budget.find("does not fit the textures ("), std::string::npos) << budget;
+    EXPECT_NE(budget.find("1 MiB per texture"), std::string::npos) << budget;
+}
+
 } // namespace

@@ -192,7 +192,7 @@ VolumePartition partitionVolume(glm::ivec3 d, const TextureLimits& lim) {
     const int n = d[axis];
     const std::string why = " (" + std::to_string(lim.maxSize) + " texels per axis, " +
                             std::to_string(lim.budgetBytes >> 20) + " MiB per texture)";
-    if (over > 1) throw RenderError("volume " + dimsText(d) + " exceeds this GPU's 3D texture limit on two axes" + why + "; load it downsampled");
+    if (over > 1) throw RenderError("volume " + dimsText(d) + " exceeds the 3D texture limit on two axes" + why + "; load it downsampled");
     for (int count = 1; count <= std::max(1, n - 1); ++count) {
         // Bricks of `slices` voxels, neighbours sharing one: count * (slices - 1) + 1 >= n.
         const int slices = count == 1 ? n : (n - 1 + count - 1) / count + 1;
@@ -209,7 +209,7 @@ VolumePartition partitionVolume(glm::ivec3 d, const TextureLimits& lim) {
         part.count = int(part.start.size());
         return part;
     }
-    throw RenderError("volume " + dimsText(d) + " does not fit this GPU's textures" + why + "; load it downsampled");
+    throw RenderError("volume " + dimsText(d) + " does not fit the textures" + why + " even split; load it downsampled");
 }
 
 void VolumeTextures::upload(std::shared_ptr<const Volume> vol, const TextureLimits& limits) {
