@@ -319,26 +319,36 @@ void VolumeTextures::buildBricks() {
     const std::size_t nb = std::size_t(bricks_.x) * bricks_.y * bricks_.z;
     brickMin_.assign(nb, 65535);
     brickMax_.assign(nb, 0);
-    // The values slab by slab (converted as the texture holds them), not the whole volume twice.
-    const int slab = std::max(1, int((std::size_t(16) << 20) / (std::size_t(dm.x) * dm.y)));
-    for (int k0 = 0; k0 < dm.z; k0 += slab) {
-        if (progress) progress("uploading", 0.5 + 0.5 * k0 / dm.z);
-        const Box box{{0, 0, k0}, {dm.x, dm.y, std::min(slab, dm.z - k0)}};
+    // Brick b spans voxels 8b .. 8b + 7 along each axis and, with the apron, 8b - 1 .. 8b + 8
+    // (what trilinear samples inside it can read). A layer of bricks at a time: its slices
+    // converted as the texture holds them (not the whole volume twice), its rows of bricks
+    // spread over the worker threads.
+    auto span = [&](int b, int n) { return glm::ivec2(std::max(0, b * kBrick - 1), std::min(n - 1, b * kBrick + kBrick)); };
+    for (int bk = 0; bk < bricks_.z; ++bk) {
+        if (progress && bk % 16 == 0) progress("uploading", 0.5 + 0.5 * bk / bricks_.z);
+        const glm::ivec2 z = span(bk, dm.z);
+        const Box box{{0, 0, z.x}, {dm.x, dm.y, z.y - z.x + 1}};
         const std::vector<std::uint16_t> texels = texelsOf(*volume_, box);
-        for (int k = k0; k < k0 + box.size.z; ++k)
-            for (int j = 0; j < dm.y; ++j)
-                for (int i = 0; i < dm.x; ++i) {
-                    const std::uint16_t v = texels[std::size_t(i) + std::size_t(dm.x) * (std::size_t(j) + std::size_t(dm.y) * (k - k0))];
-                    // A voxel is read by samples in its own brick and, through the apron, by
-                    // those of the neighbouring bricks it borders.
-                    for (int bk = std::max(0, (k - 1) / kBrick); bk <= std::min(bricks_.z - 1, (k + 1) / kBrick); ++bk)
-                        for (int bj = std::max(0, (j - 1) / kBrick); bj <= std::min(bricks_.y - 1, (j + 1) / kBrick); ++bj)
-                            for (int bi = std::max(0, (i - 1) / kBrick); bi <= std::min(bricks_.x - 1, (i + 1) / kBrick); ++bi) {
-                                const std::size_t b = std::size_t(bi) + std::size_t(bricks_.x) * (std::size_t(bj) + std::size_t(bricks_.y) * bk);
-                                brickMin_[b] = std::min(brickMin_[b], v);
-                                brickMax_[b] = std::max(brickMax_[b], v);
+        parallelRanges(std::size_t(bricks_.y), workerCount(), [&](std::size_t j0, std::size_t j1) {
+            for (int bj = int(j0); bj < int(j1); ++bj) {
+                const glm::ivec2 y = span(bj, dm.y);
+                for (int bi = 0; bi < bricks_.x; ++bi) {
+                    const glm::ivec2 x = span(bi, dm.x);
+                    std::uint16_t lo = 65535, hi = 0;
+                    for (int k = 0; k < box.size.z; ++k)
+                        for (int j = y.x; j <= y.y; ++j) {
+                            const std::uint16_t* row = &texels[std::size_t(dm.x) * (std::size_t(j) + std::size_t(dm.y) * k)];
+                            for (int i = x.x; i <= x.y; ++i) {
+                                lo = std::min(lo, row[i]);
+                                hi = std::max(hi, row[i]);
                             }
+                        }
+                    const std::size_t b = std::size_t(bi) + std::size_t(bricks_.x) * (std::size_t(bj) + std::size_t(bricks_.y) * bk);
+                    brickMin_[b] = lo;
+                    brickMax_[b] = hi;
                 }
+            }
+        });
     }
 }
 
