@@ -98,6 +98,9 @@ TEST(Partition, DemoWithoutHalosEqualsOneTexture) {
     s.camera.orbit(35, 25);
     s.camera.fitTight(v->extent(), 160.0 / 144.0);
     expectSame(renderBoth(v, nullptr, s, {0, 3}), "demo_no_halos", 3);
+    // Bricks of 33, 33 and 32 slices along z (two shared): values 96 x 96 x 98 x 2 bytes,
+    // gradients 98 x 98 x (35 + 35 + 34) x 8 (their ghosts), against 96^3 x 2 + 98^3 x 8 whole.
+    EXPECT_EQ(test::renderer().textureBytes(), std::size_t(96 * 96 * 98 * 2 + 98 * 98 * 104 * 8));
 }
 
 TEST(Partition, DemoWithItsHalosEqualsOneTextureAndTheCpuReference) {
