@@ -3,7 +3,20 @@
 // transfer function's.
 #ifdef VOLUME_COLORS
 layout(binding = UNIT_COLOR_VOLUME) uniform sampler3D uColorVolume;  // the volume's own colours, RGB8
-void volumeColor(vec3 p, inout vec4 tf) { tf.rgb = texture(uColorVolume, p).rgb; }
+#ifdef VOLUME_BRICKS
+layout(binding = UNIT_COLOR_BRICKS) uniform sampler3D uColorBricks[VOLUME_BRICKS - 1];  // bricks.glsl
+vec3 colorRead(vec3 p) {
+    int b;
+    vec3 q = inBrick(p, uVolumeDims[BRICK_AXIS], 0.0, b);
+    vec3 r = texture(uColorVolume, q).rgb;
+    for (int c = 1; c < VOLUME_BRICKS; ++c)
+        if (c == b) r = texture(uColorBricks[c - 1], q).rgb;
+    return r;
+}
+#else
+vec3 colorRead(vec3 p) { return texture(uColorVolume, p).rgb; }
+#endif
+void volumeColor(vec3 p, inout vec4 tf) { tf.rgb = colorRead(p); }
 #else
 void volumeColor(vec3 p, inout vec4 tf) {}
 #endif

@@ -29,6 +29,7 @@ uniform vec3 uVolumeDims;
 uniform vec3 uGradAxis;    // unit / (2 * spacing): central differences per voxel unit
 uniform float uTermination;
 uniform int uTilesX;  // tiles of GENERATION_TILE pixels in a row
+#include "bricks.glsl"          // VOLUME_BRICKS: a volume held as several textures
 #include "reconstruction.glsl"
 
 // The pixel's ray: origin o and direction d in eye space, the same in texture coordinates (ot,

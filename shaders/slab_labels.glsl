@@ -6,6 +6,20 @@
 #define LABELS
 layout(binding = UNIT_LABELS) uniform usampler3D uLabels;       // dense label index per voxel
 layout(binding = UNIT_LABEL_TABLE) uniform sampler2D uLabelTable; // FramePlan::labelTable, one row each
+// The label index of voxel i (inside the volume), from the brick that holds it (bricks.glsl).
+#ifdef VOLUME_BRICKS
+layout(binding = UNIT_LABEL_BRICKS) uniform usampler3D uLabelBricks[VOLUME_BRICKS - 1];
+uint labelFetch(ivec3 i) {
+    int b = brickAt(float(i[BRICK_AXIS]));
+    i[BRICK_AXIS] -= int(uBrickStart[b]);
+    uint r = texelFetch(uLabels, i, 0).r;
+    for (int c = 1; c < VOLUME_BRICKS; ++c)
+        if (c == b) r = texelFetch(uLabelBricks[c - 1], i, 0).r;
+    return r;
+}
+#else
+uint labelFetch(ivec3 i) { return texelFetch(uLabels, i, 0).r; }
+#endif
 // The label tables at p: the entries of the labels of the 8 voxels around it (nearest lookups,
 // clamped at the edges) blended with the trilinear weights, so a label's boundary is a smooth
 // ramp (CpuReference.cpp, LabelSampler). Inside a label one lookup does. hGrad[g] receives the
@@ -18,7 +32,7 @@ void labelsAt(vec3 p, out vec4 halo[HALO_GROUPS], out vec4 color, out vec2 show,
     int l[8];
     bool same = true;
     for (int c = 0; c < 8; ++c) {
-        l[c] = int(texelFetch(uLabels, clamp(i0 + ivec3(c & 1, (c >> 1) & 1, (c >> 2) & 1), ivec3(0), hi), 0).r);
+        l[c] = int(labelFetch(clamp(i0 + ivec3(c & 1, (c >> 1) & 1, (c >> 2) & 1), ivec3(0), hi)));
         same = same && l[c] == l[0];
     }
     for (int g = 0; g < HALO_GROUPS; ++g) hGrad[g] = mat3x4(0.0);
@@ -73,11 +87,24 @@ vec4 withLabels(vec3 p, vec4 tf, out float solidShow, out mat3x4 lGrad[HALO_GROU
 
 #ifdef LABEL_SOLID
 layout(binding = UNIT_SOLID_FIELD) uniform sampler3D uSolidField;  // solidLabelField, trilinear
+#ifdef VOLUME_BRICKS
+layout(binding = UNIT_SOLID_BRICKS) uniform sampler3D uSolidBricks[VOLUME_BRICKS - 1];  // bricks.glsl
+float solidRead(vec3 p) {
+    int b;
+    vec3 q = inBrick(p, uVolumeDims[BRICK_AXIS], 0.0, b);
+    float r = texture(uSolidField, q).r;
+    for (int c = 1; c < VOLUME_BRICKS; ++c)
+        if (c == b) r = texture(uSolidBricks[c - 1], q).r;
+    return r;
+}
+#else
+float solidRead(vec3 p) { return texture(uSolidField, p).r; }
+#endif
 // Central differences of the solid labels' blurred field, index-axis units (as gradientAt).
 vec3 solidGradientAt(vec3 p) {
-    return vec3(texture(uSolidField, p + vec3(uTexStep.x, 0.0, 0.0)).r - texture(uSolidField, p - vec3(uTexStep.x, 0.0, 0.0)).r,
-                texture(uSolidField, p + vec3(0.0, uTexStep.y, 0.0)).r - texture(uSolidField, p - vec3(0.0, uTexStep.y, 0.0)).r,
-                texture(uSolidField, p + vec3(0.0, 0.0, uTexStep.z)).r - texture(uSolidField, p - vec3(0.0, 0.0, uTexStep.z)).r) * uGradAxis;
+    return vec3(solidRead(p + vec3(uTexStep.x, 0.0, 0.0)) - solidRead(p - vec3(uTexStep.x, 0.0, 0.0)),
+                solidRead(p + vec3(0.0, uTexStep.y, 0.0)) - solidRead(p - vec3(0.0, uTexStep.y, 0.0)),
+                solidRead(p + vec3(0.0, 0.0, uTexStep.z)) - solidRead(p - vec3(0.0, 0.0, uTexStep.z))) * uGradAxis;
 }
 // Within a solid label (solidShow > 0) its blurred field's normal shades it (the tissue inside is
 // noise, the label map a staircase).

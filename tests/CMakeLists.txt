@@ -35,6 +35,7 @@ halo_gl_test(test_reconstruction test_reconstruction.cpp)
 halo_gl_test(test_shaders test_shaders.cpp)
 target_include_directories(test_shaders PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
 target_link_libraries(test_shaders PRIVATE halo_glad)
+halo_gl_test(test_partition test_partition.cpp)
 
 # Tests of the Qt application live in tests/studio.
 if(HALO_BUILD_APP AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studio/CMakeLists.txt)

@@ -4,14 +4,18 @@
 #include "halo/Scene.h"
 #include "pipeline/SlabVariant.h"
 #include "pipeline/Uniforms.h"
+#include "pipeline/VolumeTextures.h"
+
+#include "halo/Volume.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace halo::pipeline {
 
-void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan, const glm::dvec3& spacing,
+void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan, const VolumeTextures& volume,
                      bool mergeSeeds, bool tileTermination) {
+    const glm::dvec3 spacing = volume.volume()->spacing();
     ctx_ = &ctx;
     plan_ = &plan;
     mergeSeeds_ = plan.anyHalo() && mergeSeeds;
@@ -33,7 +37,8 @@ void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan
     // of sampled again (where the GL offers the unit).
     GLint units = 0;
     glGetIntegerv(GL_MAX_TEXTURE_IMAGE_UNITS, &units);
-    const SlabVariant v = slabVariant(scene, plan, mergeSeeds_, termination_, units > kUnitPrevPoint);
+    SlabVariant v = slabVariant(scene, plan, mergeSeeds_, termination_, units > kUnitPrevPoint);
+    v.bricks = volume.brickDefines(plan);
     prevPoint_ = v.halos && v.seedCrossings && v.prevPoint;
     features_ = v.defines();
     program_ = ctx.shaders.program(v.vertexShader(), "slab.frag", features_);
@@ -42,6 +47,7 @@ void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan
     const GLuint prog = program_;
     const FrameSetup& fs = plan.setup;
     const Uniforms u{prog};
+    volume.setBrickUniforms(prog);
     u.m4("uEyeToTex", fs.eyeToTex);
     u.m4("uEyeToWorld", glm::inverse(fs.view));
     u.m3("uWorldToEye", glm::dmat3(fs.view));

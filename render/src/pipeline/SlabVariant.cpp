@@ -50,6 +50,7 @@ std::vector<std::string> SlabVariant::defines() const {
     defs.push_back(num("FOCUS_MASK", mask(focusMask)));
     defs.push_back(num("WHOLE_BETA_MASK", mask(wholeBetaMask)));
     if (halos && tileTermination) defs.push_back("TILE_TERMINATION");
+    defs.insert(defs.end(), bricks.begin(), bricks.end());
     return defs;
 }
 
@@ -116,6 +117,13 @@ std::vector<SlabFeatureSwitch> slabFeatureSwitches(int groups) {
         {"previous point", [](SlabVariant& v) { v.seedCrossings = v.prevPoint = true; }},
         {"surface subsamples", [](SlabVariant& v) { v.surfaceSubsamples = kMaxSurfaceSubsamples; }},
         {"whole beta", [=](SlabVariant& v) { v.wholeBetaMask = all; }},
+        // Three bricks along z, every brick texture kind on the units VolumeTextures::brickUnits
+        // would give them with gradients, colours, labels and solid labels all on.
+        {"volume bricks", [](SlabVariant& v) {
+             auto unit = [](int i) { return std::to_string(kUnitFirstBrick + 2 * i); };
+             v.bricks = {"VOLUME_BRICKS 3", "BRICK_AXIS 2", "UNIT_VOLUME_BRICKS " + unit(0), "UNIT_GRADIENT_BRICKS " + unit(1),
+                         "UNIT_COLOR_BRICKS " + unit(2), "UNIT_LABEL_BRICKS " + unit(3), "UNIT_SOLID_BRICKS " + unit(4)};
+         }},
     };
 }
 

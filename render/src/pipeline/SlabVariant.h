@@ -39,6 +39,9 @@ struct SlabVariant {
     /// Bit j: channel j's edge term takes beta's power by squaring (wholeBeta > 0); the power
     /// itself is a uniform, so a drag of beta through whole numbers compiles nothing.
     int wholeBetaMask = 0;
+    /// A volume held as several textures (VolumeTextures::brickDefines: VOLUME_BRICKS, BRICK_AXIS
+    /// and the bricks' texture units; bricks.glsl); empty for one texture.
+    std::vector<std::string> bricks;
 
     /// The vertex shader: the tile runs with halos, one full-screen triangle without.
     const char* vertexShader() const { return halos ? "tiles.vert" : "fullscreen.vert"; }
