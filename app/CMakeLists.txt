@@ -2,7 +2,7 @@ add_executable(halo-render cli/halo_render.cpp cli/CliOptions.cpp cli/CliAnimati
 target_link_libraries(halo-render PRIVATE halo_render)
 target_include_directories(halo-render PRIVATE cli)
 add_executable(halo-compare cli/halo_compare.cpp)
-target_link_libraries(halo-compare PRIVATE halo_core)
+target_link_libraries(halo-compare PRIVATE halo_io)
 install(TARGETS halo-render halo-compare RUNTIME DESTINATION bin)
 
 if(HALO_BUILD_APP AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studio/CMakeLists.txt)

@@ -35,11 +35,12 @@ endforeach()
 set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_halo_oiio_ok}")
 
 set(HALO_IO_SOURCES_ONLY ON)
-include(${HALO_ROOT}/render/src/io/sources.cmake)
+include(${HALO_ROOT}/render/io/src/io/sources.cmake)
 
 set(HALO_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g -O1)
-add_library(halo_fuzz_core STATIC ${HALO_ROOT}/render/src/Volume.cpp ${HALO_IO_SOURCES})
-target_include_directories(halo_fuzz_core PUBLIC ${HALO_ROOT}/render/include PRIVATE ${HALO_ROOT}/render/src)
+add_library(halo_fuzz_core STATIC ${HALO_ROOT}/render/core/src/Volume.cpp ${HALO_IO_SOURCES})
+target_include_directories(halo_fuzz_core PUBLIC ${HALO_ROOT}/render/core/include ${HALO_ROOT}/render/io/include
+                           PRIVATE ${HALO_ROOT}/render/io/src)
 target_include_directories(halo_fuzz_core SYSTEM PRIVATE ${HALO_IO_INCLUDES})
 target_link_libraries(halo_fuzz_core PUBLIC glm::glm OpenImageIO::OpenImageIO Threads::Threads ${HALO_IO_LIBRARIES})
 target_compile_options(halo_fuzz_core PRIVATE ${HALO_FUZZ_FLAGS} -fsanitize=fuzzer-no-link)
@@ -51,16 +52,16 @@ foreach(_f nrrd nifti metaimage voreen raw dicom)
   target_compile_options(fuzz_${_f} PRIVATE ${HALO_FUZZ_FLAGS} -fsanitize=fuzzer)
   target_link_options(fuzz_${_f} PRIVATE -fsanitize=fuzzer)
 endforeach()
-# The transfer function readers (render/src/TransferFunctionRead.cpp), on nlohmann/json and tinyxml2.
+# The transfer function readers (render/io/src/TransferFunctionRead.cpp), on nlohmann/json and tinyxml2.
 find_package(nlohmann_json REQUIRED)
-add_executable(fuzz_transfer_function fuzz_transfer_function.cpp ${HALO_ROOT}/render/src/TransferFunctionRead.cpp
-               ${HALO_ROOT}/render/src/TextFile.cpp)
-target_include_directories(fuzz_transfer_function PRIVATE ${HALO_ROOT}/render/include)
+add_executable(fuzz_transfer_function fuzz_transfer_function.cpp ${HALO_ROOT}/render/io/src/TransferFunctionRead.cpp
+               ${HALO_ROOT}/render/io/src/TextFile.cpp)
+target_include_directories(fuzz_transfer_function PRIVATE ${HALO_ROOT}/render/core/include ${HALO_ROOT}/render/io/include)
 target_link_libraries(fuzz_transfer_function PRIVATE glm::glm nlohmann_json::nlohmann_json tinyxml2::tinyxml2)
 target_compile_options(fuzz_transfer_function PRIVATE ${HALO_FUZZ_FLAGS} -fsanitize=fuzzer)
 target_link_options(fuzz_transfer_function PRIVATE -fsanitize=fuzzer,address,undefined)
 # fuzz_dicom also loads a DICOM SEG as a label map (the internal io/DicomSegReader.h).
-target_include_directories(fuzz_dicom PRIVATE ${HALO_ROOT}/render/src)
+target_include_directories(fuzz_dicom PRIVATE ${HALO_ROOT}/render/io/src)
 
 # Writes small valid files of each format as seed corpora (a DICOM SEG through dcmseg).
 add_executable(halo_fuzz_seeds make_seeds.cpp ${HALO_ROOT}/tests/io/TestFiles.cpp ${HALO_ROOT}/tests/io/SegFiles.cpp)

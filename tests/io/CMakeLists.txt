@@ -1,4 +1,4 @@
-# Tests of the volume readers. Linked to halo_core only (which brings OpenImageIO), so
+# Tests of the volume readers. Linked to halo_io only (with halo_core, which brings OpenImageIO), so
 # they build while the GL renderer (halo_render) is in flux.
 find_package(GTest REQUIRED)
 include(GoogleTest)
@@ -21,7 +21,7 @@ add_executable(halo_io_tests
   test_dicomdir.cpp
 )
 # dcmseg (with dcmfg, dcmiod) writes the DICOM SEG files of test_dicom_seg.cpp.
-target_link_libraries(halo_io_tests PRIVATE halo_core GTest::gtest GTest::gtest_main
+target_link_libraries(halo_io_tests PRIVATE halo_io GTest::gtest GTest::gtest_main
                       DCMTK::dcmseg DCMTK::dcmfg DCMTK::dcmiod DCMTK::dcmdata ZLIB::ZLIB PkgConfig::OIIO)
 target_compile_definitions(halo_io_tests PRIVATE HALO_SHARED_DATA="${HALO_SHARED_DATA}")
 # DCMTK's dcmmkdir (Debian package dcmtk, in .ci/packages-io.txt) writes the patient CD's
@@ -45,7 +45,7 @@ gtest_discover_tests(halo_io_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 # `halo-volume-info FILE [--mem] [--downsample N]`: prints what `halo-render --info` prints and,
 # with --mem, the peak memory of the load relative to the voxel bytes.
 add_executable(halo-volume-info volume_info_main.cpp)
-target_link_libraries(halo-volume-info PRIVATE halo_core)
+target_link_libraries(halo-volume-info PRIVATE halo_io)
 if(EXISTS "${HALO_SHARED_DATA}/cthead_unc/CThead.nhdr")
   add_test(NAME halo_io_peak_memory_cthead
            COMMAND halo-volume-info "${HALO_SHARED_DATA}/cthead_unc/CThead.nhdr" --mem --max-ratio 1.5)

@@ -3,7 +3,8 @@
 find_package(Qt6 REQUIRED COMPONENTS Test Widgets)
 
 add_executable(test_studio_widgets test_widgets.cpp)
-target_link_libraries(test_studio_widgets PRIVATE halo_widgets Qt6::Test)
+# halo_io: the test reads scene files; the widgets themselves link the core only.
+target_link_libraries(test_studio_widgets PRIVATE halo_widgets halo_io Qt6::Test)
 set_target_properties(test_studio_widgets PROPERTIES AUTOMOC ON)
 add_test(NAME studio_widgets COMMAND test_studio_widgets)
 set_tests_properties(studio_widgets PROPERTIES TIMEOUT 120

@@ -1,4 +1,4 @@
-# Volume readers. Included from render/CMakeLists.txt after halo_core is defined.
+# Volume readers. Included from render/io/CMakeLists.txt after halo_io is defined.
 # Uses CMAKE_CURRENT_LIST_DIR so it also works when included from fuzz/CMakeLists.txt.
 find_package(ZLIB REQUIRED)
 find_package(DCMTK CONFIG REQUIRED)
@@ -33,9 +33,9 @@ set(HALO_IO_LIBRARIES ZLIB::ZLIB DCMTK::dcmseg DCMTK::dcmfg DCMTK::dcmiod DCMTK:
     tinyxml2::tinyxml2 gdcmMSFF)
 set(HALO_IO_INCLUDES ${GDCM_INCLUDE_DIRS})
 
-if(TARGET halo_core AND NOT HALO_IO_SOURCES_ONLY)
-  target_sources(halo_core PRIVATE ${HALO_IO_SOURCES})
-  target_include_directories(halo_core PRIVATE ${CMAKE_CURRENT_LIST_DIR}/..)
-  target_include_directories(halo_core SYSTEM PRIVATE ${HALO_IO_INCLUDES})
-  target_link_libraries(halo_core PRIVATE ${HALO_IO_LIBRARIES})
+if(TARGET halo_io AND NOT HALO_IO_SOURCES_ONLY)
+  target_sources(halo_io PRIVATE ${HALO_IO_SOURCES})
+  target_include_directories(halo_io PRIVATE ${CMAKE_CURRENT_LIST_DIR}/..)
+  target_include_directories(halo_io SYSTEM PRIVATE ${HALO_IO_INCLUDES})
+  target_link_libraries(halo_io PRIVATE ${HALO_IO_LIBRARIES})
 endif()
