@@ -38,7 +38,8 @@ set(HALO_IO_SOURCES_ONLY ON)
 include(${HALO_ROOT}/render/io/src/io/sources.cmake)
 
 set(HALO_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g -O1)
-add_library(halo_fuzz_core STATIC ${HALO_ROOT}/render/core/src/Volume.cpp ${HALO_IO_SOURCES})
+add_library(halo_fuzz_core STATIC ${HALO_ROOT}/render/core/src/Volume.cpp ${HALO_ROOT}/render/core/src/Strings.cpp
+            ${HALO_IO_SOURCES})
 target_include_directories(halo_fuzz_core PUBLIC ${HALO_ROOT}/render/core/include ${HALO_ROOT}/render/io/include
                            PRIVATE ${HALO_ROOT}/render/io/src)
 target_include_directories(halo_fuzz_core SYSTEM PRIVATE ${HALO_IO_INCLUDES})

@@ -1,6 +1,7 @@
 #include "halo_images.glsl"
-// Shared helpers; the constants in capitals come from render/include/halo/PipelineConstants.h.
-// The CPU reference (render/src/CpuReference.cpp) computes the same in double precision.
+// Shared helpers; the constants in capitals come from render/core/include/halo/PipelineConstants.h
+// and render/gl/include/halo/GlBindings.h. The CPU reference (render/core/src/CpuReference.cpp)
+// computes the same in double precision.
 
 // x^e for x >= 0 without pow(0, 0) (undefined in GLSL) or overflow: 0^0 = 1, 0^e = 0.
 float guardedPow(float x, float e) {

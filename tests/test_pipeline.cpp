@@ -4,7 +4,7 @@
 #include "TestUtil.h"
 
 #include "halo/FramePlan.h"
-#include "halo/PipelineConstants.h"
+#include "halo/GlBindings.h"
 
 #include <cstdlib>
 #include <map>

@@ -17,11 +17,8 @@ add_library(halo_core STATIC
   src/CalloutAnchors.cpp
   src/CalloutLayout.cpp
   src/Smoothing.cpp
+  src/Strings.cpp
 )
 target_include_directories(halo_core PUBLIC include PRIVATE src)
 # OpenImageIO sets the annotations' text (Annotations.cpp).
-target_link_libraries(halo_core PUBLIC glm::glm nlohmann_json::nlohmann_json PkgConfig::OIIO Threads::Threads)
-# Until the string helpers move (Scene.cpp, LabelMap.cpp include io/IoCommon.h): the io folder
-# and library. A cycle of static libraries, which CMake repeats on the link line.
-target_include_directories(halo_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../io/src)
-target_link_libraries(halo_core PRIVATE halo_io)
+target_link_libraries(halo_core PUBLIC glm::glm PkgConfig::OIIO Threads::Threads)

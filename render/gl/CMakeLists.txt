@@ -1,7 +1,7 @@
 # halo_gl: the GL renderer and the renders made with it (render/CMakeLists.txt).
 add_library(halo_gl STATIC
   src/Renderer.cpp
-  src/PipelineConstants.cpp
+  src/GlBindings.cpp
   src/TiledRender.cpp
   src/TurntableRender.cpp
   src/Layers.cpp
@@ -25,6 +25,6 @@ if(HALO_WITH_EGL)
 endif()
 halo_embed_shaders(halo_gl)
 target_include_directories(halo_gl PUBLIC include PRIVATE src)
-target_link_libraries(halo_gl PUBLIC halo_io halo_core PRIVATE halo_glad PkgConfig::OSMESA PkgConfig::TIFF ${CMAKE_DL_LIBS})
-# Until Layers.cpp's files move to io and Parallel.h is shared: their private folders.
-target_include_directories(halo_gl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../io/src ${CMAKE_CURRENT_SOURCE_DIR}/../core/src)
+target_link_libraries(halo_gl PUBLIC halo_io halo_core PRIVATE halo_glad PkgConfig::OSMESA ${CMAKE_DL_LIBS})
+# Parallel.h, the core's thread helper, is private to the core; the frame targets use it too.
+target_include_directories(halo_gl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core/src)

@@ -1,5 +1,5 @@
 // CPU reference renderer in double precision: the stages of the GL renderer
-// (render/src/pipeline/, docs/halo-pipeline.md) by the same names, computed independently. It
+// (render/gl/src/pipeline/, docs/halo-pipeline.md) by the same names, computed independently. It
 // shares with the GL path only the definition of where samples lie (FrameSetup), the frame's
 // plan (FramePlan: which channels are active, M, the depth window) and the constants
 // (PipelineConstants.h). Every decision we made where the paper is silent is written, with the

@@ -3,7 +3,7 @@
 #include "halo/LabelMap.h"
 
 #include "halo/Scene.h"
-#include "io/IoCommon.h"
+#include "halo/Strings.h"
 
 #include <algorithm>
 #include <cmath>
@@ -36,9 +36,9 @@ int LabelMap::indexOfValue(int value) const {
 int LabelMap::indexOfName(const std::string& name) const {
     for (std::size_t i = 0; i < entries.size(); ++i)
         if (entries[i].name == name) return int(i);
-    const std::string l = io::lower(name);
+    const std::string l = text::lower(name);
     for (std::size_t i = 0; i < entries.size(); ++i)
-        if (io::lower(entries[i].name) == l) return int(i);
+        if (text::lower(entries[i].name) == l) return int(i);
     return -1;
 }
 

@@ -1,8 +1,8 @@
 #include "halo/Scene.h"
 
 #include "halo/Smoothing.h"
+#include "halo/Strings.h"
 #include "halo/Volume.h"
-#include "io/IoCommon.h"
 
 #include <algorithm>
 #include <cmath>
@@ -93,13 +93,13 @@ ColorRamp hounsfieldTransferFunction(const Volume& v) {
 } // namespace
 
 bool looksLikeMr(const Volume& v) {
-    const std::string m = io::lower(v.modality);
+    const std::string m = text::lower(v.modality);
     if (m == "mr") return true;
     if (!m.empty() || v.minValue() < 0) return false;
     // No modality: NIfTI, Analyze and MetaImage files are neuroimaging's (MR in the main; a CT in
     // them holds Hounsfield units, below 0).
     for (const char* e : {".nii", ".nii.gz", ".hdr", ".hdr.gz", ".mha", ".mhd"})
-        if (io::endsWith(v.source, e)) return true;
+        if (text::endsWith(v.source, e)) return true;
     return false;
 }
 

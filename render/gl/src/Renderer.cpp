@@ -1,5 +1,5 @@
 // The GL renderer: the frame loop of Section 4 of the paper over the stages in
-// render/src/pipeline/ (docs/halo-pipeline.md draws them and says what each reads and writes):
+// render/gl/src/pipeline/ (docs/halo-pipeline.md draws them and says what each reads and writes):
 //   plan -> lookup tables -> empty-space box and screen rectangle -> targets ->
 //   for each chunk of M slices: [generation -> update] -> slab pass -> merge
 //   -> last generation (emissive) -> final pass over the background.
@@ -9,7 +9,7 @@
 
 #include "halo/Error.h"
 #include "halo/FramePlan.h"
-#include "halo/PipelineConstants.h"
+#include "halo/GlBindings.h"
 #include "halo/Scene.h"
 #include "halo/Volume.h"
 

@@ -1,6 +1,7 @@
 #pragma once
-// What the image writers share (Image.cpp, Layers.cpp): the extension that picks the format, and
-// writing through a temporary file beside the target that only a finished write moves into place.
+// What the image writers share (Image.cpp, LayeredImage.cpp): the extension that picks the
+// format, and writing through a temporary file beside the target that only a finished write
+// moves into place.
 #include <filesystem>
 #include <string>
 

@@ -4,8 +4,8 @@
 // reports the keys nobody read, and fails with the value's JSON path.
 #include "halo/Error.h"
 #include "halo/Halo.h"
+#include "halo/ReadReport.h"
 #include "halo/Scene.h"
-#include "halo/SceneIO.h"
 
 #include <cmath>
 #include <filesystem>

@@ -3,7 +3,7 @@
 // same points: view-aligned planes at eye depths d_k = dmin + (k + 0.5) * step, k = 0..K-1,
 // covering the volume box's depth range, and one ray per pixel centre.
 //
-// Conventions (both implementations follow them; see also render/src/CpuReference.cpp):
+// Conventions (both implementations follow them; see also render/core/src/CpuReference.cpp):
 // - World units are mm (patient LPS axes); the volume box is centred at the origin and turned by
 //   the volume's display axes; voxel i's centre at texture coordinate (i + 0.5) / dim
 //   (GL_CLAMP_TO_EDGE, GL_LINEAR). Gradients are taken along the index axes and turned into world

@@ -1,15 +1,8 @@
 #pragma once
-// Layered figures for finishing in a paint program (GIMP, Krita, Photoshop, Affinity): the
-// background, the volume without halos, and one layer per halo, bottom to top. Every layer is
-// premultiplied RGBA composited with "normal" (over); composited in order they give back the
-// flat figure. A halo's layer is what that halo changes: the figure with halos 1..k against
-// the figure with halos 1..k-1, as the least opaque layer that turns one into the other (a
-// dark depth halo becomes black at the opacity it darkens by, a glow its colour where it
-// glows), so a layer's opacity slider scales its halo. Exact over the exported background.
-#include <string>
+// Rendering a figure's layers (LayeredImage.h says what the layers are and writes them).
 #include <vector>
 
-#include "halo/Image.h"
+#include "halo/LayeredImage.h"
 #include "halo/TiledRender.h"
 
 namespace halo {
@@ -17,35 +10,9 @@ namespace halo {
 class Renderer;
 struct Scene;
 
-struct Layer {
-    std::string name;
-    Image image;  ///< premultiplied RGBA, bottom-up
-};
-
-/// The layer that composited over `below` gives `above` (both opaque, premultiplied).
-Image differenceLayer(const Image& below, const Image& above);
-
 /// Renders the figure's layers (tiled like any figure). The background is the scene's colour
 /// (also when it asks for a transparent one: hide the layer in the paint program).
 std::vector<Layer> renderLayers(Renderer& renderer, const Scene& scene, int width, int height,
                                 const TileOptions& options = {});
-
-/// The layers composited bottom to top with "over": the flat figure.
-Image flattenLayers(const std::vector<Layer>& layers);
-
-/// Writes the layers into one file: a multi-page TIFF (16 bit, one named page a layer, as GIMP
-/// opens them with "Open pages as layers") or a multi-part OpenEXR (half, one named part a
-/// layer). Each layer's name goes into tiff:PageName / the EXR part name, its blend mode into
-/// "HaloStudio:BlendMode". Every TIFF page carries the sRGB profile; with `dpi` > 0 every page
-/// or part carries that resolution (TIFF X/YResolution in inches; EXR XResolution, YResolution
-/// and HaloStudio:DPI). Throws InputError naming the file.
-void writeLayeredImage(const std::string& path, const std::vector<Layer>& layers, const std::string& sceneJson = {},
-                       double dpi = 0);
-
-/// True for the extensions writeLayeredImage takes (.tif, .tiff, .exr).
-bool isLayeredImageExtension(const std::string& path);
-
-/// Reads the layers of a file writeLayeredImage wrote (for tests and checks). Throws InputError.
-std::vector<Layer> readLayeredImage(const std::string& path);
 
 } // namespace halo

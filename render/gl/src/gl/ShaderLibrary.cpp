@@ -1,7 +1,7 @@
 #include "gl/ShaderLibrary.h"
 
 #include "halo/Error.h"
-#include "halo/PipelineConstants.h"
+#include "halo/GlBindings.h"
 
 #include <regex>
 #include <sstream>
@@ -63,7 +63,7 @@ std::string mapLog(const std::string& log, const std::vector<std::string>& files
 
 GLuint compile(GLenum type, const std::string& file, const std::vector<std::string>& defines) {
     std::vector<std::string> files;
-    // The pipeline's constants (PipelineConstants.h), then the program's feature defines.
+    // The pipeline's constants (PipelineConstants.h, GlBindings.h), then the program's feature defines.
     static const std::vector<std::string> constants = shaderConstantDefines();
     std::string header = "#version 450 core\n";
     for (const auto& d : constants) header += "#define " + d + "\n";

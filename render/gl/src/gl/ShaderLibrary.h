@@ -1,7 +1,7 @@
 #pragma once
 // Builds programs from the embedded shader files: resolves #include "file", prepends #version
-// the pipeline's constants (PipelineConstants.h) and the feature #defines, caches by (files,
-// defines), and maps compile errors to file:line.
+// the pipeline's constants (PipelineConstants.h, GlBindings.h) and the feature #defines, caches
+// by (files, defines), and maps compile errors to file:line.
 #include <map>
 #include <string>
 #include <vector>

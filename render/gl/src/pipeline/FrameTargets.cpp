@@ -1,6 +1,6 @@
 #include "pipeline/FrameTargets.h"
 
-#include "halo/PipelineConstants.h"
+#include "halo/GlBindings.h"
 #include "pipeline/VolumeTextures.h"
 #include "Parallel.h"
 

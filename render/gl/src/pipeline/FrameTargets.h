@@ -17,6 +17,7 @@
 
 #include "gl/GLObjects.h"
 #include "halo/FrameSetup.h"
+#include "halo/GlBindings.h"
 
 namespace halo::pipeline {
 

@@ -1,7 +1,7 @@
 #include "pipeline/HaloPasses.h"
 
 #include "halo/Error.h"
-#include "halo/PipelineConstants.h"
+#include "halo/GlBindings.h"
 #include "pipeline/Uniforms.h"
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 #include "pipeline/LookupTables.h"
 
-#include "halo/PipelineConstants.h"
+#include "halo/GlBindings.h"
 #include "halo/Scene.h"
 
 #include <numbers>

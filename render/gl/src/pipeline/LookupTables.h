@@ -5,7 +5,7 @@
 
 #include "gl/GLObjects.h"
 #include "halo/FramePlan.h"
-#include "halo/PipelineConstants.h"
+#include "halo/GlBindings.h"
 
 namespace halo {
 struct Scene;
@@ -19,7 +19,7 @@ public:
     /// Bakes and uploads the tables the frame needs (halo tables only when a halo is active, the
     /// label tables only when the plan uses labels).
     void bake(const Scene& scene, const FramePlan& plan);
-    /// Binds the tables the plan's programs read to their units (PipelineConstants.h).
+    /// Binds the tables the plan's programs read to their units (GlBindings.h).
     void bind(const FramePlan& plan) const;
 
     /// RGBA entries, 4 floats each: the transfer function (kTfSize) and the value influences,

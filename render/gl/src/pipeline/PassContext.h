@@ -4,7 +4,7 @@
 // the count of draw calls.
 #include "gl/GLObjects.h"
 #include "gl/ShaderLibrary.h"
-#include "halo/Renderer.h"
+#include "halo/StageTimes.h"
 
 #include <chrono>
 

@@ -1,6 +1,6 @@
 #include "pipeline/SlabPass.h"
 
-#include "halo/PipelineConstants.h"
+#include "halo/GlBindings.h"
 #include "halo/Scene.h"
 #include "pipeline/HaloPasses.h"
 #include "pipeline/Uniforms.h"

@@ -1,6 +1,6 @@
 #include "pipeline/TileRuns.h"
 
-#include "halo/PipelineConstants.h"
+#include "halo/GlBindings.h"
 
 
 #include <algorithm>

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "gl/GLObjects.h"
+#include "halo/GlBindings.h"
 #include "pipeline/PassContext.h"
 
 namespace halo::pipeline {

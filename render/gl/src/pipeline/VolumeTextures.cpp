@@ -5,7 +5,7 @@
 #include "halo/Error.h"
 #include "halo/FramePlan.h"
 #include "halo/LabelMap.h"
-#include "halo/PipelineConstants.h"
+#include "halo/GlBindings.h"
 #include "halo/Scene.h"
 #include "halo/Smoothing.h"
 #include "halo/Volume.h"

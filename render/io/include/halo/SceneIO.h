@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "halo/ReadReport.h"
 #include "halo/Scene.h"
 
 namespace halo {
@@ -43,17 +44,6 @@ constexpr int kSceneVersion = 15;
 /// Preset version 5: up to 16 halos, as scene version 7.
 /// Preset version 6: "alpha" 1 when absent, as scene version 12.
 constexpr int kPresetVersion = 6;
-
-struct ReadReport {
-    /// Unknown keys and other things that were accepted but worth telling ("$.camera.foo: unknown key").
-    std::vector<std::string> warnings;
-    /// What the file set, so a caller can fill the rest from the volume (fit the camera...).
-    bool hasTransferFunction = false;
-    bool hasCamera = false;
-    bool hasRotation = false;
-    bool hasCameraSize = false;
-    std::string standardView;  ///< "$.camera.view" if given
-};
 
 /// Parses a scene from JSON text. `origin` names the file in messages; `baseDir` resolves a
 /// relative volume path. Throws InputError naming origin and the JSON path of the bad field.

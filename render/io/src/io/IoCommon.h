@@ -4,6 +4,7 @@
 // checking and loading a header's data description (RawSpec.cpp), the raw/zlib/gzip piece reader
 // (PieceReader.cpp), and the streaming, downsampling volume builder (VolumeBuilder.cpp).
 #include "halo/Error.h"
+#include "halo/Strings.h"
 #include "halo/VolumeIO.h"
 
 #include <cstdint>
@@ -22,9 +23,9 @@ namespace halo::io {
 
 // ---- text helpers ---------------------------------------------------------------------------
 std::string trim(std::string_view s);
-std::string lower(std::string s);
+using text::lower;  // halo/Strings.h: the model needs them too
 std::vector<std::string> splitWords(std::string_view s);
-bool endsWith(std::string_view s, std::string_view suffix); // case-insensitive
+using text::endsWith; // case-insensitive
 /// Strict number parsing (whole string, after trimming). nullopt when not a number.
 std::optional<double> parseDouble(std::string_view s);
 std::optional<std::int64_t> parseInt(std::string_view s);

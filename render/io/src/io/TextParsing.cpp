@@ -20,11 +20,6 @@ std::string trim(std::string_view s) {
     return std::string(s.substr(a, b - a));
 }
 
-std::string lower(std::string s) {
-    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-}
-
 std::vector<std::string> splitWords(std::string_view s) {
     std::vector<std::string> out;
     std::size_t i = 0;
@@ -36,15 +31,6 @@ std::vector<std::string> splitWords(std::string_view s) {
         i = j;
     }
     return out;
-}
-
-bool endsWith(std::string_view s, std::string_view suffix) {
-    if (suffix.size() > s.size()) return false;
-    for (std::size_t i = 0; i < suffix.size(); ++i)
-        if (std::tolower(static_cast<unsigned char>(s[s.size() - suffix.size() + i])) !=
-            std::tolower(static_cast<unsigned char>(suffix[i])))
-            return false;
-    return true;
 }
 
 std::optional<double> parseDouble(std::string_view sv) {

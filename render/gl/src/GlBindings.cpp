@@ -1,4 +1,4 @@
-#include "halo/PipelineConstants.h"
+#include "halo/GlBindings.h"
 
 #include "halo/FramePlan.h"
 #include "halo/Halo.h"
