@@ -35,6 +35,8 @@ halo_gl_test(test_reconstruction test_reconstruction.cpp)
 if(HALO_BUILD_APP AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studio/CMakeLists.txt)
   add_subdirectory(studio)
 endif()
+# render/'s layering: what the core and the widgets link and include (tests/layers).
+add_subdirectory(layers)
 
 halo_test(test_scene_io test_scene_io.cpp)
 halo_test(test_cli test_cli.cpp)
