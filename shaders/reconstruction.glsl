@@ -1,5 +1,5 @@
 // Reading the volume between voxels (RenderSettings::reconstruction; the CPU reference's Sampler
-// in render/src/CpuReference.cpp computes the same in double precision). Included by slab.frag
+// in render/core/src/CpuReference.cpp computes the same in double precision). Included by slab.frag
 // after uVolume, uGradient and uVolumeDims.
 // Trilinear by default. With CUBIC_AXIS (an index axis, the one of the largest spacing):
 // Catmull-Rom along it through the four nearest slices, each read bilinearly across it at its

@@ -1,4 +1,4 @@
-// Patient CDs read from their DICOMDIR (render/src/io/DicomDir.cpp): the shared MR series made
+// Patient CDs read from their DICOMDIR (render/io/src/io/DicomDir.cpp): the shared MR series made
 // into a CD with non-image files beside the index lists and loads from the index, reading one
 // header a series (every other file of the series is damaged while it lists); an index that
 // lists no series is refused naming it; a folder scan finds a series below a top that holds
