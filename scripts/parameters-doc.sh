@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Remakes the parameter list in docs/parameters.md from the table (render/include/halo/Parameters.h)
+# Remakes the parameter list in docs/parameters.md from the table (render/core/include/halo/Parameters.h)
 # with `halo-render --list-parameters`; Parameters.DocsListMatchesTheTable checks the two agree.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -1,6 +1,6 @@
 // Reading the volume between voxels (RenderSettings::reconstruction; the CPU reference's Sampler
-// in render/src/CpuReference.cpp computes the same in double precision). Included by slab_frame.glsl
-// after uVolumeDims and bricks.glsl (volumeRead, gradientRead).
+// in render/core/src/CpuReference.cpp computes the same in double precision). Included by
+// slab_frame.glsl after uVolumeDims and bricks.glsl (volumeRead, gradientRead).
 // Trilinear by default. With CUBIC_AXIS (an index axis, the one of the largest spacing):
 // Catmull-Rom along it through the four nearest slices, each read bilinearly across it at its
 // centre (a texture coordinate on the slice's centre, so GL_LINEAR mixes nothing along the

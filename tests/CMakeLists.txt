@@ -33,7 +33,7 @@ halo_gl_test(test_gl_vs_cpu test_gl_vs_cpu.cpp)
 halo_gl_test(test_reconstruction test_reconstruction.cpp)
 # The shaders as programs; reaches into the GL pipeline (ShaderLibrary, SlabVariant).
 halo_gl_test(test_shaders test_shaders.cpp)
-target_include_directories(test_shaders PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
+target_include_directories(test_shaders PRIVATE ${PROJECT_SOURCE_DIR}/render/gl/src)
 target_link_libraries(test_shaders PRIVATE halo_glad)
 halo_gl_test(test_partition test_partition.cpp)
 
@@ -41,6 +41,8 @@ halo_gl_test(test_partition test_partition.cpp)
 if(HALO_BUILD_APP AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/studio/CMakeLists.txt)
   add_subdirectory(studio)
 endif()
+# render/'s layering: what the core and the widgets link and include (tests/layers).
+add_subdirectory(layers)
 
 halo_test(test_scene_io test_scene_io.cpp)
 halo_test(test_scene_versions test_scene_versions.cpp test_scene_migrations.cpp test_parameters.cpp)

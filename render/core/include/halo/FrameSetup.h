@@ -1,0 +1,102 @@
+#pragma once
+// The sampling a frame uses, shared by the GL renderer and the CPU reference so both sample the
+// same points: view-aligned planes at eye depths d_k = dmin + (k + 0.5) * step, k = 0..K-1,
+// covering the volume box's depth range, and one ray per pixel centre.
+//
+// Conventions (both implementations follow them; see also render/core/src/CpuReference.cpp):
+// - World units are mm (patient LPS axes); the volume box is centred at the origin and turned by
+//   the volume's display axes; voxel i's centre at texture coordinate (i + 0.5) / dim
+//   (GL_CLAMP_TO_EDGE, GL_LINEAR). Gradients are taken along the index axes and turned into world
+//   space by the same axes.
+// - Pixel (x, y) has its centre at (x + 0.5, y + 0.5) with y = 0 the bottom row (GL order).
+// - Orthographic rays start on the plane z_eye = 0 and run along -z; perspective rays start at
+//   the eye. A sample on plane k lies where the ray's depth -z_eye equals d_k, so the ray length
+//   between two planes is step / c with c = -dir.z (the per-pixel opacity correction uses it).
+// - The opacity correction's reference length is one voxel of the smallest spacing.
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "halo/Halo.h"
+#include "halo/PipelineConstants.h"
+
+namespace halo {
+
+class Volume;
+struct Scene;
+
+/// A frame may be one tile of a larger image: the pixels [x, x + width) x [y, y + height) of a
+/// fullWidth x fullHeight image (bottom-up). Rays, the halo field's grid and reach and the cut
+/// fade are those of the full image, so tiles put together equal the untiled frame (TiledRender.h).
+/// fullWidth 0: the frame is the whole image.
+struct FrameWindow {
+    int fullWidth = 0, fullHeight = 0;
+    int x = 0, y = 0;
+    bool whole() const { return fullWidth <= 0; }
+};
+
+struct FrameSetup {
+    int width = 0, height = 0;
+    int fullWidth = 0, fullHeight = 0;  ///< the image this frame is a window of (= width, height untiled)
+    int offsetX = 0, offsetY = 0;       ///< the frame's pixel (0, 0) in that image
+    bool perspective = false;
+    glm::dmat4 view{1.0};      ///< world -> eye
+    glm::dmat4 eyeToTex{1.0};  ///< eye -> volume texture coordinates
+    double tanHalfFovY = 0, aspect = 1, orthoHalfHeight = 1;
+    double dmin = 0;           ///< depth of the front of slice 0's slab
+    double step = 1;           ///< distance between planes, mm
+    int sliceCount = 0;        ///< K
+    double unitLength = 1;     ///< the voxel unit in mm
+    glm::dvec3 extent{1};      ///< volume box, mm
+    glm::ivec3 dims{1};
+    /// The part of the box (texture coordinates) rays are clipped to: all of it by default; the
+    /// GL renderer narrows it to the bricks a frame can see or seed (empty-space skipping).
+    glm::dvec3 clipLo{0.0}, clipHi{1.0};
+    /// The scene's enabled clip planes in eye space: a point p is kept where dot(xyz, p) <= w.
+    std::vector<glm::dvec4> planesEye;
+    /// Columns: world directions of the volume's index axes (Volume::displayAxes()).
+    glm::dmat3 axes{1.0};
+
+    /// Eye-space origin and unit direction of the ray through the centre of pixel (x, y).
+    void ray(int x, int y, glm::dvec3& origin, glm::dvec3& dir) const;
+    /// The same through a position (px, py) of the whole frame, 0..fullWidth x 0..fullHeight
+    /// (bottom-up; a pixel's centre at +0.5): for picking at a sub-pixel position.
+    void rayAt(double px, double py, glm::dvec3& origin, glm::dvec3& dir) const;
+    /// Slice index range [kFirst, kLast] of the planes the ray meets inside the box; false if none.
+    bool sliceRange(const glm::dvec3& origin, const glm::dvec3& dir, int& kFirst, int& kLast) const;
+    /// The ray's parameter interval [t0, t1] (origin + t dir) inside the box and the clip planes;
+    /// false if it misses them.
+    bool rayInterval(const glm::dvec3& origin, const glm::dvec3& dir, double& t0, double& t1) const;
+    /// The planes [kFirst, kLast] whose samples lie in [t0, t1] of a ray with direction `dir`
+    /// from `origin`; false if none.
+    bool slicesOf(const glm::dvec3& origin, const glm::dvec3& dir, double t0, double t1, int& kFirst, int& kLast) const;
+};
+
+/// Where the halo field lives: one field pixel spans f = scaleQ64 / 64 frame pixels (f >= 1,
+/// in steps of 1/64 so that GL and the CPU map pixels with the same integer arithmetic).
+struct HaloFieldLayout {
+    int scaleQ64 = 64;
+    int width = 0, height = 0;  ///< field size
+    int passes = 0;             ///< spreading passes at the field's resolution
+    double scale() const { return scaleQ64 / 64.0; }
+};
+/// The field layout for a w x h frame: the reference size and half resolution of `s`. For a
+/// window of a larger image the scale and passes are the full image's; the window's offset must
+/// be a multiple of fieldAlignment() so its field pixels are the full field's.
+HaloFieldLayout haloFieldLayout(const HaloSharedSettings& s, int width, int height, const FrameWindow& window = {});
+/// Frame pixels a window's offset must be a multiple of for a field of scale scaleQ64 / 64.
+int fieldAlignment(int scaleQ64);
+/// The field pixel holding frame pixel x (the one whose span contains the pixel's centre).
+inline int fieldPixelOf(int x, int scaleQ64) { return ((2 * x + 1) * 32) / scaleQ64; }
+
+/// Throws RenderError if the viewport is empty or the camera is degenerate.
+FrameSetup makeFrameSetup(const Scene& scene, const Volume& volume, int width, int height,
+                          const FrameWindow& window = {});
+
+/// Seeding guards shared by both implementations: x^e for x >= 0 computed as
+/// exp2(clamp(e * log2(max(x, kPowMinBase)), kPowMinExponent, kPowMaxExponent)), so 0^0 = 1,
+/// 0^e = 0, and no overflow.
+double guardedPow(double x, double e);
+
+
+} // namespace halo
