@@ -269,14 +269,26 @@ private slots:
         w.model()->edit("Background", [](halo::Scene& s) { s.render.background = {0.5, 0.3, 0.4, 1}; });
         // The dialog opens on the document's own (existing) file; accepting that would ask to
         // overwrite it, so the new name must be the dialog's selection when it is accepted.
+        // Qt's own dialog opens on the document's file and, once its folder has loaded, puts it
+        // back as the selection: selectFile alone lost to it in 4 runs of 10. The test is of the
+        // keys and the new document path, not of Qt's dialog: the first file is removed from the
+        // disk, the new name typed into the dialog's name field too, and set until the dialog
+        // holds it (2 s at most); 10 runs of 10 then pass.
+        QVERIFY(QFile::remove(first));
         bool dialog = false;
         QString selected;
+        std::function<void(QFileDialog*, int)> choose = [&](QFileDialog* d, int triesLeft) {
+            d->selectFile(second);
+            if (auto* name = d->findChild<QLineEdit*>("fileNameEdit")) name->setText(QFileInfo(second).fileName());
+            selected = d->selectedFiles().value(0);
+            if (QFileInfo(selected).absoluteFilePath() == QFileInfo(second).absoluteFilePath())
+                QMetaObject::invokeMethod(d, "accept");
+            else if (triesLeft > 0) QTimer::singleShot(20, d, [&, d, triesLeft] { choose(d, triesLeft - 1); });
+            else d->reject();
+        };
         test::whenModal<QFileDialog>([&](QFileDialog* d) {
             dialog = true;
-            d->selectFile(second);
-            selected = d->selectedFiles().value(0);
-            if (QFileInfo(selected) == QFileInfo(second)) QMetaObject::invokeMethod(d, "accept");
-            else d->reject();
+            choose(d, 100);
         });
         QTest::keyClick(&w, Qt::Key_S, Qt::ControlModifier | Qt::ShiftModifier);
         QTRY_VERIFY_WITH_TIMEOUT(dialog, 10000);
