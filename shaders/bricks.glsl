@@ -16,6 +16,13 @@ layout(binding = UNIT_VOLUME_BRICKS) uniform sampler3D uVolumeBricks[VOLUME_BRIC
 #ifdef GRADIENT_TEXTURE
 layout(binding = UNIT_GRADIENT_BRICKS) uniform sampler3D uGradientBricks[VOLUME_BRICKS - 1];
 #endif
+// r = the read at brick coordinate q of texture `first` or, for brick b > 0, of bricks[b - 1]
+// (an array of samplers is indexed by a constant here, so each brick is tried in turn); swz: the
+// channels read.
+#define BRICK_TEXTURE(r, first, bricks, q, b, swz)          \
+    r = texture(first, q).swz;                              \
+    for (int c = 1; c < VOLUME_BRICKS; ++c)                 \
+        if (c == b) r = texture(bricks[c - 1], q).swz
 // The brick that reads voxel coordinate u (BRICK_AXIS, voxel centres at whole numbers).
 int brickAt(float u) {
     int b = 0;
@@ -35,9 +42,8 @@ vec3 inBrick(vec3 p, float n, float ghost, out int b) {
 float volumeRead(vec3 p) {
     int b;
     vec3 q = inBrick(p, uVolumeDims[BRICK_AXIS], 0.0, b);
-    float r = texture(uVolume, q).r;
-    for (int c = 1; c < VOLUME_BRICKS; ++c)
-        if (c == b) r = texture(uVolumeBricks[c - 1], q).r;
+    float r;
+    BRICK_TEXTURE(r, uVolume, uVolumeBricks, q, b, r);
     return r;
 }
 #ifdef GRADIENT_TEXTURE
@@ -46,9 +52,8 @@ float volumeRead(vec3 p) {
 vec3 gradientRead(vec3 g) {
     int b;
     vec3 q = inBrick(g, uVolumeDims[BRICK_AXIS] + 2.0, 1.0, b);
-    vec3 r = texture(uGradient, q).xyz;
-    for (int c = 1; c < VOLUME_BRICKS; ++c)
-        if (c == b) r = texture(uGradientBricks[c - 1], q).xyz;
+    vec3 r;
+    BRICK_TEXTURE(r, uGradient, uGradientBricks, q, b, xyz);
     return r;
 }
 #else

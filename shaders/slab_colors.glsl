@@ -8,9 +8,8 @@ layout(binding = UNIT_COLOR_BRICKS) uniform sampler3D uColorBricks[VOLUME_BRICKS
 vec3 colorRead(vec3 p) {
     int b;
     vec3 q = inBrick(p, uVolumeDims[BRICK_AXIS], 0.0, b);
-    vec3 r = texture(uColorVolume, q).rgb;
-    for (int c = 1; c < VOLUME_BRICKS; ++c)
-        if (c == b) r = texture(uColorBricks[c - 1], q).rgb;
+    vec3 r;
+    BRICK_TEXTURE(r, uColorVolume, uColorBricks, q, b, rgb);
     return r;
 }
 #else

@@ -92,9 +92,8 @@ layout(binding = UNIT_SOLID_BRICKS) uniform sampler3D uSolidBricks[VOLUME_BRICKS
 float solidRead(vec3 p) {
     int b;
     vec3 q = inBrick(p, uVolumeDims[BRICK_AXIS], 0.0, b);
-    float r = texture(uSolidField, q).r;
-    for (int c = 1; c < VOLUME_BRICKS; ++c)
-        if (c == b) r = texture(uSolidBricks[c - 1], q).r;
+    float r;
+    BRICK_TEXTURE(r, uSolidField, uSolidBricks, q, b, r);
     return r;
 }
 #else

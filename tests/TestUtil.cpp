@@ -110,4 +110,25 @@ std::shared_ptr<Volume> sharedScan(const std::string& rel, int downsample) {
     return std::make_shared<Volume>(loadVolume(path, o));
 }
 
+std::shared_ptr<LabelMap> ballAndTopLabels(const Volume& v) {
+    auto m = std::make_shared<LabelMap>();
+    m->dims = v.dims();
+    m->path = "synthetic";
+    m->entries = {{0, "(none)", {0, 0, 0}}, {3, "Ball", {1, 0.8, 0}}, {9, "Top", {0.2, 0.4, 1}}};
+    m->voxelCounts = {0, 0, 0};
+    m->voxels.resize(std::size_t(m->dims.x) * m->dims.y * m->dims.z);
+    const glm::dvec3 d(m->dims);
+    for (int k = 0; k < m->dims.z; ++k)
+        for (int j = 0; j < m->dims.y; ++j)
+            for (int i = 0; i < m->dims.x; ++i) {
+                const glm::dvec3 p = (glm::dvec3(i, j, k) + 0.5) / d;
+                int l = 0;
+                if (glm::length(p - glm::dvec3(0.36, 0.5, 0.5)) < 0.22) l = 1;
+                else if (p.z > 0.66) l = 2;
+                m->voxels[m->index(i, j, k)] = std::uint16_t(l);
+                ++m->voxelCounts[std::size_t(l)];
+            }
+    return m;
+}
+
 } // namespace halo::test

@@ -11,6 +11,7 @@
 #include "halo/CpuReference.h"
 #include "halo/DemoVolume.h"
 #include "halo/Image.h"
+#include "halo/LabelMap.h"
 #include "halo/Renderer.h"
 #include "halo/Scene.h"
 #include "halo/Volume.h"
@@ -48,5 +49,9 @@ std::string sharedData(const std::string& rel);
 /// A scan of ../shared/data (path relative to it) loaded at 1/downsample of its resolution (2:
 /// the tests' size), or null where the folder lacks it.
 std::shared_ptr<Volume> sharedScan(const std::string& rel, int downsample = 2);
+
+/// Labels on v's grid: 3 ("Ball") in a ball left of centre, 9 ("Top") in the top third outside
+/// it, 0 elsewhere (the label map's dense indices 1, 2 and 0).
+std::shared_ptr<LabelMap> ballAndTopLabels(const Volume& v);
 
 } // namespace halo::test

@@ -22,27 +22,6 @@ namespace {
 constexpr double kMaxRmse = 1.0 / 255.0;
 constexpr double kMaxAbs = 0.05;
 
-// Labels on the demo's grid: 3 in a ball left of centre, 9 in the top third outside it, 0 else.
-std::shared_ptr<LabelMap> geometricLabels(const Volume& v) {
-    auto m = std::make_shared<LabelMap>();
-    m->dims = v.dims();
-    m->path = "synthetic";
-    m->entries = {{0, "(none)", {0, 0, 0}}, {3, "Ball", {1, 0.8, 0}}, {9, "Top", {0.2, 0.4, 1}}};
-    m->voxelCounts = {0, 0, 0};
-    m->voxels.resize(std::size_t(m->dims.x) * m->dims.y * m->dims.z);
-    const glm::dvec3 d(m->dims);
-    for (int k = 0; k < m->dims.z; ++k)
-        for (int j = 0; j < m->dims.y; ++j)
-            for (int i = 0; i < m->dims.x; ++i) {
-                const glm::dvec3 p = (glm::dvec3(i, j, k) + 0.5) / d;
-                int l = 0;
-                if (glm::length(p - glm::dvec3(0.36, 0.5, 0.5)) < 0.22) l = 1;
-                else if (p.z > 0.66) l = 2;
-                m->voxels[m->index(i, j, k)] = std::uint16_t(l);
-                ++m->voxelCounts[std::size_t(l)];
-            }
-    return m;
-}
 
 HaloParams glow(HaloType type, glm::dvec3 rgb) {
     HaloParams h;
@@ -64,7 +43,7 @@ class LabelGlVsCpu : public ::testing::TestWithParam<LabelCase> {};
 
 TEST_P(LabelGlVsCpu, MatchesReference) {
     static auto v = std::make_shared<Volume>(makeDemoVolume(48));
-    static auto labels = geometricLabels(*v);
+    static auto labels = test::ballAndTopLabels(*v);
     Renderer& r = test::renderer();
     if (r.volume() != v.get()) r.setVolume(v);
     r.setLabels(labels);
@@ -144,7 +123,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, LabelGlVsCpu, ::testing::Values(
 
 TEST(Labels, PlanLeavesOutWhatTheSceneDoesNotUse) {
     const Volume v = makeDemoVolume(24);
-    const auto labels = geometricLabels(v);
+    const auto labels = test::ballAndTopLabels(v);
     Scene s = test::sceneFor(v, 32, 32);
     s.labels.path = labels->path;
     HaloParams h = glow(HaloType::Emissive, {1, 1, 1});

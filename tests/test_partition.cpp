@@ -137,29 +137,11 @@ TEST(Partition, PastTheSizeLimitOnOneAxisEqualsOneTexture) {
     }
 }
 
-// Labels on the demo's grid (as test_labels.cpp): a ball and the top third.
-std::shared_ptr<LabelMap> ballAndTop(const Volume& v) {
-    auto m = std::make_shared<LabelMap>();
-    m->dims = v.dims();
-    m->path = "synthetic";
-    m->entries = {{0, "(none)", {0, 0, 0}}, {3, "Ball", {1, 0.8, 0}}, {9, "Top", {0.2, 0.4, 1}}};
-    m->voxelCounts = {0, 0, 0};
-    m->voxels.resize(std::size_t(m->dims.x) * m->dims.y * m->dims.z);
-    for (int k = 0; k < m->dims.z; ++k)
-        for (int j = 0; j < m->dims.y; ++j)
-            for (int i = 0; i < m->dims.x; ++i) {
-                const glm::dvec3 p = (glm::dvec3(i, j, k) + 0.5) / glm::dvec3(m->dims);
-                const int l = glm::length(p - glm::dvec3(0.36, 0.5, 0.5)) < 0.22 ? 1 : p.z > 0.66 ? 2 : 0;
-                m->voxels[m->index(i, j, k)] = std::uint16_t(l);
-                ++m->voxelCounts[std::size_t(l)];
-            }
-    return m;
-}
 
 // A label-limited halo, a recoloured and a solid label (the solid labels' field), 3 bricks.
 TEST(Partition, LabelMapsEqualOneTexture) {
     auto v = demo(96);
-    auto labels = ballAndTop(*v);
+    auto labels = test::ballAndTopLabels(*v);
     Scene s = test::sceneFor(*v, 144, 128);
     s.camera.orbit(30, 20);
     s.camera.fitTight(v->extent(), 144.0 / 128.0);

@@ -1,116 +1,86 @@
-# Tests of halo-studio: widget tests on the offscreen platform, and an end-to-end test
-# of the main window under Xvfb (the view needs a real GL context).
+# Tests of halo-studio: widget tests on the offscreen platform, and window tests (the main window
+# with its GL view, which needs a real GL context) under Xvfb.
 find_package(Qt6 REQUIRED COMPONENTS Test Widgets)
 
-add_executable(test_studio_widgets test_widgets.cpp)
-# halo_io: the test reads scene files; the widgets themselves link the core only.
-target_link_libraries(test_studio_widgets PRIVATE halo_widgets halo_io Qt6::Test)
-set_target_properties(test_studio_widgets PROPERTIES AUTOMOC ON)
-add_test(NAME studio_widgets COMMAND test_studio_widgets)
-set_tests_properties(studio_widgets PROPERTIES TIMEOUT 120
-  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/data")
+# A studio test executable: its sources on `lib` (halo_widgets or halo_studio_lib) with Qt's test
+# library, moc, and the folder tests write their pictures to.
+function(halo_studio_test target lib)
+  add_executable(${target} ${ARGN})
+  target_link_libraries(${target} PRIVATE ${lib} Qt6::Test)
+  set_target_properties(${target} PROPERTIES AUTOMOC ON)
+  target_compile_definitions(${target} PRIVATE HALO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output")
+endfunction()
 
-add_executable(test_studio_annotations test_annotations_panel.cpp)
-target_link_libraries(test_studio_annotations PRIVATE halo_widgets Qt6::Test)
-set_target_properties(test_studio_annotations PROPERTIES AUTOMOC ON)
-add_test(NAME studio_annotations_panel COMMAND test_studio_annotations)
-set_tests_properties(studio_annotations_panel PROPERTIES TIMEOUT 120
-  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/data")
+# Settings and autosaves of the tests stay in the build folder.
+set(_home "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/data")
+function(halo_offscreen_test name target)
+  add_test(NAME ${name} COMMAND ${target})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 120 ENVIRONMENT "QT_QPA_PLATFORM=offscreen;${_home}")
+endfunction()
+
+halo_studio_test(test_studio_widgets halo_widgets test_widgets.cpp)
+# halo_io: the test reads scene files; the widgets themselves link the core only.
+target_link_libraries(test_studio_widgets PRIVATE halo_io)
+halo_offscreen_test(studio_widgets test_studio_widgets)
+
+halo_studio_test(test_studio_annotations halo_widgets test_annotations_panel.cpp)
+halo_offscreen_test(studio_annotations_panel test_studio_annotations)
 
 # The transfer function dock's axis in the scan's units (HU for a CT), offscreen.
-add_executable(test_studio_tf_axis test_tf_axis.cpp)
-target_link_libraries(test_studio_tf_axis PRIVATE halo_widgets Qt6::Test)
-set_target_properties(test_studio_tf_axis PROPERTIES AUTOMOC ON)
-target_compile_definitions(test_studio_tf_axis PRIVATE HALO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output")
-add_test(NAME studio_tf_axis COMMAND test_studio_tf_axis)
-set_tests_properties(studio_tf_axis PROPERTIES TIMEOUT 120
-  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/data")
+halo_studio_test(test_studio_tf_axis halo_widgets test_tf_axis.cpp)
+halo_offscreen_test(studio_tf_axis test_studio_tf_axis)
 
 # The Open DICOM series browser (app/studio/SeriesDialog), offscreen, on series written with the
 # reader tests' helpers (tests/io/TestFiles.cpp, through DCMTK).
 find_package(DCMTK CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)
-add_executable(test_studio_series test_series_dialog.cpp ${PROJECT_SOURCE_DIR}/tests/io/TestFiles.cpp)
+halo_studio_test(test_studio_series halo_studio_lib test_series_dialog.cpp ${PROJECT_SOURCE_DIR}/tests/io/TestFiles.cpp)
 target_include_directories(test_studio_series PRIVATE ${PROJECT_SOURCE_DIR}/tests/io)
-target_link_libraries(test_studio_series PRIVATE halo_studio_lib Qt6::Test DCMTK::dcmdata ZLIB::ZLIB)
-set_target_properties(test_studio_series PROPERTIES AUTOMOC ON)
-target_compile_definitions(test_studio_series PRIVATE HALO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output"
-                           HALO_SHARED_DATA="${HALO_SHARED_DATA}")
-add_test(NAME studio_series_dialog COMMAND test_studio_series)
-set_tests_properties(studio_series_dialog PROPERTIES TIMEOUT 120
-  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/data")
+target_link_libraries(test_studio_series PRIVATE DCMTK::dcmdata ZLIB::ZLIB)
+target_compile_definitions(test_studio_series PRIVATE HALO_SHARED_DATA="${HALO_SHARED_DATA}")
+halo_offscreen_test(studio_series_dialog test_studio_series)
 
-add_executable(test_studio_e2e test_e2e.cpp)
-target_link_libraries(test_studio_e2e PRIVATE halo_studio_lib Qt6::Test)
-set_target_properties(test_studio_e2e PROPERTIES AUTOMOC ON)
-target_compile_definitions(test_studio_e2e PRIVATE HALO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output"
-                           HALO_RENDER_EXE="$<TARGET_FILE:halo-render>")
+# The window tests, run under Xvfb below.
+halo_studio_test(test_studio_e2e halo_studio_lib test_e2e.cpp)
+target_compile_definitions(test_studio_e2e PRIVATE HALO_RENDER_EXE="$<TARGET_FILE:halo-render>")
 add_dependencies(test_studio_e2e halo-render)
-
-# Set orientation… on a scan that stores none (the shared CT head), under Xvfb like the e2e test.
-add_executable(test_studio_orientation test_orientation_studio.cpp)
-target_link_libraries(test_studio_orientation PRIVATE halo_studio_lib Qt6::Test)
-set_target_properties(test_studio_orientation PROPERTIES AUTOMOC ON)
-target_compile_definitions(test_studio_orientation PRIVATE HALO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output"
-                           HALO_SHARED_DATA="${HALO_SHARED_DATA}")
-# File > Export figure sheet (app/studio/SheetDialog, MainWindowSheet.cpp), under Xvfb below.
-add_executable(test_studio_sheet test_sheet_export.cpp)
-target_link_libraries(test_studio_sheet PRIVATE halo_studio_lib Qt6::Test)
-set_target_properties(test_studio_sheet PROPERTIES AUTOMOC ON)
-target_compile_definitions(test_studio_sheet PRIVATE HALO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output"
-                           HALO_RENDER_EXE="$<TARGET_FILE:halo-render>")
+# Set orientation… on a scan that stores none (the shared CT head).
+halo_studio_test(test_studio_orientation halo_studio_lib test_orientation_studio.cpp)
+target_compile_definitions(test_studio_orientation PRIVATE HALO_SHARED_DATA="${HALO_SHARED_DATA}")
+# File > Export figure sheet (app/studio/SheetDialog, MainWindowSheet.cpp).
+halo_studio_test(test_studio_sheet halo_studio_lib test_sheet_export.cpp)
+target_compile_definitions(test_studio_sheet PRIVATE HALO_RENDER_EXE="$<TARGET_FILE:halo-render>")
 add_dependencies(test_studio_sheet halo-render)
-
-# What a template needs that the scan lacks, said and offered when applied, under Xvfb below.
-add_executable(test_studio_template_steps test_template_steps.cpp)
-target_link_libraries(test_studio_template_steps PRIVATE halo_studio_lib Qt6::Test)
-set_target_properties(test_studio_template_steps PROPERTIES AUTOMOC ON)
-target_compile_definitions(test_studio_template_steps PRIVATE HALO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output")
-# File > Import/Export transfer function (MainWindowTransferFunction.cpp), under Xvfb below.
-add_executable(test_studio_transfer_function test_transfer_function_studio.cpp)
-target_link_libraries(test_studio_transfer_function PRIVATE halo_studio_lib Qt6::Test)
-set_target_properties(test_studio_transfer_function PROPERTIES AUTOMOC ON)
-target_compile_definitions(test_studio_transfer_function PRIVATE HALO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output")
-
+# What a template needs that the scan lacks, said and offered when applied.
+halo_studio_test(test_studio_template_steps halo_studio_lib test_template_steps.cpp)
+# File > Import/Export transfer function (MainWindowTransferFunction.cpp).
+halo_studio_test(test_studio_transfer_function halo_studio_lib test_transfer_function_studio.cpp)
 # The studio under random use (issue 41): seeded random gestures through the real widgets.
-add_executable(test_studio_monkey test_monkey.cpp MonkeyRun.cpp)
-target_link_libraries(test_studio_monkey PRIVATE halo_studio_lib Qt6::Test)
-set_target_properties(test_studio_monkey PROPERTIES AUTOMOC ON)
-target_compile_definitions(test_studio_monkey PRIVATE HALO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output")
-
+halo_studio_test(test_studio_monkey halo_studio_lib test_monkey.cpp MonkeyRun.cpp)
 # Nothing lost after a kill (issue 41): the test kills a child window that autosaves, then restores.
-add_executable(test_studio_autosave_kill test_autosave_kill.cpp)
-target_link_libraries(test_studio_autosave_kill PRIVATE halo_studio_lib Qt6::Test)
-set_target_properties(test_studio_autosave_kill PROPERTIES AUTOMOC ON)
-target_compile_definitions(test_studio_autosave_kill PRIVATE HALO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output")
+halo_studio_test(test_studio_autosave_kill halo_studio_lib test_autosave_kill.cpp)
+# "Export is what you see" and the export dialog's print size (issue 34), with the real view.
+halo_studio_test(test_studio_export halo_studio_lib test_export.cpp)
 
 find_program(HALO_XVFB_RUN xvfb-run)
 if(HALO_XVFB_RUN)
-  set(_env "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/home/data;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/home/run")
-  add_test(NAME studio_e2e
-           COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_studio_e2e>)
-  set_tests_properties(studio_e2e PROPERTIES TIMEOUT 600 ENVIRONMENT "${_env}")
-  add_test(NAME studio_orientation
-           COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_studio_orientation>)
-  set_tests_properties(studio_orientation PROPERTIES TIMEOUT 400 ENVIRONMENT "${_env}")
-  add_test(NAME studio_sheet_export
-           COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_studio_sheet>)
-  set_tests_properties(studio_sheet_export PROPERTIES TIMEOUT 300 ENVIRONMENT "${_env}")
-  add_test(NAME studio_template_steps
-           COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_studio_template_steps>)
-  set_tests_properties(studio_template_steps PROPERTIES TIMEOUT 300 ENVIRONMENT "${_env}")
-  add_test(NAME studio_transfer_function
-           COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_studio_transfer_function>)
-  set_tests_properties(studio_transfer_function PROPERTIES TIMEOUT 300 ENVIRONMENT "${_env}")
-  add_test(NAME studio_monkey
-           COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_studio_monkey>)
-  set_tests_properties(studio_monkey PROPERTIES TIMEOUT 600 ENVIRONMENT "${_env}")
-  add_test(NAME studio_autosave_kill
-           COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_studio_autosave_kill>)
-  set_tests_properties(studio_autosave_kill PROPERTIES TIMEOUT 300 ENVIRONMENT "${_env}")
+  set(_env "${_home};XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}/home/run")
+  set(_xvfb ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24")
+  function(halo_xvfb_test name target timeout)
+    add_test(NAME ${name} COMMAND ${_xvfb} $<TARGET_FILE:${target}>)
+    set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} ENVIRONMENT "${_env}")
+  endfunction()
+  halo_xvfb_test(studio_e2e test_studio_e2e 600)
+  halo_xvfb_test(studio_orientation test_studio_orientation 400)
+  halo_xvfb_test(studio_sheet_export test_studio_sheet 300)
+  halo_xvfb_test(studio_template_steps test_studio_template_steps 300)
+  halo_xvfb_test(studio_transfer_function test_studio_transfer_function 300)
+  halo_xvfb_test(studio_monkey test_studio_monkey 600)
+  halo_xvfb_test(studio_autosave_kill test_studio_autosave_kill 300)
+  halo_xvfb_test(studio_export test_studio_export 300)
   # The --screenshot flag: the program starts, draws a full frame, saves the window and quits.
   add_test(NAME studio_screenshot_flag
-           COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:halo-studio>
+           COMMAND ${_xvfb} $<TARGET_FILE:halo-studio>
                    --demo-size 48 --window-size 1000x700 --no-restore
                    --screenshot ${CMAKE_BINARY_DIR}/test-output/studio/screenshot-flag.png)
   set_tests_properties(studio_screenshot_flag PROPERTIES TIMEOUT 240 ENVIRONMENT "${_env}")
@@ -121,15 +91,4 @@ if(HALO_XVFB_RUN)
   set_tests_properties(studio_export_flag PROPERTIES TIMEOUT 240 ENVIRONMENT "${_env}")
 else()
   message(STATUS "xvfb-run not found: the studio end-to-end tests are not registered")
-endif()
-
-# "Export is what you see" and the export dialog's print size (issue 34), with the real view.
-add_executable(test_studio_export test_export.cpp)
-target_link_libraries(test_studio_export PRIVATE halo_studio_lib Qt6::Test)
-set_target_properties(test_studio_export PROPERTIES AUTOMOC ON)
-target_compile_definitions(test_studio_export PRIVATE HALO_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output")
-if(HALO_XVFB_RUN)
-  add_test(NAME studio_export
-           COMMAND ${HALO_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_studio_export>)
-  set_tests_properties(studio_export PROPERTIES TIMEOUT 300 ENVIRONMENT "${_env}")
 endif()
