@@ -90,6 +90,9 @@ struct Options {
     double refDs = 0.125;
     int repeat = 3;
     std::string preset = "depth-and-contour";
+    bool presetGiven = false;
+    int viewWidth = 1000, viewHeight = 800;  // edit: the studio's view (the preview is a quarter)
+    bool warm = true;                        // edit: the reachable programs compiled first
     std::string fromCsv;
 };
 
@@ -156,6 +159,10 @@ void warmUp(Renderer& r, Scene s, const Camera& pose, const RenderOptions& optio
 double timeOne(Renderer& r, Scene s, const Camera& pose, Timing& t, bool keepImage,
                const RenderOptions& options = {});
 
+/// The generation cadence of a row: M = m slices a generation (the paper's M), or with m = 0 the
+/// scenes' default, generations paced by the slices' depth (HaloSharedSettings::generations).
+void setCadence(Scene& s, int m);
+
 /// Turns the sums of timeOne into means and the median.
 void finish(Timing& t);
 
@@ -194,6 +201,7 @@ struct Bench {
     int table1();
     int peer();
     int error();
+    int edit();
 };
 
 /// error mode with --from-csv: redraws the plot from a CSV, without rendering.

@@ -96,6 +96,7 @@ void warmUp(Renderer& r, Scene s, const Camera& pose, const RenderOptions& optio
     s.camera = pose;
     s.render.sampleDistance *= 8;
     s.haloSettings.slicesPerGeneration = std::max(8, s.haloSettings.slicesPerGeneration);
+    s.haloSettings.generations = 0;
     r.render(s, s.width, s.height, options);
 }
 
@@ -114,6 +115,11 @@ double timeOne(Renderer& r, Scene s, const Camera& pose, Timing& t, bool keepIma
     t.terminatedFraction += st.terminatedFraction;
     t.raySamples += st.raySamples;
     return st.milliseconds;
+}
+
+void setCadence(Scene& s, int m) {
+    s.haloSettings.slicesPerGeneration = m > 0 ? m : int(param::kSlicesPerGeneration.def);
+    s.haloSettings.generations = m > 0 ? 0 : int(param::kGenerations.def);
 }
 
 /// Turns the sums of timeOne into means and the median.

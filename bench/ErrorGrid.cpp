@@ -91,7 +91,7 @@ int Bench::error() {
         warmUp(*renderer, base, base.camera);  // the programs do not depend on M, ds or N
         for (int n : o.gridN) {
             Scene r = base;
-            r.haloSettings.slicesPerGeneration = 1;
+            setCadence(r, 1);
             r.haloSettings.spreadingPasses = n;
             r.render.sampleDistance = o.refDs;
             r.haloSettings.halfResolution = false;
@@ -105,7 +105,7 @@ int Bench::error() {
                 for (double ds : o.gridDs)
                     for (int m : o.gridM) {
                         Scene s = base;
-                        s.haloSettings.slicesPerGeneration = m;
+                        setCadence(s, m);
                         s.haloSettings.spreadingPasses = n;
                         s.haloSettings.halfResolution = half != 0;
                         s.render.sampleDistance = ds;

@@ -10,6 +10,7 @@ Usage:
   halo-bench table1 [options]   reference vs halo renderer at M = 1,2,4,8 (N = 4), 1 and 4 halos
   halo-bench peer   [options]   our reference renderer vs VTK's GPU ray-cast mapper, same run
   halo-bench error  [options]   error against run time over M, ds, N; CSV, table, Pareto plot
+  halo-bench edit   [options]   edits replayed through the studio's preview: latency a step
 
 Common options:
   --dataset LIST    comma list of cthead, demo or volume files (table1, peer: cthead,demo;
@@ -26,7 +27,8 @@ Common options:
 
 table1:
   --N N             spreading passes (default 4)
-  --M LIST          M of the halo rows (default 1,2,4,8)
+  --M LIST          M of the halo rows (default 1,2,4,8); "depth": the scenes' default cadence,
+                    generations paced by depth (row halo_paced)
   --halos LIST      halo counts of the halo rows, 1 to 16 (default 1,4)
   --rows LIST       which rows besides the reference: halo, whole (whole-field generation at
                     M = 4), preview (the studio's drag preview); default halo,whole,preview
@@ -45,7 +47,7 @@ peer:
   --peer-script F   default <source>/bench/vtk_peer.py
   --work-dir DIR    where the volume and frame list for VTK go (default: a temp folder)
 error:
-  --M LIST          default 1,2,4,8
+  --M LIST          default 1,2,4,8 ("depth": paced by depth)
   --ds LIST         default 0.25,0.5,1,2
   --N LIST          default 2,3,4,5
   --half-res LIST   halo field at full (0) and/or half (1) resolution; default 0,1
@@ -54,6 +56,10 @@ error:
   --preset NAME     halo preset (default depth-and-contour)
   --plot FILE.png   the error-vs-time plot with the Pareto front
   --from-csv FILE   no rendering: redraw --plot from a CSV this mode wrote
+edit (default dataset cthead):
+  --view WxH        the studio's view (default 1000x800); the preview is a quarter of it
+  --preset NAME     the template edited (default dark-depth-halo)
+  --warm 0|1        compile the programs one edit away before the first frame (default 1)
 )";
 
 std::vector<std::string> splitList(const std::string& s) {
@@ -88,14 +94,14 @@ double toDouble(const std::string& s, const char* flag) {
 
 Options parse(int argc, char** argv) {
     Options o;
-    if (argc < 2) throw UsageError{"no mode given (table1, peer or error)"};
+    if (argc < 2) throw UsageError{"no mode given (table1, peer, error or edit)"};
     o.mode = argv[1];
     if (o.mode == "--help" || o.mode == "-h") {
         std::cout << kHelp;
         std::exit(0);
     }
-    if (o.mode != "table1" && o.mode != "peer" && o.mode != "error")
-        throw UsageError{"unknown mode '" + o.mode + "' (table1, peer or error)"};
+    if (o.mode != "table1" && o.mode != "peer" && o.mode != "error" && o.mode != "edit")
+        throw UsageError{"unknown mode '" + o.mode + "' (table1, peer, error or edit)"};
     auto value = [&](int& i, const char* flag) -> std::string {
         if (i + 1 >= argc) throw UsageError{std::string(flag) + " needs a value"};
         return argv[++i];
@@ -128,7 +134,7 @@ Options parse(int argc, char** argv) {
         else if (f == "--peer-script") o.peerScript = value(i, "--peer-script");
         else if (f == "--M") {
             o.gridM.clear();
-            for (const auto& s : splitList(value(i, "--M"))) o.gridM.push_back(toInt(s, "--M", 1, 4096));
+            for (const auto& s : splitList(value(i, "--M"))) o.gridM.push_back(s == "depth" ? 0 : toInt(s, "--M", 1, 4096));
         } else if (f == "--halos") {
             o.table1Halos.clear();
             for (const auto& s : splitList(value(i, "--halos"))) o.table1Halos.push_back(toInt(s, "--halos", 1, kMaxHalos));
@@ -161,11 +167,20 @@ Options parse(int argc, char** argv) {
             for (const auto& s : splitList(value(i, "--half-res"))) o.gridHalf.push_back(toInt(s, "--half-res", 0, 1));
         } else if (f == "--ref-ds") o.refDs = toDouble(value(i, "--ref-ds"), "--ref-ds");
         else if (f == "--repeat") o.repeat = toInt(value(i, "--repeat"), "--repeat", 1, 1000);
-        else if (f == "--preset") o.preset = value(i, "--preset");
+        else if (f == "--preset") o.preset = value(i, "--preset"), o.presetGiven = true;
+        else if (f == "--warm") o.warm = toInt(value(i, "--warm"), "--warm", 0, 1) == 1;
+        else if (f == "--view") {
+            const std::string v = value(i, "--view");
+            const auto x = v.find('x');
+            if (x == std::string::npos) throw UsageError{"--view wants WxH, got '" + v + "'"};
+            o.viewWidth = toInt(v.substr(0, x), "--view", 16, 16384);
+            o.viewHeight = toInt(v.substr(x + 1), "--view", 16, 16384);
+        }
         else throw UsageError{"unknown option '" + f + "'"};
     }
-    if (o.datasets.empty()) o.datasets = o.mode == "error" ? std::vector<std::string>{"demo"}
-                                                           : std::vector<std::string>{"cthead", "demo"};
+    if (o.datasets.empty()) o.datasets = o.mode == "error"  ? std::vector<std::string>{"demo"}
+                                         : o.mode == "edit" ? std::vector<std::string>{"cthead"}
+                                                            : std::vector<std::string>{"cthead", "demo"};
     if (o.mode == "table1" && (o.gridM.empty() || o.table1Halos.empty()))
         throw UsageError{"--M and --halos need at least one value each"};
     if (o.mode == "error" && (o.gridM.empty() || o.gridDs.empty() || o.gridN.empty() || o.gridHalf.empty()))

@@ -34,9 +34,9 @@ std::vector<Row> table1Rows(const Scene& base, const Options& o) {
             if (!wanted("halo")) break;
             Scene s = base;
             s.halos = haloSet(halos);
-            s.haloSettings.slicesPerGeneration = m;
+            setCadence(s, m);
             s.haloSettings.spreadingPasses = o.n;
-            rows.push_back({"halo", m, halos, s, {}, {}});
+            rows.push_back({m > 0 ? "halo" : "halo_paced", m, halos, s, {}, {}});
         }
     // The same frames at M = 4 generating the whole halo field every time: what limiting the
     // generation to where the seeds changed saves.
@@ -44,7 +44,7 @@ std::vector<Row> table1Rows(const Scene& base, const Options& o) {
         if (!wanted("whole")) break;
         Scene s = base;
         s.halos = haloSet(halos);
-        s.haloSettings.slicesPerGeneration = 4;
+        setCadence(s, 4);
         s.haloSettings.spreadingPasses = o.n;
         RenderOptions whole;
         whole.fullGeneration = true;
@@ -56,7 +56,7 @@ std::vector<Row> table1Rows(const Scene& base, const Options& o) {
         if (!wanted("preview")) break;
         Scene s = base;
         s.halos = haloSet(halos);
-        s.haloSettings.slicesPerGeneration = 4;
+        setCadence(s, 4);
         s.haloSettings.spreadingPasses = o.n;
         PreviewFrame p = previewFrame(s, o.size, o.size, 4);
         p.scene.width = p.width;
@@ -190,7 +190,7 @@ int Bench::table1() {
             const std::string slab = fmt("%.0f%%", 100.0 * r.t.slabFraction);
             // The slab passes' fill: the rays' samples over the sample slots of the pixels the
             // chunks drew (M each), where llvmpipe pays a pixel's program whether it has samples.
-            const double slots = r.t.slabFraction * r.t.chunks * double(o.size) * o.size * r.m;
+            const double slots = r.t.slabFraction * r.t.slices * double(o.size) * o.size;
             const std::string fill = r.halos && slots > 0 ? fmt("%.0f%%", 100.0 * r.t.raySamples / slots) : "-";
             const std::string stop = r.halos ? fmt("%.0f%%", 100.0 * r.t.terminatedFraction) : "-";
             std::printf("%-8s %-31s %2s %5d %7.0f %6.0f %5.0f %6.0f %5s %5s %5s %6s %10.1f %17s %8.3f %8.2f | %9s %8s\n",

@@ -5,6 +5,8 @@
 //           run under Xvfb) at equal settings, in the same invocation, with the ratio.
 //   error   image error (RMSE, max, SSIM) against a converged reference (M = 1, ds = 0.125) over a
 //           grid of M, ds and N, against frame time: a CSV, a table and a PNG with the Pareto front.
+//   edit    edits (a beta drag, a spread drag, a type switch, a template change) replayed through
+//           the studio's preview path: each step's latency and the programs compiled.
 // Every frame time is FrameStats::milliseconds (render() including glFinish); a warm-up frame per
 // configuration (program compilation, target allocation) is not counted. See bench/README.md.
 // Exit codes: 0 done, 2 usage error, 3 an input cannot be read, 4 rendering or the peer failed.
@@ -34,6 +36,7 @@ int main(int argc, char** argv) {
         int rc = 0;
         if (o.mode == "table1") rc = b.table1();
         else if (o.mode == "peer") rc = b.peer();
+        else if (o.mode == "edit") rc = b.edit();
         else rc = b.error();
         std::fflush(stdout);
         return rc;

@@ -173,6 +173,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, HaloGlVsCpu, ::testing::Values(
         d.profile = ColorRamp({{0, {1, 1, 0, 1}}, {1, {1, 1, 0, 1}}});  // sharp border
         s.halos = {a, b, c, d};
         s.haloSettings.slicesPerGeneration = 3;
+        s.haloSettings.generations = 0;
         s.haloSettings.spreadingPasses = 3;
     }, false},
     // Two groups of four channels: the second group's halos use every influence the first's do

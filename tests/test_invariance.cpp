@@ -19,6 +19,7 @@ constexpr double kMinSsimStep = 0.92;
 
 Image renderWith(const std::shared_ptr<Volume>& v, Scene s, int m, double ds) {
     s.haloSettings.slicesPerGeneration = m;
+    s.haloSettings.generations = 0;  // M as given, not paced by depth
     s.render.sampleDistance = ds;
     Renderer& r = test::renderer();
     if (r.volume() != v.get()) r.setVolume(v);
@@ -214,6 +215,7 @@ TEST(EmissiveMix, HaloOrderDoesNotChangeTheFigure) {
     for (Scene* x : {&small, &smallSwapped}) {
         x->width = x->height = 48;
         x->haloSettings.slicesPerGeneration = 8;
+        x->haloSettings.generations = 0;
     }
     const auto cpu = compareImages(renderCpuReference(*v, small, 48, 48), renderCpuReference(*v, smallSwapped, 48, 48));
     Scene plain = s;
@@ -256,6 +258,7 @@ TEST(SeedSubsteps, WithTheCrossingsTheSeedsConverge) {
     auto seeds = [&](double ds, int substeps) {
         Scene t = s;
         t.haloSettings.slicesPerGeneration = 4;
+        t.haloSettings.generations = 0;
         t.render.sampleDistance = ds;
         t.render.seedSubsteps = substeps;
         r.render(t, 128, 128, ro);

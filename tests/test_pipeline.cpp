@@ -58,6 +58,7 @@ TEST(FramePlan, ChannelsChunksAndTheDepthWindow) {
     s.halos[3].opacityScale = 0;  // inactive as well
     s.halos[1].gradientScale = 3;
     s.haloSettings.slicesPerGeneration = 4;
+    s.haloSettings.generations = 0;
     s.haloSettings.depthWindow = 4;
     s.render.sampleDistance = 0.5;
     const FramePlan p = makeFramePlan(s, v, 64, 48);
@@ -108,4 +109,50 @@ TEST(FramePlan, DepthWindowInFractionsOfAGeneration) {
     check(4.0, 4, 0, 0.0);     // below 0
     h.depthWindow = 0;
     check(0.5, 4, 0, 0.0);
+}
+
+// Generations paced by depth (HaloSharedSettings::generations, the scenes' default): a frame's M
+// is its slices over G, rounded up, so it runs at most G generations whatever its sample
+// distance or the volume's size. Stated: (1) a volume 256 voxels deep at Δs 0.5 (512 slices)
+// gets the paper's M = 4 and 128 chunks; (2) one twice as deep at half Δs (4x the slices) gets the
+// same number of chunks at 4x the M, and so does the first at half Δs (2x M); (3) in no pose of
+// a turning volume does a frame run more than G chunks; (4) generations 0 is M as given, as files
+// before version 16 and halo-bench table1 have it.
+TEST(FramePlan, GenerationsPacedByDepth) {
+    auto plan = [](glm::ivec3 dims, double ds, int generations, double turn = 0) {
+        const Volume v(dims, VoxelType::UInt8, {1, 1, 1});
+        Scene s = defaultScene(v);
+        s.halos = {makeHalo(HaloType::Emissive)};
+        s.render.sampleDistance = ds;
+        s.camera.orbit(turn, 0.3 * turn);
+        s.haloSettings.generations = generations;
+        return makeFramePlan(s, v, 16, 16);
+    };
+    const int g = int(param::kGenerations.def);
+    ASSERT_EQ(g, 128);
+    ASSERT_EQ(HaloSharedSettings{}.generations, g);  // what scenes use
+    const glm::ivec3 deep{256, 256, 8}, deeper{512, 512, 8};  // deep along the view, x or y
+    const FramePlan a = plan(deep, 0.5, g), b = plan(deeper, 0.25, g), c = plan(deep, 0.25, g);
+    std::printf("[metric] slices / M / chunks: 256 deep ds 0.5 %d / %d / %d; 512 deep ds 0.25 %d / %d / %d; "
+                "256 deep ds 0.25 %d / %d / %d\n", a.setup.sliceCount, a.M, a.chunks, b.setup.sliceCount, b.M, b.chunks,
+                c.setup.sliceCount, c.M, c.chunks);
+    ASSERT_EQ(a.setup.sliceCount, 512) << "the view looks along the volume's depth";
+    EXPECT_EQ(a.M, 4);
+    EXPECT_EQ(a.chunks, 128);
+    EXPECT_EQ(b.setup.sliceCount, 4 * a.setup.sliceCount);
+    EXPECT_EQ(b.M, 4 * a.M);
+    EXPECT_EQ(b.chunks, a.chunks);
+    EXPECT_EQ(c.M, 2 * a.M);
+    EXPECT_EQ(c.chunks, a.chunks);
+    for (double turn : {10.0, 35.0, 60.0, 125.0}) {
+        const FramePlan t = plan(deep, 0.5, g, turn);
+        EXPECT_LE(t.chunks, g) << turn << " degrees: " << t.setup.sliceCount << " slices, M " << t.M;
+        EXPECT_GT(t.chunks, g / 2) << turn << " degrees";  // M is the least that keeps to G
+    }
+    EXPECT_EQ(plan(deep, 0.5, 7).chunks, 7);  // 512 slices, M 74: 7 chunks
+    // The explicit alternative: a generation every M slices.
+    const FramePlan m = plan(deeper, 0.25, 0);
+    EXPECT_EQ(m.M, HaloSharedSettings{}.slicesPerGeneration);
+    EXPECT_EQ(m.chunks, (m.setup.sliceCount + m.M - 1) / m.M);
+    EXPECT_EQ(slicesPerGeneration(HaloSharedSettings{}, 0), 1);
 }

@@ -25,7 +25,8 @@ QCheckBox* paramCheckBox(const halo::Param& p, QWidget* parent) {
 
 RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
     : QWidget(parent), model_(model), sample_(DragField::forParam(kSampleDistance, this)),
-      m_(DragField::forParam(kSlicesPerGeneration, this)), n_(DragField::forParam(kSpreadingPasses, this)),
+      m_(DragField::forParam(kSlicesPerGeneration, this)), generations_(DragField::forParam(kGenerations, this)),
+      n_(DragField::forParam(kSpreadingPasses, this)),
       reference_(DragField::forParam(kReferenceSize, this)), substeps_(DragField::forParam(kSeedSubsteps, this)),
       surface_(DragField::forParam(kSurfaceSubsamples, this)), ambient_(DragField::forParam(kAmbient, this)),
       diffuse_(DragField::forParam(kDiffuse, this)), specular_(DragField::forParam(kSpecular, this)),
@@ -59,6 +60,7 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
     form->addRow(volumeColors_);
     form->addRow(tr("Opacity from"), colorScalar_);
     form->addRow(sample_);
+    form->addRow(generations_);
     form->addRow(m_);
     form->addRow(n_);
     form->addRow(reference_);
@@ -83,7 +85,12 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
                 [this, text, set](double v) { model_->edit(text, [&](halo::Scene& s) { set(s, v); }, kKeyRender); });
     };
     bind(sample_, tr("Sample distance"), [](halo::Scene& s, double v) { s.render.sampleDistance = v; });
-    bind(m_, tr("Slices per generation"), [](halo::Scene& s, double v) { s.haloSettings.slicesPerGeneration = int(std::lround(v)); });
+    bind(generations_, tr("Generations over the depth"), [](halo::Scene& s, double v) { s.haloSettings.generations = int(std::lround(v)); });
+    // M set by hand is the explicit alternative: the cadence leaves the depth (generations 0).
+    bind(m_, tr("Slices per generation"), [](halo::Scene& s, double v) {
+        s.haloSettings.slicesPerGeneration = int(std::lround(v));
+        s.haloSettings.generations = 0;
+    });
     bind(n_, tr("Spreading passes"), [](halo::Scene& s, double v) { s.haloSettings.spreadingPasses = int(std::lround(v)); });
     bind(reference_, tr("Halo widths set at"), [](halo::Scene& s, double v) { s.haloSettings.referenceSize = int(std::lround(v)); });
     bind(substeps_, tr("Seed samples per slice"), [](halo::Scene& s, double v) { s.render.seedSubsteps = int(std::lround(v)); });
@@ -140,6 +147,7 @@ void RenderSettingsPanel::refresh() {
     const halo::Scene& s = model_->scene();
     sample_->setValue(s.render.sampleDistance);
     m_->setValue(s.haloSettings.slicesPerGeneration);
+    generations_->setValue(s.haloSettings.generations);
     n_->setValue(s.haloSettings.spreadingPasses);
     reference_->setValue(s.haloSettings.referenceSize);
     substeps_->setValue(s.render.seedSubsteps);

@@ -24,7 +24,7 @@ private:
     double autoSigma() const;  // what "auto" smoothing is for the document's volume (mm)
 
     SceneModel* model_;
-    DragField *sample_, *m_, *n_, *reference_, *substeps_, *surface_, *ambient_, *diffuse_, *specular_;
+    DragField *sample_, *m_, *generations_, *n_, *reference_, *substeps_, *surface_, *ambient_, *diffuse_, *specular_;
     QCheckBox *shading_, *transparent_;
     QComboBox* projection_;
     ColorButton* background_;

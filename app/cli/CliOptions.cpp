@@ -75,7 +75,9 @@ Options:
   --gradient-smoothing S  sigma (mm) of the Gaussian the shading and seeding gradients are
                     taken from, 0 for none, or auto (default: the scene's, auto: from the
                     voxel spacing, so thick slices show no terraces)
-  --M M             slices per halo generation (default: the scene's or the preset's)
+  --M M             a halo generation every M slices (default: the scene's or the preset's
+                    cadence, 128 generations over the depth)
+  --generations G   G halo generations over the depth the slices span (M follows it)
   --crop X0,Y0,Z0,X1,Y1,Z1  keep only this part of the volume's box (fractions along i, j, k)
   --cut-face-halos  let what the box, the crop box and the planes cut seed halos along the cut
                     (by default seeds fade out towards every cut)
@@ -374,6 +376,7 @@ Args parseArgs(int argc, char** argv) {
         else if (f == "--gradient-smoothing" || f == "--reconstruction") parseReadingOption(a, f, value(i, f.c_str()));
         else if (f == "--cut-face-halos") a.cutFaceHalos = true;
         else if (f == "--crop" || f == "--clip-plane") parseCutOption(a, f, value(i, f.c_str()));
+        else if (f == "--generations") a.generations = intValue(f, value(i, "--generations"), 1, int(halo::param::kGenerations.hi), "halo generations over the depth");
         else if (f == "--M") a.slicesPerGeneration = intValue(f, value(i, "--M"), int(halo::param::kSlicesPerGeneration.lo), int(halo::param::kSlicesPerGeneration.hi), "slices per halo generation");
         else if (f == "--surface-subsamples")
             a.surfaceSubsamples = intValue(f, value(i, "--surface-subsamples"), 1, halo::kMaxSurfaceSubsamples, "sub-samples");
@@ -451,7 +454,11 @@ void applyOverrides(const Args& a, halo::Scene& scene, halo::ReadReport& report)
             throw halo::InputError("--clip-plane: the scene already has " + std::to_string(scene.clipping.planes.size()) + " planes; at most " + std::to_string(halo::kMaxClipPlanes));
         scene.clipping.planes.push_back(p);
     }
-    if (a.slicesPerGeneration) scene.haloSettings.slicesPerGeneration = *a.slicesPerGeneration;
+    if (a.slicesPerGeneration) {  // the explicit alternative to the depth-paced cadence
+        scene.haloSettings.slicesPerGeneration = *a.slicesPerGeneration;
+        scene.haloSettings.generations = 0;
+    }
+    if (a.generations) scene.haloSettings.generations = *a.generations;
     if (a.referenceSize) scene.haloSettings.referenceSize = *a.referenceSize;
     if (!a.view.empty()) { report.standardView = a.view; report.hasRotation = false; }
     if (!a.orient.empty()) scene.volume.orientation = a.orient;

@@ -36,7 +36,7 @@ struct Args {
     std::optional<int> downsample;  // --downsample N (1 to 16): the scene's volume.downsample
     int surfaceSubsamples = 0;  // 0: the scene's
     std::optional<halo::Reconstruction> reconstruction;  // --reconstruction; unset: the scene's
-    std::optional<int> slicesPerGeneration, referenceSize;
+    std::optional<int> slicesPerGeneration, generations, referenceSize;
     int tile = halo::kDefaultMaxTile;
     std::optional<halo::Turntable> turntable;
     std::string animation;                  // --animation FILE

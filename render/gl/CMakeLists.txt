@@ -7,6 +7,7 @@ add_library(halo_gl STATIC
   src/Layers.cpp
   src/AnnotatedRender.cpp
   src/SheetRender.cpp
+  src/WarmPrograms.cpp
   src/pipeline/LookupTables.cpp
   src/pipeline/VolumeTextures.cpp
   src/pipeline/FrameTargets.cpp

@@ -108,6 +108,12 @@ bool profileNeedsFilter(const ColorRamp& profile) {
     return !profile.isOnePiece() || profile.evaluate(0.0).a > 0.0;
 }
 
+int slicesPerGeneration(const HaloSharedSettings& s, int sliceCount) {
+    if (s.generations <= 0) return param::kSlicesPerGeneration.clamp(s.slicesPerGeneration);
+    const int g = param::kGenerations.clamp(s.generations);
+    return param::kSlicesPerGeneration.clamp((std::max(1, sliceCount) + g - 1) / g);
+}
+
 FramePlan makeFramePlan(const Scene& scene, const Volume& volume, int width, int height, double autoScale,
                         const FrameWindow& window, const LabelMap* labels) {
     FramePlan plan;
@@ -148,7 +154,7 @@ FramePlan makeFramePlan(const Scene& scene, const Volume& volume, int width, int
     }
     recountMasks(plan);
     const bool halos = plan.anyHalo();
-    plan.M = halos ? param::kSlicesPerGeneration.clamp(scene.haloSettings.slicesPerGeneration) : std::max(1, plan.setup.sliceCount);
+    plan.M = halos ? slicesPerGeneration(scene.haloSettings, plan.setup.sliceCount) : std::max(1, plan.setup.sliceCount);
     plan.chunks = (plan.setup.sliceCount + plan.M - 1) / plan.M;
     const HaloLag lag = halos ? haloLag(scene.haloSettings, scene.render.sampleDistance, plan.M) : HaloLag{};
     plan.lag = lag.generations;

@@ -13,7 +13,7 @@ std::span<const Param* const> allParams() {
         &kFocusPoint, &kFocusRadius, &kFocusTransition,
         &kDirectionCenter, &kDirectionWidth, &kDirectionSoftness,
         &kFadeNear, &kFadeFar, &kFadeFarStrength, &kFadeColorAmount,
-        &kSlicesPerGeneration, &kSpreadingPasses, &kDepthWindow, &kResolution, &kReferenceSize,
+        &kSlicesPerGeneration, &kGenerations, &kSpreadingPasses, &kDepthWindow, &kResolution, &kReferenceSize,
         &kSampleDistance, &kShading, &kAmbient, &kDiffuse, &kSpecular, &kShininess,
         &kTransparentBackground, &kEarlyTermination, &kPrecomputedGradients, &kSeedSubsteps,
         &kSeedCrossings, &kSurfaceSubsamples, &kProfileFilter, &kVolumeColors, &kReconstruction,

@@ -28,7 +28,7 @@ json writeRamp(const ColorRamp& r) {
 }
 
 json writeHaloSettings(const HaloSharedSettings& s) {
-    return {{"M", s.slicesPerGeneration}, {"N", s.spreadingPasses}, {"depthWindow", s.depthWindow},
+    return {{"M", s.slicesPerGeneration}, {"generations", s.generations}, {"N", s.spreadingPasses}, {"depthWindow", s.depthWindow},
             {"resolution", s.halfResolution ? "half" : "full"}, {"referenceSize", s.referenceSize}};
 }
 
@@ -38,6 +38,7 @@ HaloSharedSettings readHaloSettings(Obj& parent) {
     if (!parent.has("haloSettings")) return s;
     Obj o(parent.at("haloSettings"), parent.sub("haloSettings"), parent.ctx());
     s.slicesPerGeneration = o.integer(kSlicesPerGeneration, s.slicesPerGeneration);
+    s.generations = o.integer(kGenerations, s.generations);
     s.spreadingPasses = o.integer(kSpreadingPasses, s.spreadingPasses);
     s.depthWindow = o.number(kDepthWindow, s.depthWindow);
     const std::string res = o.string(kResolution.key, "full");

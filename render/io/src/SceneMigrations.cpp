@@ -95,19 +95,27 @@ void scene11(json& doc, const Upgrade&) { alphaWhenAbsent(doc); }
 
 void scene14(json& doc, const Upgrade&) { setDefault(doc, "render", "reconstruction", "linear"); }
 
+// Before scene version 16 (preset version 7) a generation came every M slices: such a file keeps
+// that cadence (haloSettings.generations 0), and so its look.
+void generationsEveryMSlices(json& doc) { setDefault(doc, "haloSettings", "generations", 0); }
+
+void scene15(json& doc, const Upgrade&) { generationsEveryMSlices(doc); }
+
 void preset4(json& doc, const Upgrade& u) { atMostFourHalos(doc, u); }
 
 void preset5(json& doc, const Upgrade&) { alphaWhenAbsent(doc); }
 
+void preset6(json& doc, const Upgrade&) { generationsEveryMSlices(doc); }
+
 std::span<const Step> sceneSteps() {
     static constexpr Step steps[] = {scene1,  scene2,  nothing, nothing, nothing, scene6,  nothing,
-                                     scene8,  nothing, scene10, scene11, nothing, nothing, scene14};
+                                     scene8,  nothing, scene10, scene11, nothing, nothing, scene14, scene15};
     static_assert(std::size(steps) == kSceneVersion - 1, "a scene version without its upgrader");
     return steps;
 }
 
 std::span<const Step> presetSteps() {
-    static constexpr Step steps[] = {nothing, nothing, nothing, preset4, preset5};
+    static constexpr Step steps[] = {nothing, nothing, nothing, preset4, preset5, preset6};
     static_assert(std::size(steps) == kPresetVersion - 1, "a preset version without its upgrader");
     return steps;
 }

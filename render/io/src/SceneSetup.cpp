@@ -125,6 +125,13 @@ PreviewFrame previewFrame(const Scene& scene, int viewWidth, int viewHeight, int
     p.scene.render.seedSubsteps = 1;
     // No surface sub-samples: the rings they remove are finer than the preview's pixels.
     p.scene.render.surfaceSubsamples = 1;
+    // Generations paced by depth: the preview's slices are coarser by the factor its sample
+    // distance grew, and its generations fewer by as much, so it keeps the frame's slices per
+    // generation (as with M) and the cost it had with M (the look is invariant in M).
+    if (scene.haloSettings.generations > 0) {
+        const double f = scene.render.sampleDistance / p.scene.render.sampleDistance;
+        p.scene.haloSettings.generations = std::max(1, int(std::lround(scene.haloSettings.generations * f)));
+    }
     if (scene.haloSettings.referenceSize == 0) {
         const int fewer = int(std::lround(std::log2(double(divisor))));
         p.scene.haloSettings.spreadingPasses = std::max(0, scene.haloSettings.spreadingPasses - fewer);

@@ -56,7 +56,7 @@ struct FramePlan {
     int components = 4;
     bool valueTables = false, directionTables = false, anyFocus = false;
     bool anyDepthFade = false;  ///< some active channel's halo fades with depth (DepthFade)
-    int M = 1;             ///< slices per chunk (all of them when no halo is active)
+    int M = 1;             ///< slices per chunk (slicesPerGeneration; all of them when no halo is active)
     int chunks = 0;        ///< slab passes
     int lag = 0;           ///< generations a field waits (the depth window; haloLag)
     double lagBlend = 0;   ///< how much of the next generation's field the update mixes in
@@ -138,6 +138,13 @@ std::vector<float> solidLabelField(const LabelMap& labels, const FramePlan& plan
 /// below 0) changes it: not where it is one linear piece over [0,1] starting transparent, except
 /// within half a footprint of 1 (measured: at most 4.4/255 in a figure, test_halos.cpp).
 bool profileNeedsFilter(const ColorRamp& profile);
+
+/// The slices a chunk holds (FramePlan::M) for a frame of `sliceCount` slices: with
+/// HaloSharedSettings::generations G > 0, ceil(sliceCount / G), so a frame runs at most G
+/// generations (G - 1 between its chunks) whatever its sample distance and the volume's size
+/// (the look is invariant in M: tests/test_invariance.cpp); else the scene's M. Both clamped to
+/// the range of M (Parameters.h).
+int slicesPerGeneration(const HaloSharedSettings& s, int sliceCount);
 
 /// The plan of a width x height frame (a window of a larger image if `window` says so).
 /// `labels` is the scene's label map when one is loaded (used while the scene names a label

@@ -104,7 +104,11 @@ constexpr int kDefaultReferenceSize = int(param::kReferenceSize.def);
 
 /// Settings all halos of a scene share.
 struct HaloSharedSettings {
-    int slicesPerGeneration = int(param::kSlicesPerGeneration.def);  ///< M
+    int slicesPerGeneration = int(param::kSlicesPerGeneration.def);  ///< M, where generations is 0
+    /// Generations over the depth the slices span (paced by depth): the frame's M is its slices
+    /// over this, rounded up (FramePlan::M). 0: one generation every slicesPerGeneration slices,
+    /// the paper's M (what scene files before version 16 and halo-bench table1 use).
+    int generations = int(param::kGenerations.def);
     int spreadingPasses = int(param::kSpreadingPasses.def);          ///< N
     /// Depth (voxels) a seeding structure must end by before its halo shows, counted from the
     /// middle of the chunk that seeded it (haloLag). 0 applies each halo field at once.

@@ -108,6 +108,13 @@ inline constexpr Param kSlicesPerGeneration{.object = "haloSettings", .key = "M"
     .lo = 1, .hi = 100000, .def = 4, .unit = "slices", .label = "M (slices per generation)",
     .tooltip = "Slices composited between two halo generations: fewer is closer to the converged halos, slower",
     .uiLo = 1, .uiHi = 64};
+// The cadence scenes use by default: M follows the depth the slices span (FramePlan.cpp,
+// paceGenerations), 128 = M 4 at Δs 0.5 on a volume 256 voxels deep.
+inline constexpr Param kGenerations{.object = "haloSettings", .key = "generations", .kind = ParamKind::Integer,
+    .lo = 0, .hi = 100000, .def = 128, .unit = "over the depth", .label = "generations over the depth",
+    .tooltip = "Halo generations over the depth the slices span: M becomes the slices over this, rounded up, "
+               "so finer slices or a larger volume add no generations. 0: one generation every M slices",
+    .uiLo = 0, .uiHi = 512};
 inline constexpr Param kSpreadingPasses{.object = "haloSettings", .key = "N", .kind = ParamKind::Integer,
     .lo = 0, .hi = 12, .def = 4, .unit = "passes", .label = "N (spreading passes)",
     .tooltip = "Spreading passes of each generation: the halos reach about 2^N - 1 pixels at the reference size",

@@ -39,13 +39,16 @@ constexpr const char* kPresetFormat = "halo-studio-halo-preset";
 /// Version 14: volume.downsample (a file's volume loaded downsampled, 1 to 16; older files read 1).
 /// Version 15: render.reconstruction ("auto", "linear" or "cubic-slices"); older files read as
 /// "linear", as they were rendered.
-constexpr int kSceneVersion = 15;
+/// Version 16: haloSettings.generations (generations over the depth the slices span; 128 by
+/// default); older files read 0, a generation every M slices, as they were rendered.
+constexpr int kSceneVersion = 16;
 /// Preset version 2: the same for presets; a version 1 preset was made at the default size.
 /// Preset version 3: label influences and label styles, by label name (an atlas's names).
 /// Preset version 4: per halo "depthFade".
 /// Preset version 5: up to 16 halos, as scene version 7.
 /// Preset version 6: "alpha" 1 when absent, as scene version 12.
-constexpr int kPresetVersion = 6;
+/// Preset version 7: haloSettings.generations, as scene version 16 (older presets read 0).
+constexpr int kPresetVersion = 7;
 
 /// Parses a scene from JSON text. `origin` names the file in messages; `baseDir` resolves a
 /// relative volume path. Throws InputError naming origin and the JSON path of the bad field.

@@ -1,0 +1,27 @@
+#pragma once
+// The programs a scene can reach in one discrete edit, compiled before its first frame, so that
+// a drag or a switch compiles nothing while the user waits (a slab program takes hundreds of
+// milliseconds to compile on llvmpipe: bench/README.md, "Edit latency").
+#include <vector>
+
+#include "halo/Renderer.h"
+
+namespace halo {
+
+struct Scene;
+
+/// The scenes one edit away from `scene` whose programs differ from its own: for each drawn halo
+/// its type switched (emissive / occlusive: the slab's and the update's channel masks), and, where
+/// α is 1, β moved off or onto a whole number from 1 to 64 (the slab takes such a power by
+/// squaring, a define: SlabVariant::wholeBetaMask). Continuous parameters that are uniforms
+/// (β's value, the spread, opacities, colours) need none.
+std::vector<Scene> oneEditAway(const Scene& scene);
+
+/// Compiles the programs of a width x height frame of `scene` and of oneEditAway(scene) by
+/// rendering each once at 8x the sample distance (no program's defines depend on the sample
+/// distance or M; they do on the frame's size through the halo field's layout). Returns the
+/// programs compiled so far (FrameStats::programs). The renderer's last image is one of these
+/// frames afterwards.
+int warmPrograms(Renderer& renderer, const Scene& scene, int width, int height);
+
+} // namespace halo
