@@ -88,6 +88,15 @@ TEST(SceneMigrations, Scene14ReadsOlderFilesLinear) {
     EXPECT_EQ(step(scene14, json::parse(R"({"render": {"reconstruction": "auto"}})"))["render"]["reconstruction"], "auto");
 }
 
+// Files before version 16 (presets before 7) keep a generation every M slices; one that says
+// otherwise (hand-written) keeps what it says.
+TEST(SceneMigrations, Scene15AndPreset6KeepMSlices) {
+    for (Step st : {scene15, preset6}) {
+        EXPECT_EQ(step(st, json::object())["haloSettings"]["generations"], 0);
+        EXPECT_EQ(step(st, json::parse(R"({"haloSettings": {"M": 2, "generations": 64}})"))["haloSettings"]["generations"], 64);
+    }
+}
+
 // The steps that only count the version up leave a file as it is, and the chain ends at the
 // current version.
 TEST(SceneMigrations, ChainEndsAtTheCurrentVersion) {
@@ -103,6 +112,7 @@ TEST(SceneMigrations, ChainEndsAtTheCurrentVersion) {
         doc.erase("version");
         json expected = rich;
         if (v <= 8) expected["render"]["seedSubsteps"] = 1;
+        expected["haloSettings"]["generations"] = 0;  // every step before 16 sets it (scene15)
         EXPECT_EQ(doc, expected) << "from version " << v;
     }
     json current = rich;

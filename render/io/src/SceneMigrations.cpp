@@ -97,7 +97,9 @@ void scene14(json& doc, const Upgrade&) { setDefault(doc, "render", "reconstruct
 
 // Before scene version 16 (preset version 7) a generation came every M slices: such a file keeps
 // that cadence (haloSettings.generations 0), and so its look.
+namespace {
 void generationsEveryMSlices(json& doc) { setDefault(doc, "haloSettings", "generations", 0); }
+} // namespace
 
 void scene15(json& doc, const Upgrade&) { generationsEveryMSlices(doc); }
 

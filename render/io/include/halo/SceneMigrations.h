@@ -33,9 +33,11 @@ void scene8(json& doc, const Upgrade& u);   ///< seedSubsteps 3 (the default the
 void scene10(json& doc, const Upgrade& u);  ///< surfaceSubsamples 1 when absent
 void scene11(json& doc, const Upgrade& u);  ///< a halo's alpha 0.125 when absent
 void scene14(json& doc, const Upgrade& u);  ///< reconstruction "linear" when absent
+void scene15(json& doc, const Upgrade& u);  ///< haloSettings.generations 0 (every M slices) when absent
 // Preset steps.
 void preset4(json& doc, const Upgrade& u);  ///< at most four halos, as scene6
 void preset5(json& doc, const Upgrade& u);  ///< alpha 0.125 when absent, as scene11
+void preset6(json& doc, const Upgrade& u);  ///< generations 0 when absent, as scene15
 
 /// steps[v - 1] upgrades version v (steps that change nothing only count the version up).
 std::span<const Step> sceneSteps();
