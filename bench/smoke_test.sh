@@ -53,6 +53,26 @@ else
   bad "halo-bench table1 exited $?"; cat "$out/table1.txt"
 fi
 
+# Edit replay through the studio's preview: four edits, each with steps, a median, a worst and a
+# count of programs compiled, none during the drags (the programs one edit away are warmed); a
+# depth-paced Table 1 row beside M = 4.
+if "$bench" edit --dataset demo --demo-size 48 --view 64x64 --quiet --csv "$out/edit.csv" > "$out/edit.txt" 2>&1; then
+  check_csv "$out/edit.csv" "dataset,edit,steps,median_ms,worst_ms,programs_compiled" 4 3 4 5
+  if awk -F, 'NR > 1 && $2 ~ /drag/ && $6 != 0 { f = 1 } END { exit f }' "$out/edit.csv"; then
+    ok "edit: no program compiled during the drags"
+  else
+    bad "edit: a drag compiled a program: $(cat "$out/edit.csv")"
+  fi
+else
+  bad "halo-bench edit exited $?"; cat "$out/edit.txt"
+fi
+if "$bench" table1 "${common[@]}" --steps 1 --M 4,depth --halos 1 --rows halo --csv "$out/paced.csv" > "$out/paced.txt" 2>&1; then
+  check_csv "$out/paced.csv" "dataset,config,M,halos,median_ms,fps,percent_of_reference" 4 5 6 7
+  grep -q "^demo48,halo_paced,,1," "$out/paced.csv" && ok "table1 --M depth: a halo_paced row" || bad "table1 --M depth: no halo_paced row"
+else
+  bad "halo-bench table1 --M 4,depth exited $?"; cat "$out/paced.txt"
+fi
+
 # Error against run time, reduced grid, with the plot; then the same on EGL.
 for ctx in osmesa egl; do
   if "$bench" error "${common[@]}" --context $ctx --M 1,4 --ds 0.5,2 --N 2,4 --repeat 1 \

@@ -3,6 +3,7 @@
 // SSIM of the luminance; bounds below. Checked on the demo and on the UNC CT head.
 #include "TestUtil.h"
 
+#include "halo/FramePlan.h"
 #include "halo/SceneIO.h"
 
 using namespace halo;
@@ -52,6 +53,20 @@ void checkInvariance(const std::shared_ptr<Volume>& v, const std::string& name, 
     EXPECT_LE(ds.rmse, base.rmse + kMaxHaloRmseStep) << dir;
     EXPECT_GE(dm.ssim, kMinSsimM) << dir;
     EXPECT_GE(ds.ssim, kMinSsimStep) << dir;
+    // The scenes' default cadence, generations paced by depth (FramePlan.cpp,
+    // slicesPerGeneration: M 2 on the 96^3 demo, 4 to 5 on the CT head), against the M = 4 of
+    // files before version 16, within the bounds of M = 1 against M = 8.
+    Scene paced = s;
+    paced.haloSettings.generations = HaloSharedSettings{}.generations;
+    Renderer& r = test::renderer();
+    const FrameStats ps = r.render(paced, paced.width, paced.height);
+    const Image pacedImage = r.readImage();  // before the M = 4 frame replaces it
+    const Image m4 = renderWith(v, s, 4, 0.5);
+    const auto dp = compareImages(pacedImage, m4);
+    std::printf("[metric] %s %s: paced by depth (M %d, %d generations) vs M4 rmse=%.4f max=%.3f ssim=%.4f\n",
+                name.c_str(), preset.c_str(), slicesPerGeneration(paced.haloSettings, ps.slices), ps.chunks, dp.rmse, dp.maxAbs, dp.ssim);
+    EXPECT_LE(dp.rmse, kMaxRmseM) << dir;
+    EXPECT_GE(dp.ssim, kMinSsimM) << dir;
     // The halos are there at all: without them the image differs clearly (contour halos cover
     // few pixels: measured 0.0077 for directional-shadow on the demo, more for the others).
     EXPECT_GT(compareImages(renderWith(v, plain, 4, 0.5), renderWith(v, s, 4, 0.5)).rmse, 0.005);
