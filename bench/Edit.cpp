@@ -59,6 +59,7 @@ int Bench::edit() {
         csv << "dataset,edit,steps,median_ms,worst_ms,programs_compiled\n";
     }
     const std::string preset = o.preset == "depth-and-contour" && !o.presetGiven ? "dark-depth-halo" : o.preset;
+    int programs = 0;  // compiled so far (FrameStats::programs counts from the renderer's start)
     for (const std::string& name : o.datasets) {
         const Dataset d = loadDataset(name, o);
         use(d);
@@ -78,15 +79,16 @@ int Bench::edit() {
         const auto w0 = std::chrono::steady_clock::now();
         if (o.warm) {
             warmPrograms(*renderer, first.scene, first.width, first.height);
-            warmPrograms(*renderer, s, s.width, s.height);
+            programs = warmPrograms(*renderer, s, s.width, s.height);
         }
         const double warmMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - w0).count();
         const FrameStats p0 = renderer->render(first.scene, first.width, first.height);
         const FrameStats f0 = renderer->render(s, s.width, s.height);
-        std::printf("scene load: warming %.0f ms, first preview %.1f ms, first full frame %.1f ms; %d programs so far\n",
-                    warmMs, p0.milliseconds, f0.milliseconds, f0.programs);
+        std::printf("scene load: warming %.0f ms, first preview %.1f ms, first full frame %.1f ms; %d programs so far, "
+                    "%d of them compiled by the first frames\n",
+                    warmMs, p0.milliseconds, f0.milliseconds, f0.programs, f0.programs - programs);
         std::printf("\n%-26s %6s %10s %10s %18s\n", "edit", "steps", "median ms", "worst ms", "programs compiled");
-        int programs = f0.programs;
+        programs = f0.programs;
         for (const Edit& e : edits(preset)) {
             std::vector<double> ms;
             int compiled = 0;
@@ -100,8 +102,10 @@ int Bench::edit() {
                 log("\r  %s: step %zu/%zu %8.1f ms   ", e.name.c_str(), ms.size(), e.steps.size(), st.milliseconds);
             }
             log("\n");
-            const double worst = *std::max_element(ms.begin(), ms.end());
-            std::printf("%-26s %6zu %10.1f %10.1f %18d\n", e.name.c_str(), ms.size(), median(ms), worst, compiled);
+            const auto w = std::max_element(ms.begin(), ms.end());
+            const double worst = *w;
+            std::printf("%-26s %6zu %10.1f %10.1f %18d   worst at step %d\n", e.name.c_str(), ms.size(), median(ms), worst,
+                        compiled, int(w - ms.begin()) + 1);
             if (csv)
                 csv << d.name << ',' << e.name << ',' << ms.size() << ',' << fmt("%.3f", median(ms)) << ','
                     << fmt("%.3f", worst) << ',' << compiled << '\n';

@@ -1,11 +1,16 @@
 #include "halo/WarmPrograms.h"
 
+#include "halo/FrameSetup.h"
 #include "halo/Scene.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace halo {
+
+namespace {
+constexpr int kWarmSize = 64;  // pixels a side of the frames that compile
+} // namespace
 
 std::vector<Scene> oneEditAway(const Scene& scene) {
     std::vector<Scene> out;
@@ -25,12 +30,18 @@ std::vector<Scene> oneEditAway(const Scene& scene) {
 }
 
 int warmPrograms(Renderer& renderer, const Scene& scene, int width, int height) {
+    // The defines depend on the frame's size only through whether the halo field is scaled
+    // (FIELD_SCALED): a small frame whose field is scaled as the asked one's is compiles the same
+    // programs at a fraction of its cost (a 1000 x 800 frame of the CT head takes seconds). The
+    // sample distance stays: with M it sets the depth window's lag, and its blend is a define
+    // (LAG_BLEND in the update).
+    const bool scaled = haloFieldLayout(scene.haloSettings, width, height).scaleQ64 != 64;
     std::vector<Scene> all = oneEditAway(scene);
     all.insert(all.begin(), scene);
     int programs = 0;
     for (Scene s : all) {
-        s.render.sampleDistance *= 8;
-        programs = renderer.render(s, width, height).programs;
+        s.haloSettings.referenceSize = scaled ? kWarmSize / 2 : 0;
+        programs = renderer.render(s, kWarmSize, kWarmSize).programs;
     }
     return programs;
 }

@@ -18,10 +18,9 @@ struct Scene;
 std::vector<Scene> oneEditAway(const Scene& scene);
 
 /// Compiles the programs of a width x height frame of `scene` and of oneEditAway(scene) by
-/// rendering each once at 8x the sample distance (no program's defines depend on the sample
-/// distance or M; they do on the frame's size through the halo field's layout). Returns the
-/// programs compiled so far (FrameStats::programs). The renderer's last image is one of these
-/// frames afterwards.
+/// rendering each once, small (64 x 64, the halo field scaled where the asked frame's is: the
+/// only way the frame's size reaches a define). Returns the programs compiled so far (FrameStats::programs). The renderer's
+/// last image is one of these frames afterwards.
 int warmPrograms(Renderer& renderer, const Scene& scene, int width, int height);
 
 } // namespace halo
