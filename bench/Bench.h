@@ -83,6 +83,7 @@ struct Options {
     int surfaceSubsamples = -1;  // -1: the scene's default
     int seedCrossings = -1;  // -1: the scene's default, else 0 or 1
     int profileFilter = -1;  // -1: the scene's default; 0 off, 1 on
+    int referenceSize = -1;  // -1: the scene's default (512); haloSettings.referenceSize
     Reconstruction reconstruction = Reconstruction::Auto;  // --reconstruction
     std::vector<double> gridDs{0.25, 0.5, 1, 2};
     std::vector<int> gridN{2, 3, 4, 5};

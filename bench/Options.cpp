@@ -37,6 +37,8 @@ table1:
   --seed-crossings 0|1  seeds at the contour crossings between slices off or on (default: the
                     scene's, on)
   --profile-filter 0|1  the profile filter off or on (default: the scene's, on)
+  --reference-size PX  the size halo widths are set at (default: the scene's, 512; a frame
+                    larger gets a scaled field, generated whole: bench/README.md, "Pixels")
   --reconstruction R  linear or cubic-slices (default: the scene's, auto: linear in a frame)
   --stages          also time one frame of every halo row stage by stage (waits for the GPU
                     after each stage) and print where its time goes
@@ -151,6 +153,8 @@ Options parse(int argc, char** argv) {
             o.seedCrossings = toInt(value(i, "--seed-crossings"), "--seed-crossings", 0, 1);
         } else if (f == "--profile-filter") {
             o.profileFilter = toInt(value(i, "--profile-filter"), "--profile-filter", 0, 1);
+        } else if (f == "--reference-size") {
+            o.referenceSize = toInt(value(i, "--reference-size"), "--reference-size", 0, int(halo::param::kReferenceSize.hi));
         } else if (f == "--reconstruction") {
             const std::string v = value(i, "--reconstruction");
             if (!parseReconstruction(v, o.reconstruction)) throw UsageError{"--reconstruction: auto, linear or cubic-slices, got '" + v + "'"};

@@ -156,6 +156,7 @@ int Bench::table1() {
         if (o.surfaceSubsamples > 0) base.render.surfaceSubsamples = o.surfaceSubsamples;
         if (o.seedCrossings >= 0) base.render.seedCrossings = o.seedCrossings == 1;
         if (o.profileFilter >= 0) base.render.profileFilter = o.profileFilter == 1;
+        if (o.referenceSize >= 0) base.haloSettings.referenceSize = o.referenceSize;
         base.render.reconstruction = o.reconstruction;
         const auto poses = rotationPoses(base.camera, o.steps);
 

@@ -1,6 +1,5 @@
 #include "halo/WarmPrograms.h"
 
-#include "halo/FrameSetup.h"
 #include "halo/Scene.h"
 
 #include <algorithm>
@@ -8,9 +7,6 @@
 
 namespace halo {
 
-namespace {
-constexpr int kWarmSize = 64;  // pixels a side of the frames that compile
-} // namespace
 
 std::vector<Scene> oneEditAway(const Scene& scene) {
     std::vector<Scene> out;
@@ -30,18 +26,20 @@ std::vector<Scene> oneEditAway(const Scene& scene) {
 }
 
 int warmPrograms(Renderer& renderer, const Scene& scene, int width, int height) {
-    // The defines depend on the frame's size only through whether the halo field is scaled
-    // (FIELD_SCALED): a small frame whose field is scaled as the asked one's is compiles the same
-    // programs at a fraction of its cost (a 1000 x 800 frame of the CT head takes seconds). The
-    // sample distance stays: with M it sets the depth window's lag, and its blend is a define
-    // (LAG_BLEND in the update).
-    const bool scaled = haloFieldLayout(scene.haloSettings, width, height).scaleQ64 != 64;
+    // The frame's size reaches a define only through whether the halo field is scaled
+    // (FIELD_SCALED), and llvmpipe's compiled code also through whether each texture's sides are
+    // powers of two: a frame k times smaller (k the largest power of two dividing both sides,
+    // at least 16 pixels left), its halo widths set at a size k times smaller, keeps both and
+    // costs a fraction (a 1000 x 800 frame of the CT head takes seconds). The sample distance
+    // stays: with M it sets the depth window's lag, whose blend is a define (LAG_BLEND).
+    int k = 1;
+    while (width % (2 * k) == 0 && height % (2 * k) == 0 && std::min(width, height) / (2 * k) >= 16) k *= 2;
     std::vector<Scene> all = oneEditAway(scene);
     all.insert(all.begin(), scene);
     int programs = 0;
     for (Scene s : all) {
-        s.haloSettings.referenceSize = scaled ? kWarmSize / 2 : 0;
-        programs = renderer.render(s, kWarmSize, kWarmSize).programs;
+        if (s.haloSettings.referenceSize > 0) s.haloSettings.referenceSize = std::max(1, s.haloSettings.referenceSize / k);
+        programs = renderer.render(s, width / k, height / k).programs;
     }
     return programs;
 }

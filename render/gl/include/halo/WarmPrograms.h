@@ -18,8 +18,8 @@ struct Scene;
 std::vector<Scene> oneEditAway(const Scene& scene);
 
 /// Compiles the programs of a width x height frame of `scene` and of oneEditAway(scene) by
-/// rendering each once, small (64 x 64, the halo field scaled where the asked frame's is: the
-/// only way the frame's size reaches a define). Returns the programs compiled so far (FrameStats::programs). The renderer's
+/// rendering each once, smaller by a power of two with the halo widths set at a size as much
+/// smaller (the same defines and the same compiled code on llvmpipe, WarmPrograms.cpp). Returns the programs compiled so far (FrameStats::programs). The renderer's
 /// last image is one of these frames afterwards.
 int warmPrograms(Renderer& renderer, const Scene& scene, int width, int height);
 
