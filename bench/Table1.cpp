@@ -190,8 +190,8 @@ int Bench::table1() {
             const std::string drawn = r.halos ? fmt("%.0f%%", 100.0 * r.t.generatedFraction) : "-";
             const std::string slab = fmt("%.0f%%", 100.0 * r.t.slabFraction);
             // The slab passes' fill: the rays' samples over the sample slots of the pixels the
-            // chunks drew (M each), where llvmpipe pays a pixel's program whether it has samples.
-            const double slots = r.t.slabFraction * r.t.slices * double(o.size) * o.size;
+            // chunks drew (M each; paced, the slices), where llvmpipe pays a pixel's program whether it has samples.
+            const double slots = r.t.slabFraction * (r.m ? r.t.chunks * r.m : r.t.slices) * double(o.size) * o.size;
             const std::string fill = r.halos && slots > 0 ? fmt("%.0f%%", 100.0 * r.t.raySamples / slots) : "-";
             const std::string stop = r.halos ? fmt("%.0f%%", 100.0 * r.t.terminatedFraction) : "-";
             std::printf("%-8s %-31s %2s %5d %7.0f %6.0f %5.0f %6.0f %5s %5s %5s %6s %10.1f %17s %8.3f %8.2f | %9s %8s\n",

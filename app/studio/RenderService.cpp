@@ -15,6 +15,7 @@
 #include "halo/Error.h"
 #include "halo/TiledRender.h"
 #include "halo/TurntableRender.h"
+#include "halo/WarmPrograms.h"
 #include "halo/Volume.h"
 
 namespace studio {
@@ -196,7 +197,27 @@ void RenderService::render(const Job& job) {
         std::lock_guard<std::mutex> lock(mutex_);
         running_ = false;
     }
+    const bool view = job.kind != FrameKind::Export && !r->cancelled && r->error.isEmpty();
+    const std::vector<std::string> features = r->stats.features;
     post(std::move(r));
+    if (view && !warmed_.count({int(job.kind), features})) warmIdle(job, features);
+}
+
+void RenderService::warmIdle(const Job& job, const std::vector<std::string>& features) {
+    auto asked = [this] {
+        std::lock_guard<std::mutex> lock(mutex_);
+        return stop_ || view_ || export_ || !tasks_.empty();
+    };
+    std::vector<std::vector<std::string>> seen;
+    try {
+        halo::warmPrograms(*renderer_, job.scene, job.w, job.h, asked, &seen);
+    } catch (const std::exception&) {
+        return;  // a warm-up frame that fails compiles nothing the view needs; its own frames say why
+    }
+    if (asked()) return;  // cut short: warmed again after the next frame
+    if (warmed_.size() > 256) warmed_.clear();  // a long session's scenes: bounded, as the program cache is
+    warmed_.insert({int(job.kind), features});
+    for (const auto& f : seen) warmed_.insert({int(job.kind), f});
 }
 
 // The scene's annotations laid out over a whole figure (its own pixels say where its content is).

@@ -15,6 +15,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <thread>
 
 #include <QImage>
@@ -105,6 +106,10 @@ private:
     void run(std::promise<void>* started);
     void render(const Job& job);
     void post(FrameResultPtr r);
+    /// After a view frame whose slab program was not warmed yet: the programs one edit away from
+    /// its scene at its size (halo/WarmPrograms.h), so the next drag or type switch compiles
+    /// none. Ends at once when a frame, an export or a task arrives.
+    void warmIdle(const Job& job, const std::vector<std::string>& features);
     /// Drops the view's request not yet started, answering it as cancelled. Under mutex_.
     void dropQueuedView();
     halo::AnnotationLayout annotationLayout(const halo::Scene& scene, const halo::Image& figure) const;
@@ -122,6 +127,8 @@ private:
     std::atomic<quint64> nextId_{1};
     std::atomic<bool> cancelView_{false}, cancelExport_{false};
     FrameKind runningKind_ = FrameKind::Preview;  // guarded by mutex_
+    /// The worker's: the slab programs (their features, by frame kind) warmIdle has warmed.
+    std::set<std::pair<int, std::vector<std::string>>> warmed_;
     halo::Renderer* renderer_ = nullptr;          // the worker's
     std::shared_ptr<const halo::Volume> volume_;  // GUI thread's view of what is uploaded
     std::shared_ptr<const halo::LabelMap> labels_;

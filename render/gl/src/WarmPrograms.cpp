@@ -25,7 +25,8 @@ std::vector<Scene> oneEditAway(const Scene& scene) {
     return out;
 }
 
-int warmPrograms(Renderer& renderer, const Scene& scene, int width, int height) {
+int warmPrograms(Renderer& renderer, const Scene& scene, int width, int height, const std::function<bool()>& stop,
+                 std::vector<std::vector<std::string>>* features) {
     // The frame's size reaches a define only through whether the halo field is scaled
     // (FIELD_SCALED), and llvmpipe's compiled code also through whether each texture's sides are
     // powers of two: a frame k times smaller (k the largest power of two dividing both sides,
@@ -38,8 +39,11 @@ int warmPrograms(Renderer& renderer, const Scene& scene, int width, int height) 
     all.insert(all.begin(), scene);
     int programs = 0;
     for (Scene s : all) {
+        if (stop && stop()) break;
         if (s.haloSettings.referenceSize > 0) s.haloSettings.referenceSize = std::max(1, s.haloSettings.referenceSize / k);
-        programs = renderer.render(s, width / k, height / k).programs;
+        const FrameStats st = renderer.render(s, width / k, height / k);
+        programs = st.programs;
+        if (features) features->push_back(st.features);
     }
     return programs;
 }
