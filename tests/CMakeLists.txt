@@ -45,6 +45,8 @@ endif()
 add_subdirectory(layers)
 
 halo_test(test_scene_io test_scene_io.cpp)
+# Imported transfer functions through templates (issue 40).
+halo_test(test_tf_templates test_tf_templates.cpp)
 halo_test(test_scene_versions test_scene_versions.cpp test_scene_migrations.cpp test_parameters.cpp)
 target_compile_definitions(test_scene_versions PRIVATE HALO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 halo_test(test_cli test_cli.cpp)

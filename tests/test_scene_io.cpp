@@ -518,24 +518,32 @@ TEST(SceneIO, RelativePathsAndAnnotationsSurviveASaveInAnotherFolder) {
 
 // Applying a template is complete: every pair of built-in templates, A then B, gives exactly the
 // scene B gives on its own (Cartoon's shading off, an atlas template's label styles, do not stay).
+// On a scene of ours and on scenes whose transfer function was imported (with shading off, on,
+// and none, as ParaView's maps): A then B gives what B gives on the same scene.
 TEST(SceneIO, TemplatesAppliedInAnyOrderLeaveNothingBehind) {
     const std::vector<std::string> names = halo::builtinPresetNames();
     ASSERT_GE(names.size(), 2u);
-    halo::Scene base;
-    base.labels.path = "atlas.nii.gz";  // a scene with a label map, where the atlas templates apply
+    halo::Scene plain;
+    plain.labels.path = "atlas.nii.gz";  // a scene with a label map, where the atlas templates apply
+    std::vector<halo::Scene> bases(4, plain);
+    bases[1].transferFunctionImport = {"CT-Bone", "presets.xml", false};
+    bases[1].render.shading = false;
+    bases[2].transferFunctionImport = {"CT-Muscle", "presets.xml", true};
+    bases[3].transferFunctionImport = {"Cool to Warm", "cool.json", std::nullopt};
     int pairs = 0;
-    for (const auto& a : names)
-        for (const auto& b : names) {
-            halo::Scene ab = base, onlyB = base;
-            halo::applyPreset(ab, halo::builtinPreset(a));
-            halo::applyPreset(ab, halo::builtinPreset(b));
-            halo::applyPreset(onlyB, halo::builtinPreset(b));
-            EXPECT_TRUE(ab == onlyB) << a << " then " << b;
-            ++pairs;
-        }
-    EXPECT_EQ(pairs, int(names.size() * names.size()));
+    for (const halo::Scene& base : bases)
+        for (const auto& a : names)
+            for (const auto& b : names) {
+                halo::Scene ab = base, onlyB = base;
+                halo::applyPreset(ab, halo::builtinPreset(a));
+                halo::applyPreset(ab, halo::builtinPreset(b));
+                halo::applyPreset(onlyB, halo::builtinPreset(b));
+                EXPECT_TRUE(ab == onlyB) << a << " then " << b << " on " << base.transferFunctionImport.name;
+                ++pairs;
+            }
+    EXPECT_EQ(pairs, int(bases.size() * names.size() * names.size()));
     // The pairs can tell: Cartoon turns shading off and the next template turns it on again.
-    halo::Scene s = base;
+    halo::Scene s = plain;
     halo::applyPreset(s, halo::builtinPreset("cartoon"));
     EXPECT_FALSE(s.render.shading);
     halo::applyPreset(s, halo::builtinPreset("dark-depth-halo"));

@@ -78,7 +78,10 @@ TransferFunctionPanel::TransferFunctionPanel(SceneModel* model, QWidget* parent)
         windows_->setCurrentIndex(0);
         if (name.isEmpty() || !model_->volume()) return;
         const halo::ColorRamp r = ctWindow(name, *model_->volume());
-        model_->edit(tr("Transfer function: %1").arg(name), [&](halo::Scene& s) { s.transferFunction = r; });
+        model_->edit(tr("Transfer function: %1").arg(name), [&](halo::Scene& s) {
+            s.transferFunction = r;
+            s.transferFunctionImport = {};  // one of ours now, not the import a template keeps
+        });
     });
     connect(model_, &SceneModel::sceneChanged, this, &TransferFunctionPanel::refresh);
     connect(model_, &SceneModel::volumeChanged, this, &TransferFunctionPanel::refreshHistogram);

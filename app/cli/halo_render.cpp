@@ -370,7 +370,7 @@ int main(int argc, char** argv) {
         halo::completeScene(scene, report, *volume);
         if (tf) {  // after the scene and the template: the user's import stays
             std::vector<std::string> tfNotes;
-            halo::applyTransferFunction(*tf, *volume, scene, &tfNotes);
+            halo::applyTransferFunction(*tf, *volume, scene, &tfNotes, a.tfImport);
             log("transfer function '" + tf->name + "' from " + a.tfImport);
             for (const auto& n : tfNotes) log("  note: " + n);
         }

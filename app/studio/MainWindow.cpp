@@ -298,6 +298,7 @@ bool MainWindow::applyTemplate(const QString& nameOrFile) {
         return false;
     }
     bool focusPlaced = false;
+    const QString kept = QString::fromStdString(halo::keptByTemplate(model_->scene(), p));
     model_->edit(tr("Template: %1").arg(QString::fromStdString(p.name)), [&](halo::Scene& s) {
         halo::applyPreset(s, p);
         // A focus at the template's point (the volume's centre) glows around nothing the view
@@ -305,7 +306,7 @@ bool MainWindow::applyTemplate(const QString& nameOrFile) {
         if (model_->volume()) focusPlaced = halo::placeFocusAtViewCentre(s, *model_->volume());
     });
     model_->setCurrentHalo(model_->scene().halos.empty() ? -1 : 0);
-    offerTemplateSteps(QString::fromStdString(p.name), focusPlaced);
+    offerTemplateSteps(QString::fromStdString(p.name), focusPlaced, kept);
     return true;
 }
 

@@ -65,7 +65,9 @@ public:
     bool applyTemplate(const QString& nameOrFile);
     /// After a template: says what it needs that the scan lacks and offers the step (a label map
     /// to open; the focus, placed at the view's centre, to move with the focus tool).
-    void offerTemplateSteps(const QString& templateName, bool focusPlaced);
+    /// `kept`: what the template kept of an imported transfer function (keptByTemplate), said
+    /// in the status line with the steps' messages.
+    void offerTemplateSteps(const QString& templateName, bool focusPlaced, const QString& kept);
     /// Renders the figure and writes it with the scene in its metadata.
     bool exportFigure(const ExportOptions& o, QString* error = nullptr);
     /// Renders a turntable of the scene (MainWindowTurntable.cpp) with progress and cancel.

@@ -17,8 +17,11 @@
 
 namespace studio {
 
-void MainWindow::offerTemplateSteps(const QString& templateName, bool focusPlaced) {
+void MainWindow::offerTemplateSteps(const QString& templateName, bool focusPlaced, const QString& kept) {
     const halo::Scene& s = model_->scene();
+    // What was kept of an imported transfer function stays in every message below.
+    const QString keptClause = kept.isEmpty() ? QString() : " (" + kept + ")";
+    if (!kept.isEmpty()) statusBar()->showMessage(tr("Template %1: %2").arg(templateName, kept), 15000);
     bool focus = false, labelled = false;
     for (const auto& h : s.halos) {
         focus |= h.draws() && h.focus.enabled;
@@ -27,8 +30,8 @@ void MainWindow::offerTemplateSteps(const QString& templateName, bool focusPlace
     if (focus) {
         view_->setTool(HaloView::Tool::Focus);
         statusBar()->showMessage(
-            focusPlaced ? tr("%1: the focus is on the structure at the view's centre; click the image to move it.").arg(templateName)
-                        : tr("%1 needs a focus: click a structure in the image to place it.").arg(templateName),
+            (focusPlaced ? tr("%1: the focus is on the structure at the view's centre; click the image to move it.").arg(templateName)
+                         : tr("%1 needs a focus: click a structure in the image to place it.").arg(templateName)) + keptClause,
             15000);
     }
     if (!labelled) return;
@@ -36,12 +39,12 @@ void MainWindow::offerTemplateSteps(const QString& templateName, bool focusPlace
     for (const auto& w : halo::labelWarnings(s, model_->labels().get())) notes << QString::fromStdString(w);
     if (notes.isEmpty()) return;
     if (model_->labels()) {  // a map without the template's labels: nothing to open, only to say
-        statusBar()->showMessage(notes.join("; "), 15000);
+        statusBar()->showMessage(notes.join("; ") + keptClause, 15000);
         return;
     }
     const QString text = tr("The template %1 limits its halos to the labels of an atlas, and this scan has no "
                             "label map: the halos show nothing until one is opened.").arg(templateName);
-    statusBar()->showMessage(text, 15000);
+    statusBar()->showMessage(text + keptClause, 15000);
     if (opt_.quietErrors || !opt_.screenshot.isEmpty()) {  // scripted: nobody to ask
         std::cerr << "halo-studio: " << text.toStdString() << "\n";
         return;

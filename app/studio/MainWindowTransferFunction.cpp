@@ -49,7 +49,7 @@ bool MainWindow::importTransferFunction(const QString& path, const QString& pres
         const auto& tf = halo::pickTransferFunction(presets, name.toStdString(), path.toStdString());
         std::vector<std::string> notes;
         model_->edit(tr("Import transfer function %1").arg(QString::fromStdString(tf.name)),
-                     [&](halo::Scene& s) { halo::applyTransferFunction(tf, *v, s, &notes); });
+                     [&](halo::Scene& s) { halo::applyTransferFunction(tf, *v, s, &notes, path.toStdString()); });
         QStringList text;
         for (const auto& n : notes) text << QString::fromStdString(n);
         statusBar()->showMessage(tr("Transfer function '%1' imported").arg(QString::fromStdString(tf.name)) +

@@ -3,11 +3,13 @@
 // scene's transfer function to that preset through the volume's range (compared point by point
 // with halo::rampFromPreset, the model's own mapping tested in tests/test_transfer_functions.cpp)
 // as one undo step, which undo takes back. Export transfer function… writes a .vp.json that
-// re-imports to the same ramp (positions within 1e-12, colours and opacities exactly).
+// re-imports to the same ramp (positions within 1e-12, colours and opacities exactly). A template
+// applied after an import keeps its transfer function and shading (issue 40).
 #include <QApplication>
 #include <QComboBox>
 #include <QInputDialog>
 #include <QMouseEvent>
+#include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTest>
 #include <QUndoStack>
@@ -90,6 +92,55 @@ private slots:
         // A preset the file does not hold is refused, the scene untouched.
         QVERIFY(!w.importTransferFunction(file, "CT-AAA"));
         QVERIFY(w.model()->scene().transferFunction == before);
+        w.model()->undoStack()->setClean();
+    }
+
+    // The user path of "presets carry their look": a Slicer 5 .vp.json with shading off imported
+    // through the menu's function, then a template: the imported transfer function, its lighting
+    // and its shading stay, and the status line says so; cartoon, which declares shading off,
+    // turns a shade-on import's shading off, and the next template back on. Undo takes the
+    // template back as one step.
+    void templateKeepsAnImportedLook() {
+        MainWindow w(test::startOptions(48, QSize(900, 640)));
+        test::waitReady(w);
+        const halo::Volume& v = *w.model()->volume();
+        halo::TransferFunctionPreset look;
+        look.name = "look";
+        look.opacity = {{v.minValue(), 0}, {v.maxValue(), 0.6}};
+        look.color = {{v.minValue(), {0.2, 0.1, 0}}, {v.maxValue(), {1, 0.9, 0.7}}};
+        look.shade = false;
+        look.lighting = halo::Lighting{0.35, 0.55, 0.05, 7};
+        const QString file = test::outputDir() + "/look.vp.json";
+        halo::writeTransferFunctionFile(file.toStdString(), look);
+        QVERIFY(w.importTransferFunction(file));
+        const halo::Scene imported = w.model()->scene();
+        QVERIFY(!imported.render.shading);
+        QCOMPARE(imported.transferFunctionImport.name, std::string("look"));
+
+        const int steps = w.model()->undoStack()->count();
+        QVERIFY(w.applyTemplate("dark-depth-halo"));
+        const halo::Scene& s = w.model()->scene();
+        QVERIFY(!s.render.shading);
+        QVERIFY(s.render.lighting == imported.render.lighting);
+        QVERIFY(s.transferFunction == imported.transferFunction);
+        QVERIFY(!s.halos.empty() && !(s.halos == imported.halos));
+        const QString said = w.statusBar()->currentMessage();
+        QVERIFY2(said.contains("kept the imported transfer function 'look' (look.vp.json), its lighting and its shading (off)"),
+                 qPrintable(said));
+        QCOMPARE(w.model()->undoStack()->count(), steps + 1);
+        w.model()->undoStack()->undo();
+        QVERIFY(w.model()->scene() == imported);
+
+        look.shade = true;
+        halo::writeTransferFunctionFile(file.toStdString(), look);
+        QVERIFY(w.importTransferFunction(file));
+        QVERIFY(w.model()->scene().render.shading);
+        QVERIFY(w.applyTemplate("cartoon"));
+        QVERIFY(!w.model()->scene().render.shading);
+        QVERIFY2(w.statusBar()->currentMessage().contains("shading off, as the template sets it"),
+                 qPrintable(w.statusBar()->currentMessage()));
+        QVERIFY(w.applyTemplate("dark-depth-halo"));
+        QVERIFY(w.model()->scene().render.shading);
         w.model()->undoStack()->setClean();
     }
 

@@ -179,6 +179,17 @@ void readRender(Obj& root, RenderSettings& rs) {
     }
 }
 
+// transferFunction.imported: the preset's name (required), its file and shading (optional).
+void readTransferFunctionImport(Obj& t, TransferFunctionImport& im) {
+    const Ctx& c = t.ctx();
+    Obj o(t.at("imported"), "$.transferFunction.imported", c);
+    if (!o.has("name")) c.fail("$.transferFunction.imported.name", "missing");
+    im.name = o.string("name", "");
+    if (im.name.empty()) c.fail("$.transferFunction.imported.name", "must not be empty");
+    im.file = o.string("file", "");
+    if (o.has("shading")) im.shading = o.boolean("shading", true);
+}
+
 void readClipping(Obj& root, Clipping& clip) {
     if (!root.has("clipping")) return;
     const Ctx& c = root.ctx();
@@ -232,6 +243,7 @@ Scene sceneFromJson(const std::string& text, const std::string& origin, const st
             s.transferFunction = readRamp(t, "points", {});
             if (s.transferFunction.points().empty()) c.fail("$.transferFunction.points", "needs at least one point");
             local.hasTransferFunction = true;
+            if (t.has("imported")) readTransferFunctionImport(t, s.transferFunctionImport);
         }
         if (root.has("camera")) {
             Obj o(root.at("camera"), "$.camera", c);
@@ -273,8 +285,14 @@ std::string sceneToJson(const Scene& s, const std::string& baseDir) {
     }
     if (!s.volume.orientation.empty()) j["volume"]["orientation"] = s.volume.orientation;
     if (s.volume.colorScalar != ColorScalar::Luminance) j["volume"]["colorScalar"] = colorScalarName(s.volume.colorScalar);
-    if (!s.transferFunction.points().empty())
+    if (!s.transferFunction.points().empty()) {
         j["transferFunction"] = {{"points", writeRamp(s.transferFunction)}};
+        const TransferFunctionImport& im = s.transferFunctionImport;
+        if (im.any()) {
+            json& o = j["transferFunction"]["imported"] = {{"name", im.name}, {"file", im.file}};
+            if (im.shading) o["shading"] = *im.shading;
+        }
+    }
     j["camera"] = writeCamera(s.camera);
     const RenderSettings& r = s.render;
     j["render"] = {{"sampleDistance", r.sampleDistance},
@@ -387,10 +405,25 @@ void applyPreset(Scene& s, const HaloPreset& p) {
     // looks as it does on a fresh scene.
     s.halos = p.halos;
     s.haloSettings = p.settings;
-    s.render.shading = p.hasShading ? p.shading : RenderSettings{}.shading;
+    // An imported transfer function's shading is the scene's own look, which a template without
+    // a shading of its own returns to, as it returns a scene of ours to the default. (No template
+    // sets the transfer function or the lighting terms: those of an import stay as they are.)
+    s.render.shading = p.hasShading ? p.shading : s.transferFunctionImport.shading.value_or(RenderSettings{}.shading);
     const LabelSettings none;
     s.labels.tint = p.hasLabelStyles ? p.labelStyles.tint : none.tint;
     s.labels.styles = p.hasLabelStyles ? p.labelStyles.styles : none.styles;
+}
+
+std::string keptByTemplate(const Scene& s, const HaloPreset& p) {
+    const TransferFunctionImport& im = s.transferFunctionImport;
+    if (!im.any()) return "";
+    std::string text = "kept the imported transfer function '" + im.name + "'" +
+                       (im.file.empty() ? "" : " (" + fs::path(im.file).filename().string() + ")");
+    auto onOff = [](bool b) { return b ? std::string("on") : std::string("off"); };
+    if (p.hasShading && (!im.shading || *im.shading != p.shading))
+        return text + " and its lighting; shading " + onOff(p.shading) + ", as the template sets it";
+    if (im.shading) return text + ", its lighting and its shading (" + onOff(*im.shading) + ")";
+    return text + " and its lighting";
 }
 
 namespace {

@@ -101,7 +101,7 @@ void preset5(json& doc, const Upgrade&) { alphaWhenAbsent(doc); }
 
 std::span<const Step> sceneSteps() {
     static constexpr Step steps[] = {scene1,  scene2,  nothing, nothing, nothing, scene6,  nothing,
-                                     scene8,  nothing, scene10, scene11, nothing, nothing, scene14};
+                                     scene8,  nothing, scene10, scene11, nothing, nothing, scene14, nothing};
     static_assert(std::size(steps) == kSceneVersion - 1, "a scene version without its upgrader");
     return steps;
 }

@@ -92,7 +92,10 @@ void frameVisibleContent(Scene& s, const Volume& v) {
 }
 
 void completeScene(Scene& s, const ReadReport& given, const Volume& v) {
-    if (!given.hasTransferFunction) s.transferFunction = defaultTransferFunction(v);
+    if (!given.hasTransferFunction) {
+        s.transferFunction = defaultTransferFunction(v);
+        s.transferFunctionImport = {};  // an import was for the scene's own volume
+    }
     if (!given.hasRotation) {
         StandardView sv = StandardView::Anterior;
         if (!given.standardView.empty()) parseStandardView(given.standardView, sv);

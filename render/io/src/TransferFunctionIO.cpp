@@ -78,10 +78,12 @@ ColorRamp rampFromPreset(const TransferFunctionPreset& p, double lo, double hi, 
     return ColorRamp(std::move(pts));
 }
 
-void applyTransferFunction(const TransferFunctionPreset& p, const Volume& v, Scene& scene, std::vector<std::string>* notes) {
+void applyTransferFunction(const TransferFunctionPreset& p, const Volume& v, Scene& scene, std::vector<std::string>* notes,
+                           const std::string& file) {
     scene.transferFunction = rampFromPreset(p, v.minValue(), v.maxValue(), notes);
     if (p.shade) scene.render.shading = *p.shade;
     if (p.lighting) scene.render.lighting = *p.lighting;
+    scene.transferFunctionImport = {p.name.empty() ? "imported" : p.name, file, p.shade};
     if (notes) {
         for (const auto& n : p.notes) notes->push_back("'" + p.name + "': " + n);
         // Slicer's CT presets are in HU; on a scan that does not hold them (no air near -1000)

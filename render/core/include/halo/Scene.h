@@ -202,12 +202,28 @@ struct Annotations {
     bool operator==(const Annotations&) const = default;
 };
 
+/// A transfer function the user imported from another tool (TransferFunctionIO.h) and the
+/// shading it came with. A halo template keeps both: it never sets the transfer function, and it
+/// sets shading on or off only where it declares so (HaloPreset::hasShading: cartoon), else it
+/// returns to the import's, not to the default (applyPreset; scene version 16).
+struct TransferFunctionImport {
+    std::string name;  ///< the preset's name; empty: the transfer function was not imported
+    std::string file;  ///< the file it came from, as given (for messages)
+    /// The preset's shading on or off; none where its format has none (ParaView's maps).
+    std::optional<bool> shading;
+    bool any() const { return !name.empty(); }
+    bool operator==(const TransferFunctionImport&) const = default;
+};
+
 struct Scene {
     VolumeSource volume;
     LabelSettings labels;
     Annotations annotations;
     Clipping clipping;
     ColorRamp transferFunction;
+    /// Where the transfer function came from when imported; cleared when it is replaced by one of
+    /// ours (the default for a new scan, a CT window), kept through edits of its points.
+    TransferFunctionImport transferFunctionImport;
     Camera camera;
     RenderSettings render;
     int width = 512;

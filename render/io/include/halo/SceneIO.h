@@ -39,7 +39,10 @@ constexpr const char* kPresetFormat = "halo-studio-halo-preset";
 /// Version 14: volume.downsample (a file's volume loaded downsampled, 1 to 16; older files read 1).
 /// Version 15: render.reconstruction ("auto", "linear" or "cubic-slices"); older files read as
 /// "linear", as they were rendered.
-constexpr int kSceneVersion = 15;
+/// Version 16: transferFunction.imported (the preset's name, its file and its shading, when the
+/// transfer function was imported from Slicer or ParaView: TransferFunctionImport); older files
+/// have none.
+constexpr int kSceneVersion = 16;
 /// Preset version 2: the same for presets; a version 1 preset was made at the default size.
 /// Preset version 3: label influences and label styles, by label name (an atlas's names).
 /// Preset version 4: per halo "depthFade".
@@ -80,8 +83,15 @@ std::string presetToJson(const HaloPreset& p);
 void writePresetFile(const std::string& path, const HaloPreset& p);
 /// Replaces the scene's halos and halo settings with the preset's, and the shading and the label
 /// styles and tint with the preset's or, when it has none, the defaults (shading on, no label
-/// styles): applying A then B gives what B gives on its own.
+/// styles): applying A then B gives what B gives on its own. A scene whose transfer function was
+/// imported (Scene::transferFunctionImport) keeps it, as every scene does (no template carries
+/// one), and returns to the import's shading where the preset declares none: there too A then B
+/// gives what B gives on the same imported scene.
 void applyPreset(Scene& s, const HaloPreset& p);
+/// What applyPreset(s, p) keeps of an imported transfer function, as a clause for a status line
+/// ("kept the imported transfer function 'CT-Bone' (presets.xml) and its shading (off)"; "...;
+/// shading off, as the template sets it"); empty when the scene's was not imported.
+std::string keptByTemplate(const Scene& s, const HaloPreset& p);
 
 /// Built-in templates (resources/presets), by name.
 std::vector<std::string> builtinPresetNames();

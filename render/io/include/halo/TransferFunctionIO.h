@@ -69,9 +69,11 @@ const TransferFunctionPreset& pickTransferFunction(const std::vector<TransferFun
 /// kept), with a note in `notes`.
 ColorRamp rampFromPreset(const TransferFunctionPreset& p, double lo, double hi, std::vector<std::string>* notes = nullptr);
 /// Applies a preset to a scene shown with volume `v`: its transfer function (through the
-/// volume's range), and its shading terms where it has them. Notes say what was left out.
+/// volume's range), and its shading terms where it has them; the scene records the import (its
+/// name, `file` and shading: Scene::transferFunctionImport), which halo templates keep. Notes say
+/// what was left out.
 void applyTransferFunction(const TransferFunctionPreset& p, const Volume& v, Scene& scene,
-                           std::vector<std::string>* notes = nullptr);
+                           std::vector<std::string>* notes = nullptr, const std::string& file = "");
 
 /// Window/level on a transfer function, as a radiology viewer drags it: the points' positions
 /// moved by `levelShift` (normalised units) and spread by `widthFactor` about the middle of the
