@@ -128,6 +128,8 @@ private slots:
         QVERIFY2(said.contains("kept the imported transfer function 'look' (look.vp.json), its lighting and its shading (off)"),
                  qPrintable(said));
         QCOMPARE(w.model()->undoStack()->count(), steps + 1);
+        QTRY_VERIFY_WITH_TIMEOUT(w.view()->refined(), 120000);
+        w.grab().save(test::outputDir() + "/template-kept-import.png");  // the status line, for the eye
         w.model()->undoStack()->undo();
         QVERIFY(w.model()->scene() == imported);
 
