@@ -7,11 +7,20 @@ Values are HU + 1024 (air 24, fat 924, soft tissue 1064, contrast 1324, bone 182
 Index z runs from the feet (0) to the head; 1 mm voxels as the raw reader assumes.
 
     python3 scripts/make-body-phantom.py /tmp/body_512x512x2100_uint16.raw [NX NY NZ]
+    python3 scripts/make-body-phantom.py /tmp/trunk-hu.nii 128 128 525 --slices 210 420
+
+A .nii name writes NIfTI-1 instead, the same values with scl_inter -1024 (readers give HU: air
+-1000, fat -100, soft tissue 40, contrast 300, bone 800, cortex 1500), the sform LPS (i to the
+patient's left, j posterior, k superior) and voxels of 512 / NX by 2100 / NZ mm, so the body
+keeps its size. --slices Z0 Z1 writes only slices Z0..Z1-1 of the NZ (above: the trunk, from the
+top of the thighs to the top of the thorax). Slicer's CT presets are tested on that trunk
+(tests/test_hu_phantom.cpp, which the build makes it for).
 
 Pure Python (no numpy): every shape is an ellipse, so a row of a slice is a few runs. Never
 commit the output (1.1 GB)."""
 import array
 import math
+import os
 import sys
 
 AIR, LUNG, FAT, SOFT, CONTRAST, BONE, CORTEX = 24, 224, 924, 1064, 1324, 1824, 2524
@@ -70,10 +79,25 @@ def shapes(z, nx, ny, nz):
 
 
 def main():
-    path = sys.argv[1] if len(sys.argv) > 1 else "/tmp/body_512x512x2100_uint16.raw"
-    nx, ny, nz = (int(a) for a in sys.argv[2:5]) if len(sys.argv) >= 5 else (512, 512, 2100)
+    args = sys.argv[1:]
+    z0 = z1 = None
+    if "--slices" in args:
+        i = args.index("--slices")
+        z0, z1 = int(args[i + 1]), int(args[i + 2])
+        del args[i:i + 3]
+    path = args[0] if args else "/tmp/body_512x512x2100_uint16.raw"
+    nx, ny, nz = (int(a) for a in args[1:4]) if len(args) >= 4 else (512, 512, 2100)
+    z0, z1 = (0, nz) if z0 is None else (z0, z1)
+    if not 0 <= z0 < z1 <= nz:
+        sys.exit(f"make-body-phantom: --slices {z0} {z1} is not within 0..{nz}")
+    nifti = path.endswith(".nii")
     with open(path, "wb") as f:
-        for z in range(nz):
+        if nifti:
+            sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+            import nifti_hu
+            mm = (512.0 / nx, 512.0 / nx, 2100.0 / nz)  # the body's 512 mm by 2.1 m at any grid
+            f.write(nifti_hu.header((nx, ny, z1 - z0), mm, 512, -1024))
+        for z in range(z0, z1):
             sl = array.array("H", [AIR]) * (nx * ny)
             shp = shapes(z, nx, ny, nz)
             for y in range(ny):
@@ -89,7 +113,7 @@ def main():
             if sys.byteorder != "little":
                 sl.byteswap()
             sl.tofile(f)
-            if z % 300 == 0:
+            if z % 300 == 0 and not nifti:
                 print(f"slice {z}/{nz}", file=sys.stderr)
 
 

@@ -99,6 +99,27 @@ endif()
 halo_gl_test(test_transfer_functions test_transfer_functions.cpp)
 target_compile_definitions(test_transfer_functions PRIVATE HALO_RENDER_EXE="$<TARGET_FILE:halo-render>")
 add_dependencies(test_transfer_functions halo-render)
+# Slicer's CT presets on CTs in HU (issue 40): the body phantom's trunk and the CT head with its
+# assumed offset, written as NIfTI with a rescale by scripts/ at build time (skipped without Python).
+halo_gl_test(test_hu_phantom test_hu_phantom.cpp)
+if(Python3_Interpreter_FOUND)
+  set(_trunk ${CMAKE_BINARY_DIR}/test-data/trunk-hu.nii)
+  add_custom_command(OUTPUT ${_trunk} COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/test-data
+                     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/make-body-phantom.py ${_trunk} 128 128 525 --slices 210 420
+                     DEPENDS ${PROJECT_SOURCE_DIR}/scripts/make-body-phantom.py ${PROJECT_SOURCE_DIR}/scripts/nifti_hu.py)
+  set(_hu_files ${_trunk})
+  target_compile_definitions(test_hu_phantom PRIVATE HALO_TRUNK_HU="${_trunk}")
+  if(EXISTS "${HALO_SHARED_DATA}/cthead_unc/CThead.1")
+    set(_cthead ${CMAKE_BINARY_DIR}/test-data/cthead-hu.nii)
+    add_custom_command(OUTPUT ${_cthead} COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/test-data
+                       COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/cthead-hu.py ${HALO_SHARED_DATA}/cthead_unc ${_cthead}
+                       DEPENDS ${PROJECT_SOURCE_DIR}/scripts/cthead-hu.py ${PROJECT_SOURCE_DIR}/scripts/nifti_hu.py)
+    list(APPEND _hu_files ${_cthead})
+    target_compile_definitions(test_hu_phantom PRIVATE HALO_CTHEAD_HU="${_cthead}")
+  endif()
+  add_custom_target(hu_test_volumes DEPENDS ${_hu_files})
+  add_dependencies(test_hu_phantom hu_test_volumes)
+endif()
 # Stored reference images (tests/baselines, scripts/make-baselines.sh) against GL and the CPU reference.
 halo_gl_test(test_baselines test_baselines.cpp)
 target_compile_definitions(test_baselines PRIVATE HALO_BASELINES="${CMAKE_CURRENT_SOURCE_DIR}/baselines")
