@@ -13,6 +13,7 @@ import array
 import os
 import sys
 
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import nifti_hu  # noqa: E402
 

@@ -93,6 +93,7 @@ def main():
     nifti = path.endswith(".nii")
     with open(path, "wb") as f:
         if nifti:
+            sys.dont_write_bytecode = True  # no __pycache__ in the source tree
             sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
             import nifti_hu
             mm = (512.0 / nx, 512.0 / nx, 2100.0 / nz)  # the body's 512 mm by 2.1 m at any grid
