@@ -54,7 +54,7 @@ Scene importedScene(const Volume& v) {
 TEST(TemplateImports, TemplatesKeepTheImportedTransferFunctionAndShading) {
     const Volume v = huCube();
     const Scene imported = importedScene(v);
-    ASSERT_EQ(imported.transferFunctionImport, (TransferFunctionImport{"look", "/cases/look.vp.json", false}));
+    ASSERT_EQ(imported.transferFunctionImport, (TransferFunctionImport{"look", "look.vp.json", false}));
     ASSERT_FALSE(imported.render.shading);
     ASSERT_EQ(imported.render.lighting, (Lighting{0.3, 0.6, 0.1, 12}));
     for (const auto& name : builtinPresetNames()) {
@@ -80,7 +80,8 @@ TEST(TemplateImports, TemplatesKeepTheImportedTransferFunctionAndShading) {
     EXPECT_TRUE(ours.render.shading);
 }
 
-// The status line's clause: what was kept, and a template's own shading where it differs.
+// The status line's clause: what was kept (the lighting and shading of Slicer's formats, which
+// carry both; ParaView's carry neither), and a template's own shading where it differs.
 TEST(TemplateImports, KeptByTemplateSaysWhatWasKept) {
     const Scene imported = importedScene(huCube());
     EXPECT_EQ(keptByTemplate(imported, builtinPreset("dark-depth-halo")),
@@ -90,7 +91,9 @@ TEST(TemplateImports, KeptByTemplateSaysWhatWasKept) {
     EXPECT_EQ(keptByTemplate(on, builtinPreset("cartoon")),
               "kept the imported transfer function 'look' (look.vp.json) and its lighting; shading off, as the template sets it");
     on.transferFunctionImport.shading.reset();
-    EXPECT_EQ(keptByTemplate(on, builtinPreset("dark-depth-halo")), "kept the imported transfer function 'look' (look.vp.json) and its lighting");
+    EXPECT_EQ(keptByTemplate(on, builtinPreset("dark-depth-halo")), "kept the imported transfer function 'look' (look.vp.json)");
+    EXPECT_EQ(keptByTemplate(on, builtinPreset("cartoon")),
+              "kept the imported transfer function 'look' (look.vp.json); shading off, as the template sets it");
     EXPECT_EQ(keptByTemplate(Scene{}, builtinPreset("cartoon")), "");
 }
 

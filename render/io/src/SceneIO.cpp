@@ -417,13 +417,14 @@ void applyPreset(Scene& s, const HaloPreset& p) {
 std::string keptByTemplate(const Scene& s, const HaloPreset& p) {
     const TransferFunctionImport& im = s.transferFunctionImport;
     if (!im.any()) return "";
-    std::string text = "kept the imported transfer function '" + im.name + "'" +
-                       (im.file.empty() ? "" : " (" + fs::path(im.file).filename().string() + ")");
+    const std::string text = "kept the imported transfer function '" + im.name + "'" + (im.file.empty() ? "" : " (" + im.file + ")");
     auto onOff = [](bool b) { return b ? std::string("on") : std::string("off"); };
+    // Slicer's formats carry shading and the lighting terms together; ParaView's neither.
+    const std::string lit = im.shading ? " and its lighting" : "";
     if (p.hasShading && (!im.shading || *im.shading != p.shading))
-        return text + " and its lighting; shading " + onOff(p.shading) + ", as the template sets it";
+        return text + lit + "; shading " + onOff(p.shading) + ", as the template sets it";
     if (im.shading) return text + ", its lighting and its shading (" + onOff(*im.shading) + ")";
-    return text + " and its lighting";
+    return text;
 }
 
 namespace {

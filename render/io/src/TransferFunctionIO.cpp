@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -83,7 +84,9 @@ void applyTransferFunction(const TransferFunctionPreset& p, const Volume& v, Sce
     scene.transferFunction = rampFromPreset(p, v.minValue(), v.maxValue(), notes);
     if (p.shade) scene.render.shading = *p.shade;
     if (p.lighting) scene.render.lighting = *p.lighting;
-    scene.transferFunctionImport = {p.name.empty() ? "imported" : p.name, file, p.shade};
+    // The file's name only: the record names it in messages, and a path would not resolve on
+    // another machine the scene goes to.
+    scene.transferFunctionImport = {p.name.empty() ? "imported" : p.name, std::filesystem::path(file).filename().string(), p.shade};
     if (notes) {
         for (const auto& n : p.notes) notes->push_back("'" + p.name + "': " + n);
         // Slicer's CT presets are in HU; on a scan that does not hold them (no air near -1000)

@@ -208,7 +208,7 @@ struct Annotations {
 /// returns to the import's, not to the default (applyPreset; scene version 16).
 struct TransferFunctionImport {
     std::string name;  ///< the preset's name; empty: the transfer function was not imported
-    std::string file;  ///< the file it came from, as given (for messages)
+    std::string file;  ///< the name of the file it came from (for messages)
     /// The preset's shading on or off; none where its format has none (ParaView's maps).
     std::optional<bool> shading;
     bool any() const { return !name.empty(); }

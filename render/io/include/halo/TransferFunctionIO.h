@@ -70,7 +70,7 @@ const TransferFunctionPreset& pickTransferFunction(const std::vector<TransferFun
 ColorRamp rampFromPreset(const TransferFunctionPreset& p, double lo, double hi, std::vector<std::string>* notes = nullptr);
 /// Applies a preset to a scene shown with volume `v`: its transfer function (through the
 /// volume's range), and its shading terms where it has them; the scene records the import (its
-/// name, `file` and shading: Scene::transferFunctionImport), which halo templates keep. Notes say
+/// name, `file`'s name and shading: Scene::transferFunctionImport), which halo templates keep. Notes say
 /// what was left out.
 void applyTransferFunction(const TransferFunctionPreset& p, const Volume& v, Scene& scene,
                            std::vector<std::string>* notes = nullptr, const std::string& file = "");
