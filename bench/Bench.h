@@ -1,7 +1,7 @@
 #pragma once
 // The pieces every mode of halo-bench shares: options, datasets, the bench's poses and halo
 // sets, frame timing and output helpers. One mode a file: Table1.cpp, Peer.cpp, ErrorGrid.cpp
-// (with Plot.cpp); main.cpp dispatches. See bench/README.md.
+// (with ErrorReport.cpp and Plot.cpp); main.cpp dispatches. See bench/README.md.
 #include "halo/Camera.h"
 #include "halo/Context.h"
 #include "halo/DemoVolume.h"
@@ -85,12 +85,16 @@ struct Options {
     int profileFilter = -1;  // -1: the scene's default; 0 off, 1 on
     Reconstruction reconstruction = Reconstruction::Auto;  // --reconstruction
     std::vector<double> gridDs{0.25, 0.5, 1, 2};
-    std::vector<int> gridN{2, 3, 4, 5};
+    std::vector<int> gridN;  // error: empty = each template's own N
     std::vector<int> gridHalf{0, 1};
+    std::vector<Reconstruction> gridRecon{Reconstruction::Linear, Reconstruction::CubicSlices};
+    std::vector<int> gridSub;  // error: surface sub-samples; empty = the scene's default
     double refDs = 0.125;
-    int repeat = 3;
-    std::string preset = "depth-and-contour";
+    int repeat = 2;
+    std::vector<std::string> presets{"depth-and-contour"};
     std::string fromCsv;
+    bool recommend = false;
+    std::string recommendJson;
 };
 
 /// The help text.
@@ -115,6 +119,9 @@ std::string today();
 struct Dataset {
     std::string name;
     std::shared_ptr<Volume> volume;
+    /// The orientation the scene shows it with ("LPI" for the CT head, whose file states none:
+    /// its anterior view then faces the face); empty: the file's own.
+    std::string orientation;
 };
 
 Dataset loadDataset(const std::string& name, const Options& o);
@@ -123,7 +130,8 @@ double median(std::vector<double> v);
 
 /// The bench's base view: anterior, orthographic, framed by the bounding sphere so every pose
 /// of a rotation shows the whole volume at the same scale.
-Scene baseScene(const Volume& v, int size, double sampleDistance);
+/// `orientation` (Dataset::orientation) sets the scene's orientation and the view's axes with it.
+Scene baseScene(const Volume& v, int size, double sampleDistance, const std::string& orientation = "");
 
 /// `steps` poses about each world axis (x, y, z) through the target, at 360 k / (steps + 1)
 /// degrees, k = 1..steps: a full turn sampled evenly, leaving out the base view that all three
@@ -196,7 +204,7 @@ struct Bench {
     int error();
 };
 
-/// error mode with --from-csv: redraws the plot from a CSV, without rendering.
+/// error mode with --from-csv: the tables, plots and recommendation from a CSV, without rendering.
 int replot(const Options& o);
 
 } // namespace halo::bench

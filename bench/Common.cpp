@@ -19,6 +19,7 @@ Dataset loadDataset(const std::string& name, const Options& o) {
         const std::string path = name == "cthead" ? o.cthead : name;
         d.volume = std::make_shared<Volume>(loadVolume(path));
         if (name != "cthead") d.name = fs::path(name).stem().string();
+        else d.orientation = "LPI";  // as tests and docs show it (halo-render --orient LPI)
     }
     return d;
 }
@@ -34,14 +35,17 @@ double median(std::vector<double> v) {
 /// of a rotation shows the whole volume at the same scale. One sample a slice, no surface
 /// sub-samples (the paper's renderer and VTK's; `--surface-subsamples` sets them), so that the
 /// tables compare with the paper's and with those of earlier sessions.
-Scene baseScene(const Volume& v, int size, double sampleDistance) {
+Scene baseScene(const Volume& v, int size, double sampleDistance, const std::string& orientation) {
     Scene s = defaultScene(v);
     s.width = s.height = size;
     s.render.sampleDistance = sampleDistance;
     s.render.surfaceSubsamples = 1;
     s.halos.clear();
     s.camera.projection = Projection::Orthographic;
-    s.camera.setStandardView(StandardView::Anterior, v.extent());
+    s.volume.orientation = orientation;
+    // Without an orientation the view keeps the index axes, as the tables were measured.
+    s.camera.setStandardView(StandardView::Anterior, v.extent(),
+                             orientation.empty() ? glm::dmat3(1.0) : sceneAxes(s, v));
     const double diameter = glm::length(v.extent());
     s.camera.target = glm::dvec3(0);
     s.camera.orthoHeight = diameter * 1.02;

@@ -1,179 +1,225 @@
-// halo-bench error: image error against frame time over a grid of M, ds and N, with the
-// Pareto front (Plot.cpp draws it).
-#include "Bench.h"
-#include "Plot.h"
+// halo-bench error: image error against frame time over a grid of M, ds, N, the halo field's
+// resolution, the reconstruction and the surface sub-samples, per scan and template, against
+// the converged render (M = 1, ds = --ref-ds); RMSE, max, SSIM and the stripe measure, each
+// point's no-halo pair beside it. ErrorReport.cpp prints, writes and recommends; Plot.cpp draws.
+#include "ErrorReport.h"
+#include "halo/Parameters.h"
+
+#include <atomic>
+#include <csignal>
+#include <set>
+#include <tuple>
 
 namespace halo::bench {
 
+namespace {
 
-
-/// Marks the points no other point beats in both time and RMSE.
-void markPareto(std::vector<GridPoint>& pts) {
-    for (auto& p : pts) {
-        p.pareto = true;
-        for (const auto& q : pts)
-            if (&q != &p && q.ms <= p.ms && q.err.rmse <= p.err.rmse && (q.ms < p.ms || q.err.rmse < p.err.rmse)) {
-                p.pareto = false;
-                break;
-            }
-    }
+// Ctrl+C: the frame under way stops between chunks (RenderOptions::progress) and the points
+// measured so far are reported; a second Ctrl+C ends the program at once.
+std::atomic<bool> gCancel{false};
+extern "C" void onInterrupt(int) {
+    if (gCancel.exchange(true)) std::_Exit(130);
+}
+RenderOptions cancellable() {
+    RenderOptions r;
+    r.progress = [](double) { return !gCancel.load(); };
+    return r;
 }
 
+// The scene of a grid point: the template's scene with the point's settings.
+Scene pointScene(const Scene& base, const GridPoint& p, const Options& o) {
+    Scene s = base;
+    s.haloSettings.slicesPerGeneration = p.m;
+    s.haloSettings.spreadingPasses = p.n;
+    s.haloSettings.halfResolution = p.half;
+    s.render.sampleDistance = p.ds;
+    s.render.reconstruction = p.recon;
+    s.render.surfaceSubsamples = p.sub;
+    if (o.seedSubsteps > 0) s.render.seedSubsteps = o.seedSubsteps;
+    return s;
+}
 
-/// Redraws the plot from a CSV that error mode wrote (one dataset), without rendering.
-int replot(const Options& o) {
-    std::ifstream f(o.fromCsv);
-    if (!f) throw InputError(o.fromCsv + ": cannot read");
-    std::string line, name;
-    std::getline(f, line);
+// The converged render of a point: M = 1 at --ref-ds, the full-resolution field, the point's N
+// and reconstruction, the scene's surface sub-samples (at ds 0.125 they change little).
+Scene convergedScene(const Scene& base, int n, Reconstruction recon, const Options& o) {
+    GridPoint c;
+    c.m = 1, c.n = n, c.ds = o.refDs, c.recon = recon, c.sub = int(param::kSurfaceSubsamples.def);
+    return pointScene(base, c, o);
+}
+
+// The grid: every combination of the axes, and the scene default (the template's M and N at the
+// scene's sample distance, sub-samples and linear reconstruction, which Auto is in a view) added
+// when the axes leave it out.
+std::vector<GridPoint> makeGrid(const Dataset& d, const std::string& preset, const Scene& base, const Options& o) {
+    GridPoint def;
+    def.dataset = d.name, def.preset = preset;
+    def.m = base.haloSettings.slicesPerGeneration, def.n = base.haloSettings.spreadingPasses;
+    def.ds = param::kSampleDistance.def, def.half = base.haloSettings.halfResolution;
+    def.recon = Reconstruction::Linear, def.sub = int(param::kSurfaceSubsamples.def);
+    const std::vector<int> ns = o.gridN.empty() ? std::vector<int>{def.n} : o.gridN;
+    const std::vector<int> subs = o.gridSub.empty() ? std::vector<int>{def.sub} : o.gridSub;
     std::vector<GridPoint> pts;
-    double refMs = 0;
-    while (std::getline(f, line)) {
-        std::vector<std::string> c;
-        std::stringstream ss(line);
-        std::string item;
-        while (std::getline(ss, item, ',')) c.push_back(item);
-        if (c.size() < 12) throw InputError(o.fromCsv + ": malformed row '" + line + "'");
-        GridPoint p;
-        name = c[0];
-        p.m = std::stoi(c[1]);
-        p.ds = std::stod(c[2]);
-        p.n = std::stoi(c[3]);
-        p.half = c[4] == "1";
-        p.ms = std::stod(c[5]);
-        p.err.rmse = std::stod(c[7]);
-        p.err.maxAbs = std::stod(c[8]);
-        p.err.ssim = std::stod(c[9]);
-        if (p.n == 4 && std::stod(c[11]) > 0) refMs = p.ms / std::stod(c[11]);
-        pts.push_back(p);
+    for (int n : ns)
+        for (Reconstruction r : o.gridRecon)
+            for (int sub : subs)
+                for (int half : o.gridHalf)
+                    for (double ds : o.gridDs)
+                        for (int m : o.gridM) {
+                            GridPoint p = def;
+                            p.m = m, p.n = n, p.recon = r, p.sub = sub, p.half = half != 0, p.ds = ds;
+                            pts.push_back(p);
+                        }
+    auto same = [&](const GridPoint& p) {
+        return p.m == def.m && p.n == def.n && p.ds == def.ds && p.half == def.half && p.recon == def.recon &&
+               p.sub == def.sub;
+    };
+    bool found = false;
+    for (auto& p : pts)
+        if (same(p)) p.sceneDefault = found = true;
+    if (!found) {
+        def.sceneDefault = true;
+        pts.push_back(def);
     }
-    if (pts.empty()) throw InputError(o.fromCsv + ": no rows");
-    markPareto(pts);
-    const GridPoint* deflt = nullptr;
-    for (const auto& p : pts)
-        if (p.m == 4 && p.n == 4 && p.ds == 0.5 && !p.half) deflt = &p;
-    std::ostringstream title;
-    title << name << ", " << o.preset << ", " << o.size << "x" << o.size << ": error vs frame time (" << o.contextName
-          << ")";
-    drawPlot(o.plot, pts, title.str(), refMs, deflt);
-    std::printf("plot: %s (from %s)\n", o.plot.c_str(), o.fromCsv.c_str());
-    return 0;
+    return pts;
 }
+
+using RefKey = std::pair<int, int>;  // N, reconstruction
+RefKey refKey(const GridPoint& p) { return {p.n, int(p.recon)}; }
+using FloorKey = std::tuple<double, int, int>;  // ds, reconstruction, sub-samples
+FloorKey floorKey(const GridPoint& p) { return {p.ds, int(p.recon), p.sub}; }
+
+// The converged renders (timed once, for the time axis) and the no-halo pairs of the grid.
+struct References {
+    std::map<RefKey, Image> image;
+    std::map<RefKey, double> ms;
+    std::map<FloorKey, ImageDifference> floor;
+};
+
+References renderReferences(Renderer& r, const std::string& prefix, const Scene& base, const std::vector<GridPoint>& pts,
+                            const Options& o, const Log& log) {
+    References refs;
+    std::set<RefKey> keys;
+    std::set<FloorKey> floors;
+    for (const auto& p : pts) keys.insert(refKey(p)), floors.insert(floorKey(p));
+    for (const RefKey& k : keys) {
+        const Scene s = convergedScene(base, k.first, Reconstruction(k.second), o);
+        std::ostringstream label;
+        label << "converged M1 ds" << o.refDs << " N" << k.first << " " << reconstructionName(Reconstruction(k.second));
+        Timing t;
+        const double ms = timeOne(r, s, s.camera, t, true, cancellable());
+        log("  %-40s %8.1f ms\n", label.str().c_str(), ms);
+        refs.ms[k] = ms;
+        refs.image[k] = t.first;
+        writeIfAsked(o, prefix + "_converged_N" + std::to_string(k.first) + "_" + reconstructionName(Reconstruction(k.second)),
+                     t.first);
+    }
+    // Without halos M, N and the field's resolution do nothing: one pair per ds, reconstruction
+    // and sub-samples, against the converged render of the reconstruction.
+    std::map<int, Image> plainConverged;
+    for (const FloorKey& k : floors) {
+        GridPoint p;
+        std::tie(p.ds, std::ignore, p.sub) = k;
+        p.recon = Reconstruction(std::get<1>(k));
+        p.m = 4, p.n = 0;
+        Scene s = pointScene(base, p, o);
+        s.halos.clear();
+        if (!plainConverged.count(int(p.recon))) {
+            Scene c = convergedScene(base, 0, p.recon, o);
+            c.halos.clear();
+            r.render(c, c.width, c.height, cancellable());
+            plainConverged[int(p.recon)] = r.readImage();
+        }
+        r.render(s, s.width, s.height, cancellable());
+        refs.floor[k] = compareImages(r.readImage(), plainConverged[int(p.recon)]);
+    }
+    log("  %zu no-halo pairs rendered\n", floors.size());
+    return refs;
+}
+
+// Interleaved rounds over the whole grid, as in table1, with progress and the time left.
+// Returns false when cancelled (the points keep the frames measured so far).
+bool timeGrid(Renderer& r, const std::vector<Scene>& scenes, const std::vector<GridPoint>& pts,
+              std::vector<Timing>& timings, const Options& o, const Log& log) {
+    timings.assign(pts.size(), Timing{});
+    std::set<std::string> warmed;  // the programs differ by reconstruction, sub-samples, field
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+        std::ostringstream key;
+        key << int(pts[k].recon) << ' ' << pts[k].sub << ' ' << pts[k].half;
+        if (warmed.insert(key.str()).second) warmUp(r, scenes[k], scenes[k].camera);
+    }
+    const auto start = std::chrono::steady_clock::now();
+    const std::size_t total = pts.size() * std::size_t(o.repeat);
+    std::size_t done = 0;
+    try {
+        for (int rep = 0; rep < o.repeat; ++rep)
+            for (std::size_t k = 0; k < pts.size(); ++k) {
+                const double ms = timeOne(r, scenes[k], scenes[k].camera, timings[k], true, cancellable());
+                ++done;
+                const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+                log("\r  round %d/%d  %-28s %3zu/%zu  %8.1f ms  (%.0f s left; Ctrl+C stops and reports)   ", rep + 1,
+                    o.repeat, pointLabel(pts[k]).c_str(), k + 1, pts.size(), ms, spent / double(done) * double(total - done));
+            }
+    } catch (const Cancelled&) {
+        log("\n  cancelled after %zu of %zu frames\n", done, total);
+        return false;
+    }
+    log("\n");
+    return true;
+}
+
+} // namespace
 
 int Bench::error() {
-    HaloPreset preset;
-    try {
-        preset = builtinPreset(o.preset);
-    } catch (const InputError&) {
-        preset = readPresetFile(o.preset);
-    }
-    std::ofstream csv;
-    if (!o.csv.empty()) {
-        csv = openCsv(o.csv);
-        csv << "dataset,M,sample_distance,N,half_resolution,median_ms,fps,rmse,max_abs,ssim,pareto,"
-               "time_fraction_of_converged\n";
-    }
-    std::printf("Error against run time: preset %s (%zu halos), anterior view, %d timed frames a point; "
-                "converged reference M = 1, ds = %g at the same N\n",
-                o.preset.c_str(), preset.halos.size(), o.repeat, o.refDs);
+    gCancel = false;
+    std::signal(SIGINT, onInterrupt);
+    std::vector<std::pair<std::string, HaloPreset>> presets;
+    for (const auto& name : o.presets) presets.emplace_back(name, loadPreset(name));
+    ErrorReport report(o);
+    std::printf("Error against run time: %zu template(s), anterior view, %d timed frames a point; converged render "
+                "M = 1, ds = %g at the same N and reconstruction\n",
+                presets.size(), o.repeat, o.refDs);
     for (const std::string& name : o.datasets) {
         const Dataset d = loadDataset(name, o);
         use(d);
-        Scene base = baseScene(*d.volume, o.size, 0.5);
-        applyPreset(base, preset);
-        if (preset.hasShading) base.render.shading = preset.shading;
-
-        std::vector<GridPoint> pts;
-        std::vector<Scene> scenes;
-        std::vector<Timing> timings;
-        std::map<int, double> refMs;
-        std::map<int, Image> refImg;
-        warmUp(*renderer, base, base.camera);  // the programs do not depend on M, ds or N
-        for (int n : o.gridN) {
-            Scene r = base;
-            r.haloSettings.slicesPerGeneration = 1;
-            r.haloSettings.spreadingPasses = n;
-            r.render.sampleDistance = o.refDs;
-            r.haloSettings.halfResolution = false;
-            std::ostringstream label;
-            label << "converged M1 ds" << o.refDs << " N" << n;
-            const Timing rt = timeFrames(*renderer, r, {base.camera}, true, log, label.str(), false);
-            refMs[n] = rt.medianMs;
-            refImg[n] = rt.first;
-            writeIfAsked(o, d.name + "_converged_N" + std::to_string(n), rt.first);
-            for (int half : o.gridHalf)
-                for (double ds : o.gridDs)
-                    for (int m : o.gridM) {
-                        Scene s = base;
-                        s.haloSettings.slicesPerGeneration = m;
-                        s.haloSettings.spreadingPasses = n;
-                        s.haloSettings.halfResolution = half != 0;
-                        s.render.sampleDistance = ds;
-                        GridPoint p;
-                        p.m = m;
-                        p.n = n;
-                        p.ds = ds;
-                        p.half = half != 0;
-                        pts.push_back(p);
-                        scenes.push_back(s);
-                    }
-        }
-        // Interleaved rounds over the whole grid, as in table1.
-        timings.resize(pts.size());
-        for (int rep = 0; rep < o.repeat; ++rep)
+        for (const auto& [pname, preset] : presets) {
+            Scene base = baseScene(*d.volume, o.size, param::kSampleDistance.def, d.orientation);
+            applyPreset(base, preset);
+            std::vector<GridPoint> pts = makeGrid(d, pname, base, o);
+            std::printf("\n%s, %s: %zu settings\n", d.name.c_str(), pname.c_str(), pts.size());
+            std::vector<Scene> scenes;
+            for (const auto& p : pts) scenes.push_back(pointScene(base, p, o));
+            References refs;
+            try {
+                refs = renderReferences(*renderer, d.name + "_" + pname, base, pts, o, log);
+            } catch (const Cancelled&) {
+                std::printf("cancelled before any setting was timed\n");
+                return 130;
+            }
+            std::vector<Timing> timings;
+            const bool complete = timeGrid(*renderer, scenes, pts, timings, o, log);
+            std::vector<GridPoint> measured;
             for (std::size_t k = 0; k < pts.size(); ++k) {
-                const double ms = timeOne(*renderer, scenes[k], base.camera, timings[k], true);
-                log("\r  round %d/%d  %-18s %3zu/%zu  %8.1f ms   ", rep + 1, o.repeat, pointLabel(pts[k]).c_str(), k + 1,
-                    pts.size(), ms);
+                if (timings[k].ms.empty()) continue;
+                finish(timings[k]);
+                GridPoint p = pts[k];
+                p.ms = timings[k].medianMs;
+                p.slices = timings[k].slices, p.generations = timings[k].generations;
+                p.err = compareImages(timings[k].first, refs.image.at(refKey(p)));
+                p.convergedMs = refs.ms.at(refKey(p));
+                const ImageDifference& fl = refs.floor.at(floorKey(p));
+                p.floorRmse = fl.rmse, p.floorStripe = fl.stripe;
+                std::string file = d.name + "_" + pname + "_" + pointLabel(p);
+                std::replace(file.begin(), file.end(), ' ', '_');
+                writeIfAsked(o, file, timings[k].first);
+                measured.push_back(p);
             }
-        log("\n");
-        for (std::size_t k = 0; k < pts.size(); ++k) {
-            finish(timings[k]);
-            pts[k].ms = timings[k].medianMs;
-            pts[k].err = compareImages(timings[k].first, refImg[pts[k].n]);
+            report.add(d.name, pname, std::move(measured));
+            if (!complete) break;
         }
-        markPareto(pts);
-        std::vector<GridPoint> sorted = pts;
-        std::sort(sorted.begin(), sorted.end(), [](auto& a, auto& b) { return a.ms < b.ms; });
-        std::printf("\nconverged references (M = 1, ds = %g):", o.refDs);
-        for (auto [n, ms] : refMs) std::printf("  N = %d: %.0f ms", n, ms);
-        std::printf("\n%-8s %3s %6s %3s %4s %10s %8s %9s %8s %7s %9s %s\n", "dataset", "M", "ds", "N", "half",
-                    "median ms", "fps", "RMSE", "max", "SSIM", "t/t_conv", "Pareto");
-        const GridPoint* deflt = nullptr;
-        for (const auto& p : pts)
-            if (p.m == 4 && p.n == 4 && p.ds == 0.5 && !p.half) deflt = &p;
-        for (const auto& p : sorted) {
-            const double frac = p.ms / refMs[p.n];
-            std::printf("%-8s %3d %6g %3d %4d %10.1f %8.3f %9.5f %8.4f %7.4f %9.3f %s\n", d.name.c_str(), p.m, p.ds, p.n,
-                        int(p.half), p.ms, 1000.0 / p.ms, p.err.rmse, p.err.maxAbs, p.err.ssim, frac, p.pareto ? "*" : "");
-            if (csv)
-                csv << d.name << ',' << p.m << ',' << p.ds << ',' << p.n << ',' << int(p.half) << ',' << fmt("%.3f", p.ms) << ','
-                    << fmt("%.4f", 1000.0 / p.ms) << ',' << fmt("%.6f", p.err.rmse) << ',' << fmt("%.6f", p.err.maxAbs)
-                    << ',' << fmt("%.6f", p.err.ssim) << ',' << (p.pareto ? 1 : 0) << ',' << fmt("%.4f", frac) << '\n';
-        }
-        std::printf("Pareto front (time, RMSE):");
-        for (const auto& p : sorted)
-            if (p.pareto) std::printf("  [%s: %.0f ms, %.4f]", pointLabel(p).c_str(), p.ms, p.err.rmse);
-        std::printf("\n");
-        if (deflt)
-            std::printf("default (M = 4, ds = 0.5, N = 4): RMSE %.4f, max %.3f, SSIM %.4f at %.1f%% of the converged "
-                        "image's time (goal: <= 25%%)\n",
-                        deflt->err.rmse, deflt->err.maxAbs, deflt->err.ssim, 100.0 * deflt->ms / refMs[4]);
-        if (!o.plot.empty()) {
-            std::string plotPath = o.plot;
-            if (o.datasets.size() > 1) {
-                fs::path pp(o.plot);
-                plotPath = (pp.parent_path() / (pp.stem().string() + "_" + d.name + pp.extension().string())).string();
-            }
-            std::ostringstream title;
-            title << d.name << ", " << o.preset << ", " << o.size << "x" << o.size << ": error vs frame time ("
-                  << o.contextName << ")";
-            const double rm = refMs.count(4) ? refMs[4] : refMs.begin()->second;
-            drawPlot(plotPath, pts, title.str(), rm, deflt);
-            std::printf("plot: %s\n", plotPath.c_str());
-        }
+        if (gCancel) break;
     }
-    return 0;
+    report.finish();
+    return gCancel ? 130 : 0;
 }
 
 } // namespace halo::bench

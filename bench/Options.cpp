@@ -9,7 +9,9 @@ const char* const kHelp = R"(halo-bench: benchmarks of the halo renderer.
 Usage:
   halo-bench table1 [options]   reference vs halo renderer at M = 1,2,4,8 (N = 4), 1 and 4 halos
   halo-bench peer   [options]   our reference renderer vs VTK's GPU ray-cast mapper, same run
-  halo-bench error  [options]   error against run time over M, ds, N; CSV, table, Pareto plot
+  halo-bench error  [options]   error (RMSE, stripe measure) against run time over a grid of
+                                settings per scan and template; CSV, tables, Pareto plots,
+                                the draft and final recommendation
 
 Common options:
   --dataset LIST    comma list of cthead, demo or volume files (table1, peer: cthead,demo;
@@ -31,11 +33,13 @@ table1:
   --rows LIST       which rows besides the reference: halo, whole (whole-field generation at
                     M = 4), preview (the studio's drag preview); default halo,whole,preview
   --seed-substeps N seed samples per slice (default 1, as the paper's renderer)
-  --surface-subsamples N  sub-samples of each opaque surface segment (default 1, as the paper's renderer)
+  --surface-subsamples N  sub-samples of each opaque surface segment (default 1, as the paper's
+                    renderer; error: a list, a grid axis)
   --seed-crossings 0|1  seeds at the contour crossings between slices off or on (default: the
                     scene's, on)
   --profile-filter 0|1  the profile filter off or on (default: the scene's, on)
-  --reconstruction R  linear or cubic-slices (default: the scene's, auto: linear in a frame)
+  --reconstruction R  linear or cubic-slices (default: the scene's, auto: linear in a frame;
+                    error: a list, a grid axis)
   --stages          also time one frame of every halo row stage by stage (waits for the GPU
                     after each stage) and print where its time goes
 peer:
@@ -45,15 +49,24 @@ peer:
   --peer-script F   default <source>/bench/vtk_peer.py
   --work-dir DIR    where the volume and frame list for VTK go (default: a temp folder)
 error:
-  --M LIST          default 1,2,4,8
-  --ds LIST         default 0.25,0.5,1,2
-  --N LIST          default 2,3,4,5
+  --dataset LIST    demo (default), cthead (oriented LPI) or volume files
+  --preset LIST     templates (built-in names or preset files; default depth-and-contour)
+  --M LIST          default 2,4,8
+  --ds LIST         default 0.25,0.5,1
+  --N LIST          default: each template's own N
   --half-res LIST   halo field at full (0) and/or half (1) resolution; default 0,1
-  --ref-ds DS       sample distance of the converged reference (default 0.125; M = 1)
-  --repeat R        timed frames per configuration (default 3)
-  --preset NAME     halo preset (default depth-and-contour)
-  --plot FILE.png   the error-vs-time plot with the Pareto front
-  --from-csv FILE   no rendering: redraw --plot from a CSV this mode wrote
+  --reconstruction LIST  linear and/or cubic-slices; default linear,cubic-slices
+  --surface-subsamples LIST  default: the scene's (4)
+  --ref-ds DS       sample distance of the converged render (default 0.125; M = 1)
+  --repeat R        timed frames per setting (default 2)
+  --plot FILE.png   RMSE vs time, and FILE_stripe.png: stripe measure vs time, with the Pareto
+                    fronts, the scene default, the no-halo floor and the final bound; with more
+                    than one scan or template, FILE_<scan>_<template>.png
+  --recommend       print the cheapest settings within the final and draft bounds, per scan and
+                    template and for all templates of a scan (bench/README.md, "Draft and final")
+  --recommend-json FILE  write them as JSON
+  --from-csv FILE   no rendering: the tables, --plot and --recommend again from a CSV this mode wrote
+  Ctrl+C stops after the frame under way and reports the settings measured so far.
 )";
 
 std::vector<std::string> splitList(const std::string& s) {
@@ -100,6 +113,7 @@ Options parse(int argc, char** argv) {
         if (i + 1 >= argc) throw UsageError{std::string(flag) + " needs a value"};
         return argv[++i];
     };
+    bool mGiven = false, dsGiven = false;
     for (int i = 2; i < argc; ++i) {
         const std::string f = argv[i];
         if (f == "--help" || f == "-h") {
@@ -127,6 +141,7 @@ Options parse(int argc, char** argv) {
         else if (f == "--xvfb") o.xvfb = value(i, "--xvfb");
         else if (f == "--peer-script") o.peerScript = value(i, "--peer-script");
         else if (f == "--M") {
+            mGiven = true;
             o.gridM.clear();
             for (const auto& s : splitList(value(i, "--M"))) o.gridM.push_back(toInt(s, "--M", 1, 4096));
         } else if (f == "--halos") {
@@ -137,6 +152,10 @@ Options parse(int argc, char** argv) {
             for (const auto& r : o.table1Rows)
                 if (r != "halo" && r != "whole" && r != "preview")
                     throw UsageError{"--rows wants halo, whole or preview, got '" + r + "'"};
+        } else if (f == "--surface-subsamples" && o.mode == "error") {
+            o.gridSub.clear();
+            for (const auto& v : splitList(value(i, "--surface-subsamples")))
+                o.gridSub.push_back(toInt(v, "--surface-subsamples", 1, halo::kMaxSurfaceSubsamples));
         } else if (f == "--surface-subsamples") {
             o.surfaceSubsamples = toInt(value(i, "--surface-subsamples"), "--surface-subsamples", 1, halo::kMaxSurfaceSubsamples);
         } else if (f == "--seed-substeps") {
@@ -145,12 +164,21 @@ Options parse(int argc, char** argv) {
             o.seedCrossings = toInt(value(i, "--seed-crossings"), "--seed-crossings", 0, 1);
         } else if (f == "--profile-filter") {
             o.profileFilter = toInt(value(i, "--profile-filter"), "--profile-filter", 0, 1);
+        } else if (f == "--reconstruction" && o.mode == "error") {
+            o.gridRecon.clear();
+            for (const auto& v : splitList(value(i, "--reconstruction"))) {
+                Reconstruction r;
+                if (!parseReconstruction(v, r) || r == Reconstruction::Auto)
+                    throw UsageError{"--reconstruction: linear or cubic-slices, got '" + v + "'"};
+                o.gridRecon.push_back(r);
+            }
         } else if (f == "--reconstruction") {
             const std::string v = value(i, "--reconstruction");
             if (!parseReconstruction(v, o.reconstruction)) throw UsageError{"--reconstruction: auto, linear or cubic-slices, got '" + v + "'"};
         } else if (f == "--stages") {
             o.stages = true;
         } else if (f == "--ds") {
+            dsGiven = true;
             o.gridDs.clear();
             for (const auto& s : splitList(value(i, "--ds"))) o.gridDs.push_back(toDouble(s, "--ds"));
         } else if (f == "--N") {
@@ -161,15 +189,22 @@ Options parse(int argc, char** argv) {
             for (const auto& s : splitList(value(i, "--half-res"))) o.gridHalf.push_back(toInt(s, "--half-res", 0, 1));
         } else if (f == "--ref-ds") o.refDs = toDouble(value(i, "--ref-ds"), "--ref-ds");
         else if (f == "--repeat") o.repeat = toInt(value(i, "--repeat"), "--repeat", 1, 1000);
-        else if (f == "--preset") o.preset = value(i, "--preset");
+        else if (f == "--preset") o.presets = splitList(value(i, "--preset"));
+        else if (f == "--recommend") o.recommend = true;
+        else if (f == "--recommend-json") o.recommendJson = value(i, "--recommend-json");
         else throw UsageError{"unknown option '" + f + "'"};
     }
+    // The error grid's own defaults, so that a run on two shared cores takes minutes: M = 1
+    // frames cost 2 to 4 times M = 4's (--M 1,2,4,8 --ds 0.25,0.5,1,2 is the grid before).
+    if (o.mode == "error" && !mGiven) o.gridM = {2, 4, 8};
+    if (o.mode == "error" && !dsGiven) o.gridDs = {0.25, 0.5, 1};
+    if (o.mode == "error" && o.presets.empty()) throw UsageError{"--preset needs at least one template"};
     if (o.datasets.empty()) o.datasets = o.mode == "error" ? std::vector<std::string>{"demo"}
                                                            : std::vector<std::string>{"cthead", "demo"};
     if (o.mode == "table1" && (o.gridM.empty() || o.table1Halos.empty()))
         throw UsageError{"--M and --halos need at least one value each"};
-    if (o.mode == "error" && (o.gridM.empty() || o.gridDs.empty() || o.gridN.empty() || o.gridHalf.empty()))
-        throw UsageError{"--M, --ds, --N and --half-res need at least one value each"};
+    if (o.mode == "error" && (o.gridM.empty() || o.gridDs.empty() || o.gridHalf.empty() || o.gridRecon.empty()))
+        throw UsageError{"--M, --ds, --half-res and --reconstruction need at least one value each"};
     return o;
 }
 

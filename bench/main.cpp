@@ -3,8 +3,9 @@
 //           with one and with four halos, median frame times over rotations about each axis.
 //   peer    our reference renderer against VTK's GPU ray-cast volume mapper (bench/vtk_peer.py,
 //           run under Xvfb) at equal settings, in the same invocation, with the ratio.
-//   error   image error (RMSE, max, SSIM) against a converged reference (M = 1, ds = 0.125) over a
-//           grid of M, ds and N, against frame time: a CSV, a table and a PNG with the Pareto front.
+//   error   image error (RMSE, max, SSIM, stripe measure) against a converged render (M = 1,
+//           ds = 0.125) over a grid of settings, per scan and template, against frame time: a CSV,
+//           tables, two PNGs with the Pareto fronts, and the draft and final recommendation.
 // Every frame time is FrameStats::milliseconds (render() including glFinish); a warm-up frame per
 // configuration (program compilation, target allocation) is not counted. See bench/README.md.
 // Exit codes: 0 done, 2 usage error, 3 an input cannot be read, 4 rendering or the peer failed.

@@ -53,26 +53,40 @@ else
   bad "halo-bench table1 exited $?"; cat "$out/table1.txt"
 fi
 
-# Error against run time, reduced grid, with the plot; then the same on EGL.
+# Error against run time, reduced grid (both reconstructions on OSMesa), with both plots and the
+# recommendation; then the same on EGL.
+header="dataset,preset,M,sample_distance,N,half_resolution,reconstruction,surface_subsamples,median_ms,fps,slices,generations,rmse,max_abs,ssim,stripe,nohalo_rmse,nohalo_stripe,pareto_rmse,pareto_stripe,scene_default,time_fraction_of_converged"
 for ctx in osmesa egl; do
-  if "$bench" error "${common[@]}" --context $ctx --M 1,4 --ds 0.5,2 --N 2,4 --repeat 1 \
+  if [ $ctx = osmesa ]; then recon=linear,cubic-slices; rows=32; else recon=linear; rows=16; fi
+  if "$bench" error "${common[@]}" --context $ctx --M 1,4 --ds 0.5,2 --N 2,4 --reconstruction $recon --repeat 1 \
+      --recommend --recommend-json "$out/error_$ctx.json" \
       --csv "$out/error_$ctx.csv" --plot "$out/error_$ctx.png" > "$out/error_$ctx.txt" 2>&1; then
-    check_csv "$out/error_$ctx.csv" \
-      "dataset,M,sample_distance,N,half_resolution,median_ms,fps,rmse,max_abs,ssim,pareto,time_fraction_of_converged" 16 2 3 6 7 10 12
-    if awk -F, 'NR > 1 && $11 == 1 { f = 1 } END { exit !f }' "$out/error_$ctx.csv"; then
-      ok "error ($ctx): a Pareto front is marked"
+    check_csv "$out/error_$ctx.csv" "$header" $rows 3 4 5 9 10 11 15 22
+    if awk -F, 'NR > 1 && $19 == 1 { r = 1 } NR > 1 && $20 == 1 { s = 1 } NR > 1 && $21 == 1 { d++ }
+        END { exit !(r && s && d == 1) }' "$out/error_$ctx.csv"; then
+      ok "error ($ctx): both Pareto fronts and one scene default are marked"
     else
-      bad "error ($ctx): no Pareto point"
+      bad "error ($ctx): a Pareto front or the scene default is missing"
     fi
-    if [ "$(head -c 8 "$out/error_$ctx.png" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ]; then
-      ok "error ($ctx): plot is a PNG"
-    else
-      bad "error ($ctx): no PNG plot"
-    fi
+    for png in "$out/error_$ctx.png" "$out/error_${ctx}_stripe.png"; do
+      if [ "$(head -c 8 "$png" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ]; then
+        ok "error ($ctx): $(basename "$png") is a PNG"
+      else
+        bad "error ($ctx): no PNG $png"
+      fi
+    done
+    grep -q "^recommend demo48 depth-and-contour final" "$out/error_$ctx.txt" && grep -q '"format": "halo-bench-recommendation"' \
+      "$out/error_$ctx.json" && ok "error ($ctx): the recommendation printed and written" || bad "error ($ctx): no recommendation"
   else
     bad "halo-bench error --context $ctx exited $?"; cat "$out/error_$ctx.txt"
   fi
 done
+if "$bench" error --from-csv "$out/error_osmesa.csv" --plot "$out/replot.png" --recommend > "$out/replot.txt" 2>&1 \
+    && [ -s "$out/replot_demo48_depth-and-contour_stripe.png" ]; then
+  ok "error --from-csv redraws both plots"
+else
+  bad "error --from-csv failed"; cat "$out/replot.txt"
+fi
 
 # Peer: needs VTK's Python module and Xvfb.
 py=/usr/bin/python3
