@@ -70,6 +70,8 @@ halo_gl_test(test_tiles test_tiles.cpp)
 halo_gl_test(test_termination test_termination.cpp)
 halo_gl_test(test_empty_space test_empty_space.cpp)
 halo_gl_test(test_surface_subsamples test_surface_subsamples.cpp)
+# Draft and Final (halo/QualityPresets.h) on the CT head, as halo-bench error recommended them.
+halo_gl_test(test_quality_presets test_quality_presets.cpp)
 halo_gl_test(test_labels test_labels.cpp)
 halo_gl_test(test_color_volumes test_color_volumes.cpp)
 halo_test(test_pipeline test_pipeline.cpp)

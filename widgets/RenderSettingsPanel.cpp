@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include "halo/QualityPresets.h"
+
 #include "ColorButton.h"
 #include "DragField.h"
 #include "PanelUtil.h"
@@ -34,7 +36,8 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
       profileFilter_(paramCheckBox(kProfileFilter, this)), seedCrossings_(paramCheckBox(kSeedCrossings, this)),
       autoSmoothing_(new QCheckBox(tr("Smoothed gradients from the voxel spacing"), this)),
       smoothing_(DragField::forParam(kGradientSmoothing, this)), volumeColors_(paramCheckBox(kVolumeColors, this)),
-      colorScalar_(new QComboBox(this)), reconstruction_(new QComboBox(this)) {
+      colorScalar_(new QComboBox(this)), reconstruction_(new QComboBox(this)), quality_(new QComboBox(this)) {
+    setUpQuality();
     // In the order of halo::Reconstruction.
     reconstruction_->addItem(tr("Auto (cubic for exports of thick slices)"));
     reconstruction_->addItem(tr("Linear"));
@@ -56,6 +59,7 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
     auto* form = new QFormLayout(this);
     form_ = form;
     form->setContentsMargins(4, 4, 4, 4);
+    form->addRow(tr("Quality"), quality_);
     form->addRow(volumeColors_);
     form->addRow(tr("Opacity from"), colorScalar_);
     form->addRow(sample_);
@@ -132,12 +136,35 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
     refresh();
 }
 
+void RenderSettingsPanel::setUpQuality() {
+    // "Custom" stands for any other mix of the fields a quality sets; it is shown, not chosen.
+    quality_->addItem(tr("Custom"));
+    for (const halo::QualityPreset& q : halo::qualityPresets()) {
+        quality_->addItem(tr(q.label));
+        quality_->setItemData(quality_->count() - 1, tr(q.tooltip), Qt::ToolTipRole);
+    }
+    quality_->setToolTip(tr("Draft and Final set the sample distance, M, the halo field's resolution, the "
+                            "reconstruction and the sub-samples to the values halo-bench recommends "
+                            "(bench/README.md); the template's N and the halos stay"));
+    connect(quality_, &QComboBox::activated, this, [this](int i) {
+        const auto presets = halo::qualityPresets();
+        if (i < 1 || i > int(presets.size())) {  // Custom: nothing to set
+            refresh();
+            return;
+        }
+        const halo::QualityPreset& q = presets[std::size_t(i - 1)];
+        model_->edit(tr("Quality: %1").arg(tr(q.label)), [&](halo::Scene& s) { halo::applyQuality(s, q); });
+    });
+}
+
 double RenderSettingsPanel::autoSigma() const {
     return model_->volume() ? halo::autoGradientSmoothing(*model_->volume()) : 1.0;
 }
 
 void RenderSettingsPanel::refresh() {
     const halo::Scene& s = model_->scene();
+    const halo::QualityPreset* q = halo::matchingQuality(s);
+    quality_->setCurrentIndex(q ? int(q - halo::qualityPresets().data()) + 1 : 0);
     sample_->setValue(s.render.sampleDistance);
     m_->setValue(s.haloSettings.slicesPerGeneration);
     n_->setValue(s.haloSettings.spreadingPasses);

@@ -1,7 +1,7 @@
 #pragma once
-// Dock content: sampling (and seed samples per slice), the shared halo settings M and N, the
-// gradient smoothing,
-// shading, projection, background.
+// Dock content: the quality by name (Draft, Final: halo/QualityPresets.h), sampling (and seed
+// samples per slice), the shared halo settings M and N, the gradient smoothing, shading,
+// projection, background.
 #include <QWidget>
 
 class QCheckBox;
@@ -21,6 +21,7 @@ public:
 
 private:
     void refresh();
+    void setUpQuality();  // the Quality combo's items and what choosing one does
     double autoSigma() const;  // what "auto" smoothing is for the document's volume (mm)
 
     SceneModel* model_;
@@ -33,6 +34,7 @@ private:
     QCheckBox* volumeColors_;  // colour volumes: their own colours (rows shown only for them)
     QComboBox* colorScalar_;   // colour volumes: what opacity and halo seeds read
     QComboBox* reconstruction_;  // halo::Reconstruction, in its order
+    QComboBox* quality_;  // "Custom", then halo::qualityPresets() in their order
     QFormLayout* form_;
 };
 

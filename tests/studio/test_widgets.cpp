@@ -19,6 +19,7 @@
 #include "ClippingPanel.h"
 #include "DirectionPanel.h"
 #include "DepthFadePanel.h"
+#include "halo/QualityPresets.h"
 #include "halo/SceneIO.h"
 #include "DragField.h"
 #include "HalosPanel.h"
@@ -431,6 +432,56 @@ private slots:
         autoBox->click();
         QCOMPARE(m.scene().render.gradientSmoothing, halo::kAutoGradientSmoothing);
         QVERIFY(!sigma->isEnabled());
+    }
+
+    // Quality by name: the combo shows Custom for a new scene; picking Draft, then Final, sets
+    // each preset's fields (halo/QualityPresets.h) in one undo step each and keeps the template's
+    // N and halos; the combo follows; undo brings the settings before back, and editing a field
+    // by hand shows Custom again.
+    void renderSettingsQuality() {
+        SceneModel m;
+        setUp(m);
+        RenderSettingsPanel panel(&m);
+        QComboBox* quality = nullptr;
+        for (QComboBox* c : panel.findChildren<QComboBox*>())
+            if (c->count() == 3 && c->itemText(0) == "Custom") quality = c;
+        QVERIFY(quality);
+        QCOMPARE(quality->itemText(1), QString("Draft"));
+        QCOMPARE(quality->itemText(2), QString("Final"));
+        QCOMPARE(quality->currentIndex(), 0);
+        const halo::Scene s0 = m.scene();
+        const halo::QualityPreset* draft = halo::findQualityPreset("draft");
+        const halo::QualityPreset* fin = halo::findQualityPreset("final");
+        QVERIFY(draft && fin);
+        quality->setCurrentIndex(1);
+        emit quality->activated(1);
+        QCOMPARE(m.scene().render.sampleDistance, draft->sampleDistance);
+        QCOMPARE(m.scene().haloSettings.slicesPerGeneration, draft->slicesPerGeneration);
+        QCOMPARE(m.scene().haloSettings.halfResolution, draft->halfResolution);
+        QCOMPARE(m.scene().render.reconstruction, draft->reconstruction);
+        QCOMPARE(m.scene().render.surfaceSubsamples, draft->surfaceSubsamples);
+        QCOMPARE(m.scene().render.seedSubsteps, draft->seedSubsteps);
+        QCOMPARE(m.scene().haloSettings.spreadingPasses, s0.haloSettings.spreadingPasses);
+        QVERIFY(m.scene().halos == s0.halos);
+        QCOMPARE(m.undoStack()->count(), 1);
+        const halo::Scene afterDraft = m.scene();
+        quality->setCurrentIndex(2);
+        emit quality->activated(2);
+        QCOMPARE(m.scene().render.sampleDistance, fin->sampleDistance);
+        QCOMPARE(m.scene().haloSettings.slicesPerGeneration, fin->slicesPerGeneration);
+        QCOMPARE(m.scene().haloSettings.halfResolution, fin->halfResolution);
+        QCOMPARE(m.scene().render.surfaceSubsamples, fin->surfaceSubsamples);
+        QCOMPARE(m.undoStack()->count(), 2);
+        QCOMPARE(quality->currentIndex(), 2);
+        m.undoStack()->undo();
+        QVERIFY(m.scene() == afterDraft);
+        QCOMPARE(quality->currentIndex(), 1);
+        m.undoStack()->undo();
+        QVERIFY(m.scene() == s0);
+        QCOMPARE(quality->currentIndex(), 0);
+        m.undoStack()->redo();
+        m.edit("hand edit", [](halo::Scene& s) { s.render.sampleDistance *= 0.5; });
+        QCOMPARE(quality->currentIndex(), 0);
     }
 
     // Reconstruction: the combo shows the scene's (auto for a new one) and sets it in one undo step.
