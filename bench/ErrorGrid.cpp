@@ -106,6 +106,7 @@ References renderReferences(Renderer& r, const std::string& prefix, const Scene&
         std::ostringstream label;
         label << "converged M1 ds" << o.refDs << " N" << k.first << " " << reconstructionName(Reconstruction(k.second));
         Timing t;
+        warmUp(r, s, s.camera);  // the first frame of a program compiles it (and uploads the volume)
         const double ms = timeOne(r, s, s.camera, t, true, cancellable());
         log("  %-40s %8.1f ms\n", label.str().c_str(), ms);
         refs.ms[k] = ms;

@@ -5,7 +5,7 @@ namespace halo::bench {
 namespace {
 
 const char* const kCsvHeader =
-    "dataset,preset,M,sample_distance,N,half_resolution,reconstruction,surface_subsamples,median_ms,fps,slices,"
+    "dataset,preset,size,M,sample_distance,N,half_resolution,reconstruction,surface_subsamples,median_ms,fps,slices,"
     "generations,rmse,max_abs,ssim,stripe,nohalo_rmse,nohalo_stripe,pareto_rmse,pareto_stripe,scene_default,"
     "time_fraction_of_converged";
 
@@ -133,7 +133,7 @@ void ErrorReport::printTable(const std::vector<GridPoint>& pts) const {
 void ErrorReport::writeRows(const std::vector<GridPoint>& pts) {
     if (!csv_) return;
     for (const auto& p : pts)
-        csv_ << p.dataset << ',' << p.preset << ',' << p.m << ',' << p.ds << ',' << p.n << ',' << int(p.half) << ','
+        csv_ << p.dataset << ',' << p.preset << ',' << o_.size << ',' << p.m << ',' << p.ds << ',' << p.n << ',' << int(p.half) << ','
              << reconstructionName(p.recon) << ',' << p.sub << ',' << fmt("%.3f", p.ms) << ',' << fmt("%.4f", 1000.0 / p.ms)
              << ',' << fmt("%.1f", p.slices) << ',' << fmt("%.1f", p.generations) << ',' << fmt("%.6f", p.err.rmse) << ','
              << fmt("%.6f", p.err.maxAbs) << ',' << fmt("%.6f", p.err.ssim) << ',' << fmt("%.4f", p.err.stripe) << ','
@@ -246,7 +246,7 @@ int replot(const Options& o) {
     if (line != kCsvHeader)
         throw InputError(o.fromCsv + ": not a CSV of this version of halo-bench error (header '" + line + "')");
     std::vector<std::pair<std::string, std::vector<GridPoint>>> groups;
-    int row = 1;
+    int row = 1, size = 0;
     while (std::getline(f, line)) {
         ++row;
         std::vector<std::string> c;
@@ -255,14 +255,14 @@ int replot(const Options& o) {
         while (std::getline(ss, item, ',')) c.push_back(item);
         GridPoint p;
         try {
-            if (c.size() != 22 || !parseReconstruction(c[6], p.recon)) throw std::invalid_argument("fields");
-            p.dataset = c[0], p.preset = c[1];
-            p.m = std::stoi(c[2]), p.ds = std::stod(c[3]), p.n = std::stoi(c[4]), p.half = c[5] == "1";
-            p.sub = std::stoi(c[7]), p.ms = std::stod(c[8]), p.slices = std::stod(c[10]), p.generations = std::stod(c[11]);
-            p.err.rmse = std::stod(c[12]), p.err.maxAbs = std::stod(c[13]), p.err.ssim = std::stod(c[14]);
-            p.err.stripe = std::stod(c[15]), p.floorRmse = std::stod(c[16]), p.floorStripe = std::stod(c[17]);
-            p.sceneDefault = c[20] == "1";
-            p.convergedMs = p.ms / std::stod(c[21]);
+            if (c.size() != 23 || !parseReconstruction(c[7], p.recon)) throw std::invalid_argument("fields");
+            p.dataset = c[0], p.preset = c[1], size = std::stoi(c[2]);
+            p.m = std::stoi(c[3]), p.ds = std::stod(c[4]), p.n = std::stoi(c[5]), p.half = c[6] == "1";
+            p.sub = std::stoi(c[8]), p.ms = std::stod(c[9]), p.slices = std::stod(c[11]), p.generations = std::stod(c[12]);
+            p.err.rmse = std::stod(c[13]), p.err.maxAbs = std::stod(c[14]), p.err.ssim = std::stod(c[15]);
+            p.err.stripe = std::stod(c[16]), p.floorRmse = std::stod(c[17]), p.floorStripe = std::stod(c[18]);
+            p.sceneDefault = c[21] == "1";
+            p.convergedMs = p.ms / std::stod(c[22]);
         } catch (const std::exception&) {
             throw InputError(o.fromCsv + ": row " + std::to_string(row) + " is malformed: '" + line + "'");
         }
@@ -271,7 +271,9 @@ int replot(const Options& o) {
         groups.back().second.push_back(p);
     }
     if (groups.empty()) throw InputError(o.fromCsv + ": no rows");
-    ErrorReport report(o);
+    Options withSize = o;  // the plots' titles say the size the CSV was measured at
+    withSize.size = size;
+    ErrorReport report(withSize);
     for (auto& [key, pts] : groups) {
         const std::string dataset = pts.front().dataset, preset = pts.front().preset;
         std::printf("\n%s, %s (from %s)\n", dataset.c_str(), preset.c_str(), o.fromCsv.c_str());

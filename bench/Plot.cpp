@@ -138,7 +138,7 @@ void drawPoints(ImageBuf& img, const Frame& f, const std::vector<GridPoint>& pts
     if (deflt) {  // its label's place is taken first
         const int x = f.px(deflt->ms), y = f.py(deflt->value(metric));
         for (int k = 9; k <= 11; ++k) ImageBufAlgo::render_box(img, x - k, y - k, x + k, y + k, kMagenta);
-        const std::string text = "scene default (" + pointLabel(*deflt) + ")";
+        const std::string text = "scene default";
         ImageBufAlgo::render_text(img, x + 6, y + 28, text, 13, kFont, kMagenta);
         placed.push_back({x + 6, y + 15, x + 6 + int(text.size()) * 7, y + 31});
     }
