@@ -95,6 +95,7 @@ struct Options {
     std::string fromCsv;
     bool recommend = false;
     std::string recommendJson;
+    std::string cost = "auto";  // error: what "time" ranks by: wall, cpu, auto (cpu on llvmpipe)
 };
 
 /// The help text.
@@ -146,6 +147,11 @@ std::vector<HaloParams> haloSet(int count);
 struct Timing {
     std::vector<double> ms;
     double medianMs = 0, minMs = 0, maxMs = 0;
+    /// The process's CPU time of each frame (all its threads: llvmpipe's rasteriser threads
+    /// too), and its median. On a software renderer the work itself, which the load of a shared
+    /// machine inflates far less than the wall time; on a GPU only the driver's part.
+    std::vector<double> cpuMs;
+    double medianCpuMs = 0;
     // Means over the timed frames.
     double slices = 0, chunks = 0, generations = 0, passes = 0;
     double generatedFraction = 0;  // of the frame, a generation

@@ -106,7 +106,11 @@ void warmUp(Renderer& r, Scene s, const Camera& pose, const RenderOptions& optio
 /// Times one frame of the scene at `pose` into t; keeps its image if t has none yet and asked.
 double timeOne(Renderer& r, Scene s, const Camera& pose, Timing& t, bool keepImage, const RenderOptions& options) {
     s.camera = pose;
+    timespec c0{}, c1{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c0);
     const FrameStats st = r.render(s, s.width, s.height, options);
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c1);
+    t.cpuMs.push_back(1e3 * double(c1.tv_sec - c0.tv_sec) + 1e-6 * double(c1.tv_nsec - c0.tv_nsec));
     if (keepImage && t.first.width == 0) t.first = r.readImage();
     t.ms.push_back(st.milliseconds);
     t.slices += st.slices;
@@ -132,6 +136,7 @@ void finish(Timing& t) {
     t.terminatedFraction /= n;
     t.raySamples /= n;
     t.medianMs = median(t.ms);
+    t.medianCpuMs = median(t.cpuMs);
     if (!t.ms.empty()) {
         t.minMs = *std::min_element(t.ms.begin(), t.ms.end());
         t.maxMs = *std::max_element(t.ms.begin(), t.ms.end());

@@ -96,7 +96,7 @@ struct References {
 };
 
 References renderReferences(Renderer& r, const std::string& prefix, const Scene& base, const std::vector<GridPoint>& pts,
-                            const Options& o, const Log& log) {
+                            const Options& o, const Log& log, bool cpu) {
     References refs;
     std::set<RefKey> keys;
     std::set<FloorKey> floors;
@@ -108,8 +108,8 @@ References renderReferences(Renderer& r, const std::string& prefix, const Scene&
         Timing t;
         warmUp(r, s, s.camera);  // the first frame of a program compiles it (and uploads the volume)
         const double ms = timeOne(r, s, s.camera, t, true, cancellable());
-        log("  %-40s %8.1f ms\n", label.str().c_str(), ms);
-        refs.ms[k] = ms;
+        log("  %-40s %8.1f ms (CPU %.1f ms)\n", label.str().c_str(), ms, t.cpuMs.back());
+        refs.ms[k] = cpu ? t.cpuMs.back() : ms;
         refs.image[k] = t.first;
         writeIfAsked(o, prefix + "_converged_N" + std::to_string(k.first) + "_" + reconstructionName(Reconstruction(k.second)),
                      t.first);
@@ -175,7 +175,13 @@ int Bench::error() {
     std::signal(SIGINT, onInterrupt);
     std::vector<std::pair<std::string, HaloPreset>> presets;
     for (const auto& name : o.presets) presets.emplace_back(name, loadPreset(name));
-    ErrorReport report(o);
+    // On a software renderer the frames' CPU time is the work, and the load of a shared machine
+    // inflates it far less than the wall time (which is still in the CSV).
+    const bool cpu = o.cost == "cpu" || (o.cost == "auto" && renderer->glInfo().find("llvmpipe") != std::string::npos);
+    Options ro = o;
+    ro.cost = cpu ? "cpu" : "wall";
+    ErrorReport report(ro);
+    std::printf("time: %s\n", cpu ? "the frame's CPU time (all the process's threads; llvmpipe)" : "wall time (FrameStats)");
     std::printf("Error against run time: %zu template(s), anterior view, %d timed frames a point; converged render "
                 "M = 1, ds = %g at the same N and reconstruction\n",
                 presets.size(), o.repeat, o.refDs);
@@ -191,7 +197,7 @@ int Bench::error() {
             for (const auto& p : pts) scenes.push_back(pointScene(base, p, o));
             References refs;
             try {
-                refs = renderReferences(*renderer, d.name + "_" + pname, base, pts, o, log);
+                refs = renderReferences(*renderer, d.name + "_" + pname, base, pts, o, log, cpu);
             } catch (const Cancelled&) {
                 std::printf("cancelled before any setting was timed\n");
                 return 130;
@@ -203,7 +209,8 @@ int Bench::error() {
                 if (timings[k].ms.empty()) continue;
                 finish(timings[k]);
                 GridPoint p = pts[k];
-                p.ms = timings[k].medianMs;
+                p.wallMs = timings[k].medianMs, p.cpuMs = timings[k].medianCpuMs;
+                p.ms = cpu ? p.cpuMs : p.wallMs;
                 p.slices = timings[k].slices, p.generations = timings[k].generations;
                 p.err = compareImages(timings[k].first, refs.image.at(refKey(p)));
                 p.convergedMs = refs.ms.at(refKey(p));

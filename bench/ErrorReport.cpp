@@ -5,9 +5,9 @@ namespace halo::bench {
 namespace {
 
 const char* const kCsvHeader =
-    "dataset,preset,size,M,sample_distance,N,half_resolution,reconstruction,surface_subsamples,median_ms,fps,slices,"
-    "generations,rmse,max_abs,ssim,stripe,nohalo_rmse,nohalo_stripe,pareto_rmse,pareto_stripe,scene_default,"
-    "time_fraction_of_converged";
+    "dataset,preset,size,M,sample_distance,N,half_resolution,reconstruction,surface_subsamples,median_ms,cpu_ms,fps,"
+    "slices,generations,rmse,max_abs,ssim,stripe,nohalo_rmse,nohalo_stripe,pareto_rmse,pareto_stripe,scene_default,"
+    "time_fraction_of_converged,ranked_by";
 
 const GridPoint* sceneDefaultOf(const std::vector<GridPoint>& pts) {
     for (const auto& p : pts)
@@ -22,7 +22,8 @@ nlohmann::json pointJson(const GridPoint& p) {
             {"halfResolution", p.half},
             {"reconstruction", reconstructionName(p.recon)},
             {"surfaceSubsamples", p.sub},
-            {"medianMs", p.ms},
+            {"medianMs", p.wallMs},
+            {"cpuMs", p.cpuMs},
             {"timeFractionOfConverged", p.ms / p.convergedMs},
             {"slices", p.slices},
             {"generations", p.generations},
@@ -122,7 +123,7 @@ void ErrorReport::printTable(const std::vector<GridPoint>& pts) const {
     std::vector<const GridPoint*> sorted;
     for (const auto& p : pts) sorted.push_back(&p);
     std::sort(sorted.begin(), sorted.end(), [](auto* a, auto* b) { return a->ms < b->ms; });
-    std::printf("%-28s %9s %8s %8s %7s %8s %8s %8s %8s %s\n", "setting", "median ms", "t/t_conv", "RMSE", "SSIM",
+    std::printf("%-28s %9s %8s %8s %7s %8s %8s %8s %8s %s\n", "setting", o_.cost == "cpu" ? "CPU ms" : "median ms", "t/t_conv", "RMSE", "SSIM",
                 "no-halo", "stripe", "no-halo", "gens", "front");
     for (const GridPoint* p : sorted)
         std::printf("%-28s %9.1f %8.3f %8.5f %7.4f %8.5f %8.2f %8.2f %8.1f %s%s%s\n", pointLabel(*p).c_str(), p->ms,
@@ -134,11 +135,13 @@ void ErrorReport::writeRows(const std::vector<GridPoint>& pts) {
     if (!csv_) return;
     for (const auto& p : pts)
         csv_ << p.dataset << ',' << p.preset << ',' << o_.size << ',' << p.m << ',' << p.ds << ',' << p.n << ',' << int(p.half) << ','
-             << reconstructionName(p.recon) << ',' << p.sub << ',' << fmt("%.3f", p.ms) << ',' << fmt("%.4f", 1000.0 / p.ms)
+             << reconstructionName(p.recon) << ',' << p.sub << ',' << fmt("%.3f", p.wallMs) << ',' << fmt("%.3f", p.cpuMs)
+             << ',' << fmt("%.4f", 1000.0 / p.wallMs)
              << ',' << fmt("%.1f", p.slices) << ',' << fmt("%.1f", p.generations) << ',' << fmt("%.6f", p.err.rmse) << ','
              << fmt("%.6f", p.err.maxAbs) << ',' << fmt("%.6f", p.err.ssim) << ',' << fmt("%.4f", p.err.stripe) << ','
              << fmt("%.6f", p.floorRmse) << ',' << fmt("%.4f", p.floorStripe) << ',' << int(p.pareto) << ','
-             << int(p.paretoStripe) << ',' << int(p.sceneDefault) << ',' << fmt("%.4f", p.ms / p.convergedMs) << '\n';
+             << int(p.paretoStripe) << ',' << int(p.sceneDefault) << ',' << fmt("%.4f", p.ms / p.convergedMs) << ','
+             << o_.cost << '\n';
     csv_.flush();
 }
 
@@ -165,7 +168,8 @@ void ErrorReport::plot(const std::vector<GridPoint>& pts, const std::string& dat
         }
         std::ostringstream title;
         title << dataset << ", " << preset << ", " << o_.size << "x" << o_.size << ": "
-              << (k == Metric::Rmse ? "RMSE" : "stripe measure") << " vs frame time (" << o_.contextName << ")";
+              << (k == Metric::Rmse ? "RMSE" : "stripe measure") << " vs frame time (" << o_.contextName
+              << (o_.cost == "cpu" ? ", CPU time" : "") << ")";
         const std::string path = stem + (k == Metric::Rmse ? "" : "_stripe") + pp.extension().string();
         drawPlot(path, pts, k, title.str(), refMs, deflt, levels);
         std::printf("plot: %s\n", path.c_str());
@@ -247,6 +251,7 @@ int replot(const Options& o) {
         throw InputError(o.fromCsv + ": not a CSV of this version of halo-bench error (header '" + line + "')");
     std::vector<std::pair<std::string, std::vector<GridPoint>>> groups;
     int row = 1, size = 0;
+    std::string cost;
     while (std::getline(f, line)) {
         ++row;
         std::vector<std::string> c;
@@ -255,14 +260,18 @@ int replot(const Options& o) {
         while (std::getline(ss, item, ',')) c.push_back(item);
         GridPoint p;
         try {
-            if (c.size() != 23 || !parseReconstruction(c[7], p.recon)) throw std::invalid_argument("fields");
+            if (c.size() != 25 || !parseReconstruction(c[7], p.recon)) throw std::invalid_argument("fields");
             p.dataset = c[0], p.preset = c[1], size = std::stoi(c[2]);
             p.m = std::stoi(c[3]), p.ds = std::stod(c[4]), p.n = std::stoi(c[5]), p.half = c[6] == "1";
-            p.sub = std::stoi(c[8]), p.ms = std::stod(c[9]), p.slices = std::stod(c[11]), p.generations = std::stod(c[12]);
-            p.err.rmse = std::stod(c[13]), p.err.maxAbs = std::stod(c[14]), p.err.ssim = std::stod(c[15]);
-            p.err.stripe = std::stod(c[16]), p.floorRmse = std::stod(c[17]), p.floorStripe = std::stod(c[18]);
-            p.sceneDefault = c[21] == "1";
-            p.convergedMs = p.ms / std::stod(c[22]);
+            p.sub = std::stoi(c[8]), p.wallMs = std::stod(c[9]), p.cpuMs = std::stod(c[10]);
+            p.slices = std::stod(c[12]), p.generations = std::stod(c[13]);
+            p.err.rmse = std::stod(c[14]), p.err.maxAbs = std::stod(c[15]), p.err.ssim = std::stod(c[16]);
+            p.err.stripe = std::stod(c[17]), p.floorRmse = std::stod(c[18]), p.floorStripe = std::stod(c[19]);
+            p.sceneDefault = c[22] == "1";
+            cost = c[24];
+            if (cost != "cpu" && cost != "wall") throw std::invalid_argument("ranked_by");
+            p.ms = cost == "cpu" ? p.cpuMs : p.wallMs;
+            p.convergedMs = p.ms / std::stod(c[23]);
         } catch (const std::exception&) {
             throw InputError(o.fromCsv + ": row " + std::to_string(row) + " is malformed: '" + line + "'");
         }
@@ -273,6 +282,7 @@ int replot(const Options& o) {
     if (groups.empty()) throw InputError(o.fromCsv + ": no rows");
     Options withSize = o;  // the plots' titles say the size the CSV was measured at
     withSize.size = size;
+    withSize.cost = cost;
     ErrorReport report(withSize);
     for (auto& [key, pts] : groups) {
         const std::string dataset = pts.front().dataset, preset = pts.front().preset;

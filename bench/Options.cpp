@@ -65,6 +65,9 @@ error:
   --recommend       print the cheapest settings within the final and draft bounds, per scan and
                     template and for all templates of a scan (bench/README.md, "Draft and final")
   --recommend-json FILE  write them as JSON
+  --cost KIND       what time ranks the fronts and the recommendation: wall, cpu (the frame's CPU
+                    time, all threads) or auto (default: cpu on llvmpipe, where it is the work and
+                    the load of a shared machine inflates it far less; both are in the CSV)
   --from-csv FILE   no rendering: the tables, --plot and --recommend again from a CSV this mode wrote
   Ctrl+C stops after the frame under way and reports the settings measured so far.
 )";
@@ -191,6 +194,11 @@ Options parse(int argc, char** argv) {
         else if (f == "--repeat") o.repeat = toInt(value(i, "--repeat"), "--repeat", 1, 1000);
         else if (f == "--preset") o.presets = splitList(value(i, "--preset"));
         else if (f == "--recommend") o.recommend = true;
+        else if (f == "--cost") {
+            o.cost = value(i, "--cost");
+            if (o.cost != "auto" && o.cost != "wall" && o.cost != "cpu")
+                throw UsageError{"--cost wants wall, cpu or auto, got '" + o.cost + "'"};
+        }
         else if (f == "--recommend-json") o.recommendJson = value(i, "--recommend-json");
         else throw UsageError{"unknown option '" + f + "'"};
     }

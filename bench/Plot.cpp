@@ -71,7 +71,7 @@ void drawAxes(ImageBuf& img, const Frame& f, const std::string& yTitle, const st
             ImageBufAlgo::render_text(img, L - 6, y + 5, s.str(), 14, kFont, kBlack, ImageBufAlgo::TextAlignX::Right);
         }
     ImageBufAlgo::render_box(img, L, T, W - R, H - B, kBlack);
-    ImageBufAlgo::render_text(img, (L + W - R) / 2, H - 22, "frame time (ms, log scale)", 16, kFont, kBlack,
+    ImageBufAlgo::render_text(img, (L + W - R) / 2, H - 22, "frame time (ms, log scale; median)", 16, kFont, kBlack,
                               ImageBufAlgo::TextAlignX::Center);
     ImageBufAlgo::render_text(img, L, T - 12, yTitle, 16, kFont, kBlack);
     ImageBufAlgo::render_text(img, W / 2, 24, title, 17, kFont, kBlack, ImageBufAlgo::TextAlignX::Center);

@@ -16,8 +16,9 @@ struct GridPoint {
     double ds = 0;
     Reconstruction recon = Reconstruction::Linear;
     int sub = 1;  ///< surface sub-samples
-    double ms = 0;
-    double convergedMs = 0;  ///< the converged render's median at the same N and reconstruction
+    double ms = 0;  ///< what it is ranked by: wallMs or cpuMs (Options::cost)
+    double wallMs = 0, cpuMs = 0;  ///< medians of FrameStats::milliseconds and of the CPU time
+    double convergedMs = 0;  ///< the converged render's, the same measure, same N and reconstruction
     double slices = 0, generations = 0;  ///< FrameStats means: the work, counted
     ImageDifference err;                 ///< against the converged render (err.stripe: stripeMeasure)
     /// The no-halo pair: the same setting with the halos off against the converged render with
