@@ -43,7 +43,8 @@ Frame frameFor(const std::vector<GridPoint>& pts, Metric metric, double refMs, c
     if (refMs > 0) x1 = std::max(x1, refMs);
     Frame f;
     f.lx0 = std::floor(std::log10(x0) * 4) / 4, f.lx1 = std::ceil(std::log10(x1) * 4) / 4 + 1e-9;
-    f.ly0 = std::floor(std::log10(y0) * 4) / 4, f.ly1 = std::ceil(std::log10(y1) * 4) / 4 + 1e-9;
+    // A tenth of a decade above the highest point: the guides' labels sit at the top.
+    f.ly0 = std::floor(std::log10(y0) * 4) / 4, f.ly1 = std::ceil((std::log10(y1) + 0.1) * 4) / 4 + 1e-9;
     return f;
 }
 
