@@ -58,7 +58,7 @@ int Bench::edit() {
         csv = openCsv(o.csv);
         csv << "dataset,edit,steps,median_ms,worst_ms,programs_compiled\n";
     }
-    const std::string preset = o.preset == "depth-and-contour" && !o.presetGiven ? "dark-depth-halo" : o.preset;
+    const std::string preset = o.presetGiven ? o.presets.front() : "dark-depth-halo";
     int programs = 0;  // compiled so far (FrameStats::programs counts from the renderer's start)
     for (const std::string& name : o.datasets) {
         const Dataset d = loadDataset(name, o);

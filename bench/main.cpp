@@ -3,8 +3,9 @@
 //           with one and with four halos, median frame times over rotations about each axis.
 //   peer    our reference renderer against VTK's GPU ray-cast volume mapper (bench/vtk_peer.py,
 //           run under Xvfb) at equal settings, in the same invocation, with the ratio.
-//   error   image error (RMSE, max, SSIM) against a converged reference (M = 1, ds = 0.125) over a
-//           grid of M, ds and N, against frame time: a CSV, a table and a PNG with the Pareto front.
+//   error   image error (RMSE, max, SSIM, stripe measure) against a converged render (M = 1,
+//           ds = 0.125) over a grid of settings, per scan and template, against frame time: a CSV,
+//           tables, two PNGs with the Pareto fronts, and the draft and final recommendation.
 //   edit    edits (a beta drag, a spread drag, a type switch, a template change) replayed through
 //           the studio's preview path: each step's latency and the programs compiled.
 // Every frame time is FrameStats::milliseconds (render() including glFinish); a warm-up frame per

@@ -117,7 +117,7 @@ TEST(FramePlan, DepthWindowInFractionsOfAGeneration) {
 // gets the paper's M = 4 and 128 chunks; (2) one twice as deep at half Δs (4x the slices) gets the
 // same number of chunks at 4x the M, and so does the first at half Δs (2x M); (3) in no pose of
 // a turning volume does a frame run more than G chunks; (4) generations 0 is M as given, as files
-// before version 16 and halo-bench table1 have it.
+// before version 17 and halo-bench table1 have it.
 TEST(FramePlan, GenerationsPacedByDepth) {
     auto plan = [](glm::ivec3 dims, double ds, int generations, double turn = 0) {
         const Volume v(dims, VoxelType::UInt8, {1, 1, 1});
@@ -154,5 +154,9 @@ TEST(FramePlan, GenerationsPacedByDepth) {
     const FramePlan m = plan(deeper, 0.25, 0);
     EXPECT_EQ(m.M, HaloSharedSettings{}.slicesPerGeneration);
     EXPECT_EQ(m.chunks, (m.setup.sliceCount + m.M - 1) / m.M);
-    EXPECT_EQ(slicesPerGeneration(HaloSharedSettings{}, 0), 1);
+    // Never more often than the scene's M: a volume 64 deep at ds 0.5 (128 slices) keeps M 4.
+    const FramePlan small = plan({64, 64, 8}, 0.5, g);
+    EXPECT_EQ(small.M, HaloSharedSettings{}.slicesPerGeneration);
+    EXPECT_EQ(small.chunks, 32);
+    EXPECT_EQ(slicesPerGeneration(HaloSharedSettings{}, 0), HaloSharedSettings{}.slicesPerGeneration);
 }

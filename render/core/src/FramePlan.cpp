@@ -110,8 +110,12 @@ bool profileNeedsFilter(const ColorRamp& profile) {
 
 int slicesPerGeneration(const HaloSharedSettings& s, int sliceCount) {
     if (s.generations <= 0) return param::kSlicesPerGeneration.clamp(s.slicesPerGeneration);
+    // At most G generations over the depth, and never more often than every M slices: a small
+    // volume or coarse slices keep the scene's M (more generations would cost without a change
+    // to see, the look being invariant in M), a deep one or fine slices keep G.
     const int g = param::kGenerations.clamp(s.generations);
-    return param::kSlicesPerGeneration.clamp((std::max(1, sliceCount) + g - 1) / g);
+    const int m = param::kSlicesPerGeneration.clamp(s.slicesPerGeneration);
+    return param::kSlicesPerGeneration.clamp(std::max(m, (std::max(1, sliceCount) + g - 1) / g));
 }
 
 FramePlan makeFramePlan(const Scene& scene, const Volume& volume, int width, int height, double autoScale,

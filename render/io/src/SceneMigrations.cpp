@@ -95,13 +95,13 @@ void scene11(json& doc, const Upgrade&) { alphaWhenAbsent(doc); }
 
 void scene14(json& doc, const Upgrade&) { setDefault(doc, "render", "reconstruction", "linear"); }
 
-// Before scene version 16 (preset version 7) a generation came every M slices: such a file keeps
+// Before scene version 17 (preset version 7) a generation came every M slices: such a file keeps
 // that cadence (haloSettings.generations 0), and so its look.
 namespace {
 void generationsEveryMSlices(json& doc) { setDefault(doc, "haloSettings", "generations", 0); }
 } // namespace
 
-void scene15(json& doc, const Upgrade&) { generationsEveryMSlices(doc); }
+void scene16(json& doc, const Upgrade&) { generationsEveryMSlices(doc); }
 
 void preset4(json& doc, const Upgrade& u) { atMostFourHalos(doc, u); }
 
@@ -111,7 +111,8 @@ void preset6(json& doc, const Upgrade&) { generationsEveryMSlices(doc); }
 
 std::span<const Step> sceneSteps() {
     static constexpr Step steps[] = {scene1,  scene2,  nothing, nothing, nothing, scene6,  nothing,
-                                     scene8,  nothing, scene10, scene11, nothing, nothing, scene14, scene15};
+                                     scene8,  nothing, scene10, scene11, nothing, nothing, scene14, nothing,
+                                     scene16};
     static_assert(std::size(steps) == kSceneVersion - 1, "a scene version without its upgrader");
     return steps;
 }

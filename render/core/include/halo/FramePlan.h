@@ -140,10 +140,10 @@ std::vector<float> solidLabelField(const LabelMap& labels, const FramePlan& plan
 bool profileNeedsFilter(const ColorRamp& profile);
 
 /// The slices a chunk holds (FramePlan::M) for a frame of `sliceCount` slices: with
-/// HaloSharedSettings::generations G > 0, ceil(sliceCount / G), so a frame runs at most G
-/// generations (G - 1 between its chunks) whatever its sample distance and the volume's size
-/// (the look is invariant in M: tests/test_invariance.cpp); else the scene's M. Both clamped to
-/// the range of M (Parameters.h).
+/// HaloSharedSettings::generations G > 0, the larger of the scene's M and ceil(sliceCount / G),
+/// so a frame runs at most G generations (G - 1 between its chunks) whatever its sample distance
+/// and the volume's size, and never more than with M (the look is invariant in M:
+/// tests/test_invariance.cpp); else the scene's M. Both clamped to the range of M (Parameters.h).
 int slicesPerGeneration(const HaloSharedSettings& s, int sliceCount);
 
 /// The plan of a width x height frame (a window of a larger image if `window` says so).

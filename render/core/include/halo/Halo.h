@@ -106,8 +106,8 @@ constexpr int kDefaultReferenceSize = int(param::kReferenceSize.def);
 struct HaloSharedSettings {
     int slicesPerGeneration = int(param::kSlicesPerGeneration.def);  ///< M, where generations is 0
     /// Generations over the depth the slices span (paced by depth): the frame's M is its slices
-    /// over this, rounded up (FramePlan::M). 0: one generation every slicesPerGeneration slices,
-    /// the paper's M (what scene files before version 16 and halo-bench table1 use).
+    /// over this, rounded up, and at least slicesPerGeneration (FramePlan::M). 0: one generation every slicesPerGeneration slices,
+    /// the paper's M (what scene files before version 17 and halo-bench table1 use).
     int generations = int(param::kGenerations.def);
     int spreadingPasses = int(param::kSpreadingPasses.def);          ///< N
     /// Depth (voxels) a seeding structure must end by before its halo shows, counted from the
