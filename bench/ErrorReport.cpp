@@ -16,7 +16,7 @@ const GridPoint* sceneDefaultOf(const std::vector<GridPoint>& pts) {
 }
 
 nlohmann::json pointJson(const GridPoint& p) {
-    return {{"M", p.m},
+    return {{"M", p.m > 0 ? nlohmann::json(p.m) : nlohmann::json("depth")},
             {"sampleDistance", p.ds},
             {"N", p.n},
             {"halfResolution", p.half},
@@ -134,7 +134,7 @@ void ErrorReport::printTable(const std::vector<GridPoint>& pts) const {
 void ErrorReport::writeRows(const std::vector<GridPoint>& pts) {
     if (!csv_) return;
     for (const auto& p : pts)
-        csv_ << p.dataset << ',' << p.preset << ',' << o_.size << ',' << p.m << ',' << p.ds << ',' << p.n << ',' << int(p.half) << ','
+        csv_ << p.dataset << ',' << p.preset << ',' << o_.size << ',' << (p.m > 0 ? std::to_string(p.m) : "depth") << ',' << p.ds << ',' << p.n << ',' << int(p.half) << ','
              << reconstructionName(p.recon) << ',' << p.sub << ',' << fmt("%.3f", p.wallMs) << ',' << fmt("%.3f", p.cpuMs)
              << ',' << fmt("%.4f", 1000.0 / p.wallMs)
              << ',' << fmt("%.1f", p.slices) << ',' << fmt("%.1f", p.generations) << ',' << fmt("%.6f", p.err.rmse) << ','
@@ -262,7 +262,7 @@ int replot(const Options& o) {
         try {
             if (c.size() != 25 || !parseReconstruction(c[7], p.recon)) throw std::invalid_argument("fields");
             p.dataset = c[0], p.preset = c[1], size = std::stoi(c[2]);
-            p.m = std::stoi(c[3]), p.ds = std::stod(c[4]), p.n = std::stoi(c[5]), p.half = c[6] == "1";
+            p.m = c[3] == "depth" ? 0 : std::stoi(c[3]), p.ds = std::stod(c[4]), p.n = std::stoi(c[5]), p.half = c[6] == "1";
             p.sub = std::stoi(c[8]), p.wallMs = std::stod(c[9]), p.cpuMs = std::stod(c[10]);
             p.slices = std::stod(c[12]), p.generations = std::stod(c[13]);
             p.err.rmse = std::stod(c[14]), p.err.maxAbs = std::stod(c[15]), p.err.ssim = std::stod(c[16]);

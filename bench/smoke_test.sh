@@ -77,11 +77,13 @@ fi
 # recommendation; then the same on EGL.
 header="dataset,preset,size,M,sample_distance,N,half_resolution,reconstruction,surface_subsamples,median_ms,cpu_ms,fps,slices,generations,rmse,max_abs,ssim,stripe,nohalo_rmse,nohalo_stripe,pareto_rmse,pareto_stripe,scene_default,time_fraction_of_converged,ranked_by"
 for ctx in osmesa egl; do
-  if [ $ctx = osmesa ]; then recon=linear,cubic-slices; rows=32; else recon=linear; rows=16; fi
+  # the grid, and the scene default (paced by depth: "Mdepth") added as it is not on it
+  if [ $ctx = osmesa ]; then recon=linear,cubic-slices; rows=33; else recon=linear; rows=17; fi
   if "$bench" error "${common[@]}" --context $ctx --M 1,4 --ds 0.5,2 --N 2,4 --reconstruction $recon --repeat 1 \
       --recommend --recommend-json "$out/error_$ctx.json" \
       --csv "$out/error_$ctx.csv" --plot "$out/error_$ctx.png" > "$out/error_$ctx.txt" 2>&1; then
-    check_csv "$out/error_$ctx.csv" "$header" $rows 3 4 5 6 10 11 12 13 17 24
+    # (M, column 4, is a number or "depth")
+    check_csv "$out/error_$ctx.csv" "$header" $rows 3 5 6 10 11 12 13 17 24
     if awk -F, 'NR > 1 && $21 == 1 { r = 1 } NR > 1 && $22 == 1 { s = 1 } NR > 1 && $23 == 1 { d++ }
         END { exit !(r && s && d == 1) }' "$out/error_$ctx.csv"; then
       ok "error ($ctx): both Pareto fronts and one scene default are marked"
