@@ -83,6 +83,7 @@ struct Options {
     int surfaceSubsamples = -1;  // -1: the scene's default
     int seedCrossings = -1;  // -1: the scene's default, else 0 or 1
     int profileFilter = -1;  // -1: the scene's default; 0 off, 1 on
+    int referenceSize = -1;  // -1: the scene's default (512); haloSettings.referenceSize
     Reconstruction reconstruction = Reconstruction::Auto;  // --reconstruction
     std::vector<double> gridDs{0.25, 0.5, 1, 2};
     std::vector<int> gridN;  // error: empty = each template's own N
@@ -92,6 +93,9 @@ struct Options {
     double refDs = 0.125;
     int repeat = 2;
     std::vector<std::string> presets{"depth-and-contour"};
+    bool presetGiven = false;
+    int viewWidth = 1000, viewHeight = 800;  // edit: the studio's view (the preview is a quarter)
+    bool warm = true;                        // edit: the reachable programs compiled first
     std::string fromCsv;
     bool recommend = false;
     std::string recommendJson;
@@ -170,6 +174,10 @@ void warmUp(Renderer& r, Scene s, const Camera& pose, const RenderOptions& optio
 double timeOne(Renderer& r, Scene s, const Camera& pose, Timing& t, bool keepImage,
                const RenderOptions& options = {});
 
+/// The generation cadence of a row: M = m slices a generation (the paper's M), or with m = 0 the
+/// scenes' default, generations paced by the slices' depth (HaloSharedSettings::generations).
+void setCadence(Scene& s, int m);
+
 /// Turns the sums of timeOne into means and the median.
 void finish(Timing& t);
 
@@ -208,6 +216,7 @@ struct Bench {
     int table1();
     int peer();
     int error();
+    int edit();
 };
 
 /// error mode with --from-csv: the tables, plots and recommendation from a CSV, without rendering.

@@ -29,7 +29,12 @@ RenderOptions cancellable() {
 // The scene of a grid point: the template's scene with the point's settings.
 Scene pointScene(const Scene& base, const GridPoint& p, const Options& o) {
     Scene s = base;
-    s.haloSettings.slicesPerGeneration = p.m;
+    if (p.m > 0) {  // M exactly
+        s.haloSettings.slicesPerGeneration = p.m;
+        s.haloSettings.generations = 0;
+    } else if (s.haloSettings.generations <= 0) {  // "depth": paced, at the template's own count if it has one
+        s.haloSettings.generations = int(param::kGenerations.def);
+    }
     s.haloSettings.spreadingPasses = p.n;
     s.haloSettings.halfResolution = p.half;
     s.render.sampleDistance = p.ds;
@@ -53,7 +58,9 @@ Scene convergedScene(const Scene& base, int n, Reconstruction recon, const Optio
 std::vector<GridPoint> makeGrid(const Dataset& d, const std::string& preset, const Scene& base, const Options& o) {
     GridPoint def;
     def.dataset = d.name, def.preset = preset;
-    def.m = base.haloSettings.slicesPerGeneration, def.n = base.haloSettings.spreadingPasses;
+    // A scene paces its generations by depth (M 0 on the grid: "depth") unless it says M.
+    def.m = base.haloSettings.generations > 0 ? 0 : base.haloSettings.slicesPerGeneration;
+    def.n = base.haloSettings.spreadingPasses;
     def.ds = param::kSampleDistance.def, def.half = base.haloSettings.halfResolution;
     def.recon = Reconstruction::Linear, def.sub = int(param::kSurfaceSubsamples.def);
     const std::vector<int> ns = o.gridN.empty() ? std::vector<int>{def.n} : o.gridN;

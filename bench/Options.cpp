@@ -12,6 +12,7 @@ Usage:
   halo-bench error  [options]   error (RMSE, stripe measure) against run time over a grid of
                                 settings per scan and template; CSV, tables, Pareto plots,
                                 the draft and final recommendation
+  halo-bench edit   [options]   edits replayed through the studio's preview: latency a step
 
 Common options:
   --dataset LIST    comma list of cthead, demo or volume files (table1, peer: cthead,demo;
@@ -28,7 +29,8 @@ Common options:
 
 table1:
   --N N             spreading passes (default 4)
-  --M LIST          M of the halo rows (default 1,2,4,8)
+  --M LIST          M of the halo rows (default 1,2,4,8); "depth": the scenes' default cadence,
+                    generations paced by depth (row halo_paced)
   --halos LIST      halo counts of the halo rows, 1 to 16 (default 1,4)
   --rows LIST       which rows besides the reference: halo, whole (whole-field generation at
                     M = 4), preview (the studio's drag preview); default halo,whole,preview
@@ -38,6 +40,8 @@ table1:
   --seed-crossings 0|1  seeds at the contour crossings between slices off or on (default: the
                     scene's, on)
   --profile-filter 0|1  the profile filter off or on (default: the scene's, on)
+  --reference-size PX  the size halo widths are set at (default: the scene's, 512; a frame
+                    larger gets a scaled field, generated whole: bench/README.md, "Pixels")
   --reconstruction R  linear or cubic-slices (default: the scene's, auto: linear in a frame;
                     error: a list, a grid axis)
   --stages          also time one frame of every halo row stage by stage (waits for the GPU
@@ -51,7 +55,7 @@ peer:
 error:
   --dataset LIST    demo (default), cthead (oriented LPI) or volume files
   --preset LIST     templates (built-in names or preset files; default depth-and-contour)
-  --M LIST          default 2,4,8
+  --M LIST          default 2,4,8 ("depth": paced by depth)
   --ds LIST         default 0.25,0.5,1
   --N LIST          default: each template's own N
   --half-res LIST   halo field at full (0) and/or half (1) resolution; default 0,1
@@ -70,6 +74,10 @@ error:
                     the load of a shared machine inflates it far less; both are in the CSV)
   --from-csv FILE   no rendering: the tables, --plot and --recommend again from a CSV this mode wrote
   Ctrl+C stops after the frame under way and reports the settings measured so far.
+edit (default dataset cthead):
+  --view WxH        the studio's view (default 1000x800); the preview is a quarter of it
+  --preset NAME     the template edited (default dark-depth-halo)
+  --warm 0|1        compile the programs one edit away before the first frame (default 1)
 )";
 
 std::vector<std::string> splitList(const std::string& s) {
@@ -104,14 +112,14 @@ double toDouble(const std::string& s, const char* flag) {
 
 Options parse(int argc, char** argv) {
     Options o;
-    if (argc < 2) throw UsageError{"no mode given (table1, peer or error)"};
+    if (argc < 2) throw UsageError{"no mode given (table1, peer, error or edit)"};
     o.mode = argv[1];
     if (o.mode == "--help" || o.mode == "-h") {
         std::cout << kHelp;
         std::exit(0);
     }
-    if (o.mode != "table1" && o.mode != "peer" && o.mode != "error")
-        throw UsageError{"unknown mode '" + o.mode + "' (table1, peer or error)"};
+    if (o.mode != "table1" && o.mode != "peer" && o.mode != "error" && o.mode != "edit")
+        throw UsageError{"unknown mode '" + o.mode + "' (table1, peer, error or edit)"};
     auto value = [&](int& i, const char* flag) -> std::string {
         if (i + 1 >= argc) throw UsageError{std::string(flag) + " needs a value"};
         return argv[++i];
@@ -146,7 +154,7 @@ Options parse(int argc, char** argv) {
         else if (f == "--M") {
             mGiven = true;
             o.gridM.clear();
-            for (const auto& s : splitList(value(i, "--M"))) o.gridM.push_back(toInt(s, "--M", 1, 4096));
+            for (const auto& s : splitList(value(i, "--M"))) o.gridM.push_back(s == "depth" ? 0 : toInt(s, "--M", 1, 4096));
         } else if (f == "--halos") {
             o.table1Halos.clear();
             for (const auto& s : splitList(value(i, "--halos"))) o.table1Halos.push_back(toInt(s, "--halos", 1, kMaxHalos));
@@ -167,6 +175,8 @@ Options parse(int argc, char** argv) {
             o.seedCrossings = toInt(value(i, "--seed-crossings"), "--seed-crossings", 0, 1);
         } else if (f == "--profile-filter") {
             o.profileFilter = toInt(value(i, "--profile-filter"), "--profile-filter", 0, 1);
+        } else if (f == "--reference-size") {
+            o.referenceSize = toInt(value(i, "--reference-size"), "--reference-size", 0, int(halo::param::kReferenceSize.hi));
         } else if (f == "--reconstruction" && o.mode == "error") {
             o.gridRecon.clear();
             for (const auto& v : splitList(value(i, "--reconstruction"))) {
@@ -192,7 +202,15 @@ Options parse(int argc, char** argv) {
             for (const auto& s : splitList(value(i, "--half-res"))) o.gridHalf.push_back(toInt(s, "--half-res", 0, 1));
         } else if (f == "--ref-ds") o.refDs = toDouble(value(i, "--ref-ds"), "--ref-ds");
         else if (f == "--repeat") o.repeat = toInt(value(i, "--repeat"), "--repeat", 1, 1000);
-        else if (f == "--preset") o.presets = splitList(value(i, "--preset"));
+        else if (f == "--preset") o.presets = splitList(value(i, "--preset")), o.presetGiven = true;
+        else if (f == "--warm") o.warm = toInt(value(i, "--warm"), "--warm", 0, 1) == 1;
+        else if (f == "--view") {
+            const std::string v = value(i, "--view");
+            const auto x = v.find('x');
+            if (x == std::string::npos) throw UsageError{"--view wants WxH, got '" + v + "'"};
+            o.viewWidth = toInt(v.substr(0, x), "--view", 16, 16384);
+            o.viewHeight = toInt(v.substr(x + 1), "--view", 16, 16384);
+        }
         else if (f == "--recommend") o.recommend = true;
         else if (f == "--cost") {
             o.cost = value(i, "--cost");
@@ -206,9 +224,10 @@ Options parse(int argc, char** argv) {
     // frames cost 2 to 4 times M = 4's (--M 1,2,4,8 --ds 0.25,0.5,1,2 is the grid before).
     if (o.mode == "error" && !mGiven) o.gridM = {2, 4, 8};
     if (o.mode == "error" && !dsGiven) o.gridDs = {0.25, 0.5, 1};
-    if (o.mode == "error" && o.presets.empty()) throw UsageError{"--preset needs at least one template"};
-    if (o.datasets.empty()) o.datasets = o.mode == "error" ? std::vector<std::string>{"demo"}
-                                                           : std::vector<std::string>{"cthead", "demo"};
+    if ((o.mode == "error" || o.mode == "edit") && o.presets.empty()) throw UsageError{"--preset needs at least one template"};
+    if (o.datasets.empty()) o.datasets = o.mode == "error"  ? std::vector<std::string>{"demo"}
+                                         : o.mode == "edit" ? std::vector<std::string>{"cthead"}
+                                                            : std::vector<std::string>{"cthead", "demo"};
     if (o.mode == "table1" && (o.gridM.empty() || o.table1Halos.empty()))
         throw UsageError{"--M and --halos need at least one value each"};
     if (o.mode == "error" && (o.gridM.empty() || o.gridDs.empty() || o.gridHalf.empty() || o.gridRecon.empty()))

@@ -4,7 +4,7 @@ namespace halo::bench {
 
 std::string pointLabel(const GridPoint& p) {
     std::ostringstream s;
-    s << "M" << p.m << " ds" << p.ds << " N" << p.n << (p.half ? " half" : "")
+    s << (p.m > 0 ? "M" + std::to_string(p.m) : std::string("Mdepth")) << " ds" << p.ds << " N" << p.n << (p.half ? " half" : "")
       << (p.recon == Reconstruction::CubicSlices ? " cubic" : "") << " s" << p.sub;
     return s.str();
 }

@@ -6,6 +6,8 @@
 //   error   image error (RMSE, max, SSIM, stripe measure) against a converged render (M = 1,
 //           ds = 0.125) over a grid of settings, per scan and template, against frame time: a CSV,
 //           tables, two PNGs with the Pareto fronts, and the draft and final recommendation.
+//   edit    edits (a beta drag, a spread drag, a type switch, a template change) replayed through
+//           the studio's preview path: each step's latency and the programs compiled.
 // Every frame time is FrameStats::milliseconds (render() including glFinish); a warm-up frame per
 // configuration (program compilation, target allocation) is not counted. See bench/README.md.
 // Exit codes: 0 done, 2 usage error, 3 an input cannot be read, 4 rendering or the peer failed.
@@ -35,6 +37,7 @@ int main(int argc, char** argv) {
         int rc = 0;
         if (o.mode == "table1") rc = b.table1();
         else if (o.mode == "peer") rc = b.peer();
+        else if (o.mode == "edit") rc = b.edit();
         else rc = b.error();
         std::fflush(stdout);
         return rc;

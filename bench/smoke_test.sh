@@ -53,15 +53,37 @@ else
   bad "halo-bench table1 exited $?"; cat "$out/table1.txt"
 fi
 
+# Edit replay through the studio's preview: four edits, each with steps, a median, a worst and a
+# count of programs compiled, none during the drags (the programs one edit away are warmed); a
+# depth-paced Table 1 row beside M = 4.
+if "$bench" edit --dataset demo --demo-size 48 --view 64x64 --quiet --csv "$out/edit.csv" > "$out/edit.txt" 2>&1; then
+  check_csv "$out/edit.csv" "dataset,edit,steps,median_ms,worst_ms,programs_compiled" 4 3 4 5
+  if awk -F, 'NR > 1 && $2 ~ /drag/ && $6 != 0 { f = 1 } END { exit f }' "$out/edit.csv"; then
+    ok "edit: no program compiled during the drags"
+  else
+    bad "edit: a drag compiled a program: $(cat "$out/edit.csv")"
+  fi
+else
+  bad "halo-bench edit exited $?"; cat "$out/edit.txt"
+fi
+if "$bench" table1 "${common[@]}" --steps 1 --M 4,depth --halos 1 --rows halo --csv "$out/paced.csv" > "$out/paced.txt" 2>&1; then
+  check_csv "$out/paced.csv" "dataset,config,M,halos,median_ms,fps,percent_of_reference" 4 5 6 7
+  grep -q "^demo48,halo_paced,,1," "$out/paced.csv" && ok "table1 --M depth: a halo_paced row" || bad "table1 --M depth: no halo_paced row"
+else
+  bad "halo-bench table1 --M 4,depth exited $?"; cat "$out/paced.txt"
+fi
+
 # Error against run time, reduced grid (both reconstructions on OSMesa), with both plots and the
 # recommendation; then the same on EGL.
 header="dataset,preset,size,M,sample_distance,N,half_resolution,reconstruction,surface_subsamples,median_ms,cpu_ms,fps,slices,generations,rmse,max_abs,ssim,stripe,nohalo_rmse,nohalo_stripe,pareto_rmse,pareto_stripe,scene_default,time_fraction_of_converged,ranked_by"
 for ctx in osmesa egl; do
-  if [ $ctx = osmesa ]; then recon=linear,cubic-slices; rows=32; else recon=linear; rows=16; fi
+  # the grid, and the scene default (paced by depth: "Mdepth") added as it is not on it
+  if [ $ctx = osmesa ]; then recon=linear,cubic-slices; rows=33; else recon=linear; rows=17; fi
   if "$bench" error "${common[@]}" --context $ctx --M 1,4 --ds 0.5,2 --N 2,4 --reconstruction $recon --repeat 1 \
       --recommend --recommend-json "$out/error_$ctx.json" \
       --csv "$out/error_$ctx.csv" --plot "$out/error_$ctx.png" > "$out/error_$ctx.txt" 2>&1; then
-    check_csv "$out/error_$ctx.csv" "$header" $rows 3 4 5 6 10 11 12 13 17 24
+    # (M, column 4, is a number or "depth")
+    check_csv "$out/error_$ctx.csv" "$header" $rows 3 5 6 10 11 12 13 17 24
     if awk -F, 'NR > 1 && $21 == 1 { r = 1 } NR > 1 && $22 == 1 { s = 1 } NR > 1 && $23 == 1 { d++ }
         END { exit !(r && s && d == 1) }' "$out/error_$ctx.csv"; then
       ok "error ($ctx): both Pareto fronts and one scene default are marked"

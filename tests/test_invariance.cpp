@@ -3,6 +3,7 @@
 // SSIM of the luminance; bounds below. Checked on the demo and on the UNC CT head.
 #include "TestUtil.h"
 
+#include "halo/FramePlan.h"
 #include "halo/SceneIO.h"
 
 using namespace halo;
@@ -19,6 +20,7 @@ constexpr double kMinSsimStep = 0.92;
 
 Image renderWith(const std::shared_ptr<Volume>& v, Scene s, int m, double ds) {
     s.haloSettings.slicesPerGeneration = m;
+    s.haloSettings.generations = 0;  // M as given, not paced by depth
     s.render.sampleDistance = ds;
     Renderer& r = test::renderer();
     if (r.volume() != v.get()) r.setVolume(v);
@@ -51,6 +53,20 @@ void checkInvariance(const std::shared_ptr<Volume>& v, const std::string& name, 
     EXPECT_LE(ds.rmse, base.rmse + kMaxHaloRmseStep) << dir;
     EXPECT_GE(dm.ssim, kMinSsimM) << dir;
     EXPECT_GE(ds.ssim, kMinSsimStep) << dir;
+    // The scenes' default cadence, generations paced by depth (FramePlan.cpp,
+    // slicesPerGeneration: M 2 on the 96^3 demo, 4 to 5 on the CT head), against the M = 4 of
+    // files before version 17, within the bounds of M = 1 against M = 8.
+    Scene paced = s;
+    paced.haloSettings.generations = HaloSharedSettings{}.generations;
+    Renderer& r = test::renderer();
+    const FrameStats ps = r.render(paced, paced.width, paced.height);
+    const Image pacedImage = r.readImage();  // before the M = 4 frame replaces it
+    const Image m4 = renderWith(v, s, 4, 0.5);
+    const auto dp = compareImages(pacedImage, m4);
+    std::printf("[metric] %s %s: paced by depth (M %d, %d generations) vs M4 rmse=%.4f max=%.3f ssim=%.4f\n",
+                name.c_str(), preset.c_str(), slicesPerGeneration(paced.haloSettings, ps.slices), ps.chunks, dp.rmse, dp.maxAbs, dp.ssim);
+    EXPECT_LE(dp.rmse, kMaxRmseM) << dir;
+    EXPECT_GE(dp.ssim, kMinSsimM) << dir;
     // The halos are there at all: without them the image differs clearly (contour halos cover
     // few pixels: measured 0.0077 for directional-shadow on the demo, more for the others).
     EXPECT_GT(compareImages(renderWith(v, plain, 4, 0.5), renderWith(v, s, 4, 0.5)).rmse, 0.005);
@@ -214,6 +230,7 @@ TEST(EmissiveMix, HaloOrderDoesNotChangeTheFigure) {
     for (Scene* x : {&small, &smallSwapped}) {
         x->width = x->height = 48;
         x->haloSettings.slicesPerGeneration = 8;
+        x->haloSettings.generations = 0;
     }
     const auto cpu = compareImages(renderCpuReference(*v, small, 48, 48), renderCpuReference(*v, smallSwapped, 48, 48));
     Scene plain = s;
@@ -256,6 +273,7 @@ TEST(SeedSubsteps, WithTheCrossingsTheSeedsConverge) {
     auto seeds = [&](double ds, int substeps) {
         Scene t = s;
         t.haloSettings.slicesPerGeneration = 4;
+        t.haloSettings.generations = 0;
         t.render.sampleDistance = ds;
         t.render.seedSubsteps = substeps;
         r.render(t, 128, 128, ro);

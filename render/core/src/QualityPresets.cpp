@@ -44,7 +44,9 @@ const QualityPreset* findQualityPreset(const char* name) {
 
 void applyQuality(Scene& s, const QualityPreset& q) {
     s.render.sampleDistance = q.sampleDistance;
+    // M exactly, as the grid measured it: not the cadence paced by depth.
     s.haloSettings.slicesPerGeneration = q.slicesPerGeneration;
+    s.haloSettings.generations = 0;
     s.haloSettings.halfResolution = q.halfResolution;
     s.render.reconstruction = q.reconstruction;
     s.render.surfaceSubsamples = q.surfaceSubsamples;

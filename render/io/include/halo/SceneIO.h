@@ -42,13 +42,16 @@ constexpr const char* kPresetFormat = "halo-studio-halo-preset";
 /// Version 16: transferFunction.imported (the preset's name, its file and its shading, when the
 /// transfer function was imported from Slicer or ParaView: TransferFunctionImport); older files
 /// have none.
-constexpr int kSceneVersion = 16;
+/// Version 17: haloSettings.generations (generations over the depth the slices span; 128 by
+/// default); older files read 0, a generation every M slices, as they were rendered.
+constexpr int kSceneVersion = 17;
 /// Preset version 2: the same for presets; a version 1 preset was made at the default size.
 /// Preset version 3: label influences and label styles, by label name (an atlas's names).
 /// Preset version 4: per halo "depthFade".
 /// Preset version 5: up to 16 halos, as scene version 7.
 /// Preset version 6: "alpha" 1 when absent, as scene version 12.
-constexpr int kPresetVersion = 6;
+/// Preset version 7: haloSettings.generations, as scene version 16 (older presets read 0).
+constexpr int kPresetVersion = 7;
 
 /// Parses a scene from JSON text. `origin` names the file in messages; `baseDir` resolves a
 /// relative volume path. Throws InputError naming origin and the JSON path of the bad field.
