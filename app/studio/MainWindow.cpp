@@ -347,6 +347,12 @@ void MainWindow::importPreset() {
 }
 
 void MainWindow::exportPreset() {
+    // A preset needs a halo (halo::presetFromJson refuses one without): a file written now would
+    // not import.
+    if (model_->scene().halos.empty()) {
+        showError(tr("Export halo preset"), tr("The scene has no halos: a preset holds at least one. Add a halo first."));
+        return;
+    }
     QString p = QFileDialog::getSaveFileName(this, tr("Export halo preset"), lastFolder("preset") + "/halos.json",
                                              tr("Halo presets (*.json)"));
     if (p.isEmpty()) return;
@@ -354,8 +360,16 @@ void MainWindow::exportPreset() {
     halo::HaloPreset preset;
     preset.name = QFileInfo(p).completeBaseName().toStdString();
     preset.description = "Exported from Halo Studio";
-    preset.halos = model_->scene().halos;
-    preset.settings = model_->scene().haloSettings;
+    const halo::Scene& s = model_->scene();
+    preset.halos = s.halos;
+    preset.settings = s.haloSettings;
+    // Also what else applying a preset sets (halo::applyPreset): without them, importing the file
+    // back would turn shading on again and drop the label styles, another look than exported.
+    preset.hasShading = true;
+    preset.shading = s.render.shading;
+    preset.hasLabelStyles = s.labels.tint != halo::LabelSettings{}.tint || !s.labels.styles.empty();
+    preset.labelStyles.tint = s.labels.tint;
+    preset.labelStyles.styles = s.labels.styles;
     try {
         halo::writePresetFile(p.toStdString(), preset);
     } catch (const halo::Error& e) {

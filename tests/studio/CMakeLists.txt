@@ -56,7 +56,8 @@ halo_studio_test(test_studio_template_steps halo_studio_lib test_template_steps.
 # File > Import/Export transfer function (MainWindowTransferFunction.cpp).
 halo_studio_test(test_studio_transfer_function halo_studio_lib test_transfer_function_studio.cpp)
 # The studio under random use (issue 41): seeded random gestures through the real widgets.
-halo_studio_test(test_studio_monkey halo_studio_lib test_monkey.cpp MonkeyRun.cpp)
+halo_studio_test(test_studio_monkey halo_studio_lib test_monkey.cpp MonkeyRun.cpp MonkeyFiles.cpp)
+target_compile_definitions(test_studio_monkey PRIVATE HALO_SHARED_DATA="${HALO_SHARED_DATA}")  # the scans it opens
 # Nothing lost after a kill (issue 41): the test kills a child window that autosaves, then restores.
 halo_studio_test(test_studio_autosave_kill halo_studio_lib test_autosave_kill.cpp)
 # "Export is what you see" and the export dialog's print size (issue 34), with the real view.

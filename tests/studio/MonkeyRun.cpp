@@ -92,7 +92,8 @@ void collect(QMenu* m, std::vector<QAction*>& out) {
     }
 }
 
-/// Which parts of two scenes differ, and the first line where their JSON differs: for the log.
+} // namespace
+
 std::string sceneDifference(const halo::Scene& a, const halo::Scene& b) {
     std::string parts;
     auto part = [&](bool same, const char* n) {
@@ -114,8 +115,6 @@ std::string sceneDifference(const halo::Scene& a, const halo::Scene& b) {
         if (la != lb) return "differs in " + parts + "; JSON: " + la + " | " + lb;
     return "differs in " + parts + " (the JSON is the same)";
 }
-
-} // namespace
 
 Monkey::Monkey(MainWindow& w, std::uint64_t seed) : w_(w), rng_(seed) {}
 
@@ -330,12 +329,15 @@ std::string Monkey::resizeWindow() {
 }
 
 std::string Monkey::act() {
-    const int r = randInt(0, 99);
-    if (r < 45) return dockGesture();
-    if (r < 65) return viewGesture();
-    if (r < 80) return undoRedo();
-    if (r < 95) return menuAction();
-    return resizeWindow();
+    // Per thousand. The file actions are few: a scan's open is slow (about one a seed's 200
+    // actions), and a preset's or transfer function's round trip is two dialogs.
+    const int r = randInt(0, 999);
+    if (r < 440) return dockGesture();
+    if (r < 640) return viewGesture();
+    if (r < 790) return undoRedo();
+    if (r < 930) return menuAction();
+    if (r < 970) return resizeWindow();
+    return fileAction();
 }
 
 std::string Monkey::checkScene(bool undoRedoAction) {
@@ -394,43 +396,23 @@ std::string Monkey::checkFrame() {
     return {};
 }
 
-std::string Monkey::undoAllRedoAll() {
-    QUndoStack* u = w_.model()->undoStack();
-    QAction* undo = w_.findChild<QAction*>("Undo");
-    QAction* redo = w_.findChild<QAction*>("Redo");
-    // The final scene is the history's last step: the run may have ended on an undo.
-    while (u->canRedo()) redo->trigger();
-    settleEvents();
-    if (std::string e = checkScene(true); !e.empty()) return "redoing to the last step: " + e;
-    const halo::Scene final = w_.model()->scene();
-    const int top = u->index();
-    while (u->canUndo()) undo->trigger();
-    settleEvents();
-    if (!known_.empty() && known_[0] && !(w_.model()->scene() == states_[0])) return "undo all does not give the starting scene: " + sceneDifference(states_[0], w_.model()->scene());
-    while (u->canRedo()) redo->trigger();
-    settleEvents();
-    if (u->index() < top) return "redo all stops before the last step";
-    if (!(w_.model()->scene() == final))
-        return "redo all does not give the final scene: " + sceneDifference(final, w_.model()->scene());
-    return {};
-}
-
 std::string Monkey::run(int actions) {
     // Dialogs opened by a gesture run their own loop: a watcher cancels them, as a user would.
+    // A file action's dialog is answered by it instead (watch()).
     QTimer watcher;
     watcher.setInterval(15);
-    QObject::connect(&watcher, &QTimer::timeout, [] {
-        if (QWidget* p = QApplication::activePopupWidget()) p->close();
-        if (QWidget* m = QApplication::activeModalWidget()) {
-            if (auto* d = qobject_cast<QDialog*>(m)) d->reject();
-            else m->close();
-        }
-    });
+    QObject::connect(&watcher, &QTimer::timeout, [this] { watch(); });
     watcher.start();
     if (std::string e = checkScene(false); !e.empty()) return "at the start: " + e;
     const int frameEvery = 25;
+    // HALO_MONKEY_TRACE: each action printed as it ends, with the seconds it and its checks took.
+    const bool trace = std::getenv("HALO_MONKEY_TRACE") != nullptr;
+    QElapsedTimer clock;
     for (int i = 0; i < actions; ++i) {
+        if (trace && i > 0) qInfo("%s (%.2f s)", log_.back().c_str(), clock.elapsed() / 1000.0);
+        clock.start();
         prevIndex_ = w_.model()->undoStack()->index();
+        failure_.clear();
         std::string what = act();
         const bool undoRedo = what.rfind("undo", 0) == 0 || what.rfind("redo", 0) == 0 ||
                               what.find("HistoryDock") != std::string::npos || what.find("menu \"Undo") == 0 ||
@@ -438,6 +420,7 @@ std::string Monkey::run(int actions) {
         std::string line = std::to_string(i);
         line.insert(0, 1, '#');  // not "#" + ...: GCC 12 warns of a memcpy overlap there (-Wrestrict, a false positive)
         log_.push_back(line + " " + what);
+        if (!failure_.empty()) return "at #" + std::to_string(i) + ": " + failure_;
         settleEvents();
         closeStrayWindows();
         if (std::string e = checkScene(undoRedo); !e.empty()) return "after #" + std::to_string(i) + ": " + e;
@@ -445,7 +428,8 @@ std::string Monkey::run(int actions) {
             if (std::string e = checkFrame(); !e.empty()) return "after #" + std::to_string(i) + ": " + e;
     }
     if (std::string e = checkFrame(); !e.empty()) return "at the end: " + e;
-    return undoAllRedoAll();
+    // The last document's history; those of the documents it replaced were checked before.
+    return checkSegment();
 }
 
 std::vector<std::uint64_t> monkeySeeds(const std::vector<std::uint64_t>& fixed) {

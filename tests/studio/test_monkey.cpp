@@ -1,13 +1,18 @@
 // The studio under random use (issue 41), under Xvfb: seeded random gestures through the real
 // widgets (MonkeyRun.h); after each, the scene saves and reloads equal and an undo or redo lands
 // on the scene its step had; every 25 actions the view settles on a whole frame; at the end undo
-// all gives the starting scene and redo all the final one, exactly (halo::Scene's ==).
+// all gives the starting scene and redo all the final one, exactly (halo::Scene's ==). Opening a
+// scan (or File > New) starts a new document with a new history: undo all and redo all are
+// checked on each document's history before it is replaced, and on the last one at the end
+// (MonkeyFiles.cpp). The scans and the label map come from HALO_SHARED_DATA; without it those
+// actions are skipped (the log says so).
 //
 // The short run (ctest studio_monkey): the fixed seeds below, each a regression case, and one seed
 // from the clock, printed. A failure prints its seed and the action log; replay it with
 //   HALO_MONKEY_SEED=N xvfb-run -a -s "-screen 0 1280x1024x24" build/tests/studio/test_studio_monkey
 // The long run: HALO_MONKEY_SEEDS=1,2,3,4 HALO_MONKEY_ACTIONS=1500 (docs/studio.md).
 #include <QElapsedTimer>
+#include <QFileInfo>
 #include <QTest>
 #include <QUndoStack>
 
@@ -28,7 +33,8 @@ namespace {
 
 /// Seeds that found a failure, kept once it was fixed: 41 (a camera rotation reloaded an ulp
 /// off), 1 (a drag begun while a preview was queued froze the view), 4 (a cut's normal reloaded
-/// an ulp off).
+/// an ulp off). Since the file actions joined the mix their runs take other paths; the bugs they
+/// found are checked after every action all the same (reload equality, a settled frame).
 const std::vector<std::uint64_t> kFixedSeeds = {41, 1, 4};
 
 } // namespace
@@ -58,6 +64,28 @@ private slots:
             if (i % 7 == 0) QTest::qWait(5);
         }
         QTRY_VERIFY2_WITH_TIMEOUT(waiting.empty(), qPrintable(QString("%1 of 60 requests unanswered").arg(waiting.size())), 30000);
+        w.model()->undoStack()->setClean();
+    }
+
+    /// Each file action of the run once (Monkey::fileTour), so that every one is known to work
+    /// whatever the seeds draw: a halo preset exported and imported back gives the scene exported
+    /// (the focus point aside; Cartoon's shading off, the hippocampus template's label styles), a
+    /// transfer function comes back with positions within 1e-12 and colours, opacities and shading
+    /// exactly, the atlas loads on its scan and is refused on another, and each scan or File > New
+    /// starts a document whose history is empty, the one before checked (undo all, redo all).
+    void fileActions() {
+        MainWindow w(test::startOptions(32, QSize(820, 600)));
+        test::waitReady(w);
+        if (QTest::currentTestFailed()) return;
+        test::Monkey m(w, 0);
+        const std::string err = m.fileTour();
+        std::string log;
+        for (const std::string& line : m.log()) log += "  " + line + "\n";
+        qInfo("file actions:\n%s", log.c_str());
+        QVERIFY2(err.empty(), err.c_str());
+        if (!QFileInfo::exists(HALO_SHARED_DATA "/nifti_ch2/aal.nii.gz"))
+            qInfo("%s", "the shared scans are absent (HALO_SHARED_DATA): only the demo's round trips ran");
+        else QCOMPARE(m.documents(), 4);
         w.model()->undoStack()->setClean();
     }
 
@@ -91,8 +119,8 @@ private slots:
         }
         // The window as the run left it, to look at.
         w.grab().save(test::outputDir() + QString("/monkey-seed-%1.png").arg(seed));
-        qInfo("monkey seed %llu: %d actions, %d settled frames, %d undo steps at the end, %.1f s",
-              (unsigned long long)seed, actions, m.framesChecked(), w.model()->undoStack()->count(),
+        qInfo("monkey seed %llu: %d actions, %d documents, %d settled frames, %d undo steps at the end, %.1f s",
+              (unsigned long long)seed, actions, m.documents(), m.framesChecked(), w.model()->undoStack()->count(),
               t.elapsed() / 1000.0);
         w.model()->undoStack()->setClean();  // nothing to ask about on close
         w.close();
