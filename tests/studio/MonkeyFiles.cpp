@@ -6,13 +6,16 @@
 // comes back is compared with what went out.
 #include "MonkeyRun.h"
 
+#include <QAbstractButton>
 #include <QAction>
 #include <QApplication>
+#include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
+#include <QTest>
 #include <QThread>
 #include <QUndoStack>
 
@@ -295,6 +298,19 @@ std::string Monkey::fileTour() {
                                 return answerFileDialog("Open…", shared(kScans[0])); })
                           : std::string("open scan: shared data absent (skipped)"); },
         [&] { return openLabelMap(); },
+        [&] {  // every halo removed (the Halos dock's Remove): no preset to export, and none written
+            QDockWidget* d = w_.findChild<QDockWidget*>("HalosDock");
+            QAbstractButton* remove = nullptr;
+            for (QAbstractButton* b : d ? d->findChildren<QAbstractButton*>() : QList<QAbstractButton*>())
+                if (b->text().remove('&') == "Remove") remove = b;
+            if (!remove) return std::string("no Remove button in the Halos dock");
+            d->show();
+            d->raise();
+            settleEvents();
+            for (int i = 0; i < halo::kMaxHalos && !w_.model()->scene().halos.empty(); ++i)
+                QTest::mouseClick(remove, Qt::LeftButton);
+            return "remove every halo; " + presetRoundTrip();
+        },
         [&] { return newDocument(); },
     };
     for (const auto& step : steps) {

@@ -71,7 +71,8 @@ private slots:
     /// whatever the seeds draw: a halo preset exported and imported back gives the scene exported
     /// (the focus point aside; Cartoon's shading off, the hippocampus template's label styles), a
     /// transfer function comes back with positions within 1e-12 and colours, opacities and shading
-    /// exactly, the atlas loads on its scan and is refused on another, and each scan or File > New
+    /// exactly, the atlas loads on its scan and is refused on another, a scene without halos exports
+    /// no preset (it would not import), and each scan or File > New
     /// starts a document whose history is empty, the one before checked (undo all, redo all).
     void fileActions() {
         MainWindow w(test::startOptions(32, QSize(820, 600)));
@@ -83,6 +84,8 @@ private slots:
         for (const std::string& line : m.log()) log += "  " + line + "\n";
         qInfo("file actions:\n%s", log.c_str());
         QVERIFY2(err.empty(), err.c_str());
+        QVERIFY2(log.find("remove every halo; export and import halo preset preset-5.json (no halos: refused)") != std::string::npos,
+                 "the scene without halos was not reached");
         if (!QFileInfo::exists(HALO_SHARED_DATA "/nifti_ch2/aal.nii.gz"))
             qInfo("%s", "the shared scans are absent (HALO_SHARED_DATA): only the demo's round trips ran");
         else QCOMPARE(m.documents(), 4);
