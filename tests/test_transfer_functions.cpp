@@ -162,6 +162,39 @@ TEST(TransferFunctionIO, VpJsonAndParaViewRoundTripsAreExact) {
     }
 }
 
+// Found by the studio's random-use run (issue 41, seed 1): a ramp point dragged onto its
+// neighbour makes a step (two points at one position); exported, it is two points at one x, and
+// the import kept only the step's right side, so the ramp rose to it from the point before. Both
+// sides come back, in order, through both formats (positions within 1e-12, values bit for bit).
+TEST(TransferFunctionIO, AStepInTheRampRoundTrips) {
+    Scene s;
+    s.transferFunction = ColorRamp({{0.0, {0, 0, 0, 0}},
+                                    {0.43, {0.8, 0.15, 0.12, 0}},
+                                    {0.5, {0.85, 0.18, 0.15, 0.14}},
+                                    {0.5, {0.855, 0.249, 0.212, 0.512}},
+                                    {1.0, {1, 1, 1, 1}}});
+    const double lo = -1024, hi = 3071;
+    const auto p = presetFromScene(s, lo, hi, "step");
+    for (const char* name : {"step.vp.json", "step.json"}) {
+        const fs::path f = test::processTempDir("halo-tf-") / name;
+        writeTransferFunctionFile(f.string(), p);
+        const auto back = readTransferFunctionFile(f.string());
+        ASSERT_EQ(back.size(), 1u) << name;
+        expectSameRamp(rampFromPreset(back[0], lo, hi), s.transferFunction);
+    }
+    // A step in one curve only: the other curve's value is on both sides.
+    TransferFunctionPreset q;
+    q.opacity = {{0, 0}, {10, 0.2}, {10, 0.9}, {20, 1}};
+    q.color = {{0, {0, 0, 0}}, {20, {1, 1, 1}}};
+    const ColorRamp ramp = rampFromPreset(q, 0, 20);
+    const auto& r = ramp.points();
+    ASSERT_EQ(r.size(), 4u);
+    EXPECT_EQ(r[1].pos, 0.5);
+    EXPECT_EQ(r[2].pos, 0.5);
+    EXPECT_EQ(r[1].rgba, glm::dvec4(0.5, 0.5, 0.5, 0.2));
+    EXPECT_EQ(r[2].rgba, glm::dvec4(0.5, 0.5, 0.5, 0.9));
+}
+
 TEST(TransferFunctionIO, SlicerVpTextFile) {
     const auto f = writeFile("bone.vp", "1\n1\n0.9\n0.1\n0.2\n10\n8 -3024 0 -16.4458 0 641.385 0.715686 3071 0.705882\n"
                                         "4 0 1 255 0.5\n8 -3024 0 0 0 3071 1 1 1\n");

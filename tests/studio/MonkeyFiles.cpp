@@ -21,6 +21,7 @@
 
 #include <cmath>
 #include <iterator>
+#include <sstream>
 
 #include "MainWindow.h"
 #include "SceneModel.h"
@@ -47,6 +48,16 @@ std::vector<halo::HaloParams> focusAsIn(std::vector<halo::HaloParams> halos, con
     for (std::size_t i = 0; i < halos.size() && i < like.size(); ++i)
         if (halos[i].focus.enabled) halos[i].focus.point = like[i].focus.point;
     return halos;
+}
+
+/// A ramp's points as "pos:r,g,b,a ...", 17 digits: for the log.
+std::string rampText(const halo::ColorRamp& r) {
+    std::ostringstream o;
+    o.precision(17);
+    o << "[";
+    for (const auto& p : r.points()) o << " " << p.pos << ":" << p.rgba.r << "," << p.rgba.g << "," << p.rgba.b << "," << p.rgba.a;
+    o << " ]";
+    return o.str();
 }
 
 } // namespace
@@ -263,12 +274,16 @@ std::string Monkey::transferFunctionRoundTrip() {
     for (std::size_t i = 0; same && i < a.size(); ++i)
         same = std::abs(a[i].pos - b[i].pos) <= 1e-12 && a[i].rgba == b[i].rgba;
     if (!same) {
-        failure_ = what + ": the transfer function imported back differs: " + sceneDifference(before, s);
+        failure_ = what + ": the transfer function imported back differs: " + rampText(before.transferFunction) +
+                   " came back as " + rampText(s.transferFunction);
         return what;
     }
-    halo::Scene got = s;
-    got.transferFunction = before.transferFunction;
-    if (!(got == before)) failure_ = what + ": importing it back changed more than the transfer function: " + sceneDifference(before, got);
+    // What an import sets besides (the shading terms) came back exactly; the rest of the scene is
+    // untouched (part by part: a record of the import itself, should the scene keep one, may change).
+    const bool untouched = s.render == before.render && s.halos == before.halos && s.haloSettings == before.haloSettings &&
+                           s.camera == before.camera && s.clipping == before.clipping && s.labels == before.labels &&
+                           s.volume == before.volume && s.annotations == before.annotations;
+    if (!untouched) failure_ = what + ": importing it back changed more than the transfer function: " + sceneDifference(before, s);
     return what;
 }
 
@@ -325,11 +340,14 @@ std::string Monkey::fileTour() {
 }
 
 std::string Monkey::fileAction() {
+    // A scan's frames take tens of times the demo's (under Xvfb's software GL), every settled frame
+    // after it too: scans are rare here (about one in 700 actions, so mostly in the long run), and
+    // fileTour() opens two in every short run.
     const int r = randInt(0, 99);
-    if (r < 35) return presetRoundTrip();
-    if (r < 65) return transferFunctionRoundTrip();
-    if (r < 80) return openLabelMap();
-    if (r < 95) return openScan();
+    if (r < 40) return presetRoundTrip();
+    if (r < 80) return transferFunctionRoundTrip();
+    if (r < 92) return openLabelMap();
+    if (r < 97) return openScan();
     return newDocument();
 }
 

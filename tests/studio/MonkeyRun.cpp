@@ -329,8 +329,8 @@ std::string Monkey::resizeWindow() {
 }
 
 std::string Monkey::act() {
-    // Per thousand. The file actions are few: a scan's open is slow (about one a seed's 200
-    // actions), and a preset's or transfer function's round trip is two dialogs.
+    // Per thousand. The file actions are few (MonkeyFiles.cpp): each is one or two file dialogs,
+    // and a scan's open makes every frame after it slow.
     const int r = randInt(0, 999);
     if (r < 440) return dockGesture();
     if (r < 640) return viewGesture();

@@ -29,6 +29,18 @@ template <class P, class F> auto evalAt(const std::vector<P>& pts, double x, F v
     return value(*lo) * (1 - t) + value(*hi) * t;
 }
 
+// A curve's values just left and just right of x. They differ where two points share x: a step,
+// which our ramp holds as two points at one position and an export writes as two points at one x.
+template <class P, class F> auto sidesAt(const std::vector<P>& pts, double x, F value) {
+    const auto first = std::lower_bound(pts.begin(), pts.end(), x, [](const P& p, double v) { return p.x < v; });
+    const auto last = std::upper_bound(first, pts.end(), x, [](double v, const P& p) { return v < p.x; });
+    if (first == last) {
+        const auto v = evalAt(pts, x, value);
+        return std::pair(v, v);
+    }
+    return std::pair(value(*first), value(*(last - 1)));
+}
+
 std::string fmtRange(double lo, double hi) {
     std::ostringstream s;
     s << "[" << lo << ", " << hi << "]";
@@ -71,9 +83,13 @@ ColorRamp rampFromPreset(const TransferFunctionPreset& p, double lo, double hi, 
     }
     std::vector<ColorPoint> pts;
     for (double x : xs) {
-        const double a = evalAt(p.opacity, x, [](const DataOpacityPoint& o) { return o.opacity; });
-        const glm::dvec3 rgb = evalAt(p.color, x, [](const DataColorPoint& c) { return c.rgb; });
-        pts.push_back({std::clamp((x - lo) / span, 0.0, 1.0), glm::dvec4(rgb, a)});
+        // A step in either curve stays a step: a point for each side (evaluating once kept the
+        // right side only, and the ramp then rose to it from the point before).
+        const auto [a0, a1] = sidesAt(p.opacity, x, [](const DataOpacityPoint& o) { return o.opacity; });
+        const auto [c0, c1] = sidesAt(p.color, x, [](const DataColorPoint& c) { return c.rgb; });
+        const double pos = std::clamp((x - lo) / span, 0.0, 1.0);
+        pts.push_back({pos, glm::dvec4(c0, a0)});
+        if (a1 != a0 || c1 != c0) pts.push_back({pos, glm::dvec4(c1, a1)});
     }
     return ColorRamp(std::move(pts));
 }
