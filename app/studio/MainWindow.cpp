@@ -122,7 +122,12 @@ MainWindow::MainWindow(const StartOptions& options, QWidget* parent)
     QTimer::singleShot(0, this, &MainWindow::startup);
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+    // The children are deleted after this body, by ~QWidget: a signal one sends then (the undo
+    // stack's cleanChanged as its destructor drops unsaved steps) would call a slot of a window
+    // no longer whole (UBSan: a downcast to MainWindow of a QWidget; found by the monkey's long run).
+    for (QObject* c : findChildren<QObject*>()) c->disconnect(this);
+}
 
 QDockWidget* MainWindow::addDock(QWidget* panel, const QString& objectName, const QString& title,
                                  Qt::DockWidgetArea area) {

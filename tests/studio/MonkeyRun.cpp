@@ -379,12 +379,16 @@ std::string Monkey::checkScene(bool undoRedoAction) {
 
 std::string Monkey::checkFrame() {
     HaloView* v = w_.view();
+    // HALO_MONKEY_SETTLE_S: the seconds a frame may take (60), more for a Debug build under the
+    // sanitizers on a loaded machine.
+    const char* settle = std::getenv("HALO_MONKEY_SETTLE_S");
+    const int limitS = settle ? std::max(1, std::atoi(settle)) : 60;
     QElapsedTimer t;
     t.start();
-    while (!v->refined() && t.elapsed() < 60000) QTest::qWait(20);
+    while (!v->refined() && t.elapsed() < limitS * 1000) QTest::qWait(20);
     if (!v->refined()) {
         const halo::RenderSettings& r = w_.model()->scene().render;
-        return "rendering did not settle on a full frame within 60 s (view " + std::to_string(v->width()) + "x" +
+        return "rendering did not settle on a full frame within " + std::to_string(limitS) + " s (view " + std::to_string(v->width()) + "x" +
                std::to_string(v->height()) + ", rendering " + (v->busy() ? "busy" : "idle") + ", visible " +
                std::to_string(v->isVisible()) + ", sample distance " + std::to_string(r.sampleDistance) + ")";
     }

@@ -67,6 +67,30 @@ private slots:
         w.model()->undoStack()->setClean();
     }
 
+    /// Found by the long run under UBSan (seed 8, issue 41): a window closed with unsaved changes
+    /// is deleted with an unclean undo stack, whose destructor says the history became clean; that
+    /// signal reached MainWindow::updateTitle while ~QWidget deleted the children, the window's
+    /// own parts already gone (undefined behaviour). No signal of a child may reach the window
+    /// then: a probe on the same signal finds no connection to it left.
+    void closingWithUnsavedChangesCallsNothingOnTheWindow() {
+        auto* w = new MainWindow(test::startOptions(32, QSize(640, 480)));
+        test::waitReady(*w);
+        if (QTest::currentTestFailed()) return;
+        w->model()->edit("Background", [](halo::Scene& s) { s.render.background = {0.2, 0.3, 0.4, 1}; });
+        QUndoStack* stack = w->model()->undoStack();
+        QVERIFY(!stack->isClean());
+        bool emitted = false, stillConnected = false;
+        QObject* window = w;
+        connect(stack, &QUndoStack::cleanChanged, [&, stack, window] {
+            emitted = true;
+            stillConnected |= QObject::disconnect(stack, SIGNAL(cleanChanged(bool)), window, nullptr);
+        });
+        w->close();
+        delete w;
+        QVERIFY2(emitted, "the undo stack's destructor did not say the history became clean: the case is not reached");
+        QVERIFY2(!stillConnected, "the undo stack was still connected to the window while the window was deleted");
+    }
+
     /// Each file action of the run once (Monkey::fileTour), so that every one is known to work
     /// whatever the seeds draw: a halo preset exported and imported back gives the scene exported
     /// (the focus point aside; Cartoon's shading off, the hippocampus template's label styles), a
