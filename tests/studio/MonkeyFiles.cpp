@@ -20,6 +20,7 @@
 #include <QUndoStack>
 
 #include <cmath>
+#include <cstdlib>
 #include <iterator>
 #include <sstream>
 
@@ -170,6 +171,11 @@ std::string Monkey::replaceDocument(const std::string& what, const std::function
 
 std::string Monkey::openScan() {
     const char* rel = kScans[randInt(0, int(std::size(kScans)) - 1)];
+    // Off unless HALO_MONKEY_SCANS=1 (the long run): a scan makes every frame after it slow, and a
+    // seed of the short run that drew one early ran past QtTest's 5 minutes on a loaded machine.
+    // fileActions opens two scans in every run.
+    const char* scans = std::getenv("HALO_MONKEY_SCANS");
+    if (!scans || std::string(scans) != "1") return std::string("open scan ") + rel + ": off (HALO_MONKEY_SCANS)";
     const QString path = shared(rel);
     if (!QFileInfo::exists(path)) return std::string("open scan: ") + rel + " absent (skipped)";
     const std::string what = std::string("open scan ") + rel;
@@ -341,8 +347,7 @@ std::string Monkey::fileTour() {
 
 std::string Monkey::fileAction() {
     // A scan's frames take tens of times the demo's (under Xvfb's software GL), every settled frame
-    // after it too: scans are rare here (about one in 700 actions, so mostly in the long run), and
-    // fileTour() opens two in every short run.
+    // after it too: scans are rare (about one in 700 actions, and only in the long run).
     const int r = randInt(0, 99);
     if (r < 40) return presetRoundTrip();
     if (r < 80) return transferFunctionRoundTrip();
