@@ -164,14 +164,18 @@ TEST(TransferFunctionIO, VpJsonAndParaViewRoundTripsAreExact) {
 
 // Found by the studio's random-use run (issue 41, seed 1): a ramp point dragged onto its
 // neighbour makes a step (two points at one position); exported, it is two points at one x, and
-// the import kept only the step's right side, so the ramp rose to it from the point before. Both
-// sides come back, in order, through both formats (positions within 1e-12, values bit for bit).
+// the import kept only the step's right side, so the ramp rose to it from the point before. And a
+// window/level drag pushes points onto the range's end (a clock seed: six at 1), of which it kept
+// the last only. Every point comes back, in order, through both formats (positions within 1e-12,
+// values bit for bit).
 TEST(TransferFunctionIO, AStepInTheRampRoundTrips) {
     Scene s;
     s.transferFunction = ColorRamp({{0.0, {0, 0, 0, 0}},
                                     {0.43, {0.8, 0.15, 0.12, 0}},
                                     {0.5, {0.85, 0.18, 0.15, 0.14}},
                                     {0.5, {0.855, 0.249, 0.212, 0.512}},
+                                    {1.0, {0.8, 0.15, 0.12, 0}},
+                                    {1.0, {0.9, 0.85, 0.75, 0.01}},
                                     {1.0, {1, 1, 1, 1}}});
     const double lo = -1024, hi = 3071;
     const auto p = presetFromScene(s, lo, hi, "step");

@@ -29,16 +29,16 @@ template <class P, class F> auto evalAt(const std::vector<P>& pts, double x, F v
     return value(*lo) * (1 - t) + value(*hi) * t;
 }
 
-// A curve's values just left and just right of x. They differ where two points share x: a step,
-// which our ramp holds as two points at one position and an export writes as two points at one x.
-template <class P, class F> auto sidesAt(const std::vector<P>& pts, double x, F value) {
+// A curve's values at x: one, interpolated, where no point lies at x; else those of the points at
+// x, in order. Several are a step (our ramp holds one as points at one position, and an export
+// writes them as points at one x), or points stacked where a window/level drag pushed them.
+template <class P, class F> auto valuesAt(const std::vector<P>& pts, double x, F value) {
     const auto first = std::lower_bound(pts.begin(), pts.end(), x, [](const P& p, double v) { return p.x < v; });
     const auto last = std::upper_bound(first, pts.end(), x, [](double v, const P& p) { return v < p.x; });
-    if (first == last) {
-        const auto v = evalAt(pts, x, value);
-        return std::pair(v, v);
-    }
-    return std::pair(value(*first), value(*(last - 1)));
+    std::vector<decltype(value(pts.front()))> out;
+    for (auto it = first; it != last; ++it) out.push_back(value(*it));
+    if (out.empty()) out.push_back(evalAt(pts, x, value));
+    return out;
 }
 
 std::string fmtRange(double lo, double hi) {
@@ -83,13 +83,14 @@ ColorRamp rampFromPreset(const TransferFunctionPreset& p, double lo, double hi, 
     }
     std::vector<ColorPoint> pts;
     for (double x : xs) {
-        // A step in either curve stays a step: a point for each side (evaluating once kept the
-        // right side only, and the ramp then rose to it from the point before).
-        const auto [a0, a1] = sidesAt(p.opacity, x, [](const DataOpacityPoint& o) { return o.opacity; });
-        const auto [c0, c1] = sidesAt(p.color, x, [](const DataColorPoint& c) { return c.rgb; });
+        // Points at one x stay points at one position, as many as the curve with more holds there
+        // (evaluating once kept a step's right side only, and the ramp then rose to it from the
+        // point before); the other curve's last value there fills in.
+        const auto a = valuesAt(p.opacity, x, [](const DataOpacityPoint& o) { return o.opacity; });
+        const auto c = valuesAt(p.color, x, [](const DataColorPoint& c) { return c.rgb; });
         const double pos = std::clamp((x - lo) / span, 0.0, 1.0);
-        pts.push_back({pos, glm::dvec4(c0, a0)});
-        if (a1 != a0 || c1 != c0) pts.push_back({pos, glm::dvec4(c1, a1)});
+        for (std::size_t i = 0; i < std::max(a.size(), c.size()); ++i)
+            pts.push_back({pos, glm::dvec4(c[std::min(i, c.size() - 1)], a[std::min(i, a.size() - 1)])});
     }
     return ColorRamp(std::move(pts));
 }

@@ -65,8 +65,8 @@ const TransferFunctionPreset& pickTransferFunction(const std::vector<TransferFun
 
 /// The preset as our transfer function over a volume's value range [lo, hi]: colour and opacity
 /// evaluated at the union of their points (exact: both are linear between consecutive points of
-/// the union). A step (two points of a curve at one x, as an export of our ramp's step writes it)
-/// stays a step: two ramp points at that position. Points outside [lo, hi] are cut off at the
+/// the union). Points of a curve at one x (a step, as an export of our ramp's step writes it) stay
+/// as many ramp points at that position. Points outside [lo, hi] are cut off at the
 /// range's ends (the curves' values there kept), with a note in `notes`.
 ColorRamp rampFromPreset(const TransferFunctionPreset& p, double lo, double hi, std::vector<std::string>* notes = nullptr);
 /// Applies a preset to a scene shown with volume `v`: its transfer function (through the
