@@ -46,6 +46,23 @@ layout(location = 0) out vec4 oAcc[HALO_GROUPS];
 #if EMI_MASK != 0 && UPDATE_STEP != 1
 layout(location = UPDATE_STEP == 2 ? 0 : HALO_GROUPS) out vec4 oColor;  // without emissive halos the colour is not touched
 #endif
+#ifndef FIELD_SCALED
+// The mask at frame pixel q of a field at the frame's resolution: the seeds filtered by
+// (1 4 1)/6 in x and y, edge pixels repeated (kSeedMaskTap* in PipelineConstants.h; CPU:
+// CpuFrame::seedMask). Unfiltered, the point-sampled contour bands cut stair-stepped
+// one-pixel lines into the glow.
+vec4 seedMask(ivec2 q, int g) {
+    ivec2 last = haloSize(uSeed) - 1;
+    vec4 m = vec4(0.0);
+    for (int y = -1; y <= 1; ++y) {
+        vec4 row = vec4(0.0);
+        for (int x = -1; x <= 1; ++x)
+            row += (x == 0 ? SEED_MASK_TAP_CENTRE : SEED_MASK_TAP_OUTER) * haloFetch(uSeed, clamp(q + ivec2(x, y), ivec2(0), last), g);
+        m += (y == 0 ? SEED_MASK_TAP_CENTRE : SEED_MASK_TAP_OUTER) * row;
+    }
+    return m;
+}
+#endif
 // The running max of group g after this update at frame pixel q, whose running max so far is A.
 vec4 updatedAt(ivec2 q, int g, vec4 A) {
 #ifdef FIELD_SCALED
@@ -63,7 +80,7 @@ vec4 updatedAt(ivec2 q, int g, vec4 A) {
 #ifdef LAG_BLEND
     field += uBlend * max(haloFetch(uFieldNext, q, g) - field, vec4(0.0));
 #endif
-    vec4 mask = haloFetch(uSeed, q, g);
+    vec4 mask = seedMask(q, g);
 #endif
 #ifdef DEPTH_FADE
     field *= uFade[g];

@@ -138,6 +138,19 @@ private:
         const double dx = at(x + 1, y) - at(x - 1, y), dy = at(x, y + 1) - at(x, y - 1);
         return 0.5 * std::sqrt(dx * dx + dy * dy);
     }
+    // The update's mask at frame pixel (x, y), channel j, of a field at the frame's resolution:
+    // the seeds filtered by (1 4 1)/6 in x and y, edge pixels repeated (seedMask in halo_update.frag).
+    double seedMask(int x, int y, int j) const {
+        auto tap = [](int d) { return d == 0 ? kSeedMaskTapCentre : kSeedMaskTapOuter; };
+        double m = 0.0;
+        for (int dy = -1; dy <= 1; ++dy) {
+            double row = 0.0;
+            for (int dx = -1; dx <= 1; ++dx)
+                row += tap(dx) * seed_[(std::size_t(std::clamp(y + dy, 0, h_ - 1)) * w_ + std::clamp(x + dx, 0, w_ - 1)) * nc_ + j];
+            m += tap(dy) * row;
+        }
+        return m;
+    }
     // A reduced field's value at frame pixel (x, y), channel j of `stride` a pixel: bilinear at
     // the pixel's centre in field pixels, clamped at the edges (GL: texture() with GL_LINEAR and
     // CLAMP_TO_EDGE).
@@ -478,7 +491,7 @@ void CpuFrame::update(const std::vector<double>& fieldIn, int chunk) {
         const int px = int(i % std::size_t(w_)), py = int(i / std::size_t(w_));
         for (int j = 0; j < nc_; ++j) {
             const std::size_t c = i * nc_ + j;
-            const double mask = q == 64 ? seed_[c] : bilinearField(reducedSeed_, px, py, nc_, j);
+            const double mask = q == 64 ? seedMask(px, py, j) : bilinearField(reducedSeed_, px, py, nc_, j);
             accNew[c] = plan_.halos[j].active ? std::max(acc_[c], fade[j] * fieldIn[c] * (1.0 - mask)) : acc_[c];
         }
     }

@@ -40,6 +40,8 @@ std::vector<std::string> shaderConstantDefines() {
         f("POW_MAX_EXPONENT", kPowMaxExponent),
         f("SPREAD_TAP_OUTER", kSpreadTapOuter),
         f("SPREAD_TAP_CENTRE", kSpreadTapCentre),
+        f("SEED_MASK_TAP_OUTER", kSeedMaskTapOuter),
+        f("SEED_MASK_TAP_CENTRE", kSeedMaskTapCentre),
         f("SUBSTEP_CENTRE", kSubstepCentre),
         f("SURFACE_SUBSAMPLE_WEIGHT", kSurfaceSubsampleWeight),
         f("PROFILE_FILTER_MIN", kProfileFilterMin),

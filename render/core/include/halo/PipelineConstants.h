@@ -40,6 +40,15 @@ constexpr double kSpreadTapCentre = 0.5;
 /// The profile filter's least width (intensity): one profile table entry, so every lookup is a
 /// box filter over at least the table's own resolution.
 constexpr double kProfileFilterMin = 1.0 / (kProfileSize - 1);
+/// Where the halo field is at the frame's resolution, the update's mask (halos lie outside their
+/// objects) is the seeds filtered by the outer product of (outer, centre, outer) = (1 4 1)/6,
+/// edge pixels repeated (docs/halo-pipeline.md, "Seed mask filter"). The seeds are point samples
+/// of contour bands about a pixel wide, and the mask cut them into the glow as one-pixel dark
+/// lines with stairs; a reduced field's mask is the field pixels' mean seeds read bilinearly.
+/// Demo at 384^2 against its 1536^2 render box-downsampled, stripe measure: (1 2 1)/4 17.7,
+/// (1 3 1)/5 14.1, (1 4 1)/6 13.1, (1 6 1)/8 14.8, none 21.5 (the skin outline alone).
+constexpr double kSeedMaskTapOuter = 1.0 / 6.0;
+constexpr double kSeedMaskTapCentre = 4.0 / 6.0;
 /// A seed sub-sample offset (in slice steps) below this is the slice's own sample.
 constexpr double kSubstepCentre = 1e-6;
 /// RenderSettings::surfaceSubsamples: a slice sample whose segment weighs at least this much in
