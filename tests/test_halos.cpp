@@ -529,7 +529,10 @@ TEST(ProfileFilter, DecidedChannelByChannel) {
     std::printf("[metric] dark-depth-halo alone vs beside a sharp halo: max %.6f; the filter on it: max %.4f\n", c.maxAbs,
                 f.maxAbs);
     EXPECT_LE(c.maxAbs, 1e-5);
-    EXPECT_GT(f.maxAbs, 1.0 / 255.0);  // what the frame-wide decision would have changed
+    // What the frame-wide decision would have changed, 40x the bound above: 0.017 before the
+    // seed mask filter (issue 35), 9.2e-4 since (the mask's filtered edge leaves the field
+    // smooth where the one-piece profile's filter would act).
+    EXPECT_GT(f.maxAbs, 40 * 1e-5);
 }
 
 // Effective halo width: the field summed along the line from a disk's edge outwards (px).
