@@ -47,8 +47,8 @@ Pair stripePair(const std::shared_ptr<Volume>& v, const Scene& s, const char* na
 } // namespace
 
 // The demo figure (halo-render with no --volume: the phantom and its three halos). Measured
-// (llvmpipe): stripe 24.0 against 3.1 without halos (ratio 7.7) before the seed mask filter, 14.1
-// (4.5) with it. Bound: 5, so the filter cannot be lost; the goal 1.5 is not met.
+// (llvmpipe): stripe 24.0 against 3.1 without halos (ratio 7.7) before the seed mask filter, 14.0
+// against 3.1 (4.54) with it. Bound: 5, so the filter cannot be lost; the goal 1.5 is not met.
 TEST(HaloLines, DemoAtTheViewsSizeLikeItsLargeRender) {
     ReadReport report;
     Scene s = builtinScene("demo", &report);
@@ -59,9 +59,11 @@ TEST(HaloLines, DemoAtTheViewsSizeLikeItsLargeRender) {
 }
 
 // The CT head with white-contour (--volume CThead.nhdr --orient LPI --preset white-contour).
-// Measured: 18.5 against 5.8 (ratio 3.2) before the filter, 17.6 (3.0) with it: its lines are
-// mostly the profile's threshold, which the profile filter already box-filters over the field's
-// footprint. Bound 3.3; the goal 1.5 is not met.
+// Measured: 17.2 against 5.65 (ratio 3.04); halo-render gave 18.5 against 5.8 (3.17) before the
+// filter and 17.6 (3.02) with it: its lines are mostly the profile's threshold, and the widths
+// below the reference size (powers of two; 14.8 with both renders at --reference-size 384).
+// Bound 3.3: a guard against making it worse, not a proof of the filter (the demo's test is);
+// the goal 1.5 is not met.
 TEST(HaloLines, CtHeadWhiteContourAtTheViewsSizeLikeItsLargeRender) {
     if (!test::sharedDataAvailable()) GTEST_SKIP() << "shared data absent (" << test::sharedData("") << ")";
     auto v = test::sharedScan("cthead_unc/CThead.nhdr", 1);
