@@ -12,7 +12,9 @@ Index z runs from the feet (0) to the head; 1 mm voxels as the raw reader assume
 A .nii name writes NIfTI-1 instead, the same values with scl_inter -1024 (readers give HU: air
 -1000, fat -100, soft tissue 40, contrast 300, bone 800, cortex 1500), the sform LPS (i to the
 patient's left, j posterior, k superior) and voxels of 512 / NX by 2100 / NZ mm, so the body
-keeps its size. --slices Z0 Z1 writes only slices Z0..Z1-1 of the NZ (above: the trunk, from the
+keeps its size. A .mha name writes MetaImage (scripts/metaimage_hu.py) with the same geometry:
+the HU themselves as int16 and Modality = MET_MOD_CT, so readers know it for a CT (the studio's
+transfer function dock then shows HU; a NIfTI carries no modality). --slices Z0 Z1 writes only slices Z0..Z1-1 of the NZ (above: the trunk, from the
 top of the thighs to the top of the thorax). Slicer's CT presets are tested on that trunk
 (tests/test_hu_phantom.cpp, which the build makes it for).
 
@@ -90,16 +92,22 @@ def main():
     z0, z1 = (0, nz) if z0 is None else (z0, z1)
     if not 0 <= z0 < z1 <= nz:
         sys.exit(f"make-body-phantom: --slices {z0} {z1} is not within 0..{nz}")
-    nifti = path.endswith(".nii")
+    nifti, mha = path.endswith(".nii"), path.endswith(".mha")
+    # MetaImage has no rescale: its int16 values are the HU, the others' uint16 are HU + 1024.
+    code, shift = ("h", -1024) if mha else ("H", 0)
     with open(path, "wb") as f:
-        if nifti:
+        if nifti or mha:
             sys.dont_write_bytecode = True  # no __pycache__ in the source tree
             sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+            import metaimage_hu
             import nifti_hu
             mm = (512.0 / nx, 512.0 / nx, 2100.0 / nz)  # the body's 512 mm by 2.1 m at any grid
-            f.write(nifti_hu.header((nx, ny, z1 - z0), mm, 512, -1024))
+            if nifti:
+                f.write(nifti_hu.header((nx, ny, z1 - z0), mm, 512, -1024))
+            else:
+                f.write(metaimage_hu.header((nx, ny, z1 - z0), mm))
         for z in range(z0, z1):
-            sl = array.array("H", [AIR]) * (nx * ny)
+            sl = array.array(code, [AIR + shift]) * (nx * ny)
             shp = shapes(z, nx, ny, nz)
             for y in range(ny):
                 base = y * nx
@@ -110,11 +118,11 @@ def main():
                     h = rx * math.sqrt(1 - dy * dy)
                     x0, x1 = max(0, int(round(ex - h))), min(nx, int(round(ex + h)))
                     if x1 > x0:
-                        sl[base + x0:base + x1] = array.array("H", [v]) * (x1 - x0)
+                        sl[base + x0:base + x1] = array.array(code, [v + shift]) * (x1 - x0)
             if sys.byteorder != "little":
                 sl.byteswap()
             sl.tofile(f)
-            if z % 300 == 0 and not nifti:
+            if z % 300 == 0 and not (nifti or mha):
                 print(f"slice {z}/{nz}", file=sys.stderr)
 
 
