@@ -29,6 +29,26 @@ halo_offscreen_test(studio_annotations_panel test_studio_annotations)
 # The transfer function dock's axis in the scan's units (HU for a CT), offscreen.
 halo_studio_test(test_studio_tf_axis halo_widgets test_tf_axis.cpp)
 halo_offscreen_test(studio_tf_axis test_studio_tf_axis)
+# ...and on the CT head in assumed HU and the trunk phantom, written as MetaImage CTs by scripts/.
+target_link_libraries(test_studio_tf_axis PRIVATE halo_io)
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  set(_dir ${CMAKE_BINARY_DIR}/test-data)
+  add_custom_command(OUTPUT ${_dir}/trunk-hu.mha COMMAND ${CMAKE_COMMAND} -E make_directory ${_dir}
+                     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/make-body-phantom.py ${_dir}/trunk-hu.mha 128 128 525 --slices 210 420
+                     DEPENDS ${PROJECT_SOURCE_DIR}/scripts/make-body-phantom.py ${PROJECT_SOURCE_DIR}/scripts/metaimage_hu.py)
+  set(_mha ${_dir}/trunk-hu.mha)
+  target_compile_definitions(test_studio_tf_axis PRIVATE HALO_TRUNK_HU_MHA="${_dir}/trunk-hu.mha")
+  if(EXISTS "${HALO_SHARED_DATA}/cthead_unc/CThead.1")
+    add_custom_command(OUTPUT ${_dir}/cthead-hu.mha COMMAND ${CMAKE_COMMAND} -E make_directory ${_dir}
+                       COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/cthead-hu.py ${HALO_SHARED_DATA}/cthead_unc ${_dir}/cthead-hu.mha
+                       DEPENDS ${PROJECT_SOURCE_DIR}/scripts/cthead-hu.py ${PROJECT_SOURCE_DIR}/scripts/metaimage_hu.py)
+    list(APPEND _mha ${_dir}/cthead-hu.mha)
+    target_compile_definitions(test_studio_tf_axis PRIVATE HALO_CTHEAD_HU_MHA="${_dir}/cthead-hu.mha")
+  endif()
+  add_custom_target(hu_mha_test_volumes DEPENDS ${_mha})
+  add_dependencies(test_studio_tf_axis hu_mha_test_volumes)
+endif()
 
 # The Open DICOM series browser (app/studio/SeriesDialog), offscreen, on series written with the
 # reader tests' helpers (tests/io/TestFiles.cpp, through DCMTK).

@@ -1,8 +1,11 @@
 // The transfer function dock's axis in the scan's units (issue 40, part), offscreen: on a CT in
 // Hounsfield units the editor's axis reads -1000 HU to 1000 HU at its five grid lines and the
 // value under the cursor is given in HU (within one pixel's worth of HU of where the cursor is);
-// on a scan of other values the axis has the stored values and no unit.
+// on a scan of other values the axis has the stored values and no unit. The same on the two CTs in
+// HU that the build writes as MetaImage with their modality (scripts/cthead-hu.py: the UNC CT head
+// with its assumed offset; scripts/make-body-phantom.py: the trunk phantom, the clinical-style CT).
 #include <QApplication>
+#include <QFileInfo>
 #include <QMouseEvent>
 #include <QTest>
 
@@ -11,6 +14,7 @@
 #include "TransferFunctionPanel.h"
 #include "halo/Scene.h"
 #include "halo/Volume.h"
+#include "halo/VolumeIO.h"
 
 using namespace studio;
 
@@ -24,6 +28,36 @@ std::shared_ptr<halo::Volume> huSlabs(bool ct) {
     v->modality = ct ? "CT" : "";
     v->updateStatistics();
     return v;
+}
+
+// The readout with the cursor at `hu`: its HU value and the HU one pixel of the plot spans.
+std::pair<double, double> readoutAt(RampEditor* ed, double lo, double hi, double hu) {
+    const QPointF at = ed->toWidget((hu - lo) / (hi - lo), 0.5);
+    QMouseEvent move(QEvent::MouseMove, at, ed->mapToGlobal(at), Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(ed, &move);
+    const QString r = ed->readout();
+    if (!r.contains(" HU, opacity ")) return {std::nan(""), 0};
+    return {r.section(' ', 0, 0).toDouble(), (hi - lo) / ed->plotRect().width()};
+}
+
+// A CT in HU the build wrote (.mha with Modality = MET_MOD_CT): the dock's axis labels and the
+// readout at 400 HU, within one pixel's worth of HU (and half a unit for the rounding).
+void checkHuFile(const char* path, const QStringList& labels, const char* shot) {
+    if (!QFileInfo::exists(path)) QSKIP(qPrintable(QString("%1 was not written (no python3, or no shared data)").arg(path)));
+    const auto v = std::make_shared<halo::Volume>(halo::loadVolume(path));
+    QVERIFY2(halo::holdsHounsfieldUnits(*v), path);
+    SceneModel m;
+    m.setDocument(halo::defaultScene(*v), v);
+    TransferFunctionPanel panel(&m);
+    panel.resize(400, 260);
+    panel.show();
+    auto* ed = panel.findChild<RampEditor*>("transferFunctionEditor");
+    QVERIFY(ed);
+    QCOMPARE(ed->axisLabels(), labels);
+    const auto [hu, perPixel] = readoutAt(ed, v->minValue(), v->maxValue(), 400);
+    std::printf("%s: readout %.0f HU at 400 HU (one pixel %.2f HU)\n", path, hu, perPixel);
+    QVERIFY2(std::abs(hu - 400) <= perPixel + 0.5, qPrintable(ed->readout()));
+    panel.grab().save(QString(HALO_TEST_OUTPUT) + "/studio/" + shot);
 }
 } // namespace
 
@@ -59,6 +93,24 @@ private slots:
         TransferFunctionPanel panel(&m);
         auto* ed = panel.findChild<RampEditor*>("transferFunctionEditor");
         QCOMPARE(ed->axisLabels(), QStringList({"0", "64", "128", "191", "255"}));
+    }
+
+    // The CT head in assumed HU: stored 0..3272 less 1024, so -1024..2248 HU in quarters of 818.
+    void axisInHuOnTheCtHead() {
+#ifdef HALO_CTHEAD_HU_MHA
+        checkHuFile(HALO_CTHEAD_HU_MHA, {"-1024 HU", "-206 HU", "612 HU", "1430 HU", "2248 HU"}, "tf-axis-cthead-hu.png");
+#else
+        QSKIP("no python3 or no ../shared/data/cthead_unc: the CT head in HU was not written");
+#endif
+    }
+
+    // The trunk phantom: air -1000 HU to cortical bone 1500 HU by construction, quarters of 625.
+    void axisInHuOnTheTrunkPhantom() {
+#ifdef HALO_TRUNK_HU_MHA
+        checkHuFile(HALO_TRUNK_HU_MHA, {"-1000 HU", "-375 HU", "250 HU", "875 HU", "1500 HU"}, "tf-axis-trunk-hu.png");
+#else
+        QSKIP("no python3: the trunk phantom in HU was not written");
+#endif
     }
 };
 
