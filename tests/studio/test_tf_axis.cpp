@@ -5,6 +5,7 @@
 // HU that the build writes as MetaImage with their modality (scripts/cthead-hu.py: the UNC CT head
 // with its assumed offset; scripts/make-body-phantom.py: the trunk phantom, the clinical-style CT).
 #include <QApplication>
+#include <QDir>
 #include <QFileInfo>
 #include <QMouseEvent>
 #include <QTest>
@@ -57,6 +58,7 @@ void checkHuFile(const char* path, const QStringList& labels, const char* shot) 
     const auto [hu, perPixel] = readoutAt(ed, v->minValue(), v->maxValue(), 400);
     std::printf("%s: readout %.0f HU at 400 HU (one pixel %.2f HU)\n", path, hu, perPixel);
     QVERIFY2(std::abs(hu - 400) <= perPixel + 0.5, qPrintable(ed->readout()));
+    QDir().mkpath(QString(HALO_TEST_OUTPUT) + "/studio");  // when this test runs alone
     panel.grab().save(QString(HALO_TEST_OUTPUT) + "/studio/" + shot);
 }
 } // namespace
