@@ -16,5 +16,6 @@ endfunction()
 
 function(halo_embed_shaders target)
   halo_embed_files(${target} embeddedShaders ${PROJECT_SOURCE_DIR}/shaders/*.glsl
-                   ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag)
+                   ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag
+                   ${PROJECT_SOURCE_DIR}/shaders/*.comp)
 endfunction()

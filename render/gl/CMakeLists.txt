@@ -14,6 +14,7 @@ add_library(halo_gl STATIC
   src/pipeline/SlabVariant.cpp
   src/pipeline/HaloPasses.cpp
   src/pipeline/TileRuns.cpp
+  src/pipeline/GpuTileLists.cpp
   src/gl/GLObjects.cpp
   src/gl/ShaderLibrary.cpp
   src/context/OSMesaContext.cpp

@@ -15,6 +15,7 @@
 
 #include "gl/GLObjects.h"
 #include "pipeline/FrameTargets.h"
+#include "pipeline/GpuTileLists.h"
 #include "pipeline/HaloPasses.h"
 #include "pipeline/LookupTables.h"
 #include "pipeline/PassContext.h"
@@ -71,6 +72,7 @@ struct Renderer::Impl {
     pipeline::FrameTargets targets;
     pipeline::SlabPass slab;
     pipeline::HaloPasses halos;
+    pipeline::GpuTileLists tileLists;
 
     // The final pass: the colour `tex` over `background` into the bound framebuffer, offset.
     void finalPass(GLuint tex, glm::dvec4 background, glm::ivec2 offset) {
@@ -187,6 +189,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
                           " exceeds the GL limit " + std::to_string(maxView[0]) + "x" + std::to_string(maxView[1]));
     gl::FramebufferGuard guard;
     FrameStats stats;
+    const long long waits0 = d.ctx.waits.count();
     d.ctx.startTiming(options.timeStages ? &stats.stages : nullptr);
 
     // 1. The plan and the scene's functions as tables.
@@ -220,9 +223,15 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     }
     d.targets.clearForFrame(plan.anyHalo());
     d.targets.updateSliceRanges(clipped, options.brickRanges ? &occupancy : nullptr);
-    d.slab.begin(d.ctx, scene, plan, d.volume,
-                 pipeline::HaloPasses::limitedGeneration(plan, options.fullGeneration), options.tileTermination);
-    if (plan.anyHalo()) d.halos.begin(d.ctx, d.targets, plan, options.fullGeneration);
+    pipeline::GpuTileLists* lists = nullptr;
+    if (plan.anyHalo() && options.tileLists != TileLists::Cpu &&
+        pipeline::GpuTileLists::supported(width, height, plan.field.passes, plan.lag)) {
+        lists = &d.tileLists;
+        lists->begin(d.ctx, d.targets, plan.chunks, plan.lag);
+    }
+    d.slab.begin(d.ctx, scene, plan, d.volume, pipeline::HaloPasses::limitedGeneration(plan, options.fullGeneration),
+                 options.tileTermination, lists);
+    if (plan.anyHalo()) d.halos.begin(d.ctx, d.targets, plan, options.fullGeneration, lists);
     d.frameState(plan);
     d.ctx.mark(&StageTimes::setup);
 
@@ -251,11 +260,17 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, d.targets.outFbo.id());
     d.finalPass(d.targets.color[d.targets.ci].id(),
                 scene.render.transparentBackground ? glm::dvec4(0) : glm::dvec4(glm::dvec3(bg) * bg.a, bg.a), {0, 0});
-    glFinish();
+    d.ctx.waits.finish();
     d.ctx.mark(&StageTimes::final);
     d.ctx.timing = nullptr;
     gl::checkError("rendering a frame");
 
+    if (lists) {  // the statistics the GPU counted, one read
+        lists->readStats(d.ctx.waits);
+        d.slab.finishFrame(plan.chunks, d.targets);
+        d.halos.finishFrame();
+    }
+    stats.gpuTileLists = lists != nullptr;
     stats.slices = plan.setup.sliceCount;
     stats.chunks = plan.chunks;
     stats.features = d.slab.features();
@@ -268,6 +283,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
         stats.generatedFraction = d.halos.generatedFraction();
     }
     stats.passes = d.ctx.passes;
+    stats.waits = int(d.ctx.waits.count() - waits0);
     stats.programs = d.ctx.shaders.compiledPrograms();  // the cache holds at most its bound
     stats.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return stats;
@@ -277,7 +293,7 @@ Image Renderer::readImage() const {
     const pipeline::FrameTargets& t = d_->targets;
     Image img(t.width(), t.height());
     if (t.width() > 0)
-        glGetTextureImage(t.out.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(img.pixels.size() * sizeof(float)), img.pixels.data());
+        d_->ctx.waits.readTexture(t.out.id(), GL_RGBA, GL_FLOAT, GLsizei(img.pixels.size() * sizeof(float)), img.pixels.data());
     return img;
 }
 
@@ -288,14 +304,14 @@ HaloBuffers Renderer::readHaloBuffers() const {
     const std::size_t n = std::size_t(t.width()) * t.height() * 4 * std::size_t(b.groups);
     auto read = [&](GLuint t, std::vector<float>& v) {
         v.resize(n);
-        if (n) glGetTextureImage(t, 0, GL_RGBA, GL_FLOAT, GLsizei(n * sizeof(float)), v.data());
+        if (n) d_->ctx.waits.readTexture(t, GL_RGBA, GL_FLOAT, GLsizei(n * sizeof(float)), v.data());
     };
     read(t.seed.id(), b.seed);
     b.fieldWidth = t.fieldLayout().width;
     b.fieldHeight = t.fieldLayout().height;
     b.field.resize(std::size_t(b.fieldWidth) * b.fieldHeight * 4 * std::size_t(b.groups));
     if (!b.field.empty() && t.lastField)
-        glGetTextureImage(t.lastField, 0, GL_RGBA, GL_FLOAT, GLsizei(b.field.size() * sizeof(float)), b.field.data());
+        d_->ctx.waits.readTexture(t.lastField, GL_RGBA, GL_FLOAT, GLsizei(b.field.size() * sizeof(float)), b.field.data());
     read(t.acc[t.ai].id(), b.accumulated);
     // Channels the images do not hold (FramePlan::components) read as 0 (GL returns 1 for alpha).
     const std::size_t c = std::size_t(t.components());
@@ -335,7 +351,7 @@ std::vector<float> Renderer::generateHaloField(const std::vector<float>& seedRGB
     const GLuint field = pipeline::HaloPasses::generate(d.ctx, d.targets, d.targets.seed.id(), layout.passes,
                                                         {spread});
     std::vector<float> out(seedRGBA.size());
-    glGetTextureImage(field, 0, GL_RGBA, GL_FLOAT, GLsizei(out.size() * sizeof(float)), out.data());
+    d.ctx.waits.readTexture(field, GL_RGBA, GL_FLOAT, GLsizei(out.size() * sizeof(float)), out.data());
     gl::checkError("generating a halo field");
     return out;
 }

@@ -57,7 +57,15 @@ constexpr int kSeedMark = kGenerationTile / 2;
 enum BufferBinding : int {
     kBufferDirtyTiles = 0,  ///< one uint a square of kSeedMark pixels: did S grow there since the last generation?
     kBufferOpenTiles = 1,   ///< one uint a tile: is a pixel there below the termination opacity?
+    // The tile lists built on the GPU (pipeline/GpuTileLists.h):
+    kBufferTileCommands = 2,  ///< one DrawArraysIndirectCommand a list
+    kBufferTilePoints = 3,    ///< the lists' tile centres (the points tiles.vert draws)
+    kBufferTileIndices = 4,   ///< the lists' tile indices (for the copies)
+    kBufferTileState = 5,     ///< per tile: opaque, drawn, slice range, generation history; the marks' distances
+    kBufferTileStats = 6,     ///< stopped tiles and the lists' counts, read once a frame
 };
+/// The most spreading passes whose tile lists the GPU builds (more: the CPU builds them).
+constexpr int kMaxTilePasses = 16;
 
 /// "NAME VALUE" for every constant here and in PipelineConstants.h, for the shader library's header.
 std::vector<std::string> shaderConstantDefines();

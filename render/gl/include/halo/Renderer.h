@@ -37,10 +37,22 @@ struct FrameStats {
     /// empty-space skipping (RenderOptions::brickRanges).
     double raySamples = 0;
     int passes = 0;           ///< draw calls
+    /// Times render() made the CPU wait for the GPU (glFinish, read-backs, query results;
+    /// gl/Waits.h): with the tile lists on the GPU a few a frame whatever its slice count, on
+    /// the CPU two a chunk (docs/halo-pipeline.md, "Tile lists on the GPU").
+    int waits = 0;
+    bool gpuTileLists = false;  ///< the frame's tile lists were made on the GPU (RenderOptions::tileLists)
     int programs = 0;         ///< specialised programs compiled so far
     /// The feature defines the slab program was specialised with (what the scene needs).
     std::vector<std::string> features;
     StageTimes stages;        ///< with RenderOptions::timeStages
+};
+
+/// Where a frame with halos makes its tile lists (RenderOptions::tileLists).
+enum class TileLists {
+    Automatic,  ///< on the GPU where it can (GpuTileLists::supported)
+    Cpu,        ///< read back after every chunk and made on the CPU (the path before; for tests)
+    Gpu,        ///< on the GPU; the CPU where it cannot
 };
 
 struct RenderOptions {
@@ -57,6 +69,9 @@ struct RenderOptions {
     /// show or seed and ends after the last (VolumeTextures::occupancy); off, every ray spans the
     /// box of all such bricks. The same image (tests compare the two).
     bool brickRanges = true;
+    /// Where the tile lists of the slab passes, the generations and tile termination are made
+    /// (the same tiles and image either way).
+    TileLists tileLists = TileLists::Automatic;
     /// Render one tile of a larger image (FrameSetup.h; TiledRender.h puts tiles together).
     FrameWindow window;
     /// Measure FrameStats::stages (waits for the GPU after every stage; for benchmarks).

@@ -114,23 +114,24 @@ GLuint ShaderLibrary::program(const std::string& vertexFile, const std::string& 
         return it->second.program.id();
     }
     std::string log;
-    const GLuint vs = compile(GL_VERTEX_SHADER, vertexFile, defines, log);
+    // No vertex file: `fragmentFile` is a compute shader (compute()).
+    const GLuint vs = vertexFile.empty() ? 0 : compile(GL_VERTEX_SHADER, vertexFile, defines, log);
     GLuint fs = 0;
     try {
-        fs = compile(GL_FRAGMENT_SHADER, fragmentFile, defines, log);
+        fs = compile(vs ? GL_FRAGMENT_SHADER : GL_COMPUTE_SHADER, fragmentFile, defines, log);
     } catch (...) {
-        glDeleteShader(vs);
+        if (vs) glDeleteShader(vs);
         throw;
     }
     Program p(glCreateProgram());
-    const std::string label = vertexFile + " + " + fragmentFile;  // for messages and GL debuggers
+    const std::string label = vs ? vertexFile + " + " + fragmentFile : fragmentFile;  // for messages and GL debuggers
     glObjectLabel(GL_PROGRAM, p.id(), GLsizei(label.size()), label.c_str());
-    glAttachShader(p.id(), vs);
+    if (vs) glAttachShader(p.id(), vs);
     glAttachShader(p.id(), fs);
     glLinkProgram(p.id());
     // Deleted while attached, the shaders live on with the program: Uniforms reads their source
     // to tell a misspelt uniform from one the compiler dropped.
-    glDeleteShader(vs);
+    if (vs) glDeleteShader(vs);
     glDeleteShader(fs);
     GLint ok = 0;
     glGetProgramiv(p.id(), GL_LINK_STATUS, &ok);
@@ -139,8 +140,8 @@ GLuint ShaderLibrary::program(const std::string& vertexFile, const std::string& 
     std::string linkLog(std::size_t(std::max(len, 1)), '\0');
     glGetProgramInfoLog(p.id(), std::max(len, 1), nullptr, linkLog.data());
     linkLog.resize(std::strlen(linkLog.c_str()));
-    if (!ok) throw RenderError("cannot link " + vertexFile + " + " + fragmentFile + ":\n" + linkLog);
-    if (!linkLog.empty()) log += "link " + vertexFile + " + " + fragmentFile + ":\n" + linkLog;
+    if (!ok) throw RenderError("cannot link " + label + ":\n" + linkLog);
+    if (!linkLog.empty()) log += "link " + label + ":\n" + linkLog;
     lastLog_ = log;
     ++compiled_;
     const GLuint id = p.id();

@@ -28,6 +28,10 @@ public:
     /// line of a compile error.
     GLuint program(const std::string& vertexFile, const std::string& fragmentFile,
                    const std::vector<std::string>& defines = {});
+    /// A compute program from `file` (cached with the others).
+    GLuint compute(const std::string& file, const std::vector<std::string>& defines = {}) {
+        return program("", file, defines);
+    }
     std::size_t cachedPrograms() const { return cache_.size(); }
     /// Programs compiled (cache misses) since the library was made.
     int compiledPrograms() const { return compiled_; }

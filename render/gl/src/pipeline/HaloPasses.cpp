@@ -14,7 +14,8 @@ std::vector<std::string> groupDefines(int groups) {
     return d;
 }
 
-void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan& plan, bool fullGeneration) {
+void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan& plan, bool fullGeneration,
+                       GpuTileLists* gpuLists) {
     ctx_ = &ctx;
     targets_ = &targets;
     plan_ = &plan;
@@ -22,6 +23,12 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
     generated_ = generations_ = skipped_ = 0;
     tileSum_ = 0;
     limited_ = limitedGeneration(plan, fullGeneration);
+    gpu_ = limited_ ? gpuLists : nullptr;
+    gpuBarrier_ = gpuLists != nullptr;
+    if (gpu_) {  // pass i draws GPU list kGen + i
+        genDraw_.resize(std::size_t(plan.field.passes) + 1);
+        for (std::size_t i = 0; i < genDraw_.size(); ++i) genDraw_[i].useList(*gpu_, GpuTileLists::kGen + int(i));
+    }
     ring_.assign(std::size_t(std::max(0, plan.lag)), TileMask(std::size_t(targets.tilesX * targets.tilesY), 0));
     ringChunk_.assign(ring_.size(), 0);
     tiles_ = TileSet{};
@@ -144,10 +151,11 @@ void HaloPasses::copyRects(GLuint from, GLuint to, const std::vector<ScreenRect>
 // place (each pixel reads and writes only its own texel, after a barrier), except where the
 // update's profile filter reads A's neighbours as they were: then A into the other image and
 // copied back.
-void HaloPasses::apply(GLuint field, GLuint next, const TileSet* tiles, int chunk) {
+void HaloPasses::apply(GLuint field, GLuint next, const TileSet* tiles, int chunk, int list) {
     FrameTargets& t = *targets_;
     if (tiles && tiles->rects.empty()) return;  // skipped generations: the fields are the last ones
-    for (GLuint prog : {tiles ? updateTiles_ : update_, tiles ? updateNew_ : 0u, tiles ? updateComposite_ : 0u}) {
+    const bool limited = tiles || list >= 0;
+    for (GLuint prog : {limited ? updateTiles_ : update_, limited ? updateNew_ : 0u, limited ? updateComposite_ : 0u}) {
         if (!prog) continue;
         const Uniforms u{prog};
         if (plan_->anyDepthFade) {
@@ -164,7 +172,13 @@ void HaloPasses::apply(GLuint field, GLuint next, const TileSet* tiles, int chun
     glBindTextureUnit(kUnitSeedReduced, t.seedReduced.id());
     // Without emissive halos the update leaves the colour alone and writes A only.
     const bool emissive = plan_->emissiveMask != 0;
-    if (!tiles) {
+    if (list >= 0) updateDraw_.useList(*gpu_, list);
+    else if (tiles) updateDraw_.upload(*tiles);
+    auto copyBack = [&] {  // the drawn tiles of the other A image into this one
+        if (list >= 0) gpu_->copyTiles(t.acc[1 - t.ai].id(), t.acc[t.ai].id(), list);
+        else copyRects(t.acc[1 - t.ai].id(), t.acc[t.ai].id(), tiles->rects);
+    };
+    if (!limited) {
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, (emissive ? t.updateFbo[1 - t.ai][1 - t.ci] : t.accFbo[1 - t.ai]).id());
         ctx_->draw(update_);
         t.ai = 1 - t.ai;
@@ -174,7 +188,6 @@ void HaloPasses::apply(GLuint field, GLuint next, const TileSet* tiles, int chun
         // these tiles the two images hold the same A (each update copies its tiles back, and
         // the frame starts with both cleared), which is the new A there too: the update changes
         // A only within its tiles. So step 2 reads the new A at every neighbour it needs.
-        updateDraw_.upload(*tiles);
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.accFbo[1 - t.ai].id());
         glTextureBarrier();
         updateDraw_.draw(updateNew_, ctx_->vao.id());
@@ -183,17 +196,16 @@ void HaloPasses::apply(GLuint field, GLuint next, const TileSet* tiles, int chun
         glTextureBarrier();
         updateDraw_.draw(updateComposite_, ctx_->vao.id());
         ctx_->passes += 2;
-        copyRects(t.acc[1 - t.ai].id(), t.acc[t.ai].id(), tiles->rects);
+        copyBack();
     } else {
         // A in place unless the profile filter reads its neighbours as they were: then into the
         // other image and copied back.
         const int a = updateFilters_ ? 1 - t.ai : t.ai;
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, (emissive ? t.updateFbo[a][t.ci] : t.accFbo[a]).id());
-        updateDraw_.upload(*tiles);
         glTextureBarrier();
         updateDraw_.draw(updateTiles_, ctx_->vao.id());
         ++ctx_->passes;
-        if (updateFilters_) copyRects(t.acc[1 - t.ai].id(), t.acc[t.ai].id(), tiles->rects);
+        if (updateFilters_) copyBack();
     }
     ctx_->mark(&StageTimes::update);
 }
@@ -262,7 +274,7 @@ bool HaloPasses::buildTiles() {
     FrameTargets& t = *targets_;
     const int n = t.marksX() * t.marksY();
     dirty_.resize(std::size_t(n));
-    glGetNamedBufferSubData(t.dirtyTiles.id(), 0, GLsizeiptr(sizeof(std::uint32_t)) * n, dirty_.data());
+    ctx_->waits.readBuffer(t.dirtyTiles.id(), 0, GLsizeiptr(sizeof(std::uint32_t)) * n, dirty_.data());
     glClearNamedBufferData(t.dirtyTiles.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
     tiles_ = TileSet{};
     std::fill(tilesMask_.begin(), tilesMask_.end(), 0);
@@ -299,11 +311,25 @@ void HaloPasses::generation() {
     // marks (buildTiles) and tile termination's (SlabPass::updateTermination, before the next
     // chunk). One barrier a chunk: on llvmpipe each drains the queue, and a second one, for the
     // termination's read alone, cost 13-18% of a halo frame.
-    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    // With GPU tile lists the compute passes read them (GpuTileLists), and the same barrier
+    // serves.
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT | (gpuBarrier_ ? GL_SHADER_STORAGE_BARRIER_BIT : 0u));
     const HaloFieldLayout& layout = plan_->field;
     const bool scaled = layout.scaleQ64 != 64;
     GLuint field = t.lastField;
-    if (limited_) {
+    const int lag = plan_->lag;
+    if (gpu_) {
+        // The depth window's lists from the tiles' history (bit k: in the update's list k
+        // generations ago): the slot applied now holds generation generated_ - lag, mixed with
+        // the next one (or, with one slot, this one); a mixed slot is written where any of the
+        // last lag generations drew (see the CPU path below).
+        const bool blend = plan_->lagBlend > 0;
+        glm::ivec2 applyBits(-1);
+        if (lag > 0 && generated_ >= lag) applyBits = !blend ? glm::ivec2(lag, -1) : lag > 1 ? glm::ivec2(lag, lag - 1) : glm::ivec2(1, 0);
+        buildTilesGpu(applyBits, lag == 0 ? 0 : blend ? lag : 1);
+        // No mark: every list is empty, and the passes draw nothing (skipped, counted on the GPU).
+        field = generate(*ctx_, t, t.seed.id(), layout.passes, spread_, &genDraw_);
+    } else if (limited_) {
         if (buildTiles()) field = generate(*ctx_, t, t.seed.id(), layout.passes, spread_, &genDraw_);
         else ++skipped_;  // S did not grow: every H_i is still that of S
     } else {
@@ -312,9 +338,10 @@ void HaloPasses::generation() {
     t.lastField = field;
     ++generations_;
     ctx_->mark(&StageTimes::generation);
-    const int lag = plan_->lag;
     if (lag == 0) {
-        apply(field, 0, limited_ ? &tiles_ : nullptr, generated_);
+        apply(field, 0, limited_ && !gpu_ ? &tiles_ : nullptr, generated_, gpu_ ? GpuTileLists::kUpdate : -1);
+    } else if (gpu_) {
+        ringGpu(field);
     } else {
         // The ring: slot g % lag holds the field of generation g until generation g + lag, when
         // it is applied mixed with generation g + 1's (the next slot's; with one slot, the field
@@ -372,23 +399,61 @@ void HaloPasses::finish() {
     for (int g = std::max(0, generated_ - lag); lag > 0 && g < generated_; ++g) {
         const bool mixed = plan_->lagBlend > 0 && g + 1 < generated_;  // the last alone
         const int nextSlot = (g + 1) % lag;
-        if (mixed) applySlot(g % lag, targets_->pending[nextSlot].id(), &ring_[std::size_t(nextSlot)], g);
+        if (gpu_) {  // slot g % lag holds generation g: history bit generated_ - 1 - g
+            const int list = GpuTileLists::kFinish + g % GpuTileLists::kFinishLists, bit = generated_ - 1 - g;
+            gpu_->historyList(list, {bit, mixed ? bit - 1 : -1});
+            apply(targets_->pending[std::size_t(g % lag)].id(), mixed ? targets_->pending[nextSlot].id() : 0, nullptr, g, list);
+        } else if (mixed) applySlot(g % lag, targets_->pending[nextSlot].id(), &ring_[std::size_t(nextSlot)], g);
         else applySlot(g % lag, 0, nullptr, g);
     }
 }
 
 int HaloPasses::skippedGenerations() const {
     if (limited_) return skipped_;
-    int skipped = 0;
     // The generation after chunk g is the one its query gates; the last chunk's gates only the
-    // emissive halos' final generation.
-    for (int g = 0; g < plan_->chunks; ++g) {
-        if (g == plan_->chunks - 1 && !plan_->emissiveMask) break;
-        GLuint any = 1;
-        glGetQueryObjectuiv(queries_[g].id(), GL_QUERY_RESULT, &any);
-        if (!any) ++skipped;
+    // emissive halos' final generation. Read together, after the frame's glFinish: one wait.
+    const int n = plan_->emissiveMask ? plan_->chunks : plan_->chunks - 1;
+    std::vector<GLuint> ids(std::size_t(std::max(0, n))), any(ids.size(), 1);
+    for (std::size_t g = 0; g < ids.size(); ++g) ids[g] = queries_[g].id();
+    ctx_->waits.queryResults(ids.data(), n, any.data());
+    return int(std::count(any.begin(), any.end(), 0u));
+}
+
+void HaloPasses::finishFrame() {
+    if (!gpu_) return;
+    skipped_ = 0;
+    tileSum_ = 0;
+    for (int k = 0; k < generations_; ++k) {
+        const std::uint32_t tiles = gpu_->generationTiles(k);
+        skipped_ += tiles == 0;
+        tileSum_ += double(tiles) / std::max(1, gpu_->tiles());
     }
-    return skipped;
+}
+
+// A limited generation's step of the depth window with GPU tile lists: the lists are those of
+// buildTilesGpu; the same fields over the same tiles as the CPU path's ring (generation).
+void HaloPasses::ringGpu(GLuint field) {
+    FrameTargets& t = *targets_;
+    const int lag = plan_->lag, slot = generated_ % lag, nextSlot = (generated_ + 1) % lag;
+    if (generated_ >= lag) {
+        const GLuint next = plan_->lagBlend <= 0 ? 0u : lag > 1 ? t.pending[std::size_t(nextSlot)].id() : field;
+        apply(t.pending[std::size_t(slot)].id(), next, nullptr, ringChunk_[std::size_t(slot)], GpuTileLists::kApply);
+    }
+    ringChunk_[std::size_t(slot)] = generated_;
+    gpu_->copyTiles(field, t.pending[std::size_t(slot)].id(), GpuTileLists::kWrite);
+    ctx_->mark(&StageTimes::depthWindow);
+}
+
+void HaloPasses::buildTilesGpu(glm::ivec2 applyBits, int writeBits) {
+    // Pass i's reach as in buildTiles, in marks (kSeedMark pixels) rounded up.
+    const int passes = plan_->field.passes;
+    std::vector<int> grow;
+    int reach = 1;
+    for (int i = 0; i <= passes; ++i) {
+        if (i > 0) reach += 1 << (passes - i);
+        grow.push_back((reach + kSeedMark - 1) / kSeedMark);
+    }
+    gpu_->generationLists(grow, (reach + 1 + kSeedMark - 1) / kSeedMark, applyBits, writeBits, generations_);
 }
 
 } // namespace halo::pipeline

@@ -19,6 +19,7 @@
 #include "gl/GLObjects.h"
 #include "halo/FramePlan.h"
 #include "pipeline/FrameTargets.h"
+#include "pipeline/GpuTileLists.h"
 #include "pipeline/PassContext.h"
 #include "pipeline/TileRuns.h"
 
@@ -36,7 +37,10 @@ public:
         return !fullGeneration && plan.field.scaleQ64 == 64;
     }
     /// Prepares the frame's programs and queries (a frame with halos only).
-    void begin(PassContext& ctx, FrameTargets& targets, const FramePlan& plan, bool fullGeneration);
+    /// With `gpuLists` a limited generation's tile lists are made on the GPU (and the barrier
+    /// before each generation makes the slab's marks visible to its compute passes).
+    void begin(PassContext& ctx, FrameTargets& targets, const FramePlan& plan, bool fullGeneration,
+               GpuTileLists* gpuLists = nullptr);
     /// Folds chunk g's seeds into S over `tiles`, the ones the slab pass drew (null: it drew
     /// none, so S cannot grow; the query still runs, empty).
     void merge(int g, const TileDraw* tiles);
@@ -45,6 +49,8 @@ public:
     /// After the last chunk: emissive halos get the last generation and the waiting fields.
     void finish();
     int generations() const { return generations_; }
+    /// With GPU tile lists: takes the frame's statistics from them (after GpuTileLists::readStats).
+    void finishFrame();
     /// Mean fraction of the frame's tiles a limited generation redrew (1 for whole-field ones).
     double generatedFraction() const { return generations_ ? tileSum_ / generations_ : 0.0; }
     /// Generations the queries let pass without work (read after the frame's glFinish).
@@ -60,7 +66,8 @@ public:
 private:
     /// Applies `field`, generated after chunk `chunk` (its depth fade), mixed with the next
     /// generation's field `next` by the plan's lagBlend (0: alone), over `tiles` (null: all).
-    void apply(GLuint field, GLuint next, const TileSet* tiles, int chunk);
+    /// With GPU tile lists, `list` (>= 0) is the GPU list of the tiles instead.
+    void apply(GLuint field, GLuint next, const TileSet* tiles, int chunk, int list = -1);
     /// Applies the field waiting in ring slot `slot`, mixed with `next` (0: alone); limited,
     /// over the slot's tiles and `nextTiles`, those of `next`.
     void applySlot(int slot, GLuint next, const TileMask* nextTiles, int chunk);
@@ -70,11 +77,18 @@ private:
     /// change (genDraw_; false when S did not grow), and in tiles_ by the update's reach.
     /// Clears the marks.
     bool buildTiles();
+    /// The same on the GPU (GpuTileLists::generationLists), with the depth window's lists of
+    /// this generation: apply the history's `applyBits`, write its lowest `writeBits`.
+    void buildTilesGpu(glm::ivec2 applyBits, int writeBits);
+    /// The depth window's step of a generation (the ring) with GPU tile lists.
+    void ringGpu(GLuint field);
     /// The dirty tiles grown by `reach` pixels.
     TileMask grownTiles(int reach) const;
     TileSet tileSet(const TileMask& mask) const;
 
     PassContext* ctx_ = nullptr;
+    GpuTileLists* gpu_ = nullptr;  ///< a limited generation's tile lists on the GPU (null: on the CPU)
+    bool gpuBarrier_ = false;      ///< the slab's tile lists on the GPU read its marks after the barrier
     FrameTargets* targets_ = nullptr;
     const FramePlan* plan_ = nullptr;
     GLuint update_ = 0, updateTiles_ = 0, merge_ = 0;

@@ -4,6 +4,7 @@
 // the count of draw calls.
 #include "gl/GLObjects.h"
 #include "gl/ShaderLibrary.h"
+#include "gl/Waits.h"
 #include "halo/StageTimes.h"
 
 #include <chrono>
@@ -25,12 +26,13 @@ public:
     int width = 0, height = 0;
     ScreenRect rect;  ///< where the frame's passes draw (the scissor)
     StageTimes* timing = nullptr;  ///< set: every stage ends with glFinish and adds its time here
+    gl::Waits waits;  ///< every CPU wait for the GPU goes through here, counted
 
     /// Ends a stage: with `timing`, waits for the GPU and adds the time since the last mark to
     /// the stage's member.
     void mark(double StageTimes::*stage) {
         if (!timing) return;
-        glFinish();
+        waits.finish();
         const auto now = std::chrono::steady_clock::now();
         timing->*stage += std::chrono::duration<double, std::milli>(now - last_).count();
         last_ = now;

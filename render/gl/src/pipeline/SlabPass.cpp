@@ -14,12 +14,13 @@
 namespace halo::pipeline {
 
 void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan, const VolumeTextures& volume,
-                     bool mergeSeeds, bool tileTermination) {
+                     bool mergeSeeds, bool tileTermination, GpuTileLists* gpuLists) {
     const glm::dvec3 spacing = volume.volume()->spacing();
     ctx_ = &ctx;
     plan_ = &plan;
     mergeSeeds_ = plan.anyHalo() && mergeSeeds;
     tiled_ = plan.anyHalo();
+    gpu_ = tiled_ ? gpuLists : nullptr;
     termination_ = tiled_ && tileTermination && plan.tileTermination <= 1.0;
     // A seed changed at a pixel changes the field within 2^N pixels, and what reads A (the
     // update, the occlusive tint) reads it one pixel further (HaloPasses::buildTiles). A reduced
@@ -128,17 +129,16 @@ void SlabPass::draw(int g, FrameTargets& t) {
     // allowed after a barrier; only the tiles some ray of which has samples in [first, last].
     // Without the merge the chunk's seeds outside them stay those of an earlier chunk, which S
     // already holds: the merge leaves S as it is there.
-    if (termination_) {
-        if (g > 0 && !lastMask_.empty()) updateTermination(t);
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBufferOpenTiles, t.openTiles.id());
+    if (gpu_) {
+        // The same tiles, listed on the GPU: the last chunk's open marks were made visible by
+        // the barrier the generation between the two chunks issued (HaloPasses::generation).
+        if (termination_ && g > 0) gpu_->updateOpaque(terminationReach_);
+        gpu_->slabList(first, last, termination_ ? terminationReach_ : -1, g);
+        tiles_.useList(*gpu_, GpuTileLists::kSlab);
+    } else if (!cpuTiles(g, first, last, t)) {
+        return;
     }
-    mask_.assign(t.tileFirst.size(), 0);
-    for (std::size_t i = 0; i < mask_.size(); ++i)
-        mask_[i] = t.tileFirst[i] <= last && t.tileLast[i] >= first && (stopped_.empty() || !stopped_[i]);
-    if (termination_) lastMask_ = mask_;
-    const TileSet set = tileRuns(mask_, t.tilesX, t.tilesY, t.width(), t.height());
-    drawnSum_ += mask_.empty() ? 0.0 : double(set.tiles) / double(mask_.size());
-    if (set.empty()) return;
+    if (termination_) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBufferOpenTiles, t.openTiles.id());
     if (prevPoint_) {
         t.ensurePrevPoint();
         glBindTextureUnit(kUnitPrevPoint, t.prevPoint.id());
@@ -156,11 +156,37 @@ void SlabPass::draw(int g, FrameTargets& t) {
     u.i("uTilesX", t.tilesX);
     u.i("uKBegin", first);
     u.i("uKEnd", last);
-    tiles_.upload(set);
     glTextureBarrier();
     tiles_.draw(program_, ctx_->vao.id());
     ++ctx_->passes;
     drewTiles_ = true;
+}
+
+bool SlabPass::cpuTiles(int g, int first, int last, FrameTargets& t) {
+    if (termination_ && g > 0 && !lastMask_.empty()) updateTermination(t);
+    mask_.assign(t.tileFirst.size(), 0);
+    for (std::size_t i = 0; i < mask_.size(); ++i)
+        mask_[i] = t.tileFirst[i] <= last && t.tileLast[i] >= first && (stopped_.empty() || !stopped_[i]);
+    if (termination_) lastMask_ = mask_;
+    const TileSet set = tileRuns(mask_, t.tilesX, t.tilesY, t.width(), t.height());
+    drawnSum_ += mask_.empty() ? 0.0 : double(set.tiles) / double(mask_.size());
+    if (set.empty()) return false;
+    tiles_.upload(set);
+    return true;
+}
+
+void SlabPass::finishFrame(int chunks, const FrameTargets& t) {
+    if (!gpu_) return;
+    const int n = gpu_->tiles();
+    drawnSum_ = 0;
+    for (int g = 0; g < chunks && n > 0; ++g) drawnSum_ += double(gpu_->chunkTiles(g)) / n;
+    int stopped = 0, withSamples = 0;
+    for (int i = 0; termination_ && i < n; ++i) {
+        if (t.tileFirst[std::size_t(i)] > t.tileLast[std::size_t(i)]) continue;
+        ++withSamples;
+        stopped += gpu_->stopped(i);
+    }
+    terminatedFraction_ = withSamples ? double(stopped) / withSamples : 0.0;
 }
 
 void SlabPass::updateTermination(FrameTargets& t) {
@@ -169,7 +195,7 @@ void SlabPass::updateTermination(FrameTargets& t) {
     // The last chunk's marks are visible: the generation between the two chunks issued the
     // barrier (HaloPasses::generation). Read before it, llvmpipe returned an earlier chunk's
     // marks and stopped tiles still open (TileTermination: 0.65 against the bound 0.005).
-    glGetNamedBufferSubData(t.openTiles.id(), 0, GLsizeiptr(n * sizeof(std::uint32_t)), open_.data());
+    ctx_->waits.readBuffer(t.openTiles.id(), 0, GLsizeiptr(n * sizeof(std::uint32_t)), open_.data());
     glClearNamedBufferData(t.openTiles.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);
     if (opaque_.size() != n) opaque_.assign(n, 0);
     const int tx = t.tilesX, ty = t.tilesY, T = kGenerationTile;

@@ -18,6 +18,7 @@
 
 #include "halo/FramePlan.h"
 #include "pipeline/FrameTargets.h"
+#include "pipeline/GpuTileLists.h"
 #include "pipeline/PassContext.h"
 #include "pipeline/TileRuns.h"
 
@@ -34,9 +35,11 @@ public:
     /// Selects the program for the frame (reading `volume`'s bricks when it is partitioned) and
     /// sets its uniforms.
     void begin(PassContext& ctx, const Scene& scene, const FramePlan& plan, const VolumeTextures& volume,
-               bool mergeSeeds, bool tileTermination = true);
+               bool mergeSeeds, bool tileTermination = true, GpuTileLists* gpuLists = nullptr);
     /// Draws chunk g over targets' current colour (flipping the colour index unless in place).
     void draw(int g, FrameTargets& targets);
+    /// With GPU tile lists: takes the frame's statistics from them (after GpuTileLists::readStats).
+    void finishFrame(int chunks, const FrameTargets& targets);
     /// Mean fraction of the frame's tiles the chunks drew (1 where they draw the whole frame).
     double drawnFraction() const { return draws_ ? drawnSum_ / draws_ : 0.0; }
     /// Fraction of the tiles with samples that tile termination has stopped so far.
@@ -51,7 +54,11 @@ private:
     /// opaque and the stopped tiles.
     void updateTermination(FrameTargets& t);
 
+    /// The CPU path's tile list of chunk [first, last] (false: no tile to draw).
+    bool cpuTiles(int g, int first, int last, FrameTargets& t);
+
     PassContext* ctx_ = nullptr;
+    GpuTileLists* gpu_ = nullptr;  // the tile lists made on the GPU (null: on the CPU)
     const FramePlan* plan_ = nullptr;
     GLuint program_ = 0;  // over the whole frame without halos, over tiles with them
     bool mergeSeeds_ = false;

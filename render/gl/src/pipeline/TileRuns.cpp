@@ -1,7 +1,7 @@
 #include "pipeline/TileRuns.h"
 
 #include "halo/GlBindings.h"
-
+#include "pipeline/GpuTileLists.h"
 
 #include <algorithm>
 
@@ -60,7 +60,16 @@ TileSet tileRuns(const std::vector<std::uint8_t>& mask, int tilesX, int tilesY, 
     return set;
 }
 
+void TileDraw::useList(const GpuTileLists& lists, int list) {
+    lists_ = &lists;
+    list_ = list;
+    points_ = true;  // GpuTileLists::supported
+    paddedWidth_ = lists.paddedWidth();
+    paddedHeight_ = lists.paddedHeight();
+}
+
 void TileDraw::upload(const TileSet& set) {
+    lists_ = nullptr;
     if (!vao_) {
         vao_ = gl::createVertexArray();
         GLuint b = 0;
@@ -92,8 +101,12 @@ void TileDraw::draw(GLuint prog, GLuint restore) const {
     if (widen) glViewport(0, 0, paddedWidth_, paddedHeight_);
     if (points_) glPointSize(float(kGenerationTile));
     glUseProgram(prog);
-    glBindVertexArray(vao_.id());
-    glDrawArrays(points_ ? GL_POINTS : GL_TRIANGLES, 0, GLsizei(count_));
+    if (lists_) {
+        lists_->drawPoints(list_);
+    } else {
+        glBindVertexArray(vao_.id());
+        glDrawArrays(points_ ? GL_POINTS : GL_TRIANGLES, 0, GLsizei(count_));
+    }
     glBindVertexArray(restore);
     if (widen) glViewport(view[0], view[1], view[2], view[3]);
 }

@@ -17,6 +17,8 @@
 
 namespace halo::pipeline {
 
+class GpuTileLists;
+
 struct TileSet {
     std::vector<float> points;      ///< the tiles' centres, normalised over the whole tiles
     std::vector<float> triangles;   ///< the runs, two triangles each, normalised over the frame
@@ -48,11 +50,15 @@ class TileDraw {
 public:
     /// Uploads the points of `set` (replacing the last).
     void upload(const TileSet& set);
+    /// Draws list `list` of `lists` instead, made on the GPU (indirect; until the next upload).
+    void useList(const GpuTileLists& lists, int list);
     /// Draws them with `prog` (whose vertex shader is tiles.vert), then binds `restore` (the
     /// full-screen triangle's vertex array) and the viewport again.
     void draw(GLuint prog, GLuint restore) const;
 
 private:
+    const GpuTileLists* lists_ = nullptr;
+    int list_ = 0;
     gl::VertexArray vao_;
     gl::Buffer vbo_;
     int count_ = 0;
