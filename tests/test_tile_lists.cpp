@@ -48,12 +48,14 @@ double largest(const std::vector<float>& a, const std::vector<float>& b) {
     return m;
 }
 
-void expectSame(const Scene& s, const std::string& name) {
+// Returns the fraction of the tiles tile termination stopped.
+double expectSame(const Scene& s, const std::string& name) {
+    double stopped = 0;
     for (bool termination : {false, true}) {
         const Frame cpu = render(s, TileLists::Cpu, termination), gpu = render(s, TileLists::Gpu, termination);
         const std::string what = name + (termination ? " (tile termination)" : "");
-        ASSERT_TRUE(gpu.stats.gpuTileLists) << what;
-        ASSERT_FALSE(cpu.stats.gpuTileLists) << what;
+        EXPECT_TRUE(gpu.stats.gpuTileLists) << what;
+        EXPECT_FALSE(cpu.stats.gpuTileLists) << what;
         const double image = compareImages(cpu.image, gpu.image).maxAbs;
         std::printf("[metric] %s: GPU vs CPU tile lists: image max %.3g; slab %.4f / %.4f, generated %.4f / %.4f, "
                     "skipped %d / %d, stopped %.4f / %.4f; waits %d / %d\n",
@@ -66,11 +68,13 @@ void expectSame(const Scene& s, const std::string& name) {
         EXPECT_EQ(gpu.stats.skippedGenerations, cpu.stats.skippedGenerations) << what;
         EXPECT_DOUBLE_EQ(gpu.stats.terminatedFraction, cpu.stats.terminatedFraction) << what;
         EXPECT_LE(gpu.stats.waits, 3) << what;
+        stopped = std::max(stopped, gpu.stats.terminatedFraction);
         if (termination) continue;  // it changes the buffers behind opaque pixels
         EXPECT_EQ(largest(cpu.buffers.seed, gpu.buffers.seed), 0.0) << what << ": seeds";
         EXPECT_EQ(largest(cpu.buffers.field, gpu.buffers.field), 0.0) << what << ": last field";
         EXPECT_EQ(largest(cpu.buffers.accumulated, gpu.buffers.accumulated), 0.0) << what << ": running max";
     }
+    return stopped;
 }
 
 Scene demoScene(int w, int h, const std::string& preset) {
@@ -84,12 +88,14 @@ Scene demoScene(int w, int h, const std::string& preset) {
 // Every template, at a size whose edge tiles are cut (250 x 226: the copies and the points
 // clipped there) and with a turned view.
 TEST(TileLists, GpuListsDrawTheSameAsCpuLists) {
+    double stopped = 0;  // tile termination must have stopped tiles somewhere
     for (const std::string& p : builtinPresetNames()) {
         Scene s = demoScene(250, 226, p);
         s.camera.orbit(30, 15);
         if (!makeFramePlan(s, *demo(), s.width, s.height).anyHalo()) continue;  // the label templates: no labels here
-        expectSame(s, p);
+        stopped = std::max(stopped, expectSame(s, p));
     }
+    EXPECT_GT(stopped, 0.05);
 }
 
 // The depth window's cases: no window, one slot mixed with the field just made, several slots
@@ -99,9 +105,10 @@ TEST(TileLists, DepthWindowsGroupsAndReducedField) {
     Scene s = demoScene(200, 168, "depth-and-contour");
     s.haloSettings.depthWindow = 0;
     expectSame(s, "no_window");
-    for (int m : {1, 2, 8}) {
+    for (int m : {1, 2, 8, 0}) {
         Scene w = demoScene(200, 168, "cyan-glow");
-        w.haloSettings.slicesPerGeneration = m;
+        w.haloSettings.slicesPerGeneration = std::max(m, 1);
+        if (m == 0) w.haloSettings.depthWindow = 3.75;  // 7 slots, alone (lagBlend 0) at M = 1
         const FramePlan plan = makeFramePlan(w, *demo(), w.width, w.height);
         expectSame(w, "cyan-glow_M" + std::to_string(m) + "_lag" + std::to_string(plan.lag) + "_blend" +
                           std::to_string(plan.lagBlend).substr(0, 4));
@@ -126,10 +133,10 @@ TEST(TileLists, WaitsAFrameDoNotGrowWithTheSlices) {
     for (int m : {1, 4}) {
         Scene s = demoScene(512, 512, "dark-depth-halo");
         s.haloSettings.slicesPerGeneration = m;
-        const Frame gpu = render(s, TileLists::Automatic, true), cpu = render(s, TileLists::Cpu, true);
+        const Frame gpu = render(s, TileLists::Gpu, true), cpu = render(s, TileLists::Cpu, true);
         Scene fine = s;
         fine.render.sampleDistance = s.render.sampleDistance / 2;
-        const Frame gpuFine = render(fine, TileLists::Automatic, true);
+        const Frame gpuFine = render(fine, TileLists::Gpu, true);
         std::printf("[metric] 512^2 demo, M = %d: waits a frame, GPU lists %d (%d chunks), at twice the slices %d "
                     "(%d chunks); CPU lists %d\n",
                     m, gpu.stats.waits, gpu.stats.chunks, gpuFine.stats.waits, gpuFine.stats.chunks, cpu.stats.waits);
@@ -138,6 +145,9 @@ TEST(TileLists, WaitsAFrameDoNotGrowWithTheSlices) {
         EXPECT_EQ(gpuFine.stats.waits, gpu.stats.waits);
         EXPECT_GT(gpuFine.stats.chunks, gpu.stats.chunks);
         EXPECT_GE(cpu.stats.waits, cpu.stats.chunks) << "the counter misses the CPU lists' read-backs";
+        // Automatic: the GPU's lists, except on a software rasteriser (llvmpipe), where the CPU's pay.
+        const bool software = test::renderer().glInfo().find("llvmpipe") != std::string::npos;
+        EXPECT_EQ(render(s, TileLists::Automatic, true).stats.gpuTileLists, !software);
     }
 }
 

@@ -73,6 +73,10 @@ struct Renderer::Impl {
     pipeline::SlabPass slab;
     pipeline::HaloPasses halos;
     pipeline::GpuTileLists tileLists;
+    // llvmpipe (or another software rasteriser): a wait costs nothing there, and the compute
+    // passes that make the tile lists on the GPU cost 4-13 ms a chunk, a halo frame 48-68% more
+    // (docs/halo-pipeline.md, "Tile lists on the GPU"): TileLists::Automatic keeps the CPU's.
+    bool softwareGl = false;
 
     // The final pass: the colour `tex` over `background` into the bound framebuffer, offset.
     void finalPass(GLuint tex, glm::dvec4 background, glm::ivec2 offset) {
@@ -107,6 +111,14 @@ Renderer::Renderer(const ProcLoader& loader) : d_(std::make_unique<Impl>()) {
         throw ContextError("OpenGL 4.5 is required; the context offers " + std::to_string(major) +
                            "." + std::to_string(minor) + " (" + glInfo() + ")");
     d_->ctx.vao = gl::createVertexArray();
+    const std::string info = glInfo();
+    d_->softwareGl = info.find("llvmpipe") != std::string::npos || info.find("softpipe") != std::string::npos;
+    // HALO_TILE_LISTS=cpu or gpu: what TileLists::Automatic means (to time both with one binary).
+    if (const char* v = std::getenv("HALO_TILE_LISTS"); v && *v) {
+        const std::string w = v;
+        if (w != "cpu" && w != "gpu") throw RenderError("HALO_TILE_LISTS=" + w + " is neither cpu nor gpu");
+        d_->softwareGl = w == "cpu";
+    }
     d_->luts.emplace();
     gl::checkError("creating the renderer");
     auto env = [](const char* name) {
@@ -224,7 +236,8 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     d.targets.clearForFrame(plan.anyHalo());
     d.targets.updateSliceRanges(clipped, options.brickRanges ? &occupancy : nullptr);
     pipeline::GpuTileLists* lists = nullptr;
-    if (plan.anyHalo() && options.tileLists != TileLists::Cpu &&
+    const bool gpuLists = options.tileLists == TileLists::Gpu || (options.tileLists == TileLists::Automatic && !d.softwareGl);
+    if (plan.anyHalo() && gpuLists &&
         pipeline::GpuTileLists::supported(width, height, plan.field.passes, plan.lag)) {
         lists = &d.tileLists;
         lists->begin(d.ctx, d.targets, plan.chunks, plan.lag);

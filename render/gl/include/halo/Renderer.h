@@ -50,7 +50,9 @@ struct FrameStats {
 
 /// Where a frame with halos makes its tile lists (RenderOptions::tileLists).
 enum class TileLists {
-    Automatic,  ///< on the GPU where it can (GpuTileLists::supported)
+    /// On the GPU where it can (GpuTileLists::supported), except on a software rasteriser
+    /// (llvmpipe), where the compute passes cost more than the waits they save.
+    Automatic,
     Cpu,        ///< read back after every chunk and made on the CPU (the path before; for tests)
     Gpu,        ///< on the GPU; the CPU where it cannot
 };

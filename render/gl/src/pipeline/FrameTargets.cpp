@@ -158,14 +158,20 @@ void FrameTargets::ensureField(const HaloFieldLayout& layout) {
     if (layout.scaleQ64 != 64) attachHalo(g, seedReduced, G);  // at the frame's size the update reads S
     gradFbo = gl::createFramebuffer(g);
     pending.clear();
+    pendingFbo.clear();
     pendingW_ = pendingH_ = 0;
     gl::checkError("allocating halo field targets");
 }
 
 void FrameTargets::ensureDepthWindow(int lag) {
     if (int(pending.size()) >= lag && pendingW_ == w_ && pendingH_ == h_) return;
-    if (pendingW_ != w_ || pendingH_ != h_) pending.clear();
-    while (int(pending.size()) < lag) pending.push_back(haloImage(fw_, fh_, groups_, components_, true));
+    if (pendingW_ != w_ || pendingH_ != h_) pending.clear(), pendingFbo.clear();
+    while (int(pending.size()) < lag) {
+        pending.push_back(haloImage(fw_, fh_, groups_, components_, true));
+        std::vector<gl::Attachment> a;
+        attachHalo(a, pending.back(), groups_);
+        pendingFbo.push_back(gl::createFramebuffer(a));
+    }
     pendingW_ = w_;
     pendingH_ = h_;
 }

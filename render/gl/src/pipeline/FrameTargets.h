@@ -77,6 +77,7 @@ public:
     gl::Buffer openTiles;             ///< one uint a tile: a pixel below the tile termination opacity
     int tilesX = 0, tilesY = 0;
     std::vector<gl::Texture> pending; ///< the depth window's ring
+    std::vector<gl::Framebuffer> pendingFbo;  ///< writes pending[k]'s layers (GPU tile lists' copies)
     gl::Texture sliceRange;           ///< RG32I: first and last plane per pixel
     /// Per tile of kGenerationTile pixels (tilesX x tilesY): the least first and the greatest
     /// last plane of its pixels' rays (first > last: no ray of the tile meets the volume).

@@ -9,9 +9,10 @@ namespace halo::pipeline {
 
 namespace {
 constexpr int kGroupSize = 64;  // tile_lists.comp's local size
-constexpr int kCopyGroups = 64;  // work groups walking a list in tile_copy.comp
-// The shader storage a list's stage writes, made visible to the draws and stages after it.
-constexpr GLbitfield kListBarrier = GL_COMMAND_BARRIER_BIT | GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT;
+// The shader storage a list's stage writes, made visible to the draws and stages after it and
+// ordered before the clears of the counts (resetCount).
+constexpr GLbitfield kListBarrier = GL_COMMAND_BARRIER_BIT | GL_VERTEX_ATTRIB_ARRAY_BARRIER_BIT |
+                                    GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT;
 
 gl::Buffer makeBuffer(std::size_t bytes) {
     GLuint b = 0;
@@ -180,37 +181,31 @@ void GpuTileLists::historyList(int list, glm::ivec2 bits) {
     glMemoryBarrier(kListBarrier);
 }
 
-void GpuTileLists::copyTiles(GLuint from, GLuint to, int list) {
-    const FrameTargets& t = *targets_;
-    const int G = t.groups(), C = t.components();
+void GpuTileLists::copyTiles(GLuint from, GLuint toFbo, int list) {
+    const int G = targets_->groups();
     std::vector<std::string> defs = {"HALO_GROUPS " + std::to_string(G)};
     if (G > 1) defs.push_back("HALO_LAYERED");
-    const GLenum format = G > 1 || C == 4 ? GL_RGBA32F : C == 2 ? GL_RG32F : GL_R32F;
-    defs.push_back(std::string("COPY_FORMAT ") + (format == GL_RGBA32F ? "rgba32f" : format == GL_RG32F ? "rg32f" : "r32f"));
-    const GLuint prog = ctx_->shaders.compute("tile_copy.comp", defs);
-    const Uniforms u{prog};
-    u.i("uList", list);
-    u.i("uCapacity", tiles_);
-    u.i("uTilesX", tilesX_);
-    u.i2("uSize", {t.width(), t.height()});
-    const GLboolean layered = G > 1 ? GL_TRUE : GL_FALSE;
-    glBindImageTexture(0, from, 0, layered, 0, GL_READ_ONLY, format);
-    glBindImageTexture(1, to, 0, layered, 0, GL_WRITE_ONLY, format);
-    bindBuffers();
-    glUseProgram(prog);
-    glDispatchCompute(GLuint(std::min(kCopyGroups, std::max(1, tiles_))), 1, 1);
-    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_FRAMEBUFFER_BARRIER_BIT |
-                    GL_TEXTURE_UPDATE_BARRIER_BIT);
+    const GLuint prog = ctx_->shaders.program("tiles.vert", "tile_copy.frag", defs);
+    // Whole tiles, as glCopyImageSubData copies the runs: not scissored to the frame's rectangle.
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, toFbo);
+    glBindTextureUnit(kUnitField, from);
+    glDisable(GL_SCISSOR_TEST);
+    copyDraw_.useList(*this, list);
+    copyDraw_.draw(prog, ctx_->vao.id());
+    glEnable(GL_SCISSOR_TEST);
+    ++ctx_->passes;
 }
 
 void GpuTileLists::drawPoints(int list) const {
     glBindVertexArray(vao_.id());
     glBindBuffer(GL_DRAW_INDIRECT_BUFFER, commands_.id());
     glDrawArraysIndirect(GL_POINTS, reinterpret_cast<const void*>(std::uintptr_t(list) * 4 * sizeof(std::uint32_t)));
+    glBindBuffer(GL_DRAW_INDIRECT_BUFFER, 0);  // a caller's GL work (the studio's) expects none
 }
 
 void GpuTileLists::readStats(gl::Waits& waits) {
     stats_.resize(std::size_t(tiles_) + std::size_t(2 * chunks_ + 2));
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);  // the counts the stages wrote
     waits.readBuffer(statsBuf_.id(), 0, GLsizeiptr(stats_.size() * sizeof(std::uint32_t)), stats_.data());
 }
 

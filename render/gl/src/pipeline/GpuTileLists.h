@@ -4,7 +4,7 @@
 // seed marks (HaloPasses::buildTiles) and the open tiles (SlabPass::updateTermination) back
 // after every chunk; here compute passes (shaders/tile_lists.comp) turn them into lists of
 // tiles that the tile passes draw with glDrawArraysIndirect (TileDraw::useList) and the copies
-// walk (shaders/tile_copy.comp). The same tiles as the CPU path's, so the same image bit for
+// draw (shaders/tile_copy.frag). The same tiles as the CPU path's, so the same image bit for
 // bit. The frame's statistics (tiles drawn, stopped, generations skipped) are counted on the
 // GPU and read once, after the frame's glFinish (readStats).
 #include <cstdint>
@@ -17,6 +17,7 @@
 #include "halo/GlBindings.h"
 #include "pipeline/FrameTargets.h"
 #include "pipeline/PassContext.h"
+#include "pipeline/TileRuns.h"
 
 namespace halo::pipeline {
 
@@ -50,8 +51,9 @@ public:
                          int generation);
     /// List `list` (one of kFinish...): the tiles whose history holds bit bits.x or .y.
     void historyList(int list, glm::ivec2 bits);
-    /// Copies the tiles of `list` from halo image `from` to `to` (every layer).
-    void copyTiles(GLuint from, GLuint to, int list);
+    /// Copies the tiles of `list` from halo image `from` into framebuffer `toFbo` (the other
+    /// image's layers; shaders/tile_copy.frag). Binds `from` to kUnitField and `toFbo`.
+    void copyTiles(GLuint from, GLuint toFbo, int list);
 
     /// Draws `list` as points with the bound program (the caller has set the viewport).
     void drawPoints(int list) const;
@@ -81,6 +83,7 @@ private:
     std::size_t stateWords_ = 0, statsWords_ = 0;
     gl::Buffer commands_, points_, indices_, state_, statsBuf_;
     gl::VertexArray vao_;
+    TileDraw copyDraw_;
     std::vector<std::uint32_t> stats_;
     std::vector<std::int32_t> ranges_;
 };

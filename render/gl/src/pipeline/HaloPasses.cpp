@@ -175,7 +175,7 @@ void HaloPasses::apply(GLuint field, GLuint next, const TileSet* tiles, int chun
     if (list >= 0) updateDraw_.useList(*gpu_, list);
     else if (tiles) updateDraw_.upload(*tiles);
     auto copyBack = [&] {  // the drawn tiles of the other A image into this one
-        if (list >= 0) gpu_->copyTiles(t.acc[1 - t.ai].id(), t.acc[t.ai].id(), list);
+        if (list >= 0) gpu_->copyTiles(t.acc[1 - t.ai].id(), t.accFbo[t.ai].id(), list);
         else copyRects(t.acc[1 - t.ai].id(), t.acc[t.ai].id(), tiles->rects);
     };
     if (!limited) {
@@ -440,7 +440,7 @@ void HaloPasses::ringGpu(GLuint field) {
         apply(t.pending[std::size_t(slot)].id(), next, nullptr, ringChunk_[std::size_t(slot)], GpuTileLists::kApply);
     }
     ringChunk_[std::size_t(slot)] = generated_;
-    gpu_->copyTiles(field, t.pending[std::size_t(slot)].id(), GpuTileLists::kWrite);
+    gpu_->copyTiles(field, t.pendingFbo[std::size_t(slot)].id(), GpuTileLists::kWrite);
     ctx_->mark(&StageTimes::depthWindow);
 }
 
