@@ -13,6 +13,8 @@
 #include "halo/FramePlan.h"
 #include "halo/SceneIO.h"
 
+#include <cstdlib>
+
 using namespace halo;
 
 namespace {
@@ -145,9 +147,10 @@ TEST(TileLists, WaitsAFrameDoNotGrowWithTheSlices) {
         EXPECT_EQ(gpuFine.stats.waits, gpu.stats.waits);
         EXPECT_GT(gpuFine.stats.chunks, gpu.stats.chunks);
         EXPECT_GE(cpu.stats.waits, cpu.stats.chunks) << "the counter misses the CPU lists' read-backs";
-        // Automatic: the GPU's lists, except on a software rasteriser (llvmpipe), where the CPU's pay.
+        // Automatic: the GPU's lists, except on a software rasteriser (llvmpipe), where the CPU's
+        // pay (unless HALO_TILE_LISTS says otherwise).
         const bool software = test::renderer().glInfo().find("llvmpipe") != std::string::npos;
-        EXPECT_EQ(render(s, TileLists::Automatic, true).stats.gpuTileLists, !software);
+        if (!std::getenv("HALO_TILE_LISTS")) EXPECT_EQ(render(s, TileLists::Automatic, true).stats.gpuTileLists, !software);
     }
 }
 
