@@ -2,7 +2,7 @@
 // "Tile lists on the GPU"): the CPU path's SlabPass::updateTermination and
 // HaloPasses::buildTiles / grownTiles, stage by stage (STAGE, one program each: llvmpipe runs
 // every branch of a program, masked). A list is a DrawArraysIndirectCommand (its count appended
-// to with atomics; its first vertex at list x capacity) and the tiles' point centres and indices.
+// to with atomics; its first vertex at list x capacity) and the tiles' point centres.
 // The order of a list's tiles depends on the atomics; the tiles do not overlap, so the image
 // does not.
 #define STAGE_MARK_ROWS 1  // per mark: the distance along its row to the nearest marked square
@@ -17,7 +17,6 @@ layout(std430, binding = BUFFER_DIRTY_TILES) buffer DirtyTiles { uint dirty[]; }
 layout(std430, binding = BUFFER_OPEN_TILES) buffer OpenTiles { uint open[]; };
 layout(std430, binding = BUFFER_TILE_COMMANDS) buffer Commands { uint cmd[]; };  // 4 uints a list
 layout(std430, binding = BUFFER_TILE_POINTS) buffer Points { vec2 points[]; };
-layout(std430, binding = BUFFER_TILE_INDICES) buffer Indices { uint indices[]; };
 // Per tile (T of them) from these offsets, in uints: opaque, opaque along the row, drawn by the
 // last chunk, the slice range (2 ints), the generation history (uHistWords a tile); then the
 // marks' distances along their rows.
@@ -32,7 +31,6 @@ uniform int uHistWords;
 uniform int uGrowMax;        // marks: the greatest reach asked for
 
 int tileCount() { return uTilesX * uTilesY; }
-uint opaqueAt(int i) { return state[i]; }
 #define OFF_OPAQUE 0
 #define OFF_ROW (tileCount())
 #define OFF_DRAWN (2 * tileCount())
@@ -45,7 +43,6 @@ void append(int list, int tile) {
     uint at = uint(list * uCapacity) + k;
     ivec2 t = ivec2(tile % uTilesX, tile / uTilesX);
     points[at] = vec2(t * GENERATION_TILE + GENERATION_TILE / 2) * uPointScale - 1.0;
-    indices[at] = uint(tile);
 }
 bool histBit(int tile, int bit) {
     if (bit < 0) return false;

@@ -75,7 +75,6 @@ std::vector<std::string> shaderConstantDefines() {
         i("BUFFER_OPEN_TILES", kBufferOpenTiles),
         i("BUFFER_TILE_COMMANDS", kBufferTileCommands),
         i("BUFFER_TILE_POINTS", kBufferTilePoints),
-        i("BUFFER_TILE_INDICES", kBufferTileIndices),
         i("BUFFER_TILE_STATE", kBufferTileState),
         i("BUFFER_TILE_STATS", kBufferTileStats),
         i("MAX_TILE_PASSES", kMaxTilePasses),

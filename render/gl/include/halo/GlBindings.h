@@ -60,9 +60,8 @@ enum BufferBinding : int {
     // The tile lists built on the GPU (pipeline/GpuTileLists.h):
     kBufferTileCommands = 2,  ///< one DrawArraysIndirectCommand a list
     kBufferTilePoints = 3,    ///< the lists' tile centres (the points tiles.vert draws)
-    kBufferTileIndices = 4,   ///< the lists' tile indices (for the copies)
-    kBufferTileState = 5,     ///< per tile: opaque, drawn, slice range, generation history; the marks' distances
-    kBufferTileStats = 6,     ///< stopped tiles and the lists' counts, read once a frame
+    kBufferTileState = 4,     ///< per tile: opaque, drawn, slice range, generation history; the marks' distances
+    kBufferTileStats = 5,     ///< stopped tiles and the lists' counts, read once a frame
 };
 /// The most spreading passes whose tile lists the GPU builds (more: the CPU builds them).
 constexpr int kMaxTilePasses = 16;

@@ -48,7 +48,6 @@ void GpuTileLists::begin(PassContext& ctx, FrameTargets& t, int chunks, int lag)
     if (grid || !commands_) {
         commands_ = makeBuffer(std::size_t(kLists) * 4 * sizeof(std::uint32_t));
         points_ = makeBuffer(std::size_t(kLists) * tiles_ * 2 * sizeof(float));
-        indices_ = makeBuffer(std::size_t(kLists) * tiles_ * sizeof(std::uint32_t));
         vao_ = gl::createVertexArray();
         glVertexArrayVertexBuffer(vao_.id(), 0, points_.id(), 0, 2 * sizeof(float));
         glEnableVertexArrayAttrib(vao_.id(), 0);
@@ -103,7 +102,6 @@ void GpuTileLists::bindBuffers() const {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBufferOpenTiles, targets_->openTiles.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBufferTileCommands, commands_.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBufferTilePoints, points_.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBufferTileIndices, indices_.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBufferTileState, state_.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kBufferTileStats, statsBuf_.id());
 }

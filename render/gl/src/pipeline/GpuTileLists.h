@@ -81,7 +81,7 @@ private:
     FrameTargets* targets_ = nullptr;
     int tilesX_ = 0, tilesY_ = 0, tiles_ = 0, chunks_ = 0, histWords_ = 1;
     std::size_t stateWords_ = 0, statsWords_ = 0;
-    gl::Buffer commands_, points_, indices_, state_, statsBuf_;
+    gl::Buffer commands_, points_, state_, statsBuf_;
     gl::VertexArray vao_;
     TileDraw copyDraw_;
     std::vector<std::uint32_t> stats_;
