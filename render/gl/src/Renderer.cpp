@@ -74,7 +74,7 @@ struct Renderer::Impl {
     pipeline::HaloPasses halos;
     pipeline::GpuTileLists tileLists;
     // llvmpipe (or another software rasteriser): a wait costs nothing there, and the compute
-    // passes that make the tile lists on the GPU cost 4-13 ms a chunk, a halo frame 48-68% more
+    // passes that make the tile lists on the GPU cost 8-14 ms a chunk, a halo frame 21-95% more
     // (docs/halo-pipeline.md, "Tile lists on the GPU"): TileLists::Automatic keeps the CPU's.
     bool softwareGl = false;
 
