@@ -348,6 +348,31 @@ TEST(LimitedGeneration, TemplatesRedrawLessThanTheFrame) {
     }
 }
 
+// A reduced field (a frame larger than the reference size, the half-resolution field, both):
+// the same image and buffers as whole generation (bound 0, as above), the passes on field
+// tiles and the update on frame tiles, every template (depth window, lag blend, profile
+// filter, emissive and occlusive halos). Fewer tiles than the whole field, so the limited path
+// ran (whole generation reports 1).
+TEST(LimitedGeneration, ScaledFieldEqualsWhole) {
+    const auto v = std::make_shared<Volume>(makeDemoVolume(96));
+    struct Layout { const char* name; int width, height, referenceSize; bool half; };
+    const Layout layouts[] = {{"larger", 300, 256, 160, false}, {"half", 256, 224, 224, true}, {"both", 288, 256, 200, true}};
+    int k = 0;
+    for (const std::string& p : builtinPresetNames()) {
+        const Layout& l = layouts[k++ % 3];
+        Scene s = defaultScene(*v);
+        s.width = l.width;
+        s.height = l.height;
+        test::applyTemplate(s, p);
+        s.haloSettings.referenceSize = l.referenceSize;
+        s.haloSettings.halfResolution = l.half;
+        ASSERT_NE(haloFieldLayout(s.haloSettings, s.width, s.height).scaleQ64, 64) << l.name;
+        double fraction = 1;
+        expectLimitedEqualsFull(v, s, std::string("scaled_") + l.name + "_" + p, &fraction);
+        EXPECT_LT(fraction, 0.9) << p << " " << l.name;
+    }
+}
+
 // ---- Figure 3 and 4: the generation step on synthetic seed images ----
 
 constexpr int kW = 200, kH = 80;

@@ -242,7 +242,8 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
         lists = &d.tileLists;
         lists->begin(d.ctx, d.targets, plan.chunks, plan.lag);
     }
-    d.slab.begin(d.ctx, scene, plan, d.volume, pipeline::HaloPasses::limitedGeneration(plan, options.fullGeneration),
+    d.slab.begin(d.ctx, scene, plan, d.volume,
+                 pipeline::HaloPasses::limitedGeneration(plan, options.fullGeneration, lists != nullptr),
                  options.tileTermination, lists);
     if (plan.anyHalo()) d.halos.begin(d.ctx, d.targets, plan, options.fullGeneration, lists);
     d.frameState(plan);

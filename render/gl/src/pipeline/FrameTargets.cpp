@@ -188,6 +188,7 @@ void FrameTargets::clearForFrame(bool halos) {
         clear(acc[0]);
         clear(acc[1]);
         clear(h0);
+        if (seedReduced) clear(seedReduced);  // a limited gradient pass writes only its tiles
         for (const gl::Texture& t : spread) clear(t);
         for (const gl::Texture& t : pending) clear(t);  // a limited generation copies only its tiles
         glClearNamedBufferData(dirtyTiles.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, nullptr);

@@ -22,7 +22,7 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
     lastQuery_ = 0;
     generated_ = generations_ = skipped_ = 0;
     tileSum_ = 0;
-    limited_ = limitedGeneration(plan, fullGeneration);
+    limited_ = limitedGeneration(plan, fullGeneration, gpuLists != nullptr);
     gpu_ = limited_ ? gpuLists : nullptr;
     gpuBarrier_ = gpuLists != nullptr;
     if (gpu_) {  // pass i draws GPU list kGen + i
@@ -279,6 +279,10 @@ bool HaloPasses::buildTiles() {
     tiles_ = TileSet{};
     std::fill(tilesMask_.begin(), tilesMask_.end(), 0);
     if (std::none_of(dirty_.begin(), dirty_.end(), [](std::uint32_t d) { return d != 0; })) return false;
+    if (plan_->field.scaleQ64 != 64) {
+        buildTilesScaled();
+        return true;
+    }
     const int mx = t.marksX(), words = markWords(t);
     markRows_.assign(std::size_t(t.marksY()) * words, 0);
     for (int y = 0; y < t.marksY(); ++y)
@@ -330,8 +334,13 @@ void HaloPasses::generation() {
         // No mark: every list is empty, and the passes draw nothing (skipped, counted on the GPU).
         field = generate(*ctx_, t, t.seed.id(), layout.passes, spread_, &genDraw_);
     } else if (limited_) {
-        if (buildTiles()) field = generate(*ctx_, t, t.seed.id(), layout.passes, spread_, &genDraw_);
-        else ++skipped_;  // S did not grow: every H_i is still that of S
+        if (buildTiles()) {
+            if (scaled) fieldViewport();
+            field = generate(*ctx_, t, t.seed.id(), layout.passes, spread_, &genDraw_);
+            if (scaled) ctx_->frameState();
+        } else {
+            ++skipped_;
+        }  // S did not grow: every H_i is still that of S
     } else {
         field = fullGeneration(scaled);
     }
@@ -361,7 +370,7 @@ void HaloPasses::generation() {
             TileMask written = tilesMask_;
             for (int s = 0; blend && s < lag; ++s)
                 if (s != slot) markAlso(written, ring_[std::size_t(s)]);
-            copyRects(field, t.pending[slot].id(), blend ? tileSet(written).rects : tiles_.rects);
+            copyRects(field, t.pending[slot].id(), fieldRects(blend ? tileSet(written).rects : tiles_.rects));
             ring_[std::size_t(slot)] = tilesMask_;
         } else {
             glCopyImageSubData(field, t.haloTarget(), 0, 0, 0, 0, t.pending[slot].id(), t.haloTarget(), 0, 0, 0, 0,
@@ -378,18 +387,100 @@ GLuint HaloPasses::fullGeneration(bool scaled) {
     // The field depends on S alone: skipped (conditional rendering on the last merge's query,
     // no wait on the CPU) when that merge did not grow S.
     if (lastQuery_) glBeginConditionalRender(lastQuery_, GL_QUERY_WAIT);
-    if (scaled) {
-        const ScreenRect& r = ctx_->rect;
-        glViewport(0, 0, layout.width, layout.height);
-        const int fx0 = fieldPixelOf(r.x0, layout.scaleQ64), fy0 = fieldPixelOf(r.y0, layout.scaleQ64);
-        glScissor(fx0, fy0, fieldPixelOf(std::max(r.x0, r.x1 - 1), layout.scaleQ64) - fx0 + 2,
-                  fieldPixelOf(std::max(r.y0, r.y1 - 1), layout.scaleQ64) - fy0 + 2);
-    }
+    if (scaled) fieldViewport();
     const GLuint field = generate(*ctx_, t, t.seed.id(), layout.passes, spread_);
     if (lastQuery_) glEndConditionalRender();
     if (scaled) ctx_->frameState();
     tileSum_ += 1.0;
     return field;
+}
+
+void HaloPasses::fieldViewport() const {
+    const HaloFieldLayout& layout = plan_->field;
+    const ScreenRect& r = ctx_->rect;
+    glViewport(0, 0, layout.width, layout.height);
+    const int fx0 = fieldPixelOf(r.x0, layout.scaleQ64), fy0 = fieldPixelOf(r.y0, layout.scaleQ64);
+    glScissor(fx0, fy0, fieldPixelOf(std::max(r.x0, r.x1 - 1), layout.scaleQ64) - fx0 + 2,
+              fieldPixelOf(std::max(r.y0, r.y1 - 1), layout.scaleQ64) - fy0 + 2);
+}
+
+// Frame pixel p reads the field bilinearly at u = (p + 0.5) 64 / q field pixels: texels
+// floor(u - 0.5) and the next, so a frame rect [x0, x1) reads within [x0 64/q - 1, x1 64/q + 2).
+std::vector<ScreenRect> HaloPasses::fieldRects(const std::vector<ScreenRect>& rects) const {
+    const HaloFieldLayout& L = plan_->field;
+    const int q = L.scaleQ64;
+    if (q == 64) return rects;
+    std::vector<ScreenRect> out;
+    out.reserve(rects.size());
+    for (const ScreenRect& r : rects) {
+        ScreenRect f;
+        f.x0 = std::max(0, r.x0 * 64 / q - 1);
+        f.y0 = std::max(0, r.y0 * 64 / q - 1);
+        f.x1 = std::min(L.width, r.x1 * 64 / q + 2);
+        f.y1 = std::min(L.height, r.y1 * 64 / q + 2);
+        if (f.x1 > f.x0 && f.y1 > f.y0) out.push_back(f);
+    }
+    return out;
+}
+
+// A reduced field: the frame pixels of a mark's row run lie in field pixels fieldPixelOf(x0) ..
+// fieldPixelOf(x1), whose mean seeds the gradient reads; from there the passes' reach is that
+// of buildTiles in field pixels, on tiles of kGenerationTile field pixels. The update redraws
+// the frame tiles whose bilinear reads of the field (and of the reduced S) meet H_N's reach,
+// one frame pixel further for the profile filter. Conservative bounds: any tile more only
+// redraws values of the same S.
+void HaloPasses::buildTilesScaled() {
+    const FrameTargets& t = *targets_;
+    const HaloFieldLayout& L = plan_->field;
+    const int q = L.scaleQ64, T = kGenerationTile, mx = t.marksX();
+    const int ftx = (L.width + T - 1) / T, fty = (L.height + T - 1) / T;
+    struct Span { int x0, x1, y0, y1; };  // field pixels, inclusive
+    std::vector<Span> spans;
+    for (int y = 0; y < t.marksY() && y * kSeedMark < t.height(); ++y) {
+        const int y0 = y * kSeedMark, y1 = std::min(t.height(), y0 + kSeedMark) - 1;
+        for (int x = 0; x < mx; ++x) {
+            if (!dirty_[std::size_t(y) * mx + x]) continue;
+            const int first = x;
+            while (x + 1 < mx && dirty_[std::size_t(y) * mx + x + 1]) ++x;
+            const int x0 = first * kSeedMark, x1 = std::min(t.width(), (x + 1) * kSeedMark) - 1;
+            if (x0 > x1) continue;
+            spans.push_back({fieldPixelOf(x0, q), fieldPixelOf(x1, q), fieldPixelOf(y0, q), fieldPixelOf(y1, q)});
+        }
+    }
+    auto mark = [](TileMask& m, int stride, int x0, int x1, int y0, int y1, int tile) {
+        for (int ty = y0 / tile; ty <= y1 / tile; ++ty)
+            for (int tx = x0 / tile; tx <= x1 / tile; ++tx) m[std::size_t(ty) * stride + tx] = 1;
+    };
+    auto fieldTiles = [&](int reach) {
+        TileMask m(std::size_t(ftx * fty), 0);
+        for (const Span& s : spans)
+            mark(m, ftx, std::max(0, s.x0 - reach), std::min(L.width - 1, s.x1 + reach), std::max(0, s.y0 - reach),
+                 std::min(L.height - 1, s.y1 + reach), T);
+        return tileRuns(m, ftx, fty, L.width, L.height);
+    };
+    const int passes = L.passes;
+    genDraw_.resize(std::size_t(passes) + 1);
+    int reach = 1;
+    TileSet set;
+    for (int i = 0; i <= passes; ++i) {
+        if (i > 0) reach += 1 << (passes - i);
+        set = fieldTiles(reach);
+        genDraw_[std::size_t(i)].upload(set);
+    }
+    tileSum_ += double(set.tiles) / (ftx * fty);
+    // Frame pixel p reads field texels floor((p + 0.5) 64 / q - 0.5) and the next: it meets
+    // field pixels [F0, F1] for p in about [(F0 - 0.5) q/64 - 0.5, (F1 + 1.5) q/64 - 0.5).
+    auto framePixel = [&](int f, bool last) {
+        return last ? ((f + 2) * q + 63) / 64 + 2 : ((f - 1) * q) / 64 - 2;
+    };
+    tilesMask_.assign(std::size_t(t.tilesX * t.tilesY), 0);
+    for (const Span& s : spans) {
+        const int f0x = std::max(0, s.x0 - reach), f1x = std::min(L.width - 1, s.x1 + reach);
+        const int f0y = std::max(0, s.y0 - reach), f1y = std::min(L.height - 1, s.y1 + reach);
+        mark(tilesMask_, t.tilesX, std::max(0, framePixel(f0x, false)), std::min(t.width() - 1, framePixel(f1x, true)),
+             std::max(0, framePixel(f0y, false)), std::min(t.height() - 1, framePixel(f1y, true)), T);
+    }
+    tiles_ = tileSet(tilesMask_);
 }
 
 void HaloPasses::finish() {

@@ -31,10 +31,11 @@ std::vector<std::string> groupDefines(int groups);
 
 class HaloPasses {
 public:
-    /// Whether a frame's generations are limited to where the seeds changed (a full-resolution
-    /// field, not RenderOptions::fullGeneration); the slab pass then merges its own seeds.
-    static bool limitedGeneration(const FramePlan& plan, bool fullGeneration) {
-        return !fullGeneration && plan.field.scaleQ64 == 64;
+    /// Whether a frame's generations are limited to where the seeds changed (not
+    /// RenderOptions::fullGeneration; a reduced field only with the CPU's tile lists, as
+    /// GpuTileLists knows only frame tiles); the slab pass then merges its own seeds.
+    static bool limitedGeneration(const FramePlan& plan, bool fullGeneration, bool gpuLists) {
+        return !fullGeneration && (plan.field.scaleQ64 == 64 || !gpuLists);
     }
     /// Prepares the frame's programs and queries (a frame with halos only).
     /// With `gpuLists` a limited generation's tile lists are made on the GPU (and the barrier
@@ -77,6 +78,13 @@ private:
     /// change (genDraw_; false when S did not grow), and in tiles_ by the update's reach.
     /// Clears the marks.
     bool buildTiles();
+    /// buildTiles for a reduced field: the passes' tiles are the field's, the update's the frame's.
+    void buildTilesScaled();
+    /// A reduced field's viewport and scissor (the frame's rect in field pixels).
+    void fieldViewport() const;
+    /// The field pixels the update reads over frame rects `rects` (bilinear): the same rects at
+    /// the frame's resolution.
+    std::vector<ScreenRect> fieldRects(const std::vector<ScreenRect>& rects) const;
     /// The same on the GPU (GpuTileLists::generationLists), with the depth window's lists of
     /// this generation: apply the history's `applyBits`, write its lowest `writeBits`.
     void buildTilesGpu(glm::ivec2 applyBits, int writeBits);
