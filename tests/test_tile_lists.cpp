@@ -50,8 +50,10 @@ double largest(const std::vector<float>& a, const std::vector<float>& b) {
     return m;
 }
 
-// Returns the fraction of the tiles tile termination stopped.
-double expectSame(const Scene& s, const std::string& name) {
+// Returns the fraction of the tiles tile termination stopped. `reduced`: a reduced field, whose
+// generations are whole with the GPU's lists and limited with the CPU's (HaloPasses::
+// limitedGeneration): the same image and buffers, other generation statistics.
+double expectSame(const Scene& s, const std::string& name, bool reduced = false) {
     double stopped = 0;
     for (bool termination : {false, true}) {
         const Frame cpu = render(s, TileLists::Cpu, termination), gpu = render(s, TileLists::Gpu, termination);
@@ -66,8 +68,13 @@ double expectSame(const Scene& s, const std::string& name) {
                     gpu.stats.terminatedFraction, cpu.stats.terminatedFraction, gpu.stats.waits, cpu.stats.waits);
         EXPECT_EQ(image, 0.0) << what;
         EXPECT_DOUBLE_EQ(gpu.stats.slabFraction, cpu.stats.slabFraction) << what;
-        EXPECT_DOUBLE_EQ(gpu.stats.generatedFraction, cpu.stats.generatedFraction) << what;
-        EXPECT_EQ(gpu.stats.skippedGenerations, cpu.stats.skippedGenerations) << what;
+        if (!reduced) {
+            EXPECT_DOUBLE_EQ(gpu.stats.generatedFraction, cpu.stats.generatedFraction) << what;
+            EXPECT_EQ(gpu.stats.skippedGenerations, cpu.stats.skippedGenerations) << what;
+        } else {
+            EXPECT_DOUBLE_EQ(gpu.stats.generatedFraction, 1.0) << what;
+            EXPECT_LT(cpu.stats.generatedFraction, 0.9) << what;
+        }
         EXPECT_DOUBLE_EQ(gpu.stats.terminatedFraction, cpu.stats.terminatedFraction) << what;
         EXPECT_LE(gpu.stats.waits, 3) << what;
         stopped = std::max(stopped, gpu.stats.terminatedFraction);
@@ -102,7 +109,8 @@ TEST(TileLists, GpuListsDrawTheSameAsCpuLists) {
 
 // The depth window's cases: no window, one slot mixed with the field just made, several slots
 // mixed, several slots alone; two groups of halos (layered images, copied layer by layer); a
-// reduced field (whole-field generations: only the slab's lists are the GPU's).
+// reduced field (whole-field generations with the GPU's lists: only the slab's lists are the
+// GPU's; limited ones with the CPU's).
 TEST(TileLists, DepthWindowsGroupsAndReducedField) {
     Scene s = demoScene(200, 168, "depth-and-contour");
     s.haloSettings.depthWindow = 0;
@@ -126,7 +134,7 @@ TEST(TileLists, DepthWindowsGroupsAndReducedField) {
     expectSame(g, "two_groups");
     Scene r = demoScene(320, 320, "dark-depth-halo");
     r.haloSettings.referenceSize = 160;
-    expectSame(r, "reduced_field");
+    expectSame(r, "reduced_field", true);
 }
 
 // The bound on waits at the size of Table 1 (512^2 demo, one halo), M = 1 and M = 4, and at
