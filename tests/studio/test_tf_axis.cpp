@@ -41,12 +41,9 @@ std::pair<double, double> readoutAt(RampEditor* ed, double lo, double hi, double
     return {r.section(' ', 0, 0).toDouble(), (hi - lo) / ed->plotRect().width()};
 }
 
-// A CT in HU the build wrote (.mha with Modality = MET_MOD_CT): the dock's axis labels and the
-// readout at 400 HU, within one pixel's worth of HU (and half a unit for the rounding).
-void checkHuFile(const char* path, const QStringList& labels, const char* shot) {
-    if (!QFileInfo::exists(path)) QSKIP(qPrintable(QString("%1 was not written (no python3, or no shared data)").arg(path)));
-    const auto v = std::make_shared<halo::Volume>(halo::loadVolume(path));
-    QVERIFY2(halo::holdsHounsfieldUnits(*v), path);
+// The dock on a CT in HU: its axis labels and the readout at 400 HU, within one pixel's worth
+// of HU (and half a unit for the rounding); the dock's picture goes to test-output/studio/`shot`.
+void checkHuAxis(const std::shared_ptr<halo::Volume>& v, const QStringList& labels, const char* shot) {
     SceneModel m;
     m.setDocument(halo::defaultScene(*v), v);
     TransferFunctionPanel panel(&m);
@@ -56,10 +53,18 @@ void checkHuFile(const char* path, const QStringList& labels, const char* shot) 
     QVERIFY(ed);
     QCOMPARE(ed->axisLabels(), labels);
     const auto [hu, perPixel] = readoutAt(ed, v->minValue(), v->maxValue(), 400);
-    std::printf("%s: readout %.0f HU at 400 HU (one pixel %.2f HU)\n", path, hu, perPixel);
+    std::printf("%s: readout %.0f HU at 400 HU (one pixel %.2f HU)\n", shot, hu, perPixel);
     QVERIFY2(std::abs(hu - 400) <= perPixel + 0.5, qPrintable(ed->readout()));
     QDir().mkpath(QString(HALO_TEST_OUTPUT) + "/studio");  // when this test runs alone
     panel.grab().save(QString(HALO_TEST_OUTPUT) + "/studio/" + shot);
+}
+
+// A CT in HU the build wrote (.mha with Modality = MET_MOD_CT).
+void checkHuFile(const char* path, const QStringList& labels, const char* shot) {
+    if (!QFileInfo::exists(path)) QSKIP(qPrintable(QString("%1 was not written (no python3, or no shared data)").arg(path)));
+    const auto v = std::make_shared<halo::Volume>(halo::loadVolume(path));
+    QVERIFY2(halo::holdsHounsfieldUnits(*v), path);
+    checkHuAxis(v, labels, shot);
 }
 } // namespace
 
@@ -67,25 +72,8 @@ class TestTfAxis : public QObject {
     Q_OBJECT
 private slots:
     void axisInHounsfieldUnits() {
-        SceneModel m;
-        const auto v = huSlabs(true);
-        m.setDocument(halo::defaultScene(*v), v);
-        TransferFunctionPanel panel(&m);
-        panel.resize(400, 260);
-        panel.show();
-        auto* ed = panel.findChild<RampEditor*>("transferFunctionEditor");
-        QVERIFY(ed);
-        QCOMPARE(ed->axisLabels(), QStringList({"-1000 HU", "-500 HU", "0 HU", "500 HU", "1000 HU"}));
-        // The cursor at 70% of the plot: 400 HU, within the HU one pixel spans.
-        const QPointF at = ed->toWidget(0.7, 0.5);
-        QMouseEvent move(QEvent::MouseMove, at, ed->mapToGlobal(at), Qt::NoButton, Qt::NoButton, Qt::NoModifier);
-        QApplication::sendEvent(ed, &move);
-        const QString r = ed->readout();
-        QVERIFY2(r.contains(" HU, opacity "), qPrintable(r));
-        const double hu = r.section(' ', 0, 0).toDouble();
-        const double huPerPixel = 2000.0 / ed->plotRect().width();
-        QVERIFY2(std::abs(hu - 400) <= huPerPixel + 0.5, qPrintable(r));
-        panel.grab().save(QString(HALO_TEST_OUTPUT) + "/studio/tf-axis-hu.png");
+        // -1000 to 1000 HU: 400 HU lies at 70% of the plot.
+        checkHuAxis(huSlabs(true), {"-1000 HU", "-500 HU", "0 HU", "500 HU", "1000 HU"}, "tf-axis-hu.png");
     }
 
     void axisInStoredValuesWithoutUnit() {
