@@ -95,7 +95,8 @@ struct Options {
     std::vector<std::string> presets{"depth-and-contour"};
     bool presetGiven = false;
     int viewWidth = 1000, viewHeight = 800;  // edit: the studio's view (the preview is a quarter)
-    bool warm = true;                        // edit: the reachable programs compiled first
+    int warm = 2;  // edit: warmed after the first frames: 0 nothing, 1 one edit away, 2 and every template
+    std::string stepsCsv;                    // edit: every step's times and stats
     std::string fromCsv;
     bool recommend = false;
     std::string recommendJson;

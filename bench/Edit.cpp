@@ -1,7 +1,7 @@
 // halo-bench edit: edits replayed through the studio's preview path (previewFrame at 1/4 of the
 // view, what HaloView renders while the user drags), one preview frame a step, timed with
-// FrameStats::milliseconds, with the programs compiled after the scene's first frames counted
-// (FrameStats::programs). See bench/README.md, "Edit latency".
+// FrameStats::milliseconds and the process's CPU time, with the programs compiled after the
+// scene's first frames counted (FrameStats::programs). See bench/README.md, "Edit latency".
 #include "Bench.h"
 
 #include "halo/WarmPrograms.h"
@@ -11,11 +11,6 @@
 namespace halo::bench {
 
 namespace {
-
-struct EditStep {
-    double ms = 0;
-    int compiled = 0;
-};
 
 struct Edit {
     std::string name;
@@ -50,16 +45,57 @@ std::vector<Edit> edits(const std::string& preset) {
     return all;
 }
 
+double cpuNowMs() {
+    timespec c{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c);
+    return 1e3 * double(c.tv_sec) + 1e-6 * double(c.tv_nsec);
+}
+
+} // namespace
+
+namespace {
+
+// What a run of one edit's steps measured, over all rounds.
+struct EditResult {
+    std::vector<double> ms, cpuMs, worsts;  // every step; each round's worst step
+    std::vector<StageTimes> stages;         // every step's (with --stages)
+    double worstCpuMs = 0;                  // the CPU time of the worst step of all
+    int compiled = 0;
+};
+
+void printStages(const char* label, const StageTimes& t) {
+    std::printf("    %-14s slab %6.1f  generation %6.1f  update %6.1f  merge %5.1f  depth window %5.1f  setup %5.1f  final %5.1f ms\n",
+                label, t.slab, t.generation, t.update, t.merge, t.depthWindow, t.setup, t.final);
+}
+
+// The median of each stage over the steps.
+StageTimes medianStages(const std::vector<StageTimes>& all) {
+    StageTimes m;
+    for (double StageTimes::*f : {&StageTimes::setup, &StageTimes::slab, &StageTimes::merge, &StageTimes::generation,
+                                  &StageTimes::update, &StageTimes::depthWindow, &StageTimes::final}) {
+        std::vector<double> v;
+        for (const StageTimes& t : all) v.push_back(t.*f);
+        m.*f = median(v);
+    }
+    return m;
+}
+
 } // namespace
 
 int Bench::edit() {
-    std::ofstream csv;
+    std::ofstream csv, steps;
     if (!o.csv.empty()) {
         csv = openCsv(o.csv);
-        csv << "dataset,edit,steps,median_ms,worst_ms,programs_compiled\n";
+        csv << "dataset,edit,steps,median_ms,worst_ms,programs_compiled,rounds,worst_max_ms,cpu_median_ms,worst_cpu_ms\n";
+    }
+    if (!o.stepsCsv.empty()) {
+        steps = openCsv(o.stepsCsv);
+        steps << "dataset,edit,round,step,ms,cpu_ms,programs,chunks,generations,skipped,passes,slab_fraction,"
+                 "generated_fraction,setup,slab,merge,generation,update,depth_window,final\n";
     }
     const std::string preset = o.presetGiven ? o.presets.front() : "dark-depth-halo";
-    int programs = 0;  // compiled so far (FrameStats::programs counts from the renderer's start)
+    RenderOptions ro;
+    ro.timeStages = o.stages;
     for (const std::string& name : o.datasets) {
         const Dataset d = loadDataset(name, o);
         use(d);
@@ -71,44 +107,92 @@ int Bench::edit() {
         s.halos.at(0).beta = 1.0;  // where the drag starts
         s.halos[0].alpha = 1.0;
         const PreviewFrame first = previewFrame(s, s.width, s.height, 4);
-        std::printf("view %dx%d, preview %dx%d (1/4, ds %g), template %s, programs warmed before the first frame: %s\n",
+        std::printf("view %dx%d, preview %dx%d (1/4, ds %g), template %s, %d round(s), warmed after the first frames: %s\n",
                     s.width, s.height, first.width, first.height, first.scene.render.sampleDistance, preset.c_str(),
-                    o.warm ? "yes" : "no");
-        // The scene loads: the reachable programs (WarmPrograms.h) at both sizes, then its first
-        // preview and its first full frame, as the studio shows them.
-        const auto w0 = std::chrono::steady_clock::now();
-        if (o.warm) {
-            warmPrograms(*renderer, first.scene, first.width, first.height);
-            programs = warmPrograms(*renderer, s, s.width, s.height);
-        }
-        const double warmMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - w0).count();
+                    o.rounds, o.warm == 2 ? "one edit away and every template" : o.warm ? "one edit away" : "no");
+        // The scene loads: its first preview and its first full frame, as the studio shows them,
+        // then (as RenderService::warmIdle after each) the programs one edit away and every
+        // built-in template's at both sizes (WarmPrograms.h), frame by frame.
         const FrameStats p0 = renderer->render(first.scene, first.width, first.height);
         const FrameStats f0 = renderer->render(s, s.width, s.height);
-        std::printf("scene load: warming %.0f ms, first preview %.1f ms, first full frame %.1f ms; %d programs so far, "
-                    "%d of them compiled by the first frames\n",
-                    warmMs, p0.milliseconds, f0.milliseconds, f0.programs, f0.programs - programs);
-        std::printf("\n%-26s %6s %10s %10s %18s\n", "edit", "steps", "median ms", "worst ms", "programs compiled");
-        programs = f0.programs;
+        int programs = f0.programs;
+        double warmMs = 0, longest = 0;  // the warm-up, and the longest it ran between two yields
+        std::vector<std::vector<std::string>> warmed;
+        if (o.warm) {
+            using Clock = std::chrono::steady_clock;
+            auto last = Clock::now();
+            auto gap = [&] {
+                const auto now = Clock::now();
+                longest = std::max(longest, std::chrono::duration<double, std::milli>(now - last).count());
+                last = now;
+            };
+            WarmOptions wo;
+            wo.features = &warmed;
+            wo.templates = o.warm == 2;
+            wo.stop = [&] {  // where the studio's warm-up yields to a frame asked for
+                gap();
+                return false;
+            };
+            const auto w0 = Clock::now();
+            warmPrograms(*renderer, first.scene, first.width, first.height, wo);
+            programs = warmPrograms(*renderer, s, s.width, s.height, wo);
+            gap();
+            warmMs = std::chrono::duration<double, std::milli>(Clock::now() - w0).count();
+        }
+        std::printf("scene load: first preview %.1f ms, first full frame %.1f ms (%d programs); warm-up %.0f ms, %zu frames, "
+                    "%d programs more, at most %.0f ms between two yields\n",
+                    p0.milliseconds, f0.milliseconds, f0.programs, warmMs, warmed.size(), programs - f0.programs, longest);
+        std::printf("\n%-26s %6s %10s %10s %10s %10s %10s\n", "edit", "steps", "median ms", "worst ms", "CPU ms", "worst CPU",
+                    "compiled");
+        const Scene start = s;
         for (const Edit& e : edits(preset)) {
-            std::vector<double> ms;
-            int compiled = 0;
-            for (const auto& step : e.steps) {
-                step(s);
-                const PreviewFrame p = previewFrame(s, s.width, s.height, 4);
-                const FrameStats st = renderer->render(p.scene, p.width, p.height);
-                ms.push_back(st.milliseconds);
-                compiled += st.programs - programs;
-                programs = st.programs;
-                log("\r  %s: step %zu/%zu %8.1f ms   ", e.name.c_str(), ms.size(), e.steps.size(), st.milliseconds);
+            EditResult r;
+            double worstAll = 0;
+            for (int round = 0; round < o.rounds; ++round) {
+                double worst = 0;
+                for (std::size_t k = 0; k < e.steps.size(); ++k) {
+                    e.steps[k](s);
+                    const PreviewFrame p = previewFrame(s, s.width, s.height, 4);
+                    const double c0 = cpuNowMs();
+                    const FrameStats f = renderer->render(p.scene, p.width, p.height, ro);
+                    const double cpu = cpuNowMs() - c0;
+                    r.compiled += f.programs - programs;
+                    programs = f.programs;
+                    r.ms.push_back(f.milliseconds);
+                    r.cpuMs.push_back(cpu);
+                    r.stages.push_back(f.stages);
+                    worst = std::max(worst, f.milliseconds);
+                    if (f.milliseconds >= worstAll) worstAll = f.milliseconds, r.worstCpuMs = cpu;
+                    log("\r  %s: round %d step %zu/%zu %8.1f ms   ", e.name.c_str(), round + 1, k + 1, e.steps.size(),
+                        f.milliseconds);
+                    if (!steps) continue;
+                    const StageTimes& t = f.stages;
+                    steps << d.name << ',' << e.name << ',' << round + 1 << ',' << k + 1 << ',' << fmt("%.3f", f.milliseconds)
+                          << ',' << fmt("%.3f", cpu) << ',' << f.programs << ',' << f.chunks << ',' << f.generations << ','
+                          << f.skippedGenerations << ',' << f.passes << ',' << fmt("%.4f", f.slabFraction) << ','
+                          << fmt("%.4f", f.generatedFraction) << ',' << fmt("%.3f", t.setup) << ',' << fmt("%.3f", t.slab)
+                          << ',' << fmt("%.3f", t.merge) << ',' << fmt("%.3f", t.generation) << ','
+                          << fmt("%.3f", t.update) << ',' << fmt("%.3f", t.depthWindow) << ',' << fmt("%.3f", t.final)
+                          << '\n';
+                }
+                r.worsts.push_back(worst);
             }
+            s = start;  // the next edit from the scene as loaded
             log("\n");
-            const auto w = std::max_element(ms.begin(), ms.end());
-            const double worst = *w;
-            std::printf("%-26s %6zu %10.1f %10.1f %18d   worst at step %d\n", e.name.c_str(), ms.size(), median(ms), worst,
-                        compiled, int(w - ms.begin()) + 1);
+            // The worst step: the median over the rounds of each round's worst (one round: its
+            // worst), so that one burst of the shared machine's load is not the result.
+            const double worst = median(r.worsts);
+            std::printf("%-26s %6zu %10.1f %10.1f %10.1f %10.1f %10d\n", e.name.c_str(), e.steps.size(), median(r.ms), worst,
+                        median(r.cpuMs), r.worstCpuMs, r.compiled);
+            if (o.stages) {
+                printStages("median step", medianStages(r.stages));
+                const auto w = std::max_element(r.ms.begin(), r.ms.end());
+                printStages("worst step", r.stages[std::size_t(w - r.ms.begin())]);
+            }
             if (csv)
-                csv << d.name << ',' << e.name << ',' << ms.size() << ',' << fmt("%.3f", median(ms)) << ','
-                    << fmt("%.3f", worst) << ',' << compiled << '\n';
+                csv << d.name << ',' << e.name << ',' << e.steps.size() << ',' << fmt("%.3f", median(r.ms)) << ','
+                    << fmt("%.3f", worst) << ',' << r.compiled << ',' << o.rounds << ',' << fmt("%.3f", worstAll) << ','
+                    << fmt("%.3f", median(r.cpuMs)) << ',' << fmt("%.3f", r.worstCpuMs) << '\n';
         }
     }
     return 0;

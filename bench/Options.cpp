@@ -77,7 +77,12 @@ error:
 edit (default dataset cthead):
   --view WxH        the studio's view (default 1000x800); the preview is a quarter of it
   --preset NAME     the template edited (default dark-depth-halo)
-  --warm 0|1        compile the programs one edit away before the first frame (default 1)
+  --warm 0|1|2      after the first frames, compile nothing (0), the programs one edit away (1),
+                    those and every built-in template's (2, default; as the studio does)
+  --rounds R        replay each edit R times (default 2); the worst step is the median of the
+                    rounds' worst
+  --stages          time every step stage by stage; print the median and the worst step's
+  --steps-csv FILE  every step: wall and CPU ms, programs, chunks, generations, passes, stages
 )";
 
 std::vector<std::string> splitList(const std::string& s) {
@@ -203,7 +208,8 @@ Options parse(int argc, char** argv) {
         } else if (f == "--ref-ds") o.refDs = toDouble(value(i, "--ref-ds"), "--ref-ds");
         else if (f == "--repeat") o.repeat = toInt(value(i, "--repeat"), "--repeat", 1, 1000);
         else if (f == "--preset") o.presets = splitList(value(i, "--preset")), o.presetGiven = true;
-        else if (f == "--warm") o.warm = toInt(value(i, "--warm"), "--warm", 0, 1) == 1;
+        else if (f == "--steps-csv") o.stepsCsv = value(i, "--steps-csv");
+        else if (f == "--warm") o.warm = toInt(value(i, "--warm"), "--warm", 0, 2);
         else if (f == "--view") {
             const std::string v = value(i, "--view");
             const auto x = v.find('x');

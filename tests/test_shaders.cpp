@@ -1,11 +1,14 @@
 // The shaders as programs: every feature of the slab program compiles on its own and all
 // together, for one and sixteen halos, with nothing in the info logs; every uniform the slab
 // declares is used by some variant; a uniform set by a name the program lacks fails; the program
-// cache keeps to its bound.
+// cache keeps to its bound; after the studio's warm-up an edit compiles nothing.
 #include "TestUtil.h"
 
 #include "gl/ShaderLibrary.h"
 #include "halo/Error.h"
+#include "halo/SceneIO.h"
+#include "halo/SceneSetup.h"
+#include "halo/WarmPrograms.h"
 #include "pipeline/SlabVariant.h"
 #include "pipeline/Uniforms.h"
 
@@ -215,4 +218,75 @@ TEST(SlabShaders, NoProgramCompiledDuringABetaDrag) {
                 compileFrame, frames[frames.size() / 2]);
     std::printf("[metric] programs compiled during the beta drag: %d\n", last - warm);
     EXPECT_EQ(last - warm, 0);
+}
+
+// Issue 37, "no program compiled after the scene's first frame": the studio's warm-up
+// (RenderService::warmIdle: warmPrograms after a preview and after a full frame) leaves nothing
+// to compile for a beta drag, a type switch and back, or any built-in template, at the preview's
+// size or the view's. Metric: programs compiled (FrameStats::programs) over those edits' frames
+// after the warm-up; threshold 0 (without the templates' warm-up the template changes compiled
+// 36 here). Also: the warm-up fits the program cache with the first frames' programs.
+TEST(WarmPrograms, NothingCompiledAfterTheWarmUpForADragASwitchOrATemplate) {
+    const auto v = std::make_shared<Volume>(makeDemoVolume(48));
+    Scene s = test::sceneFor(*v, 128, 96);
+    applyPreset(s, builtinPreset("dark-depth-halo"));
+    s.halos.at(0).beta = 1.0;
+    s.halos[0].alpha = 1.0;
+    Renderer& r = test::renderer();
+    r.setVolume(v);
+    auto preview = [&](const Scene& sc) {
+        const PreviewFrame p = previewFrame(sc, sc.width, sc.height, 4);
+        return r.render(p.scene, p.width, p.height).programs;
+    };
+    preview(s);  // the first frames, as the studio shows them
+    const int first = r.render(s, s.width, s.height).programs;
+    const PreviewFrame p = previewFrame(s, s.width, s.height, 4);
+    warmPrograms(r, p.scene, p.width, p.height);
+    const int warm = warmPrograms(r, s, s.width, s.height);
+    std::printf("[metric] programs warmed after the first frames: %d (cache bound %zu)\n", warm - first,
+                gl::ShaderLibrary::kCacheBound);
+    EXPECT_LE(std::size_t(warm - first) + 10, gl::ShaderLibrary::kCacheBound);  // with the first frames' (about ten)
+    int last = warm;
+    auto compiled = [&](int programs, const std::string& what) {
+        EXPECT_EQ(programs - last, 0) << what;
+        last = programs;
+    };
+    for (int k = 1; k <= 16; ++k) {  // through whole numbers and between them, as a drag gives
+        s.halos[0].beta = 1.0 + 63.0 * k / 16.0 - (k % 2 ? 0.5 : 0.0);
+        compiled(preview(s), "beta " + std::to_string(s.halos[0].beta));
+    }
+    compiled(r.render(s, s.width, s.height).programs, "the full frame after the beta drag");
+    s.halos[0].beta = 1.0;
+    for (int k = 0; k < 2; ++k) {
+        s.halos[0].type = s.halos[0].type == HaloType::Emissive ? HaloType::Occlusive : HaloType::Emissive;
+        compiled(preview(s), "type switch, preview");
+        compiled(r.render(s, s.width, s.height).programs, "type switch, full frame");
+    }
+    const Scene loaded = s;
+    for (const std::string& name : builtinPresetNames()) {
+        Scene t = loaded;
+        applyPreset(t, builtinPreset(name));
+        compiled(preview(t), "template " + name + ", preview");
+        compiled(r.render(t, t.width, t.height).programs, "template " + name + ", full frame");
+    }
+    std::printf("[metric] programs compiled after the warm-up: %d\n", last - warm);
+}
+
+// The warm-up yields: asked to stop while its first frame renders, it ends there (between two
+// chunks), having finished no frame.
+TEST(WarmPrograms, StopsWhenAFrameIsAskedFor) {
+    const auto v = std::make_shared<Volume>(makeDemoVolume(48));
+    Scene s = test::sceneFor(*v, 64, 64);
+    applyPreset(s, builtinPreset("dark-depth-halo"));
+    Renderer& r = test::renderer();
+    r.setVolume(v);
+    std::vector<std::vector<std::string>> frames;
+    int asks = 0;
+    WarmOptions wo;
+    wo.features = &frames;
+    wo.stop = [&] { return ++asks > 2; };  // before the first frame, before its first chunk, then stop
+    warmPrograms(r, s, s.width, s.height, wo);
+    EXPECT_EQ(asks, 3);
+    EXPECT_TRUE(frames.empty());
+    EXPECT_GT(1 + oneEditAway(s).size() + templateScenes(s).size(), 2u);  // there was more to warm
 }

@@ -209,15 +209,22 @@ void RenderService::warmIdle(const Job& job, const std::vector<std::string>& fea
         return stop_ || view_ || export_ || !tasks_.empty();
     };
     std::vector<std::vector<std::string>> seen;
+    halo::WarmOptions wo;
+    wo.stop = asked;
+    wo.features = &seen;
     try {
-        halo::warmPrograms(*renderer_, job.scene, job.w, job.h, asked, &seen);
+        halo::warmPrograms(*renderer_, job.scene, job.w, job.h, wo);
     } catch (const std::exception&) {
         return;  // a warm-up frame that fails compiles nothing the view needs; its own frames say why
     }
     if (asked()) return;  // cut short: warmed again after the next frame
     if (warmed_.size() > 256) warmed_.clear();  // a long session's scenes: bounded, as the program cache is
     warmed_.insert({int(job.kind), features});
-    for (const auto& f : seen) warmed_.insert({int(job.kind), f});
+    // The scenes one edit away (after the frame's own) count as warmed: the edits between them
+    // (a type switched and back) need no warm-up. A template's scene does not: its own edits
+    // are warmed when it is shown.
+    const std::size_t near = std::min(seen.size(), 1 + halo::oneEditAway(job.scene).size());
+    for (std::size_t i = 0; i < near; ++i) warmed_.insert({int(job.kind), seen[i]});
 }
 
 // The scene's annotations laid out over a whole figure (its own pixels say where its content is).

@@ -106,9 +106,10 @@ private:
     void run(std::promise<void>* started);
     void render(const Job& job);
     void post(FrameResultPtr r);
-    /// After a view frame whose slab program was not warmed yet: the programs one edit away from
-    /// its scene at its size (halo/WarmPrograms.h), so the next drag or type switch compiles
-    /// none. Ends at once when a frame, an export or a task arrives.
+    /// After a view frame whose slab program was not warmed yet: the programs one edit and one
+    /// built-in template away from its scene at its size (halo/WarmPrograms.h), so the next
+    /// drag, type switch or template compiles none. Yields (ends, to start again after the next
+    /// frame) when a frame, an export or a task arrives, between warm frames and their chunks.
     void warmIdle(const Job& job, const std::vector<std::string>& features);
     /// Drops the view's request not yet started, answering it as cancelled. Under mutex_.
     void dropQueuedView();

@@ -16,13 +16,15 @@ class ShaderLibrary {
 public:
     /// The most programs the cache keeps; the least recently used goes first. A frame asks for
     /// at most about ten (the slab, up to four update variants, the merge, the gradient, the
-    /// spread, the final pass), so 64 keeps the programs of several plans warm (the studio's
-    /// preview and an export, with and without halos, a few variants of a dragged parameter)
-    /// while a session that walks through many define combinations (the slab alone has millions)
-    /// keeps at most 64 programs' compiled code, several megabytes each on llvmpipe. A program
-    /// id stays valid while fewer than kCacheBound other programs are asked for: the ids a frame
-    /// holds are asked for in its own begin, about ten lookups before its last draw.
-    static constexpr std::size_t kCacheBound = 64;
+    /// spread, the final pass); the studio warms those of the frames one edit and one template
+    /// away at the preview's size and the view's (halo/WarmPrograms.h): 62 for the CT head's
+    /// dark-depth-halo scene (halo-bench edit). 128 keeps those and an export's and the next
+    /// scene's, while a session that walks through many define combinations (the slab alone
+    /// has millions) keeps at most 128 programs' compiled code, about 2 MB each on llvmpipe
+    /// (the process's peak memory with 34 programs more: 69 MB more). A program id stays valid
+    /// while fewer than kCacheBound other programs are asked for: the ids a frame holds are
+    /// asked for in its own begin, about ten lookups before its last draw.
+    static constexpr std::size_t kCacheBound = 128;
 
     /// Returns a linked program, compiling on first use. Throws RenderError with the file and
     /// line of a compile error.
