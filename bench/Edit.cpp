@@ -80,6 +80,51 @@ StageTimes medianStages(const std::vector<StageTimes>& all) {
     return m;
 }
 
+// The scene's warm-up after its first frames, as RenderService::warmIdle runs it after each
+// (WarmPrograms.h): its time, its frames, the programs so far and the longest it ran between
+// two yields (where the studio's warm-up stops for a frame asked for).
+struct Warm {
+    double ms = 0, longest = 0;
+    std::size_t frames = 0;
+    int programs = 0;
+};
+Warm warmScene(Renderer& r, const PreviewFrame& preview, const Scene& s, bool templates) {
+    using Clock = std::chrono::steady_clock;
+    Warm w;
+    auto last = Clock::now();
+    auto gap = [&] {
+        const auto now = Clock::now();
+        w.longest = std::max(w.longest, std::chrono::duration<double, std::milli>(now - last).count());
+        last = now;
+    };
+    std::vector<std::vector<std::string>> frames;
+    WarmOptions wo;
+    wo.features = &frames;
+    wo.templates = templates;
+    wo.stop = [&] {
+        gap();
+        return false;
+    };
+    const auto w0 = Clock::now();
+    warmPrograms(r, preview.scene, preview.width, preview.height, wo);
+    w.programs = warmPrograms(r, s, s.width, s.height, wo);
+    gap();
+    w.ms = std::chrono::duration<double, std::milli>(Clock::now() - w0).count();
+    w.frames = frames.size();
+    return w;
+}
+
+void stepRow(std::ofstream& out, const std::string& dataset, const std::string& edit, int round, std::size_t step,
+             const FrameStats& f, double cpu) {
+    const StageTimes& t = f.stages;
+    out << dataset << ',' << edit << ',' << round << ',' << step << ',' << fmt("%.3f", f.milliseconds) << ','
+        << fmt("%.3f", cpu) << ',' << f.programs << ',' << f.chunks << ',' << f.generations << ',' << f.skippedGenerations
+        << ',' << f.passes << ',' << fmt("%.4f", f.slabFraction) << ',' << fmt("%.4f", f.generatedFraction) << ','
+        << fmt("%.3f", t.setup) << ',' << fmt("%.3f", t.slab) << ',' << fmt("%.3f", t.merge) << ','
+        << fmt("%.3f", t.generation) << ',' << fmt("%.3f", t.update) << ',' << fmt("%.3f", t.depthWindow) << ','
+        << fmt("%.3f", t.final) << '\n';
+}
+
 } // namespace
 
 int Bench::edit() {
@@ -115,35 +160,13 @@ int Bench::edit() {
         // built-in template's at both sizes (WarmPrograms.h), frame by frame.
         const FrameStats p0 = renderer->render(first.scene, first.width, first.height);
         const FrameStats f0 = renderer->render(s, s.width, s.height);
-        int programs = f0.programs;
-        double warmMs = 0, longest = 0;  // the warm-up, and the longest it ran between two yields
-        std::vector<std::vector<std::string>> warmed;
-        if (o.warm) {
-            using Clock = std::chrono::steady_clock;
-            auto last = Clock::now();
-            auto gap = [&] {
-                const auto now = Clock::now();
-                longest = std::max(longest, std::chrono::duration<double, std::milli>(now - last).count());
-                last = now;
-            };
-            WarmOptions wo;
-            wo.features = &warmed;
-            wo.templates = o.warm == 2;
-            wo.stop = [&] {  // where the studio's warm-up yields to a frame asked for
-                gap();
-                return false;
-            };
-            const auto w0 = Clock::now();
-            warmPrograms(*renderer, first.scene, first.width, first.height, wo);
-            programs = warmPrograms(*renderer, s, s.width, s.height, wo);
-            gap();
-            warmMs = std::chrono::duration<double, std::milli>(Clock::now() - w0).count();
-        }
+        const Warm w = o.warm ? warmScene(*renderer, first, s, o.warm == 2) : Warm{0, 0, 0, f0.programs};
         std::printf("scene load: first preview %.1f ms, first full frame %.1f ms (%d programs); warm-up %.0f ms, %zu frames, "
                     "%d programs more, at most %.0f ms between two yields\n",
-                    p0.milliseconds, f0.milliseconds, f0.programs, warmMs, warmed.size(), programs - f0.programs, longest);
-        std::printf("\n%-26s %6s %10s %10s %10s %10s %10s\n", "edit", "steps", "median ms", "worst ms", "CPU ms", "worst CPU",
-                    "compiled");
+                    p0.milliseconds, f0.milliseconds, f0.programs, w.ms, w.frames, w.programs - f0.programs, w.longest);
+        std::printf("\n%-26s %6s %10s %10s %10s %10s %10s %10s\n", "edit", "steps", "median ms", "worst ms", "worst of all",
+                    "CPU ms", "worst CPU", "compiled");
+        int programs = w.programs;
         const Scene start = s;
         for (const Edit& e : edits(preset)) {
             EditResult r;
@@ -165,15 +188,7 @@ int Bench::edit() {
                     if (f.milliseconds >= worstAll) worstAll = f.milliseconds, r.worstCpuMs = cpu;
                     log("\r  %s: round %d step %zu/%zu %8.1f ms   ", e.name.c_str(), round + 1, k + 1, e.steps.size(),
                         f.milliseconds);
-                    if (!steps) continue;
-                    const StageTimes& t = f.stages;
-                    steps << d.name << ',' << e.name << ',' << round + 1 << ',' << k + 1 << ',' << fmt("%.3f", f.milliseconds)
-                          << ',' << fmt("%.3f", cpu) << ',' << f.programs << ',' << f.chunks << ',' << f.generations << ','
-                          << f.skippedGenerations << ',' << f.passes << ',' << fmt("%.4f", f.slabFraction) << ','
-                          << fmt("%.4f", f.generatedFraction) << ',' << fmt("%.3f", t.setup) << ',' << fmt("%.3f", t.slab)
-                          << ',' << fmt("%.3f", t.merge) << ',' << fmt("%.3f", t.generation) << ','
-                          << fmt("%.3f", t.update) << ',' << fmt("%.3f", t.depthWindow) << ',' << fmt("%.3f", t.final)
-                          << '\n';
+                    if (steps) stepRow(steps, d.name, e.name, round + 1, k + 1, f, cpu);
                 }
                 r.worsts.push_back(worst);
             }
@@ -182,8 +197,8 @@ int Bench::edit() {
             // The worst step: the median over the rounds of each round's worst (one round: its
             // worst), so that one burst of the shared machine's load is not the result.
             const double worst = median(r.worsts);
-            std::printf("%-26s %6zu %10.1f %10.1f %10.1f %10.1f %10d\n", e.name.c_str(), e.steps.size(), median(r.ms), worst,
-                        median(r.cpuMs), r.worstCpuMs, r.compiled);
+            std::printf("%-26s %6zu %10.1f %10.1f %12.1f %10.1f %10.1f %10d\n", e.name.c_str(), e.steps.size(), median(r.ms),
+                        worst, worstAll, median(r.cpuMs), r.worstCpuMs, r.compiled);
             if (o.stages) {
                 printStages("median step", medianStages(r.stages));
                 const auto w = std::max_element(r.ms.begin(), r.ms.end());

@@ -54,15 +54,17 @@ else
 fi
 
 # Edit replay through the studio's preview: four edits, each with steps, a median, a worst and a
-# count of programs compiled, none during the drags (the programs one edit away are warmed); a
+# count of programs compiled, none at all (the programs one edit and one template away are warmed); a
 # depth-paced Table 1 row beside M = 4.
-if "$bench" edit --dataset demo --demo-size 48 --view 64x64 --quiet --csv "$out/edit.csv" > "$out/edit.txt" 2>&1; then
-  check_csv "$out/edit.csv" "dataset,edit,steps,median_ms,worst_ms,programs_compiled" 4 3 4 5
-  if awk -F, 'NR > 1 && $2 ~ /drag/ && $6 != 0 { f = 1 } END { exit f }' "$out/edit.csv"; then
-    ok "edit: no program compiled during the drags"
+if "$bench" edit --dataset demo --demo-size 48 --view 64x64 --quiet --csv "$out/edit.csv" --steps-csv "$out/edit-steps.csv" > "$out/edit.txt" 2>&1; then
+  check_csv "$out/edit.csv" "dataset,edit,steps,median_ms,worst_ms,programs_compiled,rounds,worst_max_ms,cpu_median_ms,worst_cpu_ms" 4 3 4 5 7 8 9 10
+  if awk -F, 'NR > 1 && $6 != 0 { f = 1 } END { exit f }' "$out/edit.csv"; then
+    ok "edit: no program compiled during the drags, the switch or the template change"
   else
-    bad "edit: a drag compiled a program: $(cat "$out/edit.csv")"
+    bad "edit: an edit compiled a program: $(cat "$out/edit.csv")"
   fi
+  # Two rounds of 64 + 32 + 2 + 4 steps.
+  [ "$(($(wc -l < "$out/edit-steps.csv") - 1))" -eq 204 ] && ok "edit: every step in --steps-csv" || bad "edit: --steps-csv has $(wc -l < "$out/edit-steps.csv") lines"
 else
   bad "halo-bench edit exited $?"; cat "$out/edit.txt"
 fi
