@@ -164,6 +164,11 @@ int Bench::edit() {
         std::printf("scene load: first preview %.1f ms, first full frame %.1f ms (%d programs); warm-up %.0f ms, %zu frames, "
                     "%d programs more, at most %.0f ms between two yields\n",
                     p0.milliseconds, f0.milliseconds, f0.programs, w.ms, w.frames, w.programs - f0.programs, w.longest);
+        if (o.warm) {  // what the studio spends again on a new scene state with nothing left to compile
+            const Warm again = warmScene(*renderer, first, s, o.warm == 2);
+            std::printf("the warm-up again, nothing to compile: %.0f ms (%d programs compiled)\n", again.ms,
+                        again.programs - w.programs);
+        }
         std::printf("\n%-26s %6s %10s %10s %10s %10s %10s %10s\n", "edit", "steps", "median ms", "worst ms", "worst of all",
                     "CPU ms", "worst CPU", "compiled");
         int programs = w.programs;

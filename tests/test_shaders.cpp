@@ -270,6 +270,12 @@ TEST(WarmPrograms, NothingCompiledAfterTheWarmUpForADragASwitchOrATemplate) {
         compiled(r.render(t, t.width, t.height).programs, "template " + name + ", full frame");
     }
     std::printf("[metric] programs compiled after the warm-up: %d\n", last - warm);
+    // What the studio's warm-up costs again after a new scene state when it has nothing left to
+    // compile (printed: the shared machine's time is no bound).
+    const auto t0 = std::chrono::steady_clock::now();
+    EXPECT_EQ(warmPrograms(r, s, s.width, s.height) - last, 0);
+    std::printf("[metric] a warm-up with nothing to compile: %.0f ms\n",
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
 }
 
 // The warm-up yields: asked to stop while its first frame renders, it ends there (between two
