@@ -30,9 +30,10 @@ uniform float uBlend;
 #endif
 layout(binding = UNIT_ACCUMULATED) uniform HALO_IMAGE uAccIn;
 layout(binding = UNIT_COLOR) uniform sampler2D uColorIn;
-layout(binding = UNIT_SEED) uniform HALO_IMAGE uSeed;  // cumulative seeds: halos lie outside their objects
 uniform float uFieldScale;  // FIELD_SCALED: frame pixels per field pixel
-layout(binding = UNIT_SEED_REDUCED) uniform HALO_IMAGE uSeedReduced;  // FIELD_SCALED: S at the field's resolution
+// The mask of the field by the cumulative seeds (halos lie outside their objects), made by the
+// generation's gradient pass: FIELD_SCALED, S at the field's resolution; else S filtered.
+layout(binding = UNIT_SEED_REDUCED) uniform HALO_IMAGE uSeedReduced;
 #ifdef DEPTH_FADE
 // The depth fade of the generation this field came from (FramePlan::depthFadeStrengths): the
 // field's weight per channel, and how far an emissive halo's colour moves to its far colour.
@@ -45,23 +46,6 @@ layout(location = 0) out vec4 oAcc[HALO_GROUPS];
 #endif
 #if EMI_MASK != 0 && UPDATE_STEP != 1
 layout(location = UPDATE_STEP == 2 ? 0 : HALO_GROUPS) out vec4 oColor;  // without emissive halos the colour is not touched
-#endif
-#ifndef FIELD_SCALED
-// The mask at frame pixel q of a field at the frame's resolution: the seeds filtered by
-// (1 4 1)/6 in x and y, edge pixels repeated (kSeedMaskTap* in PipelineConstants.h; CPU:
-// CpuFrame::seedMask). Unfiltered, the point-sampled contour bands cut stair-stepped
-// one-pixel lines into the glow.
-vec4 seedMask(ivec2 q, int g) {
-    ivec2 last = haloSize(uSeed) - 1;
-    vec4 m = vec4(0.0);
-    for (int y = -1; y <= 1; ++y) {
-        vec4 row = vec4(0.0);
-        for (int x = -1; x <= 1; ++x)
-            row += (x == 0 ? SEED_MASK_TAP_CENTRE : SEED_MASK_TAP_OUTER) * haloFetch(uSeed, clamp(q + ivec2(x, y), ivec2(0), last), g);
-        m += (y == 0 ? SEED_MASK_TAP_CENTRE : SEED_MASK_TAP_OUTER) * row;
-    }
-    return m;
-}
 #endif
 // The running max of group g after this update at frame pixel q, whose running max so far is A.
 vec4 updatedAt(ivec2 q, int g, vec4 A) {
@@ -80,7 +64,10 @@ vec4 updatedAt(ivec2 q, int g, vec4 A) {
 #ifdef LAG_BLEND
     field += uBlend * max(haloFetch(uFieldNext, q, g) - field, vec4(0.0));
 #endif
-    vec4 mask = seedMask(q, g);
+    // The seeds filtered by (1 4 1)/6 in x and y, made by the generation's gradient pass
+    // (halo_gradient.frag): unfiltered, the point-sampled contour bands cut stair-stepped
+    // one-pixel lines into the glow.
+    vec4 mask = haloFetch(uSeedReduced, q, g);
 #endif
 #ifdef DEPTH_FADE
     field *= uFade[g];

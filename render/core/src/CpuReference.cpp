@@ -139,7 +139,7 @@ private:
         return 0.5 * std::sqrt(dx * dx + dy * dy);
     }
     // The update's mask at frame pixel (x, y), channel j, of a field at the frame's resolution:
-    // the seeds filtered by (1 4 1)/6 in x and y, edge pixels repeated (seedMask in halo_update.frag).
+    // the seeds filtered by (1 4 1)/6 in x and y, edge pixels repeated (halo_gradient.frag's second output).
     double seedMask(int x, int y, int j) const {
         auto tap = [](int d) { return d == 0 ? kSeedMaskTapCentre : kSeedMaskTapOuter; };
         double m = 0.0;

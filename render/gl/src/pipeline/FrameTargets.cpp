@@ -152,10 +152,12 @@ void FrameTargets::ensureField(const HaloFieldLayout& layout) {
         attachHalo(a, spread.back(), G);
         spreadFbo.push_back(gl::createFramebuffer(a));
     }
-    seedReduced = haloImage(fw_, fh_, G, C, true);  // read bilinearly like the field
+    // The update's mask, written by the gradient pass: a reduced field's S at the field's size,
+    // read bilinearly like the field; at the frame's size S filtered (halo_gradient.frag).
+    seedReduced = haloImage(fw_, fh_, G, C, true);
     std::vector<gl::Attachment> g;
     attachHalo(g, h0, G);
-    if (layout.scaleQ64 != 64) attachHalo(g, seedReduced, G);  // at the frame's size the update reads S
+    attachHalo(g, seedReduced, G);
     gradFbo = gl::createFramebuffer(g);
     pending.clear();
     pendingFbo.clear();

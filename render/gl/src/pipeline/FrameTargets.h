@@ -68,7 +68,7 @@ public:
     gl::Texture seed, seedChunk;
     gl::Framebuffer mergeFbo;         ///< writes seed
     gl::Texture h0, seedReduced;
-    gl::Framebuffer gradFbo;          ///< writes h0 (and seedReduced for a reduced field)
+    gl::Framebuffer gradFbo;          ///< writes h0 and seedReduced (the update's mask: the reduced or the filtered S)
     std::vector<gl::Texture> spread;  ///< H_i of spreading pass i in spread[i - 1]
     std::vector<gl::Framebuffer> spreadFbo;
     gl::Buffer dirtyTiles;            ///< one uint a square of kSeedMark pixels (marksX x marksY)

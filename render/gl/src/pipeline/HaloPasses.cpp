@@ -168,8 +168,7 @@ void HaloPasses::apply(GLuint field, GLuint next, const TileSet* tiles, int chun
     glBindTextureUnit(kUnitFieldNext, next ? next : field);
     glBindTextureUnit(kUnitAccumulated, t.acc[t.ai].id());
     glBindTextureUnit(kUnitColor, t.color[t.ci].id());
-    glBindTextureUnit(kUnitSeed, t.seed.id());
-    glBindTextureUnit(kUnitSeedReduced, t.seedReduced.id());
+    glBindTextureUnit(kUnitSeedReduced, t.seedReduced.id());  // the mask the gradient pass made
     // Without emissive halos the update leaves the colour alone and writes A only.
     const bool emissive = plan_->emissiveMask != 0;
     if (list >= 0) updateDraw_.useList(*gpu_, list);
