@@ -11,6 +11,10 @@
 #define STAGE_OPAQUE 4     // per tile: drawn last chunk with no open pixel -> opaque
 #define STAGE_ERODE_ROWS 5 // per tile: every tile within the reach along its row opaque
 #define STAGE_SLAB 6       // per tile: stopped (the erosion, along the column); the chunk's list
+// A reduced field (HaloPasses::buildTilesScaled): the passes draw field tiles, the update frame tiles.
+#define STAGE_SCALED_ROWS 7   // per mark row and tile column: the nearest mark along the row
+#define STAGE_SCALED_TILES 8  // per tile: the passes' field tiles, the update's frame tiles, the history
+#define STAGE_SCALED_WRITE 9  // per field tile: copied into the depth window (its frame tiles' reads)
 layout(local_size_x = 64) in;
 
 layout(std430, binding = BUFFER_DIRTY_TILES) buffer DirtyTiles { uint dirty[]; };
@@ -60,7 +64,7 @@ void main() {
     }
     state[OFF_MARKS + i] = uint(d);
 }
-#elif STAGE == STAGE_GEN_TILES || STAGE == STAGE_UNION
+#elif STAGE == STAGE_GEN_TILES || STAGE == STAGE_UNION || STAGE == STAGE_SCALED_TILES || STAGE == STAGE_SCALED_WRITE
 uniform int uLists;            // generation lists: pass i's in list uFirstList + i
 uniform int uFirstList;
 uniform int uGrow[MAX_TILE_PASSES + 1];  // the reach of each, in marks
@@ -70,6 +74,26 @@ uniform ivec2 uApplyBits;      // the history bits a list of the tiles to apply 
 uniform int uApplyList;
 uniform int uWriteBits;        // the tiles whose history's lowest uWriteBits bits hold one
 uniform int uWriteList;
+// The update's list and the history: bit k, whether the tile was in the update's list k
+// generations ago.
+void pushHistory(int tile, bool update) {
+    if (update) append(uUpdateList, tile);
+    uint carry = update ? 1u : 0u;
+    for (int w = 0; w < uHistWords; ++w) {
+        uint h = state[OFF_HIST + tile * uHistWords + w];
+        state[OFF_HIST + tile * uHistWords + w] = (h << 1) | carry;
+        carry = h >> 31;
+    }
+}
+// Whether the depth window's slot takes the tile (its history's lowest uWriteBits bits).
+bool writes(int tile) {
+    bool write = false;
+    for (int b = 0; b < uWriteBits; ++b) write = write || histBit(tile, b);
+    return write;
+}
+#if STAGE == STAGE_SCALED_TILES || STAGE == STAGE_SCALED_WRITE
+#include "tile_lists_scaled.glsl"
+#endif
 void main() {
     int tile = int(gl_GlobalInvocationID.x);
     if (tile >= tileCount()) return;
@@ -88,20 +112,19 @@ void main() {
         if (d <= uGrow[k]) append(uFirstList + k, tile);
     if (uLists > 0 && d <= uGrow[uLists - 1]) atomicAdd(stats[uGenStat], 1u);
     bool update = d <= uUpdateGrow;
-    if (update) append(uUpdateList, tile);
-    // The history: bit k, whether the tile was in the update's list k generations ago.
-    uint carry = update ? 1u : 0u;
-    for (int w = 0; w < uHistWords; ++w) {
-        uint h = state[OFF_HIST + tile * uHistWords + w];
-        state[OFF_HIST + tile * uHistWords + w] = (h << 1) | carry;
-        carry = h >> 31;
-    }
-    bool write = false;
-    for (int b = 0; b < uWriteBits; ++b) write = write || histBit(tile, b);
-    if (write) append(uWriteList, tile);
+    pushHistory(tile, update);
+    if (writes(tile)) append(uWriteList, tile);
+#elif STAGE == STAGE_SCALED_TILES
+    scaledTiles(tile);
+#elif STAGE == STAGE_SCALED_WRITE
+    scaledWrite(tile);
+    return;  // per field tile: the apply list is the frame tiles'
 #endif
     if (histBit(tile, uApplyBits.x) || histBit(tile, uApplyBits.y)) append(uApplyList, tile);
 }
+#elif STAGE == STAGE_SCALED_ROWS
+#include "tile_lists_scaled.glsl"
+void main() { scaledRows(int(gl_GlobalInvocationID.x)); }
 #elif STAGE == STAGE_OPAQUE
 uniform ivec4 uRect;  // x0, y0, x1, y1: a tile must lie inside (outside no pixel is drawn)
 uniform ivec2 uSize;

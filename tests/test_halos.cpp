@@ -292,19 +292,24 @@ TEST(SeedEdge, WholePowersMatchTheReferenceSeeds) {
 // and the buffers of whole-field generation. Metric: the largest difference over every channel
 // of the image, the seeds, the last field and the running max; bound 0 (the same shaders compute
 // the same values from the same inputs; a pixel left out keeps a value of the same S).
+// `lists`: where both frames make their tile lists; `stats`: the limited frame's statistics.
 void expectLimitedEqualsFull(const std::shared_ptr<Volume>& v, const Scene& s, const std::string& name,
-                             double* fraction = nullptr) {
+                             double* fraction = nullptr, TileLists lists = TileLists::Automatic,
+                             FrameStats* stats = nullptr) {
     Renderer& r = test::renderer();
     r.setVolume(v);
     RenderOptions full;
     full.fullGeneration = true;
     full.tileTermination = false;  // it changes the buffers behind opaque pixels (test_termination)
+    full.tileLists = lists;
     r.render(s, s.width, s.height, full);
     const Image a = r.readImage();
     const HaloBuffers ba = r.readHaloBuffers();
     RenderOptions limited;
     limited.tileTermination = false;
+    limited.tileLists = lists;
     const FrameStats st = r.render(s, s.width, s.height, limited);
+    if (stats) *stats = st;
     const Image b = r.readImage();
     const HaloBuffers bb = r.readHaloBuffers();
     EXPECT_EQ(compareImages(a, b).maxAbs, 0.0) << name << ": image";
@@ -351,8 +356,10 @@ TEST(LimitedGeneration, TemplatesRedrawLessThanTheFrame) {
 // A reduced field (a frame larger than the reference size, the half-resolution field, both):
 // the same image and buffers as whole generation (bound 0, as above), the passes on field
 // tiles and the update on frame tiles, every template (depth window, lag blend, profile
-// filter, emissive and occlusive halos). Fewer tiles than the whole field, so the limited path
-// ran (whole generation reports 1).
+// filter, emissive and occlusive halos), with the CPU's tile lists and with the GPU's
+// (GpuTileLists::generationListsScaled; at most 3 waits a frame, the bound of
+// test_tile_lists). Fewer tiles than the whole field (< 0.9), so the limited path ran (whole
+// generation reports 1).
 TEST(LimitedGeneration, ScaledFieldEqualsWhole) {
     const auto v = std::make_shared<Volume>(makeDemoVolume(96));
     struct Layout { const char* name; int width, height, referenceSize; bool half; };
@@ -367,9 +374,17 @@ TEST(LimitedGeneration, ScaledFieldEqualsWhole) {
         s.haloSettings.referenceSize = l.referenceSize;
         s.haloSettings.halfResolution = l.half;
         ASSERT_NE(haloFieldLayout(s.haloSettings, s.width, s.height).scaleQ64, 64) << l.name;
-        double fraction = 1;
-        expectLimitedEqualsFull(v, s, std::string("scaled_") + l.name + "_" + p, &fraction);
-        EXPECT_LT(fraction, 0.9) << p << " " << l.name;
+        for (TileLists lists : {TileLists::Cpu, TileLists::Gpu}) {
+            const std::string name = std::string("scaled_") + l.name + "_" + p + (lists == TileLists::Gpu ? "_gpu_lists" : "");
+            double fraction = 1;
+            FrameStats st;
+            expectLimitedEqualsFull(v, s, name, &fraction, lists, &st);
+            EXPECT_LT(fraction, 0.9) << name;
+            if (!makeFramePlan(s, *v, s.width, s.height).anyHalo()) continue;  // label templates: no labels here
+            std::printf("[metric] %s: %d waits a frame\n", name.c_str(), st.waits);
+            EXPECT_EQ(st.gpuTileLists, lists == TileLists::Gpu) << name;
+            if (lists == TileLists::Gpu) EXPECT_LE(st.waits, 3) << name;
+        }
     }
 }
 

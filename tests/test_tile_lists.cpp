@@ -51,8 +51,8 @@ double largest(const std::vector<float>& a, const std::vector<float>& b) {
 }
 
 // Returns the fraction of the tiles tile termination stopped. `reduced`: a reduced field, whose
-// generations are whole with the GPU's lists and limited with the CPU's (HaloPasses::
-// limitedGeneration): the same image and buffers, other generation statistics.
+// limited generations draw field tiles (GpuTileLists::generationListsScaled): fewer than the
+// whole field's, as on the CPU's lists.
 double expectSame(const Scene& s, const std::string& name, bool reduced = false) {
     double stopped = 0;
     for (bool termination : {false, true}) {
@@ -68,13 +68,9 @@ double expectSame(const Scene& s, const std::string& name, bool reduced = false)
                     gpu.stats.terminatedFraction, cpu.stats.terminatedFraction, gpu.stats.waits, cpu.stats.waits);
         EXPECT_EQ(image, 0.0) << what;
         EXPECT_DOUBLE_EQ(gpu.stats.slabFraction, cpu.stats.slabFraction) << what;
-        if (!reduced) {
-            EXPECT_DOUBLE_EQ(gpu.stats.generatedFraction, cpu.stats.generatedFraction) << what;
-            EXPECT_EQ(gpu.stats.skippedGenerations, cpu.stats.skippedGenerations) << what;
-        } else {
-            EXPECT_DOUBLE_EQ(gpu.stats.generatedFraction, 1.0) << what;
-            EXPECT_LT(cpu.stats.generatedFraction, 0.9) << what;
-        }
+        EXPECT_DOUBLE_EQ(gpu.stats.generatedFraction, cpu.stats.generatedFraction) << what;
+        EXPECT_EQ(gpu.stats.skippedGenerations, cpu.stats.skippedGenerations) << what;
+        if (reduced) EXPECT_LT(gpu.stats.generatedFraction, 0.9) << what;
         EXPECT_DOUBLE_EQ(gpu.stats.terminatedFraction, cpu.stats.terminatedFraction) << what;
         EXPECT_LE(gpu.stats.waits, 3) << what;
         stopped = std::max(stopped, gpu.stats.terminatedFraction);
@@ -109,8 +105,8 @@ TEST(TileLists, GpuListsDrawTheSameAsCpuLists) {
 
 // The depth window's cases: no window, one slot mixed with the field just made, several slots
 // mixed, several slots alone; two groups of halos (layered images, copied layer by layer); a
-// reduced field (whole-field generations with the GPU's lists: only the slab's lists are the
-// GPU's; limited ones with the CPU's).
+// reduced field (the passes' lists of field tiles), alone and in a depth window with several
+// slots mixed (the copies' lists of field tiles).
 TEST(TileLists, DepthWindowsGroupsAndReducedField) {
     Scene s = demoScene(200, 168, "depth-and-contour");
     s.haloSettings.depthWindow = 0;
@@ -135,6 +131,14 @@ TEST(TileLists, DepthWindowsGroupsAndReducedField) {
     Scene r = demoScene(320, 320, "dark-depth-halo");
     r.haloSettings.referenceSize = 160;
     expectSame(r, "reduced_field", true);
+    Scene rw = demoScene(300, 264, "cyan-glow");
+    rw.haloSettings.referenceSize = 150;
+    rw.haloSettings.halfResolution = true;
+    rw.haloSettings.slicesPerGeneration = 2;
+    const FramePlan rp = makeFramePlan(rw, *demo(), rw.width, rw.height);
+    ASSERT_GT(rp.lag, 1);
+    expectSame(rw, "reduced_field_window_lag" + std::to_string(rp.lag) + "_blend" + std::to_string(rp.lagBlend).substr(0, 4),
+               true);
 }
 
 // The bound on waits at the size of Table 1 (512^2 demo, one halo), M = 1 and M = 4, and at

@@ -1,5 +1,6 @@
 #include "pipeline/GpuTileLists.h"
 
+#include "halo/Error.h"
 #include "pipeline/Uniforms.h"
 
 #include <algorithm>
@@ -41,6 +42,14 @@ void GpuTileLists::begin(PassContext& ctx, FrameTargets& t, int chunks, int lag)
     tilesY_ = t.tilesY;
     tiles_ = tilesX_ * tilesY_;
     chunks_ = chunks;
+    const HaloFieldLayout& field = t.fieldLayout();
+    fieldTilesX_ = (field.width + kGenerationTile - 1) / kGenerationTile;
+    fieldTilesY_ = (field.height + kGenerationTile - 1) / kGenerationTile;
+    // A reduced field's stages index its tiles by the frame's columns and fill lists of the
+    // frame's capacity: the field is no larger than the frame (haloFieldLayout).
+    if (fieldTilesX_ > tilesX_ || fieldTilesY_ > tilesY_)
+        throw RenderError("GPU tile lists: halo field " + std::to_string(field.width) + "x" + std::to_string(field.height) +
+                          " larger than the frame's tiles");
     histWords_ = (lag + 2 + 31) / 32;  // bits 0 .. lag + 1
     const std::size_t marks = std::size_t(t.marksX()) * t.marksY();
     const std::size_t stateWords = std::size_t(5 + histWords_) * tiles_ + marks;
@@ -169,6 +178,49 @@ void GpuTileLists::generationLists(const std::vector<int>& grow, int updateGrow,
     glMemoryBarrier(kListBarrier);
 }
 
+void GpuTileLists::generationListsScaled(const std::vector<int>& reach, glm::ivec2 applyBits, int writeBits,
+                                         int generation) {
+    const int lists = int(reach.size());
+    for (int i = 0; i < lists; ++i) resetCount(kGen + i);
+    for (int l : {kUpdate, kApply, kWrite}) resetCount(l);
+    const HaloFieldLayout& field = targets_->fieldLayout();
+    const int reachMax = lists ? *std::max_element(reach.begin(), reach.end()) : 0;
+    auto scaled = [&](GLuint prog) {
+        const Uniforms u{prog};
+        u.i("uGrowMax", reachMax);
+        u.i("uScaleQ64", field.scaleQ64);
+        u.i2("uFrameSize", {targets_->width(), targets_->height()});
+        u.i2("uFieldSize", {field.width, field.height});
+        u.i("uFieldTilesX", fieldTilesX_);
+        u.v2("uFieldPointScale", {2.0 / fieldPaddedWidth(), 2.0 / fieldPaddedHeight()});
+        u.i("uUpdateReach", lists ? reach.back() : 0);
+        return u;
+    };
+    const GLuint rows = stage("STAGE_SCALED_ROWS");
+    scaled(rows);
+    dispatch(rows, targets_->marksY() * tilesX_);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    const GLuint prog = stage("STAGE_SCALED_TILES");
+    const Uniforms u = scaled(prog);
+    u.i("uFieldTilesY", fieldTilesY_);  // the tile stages' (the rows stage reads none)
+    u.i("uLists", lists);
+    u.i("uFirstList", kGen);
+    if (lists) glProgramUniform1iv(prog, u.loc("uGrow"), GLsizei(lists), reach.data());
+    u.i("uUpdateList", kUpdate);
+    u.i("uGenStat", tiles_ + chunks_ + generation);
+    u.i2("uApplyBits", applyBits);
+    u.i("uApplyList", kApply);
+    dispatch(prog, tiles_);
+    glMemoryBarrier(kListBarrier);  // the history, for the copies' list
+    const GLuint write = stage("STAGE_SCALED_WRITE");
+    const Uniforms w = scaled(write);
+    w.i("uFieldTilesY", fieldTilesY_);
+    w.i("uWriteBits", writeBits);
+    w.i("uWriteList", kWrite);
+    dispatch(write, tiles_);
+    glMemoryBarrier(kListBarrier);
+}
+
 void GpuTileLists::historyList(int list, glm::ivec2 bits) {
     resetCount(list);
     const GLuint prog = stage("STAGE_UNION");
@@ -179,7 +231,7 @@ void GpuTileLists::historyList(int list, glm::ivec2 bits) {
     glMemoryBarrier(kListBarrier);
 }
 
-void GpuTileLists::copyTiles(GLuint from, GLuint toFbo, int list) {
+void GpuTileLists::copyTiles(GLuint from, GLuint toFbo, int list, bool field) {
     const int G = targets_->groups();
     std::vector<std::string> defs = {"HALO_GROUPS " + std::to_string(G)};
     if (G > 1) defs.push_back("HALO_LAYERED");
@@ -188,7 +240,8 @@ void GpuTileLists::copyTiles(GLuint from, GLuint toFbo, int list) {
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, toFbo);
     glBindTextureUnit(kUnitField, from);
     glDisable(GL_SCISSOR_TEST);
-    copyDraw_.useList(*this, list);
+    if (field) copyDraw_.useList(*this, list, fieldPaddedWidth(), fieldPaddedHeight());
+    else copyDraw_.useList(*this, list);
     copyDraw_.draw(prog, ctx_->vao.id());
     glEnable(GL_SCISSOR_TEST);
     ++ctx_->passes;

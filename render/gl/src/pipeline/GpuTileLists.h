@@ -49,16 +49,27 @@ public:
     /// those whose lowest writeBits bits hold one. Counted as generation `generation`.
     void generationLists(const std::vector<int>& grow, int updateGrow, glm::ivec2 applyBits, int writeBits,
                          int generation);
+    /// The same for a reduced field (HaloPasses::buildTilesScaled's tiles): pass i's field
+    /// tiles in kGen + i, within reach[i] field pixels of a mark's field pixels; kUpdate the
+    /// frame tiles whose bilinear reads meet the last pass's; kApply as above; kWrite the
+    /// field tiles the update's reads over the frame tiles of the written slot meet.
+    void generationListsScaled(const std::vector<int>& reach, glm::ivec2 applyBits, int writeBits, int generation);
     /// List `list` (one of kFinish...): the tiles whose history holds bit bits.x or .y.
     void historyList(int list, glm::ivec2 bits);
     /// Copies the tiles of `list` from halo image `from` into framebuffer `toFbo` (the other
     /// image's layers; shaders/tile_copy.frag). Binds `from` to kUnitField and `toFbo`.
-    void copyTiles(GLuint from, GLuint toFbo, int list);
+    /// `field`: the list holds field tiles (a reduced field's kWrite).
+    void copyTiles(GLuint from, GLuint toFbo, int list, bool field = false);
 
     /// Draws `list` as points with the bound program (the caller has set the viewport).
     void drawPoints(int list) const;
     int paddedWidth() const { return tilesX_ * kGenerationTile; }
     int paddedHeight() const { return tilesY_ * kGenerationTile; }
+    /// The halo field's tiles (the frame's for a field at the frame's resolution), and the
+    /// field in whole tiles: a reduced field's pass lists are drawn over it.
+    int fieldTiles() const { return fieldTilesX_ * fieldTilesY_; }
+    int fieldPaddedWidth() const { return fieldTilesX_ * kGenerationTile; }
+    int fieldPaddedHeight() const { return fieldTilesY_ * kGenerationTile; }
 
     /// After the frame's glFinish: reads the statistics (one wait).
     void readStats(gl::Waits& waits);
@@ -80,6 +91,7 @@ private:
     PassContext* ctx_ = nullptr;
     FrameTargets* targets_ = nullptr;
     int tilesX_ = 0, tilesY_ = 0, tiles_ = 0, chunks_ = 0, histWords_ = 1;
+    int fieldTilesX_ = 0, fieldTilesY_ = 0;
     std::size_t stateWords_ = 0, statsWords_ = 0;
     gl::Buffer commands_, points_, state_, statsBuf_;
     gl::VertexArray vao_;

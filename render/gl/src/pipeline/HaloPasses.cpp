@@ -27,7 +27,11 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
     gpuBarrier_ = gpuLists != nullptr;
     if (gpu_) {  // pass i draws GPU list kGen + i
         genDraw_.resize(std::size_t(plan.field.passes) + 1);
-        for (std::size_t i = 0; i < genDraw_.size(); ++i) genDraw_[i].useList(*gpu_, GpuTileLists::kGen + int(i));
+        // A reduced field's passes draw its own tiles, over the field in whole tiles.
+        const bool scaled = plan.field.scaleQ64 != 64;
+        for (std::size_t i = 0; i < genDraw_.size(); ++i)
+            genDraw_[i].useList(*gpu_, GpuTileLists::kGen + int(i), scaled ? gpu_->fieldPaddedWidth() : 0,
+                                scaled ? gpu_->fieldPaddedHeight() : 0);
     }
     ring_.assign(std::size_t(std::max(0, plan.lag)), TileMask(std::size_t(targets.tilesX * targets.tilesY), 0));
     ringChunk_.assign(ring_.size(), 0);
@@ -332,7 +336,9 @@ void HaloPasses::generation() {
         if (lag > 0 && generated_ >= lag) applyBits = !blend ? glm::ivec2(lag, -1) : lag > 1 ? glm::ivec2(lag, lag - 1) : glm::ivec2(1, 0);
         buildTilesGpu(applyBits, lag == 0 ? 0 : blend ? lag : 1);
         // No mark: every list is empty, and the passes draw nothing (skipped, counted on the GPU).
+        if (scaled) fieldViewport();
         field = generate(*ctx_, t, t.seed.id(), layout.passes, spread_, &genDraw_);
+        if (scaled) ctx_->frameState();
     } else if (limited_) {
         if (buildTiles()) {
             if (scaled) fieldViewport();
@@ -517,7 +523,7 @@ void HaloPasses::finishFrame() {
     for (int k = 0; k < generations_; ++k) {
         const std::uint32_t tiles = gpu_->generationTiles(k);
         skipped_ += tiles == 0;
-        tileSum_ += double(tiles) / std::max(1, gpu_->tiles());
+        tileSum_ += double(tiles) / std::max(1, gpu_->fieldTiles());  // a reduced field's own tiles
     }
 }
 
@@ -531,20 +537,23 @@ void HaloPasses::ringGpu(GLuint field) {
         apply(t.pending[std::size_t(slot)].id(), next, nullptr, ringChunk_[std::size_t(slot)], GpuTileLists::kApply);
     }
     ringChunk_[std::size_t(slot)] = generated_;
-    gpu_->copyTiles(field, t.pendingFbo[std::size_t(slot)].id(), GpuTileLists::kWrite);
+    gpu_->copyTiles(field, t.pendingFbo[std::size_t(slot)].id(), GpuTileLists::kWrite, plan_->field.scaleQ64 != 64);
     ctx_->mark(&StageTimes::depthWindow);
 }
 
 void HaloPasses::buildTilesGpu(glm::ivec2 applyBits, int writeBits) {
-    // Pass i's reach as in buildTiles, in marks (kSeedMark pixels) rounded up.
+    // Pass i's reach as in buildTiles, in marks (kSeedMark pixels) rounded up; for a reduced
+    // field in field pixels (buildTilesScaled).
     const int passes = plan_->field.passes;
+    const bool scaled = plan_->field.scaleQ64 != 64;
     std::vector<int> grow;
     int reach = 1;
     for (int i = 0; i <= passes; ++i) {
         if (i > 0) reach += 1 << (passes - i);
-        grow.push_back((reach + kSeedMark - 1) / kSeedMark);
+        grow.push_back(scaled ? reach : (reach + kSeedMark - 1) / kSeedMark);
     }
-    gpu_->generationLists(grow, (reach + 1 + kSeedMark - 1) / kSeedMark, applyBits, writeBits, generations_);
+    if (scaled) gpu_->generationListsScaled(grow, applyBits, writeBits, generations_);
+    else gpu_->generationLists(grow, (reach + 1 + kSeedMark - 1) / kSeedMark, applyBits, writeBits, generations_);
 }
 
 } // namespace halo::pipeline

@@ -32,11 +32,9 @@ std::vector<std::string> groupDefines(int groups);
 class HaloPasses {
 public:
     /// Whether a frame's generations are limited to where the seeds changed (not
-    /// RenderOptions::fullGeneration; a reduced field only with the CPU's tile lists, as
-    /// GpuTileLists knows only frame tiles); the slab pass then merges its own seeds.
-    static bool limitedGeneration(const FramePlan& plan, bool fullGeneration, bool gpuLists) {
-        return !fullGeneration && (plan.field.scaleQ64 == 64 || !gpuLists);
-    }
+    /// RenderOptions::fullGeneration; a reduced field too, on either tile lists); the slab pass
+    /// then merges its own seeds.
+    static bool limitedGeneration(const FramePlan&, bool fullGeneration, bool /*gpuLists*/) { return !fullGeneration; }
     /// Prepares the frame's programs and queries (a frame with halos only).
     /// With `gpuLists` a limited generation's tile lists are made on the GPU (and the barrier
     /// before each generation makes the slab's marks visible to its compute passes).
@@ -85,8 +83,9 @@ private:
     /// The field pixels the update reads over frame rects `rects` (bilinear): the same rects at
     /// the frame's resolution.
     std::vector<ScreenRect> fieldRects(const std::vector<ScreenRect>& rects) const;
-    /// The same on the GPU (GpuTileLists::generationLists), with the depth window's lists of
-    /// this generation: apply the history's `applyBits`, write its lowest `writeBits`.
+    /// The same on the GPU (GpuTileLists::generationLists, generationListsScaled for a reduced
+    /// field), with the depth window's lists of this generation: apply the history's
+    /// `applyBits`, write its lowest `writeBits`.
     void buildTilesGpu(glm::ivec2 applyBits, int writeBits);
     /// The depth window's step of a generation (the ring) with GPU tile lists.
     void ringGpu(GLuint field);

@@ -60,12 +60,12 @@ TileSet tileRuns(const std::vector<std::uint8_t>& mask, int tilesX, int tilesY, 
     return set;
 }
 
-void TileDraw::useList(const GpuTileLists& lists, int list) {
+void TileDraw::useList(const GpuTileLists& lists, int list, int paddedWidth, int paddedHeight) {
     lists_ = &lists;
     list_ = list;
     points_ = true;  // GpuTileLists::supported
-    paddedWidth_ = lists.paddedWidth();
-    paddedHeight_ = lists.paddedHeight();
+    paddedWidth_ = paddedWidth > 0 ? paddedWidth : lists.paddedWidth();
+    paddedHeight_ = paddedHeight > 0 ? paddedHeight : lists.paddedHeight();
 }
 
 void TileDraw::upload(const TileSet& set) {

@@ -51,7 +51,9 @@ public:
     /// Uploads the points of `set` (replacing the last).
     void upload(const TileSet& set);
     /// Draws list `list` of `lists` instead, made on the GPU (indirect; until the next upload).
-    void useList(const GpuTileLists& lists, int list);
+    /// The points lie over the frame in whole tiles, or over `paddedWidth` x `paddedHeight`
+    /// (a reduced field's tiles).
+    void useList(const GpuTileLists& lists, int list, int paddedWidth = 0, int paddedHeight = 0);
     /// Draws them with `prog` (whose vertex shader is tiles.vert), then binds `restore` (the
     /// full-screen triangle's vertex array) and the viewport again.
     void draw(GLuint prog, GLuint restore) const;
