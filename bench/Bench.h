@@ -1,6 +1,6 @@
 #pragma once
 // The pieces every mode of halo-bench shares: options, datasets, the bench's poses and halo
-// sets, frame timing and output helpers. One mode a file: Table1.cpp, Peer.cpp, ErrorGrid.cpp
+// sets, frame timing and output helpers. One mode a file: Table1.cpp, Scaling.cpp, Peer.cpp, ErrorGrid.cpp
 // (with ErrorReport.cpp and Plot.cpp); main.cpp dispatches. See bench/README.md.
 #include "halo/Camera.h"
 #include "halo/Context.h"
@@ -96,6 +96,8 @@ struct Options {
     bool presetGiven = false;
     int viewWidth = 1000, viewHeight = 800;  // edit: the studio's view (the preview is a quarter)
     bool warm = true;                        // edit: the reachable programs compiled first
+    /// scaling: the rows, demo phantom size and output size (--cases 96x512,...)
+    std::vector<std::pair<int, int>> scalingCases{{96, 512}, {192, 512}, {384, 512}, {192, 256}, {192, 1024}};
     std::string fromCsv;
     bool recommend = false;
     std::string recommendJson;
@@ -202,7 +204,7 @@ struct Bench {
         renderer = std::make_unique<Renderer>(ctx->loader());
         std::printf("halo-bench %s, %s\n", o.mode.c_str(), today().c_str());
         std::printf("context: %s\nrenderer: %s\n", ctx->description().c_str(), renderer->glInfo().c_str());
-        std::printf("viewport %dx%d\n", o.size, o.size);
+        if (o.mode != "scaling") std::printf("viewport %dx%d\n", o.size, o.size);  // scaling: a size a row
     }
 
     void use(const Dataset& d) {
@@ -217,6 +219,7 @@ struct Bench {
     int peer();
     int error();
     int edit();
+    int scaling();
 };
 
 /// error mode with --from-csv: the tables, plots and recommendation from a CSV, without rendering.

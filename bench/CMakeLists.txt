@@ -5,7 +5,7 @@ else()
   get_filename_component(_halo_bench_data "${CMAKE_CURRENT_SOURCE_DIR}/../../shared/data" ABSOLUTE)
 endif()
 
-add_executable(halo-bench main.cpp Options.cpp Common.cpp Table1.cpp Peer.cpp ErrorGrid.cpp ErrorReport.cpp Plot.cpp Edit.cpp)
+add_executable(halo-bench main.cpp Options.cpp Common.cpp Table1.cpp Scaling.cpp Peer.cpp ErrorGrid.cpp ErrorReport.cpp Plot.cpp Edit.cpp)
 target_compile_features(halo-bench PRIVATE cxx_std_20)
 # OpenImageIO, nlohmann_json and glm come with halo_core (PUBLIC).
 target_link_libraries(halo-bench PRIVATE halo_render)

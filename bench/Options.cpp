@@ -13,6 +13,8 @@ Usage:
                                 settings per scan and template; CSV, tables, Pareto plots,
                                 the draft and final recommendation
   halo-bench edit   [options]   edits replayed through the studio's preview: latency a step
+  halo-bench scaling [options]  one halo's share of the reference against demo and output
+                                size, every row in one run, interleaved
 
 Common options:
   --dataset LIST    comma list of cthead, demo or volume files (table1, peer: cthead,demo;
@@ -74,6 +76,13 @@ error:
                     the load of a shared machine inflates it far less; both are in the CSV)
   --from-csv FILE   no rendering: the tables, --plot and --recommend again from a CSV this mode wrote
   Ctrl+C stops after the frame under way and reports the settings measured so far.
+scaling (the demo phantom; --N, --M, --steps, --sample-distance, --reference-size, --stages,
+         --csv as table1):
+  --cases LIST      rows DEMOxSIZE: demo N^3 at SIZE^2 (default 96x512,192x512,384x512,
+                    192x256,192x1024)
+  --M LIST          the halo columns' cadences (default depth: the scenes' default, paced)
+  --rounds R        the whole interleaved sweep R times (default 2): a table a round, then each
+                    cell's median over the rounds
 edit (default dataset cthead):
   --view WxH        the studio's view (default 1000x800); the preview is a quarter of it
   --preset NAME     the template edited (default dark-depth-halo)
@@ -112,14 +121,14 @@ double toDouble(const std::string& s, const char* flag) {
 
 Options parse(int argc, char** argv) {
     Options o;
-    if (argc < 2) throw UsageError{"no mode given (table1, peer, error or edit)"};
+    if (argc < 2) throw UsageError{"no mode given (table1, scaling, peer, error or edit)"};
     o.mode = argv[1];
     if (o.mode == "--help" || o.mode == "-h") {
         std::cout << kHelp;
         std::exit(0);
     }
-    if (o.mode != "table1" && o.mode != "peer" && o.mode != "error" && o.mode != "edit")
-        throw UsageError{"unknown mode '" + o.mode + "' (table1, peer, error or edit)"};
+    if (o.mode != "table1" && o.mode != "scaling" && o.mode != "peer" && o.mode != "error" && o.mode != "edit")
+        throw UsageError{"unknown mode '" + o.mode + "' (table1, scaling, peer, error or edit)"};
     auto value = [&](int& i, const char* flag) -> std::string {
         if (i + 1 >= argc) throw UsageError{std::string(flag) + " needs a value"};
         return argv[++i];
@@ -211,6 +220,15 @@ Options parse(int argc, char** argv) {
             o.viewWidth = toInt(v.substr(0, x), "--view", 16, 16384);
             o.viewHeight = toInt(v.substr(x + 1), "--view", 16, 16384);
         }
+        else if (f == "--cases") {
+            o.scalingCases.clear();
+            for (const auto& c : splitList(value(i, "--cases"))) {
+                const auto x = c.find('x');
+                if (x == std::string::npos) throw UsageError{"--cases wants DEMOxSIZE items (96x512), got '" + c + "'"};
+                o.scalingCases.emplace_back(toInt(c.substr(0, x), "--cases (demo size)", 8, 1024),
+                                            toInt(c.substr(x + 1), "--cases (output size)", 1, 16384));
+            }
+        }
         else if (f == "--recommend") o.recommend = true;
         else if (f == "--cost") {
             o.cost = value(i, "--cost");
@@ -224,6 +242,9 @@ Options parse(int argc, char** argv) {
     // frames cost 2 to 4 times M = 4's (--M 1,2,4,8 --ds 0.25,0.5,1,2 is the grid before).
     if (o.mode == "error" && !mGiven) o.gridM = {2, 4, 8};
     if (o.mode == "error" && !dsGiven) o.gridDs = {0.25, 0.5, 1};
+    if (o.mode == "scaling" && !mGiven) o.gridM = {0};  // the scenes' default cadence
+    if (o.mode == "scaling" && (o.gridM.empty() || o.scalingCases.empty()))
+        throw UsageError{"--M and --cases need at least one value each"};
     if ((o.mode == "error" || o.mode == "edit") && o.presets.empty()) throw UsageError{"--preset needs at least one template"};
     if (o.datasets.empty()) o.datasets = o.mode == "error"  ? std::vector<std::string>{"demo"}
                                          : o.mode == "edit" ? std::vector<std::string>{"cthead"}

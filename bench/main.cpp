@@ -6,6 +6,8 @@
 //   error   image error (RMSE, max, SSIM, stripe measure) against a converged render (M = 1,
 //           ds = 0.125) over a grid of settings, per scan and template, against frame time: a CSV,
 //           tables, two PNGs with the Pareto fronts, and the draft and final recommendation.
+//   scaling the halo frame's share of the reference against the volume's and the output's size,
+//           every row in one run, interleaved (rounds repeated: medians a cell).
 //   edit    edits (a beta drag, a spread drag, a type switch, a template change) replayed through
 //           the studio's preview path: each step's latency and the programs compiled.
 // Every frame time is FrameStats::milliseconds (render() including glFinish); a warm-up frame per
@@ -38,6 +40,7 @@ int main(int argc, char** argv) {
         if (o.mode == "table1") rc = b.table1();
         else if (o.mode == "peer") rc = b.peer();
         else if (o.mode == "edit") rc = b.edit();
+        else if (o.mode == "scaling") rc = b.scaling();
         else rc = b.error();
         std::fflush(stdout);
         return rc;

@@ -72,6 +72,13 @@ if "$bench" table1 "${common[@]}" --steps 1 --M 4,depth --halos 1 --rows halo --
 else
   bad "halo-bench table1 --M 4,depth exited $?"; cat "$out/paced.txt"
 fi
+# Scaling: two rows, two cadences, two rounds (a CSV row a round, row and cadence), the medians.
+if "$bench" scaling --cases 32x48,48x64 --M 4,depth --steps 1 --rounds 2 --quiet --csv "$out/scaling.csv" > "$out/scaling.txt" 2>&1; then
+  check_csv "$out/scaling.csv" "round,demo,size,cadence,slices,generations,reference_ms,halo_ms,share_percent" 8 1 2 3 5 6 7 8 9
+  grep -q "^medians over the 2 rounds" "$out/scaling.txt" && ok "scaling prints the medians over the rounds" || bad "scaling: no medians"
+else
+  bad "halo-bench scaling exited $?"; cat "$out/scaling.txt"
+fi
 
 # Error against run time, reduced grid (both reconstructions on OSMesa), with both plots and the
 # recommendation; then the same on EGL.
