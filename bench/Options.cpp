@@ -43,7 +43,7 @@ table1:
                     scene's, on)
   --profile-filter 0|1  the profile filter off or on (default: the scene's, on)
   --reference-size PX  the size halo widths are set at (default: the scene's, 512; a frame
-                    larger gets a scaled field, generated whole: bench/README.md, "Pixels")
+                    larger gets a scaled field: bench/README.md, "Pixels")
   --reconstruction R  linear or cubic-slices (default: the scene's, auto: linear in a frame;
                     error: a list, a grid axis)
   --stages          also time one frame of every halo row stage by stage (waits for the GPU

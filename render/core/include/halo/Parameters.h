@@ -111,8 +111,9 @@ inline constexpr Param kSlicesPerGeneration{.object = "haloSettings", .key = "M"
 // The cadence scenes use by default: M follows the depth the slices span, at least the scene's M
 // (FramePlan.cpp, slicesPerGeneration), 96 = M 4 at Δs 0.5 on a volume 192 voxels deep. Not
 // 128 (M 4 at 256 voxels, until 2026-12-24): the scene's M already holds a 192-voxel volume to
-// 96, so 128 let a larger one run more generations (the 384^3 demo 128, its share of the
-// reference's frame rate below the 192^3 one's; 96: 20.1% against 17.5%, bench/README.md).
+// 96, so 128 let a larger one run more generations (the 384^3 demo 128, its one-halo share of
+// the reference's frame rate below the 192^3 one's; at 96 level with it: bench/README.md,
+// "Generations paced by depth").
 inline constexpr Param kGenerations{.object = "haloSettings", .key = "generations", .kind = ParamKind::Integer,
     .lo = 0, .hi = 100000, .def = 96, .unit = "over the depth", .label = "generations over the depth",
     .tooltip = "At most this many halo generations over the depth the slices span, and never more often than every M "
