@@ -106,6 +106,11 @@ TEST_P(HaloGlVsCpu, MatchesReference) {
 INSTANTIATE_TEST_SUITE_P(Scenes, HaloGlVsCpu, ::testing::Values(
     HaloCase{"emissive", [](Scene& s, const Volume&) { s.halos = {baseHalo(HaloType::Emissive, {0, 0, 0}, 1)}; }, false},
     HaloCase{"emissivePerspective", [](Scene& s, const Volume&) { s.halos = {baseHalo(HaloType::Emissive, {0, 0.8, 1}, 0.9)}; }, true},
+    HaloCase{"fractionalSteps", [](Scene& s, const Volume&) {  // 60 / 80: steps 6, 3, 1.5 (five taps), 0.75
+        s.halos = {baseHalo(HaloType::Emissive, {0, 0, 0}, 1), baseHalo(HaloType::Occlusive, {0.3, 0, 0}, 0.8)};
+        s.haloSettings.spreadingPasses = 4;
+        s.haloSettings.referenceSize = 80;
+    }, false},
     HaloCase{"halfResolution", [](Scene& s, const Volume&) {
         s.halos = {baseHalo(HaloType::Emissive, {0, 0, 0}, 1), baseHalo(HaloType::Occlusive, {0.3, 0, 0}, 0.8)};
         s.haloSettings.halfResolution = true;

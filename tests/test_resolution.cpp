@@ -33,6 +33,41 @@ TEST(Resolution, LayoutMapsEveryFramePixelToOneFieldPixel) {
     EXPECT_EQ(haloFieldLayout(off, 2048, 2048).scaleQ64, 64);  // off: frame pixels
 }
 
+// Below the reference size pass i's step is the reference's (2^(N-i)) scaled by the frame's
+// size over the reference's, at every size, and only the passes whose steps would be half a
+// pixel or less are left out (issue 35; the steps were powers of two, up to 41% off, so the
+// widths went in powers of two). Each pass's taps are the (1 2 1)/4 Gaussian's at -s, 0, s read
+// linearly: weights summing to 1 whose first moment beyond the centre is s/4, and no tap beyond
+// 2^(passes-i) pixels, the reach the limited generation redraws.
+TEST(Resolution, SpreadingStepsFollowTheSizeBelowTheReference) {
+    HaloSharedSettings s;
+    s.referenceSize = 512;
+    s.spreadingPasses = 4;
+    double worst = 0;
+    for (int size = 33; size <= 512; ++size) {
+        const HaloFieldLayout L = haloFieldLayout(s, size, size + 7);
+        const double ratio = size / 512.0;
+        ASSERT_GT(L.passes, 0) << size;
+        EXPECT_LE(ratio * std::exp2(s.spreadingPasses - L.passes - 1), 0.5) << size << ": a step above half a pixel left out";
+        for (int i = 1; i <= L.passes; ++i) {
+            const SpreadTaps t = spreadTaps(L, i);
+            const double step = L.stepScale * std::exp2(L.passes - i);
+            worst = std::max(worst, std::abs(step / (ratio * std::exp2(s.spreadingPasses - i)) - 1.0));
+            double sum = 0, moment = 0;
+            for (int a = 0; a < t.count; ++a) {
+                sum += t.weight[a];
+                if (t.offset[a] > 0) moment += t.weight[a] * t.offset[a];
+                EXPECT_LE(std::abs(t.offset[a]), int(std::exp2(L.passes - i))) << size << " pass " << i;
+            }
+            EXPECT_NEAR(sum, 1.0, 1e-12) << size << " pass " << i;
+            EXPECT_NEAR(moment, 0.25 * step, 1e-12) << size << " pass " << i;
+        }
+    }
+    std::printf("[metric] spreading step / (reference step x size / 512), sizes 33..512: worst |x - 1| %.2e (bound 1e-9)\n",
+                worst);
+    EXPECT_LE(worst, 1e-9);
+}
+
 TEST(Resolution, GlMatchesCpuAtFractionalScales) {
     auto v = std::make_shared<Volume>(makeDemoVolume(48));
     for (bool half : {false, true}) {

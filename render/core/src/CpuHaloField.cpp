@@ -4,6 +4,7 @@
 // calls them.
 #include "halo/CpuReference.h"
 
+#include "halo/FrameSetup.h"
 #include "halo/PipelineConstants.h"
 #include "CpuProfile.h"
 
@@ -13,29 +14,33 @@
 namespace halo {
 
 namespace {
-// Generation (Section 3.2), one channel. A spreading pass: F = 3x3 Gaussian of `cur` with taps
-// k pixels apart (0 outside the image), then out = d F + (1 - d F) base.
+// Generation (Section 3.2), one channel. A spreading pass: F = the 3x3 Gaussian of `cur` with
+// the taps `t` in x and y (spreadTaps: k pixels apart, or a fractional step read linearly; 0
+// outside the image), then out = d F + (1 - d F) base.
 void spreadPass(const std::vector<double>& cur, const std::vector<double>& base, std::vector<double>& out,
-                int w, int h, int k, double spread) {
-    const double wts[3] = {kSpreadTapOuter, kSpreadTapCentre, kSpreadTapOuter};
+                int w, int h, const SpreadTaps& t, double spread) {
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             double f = 0;
-            for (int v = -1; v <= 1; ++v)
-                for (int u = -1; u <= 1; ++u) {
-                    const int xx = x + k * u, yy = y + k * v;
+            for (int b = 0; b < t.count; ++b)
+                for (int a = 0; a < t.count; ++a) {
+                    const int xx = x + t.offset[a], yy = y + t.offset[b];
                     if (xx < 0 || yy < 0 || xx >= w || yy >= h) continue;
-                    f += wts[u + 1] * wts[v + 1] * cur[std::size_t(yy) * w + xx];
+                    f += t.weight[a] * t.weight[b] * cur[std::size_t(yy) * w + xx];
                 }
             const double df = spread * f;
             out[std::size_t(y) * w + x] = df + (1.0 - df) * base[std::size_t(y) * w + x];
         }
 }
 
-std::vector<double> spreadAll(std::vector<double> base, int w, int h, int passes, double spread) {
+std::vector<double> spreadAll(std::vector<double> base, int w, int h, int passes, double spread,
+                              double stepScale = 1.0) {
+    HaloFieldLayout layout;
+    layout.passes = passes;
+    layout.stepScale = stepScale;
     std::vector<double> cur = base, nxt(base.size());
     for (int i = 1; i <= passes; ++i) {
-        spreadPass(cur, base, nxt, w, h, 1 << std::max(0, passes - i), spread);
+        spreadPass(cur, base, nxt, w, h, spreadTaps(layout, i), spread);
         std::swap(cur, nxt);
     }
     return cur;
@@ -43,7 +48,7 @@ std::vector<double> spreadAll(std::vector<double> base, int w, int h, int passes
 } // namespace
 
 std::vector<double> generateHaloFieldCpu(const std::vector<double>& seed, int w, int h, int passes,
-                                         double spread) {
+                                         double spread, double stepScale) {
     auto s = [&](int x, int y) {
         return seed[std::size_t(std::clamp(y, 0, h - 1)) * w + std::clamp(x, 0, w - 1)];
     };
@@ -53,7 +58,7 @@ std::vector<double> generateHaloFieldCpu(const std::vector<double>& seed, int w,
             const double gx = s(x + 1, y) - s(x - 1, y), gy = s(x, y + 1) - s(x, y - 1);
             h0[std::size_t(y) * w + x] = std::clamp(std::sqrt(gx * gx + gy * gy), 0.0, 1.0);
         }
-    return spreadAll(std::move(h0), w, h, passes, spread);
+    return spreadAll(std::move(h0), w, h, passes, spread, stepScale);
 }
 
 std::vector<double> lowPassSeedsCpu(const std::vector<double>& seed, int w, int h, int passes,

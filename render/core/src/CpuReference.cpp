@@ -446,7 +446,7 @@ void CpuFrame::generation() {
         if (!plan_.halos[j].active) continue;
         std::vector<double> s(std::size_t(fw) * fh);
         for (std::size_t q = 0; q < s.size(); ++q) s[q] = fq == 64 ? seed_[q * nc_ + j] : reducedSeed_[q * nc_ + j];
-        const std::vector<double> hf = generateHaloFieldCpu(s, fw, fh, layout.passes, plan_.halos[j].spread);
+        const std::vector<double> hf = generateHaloFieldCpu(s, fw, fh, layout.passes, plan_.halos[j].spread, layout.stepScale);
         if (fq == 64) {
             for (std::size_t i = 0; i < np_; ++i) field_[i * nc_ + j] = hf[i];
             continue;

@@ -1,6 +1,7 @@
 #include "halo/FrameSetup.h"
 
 #include "halo/Error.h"
+#include "halo/PipelineConstants.h"
 #include "halo/Scene.h"
 #include "halo/Volume.h"
 
@@ -159,7 +160,14 @@ HaloFieldLayout haloFieldLayout(const HaloSharedSettings& s, int width, int heig
     if (s.referenceSize > 0) {
         const double ratio = double(std::min(fullW, fullH)) / double(s.referenceSize);
         if (ratio >= 1.0) k = std::clamp(int(std::lround(ratio * 64.0)), 64, 64 * 64);
-        else n = std::max(0, n - int(std::lround(std::log2(1.0 / ratio))));  // a smaller image: less reach
+        else {
+            // A smaller image: less reach. Whole passes dropped down to the power of two at or
+            // above the ratio, and the rest by the steps' scale (in (0.5, 1]): widths in powers
+            // of two made the view at 384^2 a third wider than its export (issue 35).
+            const int drop = int(std::floor(std::log2(1.0 / ratio) + 1e-9));
+            L.stepScale = n > drop ? std::min(1.0, ratio * std::exp2(drop)) : 1.0;
+            n = std::max(0, n - drop);
+        }
     }
     if (s.halfResolution) {  // half the field's resolution, one pass fewer: about the same reach
         k *= 2;
@@ -173,6 +181,27 @@ HaloFieldLayout haloFieldLayout(const HaloSharedSettings& s, int width, int heig
     L.height = fieldPixelOf(std::max(1, height) - 1, k) + 1;
     L.passes = n;
     return L;
+}
+
+SpreadTaps spreadTaps(const HaloFieldLayout& layout, int pass) {
+    SpreadTaps t;
+    const double s = layout.stepScale * std::exp2(std::max(0, layout.passes - pass));
+    const int f = int(std::floor(s + 1e-9));
+    const double r = std::max(0.0, s - f);
+    if (r < 1e-9 || f == 0) {  // whole steps; or below a pixel, the two inner reads at the centre
+        const int k = f == 0 ? 1 : f;
+        const double outer = f == 0 ? kSpreadTapOuter * r : kSpreadTapOuter;
+        t.count = 3;
+        t.offset[0] = -k, t.offset[1] = 0, t.offset[2] = k;
+        t.weight[0] = outer, t.weight[1] = 1.0 - 2.0 * outer, t.weight[2] = outer;
+        return t;
+    }
+    t.count = 5;
+    const int o[5] = {-(f + 1), -f, 0, f, f + 1};
+    const double w[5] = {kSpreadTapOuter * r, kSpreadTapOuter * (1 - r), kSpreadTapCentre, kSpreadTapOuter * (1 - r),
+                         kSpreadTapOuter * r};
+    for (int i = 0; i < 5; ++i) t.offset[i] = o[i], t.weight[i] = w[i];
+    return t;
 }
 
 double guardedPow(double x, double e) {

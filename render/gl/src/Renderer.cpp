@@ -356,6 +356,7 @@ std::vector<float> Renderer::generateHaloField(const std::vector<float>& seedRGB
     d.targets.ensure(w, h, 1);
     HaloFieldLayout layout = haloFieldLayout(HaloSharedSettings{}, w, h);
     layout.passes = std::clamp(passes, 0, 16);
+    layout.stepScale = 1.0;  // the passes asked for, whole steps 2^(N-i) (generateHaloFieldCpu's default)
     d.targets.ensureField(layout);
     glTextureSubImage2D(d.targets.seed.id(), 0, 0, 0, w, h, GL_RGBA, GL_FLOAT, seedRGBA.data());  // one group: 2D
     glBindVertexArray(d.ctx.vao.id());

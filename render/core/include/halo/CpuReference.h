@@ -40,9 +40,10 @@ Image renderCpuReference(const Volume& volume, const Scene& scene, int width, in
                          const CpuRenderOptions& options = {}, CpuFrameBuffers* buffers = nullptr);
 
 /// Halo generation (Section 3.2) on one channel of a w x h seed image (bottom-up rows):
-/// H0 = |grad S| scaled so a hard edge gives 1, then N spreading passes with steps 2^(N-i).
+/// H0 = |grad S| scaled so a hard edge gives 1, then N spreading passes with steps
+/// stepScale x 2^(N-i), read linearly between pixels (spreadTaps in FrameSetup.h).
 std::vector<double> generateHaloFieldCpu(const std::vector<double>& seed, int w, int h,
-                                         int passes, double spread);
+                                         int passes, double spread, double stepScale = 1.0);
 
 /// a + t max(0, b - a), element by element: the depth window's mix of a field that is due with
 /// the next one, a fraction t due (FramePlan::lagBlend). Only the next field's increase is mixed

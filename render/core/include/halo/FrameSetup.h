@@ -78,8 +78,23 @@ struct HaloFieldLayout {
     int scaleQ64 = 64;
     int width = 0, height = 0;  ///< field size
     int passes = 0;             ///< spreading passes at the field's resolution
+    /// Below the reference size, pass i's taps lie stepScale x 2^(passes - i) pixels apart, read
+    /// linearly between pixels (in (0.5, 1]; 1 at and above the reference size): halo widths
+    /// follow the frame's size continuously instead of in powers of two.
+    double stepScale = 1.0;
     double scale() const { return scaleQ64 / 64.0; }
 };
+
+/// One axis of spreading pass i (1..passes): the (1 2 1)/4 Gaussian's taps at -s, 0, s, s =
+/// stepScale x 2^(passes - i), each read linearly between the two pixels around it, as integer
+/// offsets and weights (3 taps where s is a whole number or below 1, else 5). The pass's 3x3
+/// kernel is the outer product of this with itself; outside the image reads 0.
+struct SpreadTaps {
+    int count = 3;
+    int offset[5] = {};
+    double weight[5] = {};
+};
+SpreadTaps spreadTaps(const HaloFieldLayout& layout, int pass);
 /// The field layout for a w x h frame: the reference size and half resolution of `s`. For a
 /// window of a larger image the scale and passes are the full image's; the window's offset must
 /// be a multiple of fieldAlignment() so its field pixels are the full field's.
