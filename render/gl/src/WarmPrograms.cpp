@@ -28,7 +28,7 @@ std::vector<Scene> oneEditAway(const Scene& scene) {
 int warmPrograms(Renderer& renderer, const Scene& scene, int width, int height, const std::function<bool()>& stop,
                  std::vector<std::vector<std::string>>* features) {
     // The frame's size reaches a define only through whether the halo field is scaled
-    // (FIELD_SCALED), and llvmpipe's compiled code also through whether each texture's sides are
+    // (FIELD_SCALED) or its spreading steps fractional (SPREAD_FRACTIONAL), and llvmpipe's compiled code also through whether each texture's sides are
     // powers of two: a frame k times smaller (k the largest power of two dividing both sides,
     // at least 16 pixels left), its halo widths set at a size k times smaller, keeps both and
     // costs a fraction (a 1000 x 800 frame of the CT head takes seconds). The sample distance

@@ -19,6 +19,7 @@ void deleteVertexArray(GLuint id) { glDeleteVertexArrays(1, &id); }
 void deleteProgram(GLuint id) { glDeleteProgram(id); }
 void deleteBuffer(GLuint id) { glDeleteBuffers(1, &id); }
 void deleteQuery(GLuint id) { glDeleteQueries(1, &id); }
+void deleteSampler(GLuint id) { glDeleteSamplers(1, &id); }
 
 Texture createTexture(GLenum target) {
     GLuint id = 0;
@@ -82,6 +83,19 @@ Texture createLut1D(int n, bool repeat) {
     glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTextureParameteri(t.id(), GL_TEXTURE_WRAP_S, repeat ? GL_REPEAT : GL_CLAMP_TO_EDGE);
     return t;
+}
+
+Sampler createLinearZeroBorderSampler() {
+    GLuint id = 0;
+    glCreateSamplers(1, &id);
+    if (!id) throw RenderError("cannot create a sampler");
+    glSamplerParameteri(id, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glSamplerParameteri(id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glSamplerParameteri(id, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+    glSamplerParameteri(id, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+    const float zero[4] = {0, 0, 0, 0};
+    glSamplerParameterfv(id, GL_TEXTURE_BORDER_COLOR, zero);
+    return Sampler(id);
 }
 
 void setLinearClamp3D(const Texture& t) {

@@ -37,6 +37,7 @@ void deleteVertexArray(GLuint id);
 void deleteProgram(GLuint id);
 void deleteBuffer(GLuint id);
 void deleteQuery(GLuint id);
+void deleteSampler(GLuint id);
 
 using Texture = Handle<deleteTexture>;
 using Framebuffer = Handle<deleteFramebuffer>;
@@ -44,6 +45,7 @@ using VertexArray = Handle<deleteVertexArray>;
 using Program = Handle<deleteProgram>;
 using Buffer = Handle<deleteBuffer>;
 using Query = Handle<deleteQuery>;
+using Sampler = Handle<deleteSampler>;
 
 Texture createTexture(GLenum target);
 Framebuffer createFramebuffer();
@@ -59,6 +61,9 @@ Texture createTexture2DArray(int w, int h, int layers, GLenum internalFormat = G
 Texture createLut1D(int n, bool repeat);
 /// `layers` 1D RGBA32F lookup tables of `n` entries in one array texture (one a halo group).
 Texture createLut1DArray(int n, int layers, bool repeat);
+/// A sampler object reading linearly between texels and 0 outside the image (border colour 0):
+/// the spreading passes' fractional steps (halo_spread.frag), whatever the texture's own state.
+Sampler createLinearZeroBorderSampler();
 /// Trilinear filtering, clamped at the faces: how volume textures are sampled.
 void setLinearClamp3D(const Texture& t);
 /// A colour attachment: a texture, or one layer of an array texture.

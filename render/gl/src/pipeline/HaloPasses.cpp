@@ -5,6 +5,7 @@
 #include "pipeline/Uniforms.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace halo::pipeline {
 
@@ -123,25 +124,18 @@ GLuint HaloPasses::generate(PassContext& ctx, FrameTargets& t, GLuint seed, int 
     draw(gp, 0);
     GLuint prev = t.h0.id();
     // Whole steps (at and above the reference size) keep the plain 3x3 program; a fractional
-    // step (stepScale < 1) reads its taps from uniforms, the same as the CPU's (spreadTaps).
-    auto spreadProgram = [&](int pass) {
-        if (field.stepScale == 1.0) {
-            const GLuint p = ctx.shaders.program(vert, "halo_spread.frag", groups);
-            Uniforms{p}.i("uStepPx", 1 << (n - pass));
-            Uniforms{p}.v4s("uSpread", spread);
-            return p;
-        }
-        const SpreadTaps taps = spreadTaps(field, pass);
-        std::vector<std::string> defs = groups;
-        defs.push_back("SPREAD_TAPS " + std::to_string(taps.count));
-        const GLuint p = ctx.shaders.program(vert, "halo_spread.frag", defs);
-        float w[5];
-        for (int a = 0; a < taps.count; ++a) w[a] = float(taps.weight[a]);
-        glProgramUniform1iv(p, glGetUniformLocation(p, "uTapOffset"), taps.count, taps.offset);
-        glProgramUniform1fv(p, glGetUniformLocation(p, "uTapWeight"), taps.count, w);
-        Uniforms{p}.v4s("uSpread", spread);
-        return p;
-    };
+    // step (stepScale < 1) reads its nine taps linearly through a sampler with a zero border
+    // (the CPU sums the same reads as integer taps, spreadTaps).
+    const bool fractional = field.stepScale != 1.0;
+    std::vector<std::string> spreadDefs = groups;
+    if (fractional) spreadDefs.push_back("SPREAD_FRACTIONAL");
+    const GLuint sp = ctx.shaders.program(vert, "halo_spread.frag", spreadDefs);
+    const Uniforms u{sp};
+    u.v4s("uSpread", spread);
+    if (fractional) {
+        if (!ctx.spreadSampler.id()) ctx.spreadSampler = gl::createLinearZeroBorderSampler();
+        glBindSampler(kUnitSpreadIn, ctx.spreadSampler.id());
+    }
     glBindTextureUnit(kUnitH0, t.h0.id());
     // A limited generation: pass i writes its own target, so every H_i stays that of the
     // current S outside what it redraws. A whole-field one ping-pongs between two (fewer
@@ -150,9 +144,12 @@ GLuint HaloPasses::generate(PassContext& ctx, FrameTargets& t, GLuint seed, int 
         const std::size_t k = tiles || t.spread.size() < 2 ? std::size_t(i - 1) : std::size_t((i - 1) & 1);
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.spreadFbo[k].id());
         glBindTextureUnit(kUnitSpreadIn, prev);
-        draw(spreadProgram(i), i);
+        if (fractional) u.f("uStep", field.stepScale * std::exp2(n - i));
+        else u.i("uStepPx", 1 << (n - i));
+        draw(sp, i);
         prev = t.spread[k].id();
     }
+    if (fractional) glBindSampler(kUnitSpreadIn, 0);
     return prev;
 }
 

@@ -27,6 +27,7 @@ public:
     ScreenRect rect;  ///< where the frame's passes draw (the scissor)
     StageTimes* timing = nullptr;  ///< set: every stage ends with glFinish and adds its time here
     gl::Waits waits;  ///< every CPU wait for the GPU goes through here, counted
+    gl::Sampler spreadSampler;  ///< linear, zero border: fractional spreading steps (HaloPasses::generate)
 
     /// Ends a stage: with `timing`, waits for the GPU and adds the time since the last mark to
     /// the stage's member.
