@@ -5,6 +5,7 @@
 #include "pipeline/Uniforms.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace halo::pipeline {
 
@@ -126,9 +127,19 @@ GLuint HaloPasses::generate(PassContext& ctx, FrameTargets& t, GLuint seed, int 
     glBindTextureUnit(kUnitSeed, seed);
     draw(gp, 0);
     GLuint prev = t.h0.id();
-    const GLuint sp = ctx.shaders.program(vert, "halo_spread.frag", groups);
+    // Whole steps (at and above the reference size) keep the plain 3x3 program; a fractional
+    // step (stepScale < 1) reads its nine taps linearly through a sampler with a zero border
+    // (the CPU sums the same reads as integer taps, spreadTaps).
+    const bool fractional = field.stepScale != 1.0;
+    std::vector<std::string> spreadDefs = groups;
+    if (fractional) spreadDefs.push_back("SPREAD_FRACTIONAL");
+    const GLuint sp = ctx.shaders.program(vert, "halo_spread.frag", spreadDefs);
     const Uniforms u{sp};
     u.v4s("uSpread", spread);
+    if (fractional) {
+        if (!ctx.spreadSampler.id()) ctx.spreadSampler = gl::createLinearZeroBorderSampler();
+        glBindSampler(kUnitSpreadIn, ctx.spreadSampler.id());
+    }
     glBindTextureUnit(kUnitH0, t.h0.id());
     // A limited generation: pass i writes its own target, so every H_i stays that of the
     // current S outside what it redraws. A whole-field one ping-pongs between two (fewer
@@ -137,10 +148,12 @@ GLuint HaloPasses::generate(PassContext& ctx, FrameTargets& t, GLuint seed, int 
         const std::size_t k = tiles || t.spread.size() < 2 ? std::size_t(i - 1) : std::size_t((i - 1) & 1);
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.spreadFbo[k].id());
         glBindTextureUnit(kUnitSpreadIn, prev);
-        u.i("uStepPx", 1 << (n - i));
+        if (fractional) u.f("uStep", field.stepScale * std::exp2(n - i));
+        else u.i("uStepPx", 1 << (n - i));
         draw(sp, i);
         prev = t.spread[k].id();
     }
+    if (fractional) glBindSampler(kUnitSpreadIn, 0);
     return prev;
 }
 
