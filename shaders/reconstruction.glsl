@@ -45,6 +45,47 @@ vec3 gradientTexel(vec3 p) {
     return r;
 }
 #endif
+#elif defined(SMOOTH_RECONSTRUCTION)
+// The uniform cubic B-spline along every axis (RenderSettings::reconstruction smooth): C2, and
+// its weights are never negative, so each axis's four taps fold into two linear reads (Sigg and
+// Hadwiger's trick): 8 trilinear reads. Catmull-Rom interpolates the slices and keeps what they
+// alias (thin lines at the slice spacing on a skull inclined to them), and trilinear creases at
+// every voxel plane (rings where a surface faces the viewer along an index axis); the B-spline
+// damps both, smoothing by about half a voxel. Taps beyond the edge read the edge texels
+// (clamp to edge), as the CPU reference's clamped indices. For a texture of n texels per axis,
+// the two reads' coordinates into h0, h1 and their weights into g (g.x + g.y = 1 per axis).
+void bsplineReads(vec3 x, vec3 n, out vec3 h0, out vec3 h1, out vec3 g0) {
+    vec3 u = x * n - 0.5;
+    vec3 i0 = floor(u), t = u - i0, s = 1.0 - t, t2 = t * t, t3 = t2 * t;
+    vec3 w0 = s * s * s / 6.0, w1 = (3.0 * t3 - 6.0 * t2 + 4.0) / 6.0;
+    vec3 w3 = t3 / 6.0, w2 = 1.0 - w0 - w1 - w3;
+    g0 = w0 + w1;
+    h0 = (i0 - 1.0 + w1 / g0 + 0.5) / n;
+    h1 = (i0 + 1.0 + w3 / (w2 + w3) + 0.5) / n;
+}
+#define BSPLINE_READ(r_, read_, x_, n_)                                                     \
+    {                                                                                      \
+        vec3 h0, h1, g0;                                                                   \
+        bsplineReads(x_, n_, h0, h1, g0);                                                  \
+        vec3 g1 = 1.0 - g0;                                                                \
+        r_ = g0.z * (g0.y * (g0.x * read_(vec3(h0.x, h0.y, h0.z)) + g1.x * read_(vec3(h1.x, h0.y, h0.z))) +  \
+                    g1.y * (g0.x * read_(vec3(h0.x, h1.y, h0.z)) + g1.x * read_(vec3(h1.x, h1.y, h0.z)))) + \
+            g1.z * (g0.y * (g0.x * read_(vec3(h0.x, h0.y, h1.z)) + g1.x * read_(vec3(h1.x, h0.y, h1.z))) +  \
+                    g1.y * (g0.x * read_(vec3(h0.x, h1.y, h1.z)) + g1.x * read_(vec3(h1.x, h1.y, h1.z)))); \
+    }
+float sampleValue(vec3 p) {
+    float r;
+    BSPLINE_READ(r, volumeRead, p, uVolumeDims);
+    return r;
+}
+#ifdef GRADIENT_TEXTURE
+// The gradient texture (one ghost voxel on every side) read as the values are.
+vec3 gradientTexel(vec3 p) {
+    vec3 r;
+    BSPLINE_READ(r, gradientRead, (p * uVolumeDims + 1.0) / (uVolumeDims + 2.0), uVolumeDims + 2.0);
+    return r;
+}
+#endif
 #else
 float sampleValue(vec3 p) { return volumeRead(p); }
 vec3 gradientTexel(vec3 p) { return gradientRead((p * uVolumeDims + 1.0) / (uVolumeDims + 2.0)); }

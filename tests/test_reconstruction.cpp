@@ -6,10 +6,12 @@
 
 #include "halo/FramePlan.h"
 #include "halo/FrameSetup.h"
+#include "halo/VolumeIO.h"
 
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <filesystem>
 
 using namespace halo;
 
@@ -103,50 +105,145 @@ TEST(Reconstruction, CubicSlicesHalveTheTerracesOnTheCtHeadVault) {
     EXPECT_LE(tc.energy(), 0.5 * tl.energy()) << dir;
 }
 
-// GL against the CPU reference with cubic-slices and halos (seeds from the cubic values and
+// The RMS, in 1/255, of luminance minus its 5 x 5 box mean over the window [x0, x1) x [y0, y1):
+// the fine detail there, rings included.
+double highPassRms(const Image& im, int x0, int x1, int y0, int y1) {
+    double s2 = 0;
+    for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) {
+            double mean = 0;
+            for (int dy = -2; dy <= 2; ++dy)
+                for (int dx = -2; dx <= 2; ++dx) mean += luminance(im, x + dx, y + dy) / 25.0;
+            s2 += std::pow(luminance(im, x, y) - mean, 2);
+        }
+    return 255.0 * std::sqrt(s2 / ((x1 - x0) * (y1 - y0)));
+}
+
+// A 512^2 window of a 2048^2 export, anterior view: the camera of `halo-render --volume FILE`
+// (orthoHeight `ortho` at 2048^2, the rotation of the anterior view) zoomed 4x onto `target`,
+// with halo widths as the 2048^2 figure has them (reference size 512 / 4).
+Scene exportWindow(const Volume& v, const char* orientation, glm::dvec3 target, double ortho, const char* tpl) {
+    Scene s = test::sceneFor(v, 512, 512);
+    s.volume.orientation = orientation;
+    s.camera.projection = Projection::Orthographic;
+    s.camera.rotation = glm::dquat(std::sqrt(0.5), std::sqrt(0.5), 0, 0);
+    s.camera.target = target;
+    s.camera.orthoHeight = ortho / 4.0;
+    test::applyTemplate(s, tpl);
+    s.haloSettings.referenceSize = 128;
+    return s;
+}
+
+// Issue 35: thin horizontal lines and fine rings on the forehead of 2048^2 exports
+// (dark-depth-halo on the CT head, cyan-glow on the MRI). They are no sampling artefact: the CPU
+// reference shows them, and so does a sample distance of 1/8 (docs/halo-pipeline.md, "Smooth
+// reconstruction"). The lines are the axial slices (period 2 mm: 10 pixels there) that
+// Catmull-Rom interpolates and so keeps; the rings are trilinear's creases at the voxel planes
+// facing the viewer. Measures, on 512^2 windows of the 2048^2 figures (exportWindow), GL:
+// the lines' energy at the slice frequency in the forehead's vertical profiles (terraces(), as
+// on the vault above) and the high-pass RMS over the glabella (CT) and the forehead (MRI).
+// Bounds: the export's reconstruction (auto, resolved) at most 1/4 of linear's line energy and
+// 0.8 of cubic-slices' (the old auto's) high-pass on the CT head, 0.5 of linear's (the MRI's
+// old auto) on the MRI; cubic-slices itself must miss the first bound, so the test can fail.
+TEST(Reconstruction, ExportsShowNoLinesOrRingsOnTheForehead) {
+    auto ct = test::sharedScan("cthead_unc/CThead.nhdr", 1);
+    if (!ct) GTEST_SKIP() << "no " << test::sharedData("cthead_unc/CThead.nhdr") << " (../shared/data absent)";
+    Renderer& r = test::renderer();
+    const std::string dir = test::outputDir("reconstruction");
+    auto render = [&](const std::shared_ptr<Volume>& v, Scene s, Reconstruction rec, const std::string& name) {
+        if (rec == Reconstruction::Auto) rec = resolveExportReconstruction(rec, *v, voxelPixels(s.camera, *v, s.width, s.height));
+        s.render.reconstruction = rec;
+        if (r.volume() != v.get()) r.setVolume(v);
+        r.render(s, s.width, s.height);
+        Image im = r.readImage();
+        writeImage(dir + "/forehead_" + name + "_" + reconstructionName(rec) + ".png", im);
+        return im;
+    };
+    const double ctOrtho = 410.569;
+    const Scene s = exportWindow(*ct, "LPI", {-18.651, -1.5, 57.736}, ctOrtho, "dark-depth-halo");
+    const Image lin = render(ct, s, Reconstruction::Linear, "ct"), cub = render(ct, s, Reconstruction::CubicSlices, "ct"),
+                exp = render(ct, s, Reconstruction::Auto, "ct");
+    const double period = ct->spacing().z * 512 / s.camera.orthoHeight;  // 2 mm in pixels: about 10
+    // bottom-up rows: the forehead above the glabella, and the glabella between the brows
+    const int fx0 = 230, fx1 = 290, fy0 = 344, fy1 = 472, gx0 = 180, gx1 = 308, gy0 = 154, gy1 = 282;
+    const Terraces tl = terraces(lin, fx0, fx1, fy0, fy1, period), tc = terraces(cub, fx0, fx1, fy0, fy1, period),
+                   te = terraces(exp, fx0, fx1, fy0, fy1, period);
+    const double hc = highPassRms(cub, gx0, gx1, gy0, gy1), he = highPassRms(exp, gx0, gx1, gy0, gy1);
+    std::printf("[metric] CT head forehead at 2048^2 (dark-depth-halo), lines at %.2f px: energy linear %.4g, "
+                "cubic-slices %.4g (%.3f of linear), export %.4g (%.3f); glabella high-pass cubic-slices %.3f/255, "
+                "export %.3f/255 (%.3f)\n",
+                period, tl.energy(), tc.energy(), tc.energy() / tl.energy(), te.energy(), te.energy() / tl.energy(), hc, he,
+                he / hc);
+    EXPECT_GT(tl.peak, 3.0 * tl.neighbours) << "linear shows no lines: the test shows nothing; " << dir;
+    EXPECT_GT(tc.energy(), 0.25 * tl.energy()) << "cubic-slices passes: the bound cannot fail; " << dir;
+    EXPECT_LE(te.energy(), 0.25 * tl.energy()) << dir;
+    EXPECT_LE(he, 0.8 * hc) << dir;
+    const std::string ch2 = test::sharedData("nifti_ch2/ch2.nii.gz");
+    if (!std::filesystem::exists(ch2)) GTEST_SKIP() << "no " << ch2 << " (../shared/data absent): the MRI's half skipped";
+    auto mri = std::make_shared<Volume>(loadVolume(ch2));
+    const Scene m = exportWindow(*mri, "", {-1.311, -2.5, 31.096}, 335.718, "cyan-glow");
+    const Image mlin = render(mri, m, Reconstruction::Linear, "mri"), mexp = render(mri, m, Reconstruction::Auto, "mri");
+    const double ml = highPassRms(mlin, 120, 400, 192, 322), me = highPassRms(mexp, 120, 400, 192, 322);
+    std::printf("[metric] MRI forehead at 2048^2 (cyan-glow): high-pass linear %.3f/255, export %.3f/255 (%.3f)\n", ml, me,
+                me / ml);
+    EXPECT_LE(me, 0.5 * ml) << dir;
+}
+
+// GL against the CPU reference with cubic-slices and smooth, and halos (seeds from the cubic values and
 // gradients, the crossings between slices), on the anisotropic spheres (1 x 1 x 2: along k) with
 // three templates, orthographic and perspective. Metric and bounds of test_halos' HaloGlVsCpu:
 // RMSE over RGBA at most 1/255, the largest channel difference at most 0.05. So that agreement
-// cannot come from both ignoring the setting, the CPU reference's cubic frame must differ from
+// cannot come from both ignoring the setting, the CPU reference's cubic or smooth frame must differ from
 // its linear one by more than the bound (RMSE above 1/255; measured 0.0077 to 0.016, where GL
 // and CPU differ by 1e-5).
-TEST(Reconstruction, CubicSlicesWithHalosMatchTheCpuReference) {
+TEST(Reconstruction, CubicSlicesAndSmoothWithHalosMatchTheCpuReference) {
     auto v = std::make_shared<Volume>(test::makeSpheres({40, 36, 20}, {1, 1, 2}));
-    for (const char* tpl : {"dark-depth-halo", "white-contour", "depth-and-contour"})
-        for (bool persp : {false, true}) {
-            Scene s = test::sceneFor(*v, 72, 60);
-            s.camera.orbit(20, 15);
-            s.camera.projection = persp ? Projection::Perspective : Projection::Orthographic;
-            s.camera.fitTight(v->extent(), 72.0 / 60.0);
-            test::applyTemplate(s, tpl);
-            s.render.reconstruction = Reconstruction::CubicSlices;
-            const std::string name = std::string("reconstruction_") + tpl + (persp ? "_persp" : "_ortho");
-            const auto r = test::compareGlCpu(v, s, name, 1.0 / 255.0, 0.05);
-            Scene lin = s;
-            lin.render.reconstruction = Reconstruction::Linear;
-            const ImageDifference cl = compareImages(renderCpuReference(*v, s, s.width, s.height),
-                                                     renderCpuReference(*v, lin, s.width, s.height));
-            std::printf("[metric] %s GL vs CPU rmse=%.6f max=%.5f; CPU cubic vs linear rmse=%.5f\n", name.c_str(),
-                        r.diff.rmse, r.diff.maxAbs, cl.rmse);
-            EXPECT_LE(r.diff.rmse, 1.0 / 255.0) << name << " images in " << r.where;
-            EXPECT_LE(r.diff.maxAbs, 0.05) << name << " images in " << r.where;
-            EXPECT_GT(cl.rmse, 1.0 / 255.0) << name << ": the setting changes the frame";
-        }
+    for (Reconstruction rec : {Reconstruction::CubicSlices, Reconstruction::Smooth})
+        for (const char* tpl : {"dark-depth-halo", "white-contour", "depth-and-contour"})
+            for (bool persp : {false, true}) {
+                Scene s = test::sceneFor(*v, 72, 60);
+                s.camera.orbit(20, 15);
+                s.camera.projection = persp ? Projection::Perspective : Projection::Orthographic;
+                s.camera.fitTight(v->extent(), 72.0 / 60.0);
+                test::applyTemplate(s, tpl);
+                s.render.reconstruction = rec;
+                const std::string name = std::string("reconstruction_") + reconstructionName(rec) + "_" + tpl + (persp ? "_persp" : "_ortho");
+                const auto r = test::compareGlCpu(v, s, name, 1.0 / 255.0, 0.05);
+                Scene lin = s;
+                lin.render.reconstruction = Reconstruction::Linear;
+                const ImageDifference cl = compareImages(renderCpuReference(*v, s, s.width, s.height),
+                                                         renderCpuReference(*v, lin, s.width, s.height));
+                std::printf("[metric] %s GL vs CPU rmse=%.6f max=%.5f; CPU against linear rmse=%.5f\n", name.c_str(),
+                            r.diff.rmse, r.diff.maxAbs, cl.rmse);
+                EXPECT_LE(r.diff.rmse, 1.0 / 255.0) << name << " images in " << r.where;
+                EXPECT_LE(r.diff.maxAbs, 0.05) << name << " images in " << r.where;
+                EXPECT_GT(cl.rmse, 1.0 / 255.0) << name << ": the setting changes the frame";
+            }
 }
 
-// Auto resolves per volume for exports: cubic-slices where the slice axis's spacing is at least
-// kCubicSlicesAnisotropy (1.3) times both others, linear below and where two axes are the
-// coarse ones (the quarter head's 3.2 x 3.2 x 1.5); an explicit choice stays; frames of auto
-// are linear (the view).
-TEST(Reconstruction, AutoIsCubicForExportsOfThickSlices) {
+// Auto resolves per volume for exports: smooth where the slice axis's spacing is at least
+// kCubicSlicesAnisotropy (1.3) times both others or where a voxel spans kSmoothVoxelPixels (3)
+// pixels of the figure, linear below and where two axes are the coarse ones (the quarter head's
+// 3.2 x 3.2 x 1.5); an explicit choice stays; frames of auto are linear (the view).
+TEST(Reconstruction, AutoIsSmoothForExportsOfThickSlicesAndLargeFigures) {
     const Volume iso = test::makeSpheres({8, 8, 8}, {1, 1, 1}), thick = test::makeSpheres({8, 8, 8}, {0.96, 0.96, 1.5}),
                  near = test::makeSpheres({8, 8, 8}, {1, 1, 1.25}), sideways = test::makeSpheres({8, 8, 8}, {2, 1, 1}),
                  quarter = test::makeSpheres({8, 8, 8}, {3.2, 3.2, 1.5});
     EXPECT_EQ(resolveExportReconstruction(Reconstruction::Auto, quarter), Reconstruction::Linear);
-    EXPECT_EQ(resolveExportReconstruction(Reconstruction::Auto, sideways), Reconstruction::CubicSlices);
+    EXPECT_EQ(resolveExportReconstruction(Reconstruction::Auto, sideways), Reconstruction::Smooth);
     EXPECT_EQ(resolveExportReconstruction(Reconstruction::Auto, iso), Reconstruction::Linear);
     EXPECT_EQ(resolveExportReconstruction(Reconstruction::Auto, near), Reconstruction::Linear);
-    EXPECT_EQ(resolveExportReconstruction(Reconstruction::Auto, thick), Reconstruction::CubicSlices);
+    EXPECT_EQ(resolveExportReconstruction(Reconstruction::Auto, thick), Reconstruction::Smooth);
+    EXPECT_EQ(resolveExportReconstruction(Reconstruction::Auto, iso, 2.9), Reconstruction::Linear);
+    EXPECT_EQ(resolveExportReconstruction(Reconstruction::Auto, iso, 3.0), Reconstruction::Smooth);
+    EXPECT_EQ(resolveExportReconstruction(Reconstruction::CubicSlices, iso, 8.0), Reconstruction::CubicSlices);
+    Camera c;
+    c.orthoHeight = 256;  // 1 mm voxels, 2048 pixels on the shorter side: 8 pixels a voxel
+    EXPECT_NEAR(voxelPixels(c, iso, 3000, 2048), 8.0, 1e-12);
+    c.projection = Projection::Perspective;
+    c.fovYDeg = 90;
+    c.distance = 128;  // 256 mm across the shorter side at the target
+    EXPECT_NEAR(voxelPixels(c, iso, 2048, 4096), 8.0, 1e-9);
     EXPECT_EQ(resolveExportReconstruction(Reconstruction::Linear, thick), Reconstruction::Linear);
     EXPECT_EQ(resolveExportReconstruction(Reconstruction::CubicSlices, iso), Reconstruction::CubicSlices);
     EXPECT_EQ(cubicSliceAxis(thick), 2);
@@ -155,6 +252,10 @@ TEST(Reconstruction, AutoIsCubicForExportsOfThickSlices) {
     EXPECT_EQ(makeFramePlan(s, thick, 16, 16).cubicAxis, -1) << "auto is linear in a frame";
     s.render.reconstruction = Reconstruction::CubicSlices;
     EXPECT_EQ(makeFramePlan(s, thick, 16, 16).cubicAxis, 2);
+    EXPECT_FALSE(makeFramePlan(s, thick, 16, 16).smooth);
+    s.render.reconstruction = Reconstruction::Smooth;
+    EXPECT_TRUE(makeFramePlan(s, thick, 16, 16).smooth);
+    EXPECT_EQ(makeFramePlan(s, thick, 16, 16).cubicAxis, -1);
 }
 
 } // namespace

@@ -205,7 +205,7 @@ TEST(SceneIO, VolumeDownsample) {
 TEST(SceneIO, ReconstructionRoundTripsAndOlderFilesAreLinear) {
     Scene s;
     EXPECT_EQ(s.render.reconstruction, Reconstruction::Auto);
-    for (Reconstruction r : {Reconstruction::Auto, Reconstruction::Linear, Reconstruction::CubicSlices}) {
+    for (Reconstruction r : {Reconstruction::Auto, Reconstruction::Linear, Reconstruction::CubicSlices, Reconstruction::Smooth}) {
         s.render.reconstruction = r;
         EXPECT_EQ(sceneFromJson(sceneToJson(s), "r.json").render.reconstruction, r);
     }

@@ -40,9 +40,10 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
       colorScalar_(new QComboBox(this)), reconstruction_(new QComboBox(this)), quality_(new QComboBox(this)) {
     setUpQuality();
     // In the order of halo::Reconstruction.
-    reconstruction_->addItem(tr("Auto (cubic for exports of thick slices)"));
+    reconstruction_->addItem(tr("Auto (smooth for exports of thick slices)"));
     reconstruction_->addItem(tr("Linear"));
     reconstruction_->addItem(tr("Cubic along the slices"));
+    reconstruction_->addItem(tr("Smooth (B-spline)"));
     reconstruction_->setToolTip(DragField::paramText(kReconstruction.tooltip));
     colorScalar_->setToolTip(tr("What the transfer function's opacity and the halos' seeds read of a colour volume"));
     for (const QString& n : {tr("Luminance"), tr("Red"), tr("Green"), tr("Blue")}) colorScalar_->addItem(n);

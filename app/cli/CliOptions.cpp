@@ -65,10 +65,12 @@ Options:
   --seed-substeps N seed samples per slice (default: the scene's, 1)
   --surface-subsamples N  sub-samples of each surface segment (1-8; default: the scene's, 4 for a new one):
                     no rings where a surface faces the viewer in large figures, at a cost
-  --reconstruction R  auto, linear or cubic-slices: values and gradients between voxels
-                    trilinear, or Catmull-Rom along the slice axis (no terraces on bone
-                    from thick slices; default: the scene's, auto: cubic-slices where the
-                    slice spacing is at least 1.3 times the in-plane spacing)
+  --reconstruction R  auto, linear, cubic-slices or smooth: values and gradients between voxels
+                    trilinear, Catmull-Rom along the slice axis (no terraces on bone from
+                    thick slices), or smooth: the cubic B-spline along every axis (neither
+                    thin lines at the slice spacing nor rings between voxels; default: the
+                    scene's, auto: smooth where the slice spacing is at least 1.3 times the
+                    in-plane spacing)
   --no-seed-crossings  seeds at the slice samples only, not at the contour crossings between them
   --perspective     perspective projection (default: the scene's, orthographic)
   --sample-distance DS  sample distance in voxels (default: the scene's, 0.5)
@@ -302,7 +304,7 @@ std::string Args::*fileOption(const std::string& f) {
 void parseReadingOption(Args& a, const std::string& f, const std::string& v) {
     if (f == "--reconstruction") {
         halo::Reconstruction r;
-        if (!halo::parseReconstruction(v, r)) throw UsageError{"--reconstruction: auto, linear or cubic-slices (got '" + v + "')"};
+        if (!halo::parseReconstruction(v, r)) throw UsageError{"--reconstruction: auto, linear, cubic-slices or smooth (got '" + v + "')"};
         a.reconstruction = r;
         return;
     }

@@ -200,8 +200,10 @@ int renderTurntableToFile(const Args& a, const halo::Scene& scene, halo::Rendere
 int renderFigure(const Args& a, halo::Scene& scene, const std::shared_ptr<halo::Volume>& volume,
                  const std::shared_ptr<halo::LabelMap>& labels, const halo::Turntable& animation) {
     auto log = [&](const std::string& s) { if (!a.quiet) std::cerr << s << "\n"; };
-    // A figure is an export: auto reconstruction becomes cubic-slices on thick slices (Scene.h).
-    scene.render.reconstruction = halo::resolveExportReconstruction(scene.render.reconstruction, *volume);
+    // A figure is an export: auto reconstruction becomes smooth on thick slices and where a voxel
+    // spans a few pixels (Scene.h).
+    scene.render.reconstruction = halo::resolveExportReconstruction(
+        scene.render.reconstruction, *volume, halo::voxelPixels(scene.camera, *volume, scene.width, scene.height));
     try {
         halo::Image img;
         int lastTenth = -1;

@@ -156,9 +156,12 @@ void RenderService::render(const Job& job) {
     try {
         if (!renderer_->volume()) throw halo::RenderError("no volume loaded");
         if (job.kind == FrameKind::Export) {
-            // An export resolves auto reconstruction: cubic-slices on thick slices (Scene.h).
+            // An export resolves auto reconstruction: smooth on thick slices and where a voxel
+            // spans a few pixels (Scene.h).
             halo::Scene scene = job.scene;
-            scene.render.reconstruction = halo::resolveExportReconstruction(scene.render.reconstruction, *renderer_->volume());
+            const halo::Volume& vol = *renderer_->volume();
+            scene.render.reconstruction =
+                halo::resolveExportReconstruction(scene.render.reconstruction, vol, halo::voxelPixels(scene.camera, vol, job.w, job.h));
             // Figures beyond one tile render in tiles with a margin for the halos' reach
             // (TiledRender.h): the GL targets stay at tile size whatever the figure's.
             halo::TileOptions to;

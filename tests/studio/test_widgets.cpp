@@ -491,13 +491,13 @@ private slots:
         RenderSettingsPanel panel(&m);
         QComboBox* rec = nullptr;
         for (QComboBox* c : panel.findChildren<QComboBox*>())
-            if (c->count() == 3 && c->itemText(2).startsWith("Cubic")) rec = c;
+            if (c->count() == 4 && c->itemText(2).startsWith("Cubic")) rec = c;
         QVERIFY(rec);
         QCOMPARE(rec->currentIndex(), int(m.scene().render.reconstruction));
         const halo::Scene s0 = m.scene();
-        rec->setCurrentIndex(2);
-        emit rec->activated(2);
-        QCOMPARE(m.scene().render.reconstruction, halo::Reconstruction::CubicSlices);
+        rec->setCurrentIndex(3);
+        emit rec->activated(3);
+        QCOMPARE(m.scene().render.reconstruction, halo::Reconstruction::Smooth);
         QCOMPARE(m.undoStack()->count(), 1);
         checkUndoRedo(m, 1, s0, m.scene());
     }

@@ -63,8 +63,8 @@ class CpuFrame {
 public:
     CpuFrame(const Volume& volume, const Scene& scene, int width, int height, const CpuRenderOptions& options)
         : scene_(scene), rs_(scene.render), plan_(makeFramePlan(scene, volume, width, height, -1, options.window, options.labels)), fs_(plan_.setup),
-          sample_(Sampler(volume).cubicAlong(plan_.cubicAxis)),
-          gradSample_(plan_.smoothedGradients() ? Sampler(volume, plan_.gradientSigma).cubicAlong(plan_.cubicAxis) : Sampler()),
+          sample_(Sampler(volume).cubicAlong(plan_.cubicAxis).smooth(plan_.smooth)),
+          gradSample_(plan_.smoothedGradients() ? Sampler(volume, plan_.gradientSigma).cubicAlong(plan_.cubicAxis).smooth(plan_.smooth) : Sampler()),
           colors_(plan_.volumeColors ? colorSamplers(volume) : std::array<Sampler, 3>{}), labels_(options.labels, plan_),
           solid_(plan_.labelSolid && options.labels ? Sampler(volume.dims(), solidLabelField(*options.labels, plan_)) : Sampler()), w_(width), h_(height), np_(std::size_t(width) * height),
           threads_(workerCount(options.threads)),

@@ -30,10 +30,14 @@ public:
     bool empty() const { return data_.empty(); }
     /// Catmull-Rom along index axis `axis` from now on (reconstruction.glsl); -1: trilinear.
     Sampler&& cubicAlong(int axis) && { cubic_ = axis; return std::move(*this); }
+    /// With `on`, the uniform cubic B-spline along every axis from now on (reconstruction smooth;
+    /// reconstruction.glsl reads the same with 8 trilinear reads).
+    Sampler&& smooth(bool on) && { smooth_ = on; return std::move(*this); }
     // Trilinear with clamp-to-edge on texture coordinates, like GL_LINEAR + GL_CLAMP_TO_EDGE; with
     // a cubic axis, Catmull-Rom through the four nearest slices along it (clamped to the edge
     // slices), each bilinear, the result clamped to [0, 1] as the shader's.
     double operator()(glm::dvec3 t) const {
+        if (smooth_) return bspline(t);
         if (cubic_ < 0) return linear(t);
         const int a = cubic_;
         const double u = t[a] * d_[a] - 0.5, i0 = std::floor(u), x = u - i0;
@@ -49,6 +53,30 @@ public:
     }
 
 private:
+    // The B-spline's 4 x 4 x 4 taps, indices clamped to the edge voxels (GL_CLAMP_TO_EDGE).
+    double bspline(glm::dvec3 t) const {
+        int i0[3];
+        double w[3][4];
+        for (int a = 0; a < 3; ++a) {
+            const double u = t[a] * d_[a] - 0.5, f = std::floor(u), x = u - f, s = 1.0 - x;
+            i0[a] = int(f) - 1;
+            w[a][0] = s * s * s / 6.0;
+            w[a][1] = (3.0 * x * x * x - 6.0 * x * x + 4.0) / 6.0;
+            w[a][2] = (-3.0 * x * x * x + 3.0 * x * x + 3.0 * x + 1.0) / 6.0;
+            w[a][3] = x * x * x / 6.0;
+        }
+        double r = 0;
+        for (int c = 0; c < 4; ++c) {
+            const int z = std::clamp(i0[2] + c, 0, d_.z - 1);
+            for (int b = 0; b < 4; ++b) {
+                const int y = std::clamp(i0[1] + b, 0, d_.y - 1);
+                double row = 0;
+                for (int a = 0; a < 4; ++a) row += w[0][a] * data_[idx(std::clamp(i0[0] + a, 0, d_.x - 1), y, z)];
+                r += w[2][c] * w[1][b] * row;
+            }
+        }
+        return r;
+    }
     double linear(glm::dvec3 t) const {
         const glm::dvec3 u = t * glm::dvec3(d_) - 0.5;
         const glm::dvec3 f = glm::floor(u);
@@ -70,6 +98,7 @@ private:
     glm::ivec3 d_{0};
     std::vector<double> data_;
     int cubic_ = -1;
+    bool smooth_ = false;
 };
 
 } // namespace halo::cpu

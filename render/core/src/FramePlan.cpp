@@ -171,6 +171,7 @@ FramePlan makeFramePlan(const Scene& scene, const Volume& volume, int width, int
     // Gradients only where a sample is shaded or seeds; smoothed ones need the texture.
     if (scene.render.shading || halos) plan.gradientSigma = gradientSmoothingSigma(scene.render, volume);
     if (cubicSlices(scene.render) && volume.dims()[cubicSliceAxis(volume)] >= 2) plan.cubicAxis = cubicSliceAxis(volume);
+    plan.smooth = smoothReconstruction(scene.render);
     plan.gradientTexture = (scene.render.shading || halos) && (scene.render.precomputedGradients || plan.smoothedGradients());
     // Hidden structures still seed halos, so rays go on through opaque material while one is
     // active (the slab pass stops whole tiles instead: SlabPass, tileTermination).

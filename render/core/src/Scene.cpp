@@ -326,6 +326,7 @@ glm::dvec3 gradientSmoothingSigma(const RenderSettings& rs, const Volume& v) {
 }
 
 bool cubicSlices(const RenderSettings& rs) { return rs.reconstruction == Reconstruction::CubicSlices; }
+bool smoothReconstruction(const RenderSettings& rs) { return rs.reconstruction == Reconstruction::Smooth; }
 
 int cubicSliceAxis(const Volume& v) {
     const glm::dvec3 sp = v.spacing();
@@ -333,27 +334,37 @@ int cubicSliceAxis(const Volume& v) {
     return sp.y >= sp.x ? 1 : 0;
 }
 
-Reconstruction resolveExportReconstruction(Reconstruction r, const Volume& v) {
+double voxelPixels(const Camera& c, const Volume& v, int width, int height) {
+    const double shorter = std::min(width, height);
+    const double mm = c.projection == Projection::Orthographic ? c.orthoHeight
+                                                                : 2.0 * c.distance * std::tan(glm::radians(c.fovYDeg) / 2.0);
+    const glm::dvec3 sp = v.spacing();
+    return mm > 0 ? std::min({sp.x, sp.y, sp.z}) * shorter / mm : 0.0;
+}
+
+Reconstruction resolveExportReconstruction(Reconstruction r, const Volume& v, double voxelPx) {
     if (r != Reconstruction::Auto) return r;
+    if (voxelPx >= kSmoothVoxelPixels) return Reconstruction::Smooth;
     // The slice axis's spacing against the larger of the other two (the in-plane pixel spacing):
     // a scan coarse in-plane and fine across (the quarter head's 3.2 x 3.2 x 1.5) has no slice
     // axis, and Catmull-Rom along one in-plane axis would smooth it one way only.
     const int a = cubicSliceAxis(v);
     const glm::dvec3 sp = v.spacing();
     const double other = std::max(sp[(a + 1) % 3], sp[(a + 2) % 3]);
-    return other > 0 && sp[a] >= kCubicSlicesAnisotropy * other ? Reconstruction::CubicSlices : Reconstruction::Linear;
+    return other > 0 && sp[a] >= kCubicSlicesAnisotropy * other ? Reconstruction::Smooth : Reconstruction::Linear;
 }
 
 const char* reconstructionName(Reconstruction r) {
     switch (r) {
     case Reconstruction::Linear: return "linear";
     case Reconstruction::CubicSlices: return "cubic-slices";
+    case Reconstruction::Smooth: return "smooth";
     default: return "auto";
     }
 }
 
 bool parseReconstruction(const std::string& s, Reconstruction& r) {
-    for (Reconstruction c : {Reconstruction::Auto, Reconstruction::Linear, Reconstruction::CubicSlices})
+    for (Reconstruction c : {Reconstruction::Auto, Reconstruction::Linear, Reconstruction::CubicSlices, Reconstruction::Smooth})
         if (s == reconstructionName(c)) { r = c; return true; }
     return false;
 }

@@ -189,7 +189,8 @@ SheetRender renderSheet(Renderer& r, const FigureSheet& sheet, const SheetLayout
         }
         // A sheet is an export: auto reconstruction as halo-render resolves it (Scene.h).
         Scene scene = p.scene;
-        scene.render.reconstruction = resolveExportReconstruction(scene.render.reconstruction, *p.volume);
+        scene.render.reconstruction =
+            resolveExportReconstruction(scene.render.reconstruction, *p.volume, voxelPixels(scene.camera, *p.volume, w, h));
         r.render(scene, w, h);
         images.push_back(r.readImage());
         if (ann) {

@@ -165,7 +165,7 @@ void readRender(Obj& root, RenderSettings& rs) {
     if (r.has(kReconstruction.key)) {
         const std::string rec = r.string(kReconstruction.key, "auto");
         if (!parseReconstruction(rec, rs.reconstruction))
-            c.fail("$.render.reconstruction", "expected \"auto\", \"linear\" or \"cubic-slices\", found \"" + rec + "\"");
+            c.fail("$.render.reconstruction", "expected \"auto\", \"linear\", \"cubic-slices\" or \"smooth\", found \"" + rec + "\"");
     }
     if (r.has(kGradientSmoothing.key)) {
         const json& g = r.at(kGradientSmoothing.key);

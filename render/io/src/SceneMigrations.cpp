@@ -112,7 +112,7 @@ void preset6(json& doc, const Upgrade&) { generationsEveryMSlices(doc); }
 std::span<const Step> sceneSteps() {
     static constexpr Step steps[] = {scene1,  scene2,  nothing, nothing, nothing, scene6,  nothing,
                                      scene8,  nothing, scene10, scene11, nothing, nothing, scene14, nothing,
-                                     scene16};
+                                     scene16, nothing};
     static_assert(std::size(steps) == kSceneVersion - 1, "a scene version without its upgrader");
     return steps;
 }

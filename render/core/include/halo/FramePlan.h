@@ -74,6 +74,9 @@ struct FramePlan {
     /// The index axis values and gradients are read along with Catmull-Rom (bilinear across
     /// it; RenderSettings::reconstruction cubic-slices); -1: trilinear.
     int cubicAxis = -1;
+    /// Values and gradients read with the uniform cubic B-spline along every axis (8 trilinear
+    /// reads; RenderSettings::reconstruction smooth).
+    bool smooth = false;
     bool smoothedGradients() const { return glm::any(glm::greaterThan(gradientSigma, glm::dvec3(0))); }
     double termination = 1;  ///< opacity at which rays stop (never while a halo is active)
     /// With halos: the opacity at which whole tiles stop, once their neighbours within the

@@ -184,9 +184,12 @@ inline constexpr Param kReconstruction{.object = "render", .key = "reconstructio
     .label = "Reconstruction",
     .tooltip = "How values are read between voxels. Cubic (Catmull-Rom) along the slice axis "
                "draws bone smoothly where the slices are thick, without the terraces of linear, "
-               "at about 2 to 3 times the frame time. Auto: linear in the view, cubic for "
-               "exports where the slice spacing is at least 1.3 times the pixel spacing.",
-    .defaultText = "auto", .choices = "auto, linear, cubic-slices"};
+               "at about 2 to 3 times the frame time. Smooth (cubic B-spline along every axis) "
+               "also removes the thin lines Catmull-Rom leaves at the slice spacing and the rings "
+               "between voxels where a surface faces the viewer; it softens by about half a voxel. "
+               "Auto: linear in the view, smooth for exports where the slice spacing is at least "
+               "1.3 times the pixel spacing.",
+    .defaultText = "auto", .choices = "auto, linear, cubic-slices, smooth"};
 inline constexpr Param kGradientSmoothing{.object = "render", .key = "gradientSmoothing", .lo = 0, .hi = 16,
     .def = -1, .unit = "mm", .label = "gradient smoothing σ (mm)",
     .tooltip = "Sigma of the Gaussian the shading and seeding gradients are taken from; 0: none, "

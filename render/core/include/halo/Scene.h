@@ -57,8 +57,13 @@ constexpr double kMaxGradientSmoothing = param::kGradientSmoothing.hi;
 /// the index axis of the largest spacing (bilinear across it) is C1 there, so isosurfaces and
 /// normals run smoothly from slice to slice. Auto: cubic-slices for exports of a scan whose
 /// slice spacing (the largest) is at least kCubicSlicesAnisotropy times both others, linear in
-/// the view (resolveExportReconstruction).
-enum class Reconstruction { Auto, Linear, CubicSlices };
+/// the view (resolveExportReconstruction). Catmull-Rom interpolates the slices, so what the
+/// slices alias (a skull inclined to them, sampled every 2 mm) still shows as thin lines at the
+/// slice spacing, and trilinear's creases between voxels along the view draw rings where a surface
+/// faces the viewer: Smooth is the uniform cubic B-spline along every axis (C2, from 8 trilinear
+/// reads), which damps both (it smooths by about half a voxel; docs/halo-pipeline.md,
+/// "Smooth reconstruction"). Auto exports use it where they used cubic-slices (scene version 18).
+enum class Reconstruction { Auto, Linear, CubicSlices, Smooth };
 /// Auto's threshold: the CT head (1 1 2 mm), a clinical CT of 0.96 x 0.96 x 1.5 mm (1.56) and
 /// the MR series (1.016 x 1.016 x 4.8) qualify; a scan with nearly cubic voxels keeps its
 /// trilinear look.
@@ -278,14 +283,24 @@ double autoGradientScale(const Volume& v);
 double autoGradientSmoothing(const Volume& v);
 /// The reconstruction a frame of `rs` uses (Auto is linear: the view's).
 bool cubicSlices(const RenderSettings& rs);
+bool smoothReconstruction(const RenderSettings& rs);
 /// The index axis Catmull-Rom runs along: the one of the largest spacing (k on ties).
 int cubicSliceAxis(const Volume& v);
-/// For an export: Auto becomes cubic-slices where the spacing along cubicSliceAxis is at least
-/// kCubicSlicesAnisotropy times the larger of the other two, else linear; an explicit choice
-/// stays.
-Reconstruction resolveExportReconstruction(Reconstruction r, const Volume& v);
+/// Auto's threshold for scans without thick slices: smooth where a voxel spans at least this many
+/// pixels of the figure. Trilinear's creases draw rings where a surface faces the viewer once a
+/// voxel spans a few pixels: the MRI's forehead at 2048² (6.1 pixels a voxel) shows them, its
+/// 512² (1.5) does not, and at 1.5 the B-spline's half-voxel smoothing would show instead.
+constexpr double kSmoothVoxelPixels = 3.0;
+/// How many pixels of a figure `width` x `height` the volume's finest voxel spacing spans (at the
+/// target's depth for a perspective camera).
+double voxelPixels(const Camera& c, const Volume& v, int width, int height);
+/// For an export: Auto becomes smooth where the spacing along cubicSliceAxis is at least
+/// kCubicSlicesAnisotropy times the larger of the other two, or where a voxel spans at least
+/// kSmoothVoxelPixels pixels (`voxelPx`, voxelPixels; 0: not known), else linear; an explicit
+/// choice stays.
+Reconstruction resolveExportReconstruction(Reconstruction r, const Volume& v, double voxelPx = 0);
 const char* reconstructionName(Reconstruction r);
-/// "auto", "linear" or "cubic-slices"; false for anything else.
+/// "auto", "linear", "cubic-slices" or "smooth"; false for anything else.
 bool parseReconstruction(const std::string& s, Reconstruction& r);
 /// The gradient smoothing sigma of `rs` along the volume's index axes, in voxels (0: none).
 glm::dvec3 gradientSmoothingSigma(const RenderSettings& rs, const Volume& v);

@@ -23,6 +23,7 @@ std::vector<std::string> SlabVariant::defines() const {
     if (perspective) defs.push_back("PERSPECTIVE");
     if (gradientTexture) defs.push_back("GRADIENT_TEXTURE");
     if (cubicAxis >= 0) defs.push_back(num("CUBIC_AXIS", cubicAxis));
+    if (smooth) defs.push_back("SMOOTH_RECONSTRUCTION");
     if (shading) defs.push_back("SHADING");
     if (halos) defs.push_back("HALOS");
     if (halos && mergeSeeds) defs.push_back("MERGE_SEEDS");
@@ -60,6 +61,7 @@ SlabVariant slabVariant(const Scene& scene, const FramePlan& plan, bool mergeSee
     v.perspective = plan.setup.perspective;
     v.gradientTexture = plan.gradientTexture;
     v.cubicAxis = plan.cubicAxis;
+    v.smooth = plan.smooth;
     v.shading = scene.render.shading;
     v.groups = plan.groups;
     v.halos = plan.anyHalo();
@@ -96,6 +98,7 @@ std::vector<SlabFeatureSwitch> slabFeatureSwitches(int groups) {
         {"perspective", [](SlabVariant& v) { v.perspective = true; }},
         {"gradient texture", [](SlabVariant& v) { v.gradientTexture = true; }},
         {"cubic axis", [](SlabVariant& v) { v.cubicAxis = 2; }},
+        {"smooth reconstruction", [](SlabVariant& v) { v.smooth = true; }},
         {"shading", [](SlabVariant& v) { v.shading = true; }},
         {"merge seeds", [](SlabVariant& v) { v.mergeSeeds = true; }},
         {"tile termination", [](SlabVariant& v) { v.tileTermination = true; }},

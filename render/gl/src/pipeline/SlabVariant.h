@@ -20,6 +20,7 @@ struct SlabVariant {
     bool perspective = false;
     bool gradientTexture = false;  ///< per-voxel gradients from a texture
     int cubicAxis = -1;            ///< Catmull-Rom along this index axis (reconstruction.glsl), -1 none
+    bool smooth = false;           ///< the cubic B-spline along every axis (reconstruction.glsl)
     bool shading = false;
     int groups = 1;                ///< groups of four halo channels
     bool halos = false;            ///< seeds at all; the rest of the halo features need it

@@ -470,7 +470,7 @@ BrickOccupancy VolumeTextures::occupancy(const LookupTables& luts, const FramePl
         return count[b + 1] - count[a] > 0;
     };
     std::vector<std::uint16_t> lo = brickMin_, hi = brickMax_;
-    if (plan.cubicAxis >= 0) cubicBrickRanges(lo, hi);
+    if (plan.cubicAxis >= 0 || plan.smooth) cubicBrickRanges(lo, hi);  // B-spline reads reach two voxels out too
     for (std::size_t b = 0; b < occ.used.size(); ++b) {
         bool used = occupied(kTfSize, tfCount, lo[b], hi[b]);
         for (int j = 0; j < kMaxHalos && !used; ++j)

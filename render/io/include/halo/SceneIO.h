@@ -44,7 +44,9 @@ constexpr const char* kPresetFormat = "halo-studio-halo-preset";
 /// have none.
 /// Version 17: haloSettings.generations (generations over the depth the slices span; 128 by
 /// default); older files read 0, a generation every M slices, as they were rendered.
-constexpr int kSceneVersion = 17;
+/// Version 18: render.reconstruction "smooth" (the cubic B-spline along every axis), what auto
+/// exports of thick slices now resolve to; nothing else changes, older files read as they were.
+constexpr int kSceneVersion = 18;
 /// Preset version 2: the same for presets; a version 1 preset was made at the default size.
 /// Preset version 3: label influences and label styles, by label name (an atlas's names).
 /// Preset version 4: per halo "depthFade".
