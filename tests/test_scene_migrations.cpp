@@ -112,7 +112,7 @@ TEST(SceneMigrations, ChainEndsAtTheCurrentVersion) {
         doc.erase("version");
         json expected = rich;
         if (v <= 8) expected["render"]["seedSubsteps"] = 1;
-        expected["haloSettings"]["generations"] = 0;  // every step before 17 sets it (scene16)
+        if (v <= 16) expected["haloSettings"]["generations"] = 0;  // every step before 17 sets it (scene16)
         EXPECT_EQ(doc, expected) << "from version " << v;
     }
     json current = rich;
