@@ -42,7 +42,7 @@ table1:
   --profile-filter 0|1  the profile filter off or on (default: the scene's, on)
   --reference-size PX  the size halo widths are set at (default: the scene's, 512; a frame
                     larger gets a scaled field, generated whole: bench/README.md, "Pixels")
-  --reconstruction R  linear or cubic-slices (default: the scene's, auto: linear in a frame;
+  --reconstruction R  linear, cubic-slices or smooth (default: the scene's, auto: linear in a frame;
                     error: a list, a grid axis)
   --stages          also time one frame of every halo row stage by stage (waits for the GPU
                     after each stage) and print where its time goes
@@ -59,7 +59,7 @@ error:
   --ds LIST         default 0.25,0.5,1
   --N LIST          default: each template's own N
   --half-res LIST   halo field at full (0) and/or half (1) resolution; default 0,1
-  --reconstruction LIST  linear and/or cubic-slices; default linear,cubic-slices
+  --reconstruction LIST  linear, cubic-slices and/or smooth; default linear,cubic-slices
   --surface-subsamples LIST  default: the scene's (4)
   --ref-ds DS       sample distance of the converged render (default 0.125; M = 1)
   --repeat R        timed frames per setting (default 2)
@@ -182,12 +182,12 @@ Options parse(int argc, char** argv) {
             for (const auto& v : splitList(value(i, "--reconstruction"))) {
                 Reconstruction r;
                 if (!parseReconstruction(v, r) || r == Reconstruction::Auto)
-                    throw UsageError{"--reconstruction: linear or cubic-slices, got '" + v + "'"};
+                    throw UsageError{"--reconstruction: linear, cubic-slices or smooth, got '" + v + "'"};
                 o.gridRecon.push_back(r);
             }
         } else if (f == "--reconstruction") {
             const std::string v = value(i, "--reconstruction");
-            if (!parseReconstruction(v, o.reconstruction)) throw UsageError{"--reconstruction: auto, linear or cubic-slices, got '" + v + "'"};
+            if (!parseReconstruction(v, o.reconstruction)) throw UsageError{"--reconstruction: auto, linear, cubic-slices or smooth, got '" + v + "'"};
         } else if (f == "--stages") {
             o.stages = true;
         } else if (f == "--ds") {

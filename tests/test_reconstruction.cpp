@@ -89,20 +89,24 @@ TEST(Reconstruction, CubicSlicesHalveTheTerracesOnTheCtHeadVault) {
         r.render(t, size, size);
         return r.readImage();
     };
-    const Image lin = render(Reconstruction::Linear), cub = render(Reconstruction::CubicSlices);
+    const Image lin = render(Reconstruction::Linear), cub = render(Reconstruction::CubicSlices),
+                smo = render(Reconstruction::Smooth);  // what auto exports it with since scene version 18
     const std::string dir = test::outputDir("reconstruction");
     writeImage(dir + "/ct_left_linear.png", lin);
     writeImage(dir + "/ct_left_cubic.png", cub);
+    writeImage(dir + "/ct_left_smooth.png", smo);
     // bottom-up rows: the vault's side, above the ear, behind the orbit
     const int x0 = int(0.46 * size), x1 = int(0.70 * size), y0 = int(0.52 * size), y1 = int(0.74 * size);
-    const Terraces tl = terraces(lin, x0, x1, y0, y1, periodPx), tc = terraces(cub, x0, x1, y0, y1, periodPx);
+    const Terraces tl = terraces(lin, x0, x1, y0, y1, periodPx), tc = terraces(cub, x0, x1, y0, y1, periodPx),
+                   ts = terraces(smo, x0, x1, y0, y1, periodPx);
     std::printf("[metric] CT head left %d^2, slice period %.2f px, window x %d..%d y %d..%d (bottom-up): "
                 "linear peak %.4g neighbours %.4g (%.1fx), cubic-slices peak %.4g neighbours %.4g (%.1fx); "
-                "terrace energy cubic/linear %.3f\n",
+                "terrace energy cubic/linear %.3f, smooth/linear %.3f\n",
                 size, periodPx, x0, x1, y0, y1, tl.peak, tl.neighbours, tl.peak / tl.neighbours, tc.peak, tc.neighbours,
-                tc.peak / tc.neighbours, tc.energy() / tl.energy());
+                tc.peak / tc.neighbours, tc.energy() / tl.energy(), ts.energy() / tl.energy());
     EXPECT_GT(tl.peak, 3.0 * tl.neighbours) << "trilinear shows the terraces at all: " << dir;
     EXPECT_LE(tc.energy(), 0.5 * tl.energy()) << dir;
+    EXPECT_LE(ts.energy(), 0.5 * tl.energy()) << dir;
 }
 
 // The RMS, in 1/255, of luminance minus its 5 x 5 box mean over the window [x0, x1) x [y0, y1):
