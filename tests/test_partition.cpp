@@ -185,8 +185,8 @@ TEST(Partition, ColourVolumeEqualsOneTexture) {
     expectSame(renderBoth(v, nullptr, s, {64, 0}), "colour_volume", 3);
 }
 
-// The CT head (half resolution, 128 x 128 x 57 at 2 x 2 x 4 mm: cubic slices along z) with dark
-// depth halos, left view, in 3 bricks along y.
+// The CT head (half resolution, 128 x 128 x 57 at 2 x 2 x 4 mm: cubic slices along z, then
+// smooth) with dark depth halos, left view, in 3 bricks along y.
 TEST(Partition, CtHeadWithHalosEqualsOneTexture) {
     auto v = test::sharedScan("cthead_unc/CThead.nhdr", 2);
     if (!v) GTEST_SKIP() << "no " << test::sharedData("cthead_unc/CThead.nhdr") << " (../shared/data absent)";
@@ -199,6 +199,9 @@ TEST(Partition, CtHeadWithHalosEqualsOneTexture) {
     // Gradients 130 x 130 x 59 x 8 bytes = 7.6 MiB: 3 MiB a texture gives 3 bricks along y (the
     // longest axis, y on the tie with x).
     expectSame(renderBoth(v, nullptr, s, {0, 3}), "cthead", 3);
+    // Smooth's B-spline reads reach up to two voxels from the point, across the bricks' joins.
+    s.render.reconstruction = Reconstruction::Smooth;
+    expectSame(renderBoth(v, nullptr, s, {0, 3}), "cthead_smooth", 3);
 }
 
 // What no split along one axis fits is refused, saying why, and the previous volume stays.
