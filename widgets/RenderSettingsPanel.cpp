@@ -40,7 +40,7 @@ RenderSettingsPanel::RenderSettingsPanel(SceneModel* model, QWidget* parent)
       colorScalar_(new QComboBox(this)), reconstruction_(new QComboBox(this)), quality_(new QComboBox(this)) {
     setUpQuality();
     // In the order of halo::Reconstruction.
-    reconstruction_->addItem(tr("Auto (smooth for exports of thick slices or large figures)"));
+    reconstruction_->addItem(tr("Auto (smooth for exports)"));
     reconstruction_->addItem(tr("Linear"));
     reconstruction_->addItem(tr("Cubic along the slices"));
     reconstruction_->addItem(tr("Smooth (B-spline)"));
