@@ -23,7 +23,6 @@
 #include "slab_label_seeds.glsl"  // LABEL_MASK: seeds at the labels' edges (SEEDS)
 #include "slab_substeps.glsl"     // SEED_SUBSTEPS: seed samples between slices
 #include "slab_crossings.glsl"    // SEED_CROSSINGS, PREV_POINT: seedSample
-#include "slab_subpixel_seeds.glsl"  // SEED_SUBPIXELS: the seeds of rays through the footprint
 #include "slab_outputs.glsl"      // MERGE_SEEDS, TILE_TERMINATION: writeOutputs
 
 // The pixel's chunk: the colour I composited over it and the max S of its seeds.
@@ -38,7 +37,7 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
     float occKeep;
     vec3 occAdd;
     occlusiveTints(px, occKeep, occAdd);
-    Crossings x = crossingsBegin(r, CENTRE_SEEDS ? ka : r.kFirst);  // none for the centre with seed rays
+    Crossings x = crossingsBegin(r, ka);
     Surface sf = surfaceBegin(expo);
     // do-while: llvmpipe runs a for loop's body once more with every pixel masked off before it
     // leaves (its loops test at the end); the pixels without a sample in the chunk returned above.
@@ -58,10 +57,9 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
             float w = (1.0 - I.a) * a;
             I += vec4(rgb * w, w);
         }
-        if (isSample && CENTRE_SEEDS) seedSample(x, r, k, t, f, tf.a, g, lGrad, S);  // seed
+        if (isSample) seedSample(x, r, k, t, f, tf.a, g, lGrad, S);                 // seed
         if (!SUBSAMPLING(sf) && I.a >= uTermination) break;
     } while (SUBSAMPLING(sf) || ++k <= kb);
-    subpixelSeeds(r, ka, min(k, kb), S);                                            // or here
 }
 
 void main() {

@@ -42,11 +42,9 @@ struct Ray {
     int kFirst, kLast;
 };
 // A local of slab(), handed to the steps that need it.
-// The ray through frag (a point of this frame, pixels; a pixel's centre at +0.5) with slice range
-// [kFirst, kLast].
-Ray pixelRayAt(vec2 frag, int kFirst, int kLast) {
+Ray pixelRay(ivec2 px) {
     Ray r;
-    vec2 ndc = (frag + uWindowOffset) / uViewport * 2.0 - 1.0;
+    vec2 ndc = (gl_FragCoord.xy + uWindowOffset) / uViewport * 2.0 - 1.0;
 #ifdef PERSPECTIVE
     vec3 o = vec3(0.0);
     vec3 d = normalize(vec3(ndc.x * uTanHalfFov * uAspect, ndc.y * uTanHalfFov, -1.0));
@@ -62,13 +60,10 @@ Ray pixelRayAt(vec2 frag, int kFirst, int kLast) {
     r.d0 = -o.z;
     r.dWorld = mat3(uEyeToWorld) * d;
     r.oWorld = (uEyeToWorld * vec4(o, 1.0)).xyz;
-    r.kFirst = kFirst;
-    r.kLast = kLast;
-    return r;
-}
-Ray pixelRay(ivec2 px) {
     ivec2 range = texelFetch(uSliceRange, px, 0).xy;
-    return pixelRayAt(gl_FragCoord.xy, range.x, range.y);
+    r.kFirst = range.x;
+    r.kLast = range.y;
+    return r;
 }
 // The ray parameter of slice k's sample.
 float sliceT(Ray r, int k) { return (uDmin + (float(k) + 0.5) * uStep - r.d0) / r.c; }

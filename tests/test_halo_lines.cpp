@@ -14,10 +14,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <algorithm>
-#include <chrono>
-#include <vector>
 
 #include "TestUtil.h"
 #include "halo/SceneIO.h"
@@ -51,7 +47,6 @@ Pair stripePair(const std::shared_ptr<Volume>& v, const Scene& s, const char* na
     };
     Scene plain = s;
     plain.halos.clear();
-    if (const char* e = std::getenv("HALO_SEED_SUBPIXELS")) const_cast<Scene&>(s).render.seedSubpixels = std::atoi(e);  // EXPERIMENT
     const Image small = render(s, 384), big = boxDownsample(render(s, 1536), 4);
     const Image plainSmall = render(plain, 384), plainBig = boxDownsample(render(plain, 1536), 4);
     writeImage(test::outputDir("halo_lines") + "/" + name + "_384.png", small);
@@ -99,47 +94,4 @@ TEST(HaloLines, CtHeadWhiteContourAtTheViewsSizeLikeItsLargeRender) {
     completeScene(s, ReadReport{}, *v);
     const Pair p = stripePair(v, s, "cthead_white_contour");
     EXPECT_LE(p.ratio(), 3.15);
-}
-
-// EXPERIMENT (not to commit): frame cost of sub-pixel seeds at 384^2, alternated, medians.
-TEST(HaloLinesTiming, SubpixelSeedsCost) {
-    if (!std::getenv("HALO_SEED_SUBPIXELS_TIMING")) GTEST_SKIP();
-    auto timeOne = [](const std::shared_ptr<Volume>& v, Scene s, const char* name) {
-        Renderer& r = test::renderer();
-        r.setVolume(v);
-        std::vector<double> wall[3], slab[3];
-        const int ns[3] = {1, 2, 4};
-        for (int round = 0; round < 6; ++round)
-            for (int i = 0; i < 3; ++i) {
-                s.render.seedSubpixels = ns[i];
-                RenderOptions o;
-                o.timeStages = round % 2 == 1;
-                const auto t0 = std::chrono::steady_clock::now();
-                const FrameStats st = r.render(s, 384, 384, o);
-                (void)r.readImage();
-                const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-                if (round < 2) continue;  // warm-up (programs)
-                if (o.timeStages) slab[i].push_back(st.stages.slab);
-                else wall[i].push_back(ms);
-            }
-        auto med = [](std::vector<double> x) { std::sort(x.begin(), x.end()); return x[x.size() / 2]; };
-        for (int i = 0; i < 3; ++i)
-            std::printf("[metric] %s n=%d frame %.0f ms (%.2fx), slab stage %.0f ms (%.2fx)\n", name, ns[i], med(wall[i]),
-                        med(wall[i]) / med(wall[0]), med(slab[i]), med(slab[i]) / med(slab[0]));
-    };
-    {
-        ReadReport report;
-        Scene s = builtinScene("demo", &report);
-        auto v = loadSceneVolume(s.volume);
-        completeScene(s, report, *v);
-        timeOne(v, s, "demo");
-    }
-    if (auto v = test::sharedScan("cthead_unc/CThead.nhdr", 1)) {
-        Scene s;
-        s.volume.path = test::sharedData("cthead_unc/CThead.nhdr");
-        s.volume.orientation = "LPI";
-        applyPreset(s, builtinPreset("white-contour"));
-        completeScene(s, ReadReport{}, *v);
-        timeOne(v, s, "cthead_white_contour");
-    }
 }

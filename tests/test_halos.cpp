@@ -111,20 +111,6 @@ INSTANTIATE_TEST_SUITE_P(Scenes, HaloGlVsCpu, ::testing::Values(
         s.haloSettings.spreadingPasses = 4;
         s.haloSettings.referenceSize = 80;
     }, false},
-    // Sub-pixel seeds (a frame below the reference size): four and two seed rays a pixel, with
-    // the crossings, an occlusive sharp-border halo among them.
-    HaloCase{"subpixelSeeds4", [](Scene& s, const Volume&) {
-        s.halos = {baseHalo(HaloType::Emissive, {0, 0, 0}, 1), baseHalo(HaloType::Occlusive, {0.3, 0, 0}, 0.8)};
-        const glm::dvec3 red(0.3, 0, 0);
-        s.halos[1].profile = ColorRamp({{0, {red, 1}}, {1, {red, 1}}});  // sharp border
-        s.haloSettings.referenceSize = 80;
-        s.render.seedSubpixels = 4;
-    }, false},
-    HaloCase{"subpixelSeeds2", [](Scene& s, const Volume&) {
-        s.halos = {baseHalo(HaloType::Emissive, {0, 0.8, 1}, 1)};
-        s.haloSettings.referenceSize = 80;
-        s.render.seedSubpixels = 2;
-    }, true},
     HaloCase{"halfResolution", [](Scene& s, const Volume&) {
         s.halos = {baseHalo(HaloType::Emissive, {0, 0, 0}, 1), baseHalo(HaloType::Occlusive, {0.3, 0, 0}, 0.8)};
         s.haloSettings.halfResolution = true;
@@ -203,30 +189,6 @@ INSTANTIATE_TEST_SUITE_P(Scenes, HaloGlVsCpu, ::testing::Values(
         s.haloSettings.halfResolution = true;  // the reduced field's mask, group by group
     }, true}),
     [](const auto& info) { return info.param.name; });
-
-// Sub-pixel seeds are taken only below the reference size, and they change the seeds: the plan
-// has them at 72 x 60 with a reference size of 80 and not at 60 (the frame's shorter side) or
-// without one; the image with four seed rays differs from the one with the centre's alone by at
-// least 0.01 somewhere (a test that cannot fail otherwise: GL against CPU holds with them off).
-TEST(SeedSubpixels, OnlyBelowTheReferenceSizeAndTheyChangeTheSeeds) {
-    const auto v = demo();
-    Scene s = test::sceneFor(*v, 72, 60);
-    s.halos = {baseHalo(HaloType::Emissive, {0, 0.8, 1}, 1)};
-    s.render.seedSubpixels = 4;
-    for (int ref : {80, 60, 0}) {
-        s.haloSettings.referenceSize = ref;
-        EXPECT_EQ(makeFramePlan(s, *v, 72, 60).seedSubpixels, ref == 80 ? 4 : 1) << "reference size " << ref;
-    }
-    s.haloSettings.referenceSize = 80;
-    test::renderer().setVolume(v);
-    test::renderer().render(s, 72, 60);
-    const Image four = test::renderer().readImage();
-    s.render.seedSubpixels = 1;
-    test::renderer().render(s, 72, 60);
-    const double d = compareImages(four, test::renderer().readImage()).maxAbs;
-    std::printf("[metric] sub-pixel seeds 4 against 1: max %.4f\n", d);
-    EXPECT_GT(d, 0.01);
-}
 
 // A halo is the same halo whichever channel of whichever group it runs in: one halo alone in
 // channel 0, and the same halo in channel 13 behind 13 disabled ones (four groups). Metric: the

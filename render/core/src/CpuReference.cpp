@@ -83,7 +83,6 @@ private:
     struct Ray { glm::dvec3 oTex, dTex, oWorld, dWorld, oEye, dEye; double c, d0; int k0, k1; };
 
     void setupRays();
-    Ray makeRay(const glm::dvec3& o, const glm::dvec3& d) const;
     // Slab pass: chunk [kBegin, kEnd] of every ray; the seeds go straight into S (the merge).
     void slabPass(int kBegin, int kEnd);
     void rayChunk(std::size_t pi, int kBegin, int kEnd);
@@ -116,13 +115,6 @@ private:
     };
     SeedPoint seedPoint(const Ray& r, double t, LabelSample* ls = nullptr) const;
     void seedCrossing(const Ray& r, const SeedPoint& a, const SeedPoint& b, double* S) const;
-    // The seeds slice sample k at t leaves (its seed point cur, labels ls) with the crossings and
-    // sub-steps before it; prev and hasPrev: the crossings' state along the ray.
-    void seedSlice(const Ray& r, int k, double t, const SeedPoint& cur, const LabelSample& ls, SeedPoint& prev,
-                   bool& hasPrev, double* S) const;
-    // Sub-pixel seeds (FramePlan::seedSubpixels; slab_subpixel_seeds.glsl): the mean over the
-    // seed rays through pixel pi's footprint of their seeds from slice ka to kStop, into S.
-    void subpixelSeeds(std::size_t pi, int ka, int kStop, double* S) const;
     // Generation: the field of S for every active channel, queued for the depth window.
     void generation();
     // The seeds averaged over each field pixel of a reduced field (into reducedSeed_).
@@ -211,24 +203,16 @@ void CpuFrame::setupRays() {
             glm::dvec3 o, d;
             fs_.ray(x, y, o, d);
             Ray& r = rays_[std::size_t(y) * w_ + x];
-            r = makeRay(o, d);
+            r.oTex = glm::dvec3(fs_.eyeToTex * glm::dvec4(o, 1));
+            r.dTex = glm::dmat3(fs_.eyeToTex) * d;
+            r.oWorld = glm::dvec3(eyeToWorld_ * glm::dvec4(o, 1));
+            r.dWorld = glm::dmat3(eyeToWorld_) * d;
+            r.oEye = o;
+            r.dEye = d;
+            r.c = -d.z;
+            r.d0 = -o.z;
             if (!fs_.sliceRange(o, d, r.k0, r.k1)) { r.k0 = 1; r.k1 = 0; }
         }
-}
-
-CpuFrame::Ray CpuFrame::makeRay(const glm::dvec3& o, const glm::dvec3& d) const {
-    Ray r;
-    r.oTex = glm::dvec3(fs_.eyeToTex * glm::dvec4(o, 1));
-    r.dTex = glm::dmat3(fs_.eyeToTex) * d;
-    r.oWorld = glm::dvec3(eyeToWorld_ * glm::dvec4(o, 1));
-    r.dWorld = glm::dmat3(eyeToWorld_) * d;
-    r.oEye = o;
-    r.dEye = d;
-    r.c = -d.z;
-    r.d0 = -o.z;
-    r.k0 = 1;
-    r.k1 = 0;
-    return r;
 }
 
 glm::dvec3 CpuFrame::gradientAt(const glm::dvec3& p) const {
@@ -378,10 +362,10 @@ void CpuFrame::rayChunk(std::size_t pi, int kBegin, int kEnd) {
         if (plan_.halos[j].active && !plan_.halos[j].emissive)
             occ[j] = profile(j, acc_[pi * nc_ + j], footprint(acc_, int(pi % std::size_t(w_)), int(pi / std::size_t(w_)), j));
     const double expo = (fs_.step / r.c) / fs_.unitLength;
-    const bool crossings = plan_.seedCrossings && plan_.anyHalo() && plan_.seedSubpixels <= 1;
+    const int substeps = plan_.seedSubsteps;
+    const bool crossings = plan_.seedCrossings && plan_.anyHalo();
     SeedPoint prev;
     bool hasPrev = crossings && ka > r.k0;
-    int kStop = ka;
     if (hasPrev) prev = seedPoint(r, (fs_.dmin + (ka - 0.5) * fs_.step - r.d0) / r.c);  // the last chunk's, again
     for (int k = ka; k <= kb; ++k) {
         const double t = (fs_.dmin + (k + 0.5) * fs_.step - r.d0) / r.c;
@@ -409,22 +393,8 @@ void CpuFrame::rayChunk(std::size_t pi, int kBegin, int kEnd) {
         }
         const double w = (1.0 - I.a) * a;
         I += glm::dvec4(rgb * w, w);
-        kStop = k;
-        if (plan_.anyHalo() && plan_.seedSubpixels <= 1)
-            seedSlice(r, k, t, {seedGate(f, c.a, r.oWorld + t * r.dWorld, cutWeight(p, r.oEye + t * r.dEye)), g}, ls,
-                      prev, hasPrev, S);
-        if (I.a >= plan_.termination) break;
-    }
-    if (plan_.seedSubpixels > 1) subpixelSeeds(pi, ka, kStop, S);
-    color_[pi] = I;
-}
-
-void CpuFrame::seedSlice(const Ray& r, int k, double t, const SeedPoint& cur, const LabelSample& ls, SeedPoint& prev,
-                         bool& hasPrev, double* S) const {
-    const int substeps = plan_.seedSubsteps;
-    const bool crossings = plan_.seedCrossings;
-    {
-        {
+        if (plan_.anyHalo()) {
+            const SeedPoint cur{seedGate(f, c.a, r.oWorld + t * r.dWorld, cutWeight(p, r.oEye + t * r.dEye)), g};
             // With crossings, seed sub-steps on the segment from the previous point to this
             // sample, in ray order, with the crossing between every two points (slab_crossings.glsl).
             for (int i = 1; hasPrev && i < substeps; ++i) {
@@ -435,7 +405,7 @@ void CpuFrame::seedSlice(const Ray& r, int k, double t, const SeedPoint& cur, co
                 seedCrossing(r, prev, sp, S);
                 prev = sp;
             }
-            seedAt(r, cur.gate, cur.g, &ls, S);
+            seedAt(r, cur.gate, g, &ls, S);
             if (hasPrev) seedCrossing(r, prev, cur, S);
             prev = cur;
             hasPrev = crossings;
@@ -453,35 +423,9 @@ void CpuFrame::seedSlice(const Ray& r, int k, double t, const SeedPoint& cur, co
                 if (gate.live) seedAt(r, gate, gradientAt(ps), &lss, S);
             }
         }
+        if (I.a >= plan_.termination) break;
     }
-}
-
-void CpuFrame::subpixelSeeds(std::size_t pi, int ka, int kStop, double* S) const {
-    const Ray& centre = rays_[pi];
-    const int n = plan_.seedSubpixels;
-    const double x = double(pi % std::size_t(w_)) + fs_.offsetX + 0.5, y = double(pi / std::size_t(w_)) + fs_.offsetY + 0.5;
-    glm::dvec2 off = n == 2 ? glm::dvec2(kSeedSubpixel2) : glm::dvec2(kSeedSubpixel4Near, kSeedSubpixel4Far);
-    std::array<double, kMaxHalos> mean{};
-    for (int i = 0; i < n; ++i) {
-        glm::dvec3 o, d;
-        fs_.rayAt(x + off.x, y + off.y, o, d);
-        Ray r = makeRay(o, d);
-        r.k0 = centre.k0;
-        r.k1 = centre.k1;
-        std::array<double, kMaxHalos> Si{};
-        SeedPoint prev;
-        bool hasPrev = plan_.seedCrossings && ka > r.k0;
-        if (hasPrev) prev = seedPoint(r, (fs_.dmin + (ka - 0.5) * fs_.step - r.d0) / r.c);
-        for (int k = ka; k <= kStop; ++k) {
-            const double t = (fs_.dmin + (k + 0.5) * fs_.step - r.d0) / r.c;
-            LabelSample ls;
-            const SeedPoint cur = seedPoint(r, t, &ls);
-            seedSlice(r, k, t, cur, ls, prev, hasPrev, Si.data());
-        }
-        for (int j = 0; j < nc_; ++j) mean[std::size_t(j)] += Si[std::size_t(j)] / n;
-        off = n == 2 ? -off : glm::dvec2(off.y, -off.x);  // the next seed ray's offset
-    }
-    for (int j = 0; j < nc_; ++j) S[j] = std::max(S[j], mean[std::size_t(j)]);  // the merge
+    color_[pi] = I;
 }
 
 void CpuFrame::slabPass(int kBegin, int kEnd) {

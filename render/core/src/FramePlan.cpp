@@ -179,13 +179,6 @@ FramePlan makeFramePlan(const Scene& scene, const Volume& volume, int width, int
     plan.tileTermination = halos ? scene.render.earlyTermination : 2.0;
     plan.tfMaxAlpha = scene.transferFunction.maxAlpha();
     plan.field = haloFieldLayout(scene.haloSettings, width, height, window);
-    {
-        const int full = window.whole() ? std::min(width, height) : std::min(window.fullWidth, window.fullHeight);
-        const int n = scene.render.seedSubpixels;
-        const bool below = scene.haloSettings.referenceSize > 0 && full < scene.haloSettings.referenceSize &&
-                           plan.field.scaleQ64 == 64;
-        plan.seedSubpixels = halos && below && (n == 2 || n == 4) ? n : 1;
-    }
     if (halos && !scene.clipping.cutFaceHalos) {
         const FrameSetup& fs = plan.setup;
         const double centreDepth = fs.dmin + 0.5 * fs.sliceCount * fs.step;

@@ -63,9 +63,6 @@ struct FramePlan {
     int seedSubsteps = 1;  ///< seed samples per slice
     int surfaceSubsamples = 1;  ///< RenderSettings::surfaceSubsamples, clamped
     bool seedCrossings = false;  ///< seeds also at the contour crossings between slices
-    /// Seed rays a pixel (1, 2 or 4): RenderSettings::seedSubpixels where the frame is below the
-    /// reference size (its field at the frame's resolution), else 1.
-    int seedSubpixels = 1;
     /// Bit j: channel j's profile is box-filtered over each pixel's field footprint (the scene
     /// asks and the channel's profile is changed by it: profileNeedsFilter).
     int filterMask = 0;

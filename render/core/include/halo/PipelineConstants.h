@@ -49,13 +49,6 @@ constexpr double kProfileFilterMin = 1.0 / (kProfileSize - 1);
 /// (1 3 1)/5 14.1, (1 4 1)/6 13.1, (1 6 1)/8 14.8, none 21.5 (the skin outline alone).
 constexpr double kSeedMaskTapOuter = 1.0 / 6.0;
 constexpr double kSeedMaskTapCentre = 4.0 / 6.0;
-/// Sub-pixel seeds (FramePlan::seedSubpixels; docs/halo-pipeline.md, "Sub-pixel seeds"): the
-/// seed rays' offsets from the pixel's centre, in pixels. Two: +-(a, a), a = kSeedSubpixel2;
-/// four: the rotated grid (b, c), (c, -b), (-b, -c), (-c, b), b = kSeedSubpixel4Near and c =
-/// kSeedSubpixel4Far (each offset the one before turned by -90 degrees).
-constexpr double kSeedSubpixel2 = 0.25;
-constexpr double kSeedSubpixel4Near = 0.125;
-constexpr double kSeedSubpixel4Far = 0.375;
 /// A seed sub-sample offset (in slice steps) below this is the slice's own sample.
 constexpr double kSubstepCentre = 1e-6;
 /// RenderSettings::surfaceSubsamples: a slice sample whose segment weighs at least this much in

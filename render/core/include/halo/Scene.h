@@ -100,10 +100,6 @@ struct RenderSettings {
     /// 10, 4 by default since version 11; older files without it read as 1
     /// (docs/halo-pipeline.md, "Smoothed gradients").
     int surfaceSubsamples = int(param::kSurfaceSubsamples.def);
-    /// Seed rays a pixel below the reference size (1, 2 or 4; FramePlan::seedSubpixels): the
-    /// pixel's seeds the mean of rays through its footprint (docs/halo-pipeline.md, "Sub-pixel
-    /// seeds"). Not saved: an experiment of issue 35, off (1) by default.
-    int seedSubpixels = 1;
     /// Box-filter each halo's profile over the intensity its field spans within a pixel, so a
     /// sharp-border profile draws an anti-aliased line, not a chain of pixels.
     bool profileFilter = param::kProfileFilter.def != 0;

@@ -42,8 +42,7 @@ std::vector<std::string> SlabVariant::defines() const {
     }
     defs.push_back(num("SEED_SUBSTEPS", halos ? std::clamp(seedSubsteps, 1, kMaxSeedSubsteps) : 1));
     if (halos && seedCrossings) defs.push_back("SEED_CROSSINGS");
-    if (halos && seedCrossings && prevPoint && seedSubpixels <= 1) defs.push_back("PREV_POINT");
-    if (halos && seedSubpixels > 1) defs.push_back(num("SEED_SUBPIXELS", seedSubpixels == 2 ? 2 : 4));
+    if (halos && seedCrossings && prevPoint) defs.push_back("PREV_POINT");
     if (surfaceSubsamples > 1) defs.push_back(num("SURFACE_SUBSAMPLES", std::min(surfaceSubsamples, kMaxSurfaceSubsamples)));
     for (const std::string& d : groupDefines(groups)) defs.push_back(d);
     defs.push_back(num("OCC_MASK", mask(occlusiveMask)));
@@ -88,9 +87,7 @@ SlabVariant slabVariant(const Scene& scene, const FramePlan& plan, bool mergeSee
     v.cutPlanes = std::min(kMaxClipPlanes, int(plan.setup.planesEye.size()));
     v.seedSubsteps = plan.seedSubsteps;
     v.seedCrossings = plan.seedCrossings;
-    // The seed rays sample their previous points again (slab_subpixel_seeds.glsl).
-    v.prevPoint = prevPointUnit && plan.seedSubpixels <= 1;
-    v.seedSubpixels = plan.seedSubpixels;
+    v.prevPoint = prevPointUnit;
     v.surfaceSubsamples = plan.surfaceSubsamples;
     return v;
 }
@@ -122,7 +119,6 @@ std::vector<SlabFeatureSwitch> slabFeatureSwitches(int groups) {
         {"crossing substeps", [](SlabVariant& v) { v.seedCrossings = true, v.seedSubsteps = 3; }},
         {"previous point", [](SlabVariant& v) { v.seedCrossings = v.prevPoint = true; }},
         {"surface subsamples", [](SlabVariant& v) { v.surfaceSubsamples = kMaxSurfaceSubsamples; }},
-        {"seed subpixels", [](SlabVariant& v) { v.seedCrossings = true, v.seedSubpixels = 4; }},
         {"whole beta", [=](SlabVariant& v) { v.wholeBetaMask = all; }},
         // Three bricks along z, every brick texture kind on the units VolumeTextures::brickUnits
         // would give them with gradients, colours, labels and solid labels all on.

@@ -37,7 +37,6 @@ struct SlabVariant {
     bool seedCrossings = false;
     bool prevPoint = false;        ///< with seedCrossings: the previous point kept between chunks
     int surfaceSubsamples = 1;
-    int seedSubpixels = 1;  ///< FramePlan::seedSubpixels
     /// Bit j: channel j's edge term takes beta's power by squaring (wholeBeta > 0); the power
     /// itself is a uniform, so a drag of beta through whole numbers compiles nothing.
     int wholeBetaMask = 0;
