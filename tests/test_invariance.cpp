@@ -54,8 +54,7 @@ void checkInvariance(const std::shared_ptr<Volume>& v, const std::string& name, 
     EXPECT_GE(dm.ssim, kMinSsimM) << dir;
     EXPECT_GE(ds.ssim, kMinSsimStep) << dir;
     // The scenes' default cadence, generations paced by depth (FramePlan.cpp,
-    // slicesPerGeneration: the scene's M 4 on the 96^3 demo and the CT head, whose slices are
-    // fewer than 4 x 96; deeper volumes pace at a larger M), against the M = 4 of
+    // slicesPerGeneration: M 2 on the 96^3 demo, 4 to 5 on the CT head), against the M = 4 of
     // files before version 17, within the bounds of M = 1 against M = 8.
     Scene paced = s;
     paced.haloSettings.generations = HaloSharedSettings{}.generations;

@@ -113,8 +113,8 @@ TEST(FramePlan, DepthWindowInFractionsOfAGeneration) {
 
 // Generations paced by depth (HaloSharedSettings::generations, the scenes' default): a frame's M
 // is its slices over G, rounded up, so it runs at most G generations whatever its sample
-// distance or the volume's size. Stated: (1) a volume 192 voxels deep at Δs 0.5 (384 slices)
-// gets the paper's M = 4 and 96 chunks; (2) one twice as deep at half Δs (4x the slices) gets the
+// distance or the volume's size. Stated: (1) a volume 256 voxels deep at Δs 0.5 (512 slices)
+// gets the paper's M = 4 and 128 chunks; (2) one twice as deep at half Δs (4x the slices) gets the
 // same number of chunks at 4x the M, and so does the first at half Δs (2x M); (3) in no pose of
 // a turning volume does a frame run more than G chunks; (4) generations 0 is M as given, as files
 // before version 17 and halo-bench table1 have it.
@@ -129,16 +129,16 @@ TEST(FramePlan, GenerationsPacedByDepth) {
         return makeFramePlan(s, v, 16, 16);
     };
     const int g = int(param::kGenerations.def);
-    ASSERT_EQ(g, 96);
+    ASSERT_EQ(g, 128);
     ASSERT_EQ(HaloSharedSettings{}.generations, g);  // what scenes use
-    const glm::ivec3 deep{192, 192, 8}, deeper{384, 384, 8};  // deep along the view, x or y
+    const glm::ivec3 deep{256, 256, 8}, deeper{512, 512, 8};  // deep along the view, x or y
     const FramePlan a = plan(deep, 0.5, g), b = plan(deeper, 0.25, g), c = plan(deep, 0.25, g);
-    std::printf("[metric] slices / M / chunks: 192 deep ds 0.5 %d / %d / %d; 384 deep ds 0.25 %d / %d / %d; "
-                "192 deep ds 0.25 %d / %d / %d\n", a.setup.sliceCount, a.M, a.chunks, b.setup.sliceCount, b.M, b.chunks,
+    std::printf("[metric] slices / M / chunks: 256 deep ds 0.5 %d / %d / %d; 512 deep ds 0.25 %d / %d / %d; "
+                "256 deep ds 0.25 %d / %d / %d\n", a.setup.sliceCount, a.M, a.chunks, b.setup.sliceCount, b.M, b.chunks,
                 c.setup.sliceCount, c.M, c.chunks);
-    ASSERT_EQ(a.setup.sliceCount, 384) << "the view looks along the volume's depth";
+    ASSERT_EQ(a.setup.sliceCount, 512) << "the view looks along the volume's depth";
     EXPECT_EQ(a.M, 4);
-    EXPECT_EQ(a.chunks, 96);
+    EXPECT_EQ(a.chunks, 128);
     EXPECT_EQ(b.setup.sliceCount, 4 * a.setup.sliceCount);
     EXPECT_EQ(b.M, 4 * a.M);
     EXPECT_EQ(b.chunks, a.chunks);
@@ -149,7 +149,7 @@ TEST(FramePlan, GenerationsPacedByDepth) {
         EXPECT_LE(t.chunks, g) << turn << " degrees: " << t.setup.sliceCount << " slices, M " << t.M;
         EXPECT_GT(t.chunks, g / 2) << turn << " degrees";  // M is the least that keeps to G
     }
-    EXPECT_EQ(plan(deep, 0.5, 7).chunks, 7);  // 384 slices, M 55: 7 chunks
+    EXPECT_EQ(plan(deep, 0.5, 7).chunks, 7);  // 512 slices, M 74: 7 chunks
     // The explicit alternative: a generation every M slices.
     const FramePlan m = plan(deeper, 0.25, 0);
     EXPECT_EQ(m.M, HaloSharedSettings{}.slicesPerGeneration);

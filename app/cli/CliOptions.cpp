@@ -78,7 +78,7 @@ Options:
                     taken from, 0 for none, or auto (default: the scene's, auto: from the
                     voxel spacing, so thick slices show no terraces)
   --M M             a halo generation every M slices (default: the scene's or the preset's
-                    cadence, 96 generations over the depth)
+                    cadence, 128 generations over the depth)
   --generations G   G halo generations over the depth the slices span (M follows it)
   --crop X0,Y0,Z0,X1,Y1,Z1  keep only this part of the volume's box (fractions along i, j, k)
   --cut-face-halos  let what the box, the crop box and the planes cut seed halos along the cut

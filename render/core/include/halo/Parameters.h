@@ -109,13 +109,12 @@ inline constexpr Param kSlicesPerGeneration{.object = "haloSettings", .key = "M"
     .tooltip = "Slices composited between two halo generations: fewer is closer to the converged halos, slower",
     .uiLo = 1, .uiHi = 64};
 // The cadence scenes use by default: M follows the depth the slices span, at least the scene's M
-// (FramePlan.cpp, slicesPerGeneration), 96 = M 4 at Δs 0.5 on a volume 192 voxels deep. Not
-// 128 (M 4 at 256 voxels, until 2026-12-24): the scene's M already holds a 192-voxel volume to
-// 96, so 128 let a larger one run more generations (the 384^3 demo 128, its one-halo share of
-// the reference's frame rate below the 192^3 one's; at 96 level with it: bench/README.md,
-// "Generations paced by depth").
+// (FramePlan.cpp, slicesPerGeneration), 128 = M 4 at Δs 0.5 on a volume 256 voxels deep (the
+// issue's example; every template and the demo scene state it). 96 was tried (2026-12-24: the
+// 384^3 demo then runs as many generations as the 192^3 one): its share of the reference moved
+// within the machine's noise, and a default change would change how files without the key load.
 inline constexpr Param kGenerations{.object = "haloSettings", .key = "generations", .kind = ParamKind::Integer,
-    .lo = 0, .hi = 100000, .def = 96, .unit = "over the depth", .label = "generations over the depth",
+    .lo = 0, .hi = 100000, .def = 128, .unit = "over the depth", .label = "generations over the depth",
     .tooltip = "At most this many halo generations over the depth the slices span, and never more often than every M "
                "slices: finer slices or a larger volume add no generations. 0: one generation every M slices",
     .uiLo = 0, .uiHi = 512};
