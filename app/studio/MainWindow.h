@@ -30,6 +30,7 @@ struct StartOptions {
     QString dock;              ///< dock to raise (object name or short name)
     QString templateName;      ///< built-in template name or preset file applied at start
     QString labels;            ///< label map opened at start, for the volume
+    QString orient;            ///< orientation code given at start (--orient), for a scan that stores none
     int demoSize = 192;
     QSize windowSize;          ///< empty: the saved geometry or a default
     int halo = -1;             ///< halo to select

@@ -16,6 +16,8 @@
 #include "HaloView.h"
 #include "SceneModel.h"
 #include "halo/Error.h"
+#include "halo/Scene.h"
+#include "halo/VolumeIO.h"
 
 namespace studio {
 
@@ -38,6 +40,11 @@ void MainWindow::startup() {
         } catch (const halo::Error& e) {
             showError(tr("Demo"), QString::fromStdString(e.what()));
         }
+    }
+    if (ok && !opt_.orient.isEmpty()) {
+        const std::string code = opt_.orient.toStdString();
+        model_->edit(tr("Orientation %1").arg(opt_.orient), [&](halo::Scene& s) { s.volume.orientation = code; });
+        model_->undoStack()->setClean();
     }
     if (!opt_.labels.isEmpty()) {
         openLabels(opt_.labels);
@@ -75,6 +82,13 @@ void MainWindow::startup() {
             ex.bits = 8;
             ex.dpi = opt_.exportDpi;
             ex.transparent = model_->scene().render.transparentBackground;
+            // Scripted, nobody sees the view's notice: say it where the script's output goes.
+            const auto& v = model_->volume();
+            if (v && !halo::sceneOrientationKnown(model_->scene(), *v))
+                std::cerr << "halo-studio: warning: " << model_->scene().volume.path
+                          << " stores no orientation; "
+                          << halo::orientationCode(halo::sceneAxes(model_->scene(), *v))
+                          << " was assumed and the figure may be mirrored (give --orient, e.g. LPI)\n";
             QString err;
             const bool ok = exportFigure(ex, &err);
             if (!ok) std::cerr << "halo-studio: export: " << err.toStdString() << "\n";

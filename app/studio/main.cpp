@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "MainWindow.h"
+#include "halo/Scene.h"
 
 namespace {
 
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
     const QCommandLineOption dock("dock", "Raise a dock: transfer-function, halos, value-influence, direction, profile, focus, depth-fade, render, history, clipping, labels.", "NAME");
     const QCommandLineOption templ("template", "Apply a built-in template (see the Templates menu) or a preset file at start.", "NAME");
     const QCommandLineOption labels("labels", "Open this label map (on the volume's grid) at start.", "FILE");
+    const QCommandLineOption orient("orient", "Where the scan's index axes i, j, k point (e.g. LPI), for a file that stores no orientation (as Set orientation… does).", "CODE");
     const QCommandLineOption demoSize("demo-size", "Size of the built-in demo volume (8 to 1024; default 192).", "N", "192");
     const QCommandLineOption windowSize("window-size", "Window size, e.g. 1400x900.", "WxH");
     const QCommandLineOption halo("halo", "Select this halo (0 to 15, the first is 0) at start.", "INDEX");
@@ -45,7 +47,7 @@ int main(int argc, char** argv) {
     const QCommandLineOption exportSize("export-size", "Size of the exported figure (default: the scene's output size).", "WxH");
     const QCommandLineOption exportDpi("export-dpi", "Print resolution written into the exported figure (1 to 10000 dots per inch; default: none).", "DPI");
     const QCommandLineOption autosaveMs("autosave-ms", "Autosave every MS milliseconds while there are unsaved changes (default: every minute).", "MS");
-    for (const auto& o : {screenshot, dock, templ, labels, demoSize, windowSize, halo, focus, focusTool, resetLayout, noRestore,
+    for (const auto& o : {screenshot, dock, templ, labels, orient, demoSize, windowSize, halo, focus, focusTool, resetLayout, noRestore,
                           exportOut, exportSize, exportDpi, autosaveMs})
         cli.addOption(o);
     cli.process(app);
@@ -61,6 +63,15 @@ int main(int argc, char** argv) {
     opt.dock = cli.value(dock);
     opt.templateName = cli.value(templ);
     opt.labels = cli.value(labels);
+    if (cli.isSet(orient)) {
+        glm::dmat3 axes;
+        opt.orient = cli.value(orient).toUpper();
+        if (!halo::parseOrientation(opt.orient.toStdString(), axes)) {
+            std::cerr << "halo-studio: --orient: '" << cli.value(orient).toStdString()
+                      << "' is not an orientation code (three letters, one of L/R, P/A, S/I each, e.g. LPI)\n";
+            return 2;
+        }
+    }
     bool ok = false;
     opt.demoSize = cli.value(demoSize).toInt(&ok);
     if (!ok || opt.demoSize < 8 || opt.demoSize > 1024) {

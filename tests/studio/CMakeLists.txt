@@ -110,6 +110,14 @@ if(HALO_XVFB_RUN)
   add_test(NAME studio_export_flag
            COMMAND sh -c "${HALO_XVFB_RUN} -a -s '-screen 0 1280x1024x24' $<TARGET_FILE:halo-studio> --demo-size 48 --no-restore --export ${_flagTif} --export-size 200x150 --export-dpi 300 && tiffinfo ${_flagTif} | grep -q 'Image Width: 200 Image Length: 150' && tiffinfo ${_flagTif} | grep -q 'Resolution: 300, 300 pixels/inch' && tiffinfo ${_flagTif} | grep -q 'ICC Profile: <present>'")
   set_tests_properties(studio_export_flag PROPERTIES TIMEOUT 240 ENVIRONMENT "${_env}")
+  # --export of a scan that stores no orientation warns that the figure may be mirrored; --orient
+  # sets it (no warning); a bad code is refused with exit 2, naming --orient. The scan: a 16^3
+  # NRRD with only spacings, written here.
+  set(_noOrient ${CMAKE_CURRENT_BINARY_DIR}/no-orientation.nrrd)
+  set(_studio "${HALO_XVFB_RUN} -a -s '-screen 0 1280x1024x24' $<TARGET_FILE:halo-studio> ${_noOrient} --no-restore --export-size 64x48")
+  add_test(NAME studio_export_orient_flag
+           COMMAND sh -c "set -e; d=${CMAKE_CURRENT_BINARY_DIR}; printf 'NRRD0004\\ntype: uint8\\ndimension: 3\\nsizes: 16 16 16\\nspacings: 1 1 2\\nencoding: raw\\n\\n' > ${_noOrient}; head -c 4096 /dev/zero >> ${_noOrient}; ${_studio} --export $d/orient-a.png 2> $d/orient-a.err; grep -q 'stores no orientation; .* was assumed and the figure may be mirrored' $d/orient-a.err; ${_studio} --orient lpi --export $d/orient-b.png 2> $d/orient-b.err; ! grep -q 'stores no orientation' $d/orient-b.err; grep -q 'exported' $d/orient-b.err; rc=0; ${_studio} --orient XYZ --export $d/orient-c.png 2> $d/orient-c.err || rc=$?; test $rc -eq 2; grep -q -- \"--orient: 'XYZ' is not an orientation code\" $d/orient-c.err")
+  set_tests_properties(studio_export_orient_flag PROPERTIES TIMEOUT 240 ENVIRONMENT "${_env}")
 else()
   message(STATUS "xvfb-run not found: the studio end-to-end tests are not registered")
 endif()
