@@ -72,6 +72,7 @@ halo_gl_test(test_halo_lines test_halo_lines.cpp)
 halo_gl_test(test_tiles test_tiles.cpp)
 halo_gl_test(test_termination test_termination.cpp)
 halo_gl_test(test_tile_lists test_tile_lists.cpp)
+halo_gl_test(test_passes test_passes.cpp)
 halo_gl_test(test_empty_space test_empty_space.cpp)
 halo_gl_test(test_surface_subsamples test_surface_subsamples.cpp)
 # Draft and Final (halo/QualityPresets.h) on the CT head, as halo-bench error recommended them.

@@ -182,6 +182,7 @@ GLuint HaloPasses::generate(PassContext& ctx, FrameTargets& t, GLuint seed, int 
             masks(join->fieldBase, join->fieldBase + t.groups(), GL_FALSE);
             join->draw();
             masks(join->fieldBase, join->fieldBase + t.groups(), GL_TRUE);
+            if (join->after) join->after();  // a copy draws in a framebuffer of its own, unmasked
         }
         prev = t.spread[k].id();
     }
@@ -284,7 +285,8 @@ std::vector<SpreadJoin> HaloPasses::joinUpdate(GLuint field, GLuint next, const 
     if (tiles && tiles->rects.empty()) return {};
     const int a = twoStep_ || updateFilters_ ? 1 - t.ai : t.ai;  // the A image the update writes
     std::vector<SpreadJoin> joins;
-    auto join = [&](int pass, std::vector<gl::Attachment> targets, std::function<void()> draw) {
+    auto join = [&](int pass, std::vector<gl::Attachment> targets, std::function<void()> draw,
+                    std::function<void()> after) {
         SpreadJoin j;
         j.pass = pass;
         j.fieldBase = int(targets.size());
@@ -292,6 +294,7 @@ std::vector<SpreadJoin> HaloPasses::joinUpdate(GLuint field, GLuint next, const 
         if (int(targets.size()) > drawBuffers_) return false;
         j.fbo = t.joinedFbo(targets);
         j.draw = std::move(draw);
+        j.after = std::move(after);
         joins.push_back(std::move(j));
         return true;
     };
@@ -304,21 +307,21 @@ std::vector<SpreadJoin> HaloPasses::joinUpdate(GLuint field, GLuint next, const 
             bindUpdateTextures(field, next);
             updateDraw_.draw(updateNew_, ctx_->vao.id());
             ++ctx_->passes, ++ctx_->joinedPasses;
-        }) && join(2, colour, [this, tiles, list] {
+        }, nullptr) && join(2, colour, [this] {
             glBindTextureUnit(kUnitAccumulatedNew, targets_->acc[1 - targets_->ai].id());
             updateDraw_.draw(updateComposite_, ctx_->vao.id());
             ++ctx_->passes, ++ctx_->joinedPasses;
-            copyBackA(tiles, list);
-        });
+        }, [this, tiles, list] { copyBackA(tiles, list); });
     } else {
         std::vector<gl::Attachment> u = accA;
         if (emissive) u.push_back(colour[0]);
-        ok = join(1, u, [this, field, next, tiles, list] {
+        std::function<void()> after;
+        if (updateFilters_) after = [this, tiles, list] { copyBackA(tiles, list); };
+        ok = join(1, u, [this, field, next] {
             bindUpdateTextures(field, next);
             updateDraw_.draw(updateTiles_, ctx_->vao.id());
             ++ctx_->passes, ++ctx_->joinedPasses;
-            if (updateFilters_) copyBackA(tiles, list);
-        });
+        }, after);
     }
     if (!ok) return {};
     return joins;

@@ -39,6 +39,7 @@ struct SpreadJoin {
     GLuint fbo = 0;
     int fieldBase = 0;
     std::function<void()> draw;
+    std::function<void()> after;  ///< then, with every colour mask on again (null: nothing)
 };
 
 class HaloPasses {
