@@ -160,7 +160,7 @@ struct Timing {
     std::vector<double> cpuMs;
     double medianCpuMs = 0;
     // Means over the timed frames.
-    double slices = 0, chunks = 0, generations = 0, passes = 0, joined = 0;  // joined: FrameStats::joinedPasses
+    double slices = 0, chunks = 0, generations = 0, passes = 0;
     double generatedFraction = 0;  // of the frame, a generation
     double slabFraction = 0;       // of the frame, a slab pass
     double terminatedFraction = 0; // of the tiles with samples, stopped early (FrameStats::terminatedFraction)

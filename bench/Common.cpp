@@ -118,7 +118,6 @@ double timeOne(Renderer& r, Scene s, const Camera& pose, Timing& t, bool keepIma
     t.chunks += st.chunks;
     t.generations += st.generations;
     t.passes += st.passes;
-    t.joined += st.joinedPasses;
     t.generatedFraction += st.generatedFraction;
     t.slabFraction += st.slabFraction;
     t.terminatedFraction += st.terminatedFraction;
@@ -138,7 +137,6 @@ void finish(Timing& t) {
     t.chunks /= n;
     t.generations /= n;
     t.passes /= n;
-    t.joined /= n;
     t.generatedFraction /= n;
     t.slabFraction /= n;
     t.terminatedFraction /= n;

@@ -177,8 +177,8 @@ int Bench::table1() {
         }
         const Row& ref = rows[0];
         const double refMs = ref.t.medianMs;
-        std::printf("\n%-8s %-31s %2s %5s %7s %6s %5s %6s %6s %5s %5s %5s %6s %10s %17s %8s %8s | %9s %8s\n", "dataset", "config",
-                    "M", "halos", "slices", "chunks", "gens", "passes", "joined", "slab", "fill", "stop", "drawn", "median ms", "(min - max)", "fps",
+        std::printf("\n%-8s %-31s %2s %5s %7s %6s %5s %6s %5s %5s %5s %6s %10s %17s %8s %8s | %9s %8s\n", "dataset", "config",
+                    "M", "halos", "slices", "chunks", "gens", "passes", "slab", "fill", "stop", "drawn", "median ms", "(min - max)", "fps",
                     "% ref", "paper fps", "paper %");
         for (const Row& r : rows) {
             const double fps = 1000.0 / r.t.medianMs, pct = 100.0 * refMs / r.t.medianMs;
@@ -194,9 +194,9 @@ int Bench::table1() {
             const double slots = r.t.slabFraction * (r.m ? r.t.chunks * r.m : r.t.slices) * double(o.size) * o.size;
             const std::string fill = r.halos && slots > 0 ? fmt("%.0f%%", 100.0 * r.t.raySamples / slots) : "-";
             const std::string stop = r.halos ? fmt("%.0f%%", 100.0 * r.t.terminatedFraction) : "-";
-            std::printf("%-8s %-31s %2s %5d %7.0f %6.0f %5.0f %6.0f %6.0f %5s %5s %5s %6s %10.1f %17s %8.3f %8.2f | %9s %8s\n",
+            std::printf("%-8s %-31s %2s %5d %7.0f %6.0f %5.0f %6.0f %5s %5s %5s %6s %10.1f %17s %8.3f %8.2f | %9s %8s\n",
                         d.name.c_str(), r.config.c_str(), r.m ? std::to_string(r.m).c_str() : "-", r.halos, r.t.slices,
-                        r.t.chunks, r.t.generations, r.t.passes, r.t.joined, slab.c_str(), fill.c_str(), stop.c_str(), drawn.c_str(), r.t.medianMs,
+                        r.t.chunks, r.t.generations, r.t.passes, slab.c_str(), fill.c_str(), stop.c_str(), drawn.c_str(), r.t.medianMs,
                         range.c_str(), fps, pct, paperFps.c_str(), paperPct.c_str());
             if (csv)
                 csv << d.name << ',' << r.config << ',' << (r.m ? std::to_string(r.m) : "") << ',' << r.halos << ','

@@ -15,6 +15,7 @@ Exit codes: 0, 2 usage, 4 a run failed (its output is printed).
 """
 import argparse
 import re
+import resource
 import statistics
 import subprocess
 import sys
@@ -45,9 +46,11 @@ def main():
     if o.rounds < 1:
         p.error('--rounds must be at least 1')
     runs = {'A': [], 'B': []}
+    cpu = {'A': [], 'B': []}  # each run's CPU seconds (user + system, the whole process)
     for r in range(o.rounds):
         for name, binary in (('A', o.a), ('B', o.b)):
             print(f'round {r + 1}/{o.rounds}: {name} ({binary})', file=sys.stderr, flush=True)
+            before = resource.getrusage(resource.RUSAGE_CHILDREN)
             try:
                 done = subprocess.run([binary, 'table1', *args], capture_output=True, text=True)
             except OSError as e:
@@ -58,6 +61,8 @@ def main():
                 print(f'{binary} table1 exited with {done.returncode}', file=sys.stderr)
                 return 4
             runs[name].append(rows(done.stdout))
+            after = resource.getrusage(resource.RUSAGE_CHILDREN)
+            cpu[name].append(after.ru_utime + after.ru_stime - before.ru_utime - before.ru_stime)
     keys = [k for k in runs['A'][0] if all(k in run for side in runs.values() for run in side)]
     if not keys:
         print('no Table 1 rows in the output of both binaries', file=sys.stderr)
@@ -70,6 +75,11 @@ def main():
         change = 100.0 * (med['B'] - med['A']) / med['A'] if med['A'] > 0 else 0.0
         print(f'{k[0]:<9}{k[1]:<33}{k[2]:>3}{k[3]:>6}{med["A"]:>10.1f} /{low["A"]:>4.0f}'
               f'{med["B"]:>10.1f} /{low["B"]:>4.0f}{change:>+8.1f}%')
+    # The whole run's CPU time (loading and warm-up included, the same in both): less noisy
+    # than wall time on a loaded machine, where a waiting thread costs wall time only.
+    c = {s: statistics.median(cpu[s]) for s in cpu}
+    print(f'CPU s a run (median of {o.rounds}): A {c["A"]:.1f}, B {c["B"]:.1f}, '
+          f'change {100.0 * (c["B"] - c["A"]) / max(c["A"], 1e-9):+.1f}%')
     return 0
 
 

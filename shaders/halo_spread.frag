@@ -19,12 +19,7 @@ uniform float uStep;
 uniform int uStepPx;
 #endif
 uniform vec4 uSpread[HALO_GROUPS];
-// FIELD_OUT: the first draw buffer of the field, after an update's targets where the update is
-// drawn in this pass's framebuffer (HaloPasses::generate).
-#ifndef FIELD_OUT
-#define FIELD_OUT 0
-#endif
-layout(location = FIELD_OUT) out vec4 oField[HALO_GROUPS];
+layout(location = 0) out vec4 oField[HALO_GROUPS];
 void main() {
     ivec2 px = ivec2(gl_FragCoord.xy);
     ivec2 size = haloSize(uPrev);

@@ -227,7 +227,6 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     d.ctx.height = height;
     d.ctx.rect = coveredRect(clipped, 2.0 + reach);
     d.ctx.passes = 0;
-    d.ctx.joinedPasses = 0;
     // 3. Targets, slice ranges and programs.
     d.targets.ensure(width, height, plan.groups, plan.components);
     if (plan.anyHalo()) {
@@ -246,7 +245,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     d.slab.begin(d.ctx, scene, plan, d.volume,
                  pipeline::HaloPasses::limitedGeneration(plan, options.fullGeneration, lists != nullptr),
                  options.tileTermination, lists);
-    if (plan.anyHalo()) d.halos.begin(d.ctx, d.targets, plan, options.fullGeneration, lists, options.joinUpdate);
+    if (plan.anyHalo()) d.halos.begin(d.ctx, d.targets, plan, options.fullGeneration, lists);
     d.frameState(plan);
     d.ctx.mark(&StageTimes::setup);
 
@@ -298,7 +297,6 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
         stats.generatedFraction = d.halos.generatedFraction();
     }
     stats.passes = d.ctx.passes;
-    stats.joinedPasses = d.ctx.joinedPasses;
     stats.waits = int(d.ctx.waits.count() - waits0);
     stats.programs = d.ctx.shaders.compiledPrograms();  // the cache holds at most its bound
     stats.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -37,9 +37,6 @@ struct FrameStats {
     /// empty-space skipping (RenderOptions::brickRanges).
     double raySamples = 0;
     int passes = 0;           ///< draw calls
-    /// Of those, draws made in the framebuffer of the draw before them, without a scene of
-    /// their own on llvmpipe (RenderOptions::joinUpdate).
-    int joinedPasses = 0;
     /// Times render() made the CPU wait for the GPU (glFinish, read-backs, query results;
     /// gl/Waits.h): with the tile lists on the GPU a few a frame whatever its slice count, on
     /// the CPU two a chunk (docs/halo-pipeline.md, "Tile lists on the GPU").
@@ -85,12 +82,6 @@ struct RenderOptions {
     /// piece (FramePlan::profileFilter leaves the filter out there: the image within 6/255; for
     /// the test that shows it).
     bool profileFilterEverywhere = false;
-    /// Draw a limited generation's update, where its field waited at least two generations, in
-    /// the framebuffer of the first spreading pass (and a two-pass update's composite in the
-    /// second's): on llvmpipe each framebuffer ends a scene, and the pair is one (HaloPasses,
-    /// docs/halo-pipeline.md "What a pass costs on llvmpipe"). The same image bit for bit; off
-    /// for the test that shows it.
-    bool joinUpdate = true;
 };
 
 /// Halo buffers read back after a frame: group by group (FramePlan::groups), 4 floats a pixel,

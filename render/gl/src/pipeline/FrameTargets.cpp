@@ -75,7 +75,6 @@ bool narrowToBricks(const BrickOccupancy& occ, glm::dvec3 o, glm::dvec3 d, doubl
 void FrameTargets::ensure(int width, int height, int groups, int components) {
     if (groups > 1) components = 4;
     if (width == w_ && height == h_ && groups == groups_ && components == components_) return;
-    joined_.clear();  // they name the textures made again below
     w_ = width;
     h_ = height;
     groups_ = groups;
@@ -132,18 +131,6 @@ void FrameTargets::ensurePrevPoint() {
     gl::checkError("allocating the previous-point image");
 }
 
-GLuint FrameTargets::joinedFbo(const std::vector<gl::Attachment>& attachments) {
-    std::vector<std::pair<GLuint, int>> key;
-    for (const gl::Attachment& a : attachments) key.emplace_back(a.texture, a.layer);
-    gl::Framebuffer& f = joined_[key];
-    if (!f.id()) f = gl::createFramebuffer(attachments);
-    return f.id();
-}
-
-void FrameTargets::attachHaloImage(std::vector<gl::Attachment>& to, const gl::Texture& t) const {
-    attachHalo(to, t, groups_);
-}
-
 // Halo field targets at 1/scale of the frame (bilinear when read at the frame's size).
 void FrameTargets::ensureField(const HaloFieldLayout& layout) {
     const bool same = layout.width == fw_ && layout.height == fh_ && layout.scaleQ64 == field_.scaleQ64 &&
@@ -151,7 +138,6 @@ void FrameTargets::ensureField(const HaloFieldLayout& layout) {
                       fieldComponents_ == components_;
     field_ = layout;
     if (same) return;
-    joined_.clear();
     fw_ = layout.width;
     fh_ = layout.height;
     fieldGroups_ = groups_;

@@ -13,8 +13,6 @@
 // - the per-pixel slice ranges (recomputed only when the view changes);
 // - the output (colour over the background).
 #include <cstdint>
-#include <map>
-#include <utility>
 #include <vector>
 
 #include "gl/GLObjects.h"
@@ -87,12 +85,6 @@ public:
     gl::Texture out;
     gl::Framebuffer outFbo;
     GLuint lastField = 0;             ///< the texture holding the last generated field
-    /// A framebuffer of `attachments` (textures or layers of this frame's targets), made once and
-    /// kept until the targets are made again: an update drawn in the framebuffer of a spreading
-    /// pass (HaloPasses::generate), so that llvmpipe renders both in one scene.
-    GLuint joinedFbo(const std::vector<gl::Attachment>& attachments);
-    /// Appends a halo image's layers (the texture itself for one group) as attachments.
-    void attachHaloImage(std::vector<gl::Attachment>& to, const gl::Texture& t) const;
 
 private:
     int w_ = 0, h_ = 0, groups_ = 0, components_ = 4;
@@ -104,7 +96,6 @@ private:
     std::vector<double> rangeKey_;  // the rays the ranges were computed for
     std::vector<std::uint8_t> rangeBricks_;  // and the used bricks (none: the box only)
     double raySamples_ = 0;
-    std::map<std::vector<std::pair<GLuint, int>>, gl::Framebuffer> joined_;  ///< joinedFbo's, by attachments
 };
 
 } // namespace halo::pipeline

@@ -16,14 +16,8 @@ std::vector<std::string> groupDefines(int groups) {
 }
 
 void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan& plan, bool fullGeneration,
-                       GpuTileLists* gpuLists, bool joinUpdate) {
+                       GpuTileLists* gpuLists) {
     ctx_ = &ctx;
-    joinUpdate_ = joinUpdate;
-    joined_ = false;
-    GLint buffers = 0, attachments = 0;
-    glGetIntegerv(GL_MAX_DRAW_BUFFERS, &buffers);
-    glGetIntegerv(GL_MAX_COLOR_ATTACHMENTS, &attachments);
-    drawBuffers_ = std::min(buffers, attachments);
     targets_ = &targets;
     plan_ = &plan;
     lastQuery_ = 0;
@@ -113,7 +107,7 @@ void HaloPasses::merge(int g, const TileDraw* tiles) {
 }
 
 GLuint HaloPasses::generate(PassContext& ctx, FrameTargets& t, GLuint seed, int n, const std::vector<glm::vec4>& spread,
-                            const std::vector<TileDraw>* tiles, const std::vector<SpreadJoin>& joins) {
+                            const std::vector<TileDraw>* tiles) {
     const HaloFieldLayout& field = t.fieldLayout();
     if (n > int(t.spread.size())) throw RenderError("halo generation: " + std::to_string(n) + " passes, targets for " +
                                                     std::to_string(t.spread.size()));
@@ -147,43 +141,16 @@ GLuint HaloPasses::generate(PassContext& ctx, FrameTargets& t, GLuint seed, int 
         glBindSampler(kUnitSpreadIn, ctx.spreadSampler.id());
     }
     glBindTextureUnit(kUnitH0, t.h0.id());
-    auto masks = [](int from, int to, GLboolean on) {
-        for (int b = from; b < to; ++b) glColorMaski(GLuint(b), on, on, on, on);
-    };
     // A limited generation: pass i writes its own target, so every H_i stays that of the
     // current S outside what it redraws. A whole-field one ping-pongs between two (fewer
     // images to stream through the caches).
     for (int i = 1; i <= n; ++i) {
         const std::size_t k = tiles || t.spread.size() < 2 ? std::size_t(i - 1) : std::size_t((i - 1) & 1);
-        const auto join = std::find_if(joins.begin(), joins.end(), [&](const SpreadJoin& j) { return j.pass == i; });
-        const bool joined = tiles && join != joins.end();
-        GLuint prog = sp;
-        if (joined) {
-            // The pass's field after the update's targets, each draw masked to its own: both in
-            // one framebuffer, so in one of llvmpipe's scenes. The barrier serves the update,
-            // which reads and writes A and the colour in place.
-            std::vector<std::string> d = spreadDefs;
-            d.push_back("FIELD_OUT " + std::to_string(join->fieldBase));
-            prog = ctx.shaders.program(vert, "halo_spread.frag", d);
-            Uniforms{prog}.v4s("uSpread", spread);
-            glBindFramebuffer(GL_DRAW_FRAMEBUFFER, join->fbo);
-            glTextureBarrier();
-            masks(0, join->fieldBase, GL_FALSE);
-        } else {
-            glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.spreadFbo[k].id());
-        }
-        const Uniforms up{prog};
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.spreadFbo[k].id());
         glBindTextureUnit(kUnitSpreadIn, prev);
-        if (fractional) up.f("uStep", field.stepScale * std::exp2(n - i));
-        else up.i("uStepPx", 1 << (n - i));
-        draw(prog, i);
-        if (joined) {
-            masks(0, join->fieldBase, GL_TRUE);
-            masks(join->fieldBase, join->fieldBase + t.groups(), GL_FALSE);
-            join->draw();
-            masks(join->fieldBase, join->fieldBase + t.groups(), GL_TRUE);
-            if (join->after) join->after();  // a copy draws in a framebuffer of its own, unmasked
-        }
+        if (fractional) u.f("uStep", field.stepScale * std::exp2(n - i));
+        else u.i("uStepPx", 1 << (n - i));
+        draw(sp, i);
         prev = t.spread[k].id();
     }
     if (fractional) glBindSampler(kUnitSpreadIn, 0);
@@ -201,7 +168,9 @@ void HaloPasses::copyRects(GLuint from, GLuint to, const std::vector<ScreenRect>
 // place (each pixel reads and writes only its own texel, after a barrier), except where the
 // update's profile filter reads A's neighbours as they were: then A into the other image and
 // copied back.
-void HaloPasses::prepareUpdate(GLuint next, const TileSet* tiles, int chunk, int list) {
+void HaloPasses::apply(GLuint field, GLuint next, const TileSet* tiles, int chunk, int list) {
+    FrameTargets& t = *targets_;
+    if (tiles && tiles->rects.empty()) return;  // skipped generations: the fields are the last ones
     const bool limited = tiles || list >= 0;
     for (GLuint prog : {limited ? updateTiles_ : update_, limited ? updateNew_ : 0u, limited ? updateComposite_ : 0u}) {
         if (!prog) continue;
@@ -212,34 +181,19 @@ void HaloPasses::prepareUpdate(GLuint next, const TileSet* tiles, int chunk, int
         }
         if (plan_->lagBlend > 0) u.f("uBlend", next ? float(plan_->lagBlend) : 0.0f);
     }
-    if (list >= 0) updateDraw_.useList(*gpu_, list);
-    else if (tiles) updateDraw_.upload(*tiles);
-}
-
-void HaloPasses::bindUpdateTextures(GLuint field, GLuint next) const {
-    const FrameTargets& t = *targets_;
     glBindTextureUnit(kUnitField, field);
     glBindTextureUnit(kUnitFieldNext, next ? next : field);
     glBindTextureUnit(kUnitAccumulated, t.acc[t.ai].id());
     glBindTextureUnit(kUnitColor, t.color[t.ci].id());
     glBindTextureUnit(kUnitSeedReduced, t.seedReduced.id());  // the mask the gradient pass made
-}
-
-void HaloPasses::copyBackA(const TileSet* tiles, int list) const {
-    const FrameTargets& t = *targets_;
-    if (list >= 0) gpu_->copyTiles(t.acc[1 - t.ai].id(), t.accFbo[t.ai].id(), list);
-    else copyRects(t.acc[1 - t.ai].id(), t.acc[t.ai].id(), tiles->rects);
-}
-
-void HaloPasses::apply(GLuint field, GLuint next, const TileSet* tiles, int chunk, int list) {
-    FrameTargets& t = *targets_;
-    if (tiles && tiles->rects.empty()) return;  // skipped generations: the fields are the last ones
-    const bool limited = tiles || list >= 0;
-    prepareUpdate(next, tiles, chunk, list);
-    bindUpdateTextures(field, next);
     // Without emissive halos the update leaves the colour alone and writes A only.
     const bool emissive = plan_->emissiveMask != 0;
-    auto copyBack = [&] { copyBackA(tiles, list); };  // the drawn tiles of the other A image into this one
+    if (list >= 0) updateDraw_.useList(*gpu_, list);
+    else if (tiles) updateDraw_.upload(*tiles);
+    auto copyBack = [&] {  // the drawn tiles of the other A image into this one
+        if (list >= 0) gpu_->copyTiles(t.acc[1 - t.ai].id(), t.accFbo[t.ai].id(), list);
+        else copyRects(t.acc[1 - t.ai].id(), t.acc[t.ai].id(), tiles->rects);
+    };
     if (!limited) {
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, (emissive ? t.updateFbo[1 - t.ai][1 - t.ci] : t.accFbo[1 - t.ai]).id());
         ctx_->draw(update_);
@@ -270,81 +224,6 @@ void HaloPasses::apply(GLuint field, GLuint next, const TileSet* tiles, int chun
         if (updateFilters_) copyBack();
     }
     ctx_->mark(&StageTimes::update);
-}
-
-// The draws of apply's limited branches, in the framebuffers of the spreading passes: the
-// update's targets first, as its program writes them, then the pass's field layers. The update
-// reads the mask the gradient pass made and fields of earlier generations, and the spreading
-// pass reads H0 and the pass before: neither reads what the other writes, so the pair draws in
-// either order, and the images are the same bit for bit (JoinedUpdate.* in tests/test_halos.cpp).
-std::vector<SpreadJoin> HaloPasses::joinUpdate(GLuint field, GLuint next, const TileSet* tiles, int chunk, int list) {
-    FrameTargets& t = *targets_;
-    const int passes = plan_->field.passes;
-    const bool emissive = plan_->emissiveMask != 0;
-    if (!joinUpdate_ || !limited_ || plan_->field.scaleQ64 != 64 || passes < (twoStep_ ? 2 : 1)) return {};
-    if (tiles && tiles->rects.empty()) return {};
-    const int a = twoStep_ || updateFilters_ ? 1 - t.ai : t.ai;  // the A image the update writes
-    std::vector<SpreadJoin> joins;
-    auto join = [&](int pass, std::vector<gl::Attachment> targets, std::function<void()> draw,
-                    std::function<void()> after) {
-        SpreadJoin j;
-        j.pass = pass;
-        j.fieldBase = int(targets.size());
-        t.attachHaloImage(targets, t.spread[std::size_t(pass - 1)]);
-        if (int(targets.size()) > drawBuffers_) return false;
-        j.fbo = t.joinedFbo(targets);
-        j.draw = std::move(draw);
-        j.after = std::move(after);
-        joins.push_back(std::move(j));
-        return true;
-    };
-    std::vector<gl::Attachment> accA, colour = {gl::Attachment(t.color[t.ci].id())};
-    t.attachHaloImage(accA, t.acc[a]);
-    prepareUpdate(next, tiles, chunk, list);
-    bool ok = true;
-    if (twoStep_) {
-        ok = join(1, accA, [this, field, next] {
-            bindUpdateTextures(field, next);
-            updateDraw_.draw(updateNew_, ctx_->vao.id());
-            ++ctx_->passes, ++ctx_->joinedPasses;
-        }, nullptr) && join(2, colour, [this] {
-            glBindTextureUnit(kUnitAccumulatedNew, targets_->acc[1 - targets_->ai].id());
-            updateDraw_.draw(updateComposite_, ctx_->vao.id());
-            ++ctx_->passes, ++ctx_->joinedPasses;
-        }, [this, tiles, list] { copyBackA(tiles, list); });
-    } else {
-        std::vector<gl::Attachment> u = accA;
-        if (emissive) u.push_back(colour[0]);
-        std::function<void()> after;
-        if (updateFilters_) after = [this, tiles, list] { copyBackA(tiles, list); };
-        ok = join(1, u, [this, field, next] {
-            bindUpdateTextures(field, next);
-            updateDraw_.draw(updateTiles_, ctx_->vao.id());
-            ++ctx_->passes, ++ctx_->joinedPasses;
-        }, after);
-    }
-    if (!ok) return {};
-    return joins;
-}
-
-std::vector<SpreadJoin> HaloPasses::joinDueUpdate() {
-    joined_ = false;
-    const int lag = plan_->lag;
-    if (lag < 2 || generated_ < lag) return {};  // with one slot the update mixes the field being made
-    const int slot = ringSlot(), nextSlot = ringNextSlot();
-    const GLuint next = plan_->lagBlend > 0 ? targets_->pending[std::size_t(nextSlot)].id() : 0u;
-    std::vector<SpreadJoin> joins;
-    if (gpu_) {
-        joins = joinUpdate(targets_->pending[std::size_t(slot)].id(), next, nullptr, ringChunk_[std::size_t(slot)],
-                           GpuTileLists::kApply);
-    } else {
-        TileMask m = ring_[std::size_t(slot)];  // as applySlot
-        if (next) markAlso(m, ring_[std::size_t(nextSlot)]);
-        joinedTiles_ = tileSet(m);
-        joins = joinUpdate(targets_->pending[std::size_t(slot)].id(), next, &joinedTiles_, ringChunk_[std::size_t(slot)], -1);
-    }
-    joined_ = !joins.empty();
-    return joins;
 }
 
 // 64-bit words a row of marks takes in markRows_.
@@ -455,7 +334,6 @@ void HaloPasses::generation() {
     // With GPU tile lists the compute passes read them (GpuTileLists), and the same barrier
     // serves.
     glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT | (gpuBarrier_ ? GL_SHADER_STORAGE_BARRIER_BIT : 0u));
-    joined_ = false;  // set by joinDueUpdate where this generation's passes draw the due update
     const HaloFieldLayout& layout = plan_->field;
     const bool scaled = layout.scaleQ64 != 64;
     GLuint field = t.lastField;
@@ -471,12 +349,12 @@ void HaloPasses::generation() {
         buildTilesGpu(applyBits, lag == 0 ? 0 : blend ? lag : 1);
         // No mark: every list is empty, and the passes draw nothing (skipped, counted on the GPU).
         if (scaled) fieldViewport();
-        field = generate(*ctx_, t, t.seed.id(), layout.passes, spread_, &genDraw_, joinDueUpdate());
+        field = generate(*ctx_, t, t.seed.id(), layout.passes, spread_, &genDraw_);
         if (scaled) ctx_->frameState();
     } else if (limited_) {
         if (buildTiles()) {
             if (scaled) fieldViewport();
-            field = generate(*ctx_, t, t.seed.id(), layout.passes, spread_, &genDraw_, joinDueUpdate());
+            field = generate(*ctx_, t, t.seed.id(), layout.passes, spread_, &genDraw_);
             if (scaled) ctx_->frameState();
         } else {
             ++skipped_;
@@ -496,9 +374,9 @@ void HaloPasses::generation() {
         // it is applied mixed with generation g + 1's (the next slot's; with one slot, the field
         // just made). A limited generation writes a slot only where the field can differ from
         // the one it replaces, and keeps the list of its own tiles.
-        const int slot = ringSlot(), nextSlot = ringNextSlot();
+        const int slot = generated_ % lag, nextSlot = (generated_ + 1) % lag;
         const bool blend = plan_->lagBlend > 0;
-        if (generated_ >= lag && !joined_) {
+        if (generated_ >= lag) {
             if (!blend) applySlot(slot, 0, nullptr, ringChunk_[std::size_t(slot)]);
             else if (lag > 1) applySlot(slot, t.pending[nextSlot].id(), &ring_[std::size_t(nextSlot)], ringChunk_[std::size_t(slot)]);
             else applySlot(slot, field, &tilesMask_, ringChunk_[std::size_t(slot)]);
@@ -665,8 +543,8 @@ void HaloPasses::finishFrame() {
 // buildTilesGpu; the same fields over the same tiles as the CPU path's ring (generation).
 void HaloPasses::ringGpu(GLuint field) {
     FrameTargets& t = *targets_;
-    const int lag = plan_->lag, slot = ringSlot(), nextSlot = ringNextSlot();
-    if (generated_ >= lag && !joined_) {  // unless drawn in the spreading passes (joinDueUpdate)
+    const int lag = plan_->lag, slot = generated_ % lag, nextSlot = (generated_ + 1) % lag;
+    if (generated_ >= lag) {
         const GLuint next = plan_->lagBlend <= 0 ? 0u : lag > 1 ? t.pending[std::size_t(nextSlot)].id() : field;
         apply(t.pending[std::size_t(slot)].id(), next, nullptr, ringChunk_[std::size_t(slot)], GpuTileLists::kApply);
     }

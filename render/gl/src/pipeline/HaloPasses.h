@@ -12,7 +12,6 @@
 //   generation's field is applied (and copied into the depth window) only over the tiles it
 //   redrew: elsewhere it equals the field applied before, and since S only grows and A is a
 //   running max, applying that again cannot change A or the colour (docs/halo-pipeline.md).
-#include <functional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -30,18 +29,6 @@ namespace halo::pipeline {
 /// HALO_LAYERED when the halo images are array textures; shaders/halo_images.glsl).
 std::vector<std::string> groupDefines(int groups);
 
-/// A draw made in the framebuffer of spreading pass `pass` (1: the first), after the pass's own:
-/// an update whose field waited in the depth window (HaloPasses::joinUpdate). `fbo` holds the
-/// update's targets from draw buffer 0 and the pass's field layers from `fieldBase`; each draw
-/// writes its own (colour masks), so llvmpipe renders both in one scene.
-struct SpreadJoin {
-    int pass = 0;
-    GLuint fbo = 0;
-    int fieldBase = 0;
-    std::function<void()> draw;
-    std::function<void()> after;  ///< then, with every colour mask on again (null: nothing)
-};
-
 class HaloPasses {
 public:
     /// Whether a frame's generations are limited to where the seeds changed (not
@@ -51,9 +38,8 @@ public:
     /// Prepares the frame's programs and queries (a frame with halos only).
     /// With `gpuLists` a limited generation's tile lists are made on the GPU (and the barrier
     /// before each generation makes the slab's marks visible to its compute passes).
-    /// `joinUpdate`: RenderOptions::joinUpdate.
     void begin(PassContext& ctx, FrameTargets& targets, const FramePlan& plan, bool fullGeneration,
-               GpuTileLists* gpuLists = nullptr, bool joinUpdate = true);
+               GpuTileLists* gpuLists = nullptr);
     /// Folds chunk g's seeds into S over `tiles`, the ones the slab pass drew (null: it drew
     /// none, so S cannot grow; the query still runs, empty).
     void merge(int g, const TileDraw* tiles);
@@ -72,29 +58,15 @@ public:
     /// Gradient + N spreading passes from the array texture `seed` (bound to its unit) into the
     /// field targets, every group at once; returns the texture holding H. `spread`: d, one vec4
     /// a group. The viewport must be the field's. With `tiles` (passes + 1 of them) pass i
-    /// (0: the gradient) draws only the pixels of tiles[i]. `joins`: draws made in the
-    /// framebuffers of spreading passes after theirs (SpreadJoin; limited passes only).
+    /// (0: the gradient) draws only the pixels of tiles[i].
     static GLuint generate(PassContext& ctx, FrameTargets& targets, GLuint seed, int passes,
-                           const std::vector<glm::vec4>& spread, const std::vector<TileDraw>* tiles = nullptr,
-                           const std::vector<SpreadJoin>& joins = {});
+                           const std::vector<glm::vec4>& spread, const std::vector<TileDraw>* tiles = nullptr);
 
 private:
     /// Applies `field`, generated after chunk `chunk` (its depth fade), mixed with the next
     /// generation's field `next` by the plan's lagBlend (0: alone), over `tiles` (null: all).
     /// With GPU tile lists, `list` (>= 0) is the GPU list of the tiles instead.
     void apply(GLuint field, GLuint next, const TileSet* tiles, int chunk, int list = -1);
-    /// apply's uniforms and tiles, and its textures.
-    void prepareUpdate(GLuint next, const TileSet* tiles, int chunk, int list);
-    void bindUpdateTextures(GLuint field, GLuint next) const;
-    /// The drawn tiles of the other A image copied into this one (a filtered update's A).
-    void copyBackA(const TileSet* tiles, int list) const;
-    /// The same update as apply's, limited, as draws in the spreading passes' framebuffers
-    /// (SpreadJoin); none where it cannot be (RenderOptions::joinUpdate off, a reduced field,
-    /// too few passes or draw buffers, nothing to draw): then apply it after the generation.
-    std::vector<SpreadJoin> joinUpdate(GLuint field, GLuint next, const TileSet* tiles, int chunk, int list);
-    /// joinUpdate for the field due from the depth window (at least two generations) at this
-    /// generation; sets joined_.
-    std::vector<SpreadJoin> joinDueUpdate();
     /// Applies the field waiting in ring slot `slot`, mixed with `next` (0: alone); limited,
     /// over the slot's tiles and `nextTiles`, those of `next`.
     void applySlot(int slot, GLuint next, const TileMask* nextTiles, int chunk);
@@ -117,9 +89,6 @@ private:
     void buildTilesGpu(glm::ivec2 applyBits, int writeBits);
     /// The depth window's step of a generation (the ring) with GPU tile lists.
     void ringGpu(GLuint field);
-    /// The depth window's slots a generation applies and writes (generation, ringGpu).
-    int ringSlot() const { return generated_ % plan_->lag; }
-    int ringNextSlot() const { return (generated_ + 1) % plan_->lag; }
     /// The dirty tiles grown by `reach` pixels.
     TileMask grownTiles(int reach) const;
     TileSet tileSet(const TileMask& mask) const;
@@ -138,10 +107,6 @@ private:
     GLuint lastQuery_ = 0;
     int generated_ = 0, generations_ = 0, skipped_ = 0;
     bool limited_ = false;
-    bool joinUpdate_ = true;   ///< RenderOptions::joinUpdate
-    bool joined_ = false;      ///< this generation's due update was drawn in its spreading passes
-    int drawBuffers_ = 0;      ///< the most draw buffers a framebuffer can write
-    TileSet joinedTiles_;      ///< the tiles of a joined update (its copy back reads them)
     double tileSum_ = 0;
     std::vector<TileDraw> genDraw_;  ///< one a generation pass
     TileDraw updateDraw_;

@@ -23,7 +23,6 @@ public:
     gl::ShaderLibrary shaders;
     gl::VertexArray vao;
     int passes = 0;   ///< draw calls since the frame began
-    int joinedPasses = 0;  ///< of those, draws in the framebuffer of the draw before (HaloPasses::generate)
     int width = 0, height = 0;
     ScreenRect rect;  ///< where the frame's passes draw (the scissor)
     StageTimes* timing = nullptr;  ///< set: every stage ends with glFinish and adds its time here
