@@ -185,7 +185,7 @@ HaloFieldLayout haloFieldLayout(const HaloSharedSettings& s, int width, int heig
 
 SpreadTaps spreadTaps(const HaloFieldLayout& layout, int pass) {
     SpreadTaps t;
-    const double s = layout.stepScale * std::exp2(std::max(0, layout.passes - pass));
+    const double s = layout.step(pass);
     const int f = int(std::floor(s + 1e-9));
     const double r = std::max(0.0, s - f);
     if (r < 1e-9 || f == 0) {  // whole steps; or below a pixel, the two inner reads at the centre

@@ -13,6 +13,8 @@
 //   the eye. A sample on plane k lies where the ray's depth -z_eye equals d_k, so the ray length
 //   between two planes is step / c with c = -dir.z (the per-pixel opacity correction uses it).
 // - The opacity correction's reference length is one voxel of the smallest spacing.
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -83,6 +85,10 @@ struct HaloFieldLayout {
     /// follow the frame's size continuously instead of in powers of two.
     double stepScale = 1.0;
     double scale() const { return scaleQ64 / 64.0; }
+    /// Whether the field's pixels are not the frame's (scaleQ64 != 64).
+    bool scaled() const { return scaleQ64 != 64; }
+    /// Spreading pass i's (1..passes) tap distance in field pixels: stepScale x 2^(passes - i).
+    double step(int pass) const { return stepScale * std::exp2(std::max(0, passes - pass)); }
 };
 
 /// One axis of spreading pass i (1..passes): the (1 2 1)/4 Gaussian's taps at -s, 0, s, s =

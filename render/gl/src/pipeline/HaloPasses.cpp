@@ -5,7 +5,6 @@
 #include "pipeline/Uniforms.h"
 
 #include <algorithm>
-#include <cmath>
 
 namespace halo::pipeline {
 
@@ -29,7 +28,7 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
     if (gpu_) {  // pass i draws GPU list kGen + i
         genDraw_.resize(std::size_t(plan.field.passes) + 1);
         // A reduced field's passes draw its own tiles, over the field in whole tiles.
-        const bool scaled = plan.field.scaleQ64 != 64;
+        const bool scaled = plan.field.scaled();
         for (std::size_t i = 0; i < genDraw_.size(); ++i)
             genDraw_[i].useList(*gpu_, GpuTileLists::kGen + int(i), scaled ? gpu_->fieldPaddedWidth() : 0,
                                 scaled ? gpu_->fieldPaddedHeight() : 0);
@@ -49,7 +48,7 @@ void HaloPasses::begin(PassContext& ctx, FrameTargets& targets, const FramePlan&
     defs.push_back("EMI_MASK " + std::to_string(plan.emissiveMask));
     defs.push_back("ACTIVE_MASK " + std::to_string(plan.emissiveMask | plan.occlusiveMask));
     if (plan.anyDepthFade) defs.push_back("DEPTH_FADE");
-    if (plan.field.scaleQ64 != 64) defs.push_back("FIELD_SCALED");
+    if (plan.field.scaled()) defs.push_back("FIELD_SCALED");
     updateFilters_ = (plan.filterMask & plan.emissiveMask) != 0;
     if (updateFilters_) defs.push_back("PROFILE_FILTER");
     defs.push_back("FILTER_MASK " + std::to_string(plan.filterMask));
@@ -119,7 +118,7 @@ GLuint HaloPasses::generate(PassContext& ctx, FrameTargets& t, GLuint seed, int 
     };
     const std::vector<std::string> groups = groupDefines(t.groups());
     std::vector<std::string> gradDefs = groups;
-    if (field.scaleQ64 != 64) gradDefs.push_back("FIELD_SCALED");
+    if (field.scaled()) gradDefs.push_back("FIELD_SCALED");
     const GLuint gp = ctx.shaders.program(vert, "halo_gradient.frag", gradDefs);
     Uniforms{gp}.i("uScaleQ64", field.scaleQ64);
     Uniforms{gp}.i2("uFieldMax", {field.width - 1, field.height - 1});
@@ -148,7 +147,7 @@ GLuint HaloPasses::generate(PassContext& ctx, FrameTargets& t, GLuint seed, int 
         const std::size_t k = tiles || t.spread.size() < 2 ? std::size_t(i - 1) : std::size_t((i - 1) & 1);
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.spreadFbo[k].id());
         glBindTextureUnit(kUnitSpreadIn, prev);
-        if (fractional) u.f("uStep", field.stepScale * std::exp2(n - i));
+        if (fractional) u.f("uStep", float(field.step(i)));
         else u.i("uStepPx", 1 << (n - i));
         draw(sp, i);
         prev = t.spread[k].id();
@@ -295,7 +294,7 @@ bool HaloPasses::buildTiles() {
     tiles_ = TileSet{};
     std::fill(tilesMask_.begin(), tilesMask_.end(), 0);
     if (std::none_of(dirty_.begin(), dirty_.end(), [](std::uint32_t d) { return d != 0; })) return false;
-    if (plan_->field.scaleQ64 != 64) {
+    if (plan_->field.scaled()) {
         buildTilesScaled();
         return true;
     }
@@ -335,7 +334,7 @@ void HaloPasses::generation() {
     // serves.
     glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT | (gpuBarrier_ ? GL_SHADER_STORAGE_BARRIER_BIT : 0u));
     const HaloFieldLayout& layout = plan_->field;
-    const bool scaled = layout.scaleQ64 != 64;
+    const bool scaled = layout.scaled();
     GLuint field = t.lastField;
     const int lag = plan_->lag;
     if (gpu_) {
@@ -549,7 +548,7 @@ void HaloPasses::ringGpu(GLuint field) {
         apply(t.pending[std::size_t(slot)].id(), next, nullptr, ringChunk_[std::size_t(slot)], GpuTileLists::kApply);
     }
     ringChunk_[std::size_t(slot)] = generated_;
-    gpu_->copyTiles(field, t.pendingFbo[std::size_t(slot)].id(), GpuTileLists::kWrite, plan_->field.scaleQ64 != 64);
+    gpu_->copyTiles(field, t.pendingFbo[std::size_t(slot)].id(), GpuTileLists::kWrite, plan_->field.scaled());
     ctx_->mark(&StageTimes::depthWindow);
 }
 
@@ -557,7 +556,7 @@ void HaloPasses::buildTilesGpu(glm::ivec2 applyBits, int writeBits) {
     // Pass i's reach as in buildTiles, in marks (kSeedMark pixels) rounded up; for a reduced
     // field in field pixels (buildTilesScaled).
     const int passes = plan_->field.passes;
-    const bool scaled = plan_->field.scaleQ64 != 64;
+    const bool scaled = plan_->field.scaled();
     std::vector<int> grow;
     int reach = 1;
     for (int i = 0; i <= passes; ++i) {

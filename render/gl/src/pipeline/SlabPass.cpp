@@ -27,7 +27,7 @@ void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan
     // field: the field pixel holding it, 2^N + 1 field pixels around (the bilinear reads), and
     // the pixel the profile filter reads beyond.
     const HaloFieldLayout& fl = plan.field;
-    const int reach = fl.scaleQ64 == 64 ? (1 << fl.passes) + 1
+    const int reach = !fl.scaled() ? (1 << fl.passes) + 1
                                         : int(std::ceil(((1 << fl.passes) + 3) * fl.scale())) + 1;
     terminationReach_ = (reach + kGenerationTile - 1) / kGenerationTile;
     lastMask_.clear();
