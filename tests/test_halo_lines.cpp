@@ -64,7 +64,9 @@ Pair stripePair(const std::shared_ptr<Volume>& v, const Scene& s, const char* na
 // The demo figure (halo-render with no --volume: the phantom and its three halos). Measured
 // (llvmpipe): stripe 24.0 against 3.1 without halos (ratio 7.7) before the seed mask filter, 14.0
 // against 3.1 (4.54) with it, 14.2 (4.59) with fractional spreading steps, whose halo amount is
-// 1.117 (1.202 with widths in powers of two). Bounds: ratio 4.7 (so the filter cannot be lost),
+// 1.117 (1.202 with widths in powers of two). Since the phantom's edges are a Gaussian point
+// spread's (DemoVolume.cpp: no rings on the skull) both measures fell, the no-halo pair's most:
+// 13.36 against 2.77 (4.82). Bounds: ratio 4.95 (so the filter cannot be lost: 7.7 without),
 // amount 1.15 (so the fractional steps cannot); the goal 1.5 is not met.
 TEST(HaloLines, DemoAtTheViewsSizeLikeItsLargeRender) {
     ReadReport report;
@@ -72,7 +74,7 @@ TEST(HaloLines, DemoAtTheViewsSizeLikeItsLargeRender) {
     auto v = loadSceneVolume(s.volume);
     completeScene(s, report, *v);
     const Pair p = stripePair(v, s, "demo");
-    EXPECT_LE(p.ratio(), 4.7);
+    EXPECT_LE(p.ratio(), 4.95);
     EXPECT_LE(p.amount, 1.15);
 }
 

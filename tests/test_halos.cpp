@@ -575,10 +575,11 @@ TEST(ProfileFilter, DecidedChannelByChannel) {
     std::printf("[metric] dark-depth-halo alone vs beside a sharp halo: max %.6f; the filter on it: max %.4f\n", c.maxAbs,
                 f.maxAbs);
     EXPECT_LE(c.maxAbs, 1e-5);
-    // What the frame-wide decision would have changed, 40x the bound above: 0.017 before the
+    // What the frame-wide decision would have changed, 20x the bound above: 0.017 before the
     // seed mask filter (issue 35), 9.2e-4 since (the mask's filtered edge leaves the field
-    // smooth where the one-piece profile's filter would act).
-    EXPECT_GT(f.maxAbs, 40 * 1e-5);
+    // smooth where the one-piece profile's filter would act), 3.3e-4 since the phantom's edges
+    // are a Gaussian point spread's (DemoVolume.cpp; was 40x until then).
+    EXPECT_GT(f.maxAbs, 20 * 1e-5);
 }
 
 // Effective halo width: the field summed along the line from a disk's edge outwards (px).

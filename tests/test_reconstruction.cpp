@@ -6,6 +6,8 @@
 
 #include "halo/FramePlan.h"
 #include "halo/FrameSetup.h"
+#include "halo/SceneIO.h"
+#include "halo/SceneSetup.h"
 #include "halo/VolumeIO.h"
 
 #include <cmath>
@@ -260,6 +262,31 @@ TEST(Reconstruction, AutoIsSmoothForExportsOfThickSlicesAndLargeFigures) {
     s.render.reconstruction = Reconstruction::Smooth;
     EXPECT_TRUE(makeFramePlan(s, thick, 16, 16).smooth);
     EXPECT_EQ(makeFramePlan(s, thick, 16, 16).cubicAxis, -1);
+}
+
+// The README's figure: the demo phantom (render/core DemoVolume.cpp) at 512^2, default scene
+// without halos. Its skull facing the viewer showed fine concentric rings, at Δs 1/8 as at 0.5
+// and strongest without gradient smoothing: the shading normals, not the slicing. The cause was
+// the phantom's partial volume, a linear ramp two voxels wide whose kinks at 0 and 1 make the
+// smoothed gradient depend on where the surface falls between voxel planes; the phantom's edges
+// are now a Gaussian point spread's (erfc, 10-90% over about two voxels, as a CT's). Measure:
+// high-pass RMS of the luminance (highPassRms) over a window of the skull below the eye socket,
+// rings and the phantom's noise texture; measured 2.61/255 with the ramp, 1.99 with erfc (with no
+// gradient smoothing: 6.9, with sigma 2 mm: 1.4, the noise texture); bound 2.3.
+TEST(Reconstruction, DemoSkullShowsNoVoxelRings) {
+    ReadReport report;
+    Scene s = builtinScene("demo", &report);
+    auto v = loadSceneVolume(s.volume);
+    completeScene(s, report, *v);
+    s.halos.clear();
+    Renderer& r = test::renderer();
+    r.setVolume(v);
+    r.render(s, 512, 512);
+    const Image im = r.readImage();
+    writeImage(test::outputDir("reconstruction") + "/demo_skull_no_halos.png", im);
+    const double hp = highPassRms(im, 267, 333, 219, 285);  // bottom-up rows
+    std::printf("[metric] demo skull at 512^2 without halos: high-pass RMS %.3f/255 (bound 2.3)\n", hp);
+    EXPECT_LE(hp, 2.3);
 }
 
 } // namespace

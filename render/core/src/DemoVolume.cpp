@@ -76,10 +76,13 @@ Volume makeDemoVolume(int size) {
         {{-64, -5, -40}, {-66, 0, 10}, 1.5}, {{64, -5, -40}, {66, 0, 10}, 1.5},
         {{-66, 0, 10}, {-50, 15, 55}, 1.3}, {{66, 0, 10}, {50, 15, 55}, 1.3},
     };
-    // Partial-volume ramp width: about the point spread of a clinical CT (two voxels at 1 mm).
-    const double pv = 2.0 * spacing;
+    // Partial volume: the edge a Gaussian point spread makes (erfc of the signed distance), its
+    // 10-90% width about two voxels, as a clinical CT's at 1 mm. A linear ramp of that width
+    // kinks where it meets 0 and 1; the gradients that shade a surface then change with where
+    // the surface falls between voxel planes, and a sphere facing the viewer shows rings.
+    const double psf = 0.8 * spacing;
 
-    auto cover = [pv](double sd) { return std::clamp(0.5 - sd / pv, 0.0, 1.0); };
+    auto cover = [psf](double sd) { return 0.5 * std::erfc(sd / (psf * std::numbers::sqrt2)); };
 
     auto valueAt = [&](glm::dvec3 p) {
         double v = kAir;
