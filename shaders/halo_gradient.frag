@@ -2,7 +2,8 @@
 // pixels replicate (docs/halo-pipeline.md, "Generation"; CPU: generateHaloFieldCpu). Every
 // group of four channels (HALO_GROUPS layers) in one pass.
 // A reduced field (uScaleQ64 > 64: one field pixel spans uScaleQ64/64 frame pixels) first takes
-// the mean of the seeds whose pixel centres fall in the field pixel (HaloFieldLayout), with the
+// the box filter of the seeds over the field pixel (each frame pixel by its overlap;
+// fieldOverlapQ64 in FrameSetup.h, CpuFrame::reduceSeeds), with the
 // define FIELD_SCALED (without it, llvmpipe would still run the loops for nothing).
 // The second output is the update's mask (uSeedReduced in halo_update.frag): for a reduced field
 // S at the field's resolution, else the seeds filtered by (1 4 1)/6 in x and y, edge pixels
@@ -19,22 +20,30 @@ uniform ivec2 uFieldMax;  // the last field pixel
 layout(location = 0) out vec4 oField[HALO_GROUPS];
 layout(location = HALO_GROUPS) out vec4 oSeed[HALO_GROUPS];  // the update's mask
 
-int fieldPixelOf(int x) { return ((2 * x + 1) * 32) / uScaleQ64; }
+#ifdef FIELD_SCALED
+// Frame pixel x's overlap with field pixel f in 1/64 frame pixels (fieldOverlapQ64, FrameSetup.h).
+int overlapQ64(int x, int f) { return max(0, min(64 * x + 64, (f + 1) * uScaleQ64) - max(64 * x, f * uScaleQ64)); }
+#endif
 
 vec4 seedAt(ivec2 q, int g) {
     q = clamp(q, ivec2(0), uFieldMax);
 #ifndef FIELD_SCALED
     return haloFetch(uSeed, q, g);  // uScaleQ64 == 64
 #else
+    // The box filter: every frame pixel overlapping field pixel q, weighted by the overlap
+    // (whole numbers up to 64^2, exact in float), over the weight inside the frame.
     ivec2 last = haloSize(uSeed) - 1;
-    ivec2 a = max(ivec2(0), (q * uScaleQ64) / 64 - 1);
-    ivec2 b = min(last, ((q + 1) * uScaleQ64) / 64 + 1);
+    ivec2 a = (q * uScaleQ64) / 64;                  // firstFramePixelOf
+    ivec2 b = min(last, ((q + 1) * uScaleQ64 - 1) / 64);  // lastFramePixelOf
     vec4 m = vec4(0.0);
     float n = 0.0;
     for (int y = a.y; y <= b.y; ++y) {
-        if (fieldPixelOf(y) != q.y) continue;
-        for (int x = a.x; x <= b.x; ++x)
-            if (fieldPixelOf(x) == q.x) { m += haloFetch(uSeed, ivec2(x, y), g); n += 1.0; }
+        float wy = float(overlapQ64(y, q.y));
+        for (int x = a.x; x <= b.x; ++x) {
+            float w = wy * float(overlapQ64(x, q.x));
+            m += w * haloFetch(uSeed, ivec2(x, y), g);
+            n += w;
+        }
     }
     return m / max(n, 1.0);
 #endif

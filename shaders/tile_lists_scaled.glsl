@@ -1,6 +1,7 @@
 // A limited generation's lists for a reduced field (tile_lists.comp, STAGE_SCALED_*;
 // GpuTileLists::generationListsScaled): HaloPasses::buildTilesScaled's tiles, the same sets.
-// A mark's frame pixels map to field pixels fieldPixel(x0) .. fieldPixel(x1); pass i redraws
+// A mark's frame pixels overlap field pixels firstField(x0) .. lastField(x1) (the box filter's
+// seeds: a frame pixel straddling two field pixels counts in both); pass i redraws
 // the field tiles within uGrow[i] field pixels of them, the update the frame tiles whose
 // bilinear reads meet them grown by uUpdateReach. Both tests are separable (a mark row's field
 // rows are the same for all its marks), so the rows stage keeps, per mark row and tile column,
@@ -14,10 +15,11 @@ uniform vec2 uFieldPointScale;     // 2 / the field in whole tiles (pixels)
 uniform int uUpdateReach;          // field pixels: the last pass's reach
 #define ROW_FLAG 0x80000000u       // in a row's word: a mark of the row meets the update's column
 
-int fieldPixel(int x) { return ((2 * x + 1) * 32) / uScaleQ64; }  // fieldPixelOf (FrameSetup.h)
-// Mark m's field pixels along an axis of frameSize pixels: [first, last].
+int firstField(int x) { return (64 * x) / uScaleQ64; }      // firstFieldPixelOf (FrameSetup.h)
+int lastField(int x) { return (64 * x + 63) / uScaleQ64; }  // lastFieldPixelOf
+// The field pixels mark m's frame pixels overlap along an axis of frameSize pixels: [first, last].
 ivec2 markSpan(int m, int frameSize) {
-    return ivec2(fieldPixel(m * SEED_MARK), fieldPixel(min(frameSize - 1, m * SEED_MARK + SEED_MARK - 1)));
+    return ivec2(firstField(m * SEED_MARK), lastField(min(frameSize - 1, m * SEED_MARK + SEED_MARK - 1)));
 }
 // The gap in field pixels between span s and field tile t's pixels (0: they meet).
 int fieldGap(ivec2 s, int t, int fieldSize) {

@@ -14,6 +14,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
+#include <vector>
 
 #include "TestUtil.h"
 #include "halo/SceneIO.h"
@@ -59,7 +61,79 @@ Pair stripePair(const std::shared_ptr<Volume>& v, const Scene& s, const char* na
     return p;
 }
 
+// The halos' own part of a figure (with halos minus without, colour channels), box-downsampled.
+std::vector<double> contribution(const Image& halos, const Image& plain, int factor) {
+    const Image a = boxDownsample(halos, factor), b = boxDownsample(plain, factor);
+    std::vector<double> c(std::size_t(a.width) * a.height * 3);
+    for (std::size_t i = 0; i < std::size_t(a.width) * a.height; ++i)
+        for (int k = 0; k < 3; ++k) c[i * 3 + k] = double(a.pixels[i * 4 + k]) - b.pixels[i * 4 + k];
+    return c;
+}
+
+// Sum of squares of a (size^2, 3 channels) read bilinearly at (x + dx, y + dy) minus b at (x, y),
+// over the pixels two or more from the edge.
+double shiftedError(const std::vector<double>& a, const std::vector<double>& b, int size, double dx, double dy) {
+    const int ix = int(std::floor(dx)), iy = int(std::floor(dy));
+    const double fx = dx - ix, fy = dy - iy;
+    auto at = [&](int x, int y, int k) { return a[(std::size_t(y) * size + x) * 3 + k]; };
+    double e = 0;
+    for (int y = 2; y < size - 2; ++y)
+        for (int x = 2; x < size - 2; ++x)
+            for (int k = 0; k < 3; ++k) {
+                const int x0 = x + ix, y0 = y + iy;
+                const double v = (1 - fy) * ((1 - fx) * at(x0, y0, k) + fx * at(x0 + 1, y0, k)) +
+                                 fy * ((1 - fx) * at(x0, y0 + 1, k) + fx * at(x0 + 1, y0 + 1, k));
+                const double d = v - b[(std::size_t(y) * size + x) * 3 + k];
+                e += d * d;
+            }
+    return e;
+}
+
+// The shift (dx, dy) for which a read at (x + dx, y + dy) best matches b: a grid of 1/32 pixel
+// over +-3/8, then one of 1/256 around the best.
+std::pair<double, double> bestShift(const std::vector<double>& a, const std::vector<double>& b, int size) {
+    double bx = 0, by = 0, best = shiftedError(a, b, size, 0, 0);
+    for (const auto [step, half] : {std::pair{1.0 / 32, 12}, std::pair{1.0 / 256, 8}}) {
+        const double cx = bx, cy = by;
+        for (int j = -half; j <= half; ++j)
+            for (int i = -half; i <= half; ++i) {
+                const double e = shiftedError(a, b, size, cx + i * step, cy + j * step);
+                if (e < best) best = e, bx = cx + i * step, by = cy + j * step;
+            }
+    }
+    return {bx, by};
+}
+
 } // namespace
+
+// A reduced field is not shifted against the figure (issue 35): the demo's halos (with minus
+// without) at 768^2 (a field pixel of 1.5 frame pixels) and at 1536^2 (3), both box-downsampled
+// to 384^2, matched over sub-pixel shifts of the 768^2 one (bestShift). The field's seeds were
+// the mean of the frame pixels whose centres fall in a field pixel, a quarter frame pixel off its
+// centre at 1.5 (1/8 pixel of 384^2 on each axis); now the box filter (fieldOverlapQ64).
+// Measured (llvmpipe): before (+0.125, +0.125) px, now see the metric line. Bound 1/16 px an axis.
+TEST(HaloLines, ReducedFieldIsNotShiftedAgainstTheFigure) {
+    ReadReport report;
+    Scene s = builtinScene("demo", &report);
+    auto v = loadSceneVolume(s.volume);
+    completeScene(s, report, *v);
+    Scene plain = s;
+    plain.halos.clear();
+    Renderer& r = test::renderer();
+    r.setVolume(v);
+    auto render = [&](const Scene& sc, int size) {
+        r.render(sc, size, size);
+        return r.readImage();
+    };
+    const std::vector<double> mid = contribution(render(s, 768), render(plain, 768), 2);
+    const std::vector<double> big = contribution(render(s, 1536), render(plain, 1536), 4);
+    const auto [dx, dy] = bestShift(mid, big, 384);
+    std::printf("[metric] demo halos 768^2 against 1536^2, both box-downsampled to 384^2: best shift (%+.4f, %+.4f) px "
+                "of 384^2 (bound 1/16 an axis; the centres' mean before: +0.125 each)\n",
+                dx, dy);
+    EXPECT_LE(std::abs(dx), 1.0 / 16) << "x";
+    EXPECT_LE(std::abs(dy), 1.0 / 16) << "y";
+}
 
 // The demo figure (halo-render with no --volume: the phantom and its three halos). Measured
 // (llvmpipe): stripe 24.0 against 3.1 without halos (ratio 7.7) before the seed mask filter, 14.0

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numeric>
 
 #include "TestUtil.h"
 #include "halo/FrameSetup.h"
@@ -31,6 +32,72 @@ TEST(Resolution, LayoutMapsEveryFramePixelToOneFieldPixel) {
     HaloSharedSettings off;
     off.referenceSize = 0;
     EXPECT_EQ(haloFieldLayout(off, 2048, 2048).scaleQ64, 64);  // off: frame pixels
+}
+
+// A reduced field's seeds are the exact box filter of the frame's (fieldOverlapQ64), at each
+// scale k/64: the first/last helpers name exactly the pixels that overlap; each frame pixel's
+// overlaps sum to the whole pixel; a field pixel inside the frame has weights summing to 1
+// whose area centroid (each frame pixel's overlap at the overlap's middle) is its centre
+// (f + 0.5) k/64, where the field is read back. On the frame pixels' centres (the points the
+// rays sample) the centroid moves by the straddling pixels, +e at one field pixel and -e at the
+// next, so over a period of the pattern (64 / gcd(k, 64) field pixels) the mean offset is 0 and
+// no field pixel is more than 1/(4 s) frame pixels off (s = k/64; 1/12 at 1.5). The rule before
+// (the mean of the frame pixels whose centres fall in the field pixel) is measured alike: 1/4
+// frame pixel off on average at k = 96, every pixel (issue 35; 1/8 at 1.25 and 2.25). Bounds 1e-9 on the sum, the
+// area centroid and the mean; 1/(4 s) + 1e-9 on the worst. 513/512 rounds to k = 64 (no
+// reduction): 65/64 stands for "just above the reference size".
+TEST(Resolution, ReducedSeedsAreAnUnbiasedBoxFilter) {
+    for (const int k : {65, 80, 96, 144, 192}) {
+        const int period = 64 / std::gcd(k, 64), frame = 3 * k + 7, fields = fieldPixelOf(frame - 1, k) + 1;
+        double worstSum = 0, worstArea = 0, worstPoint = 0, meanPoint = 0, oldMean = 0;
+        int n = 0;
+        for (int f = 0; f < fields; ++f) {
+            double sum = 0, area = 0, point = 0, oldN = 0, oldPoint = 0;
+            for (int x = 0; x < frame; ++x) {
+                const int o = fieldOverlapQ64(x, f, k);
+                const bool inSpan = x >= firstFramePixelOf(f, k) && x <= lastFramePixelOf(f, k);
+                EXPECT_EQ(o > 0, inSpan) << "k " << k << " field " << f << " frame " << x;
+                const double lo = std::max(64.0 * x, double(f) * k) / 64.0;  // the overlap [lo, lo + o/64)
+                sum += double(o) / k;
+                area += double(o) / k * (lo + o / 128.0);
+                point += double(o) / k * (x + 0.5);
+                if (fieldPixelOf(x, k) == f) {
+                    oldN += 1;
+                    oldPoint += x + 0.5;
+                }
+            }
+            if (lastFramePixelOf(f, k) >= frame) continue;  // the last may reach past the frame
+            const double centre = (f + 0.5) * k / 64.0;
+            worstSum = std::max(worstSum, std::abs(sum - 1.0));
+            worstArea = std::max(worstArea, std::abs(area / sum - centre));
+            worstPoint = std::max(worstPoint, std::abs(point / sum - centre));
+            if (f < (fields - 1) / period * period) {  // whole periods
+                meanPoint += point / sum - centre, oldMean += oldPoint / oldN - centre;
+                ++n;
+            }
+        }
+        for (int x = 0; x < frame; ++x) {
+            int total = 0;
+            for (int f = 0; f < fields + 1; ++f) {
+                const int o = fieldOverlapQ64(x, f, k);
+                EXPECT_EQ(o > 0, f >= firstFieldPixelOf(x, k) && f <= lastFieldPixelOf(x, k)) << k << " " << x << " " << f;
+                total += o;
+            }
+            EXPECT_EQ(total, 64) << "k " << k << " frame pixel " << x;
+        }
+        ASSERT_GT(n, 0) << k;
+        meanPoint /= n, oldMean /= n;
+        std::printf("[metric] box-filtered seeds at k = %d: |sum - 1| %.1e, area centroid off the centre %.1e, on the "
+                    "pixel centres mean %+.1e worst %.4f (bound %.4f) frame px; the centres' mean before: mean %+.4f\n",
+                    k, worstSum, worstArea, meanPoint, worstPoint, 16.0 / k, oldMean);
+        EXPECT_LE(worstSum, 1e-9) << k;
+        EXPECT_LE(worstArea, 1e-9) << k;
+        EXPECT_LE(std::abs(meanPoint), 1e-9) << k;
+        EXPECT_LE(worstPoint, 16.0 / k + 1e-9) << k;
+        if (k == 96) {
+            EXPECT_NEAR(oldMean, -0.25, 1e-9);  // the measure sees issue 35's bias
+        }
+    }
 }
 
 // Below the reference size pass i's step is the reference's (2^(N-i)) scaled by the frame's

@@ -435,8 +435,8 @@ void CpuFrame::slabPass(int kBegin, int kEnd) {
 }
 
 // A reduced field (a reference size, half resolution; HaloFieldLayout): seeds reduced by the
-// mean over the frame pixels whose centres fall in a field pixel (a max grows with the number
-// of noisy sub-pixel seeds; docs/halo-pipeline.md), the field read back
+// box filter over each field pixel (reduceSeeds; a max grows with the number of noisy
+// sub-pixel seeds; docs/halo-pipeline.md), the field read back
 // bilinearly at each frame pixel's centre (clamped at the edges).
 void CpuFrame::generation() {
     const HaloFieldLayout& layout = plan_.field;
@@ -463,22 +463,28 @@ void CpuFrame::generation() {
     ++generations_;
 }
 
-// The seeds of a reduced field: the mean over the frame pixels whose centres fall in each field
-// pixel, once a generation; the field and the update's mask both use them.
+// The seeds of a reduced field: the exact box filter of the frame's over each field pixel
+// (fieldOverlapQ64: a frame pixel counts in every field pixel it overlaps, by the overlap),
+// divided by the weight inside the frame (the last field pixel may reach past it), once a
+// generation; the field and the update's mask both use them.
 void CpuFrame::reduceSeeds() {
     const HaloFieldLayout& layout = plan_.field;
     const int q = layout.scaleQ64;
-    const std::size_t nf = std::size_t(layout.width) * layout.height;
-    reducedSeed_.assign(nf * nc_, 0.0);
-    std::vector<double> n(nf, 0.0);
-    for (int y = 0; y < h_; ++y)
-        for (int x = 0; x < w_; ++x) {
-            const std::size_t r = std::size_t(fieldPixelOf(y, q)) * layout.width + fieldPixelOf(x, q);
-            for (int j = 0; j < nc_; ++j) reducedSeed_[r * nc_ + j] += seed_[(std::size_t(y) * w_ + x) * nc_ + j];
-            n[r] += 1.0;
+    reducedSeed_.assign(std::size_t(layout.width) * layout.height * nc_, 0.0);
+    std::vector<double> sum(nc_);
+    for (int fy = 0; fy < layout.height; ++fy)
+        for (int fx = 0; fx < layout.width; ++fx) {
+            std::fill(sum.begin(), sum.end(), 0.0);
+            double weight = 0;
+            for (int y = firstFramePixelOf(fy, q); y <= std::min(h_ - 1, lastFramePixelOf(fy, q)); ++y)
+                for (int x = firstFramePixelOf(fx, q); x <= std::min(w_ - 1, lastFramePixelOf(fx, q)); ++x) {
+                    const double w = double(fieldOverlapQ64(y, fy, q)) * fieldOverlapQ64(x, fx, q);
+                    for (int j = 0; j < nc_; ++j) sum[std::size_t(j)] += w * seed_[(std::size_t(y) * w_ + x) * nc_ + j];
+                    weight += w;
+                }
+            const std::size_t r = std::size_t(fy) * layout.width + fx;
+            for (int j = 0; j < nc_; ++j) reducedSeed_[r * nc_ + j] = sum[std::size_t(j)] / std::max(weight, 1.0);
         }
-    for (std::size_t r = 0; r < nf; ++r)
-        for (int j = 0; j < nc_; ++j) reducedSeed_[r * nc_ + j] /= std::max(n[r], 1.0);
 }
 
 // A reduced field is masked by the mean seeds of the generation just run (reduceSeeds), read

@@ -107,8 +107,27 @@ SpreadTaps spreadTaps(const HaloFieldLayout& layout, int pass);
 HaloFieldLayout haloFieldLayout(const HaloSharedSettings& s, int width, int height, const FrameWindow& window = {});
 /// Frame pixels a window's offset must be a multiple of for a field of scale scaleQ64 / 64.
 int fieldAlignment(int scaleQ64);
-/// The field pixel holding frame pixel x (the one whose span contains the pixel's centre).
+/// The field pixel holding frame pixel x (the one whose span contains the pixel's centre): the
+/// field's size (the last frame pixel's), and the field pixel a frame pixel mostly lies in.
 inline int fieldPixelOf(int x, int scaleQ64) { return ((2 * x + 1) * 32) / scaleQ64; }
+
+// A reduced field's seeds are the exact box filter of the frame's: field pixel f spans frame
+// positions [f k/64, (f + 1) k/64) (k = scaleQ64), and frame pixel x, spanning [x, x + 1),
+// weighs with its overlap, so a pixel straddling two field pixels counts in both. The weights'
+// centroid is the field pixel's centre, where the field is read back (the mean of the pixels
+// whose centres fall in f sat 1/4 frame pixel off at k = 96: issue 35). Integer arithmetic in
+// 1/64 frame pixels, the same in halo_gradient.frag (GL) and CpuFrame::reduceSeeds.
+/// The first and last frame pixels overlapping field pixel f (the last may lie past the frame).
+inline int firstFramePixelOf(int f, int scaleQ64) { return (f * scaleQ64) / 64; }
+inline int lastFramePixelOf(int f, int scaleQ64) { return ((f + 1) * scaleQ64 - 1) / 64; }
+/// The first and last field pixels frame pixel x overlaps (equal, or neighbours).
+inline int firstFieldPixelOf(int x, int scaleQ64) { return (64 * x) / scaleQ64; }
+inline int lastFieldPixelOf(int x, int scaleQ64) { return (64 * x + 63) / scaleQ64; }
+/// The overlap of frame pixel x with field pixel f in 1/64 frame pixels (0 to 64; a field pixel's
+/// overlaps sum to scaleQ64 where it lies inside the frame).
+inline int fieldOverlapQ64(int x, int f, int scaleQ64) {
+    return std::max(0, std::min(64 * x + 64, (f + 1) * scaleQ64) - std::max(64 * x, f * scaleQ64));
+}
 
 /// Throws RenderError if the viewport is empty or the camera is degenerate.
 FrameSetup makeFrameSetup(const Scene& scene, const Volume& volume, int width, int height,

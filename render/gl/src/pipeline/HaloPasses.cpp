@@ -416,9 +416,10 @@ void HaloPasses::fieldViewport() const {
     const HaloFieldLayout& layout = plan_->field;
     const ScreenRect& r = ctx_->rect;
     glViewport(0, 0, layout.width, layout.height);
-    const int fx0 = fieldPixelOf(r.x0, layout.scaleQ64), fy0 = fieldPixelOf(r.y0, layout.scaleQ64);
-    glScissor(fx0, fy0, fieldPixelOf(std::max(r.x0, r.x1 - 1), layout.scaleQ64) - fx0 + 2,
-              fieldPixelOf(std::max(r.y0, r.y1 - 1), layout.scaleQ64) - fy0 + 2);
+    const int q = layout.scaleQ64;
+    const int fx0 = firstFieldPixelOf(r.x0, q), fy0 = firstFieldPixelOf(r.y0, q);
+    glScissor(fx0, fy0, lastFieldPixelOf(std::max(r.x0, r.x1 - 1), q) - fx0 + 2,
+              lastFieldPixelOf(std::max(r.y0, r.y1 - 1), q) - fy0 + 2);
 }
 
 // Frame pixel p reads the field bilinearly at u = (p + 0.5) 64 / q field pixels: texels
@@ -440,8 +441,9 @@ std::vector<ScreenRect> HaloPasses::fieldRects(const std::vector<ScreenRect>& re
     return out;
 }
 
-// A reduced field: the frame pixels of a mark's row run lie in field pixels fieldPixelOf(x0) ..
-// fieldPixelOf(x1), whose mean seeds the gradient reads; from there the passes' reach is that
+// A reduced field: the frame pixels of a mark's row run overlap field pixels
+// firstFieldPixelOf(x0) .. lastFieldPixelOf(x1), whose box-filtered seeds the gradient reads (a
+// frame pixel straddling two field pixels counts in both); from there the passes' reach is that
 // of buildTiles in field pixels, on tiles of kGenerationTile field pixels. The update redraws
 // the frame tiles whose bilinear reads of the field (and of the reduced S) meet H_N's reach,
 // one frame pixel further for the profile filter. Conservative bounds: any tile more only
@@ -461,7 +463,8 @@ void HaloPasses::buildTilesScaled() {
             while (x + 1 < mx && dirty_[std::size_t(y) * mx + x + 1]) ++x;
             const int x0 = first * kSeedMark, x1 = std::min(t.width(), (x + 1) * kSeedMark) - 1;
             if (x0 > x1) continue;
-            spans.push_back({fieldPixelOf(x0, q), fieldPixelOf(x1, q), fieldPixelOf(y0, q), fieldPixelOf(y1, q)});
+            spans.push_back({firstFieldPixelOf(x0, q), lastFieldPixelOf(x1, q), firstFieldPixelOf(y0, q),
+                             lastFieldPixelOf(y1, q)});
         }
     }
     auto mark = [](TileMask& m, int stride, int x0, int x1, int y0, int y1, int tile) {
