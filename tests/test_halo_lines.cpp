@@ -93,7 +93,7 @@ double shiftedError(const std::vector<double>& a, const std::vector<double>& b, 
 // over +-3/8, then one of 1/256 around the best.
 std::pair<double, double> bestShift(const std::vector<double>& a, const std::vector<double>& b, int size) {
     double bx = 0, by = 0, best = shiftedError(a, b, size, 0, 0);
-    for (const auto [step, half] : {std::pair{1.0 / 32, 12}, std::pair{1.0 / 256, 8}}) {
+    for (const auto& [step, half] : {std::pair{1.0 / 32, 12}, std::pair{1.0 / 256, 8}}) {
         const double cx = bx, cy = by;
         for (int j = -half; j <= half; ++j)
             for (int i = -half; i <= half; ++i) {
@@ -111,7 +111,8 @@ std::pair<double, double> bestShift(const std::vector<double>& a, const std::vec
 // to 384^2, matched over sub-pixel shifts of the 768^2 one (bestShift). The field's seeds were
 // the mean of the frame pixels whose centres fall in a field pixel, a quarter frame pixel off its
 // centre at 1.5 (1/8 pixel of 384^2 on each axis); now the box filter (fieldOverlapQ64).
-// Measured (llvmpipe): before (+0.125, +0.125) px, now see the metric line. Bound 1/16 px an axis.
+// Measured (llvmpipe): (+0.094, +0.094) px with the centres' mean, (-0.008, +0.008) with the box
+// filter. Bound 1/16 px an axis.
 TEST(HaloLines, ReducedFieldIsNotShiftedAgainstTheFigure) {
     ReadReport report;
     Scene s = builtinScene("demo", &report);
@@ -129,7 +130,7 @@ TEST(HaloLines, ReducedFieldIsNotShiftedAgainstTheFigure) {
     const std::vector<double> big = contribution(render(s, 1536), render(plain, 1536), 4);
     const auto [dx, dy] = bestShift(mid, big, 384);
     std::printf("[metric] demo halos 768^2 against 1536^2, both box-downsampled to 384^2: best shift (%+.4f, %+.4f) px "
-                "of 384^2 (bound 1/16 an axis; the centres' mean before: +0.125 each)\n",
+                "of 384^2 (bound 1/16 an axis; the centres' mean before: +0.094 each)\n",
                 dx, dy);
     EXPECT_LE(std::abs(dx), 1.0 / 16) << "x";
     EXPECT_LE(std::abs(dy), 1.0 / 16) << "y";

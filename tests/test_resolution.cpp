@@ -143,6 +143,8 @@ TEST(Resolution, GlMatchesCpuAtFractionalScales) {
         s.haloSettings.referenceSize = 40;  // 60 / 40: a field pixel spans 1.5 frame pixels
         s.haloSettings.halfResolution = half;
         const auto c = test::compareGlCpu(v, s, half ? "resolution_half" : "resolution", 1.0 / 255.0, 0.05);
+        std::printf("[metric] GL vs CPU, field scale %s: rmse %.2e (bound %.2e), max %.2e (bound 0.05)\n",
+                    half ? "3 (half)" : "1.5", c.diff.rmse, 1.0 / 255.0, c.diff.maxAbs);
         EXPECT_LE(c.diff.rmse, 1.0 / 255.0) << c.where;
         EXPECT_LE(c.diff.maxAbs, 0.05) << c.where;
     }
