@@ -28,6 +28,7 @@ uniform vec3 uTexStep;     // one voxel in texture coordinates
 uniform vec3 uVolumeDims;
 uniform vec3 uGradAxis;    // unit / (2 * spacing): central differences per voxel unit
 uniform float uTermination;
+uniform float uColorTermination;  // FramePlan::colorTermination (at most uTermination)
 uniform int uTilesX;  // tiles of GENERATION_TILE pixels in a row
 #include "bricks.glsl"          // VOLUME_BRICKS: a volume held as several textures
 #include "reconstruction.glsl"

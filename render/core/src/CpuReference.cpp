@@ -67,7 +67,7 @@ public:
           gradSample_(plan_.smoothedGradients() ? Sampler(volume, plan_.gradientSigma).cubicAlong(plan_.cubicAxis).smooth(plan_.smooth) : Sampler()),
           colors_(plan_.volumeColors ? colorSamplers(volume) : std::array<Sampler, 3>{}), labels_(options.labels, plan_),
           solid_(plan_.labelSolid && options.labels ? Sampler(volume.dims(), solidLabelField(*options.labels, plan_)) : Sampler()), w_(width), h_(height), np_(std::size_t(width) * height),
-          threads_(workerCount(options.threads)),
+          threads_(workerCount(options.threads)), colorTermination_(options.colorTermination ? plan_.colorTermination : 2.0),
           spacing_(volume.spacing()), texStep_(1.0 / glm::dvec3(fs_.dims)), eyeToWorld_(glm::inverse(fs_.view)),
           worldToEye3_(glm::dmat3(fs_.view)), nc_(plan_.groups * kHaloGroupSize), color_(np_, glm::dvec4(0)),
           seed_(np_ * nc_, 0.0), acc_(np_ * nc_, 0.0), field_(np_ * nc_, 0.0) {
@@ -97,6 +97,11 @@ private:
     // gradient g (a solid label's own within it), tinted by the occlusive halos occ.
     glm::dvec3 shadedColor(const Ray& r, const glm::dvec3& p, const glm::dvec4& c, const glm::dvec3& g,
                            const LabelSample& ls, const std::array<glm::dvec4, kMaxHalos>& occ) const;
+    // Slice sample k at ray parameter t (point p, classified c, world gradient g) shaded and
+    // composited onto I, with its segment's surface sub-samples where it weighs enough.
+    void compositeSample(const Ray& r, int k, double t, const glm::dvec3& p, const glm::dvec4& c, const glm::dvec3& g,
+                         const LabelSample& ls, const std::array<glm::dvec4, kMaxHalos>& occ, double expo,
+                         glm::dvec4& I) const;
     glm::dvec3 gradientAt(const glm::dvec3& p) const;
     double cutWeight(const glm::dvec3& pTex, const glm::dvec3& pEye) const;
     // h_v and h_p of every channel at a point, and whether it can seed at all.
@@ -179,6 +184,7 @@ private:
     const int w_, h_;
     const std::size_t np_;
     const int threads_;
+    const double colorTermination_;  // FramePlan::colorTermination, 2 where the options turn it off
     const glm::dvec3 spacing_, texStep_;
     const glm::dmat4 eyeToWorld_;
     const glm::dmat3 worldToEye3_;
@@ -350,6 +356,30 @@ glm::dvec3 CpuFrame::shadedColor(const Ray& r, const glm::dvec3& p, const glm::d
     return rgb;
 }
 
+void CpuFrame::compositeSample(const Ray& r, int k, double t, const glm::dvec3& p, const glm::dvec4& c,
+                               const glm::dvec3& g, const LabelSample& ls, const std::array<glm::dvec4, kMaxHalos>& occ,
+                               double expo, glm::dvec4& I) const {
+    double a = 1.0 - std::pow(1.0 - std::clamp(c.a, 0.0, 1.0), expo);
+    const glm::dvec3 rgb = shadedColor(r, p, c, g, ls, occ);
+    if (plan_.surfaceSubsamples > 1 && (1.0 - I.a) * a >= kSurfaceSubsampleWeight && k > r.k0) {
+        // The segment from the previous slice's sample as sub-samples, this one the last
+        // (slab_surface.glsl; RenderSettings::surfaceSubsamples).
+        const int n = plan_.surfaceSubsamples;
+        const double e = expo / n;
+        for (int i = 1; i < n; ++i) {
+            const double ti = t - (1.0 - double(i) / n) * fs_.step / r.c;
+            const glm::dvec3 pi = r.oTex + ti * r.dTex;
+            const LabelSample lsi = labels_(pi);
+            const glm::dvec4 ci = classified(pi, sample_(pi), lsi);
+            const double wi = (1.0 - I.a) * (1.0 - std::pow(1.0 - std::clamp(ci.a, 0.0, 1.0), e));
+            I += glm::dvec4(shadedColor(r, pi, ci, gradientAt(pi), lsi, occ) * wi, wi);
+        }
+        a = 1.0 - std::pow(1.0 - std::clamp(c.a, 0.0, 1.0), e);
+    }
+    const double w = (1.0 - I.a) * a;
+    I += glm::dvec4(rgb * w, w);
+}
+
 void CpuFrame::rayChunk(std::size_t pi, int kBegin, int kEnd) {
     const Ray& r = rays_[pi];
     const int ka = std::max(r.k0, kBegin), kb = std::min(r.k1, kEnd);
@@ -373,26 +403,12 @@ void CpuFrame::rayChunk(std::size_t pi, int kBegin, int kEnd) {
         const double f = sample_(p);
         const LabelSample ls = labels_(p);
         const glm::dvec4 c = classified(p, f, ls);
-        double a = 1.0 - std::pow(1.0 - std::clamp(c.a, 0.0, 1.0), expo);
         const glm::dvec3 g = gradientAt(p);
-        const glm::dvec3 rgb = shadedColor(r, p, c, g, ls, occ);
-        if (plan_.surfaceSubsamples > 1 && (1.0 - I.a) * a >= kSurfaceSubsampleWeight && k > r.k0) {
-            // The segment from the previous slice's sample as sub-samples, this one the last
-            // (slab_surface.glsl; RenderSettings::surfaceSubsamples).
-            const int n = plan_.surfaceSubsamples;
-            const double e = expo / n;
-            for (int i = 1; i < n; ++i) {
-                const double ti = t - (1.0 - double(i) / n) * fs_.step / r.c;
-                const glm::dvec3 pi = r.oTex + ti * r.dTex;
-                const LabelSample lsi = labels_(pi);
-                const glm::dvec4 ci = classified(pi, sample_(pi), lsi);
-                const double wi = (1.0 - I.a) * (1.0 - std::pow(1.0 - std::clamp(ci.a, 0.0, 1.0), e));
-                I += glm::dvec4(shadedColor(r, pi, ci, gradientAt(pi), lsi, occ) * wi, wi);
-            }
-            a = 1.0 - std::pow(1.0 - std::clamp(c.a, 0.0, 1.0), e);
-        }
-        const double w = (1.0 - I.a) * a;
-        I += glm::dvec4(rgb * w, w);
+        // Colour stops at the colour termination opacity, the seeds go on (FramePlan::
+        // colorTermination): from there a sample, its segment's sub-samples included, is
+        // neither shaded nor composited. Tested once a slice sample, as the rays' own
+        // termination is, after the whole segment before it.
+        if (I.a < colorTermination_) compositeSample(r, k, t, p, c, g, ls, occ, expo, I);
         if (plan_.anyHalo()) {
             const SeedPoint cur{seedGate(f, c.a, r.oWorld + t * r.dWorld, cutWeight(p, r.oEye + t * r.dEye)), g};
             // With crossings, seed sub-steps on the segment from the previous point to this

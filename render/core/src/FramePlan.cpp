@@ -177,6 +177,7 @@ FramePlan makeFramePlan(const Scene& scene, const Volume& volume, int width, int
     // active (the slab pass stops whole tiles instead: SlabPass, tileTermination).
     plan.termination = halos ? 2.0 : scene.render.earlyTermination;
     plan.tileTermination = halos ? scene.render.earlyTermination : 2.0;
+    plan.colorTermination = scene.render.earlyTermination;  // the seeds go on behind it
     plan.tfMaxAlpha = scene.transferFunction.maxAlpha();
     plan.field = haloFieldLayout(scene.haloSettings, width, height, window);
     if (halos && !scene.clipping.cutFaceHalos) {

@@ -244,7 +244,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     }
     d.slab.begin(d.ctx, scene, plan, d.volume,
                  pipeline::HaloPasses::limitedGeneration(plan, options.fullGeneration, lists != nullptr),
-                 options.tileTermination, lists);
+                 options.tileTermination, lists, options.colorTermination);
     if (plan.anyHalo()) d.halos.begin(d.ctx, d.targets, plan, options.fullGeneration, lists);
     d.frameState(plan);
     d.ctx.mark(&StageTimes::setup);

@@ -32,6 +32,9 @@ struct CpuRenderOptions {
     std::function<bool(double)> progress;     ///< return false to cancel (throws Cancelled)
     FrameWindow window;                       ///< render one tile of a larger image (FrameSetup.h)
     const LabelMap* labels = nullptr;         ///< the scene's label map, on the volume's grid
+    /// Stop shading and compositing a ray's samples at FramePlan::colorTermination (with halos
+    /// they still seed); off, for the test of its bound, every sample is composited.
+    bool colorTermination = true;
 };
 
 /// Renders the scene's volume, premultiplied RGBA; the background is composited unless the

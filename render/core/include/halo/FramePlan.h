@@ -79,6 +79,10 @@ struct FramePlan {
     bool smooth = false;
     bool smoothedGradients() const { return glm::any(glm::greaterThan(gradientSigma, glm::dvec3(0))); }
     double termination = 1;  ///< opacity at which rays stop (never while a halo is active)
+    /// Opacity from which a ray's later samples are neither shaded nor composited, though with
+    /// halos they still seed (render.earlyTermination; docs/halo-pipeline.md, "Colour
+    /// termination"): what they would add lies behind that opacity, at most 1 - it of a channel.
+    double colorTermination = 1;
     /// With halos: the opacity at which whole tiles stop, once their neighbours within the
     /// halos' reach are as opaque (SlabPass; 2 without halos).
     double tileTermination = 2;

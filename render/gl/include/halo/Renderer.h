@@ -67,6 +67,10 @@ struct RenderOptions {
     /// (FramePlan::tileTermination; the image changes by less than 1 - that opacity). Off for
     /// tests that compare the halo buffers, which it changes behind opaque pixels.
     bool tileTermination = true;
+    /// Stop shading and compositing a ray's samples once its pixel is
+    /// FramePlan::colorTermination opaque; with halos they still seed (the image changes by at
+    /// most 1 - that opacity). Off for the test of that bound.
+    bool colorTermination = true;
     /// Empty-space skipping per ray: each ray starts at the first brick it meets whose values can
     /// show or seed and ends after the last (VolumeTextures::occupancy); off, every ray spans the
     /// box of all such bricks. The same image (tests compare the two).

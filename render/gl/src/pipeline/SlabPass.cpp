@@ -14,7 +14,7 @@
 namespace halo::pipeline {
 
 void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan, const VolumeTextures& volume,
-                     bool mergeSeeds, bool tileTermination, GpuTileLists* gpuLists) {
+                     bool mergeSeeds, bool tileTermination, GpuTileLists* gpuLists, bool colorTermination) {
     const glm::dvec3 spacing = volume.volume()->spacing();
     ctx_ = &ctx;
     plan_ = &plan;
@@ -67,6 +67,8 @@ void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan
     const Lighting& L = scene.render.lighting;
     u.v4("uLight", {L.ambient, L.diffuse, L.specular, L.shininess});
     u.f("uTermination", plan.termination);
+    // The colour stops no later than the ray (without halos they are the same opacity).
+    u.f("uColorTermination", std::min(plan.termination, colorTermination ? plan.colorTermination : 2.0));
     u.f("uTileTermination", plan.tileTermination);
     u.f("uTfMaxAlphaInv", plan.tfMaxAlpha > 0 ? 1.0 / plan.tfMaxAlpha : 0.0);
     HaloValues alpha{}, beta{}, gscale{}, linScale{}, hdMean{}, opacity{}, focusT{};

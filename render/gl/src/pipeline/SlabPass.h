@@ -33,9 +33,11 @@ class VolumeTextures;
 class SlabPass {
 public:
     /// Selects the program for the frame (reading `volume`'s bricks when it is partitioned) and
-    /// sets its uniforms.
+    /// sets its uniforms. colorTermination: stop shading and compositing at
+    /// FramePlan::colorTermination (RenderOptions::colorTermination).
     void begin(PassContext& ctx, const Scene& scene, const FramePlan& plan, const VolumeTextures& volume,
-               bool mergeSeeds, bool tileTermination = true, GpuTileLists* gpuLists = nullptr);
+               bool mergeSeeds, bool tileTermination = true, GpuTileLists* gpuLists = nullptr,
+               bool colorTermination = true);
     /// Draws chunk g over targets' current colour (flipping the colour index unless in place).
     void draw(int g, FrameTargets& targets);
     /// With GPU tile lists: takes the frame's statistics from them (after GpuTileLists::readStats).
