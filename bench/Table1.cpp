@@ -203,6 +203,11 @@ int Bench::table1() {
                     << fmt("%.3f", r.t.medianMs) << ',' << fmt("%.4f", fps) << ',' << fmt("%.2f", pct) << '\n';
         }
 
+        // Each row's CPU time a frame (the process's, all threads: the machine's load moves it by
+        // about 10% where it moves wall time by 2x), one line a row for bench/ab.py.
+        for (const Row& r : rows)
+            std::printf("cpu-ms %s %s %s %d %.1f\n", d.name.c_str(), r.config.c_str(), r.m ? std::to_string(r.m).c_str() : "-",
+                        r.halos, r.t.medianCpuMs);
         printWhereTheTimeGoes(d.name, rows, o);
         if (o.stages) printStages(*renderer, rows, poses[0]);
     }

@@ -24,14 +24,21 @@ import sys
 ROW = re.compile(r'^(\S+)\s+(reference\S*|halo\S*|whole\S*|preview\S*)\s+(\S+)\s+(\S+)\s+.*?\s(\d+\.\d+)\s+\((\d+) - (\d+)\)')
 
 
+# A row's CPU time a frame (median, the process's, all threads), where table1 prints it.
+CPU_ROW = re.compile(r'^cpu-ms (\S+) (\S+) (\S+) (\S+) (\d+\.\d+)$')
+
+
 def rows(text):
-    """The rows of one run's table as {(dataset, config, M, halos): (median, min)}."""
-    found = {}
+    """The rows of one run's table as {(dataset, config, M, halos): (median, min, cpu ms or None)}."""
+    found, cpu = {}, {}
     for line in text.splitlines():
         m = ROW.match(line)
         if m:
             found[m.group(1, 2, 3, 4)] = (float(m.group(5)), float(m.group(6)))
-    return found
+        c = CPU_ROW.match(line)
+        if c:
+            cpu[c.group(1, 2, 3, 4)] = float(c.group(5))
+    return {k: v + (cpu.get(k),) for k, v in found.items()}
 
 
 def main():
@@ -75,6 +82,13 @@ def main():
         change = 100.0 * (med['B'] - med['A']) / med['A'] if med['A'] > 0 else 0.0
         print(f'{k[0]:<9}{k[1]:<33}{k[2]:>3}{k[3]:>6}{med["A"]:>10.1f} /{low["A"]:>4.0f}'
               f'{med["B"]:>10.1f} /{low["B"]:>4.0f}{change:>+8.1f}%')
+    cpu_keys = [k for k in keys if all(run[k][2] is not None for side in runs.values() for run in side)]
+    if cpu_keys:  # table1 printed each row's CPU time a frame (binaries since issue 37's colour termination)
+        print('CPU ms a frame (the process, all threads): median of the rounds\' medians')
+        for k in cpu_keys:
+            m = {s: statistics.median(run[k][2] for run in runs[s]) for s in runs}
+            print(f'{k[0]:<9}{k[1]:<33}{k[2]:>3}{k[3]:>6}{m["A"]:>16.1f}{m["B"]:>16.1f}'
+                  f'{100.0 * (m["B"] - m["A"]) / max(m["A"], 1e-9):>+8.1f}%')
     # The whole run's CPU time (loading and warm-up included, the same in both): less noisy
     # than wall time on a loaded machine, where a waiting thread costs wall time only.
     c = {s: statistics.median(cpu[s]) for s in cpu}
