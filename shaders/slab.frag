@@ -23,7 +23,7 @@
 #include "slab_label_seeds.glsl"  // LABEL_MASK: seeds at the labels' edges (SEEDS)
 #include "slab_substeps.glsl"     // SEED_SUBSTEPS: seed samples between slices
 #include "slab_crossings.glsl"    // SEED_CROSSINGS, PREV_POINT: seedSample
-#include "slab_behind.glsl"       // HALOS: seedsBehind, the seeds behind the colour termination
+#include "slab_behind.glsl"       // HALOS, SEEDS_ONLY: COLOR_STOPPED, seedsBehind
 #include "slab_outputs.glsl"      // MERGE_SEEDS, TILE_TERMINATION: writeOutputs
 
 // The pixel's chunk: the colour I composited over it and the max S of its seeds.
@@ -34,41 +34,39 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
     int ka = max(r.kFirst, uKBegin), kb = min(r.kLast, uKEnd);
     if (ka > kb || I.a >= uTermination) return;
     cutRay(r.ot, r.dt, r.o, r.d);
+    Crossings x = crossingsBegin(r, ka);
+#ifdef SEEDS_ONLY
+    seedsBehind(x, r, ka, kb, S);  // a tile whose every pixel is colour-terminated
+#else
     float expo = (uStep / r.c) / uUnit;  // the opacity correction for the step
     float occKeep;
     vec3 occAdd;
     occlusiveTints(px, occKeep, occAdd);
-    Crossings x = crossingsBegin(r, ka);
     Surface sf = surfaceBegin(expo);
     // do-while: llvmpipe runs a for loop's body once more with every pixel masked off before it
     // leaves (its loops test at the end); the pixels without a sample in the chunk returned above.
-    // The loop colours and seeds until the pixel is uColorTermination opaque (FramePlan::
-    // colorTermination; tested after a slice sample's whole segment, as the rays' own termination
-    // is); seedsBehind then seeds the rest of the chunk without colour, in a loop of its own, so
-    // a block of pixels that are all opaque runs only the seeds' work (llvmpipe skips no branch).
     int k = ka;
-    if (I.a < uColorTermination) {
-        do {
-            float t = subsampleT(sf, r, sliceT(r, k));
-            vec3 p = r.ot + t * r.dt;
-            float f = sampleValue(p);                                                   // sample
-            float solidShow;
-            mat3x4 lGrad[HALO_GROUPS];
-            vec4 tf = classifiedAt(p, f, solidShow, lGrad);                             // classify
-            float a = 1.0 - pow(1.0 - clamp(tf.a, 0.0, 1.0), expo);
-            vec3 g = uAxes * gradientAt(p);
-            vec3 rgb = shadedColor(p, tf, g, solidShow, r.dWorld, occKeep, occAdd);     // shade, tint
-            bool isSample = !SUBSAMPLING(sf);
-            if (!surfaceSubsample(sf, I, rgb, tf.a, a, k, r.kFirst)) {                   // composite
+    do {
+        float t = subsampleT(sf, r, sliceT(r, k));
+        vec3 p = r.ot + t * r.dt;
+        float f = sampleValue(p);                                                   // sample
+        float solidShow;
+        mat3x4 lGrad[HALO_GROUPS];
+        vec4 tf = classifiedAt(p, f, solidShow, lGrad);                             // classify
+        float a = 1.0 - pow(1.0 - clamp(tf.a, 0.0, 1.0), expo);
+        vec3 g = uAxes * gradientAt(p);
+        bool isSample = !SUBSAMPLING(sf);
+        if (!COLOR_STOPPED(sf, I)) {  // behind uColorTermination only the seeds (slab_behind.glsl)
+            vec3 rgb = shadedColor(p, tf, g, solidShow, r.dWorld, occKeep, occAdd); // shade, tint
+            if (!surfaceSubsample(sf, I, rgb, tf.a, a, k, r.kFirst)) {               // composite
                 float w = (1.0 - I.a) * a;
                 I += vec4(rgb * w, w);
             }
-            if (isSample) seedSample(x, r, k, t, f, tf.a, g, lGrad, S);                 // seed
-            if (!SUBSAMPLING(sf) && I.a >= uColorTermination) break;
-        } while (SUBSAMPLING(sf) || ++k <= kb);
-        ++k;  // the sample after the loop's last
-    }
-    seedsBehind(x, r, k, kb, S);
+        }
+        if (isSample) seedSample(x, r, k, t, f, tf.a, g, lGrad, S);                 // seed
+        if (!SUBSAMPLING(sf) && I.a >= uTermination) break;
+    } while (SUBSAMPLING(sf) || ++k <= kb);
+#endif
 }
 
 void main() {

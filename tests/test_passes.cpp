@@ -33,7 +33,7 @@ double passesPerGeneration(const std::string& preset) {
     o.tileLists = TileLists::Cpu;
     const FrameStats st = r.render(s, s.width, s.height, o);
     const int worked = st.generations - st.skippedGenerations;
-    const double perGeneration = double(st.passes - st.chunks - 1) / std::max(1, worked);
+    const double perGeneration = double(st.passes - st.chunks - st.seedOnlyDraws - 1) / std::max(1, worked);
     std::printf("[metric] %s, demo 512^2, M 4: %d passes, %d chunks, %d generations with work: %.3f passes a "
                 "generation\n",
                 preset.c_str(), st.passes, st.chunks, worked, perGeneration);

@@ -113,3 +113,106 @@ TEST(TileTermination, OnlyWithHalosAndAnOpacityBelowOne) {
 }
 
 } // namespace
+
+// Colour termination (FramePlan::colorTermination, docs/halo-pipeline.md "Colour termination"):
+// with halos, a ray's samples behind opacity θ are neither shaded nor composited, but still seed.
+// Metrics: the largest channel difference of the image against the same frame with every sample
+// composited, bound 1 − θ + 1e-6 (what those samples would add lies behind θ, whatever comes
+// after them: the image is I_θ + (1 − I_θ.a) X with X in [0, 1] either way); and the largest
+// difference of the seeds, the last field and the running max A, bound 1e-6 (the seeds do not
+// read the colour; on llvmpipe the tiles whose pixels are all behind θ are drawn by the
+// seeds-only program, SEEDS_ONLY, whose seeds must be the main program's: measured 0 there, the
+// 1e-6 for a driver that rounds the two programs' arithmetic differently). Each case also asks that
+// something was left out: at θ = 0.9 the image must change, and with tile termination on the
+// seeds-only program must have drawn.
+namespace {
+
+struct Frame {
+    Image image;
+    HaloBuffers buffers;
+    FrameStats stats;
+};
+
+Frame renderColor(const Scene& s, bool tileTermination, bool colorTermination) {
+    Renderer& r = test::renderer();
+    r.setVolume(demo());
+    RenderOptions o;
+    o.tileTermination = tileTermination;
+    o.colorTermination = colorTermination;
+    Frame f;
+    f.stats = r.render(s, s.width, s.height, o);
+    f.image = r.readImage();
+    f.buffers = r.readHaloBuffers();
+    return f;
+}
+
+double largestDifference(const std::vector<float>& a, const std::vector<float>& b) {
+    if (a.size() != b.size()) return 1e9;
+    double m = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, std::fabs(double(a[i]) - double(b[i])));
+    return m;
+}
+
+void expectColorTerminationBound(const Scene& s, const std::string& name, bool tileTermination) {
+    const Frame off = renderColor(s, tileTermination, false), on = renderColor(s, tileTermination, true);
+    const double theta = s.render.earlyTermination, bound = 1.0 - theta + 1e-6;
+    const ImageDifference d = compareImages(off.image, on.image);
+    const double seeds = std::max({largestDifference(off.buffers.seed, on.buffers.seed),
+                                   largestDifference(off.buffers.field, on.buffers.field),
+                                   largestDifference(off.buffers.accumulated, on.buffers.accumulated)});
+    std::printf("[metric] %s%s: colour termination %.3f, image max %.5f (bound %.5f) rmse %.6f, halo buffers max %.3g "
+                "(bound 1e-6), seeds-only draws %d of %d chunks\n",
+                name.c_str(), tileTermination ? "" : " (no tile termination)", theta, d.maxAbs, bound, d.rmse, seeds,
+                on.stats.seedOnlyDraws, on.stats.chunks);
+    EXPECT_LE(d.maxAbs, bound) << name << " at " << d.maxX << "," << d.maxY;
+    EXPECT_LE(seeds, 1e-6) << name << ": the seeds changed";
+    EXPECT_EQ(off.stats.seedOnlyDraws, 0) << name;
+    if (off.stats.slabFraction == 1.0) return;  // no halo active (the label templates on the demo)
+    if (theta < 0.95) EXPECT_GT(d.maxAbs, 1e-3) << name << ": nothing was left out";
+    if (tileTermination) EXPECT_GT(on.stats.seedOnlyDraws, 0) << name << ": no tile drawn seeds-only";
+}
+
+// Every template on the dense demo, at the scenes' opacity and a low one, with tile termination
+// (the opaque tiles drawn seeds-only) and without it (the branch in the sample loop alone).
+TEST(ColorTermination, ImageChangesLessThanTheOpacityLeftAndSeedsStay) {
+    for (const std::string& p : builtinPresetNames())
+        for (double theta : {0.995, 0.9})
+            for (bool tiles : {true, false})
+                expectColorTerminationBound(denseScene(256, 224, p, theta), p + "_" + std::to_string(theta).substr(0, 5), tiles);
+}
+
+// Seed sub-steps between the crossings, one surface sample and a perspective view: the seeds-only
+// loop must keep the crossings' previous point through the sub-steps as the main loop does.
+TEST(ColorTermination, SeedSubstepsAndPerspective) {
+    Scene s = denseScene(256, 256, "depth-and-contour", 0.9);
+    s.render.seedSubsteps = 3;
+    s.render.surfaceSubsamples = 1;
+    s.camera.projection = Projection::Perspective;
+    s.camera.orbit(35, 20);
+    expectColorTerminationBound(s, "substeps_perspective", true);
+    s.render.seedCrossings = false;  // the sub-steps about the sample instead (slab_substeps.glsl)
+    expectColorTerminationBound(s, "substeps_no_crossings", true);
+}
+
+// The CPU reference mirrors it: the same bound on its image, and its seeds, field and A the same
+// to the last bit (double precision, the same code), on every template at a small size.
+TEST(ColorTermination, CpuReferenceWithinTheOpacityLeft) {
+    for (const std::string& p : builtinPresetNames())
+        for (double theta : {0.995, 0.9}) {
+            const Scene s = denseScene(96, 80, p, theta);
+            CpuRenderOptions off, on;
+            off.colorTermination = false;
+            CpuFrameBuffers bOff, bOn;
+            const Image a = renderCpuReference(*demo(), s, s.width, s.height, off, &bOff);
+            const Image b = renderCpuReference(*demo(), s, s.width, s.height, on, &bOn);
+            const ImageDifference d = compareImages(a, b);
+            const bool same = bOff.lastSeed == bOn.lastSeed && bOff.lastField == bOn.lastField && bOff.accumulated == bOn.accumulated;
+            std::printf("[metric] cpu %s_%.3f: image max %.5f (bound %.5f), halo buffers %s\n", p.c_str(), theta, d.maxAbs,
+                        1.0 - theta + 1e-6, same ? "identical" : "differ");
+            EXPECT_LE(d.maxAbs, 1.0 - theta + 1e-6) << p << " at " << d.maxX << "," << d.maxY;
+            EXPECT_TRUE(same) << p;
+            if (theta < 0.95 && bOn.generations > 0) EXPECT_GT(d.maxAbs, 1e-3) << p << ": nothing was left out";
+        }
+}
+
+} // namespace

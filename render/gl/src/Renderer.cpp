@@ -291,6 +291,7 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
     stats.slabFraction = d.slab.drawnFraction();
     stats.raySamples = d.targets.raySamples();
     stats.terminatedFraction = d.slab.terminatedFraction();
+    stats.seedOnlyDraws = d.slab.seedOnlyDraws();
     if (plan.anyHalo()) {
         stats.generations = d.halos.generations();
         stats.skippedGenerations = d.halos.skippedGenerations();

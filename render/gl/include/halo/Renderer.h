@@ -24,6 +24,9 @@ struct FrameStats {
     double milliseconds = 0;  ///< wall time of render() including glFinish
     int slices = 0;           ///< K
     int chunks = 0;           ///< slab passes
+    /// Slab draws of the seeds-only program (tiles whose pixels are all colour-terminated,
+    /// drawn apart on the CPU's tile lists), besides the chunks' own.
+    int seedOnlyDraws = 0;
     int generations = 0;      ///< halo generations run
     int skippedGenerations = 0;  ///< generations with nothing to do: the seeds had not changed
     /// Mean fraction of the frame a generation redrew (limited to where the seeds changed).

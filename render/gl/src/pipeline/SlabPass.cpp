@@ -10,13 +10,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace halo::pipeline {
 
 void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan, const VolumeTextures& volume,
                      bool mergeSeeds, bool tileTermination, GpuTileLists* gpuLists, bool colorTermination) {
-    const glm::dvec3 spacing = volume.volume()->spacing();
     ctx_ = &ctx;
+    colorTermination_ = colorTermination;
     plan_ = &plan;
     mergeSeeds_ = plan.anyHalo() && mergeSeeds;
     tiled_ = plan.anyHalo();
@@ -45,7 +46,24 @@ void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan
     program_ = ctx.shaders.program(v.vertexShader(), "slab.frag", features_);
     drawnSum_ = 0;
     draws_ = 0;
-    const GLuint prog = program_;
+    scene_ = &scene;
+    volume_ = &volume;
+    setUniforms(program_);
+    // Opaque tiles apart only where the colour stops no later than the tiles count as opaque.
+    splitOpaque_ = termination_ && mergeSeeds_ && !gpu_ && colorTermination && plan.colorTermination <= plan.tileTermination;
+    seedProgram_ = 0;
+    seedOnlyDraws_ = 0;
+    if (splitOpaque_) {
+        v.seedsOnly = true;
+        seedFeatures_ = v.defines();
+    }
+}
+
+void SlabPass::setUniforms(GLuint prog) const {
+    const FramePlan& plan = *plan_;
+    const Scene& scene = *scene_;
+    const VolumeTextures& volume = *volume_;
+    const glm::dvec3 spacing = volume.volume()->spacing();
     const FrameSetup& fs = plan.setup;
     const Uniforms u{prog};
     volume.setBrickUniforms(prog);
@@ -68,7 +86,7 @@ void SlabPass::begin(PassContext& ctx, const Scene& scene, const FramePlan& plan
     u.v4("uLight", {L.ambient, L.diffuse, L.specular, L.shininess});
     u.f("uTermination", plan.termination);
     // The colour stops no later than the ray (without halos they are the same opacity).
-    u.f("uColorTermination", std::min(plan.termination, colorTermination ? plan.colorTermination : 2.0));
+    u.f("uColorTermination", std::min(plan.termination, colorTermination_ ? plan.colorTermination : 2.0));
     u.f("uTileTermination", plan.tileTermination);
     u.f("uTfMaxAlphaInv", plan.tfMaxAlpha > 0 ? 1.0 / plan.tfMaxAlpha : 0.0);
     HaloValues alpha{}, beta{}, gscale{}, linScale{}, hdMean{}, opacity{}, focusT{};
@@ -137,6 +155,8 @@ void SlabPass::draw(int g, FrameTargets& t) {
         if (termination_ && g > 0) gpu_->updateOpaque(terminationReach_);
         gpu_->slabList(first, last, termination_ ? terminationReach_ : -1, g);
         tiles_.useList(*gpu_, GpuTileLists::kSlab);
+        drawMain_ = true;
+        drawSeeds_ = false;
     } else if (!cpuTiles(g, first, last, t)) {
         return;
     }
@@ -154,13 +174,23 @@ void SlabPass::draw(int g, FrameTargets& t) {
     }
     glBindTextureUnit(kUnitColor, t.color[t.ci].id());
     glBindTextureUnit(kUnitAccumulated, t.acc[t.ai].id());
-    const Uniforms u{program_};
-    u.i("uTilesX", t.tilesX);
-    u.i("uKBegin", first);
-    u.i("uKEnd", last);
+    if (drawSeeds_ && !seedProgram_) {  // the frame's first opaque tile
+        seedProgram_ = ctx_->shaders.program("tiles.vert", "slab.frag", seedFeatures_);
+        setUniforms(seedProgram_);
+    }
     glTextureBarrier();
-    tiles_.draw(program_, ctx_->vao.id());
-    ++ctx_->passes;
+    // The two lists hold other tiles, and a pixel reads and writes only its own texels: no
+    // barrier between them.
+    for (const auto& [on, prog, list] : {std::tuple{drawMain_, program_, &tiles_}, std::tuple{drawSeeds_, seedProgram_, &seedTiles_}}) {
+        if (!on) continue;
+        const Uniforms u{prog};
+        u.i("uTilesX", t.tilesX);
+        u.i("uKBegin", first);
+        u.i("uKEnd", last);
+        list->draw(prog, ctx_->vao.id());
+        ++ctx_->passes;
+    }
+    seedOnlyDraws_ += drawSeeds_;
     drewTiles_ = true;
 }
 
@@ -170,11 +200,23 @@ bool SlabPass::cpuTiles(int g, int first, int last, FrameTargets& t) {
     for (std::size_t i = 0; i < mask_.size(); ++i)
         mask_[i] = t.tileFirst[i] <= last && t.tileLast[i] >= first && (stopped_.empty() || !stopped_[i]);
     if (termination_) lastMask_ = mask_;
+    drawSeeds_ = false;
+    if (splitOpaque_ && !opaque_.empty()) {
+        seedMask_.assign(mask_.size(), 0);
+        for (std::size_t i = 0; i < mask_.size(); ++i) {
+            seedMask_[i] = mask_[i] && opaque_[i];
+            mask_[i] = mask_[i] && !opaque_[i];
+        }
+        const TileSet seeds = tileRuns(seedMask_, t.tilesX, t.tilesY, t.width(), t.height());
+        drawnSum_ += seedMask_.empty() ? 0.0 : double(seeds.tiles) / double(seedMask_.size());
+        drawSeeds_ = !seeds.empty();
+        if (drawSeeds_) seedTiles_.upload(seeds);
+    }
     const TileSet set = tileRuns(mask_, t.tilesX, t.tilesY, t.width(), t.height());
     drawnSum_ += mask_.empty() ? 0.0 : double(set.tiles) / double(mask_.size());
-    if (set.empty()) return false;
-    tiles_.upload(set);
-    return true;
+    drawMain_ = !set.empty();
+    if (drawMain_) tiles_.upload(set);
+    return drawMain_ || drawSeeds_;
 }
 
 void SlabPass::finishFrame(int chunks, const FrameTargets& t) {

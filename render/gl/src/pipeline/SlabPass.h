@@ -46,6 +46,8 @@ public:
     double drawnFraction() const { return draws_ ? drawnSum_ / draws_ : 0.0; }
     /// Fraction of the tiles with samples that tile termination has stopped so far.
     double terminatedFraction() const { return terminatedFraction_; }
+    /// Draws of the seeds-only program so far (opaque tiles, besides a chunk's own draw).
+    int seedOnlyDraws() const { return seedOnlyDraws_; }
     /// With halos: the tiles the last draw drew (null: none), for the merge pass that follows.
     const TileDraw* lastTiles() const { return drewTiles_ ? &tiles_ : nullptr; }
     /// The feature defines of the frame's program.
@@ -56,8 +58,11 @@ private:
     /// opaque and the stopped tiles.
     void updateTermination(FrameTargets& t);
 
-    /// The CPU path's tile list of chunk [first, last] (false: no tile to draw).
+    /// The CPU path's tile lists of chunk [first, last] (false: no tile to draw): into tiles_,
+    /// and, where opaque tiles are drawn apart (splitOpaque_), those into seedTiles_.
     bool cpuTiles(int g, int first, int last, FrameTargets& t);
+    /// The frame's uniforms on `prog`, one of its slab programs.
+    void setUniforms(GLuint prog) const;
 
     PassContext* ctx_ = nullptr;
     GpuTileLists* gpu_ = nullptr;  // the tile lists made on the GPU (null: on the CPU)
@@ -69,6 +74,19 @@ private:
     bool drewTiles_ = false;
     TileDraw tiles_;
     std::vector<std::uint8_t> mask_, lastMask_;  // the tiles this chunk and the last one drew
+    const Scene* scene_ = nullptr;
+    const VolumeTextures* volume_ = nullptr;
+    // On the CPU path with tile termination and colour termination: the tiles found opaque
+    // (opaque_, every pixel colour-terminated) drawn with the seeds-only program (SEEDS_ONLY),
+    // made at the first such tile of a frame; llvmpipe runs both sides of the colour's branch.
+    bool splitOpaque_ = false;
+    bool colorTermination_ = true;  // RenderOptions::colorTermination
+    GLuint seedProgram_ = 0;
+    std::vector<std::string> seedFeatures_;
+    std::vector<std::uint8_t> seedMask_;
+    TileDraw seedTiles_;
+    bool drawMain_ = false, drawSeeds_ = false;  // the chunk's lists are not empty
+    int seedOnlyDraws_ = 0;
     double drawnSum_ = 0;
     int draws_ = 0;
     bool termination_ = false;

@@ -51,6 +51,7 @@ std::vector<std::string> SlabVariant::defines() const {
     defs.push_back(num("FOCUS_MASK", mask(focusMask)));
     defs.push_back(num("WHOLE_BETA_MASK", mask(wholeBetaMask)));
     if (halos && tileTermination) defs.push_back("TILE_TERMINATION");
+    if (halos && seedsOnly) defs.push_back("SEEDS_ONLY");
     defs.insert(defs.end(), bricks.begin(), bricks.end());
     return defs;
 }
@@ -102,6 +103,7 @@ std::vector<SlabFeatureSwitch> slabFeatureSwitches(int groups) {
         {"shading", [](SlabVariant& v) { v.shading = true; }},
         {"merge seeds", [](SlabVariant& v) { v.mergeSeeds = true; }},
         {"tile termination", [](SlabVariant& v) { v.tileTermination = true; }},
+        {"seeds only", [](SlabVariant& v) { v.seedsOnly = true; }},
         {"value tables", [](SlabVariant& v) { v.valueTables = true; }},
         {"direction tables", [](SlabVariant& v) { v.directionTables = true; }},
         {"occlusive", [=](SlabVariant& v) { v.occlusiveMask = all; }},

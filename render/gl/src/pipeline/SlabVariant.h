@@ -26,6 +26,9 @@ struct SlabVariant {
     bool halos = false;            ///< seeds at all; the rest of the halo features need it
     bool mergeSeeds = false;       ///< the chunk's seeds merged into S in the pass
     bool tileTermination = false;  ///< tiles below the tile termination opacity marked
+    /// Drawn only over tiles whose every pixel is colour-terminated (FramePlan::colorTermination):
+    /// the colour's work compiled out, the seeds alone (SEEDS_ONLY, slab_behind.glsl).
+    bool seedsOnly = false;
     bool valueTables = false, directionTables = false;  ///< h_v, h_d from tables
     int occlusiveMask = 0, emissiveMask = 0, linkedMask = 0, focusMask = 0, filterMask = 0;
     bool labelDisplay = false, labelSolid = false;
