@@ -157,7 +157,8 @@ inline constexpr Param kTransparentBackground{.object = "render", .key = "transp
     .tooltip = "Exported figures keep alpha instead of the background colour"};
 inline constexpr Param kEarlyTermination{.object = "render", .key = "earlyTermination", .lo = 0.5, .hi = 1,
     .def = 0.995, .label = "early termination",
-    .tooltip = "Opacity at which a tile of rays (with all tiles within the halos' reach) is drawn no more",
+    .tooltip = "Opacity at which a ray's colour stops (with halos its seeds go on, and a tile of rays, with all tiles "
+               "within the halos' reach, is drawn no more)",
     .uiLo = 0.5, .uiHi = 1, .decimals = 3};
 inline constexpr Param kPrecomputedGradients{.object = "render", .key = "precomputedGradients",
     .kind = ParamKind::Boolean, .def = 1, .label = "precomputed gradients",

@@ -201,6 +201,7 @@ bool SlabPass::cpuTiles(int g, int first, int last, FrameTargets& t) {
         mask_[i] = t.tileFirst[i] <= last && t.tileLast[i] >= first && (stopped_.empty() || !stopped_[i]);
     if (termination_) lastMask_ = mask_;
     drawSeeds_ = false;
+    int seedTiles = 0;
     if (splitOpaque_ && !opaque_.empty()) {
         seedMask_.assign(mask_.size(), 0);
         for (std::size_t i = 0; i < mask_.size(); ++i) {
@@ -208,12 +209,13 @@ bool SlabPass::cpuTiles(int g, int first, int last, FrameTargets& t) {
             mask_[i] = mask_[i] && !opaque_[i];
         }
         const TileSet seeds = tileRuns(seedMask_, t.tilesX, t.tilesY, t.width(), t.height());
-        drawnSum_ += seedMask_.empty() ? 0.0 : double(seeds.tiles) / double(seedMask_.size());
+        seedTiles = seeds.tiles;
         drawSeeds_ = !seeds.empty();
         if (drawSeeds_) seedTiles_.upload(seeds);
     }
     const TileSet set = tileRuns(mask_, t.tilesX, t.tilesY, t.width(), t.height());
-    drawnSum_ += mask_.empty() ? 0.0 : double(set.tiles) / double(mask_.size());
+    // Both lists as one fraction, summed as the GPU's lists are (TileLists compares the two exactly).
+    drawnSum_ += mask_.empty() ? 0.0 : double(set.tiles + seedTiles) / double(mask_.size());
     drawMain_ = !set.empty();
     if (drawMain_) tiles_.upload(set);
     return drawMain_ || drawSeeds_;
