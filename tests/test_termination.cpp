@@ -168,8 +168,12 @@ void expectColorTerminationBound(const Scene& s, const std::string& name, bool t
     EXPECT_LE(seeds, 1e-6) << name << ": the seeds changed";
     EXPECT_EQ(off.stats.seedOnlyDraws, 0) << name;
     if (off.stats.slabFraction == 1.0) return;  // no halo active (the label templates on the demo)
-    if (theta < 0.95) EXPECT_GT(d.maxAbs, 1e-3) << name << ": nothing was left out";
-    if (tileTermination) EXPECT_GT(on.stats.seedOnlyDraws, 0) << name << ": no tile drawn seeds-only";
+    if (theta < 0.95) {
+        EXPECT_GT(d.maxAbs, 1e-3) << name << ": nothing was left out";
+    }
+    if (tileTermination) {
+        EXPECT_GT(on.stats.seedOnlyDraws, 0) << name << ": no tile drawn seeds-only";
+    }
 }
 
 // Every template on the dense demo, at the scenes' opacity and a low one, with tile termination
@@ -211,7 +215,9 @@ TEST(ColorTermination, CpuReferenceWithinTheOpacityLeft) {
                         1.0 - theta + 1e-6, same ? "identical" : "differ");
             EXPECT_LE(d.maxAbs, 1.0 - theta + 1e-6) << p << " at " << d.maxX << "," << d.maxY;
             EXPECT_TRUE(same) << p;
-            if (theta < 0.95 && bOn.generations > 0) EXPECT_GT(d.maxAbs, 1e-3) << p << ": nothing was left out";
+            if (theta < 0.95 && bOn.generations > 0) {
+                EXPECT_GT(d.maxAbs, 1e-3) << p << ": nothing was left out";
+            }
         }
 }
 
