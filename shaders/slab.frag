@@ -2,7 +2,7 @@
 // view-aligned slices [uKBegin, uKEnd] (M slices, or all of them when no halo is active). At
 // each slice along the pixel's ray: sample the volume, classify the sample, shade it and tint it
 // by the occlusive halos so far, composite it front to back onto the colour so far, and seed the
-// halos. The output seed is the max over the chunk's slices, max-blended into the cumulative
+// halos; once the colour is uColorTermination opaque, only seed (slab_behind.glsl). The output seed is the max over the chunk's slices, max-blended into the cumulative
 // seed image S (docs/halo-pipeline.md, "Seed accumulation", says why S is never cleared). The
 // halo images hold HALO_GROUPS groups of four channels (halo_images.glsl: channel j is component
 // j % 4 of group j / 4).
@@ -23,6 +23,7 @@
 #include "slab_label_seeds.glsl"  // LABEL_MASK: seeds at the labels' edges (SEEDS)
 #include "slab_substeps.glsl"     // SEED_SUBSTEPS: seed samples between slices
 #include "slab_crossings.glsl"    // SEED_CROSSINGS, PREV_POINT: seedSample
+#include "slab_behind.glsl"       // HALOS, SEEDS_ONLY: COLOR_STOPPED, seedsBehind
 #include "slab_outputs.glsl"      // MERGE_SEEDS, TILE_TERMINATION: writeOutputs
 
 // The pixel's chunk: the colour I composited over it and the max S of its seeds.
@@ -33,11 +34,14 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
     int ka = max(r.kFirst, uKBegin), kb = min(r.kLast, uKEnd);
     if (ka > kb || I.a >= uTermination) return;
     cutRay(r.ot, r.dt, r.o, r.d);
+    Crossings x = crossingsBegin(r, ka);
+#ifdef SEEDS_ONLY
+    seedsBehind(x, r, ka, kb, S);  // a tile whose every pixel is colour-terminated
+#else
     float expo = (uStep / r.c) / uUnit;  // the opacity correction for the step
     float occKeep;
     vec3 occAdd;
     occlusiveTints(px, occKeep, occAdd);
-    Crossings x = crossingsBegin(r, ka);
     Surface sf = surfaceBegin(expo);
     // do-while: llvmpipe runs a for loop's body once more with every pixel masked off before it
     // leaves (its loops test at the end); the pixels without a sample in the chunk returned above.
@@ -51,15 +55,18 @@ void slab(ivec2 px, out vec4 I, out vec4 S[HALO_GROUPS]) {
         vec4 tf = classifiedAt(p, f, solidShow, lGrad);                             // classify
         float a = 1.0 - pow(1.0 - clamp(tf.a, 0.0, 1.0), expo);
         vec3 g = uAxes * gradientAt(p);
-        vec3 rgb = shadedColor(p, tf, g, solidShow, r.dWorld, occKeep, occAdd);     // shade, tint
         bool isSample = !SUBSAMPLING(sf);
-        if (!surfaceSubsample(sf, I, rgb, tf.a, a, k, r.kFirst)) {                   // composite
-            float w = (1.0 - I.a) * a;
-            I += vec4(rgb * w, w);
+        if (!COLOR_STOPPED(sf, I)) {  // behind uColorTermination only the seeds (slab_behind.glsl)
+            vec3 rgb = shadedColor(p, tf, g, solidShow, r.dWorld, occKeep, occAdd); // shade, tint
+            if (!surfaceSubsample(sf, I, rgb, tf.a, a, k, r.kFirst)) {               // composite
+                float w = (1.0 - I.a) * a;
+                I += vec4(rgb * w, w);
+            }
         }
         if (isSample) seedSample(x, r, k, t, f, tf.a, g, lGrad, S);                 // seed
         if (!SUBSAMPLING(sf) && I.a >= uTermination) break;
     } while (SUBSAMPLING(sf) || ++k <= kb);
+#endif
 }
 
 void main() {

@@ -24,6 +24,9 @@ struct FrameStats {
     double milliseconds = 0;  ///< wall time of render() including glFinish
     int slices = 0;           ///< K
     int chunks = 0;           ///< slab passes
+    /// Slab draws of the seeds-only program (tiles whose pixels are all colour-terminated,
+    /// drawn apart on the CPU's tile lists), besides the chunks' own.
+    int seedOnlyDraws = 0;
     int generations = 0;      ///< halo generations run
     int skippedGenerations = 0;  ///< generations with nothing to do: the seeds had not changed
     /// Mean fraction of the frame a generation redrew (limited to where the seeds changed).
@@ -67,6 +70,10 @@ struct RenderOptions {
     /// (FramePlan::tileTermination; the image changes by less than 1 - that opacity). Off for
     /// tests that compare the halo buffers, which it changes behind opaque pixels.
     bool tileTermination = true;
+    /// Stop shading and compositing a ray's samples once its pixel is
+    /// FramePlan::colorTermination opaque; with halos they still seed (the image changes by at
+    /// most 1 - that opacity). Off for the test of that bound.
+    bool colorTermination = true;
     /// Empty-space skipping per ray: each ray starts at the first brick it meets whose values can
     /// show or seed and ends after the last (VolumeTextures::occupancy); off, every ray spans the
     /// box of all such bricks. The same image (tests compare the two).
