@@ -80,12 +80,16 @@ std::string outputDir(const std::string& name) {
 }
 
 Comparison compareGlCpu(const std::shared_ptr<Volume>& v, const Scene& s, const std::string& name,
-                        double maxRmse, double maxAbs) {
+                        double maxRmse, double maxAbs, int supersample) {
     Renderer& r = renderer();
     if (r.volume() != v.get()) r.setVolume(v);
-    r.render(s, s.width, s.height);
+    RenderOptions ro;
+    ro.supersample = supersample;
+    r.render(s, s.width, s.height, ro);
     const Image gl = r.readImage();
-    const Image cpu = renderCpuReference(*v, s, s.width, s.height);
+    CpuRenderOptions co;
+    co.supersample = supersample;
+    const Image cpu = renderCpuReference(*v, s, s.width, s.height, co);
     Comparison c;
     c.diff = compareImages(gl, cpu);
     if (c.diff.rmse > maxRmse || c.diff.maxAbs > maxAbs) {

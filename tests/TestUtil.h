@@ -39,9 +39,10 @@ struct Comparison {
     std::string where;  ///< folder where images were written (on failure)
 };
 /// Renders on GL and CPU and compares; writes gl.png, cpu.png and diff.png under
-/// HALO_TEST_OUTPUT/<name> when the thresholds fail.
+/// HALO_TEST_OUTPUT/<name> when the thresholds fail. `supersample`: both render at that many
+/// times the size and box-downsample (RenderOptions::supersample, CpuRenderOptions::supersample).
 Comparison compareGlCpu(const std::shared_ptr<Volume>& v, const Scene& s, const std::string& name,
-                        double maxRmse, double maxAbs);
+                        double maxRmse, double maxAbs, int supersample = 1);
 
 std::string outputDir(const std::string& name);
 bool sharedDataAvailable();

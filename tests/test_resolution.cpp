@@ -6,11 +6,14 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <utility>
 
 #include "TestUtil.h"
+#include "halo/Error.h"
 #include "halo/FrameSetup.h"
 #include "halo/SceneIO.h"
 #include "halo/SceneSetup.h"
+#include "halo/TiledRender.h"
 
 using namespace halo;
 
@@ -226,4 +229,75 @@ TEST(Resolution, PreviewFrameIsTheCoarseQuarter) {
     EXPECT_EQ(p.width, 16);  // at least 16 pixels a side
     EXPECT_EQ(p.scene.render.sampleDistance, 3.0);
     EXPECT_EQ(p.scene.haloSettings.spreadingPasses, 2);
+}
+
+// Exports below the reference size supersample (exportSupersample, issue 35): 2 where a halo is
+// active, widths are set at a reference size and the figure's shorter side is below it, else 1;
+// and only where the figure fits one frame at twice its size (untiledSupersample).
+TEST(Resolution, ExportsBelowTheReferenceSizeSupersample) {
+    Scene s;
+    applyPreset(s, builtinPreset("cyan-glow"));
+    ASSERT_GT(s.activeHaloCount(), 0);
+    ASSERT_EQ(s.haloSettings.referenceSize, 512);
+    const std::pair<int, int> sizes[] = {{383, 2}, {384, 2}, {511, 2}, {512, 1}, {1024, 1}};
+    for (const auto& [size, k] : sizes)
+        EXPECT_EQ(exportSupersample(s, size, size), k) << size << "^2";
+    EXPECT_EQ(exportSupersample(s, 2048, 384), 2) << "the shorter side decides";
+    EXPECT_EQ(exportSupersample(s, 384, 2048), 2) << "the shorter side decides";
+    EXPECT_EQ(exportSupersample(s, 512, 2048), 1);
+    Scene none = s;
+    none.halos.clear();
+    EXPECT_EQ(exportSupersample(none, 384, 384), 1) << "no halos";
+    Scene off = s;
+    for (HaloParams& h : off.halos) h.enabled = false;
+    EXPECT_EQ(exportSupersample(off, 384, 384), 1) << "halos disabled";
+    Scene pixels = s;
+    pixels.haloSettings.referenceSize = 0;
+    EXPECT_EQ(exportSupersample(pixels, 64, 64), 1) << "widths in frame pixels: no reference size";
+    EXPECT_EQ(untiledSupersample(s, 384, 384, 2, kDefaultMaxTile), 2);
+    EXPECT_EQ(untiledSupersample(s, 384, 384, 2, 512), 1) << "768^2 is beyond a tile of 512";
+    EXPECT_EQ(untiledSupersample(s, 384, 384, 1, kDefaultMaxTile), 1);
+}
+
+// A supersampled frame (RenderOptions::supersample 2) against the CPU reference's
+// (CpuRenderOptions::supersample 2): the demo with cyan-glow at 48^2, widths at 80 (a field at
+// the 96^2 frame's resolution scaled 96 / 80), opaque and transparent (alpha averaged alike).
+// Bounds of HaloGlVsCpu: RMSE 1/255, max 0.05. The GL downsample pass against boxDownsample of
+// the same scene rendered at 96^2: the same floats averaged, at most 1e-6. And supersampling
+// shows: the plain 48^2 render differs by more than 0.02 somewhere.
+TEST(Resolution, SupersampledGlMatchesCpu) {
+    auto v = std::make_shared<Volume>(makeDemoVolume(48));
+    for (bool transparent : {false, true}) {
+        Scene s = test::sceneFor(*v, 48, 48);
+        applyPreset(s, builtinPreset("cyan-glow"));
+        s.haloSettings.referenceSize = 80;
+        s.render.transparentBackground = transparent;
+        ASSERT_EQ(exportSupersample(s, 48, 48), 2);
+        const std::string name = transparent ? "supersample_transparent" : "supersample";
+        const auto c = test::compareGlCpu(v, s, name, 1.0 / 255.0, 0.05, 2);
+        Renderer& r = test::renderer();
+        RenderOptions ro;
+        ro.supersample = 2;
+        const FrameStats st = r.render(s, 48, 48, ro);
+        const Image ss = r.readImage();
+        r.render(s, 96, 96);
+        const double pass = compareImages(ss, boxDownsample(r.readImage(), 2)).maxAbs;
+        r.render(s, 48, 48);
+        const double plain = compareImages(ss, r.readImage()).maxAbs;
+        std::printf("[metric] %s 48^2 at 2x, GL vs CPU: rmse %.2e (bound %.2e), max %.2e (bound 0.05); downsample pass "
+                    "vs boxDownsample of 96^2: max %.1e (bound 1e-6); vs plain 48^2: max %.3f (above 0.02)\n",
+                    name.c_str(), c.diff.rmse, 1.0 / 255.0, c.diff.maxAbs, pass, plain);
+        EXPECT_EQ(st.supersample, 2);
+        EXPECT_EQ(ss.width, 48);
+        EXPECT_EQ(ss.height, 48);
+        EXPECT_LE(c.diff.rmse, 1.0 / 255.0) << c.where;
+        EXPECT_LE(c.diff.maxAbs, 0.05) << c.where;
+        EXPECT_LE(pass, 1e-6);
+        EXPECT_GT(plain, 0.02);
+    }
+    Renderer& r = test::renderer();
+    RenderOptions bad;
+    bad.supersample = 2;
+    bad.window = {96, 96, 0, 0};
+    EXPECT_THROW(r.render(test::sceneFor(*v, 48, 48), 48, 48, bad), RenderError) << "a window is not supersampled";
 }

@@ -19,6 +19,7 @@ add_library(halo_core STATIC
   src/Smoothing.cpp
   src/Parameters.cpp
   src/Strings.cpp
+  src/ImageOps.cpp
   src/QualityPresets.cpp
 )
 target_include_directories(halo_core PUBLIC include PRIVATE src)

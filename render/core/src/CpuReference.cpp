@@ -575,8 +575,12 @@ Image CpuFrame::run(const CpuRenderOptions& options, CpuFrameBuffers* buffers) {
 
 Image renderCpuReference(const Volume& volume, const Scene& scene, int width, int height,
                          const CpuRenderOptions& options, CpuFrameBuffers* buffers) {
-    CpuFrame frame(volume, scene, width, height, options);
-    return frame.run(options, buffers);
+    const int k = options.supersample;
+    if (k < 1 || k > 4) throw RenderError("supersample " + std::to_string(k) + " is not 1 to 4");
+    if (k > 1 && !options.window.whole()) throw RenderError("a window of a larger image cannot be supersampled");
+    CpuFrame frame(volume, scene, width * k, height * k, options);
+    const Image img = frame.run(options, buffers);
+    return k > 1 ? boxDownsample(img, k) : img;
 }
 
 } // namespace halo

@@ -354,6 +354,12 @@ Reconstruction resolveExportReconstruction(Reconstruction r, const Volume& v, do
     return other > 0 && sp[a] >= kCubicSlicesAnisotropy * other ? Reconstruction::Smooth : Reconstruction::Linear;
 }
 
+int exportSupersample(const Scene& scene, int width, int height) {
+    const int ref = scene.haloSettings.referenceSize;
+    if (scene.activeHaloCount() == 0 || ref <= 0 || std::min(width, height) >= ref) return 1;
+    return kMaxExportSupersample;
+}
+
 const char* reconstructionName(Reconstruction r) {
     switch (r) {
     case Reconstruction::Linear: return "linear";

@@ -87,6 +87,16 @@ struct Renderer::Impl {
         glBindTextureUnit(kUnitColor, tex);
         ctx.draw(fin);
     }
+    // Supersampled frames (RenderOptions::supersample): the frame's `out` box-averaged into
+    // `down`, which readImage and drawTo then give.
+    int supersample = 1;
+    gl::Texture down;
+    gl::Framebuffer downFbo;
+    int downW = 0, downH = 0;
+    GLuint shownTexture() const { return supersample > 1 ? down.id() : targets.out.id(); }
+    void downsample(int width, int height, int factor);
+    // One frame at width x height (render() asks for the supersampled size).
+    FrameStats frame(const Scene& scene, int width, int height, const RenderOptions& options);
     // The state every slab pass relies on: set at the start and again after each progress
     // callback, since a caller that processes events there (or shares the context) may have
     // changed the viewport, the scissor or the bindings.
@@ -192,13 +202,54 @@ void Renderer::setLabels(std::shared_ptr<const LabelMap> labels) {
 FrameStats Renderer::render(const Scene& scene, int width, int height, const RenderOptions& options) {
     Impl& d = *d_;
     if (!d.volume.volume()) throw RenderError("no volume loaded");
+    const int k = options.supersample;
+    if (k < 1 || k > 4) throw RenderError("supersample " + std::to_string(k) + " is not 1 to 4");
+    if (k > 1 && !options.window.whole()) throw RenderError("a window of a larger image cannot be supersampled");
     const auto t0 = std::chrono::steady_clock::now();
     while (glGetError() != GL_NO_ERROR) {}  // errors left by the caller's own GL work are not this frame's
     GLint maxView[2] = {0, 0};
     glGetIntegerv(GL_MAX_VIEWPORT_DIMS, maxView);
-    if (width > maxView[0] || height > maxView[1])
-        throw RenderError("viewport " + std::to_string(width) + "x" + std::to_string(height) +
+    if (width * k > maxView[0] || height * k > maxView[1])
+        throw RenderError("viewport " + std::to_string(width * k) + "x" + std::to_string(height * k) +
+                          (k > 1 ? " (" + std::to_string(width) + "x" + std::to_string(height) + " supersampled " +
+                                       std::to_string(k) + "x)"
+                                 : std::string()) +
                           " exceeds the GL limit " + std::to_string(maxView[0]) + "x" + std::to_string(maxView[1]));
+    d.supersample = 1;  // until the frame is done: a failed frame shows nothing stale
+    FrameStats stats = d.frame(scene, width * k, height * k, options);
+    if (k > 1) {
+        d.downsample(width, height, k);
+        gl::checkError("downsampling a supersampled frame");
+    }
+    d.supersample = k;
+    stats.supersample = k;
+    stats.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return stats;
+}
+
+void Renderer::Impl::downsample(int width, int height, int factor) {
+    gl::FramebufferGuard guard;
+    if (width != downW || height != downH || !down) {
+        down = gl::createTexture2D(width, height);
+        downFbo = gl::createFramebuffer({down.id()});
+        downW = width;
+        downH = height;
+    }
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, downFbo.id());
+    glBindVertexArray(ctx.vao.id());
+    glViewport(0, 0, width, height);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_BLEND);
+    glDisable(GL_DEPTH_TEST);
+    const GLuint prog = ctx.shaders.program("fullscreen.vert", "downsample.frag");
+    Uniforms{prog}.i("uFactor", factor);
+    glBindTextureUnit(kUnitColor, targets.out.id());
+    ctx.draw(prog);
+}
+
+FrameStats Renderer::Impl::frame(const Scene& scene, int width, int height, const RenderOptions& options) {
+    Impl& d = *this;
+    const auto t0 = std::chrono::steady_clock::now();
     gl::FramebufferGuard guard;
     FrameStats stats;
     const long long waits0 = d.ctx.waits.count();
@@ -305,9 +356,11 @@ FrameStats Renderer::render(const Scene& scene, int width, int height, const Ren
 
 Image Renderer::readImage() const {
     const pipeline::FrameTargets& t = d_->targets;
-    Image img(t.width(), t.height());
-    if (t.width() > 0)
-        d_->ctx.waits.readTexture(t.out.id(), GL_RGBA, GL_FLOAT, GLsizei(img.pixels.size() * sizeof(float)), img.pixels.data());
+    const bool down = d_->supersample > 1;
+    Image img(down ? d_->downW : t.width(), down ? d_->downH : t.height());
+    if (img.width > 0)
+        d_->ctx.waits.readTexture(d_->shownTexture(), GL_RGBA, GL_FLOAT, GLsizei(img.pixels.size() * sizeof(float)),
+                                  img.pixels.data());
     return img;
 }
 
@@ -345,7 +398,7 @@ void Renderer::drawTo(unsigned fbo, int x, int y, int width, int height) const {
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
     glBindVertexArray(d.ctx.vao.id());
-    d.finalPass(d.targets.out.id(), glm::dvec4(0), {x, y});
+    d.finalPass(d.shownTexture(), glm::dvec4(0), {x, y});
 }
 
 std::vector<float> Renderer::generateHaloField(const std::vector<float>& seedRGBA, int w, int h,

@@ -47,6 +47,11 @@ TileLayout tileLayout(const Scene& scene, int width, int height, int maxTile) {
     return t;
 }
 
+int untiledSupersample(const Scene& scene, int width, int height, int k, int maxTile) {
+    if (k <= 1 || tileLayout(scene, width, height, maxTile).tiled()) return 1;
+    return tileLayout(scene, width * k, height * k, maxTile).tiled() ? 1 : k;
+}
+
 void renderTiled(Renderer& renderer, const Scene& scene, int width, int height, const TileOptions& options,
                  const std::function<void(const Image& band)>& band) {
     const TileLayout t = tileLayout(scene, width, height, options.maxTile);
@@ -55,6 +60,7 @@ void renderTiled(Renderer& renderer, const Scene& scene, int width, int height, 
     RenderOptions ro;
     ro.progress = [&](double f) { return !options.progress || options.progress((done + f) / count); };
     if (!t.tiled()) {
+        ro.supersample = untiledSupersample(scene, width, height, options.supersample, options.maxTile);
         renderer.render(scene, width, height, ro);
         band(renderer.readImage());
         return;

@@ -298,20 +298,6 @@ double stripeMeasure(const Image& a, const Image& b) {
     return diff[k] * 255.0;
 }
 
-Image boxDownsample(const Image& img, int factor) {
-    if (factor < 1 || img.width % factor || img.height % factor)
-        throw RenderError("cannot box-downsample " + std::to_string(img.width) + "x" + std::to_string(img.height) +
-                          " by " + std::to_string(factor));
-    Image o(img.width / factor, img.height / factor);
-    const float inv = 1.0f / float(factor * factor);
-    for (int y = 0; y < o.height; ++y)
-        for (int x = 0; x < o.width; ++x)
-            for (int dy = 0; dy < factor; ++dy)
-                for (int dx = 0; dx < factor; ++dx)
-                    for (int c = 0; c < 4; ++c) o.at(x, y)[c] += img.at(x * factor + dx, y * factor + dy)[c] * inv;
-    return o;
-}
-
 Image differenceImage(const Image& a, const Image& b, float gain) {
     Image d(a.width, a.height);
     for (int y = 0; y < a.height; ++y)

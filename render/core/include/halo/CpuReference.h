@@ -32,6 +32,10 @@ struct CpuRenderOptions {
     std::function<bool(double)> progress;     ///< return false to cancel (throws Cancelled)
     FrameWindow window;                       ///< render one tile of a larger image (FrameSetup.h)
     const LabelMap* labels = nullptr;         ///< the scene's label map, on the volume's grid
+    /// Render at supersample x the size on each axis and box-downsample (RenderOptions::
+    /// supersample, exportSupersample in Scene.h); the buffers stay at the larger size. 1 to 4;
+    /// not with a window.
+    int supersample = 1;
 };
 
 /// Renders the scene's volume, premultiplied RGBA; the background is composited unless the

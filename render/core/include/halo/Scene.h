@@ -299,6 +299,18 @@ double voxelPixels(const Camera& c, const Volume& v, int width, int height);
 /// kSmoothVoxelPixels pixels (`voxelPx`, voxelPixels; 0: not known), else linear; an explicit
 /// choice stays.
 Reconstruction resolveExportReconstruction(Reconstruction r, const Volume& v, double voxelPx = 0);
+/// The most an export supersamples: 2 on each axis, 4x the pixels (a 511^2 figure renders at
+/// 1022^2, a quarter of a 2048^2 frame's memory; 3x measured better on the demo's lines but costs
+/// 9x the pixels).
+constexpr int kMaxExportSupersample = 2;
+/// For an export of `width` x `height` (issue 35): how many times larger on each axis to render
+/// and box-downsample. 2 where the scene has an active halo with widths set at a reference size
+/// (haloSettings.referenceSize > 0) and the figure's shorter side is below it: the halo field then
+/// lives at or above the reference size, and the thin lines of the sharp profiles, masks and
+/// contours are evaluated finer and averaged, as in a large export; else 1 (a figure without
+/// halos has no such lines, and at or above the reference size the field is already reduced).
+/// Not for the live view or previews (latency) nor tiled figures (beyond a tile, 4096).
+int exportSupersample(const Scene& scene, int width, int height);
 const char* reconstructionName(Reconstruction r);
 /// "auto", "linear", "cubic-slices" or "smooth"; false for anything else.
 bool parseReconstruction(const std::string& s, Reconstruction& r);

@@ -42,6 +42,9 @@ struct FrameStats {
     /// the CPU two a chunk (docs/halo-pipeline.md, "Tile lists on the GPU").
     int waits = 0;
     bool gpuTileLists = false;  ///< the frame's tile lists were made on the GPU (RenderOptions::tileLists)
+    /// RenderOptions::supersample: the frame ran at this many times the size asked on each axis
+    /// and was box-downsampled (the other counts are the larger frame's).
+    int supersample = 1;
     int programs = 0;         ///< specialised programs compiled so far
     /// The feature defines the slab program was specialised with (what the scene needs).
     std::vector<std::string> features;
@@ -82,6 +85,11 @@ struct RenderOptions {
     /// piece (FramePlan::profileFilter leaves the filter out there: the image within 6/255; for
     /// the test that shows it).
     bool profileFilterEverywhere = false;
+    /// Render at supersample x the size on each axis and box-downsample into the width x height
+    /// image that readImage and drawTo give (exportSupersample in Scene.h says when an export
+    /// does). 1 to 4, not with a window; the larger frame must fit GL_MAX_VIEWPORT_DIMS. The
+    /// halo buffers (readHaloBuffers) stay at the larger size.
+    int supersample = 1;
 };
 
 /// Halo buffers read back after a frame: group by group (FramePlan::groups), 4 floats a pixel,
@@ -128,9 +136,11 @@ public:
 
     /// Renders a frame into the renderer's own target. Throws RenderError, Cancelled.
     FrameStats render(const Scene& scene, int width, int height, const RenderOptions& options = {});
-    /// The last frame, premultiplied RGBA float, bottom-up.
+    /// The last frame, premultiplied RGBA float, bottom-up, at the size asked (downsampled when
+    /// supersampled).
     Image readImage() const;
-    /// The last frame's halo buffers (for tests that check every buffer).
+    /// The last frame's halo buffers (for tests that check every buffer), at the size the frame
+    /// ran at: a supersampled frame's are RenderOptions::supersample times larger on each axis.
     HaloBuffers readHaloBuffers() const;
     /// Draws the last frame into framebuffer `fbo` at (x, y) (for the Qt view).
     void drawTo(unsigned fbo, int x, int y, int width, int height) const;

@@ -22,6 +22,9 @@ struct TileOptions {
     /// more groups of four take smaller tiles of about the same memory (tileLayout).
     int maxTile = kDefaultMaxTile;
     std::function<bool(double)> progress;       ///< fraction of the figure; false cancels (Cancelled)
+    /// RenderOptions::supersample for a figure that fits one frame at this many times its size
+    /// (untiledSupersample); a tiled figure is not supersampled.
+    int supersample = 1;
 };
 
 struct TileLayout {
@@ -35,6 +38,11 @@ struct TileLayout {
 /// How a width x height figure of `scene` splits into tiles of at most maxTile pixels a side.
 /// Throws RenderError when the halos' reach leaves no room for a tile's core.
 TileLayout tileLayout(const Scene& scene, int width, int height, int maxTile);
+
+/// `k` where a width x height figure of `scene` renders untiled at k times its size on each axis
+/// (within maxTile, as tileLayout splits), else 1: tiles are 4096 by default, far above any
+/// reference size below which exports supersample (exportSupersample in Scene.h).
+int untiledSupersample(const Scene& scene, int width, int height, int k, int maxTile);
 
 /// Renders the figure tile by tile; `band` receives full-width bands (bottom-up images) from
 /// the top of the figure down. An untiled figure is one band. Throws RenderError, Cancelled.
