@@ -45,6 +45,7 @@ INSTANTIATE_TEST_SUITE_P(BadInput, Cli, ::testing::Values(
     Case{"unknownFlag", "--frobnicate" + out, 2, "unknown option '--frobnicate'"},
     Case{"badSize", "--size 12by3 --out x.png", 2, "--size"},
     Case{"hugeSize", "--size 99999x2 --out x.png", 2, "--size"},
+    Case{"badSupersample", "--supersample 3 --out x.png", 2, "--supersample: auto, 1 or 2 (got '3')"},
     Case{"badExtension", "--out figure.bmp", 2, "no known image extension"},
     Case{"missingValue", "--scene", 2, "--scene needs a value"},
     Case{"badContext", "--context vulkan" + out, 2, "--context"},
@@ -135,6 +136,25 @@ TEST(Cli, LayeredTiff) {
     const Result a = run("--layers --scale-bar 50 --orientation-letters --size 64x48 --out " + tif.string());
     ASSERT_EQ(a.code, 0) << a.err;
     EXPECT_NE(a.err.find("] [Annotations]\n"), std::string::npos) << a.err;
+}
+
+// --supersample auto (the default): a halo figure below the reference size renders at 2x and
+// says so; --supersample 2 is the same image, 1 another; a figure without halos is not.
+TEST(Cli, SupersamplesHaloFiguresBelowTheReferenceSize) {
+    const fs::path a = tmp() / "ss_auto.png", two = tmp() / "ss_2.png", one = tmp() / "ss_1.png";
+    const Result r = run("--size 48x40 --out " + a.string());
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("rendered 48x40 (supersampled 2x)"), std::string::npos) << r.err;
+    ASSERT_EQ(run("--size 48x40 --supersample 2 --quiet --out " + two.string()).code, 0);
+    const Result r1 = run("--size 48x40 --supersample 1 --out " + one.string());
+    ASSERT_EQ(r1.code, 0) << r1.err;
+    EXPECT_EQ(r1.err.find("supersampled"), std::string::npos) << r1.err;
+    const Result plain = run("--size 48x40 --no-halos --out " + one.string());
+    EXPECT_EQ(plain.err.find("supersampled"), std::string::npos) << plain.err;
+    const halo::Image ia = halo::readImage(a.string()), i2 = halo::readImage(two.string());
+    EXPECT_EQ(halo::compareImages(ia, i2).maxAbs, 0.0);
+    ASSERT_EQ(run("--size 48x40 --supersample 1 --quiet --out " + one.string()).code, 0);
+    EXPECT_GT(halo::compareImages(ia, halo::readImage(one.string())).maxAbs, 0.02);
 }
 
 // A figure beyond one tile streams to the file band by band and equals the untiled render.

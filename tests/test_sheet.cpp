@@ -143,7 +143,9 @@ Image standalone(const std::string& preset, bool noHalos, int w, int h) {
     Renderer& r = test::renderer();
     r.setVolume(v);
     r.setLabels(nullptr);
-    r.render(s, w, h);
+    RenderOptions o;
+    o.supersample = exportSupersample(s, w, h);  // halo panels below the reference size: 2x
+    r.render(s, w, h, o);
     return r.readImage();
 }
 

@@ -105,6 +105,9 @@ Options:
                     tiles with a margin for the halos' reach and stream to the file
   --reference-size PX  image size (shorter side) at which halo widths are defined (default:
                     the scene's, 512); 0: widths in pixels of each image
+  --supersample K   auto (default), 1 or 2: render at K times the size and box-downsample;
+                    auto is 2 for a figure with halos whose shorter side is below the
+                    reference size (smooth halo lines), else 1; tiled figures and sheets: auto
   --labels FILE     a label map on the volume's grid (NIfTI, NRRD, Slicer .seg.nrrd, MetaImage),
                     or a DICOM SEG of the volume (placed on its grid): halos can be limited to
                     labels, labels hidden or recoloured (docs/labels.md)
@@ -387,6 +390,11 @@ Args parseArgs(int argc, char** argv) {
         else if (f == "--downsample")
             a.downsample = intValue(f, value(i, "--downsample"), 1, halo::kMaxSceneDownsample, "downsampling factor");
         else if (f == "--tile") a.tile = intValue(f, value(i, "--tile"), 64, 16384, "pixels");
+        else if (f == "--supersample") {
+            const std::string v = value(i, "--supersample");
+            if (v != "auto" && v != "1" && v != "2") throw UsageError{"--supersample: auto, 1 or 2 (got '" + v + "')"};
+            a.supersample = v == "auto" ? 0 : std::stoi(v);
+        }
         else if (f == "--reference-size") a.referenceSize = intValue(f, value(i, "--reference-size"), 0, int(halo::param::kReferenceSize.hi), "pixels");
         else if (f.rfind("--label", 0) == 0) parseLabelOption(a, f, value(i, f.c_str()));
         else if (f == "--layers") a.layers = true;

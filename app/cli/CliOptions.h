@@ -38,6 +38,7 @@ struct Args {
     std::optional<halo::Reconstruction> reconstruction;  // --reconstruction; unset: the scene's
     std::optional<int> slicesPerGeneration, generations, referenceSize;
     int tile = halo::kDefaultMaxTile;
+    int supersample = 0;  // --supersample: 0 auto (halo::exportSupersample), 1 or 2
     std::optional<halo::Turntable> turntable;
     std::string animation;                  // --animation FILE
     std::string sheet;                      // --sheet FILE: a figure sheet (CliSheet.h)

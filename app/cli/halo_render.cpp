@@ -85,11 +85,13 @@ int renderTiledToFile(const Args& a, const halo::Scene& scene, halo::Renderer& r
 
 // --layers: the figure's layers (Layers.h) in one file.
 int renderLayersToFile(const Args& a, const halo::Scene& scene, halo::Renderer& r,
-                       const std::function<bool(double)>& progress, const halo::AnnotationLayout* annotations) {
+                       const std::function<bool(double)>& progress, const halo::AnnotationLayout* annotations,
+                       int supersample) {
     try {
         halo::TileOptions to;
         to.maxTile = a.tile;
         to.progress = progress;
+        to.supersample = supersample;  // every layer alike, so they still composite to the flat figure
         std::vector<halo::Layer> layers = halo::renderLayers(r, scene, scene.width, scene.height, to);
         if (annotations) layers.push_back({"Annotations", halo::annotationLayer(*annotations)});
         halo::writeLayeredImage(a.out, layers, halo::sceneToJson(scene), a.print.dpi);
@@ -165,8 +167,10 @@ void warnIfOrientationAssumed(const halo::Scene& scene, const halo::Volume& volu
 
 
 // --turntable: the frames to an MP4 or an image sequence, each as the still of its pose.
-int renderTurntableToFile(const Args& a, const halo::Scene& scene, halo::Renderer& r, const halo::Turntable& t) {
+int renderTurntableToFile(const Args& a, const halo::Scene& scene, halo::Renderer& r, const halo::Turntable& t,
+                          int supersample) {
     halo::TurntableOutput out;
+    out.supersample = halo::untiledSupersample(scene, scene.width, scene.height, supersample, a.tile);
     out.path = a.out;
     out.image = writeOptions(a, scene);
     out.progress = [&](int done, int n) {
@@ -204,6 +208,9 @@ int renderFigure(const Args& a, halo::Scene& scene, const std::shared_ptr<halo::
     // spans a few pixels (Scene.h).
     scene.render.reconstruction = halo::resolveExportReconstruction(
         scene.render.reconstruction, *volume, halo::voxelPixels(scene.camera, *volume, scene.width, scene.height));
+    // And halo figures below the reference size render at twice the size, box-downsampled: the
+    // halo lines as smooth as in a large export (exportSupersample, Scene.h).
+    const int supersample = a.supersample > 0 ? a.supersample : halo::exportSupersample(scene, scene.width, scene.height);
     try {
         halo::Image img;
         int lastTenth = -1;
@@ -220,6 +227,7 @@ int renderFigure(const Args& a, halo::Scene& scene, const std::shared_ptr<halo::
             halo::CpuRenderOptions o;
             o.progress = progress;
             o.labels = labels.get();
+            o.supersample = supersample;
             img = halo::renderCpuReference(*volume, scene, scene.width, scene.height, o);
             if (scene.annotations.any() || !a.svg.empty()) {
                 halo::AnnotationInputs in;
@@ -249,7 +257,7 @@ int renderFigure(const Args& a, halo::Scene& scene, const std::shared_ptr<halo::
             r.setLabels(labels);
             if (a.turntable) {
                 if (scene.annotations.any()) std::cerr << "halo-render: warning: animation frames carry no annotations (scale bar, letters, callouts)\n";
-                return renderTurntableToFile(a, scene, r, animation);
+                return renderTurntableToFile(a, scene, r, animation, supersample);
             }
             std::optional<halo::AnnotationLayout> ann;
             if (scene.annotations.any() || !a.svg.empty()) {
@@ -262,17 +270,22 @@ int renderFigure(const Args& a, halo::Scene& scene, const std::shared_ptr<halo::
                 addCallouts(scene, *volume, labels.get(), *ann);
             }
             const halo::AnnotationLayout* annotations = ann ? &*ann : nullptr;
-            if (a.layers) return renderLayersToFile(a, scene, r, progress, annotations);
+            if (a.layers) return renderLayersToFile(a, scene, r, progress, annotations, supersample);
             const halo::TileLayout tl = halo::tileLayout(scene, scene.width, scene.height, a.tile);
             if (tl.tiled() && !a.svg.empty()) {
                 std::cerr << "halo-render: --svg: a figure beyond one tile (--tile " << a.tile << ") is written in bands; render it within one tile\n";
                 return kUsage;
             }
-            if (tl.tiled()) return renderTiledToFile(a, scene, r, tl, progress, annotations);
+            if (tl.tiled()) {
+                if (a.supersample > 1) std::cerr << "halo-render: warning: --supersample: a figure beyond one tile is not supersampled\n";
+                return renderTiledToFile(a, scene, r, tl, progress, annotations);
+            }
             halo::RenderOptions o;
             o.progress = progress;
+            o.supersample = halo::untiledSupersample(scene, scene.width, scene.height, supersample, a.tile);
             const halo::FrameStats st = r.render(scene, scene.width, scene.height, o);
-            log("rendered " + std::to_string(scene.width) + "x" + std::to_string(scene.height) + ": " +
+            log("rendered " + std::to_string(scene.width) + "x" + std::to_string(scene.height) +
+                (st.supersample > 1 ? " (supersampled " + std::to_string(st.supersample) + "x)" : std::string()) + ": " +
                 std::to_string(st.slices) + " slices, " + std::to_string(st.generations - st.skippedGenerations) +
                 " halo generations (" + std::to_string(st.skippedGenerations) + " skipped: seeds unchanged), " +
                 std::to_string(int(st.milliseconds)) + " ms");

@@ -166,12 +166,16 @@ void RenderService::render(const Job& job) {
             // (TiledRender.h): the GL targets stay at tile size whatever the figure's.
             halo::TileOptions to;
             to.progress = opt.progress;
+            // A halo figure below the reference size renders at twice the size, box-downsampled:
+            // its halo lines as smooth as a large export's (exportSupersample, Scene.h).
+            to.supersample = halo::exportSupersample(scene, job.w, job.h);
             const auto t0 = std::chrono::steady_clock::now();
             if (job.turntable) {
                 halo::TurntableOutput out;
                 out.path = job.output;
                 out.image.alpha = scene.render.transparentBackground;
                 out.progress = [&](int done, int n) { return opt.progress(double(done) / n); };
+                out.supersample = halo::untiledSupersample(scene, job.w, job.h, to.supersample, to.maxTile);
                 opt.progress(0.0);
                 halo::renderTurntable(*renderer_, scene, *job.turntable, out);
             } else if (job.layers) {

@@ -9,6 +9,7 @@
 #include "halo/Picking.h"
 #include "halo/Renderer.h"
 #include "halo/SceneSetup.h"
+#include "halo/TiledRender.h"
 
 #include <algorithm>
 #include <cmath>
@@ -191,7 +192,10 @@ SheetRender renderSheet(Renderer& r, const FigureSheet& sheet, const SheetLayout
         Scene scene = p.scene;
         scene.render.reconstruction =
             resolveExportReconstruction(scene.render.reconstruction, *p.volume, voxelPixels(scene.camera, *p.volume, w, h));
-        r.render(scene, w, h);
+        // And a halo panel below the reference size supersamples, as halo-render's figure does.
+        RenderOptions ro;
+        ro.supersample = untiledSupersample(scene, w, h, exportSupersample(scene, w, h), kDefaultMaxTile);
+        r.render(scene, w, h, ro);
         images.push_back(r.readImage());
         if (ann) {
             Canvas c(images.back());

@@ -23,9 +23,11 @@ void renderTurntable(Renderer& r, const Scene& scene, const Turntable& animation
         const std::string comment = "{\"scene\": " + sceneToJson(scene) + ", \"animation\": " + turntableJson(t) + "}";
         writer = std::make_unique<VideoWriter>(out.path, scene.width, scene.height, t.fps, comment);
     }
+    RenderOptions ro;
+    ro.supersample = out.supersample;
     for (int i = 0; i < t.frames; ++i) {
         const Scene frame = turntableFrame(scene, t, i);
-        r.render(frame, frame.width, frame.height);
+        r.render(frame, frame.width, frame.height, ro);
         const Image img = r.readImage();
         if (writer) {
             writer->write(img);

@@ -19,6 +19,8 @@ struct TurntableOutput {
     /// Called after each frame with (frames done, frames); return false to cancel (Cancelled is
     /// thrown, an unfinished video is removed; frames already written stay).
     std::function<bool(int, int)> progress;
+    /// RenderOptions::supersample of every frame (the still's: exportSupersample, Scene.h).
+    int supersample = 1;
 };
 
 /// Renders every frame of `t` and writes it. Throws InputError for a bad output or a write that
