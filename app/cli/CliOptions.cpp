@@ -107,7 +107,8 @@ Options:
                     the scene's, 512); 0: widths in pixels of each image
   --supersample K   auto (default), 1 or 2: render at K times the size and box-downsample;
                     auto is 2 for a figure with halos whose shorter side is below the
-                    reference size (smooth halo lines), else 1; tiled figures and sheets: auto
+                    reference size (smooth halo lines), else 1; sheets use auto, figures
+                    beyond one tile are not supersampled
   --labels FILE     a label map on the volume's grid (NIfTI, NRRD, Slicer .seg.nrrd, MetaImage),
                     or a DICOM SEG of the volume (placed on its grid): halos can be limited to
                     labels, labels hidden or recoloured (docs/labels.md)
