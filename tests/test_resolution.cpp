@@ -231,8 +231,8 @@ TEST(Resolution, PreviewFrameIsTheCoarseQuarter) {
     EXPECT_EQ(p.scene.haloSettings.spreadingPasses, 2);
 }
 
-// Exports below the reference size supersample (exportSupersample, issue 35): 2 where a halo is
-// active, widths are set at a reference size and the figure's shorter side is below it, else 1;
+// Exports below the reference size supersample (exportSupersample, issue 35): 2 where the scene
+// has halos (on or off), widths are set at a reference size and the shorter side is below it, else 1;
 // and only where the figure fits one frame at twice its size (untiledSupersample).
 TEST(Resolution, ExportsBelowTheReferenceSizeSupersample) {
     Scene s;
@@ -250,7 +250,7 @@ TEST(Resolution, ExportsBelowTheReferenceSizeSupersample) {
     EXPECT_EQ(exportSupersample(none, 384, 384), 1) << "no halos";
     Scene off = s;
     for (HaloParams& h : off.halos) h.enabled = false;
-    EXPECT_EQ(exportSupersample(off, 384, 384), 1) << "halos disabled";
+    EXPECT_EQ(exportSupersample(off, 384, 384), 2) << "halos switched off: the twin without halos renders alike";
     Scene pixels = s;
     pixels.haloSettings.referenceSize = 0;
     EXPECT_EQ(exportSupersample(pixels, 64, 64), 1) << "widths in frame pixels: no reference size";

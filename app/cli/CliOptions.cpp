@@ -106,9 +106,9 @@ Options:
   --reference-size PX  image size (shorter side) at which halo widths are defined (default:
                     the scene's, 512); 0: widths in pixels of each image
   --supersample K   auto (default), 1 or 2: render at K times the size and box-downsample;
-                    auto is 2 for a figure with halos whose shorter side is below the
-                    reference size (smooth halo lines), else 1; sheets use auto, figures
-                    beyond one tile are not supersampled
+                    auto is 2 for a scene with halos (on or off) whose shorter side is below
+                    the reference size (smooth halo lines), else 1 (so --no-halos is 1);
+                    sheets use auto, figures beyond one tile are not supersampled
   --labels FILE     a label map on the volume's grid (NIfTI, NRRD, Slicer .seg.nrrd, MetaImage),
                     or a DICOM SEG of the volume (placed on its grid): halos can be limited to
                     labels, labels hidden or recoloured (docs/labels.md)

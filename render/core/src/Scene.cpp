@@ -356,7 +356,7 @@ Reconstruction resolveExportReconstruction(Reconstruction r, const Volume& v, do
 
 int exportSupersample(const Scene& scene, int width, int height) {
     const int ref = scene.haloSettings.referenceSize;
-    if (scene.activeHaloCount() == 0 || ref <= 0 || std::min(width, height) >= ref) return 1;
+    if (scene.halos.empty() || ref <= 0 || std::min(width, height) >= ref) return 1;
     return kMaxExportSupersample;
 }
 

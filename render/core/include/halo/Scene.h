@@ -304,12 +304,15 @@ Reconstruction resolveExportReconstruction(Reconstruction r, const Volume& v, do
 /// 9x the pixels).
 constexpr int kMaxExportSupersample = 2;
 /// For an export of `width` x `height` (issue 35): how many times larger on each axis to render
-/// and box-downsample. 2 where the scene has an active halo with widths set at a reference size
+/// and box-downsample. 2 where the scene has halos with widths set at a reference size
 /// (haloSettings.referenceSize > 0) and the figure's shorter side is below it: the halo field then
 /// lives at or above the reference size, and the thin lines of the sharp profiles, masks and
-/// contours are evaluated finer and averaged, as in a large export; else 1 (a figure without
+/// contours are evaluated finer and averaged, as in a large export; else 1 (a scene without
 /// halos has no such lines, and at or above the reference size the field is already reduced).
-/// Not for the live view or previews (latency) nor tiled figures (beyond a tile, 4096).
+/// Halos switched off count: the figure's twin without halos (the studio's switch) then renders
+/// its volume alike, its silhouettes' anti-aliasing the same; a scene with none (halo-render
+/// --no-halos, a sheet's noHalos panel) is 1x. Not for the live view or previews (latency) nor
+/// tiled figures (beyond a tile, 4096).
 int exportSupersample(const Scene& scene, int width, int height);
 const char* reconstructionName(Reconstruction r);
 /// "auto", "linear", "cubic-slices" or "smooth"; false for anything else.
