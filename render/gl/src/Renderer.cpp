@@ -406,6 +406,7 @@ std::vector<float> Renderer::generateHaloField(const std::vector<float>& seedRGB
     Impl& d = *d_;
     if (seedRGBA.size() != std::size_t(w) * h * 4) throw RenderError("seed image size mismatch");
     gl::FramebufferGuard guard;
+    d.supersample = 1;  // the targets now hold this, not a supersampled frame
     d.targets.ensure(w, h, 1);
     HaloFieldLayout layout = haloFieldLayout(HaloSharedSettings{}, w, h);
     layout.passes = std::clamp(passes, 0, 16);
