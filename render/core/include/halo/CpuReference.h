@@ -35,6 +35,10 @@ struct CpuRenderOptions {
     /// Stop shading and compositing a ray's samples at FramePlan::colorTermination (with halos
     /// they still seed); off, for the test of its bound, every sample is composited.
     bool colorTermination = true;
+    /// Render at supersample x the size on each axis and box-downsample (RenderOptions::
+    /// supersample, exportSupersample in Scene.h); the buffers stay at the larger size. 1 to 4;
+    /// not with a window.
+    int supersample = 1;
 };
 
 /// Renders the scene's volume, premultiplied RGBA; the background is composited unless the
