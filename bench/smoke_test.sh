@@ -134,12 +134,12 @@ else
   echo "peer: skipped (needs xvfb-run and python3-vtk9, see .ci/packages-bench.txt)"
 fi
 
-# bench/ab.py: the same binary as A and B, one round; its summary names every halo row with a
-# change, and a binary that cannot run exits 4.
+# bench/ab.py: the same binary as A and B, one round; its summary names every row with a change
+# twice (wall ms, then CPU ms a frame), and a binary that cannot run exits 4.
 if command -v python3 > /dev/null; then
   if python3 "$here/ab.py" --rounds 1 "$bench" "$bench" -- --dataset demo --demo-size 48 --size 64 --steps 1 \
       --M 4 --halos 1 --rows halo > "$out/ab.txt" 2> "$out/ab.err"; then
-    [ "$(grep -cE '^demo[0-9]* +(reference|halo)[a-z_]* .*%$' "$out/ab.txt")" -eq 3 ] && ok "ab.py compares the reference and halo rows" \
+    [ "$(grep -cE '^demo[0-9]* +(reference|halo)[a-z_]* .*%$' "$out/ab.txt")" -eq 6 ] && ok "ab.py compares the reference and halo rows" \
       || { bad "ab.py's summary lacks rows"; cat "$out/ab.txt"; }
   else
     bad "ab.py exited $?"; cat "$out/ab.txt" "$out/ab.err"
