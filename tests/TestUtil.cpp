@@ -4,6 +4,7 @@
 
 #include "halo/FrameSetup.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -14,6 +15,23 @@ Renderer& renderer() {
     static std::unique_ptr<GLContext> ctx = createHeadlessContext(ContextKind::OSMesa);
     static Renderer r(ctx->loader());
     return r;
+}
+
+Frame renderFrame(const std::shared_ptr<Volume>& v, const Scene& s, const RenderOptions& o) {
+    Renderer& r = renderer();
+    r.setVolume(v);
+    Frame f;
+    f.stats = r.render(s, s.width, s.height, o);
+    f.image = r.readImage();
+    f.buffers = r.readHaloBuffers();
+    return f;
+}
+
+double largestDifference(const std::vector<float>& a, const std::vector<float>& b) {
+    if (a.size() != b.size()) return 1e30;
+    double m = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, std::fabs(double(a[i]) - double(b[i])));
+    return m;
 }
 
 Volume makeSpheres(glm::ivec3 d, glm::dvec3 spacing) {

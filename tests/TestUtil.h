@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -20,6 +21,16 @@ namespace halo::test {
 
 /// The process's OSMesa context and a renderer on it (made on first use).
 Renderer& renderer();
+
+/// One GL frame of `s` on `v` with options `o`: the image, the halo buffers and the stats.
+struct Frame {
+    Image image;
+    HaloBuffers buffers;
+    FrameStats stats;
+};
+Frame renderFrame(const std::shared_ptr<Volume>& v, const Scene& s, const RenderOptions& o);
+/// The largest element-wise |a - b| (1e30 when the sizes differ).
+double largestDifference(const std::vector<float>& a, const std::vector<float>& b);
 
 /// Noisy uint8 volume with two overlapping spheres of different values.
 Volume makeSpheres(glm::ivec3 dims, glm::dvec3 spacing = {1, 1, 1});

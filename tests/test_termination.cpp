@@ -127,39 +127,22 @@ TEST(TileTermination, OnlyWithHalosAndAnOpacityBelowOne) {
 // seeds-only program must have drawn.
 namespace {
 
-struct Frame {
-    Image image;
-    HaloBuffers buffers;
-    FrameStats stats;
-};
+using test::Frame;
 
 Frame renderColor(const Scene& s, bool tileTermination, bool colorTermination) {
-    Renderer& r = test::renderer();
-    r.setVolume(demo());
     RenderOptions o;
     o.tileTermination = tileTermination;
     o.colorTermination = colorTermination;
-    Frame f;
-    f.stats = r.render(s, s.width, s.height, o);
-    f.image = r.readImage();
-    f.buffers = r.readHaloBuffers();
-    return f;
-}
-
-double largestDifference(const std::vector<float>& a, const std::vector<float>& b) {
-    if (a.size() != b.size()) return 1e9;
-    double m = 0;
-    for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, std::fabs(double(a[i]) - double(b[i])));
-    return m;
+    return test::renderFrame(demo(), s, o);
 }
 
 void expectColorTerminationBound(const Scene& s, const std::string& name, bool tileTermination) {
     const Frame off = renderColor(s, tileTermination, false), on = renderColor(s, tileTermination, true);
     const double theta = s.render.earlyTermination, bound = 1.0 - theta + 1e-6;
     const ImageDifference d = compareImages(off.image, on.image);
-    const double seeds = std::max({largestDifference(off.buffers.seed, on.buffers.seed),
-                                   largestDifference(off.buffers.field, on.buffers.field),
-                                   largestDifference(off.buffers.accumulated, on.buffers.accumulated)});
+    const double seeds = std::max({test::largestDifference(off.buffers.seed, on.buffers.seed),
+                                   test::largestDifference(off.buffers.field, on.buffers.field),
+                                   test::largestDifference(off.buffers.accumulated, on.buffers.accumulated)});
     std::printf("[metric] %s%s: colour termination %.3f, image max %.5f (bound %.5f) rmse %.6f, halo buffers max %.3g "
                 "(bound 1e-6), seeds-only draws %d of %d chunks\n",
                 name.c_str(), tileTermination ? "" : " (no tile termination)", theta, d.maxAbs, bound, d.rmse, seeds,

@@ -24,30 +24,13 @@ std::shared_ptr<Volume> demo() {
     return v;
 }
 
-struct Frame {
-    Image image;
-    HaloBuffers buffers;
-    FrameStats stats;
-};
+using test::Frame;
 
 Frame render(const Scene& s, TileLists where, bool termination) {
-    Renderer& r = test::renderer();
-    r.setVolume(demo());
     RenderOptions o;
     o.tileLists = where;
     o.tileTermination = termination;
-    Frame run;
-    run.stats = r.render(s, s.width, s.height, o);
-    run.image = r.readImage();
-    run.buffers = r.readHaloBuffers();
-    return run;
-}
-
-double largest(const std::vector<float>& a, const std::vector<float>& b) {
-    if (a.size() != b.size()) return 1e30;
-    double m = 0;
-    for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, double(std::fabs(a[i] - b[i])));
-    return m;
+    return test::renderFrame(demo(), s, o);
 }
 
 // Returns the fraction of the tiles tile termination stopped. `reduced`: a reduced field, whose
@@ -70,14 +53,16 @@ double expectSame(const Scene& s, const std::string& name, bool reduced = false)
         EXPECT_DOUBLE_EQ(gpu.stats.slabFraction, cpu.stats.slabFraction) << what;
         EXPECT_DOUBLE_EQ(gpu.stats.generatedFraction, cpu.stats.generatedFraction) << what;
         EXPECT_EQ(gpu.stats.skippedGenerations, cpu.stats.skippedGenerations) << what;
-        if (reduced) EXPECT_LT(gpu.stats.generatedFraction, 0.9) << what;
+        if (reduced) {
+            EXPECT_LT(gpu.stats.generatedFraction, 0.9) << what;
+        }
         EXPECT_DOUBLE_EQ(gpu.stats.terminatedFraction, cpu.stats.terminatedFraction) << what;
         EXPECT_LE(gpu.stats.waits, 3) << what;
         stopped = std::max(stopped, gpu.stats.terminatedFraction);
         if (termination) continue;  // it changes the buffers behind opaque pixels
-        EXPECT_EQ(largest(cpu.buffers.seed, gpu.buffers.seed), 0.0) << what << ": seeds";
-        EXPECT_EQ(largest(cpu.buffers.field, gpu.buffers.field), 0.0) << what << ": last field";
-        EXPECT_EQ(largest(cpu.buffers.accumulated, gpu.buffers.accumulated), 0.0) << what << ": running max";
+        EXPECT_EQ(test::largestDifference(cpu.buffers.seed, gpu.buffers.seed), 0.0) << what << ": seeds";
+        EXPECT_EQ(test::largestDifference(cpu.buffers.field, gpu.buffers.field), 0.0) << what << ": last field";
+        EXPECT_EQ(test::largestDifference(cpu.buffers.accumulated, gpu.buffers.accumulated), 0.0) << what << ": running max";
     }
     return stopped;
 }
@@ -162,7 +147,9 @@ TEST(TileLists, WaitsAFrameDoNotGrowWithTheSlices) {
         // Automatic: the GPU's lists, except on a software rasteriser (llvmpipe), where the CPU's
         // pay (unless HALO_TILE_LISTS says otherwise).
         const bool software = test::renderer().glInfo().find("llvmpipe") != std::string::npos;
-        if (!std::getenv("HALO_TILE_LISTS")) EXPECT_EQ(render(s, TileLists::Automatic, true).stats.gpuTileLists, !software);
+        if (!std::getenv("HALO_TILE_LISTS")) {
+            EXPECT_EQ(render(s, TileLists::Automatic, true).stats.gpuTileLists, !software);
+        }
     }
 }
 
