@@ -2,10 +2,11 @@
 // view-aligned slices [uKBegin, uKEnd] (M slices, or all of them when no halo is active). At
 // each slice along the pixel's ray: sample the volume, classify the sample, shade it and tint it
 // by the occlusive halos so far, composite it front to back onto the colour so far, and seed the
-// halos; once the colour is uColorTermination opaque, only seed (slab_behind.glsl). The output seed is the max over the chunk's slices, max-blended into the cumulative
-// seed image S (docs/halo-pipeline.md, "Seed accumulation", says why S is never cleared). The
-// halo images hold HALO_GROUPS groups of four channels (halo_images.glsl: channel j is component
-// j % 4 of group j / 4).
+// halos; once the colour is uColorTermination opaque, only seed (slab_behind.glsl). The output
+// seed is the max over the chunk's slices, max-blended into the cumulative seed image S
+// (docs/halo-pipeline.md, "Seed accumulation", says why S is never cleared). The halo images
+// hold HALO_GROUPS groups of four channels (halo_images.glsl: channel j is component j % 4 of
+// group j / 4).
 // Each step's features live in a file of their own that names its defines and supplies stubs
 // where they are off; which defines a frame's program takes is decided in one place,
 // pipeline/SlabVariant.cpp (slabVariant).
